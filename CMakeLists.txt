@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(cspace VERSION 0.1.0 LANGUAGES CXX)
+
+option(CSPACE_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(CSPACE_BUILD_BENCH "Build cspace-bench" ON)
+option(CSPACE_ENABLE_ASSERTS "Enable CSPACE_ASSERT debug assertions" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Warnings for our own targets only; -Werror only when we are the top-level project.
+add_library(cspace_warnings INTERFACE)
+target_compile_options(cspace_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+if(PROJECT_IS_TOP_LEVEL)
+  target_compile_options(cspace_warnings INTERFACE -Werror)
+endif()
+
+find_package(CGAL REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+find_package(Threads REQUIRED)
+
+add_subdirectory(geometry)
+add_subdirectory(planner)
+add_subdirectory(server)
+
+if(CSPACE_BUILD_TESTS OR CSPACE_BUILD_BENCH)
+  add_subdirectory(tests/support)
+endif()
+if(CSPACE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+if(CSPACE_BUILD_BENCH)
+  add_subdirectory(tests/bench)
+endif()

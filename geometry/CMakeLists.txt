@@ -1,0 +1,16 @@
+add_library(cspace_geometry
+  src/predicates_2d.cpp
+  src/ring_sweep_2d.cpp
+  src/validate_2d.cpp
+  src/transform_2d.cpp
+  src/convex_sum_2d.cpp
+  src/measure_2d.cpp
+  src/status.cpp
+)
+add_library(cspace::geometry ALIAS cspace_geometry)
+target_include_directories(cspace_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_features(cspace_geometry PUBLIC cxx_std_20)
+target_link_libraries(cspace_geometry PRIVATE CGAL::CGAL cspace_warnings)
+if(CSPACE_ENABLE_ASSERTS)
+  target_compile_definitions(cspace_geometry PUBLIC CSPACE_ENABLE_ASSERTS=1)
+endif()

@@ -1,0 +1,62 @@
+#pragma once
+// Errors are values across module boundaries: geometry and planner functions
+// return Result<T> and never throw through their public API.
+
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+namespace cspace::geometry {
+
+enum class Status {
+  kOk,
+  kTooFewVertices,       // a ring has fewer than 3 distinct vertices
+  kNonFiniteCoordinate,  // NaN or infinity
+  kCoordinateTooLarge,   // |coordinate| above kMaxCoordinate
+  kZeroArea,             // all vertices of a ring are collinear
+  kSelfIntersection,     // two edges of one ring meet
+  kHoleNotInside,        // a hole touches or leaves the outer ring
+  kHolesIntersect,       // two holes touch, cross or nest
+  kNotConvex,            // a convex-only function got a non-convex polygon
+  kLimitExceeded,        // input larger than the caller's limit
+  kCancelled,            // the caller's deadline passed
+};
+
+// Short stable identifier of a status, e.g. "self_intersection".
+const char* StatusName(Status status);
+
+// Where in the input an error lies. input picks the polygon; ring == kOuterRing for the outer ring,
+// otherwise the hole index; vertex is the index in the caller's input ring
+// (before duplicate vertices were removed); -1 when the whole ring is meant.
+struct Location {
+  static constexpr int kOuterRing = -1;
+  int input = 0;  // which input polygon: 0 or 1 for a binary operation
+  int ring = kOuterRing;
+  int vertex = -1;
+  friend bool operator==(const Location&, const Location&) = default;
+};
+
+struct Error {
+  Status status = Status::kOk;
+  std::string message;
+  std::vector<Location> locations;
+};
+
+template <class T>
+class Result {
+ public:
+  Result(T value) : state_(std::move(value)) {}      // NOLINT: implicit by design
+  Result(Error error) : state_(std::move(error)) {}  // NOLINT: implicit by design
+
+  bool ok() const { return state_.index() == 0; }
+  const T& value() const& { return std::get<0>(state_); }
+  T& value() & { return std::get<0>(state_); }
+  T&& value() && { return std::get<0>(std::move(state_)); }
+  const Error& error() const { return std::get<1>(state_); }
+
+ private:
+  std::variant<T, Error> state_;
+};
+
+}  // namespace cspace::geometry

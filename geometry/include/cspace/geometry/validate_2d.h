@@ -1,0 +1,35 @@
+#pragma once
+// Validation and normalization of input polygons.
+
+#include "cspace/geometry/result.h"
+#include "cspace/geometry/types_2d.h"
+
+namespace cspace::geometry {
+
+// Largest accepted |coordinate|. Keeps every predicate's products and every
+// Minkowski sum vertex far from overflow.
+inline constexpr double kMaxCoordinate = 1e100;
+
+// Checks a polygon with holes and returns it normalized: consecutive duplicate
+// vertices removed (also a repeated closing vertex), outer ring
+// counter-clockwise, holes clockwise. Errors, each with the offending ring and
+// vertex in the caller's numbering (Location::input is set to `input`):
+//   kNonFiniteCoordinate, kCoordinateTooLarge  the first bad vertex;
+//   kTooFewVertices   fewer than 3 distinct vertices in a ring;
+//   kZeroArea         all vertices of a ring collinear;
+//   kSelfIntersection two edges of one ring meet (both edges named);
+//   kHoleNotInside    a hole meets the outer ring or lies outside it;
+//   kHolesIntersect   two holes meet, or one lies inside another.
+// Every decision uses exact predicates. O(N log N) for N vertices in all, plus
+// O(h * N) point-in-ring tests for h holes.
+Result<PolygonWithHoles> ValidatePolygon(const PolygonWithHoles& input, int input_id = 0);
+
+// True when the counter-clockwise simple ring turns left or goes straight at
+// every vertex. O(n), exact.
+bool IsConvex(const Ring& ccw_ring);
+
+// +1 when the simple ring is counter-clockwise, -1 when clockwise: the turn at
+// its lexicographically smallest vertex. O(n), exact.
+int RingOrientation(const Ring& ring);
+
+}  // namespace cspace::geometry

@@ -1,0 +1,31 @@
+#include "cspace/geometry/measure_2d.h"
+
+#include <cmath>
+
+namespace cspace::geometry {
+
+double SignedArea(const Ring& ring) {
+  if (ring.size() < 3) return 0.0;
+  const long double x0 = ring[0].x, y0 = ring[0].y;
+  long double twice = 0.0L;
+  for (size_t i = 1; i + 1 < ring.size(); ++i) {
+    const long double ax = ring[i].x - x0, ay = ring[i].y - y0;
+    const long double bx = ring[i + 1].x - x0, by = ring[i + 1].y - y0;
+    twice += ax * by - ay * bx;
+  }
+  return static_cast<double>(twice / 2.0L);
+}
+
+double Area(const PolygonWithHoles& polygon) {
+  double area = std::fabs(SignedArea(polygon.outer));
+  for (const Ring& hole : polygon.holes) area -= std::fabs(SignedArea(hole));
+  return area;
+}
+
+double Area(const PolygonSet& set) {
+  double area = 0.0;
+  for (const PolygonWithHoles& p : set) area += Area(p);
+  return area;
+}
+
+}  // namespace cspace::geometry

@@ -1,0 +1,69 @@
+#include "cspace/geometry/predicates_2d.h"
+
+#include <CGAL/Mpzf.h>
+
+namespace cspace::geometry {
+namespace detail {
+
+// Mpzf represents every double exactly and multiplies and adds without error.
+int CrossSignExact(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+  const CGAL::Mpzf l = (CGAL::Mpzf(b.x) - a.x) * (CGAL::Mpzf(d.y) - c.y);
+  const CGAL::Mpzf r = (CGAL::Mpzf(b.y) - a.y) * (CGAL::Mpzf(d.x) - c.x);
+  return CGAL::sign(l - r);
+}
+
+int DotSignExact(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+  const CGAL::Mpzf l = (CGAL::Mpzf(b.x) - a.x) * (CGAL::Mpzf(d.x) - c.x);
+  const CGAL::Mpzf r = (CGAL::Mpzf(b.y) - a.y) * (CGAL::Mpzf(d.y) - c.y);
+  return CGAL::sign(l + r);
+}
+
+}  // namespace detail
+
+SegmentContact ClassifySegments(const Point2& a, const Point2& b, const Point2& c,
+                                const Point2& d) {
+  const int o1 = Orientation(a, b, c);
+  const int o2 = Orientation(a, b, d);
+  const int o3 = Orientation(c, d, a);
+  const int o4 = Orientation(c, d, b);
+  if (o1 == 0 && o2 == 0) {
+    // Collinear: compare the projections on the dominant axis.
+    const bool use_x = a.x != b.x;
+    auto key = [use_x](const Point2& p) { return use_x ? p.x : p.y; };
+    const double lo1 = std::min(key(a), key(b)), hi1 = std::max(key(a), key(b));
+    const double lo2 = std::min(key(c), key(d)), hi2 = std::max(key(c), key(d));
+    const double lo = std::max(lo1, lo2), hi = std::min(hi1, hi2);
+    if (lo > hi) return SegmentContact::kNone;
+    return lo == hi ? SegmentContact::kTouch : SegmentContact::kOverlap;
+  }
+  if (o1 * o2 > 0 || o3 * o4 > 0) return SegmentContact::kNone;
+  if (o1 != 0 && o2 != 0 && o3 != 0 && o4 != 0) return SegmentContact::kCross;
+  // One orientation is zero and the other pair straddles or touches: an
+  // endpoint lies on the other segment.
+  return SegmentContact::kTouch;
+}
+
+PointLocation LocatePoint(const Point2& p, const Ring& ring) {
+  int winding = 0;
+  const size_t n = ring.size();
+  for (size_t i = 0; i < n; ++i) {
+    const Point2& a = ring[i];
+    const Point2& b = ring[(i + 1) % n];
+    if (a.y <= p.y) {
+      if (b.y > p.y) {
+        const int o = Orientation(a, b, p);
+        if (o == 0) return PointLocation::kBoundary;
+        if (o > 0) ++winding;
+      } else if (b.y == p.y && OnSegment(p, a, b)) {
+        return PointLocation::kBoundary;
+      }
+    } else if (b.y <= p.y) {
+      const int o = Orientation(a, b, p);
+      if (o == 0) return PointLocation::kBoundary;
+      if (o < 0) --winding;
+    }
+  }
+  return winding != 0 ? PointLocation::kInside : PointLocation::kOutside;
+}
+
+}  // namespace cspace::geometry

@@ -1,0 +1,34 @@
+#pragma once
+// Internal: Shamos-Hoey sweep that finds one forbidden contact among the
+// edges of a set of rings, in O(n log n) with exact predicates.
+
+#include <optional>
+#include <vector>
+
+#include "cspace/geometry/predicates_2d.h"
+
+namespace cspace::geometry::internal {
+
+struct RingEdge {
+  Point2 from;
+  Point2 to;
+  int ring;       // caller's ring id
+  int index;      // edge index within its ring: from vertex index to index + 1
+  int ring_size;  // number of edges of its ring
+};
+
+struct EdgeContact {
+  int first;   // index into the edge list
+  int second;  // index into the edge list
+  SegmentContact contact;
+};
+
+// Returns a pair of edges that meet other than two consecutive edges of one
+// ring sharing only their common vertex; nullopt when the rings are simple and
+// pairwise disjoint. Edges must be non-degenerate. Shamos & Hoey, "Geometric
+// intersection problems", FOCS 1976: when any contact exists, the leftmost one
+// is between two edges adjacent in the sweep status, so testing every pair
+// that becomes adjacent finds one.
+std::optional<EdgeContact> FindForbiddenContact(const std::vector<RingEdge>& edges);
+
+}  // namespace cspace::geometry::internal

@@ -1,0 +1,33 @@
+#include "cspace/geometry/result.h"
+
+namespace cspace::geometry {
+
+const char* StatusName(Status status) {
+  switch (status) {
+    case Status::kOk:
+      return "ok";
+    case Status::kTooFewVertices:
+      return "too_few_vertices";
+    case Status::kNonFiniteCoordinate:
+      return "non_finite_coordinate";
+    case Status::kCoordinateTooLarge:
+      return "coordinate_too_large";
+    case Status::kZeroArea:
+      return "zero_area";
+    case Status::kSelfIntersection:
+      return "self_intersection";
+    case Status::kHoleNotInside:
+      return "hole_not_inside";
+    case Status::kHolesIntersect:
+      return "holes_intersect";
+    case Status::kNotConvex:
+      return "not_convex";
+    case Status::kLimitExceeded:
+      return "limit_exceeded";
+    case Status::kCancelled:
+      return "cancelled";
+  }
+  return "unknown";
+}
+
+}  // namespace cspace::geometry

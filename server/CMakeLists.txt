@@ -1,0 +1,23 @@
+configure_file(src/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.h @ONLY)
+
+add_library(cspace_server
+  src/api.cpp
+  src/problem.cpp
+  src/json_codec.cpp
+  src/minkowski_2d_route.cpp
+  src/http_server.cpp
+)
+add_library(cspace::server ALIAS cspace_server)
+target_include_directories(cspace_server
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_compile_features(cspace_server PUBLIC cxx_std_20)
+target_link_libraries(cspace_server
+  PUBLIC cspace::planner cspace::geometry nlohmann_json::nlohmann_json
+  PRIVATE PkgConfig::HTTPLIB Threads::Threads cspace_warnings)
+
+add_executable(cspace-server src/server_main.cpp)
+target_link_libraries(cspace-server PRIVATE cspace::server cspace_warnings)
+
+add_executable(cspace src/cli_main.cpp)
+target_link_libraries(cspace PRIVATE cspace::server cspace_warnings)

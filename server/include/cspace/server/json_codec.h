@@ -1,0 +1,53 @@
+#pragma once
+// JSON <-> geometry types, strict: wrong types, missing fields and unknown
+// fields throw a 422 Problem whose JSON Pointer names the offending value.
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cspace/geometry/result.h"
+#include "cspace/geometry/types_2d.h"
+#include "cspace/server/problem.h"
+
+namespace cspace::server {
+
+using Json = nlohmann::json;
+
+// Reads the members of one JSON object; Finish() rejects members nobody read.
+class ObjectReader {
+ public:
+  ObjectReader(const Json& object, std::string pointer);
+  const Json* Optional(const char* key);
+  const Json& Required(const char* key);
+  std::string PointerTo(const char* key) const { return pointer_ + "/" + key; }
+  void Finish() const;
+
+ private:
+  const Json& object_;
+  std::string pointer_;
+  std::vector<std::string> read_;
+};
+
+double DecodeNumber(const Json& j, const std::string& pointer);
+bool DecodeBool(const Json& j, const std::string& pointer);
+geometry::Point2 DecodePoint2(const Json& j, const std::string& pointer);
+
+// {"outer": [[x,y],...], "holes": [[[x,y],...],...]}. Throws a 422 "limit"
+// problem when the rings hold more than max_vertices vertices in all.
+geometry::PolygonWithHoles DecodePolygon(const Json& j, const std::string& pointer,
+                                         std::size_t max_vertices);
+
+Json EncodeRing(const geometry::Ring& ring);
+Json EncodePolygon(const geometry::PolygonWithHoles& polygon);
+
+// Vertices of all rings.
+std::size_t CountVertices(const geometry::PolygonWithHoles& polygon);
+
+// A 422 "invalid-geometry" problem for a geometry error. input_pointers[i] is
+// the JSON Pointer of the polygon that Location::input == i refers to.
+Problem GeometryProblem(const geometry::Error& error,
+                        const std::vector<std::string>& input_pointers);
+
+}  // namespace cspace::server

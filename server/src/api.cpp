@@ -1,0 +1,123 @@
+#include "cspace/server/api.h"
+
+#include <array>
+#include <exception>
+#include <string_view>
+
+#include "cspace/server/problem.h"
+#include "routes.h"
+#include "version.h"
+
+namespace cspace::server {
+namespace {
+
+using Handler = Json (*)(const Json&, const ApiLimits&);
+
+struct Route {
+  std::string_view method;
+  std::string_view path;
+  Handler handler;
+};
+
+constexpr std::array kRoutes = {
+    Route{"GET", "/v1/health", &internal::HandleHealth},
+    Route{"POST", "/v1/minkowski/2d", &internal::HandleMinkowski2d},
+};
+
+// Nesting depth of arrays and objects, outside strings. A cheap pre-pass so a
+// pathological body ("[[[[...") is refused before the parser allocates for it.
+int JsonDepth(std::string_view text) {
+  int depth = 0, max_depth = 0;
+  bool in_string = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') {
+        ++i;
+      } else if (c == '"') {
+        in_string = false;
+      }
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      max_depth = std::max(max_depth, ++depth);
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return max_depth;
+}
+
+Json ParseBody(const std::string& body, const ApiLimits& limits) {
+  if (JsonDepth(body) > limits.max_json_depth) {
+    throw Problem(
+        400, "malformed-json", "Malformed JSON",
+        "JSON nesting is deeper than " + std::to_string(limits.max_json_depth) + " levels");
+  }
+  try {
+    return Json::parse(body);
+  } catch (const Json::exception& e) {
+    throw Problem(400, "malformed-json", "Malformed JSON", e.what());
+  }
+}
+
+ApiResponse FromProblem(const Problem& p) {
+  return ApiResponse{p.status(), "application/problem+json", p.Body(), {}};
+}
+
+ApiResponse Dispatch(const ApiRequest& request, const ApiLimits& limits) {
+  std::string allow;
+  for (const Route& route : kRoutes) {
+    if (route.path != request.path) continue;
+    if (route.method != request.method) {
+      allow += (allow.empty() ? "" : ", ") + std::string(route.method);
+      continue;
+    }
+    if (request.body.size() > limits.max_body_bytes) {
+      throw Problem(413, "payload-too-large", "Payload too large",
+                    "the body has " + std::to_string(request.body.size()) +
+                        " bytes; the limit is " + std::to_string(limits.max_body_bytes));
+    }
+    const Json body = route.method == "GET" ? Json::object() : ParseBody(request.body, limits);
+    const Json out = route.handler(body, limits);
+    return ApiResponse{200, "application/json", out.dump(), {}};
+  }
+  if (!allow.empty()) {
+    ApiResponse r = FromProblem(
+        Problem(405, "method-not-allowed", "Method not allowed",
+                request.method + " is not allowed on " + request.path + "; allowed: " + allow));
+    r.allow = allow;
+    return r;
+  }
+  throw Problem(404, "not-found", "Not found", "no route " + request.path);
+}
+
+}  // namespace
+
+Api::Api(ApiLimits limits) : limits_(limits) {}
+
+ApiResponse Api::Handle(const ApiRequest& request) const {
+  try {
+    return Dispatch(request, limits_);
+  } catch (const Problem& p) {
+    return FromProblem(p);
+  } catch (const std::bad_alloc&) {
+    return FromProblem(Problem(503, "out-of-memory", "Out of memory",
+                               "the request needed more memory than is available"));
+  } catch (const std::exception& e) {
+    return FromProblem(Problem(500, "internal", "Internal error", e.what()));
+  } catch (...) {
+    return FromProblem(Problem(500, "internal", "Internal error", "unknown exception"));
+  }
+}
+
+const char* Version() { return kVersion; }
+
+namespace internal {
+
+Json HandleHealth(const Json&, const ApiLimits&) {
+  return {{"status", "ok"}, {"version", kVersion}};
+}
+
+}  // namespace internal
+}  // namespace cspace::server

@@ -1,0 +1,193 @@
+#include "cspace/server/http_server.h"
+
+#include <netinet/in.h>
+#include <netinet/tcp.h>
+#include <pthread.h>
+#include <signal.h>
+#include <sys/socket.h>
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <thread>
+
+#include <httplib.h>
+
+#include "cspace/server/problem.h"
+
+namespace cspace::server {
+
+struct HttpServer::Impl {
+  ServerOptions options;
+  Api api;
+  httplib::Server http;
+  int listen_fd = -1;
+
+  explicit Impl(ServerOptions o) : options(std::move(o)), api(options.limits) {}
+
+  void Answer(const httplib::Request& req, httplib::Response& res, std::string body) const {
+    const ApiResponse out = api.Handle({req.method, req.path, std::move(body)});
+    res.status = out.status;
+    if (!out.allow.empty()) res.set_header("Allow", out.allow);
+    res.set_content(out.body, out.content_type.c_str());
+  }
+
+  void Configure() {
+    http.new_task_queue = [n = options.threads] { return new httplib::ThreadPool(n); };
+    http.set_keep_alive_max_count(100000);
+    http.set_payload_max_length(options.limits.max_body_bytes);
+    http.set_socket_options([this](socket_t sock) {
+      int yes = 1;
+      ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+      // Accepted sockets inherit this: without it Nagle's algorithm holds the
+      // body behind the headers until the client's delayed ACK (~40 ms).
+      ::setsockopt(sock, IPPROTO_TCP, TCP_NODELAY, &yes, sizeof yes);
+      listen_fd = sock;
+    });
+    // Every path goes through Api, which owns 404 and 405. Bodies are read
+    // through a ContentReader so httplib never applies its 8 KiB cap on
+    // form-encoded bodies: whatever the content type, the body is JSON.
+    auto with_body = [this](const httplib::Request& req, httplib::Response& res,
+                            const httplib::ContentReader& reader) {
+      // The reader fails once the body passes the payload limit (httplib then
+      // closes the connection, as the rest of the body is still unread); the
+      // limit is also checked here so it holds for chunked bodies.
+      const size_t limit = options.limits.max_body_bytes;
+      std::string body;
+      bool too_large = req.get_header_value<uint64_t>("Content-Length") > limit;
+      const bool read = reader([&](const char* data, size_t n) {
+        if (body.size() + n > limit) {
+          too_large = true;
+          return false;
+        }
+        body.append(data, n);
+        return true;
+      });
+      if (too_large || !read) {
+        const Problem p =
+            too_large ? Problem(413, "payload-too-large", "Payload too large",
+                                "the body exceeds the limit of " + std::to_string(limit) + " bytes")
+                      : Problem(400, "incomplete-body", "Incomplete body",
+                                "the request body could not be read");
+        res.status = p.status();
+        res.set_header("Connection", "close");
+        res.set_content(p.Body(), "application/problem+json");
+        return;
+      }
+      Answer(req, res, std::move(body));
+    };
+    auto without_body = [this](const httplib::Request& req, httplib::Response& res) {
+      Answer(req, res, req.body);
+    };
+    http.Get(".*", without_body);
+    http.Delete(".*", without_body);
+    http.Options(".*", without_body);
+    http.Post(".*", with_body);
+    http.Put(".*", with_body);
+    http.Patch(".*", with_body);
+    // Errors raised by httplib itself (413 over the body limit, 400 for a
+    // malformed request line) get a problem+json body too.
+    http.set_error_handler(
+        httplib::Server::HandlerWithResponse([](const httplib::Request&, httplib::Response& res) {
+          if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
+          const char* title = res.status == 413 ? "Payload too large" : "HTTP error";
+          const Problem p(res.status, res.status == 413 ? "payload-too-large" : "http-error", title,
+                          res.status == 413 ? "the body exceeds the server's limit"
+                                            : "the request could not be processed");
+          res.set_content(p.Body(), "application/problem+json");
+          return httplib::Server::HandlerResponse::Handled;
+        }));
+  }
+};
+
+HttpServer::HttpServer(ServerOptions options) : impl_(std::make_unique<Impl>(std::move(options))) {
+  impl_->Configure();
+}
+
+HttpServer::~HttpServer() = default;
+
+int HttpServer::Bind() {
+  const ServerOptions& o = impl_->options;
+  const int port = o.port == 0 ? impl_->http.bind_to_any_port(o.host)
+                               : (impl_->http.bind_to_port(o.host, o.port) ? o.port : -1);
+  if (port < 0) {
+    std::fprintf(stderr, "cspace-server: cannot bind %s:%d: %s\n", o.host.c_str(), o.port,
+                 std::strerror(errno));
+    return -1;
+  }
+  // httplib listens with a backlog of 5; a burst of connections from a load
+  // generator would be refused. Linux lets listen() raise it on a bound socket.
+  if (impl_->listen_fd >= 0) ::listen(impl_->listen_fd, SOMAXCONN);
+  return port;
+}
+
+bool HttpServer::Serve() { return impl_->http.listen_after_bind(); }
+
+void HttpServer::Stop() { impl_->http.stop(); }
+
+std::optional<std::string> ParseServerFlags(int argc, char** argv, int first, ServerOptions* o) {
+  for (int i = first; i < argc; ++i) {
+    const std::string flag = argv[i];
+    if (i + 1 >= argc) return "flag " + flag + " needs a value";
+    const std::string value = argv[++i];
+    try {
+      if (flag == "--host") {
+        o->host = value;
+      } else if (flag == "--port") {
+        o->port = std::stoi(value);
+        if (o->port < 0 || o->port > 65535) return "--port must be in 0..65535";
+      } else if (flag == "--data-dir") {
+        o->data_dir = value;
+      } else if (flag == "--threads") {
+        o->threads = std::stoi(value);
+        if (o->threads < 1 || o->threads > 4096) return "--threads must be in 1..4096";
+      } else if (flag == "--max-body-mb") {
+        const int mb = std::stoi(value);
+        if (mb < 1 || mb > 4096) return "--max-body-mb must be in 1..4096";
+        o->limits.max_body_bytes = static_cast<std::size_t>(mb) << 20;
+      } else {
+        return "unknown flag " + flag;
+      }
+    } catch (const std::exception&) {
+      return "bad value for " + flag + ": " + value;
+    }
+  }
+  return std::nullopt;
+}
+
+int RunServer(const ServerOptions& options) {
+  std::error_code ec;
+  std::filesystem::create_directories(options.data_dir, ec);
+  if (ec) {
+    std::fprintf(stderr, "cspace-server: cannot create data dir %s: %s\n", options.data_dir.c_str(),
+                 ec.message().c_str());
+    return 1;
+  }
+  // Block the stop signals in every thread; one thread waits for them.
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGINT);
+  sigaddset(&stop_signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+  signal(SIGPIPE, SIG_IGN);
+
+  HttpServer server(options);
+  const int port = server.Bind();
+  if (port < 0) return 1;
+  std::printf("cspace-server %s listening on http://%s:%d\n", Version(), options.host.c_str(),
+              port);
+  std::fflush(stdout);
+
+  std::thread waiter([&server, stop_signals] {
+    int sig = 0;
+    sigwait(&stop_signals, &sig);
+    server.Stop();
+  });
+  const bool ok = server.Serve();
+  // Serve() can also end without a signal (socket error): wake the waiter.
+  pthread_kill(waiter.native_handle(), SIGTERM);
+  waiter.join();
+  return ok ? 0 : 1;
+}
+
+}  // namespace cspace::server

@@ -1,0 +1,28 @@
+# Fast suites first; ctest runs them in this order when run serially.
+function(cspace_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main cspace_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+endfunction()
+
+cspace_test(geometry_test
+  geometry/predicates_2d_test.cpp
+  geometry/validate_2d_test.cpp
+  geometry/transform_2d_test.cpp
+  geometry/convex_sum_2d_test.cpp
+)
+target_link_libraries(geometry_test PRIVATE cspace::geometry cspace_testsupport)
+
+cspace_test(geometry_oracle_test geometry/convex_sum_cgal_test.cpp)
+target_link_libraries(geometry_oracle_test PRIVATE cspace::geometry cspace_testsupport cspace_cgal_oracle)
+
+cspace_test(server_api_test server/api_test.cpp)
+target_link_libraries(server_api_test PRIVATE cspace::server)
+
+cspace_test(server_e2e_test server/http_e2e_test.cpp server/server_process.cpp)
+target_link_libraries(server_e2e_test PRIVATE cspace::server PkgConfig::HTTPLIB)
+target_compile_definitions(server_e2e_test PRIVATE
+  CSPACE_SERVER_BIN="$<TARGET_FILE:cspace-server>"
+  CSPACE_CLI_BIN="$<TARGET_FILE:cspace>"
+  CSPACE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(server_e2e_test cspace-server cspace)

@@ -1,0 +1,26 @@
+#pragma once
+// Shared helpers of cspace-bench.
+
+#include <chrono>
+#include <functional>
+
+namespace cspace::bench {
+
+// Runs f repeatedly until at least min_seconds have passed (at least once);
+// returns the mean seconds per run.
+inline double TimePerRun(const std::function<void()>& f, double min_seconds) {
+  int runs = 0;
+  const auto start = std::chrono::steady_clock::now();
+  double elapsed = 0.0;
+  do {
+    f();
+    ++runs;
+    elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  } while (elapsed < min_seconds);
+  return elapsed / runs;
+}
+
+// Each returns the process exit code: 0 when every case agreed with the baseline.
+int RunMinkowski2dConvex();
+
+}  // namespace cspace::bench

@@ -1,0 +1,28 @@
+#include <cstdio>
+#include <cstring>
+
+#include "bench.h"
+
+int main(int argc, char** argv) {
+  const char* which = argc > 1 ? argv[1] : "all";
+  struct Entry {
+    const char* name;
+    int (*run)();
+  };
+  const Entry entries[] = {{"minkowski2d-convex", &cspace::bench::RunMinkowski2dConvex}};
+  int status = 0;
+  bool found = false;
+  for (const Entry& e : entries) {
+    if (std::strcmp(which, "all") == 0 || std::strcmp(which, e.name) == 0) {
+      found = true;
+      status |= e.run();
+    }
+  }
+  if (!found) {
+    std::fprintf(stderr, "usage: cspace-bench [all");
+    for (const Entry& e : entries) std::fprintf(stderr, "|%s", e.name);
+    std::fprintf(stderr, "]\n");
+    return 2;
+  }
+  return status;
+}

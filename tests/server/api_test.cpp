@@ -1,0 +1,138 @@
+// In-process tests of the request core: decoding, pointers, problem bodies.
+#include "cspace/server/api.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace cspace::server {
+namespace {
+
+using Json = nlohmann::json;
+
+const Json kSquare = {{"outer", {{0, 0}, {1, 0}, {1, 1}, {0, 1}}}};
+
+ApiResponse Post(const std::string& body, ApiLimits limits = {}) {
+  return Api(limits).Handle({"POST", "/v1/minkowski/2d", body});
+}
+
+// Checks the RFC 9457 shape and returns the parsed problem.
+Json ExpectProblem(const ApiResponse& r, int status) {
+  EXPECT_EQ(r.status, status) << r.body;
+  EXPECT_EQ(r.content_type, "application/problem+json");
+  Json p = Json::parse(r.body);
+  EXPECT_EQ(p["status"], status);
+  EXPECT_TRUE(p["type"].is_string());
+  EXPECT_TRUE(p["title"].is_string());
+  EXPECT_TRUE(p["detail"].is_string());
+  EXPECT_TRUE(p["errors"].is_array());
+  return p;
+}
+
+std::string FirstPointer(const Json& problem) { return problem["errors"].at(0)["pointer"]; }
+
+TEST(Api, Health) {
+  const ApiResponse r = Api().Handle({"GET", "/v1/health", ""});
+  ASSERT_EQ(r.status, 200);
+  const Json j = Json::parse(r.body);
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_EQ(j["version"], Version());
+}
+
+TEST(Api, ConvexSum) {
+  const Json body = {{"a", kSquare}, {"b", kSquare}};
+  const ApiResponse r = Post(body.dump());
+  ASSERT_EQ(r.status, 200) << r.body;
+  const Json j = Json::parse(r.body);
+  EXPECT_DOUBLE_EQ(j["area"].get<double>(), 4.0);
+  ASSERT_EQ(j["polygons"].size(), 1u);
+  EXPECT_EQ(j["polygons"][0]["outer"].size(), 4u);
+  EXPECT_TRUE(j["polygons"][0]["holes"].empty());
+  EXPECT_GE(j["stats"]["elapsed_ms"].get<double>(), 0.0);
+}
+
+TEST(Api, ReflectB) {
+  const Json tri = {{"outer", {{0, 0}, {2, 0}, {0, 1}}}};
+  const Json body = {{"a", kSquare}, {"b", tri}, {"reflect_b", true}};
+  const ApiResponse r = Post(body.dump());
+  ASSERT_EQ(r.status, 200) << r.body;
+  const Json j = Json::parse(r.body);
+  // Square [0,1]^2 (+) the triangle (0,0),(-2,0),(0,-1): area 1 + 1 + 2 + 1 = 5.
+  EXPECT_DOUBLE_EQ(j["area"].get<double>(), 5.0);
+  double min_x = 1e9;
+  for (const Json& p : j["polygons"][0]["outer"]) min_x = std::min(min_x, p[0].get<double>());
+  EXPECT_EQ(min_x, -2.0);
+}
+
+TEST(Api, MalformedJsonIs400) {
+  ExpectProblem(Post("{\"a\": [1, 2"), 400);
+  ExpectProblem(Post(""), 400);
+  ExpectProblem(Post("{\"a\": 1e400}"), 400);
+}
+
+TEST(Api, DeepNestingIs400) {
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  ExpectProblem(Post(deep), 400);
+}
+
+TEST(Api, SchemaViolationsNameTheField) {
+  EXPECT_EQ(FirstPointer(ExpectProblem(Post("[]"), 422)), "");
+  EXPECT_EQ(FirstPointer(ExpectProblem(Post(Json{{"b", kSquare}}.dump()), 422)), "/a");
+  Json bad = {{"a", {{"outer", "square"}}}, {"b", kSquare}};
+  EXPECT_EQ(FirstPointer(ExpectProblem(Post(bad.dump()), 422)), "/a/outer");
+  bad = {{"a", kSquare}, {"b", {{"outer", {{0, 0}, {1, 0, 5}, {1, 1}}}}}};
+  EXPECT_EQ(FirstPointer(ExpectProblem(Post(bad.dump()), 422)), "/b/outer/1");
+  bad = {{"a", kSquare}, {"b", {{"outer", {{0, 0}, {1, "x"}, {1, 1}}}}}};
+  EXPECT_EQ(FirstPointer(ExpectProblem(Post(bad.dump()), 422)), "/b/outer/1/1");
+  bad = {{"a", kSquare}, {"b", kSquare}, {"colour", "red"}};
+  EXPECT_EQ(FirstPointer(ExpectProblem(Post(bad.dump()), 422)), "/colour");
+  bad = {{"a", kSquare}, {"b", kSquare}, {"reflect_b", "yes"}};
+  EXPECT_EQ(FirstPointer(ExpectProblem(Post(bad.dump()), 422)), "/reflect_b");
+  bad = {{"a", {{"outer", {{0, 0}, {1, 0}, {1, 1}}}, {"holes", {{{0, 0}}}}}}, {"b", kSquare}};
+  EXPECT_EQ(FirstPointer(ExpectProblem(Post(bad.dump()), 422)), "/a/holes/0");
+  bad = {{"a", kSquare}, {"b", {{"outer", {{0, 0}, {1, 0}, {1, 1}}}, {"a/b~", 1}}}};
+  EXPECT_EQ(FirstPointer(ExpectProblem(Post(bad.dump()), 422)), "/b/a~1b~0");
+}
+
+TEST(Api, InvalidGeometryNamesRingAndEdges) {
+  const Json bowtie = {{"outer", {{0, 0}, {1, 1}, {1, 0}, {0, 1}}}};
+  const Json p = ExpectProblem(Post(Json{{"a", kSquare}, {"b", bowtie}}.dump()), 422);
+  EXPECT_EQ(p["code"], "self_intersection");
+  ASSERT_EQ(p["errors"].size(), 2u);
+  EXPECT_EQ(p["errors"][0]["pointer"], "/b/outer/0");
+  EXPECT_EQ(p["errors"][1]["pointer"], "/b/outer/2");
+
+  const Json holed = {{"outer", {{0, 0}, {9, 0}, {9, 9}, {0, 9}}},
+                      {"holes", {{{1, 1}, {2, 1}, {2, 2}}, {{20, 20}, {21, 20}, {21, 21}}}}};
+  const Json q = ExpectProblem(Post(Json{{"a", holed}, {"b", kSquare}}.dump()), 422);
+  EXPECT_EQ(q["code"], "hole_not_inside");
+  EXPECT_EQ(FirstPointer(q), "/a/holes/1");
+}
+
+TEST(Api, NonConvexIs422UntilTheGeneralSumLands) {
+  const Json notch = {{"outer", {{0, 0}, {4, 0}, {1, 1}, {0, 4}}}};
+  const Json p = ExpectProblem(Post(Json{{"a", kSquare}, {"b", notch}}.dump()), 422);
+  EXPECT_EQ(p["code"], "not_convex");
+  EXPECT_EQ(FirstPointer(p), "/b/outer");
+}
+
+TEST(Api, Limits) {
+  ApiLimits small;
+  small.max_vertices_per_polygon = 3;
+  const Json p = ExpectProblem(Post(Json{{"a", kSquare}, {"b", kSquare}}.dump(), small), 422);
+  EXPECT_EQ(p["code"], "too_many_vertices");
+  EXPECT_EQ(FirstPointer(p), "/a/outer");
+
+  ApiLimits tiny_body;
+  tiny_body.max_body_bytes = 10;
+  ExpectProblem(Post(Json{{"a", kSquare}, {"b", kSquare}}.dump(), tiny_body), 413);
+}
+
+TEST(Api, UnknownRouteAndWrongMethod) {
+  ExpectProblem(Api().Handle({"GET", "/v1/nothing", ""}), 404);
+  const ApiResponse r = Api().Handle({"GET", "/v1/minkowski/2d", ""});
+  ExpectProblem(r, 405);
+  EXPECT_EQ(r.allow, "POST");
+}
+
+}  // namespace
+}  // namespace cspace::server

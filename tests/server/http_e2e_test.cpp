@@ -1,0 +1,202 @@
+// End-to-end: the real cspace-server binary over HTTP, and the cspace CLI.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <httplib.h>
+#include <nlohmann/json.hpp>
+
+#include "server_process.h"
+
+namespace cspace::testing {
+namespace {
+
+using Json = nlohmann::json;
+
+const Json kSquare = {{"outer", {{0, 0}, {1, 0}, {1, 1}, {0, 1}}}};
+const Json kSumBody = {{"a", kSquare}, {"b", {{"outer", {{0, 0}, {2, 0}, {0, 1}}}}}};
+
+class HttpE2e : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    server_ = new ServerProcess(
+        CSPACE_SERVER_BIN,
+        {"--data-dir", ::testing::TempDir() + "/cspace-e2e", "--max-body-mb", "1"});
+    ASSERT_TRUE(server_->ok()) << "server did not start";
+  }
+  static void TearDownTestSuite() {
+    delete server_;
+    server_ = nullptr;
+  }
+  void TearDown() override {
+    // Whatever a test sent, the server is still up and healthy.
+    ASSERT_TRUE(server_->Alive());
+    auto r = Client().Get("/v1/health");
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->status, 200);
+  }
+  static httplib::Client Client() {
+    httplib::Client c("127.0.0.1", server_->port());
+    c.set_read_timeout(30, 0);
+    c.set_tcp_nodelay(true);
+    return c;
+  }
+  static void ExpectProblem(const httplib::Result& r, int status) {
+    ASSERT_TRUE(r) << "no response";
+    EXPECT_EQ(r->status, status) << r->body;
+    EXPECT_EQ(r->get_header_value("Content-Type"), "application/problem+json");
+    const Json p = Json::parse(r->body);
+    EXPECT_EQ(p["status"], status);
+    for (const char* key : {"type", "title", "detail"}) EXPECT_TRUE(p[key].is_string()) << key;
+    EXPECT_TRUE(p["errors"].is_array());
+  }
+  static ServerProcess* server_;
+};
+
+ServerProcess* HttpE2e::server_ = nullptr;
+
+TEST_F(HttpE2e, Health) {
+  auto r = Client().Get("/v1/health");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200);
+  EXPECT_EQ(r->get_header_value("Content-Type"), "application/json");
+  const Json j = Json::parse(r->body);
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_TRUE(j["version"].is_string());
+}
+
+TEST_F(HttpE2e, MinkowskiSum) {
+  auto r = Client().Post("/v1/minkowski/2d", kSumBody.dump(), "application/json");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200) << r->body;
+  const Json j = Json::parse(r->body);
+  EXPECT_DOUBLE_EQ(j["area"].get<double>(), 1.0 + 1.0 + 3.0);
+  const Json& outer = j["polygons"][0]["outer"];
+  ASSERT_EQ(outer.size(), 5u);
+  double twice_area = 0;  // counter-clockwise: positive signed area
+  for (size_t i = 0; i < outer.size(); ++i) {
+    const Json& p = outer[i];
+    const Json& q = outer[(i + 1) % outer.size()];
+    twice_area += p[0].get<double>() * q[1].get<double>() - p[1].get<double>() * q[0].get<double>();
+  }
+  EXPECT_DOUBLE_EQ(twice_area / 2, 5.0);
+}
+
+// curl's default content type is form-encoded; httplib caps such bodies at
+// 8 KiB unless the body is read as a stream. A 40-vertex polygon body is
+// larger than that and must still be parsed as JSON.
+TEST_F(HttpE2e, FormContentTypeIsParsedAsJsonWhateverItsSize) {
+  Json big = {{"outer", Json::array()}};
+  for (int i = 0; i < 400; ++i) {
+    const double t = 2 * M_PI * i / 400;
+    big["outer"].push_back({1000.123456789 * std::cos(t), 1000.123456789 * std::sin(t)});
+  }
+  const std::string body = Json{{"a", big}, {"b", kSquare}}.dump();
+  ASSERT_GT(body.size(), 8192u);
+  auto r = Client().Post("/v1/minkowski/2d", body, "application/x-www-form-urlencoded");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200) << r->body.substr(0, 300);
+}
+
+TEST_F(HttpE2e, MalformedJsonIs400) {
+  ExpectProblem(Client().Post("/v1/minkowski/2d", "{not json", "application/json"), 400);
+}
+
+TEST_F(HttpE2e, SchemaViolationIs422WithPointer) {
+  const Json body = {{"a", kSquare}, {"b", {{"outer", {{0, 0}, {1, true}, {1, 1}}}}}};
+  auto r = Client().Post("/v1/minkowski/2d", body.dump(), "application/json");
+  ExpectProblem(r, 422);
+  EXPECT_EQ(Json::parse(r->body)["errors"][0]["pointer"], "/b/outer/1/1");
+}
+
+TEST_F(HttpE2e, InvalidGeometryIs422WithPointers) {
+  const Json body = {{"a", {{"outer", {{0, 0}, {1, 1}, {1, 0}, {0, 1}}}}}, {"b", kSquare}};
+  auto r = Client().Post("/v1/minkowski/2d", body.dump(), "application/json");
+  ExpectProblem(r, 422);
+  const Json p = Json::parse(r->body);
+  EXPECT_EQ(p["code"], "self_intersection");
+  EXPECT_EQ(p["errors"][0]["pointer"], "/a/outer/0");
+  EXPECT_EQ(p["errors"][1]["pointer"], "/a/outer/2");
+}
+
+TEST_F(HttpE2e, BodyOverTheLimitIs413) {
+  const std::string body(2u << 20, ' ');  // 2 MiB against --max-body-mb 1
+  ExpectProblem(Client().Post("/v1/minkowski/2d", body, "application/json"), 413);
+}
+
+TEST_F(HttpE2e, UnknownRouteIs404) {
+  ExpectProblem(Client().Get("/v1/nope"), 404);
+  ExpectProblem(Client().Post("/v2/minkowski/2d", "{}", "application/json"), 404);
+}
+
+TEST_F(HttpE2e, WrongMethodIs405WithAllow) {
+  auto r = Client().Get("/v1/minkowski/2d");
+  ExpectProblem(r, 405);
+  EXPECT_EQ(r->get_header_value("Allow"), "POST");
+  ExpectProblem(Client().Delete("/v1/health"), 405);
+}
+
+TEST_F(HttpE2e, KeepAliveServesManyRequestsOnOneConnection) {
+  httplib::Client c("127.0.0.1", server_->port());
+  c.set_keep_alive(true);
+  c.set_tcp_nodelay(true);  // headers and body are separate writes
+  for (int i = 0; i < 50; ++i) {
+    auto r = c.Post("/v1/minkowski/2d", kSumBody.dump(), "application/json");
+    ASSERT_TRUE(r) << "request " << i;
+    ASSERT_EQ(r->status, 200);
+  }
+}
+
+std::string RunCli(const std::string& args, int* exit_code) {
+  const std::string cmd = std::string(CSPACE_CLI_BIN) + " " + args;
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+  const int status = pclose(p);
+  *exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return out;
+}
+
+Json WithoutTiming(Json j) {
+  if (j.contains("stats")) j["stats"].erase("elapsed_ms");
+  return j;
+}
+
+TEST_F(HttpE2e, CliAnswersLikeTheServer) {
+  const std::string file = ::testing::TempDir() + "/cspace-cli-body.json";
+  std::ofstream(file) << kSumBody.dump();
+  int code = -1;
+  const std::string out = RunCli("minkowski2d --in " + file, &code);
+  EXPECT_EQ(code, 0);
+  auto r = Client().Post("/v1/minkowski/2d", kSumBody.dump(), "application/json");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(WithoutTiming(Json::parse(out)), WithoutTiming(Json::parse(r->body)));
+
+  // stdin, and an error: the same problem body, exit code 1.
+  const std::string bad = ::testing::TempDir() + "/cspace-cli-bad.json";
+  std::ofstream(bad) << "{\"a\": 3}";
+  const std::string err = RunCli("minkowski2d --in - < " + bad, &code);
+  EXPECT_EQ(code, 1);
+  auto rb = Client().Post("/v1/minkowski/2d", "{\"a\": 3}", "application/json");
+  EXPECT_EQ(Json::parse(err), Json::parse(rb->body));
+}
+
+TEST_F(HttpE2e, CliExampleFromTestData) {
+  int code = -1;
+  const std::string out = RunCli(
+      std::string("minkowski2d --in ") + CSPACE_TEST_DATA_DIR + "/minkowski2d_hexagon_square.json",
+      &code);
+  ASSERT_EQ(code, 0) << out;
+  // Regular hexagon of circumradius 1 (+) the square [-1,1]^2.
+  const double hexagon = 3.0 * std::sqrt(3.0) / 2.0;
+  const double mixed = 2.0 * (2.0 + std::sqrt(3.0));  // perimeter-width terms
+  EXPECT_NEAR(Json::parse(out)["area"].get<double>(), hexagon + mixed + 4.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace cspace::testing
