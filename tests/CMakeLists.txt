@@ -16,8 +16,11 @@ target_link_libraries(geometry_test PRIVATE cspace::geometry cspace_testsupport)
 cspace_test(geometry_oracle_test geometry/convex_sum_cgal_test.cpp)
 target_link_libraries(geometry_oracle_test PRIVATE cspace::geometry cspace_testsupport cspace_cgal_oracle)
 
-cspace_test(server_api_test server/api_test.cpp)
-target_link_libraries(server_api_test PRIVATE cspace::server)
+cspace_test(server_api_test server/api_test.cpp server/contract_test.cpp)
+target_link_libraries(server_api_test PRIVATE cspace::server cspace_schema_check)
+target_compile_definitions(server_api_test PRIVATE
+  CSPACE_PROTO_DIR="${PROJECT_SOURCE_DIR}/proto"
+  CSPACE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 cspace_test(server_e2e_test server/http_e2e_test.cpp server/server_process.cpp)
 target_link_libraries(server_e2e_test PRIVATE cspace::server PkgConfig::HTTPLIB)

@@ -7,3 +7,8 @@ target_link_libraries(cspace_testsupport PUBLIC cspace::geometry PRIVATE cspace_
 add_library(cspace_cgal_oracle cgal_oracle.cpp)
 target_include_directories(cspace_cgal_oracle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cspace_cgal_oracle PUBLIC cspace::geometry PRIVATE CGAL::CGAL)
+
+# Checks JSON documents against the schemas in proto/ (tests only).
+add_library(cspace_schema_check json_schema_check.cpp)
+target_include_directories(cspace_schema_check PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cspace_schema_check PUBLIC nlohmann_json::nlohmann_json PRIVATE cspace_warnings)

@@ -1,0 +1,71 @@
+// The responses of every route hold to the JSON Schemas in proto/.
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "cspace/server/api.h"
+#include "json_schema_check.h"
+
+namespace cspace::server {
+namespace {
+
+using Json = nlohmann::json;
+
+const testing::SchemaChecker& Schemas() {
+  static const testing::SchemaChecker checker(CSPACE_PROTO_DIR);
+  return checker;
+}
+
+void ExpectConforms(const std::string& schema, const std::string& body) {
+  const auto errors = Schemas().Check(schema, Json::parse(body));
+  EXPECT_TRUE(errors.empty()) << schema << ": " << (errors.empty() ? "" : errors[0]) << "\n" << body;
+}
+
+Json ReadJson(const std::string& path) {
+  std::ifstream in(path);
+  return Json::parse(in);
+}
+
+TEST(Contract, CheckerRejectsWhatTheSchemaForbids) {
+  const Json square = {{"outer", {{0, 0}, {1, 0}, {1, 1}}}};
+  EXPECT_TRUE(Schemas().Check("minkowski2d.request.schema.json", {{"a", square}, {"b", square}}).empty());
+  EXPECT_FALSE(Schemas().Check("minkowski2d.request.schema.json", {{"a", square}}).empty());
+  EXPECT_FALSE(Schemas().Check("minkowski2d.request.schema.json",
+                               {{"a", square}, {"b", {{"outer", {{0, 0}, {1, 0}}}}}})
+                   .empty());
+  EXPECT_FALSE(
+      Schemas().Check("minkowski2d.request.schema.json", {{"a", square}, {"b", square}, {"x", 1}}).empty());
+}
+
+TEST(Contract, ExampleRequestsMatchTheRequestSchema) {
+  const Json body = ReadJson(std::string(CSPACE_TEST_DATA_DIR) + "/minkowski2d_hexagon_square.json");
+  EXPECT_TRUE(Schemas().Check("minkowski2d.request.schema.json", body).empty());
+}
+
+TEST(Contract, ResponsesMatchTheResponseSchemas) {
+  const Api api;
+  ExpectConforms("health.response.schema.json", api.Handle({"GET", "/v1/health", ""}).body);
+  const Json body = ReadJson(std::string(CSPACE_TEST_DATA_DIR) + "/minkowski2d_hexagon_square.json");
+  const ApiResponse r = api.Handle({"POST", "/v1/minkowski/2d", body.dump()});
+  ASSERT_EQ(r.status, 200);
+  ExpectConforms("minkowski2d.response.schema.json", r.body);
+}
+
+TEST(Contract, EveryErrorIsAProblemDocument) {
+  const Api api;
+  for (const ApiRequest& req : std::vector<ApiRequest>{
+           {"POST", "/v1/minkowski/2d", "{"},
+           {"POST", "/v1/minkowski/2d", "{\"a\": 1}"},
+           {"POST", "/v1/minkowski/2d",
+            R"({"a": {"outer": [[0,0],[1,1],[1,0],[0,1]]}, "b": {"outer": [[0,0],[1,0],[0,1]]}})"},
+           {"GET", "/missing", ""},
+           {"PUT", "/v1/health", ""}}) {
+    const ApiResponse r = api.Handle(req);
+    EXPECT_GE(r.status, 400);
+    ExpectConforms("problem.schema.json", r.body);
+  }
+}
+
+}  // namespace
+}  // namespace cspace::server
