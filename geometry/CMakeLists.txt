@@ -4,6 +4,10 @@ add_library(cspace_geometry
   src/validate_2d.cpp
   src/transform_2d.cpp
   src/convex_sum_2d.cpp
+  src/convolution_2d.cpp
+  src/segment_arrangement_2d.cpp
+  src/winding_trim.cpp
+  src/minkowski_sum_2d.cpp
   src/measure_2d.cpp
   src/status.cpp
 )

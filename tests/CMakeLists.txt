@@ -13,7 +13,7 @@ cspace_test(geometry_test
 )
 target_link_libraries(geometry_test PRIVATE cspace::geometry cspace_testsupport)
 
-cspace_test(geometry_oracle_test geometry/convex_sum_cgal_test.cpp)
+cspace_test(geometry_oracle_test geometry/convex_sum_cgal_test.cpp geometry/minkowski_sum_cgal_test.cpp)
 target_link_libraries(geometry_oracle_test PRIVATE cspace::geometry cspace_testsupport cspace_cgal_oracle)
 
 cspace_test(server_api_test server/api_test.cpp server/contract_test.cpp)

@@ -1,10 +1,13 @@
 #include "cgal_oracle.h"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Polygon_set_2.h>
 #include <CGAL/Polygon_with_holes_2.h>
 #include <CGAL/minkowski_sum_2.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 namespace cspace::testing {
 namespace {
@@ -58,6 +61,75 @@ OracleSum CgalMinkowskiSum(const geometry::PolygonWithHoles& a, const geometry::
     ++out.holes;
   }
   out.area = CGAL::to_double(area);
+  return out;
+}
+
+namespace {
+
+// Area below which a ring is a sliver of rounding (see OracleComparison).
+template <class Ring>
+bool IsSliver(const Ring& ring, double scale) {
+  double perimeter = 0.0, area = 0.0;
+  const size_t n = ring.size();
+  for (size_t i = 0; i < n; ++i) {
+    const double x0 = CGAL::to_double(ring[i].x()), y0 = CGAL::to_double(ring[i].y());
+    const double x1 = CGAL::to_double(ring[(i + 1) % n].x()), y1 = CGAL::to_double(ring[(i + 1) % n].y());
+    perimeter += std::hypot(x1 - x0, y1 - y0);
+    area += x0 * y1 - x1 * y0;
+  }
+  return std::fabs(area) / 2 <= perimeter * 4 * scale * 0x1p-52;
+}
+
+std::pair<size_t, size_t> Slivers(const std::vector<PolygonHoles>& parts, double scale) {
+  std::pair<size_t, size_t> out{0, 0};
+  for (const PolygonHoles& p : parts) {
+    out.first += IsSliver(p.outer_boundary(), scale);
+    for (auto h = p.holes_begin(); h != p.holes_end(); ++h) out.second += IsSliver(*h, scale);
+  }
+  return out;
+}
+
+Kernel::FT SetArea(const CGAL::Polygon_set_2<Kernel>& set) {
+  std::vector<PolygonHoles> parts;
+  set.polygons_with_holes(std::back_inserter(parts));
+  Kernel::FT area = 0;
+  for (const PolygonHoles& p : parts) {
+    area += CGAL::abs(p.outer_boundary().area());
+    for (auto h = p.holes_begin(); h != p.holes_end(); ++h) area -= CGAL::abs(h->area());
+  }
+  return area;
+}
+
+}  // namespace
+
+OracleComparison CompareWithCgal(const geometry::PolygonWithHoles& a,
+                                 const geometry::PolygonWithHoles& b,
+                                 const geometry::PolygonSet& ours) {
+  OracleComparison out;
+  const PolygonHoles ca = ToCgal(a), cb = ToCgal(b);
+  const auto start = std::chrono::steady_clock::now();
+  const PolygonHoles sum = CGAL::minkowski_sum_2(ca, cb);
+  out.cgal_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.cgal_components = 1;
+  out.cgal_holes = sum.number_of_holes();
+  CGAL::Polygon_set_2<Kernel> theirs(sum);
+  out.cgal_area = CGAL::to_double(SetArea(theirs));
+  double scale = 0.0;
+  for (auto v = sum.outer_boundary().vertices_begin(); v != sum.outer_boundary().vertices_end(); ++v) {
+    scale = std::max({scale, std::fabs(CGAL::to_double(v->x())), std::fabs(CGAL::to_double(v->y()))});
+  }
+  out.cgal_slivers = Slivers({sum}, scale);
+  CGAL::Polygon_set_2<Kernel> mine;
+  std::vector<PolygonHoles> our_parts;
+  for (const geometry::PolygonWithHoles& p : ours) {
+    our_parts.push_back(ToCgal(p));
+    mine.join(our_parts.back());
+    out.our_holes += p.holes.size();
+  }
+  out.our_components = ours.size();
+  out.our_slivers = Slivers(our_parts, scale);
+  theirs.symmetric_difference(mine);
+  out.symmetric_difference_area = CGAL::to_double(SetArea(theirs));
   return out;
 }
 

@@ -2,6 +2,7 @@
 // CGAL's exact Minkowski sum as the independent oracle (tests and bench only).
 
 #include <cstddef>
+#include <utility>
 
 #include "cspace/geometry/types_2d.h"
 
@@ -21,5 +22,25 @@ struct OracleSum {
 // conversion and the measures above excluded).
 OracleSum CgalMinkowskiSum(const geometry::PolygonWithHoles& a, const geometry::PolygonWithHoles& b,
                            double* sum_seconds = nullptr);
+
+struct OracleComparison {
+  double cgal_area = 0.0;
+  double symmetric_difference_area = 0.0;  // |ours xor CGAL's|, exact then rounded
+  std::size_t cgal_components = 0;
+  std::size_t cgal_holes = 0;
+  std::size_t our_components = 0;
+  std::size_t our_holes = 0;
+  double cgal_seconds = 0.0;  // minkowski_sum_2 alone
+  // (components, holes) whose area is below perimeter x 4 ulp of the largest
+  // coordinate: slivers that rounding a vertex by half an ulp can create or close.
+  std::pair<std::size_t, std::size_t> our_slivers{0, 0};
+  std::pair<std::size_t, std::size_t> cgal_slivers{0, 0};
+};
+
+// Compares our polygon set with CGAL's exact minkowski_sum_2 of a and b, with
+// CGAL's exact Boolean operations (Epeck). ours must be valid polygons.
+OracleComparison CompareWithCgal(const geometry::PolygonWithHoles& a,
+                                 const geometry::PolygonWithHoles& b,
+                                 const geometry::PolygonSet& ours);
 
 }  // namespace cspace::testing

@@ -56,4 +56,90 @@ geometry::PolygonWithHoles Rectangle(double x0, double y0, double x1, double y1)
   return {{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, {}};
 }
 
+geometry::PolygonWithHoles RandomStar(std::mt19937_64& rng, int n, double r, double jitter,
+                                      Point2 center, double spike) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  geometry::PolygonWithHoles p;
+  for (int i = 0; i < n; ++i) {
+    const double t = 2.0 * std::numbers::pi * i / n;
+    double radius = r * (1.0 - jitter * u(rng));
+    if (i % 2 == 1) radius *= 1.0 - spike;
+    p.outer.push_back({center.x + radius * std::cos(t), center.y + radius * std::sin(t)});
+  }
+  return p;
+}
+
+geometry::PolygonWithHoles Comb(int teeth, double w, double h, double gap) {
+  geometry::PolygonWithHoles p;
+  const double width = teeth * w + (teeth - 1) * gap;
+  p.outer.push_back({0, 0});
+  p.outer.push_back({width, 0});
+  for (int t = teeth - 1; t >= 0; --t) {
+    const double x1 = t * (w + gap) + w, x0 = t * (w + gap);
+    p.outer.push_back({x1, 1.0 + h});
+    p.outer.push_back({x0, 1.0 + h});
+    if (t > 0) {
+      p.outer.push_back({x0, 1.0});
+      p.outer.push_back({x0 - gap, 1.0});
+    }
+  }
+  // The first tooth's left edge runs down to the spine's corner.
+  return p;
+}
+
+geometry::PolygonWithHoles Spiral(double turns, int per_turn, double width) {
+  geometry::PolygonWithHoles p;
+  const int n = static_cast<int>(turns * per_turn);
+  const double pitch = 3.0 * width;
+  geometry::Ring inner, outer;
+  for (int i = 0; i <= n; ++i) {
+    const double t = 2.0 * std::numbers::pi * i / per_turn;
+    const double r = pitch * (1.0 + t / (2.0 * std::numbers::pi));
+    outer.push_back({(r + width) * std::cos(t), (r + width) * std::sin(t)});
+    inner.push_back({r * std::cos(t), r * std::sin(t)});
+  }
+  p.outer = inner;
+  for (int i = n; i >= 0; --i) p.outer.push_back(outer[i]);
+  std::reverse(p.outer.begin(), p.outer.end());
+  return p;
+}
+
+geometry::PolygonWithHoles RectilinearRoom(std::mt19937_64& rng, int k, double size) {
+  // Notches on the bottom side only keep it simple to build and still
+  // non-convex everywhere along one side; the other sides get one each.
+  std::uniform_real_distribution<double> u(0.15, 0.85);
+  geometry::PolygonWithHoles p;
+  const double step = size / k;
+  p.outer.push_back({0, 0});
+  for (int i = 0; i < k; ++i) {
+    const double x0 = i * step + 0.25 * step, x1 = i * step + 0.75 * step;
+    const double depth = u(rng) * 0.4 * size;
+    p.outer.push_back({x0, 0});
+    p.outer.push_back({x0, depth});
+    p.outer.push_back({x1, depth});
+    p.outer.push_back({x1, 0});
+  }
+  p.outer.push_back({size, 0});
+  p.outer.push_back({size, size});
+  const double notch = u(rng) * 0.3 * size;
+  p.outer.push_back({0.6 * size, size});
+  p.outer.push_back({0.6 * size, size - notch});
+  p.outer.push_back({0.4 * size, size - notch});
+  p.outer.push_back({0.4 * size, size});
+  p.outer.push_back({0, size});
+  return p;
+}
+
+geometry::PolygonWithHoles SquareWithHoles(int k, double size, double hole) {
+  geometry::PolygonWithHoles p{{{0, 0}, {size, 0}, {size, size}, {0, size}}, {}};
+  const double cell = size / k;
+  for (int i = 0; i < k; ++i) {
+    for (int j = 0; j < k; ++j) {
+      const double cx = (i + 0.5) * cell, cy = (j + 0.5) * cell, h = hole / 2;
+      p.holes.push_back({{cx - h, cy - h}, {cx - h, cy + h}, {cx + h, cy + h}, {cx + h, cy - h}});
+    }
+  }
+  return p;
+}
+
 }  // namespace cspace::testing

@@ -26,4 +26,22 @@ geometry::PolygonWithHoles Rectangle(double x0, double y0, double x1, double y1)
 // monotone chain with exact orientation.
 geometry::Ring ConvexHull(std::vector<geometry::Point2> points);
 
+// Star-shaped simple polygon: n vertices at evenly spaced angles, radius
+// r * (1 - jitter * U[0,1)); alternate vertices pulled in by `spike` (0..1).
+geometry::PolygonWithHoles RandomStar(std::mt19937_64& rng, int n, double r, double jitter,
+                                      geometry::Point2 center, double spike = 0.0);
+
+// A comb: `teeth` rectangular teeth of width w and height h on a spine.
+geometry::PolygonWithHoles Comb(int teeth, double w, double h, double gap);
+
+// A polygonal spiral band of `turns` turns and `per_turn` segments per turn.
+geometry::PolygonWithHoles Spiral(double turns, int per_turn, double width);
+
+// A rectilinear room: a rectangle with random rectangular notches cut into
+// its sides (simple, axis-parallel edges).
+geometry::PolygonWithHoles RectilinearRoom(std::mt19937_64& rng, int notches_per_side, double size);
+
+// A square of side `size` with a k x k grid of square holes of side `hole`.
+geometry::PolygonWithHoles SquareWithHoles(int k, double size, double hole);
+
 }  // namespace cspace::testing

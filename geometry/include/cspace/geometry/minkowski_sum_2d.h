@@ -1,0 +1,65 @@
+#pragma once
+// Minkowski sums of arbitrary polygons with holes, and C-space obstacles.
+
+#include <cstddef>
+#include <vector>
+
+#include "cspace/geometry/deadline.h"
+#include "cspace/geometry/result.h"
+#include "cspace/geometry/types_2d.h"
+
+namespace cspace::geometry {
+
+struct MinkowskiOptions {
+  Deadline deadline;
+  std::size_t max_candidate_pairs = 200'000'000;  // arrangement broad phase; kLimitExceeded beyond
+};
+
+struct MinkowskiStats {
+  std::size_t convolution_segments = 0;
+  std::size_t intersections = 0;  // pairs of segments that meet
+  std::size_t vertices = 0;       // of the arrangement
+  std::size_t edges = 0;
+  std::size_t faces = 0;          // boundary cycles of the arrangement's faces
+  std::size_t filled_holes = 0;   // holes filled because the other summand cannot fit in them
+  bool convex_path = false;       // both convex: the O(n + m) merge was used
+};
+
+struct MinkowskiSum2 {
+  PolygonSet polygons;
+  double area = 0.0;
+  MinkowskiStats stats;
+};
+
+// A (+) B for simple polygons with holes, either or both non-convex.
+//
+// Method (Lee, Kim & Elber, "Polynomial/Rational Approximation of Minkowski
+// Sum Boundary Curves", §3.1-3.3; Guibas, Ramshaw & Stolfi's convolution):
+// the convolution of every ring of A with every ring of B, the exact
+// arrangement of its segments, and the winding number of every face; the sum
+// is the closure of the faces of winding >= 1. Holes follow Baram, Fogel,
+// Halperin, Hemmer & Morr (ESA 2015): a hole that cannot contain the other
+// summand is filled first; here "cannot" is decided by area (a hole no larger
+// than the other summand's filled outer ring, with a margin of 1e-9 relative
+// for rounding, which can only over-approximate). With every remaining hole
+// able to hold the other summand, the intersection A n (x - B) has no holes,
+// so the winding number (its Euler characteristic) counts its components and
+// is >= 1 exactly on the sum.
+//
+// Both convex and without holes: ConvexMinkowskiSum, O(n + m).
+//
+// Preconditions: a and b from ValidatePolygon. Topology is exact; crossing
+// vertices are rounded to nearest double (error below one ulp of the
+// coordinates), input-derived vertices are a_i + b_j rounded once.
+// O(nm) convolution segments in the worst case plus the arrangement.
+// Errors: kCancelled (deadline), kLimitExceeded (arrangement too large).
+Result<MinkowskiSum2> MinkowskiSum(const PolygonWithHoles& a, const PolygonWithHoles& b,
+                                   const MinkowskiOptions& options = {});
+
+// The union of polygon sets, as disjoint polygons with holes: the winding >= 1
+// region of all their rings (outer counter-clockwise, holes clockwise). Same
+// exactness as MinkowskiSum.
+Result<PolygonSet> UnionPolygons(const std::vector<PolygonWithHoles>& polygons,
+                                 const MinkowskiOptions& options = {});
+
+}  // namespace cspace::geometry

@@ -1,0 +1,32 @@
+#pragma once
+// Internal: the convolution of two polygon boundaries as oriented segments.
+
+#include <vector>
+
+#include "cspace/geometry/types_2d.h"
+
+namespace cspace::geometry::internal {
+
+// A directed segment; the region on its left gains +1 winding.
+struct OrientedSegment {
+  Point2 from;
+  Point2 to;
+};
+
+// Appends the convolution of ring p (of polygon P) with ring q (of polygon
+// Q) to out. Both rings must have their polygon's interior on the left
+// (outer counter-clockwise, holes clockwise) and no collinear vertices.
+//
+// Lee, Kim & Elber, "Polynomial/Rational Approximation of Minkowski Sum
+// Boundary Curves", §3.3.1: an edge of one ring is paired with every vertex of
+// the other whose Gauss-map arc contains the edge's direction; the segment
+// is the edge translated by the vertex, reversed when the vertex is concave
+// (its arc runs clockwise), which keeps every convolution loop consistently
+// oriented. Ties between parallel edges are broken by a symbolic rotation of
+// P by +epsilon: an edge of P takes arcs as [lo, hi), an edge of Q as
+// (lo, hi], so the segments close into cycles. All arc tests are exact.
+// Sum vertices are rounded once to nearest; segments that round to a point
+// are dropped. O(|p| * |q|).
+void AppendConvolution(const Ring& p, const Ring& q, std::vector<OrientedSegment>& out);
+
+}  // namespace cspace::geometry::internal

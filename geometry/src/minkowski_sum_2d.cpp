@@ -1,0 +1,150 @@
+#include "cspace/geometry/minkowski_sum_2d.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "convolution_2d.h"
+#include "cspace/geometry/convex_sum_2d.h"
+#include "cspace/geometry/measure_2d.h"
+#include "cspace/geometry/predicates_2d.h"
+#include "cspace/geometry/validate_2d.h"
+#include "segment_arrangement_2d.h"
+#include "winding_trim.h"
+
+namespace cspace::geometry {
+namespace {
+
+// Collinear vertices carry no arc of the Gauss map; dropping them keeps the
+// convolution free of zero-length arcs. Exact.
+Ring WithoutCollinear(const Ring& r) {
+  Ring out;
+  const size_t n = r.size();
+  for (size_t i = 0; i < n; ++i) {
+    if (Orientation(r[(i + n - 1) % n], r[i], r[(i + 1) % n]) != 0) out.push_back(r[i]);
+  }
+  return out;
+}
+
+PolygonWithHoles WithoutCollinear(const PolygonWithHoles& p) {
+  PolygonWithHoles out{WithoutCollinear(p.outer), {}};
+  for (const Ring& h : p.holes) out.holes.push_back(WithoutCollinear(h));
+  return out;
+}
+
+struct Box {
+  double x0, y0, x1, y1;
+};
+
+Box BoundingBox(const Ring& r) {
+  Box b{r[0].x, r[0].y, r[0].x, r[0].y};
+  for (const Point2& p : r) {
+    b.x0 = std::min(b.x0, p.x);
+    b.y0 = std::min(b.y0, p.y);
+    b.x1 = std::max(b.x1, p.x);
+    b.y1 = std::max(b.y1, p.y);
+  }
+  return b;
+}
+
+// True when no translate of a region with outer ring `other` fits strictly
+// inside `hole`: the other's box is at least as wide or as tall (exact), or
+// its area is no smaller, up to a relative margin that only errs towards
+// filling.
+bool CannotContain(const Ring& hole, const Ring& other) {
+  const Box h = BoundingBox(hole), o = BoundingBox(other);
+  if (o.x1 - o.x0 >= h.x1 - h.x0 || o.y1 - o.y0 >= h.y1 - h.y0) return true;
+  return std::fabs(SignedArea(hole)) <= std::fabs(SignedArea(other)) * (1.0 + 1e-9);
+}
+
+// Baram et al.: holes of p that cannot contain q change nothing in p (+) q.
+PolygonWithHoles FillSmallHoles(const PolygonWithHoles& p, const Ring& q_outer, size_t* filled) {
+  PolygonWithHoles out{p.outer, {}};
+  for (const Ring& h : p.holes) {
+    if (CannotContain(h, q_outer)) {
+      ++*filled;
+    } else {
+      out.holes.push_back(h);
+    }
+  }
+  return out;
+}
+
+std::vector<const Ring*> Rings(const PolygonWithHoles& p) {
+  std::vector<const Ring*> rings = {&p.outer};
+  for (const Ring& h : p.holes) rings.push_back(&h);
+  return rings;
+}
+
+Error ArrangementFailure(internal::ArrangementError e) {
+  return e == internal::ArrangementError::kCancelled
+             ? Error{Status::kCancelled, "the deadline passed while computing the arrangement", {}}
+             : Error{Status::kLimitExceeded,
+                     "the convolution arrangement exceeds the candidate-pair limit", {}};
+}
+
+// The winding >= 1 region of the segments.
+Result<PolygonSet> Trim(const std::vector<internal::OrientedSegment>& segments,
+                        const MinkowskiOptions& options, MinkowskiStats* stats) {
+  if (segments.empty()) return PolygonSet{};
+  internal::ArrangementError err{};
+  const auto arr = internal::BuildArrangement(
+      segments, {options.deadline, options.max_candidate_pairs}, &err);
+  if (!arr) return ArrangementFailure(err);
+  internal::TrimStats trim_stats;
+  auto set = internal::TrimByWinding(*arr, segments, 1, options.deadline, &trim_stats);
+  if (!set) return Error{Status::kCancelled, "the deadline passed while trimming", {}};
+  stats->intersections += arr->crossings;
+  stats->vertices += arr->vertices.size();
+  stats->edges += arr->edges.size();
+  stats->faces += trim_stats.cycles;
+  return std::move(*set);
+}
+
+}  // namespace
+
+Result<MinkowskiSum2> MinkowskiSum(const PolygonWithHoles& a, const PolygonWithHoles& b,
+                                   const MinkowskiOptions& options) {
+  MinkowskiSum2 out;
+  if (a.holes.empty() && b.holes.empty() && IsConvex(a.outer) && IsConvex(b.outer)) {
+    auto sum = ConvexMinkowskiSum(a, b);
+    if (!sum.ok()) return sum.error();
+    out.stats.convex_path = true;
+    out.stats.convolution_segments = a.outer.size() + b.outer.size();
+    out.area = Area(sum.value());
+    out.polygons.push_back(std::move(sum).value());
+    return out;
+  }
+  const PolygonWithHoles pa =
+      FillSmallHoles(WithoutCollinear(a), WithoutCollinear(b.outer), &out.stats.filled_holes);
+  const PolygonWithHoles pb =
+      FillSmallHoles(WithoutCollinear(b), WithoutCollinear(a.outer), &out.stats.filled_holes);
+  std::vector<internal::OrientedSegment> segments;
+  for (const Ring* ra : Rings(pa)) {
+    for (const Ring* rb : Rings(pb)) internal::AppendConvolution(*ra, *rb, segments);
+  }
+  out.stats.convolution_segments = segments.size();
+  if (options.deadline.Expired()) return Error{Status::kCancelled, "the deadline passed", {}};
+  auto set = Trim(segments, options, &out.stats);
+  if (!set.ok()) return set.error();
+  out.polygons = std::move(set).value();
+  out.area = Area(out.polygons);
+  return out;
+}
+
+Result<PolygonSet> UnionPolygons(const std::vector<PolygonWithHoles>& polygons,
+                                 const MinkowskiOptions& options) {
+  std::vector<internal::OrientedSegment> segments;
+  for (const PolygonWithHoles& p : polygons) {
+    for (const Ring* r : Rings(p)) {
+      for (size_t i = 0; i < r->size(); ++i) {
+        const Point2& u = (*r)[i];
+        const Point2& v = (*r)[(i + 1) % r->size()];
+        if (!(u == v)) segments.push_back({u, v});
+      }
+    }
+  }
+  MinkowskiStats stats;
+  return Trim(segments, options, &stats);
+}
+
+}  // namespace cspace::geometry

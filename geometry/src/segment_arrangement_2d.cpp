@@ -1,0 +1,338 @@
+#include "segment_arrangement_2d.h"
+
+#include <CGAL/Mpzf.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <numeric>
+#include <unordered_map>
+
+#include "cspace/geometry/assert.h"
+#include "cspace/geometry/predicates_2d.h"
+
+namespace cspace::geometry::internal {
+namespace {
+
+constexpr double kU = 0x1p-53;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct PointHash {
+  size_t operator()(const Point2& p) const {
+    uint64_t x, y;
+    std::memcpy(&x, &p.x, 8);
+    std::memcpy(&y, &p.y, 8);
+    return std::hash<uint64_t>()(x * 0x9E3779B97F4A7C15ull ^ (y + 0x632BE59BD9B4E019ull));
+  }
+};
+
+class UnionFind {
+ public:
+  int Add() {
+    parent_.push_back(static_cast<int>(parent_.size()));
+    return parent_.back();
+  }
+  int Find(int v) {
+    while (parent_[v] != v) v = parent_[v] = parent_[parent_[v]];
+    return v;
+  }
+  void Unite(int a, int b) {
+    a = Find(a);
+    b = Find(b);
+    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
+  }
+  size_t size() const { return parent_.size(); }
+
+ private:
+  std::vector<int> parent_;
+};
+
+// A point where segment s is split, strictly inside s: either an input point
+// (an endpoint of another segment) or the crossing with segment `other`.
+struct Split {
+  int vertex;
+  int other;  // -1 for an input point
+  Point2 point;
+  double t;    // approximate parameter along s
+  double err;  // |t - exact t| <= err
+};
+
+// Exact parameter of a split along s = (a, b) as the fraction num / den.
+void ExactT(const OrientedSegment& s, const OrientedSegment* other, const Point2& p, bool use_x,
+            CGAL::Mpzf& num, CGAL::Mpzf& den) {
+  const Point2& a = s.from;
+  const Point2& b = s.to;
+  if (other == nullptr) {
+    num = use_x ? CGAL::Mpzf(p.x) - a.x : CGAL::Mpzf(p.y) - a.y;
+    den = use_x ? CGAL::Mpzf(b.x) - a.x : CGAL::Mpzf(b.y) - a.y;
+    return;
+  }
+  const Point2& c = other->from;
+  const Point2& d = other->to;
+  const CGAL::Mpzf dx2 = CGAL::Mpzf(d.x) - c.x, dy2 = CGAL::Mpzf(d.y) - c.y;
+  num = (CGAL::Mpzf(c.x) - a.x) * dy2 - (CGAL::Mpzf(c.y) - a.y) * dx2;
+  den = (CGAL::Mpzf(b.x) - a.x) * dy2 - (CGAL::Mpzf(b.y) - a.y) * dx2;
+}
+
+// t of the crossing of s = (a,b) with (c,d) and a bound on its error
+// (Shewchuk-style bounds on the two determinants; t lies in (0, 1)).
+void ApproxCrossingT(const OrientedSegment& s, const OrientedSegment& o, double& t, double& err) {
+  const Point2 &a = s.from, &b = s.to, &c = o.from, &d = o.to;
+  const double dx1 = b.x - a.x, dy1 = b.y - a.y, dx2 = d.x - c.x, dy2 = d.y - c.y;
+  const double ex = c.x - a.x, ey = c.y - a.y;
+  const double l1 = dx1 * dy2, r1 = dy1 * dx2, l2 = ex * dy2, r2 = ey * dx2;
+  const double den = l1 - r1, num = l2 - r2;
+  const double bound = detail::kTwoProductErrorBound;
+  const double e_den = bound * (std::fabs(l1) + std::fabs(r1)) + detail::kUnderflowGuard;
+  const double e_num = bound * (std::fabs(l2) + std::fabs(r2)) + detail::kUnderflowGuard;
+  t = num / den;
+  if (!(e_den < 0.25 * std::fabs(den)) || !std::isfinite(t)) {
+    t = std::clamp(std::isfinite(t) ? t : 0.5, 0.0, 1.0);
+    err = kInf;
+    return;
+  }
+  err = (e_num + e_den) / (0.75 * std::fabs(den)) + 4 * kU;
+}
+
+struct SplitOrder {
+  const OrientedSegment* s;
+  const std::vector<OrientedSegment>* all;
+  bool use_x;
+  // <0, 0, >0 as split p lies before, at, after q along s.
+  int Compare(const Split& p, const Split& q) const {
+    if (p.t + p.err < q.t - q.err) return -1;
+    if (q.t + q.err < p.t - p.err) return 1;
+    if (p.other < 0 && q.other < 0) {
+      if (p.point == q.point) return 0;
+      const double pv = use_x ? p.point.x : p.point.y, qv = use_x ? q.point.x : q.point.y;
+      const double av = use_x ? s->from.x : s->from.y, bv = use_x ? s->to.x : s->to.y;
+      return (pv < qv) == (av < bv) ? -1 : 1;
+    }
+    CGAL::Mpzf pn, pd, qn, qd;
+    ExactT(*s, p.other < 0 ? nullptr : &(*all)[p.other], p.point, use_x, pn, pd);
+    ExactT(*s, q.other < 0 ? nullptr : &(*all)[q.other], q.point, use_x, qn, qd);
+    return CGAL::sign(pn * qd - qn * pd) * CGAL::sign(pd) * CGAL::sign(qd);
+  }
+  bool operator()(const Split& p, const Split& q) const { return Compare(p, q) < 0; }
+};
+
+struct Grid {
+  double x0, y0, cw, ch;
+  int nx, ny;
+  int Col(double x) const { return std::clamp(static_cast<int>((x - x0) / cw), 0, nx - 1); }
+  int Row(double y) const { return std::clamp(static_cast<int>((y - y0) / ch), 0, ny - 1); }
+};
+
+Grid MakeGrid(const std::vector<OrientedSegment>& segs) {
+  double x0 = kInf, y0 = kInf, x1 = -kInf, y1 = -kInf;
+  for (const auto& s : segs) {
+    x0 = std::min({x0, s.from.x, s.to.x});
+    x1 = std::max({x1, s.from.x, s.to.x});
+    y0 = std::min({y0, s.from.y, s.to.y});
+    y1 = std::max({y1, s.from.y, s.to.y});
+  }
+  const int n = std::clamp(static_cast<int>(std::sqrt(static_cast<double>(segs.size())) * 1.5), 1, 4096);
+  Grid g{x0, y0, (x1 - x0) / n, (y1 - y0) / n, n, n};
+  if (!(g.cw > 0)) {
+    g.cw = 1;
+    g.nx = 1;
+  }
+  if (!(g.ch > 0)) {
+    g.ch = 1;
+    g.ny = 1;
+  }
+  return g;
+}
+
+// Pairs of segments that share a grid cell, deduplicated; false when there
+// are more than `limit`.
+bool CandidatePairs(const std::vector<OrientedSegment>& segs, size_t limit, const Deadline& deadline,
+                    std::vector<uint64_t>& pairs, ArrangementError* error) {
+  const Grid g = MakeGrid(segs);
+  std::vector<std::pair<uint32_t, uint32_t>> entries;  // (cell, segment)
+  for (size_t i = 0; i < segs.size(); ++i) {
+    const Point2& a = segs[i].from;
+    const Point2& b = segs[i].to;
+    const int c0 = g.Col(std::min(a.x, b.x)), c1 = g.Col(std::max(a.x, b.x));
+    for (int c = c0; c <= c1; ++c) {
+      // The segment's y-range over this column, padded by a cell: the grid
+      // only needs to be conservative, the pair test is exact.
+      double lo = std::min(a.y, b.y), hi = std::max(a.y, b.y);
+      if (c0 != c1 && a.x != b.x) {
+        const double xa = std::max(g.x0 + c * g.cw, std::min(a.x, b.x));
+        const double xb = std::min(g.x0 + (c + 1) * g.cw, std::max(a.x, b.x));
+        const double ya = a.y + (xa - a.x) / (b.x - a.x) * (b.y - a.y);
+        const double yb = a.y + (xb - a.x) / (b.x - a.x) * (b.y - a.y);
+        lo = std::max(lo, std::min(ya, yb));
+        hi = std::min(hi, std::max(ya, yb));
+      }
+      const int r0 = std::max(0, g.Row(lo) - 1), r1 = std::min(g.ny - 1, g.Row(hi) + 1);
+      for (int r = r0; r <= r1; ++r) entries.push_back({static_cast<uint32_t>(r * g.nx + c), static_cast<uint32_t>(i)});
+    }
+  }
+  std::sort(entries.begin(), entries.end());
+  for (size_t lo = 0; lo < entries.size();) {
+    size_t hi = lo;
+    while (hi < entries.size() && entries[hi].first == entries[lo].first) ++hi;
+    for (size_t i = lo; i < hi; ++i) {
+      for (size_t j = i + 1; j < hi; ++j) {
+        pairs.push_back(uint64_t{entries[i].second} << 32 | entries[j].second);
+      }
+    }
+    if (pairs.size() > 2 * limit) {
+      std::sort(pairs.begin(), pairs.end());
+      pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+      if (pairs.size() > limit) {
+        *error = ArrangementError::kTooLarge;
+        return false;
+      }
+      if (deadline.Expired()) {
+        *error = ArrangementError::kCancelled;
+        return false;
+      }
+    }
+    lo = hi;
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  return true;
+}
+
+bool BoxesOverlap(const OrientedSegment& s, const OrientedSegment& o) {
+  return std::max(std::min(s.from.x, s.to.x), std::min(o.from.x, o.to.x)) <=
+             std::min(std::max(s.from.x, s.to.x), std::max(o.from.x, o.to.x)) &&
+         std::max(std::min(s.from.y, s.to.y), std::min(o.from.y, o.to.y)) <=
+             std::min(std::max(s.from.y, s.to.y), std::max(o.from.y, o.to.y));
+}
+
+bool UseX(const OrientedSegment& s) {
+  return std::fabs(s.to.x - s.from.x) >= std::fabs(s.to.y - s.from.y);
+}
+
+double PointT(const OrientedSegment& s, const Point2& p) {
+  return UseX(s) ? (p.x - s.from.x) / (s.to.x - s.from.x) : (p.y - s.from.y) / (s.to.y - s.from.y);
+}
+
+}  // namespace
+
+std::optional<Arrangement> BuildArrangement(const std::vector<OrientedSegment>& segs,
+                                            const ArrangementOptions& options,
+                                            ArrangementError* error) {
+  Arrangement arr;
+  UnionFind uf;
+  std::vector<Point2> coords;
+  std::vector<char> exact;
+  std::unordered_map<Point2, int, PointHash> endpoint_ids;
+  auto endpoint = [&](const Point2& p) {
+    auto [it, inserted] = endpoint_ids.try_emplace(p, 0);
+    if (inserted) {
+      it->second = uf.Add();
+      coords.push_back(p);
+      exact.push_back(1);
+    }
+    return it->second;
+  };
+  std::vector<int> from_id(segs.size()), to_id(segs.size());
+  for (size_t i = 0; i < segs.size(); ++i) {
+    CSPACE_ASSERT(!(segs[i].from == segs[i].to));
+    from_id[i] = endpoint(segs[i].from);
+    to_id[i] = endpoint(segs[i].to);
+  }
+
+  std::vector<uint64_t> pairs;
+  if (!CandidatePairs(segs, options.max_candidate_pairs, options.deadline, pairs, error)) {
+    return std::nullopt;
+  }
+
+  std::vector<std::vector<Split>> splits(segs.size());
+  // An endpoint of `o` strictly inside s splits s there.
+  auto split_at_endpoints = [&](size_t s, size_t o) {
+    for (int k = 0; k < 2; ++k) {
+      const Point2& p = k == 0 ? segs[o].from : segs[o].to;
+      if (p == segs[s].from || p == segs[s].to || !OnSegment(p, segs[s].from, segs[s].to)) continue;
+      const double t = PointT(segs[s], p);
+      splits[s].push_back({k == 0 ? from_id[o] : to_id[o], -1, p, t, 8 * kU});
+    }
+  };
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    if ((k & 0xffff) == 0 && options.deadline.Expired()) {
+      *error = ArrangementError::kCancelled;
+      return std::nullopt;
+    }
+    const size_t i = pairs[k] >> 32, j = pairs[k] & 0xffffffffu;
+    const OrientedSegment& s = segs[i];
+    const OrientedSegment& o = segs[j];
+    if (!BoxesOverlap(s, o)) continue;
+    const SegmentContact contact = ClassifySegments(s.from, s.to, o.from, o.to);
+    if (contact == SegmentContact::kNone) continue;
+    ++arr.crossings;
+    if (contact == SegmentContact::kCross) {
+      Split si{uf.Add(), static_cast<int>(j), {}, 0, 0}, sj{si.vertex, static_cast<int>(i), {}, 0, 0};
+      ApproxCrossingT(s, o, si.t, si.err);
+      ApproxCrossingT(o, s, sj.t, sj.err);
+      coords.push_back({s.from.x + si.t * (s.to.x - s.from.x), s.from.y + si.t * (s.to.y - s.from.y)});
+      exact.push_back(0);
+      splits[i].push_back(si);
+      splits[j].push_back(sj);
+    } else {
+      split_at_endpoints(i, j);
+      split_at_endpoints(j, i);
+    }
+  }
+  if (options.deadline.Expired()) {
+    *error = ArrangementError::kCancelled;
+    return std::nullopt;
+  }
+
+  // Order the splits along each segment; equal points are one vertex.
+  for (size_t i = 0; i < segs.size(); ++i) {
+    auto& list = splits[i];
+    if (list.empty()) continue;
+    const SplitOrder order{&segs[i], &segs, UseX(segs[i])};
+    std::sort(list.begin(), list.end(), order);
+    for (size_t k = 1; k < list.size(); ++k) {
+      if (order.Compare(list[k - 1], list[k]) == 0) uf.Unite(list[k - 1].vertex, list[k].vertex);
+    }
+  }
+
+  // Compact the vertex ids; an exact coordinate wins over a rounded one.
+  std::vector<int> compact(uf.size(), -1);
+  for (size_t v = 0; v < uf.size(); ++v) {
+    const int root = uf.Find(static_cast<int>(v));
+    if (compact[root] < 0) {
+      compact[root] = static_cast<int>(arr.vertices.size());
+      arr.vertices.push_back(coords[root]);
+      arr.exact.push_back(exact[root]);
+    } else if (exact[v] && !arr.exact[compact[root]]) {
+      arr.vertices[compact[root]] = coords[v];
+      arr.exact[compact[root]] = 1;
+    }
+  }
+  auto id = [&](int v) { return compact[uf.Find(v)]; };
+
+  std::unordered_map<uint64_t, int> edge_index;
+  auto add_piece = [&](int u, int v, int segment) {
+    if (u == v) return;
+    const bool along = u < v;
+    const int lo = std::min(u, v), hi = std::max(u, v);
+    const uint64_t key = uint64_t(uint32_t(lo)) << 32 | uint32_t(hi);
+    auto [it, inserted] = edge_index.try_emplace(key, static_cast<int>(arr.edges.size()));
+    if (inserted) arr.edges.push_back({lo, hi, 0, segment, along});
+    arr.edges[it->second].weight += along ? 1 : -1;
+  };
+  for (size_t i = 0; i < segs.size(); ++i) {
+    int prev = id(from_id[i]);
+    for (const Split& sp : splits[i]) {
+      const int v = id(sp.vertex);
+      if (v == prev) continue;
+      add_piece(prev, v, static_cast<int>(i));
+      prev = v;
+    }
+    add_piece(prev, id(to_id[i]), static_cast<int>(i));
+  }
+  return arr;
+}
+
+}  // namespace cspace::geometry::internal

@@ -1,0 +1,49 @@
+#pragma once
+// Internal: the planar arrangement of a set of oriented segments, exact.
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "convolution_2d.h"
+#include "cspace/geometry/deadline.h"
+
+namespace cspace::geometry::internal {
+
+struct ArrangementEdge {
+  int from;      // vertex ids, from < to
+  int to;
+  int weight;    // winding(left of from->to) - winding(right): segments along minus against
+  int segment;   // one input segment containing the edge; its endpoints give the direction
+  bool along;    // from->to points the way of that segment
+};
+
+struct Arrangement {
+  std::vector<Point2> vertices;  // input endpoints exactly; crossings rounded
+  std::vector<char> exact;       // 1 when the vertex is an input endpoint
+  std::vector<ArrangementEdge> edges;
+  std::size_t crossings = 0;     // proper crossings and touchings found
+};
+
+enum class ArrangementError { kCancelled, kTooLarge };
+
+struct ArrangementOptions {
+  Deadline deadline;
+  std::size_t max_candidate_pairs = 200'000'000;
+};
+
+// Splits every segment at every point where it meets another (crossings,
+// endpoints on interiors, collinear overlaps) and merges coincident pieces,
+// summing their orientations into weights. Every decision is exact: which
+// segments meet (orientation predicates on the input doubles), the order of
+// points along a segment (filtered, exact fallback in CGAL::Mpzf), and which
+// points coincide. Only the coordinates of crossing vertices are rounded.
+//
+// Broad phase: a uniform grid, each segment entered in the cells its bbox
+// meets column by column. O(N + P log P + K log K) for P candidate pairs and
+// K split points; fails with kTooLarge beyond max_candidate_pairs.
+std::optional<Arrangement> BuildArrangement(const std::vector<OrientedSegment>& segments,
+                                            const ArrangementOptions& options,
+                                            ArrangementError* error);
+
+}  // namespace cspace::geometry::internal

@@ -1,0 +1,259 @@
+#include "winding_trim.h"
+
+#include <algorithm>
+#include <numeric>
+
+#include "cspace/geometry/assert.h"
+#include "cspace/geometry/measure_2d.h"
+#include "cspace/geometry/predicates_2d.h"
+
+namespace cspace::geometry::internal {
+namespace {
+
+int Half(const Point2& a, const Point2& b) {
+  return (b.y > a.y || (b.y == a.y && b.x > a.x)) ? 0 : 1;
+}
+
+// Exact comparison of polar angles in [0, 2 pi) of directions a0->a1, b0->b1.
+int CompareAngle(const Point2& a0, const Point2& a1, const Point2& b0, const Point2& b1) {
+  const int ha = Half(a0, a1), hb = Half(b0, b1);
+  if (ha != hb) return ha - hb;
+  return -CrossSign(a0, a1, b0, b1);
+}
+
+// Half-edges: 2e runs from -> to of edge e, 2e+1 the reverse.
+class HalfEdges {
+ public:
+  HalfEdges(const Arrangement& arr, const std::vector<OrientedSegment>& segs) : arr_(arr), segs_(segs) {
+    const size_t nv = arr.vertices.size();
+    first_.assign(nv + 1, 0);
+    for (const ArrangementEdge& e : arr.edges) {
+      ++first_[e.from + 1];
+      ++first_[e.to + 1];
+    }
+    std::partial_sum(first_.begin(), first_.end(), first_.begin());
+    out_.resize(2 * arr.edges.size());
+    std::vector<int> fill(first_.begin(), first_.end() - 1);
+    for (size_t e = 0; e < arr.edges.size(); ++e) {
+      out_[fill[arr.edges[e].from]++] = static_cast<int>(2 * e);
+      out_[fill[arr.edges[e].to]++] = static_cast<int>(2 * e + 1);
+    }
+    pos_.resize(out_.size());
+    for (size_t v = 0; v < nv; ++v) {
+      std::sort(out_.begin() + first_[v], out_.begin() + first_[v + 1],
+                [&](int a, int b) { return CompareDirections(a, b) < 0; });
+      for (int k = first_[v]; k < first_[v + 1]; ++k) pos_[out_[k]] = k;
+    }
+  }
+
+  int Origin(int h) const { const auto& e = arr_.edges[h / 2]; return h % 2 == 0 ? e.from : e.to; }
+  int Dest(int h) const { return Origin(h ^ 1); }
+  int Weight(int h) const { return h % 2 == 0 ? arr_.edges[h / 2].weight : -arr_.edges[h / 2].weight; }
+  size_t size() const { return out_.size(); }
+
+  // The direction of h as a pair of input points.
+  void Direction(int h, Point2& p, Point2& q) const {
+    const ArrangementEdge& e = arr_.edges[h / 2];
+    const OrientedSegment& s = segs_[e.segment];
+    const bool forward = e.along == (h % 2 == 0);
+    p = forward ? s.from : s.to;
+    q = forward ? s.to : s.from;
+  }
+  int CompareDirections(int a, int b) const {
+    Point2 a0, a1, b0, b1;
+    Direction(a, a0, a1);
+    Direction(b, b0, b1);
+    return CompareAngle(a0, a1, b0, b1);
+  }
+  // Outgoing half-edges of v, counter-clockwise from angle 0.
+  int Degree(int v) const { return first_[v + 1] - first_[v]; }
+  int Out(int v, int k) const { return out_[first_[v] + k]; }
+  int Slot(int h) const { return pos_[h] - first_[Origin(h)]; }
+  // The half-edge after h on the face to the left of h: the one just
+  // clockwise from h's twin around h's destination.
+  int Next(int h) const {
+    const int v = Dest(h);
+    const int d = Degree(v);
+    return Out(v, (Slot(h ^ 1) + d - 1) % d);
+  }
+
+ private:
+  const Arrangement& arr_;
+  const std::vector<OrientedSegment>& segs_;
+  std::vector<int> first_, out_, pos_;
+};
+
+int FindRoot(std::vector<int>& parent, int v) {
+  while (parent[v] != v) v = parent[v] = parent[parent[v]];
+  return v;
+}
+
+// Windings of the faces, per boundary cycle. Returns false on deadline.
+bool FaceWindings(const HalfEdges& he, const Arrangement& arr, const std::vector<OrientedSegment>& segs,
+                  const Deadline& deadline, std::vector<int>& cycle_of, std::vector<int>& winding,
+                  TrimStats* stats) {
+  const int nh = static_cast<int>(he.size());
+  cycle_of.assign(nh, -1);
+  std::vector<int> cycle_start;
+  for (int h = 0; h < nh; ++h) {
+    if (cycle_of[h] >= 0) continue;
+    const int c = static_cast<int>(cycle_start.size());
+    for (int g = h; cycle_of[g] < 0; g = he.Next(g)) cycle_of[g] = c;
+    cycle_start.push_back(h);
+  }
+  std::vector<int> parent(arr.vertices.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  for (const ArrangementEdge& e : arr.edges) parent[FindRoot(parent, e.from)] = FindRoot(parent, e.to);
+  // The leftmost vertex of each component: always an input endpoint.
+  std::vector<int> leftmost(arr.vertices.size(), -1);
+  for (const ArrangementEdge& e : arr.edges) {
+    for (int v : {e.from, e.to}) {
+      int& best = leftmost[FindRoot(parent, v)];
+      if (best < 0 || LexLess(arr.vertices[v], arr.vertices[best])) best = v;
+    }
+  }
+  winding.assign(cycle_start.size(), 0);
+  std::vector<char> known(cycle_start.size(), 0);
+  std::vector<int> queue;
+  for (const int p : leftmost) {
+    if (p < 0) continue;
+    ++stats->components;
+    if (deadline.Expired()) return false;
+    CSPACE_ASSERT(arr.exact[p]);
+    // Every edge at p points into the right half-plane; the face left of p is
+    // the one counter-clockwise after the last edge with angle below pi.
+    const int d = he.Degree(p);
+    int seed = he.Out(p, d - 1);
+    for (int k = 0; k < d; ++k) {
+      Point2 a, b;
+      he.Direction(he.Out(p, k), a, b);
+      if (Half(a, b) == 0) seed = he.Out(p, k);
+    }
+    winding[cycle_of[seed]] = WindingLeftOf(arr.vertices[p], segs);
+    known[cycle_of[seed]] = 1;
+    queue.assign(1, cycle_of[seed]);
+    // Crossing half-edge g from its left face to its right face changes the
+    // winding by -Weight(g).
+    for (size_t qi = 0; qi < queue.size(); ++qi) {
+      const int c = queue[qi];
+      const int first = cycle_start[c];
+      int g = first;
+      do {
+        const int other = cycle_of[g ^ 1];
+        if (!known[other]) {
+          known[other] = 1;
+          winding[other] = winding[c] - he.Weight(g);
+          queue.push_back(other);
+        } else {
+          CSPACE_ASSERT(winding[other] == winding[c] - he.Weight(g));
+        }
+        g = he.Next(g);
+      } while (g != first);
+    }
+  }
+  stats->cycles = cycle_start.size();
+  return true;
+}
+
+// Follows the region boundary: after boundary half-edge h, turn clockwise
+// around its destination from h's twin to the first boundary half-edge.
+Ring TraceRing(const HalfEdges& he, const Arrangement& arr, const std::vector<char>& boundary,
+               std::vector<char>& used, int start) {
+  std::vector<int> hs;
+  int h = start;
+  do {
+    used[h] = 1;
+    hs.push_back(h);
+    const int v = he.Dest(h);
+    const int d = he.Degree(v);
+    int slot = he.Slot(h ^ 1);
+    int next = -1;
+    for (int step = 0; step < d; ++step) {
+      slot = (slot + d - 1) % d;
+      if (boundary[he.Out(v, slot)]) {
+        next = he.Out(v, slot);
+        break;
+      }
+    }
+    CSPACE_ASSERT(next >= 0);
+    h = next;
+  } while (h != start);
+  // A vertex between two half-edges of the same direction is not a corner.
+  Ring ring;
+  const size_t n = hs.size();
+  for (size_t i = 0; i < n; ++i) {
+    const int in = hs[(i + n - 1) % n], out = hs[i];
+    if (he.CompareDirections(in, out) != 0) ring.push_back(arr.vertices[he.Origin(out)]);
+  }
+  return ring;
+}
+
+// Puts each hole into the smallest outer ring that contains it.
+PolygonSet AssembleRings(std::vector<Ring> rings) {
+  std::vector<Ring> outers, holes;
+  for (Ring& r : rings) {
+    if (r.size() < 3) continue;
+    (SignedArea(r) > 0 ? outers : holes).push_back(std::move(r));
+  }
+  std::vector<double> area(outers.size());
+  for (size_t i = 0; i < outers.size(); ++i) area[i] = SignedArea(outers[i]);
+  PolygonSet out(outers.size());
+  for (size_t i = 0; i < outers.size(); ++i) out[i].outer = std::move(outers[i]);
+  for (Ring& hole : holes) {
+    int best = -1;
+    for (size_t i = 0; i < out.size(); ++i) {
+      if (best >= 0 && area[i] >= area[best]) continue;
+      // A vertex of the hole off the outer ring decides containment.
+      for (const Point2& v : hole) {
+        const PointLocation loc = LocatePoint(v, out[i].outer);
+        if (loc == PointLocation::kBoundary) continue;
+        if (loc == PointLocation::kInside) best = static_cast<int>(i);
+        break;
+      }
+    }
+    if (best >= 0) out[best].holes.push_back(std::move(hole));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::optional<PolygonSet> TrimByWinding(const Arrangement& arr,
+                                        const std::vector<OrientedSegment>& segments,
+                                        int min_winding, const Deadline& deadline,
+                                        TrimStats* stats) {
+  TrimStats local;
+  if (stats == nullptr) stats = &local;
+  const HalfEdges he(arr, segments);
+  std::vector<int> cycle_of, winding;
+  if (!FaceWindings(he, arr, segments, deadline, cycle_of, winding, stats)) return std::nullopt;
+  const int nh = static_cast<int>(he.size());
+  std::vector<char> boundary(nh, 0);
+  for (int h = 0; h < nh; ++h) {
+    boundary[h] = winding[cycle_of[h]] >= min_winding && winding[cycle_of[h ^ 1]] < min_winding;
+  }
+  std::vector<char> used(nh, 0);
+  std::vector<Ring> rings;
+  for (int h = 0; h < nh; ++h) {
+    if (boundary[h] && !used[h]) rings.push_back(TraceRing(he, arr, boundary, used, h));
+  }
+  return AssembleRings(std::move(rings));
+}
+
+int WindingLeftOf(const Point2& p, const std::vector<OrientedSegment>& segments) {
+  int w = 0;
+  for (const OrientedSegment& s : segments) {
+    const Point2& a = s.from;
+    const Point2& b = s.to;
+    const bool up = a.y <= p.y && b.y > p.y;
+    const bool down = a.y > p.y && b.y <= p.y;
+    if (!up && !down) continue;
+    int o = Orientation(a, b, p);
+    if (o == 0) o = b.y > a.y ? 1 : -1;  // p on the line: p - eps is left iff the edge rises
+    if (up && o > 0) ++w;
+    if (down && o < 0) --w;
+  }
+  return w;
+}
+
+}  // namespace cspace::geometry::internal

@@ -1,0 +1,110 @@
+// Differential test of MinkowskiSum against CGAL::minkowski_sum_2 (exact
+// kernel) on a seeded corpus: stars, combs, spirals, rectilinear rooms,
+// polygons with holes and nearly degenerate pairs. Symmetric difference area
+// from CGAL's exact Boolean operations.
+#include <cmath>
+#include <functional>
+#include <random>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "cgal_oracle.h"
+#include "cspace/geometry/minkowski_sum_2d.h"
+#include "cspace/geometry/transform_2d.h"
+#include "cspace/geometry/validate_2d.h"
+#include "random_polygons.h"
+
+namespace cspace::geometry {
+namespace {
+
+struct Pair {
+  std::string name;
+  PolygonWithHoles a, b;
+};
+
+PolygonWithHoles Valid(const PolygonWithHoles& p) {
+  auto r = ValidatePolygon(p);
+  EXPECT_TRUE(r.ok()) << r.error().message;
+  return r.ok() ? r.value() : PolygonWithHoles{};
+}
+
+void ExpectMatchesCgal(const Pair& pair) {
+  const PolygonWithHoles a = Valid(pair.a), b = Valid(pair.b);
+  if (a.outer.empty() || b.outer.empty()) return;
+  auto ours = MinkowskiSum(a, b);
+  ASSERT_TRUE(ours.ok()) << pair.name << ": " << ours.error().message;
+  for (const PolygonWithHoles& p : ours.value().polygons) {
+    auto v = ValidatePolygon(p);
+    ASSERT_TRUE(v.ok()) << pair.name << ": output invalid: " << v.error().message;
+  }
+  const testing::OracleComparison cgal = testing::CompareWithCgal(a, b, ours.value().polygons);
+  EXPECT_LE(cgal.symmetric_difference_area, 1e-9 * cgal.cgal_area) << pair.name;
+  EXPECT_NEAR(ours.value().area, cgal.cgal_area, 1e-9 * cgal.cgal_area) << pair.name;
+  // Sum vertices a_i + b_j are rounded to the nearest double before the
+  // (exact) arrangement, so where a gap closes exactly (a comb whose gaps
+  // equal the robot's width) a sliver narrower than one ulp may open or close
+  // compared with the exact sum. Components and holes are counted above that
+  // size: area larger than perimeter x 4 ulp of the coordinates.
+  EXPECT_EQ(cgal.our_components - cgal.our_slivers.first, cgal.cgal_components - cgal.cgal_slivers.first)
+      << pair.name;
+  EXPECT_EQ(cgal.our_holes - cgal.our_slivers.second, cgal.cgal_holes - cgal.cgal_slivers.second)
+      << pair.name;
+}
+
+std::vector<Pair> Corpus() {
+  std::vector<Pair> out;
+  std::mt19937_64 rng(20261213);
+  std::uniform_int_distribution<int> small(3, 24);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int i = 0; i < 150; ++i) {
+    const int n = small(rng), m = small(rng);
+    out.push_back({"stars " + std::to_string(i),
+                   testing::RandomStar(rng, n, 1.0, 0.6 * unit(rng), {unit(rng), unit(rng)}),
+                   testing::RandomStar(rng, m, 0.5, 0.6 * unit(rng), {unit(rng), -unit(rng)})});
+  }
+  for (int i = 0; i < 80; ++i) {
+    out.push_back({"star x convex " + std::to_string(i),
+                   testing::RandomStar(rng, 4 + i % 40, 2.0, 0.7, {0, 0}, 0.3),
+                   testing::RandomConvexPolygon(rng, 3 + i % 12, 0.3, 0.2, {0.1, 0.1})});
+  }
+  for (int i = 0; i < 40; ++i) {
+    out.push_back({"comb " + std::to_string(i), testing::Comb(2 + i % 20, 1.0, 2.0 + i % 3, 0.5 + 0.1 * (i % 7)),
+                   testing::Rectangle(-0.2, -0.2, 0.2 + 0.05 * (i % 9), 0.2)});
+  }
+  for (int i = 0; i < 30; ++i) {
+    out.push_back({"spiral " + std::to_string(i), testing::Spiral(1.0 + 0.25 * (i % 12), 16, 1.0),
+                   testing::RegularPolygon(3 + i % 30, 0.3 + 0.05 * (i % 5), {0, 0})});
+  }
+  for (int i = 0; i < 60; ++i) {
+    out.push_back({"rooms " + std::to_string(i), testing::RectilinearRoom(rng, 1 + i % 6, 10.0),
+                   i % 2 == 0 ? testing::RectilinearRoom(rng, 1 + i % 3, 2.0)
+                              : testing::Rectangle(0, 0, 0.5 + 0.1 * (i % 10), 1.0)});
+  }
+  for (int i = 0; i < 60; ++i) {
+    const int k = 1 + i % 4;
+    const double hole = 0.2 + 0.15 * (i % 5);
+    out.push_back({"holes " + std::to_string(i), testing::SquareWithHoles(k, 4.0 * k, hole * 4.0),
+                   i % 3 == 0 ? testing::RandomStar(rng, 6 + i % 8, 0.3 + 0.1 * (i % 4), 0.5, {0, 0})
+                              : testing::Rectangle(0, 0, 0.2 * (1 + i % 6), 0.3)});
+  }
+  for (int i = 0; i < 40; ++i) {
+    const PolygonWithHoles a = testing::RandomStar(rng, 5 + i % 15, 1.0, 0.5, {0.5, 0.5});
+    const PolygonWithHoles va = Valid(a);
+    out.push_back({"A+A " + std::to_string(i), a, a});
+    out.push_back({"A-A " + std::to_string(i), a, ReflectAboutReference(va, {0, 0})});
+  }
+  return out;
+}
+
+TEST(MinkowskiSumVsCgal, SeededCorpus) {
+  const std::vector<Pair> corpus = Corpus();
+  ASSERT_GE(corpus.size(), 500u);
+  for (const Pair& p : corpus) {
+    SCOPED_TRACE(p.name);
+    ExpectMatchesCgal(p);
+  }
+}
+
+}  // namespace
+}  // namespace cspace::geometry
