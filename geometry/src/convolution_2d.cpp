@@ -30,7 +30,8 @@ bool SameDirection(const Point2& a, const Point2& b, const Point2& c, const Poin
 // Is the direction e0 -> e1 strictly inside the arc (lo, hi)? The arc is
 // shorter than pi, so two cross-product signs decide it.
 bool StrictlyInside(const Arc& arc, const Point2& e0, const Point2& e1) {
-  return CrossSign(arc.lo_from, arc.lo_to, e0, e1) > 0 && CrossSign(e0, e1, arc.hi_from, arc.hi_to) > 0;
+  return CrossSign(arc.lo_from, arc.lo_to, e0, e1) > 0 &&
+         CrossSign(e0, e1, arc.hi_from, arc.hi_to) > 0;
 }
 
 Point2 Add(const Point2& a, const Point2& b) { return {a.x + b.x, a.y + b.y}; }
@@ -41,7 +42,7 @@ void Emit(const Point2& from, const Point2& to, std::vector<OrientedSegment>& ou
 
 // Edges of `edges` against vertices of `vertices`. closed_low: the arc is
 // taken as [lo, hi) (edges of P) rather than (lo, hi] (edges of Q).
-void PairEdgesWithVertices(const Ring& edges, const Ring& vertices, bool closed_low,
+void PairEdgesWithVertices(const Ring& edges, const Ring& vertices, bool closed_low, bool reduced,
                            std::vector<OrientedSegment>& out) {
   const size_t n = edges.size(), m = vertices.size();
   std::vector<Arc> arcs(m);
@@ -51,6 +52,7 @@ void PairEdgesWithVertices(const Ring& edges, const Ring& vertices, bool closed_
     const Point2& e1 = edges[(i + 1) % n];
     for (size_t j = 0; j < m; ++j) {
       const Arc& arc = arcs[j];
+      if (reduced && arc.concave) continue;
       const bool hit = StrictlyInside(arc, e0, e1) ||
                        (closed_low ? SameDirection(arc.lo_from, arc.lo_to, e0, e1)
                                    : SameDirection(arc.hi_from, arc.hi_to, e0, e1));
@@ -67,9 +69,10 @@ void PairEdgesWithVertices(const Ring& edges, const Ring& vertices, bool closed_
 
 }  // namespace
 
-void AppendConvolution(const Ring& p, const Ring& q, std::vector<OrientedSegment>& out) {
-  PairEdgesWithVertices(p, q, /*closed_low=*/true, out);
-  PairEdgesWithVertices(q, p, /*closed_low=*/false, out);
+void AppendConvolution(const Ring& p, const Ring& q, bool reduced,
+                       std::vector<OrientedSegment>& out) {
+  PairEdgesWithVertices(p, q, /*closed_low=*/true, reduced, out);
+  PairEdgesWithVertices(q, p, /*closed_low=*/false, reduced, out);
 }
 
 }  // namespace cspace::geometry::internal

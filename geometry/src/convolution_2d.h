@@ -27,6 +27,10 @@ struct OrientedSegment {
 // (lo, hi], so the segments close into cycles. All arc tests are exact.
 // Sum vertices are rounded once to nearest; segments that round to a point
 // are dropped. O(|p| * |q|).
-void AppendConvolution(const Ring& p, const Ring& q, std::vector<OrientedSegment>& out);
+//
+// reduced: keep only the pairs with a convex vertex (Behar & Lien's reduced
+// convolution): not closed cycles, but a superset of the sum's boundary.
+void AppendConvolution(const Ring& p, const Ring& q, bool reduced,
+                       std::vector<OrientedSegment>& out);
 
 }  // namespace cspace::geometry::internal

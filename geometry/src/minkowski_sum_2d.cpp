@@ -79,24 +79,31 @@ Error ArrangementFailure(internal::ArrangementError e) {
   return e == internal::ArrangementError::kCancelled
              ? Error{Status::kCancelled, "the deadline passed while computing the arrangement", {}}
              : Error{Status::kLimitExceeded,
-                     "the convolution arrangement exceeds the candidate-pair limit", {}};
+                     "the convolution arrangement exceeds its size limit (candidate pairs or "
+                     "crossings)",
+                     {}};
 }
 
-// The winding >= 1 region of the segments.
+// The winding >= 1 region of closed cycles of segments, or, when `full` is
+// given, the Minkowski sum from the reduced convolution `segments`.
 Result<PolygonSet> Trim(const std::vector<internal::OrientedSegment>& segments,
+                        const std::vector<internal::OrientedSegment>* full,
                         const MinkowskiOptions& options, MinkowskiStats* stats) {
   if (segments.empty()) return PolygonSet{};
   internal::ArrangementError err{};
   const auto arr = internal::BuildArrangement(
-      segments, {options.deadline, options.max_candidate_pairs}, &err);
+      segments, {options.deadline, options.max_candidate_pairs, options.max_crossings}, &err);
   if (!arr) return ArrangementFailure(err);
   internal::TrimStats trim_stats;
-  auto set = internal::TrimByWinding(*arr, segments, 1, options.deadline, &trim_stats);
+  auto set = full == nullptr
+                 ? internal::TrimByWinding(*arr, segments, 1, options.deadline, &trim_stats)
+                 : internal::TrimReduced(*arr, segments, *full, options.deadline, &trim_stats);
   if (!set) return Error{Status::kCancelled, "the deadline passed while trimming", {}};
   stats->intersections += arr->crossings;
   stats->vertices += arr->vertices.size();
   stats->edges += arr->edges.size();
   stats->faces += trim_stats.cycles;
+  stats->exact_face_tests += trim_stats.exact_tests;
   return std::move(*set);
 }
 
@@ -118,13 +125,22 @@ Result<MinkowskiSum2> MinkowskiSum(const PolygonWithHoles& a, const PolygonWithH
       FillSmallHoles(WithoutCollinear(a), WithoutCollinear(b.outer), &out.stats.filled_holes);
   const PolygonWithHoles pb =
       FillSmallHoles(WithoutCollinear(b), WithoutCollinear(a.outer), &out.stats.filled_holes);
-  std::vector<internal::OrientedSegment> segments;
-  for (const Ring* ra : Rings(pa)) {
-    for (const Ring* rb : Rings(pb)) internal::AppendConvolution(*ra, *rb, segments);
+  // The reduced convolution of every pair of rings but hole x hole (Baram et
+  // al.: those never reach the boundary) builds the arrangement; the full
+  // convolution of all pairs decides the faces the reduced one leaves open.
+  std::vector<internal::OrientedSegment> reduced, full;
+  const std::vector<const Ring*> rings_a = Rings(pa), rings_b = Rings(pb);
+  for (size_t i = 0; i < rings_a.size(); ++i) {
+    for (size_t j = 0; j < rings_b.size(); ++j) {
+      internal::AppendConvolution(*rings_a[i], *rings_b[j], /*reduced=*/false, full);
+      if (i == 0 || j == 0)
+        internal::AppendConvolution(*rings_a[i], *rings_b[j], /*reduced=*/true, reduced);
+    }
   }
-  out.stats.convolution_segments = segments.size();
+  out.stats.convolution_segments = reduced.size();
+  out.stats.full_convolution_segments = full.size();
   if (options.deadline.Expired()) return Error{Status::kCancelled, "the deadline passed", {}};
-  auto set = Trim(segments, options, &out.stats);
+  auto set = Trim(reduced, &full, options, &out.stats);
   if (!set.ok()) return set.error();
   out.polygons = std::move(set).value();
   out.area = Area(out.polygons);
@@ -144,7 +160,7 @@ Result<PolygonSet> UnionPolygons(const std::vector<PolygonWithHoles>& polygons,
     }
   }
   MinkowskiStats stats;
-  return Trim(segments, options, &stats);
+  return Trim(segments, nullptr, options, &stats);
 }
 
 }  // namespace cspace::geometry

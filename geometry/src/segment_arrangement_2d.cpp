@@ -133,7 +133,8 @@ Grid MakeGrid(const std::vector<OrientedSegment>& segs) {
     y0 = std::min({y0, s.from.y, s.to.y});
     y1 = std::max({y1, s.from.y, s.to.y});
   }
-  const int n = std::clamp(static_cast<int>(std::sqrt(static_cast<double>(segs.size())) * 1.5), 1, 4096);
+  const int n =
+      std::clamp(static_cast<int>(std::sqrt(static_cast<double>(segs.size())) * 1.5), 1, 4096);
   Grid g{x0, y0, (x1 - x0) / n, (y1 - y0) / n, n, n};
   if (!(g.cw > 0)) {
     g.cw = 1;
@@ -146,57 +147,72 @@ Grid MakeGrid(const std::vector<OrientedSegment>& segs) {
   return g;
 }
 
-// Pairs of segments that share a grid cell, deduplicated; false when there
-// are more than `limit`.
-bool CandidatePairs(const std::vector<OrientedSegment>& segs, size_t limit, const Deadline& deadline,
-                    std::vector<uint64_t>& pairs, ArrangementError* error) {
+// Calls visit(i, j), i < j, once for every pair of segments that share a grid
+// cell. Cells and their segments are kept in CSR form; a per-segment mark
+// deduplicates pairs that share several cells. False (with *error) past
+// `limit` pairs or the deadline.
+template <class Visit>
+bool ForEachCandidatePair(const std::vector<OrientedSegment>& segs, size_t limit,
+                          const Deadline& deadline, ArrangementError* error, Visit visit) {
   const Grid g = MakeGrid(segs);
-  std::vector<std::pair<uint32_t, uint32_t>> entries;  // (cell, segment)
-  for (size_t i = 0; i < segs.size(); ++i) {
+  const size_t n = segs.size();
+  std::vector<uint32_t> seg_first(n + 1, 0), seg_cells;  // cells of each segment
+  for (size_t i = 0; i < n; ++i) {
     const Point2& a = segs[i].from;
     const Point2& b = segs[i].to;
     const int c0 = g.Col(std::min(a.x, b.x)), c1 = g.Col(std::max(a.x, b.x));
     for (int c = c0; c <= c1; ++c) {
-      // The segment's y-range over this column, padded by a cell: the grid
-      // only needs to be conservative, the pair test is exact.
+      // The segment's y-range over this column. Interpolation is rounded, so
+      // widen by a margin far above its error: the grid only needs to be
+      // conservative, the pair test is exact.
       double lo = std::min(a.y, b.y), hi = std::max(a.y, b.y);
-      if (c0 != c1 && a.x != b.x) {
+      if (c0 != c1) {
         const double xa = std::max(g.x0 + c * g.cw, std::min(a.x, b.x));
         const double xb = std::min(g.x0 + (c + 1) * g.cw, std::max(a.x, b.x));
         const double ya = a.y + (xa - a.x) / (b.x - a.x) * (b.y - a.y);
         const double yb = a.y + (xb - a.x) / (b.x - a.x) * (b.y - a.y);
-        lo = std::max(lo, std::min(ya, yb));
-        hi = std::min(hi, std::max(ya, yb));
+        const double margin = 1e-7 * g.ch;
+        lo = std::max(lo, std::min(ya, yb) - margin);
+        hi = std::min(hi, std::max(ya, yb) + margin);
       }
-      const int r0 = std::max(0, g.Row(lo) - 1), r1 = std::min(g.ny - 1, g.Row(hi) + 1);
-      for (int r = r0; r <= r1; ++r) entries.push_back({static_cast<uint32_t>(r * g.nx + c), static_cast<uint32_t>(i)});
+      for (int r = g.Row(lo), r1 = g.Row(hi); r <= r1; ++r) seg_cells.push_back(r * g.nx + c);
+    }
+    seg_first[i + 1] = static_cast<uint32_t>(seg_cells.size());
+  }
+  const size_t cells = static_cast<size_t>(g.nx) * g.ny;
+  std::vector<uint32_t> cell_first(cells + 1, 0), cell_segs(seg_cells.size());
+  for (uint32_t c : seg_cells) ++cell_first[c + 1];
+  for (size_t c = 0; c < cells; ++c) cell_first[c + 1] += cell_first[c];
+  {
+    std::vector<uint32_t> fill(cell_first.begin(), cell_first.end() - 1);
+    for (size_t i = 0; i < n; ++i) {
+      for (uint32_t k = seg_first[i]; k < seg_first[i + 1]; ++k)
+        cell_segs[fill[seg_cells[k]]++] = i;
     }
   }
-  std::sort(entries.begin(), entries.end());
-  for (size_t lo = 0; lo < entries.size();) {
-    size_t hi = lo;
-    while (hi < entries.size() && entries[hi].first == entries[lo].first) ++hi;
-    for (size_t i = lo; i < hi; ++i) {
-      for (size_t j = i + 1; j < hi; ++j) {
-        pairs.push_back(uint64_t{entries[i].second} << 32 | entries[j].second);
+  std::vector<uint32_t> mark(n, UINT32_MAX);
+  size_t visited = 0;
+  for (size_t i = 0; i < n; ++i) {
+    for (uint32_t k = seg_first[i]; k < seg_first[i + 1]; ++k) {
+      const uint32_t c = seg_cells[k];
+      for (uint32_t m = cell_first[c]; m < cell_first[c + 1]; ++m) {
+        const uint32_t j = cell_segs[m];
+        if (j <= i || mark[j] == i) continue;
+        mark[j] = static_cast<uint32_t>(i);
+        visit(i, j);
+        if ((++visited & 0xfffff) == 0) {
+          if (visited > limit) {
+            *error = ArrangementError::kTooLarge;
+            return false;
+          }
+          if (deadline.Expired()) {
+            *error = ArrangementError::kCancelled;
+            return false;
+          }
+        }
       }
     }
-    if (pairs.size() > 2 * limit) {
-      std::sort(pairs.begin(), pairs.end());
-      pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-      if (pairs.size() > limit) {
-        *error = ArrangementError::kTooLarge;
-        return false;
-      }
-      if (deadline.Expired()) {
-        *error = ArrangementError::kCancelled;
-        return false;
-      }
-    }
-    lo = hi;
   }
-  std::sort(pairs.begin(), pairs.end());
-  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
   return true;
 }
 
@@ -224,6 +240,8 @@ std::optional<Arrangement> BuildArrangement(const std::vector<OrientedSegment>& 
   UnionFind uf;
   std::vector<Point2> coords;
   std::vector<char> exact;
+  std::vector<VertexWitness> witness;
+  std::vector<double> coord_error;
   std::unordered_map<Point2, int, PointHash> endpoint_ids;
   auto endpoint = [&](const Point2& p) {
     auto [it, inserted] = endpoint_ids.try_emplace(p, 0);
@@ -231,6 +249,8 @@ std::optional<Arrangement> BuildArrangement(const std::vector<OrientedSegment>& 
       it->second = uf.Add();
       coords.push_back(p);
       exact.push_back(1);
+      witness.push_back({});
+      coord_error.push_back(0.0);
     }
     return it->second;
   };
@@ -239,11 +259,6 @@ std::optional<Arrangement> BuildArrangement(const std::vector<OrientedSegment>& 
     CSPACE_ASSERT(!(segs[i].from == segs[i].to));
     from_id[i] = endpoint(segs[i].from);
     to_id[i] = endpoint(segs[i].to);
-  }
-
-  std::vector<uint64_t> pairs;
-  if (!CandidatePairs(segs, options.max_candidate_pairs, options.deadline, pairs, error)) {
-    return std::nullopt;
   }
 
   std::vector<std::vector<Split>> splits(segs.size());
@@ -256,30 +271,42 @@ std::optional<Arrangement> BuildArrangement(const std::vector<OrientedSegment>& 
       splits[s].push_back({k == 0 ? from_id[o] : to_id[o], -1, p, t, 8 * kU});
     }
   };
-  for (size_t k = 0; k < pairs.size(); ++k) {
-    if ((k & 0xffff) == 0 && options.deadline.Expired()) {
-      *error = ArrangementError::kCancelled;
-      return std::nullopt;
-    }
-    const size_t i = pairs[k] >> 32, j = pairs[k] & 0xffffffffu;
+  bool too_many = false;
+  auto test_pair = [&](size_t i, size_t j) {
+    if (too_many) return;
     const OrientedSegment& s = segs[i];
     const OrientedSegment& o = segs[j];
-    if (!BoxesOverlap(s, o)) continue;
+    if (!BoxesOverlap(s, o)) return;
     const SegmentContact contact = ClassifySegments(s.from, s.to, o.from, o.to);
-    if (contact == SegmentContact::kNone) continue;
+    if (contact == SegmentContact::kNone) return;
     ++arr.crossings;
-    if (contact == SegmentContact::kCross) {
-      Split si{uf.Add(), static_cast<int>(j), {}, 0, 0}, sj{si.vertex, static_cast<int>(i), {}, 0, 0};
-      ApproxCrossingT(s, o, si.t, si.err);
-      ApproxCrossingT(o, s, sj.t, sj.err);
-      coords.push_back({s.from.x + si.t * (s.to.x - s.from.x), s.from.y + si.t * (s.to.y - s.from.y)});
-      exact.push_back(0);
-      splits[i].push_back(si);
-      splits[j].push_back(sj);
-    } else {
+    if (arr.crossings > options.max_crossings) too_many = true;
+    if (contact != SegmentContact::kCross) {
       split_at_endpoints(i, j);
       split_at_endpoints(j, i);
+      return;
     }
+    Split si{uf.Add(), static_cast<int>(j), {}, 0, 0}, sj{si.vertex, static_cast<int>(i), {}, 0, 0};
+    ApproxCrossingT(s, o, si.t, si.err);
+    ApproxCrossingT(o, s, sj.t, sj.err);
+    const double dx = s.to.x - s.from.x, dy = s.to.y - s.from.y;
+    const Point2 c{s.from.x + si.t * dx, s.from.y + si.t * dy};
+    coords.push_back(c);
+    exact.push_back(0);
+    witness.push_back({static_cast<int>(i), static_cast<int>(j)});
+    coord_error.push_back(si.err * (std::fabs(dx) + std::fabs(dy)) * (1 + 4 * kU) +
+                          4 * kU *
+                              (std::fabs(c.x) + std::fabs(c.y) + std::fabs(dx) + std::fabs(dy)));
+    splits[i].push_back(si);
+    splits[j].push_back(sj);
+  };
+  if (!ForEachCandidatePair(segs, options.max_candidate_pairs, options.deadline, error,
+                            test_pair)) {
+    return std::nullopt;
+  }
+  if (too_many) {
+    *error = ArrangementError::kTooLarge;
+    return std::nullopt;
   }
   if (options.deadline.Expired()) {
     *error = ArrangementError::kCancelled;
@@ -305,9 +332,13 @@ std::optional<Arrangement> BuildArrangement(const std::vector<OrientedSegment>& 
       compact[root] = static_cast<int>(arr.vertices.size());
       arr.vertices.push_back(coords[root]);
       arr.exact.push_back(exact[root]);
+      arr.witness.push_back(witness[root]);
+      arr.error.push_back(coord_error[root]);
     } else if (exact[v] && !arr.exact[compact[root]]) {
       arr.vertices[compact[root]] = coords[v];
       arr.exact[compact[root]] = 1;
+      arr.witness[compact[root]] = {};
+      arr.error[compact[root]] = 0.0;
     }
   }
   auto id = [&](int v) { return compact[uf.Find(v)]; };
@@ -319,8 +350,8 @@ std::optional<Arrangement> BuildArrangement(const std::vector<OrientedSegment>& 
     const int lo = std::min(u, v), hi = std::max(u, v);
     const uint64_t key = uint64_t(uint32_t(lo)) << 32 | uint32_t(hi);
     auto [it, inserted] = edge_index.try_emplace(key, static_cast<int>(arr.edges.size()));
-    if (inserted) arr.edges.push_back({lo, hi, 0, segment, along});
-    arr.edges[it->second].weight += along ? 1 : -1;
+    if (inserted) arr.edges.push_back({lo, hi, 0, 0, segment, along});
+    ++(along ? arr.edges[it->second].forward : arr.edges[it->second].backward);
   };
   for (size_t i = 0; i < segs.size(); ++i) {
     int prev = id(from_id[i]);

@@ -11,18 +11,29 @@
 namespace cspace::geometry::internal {
 
 struct ArrangementEdge {
-  int from;      // vertex ids, from < to
+  int from;  // vertex ids, from < to
   int to;
-  int weight;    // winding(left of from->to) - winding(right): segments along minus against
+  int forward;   // input segments covering the edge from -> to
+  int backward;  // input segments covering it to -> from
   int segment;   // one input segment containing the edge; its endpoints give the direction
   bool along;    // from->to points the way of that segment
+  int weight() const { return forward - backward; }  // winding(left) - winding(right)
+};
+
+// How a vertex is known exactly: an input endpoint, or the crossing of two
+// input segments.
+struct VertexWitness {
+  int first = -1;  // -1: the vertex is an input endpoint (its coordinates are exact)
+  int second = -1;
 };
 
 struct Arrangement {
   std::vector<Point2> vertices;  // input endpoints exactly; crossings rounded
   std::vector<char> exact;       // 1 when the vertex is an input endpoint
+  std::vector<VertexWitness> witness;
+  std::vector<double> error;  // bound on |rounded - exact| per coordinate
   std::vector<ArrangementEdge> edges;
-  std::size_t crossings = 0;     // proper crossings and touchings found
+  std::size_t crossings = 0;  // proper crossings and touchings found
 };
 
 enum class ArrangementError { kCancelled, kTooLarge };
@@ -30,6 +41,7 @@ enum class ArrangementError { kCancelled, kTooLarge };
 struct ArrangementOptions {
   Deadline deadline;
   std::size_t max_candidate_pairs = 200'000'000;
+  std::size_t max_crossings = 4'000'000;
 };
 
 // Splits every segment at every point where it meets another (crossings,

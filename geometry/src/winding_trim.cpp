@@ -1,5 +1,7 @@
 #include "winding_trim.h"
 
+#include <CGAL/Mpzf.h>
+
 #include <algorithm>
 #include <numeric>
 
@@ -24,7 +26,8 @@ int CompareAngle(const Point2& a0, const Point2& a1, const Point2& b0, const Poi
 // Half-edges: 2e runs from -> to of edge e, 2e+1 the reverse.
 class HalfEdges {
  public:
-  HalfEdges(const Arrangement& arr, const std::vector<OrientedSegment>& segs) : arr_(arr), segs_(segs) {
+  HalfEdges(const Arrangement& arr, const std::vector<OrientedSegment>& segs)
+      : arr_(arr), segs_(segs) {
     const size_t nv = arr.vertices.size();
     first_.assign(nv + 1, 0);
     for (const ArrangementEdge& e : arr.edges) {
@@ -46,9 +49,18 @@ class HalfEdges {
     }
   }
 
-  int Origin(int h) const { const auto& e = arr_.edges[h / 2]; return h % 2 == 0 ? e.from : e.to; }
+  int Origin(int h) const {
+    const auto& e = arr_.edges[h / 2];
+    return h % 2 == 0 ? e.from : e.to;
+  }
   int Dest(int h) const { return Origin(h ^ 1); }
-  int Weight(int h) const { return h % 2 == 0 ? arr_.edges[h / 2].weight : -arr_.edges[h / 2].weight; }
+  int Weight(int h) const {
+    return h % 2 == 0 ? arr_.edges[h / 2].weight() : -arr_.edges[h / 2].weight();
+  }
+  // Input segments covering h in its own direction.
+  int Along(int h) const {
+    return h % 2 == 0 ? arr_.edges[h / 2].forward : arr_.edges[h / 2].backward;
+  }
   size_t size() const { return out_.size(); }
 
   // The direction of h as a pair of input points.
@@ -88,22 +100,17 @@ int FindRoot(std::vector<int>& parent, int v) {
   return v;
 }
 
+void BoundaryCycles(const HalfEdges& he, std::vector<int>& cycle_of, std::vector<int>& cycle_start);
+
 // Windings of the faces, per boundary cycle. Returns false on deadline.
-bool FaceWindings(const HalfEdges& he, const Arrangement& arr, const std::vector<OrientedSegment>& segs,
-                  const Deadline& deadline, std::vector<int>& cycle_of, std::vector<int>& winding,
-                  TrimStats* stats) {
-  const int nh = static_cast<int>(he.size());
-  cycle_of.assign(nh, -1);
-  std::vector<int> cycle_start;
-  for (int h = 0; h < nh; ++h) {
-    if (cycle_of[h] >= 0) continue;
-    const int c = static_cast<int>(cycle_start.size());
-    for (int g = h; cycle_of[g] < 0; g = he.Next(g)) cycle_of[g] = c;
-    cycle_start.push_back(h);
-  }
+bool FaceWindings(const HalfEdges& he, const Arrangement& arr,
+                  const std::vector<OrientedSegment>& segs, const Deadline& deadline,
+                  const std::vector<int>& cycle_of, const std::vector<int>& cycle_start,
+                  std::vector<int>& winding, TrimStats* stats) {
   std::vector<int> parent(arr.vertices.size());
   std::iota(parent.begin(), parent.end(), 0);
-  for (const ArrangementEdge& e : arr.edges) parent[FindRoot(parent, e.from)] = FindRoot(parent, e.to);
+  for (const ArrangementEdge& e : arr.edges)
+    parent[FindRoot(parent, e.from)] = FindRoot(parent, e.to);
   // The leftmost vertex of each component: always an input endpoint.
   std::vector<int> leftmost(arr.vertices.size(), -1);
   for (const ArrangementEdge& e : arr.edges) {
@@ -151,7 +158,6 @@ bool FaceWindings(const HalfEdges& he, const Arrangement& arr, const std::vector
       } while (g != first);
     }
   }
-  stats->cycles = cycle_start.size();
   return true;
 }
 
@@ -216,7 +222,155 @@ PolygonSet AssembleRings(std::vector<Ring> rings) {
   return out;
 }
 
+using CGAL::Mpzf;
+
+int Sign(const Mpzf& v) { return CGAL::sign(v); }
+
+// Winding number of `full` at x = p + eps d + eps^2 left(d), where p is the
+// origin of half-edge h and d its direction: a point of the face left of h.
+// Each sign is taken lexicographically in (1, eps, eps^2); p is an input
+// point or the crossing c + (T/D) e of two input segments.
+class NearPointWinding {
+ public:
+  NearPointWinding(const HalfEdges& he, const Arrangement& arr,
+                   const std::vector<OrientedSegment>& segs, int h)
+      : p_(arr.vertices[he.Origin(h)]), err_(arr.error[he.Origin(h)]) {
+    he.Direction(h, q0_, q1_);
+    const VertexWitness w = arr.witness[he.Origin(h)];
+    exact_ = w.first < 0;
+    if (!exact_) {
+      const OrientedSegment& s1 = segs[w.first];
+      const OrientedSegment& s2 = segs[w.second];
+      c_ = s1.from;
+      ex_ = Mpzf(s1.to.x) - s1.from.x;
+      ey_ = Mpzf(s1.to.y) - s1.from.y;
+      const Mpzf fx = Mpzf(s2.to.x) - s2.from.x, fy = Mpzf(s2.to.y) - s2.from.y;
+      t_ = (Mpzf(s2.from.x) - c_.x) * fy - (Mpzf(s2.from.y) - c_.y) * fx;
+      d_ = ex_ * fy - ey_ * fx;
+      d_sign_ = Sign(d_);
+    }
+  }
+
+  int Winding(const std::vector<OrientedSegment>& full) const {
+    int w = 0;
+    for (const OrientedSegment& s : full) {
+      const Point2& a = s.from;
+      const Point2& b = s.to;
+      // Cheap rejections: the ray at height p.y runs to +x.
+      if (std::min(a.y, b.y) > p_.y + err_ || std::max(a.y, b.y) < p_.y - err_) continue;
+      if (std::max(a.x, b.x) < p_.x - err_) continue;
+      const int sa = SideY(a), sb = SideY(b);
+      const bool up = sa > 0 && sb < 0, down = sa < 0 && sb > 0;
+      if (!up && !down) continue;
+      const int o = Orient(a, b);
+      if (up && o > 0) ++w;
+      if (down && o < 0) --w;
+    }
+    return w;
+  }
+
+ private:
+  // sign(y(x) - v.y); never 0 since d is not the zero vector.
+  int SideY(const Point2& v) const {
+    int s0;
+    if (exact_) {
+      s0 = p_.y > v.y ? 1 : p_.y < v.y ? -1 : 0;
+    } else if (std::fabs(p_.y - v.y) > err_) {
+      s0 = p_.y > v.y ? 1 : -1;
+    } else {
+      s0 = Sign(d_ * (Mpzf(c_.y) - v.y) + t_ * ey_) * d_sign_;
+    }
+    if (s0 != 0) return s0;
+    if (q1_.y != q0_.y) return q1_.y > q0_.y ? 1 : -1;
+    return q1_.x > q0_.x ? 1 : -1;
+  }
+
+  // sign of cross(b - a, x - a).
+  int Orient(const Point2& a, const Point2& b) const {
+    int s0;
+    if (exact_) {
+      s0 = Orientation(a, b, p_);
+    } else {
+      const double l = (b.x - a.x) * (p_.y - a.y), r = (b.y - a.y) * (p_.x - a.x);
+      const double bound = detail::kTwoProductErrorBound * (std::fabs(l) + std::fabs(r)) +
+                           1.01 * (std::fabs(b.x - a.x) + std::fabs(b.y - a.y)) * err_ +
+                           detail::kUnderflowGuard;
+      const double v = l - r;
+      if (v > bound) {
+        s0 = 1;
+      } else if (-v > bound) {
+        s0 = -1;
+      } else {
+        const Mpzf bx = Mpzf(b.x) - a.x, by = Mpzf(b.y) - a.y;
+        const Mpzf base = bx * (Mpzf(c_.y) - a.y) - by * (Mpzf(c_.x) - a.x);
+        s0 = Sign(d_ * base + t_ * (bx * ey_ - by * ex_)) * d_sign_;
+      }
+    }
+    if (s0 != 0) return s0;
+    const int s1 = CrossSign(a, b, q0_, q1_);
+    return s1 != 0 ? s1 : DotSign(a, b, q0_, q1_);
+  }
+
+  Point2 p_;
+  double err_;
+  Point2 q0_, q1_;
+  bool exact_ = true;
+  Point2 c_;
+  Mpzf ex_, ey_, t_, d_;
+  int d_sign_ = 1;
+};
+
+void BoundaryCycles(const HalfEdges& he, std::vector<int>& cycle_of,
+                    std::vector<int>& cycle_start) {
+  const int nh = static_cast<int>(he.size());
+  cycle_of.assign(nh, -1);
+  cycle_start.clear();
+  for (int h = 0; h < nh; ++h) {
+    if (cycle_of[h] >= 0) continue;
+    const int c = static_cast<int>(cycle_start.size());
+    for (int g = h; cycle_of[g] < 0; g = he.Next(g)) cycle_of[g] = c;
+    cycle_start.push_back(h);
+  }
+}
+
+// Rings of the region whose faces are marked inside.
+PolygonSet RegionOfFaces(const HalfEdges& he, const Arrangement& arr,
+                         const std::vector<int>& cycle_of, const std::vector<char>& inside) {
+  const int nh = static_cast<int>(he.size());
+  std::vector<char> boundary(nh, 0);
+  for (int h = 0; h < nh; ++h) boundary[h] = inside[cycle_of[h]] && !inside[cycle_of[h ^ 1]];
+  std::vector<char> used(nh, 0);
+  std::vector<Ring> rings;
+  for (int h = 0; h < nh; ++h) {
+    if (boundary[h] && !used[h]) rings.push_back(TraceRing(he, arr, boundary, used, h));
+  }
+  return AssembleRings(std::move(rings));
+}
+
 }  // namespace
+
+std::optional<PolygonSet> TrimReduced(const Arrangement& arr,
+                                      const std::vector<OrientedSegment>& reduced,
+                                      const std::vector<OrientedSegment>& full,
+                                      const Deadline& deadline, TrimStats* stats) {
+  TrimStats local;
+  if (stats == nullptr) stats = &local;
+  const HalfEdges he(arr, reduced);
+  std::vector<int> cycle_of, cycle_start;
+  BoundaryCycles(he, cycle_of, cycle_start);
+  stats->cycles = cycle_start.size();
+  std::vector<char> inside(cycle_start.size(), 0);
+  for (size_t h = 0; h < he.size(); ++h) {
+    if (he.Along(static_cast<int>(h)) > 0) inside[cycle_of[h]] = 1;
+  }
+  for (size_t c = 0; c < cycle_start.size(); ++c) {
+    if (inside[c]) continue;
+    if (deadline.Expired()) return std::nullopt;
+    ++stats->exact_tests;
+    inside[c] = NearPointWinding(he, arr, reduced, cycle_start[c]).Winding(full) >= 1;
+  }
+  return RegionOfFaces(he, arr, cycle_of, inside);
+}
 
 std::optional<PolygonSet> TrimByWinding(const Arrangement& arr,
                                         const std::vector<OrientedSegment>& segments,
@@ -225,19 +379,15 @@ std::optional<PolygonSet> TrimByWinding(const Arrangement& arr,
   TrimStats local;
   if (stats == nullptr) stats = &local;
   const HalfEdges he(arr, segments);
-  std::vector<int> cycle_of, winding;
-  if (!FaceWindings(he, arr, segments, deadline, cycle_of, winding, stats)) return std::nullopt;
-  const int nh = static_cast<int>(he.size());
-  std::vector<char> boundary(nh, 0);
-  for (int h = 0; h < nh; ++h) {
-    boundary[h] = winding[cycle_of[h]] >= min_winding && winding[cycle_of[h ^ 1]] < min_winding;
+  std::vector<int> cycle_of, cycle_start, winding;
+  BoundaryCycles(he, cycle_of, cycle_start);
+  stats->cycles = cycle_start.size();
+  if (!FaceWindings(he, arr, segments, deadline, cycle_of, cycle_start, winding, stats)) {
+    return std::nullopt;
   }
-  std::vector<char> used(nh, 0);
-  std::vector<Ring> rings;
-  for (int h = 0; h < nh; ++h) {
-    if (boundary[h] && !used[h]) rings.push_back(TraceRing(he, arr, boundary, used, h));
-  }
-  return AssembleRings(std::move(rings));
+  std::vector<char> inside(cycle_start.size());
+  for (size_t c = 0; c < inside.size(); ++c) inside[c] = winding[c] >= min_winding;
+  return RegionOfFaces(he, arr, cycle_of, inside);
 }
 
 int WindingLeftOf(const Point2& p, const std::vector<OrientedSegment>& segments) {

@@ -12,8 +12,9 @@
 namespace cspace::geometry::internal {
 
 struct TrimStats {
-  std::size_t cycles = 0;      // face boundary cycles of the arrangement
-  std::size_t components = 0;  // connected components of the arrangement
+  std::size_t cycles = 0;       // face boundary cycles of the arrangement
+  std::size_t components = 0;   // connected components of the arrangement
+  std::size_t exact_tests = 0;  // faces decided by a full-convolution winding number
 };
 
 // The closure of {x : winding(x) >= min_winding} where winding counts the
@@ -31,6 +32,20 @@ std::optional<PolygonSet> TrimByWinding(const Arrangement& arrangement,
                                         const std::vector<OrientedSegment>& segments,
                                         int min_winding, const Deadline& deadline,
                                         TrimStats* stats);
+
+// The Minkowski sum from the arrangement of a reduced convolution (segments
+// at convex vertices only; Behar & Lien, IROS 2011): the sum's boundary lies
+// in it, so every face is wholly inside or outside. A face is inside when it
+// lies left of any reduced segment (the left side of e + q, q a convex
+// vertex, is locally in the sum). Every other face is decided exactly by the
+// winding number of the full convolution `full` at a point just inside it
+// (infinitesimally past a boundary vertex along the boundary and to its left,
+// evaluated symbolically): >= 1 is inside (MinkowskiSum's precondition on
+// holes makes this exact). O(E log E + F * N_full) for F such faces.
+std::optional<PolygonSet> TrimReduced(const Arrangement& arrangement,
+                                      const std::vector<OrientedSegment>& reduced,
+                                      const std::vector<OrientedSegment>& full,
+                                      const Deadline& deadline, TrimStats* stats);
 
 // Exact winding number of the segments around the point infinitesimally to
 // the left of p (p - (eps, 0)), with the ray at height p.y + delta, delta << eps.

@@ -15,6 +15,7 @@ namespace {
 constexpr const char* kUsage =
     "usage:\n"
     "  cspace minkowski2d --in FILE|-   POST /v1/minkowski/2d with the body from FILE (- = stdin)\n"
+    "  cspace cspace2d --in FILE|-      POST /v1/cspace/2d\n"
     "  cspace serve [server flags]      start the HTTP server (see cspace-server)\n"
     "  cspace version\n";
 
@@ -26,6 +27,7 @@ struct Command {
 
 constexpr Command kCommands[] = {
     {"minkowski2d", "POST", "/v1/minkowski/2d"},
+    {"cspace2d", "POST", "/v1/cspace/2d"},
 };
 
 bool ReadInput(const std::string& name, std::string* out) {

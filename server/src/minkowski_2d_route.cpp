@@ -1,15 +1,30 @@
 // POST /v1/minkowski/2d
-#include <chrono>
-
-#include "cspace/geometry/convex_sum_2d.h"
-#include "cspace/geometry/measure_2d.h"
+#include "cspace/geometry/minkowski_sum_2d.h"
 #include "cspace/geometry/transform_2d.h"
-#include "cspace/geometry/validate_2d.h"
+#include "route_support.h"
 #include "routes.h"
 
 namespace cspace::server::internal {
 
 namespace gm = cspace::geometry;
+
+Json EncodeSumStats(const gm::MinkowskiStats& s) {
+  return {{"convolution_segments", s.convolution_segments},
+          {"full_convolution_segments", s.full_convolution_segments},
+          {"intersections", s.intersections},
+          {"vertices", s.vertices},
+          {"edges", s.edges},
+          {"faces", s.faces},
+          {"exact_face_tests", s.exact_face_tests},
+          {"filled_holes", s.filled_holes},
+          {"convex_path", s.convex_path}};
+}
+
+Json EncodePolygonSet(const gm::PolygonSet& set) {
+  Json out = Json::array();
+  for (const gm::PolygonWithHoles& p : set) out.push_back(EncodePolygon(p));
+  return out;
+}
 
 Json HandleMinkowski2d(const Json& body, const ApiLimits& limits) {
   const auto start = std::chrono::steady_clock::now();
@@ -20,34 +35,26 @@ Json HandleMinkowski2d(const Json& body, const ApiLimits& limits) {
       DecodePolygon(reader.Required("b"), "/b", limits.max_vertices_per_polygon);
   bool reflect_b = false;
   if (const Json* r = reader.Optional("reflect_b")) reflect_b = DecodeBool(*r, "/reflect_b");
+  const gm::Deadline deadline = ReadDeadline(reader, limits);
   reader.Finish();
-  if (CountVertices(a) + CountVertices(b) > limits.max_vertices_per_request) {
-    throw Problem(422, "limit-exceeded", "Request exceeds a limit",
-                  "the request has more vertices than the limit of " +
-                      std::to_string(limits.max_vertices_per_request),
-                  {{"", "too many vertices in the request"}}, "too_many_vertices");
-  }
+  CheckRequestVertices(CountVertices(a) + CountVertices(b), limits);
 
   const std::vector<std::string> inputs = {"/a", "/b"};
-  auto valid_a = gm::ValidatePolygon(a, 0);
-  if (!valid_a.ok()) throw GeometryProblem(valid_a.error(), inputs);
-  auto valid_b = gm::ValidatePolygon(b, 1);
-  if (!valid_b.ok()) throw GeometryProblem(valid_b.error(), inputs);
-  const gm::PolygonWithHoles second =
-      reflect_b ? gm::ReflectAboutReference(valid_b.value(), {0.0, 0.0}) : valid_b.value();
+  const gm::PolygonWithHoles va = ValidOrThrow(a, 0, inputs);
+  gm::PolygonWithHoles vb = ValidOrThrow(b, 1, inputs);
+  if (reflect_b) vb = gm::ReflectAboutReference(vb, {0.0, 0.0});
 
-  auto sum = gm::ConvexMinkowskiSum(valid_a.value(), second);
-  if (!sum.ok()) throw GeometryProblem(sum.error(), inputs);
+  gm::MinkowskiOptions options;
+  options.deadline = deadline;
+  auto sum = gm::MinkowskiSum(va, vb, options);
+  if (!sum.ok()) ThrowComputationError(sum.error(), inputs);
 
-  const double elapsed_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  Json polygons = Json::array({EncodePolygon(sum.value())});
-  return {{"polygons", std::move(polygons)},
-          {"area", gm::Area(sum.value())},
-          {"stats",
-           {{"elapsed_ms", elapsed_ms},
-            {"input_vertices", {CountVertices(a), CountVertices(b)}},
-            {"output_vertices", CountVertices(sum.value())}}}};
+  Json stats = EncodeSumStats(sum.value().stats);
+  stats["input_vertices"] = {CountVertices(a), CountVertices(b)};
+  stats["elapsed_ms"] = ElapsedMs(start);
+  return {{"polygons", EncodePolygonSet(sum.value().polygons)},
+          {"area", sum.value().area},
+          {"stats", std::move(stats)}};
 }
 
 }  // namespace cspace::server::internal

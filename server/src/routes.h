@@ -9,5 +9,6 @@ namespace cspace::server::internal {
 
 Json HandleHealth(const Json& body, const ApiLimits& limits);
 Json HandleMinkowski2d(const Json& body, const ApiLimits& limits);
+Json HandleCspace2d(const Json& body, const ApiLimits& limits);
 
 }  // namespace cspace::server::internal

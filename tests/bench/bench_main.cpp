@@ -9,7 +9,8 @@ int main(int argc, char** argv) {
     const char* name;
     int (*run)();
   };
-  const Entry entries[] = {{"minkowski2d-convex", &cspace::bench::RunMinkowski2dConvex}};
+  const Entry entries[] = {{"minkowski2d-convex", &cspace::bench::RunMinkowski2dConvex},
+                           {"minkowski2d", &cspace::bench::RunMinkowski2d}};
   int status = 0;
   bool found = false;
   for (const Entry& e : entries) {

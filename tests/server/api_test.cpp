@@ -108,11 +108,70 @@ TEST(Api, InvalidGeometryNamesRingAndEdges) {
   EXPECT_EQ(FirstPointer(q), "/a/holes/1");
 }
 
-TEST(Api, NonConvexIs422UntilTheGeneralSumLands) {
-  const Json notch = {{"outer", {{0, 0}, {4, 0}, {1, 1}, {0, 4}}}};
-  const Json p = ExpectProblem(Post(Json{{"a", kSquare}, {"b", notch}}.dump()), 422);
-  EXPECT_EQ(p["code"], "not_convex");
-  EXPECT_EQ(FirstPointer(p), "/b/outer");
+TEST(Api, NonConvexSumLShapePlusSquare) {
+  const Json l_shape = {{"outer", {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}}};
+  const ApiResponse r = Post(Json{{"a", l_shape}, {"b", kSquare}}.dump());
+  ASSERT_EQ(r.status, 200) << r.body;
+  const Json j = Json::parse(r.body);
+  EXPECT_DOUBLE_EQ(j["area"].get<double>(), 8.0);
+  ASSERT_EQ(j["polygons"].size(), 1u);
+  EXPECT_EQ(j["polygons"][0]["outer"].size(), 6u);
+  EXPECT_FALSE(j["stats"]["convex_path"].get<bool>());
+}
+
+TEST(Api, HoleThatTheRobotCannotEnterIsFilled) {
+  const Json ring = {{"outer", {{0, 0}, {4, 0}, {4, 4}, {0, 4}}},
+                     {"holes", {{{1, 1}, {3, 1}, {3, 3}, {1, 3}}}}};
+  const Json big = {{"outer", {{0, 0}, {2, 0}, {2, 2}, {0, 2}}}};
+  Json j = Json::parse(Post(Json{{"a", ring}, {"b", big}}.dump()).body);
+  EXPECT_DOUBLE_EQ(j["area"].get<double>(), 36.0);
+  EXPECT_TRUE(j["polygons"][0]["holes"].empty());
+  // A unit square fits: the hole shrinks to (2,3)^2.
+  j = Json::parse(Post(Json{{"a", ring}, {"b", kSquare}}.dump()).body);
+  EXPECT_DOUBLE_EQ(j["area"].get<double>(), 24.0);
+  ASSERT_EQ(j["polygons"][0]["holes"].size(), 1u);
+}
+
+TEST(Api, CspaceUnionOfObstacles) {
+  // Two unit squares 1.5 apart; a robot square of side 1.6 with its
+  // reference at its centre dilates each by 0.8 on every side, so the two
+  // C-obstacles overlap into one.
+  const Json o1 = {{"outer", {{0, 0}, {1, 0}, {1, 1}, {0, 1}}}};
+  const Json o2 = {{"outer", {{2.5, 0}, {3.5, 0}, {3.5, 1}, {2.5, 1}}}};
+  const Json robot = {{"outer", {{0, 0}, {1.6, 0}, {1.6, 1.6}, {0, 1.6}}}};
+  const Json body = {{"obstacles", {o1, o2}}, {"robot", robot}, {"reference", {0.8, 0.8}}};
+  const ApiResponse r = Api().Handle({"POST", "/v1/cspace/2d", body.dump()});
+  ASSERT_EQ(r.status, 200) << r.body;
+  const Json j = Json::parse(r.body);
+  ASSERT_EQ(j["obstacles"].size(), 1u);
+  // [-0.8, 4.3] x [-0.8, 1.8]
+  EXPECT_NEAR(j["area"].get<double>(), 5.1 * 2.6, 1e-12);
+  // The reference point matters: at the robot's corner the union moves.
+  const Json corner = {{"obstacles", {o1}}, {"robot", robot}};
+  const Json k = Json::parse(Api().Handle({"POST", "/v1/cspace/2d", corner.dump()}).body);
+  double min_x = 1e9;
+  for (const Json& p : k["obstacles"][0]["outer"]) min_x = std::min(min_x, p[0].get<double>());
+  EXPECT_DOUBLE_EQ(min_x, -1.6);
+}
+
+TEST(Api, CspaceErrorsPointIntoTheObstacleList) {
+  const Json bowtie = {{"outer", {{0, 0}, {1, 1}, {1, 0}, {0, 1}}}};
+  const Json body = {{"obstacles", {kSquare, bowtie}}, {"robot", kSquare}};
+  const Json p = ExpectProblem(Api().Handle({"POST", "/v1/cspace/2d", body.dump()}), 422);
+  EXPECT_EQ(FirstPointer(p), "/obstacles/1/outer/0");
+  const Json bad_robot = {{"obstacles", {kSquare}}, {"robot", bowtie}};
+  EXPECT_EQ(
+      FirstPointer(ExpectProblem(Api().Handle({"POST", "/v1/cspace/2d", bad_robot.dump()}), 422)),
+      "/robot/outer/0");
+  const Json bad_ref = {{"obstacles", {kSquare}}, {"robot", kSquare}, {"reference", {1}}};
+  EXPECT_EQ(
+      FirstPointer(ExpectProblem(Api().Handle({"POST", "/v1/cspace/2d", bad_ref.dump()}), 422)),
+      "/reference");
+}
+
+TEST(Api, TimeoutIsValidated) {
+  const Json body = {{"a", kSquare}, {"b", kSquare}, {"timeout_ms", -5}};
+  EXPECT_EQ(FirstPointer(ExpectProblem(Post(body.dump()), 422)), "/timeout_ms");
 }
 
 TEST(Api, Limits) {

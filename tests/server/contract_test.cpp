@@ -19,7 +19,8 @@ const testing::SchemaChecker& Schemas() {
 
 void ExpectConforms(const std::string& schema, const std::string& body) {
   const auto errors = Schemas().Check(schema, Json::parse(body));
-  EXPECT_TRUE(errors.empty()) << schema << ": " << (errors.empty() ? "" : errors[0]) << "\n" << body;
+  EXPECT_TRUE(errors.empty()) << schema << ": " << (errors.empty() ? "" : errors[0]) << "\n"
+                              << body;
 }
 
 Json ReadJson(const std::string& path) {
@@ -29,27 +30,46 @@ Json ReadJson(const std::string& path) {
 
 TEST(Contract, CheckerRejectsWhatTheSchemaForbids) {
   const Json square = {{"outer", {{0, 0}, {1, 0}, {1, 1}}}};
-  EXPECT_TRUE(Schemas().Check("minkowski2d.request.schema.json", {{"a", square}, {"b", square}}).empty());
+  EXPECT_TRUE(
+      Schemas().Check("minkowski2d.request.schema.json", {{"a", square}, {"b", square}}).empty());
   EXPECT_FALSE(Schemas().Check("minkowski2d.request.schema.json", {{"a", square}}).empty());
-  EXPECT_FALSE(Schemas().Check("minkowski2d.request.schema.json",
-                               {{"a", square}, {"b", {{"outer", {{0, 0}, {1, 0}}}}}})
+  EXPECT_FALSE(Schemas()
+                   .Check("minkowski2d.request.schema.json",
+                          {{"a", square}, {"b", {{"outer", {{0, 0}, {1, 0}}}}}})
                    .empty());
   EXPECT_FALSE(
-      Schemas().Check("minkowski2d.request.schema.json", {{"a", square}, {"b", square}, {"x", 1}}).empty());
+      Schemas()
+          .Check("minkowski2d.request.schema.json", {{"a", square}, {"b", square}, {"x", 1}})
+          .empty());
 }
 
 TEST(Contract, ExampleRequestsMatchTheRequestSchema) {
-  const Json body = ReadJson(std::string(CSPACE_TEST_DATA_DIR) + "/minkowski2d_hexagon_square.json");
+  const Json body =
+      ReadJson(std::string(CSPACE_TEST_DATA_DIR) + "/minkowski2d_hexagon_square.json");
   EXPECT_TRUE(Schemas().Check("minkowski2d.request.schema.json", body).empty());
 }
 
 TEST(Contract, ResponsesMatchTheResponseSchemas) {
   const Api api;
   ExpectConforms("health.response.schema.json", api.Handle({"GET", "/v1/health", ""}).body);
-  const Json body = ReadJson(std::string(CSPACE_TEST_DATA_DIR) + "/minkowski2d_hexagon_square.json");
+  const Json body =
+      ReadJson(std::string(CSPACE_TEST_DATA_DIR) + "/minkowski2d_hexagon_square.json");
   const ApiResponse r = api.Handle({"POST", "/v1/minkowski/2d", body.dump()});
   ASSERT_EQ(r.status, 200);
   ExpectConforms("minkowski2d.response.schema.json", r.body);
+}
+
+TEST(Contract, CspaceRequestAndResponseMatchTheirSchemas) {
+  const Json body = ReadJson(std::string(CSPACE_TEST_DATA_DIR) + "/cspace2d_l_and_box.json");
+  EXPECT_TRUE(Schemas().Check("cspace2d.request.schema.json", body).empty());
+  const ApiResponse r = Api().Handle({"POST", "/v1/cspace/2d", body.dump()});
+  ASSERT_EQ(r.status, 200) << r.body;
+  ExpectConforms("cspace2d.response.schema.json", r.body);
+  // The non-convex path's stats are in the schema too.
+  const Json l_shape = {{"outer", {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}}};
+  const ApiResponse m =
+      Api().Handle({"POST", "/v1/minkowski/2d", Json{{"a", l_shape}, {"b", l_shape}}.dump()});
+  ExpectConforms("minkowski2d.response.schema.json", m.body);
 }
 
 TEST(Contract, EveryErrorIsAProblemDocument) {

@@ -186,6 +186,26 @@ TEST_F(HttpE2e, CliAnswersLikeTheServer) {
   EXPECT_EQ(Json::parse(err), Json::parse(rb->body));
 }
 
+TEST_F(HttpE2e, CspaceOfNonConvexObstaclesWithHoles) {
+  std::ifstream in(std::string(CSPACE_TEST_DATA_DIR) + "/cspace2d_l_and_box.json");
+  const Json body = Json::parse(in);
+  auto r = Client().Post("/v1/cspace/2d", body.dump(), "application/json");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200) << r->body;
+  const Json j = Json::parse(r->body);
+  // L-shape dilated by the unit square: [-0.5,4.5]x[-0.5,1.5] u [-0.5,1.5]x[-0.5,4.5].
+  // Box with a 1x2 hole: [5.5,8.5]x[-0.5,3.5]; a unit robot just fits the hole's width,
+  // so the hole fills.
+  ASSERT_EQ(j["obstacles"].size(), 2u);
+  EXPECT_NEAR(j["area"].get<double>(), (10.0 + 10.0 - 4.0) + 12.0, 1e-12);
+  // The CLI answers the same.
+  int code = -1;
+  const std::string out = RunCli(
+      std::string("cspace2d --in ") + CSPACE_TEST_DATA_DIR + "/cspace2d_l_and_box.json", &code);
+  EXPECT_EQ(code, 0);
+  EXPECT_EQ(WithoutTiming(Json::parse(out)), WithoutTiming(j));
+}
+
 TEST_F(HttpE2e, CliExampleFromTestData) {
   int code = -1;
   const std::string out = RunCli(

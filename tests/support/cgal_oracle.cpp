@@ -1,5 +1,6 @@
 #include "cgal_oracle.h"
 
+#include <CGAL/Boolean_set_operations_2.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Polygon_set_2.h>
 #include <CGAL/Polygon_with_holes_2.h>
@@ -73,7 +74,8 @@ bool IsSliver(const Ring& ring, double scale) {
   const size_t n = ring.size();
   for (size_t i = 0; i < n; ++i) {
     const double x0 = CGAL::to_double(ring[i].x()), y0 = CGAL::to_double(ring[i].y());
-    const double x1 = CGAL::to_double(ring[(i + 1) % n].x()), y1 = CGAL::to_double(ring[(i + 1) % n].y());
+    const double x1 = CGAL::to_double(ring[(i + 1) % n].x()),
+                 y1 = CGAL::to_double(ring[(i + 1) % n].y());
     perimeter += std::hypot(x1 - x0, y1 - y0);
     area += x0 * y1 - x1 * y0;
   }
@@ -109,14 +111,17 @@ OracleComparison CompareWithCgal(const geometry::PolygonWithHoles& a,
   const PolygonHoles ca = ToCgal(a), cb = ToCgal(b);
   const auto start = std::chrono::steady_clock::now();
   const PolygonHoles sum = CGAL::minkowski_sum_2(ca, cb);
-  out.cgal_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.cgal_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out.cgal_components = 1;
   out.cgal_holes = sum.number_of_holes();
   CGAL::Polygon_set_2<Kernel> theirs(sum);
   out.cgal_area = CGAL::to_double(SetArea(theirs));
   double scale = 0.0;
-  for (auto v = sum.outer_boundary().vertices_begin(); v != sum.outer_boundary().vertices_end(); ++v) {
-    scale = std::max({scale, std::fabs(CGAL::to_double(v->x())), std::fabs(CGAL::to_double(v->y()))});
+  for (auto v = sum.outer_boundary().vertices_begin(); v != sum.outer_boundary().vertices_end();
+       ++v) {
+    scale =
+        std::max({scale, std::fabs(CGAL::to_double(v->x())), std::fabs(CGAL::to_double(v->y()))});
   }
   out.cgal_slivers = Slivers({sum}, scale);
   CGAL::Polygon_set_2<Kernel> mine;
@@ -131,6 +136,29 @@ OracleComparison CompareWithCgal(const geometry::PolygonWithHoles& a,
   theirs.symmetric_difference(mine);
   out.symmetric_difference_area = CGAL::to_double(SetArea(theirs));
   return out;
+}
+
+double SymmetricDifferenceArea(const geometry::PolygonSet& x, const geometry::PolygonSet& y) {
+  CGAL::Polygon_set_2<Kernel> sx, sy;
+  for (const geometry::PolygonWithHoles& p : x) sx.join(ToCgal(p));
+  for (const geometry::PolygonWithHoles& p : y) sy.join(ToCgal(p));
+  sx.symmetric_difference(sy);
+  return CGAL::to_double(SetArea(sx));
+}
+
+bool CgalInSum(const geometry::PolygonWithHoles& a, const geometry::PolygonWithHoles& b,
+               geometry::Point2 x) {
+  // x - b, exactly: negate b's coordinates (exact) and translate in Epeck.
+  const Kernel::Vector_2 shift(x.x, x.y);
+  auto moved = [&](const geometry::Ring& ring) {
+    Polygon p;
+    for (const geometry::Point2& v : ring) p.push_back(Point(-v.x, -v.y) + shift);
+    return p;
+  };
+  PolygonHoles xb(moved(b.outer));
+  for (const geometry::Ring& h : b.holes) xb.add_hole(moved(h));
+  // Negation reverses no orientation (a point reflection is a rotation).
+  return CGAL::do_intersect(ToCgal(a), xb);
 }
 
 }  // namespace cspace::testing

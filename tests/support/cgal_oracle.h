@@ -43,4 +43,14 @@ OracleComparison CompareWithCgal(const geometry::PolygonWithHoles& a,
                                  const geometry::PolygonWithHoles& b,
                                  const geometry::PolygonSet& ours);
 
+// Area of the symmetric difference of two of our polygon sets (exact Boolean
+// operations), for metamorphic tests.
+double SymmetricDifferenceArea(const geometry::PolygonSet& x, const geometry::PolygonSet& y);
+
+// Exact membership of x in a (+) b: whether a and x - b intersect (closed
+// sets), decided by CGAL's Boolean do_intersect with the exact kernel.
+// Independent of any convolution: the oracle for sampled points.
+bool CgalInSum(const geometry::PolygonWithHoles& a, const geometry::PolygonWithHoles& b,
+               geometry::Point2 x);
+
 }  // namespace cspace::testing

@@ -13,16 +13,19 @@ namespace cspace::geometry {
 struct MinkowskiOptions {
   Deadline deadline;
   std::size_t max_candidate_pairs = 200'000'000;  // arrangement broad phase; kLimitExceeded beyond
+  std::size_t max_crossings = 4'000'000;          // arrangement vertices (about 250 bytes each)
 };
 
 struct MinkowskiStats {
-  std::size_t convolution_segments = 0;
-  std::size_t intersections = 0;  // pairs of segments that meet
-  std::size_t vertices = 0;       // of the arrangement
+  std::size_t convolution_segments = 0;       // reduced convolution: the arrangement's input
+  std::size_t full_convolution_segments = 0;  // full convolution: the exact face tests' input
+  std::size_t exact_face_tests = 0;           // faces decided by a full-convolution winding number
+  std::size_t intersections = 0;              // pairs of segments that meet
+  std::size_t vertices = 0;                   // of the arrangement
   std::size_t edges = 0;
-  std::size_t faces = 0;          // boundary cycles of the arrangement's faces
-  std::size_t filled_holes = 0;   // holes filled because the other summand cannot fit in them
-  bool convex_path = false;       // both convex: the O(n + m) merge was used
+  std::size_t faces = 0;         // boundary cycles of the arrangement's faces
+  std::size_t filled_holes = 0;  // holes filled because the other summand cannot fit in them
+  bool convex_path = false;      // both convex: the O(n + m) merge was used
 };
 
 struct MinkowskiSum2 {
@@ -35,9 +38,12 @@ struct MinkowskiSum2 {
 //
 // Method (Lee, Kim & Elber, "Polynomial/Rational Approximation of Minkowski
 // Sum Boundary Curves", §3.1-3.3; Guibas, Ramshaw & Stolfi's convolution):
-// the convolution of every ring of A with every ring of B, the exact
-// arrangement of its segments, and the winding number of every face; the sum
-// is the closure of the faces of winding >= 1. Holes follow Baram, Fogel,
+// the sum is the closure of the points of winding number >= 1 with respect
+// to the convolution of the boundaries. The arrangement is built from the
+// reduced convolution only (Behar & Lien, IROS 2011: segments at convex
+// vertices), which contains the boundary: a face left of a reduced segment is
+// inside, every other face is decided by the exact winding number of the
+// full convolution at a point just inside it. Holes follow Baram, Fogel,
 // Halperin, Hemmer & Morr (ESA 2015): a hole that cannot contain the other
 // summand is filled first; here "cannot" is decided by area (a hole no larger
 // than the other summand's filled outer ring, with a margin of 1e-9 relative

@@ -14,6 +14,8 @@ struct ApiLimits {
   std::size_t max_vertices_per_polygon = 250000;  // per polygon, all rings
   std::size_t max_vertices_per_request = 500000;  // all polygons of a request
   int max_json_depth = 64;                        // nesting of arrays and objects
+  double default_timeout_ms = 60000;              // a request's deadline unless it sets timeout_ms
+  double max_timeout_ms = 600000;                 // ceiling of timeout_ms
 };
 
 struct ApiRequest {
