@@ -5,6 +5,7 @@ add_library(cspace_geometry
   src/transform_2d.cpp
   src/convex_sum_2d.cpp
   src/convolution_2d.cpp
+  src/interior_prune_2d.cpp
   src/segment_arrangement_2d.cpp
   src/winding_trim.cpp
   src/minkowski_sum_2d.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "convolution_2d.h"
+#include "interior_prune_2d.h"
 #include "cspace/geometry/convex_sum_2d.h"
 #include "cspace/geometry/measure_2d.h"
 #include "cspace/geometry/predicates_2d.h"
@@ -139,6 +140,8 @@ Result<MinkowskiSum2> MinkowskiSum(const PolygonWithHoles& a, const PolygonWithH
   }
   out.stats.convolution_segments = reduced.size();
   out.stats.full_convolution_segments = full.size();
+  out.stats.pruned_segments =
+      internal::PruneInteriorSegments(rings_a, rings_b, options.prune_budget, reduced);
   if (options.deadline.Expired()) return Error{Status::kCancelled, "the deadline passed", {}};
   auto set = Trim(reduced, &full, options, &out.stats);
   if (!set.ok()) return set.error();

@@ -14,12 +14,14 @@ struct MinkowskiOptions {
   Deadline deadline;
   std::size_t max_candidate_pairs = 200'000'000;  // arrangement broad phase; kLimitExceeded beyond
   std::size_t max_crossings = 4'000'000;          // arrangement vertices (about 250 bytes each)
+  std::size_t prune_budget = 50'000'000;          // grid cell visits spent certifying interior segments
 };
 
 struct MinkowskiStats {
   std::size_t convolution_segments = 0;       // reduced convolution: the arrangement's input
   std::size_t full_convolution_segments = 0;  // full convolution: the exact face tests' input
   std::size_t exact_face_tests = 0;           // faces decided by a full-convolution winding number
+  std::size_t pruned_segments = 0;            // reduced segments certified interior and dropped
   std::size_t intersections = 0;              // pairs of segments that meet
   std::size_t vertices = 0;                   // of the arrangement
   std::size_t edges = 0;

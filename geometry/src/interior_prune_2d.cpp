@@ -1,0 +1,149 @@
+#include "interior_prune_2d.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+namespace cspace::geometry::internal {
+namespace {
+
+// Cells per side per square root of the segment count.
+constexpr double kCellsPerSqrtSegment = 2.0;
+
+class CellGrid {
+ public:
+  CellGrid(const std::vector<OrientedSegment>& segs, int n) {
+    double x1 = -kInf, y1 = -kInf;
+    for (const auto& s : segs) {
+      x0_ = std::min({x0_, s.from.x, s.to.x});
+      y0_ = std::min({y0_, s.from.y, s.to.y});
+      x1 = std::max({x1, s.from.x, s.to.x});
+      y1 = std::max({y1, s.from.y, s.to.y});
+    }
+    n_ = n;
+    cw_ = (x1 - x0_) / n;
+    ch_ = (y1 - y0_) / n;
+    margin_x_ = 1e-6 * cw_;
+    margin_y_ = 1e-6 * ch_;
+    inside_.assign(static_cast<size_t>(n) * n, 0);
+    stamp_.assign(static_cast<size_t>(n) * n, UINT32_MAX);
+    rows_.resize(n);
+  }
+  bool ok() const { return cw_ > 0 && ch_ > 0 && std::isfinite(cw_) && std::isfinite(ch_); }
+
+  // Calls f(cell) for every cell the closed segment may touch, with a margin
+  // far above the rounding of the interpolation; stops when f is false.
+  template <class F>
+  bool ForCells(Point2 a, Point2 b, F f) const {
+    const int c0 = Col(std::min(a.x, b.x) - margin_x_), c1 = Col(std::max(a.x, b.x) + margin_x_);
+    for (int c = c0; c <= c1; ++c) {
+      double lo = std::min(a.y, b.y), hi = std::max(a.y, b.y);
+      if (a.x != b.x) {
+        const double xa = std::max(x0_ + c * cw_ - margin_x_, std::min(a.x, b.x));
+        const double xb = std::min(x0_ + (c + 1) * cw_ + margin_x_, std::max(a.x, b.x));
+        if (xa <= xb) {
+          const double ya = a.y + (xa - a.x) / (b.x - a.x) * (b.y - a.y);
+          const double yb = a.y + (xb - a.x) / (b.x - a.x) * (b.y - a.y);
+          lo = std::max(lo, std::min(ya, yb));
+          hi = std::min(hi, std::max(ya, yb));
+        }
+      }
+      for (int r = Row(lo - margin_y_), r1 = Row(hi + margin_y_); r <= r1; ++r) {
+        if (!f(static_cast<size_t>(r) * n_ + c)) return false;
+      }
+    }
+    return true;
+  }
+
+  // Marks the cells wholly inside the polygon `rings` moved by t (even-odd
+  // over its rings): no edge comes within the margin of the cell and its
+  // centre is inside. Returns the cells visited.
+  size_t AddTranslate(const std::vector<const Ring*>& rings, Point2 t, uint32_t id) {
+    size_t visits = 0;
+    int r_lo = n_, r_hi = -1;
+    for (const Ring* ring : rings) {
+      const size_t m = ring->size();
+      for (size_t i = 0; i < m; ++i) {
+        const Point2 a{(*ring)[i].x + t.x, (*ring)[i].y + t.y};
+        const Point2 b{(*ring)[(i + 1) % m].x + t.x, (*ring)[(i + 1) % m].y + t.y};
+        ForCells(a, b, [&](size_t cell) {
+          stamp_[cell] = id;
+          ++visits;
+          return true;
+        });
+        // Crossings of the edge with the rows' centre lines, half-open in y.
+        const double ylo = std::min(a.y, b.y), yhi = std::max(a.y, b.y);
+        const int ra = std::max(0, static_cast<int>(std::ceil((ylo - y0_) / ch_ - 0.5)));
+        const int rb = std::min(n_ - 1, static_cast<int>(std::floor((yhi - y0_) / ch_ - 0.5)));
+        for (int r = ra; r <= rb; ++r) {
+          const double yc = y0_ + (r + 0.5) * ch_;
+          if (!(ylo <= yc && yc < yhi)) continue;
+          rows_[r].push_back(a.x + (yc - a.y) / (b.y - a.y) * (b.x - a.x));
+          r_lo = std::min(r_lo, r);
+          r_hi = std::max(r_hi, r);
+        }
+      }
+    }
+    for (int r = r_lo; r <= r_hi; ++r) {
+      std::vector<double>& xs = rows_[r];
+      std::sort(xs.begin(), xs.end());
+      for (size_t k = 0; k + 1 < xs.size(); k += 2) {
+        const int c0 = std::max(0, static_cast<int>(std::ceil((xs[k] - x0_) / cw_ - 0.5)));
+        const int c1 = std::min(n_ - 1, static_cast<int>(std::floor((xs[k + 1] - x0_) / cw_ - 0.5)));
+        for (int c = c0; c <= c1; ++c) {
+          const size_t cell = static_cast<size_t>(r) * n_ + c;
+          if (stamp_[cell] != id) inside_[cell] = 1;
+          ++visits;
+        }
+      }
+      xs.clear();
+    }
+    return visits;
+  }
+
+  bool Inside(size_t cell) const { return inside_[cell] != 0; }
+
+ private:
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  int Col(double x) const { return std::clamp(static_cast<int>(std::floor((x - x0_) / cw_)), 0, n_ - 1); }
+  int Row(double y) const { return std::clamp(static_cast<int>(std::floor((y - y0_) / ch_)), 0, n_ - 1); }
+
+  double x0_ = kInf, y0_ = kInf, cw_ = 0, ch_ = 0, margin_x_ = 0, margin_y_ = 0;
+  int n_ = 1;
+  std::vector<char> inside_;
+  std::vector<uint32_t> stamp_;
+  std::vector<std::vector<double>> rows_;
+};
+
+}  // namespace
+
+std::size_t PruneInteriorSegments(const std::vector<const Ring*>& rings_a,
+                                  const std::vector<const Ring*>& rings_b, std::size_t budget,
+                                  std::vector<OrientedSegment>& segments) {
+  if (segments.size() < 64) return 0;
+  const int n = std::clamp(
+      static_cast<int>(kCellsPerSqrtSegment * std::sqrt(static_cast<double>(segments.size()))), 16, 2048);
+  CellGrid grid(segments, n);
+  if (!grid.ok()) return 0;
+  size_t spent = 0;
+  uint32_t id = 0;
+  // Translates by the vertices of the other polygon's outer ring; the
+  // polygon with more vertices first, then the other way round.
+  auto add_all = [&](const std::vector<const Ring*>& moving, const Ring& by) {
+    for (size_t k = 0; k < by.size() && spent < budget; ++k) spent += grid.AddTranslate(moving, by[k], id++);
+  };
+  const bool a_larger = rings_a[0]->size() >= rings_b[0]->size();
+  add_all(a_larger ? rings_a : rings_b, a_larger ? *rings_b[0] : *rings_a[0]);
+  add_all(a_larger ? rings_b : rings_a, a_larger ? *rings_a[0] : *rings_b[0]);
+
+  const size_t before = segments.size();
+  segments.erase(std::remove_if(segments.begin(), segments.end(),
+                                [&](const OrientedSegment& s) {
+                                  return grid.ForCells(s.from, s.to, [&](size_t cell) { return grid.Inside(cell); });
+                                }),
+                 segments.end());
+  return before - segments.size();
+}
+
+}  // namespace cspace::geometry::internal

@@ -1,0 +1,27 @@
+#pragma once
+// Internal: drops convolution segments certified to lie in the interior of
+// the Minkowski sum, before the arrangement is built.
+
+#include <cstddef>
+#include <vector>
+
+#include "convolution_2d.h"
+
+namespace cspace::geometry::internal {
+
+// Lee, Kim & Elber §6 trim the convolution with a simpler inner Minkowski
+// sum; here the inner set is the union of the translates a + q (q a vertex of
+// b) and p + b (p a vertex of a), all subsets of a (+) b. They are
+// rasterized on a grid over the segments' bounding box: a cell counts as
+// inside when no edge of some translate comes within a margin of it (far
+// above the rounding of the translated coordinates) and its centre lies
+// inside that translate, so the whole closed cell is inside the sum. A
+// segment every cell of which is inside lies in the sum's interior and cannot
+// carry its boundary; it is removed. Rings have their polygon's interior on
+// the left. At most `budget` cell visits are spent on translates.
+// Returns the number of segments removed.
+std::size_t PruneInteriorSegments(const std::vector<const Ring*>& rings_a,
+                                  const std::vector<const Ring*>& rings_b, std::size_t budget,
+                                  std::vector<OrientedSegment>& segments);
+
+}  // namespace cspace::geometry::internal
