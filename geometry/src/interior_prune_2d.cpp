@@ -9,7 +9,9 @@ namespace cspace::geometry::internal {
 namespace {
 
 // Cells per side per square root of the segment count.
-constexpr double kCellsPerSqrtSegment = 2.0;
+constexpr double kCellsPerSqrtSegment = 4.0;
+// Translates of the polygon with more vertices (each costs its perimeter in cells).
+constexpr size_t kLargeTranslates = 16;
 
 class CellGrid {
  public:
@@ -29,6 +31,40 @@ class CellGrid {
     inside_.assign(static_cast<size_t>(n) * n, 0);
     stamp_.assign(static_cast<size_t>(n) * n, UINT32_MAX);
     rows_.resize(n);
+    // Row-wise "next undecided cell" links (path-compressed): a cell leaves
+    // them once it is known inside, so each is painted once. Cells that no
+    // segment touches are never linked in; one sentinel per row ends it.
+    next_.resize(static_cast<size_t>(n) * (n + 1));
+    for (size_t k = 0; k < next_.size(); ++k) next_[k] = static_cast<uint32_t>(k);
+    needed_.assign(static_cast<size_t>(n) * n, 0);
+  }
+
+  // Declares the cells segment s touches as the ones to decide.
+  void Need(const OrientedSegment& s) {
+    ForCells(s.from, s.to, [&](size_t cell) {
+      if (!needed_[cell]) ++undecided_;
+      needed_[cell] = 1;
+      return true;
+    });
+  }
+  // Links every row past the cells nobody needs; call once after Need().
+  void Link() {
+    for (int r = 0; r < n_; ++r) {
+      for (int c = 0; c < n_; ++c) {
+        if (!needed_[static_cast<size_t>(r) * n_ + c])
+          next_[Slot(r, c)] = static_cast<uint32_t>(Slot(r, c + 1));
+      }
+    }
+  }
+  size_t undecided() const { return undecided_; }
+
+  // Whether any undecided cell lies in the box [x0,x1] x [y0,y1].
+  bool AnyUndecided(double x0, double y0, double x1, double y1) {
+    const int c0 = Col(x0), c1 = Col(x1);
+    for (int r = Row(y0), r1 = Row(y1); r <= r1; ++r) {
+      if (Find(r, c0) <= c1) return true;
+    }
+    return false;
   }
   bool ok() const { return cw_ > 0 && ch_ > 0 && std::isfinite(cw_) && std::isfinite(ch_); }
 
@@ -90,11 +126,16 @@ class CellGrid {
       std::sort(xs.begin(), xs.end());
       for (size_t k = 0; k + 1 < xs.size(); k += 2) {
         const int c0 = std::max(0, static_cast<int>(std::ceil((xs[k] - x0_) / cw_ - 0.5)));
-        const int c1 = std::min(n_ - 1, static_cast<int>(std::floor((xs[k + 1] - x0_) / cw_ - 0.5)));
-        for (int c = c0; c <= c1; ++c) {
+        const int c1 =
+            std::min(n_ - 1, static_cast<int>(std::floor((xs[k + 1] - x0_) / cw_ - 0.5)));
+        if (c0 > c1) continue;
+        for (int c = Find(r, c0); c <= c1; c = Find(r, c + 1)) {
           const size_t cell = static_cast<size_t>(r) * n_ + c;
-          if (stamp_[cell] != id) inside_[cell] = 1;
           ++visits;
+          if (stamp_[cell] == id) continue;  // this translate's boundary is near
+          inside_[cell] = 1;
+          --undecided_;
+          next_[Slot(r, c)] = static_cast<uint32_t>(Slot(r, c + 1));
         }
       }
       xs.clear();
@@ -105,15 +146,36 @@ class CellGrid {
   bool Inside(size_t cell) const { return inside_[cell] != 0; }
 
  private:
+  size_t Slot(int r, int c) const { return static_cast<size_t>(r) * (n_ + 1) + c; }
+  // The first undecided needed cell at or after column c of row r (n_ if none).
+  int Find(int r, int c) {
+    size_t k = Slot(r, c);
+    size_t root = k;
+    while (next_[root] != root) root = next_[root];
+    while (next_[k] != root) {
+      const size_t up = next_[k];
+      next_[k] = static_cast<uint32_t>(root);
+      k = up;
+    }
+    return static_cast<int>(root - static_cast<size_t>(r) * (n_ + 1));
+  }
+
   static constexpr double kInf = std::numeric_limits<double>::infinity();
-  int Col(double x) const { return std::clamp(static_cast<int>(std::floor((x - x0_) / cw_)), 0, n_ - 1); }
-  int Row(double y) const { return std::clamp(static_cast<int>(std::floor((y - y0_) / ch_)), 0, n_ - 1); }
+  int Col(double x) const {
+    return std::clamp(static_cast<int>(std::floor((x - x0_) / cw_)), 0, n_ - 1);
+  }
+  int Row(double y) const {
+    return std::clamp(static_cast<int>(std::floor((y - y0_) / ch_)), 0, n_ - 1);
+  }
 
   double x0_ = kInf, y0_ = kInf, cw_ = 0, ch_ = 0, margin_x_ = 0, margin_y_ = 0;
   int n_ = 1;
   std::vector<char> inside_;
   std::vector<uint32_t> stamp_;
   std::vector<std::vector<double>> rows_;
+  std::vector<uint32_t> next_;
+  std::vector<char> needed_;
+  size_t undecided_ = 0;
 };
 
 }  // namespace
@@ -123,24 +185,43 @@ std::size_t PruneInteriorSegments(const std::vector<const Ring*>& rings_a,
                                   std::vector<OrientedSegment>& segments) {
   if (segments.size() < 64) return 0;
   const int n = std::clamp(
-      static_cast<int>(kCellsPerSqrtSegment * std::sqrt(static_cast<double>(segments.size()))), 16, 2048);
+      static_cast<int>(kCellsPerSqrtSegment * std::sqrt(static_cast<double>(segments.size()))), 16,
+      8192);
   CellGrid grid(segments, n);
   if (!grid.ok()) return 0;
+  for (const OrientedSegment& s : segments) grid.Need(s);
+  grid.Link();
   size_t spent = 0;
   uint32_t id = 0;
   // Translates by the vertices of the other polygon's outer ring; the
   // polygon with more vertices first, then the other way round.
-  auto add_all = [&](const std::vector<const Ring*>& moving, const Ring& by) {
-    for (size_t k = 0; k < by.size() && spent < budget; ++k) spent += grid.AddTranslate(moving, by[k], id++);
+  // Translating the larger polygon costs more per translate: use at most
+  // `limit` of its translates, spread evenly along the other ring.
+  auto add_all = [&](const std::vector<const Ring*>& moving, const Ring& by, size_t limit) {
+    const size_t step = std::max<size_t>(1, by.size() / limit);
+    double bx0 = INFINITY, by0 = INFINITY, bx1 = -INFINITY, by1 = -INFINITY;
+    for (const Point2& v : *moving[0]) {
+      bx0 = std::min(bx0, v.x);
+      by0 = std::min(by0, v.y);
+      bx1 = std::max(bx1, v.x);
+      by1 = std::max(by1, v.y);
+    }
+    for (size_t k = 0; k < by.size() && spent < budget && grid.undecided() > 0; k += step) {
+      const Point2 t = by[k];
+      // A translate over cells that are all decided cannot help.
+      if (!grid.AnyUndecided(bx0 + t.x, by0 + t.y, bx1 + t.x, by1 + t.y)) continue;
+      spent += grid.AddTranslate(moving, t, id++);
+    }
   };
   const bool a_larger = rings_a[0]->size() >= rings_b[0]->size();
-  add_all(a_larger ? rings_a : rings_b, a_larger ? *rings_b[0] : *rings_a[0]);
-  add_all(a_larger ? rings_b : rings_a, a_larger ? *rings_a[0] : *rings_b[0]);
+  add_all(a_larger ? rings_a : rings_b, a_larger ? *rings_b[0] : *rings_a[0], kLargeTranslates);
+  add_all(a_larger ? rings_b : rings_a, a_larger ? *rings_a[0] : *rings_b[0], SIZE_MAX);
 
   const size_t before = segments.size();
   segments.erase(std::remove_if(segments.begin(), segments.end(),
                                 [&](const OrientedSegment& s) {
-                                  return grid.ForCells(s.from, s.to, [&](size_t cell) { return grid.Inside(cell); });
+                                  return grid.ForCells(
+                                      s.from, s.to, [&](size_t cell) { return grid.Inside(cell); });
                                 }),
                  segments.end());
   return before - segments.size();

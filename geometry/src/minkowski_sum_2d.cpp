@@ -4,11 +4,11 @@
 #include <cmath>
 
 #include "convolution_2d.h"
-#include "interior_prune_2d.h"
 #include "cspace/geometry/convex_sum_2d.h"
 #include "cspace/geometry/measure_2d.h"
 #include "cspace/geometry/predicates_2d.h"
 #include "cspace/geometry/validate_2d.h"
+#include "interior_prune_2d.h"
 #include "segment_arrangement_2d.h"
 #include "winding_trim.h"
 
