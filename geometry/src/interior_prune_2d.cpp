@@ -183,7 +183,8 @@ class CellGrid {
 std::size_t PruneInteriorSegments(const std::vector<const Ring*>& rings_a,
                                   const std::vector<const Ring*>& rings_b, std::size_t budget,
                                   std::vector<OrientedSegment>& segments) {
-  if (segments.size() < 64) return 0;
+  // Below this the grid costs more than the crossings it would save.
+  if (segments.size() < 1024) return 0;
   const int n = std::clamp(
       static_cast<int>(kCellsPerSqrtSegment * std::sqrt(static_cast<double>(segments.size()))), 16,
       8192);
