@@ -10,19 +10,6 @@
 namespace cspace::geometry {
 namespace {
 
-// 0 when the direction of b - a has polar angle in [0, pi), 1 in [pi, 2 pi).
-int Half(const Point2& a, const Point2& b) {
-  return (b.y > a.y || (b.y == a.y && b.x > a.x)) ? 0 : 1;
-}
-
-// Exact comparison of the polar angles of the directions a0->a1 and b0->b1:
-// negative when the first is smaller, 0 when they are equal.
-int CompareAngle(const Point2& a0, const Point2& a1, const Point2& b0, const Point2& b1) {
-  const int ha = Half(a0, a1), hb = Half(b0, b1);
-  if (ha != hb) return ha - hb;
-  return -CrossSign(a0, a1, b0, b1);
-}
-
 // The lowest vertex, leftmost among the lowest: its outgoing edge has the
 // smallest polar angle of a counter-clockwise convex ring.
 size_t BottomLeft(const Ring& r) {
@@ -74,13 +61,13 @@ Result<PolygonWithHoles> ConvexMinkowskiSum(const PolygonWithHoles& a, const Pol
   Point2 last_from, last_to;
   bool have_last = false;
   while (i < n || j < m) {
-    const int c = i == n ? 1 : j == m ? -1 : CompareAngle(P(i), P(i + 1), Q(j), Q(j + 1));
+    const int c = i == n ? 1 : j == m ? -1 : ComparePolarAngle(P(i), P(i + 1), Q(j), Q(j + 1));
     const Point2 from = c <= 0 ? P(i) : Q(j);
     const Point2 to = c <= 0 ? P(i + 1) : Q(j + 1);
     if (c <= 0) ++i;
     if (c >= 0) ++j;
     // Parallel edges taken one after another form one output edge.
-    const bool collinear = have_last && CompareAngle(last_from, last_to, from, to) == 0;
+    const bool collinear = have_last && ComparePolarAngle(last_from, last_to, from, to) == 0;
     if (collinear) {
       out.back() = vertex(i, j);
     } else {

@@ -12,17 +12,6 @@
 namespace cspace::geometry::internal {
 namespace {
 
-int Half(const Point2& a, const Point2& b) {
-  return (b.y > a.y || (b.y == a.y && b.x > a.x)) ? 0 : 1;
-}
-
-// Exact comparison of polar angles in [0, 2 pi) of directions a0->a1, b0->b1.
-int CompareAngle(const Point2& a0, const Point2& a1, const Point2& b0, const Point2& b1) {
-  const int ha = Half(a0, a1), hb = Half(b0, b1);
-  if (ha != hb) return ha - hb;
-  return -CrossSign(a0, a1, b0, b1);
-}
-
 // Half-edges: 2e runs from -> to of edge e, 2e+1 the reverse.
 class HalfEdges {
  public:
@@ -75,7 +64,7 @@ class HalfEdges {
     Point2 a0, a1, b0, b1;
     Direction(a, a0, a1);
     Direction(b, b0, b1);
-    return CompareAngle(a0, a1, b0, b1);
+    return ComparePolarAngle(a0, a1, b0, b1);
   }
   // Outgoing half-edges of v, counter-clockwise from angle 0.
   int Degree(int v) const { return first_[v + 1] - first_[v]; }
@@ -134,7 +123,7 @@ bool FaceWindings(const HalfEdges& he, const Arrangement& arr,
     for (int k = 0; k < d; ++k) {
       Point2 a, b;
       he.Direction(he.Out(p, k), a, b);
-      if (Half(a, b) == 0) seed = he.Out(p, k);
+      if (DirectionHalf(a, b) == 0) seed = he.Out(p, k);
     }
     winding[cycle_of[seed]] = WindingLeftOf(arr.vertices[p], segs);
     known[cycle_of[seed]] = 1;

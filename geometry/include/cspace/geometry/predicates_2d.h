@@ -55,6 +55,19 @@ inline int Orientation(const Point2& a, const Point2& b, const Point2& c) {
   return CrossSign(a, b, a, c);
 }
 
+// 0 when the direction of b - a has polar angle in [0, pi), 1 in [pi, 2 pi).
+inline int DirectionHalf(const Point2& a, const Point2& b) {
+  return (b.y > a.y || (b.y == a.y && b.x > a.x)) ? 0 : 1;
+}
+
+// Exact comparison of the polar angles in [0, 2 pi) of the directions a0->a1
+// and b0->b1: negative when the first is smaller, 0 when they are equal.
+inline int ComparePolarAngle(const Point2& a0, const Point2& a1, const Point2& b0, const Point2& b1) {
+  const int ha = DirectionHalf(a0, a1), hb = DirectionHalf(b0, b1);
+  if (ha != hb) return ha - hb;
+  return -CrossSign(a0, a1, b0, b1);
+}
+
 // True when p lies in the axis-aligned box spanned by a and b (closed).
 inline bool InBox(const Point2& p, const Point2& a, const Point2& b) {
   return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
