@@ -10,6 +10,7 @@ add_library(cspace_geometry
   src/winding_trim.cpp
   src/minkowski_sum_2d.cpp
   src/measure_2d.cpp
+  src/ring_cleanup_2d.cpp
   src/status.cpp
 )
 add_library(cspace::geometry ALIAS cspace_geometry)

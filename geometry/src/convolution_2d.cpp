@@ -34,9 +34,7 @@ bool StrictlyInside(const Arc& arc, const Point2& e0, const Point2& e1) {
          CrossSign(e0, e1, arc.hi_from, arc.hi_to) > 0;
 }
 
-Point2 Add(const Point2& a, const Point2& b) { return {a.x + b.x, a.y + b.y}; }
-
-void Emit(const Point2& from, const Point2& to, std::vector<OrientedSegment>& out) {
+void Emit(const SumPoint& from, const SumPoint& to, std::vector<OrientedSegment>& out) {
   if (!(from == to)) out.push_back({from, to});
 }
 
@@ -59,9 +57,9 @@ void PairEdgesWithVertices(const Ring& edges, const Ring& vertices, bool closed_
       if (!hit) continue;
       const Point2& v = vertices[j];
       if (arc.concave) {
-        Emit(Add(e1, v), Add(e0, v), out);
+        Emit(Sum(e1, v), Sum(e0, v), out);
       } else {
-        Emit(Add(e0, v), Add(e1, v), out);
+        Emit(Sum(e0, v), Sum(e1, v), out);
       }
     }
   }

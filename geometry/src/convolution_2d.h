@@ -4,13 +4,15 @@
 #include <vector>
 
 #include "cspace/geometry/types_2d.h"
+#include "sum_point_2d.h"
 
 namespace cspace::geometry::internal {
 
-// A directed segment; the region on its left gains +1 winding.
+// A directed segment; the region on its left gains +1 winding. Endpoints
+// are exact (sums of two doubles).
 struct OrientedSegment {
-  Point2 from;
-  Point2 to;
+  SumPoint from;
+  SumPoint to;
 };
 
 // Appends the convolution of ring p (of polygon P) with ring q (of polygon
@@ -24,9 +26,8 @@ struct OrientedSegment {
 // (its arc runs clockwise), which keeps every convolution loop consistently
 // oriented. Ties between parallel edges are broken by a symbolic rotation of
 // P by +epsilon: an edge of P takes arcs as [lo, hi), an edge of Q as
-// (lo, hi], so the segments close into cycles. All arc tests are exact.
-// Sum vertices are rounded once to nearest; segments that round to a point
-// are dropped. O(|p| * |q|).
+// (lo, hi], so the segments close into cycles. All arc tests are exact, and
+// so are the segments' endpoints a_i + b_j (TwoSum). O(|p| * |q|).
 //
 // reduced: keep only the pairs with a convex vertex (Behar & Lien's reduced
 // convolution): not closed cycles, but a superset of the sum's boundary.

@@ -41,7 +41,7 @@ class CellGrid {
 
   // Declares the cells segment s touches as the ones to decide.
   void Need(const OrientedSegment& s) {
-    ForCells(s.from, s.to, [&](size_t cell) {
+    ForCells(s.from.Rounded(), s.to.Rounded(), [&](size_t cell) {
       if (!needed_[cell]) ++undecided_;
       needed_[cell] = 1;
       return true;
@@ -222,7 +222,8 @@ std::size_t PruneInteriorSegments(const std::vector<const Ring*>& rings_a,
   segments.erase(std::remove_if(segments.begin(), segments.end(),
                                 [&](const OrientedSegment& s) {
                                   return grid.ForCells(
-                                      s.from, s.to, [&](size_t cell) { return grid.Inside(cell); });
+                                      s.from.Rounded(), s.to.Rounded(),
+                                      [&](size_t cell) { return grid.Inside(cell); });
                                 }),
                  segments.end());
   return before - segments.size();

@@ -158,7 +158,7 @@ Result<PolygonSet> UnionPolygons(const std::vector<PolygonWithHoles>& polygons,
       for (size_t i = 0; i < r->size(); ++i) {
         const Point2& u = (*r)[i];
         const Point2& v = (*r)[(i + 1) % r->size()];
-        if (!(u == v)) segments.push_back({u, v});
+        if (!(u == v)) segments.push_back({internal::FromPoint(u), internal::FromPoint(v)});
       }
     }
   }

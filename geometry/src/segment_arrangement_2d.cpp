@@ -19,15 +19,6 @@ namespace {
 constexpr double kU = 0x1p-53;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-struct PointHash {
-  size_t operator()(const Point2& p) const {
-    uint64_t x, y;
-    std::memcpy(&x, &p.x, 8);
-    std::memcpy(&y, &p.y, 8);
-    return std::hash<uint64_t>()(x * 0x9E3779B97F4A7C15ull ^ (y + 0x632BE59BD9B4E019ull));
-  }
-};
-
 class UnionFind {
  public:
   int Add() {
@@ -54,39 +45,52 @@ class UnionFind {
 struct Split {
   int vertex;
   int other;  // -1 for an input point
-  Point2 point;
+  SumPoint point;
   double t;    // approximate parameter along s
   double err;  // |t - exact t| <= err
 };
 
 // Exact parameter of a split along s = (a, b) as the fraction num / den.
-void ExactT(const OrientedSegment& s, const OrientedSegment* other, const Point2& p, bool use_x,
+void ExactT(const OrientedSegment& s, const OrientedSegment* other, const SumPoint& p, bool use_x,
             CGAL::Mpzf& num, CGAL::Mpzf& den) {
-  const Point2& a = s.from;
-  const Point2& b = s.to;
+  const SumPoint& a = s.from;
+  const SumPoint& b = s.to;
   if (other == nullptr) {
-    num = use_x ? CGAL::Mpzf(p.x) - a.x : CGAL::Mpzf(p.y) - a.y;
-    den = use_x ? CGAL::Mpzf(b.x) - a.x : CGAL::Mpzf(b.y) - a.y;
+    num = use_x ? ExactX(p) - ExactX(a) : ExactY(p) - ExactY(a);
+    den = use_x ? ExactX(b) - ExactX(a) : ExactY(b) - ExactY(a);
     return;
   }
-  const Point2& c = other->from;
-  const Point2& d = other->to;
-  const CGAL::Mpzf dx2 = CGAL::Mpzf(d.x) - c.x, dy2 = CGAL::Mpzf(d.y) - c.y;
-  num = (CGAL::Mpzf(c.x) - a.x) * dy2 - (CGAL::Mpzf(c.y) - a.y) * dx2;
-  den = (CGAL::Mpzf(b.x) - a.x) * dy2 - (CGAL::Mpzf(b.y) - a.y) * dx2;
+  const SumPoint& c = other->from;
+  const SumPoint& d = other->to;
+  const CGAL::Mpzf ax = ExactX(a), ay = ExactY(a);
+  const CGAL::Mpzf dx2 = ExactX(d) - ExactX(c), dy2 = ExactY(d) - ExactY(c);
+  num = (ExactX(c) - ax) * dy2 - (ExactY(c) - ay) * dx2;
+  den = (ExactX(b) - ax) * dy2 - (ExactY(b) - ay) * dx2;
+}
+
+// Sum of the tails of a segment's endpoints: how far its rounded
+// coordinates may be from the exact ones, in total.
+double Tails(const OrientedSegment& s) {
+  return std::fabs(s.from.xl) + std::fabs(s.from.yl) + std::fabs(s.to.xl) + std::fabs(s.to.yl);
 }
 
 // t of the crossing of s = (a,b) with (c,d) and a bound on its error
 // (Shewchuk-style bounds on the two determinants; t lies in (0, 1)).
 void ApproxCrossingT(const OrientedSegment& s, const OrientedSegment& o, double& t, double& err) {
-  const Point2 &a = s.from, &b = s.to, &c = o.from, &d = o.to;
+  const SumPoint &a = s.from, &b = s.to, &c = o.from, &d = o.to;
   const double dx1 = b.x - a.x, dy1 = b.y - a.y, dx2 = d.x - c.x, dy2 = d.y - c.y;
   const double ex = c.x - a.x, ey = c.y - a.y;
   const double l1 = dx1 * dy2, r1 = dy1 * dx2, l2 = ex * dy2, r2 = ey * dx2;
   const double den = l1 - r1, num = l2 - r2;
   const double bound = detail::kTwoProductErrorBound;
-  const double e_den = bound * (std::fabs(l1) + std::fabs(r1)) + detail::kUnderflowGuard;
-  const double e_num = bound * (std::fabs(l2) + std::fabs(r2)) + detail::kUnderflowGuard;
+  // Tails shift each difference by at most ts (segment s) or to (segment o).
+  const double ts = Tails(s), to = Tails(o);
+  const double tail_den = 1.01 * (ts * (std::fabs(dx2) + std::fabs(dy2)) +
+                                  to * (std::fabs(dx1) + std::fabs(dy1)) + 2 * ts * to);
+  const double tail_num = 1.01 * ((ts + to) * (std::fabs(dx2) + std::fabs(dy2)) +
+                                  to * (std::fabs(ex) + std::fabs(ey)) + 2 * (ts + to) * to);
+  const double e_den = bound * (std::fabs(l1) + std::fabs(r1)) + tail_den + detail::kUnderflowGuard;
+  const double e_num = bound * (std::fabs(l2) + std::fabs(r2)) + tail_num + detail::kUnderflowGuard;
   t = num / den;
   if (!(e_den < 0.25 * std::fabs(den)) || !std::isfinite(t)) {
     t = std::clamp(std::isfinite(t) ? t : 0.5, 0.0, 1.0);
@@ -106,9 +110,9 @@ struct SplitOrder {
     if (q.t + q.err < p.t - p.err) return 1;
     if (p.other < 0 && q.other < 0) {
       if (p.point == q.point) return 0;
-      const double pv = use_x ? p.point.x : p.point.y, qv = use_x ? q.point.x : q.point.y;
-      const double av = use_x ? s->from.x : s->from.y, bv = use_x ? s->to.x : s->to.y;
-      return (pv < qv) == (av < bv) ? -1 : 1;
+      const int pq = use_x ? CompareX(p.point, q.point) : CompareY(p.point, q.point);
+      const int ab = use_x ? CompareX(s->from, s->to) : CompareY(s->from, s->to);
+      return pq == ab ? -1 : 1;
     }
     CGAL::Mpzf pn, pd, qn, qd;
     ExactT(*s, p.other < 0 ? nullptr : &(*all)[p.other], p.point, use_x, pn, pd);
@@ -158,8 +162,8 @@ bool ForEachCandidatePair(const std::vector<OrientedSegment>& segs, size_t limit
   const size_t n = segs.size();
   std::vector<uint32_t> seg_first(n + 1, 0), seg_cells;  // cells of each segment
   for (size_t i = 0; i < n; ++i) {
-    const Point2& a = segs[i].from;
-    const Point2& b = segs[i].to;
+    const SumPoint& a = segs[i].from;
+    const SumPoint& b = segs[i].to;
     const int c0 = g.Col(std::min(a.x, b.x)), c1 = g.Col(std::max(a.x, b.x));
     for (int c = c0; c <= c1; ++c) {
       // The segment's y-range over this column. Interpolation is rounded, so
@@ -227,8 +231,16 @@ bool UseX(const OrientedSegment& s) {
   return std::fabs(s.to.x - s.from.x) >= std::fabs(s.to.y - s.from.y);
 }
 
-double PointT(const OrientedSegment& s, const Point2& p) {
+double PointT(const OrientedSegment& s, const SumPoint& p) {
   return UseX(s) ? (p.x - s.from.x) / (s.to.x - s.from.x) : (p.y - s.from.y) / (s.to.y - s.from.y);
+}
+
+// A bound on |PointT - exact t| for p on s: rounding, plus the tails over
+// the segment's extent along the axis.
+double PointTError(const OrientedSegment& s, const SumPoint& p) {
+  const double extent = UseX(s) ? std::fabs(s.to.x - s.from.x) : std::fabs(s.to.y - s.from.y);
+  const double tails = Tails(s) + std::fabs(p.xl) + std::fabs(p.yl);
+  return 8 * kU + 2.02 * tails / extent;
 }
 
 }  // namespace
@@ -242,15 +254,17 @@ std::optional<Arrangement> BuildArrangement(const std::vector<OrientedSegment>& 
   std::vector<char> exact;
   std::vector<VertexWitness> witness;
   std::vector<double> coord_error;
-  std::unordered_map<Point2, int, PointHash> endpoint_ids;
-  auto endpoint = [&](const Point2& p) {
+  std::vector<SumPoint> exact_coords;
+  std::unordered_map<SumPoint, int, SumPointHash> endpoint_ids;
+  auto endpoint = [&](const SumPoint& p) {
     auto [it, inserted] = endpoint_ids.try_emplace(p, 0);
     if (inserted) {
       it->second = uf.Add();
-      coords.push_back(p);
+      coords.push_back(p.Rounded());
+      exact_coords.push_back(p);
       exact.push_back(1);
       witness.push_back({});
-      coord_error.push_back(0.0);
+      coord_error.push_back(std::max(std::fabs(p.xl), std::fabs(p.yl)));
     }
     return it->second;
   };
@@ -265,10 +279,10 @@ std::optional<Arrangement> BuildArrangement(const std::vector<OrientedSegment>& 
   // An endpoint of `o` strictly inside s splits s there.
   auto split_at_endpoints = [&](size_t s, size_t o) {
     for (int k = 0; k < 2; ++k) {
-      const Point2& p = k == 0 ? segs[o].from : segs[o].to;
+      const SumPoint& p = k == 0 ? segs[o].from : segs[o].to;
       if (p == segs[s].from || p == segs[s].to || !OnSegment(p, segs[s].from, segs[s].to)) continue;
-      const double t = PointT(segs[s], p);
-      splits[s].push_back({k == 0 ? from_id[o] : to_id[o], -1, p, t, 8 * kU});
+      splits[s].push_back(
+          {k == 0 ? from_id[o] : to_id[o], -1, p, PointT(segs[s], p), PointTError(segs[s], p)});
     }
   };
   bool too_many = false;
@@ -292,9 +306,10 @@ std::optional<Arrangement> BuildArrangement(const std::vector<OrientedSegment>& 
     const double dx = s.to.x - s.from.x, dy = s.to.y - s.from.y;
     const Point2 c{s.from.x + si.t * dx, s.from.y + si.t * dy};
     coords.push_back(c);
+    exact_coords.push_back({});
     exact.push_back(0);
     witness.push_back({static_cast<int>(i), static_cast<int>(j)});
-    coord_error.push_back(si.err * (std::fabs(dx) + std::fabs(dy)) * (1 + 4 * kU) +
+    coord_error.push_back(si.err * (std::fabs(dx) + std::fabs(dy)) * (1 + 4 * kU) + 2 * Tails(s) +
                           4 * kU *
                               (std::fabs(c.x) + std::fabs(c.y) + std::fabs(dx) + std::fabs(dy)));
     splits[i].push_back(si);
@@ -331,11 +346,13 @@ std::optional<Arrangement> BuildArrangement(const std::vector<OrientedSegment>& 
     if (compact[root] < 0) {
       compact[root] = static_cast<int>(arr.vertices.size());
       arr.vertices.push_back(coords[root]);
+      arr.exact_point.push_back(exact_coords[root]);
       arr.exact.push_back(exact[root]);
       arr.witness.push_back(witness[root]);
       arr.error.push_back(coord_error[root]);
     } else if (exact[v] && !arr.exact[compact[root]]) {
       arr.vertices[compact[root]] = coords[v];
+      arr.exact_point[compact[root]] = exact_coords[v];
       arr.exact[compact[root]] = 1;
       arr.witness[compact[root]] = {};
       arr.error[compact[root]] = 0.0;

@@ -28,8 +28,9 @@ struct VertexWitness {
 };
 
 struct Arrangement {
-  std::vector<Point2> vertices;  // input endpoints exactly; crossings rounded
-  std::vector<char> exact;       // 1 when the vertex is an input endpoint
+  std::vector<Point2> vertices;       // rounded to nearest (input endpoints: their rounded sum)
+  std::vector<SumPoint> exact_point;  // the exact value, for vertices that are input endpoints
+  std::vector<char> exact;            // 1 when the vertex is an input endpoint
   std::vector<VertexWitness> witness;
   std::vector<double> error;  // bound on |rounded - exact| per coordinate
   std::vector<ArrangementEdge> edges;

@@ -1,6 +1,8 @@
 #include "winding_trim.h"
 
+#include <CGAL/Gmpq.h>
 #include <CGAL/Mpzf.h>
+#include <mpfr.h>
 
 #include <algorithm>
 #include <numeric>
@@ -8,6 +10,7 @@
 #include "cspace/geometry/assert.h"
 #include "cspace/geometry/measure_2d.h"
 #include "cspace/geometry/predicates_2d.h"
+#include "cspace/geometry/ring_cleanup_2d.h"
 
 namespace cspace::geometry::internal {
 namespace {
@@ -53,7 +56,7 @@ class HalfEdges {
   size_t size() const { return out_.size(); }
 
   // The direction of h as a pair of input points.
-  void Direction(int h, Point2& p, Point2& q) const {
+  void Direction(int h, SumPoint& p, SumPoint& q) const {
     const ArrangementEdge& e = arr_.edges[h / 2];
     const OrientedSegment& s = segs_[e.segment];
     const bool forward = e.along == (h % 2 == 0);
@@ -61,7 +64,7 @@ class HalfEdges {
     q = forward ? s.to : s.from;
   }
   int CompareDirections(int a, int b) const {
-    Point2 a0, a1, b0, b1;
+    SumPoint a0, a1, b0, b1;
     Direction(a, a0, a1);
     Direction(b, b0, b1);
     return ComparePolarAngle(a0, a1, b0, b1);
@@ -104,8 +107,9 @@ bool FaceWindings(const HalfEdges& he, const Arrangement& arr,
   std::vector<int> leftmost(arr.vertices.size(), -1);
   for (const ArrangementEdge& e : arr.edges) {
     for (int v : {e.from, e.to}) {
+      if (!arr.exact[v]) continue;  // the leftmost point is an input endpoint
       int& best = leftmost[FindRoot(parent, v)];
-      if (best < 0 || LexLess(arr.vertices[v], arr.vertices[best])) best = v;
+      if (best < 0 || LexLess(arr.exact_point[v], arr.exact_point[best])) best = v;
     }
   }
   winding.assign(cycle_start.size(), 0);
@@ -121,11 +125,11 @@ bool FaceWindings(const HalfEdges& he, const Arrangement& arr,
     const int d = he.Degree(p);
     int seed = he.Out(p, d - 1);
     for (int k = 0; k < d; ++k) {
-      Point2 a, b;
+      SumPoint a, b;
       he.Direction(he.Out(p, k), a, b);
       if (DirectionHalf(a, b) == 0) seed = he.Out(p, k);
     }
-    winding[cycle_of[seed]] = WindingLeftOf(arr.vertices[p], segs);
+    winding[cycle_of[seed]] = WindingLeftOf(arr.exact_point[p], segs);
     known[cycle_of[seed]] = 1;
     queue.assign(1, cycle_of[seed]);
     // Crossing half-edge g from its left face to its right face changes the
@@ -150,9 +154,37 @@ bool FaceWindings(const HalfEdges& he, const Arrangement& arr,
   return true;
 }
 
+// v's coordinates rounded to nearest: exact for input endpoints (their
+// rounded sum); for a crossing, from the exact rational (GMP) rounded by MPFR,
+// so equal exact points always round alike.
+double RoundToNearest(const CGAL::Gmpq& q) {
+  mpfr_t f;
+  mpfr_init2(f, 53);
+  mpfr_set_q(f, q.mpq(), MPFR_RNDN);
+  const double d = mpfr_get_d(f, MPFR_RNDN);
+  mpfr_clear(f);
+  return d;
+}
+
+CGAL::Gmpq ExactQ(double hi, double lo) { return CGAL::Gmpq(hi) + CGAL::Gmpq(lo); }
+
+Point2 NearestPoint(const Arrangement& arr, const std::vector<OrientedSegment>& segs, int v) {
+  const VertexWitness w = arr.witness[v];
+  if (w.first < 0) return arr.vertices[v];
+  const OrientedSegment& s = segs[w.first];
+  const OrientedSegment& o = segs[w.second];
+  const CGAL::Gmpq ax = ExactQ(s.from.x, s.from.xl), ay = ExactQ(s.from.y, s.from.yl);
+  const CGAL::Gmpq ex = ExactQ(s.to.x, s.to.xl) - ax, ey = ExactQ(s.to.y, s.to.yl) - ay;
+  const CGAL::Gmpq cx = ExactQ(o.from.x, o.from.xl), cy = ExactQ(o.from.y, o.from.yl);
+  const CGAL::Gmpq fx = ExactQ(o.to.x, o.to.xl) - cx, fy = ExactQ(o.to.y, o.to.yl) - cy;
+  const CGAL::Gmpq t = ((cx - ax) * fy - (cy - ay) * fx) / (ex * fy - ey * fx);
+  return {RoundToNearest(ax + t * ex), RoundToNearest(ay + t * ey)};
+}
+
 // Follows the region boundary: after boundary half-edge h, turn clockwise
 // around its destination from h's twin to the first boundary half-edge.
-Ring TraceRing(const HalfEdges& he, const Arrangement& arr, const std::vector<char>& boundary,
+Ring TraceRing(const HalfEdges& he, const Arrangement& arr,
+               const std::vector<OrientedSegment>& segs, const std::vector<char>& boundary,
                std::vector<char>& used, int start) {
   std::vector<int> hs;
   int h = start;
@@ -178,15 +210,19 @@ Ring TraceRing(const HalfEdges& he, const Arrangement& arr, const std::vector<ch
   const size_t n = hs.size();
   for (size_t i = 0; i < n; ++i) {
     const int in = hs[(i + n - 1) % n], out = hs[i];
-    if (he.CompareDirections(in, out) != 0) ring.push_back(arr.vertices[he.Origin(out)]);
+    if (he.CompareDirections(in, out) != 0) ring.push_back(NearestPoint(arr, segs, he.Origin(out)));
   }
   return ring;
 }
 
-// Puts each hole into the smallest outer ring that contains it.
+// Puts each hole into the smallest outer ring that contains it. Rings are
+// cleaned of what rounding to doubles degenerated first: a sliver narrower
+// than the rounding collapses and is dropped (a hole so dropped only grows
+// the region, by less than an ulp in width).
 PolygonSet AssembleRings(std::vector<Ring> rings) {
   std::vector<Ring> outers, holes;
-  for (Ring& r : rings) {
+  for (Ring& raw : rings) {
+    Ring r = RemoveDegeneracies(raw);
     if (r.size() < 3) continue;
     (SignedArea(r) > 0 ? outers : holes).push_back(std::move(r));
   }
@@ -227,27 +263,31 @@ class NearPointWinding {
     he.Direction(h, q0_, q1_);
     const VertexWitness w = arr.witness[he.Origin(h)];
     exact_ = w.first < 0;
-    if (!exact_) {
-      const OrientedSegment& s1 = segs[w.first];
-      const OrientedSegment& s2 = segs[w.second];
-      c_ = s1.from;
-      ex_ = Mpzf(s1.to.x) - s1.from.x;
-      ey_ = Mpzf(s1.to.y) - s1.from.y;
-      const Mpzf fx = Mpzf(s2.to.x) - s2.from.x, fy = Mpzf(s2.to.y) - s2.from.y;
-      t_ = (Mpzf(s2.from.x) - c_.x) * fy - (Mpzf(s2.from.y) - c_.y) * fx;
-      d_ = ex_ * fy - ey_ * fx;
-      d_sign_ = Sign(d_);
+    if (exact_) {
+      p_exact_ = arr.exact_point[he.Origin(h)];
+      return;
     }
+    const OrientedSegment& s1 = segs[w.first];
+    const OrientedSegment& s2 = segs[w.second];
+    c_ = s1.from;
+    ex_ = ExactX(s1.to) - ExactX(s1.from);
+    ey_ = ExactY(s1.to) - ExactY(s1.from);
+    const Mpzf fx = ExactX(s2.to) - ExactX(s2.from), fy = ExactY(s2.to) - ExactY(s2.from);
+    t_ = (ExactX(s2.from) - ExactX(c_)) * fy - (ExactY(s2.from) - ExactY(c_)) * fx;
+    d_ = ex_ * fy - ey_ * fx;
+    d_sign_ = Sign(d_);
   }
 
   int Winding(const std::vector<OrientedSegment>& full) const {
     int w = 0;
     for (const OrientedSegment& s : full) {
-      const Point2& a = s.from;
-      const Point2& b = s.to;
-      // Cheap rejections: the ray at height p.y runs to +x.
-      if (std::min(a.y, b.y) > p_.y + err_ || std::max(a.y, b.y) < p_.y - err_) continue;
-      if (std::max(a.x, b.x) < p_.x - err_) continue;
+      const SumPoint& a = s.from;
+      const SumPoint& b = s.to;
+      // Cheap rejections on rounded values: the ray at height p.y runs to +x.
+      const double slack =
+          err_ + std::fabs(a.yl) + std::fabs(b.yl) + std::fabs(a.xl) + std::fabs(b.xl);
+      if (std::min(a.y, b.y) > p_.y + slack || std::max(a.y, b.y) < p_.y - slack) continue;
+      if (std::max(a.x, b.x) < p_.x - slack) continue;
       const int sa = SideY(a), sb = SideY(b);
       const bool up = sa > 0 && sb < 0, down = sa < 0 && sb > 0;
       if (!up && !down) continue;
@@ -260,38 +300,41 @@ class NearPointWinding {
 
  private:
   // sign(y(x) - v.y); never 0 since d is not the zero vector.
-  int SideY(const Point2& v) const {
+  int SideY(const SumPoint& v) const {
     int s0;
     if (exact_) {
-      s0 = p_.y > v.y ? 1 : p_.y < v.y ? -1 : 0;
-    } else if (std::fabs(p_.y - v.y) > err_) {
+      s0 = CompareY(p_exact_, v);
+    } else if (std::fabs(p_.y - v.y) > err_ + std::fabs(v.yl)) {
       s0 = p_.y > v.y ? 1 : -1;
     } else {
-      s0 = Sign(d_ * (Mpzf(c_.y) - v.y) + t_ * ey_) * d_sign_;
+      s0 = Sign(d_ * (ExactY(c_) - ExactY(v)) + t_ * ey_) * d_sign_;
     }
     if (s0 != 0) return s0;
-    if (q1_.y != q0_.y) return q1_.y > q0_.y ? 1 : -1;
-    return q1_.x > q0_.x ? 1 : -1;
+    const int dy = CompareY(q1_, q0_);
+    return dy != 0 ? dy : CompareX(q1_, q0_);
   }
 
   // sign of cross(b - a, x - a).
-  int Orient(const Point2& a, const Point2& b) const {
+  int Orient(const SumPoint& a, const SumPoint& b) const {
     int s0;
     if (exact_) {
-      s0 = Orientation(a, b, p_);
+      s0 = Orientation(a, b, p_exact_);
     } else {
       const double l = (b.x - a.x) * (p_.y - a.y), r = (b.y - a.y) * (p_.x - a.x);
-      const double bound = detail::kTwoProductErrorBound * (std::fabs(l) + std::fabs(r)) +
-                           1.01 * (std::fabs(b.x - a.x) + std::fabs(b.y - a.y)) * err_ +
-                           detail::kUnderflowGuard;
+      const double tails = std::fabs(a.xl) + std::fabs(a.yl) + std::fabs(b.xl) + std::fabs(b.yl);
+      const double bound =
+          detail::kTwoProductErrorBound * (std::fabs(l) + std::fabs(r)) +
+          1.01 * ((std::fabs(b.x - a.x) + std::fabs(b.y - a.y) + 2 * tails) * (err_ + tails) +
+                  tails * (std::fabs(p_.x - a.x) + std::fabs(p_.y - a.y))) +
+          detail::kUnderflowGuard;
       const double v = l - r;
       if (v > bound) {
         s0 = 1;
       } else if (-v > bound) {
         s0 = -1;
       } else {
-        const Mpzf bx = Mpzf(b.x) - a.x, by = Mpzf(b.y) - a.y;
-        const Mpzf base = bx * (Mpzf(c_.y) - a.y) - by * (Mpzf(c_.x) - a.x);
+        const Mpzf bx = ExactX(b) - ExactX(a), by = ExactY(b) - ExactY(a);
+        const Mpzf base = bx * (ExactY(c_) - ExactY(a)) - by * (ExactX(c_) - ExactX(a));
         s0 = Sign(d_ * base + t_ * (bx * ey_ - by * ex_)) * d_sign_;
       }
     }
@@ -302,9 +345,10 @@ class NearPointWinding {
 
   Point2 p_;
   double err_;
-  Point2 q0_, q1_;
+  SumPoint q0_, q1_;
   bool exact_ = true;
-  Point2 c_;
+  SumPoint p_exact_;
+  SumPoint c_;
   Mpzf ex_, ey_, t_, d_;
   int d_sign_ = 1;
 };
@@ -324,14 +368,15 @@ void BoundaryCycles(const HalfEdges& he, std::vector<int>& cycle_of,
 
 // Rings of the region whose faces are marked inside.
 PolygonSet RegionOfFaces(const HalfEdges& he, const Arrangement& arr,
-                         const std::vector<int>& cycle_of, const std::vector<char>& inside) {
+                         const std::vector<OrientedSegment>& segs, const std::vector<int>& cycle_of,
+                         const std::vector<char>& inside) {
   const int nh = static_cast<int>(he.size());
   std::vector<char> boundary(nh, 0);
   for (int h = 0; h < nh; ++h) boundary[h] = inside[cycle_of[h]] && !inside[cycle_of[h ^ 1]];
   std::vector<char> used(nh, 0);
   std::vector<Ring> rings;
   for (int h = 0; h < nh; ++h) {
-    if (boundary[h] && !used[h]) rings.push_back(TraceRing(he, arr, boundary, used, h));
+    if (boundary[h] && !used[h]) rings.push_back(TraceRing(he, arr, segs, boundary, used, h));
   }
   return AssembleRings(std::move(rings));
 }
@@ -358,7 +403,7 @@ std::optional<PolygonSet> TrimReduced(const Arrangement& arr,
     ++stats->exact_tests;
     inside[c] = NearPointWinding(he, arr, reduced, cycle_start[c]).Winding(full) >= 1;
   }
-  return RegionOfFaces(he, arr, cycle_of, inside);
+  return RegionOfFaces(he, arr, reduced, cycle_of, inside);
 }
 
 std::optional<PolygonSet> TrimByWinding(const Arrangement& arr,
@@ -376,19 +421,20 @@ std::optional<PolygonSet> TrimByWinding(const Arrangement& arr,
   }
   std::vector<char> inside(cycle_start.size());
   for (size_t c = 0; c < inside.size(); ++c) inside[c] = winding[c] >= min_winding;
-  return RegionOfFaces(he, arr, cycle_of, inside);
+  return RegionOfFaces(he, arr, segments, cycle_of, inside);
 }
 
-int WindingLeftOf(const Point2& p, const std::vector<OrientedSegment>& segments) {
+int WindingLeftOf(const SumPoint& p, const std::vector<OrientedSegment>& segments) {
   int w = 0;
   for (const OrientedSegment& s : segments) {
-    const Point2& a = s.from;
-    const Point2& b = s.to;
-    const bool up = a.y <= p.y && b.y > p.y;
-    const bool down = a.y > p.y && b.y <= p.y;
+    const SumPoint& a = s.from;
+    const SumPoint& b = s.to;
+    const int ya = CompareY(a, p), yb = CompareY(b, p);
+    const bool up = ya <= 0 && yb > 0;
+    const bool down = ya > 0 && yb <= 0;
     if (!up && !down) continue;
     int o = Orientation(a, b, p);
-    if (o == 0) o = b.y > a.y ? 1 : -1;  // p on the line: p - eps is left iff the edge rises
+    if (o == 0) o = CompareY(b, a);  // p on the line: p - eps is left iff the edge rises
     if (up && o > 0) ++w;
     if (down && o < 0) --w;
   }

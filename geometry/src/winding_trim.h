@@ -49,6 +49,6 @@ std::optional<PolygonSet> TrimReduced(const Arrangement& arrangement,
 
 // Exact winding number of the segments around the point infinitesimally to
 // the left of p (p - (eps, 0)), with the ray at height p.y + delta, delta << eps.
-int WindingLeftOf(const Point2& p, const std::vector<OrientedSegment>& segments);
+int WindingLeftOf(const SumPoint& p, const std::vector<OrientedSegment>& segments);
 
 }  // namespace cspace::geometry::internal

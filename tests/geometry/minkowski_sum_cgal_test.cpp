@@ -41,16 +41,12 @@ void ExpectMatchesCgal(const Pair& pair) {
   const testing::OracleComparison cgal = testing::CompareWithCgal(a, b, ours.value().polygons);
   EXPECT_LE(cgal.symmetric_difference_area, 1e-9 * cgal.cgal_area) << pair.name;
   EXPECT_NEAR(ours.value().area, cgal.cgal_area, 1e-9 * cgal.cgal_area) << pair.name;
-  // Sum vertices a_i + b_j are rounded to the nearest double before the
-  // (exact) arrangement, so where a gap closes exactly (a comb whose gaps
-  // equal the robot's width) a sliver narrower than one ulp may open or close
-  // compared with the exact sum. Components and holes are counted above that
-  // size: area larger than perimeter x 4 ulp of the coordinates.
-  EXPECT_EQ(cgal.our_components - cgal.our_slivers.first,
-            cgal.cgal_components - cgal.cgal_slivers.first)
-      << pair.name;
-  EXPECT_EQ(cgal.our_holes - cgal.our_slivers.second, cgal.cgal_holes - cgal.cgal_slivers.second)
-      << pair.name;
+  // Topology is exact, output coordinates are doubles: a hole or component
+  // of CGAL's exact sum that collapses when its vertices are rounded (a
+  // sliver narrower than an ulp, as where a comb's gaps equal the robot's
+  // width) cannot be output, and is not counted.
+  EXPECT_EQ(cgal.our_components, cgal.cgal_components - cgal.cgal_collapsed.first) << pair.name;
+  EXPECT_EQ(cgal.our_holes, cgal.cgal_holes - cgal.cgal_collapsed.second) << pair.name;
 }
 
 std::vector<Pair> Corpus() {

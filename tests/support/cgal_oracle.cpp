@@ -6,6 +6,9 @@
 #include <CGAL/Polygon_with_holes_2.h>
 #include <CGAL/minkowski_sum_2.h>
 
+#include "cspace/geometry/ring_cleanup_2d.h"
+
+#include <mpfr.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -67,28 +70,23 @@ OracleSum CgalMinkowskiSum(const geometry::PolygonWithHoles& a, const geometry::
 
 namespace {
 
-// Area below which a ring is a sliver of rounding (see OracleComparison).
-template <class Ring>
-bool IsSliver(const Ring& ring, double scale) {
-  double perimeter = 0.0, area = 0.0;
-  const size_t n = ring.size();
-  for (size_t i = 0; i < n; ++i) {
-    const double x0 = CGAL::to_double(ring[i].x()), y0 = CGAL::to_double(ring[i].y());
-    const double x1 = CGAL::to_double(ring[(i + 1) % n].x()),
-                 y1 = CGAL::to_double(ring[(i + 1) % n].y());
-    perimeter += std::hypot(x1 - x0, y1 - y0);
-    area += x0 * y1 - x1 * y0;
-  }
-  return std::fabs(area) / 2 <= perimeter * 4 * scale * 0x1p-52;
+double Nearest(const Kernel::FT& v) {
+  mpfr_t f;
+  mpfr_init2(f, 53);
+  mpfr_set_q(f, CGAL::exact(v).get_mpq_t(), MPFR_RNDN);
+  const double d = mpfr_get_d(f, MPFR_RNDN);
+  mpfr_clear(f);
+  return d;
 }
 
-std::pair<size_t, size_t> Slivers(const std::vector<PolygonHoles>& parts, double scale) {
-  std::pair<size_t, size_t> out{0, 0};
-  for (const PolygonHoles& p : parts) {
-    out.first += IsSliver(p.outer_boundary(), scale);
-    for (auto h = p.holes_begin(); h != p.holes_end(); ++h) out.second += IsSliver(*h, scale);
+// Whether the ring, its exact vertices rounded to nearest doubles, collapses.
+template <class Ring>
+bool Collapses(const Ring& ring) {
+  geometry::Ring rounded;
+  for (auto v = ring.vertices_begin(); v != ring.vertices_end(); ++v) {
+    rounded.push_back({Nearest(v->x()), Nearest(v->y())});
   }
-  return out;
+  return geometry::RemoveDegeneracies(rounded).size() < 3;
 }
 
 Kernel::FT SetArea(const CGAL::Polygon_set_2<Kernel>& set) {
@@ -117,13 +115,9 @@ OracleComparison CompareWithCgal(const geometry::PolygonWithHoles& a,
   out.cgal_holes = sum.number_of_holes();
   CGAL::Polygon_set_2<Kernel> theirs(sum);
   out.cgal_area = CGAL::to_double(SetArea(theirs));
-  double scale = 0.0;
-  for (auto v = sum.outer_boundary().vertices_begin(); v != sum.outer_boundary().vertices_end();
-       ++v) {
-    scale =
-        std::max({scale, std::fabs(CGAL::to_double(v->x())), std::fabs(CGAL::to_double(v->y()))});
-  }
-  out.cgal_slivers = Slivers({sum}, scale);
+  out.cgal_collapsed.first = Collapses(sum.outer_boundary());
+  for (auto h = sum.holes_begin(); h != sum.holes_end(); ++h)
+    out.cgal_collapsed.second += Collapses(*h);
   CGAL::Polygon_set_2<Kernel> mine;
   std::vector<PolygonHoles> our_parts;
   for (const geometry::PolygonWithHoles& p : ours) {
@@ -132,7 +126,6 @@ OracleComparison CompareWithCgal(const geometry::PolygonWithHoles& a,
     out.our_holes += p.holes.size();
   }
   out.our_components = ours.size();
-  out.our_slivers = Slivers(our_parts, scale);
   theirs.symmetric_difference(mine);
   out.symmetric_difference_area = CGAL::to_double(SetArea(theirs));
   return out;

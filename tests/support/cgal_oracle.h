@@ -31,10 +31,10 @@ struct OracleComparison {
   std::size_t our_components = 0;
   std::size_t our_holes = 0;
   double cgal_seconds = 0.0;  // minkowski_sum_2 alone
-  // (components, holes) whose area is below perimeter x 4 ulp of the largest
-  // coordinate: slivers that rounding a vertex by half an ulp can create or close.
-  std::pair<std::size_t, std::size_t> our_slivers{0, 0};
-  std::pair<std::size_t, std::size_t> cgal_slivers{0, 0};
+  // CGAL's (components, holes) that collapse when their exact vertices are
+  // rounded to doubles (RemoveDegeneracies leaves fewer than 3 vertices):
+  // slivers narrower than the rounding, which no double output can hold.
+  std::pair<std::size_t, std::size_t> cgal_collapsed{0, 0};
 };
 
 // Compares our polygon set with CGAL's exact minkowski_sum_2 of a and b, with

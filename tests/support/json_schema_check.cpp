@@ -43,7 +43,8 @@ bool HasType(const json& v, const std::string& type) {
   if (type == "null") return v.is_null();
   if (type == "number") return v.is_number();
   if (type == "integer") {
-    return v.is_number_integer() || (v.is_number_float() && std::floor(v.get<double>()) == v.get<double>());
+    return v.is_number_integer() ||
+           (v.is_number_float() && std::floor(v.get<double>()) == v.get<double>());
   }
   throw std::runtime_error("unsupported type " + type);
 }
@@ -63,15 +64,18 @@ void SchemaChecker::CheckNode(const std::string& file, const json& schema, const
     for (const json& one : t->is_array() ? *t : json::array({*t})) any |= HasType(value, one);
     if (!any) return fail("expected type " + t->dump());
   }
-  if (auto c = schema.find("const"); c != schema.end() && *c != value) fail("expected " + c->dump());
-  if (auto e = schema.find("enum"); e != schema.end() &&
-                                    std::find(e->begin(), e->end(), value) == e->end()) {
+  if (auto c = schema.find("const"); c != schema.end() && *c != value)
+    fail("expected " + c->dump());
+  if (auto e = schema.find("enum");
+      e != schema.end() && std::find(e->begin(), e->end(), value) == e->end()) {
     fail("not one of " + e->dump());
   }
   if (value.is_number()) {
     const double v = value.get<double>();
-    if (auto m = schema.find("minimum"); m != schema.end() && v < m->get<double>()) fail("below minimum");
-    if (auto m = schema.find("maximum"); m != schema.end() && v > m->get<double>()) fail("above maximum");
+    if (auto m = schema.find("minimum"); m != schema.end() && v < m->get<double>())
+      fail("below minimum");
+    if (auto m = schema.find("maximum"); m != schema.end() && v > m->get<double>())
+      fail("above maximum");
   }
   if (value.is_array()) {
     if (auto m = schema.find("minItems"); m != schema.end() && value.size() < m->get<size_t>()) {
@@ -92,7 +96,8 @@ void SchemaChecker::CheckNode(const std::string& file, const json& schema, const
     for (const json& key : schema.value("required", json::array())) {
       if (!value.contains(key.get<std::string>())) fail("missing " + key.get<std::string>());
     }
-    const bool closed = schema.contains("additionalProperties") && schema["additionalProperties"] == false;
+    const bool closed =
+        schema.contains("additionalProperties") && schema["additionalProperties"] == false;
     for (auto it = value.begin(); it != value.end(); ++it) {
       if (props.contains(it.key())) {
         CheckNode(file, props[it.key()], it.value(), pointer + "/" + it.key(), errors);

@@ -14,7 +14,7 @@ struct MinkowskiOptions {
   Deadline deadline;
   std::size_t max_candidate_pairs = 200'000'000;  // arrangement broad phase; kLimitExceeded beyond
   std::size_t max_crossings = 4'000'000;          // arrangement vertices (about 250 bytes each)
-  std::size_t prune_budget = 1'000'000'000;      // grid cell visits spent certifying interior segments
+  std::size_t prune_budget = 1'000'000'000;  // grid cell visits spent certifying interior segments
 };
 
 struct MinkowskiStats {
@@ -56,9 +56,11 @@ struct MinkowskiSum2 {
 //
 // Both convex and without holes: ConvexMinkowskiSum, O(n + m).
 //
-// Preconditions: a and b from ValidatePolygon. Topology is exact; crossing
-// vertices are rounded to nearest double (error below one ulp of the
-// coordinates), input-derived vertices are a_i + b_j rounded once.
+// Preconditions: a and b from ValidatePolygon. Topology is exact: the
+// convolution's vertices a_i + b_j are kept exactly (two doubles each) and
+// every decision is an exact predicate. Output vertices are the exact ones
+// rounded to nearest; where that collapses a sliver narrower than an ulp the
+// ring is dropped (a hole so dropped only grows the sum).
 // O(nm) convolution segments in the worst case plus the arrangement.
 // Errors: kCancelled (deadline), kLimitExceeded (arrangement too large).
 Result<MinkowskiSum2> MinkowskiSum(const PolygonWithHoles& a, const PolygonWithHoles& b,

@@ -62,7 +62,8 @@ inline int DirectionHalf(const Point2& a, const Point2& b) {
 
 // Exact comparison of the polar angles in [0, 2 pi) of the directions a0->a1
 // and b0->b1: negative when the first is smaller, 0 when they are equal.
-inline int ComparePolarAngle(const Point2& a0, const Point2& a1, const Point2& b0, const Point2& b1) {
+inline int ComparePolarAngle(const Point2& a0, const Point2& a1, const Point2& b0,
+                             const Point2& b1) {
   const int ha = DirectionHalf(a0, a1), hb = DirectionHalf(b0, b1);
   if (ha != hb) return ha - hb;
   return -CrossSign(a0, a1, b0, b1);

@@ -1,0 +1,165 @@
+#pragma once
+// Internal: points whose coordinates are exact sums of two doubles, and the
+// exact predicates on them. A convolution vertex a_i + b_j is held as the
+// rounded sum (hi) plus its rounding error (lo), both doubles (Knuth's
+// TwoSum), so the arrangement sees the exact Minkowski-sum vertex rather than
+// a rounded one. For input points lo is 0 and every predicate reduces to the
+// plain double one.
+
+#include <CGAL/Mpzf.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <functional>
+
+#include "cspace/geometry/predicates_2d.h"
+
+namespace cspace::geometry::internal {
+
+struct SumPoint {
+  double x = 0, y = 0;    // the exact value rounded to nearest
+  double xl = 0, yl = 0;  // exact value minus the rounded one
+  Point2 Rounded() const { return {x, y}; }
+  bool HasTail() const { return xl != 0 || yl != 0; }
+  friend bool operator==(const SumPoint&, const SumPoint&) = default;
+};
+
+// Knuth's TwoSum: s + e == a + b exactly, s = fl(a + b).
+inline void TwoSum(double a, double b, double& s, double& e) {
+  s = a + b;
+  const double bv = s - a;
+  e = (a - (s - bv)) + (b - bv);
+}
+
+// Adding +0.0 turns -0.0 into +0.0, so equal values have equal bits.
+inline SumPoint Sum(const Point2& a, const Point2& b) {
+  SumPoint p;
+  TwoSum(a.x, b.x, p.x, p.xl);
+  TwoSum(a.y, b.y, p.y, p.yl);
+  p.x += 0.0;
+  p.y += 0.0;
+  p.xl += 0.0;
+  p.yl += 0.0;
+  return p;
+}
+
+inline SumPoint FromPoint(const Point2& p) { return {p.x + 0.0, p.y + 0.0, 0, 0}; }
+
+// Exact order of two coordinates hi + lo. The rounded part decides unless
+// equal: rounding to nearest is monotone and the pair is unique per value.
+inline int CompareCoord(double ah, double al, double bh, double bl) {
+  if (ah != bh) return ah < bh ? -1 : 1;
+  return al < bl ? -1 : al > bl ? 1 : 0;
+}
+inline int CompareX(const SumPoint& a, const SumPoint& b) {
+  return CompareCoord(a.x, a.xl, b.x, b.xl);
+}
+inline int CompareY(const SumPoint& a, const SumPoint& b) {
+  return CompareCoord(a.y, a.yl, b.y, b.yl);
+}
+inline bool LexLess(const SumPoint& a, const SumPoint& b) {
+  const int c = CompareX(a, b);
+  return c < 0 || (c == 0 && CompareY(a, b) < 0);
+}
+
+inline CGAL::Mpzf ExactX(const SumPoint& p) { return CGAL::Mpzf(p.x) + p.xl; }
+inline CGAL::Mpzf ExactY(const SumPoint& p) { return CGAL::Mpzf(p.y) + p.yl; }
+
+// Sign of (b - a) x (d - c), exact.
+inline int CrossSign(const SumPoint& a, const SumPoint& b, const SumPoint& c, const SumPoint& d) {
+  if (!a.HasTail() && !b.HasTail() && !c.HasTail() && !d.HasTail()) {
+    return geometry::CrossSign(a.Rounded(), b.Rounded(), c.Rounded(), d.Rounded());
+  }
+  // Filter on the rounded parts; the tails move each difference by at most
+  // the sum of two tails.
+  const double dx1 = b.x - a.x, dy1 = b.y - a.y, dx2 = d.x - c.x, dy2 = d.y - c.y;
+  const double t1 = std::fabs(a.xl) + std::fabs(b.xl) + std::fabs(a.yl) + std::fabs(b.yl);
+  const double t2 = std::fabs(c.xl) + std::fabs(d.xl) + std::fabs(c.yl) + std::fabs(d.yl);
+  const double l = dx1 * dy2, r = dy1 * dx2, v = l - r;
+  const double bound = detail::kTwoProductErrorBound * (std::fabs(l) + std::fabs(r)) +
+                       1.01 * (t1 * (std::fabs(dx2) + std::fabs(dy2)) +
+                               t2 * (std::fabs(dx1) + std::fabs(dy1)) + 2 * t1 * t2) +
+                       detail::kUnderflowGuard;
+  if (v > bound) return 1;
+  if (-v > bound) return -1;
+  const CGAL::Mpzf ex1 = ExactX(b) - ExactX(a), ey1 = ExactY(b) - ExactY(a);
+  const CGAL::Mpzf ex2 = ExactX(d) - ExactX(c), ey2 = ExactY(d) - ExactY(c);
+  return CGAL::sign(ex1 * ey2 - ey1 * ex2);
+}
+
+// Sign of (b - a) . (d - c), exact.
+inline int DotSign(const SumPoint& a, const SumPoint& b, const SumPoint& c, const SumPoint& d) {
+  if (!a.HasTail() && !b.HasTail() && !c.HasTail() && !d.HasTail()) {
+    return geometry::DotSign(a.Rounded(), b.Rounded(), c.Rounded(), d.Rounded());
+  }
+  const CGAL::Mpzf ex1 = ExactX(b) - ExactX(a), ey1 = ExactY(b) - ExactY(a);
+  const CGAL::Mpzf ex2 = ExactX(d) - ExactX(c), ey2 = ExactY(d) - ExactY(c);
+  return CGAL::sign(ex1 * ex2 + ey1 * ey2);
+}
+
+inline int Orientation(const SumPoint& a, const SumPoint& b, const SumPoint& c) {
+  return CrossSign(a, b, a, c);
+}
+
+inline int DirectionHalf(const SumPoint& a, const SumPoint& b) {
+  const int cy = CompareY(b, a);
+  return (cy > 0 || (cy == 0 && CompareX(b, a) > 0)) ? 0 : 1;
+}
+
+inline int ComparePolarAngle(const SumPoint& a0, const SumPoint& a1, const SumPoint& b0,
+                             const SumPoint& b1) {
+  const int ha = DirectionHalf(a0, a1), hb = DirectionHalf(b0, b1);
+  if (ha != hb) return ha - hb;
+  return -CrossSign(a0, a1, b0, b1);
+}
+
+inline bool InBox(const SumPoint& p, const SumPoint& a, const SumPoint& b) {
+  auto between = [](int ca, int cb) { return ca * cb <= 0; };  // p between a and b
+  return between(CompareX(p, a), CompareX(p, b)) && between(CompareY(p, a), CompareY(p, b));
+}
+
+inline bool OnSegment(const SumPoint& p, const SumPoint& a, const SumPoint& b) {
+  return InBox(p, a, b) && Orientation(a, b, p) == 0;
+}
+
+// How the closed segments ab and cd meet; both non-degenerate. Exact.
+inline SegmentContact ClassifySegments(const SumPoint& a, const SumPoint& b, const SumPoint& c,
+                                       const SumPoint& d) {
+  const int o1 = Orientation(a, b, c), o2 = Orientation(a, b, d);
+  const int o3 = Orientation(c, d, a), o4 = Orientation(c, d, b);
+  if (o1 == 0 && o2 == 0) {
+    // Collinear: order the four points along the dominant axis.
+    const bool use_x = CompareX(a, b) != 0;
+    auto cmp = [use_x](const SumPoint& p, const SumPoint& q) {
+      return use_x ? CompareX(p, q) : CompareY(p, q);
+    };
+    const SumPoint& lo1 = cmp(a, b) <= 0 ? a : b;
+    const SumPoint& hi1 = cmp(a, b) <= 0 ? b : a;
+    const SumPoint& lo2 = cmp(c, d) <= 0 ? c : d;
+    const SumPoint& hi2 = cmp(c, d) <= 0 ? d : c;
+    const SumPoint& lo = cmp(lo1, lo2) >= 0 ? lo1 : lo2;
+    const SumPoint& hi = cmp(hi1, hi2) <= 0 ? hi1 : hi2;
+    const int c_lohi = cmp(lo, hi);
+    if (c_lohi > 0) return SegmentContact::kNone;
+    return c_lohi == 0 ? SegmentContact::kTouch : SegmentContact::kOverlap;
+  }
+  if (o1 * o2 > 0 || o3 * o4 > 0) return SegmentContact::kNone;
+  if (o1 != 0 && o2 != 0 && o3 != 0 && o4 != 0) return SegmentContact::kCross;
+  return SegmentContact::kTouch;
+}
+
+struct SumPointHash {
+  size_t operator()(const SumPoint& p) const {
+    uint64_t w[4];
+    std::memcpy(&w[0], &p.x, 8);
+    std::memcpy(&w[1], &p.y, 8);
+    std::memcpy(&w[2], &p.xl, 8);
+    std::memcpy(&w[3], &p.yl, 8);
+    uint64_t h = 0x9E3779B97F4A7C15ull;
+    for (uint64_t v : w) h = (h ^ v) * 0x100000001B3ull + (h >> 29);
+    return static_cast<size_t>(h);
+  }
+};
+
+}  // namespace cspace::geometry::internal
