@@ -1,5 +1,8 @@
-# The planner has no sources yet (issue 5 brings the grid planners). The target
-# exists so the module layering server -> planner -> geometry is fixed now.
-add_library(cspace_planner INTERFACE)
+add_library(cspace_planner
+  src/occupancy_grid.cpp
+  src/grid_astar.cpp
+)
 add_library(cspace::planner ALIAS cspace_planner)
-target_link_libraries(cspace_planner INTERFACE cspace::geometry)
+target_include_directories(cspace_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_features(cspace_planner PUBLIC cxx_std_20)
+target_link_libraries(cspace_planner PUBLIC cspace::geometry PRIVATE cspace_warnings)

@@ -1,5 +1,9 @@
 // cspace: the same requests as the HTTP API, offline.
+#include <unistd.h>
+
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iostream>
@@ -7,6 +11,8 @@
 #include <sstream>
 #include <string>
 
+#include "cspace/planner/grid_astar.h"
+#include "cspace/planner/occupancy_grid.h"
 #include "cspace/server/api.h"
 #include "cspace/server/http_server.h"
 
@@ -16,6 +22,9 @@ constexpr const char* kUsage =
     "usage:\n"
     "  cspace minkowski2d --in FILE|-   POST /v1/minkowski/2d with the body from FILE (- = stdin)\n"
     "  cspace cspace2d --in FILE|-      POST /v1/cspace/2d\n"
+    "  cspace movingai MAP SCEN [--robot-radius R] [--search astar]\n"
+    "                                   run a Moving AI scenario file; compare with its optimal "
+    "lengths\n"
     "  cspace serve [server flags]      start the HTTP server (see cspace-server)\n"
     "  cspace version\n";
 
@@ -72,6 +81,103 @@ int RunRequest(const Command& cmd, int argc, char** argv) {
   return res.status >= 200 && res.status < 300 ? 0 : 1;
 }
 
+constexpr size_t kMaxGridCells = size_t{64} << 20;  // 64 M cells, as the server
+
+struct BucketTally {
+  int passed = 0, failed = 0;
+  double ours = 0.0, optimal = 0.0;
+};
+
+// Runs every scenario of SCEN on MAP. With radius 0 each path length must
+// match the file's optimal length within 1e-4; with a robot radius the grid is
+// dilated first and lengths are reported, not compared. Ends with the line
+// "N passed, N failed"; exit code 0 when none failed.
+int RunMovingAi(int argc, char** argv) {
+  namespace pl = cspace::planner;
+  if (argc < 4) {
+    std::fputs(kUsage, stderr);
+    return 2;
+  }
+  double radius = 0.0;
+  for (int i = 4; i < argc; ++i) {
+    const std::string flag = argv[i];
+    if (flag == "--robot-radius" && i + 1 < argc) {
+      radius = std::atof(argv[++i]);
+    } else if (flag == "--search" && i + 1 < argc) {
+      const std::string search = argv[++i];
+      if (search != "astar") {
+        std::fprintf(stderr, "cspace movingai: --search %s is not available; use astar\n",
+                     search.c_str());
+        return 2;
+      }
+    } else {
+      std::fprintf(stderr, "cspace movingai: unknown argument %s\n%s", flag.c_str(), kUsage);
+      return 2;
+    }
+  }
+  std::string map_text, scen_text;
+  if (!ReadInput(argv[2], &map_text) || !ReadInput(argv[3], &scen_text)) {
+    std::fprintf(stderr, "cspace movingai: cannot read %s or %s\n", argv[2], argv[3]);
+    return 2;
+  }
+  const pl::GridParse map = pl::ParseMovingAiMap(map_text, kMaxGridCells);
+  if (!map.grid) {
+    std::fprintf(stderr, "%s:%d: %s\n", argv[2], map.error.line, map.error.message.c_str());
+    return 2;
+  }
+  const pl::ScenarioParse scen = pl::ParseScenarios(scen_text);
+  if (!scen.error.message.empty()) {
+    std::fprintf(stderr, "%s:%d: %s\n", argv[3], scen.error.line, scen.error.message.c_str());
+    return 2;
+  }
+  const pl::OccupancyGrid grid = radius > 0 ? pl::DilateByDisk(*map.grid, radius) : *map.grid;
+  std::vector<BucketTally> buckets;
+  int passed = 0, failed = 0;
+  const bool tty = isatty(STDERR_FILENO);
+  const size_t total = scen.scenarios.size();
+  for (size_t i = 0; i < total; ++i) {
+    const pl::Scenario& s = scen.scenarios[i];
+    const pl::GridPlan plan = pl::GridAStar(grid, s.start, s.goal);
+    bool ok;
+    if (radius > 0) {
+      ok = plan.status == pl::PlanStatus::kFound || plan.status == pl::PlanStatus::kNoPath ||
+           plan.status == pl::PlanStatus::kStartInCollision ||
+           plan.status == pl::PlanStatus::kGoalInCollision;
+    } else {
+      ok = plan.status == pl::PlanStatus::kFound && std::fabs(plan.length - s.optimal) <= 1e-4;
+    }
+    if (!ok) {
+      std::fprintf(stderr,
+                   "%sscenario %zu (bucket %d, %d,%d -> %d,%d): %s, length %.8f, optimal %.8f\n",
+                   tty ? "\r" : "", i + 1, s.bucket, s.start.x, s.start.y, s.goal.x, s.goal.y,
+                   pl::PlanStatusName(plan.status), plan.length, s.optimal);
+    }
+    if (s.bucket >= 0) {
+      if (buckets.size() <= size_t(s.bucket)) buckets.resize(s.bucket + 1);
+      BucketTally& b = buckets[s.bucket];
+      (ok ? b.passed : b.failed)++;
+      b.ours += plan.length;
+      b.optimal += s.optimal;
+    }
+    (ok ? passed : failed)++;
+    if (tty && (i % 64 == 0 || i + 1 == total)) {
+      const int width = 40, done = static_cast<int>(width * (i + 1) / std::max<size_t>(total, 1));
+      std::fprintf(stderr, "\r[%s%s] %zu/%zu", std::string(done, '#').c_str(),
+                   std::string(width - done, ' ').c_str(), i + 1, total);
+    }
+  }
+  if (tty) std::fputc('\n', stderr);
+  std::printf("%-8s %8s %8s %14s %14s\n", "bucket", "passed", "failed", "sum length",
+              "sum optimal");
+  for (size_t b = 0; b < buckets.size(); ++b) {
+    if (buckets[b].passed + buckets[b].failed == 0) continue;
+    std::printf("%-8zu %8d %8d %14.4f %14.4f\n", b, buckets[b].passed, buckets[b].failed,
+                buckets[b].ours, buckets[b].optimal);
+  }
+  std::printf("%d passed, %d failed\n", passed, failed);
+  return failed == 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -88,6 +194,7 @@ int main(int argc, char** argv) {
     }
     return cspace::server::RunServer(options);
   }
+  if (sub == "movingai") return RunMovingAi(argc, argv);
   if (sub == "version" || sub == "--version") {
     std::printf("cspace %s\n", cspace::server::Version());
     return 0;

@@ -23,5 +23,6 @@ inline double TimePerRun(const std::function<void()>& f, double min_seconds) {
 // Each returns the process exit code: 0 when every case agreed with the baseline.
 int RunMinkowski2dConvex();
 int RunMinkowski2d();
+int RunPlan();
 
 }  // namespace cspace::bench

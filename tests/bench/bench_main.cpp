@@ -10,7 +10,8 @@ int main(int argc, char** argv) {
     int (*run)();
   };
   const Entry entries[] = {{"minkowski2d-convex", &cspace::bench::RunMinkowski2dConvex},
-                           {"minkowski2d", &cspace::bench::RunMinkowski2d}};
+                           {"minkowski2d", &cspace::bench::RunMinkowski2d},
+                           {"plan", &cspace::bench::RunPlan}};
   int status = 0;
   bool found = false;
   for (const Entry& e : entries) {

@@ -206,6 +206,22 @@ TEST_F(HttpE2e, CspaceOfNonConvexObstaclesWithHoles) {
   EXPECT_EQ(WithoutTiming(Json::parse(out)), WithoutTiming(j));
 }
 
+TEST_F(HttpE2e, CliRunsMovingAiScenarios) {
+  int code = -1;
+  const std::string maps = std::string(CSPACE_TEST_DATA_DIR) + "/maps/";
+  const std::string out =
+      RunCli("movingai " + maps + "corner.map " + maps + "corner.scen 2>&1", &code);
+  EXPECT_EQ(code, 0) << out;
+  EXPECT_NE(out.find("\n4 passed, 0 failed\n"), std::string::npos) << out;
+  // A wrong optimal length fails, and says which scenario.
+  const std::string bad = ::testing::TempDir() + "/cspace-bad.scen";
+  std::ofstream(bad) << "version 1\n0\tcorner.map\t5\t3\t0\t0\t4\t2\t5.41421356\n";
+  const std::string out2 = RunCli("movingai " + maps + "corner.map " + bad + " 2>&1", &code);
+  EXPECT_EQ(code, 1);
+  EXPECT_NE(out2.find("scenario 1"), std::string::npos) << out2;
+  EXPECT_NE(out2.find("0 passed, 1 failed"), std::string::npos) << out2;
+}
+
 TEST_F(HttpE2e, CliExampleFromTestData) {
   int code = -1;
   const std::string out = RunCli(

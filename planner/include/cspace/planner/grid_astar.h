@@ -1,0 +1,65 @@
+#pragma once
+// A* on occupancy grids.
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "cspace/geometry/deadline.h"
+#include "cspace/planner/occupancy_grid.h"
+
+namespace cspace::planner {
+
+enum class PlanStatus {
+  kFound,
+  kNoPath,
+  kStartInCollision,
+  kGoalInCollision,
+  kOutOfBounds,
+  kTimeout
+};
+
+// "found", "no_path", "start_in_collision", "goal_in_collision", "out_of_bounds", "timeout".
+const char* PlanStatusName(PlanStatus status);
+
+struct GridCell {
+  int x = 0;
+  int y = 0;
+  friend bool operator==(const GridCell&, const GridCell&) = default;
+};
+
+struct GridPlan {
+  PlanStatus status = PlanStatus::kNoPath;
+  std::vector<GridCell> path;  // start to goal, inclusive, when found
+  double length = 0.0;         // in cell units
+  std::size_t expanded = 0;    // nodes taken off the open list
+};
+
+// Shortest 8-connected path: straight moves cost 1, diagonal moves sqrt(2)
+// and need both side cells free (no corner cutting), as in the Moving AI
+// benchmarks. A* with the octile heuristic (consistent, so the first time
+// the goal is expanded its cost is optimal), ties broken towards larger g.
+// The deadline is checked every 4096 expansions. O(N log N) for N cells.
+GridPlan GridAStar(const OccupancyGrid& grid, GridCell start, GridCell goal,
+                   const geometry::Deadline& deadline = {});
+
+// One line of a Moving AI scenario file.
+struct Scenario {
+  int bucket = 0;
+  std::string map;
+  int width = 0, height = 0;
+  GridCell start, goal;
+  double optimal = 0.0;
+};
+
+struct ScenarioParse {
+  std::vector<Scenario> scenarios;
+  ParseError error;  // message set on failure
+};
+
+// Parses "version 1" and then lines "bucket map width height sx sy gx gy
+// optimal". Errors name the 1-based line.
+ScenarioParse ParseScenarios(std::string_view text);
+
+}  // namespace cspace::planner

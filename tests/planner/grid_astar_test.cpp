@@ -1,0 +1,100 @@
+#include "cspace/planner/grid_astar.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+namespace cspace::planner {
+namespace {
+
+OccupancyGrid Map(const std::string& name) {
+  std::ifstream in(std::string(CSPACE_TEST_DATA_DIR) + "/maps/" + name);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const GridParse p = ParseMovingAiMap(ss.str(), 1 << 20);
+  EXPECT_TRUE(p.grid) << name << ": " << p.error.message;
+  return p.grid ? *p.grid : OccupancyGrid();
+}
+
+constexpr double kSqrt2 = 1.4142135623730951;
+
+TEST(GridAStar, OpenGridIsOctile) {
+  const OccupancyGrid g = Map("open5.map");
+  EXPECT_NEAR(GridAStar(g, {0, 0}, {4, 4}).length, 4 * kSqrt2, 1e-12);
+  EXPECT_NEAR(GridAStar(g, {0, 0}, {4, 0}).length, 4.0, 1e-12);
+  EXPECT_NEAR(GridAStar(g, {0, 0}, {4, 2}).length, 2 + 2 * kSqrt2, 1e-12);
+  const GridPlan same = GridAStar(g, {2, 2}, {2, 2});
+  EXPECT_EQ(same.status, PlanStatus::kFound);
+  EXPECT_EQ(same.length, 0.0);
+  EXPECT_EQ(same.path.size(), 1u);
+}
+
+TEST(GridAStar, NoCornerCutting) {
+  const OccupancyGrid g = Map("corner.map");
+  // With corner cutting (0,0)->(4,2) would be 3 + sqrt(2) + 1.
+  const GridPlan p = GridAStar(g, {0, 0}, {4, 2});
+  ASSERT_EQ(p.status, PlanStatus::kFound);
+  EXPECT_NEAR(p.length, 6.0, 1e-12);
+  // Every step is a legal move on free cells.
+  for (size_t i = 1; i < p.path.size(); ++i) {
+    const GridCell a = p.path[i - 1], b = p.path[i];
+    ASSERT_LE(std::abs(a.x - b.x), 1);
+    ASSERT_LE(std::abs(a.y - b.y), 1);
+    ASSERT_FALSE(g.Blocked(b.x, b.y));
+    if (a.x != b.x && a.y != b.y) {
+      ASSERT_FALSE(g.Blocked(b.x, a.y));
+      ASSERT_FALSE(g.Blocked(a.x, b.y));
+    }
+  }
+}
+
+TEST(GridAStar, DiagonalSqueezeIsRefused) {
+  EXPECT_EQ(GridAStar(Map("squeeze.map"), {0, 0}, {1, 1}).status, PlanStatus::kNoPath);
+}
+
+TEST(GridAStar, OneCellCorridor) {
+  const GridPlan p = GridAStar(Map("corridor.map"), {0, 1}, {6, 1});
+  ASSERT_EQ(p.status, PlanStatus::kFound);
+  EXPECT_EQ(p.length, 6.0);
+  EXPECT_EQ(p.path.size(), 7u);
+}
+
+TEST(GridAStar, StatusesForImpossibleQueries) {
+  const OccupancyGrid g = Map("wall.map");
+  EXPECT_EQ(GridAStar(g, {0, 0}, {4, 0}).status, PlanStatus::kNoPath);
+  EXPECT_EQ(GridAStar(g, {0, 0}, {2, 1}).status, PlanStatus::kGoalInCollision);
+  EXPECT_EQ(GridAStar(g, {2, 0}, {0, 0}).status, PlanStatus::kStartInCollision);
+  EXPECT_EQ(GridAStar(g, {0, 0}, {5, 0}).status, PlanStatus::kOutOfBounds);
+  EXPECT_EQ(GridAStar(g, {-1, 0}, {0, 0}).status, PlanStatus::kOutOfBounds);
+}
+
+TEST(GridAStar, DeadlineStopsTheSearch) {
+  OccupancyGrid big(2000, 2000);
+  const GridPlan p =
+      GridAStar(big, {0, 0}, {1999, 1999}, geometry::Deadline::In(std::chrono::milliseconds(0)));
+  // An octile-perfect straight run may finish before the first check; any
+  // other outcome must be a timeout.
+  if (p.status != PlanStatus::kFound) {
+    EXPECT_EQ(p.status, PlanStatus::kTimeout);
+  }
+  OccupancyGrid maze(2000, 2000);
+  for (int y = 1; y < 2000; y += 2) {
+    for (int x = 0; x < 1999; ++x) maze.SetBlocked((y / 2) % 2 ? x + 1 : x, y, true);
+  }
+  EXPECT_EQ(GridAStar(maze, {0, 0}, {0, 1998}, geometry::Deadline::In(std::chrono::milliseconds(0)))
+                .status,
+            PlanStatus::kTimeout);
+}
+
+TEST(Scenarios, ParseAndErrors) {
+  const ScenarioParse ok = ParseScenarios("version 1\n0\tm.map\t5\t3\t0\t0\t4\t2\t6.0\n");
+  ASSERT_TRUE(ok.error.message.empty());
+  ASSERT_EQ(ok.scenarios.size(), 1u);
+  EXPECT_EQ(ok.scenarios[0].goal, (GridCell{4, 2}));
+  EXPECT_EQ(ParseScenarios("version 1\n0 m.map 5 3 0 0 4\n").error.line, 2);
+}
+
+}  // namespace
+}  // namespace cspace::planner
