@@ -40,12 +40,14 @@ void Emit(const SumPoint& from, const SumPoint& to, std::vector<OrientedSegment>
 
 // Edges of `edges` against vertices of `vertices`. closed_low: the arc is
 // taken as [lo, hi) (edges of P) rather than (lo, hi] (edges of Q).
-void PairEdgesWithVertices(const Ring& edges, const Ring& vertices, bool closed_low, bool reduced,
+bool PairEdgesWithVertices(const Ring& edges, const Ring& vertices, bool closed_low, bool reduced,
+                           std::size_t max_segments, const Deadline& deadline,
                            std::vector<OrientedSegment>& out) {
   const size_t n = edges.size(), m = vertices.size();
   std::vector<Arc> arcs(m);
   for (size_t j = 0; j < m; ++j) arcs[j] = VertexArc(vertices, j);
   for (size_t i = 0; i < n; ++i) {
+    if (out.size() > max_segments || ((i & 255) == 0 && deadline.Expired())) return false;
     const Point2& e0 = edges[i];
     const Point2& e1 = edges[(i + 1) % n];
     for (size_t j = 0; j < m; ++j) {
@@ -63,14 +65,16 @@ void PairEdgesWithVertices(const Ring& edges, const Ring& vertices, bool closed_
       }
     }
   }
+  return true;
 }
 
 }  // namespace
 
-void AppendConvolution(const Ring& p, const Ring& q, bool reduced,
-                       std::vector<OrientedSegment>& out) {
-  PairEdgesWithVertices(p, q, /*closed_low=*/true, reduced, out);
-  PairEdgesWithVertices(q, p, /*closed_low=*/false, reduced, out);
+bool AppendConvolution(const Ring& p, const Ring& q, bool reduced, std::size_t max_segments,
+                       const Deadline& deadline, std::vector<OrientedSegment>& out) {
+  return PairEdgesWithVertices(p, q, /*closed_low=*/true, reduced, max_segments, deadline, out) &&
+         PairEdgesWithVertices(q, p, /*closed_low=*/false, reduced, max_segments, deadline, out) &&
+         out.size() <= max_segments;
 }
 
 }  // namespace cspace::geometry::internal

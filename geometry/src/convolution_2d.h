@@ -1,8 +1,10 @@
 #pragma once
 // Internal: the convolution of two polygon boundaries as oriented segments.
 
+#include <cstddef>
 #include <vector>
 
+#include "cspace/geometry/deadline.h"
 #include "cspace/geometry/types_2d.h"
 #include "sum_point_2d.h"
 
@@ -31,7 +33,9 @@ struct OrientedSegment {
 //
 // reduced: keep only the pairs with a convex vertex (Behar & Lien's reduced
 // convolution): not closed cycles, but a superset of the sum's boundary.
-void AppendConvolution(const Ring& p, const Ring& q, bool reduced,
-                       std::vector<OrientedSegment>& out);
+// Stops and returns false when `out` would exceed max_segments or the
+// deadline passes (checked every 256 edges).
+bool AppendConvolution(const Ring& p, const Ring& q, bool reduced, std::size_t max_segments,
+                       const Deadline& deadline, std::vector<OrientedSegment>& out);
 
 }  // namespace cspace::geometry::internal

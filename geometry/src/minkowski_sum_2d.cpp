@@ -133,9 +133,19 @@ Result<MinkowskiSum2> MinkowskiSum(const PolygonWithHoles& a, const PolygonWithH
   const std::vector<const Ring*> rings_a = Rings(pa), rings_b = Rings(pb);
   for (size_t i = 0; i < rings_a.size(); ++i) {
     for (size_t j = 0; j < rings_b.size(); ++j) {
-      internal::AppendConvolution(*rings_a[i], *rings_b[j], /*reduced=*/false, full);
-      if (i == 0 || j == 0)
-        internal::AppendConvolution(*rings_a[i], *rings_b[j], /*reduced=*/true, reduced);
+      const bool ok =
+          internal::AppendConvolution(*rings_a[i], *rings_b[j], /*reduced=*/false,
+                                      options.max_convolution_segments, options.deadline, full) &&
+          ((i > 0 && j > 0) || internal::AppendConvolution(
+                                   *rings_a[i], *rings_b[j], /*reduced=*/true,
+                                   options.max_convolution_segments, options.deadline, reduced));
+      if (!ok) {
+        if (options.deadline.Expired()) return Error{Status::kCancelled, "the deadline passed", {}};
+        return Error{Status::kLimitExceeded,
+                     "the convolution has more than " +
+                         std::to_string(options.max_convolution_segments) + " segments",
+                     {}};
+      }
     }
   }
   out.stats.convolution_segments = reduced.size();

@@ -133,19 +133,94 @@ std::optional<Error> CheckContacts(const std::vector<CleanRing>& rings, int inpu
 // With no contacts left, rings are disjoint, so one vertex decides nesting.
 std::optional<Error> CheckNesting(const std::vector<CleanRing>& rings, int input_id) {
   const Ring& outer = rings[0].points;
+  // Horizontal slabs of the outer ring's edges: a point's winding number
+  // only involves the edges that cross its slab.
+  const size_t n = outer.size();
+  const int slabs = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(n))));
+  double y0 = outer[0].y, y1 = outer[0].y;
+  for (const Point2& p : outer) {
+    y0 = std::min(y0, p.y);
+    y1 = std::max(y1, p.y);
+  }
+  const double sh = (y1 - y0) / slabs;
+  auto slab = [&](double y) {
+    return sh > 0 ? std::clamp(static_cast<int>((y - y0) / sh), 0, slabs - 1) : 0;
+  };
+  std::vector<Ring> slab_edges(slabs);  // pairs of points: edge i is [2i, 2i+1]
+  for (size_t i = 0; i < n; ++i) {
+    const Point2& a = outer[i];
+    const Point2& b = outer[(i + 1) % n];
+    for (int k = slab(std::min(a.y, b.y)); k <= slab(std::max(a.y, b.y)); ++k) {
+      slab_edges[k].push_back(a);
+      slab_edges[k].push_back(b);
+    }
+  }
+  auto inside_outer = [&](const Point2& p) {
+    // Winding number over the slab's edges only (Sunday's crossing rule, exact).
+    const Ring& e = slab_edges[slab(p.y)];
+    int winding = 0;
+    for (size_t i = 0; i + 1 < e.size(); i += 2) {
+      const Point2& a = e[i];
+      const Point2& b = e[i + 1];
+      if (a.y <= p.y) {
+        if (b.y > p.y && Orientation(a, b, p) > 0) ++winding;
+      } else if (b.y <= p.y && Orientation(a, b, p) < 0) {
+        --winding;
+      }
+    }
+    return winding != 0;
+  };
   for (size_t h = 1; h < rings.size(); ++h) {
-    if (LocatePoint(rings[h].points[0], outer) != PointLocation::kInside) {
+    // No ring touches another here, so a hole vertex is never on the outer ring.
+    if (!inside_outer(rings[h].points[0])) {
       const int hole = static_cast<int>(h) - 1;
       return MakeError(Status::kHoleNotInside, RingName(hole) + " lies outside the outer ring",
                        {{input_id, hole, -1}});
     }
   }
-  for (size_t h = 1; h < rings.size(); ++h) {
-    for (size_t k = 1; k < rings.size(); ++k) {
-      if (h == k || LocatePoint(rings[h].points[0], rings[k].points) != PointLocation::kInside) {
+  // Hole h nests in hole k only if h's first vertex is in k's box: bucket the
+  // boxes on a grid so that each hole is tested against few others.
+  const size_t holes = rings.size() - 1;
+  if (holes < 2) return std::nullopt;
+  struct Box {
+    double x0, y0, x1, y1;
+  };
+  std::vector<Box> boxes(holes);
+  Box all{kMaxCoordinate, kMaxCoordinate, -kMaxCoordinate, -kMaxCoordinate};
+  for (size_t h = 0; h < holes; ++h) {
+    Box b{rings[h + 1].points[0].x, rings[h + 1].points[0].y, rings[h + 1].points[0].x,
+          rings[h + 1].points[0].y};
+    for (const Point2& p : rings[h + 1].points) {
+      b = {std::min(b.x0, p.x), std::min(b.y0, p.y), std::max(b.x1, p.x), std::max(b.y1, p.y)};
+    }
+    boxes[h] = b;
+    all = {std::min(all.x0, b.x0), std::min(all.y0, b.y0), std::max(all.x1, b.x1),
+           std::max(all.y1, b.y1)};
+  }
+  const int g = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(holes))));
+  const double cw = (all.x1 - all.x0) / g, ch = (all.y1 - all.y0) / g;
+  auto col = [&](double x) {
+    return cw > 0 ? std::clamp(static_cast<int>((x - all.x0) / cw), 0, g - 1) : 0;
+  };
+  auto row = [&](double y) {
+    return ch > 0 ? std::clamp(static_cast<int>((y - all.y0) / ch), 0, g - 1) : 0;
+  };
+  std::vector<std::vector<int>> cells(static_cast<size_t>(g) * g);
+  for (size_t k = 0; k < holes; ++k) {
+    for (int r = row(boxes[k].y0); r <= row(boxes[k].y1); ++r) {
+      for (int c = col(boxes[k].x0); c <= col(boxes[k].x1); ++c)
+        cells[r * g + c].push_back(static_cast<int>(k));
+    }
+  }
+  for (size_t h = 0; h < holes; ++h) {
+    const Point2& p = rings[h + 1].points[0];
+    for (const int k : cells[row(p.y) * g + col(p.x)]) {
+      if (static_cast<size_t>(k) == h || p.x < boxes[k].x0 || p.x > boxes[k].x1 ||
+          p.y < boxes[k].y0 || p.y > boxes[k].y1 ||
+          LocatePoint(p, rings[k + 1].points) != PointLocation::kInside) {
         continue;
       }
-      const int inner = static_cast<int>(h) - 1, outer_hole = static_cast<int>(k) - 1;
+      const int inner = static_cast<int>(h), outer_hole = k;
       return MakeError(Status::kHolesIntersect,
                        RingName(inner) + " lies inside " + RingName(outer_hole),
                        {{input_id, inner, -1}, {input_id, outer_hole, -1}});

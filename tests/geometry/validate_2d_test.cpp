@@ -206,3 +206,62 @@ TEST(IsConvex, DetectsReflexVertex) {
 
 }  // namespace
 }  // namespace cspace::geometry
+
+namespace cspace::geometry {
+namespace {
+
+// 40 000 holes: nesting checks must not be quadratic.
+TEST(Validate, ManyHolesInLinearishTime) {
+  PolygonWithHoles p{{{0, 0}, {1000, 0}, {1000, 1000}, {0, 1000}}, {}};
+  for (int i = 0; i < 200; ++i) {
+    for (int j = 0; j < 200; ++j) {
+      const double x = 5.0 * i + 1, y = 5.0 * j + 1;
+      p.holes.push_back({{x, y}, {x + 1, y}, {x + 1, y + 1}});
+    }
+  }
+  auto ok = ValidatePolygon(p);
+  ASSERT_TRUE(ok.ok()) << ok.error().message;
+  EXPECT_EQ(ok.value().holes.size(), 40000u);
+  // One more hole around hole 777 nests it.
+  const Ring& h = p.holes[777];
+  p.holes.push_back({{h[0].x - 0.5, h[0].y - 0.5},
+                     {h[0].x + 2, h[0].y - 0.5},
+                     {h[0].x + 2, h[0].y + 2},
+                     {h[0].x - 0.5, h[0].y + 2}});
+  auto nested = ValidatePolygon(p);
+  ASSERT_FALSE(nested.ok());
+  EXPECT_EQ(nested.error().status, Status::kHolesIntersect);
+  EXPECT_EQ(nested.error().locations[0].ring, 777);
+}
+
+}  // namespace
+}  // namespace cspace::geometry
+
+namespace cspace::geometry {
+namespace {
+
+// A 100 000-vertex outer ring with 20 000 holes: the holes-inside test must
+// not be holes x outer vertices.
+TEST(Validate, BigOuterRingWithManyHoles) {
+  PolygonWithHoles p;
+  const int n = 100000;
+  for (int i = 0; i < n; ++i) {
+    const double t = 2 * M_PI * i / n;
+    p.outer.push_back({1000 * std::cos(t), 1000 * std::sin(t)});
+  }
+  for (int i = 0; i < 141; ++i) {
+    for (int j = 0; j < 141; ++j) {
+      const double x = -600 + 8.5 * i, y = -600 + 8.5 * j;
+      p.holes.push_back({{x, y}, {x + 1, y}, {x + 1, y + 1}});
+    }
+  }
+  auto ok = ValidatePolygon(p);
+  ASSERT_TRUE(ok.ok()) << ok.error().message;
+  p.holes.push_back({{990, 0}, {995, 0}, {1500, 1}});  // pokes out of the disk
+  EXPECT_EQ(StatusOf(p), Status::kHoleNotInside);
+  p.holes.back() = {{1200, 0}, {1201, 0}, {1200, 1}};  // wholly outside
+  EXPECT_EQ(StatusOf(p), Status::kHoleNotInside);
+}
+
+}  // namespace
+}  // namespace cspace::geometry

@@ -14,6 +14,7 @@ struct MinkowskiOptions {
   Deadline deadline;
   std::size_t max_candidate_pairs = 200'000'000;  // arrangement broad phase; kLimitExceeded beyond
   std::size_t max_crossings = 4'000'000;          // arrangement vertices (about 250 bytes each)
+  std::size_t max_convolution_segments = 20'000'000;  // about 32 bytes each
   std::size_t prune_budget = 1'000'000'000;  // grid cell visits spent certifying interior segments
 };
 
