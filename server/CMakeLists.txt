@@ -7,6 +7,7 @@ add_library(cspace_server
   src/route_support.cpp
   src/minkowski_2d_route.cpp
   src/cspace_2d_route.cpp
+  src/plan_2d_route.cpp
   src/http_server.cpp
 )
 add_library(cspace::server ALIAS cspace_server)

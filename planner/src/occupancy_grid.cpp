@@ -176,10 +176,15 @@ OccupancyGrid DilateByDisk(const OccupancyGrid& grid, double radius) {
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) f[x] = dist[grid.Index(x, y)];
     Transform1d(f, d, v, z);
-    // Squared distances are integers; compare with r^2 without rounding
-    // trouble: d <= r^2 exactly when d <= floor(r^2) for integer d.
-    for (int x = 0; x < w; ++x)
-      out.SetBlocked(x, y, d[x] < kInf && static_cast<double>(d[x]) <= r2);
+    // Squared distances are integers, compared with r^2 exactly. Cells
+    // outside the grid count as blocked: the nearest one is beyond the
+    // closest border.
+    const int64_t border_y = std::min(y + 1, h - y);
+    for (int x = 0; x < w; ++x) {
+      const int64_t border = std::min<int64_t>(border_y, std::min(x + 1, w - x));
+      const bool near_obstacle = d[x] < kInf && static_cast<double>(d[x]) <= r2;
+      out.SetBlocked(x, y, near_obstacle || static_cast<double>(border * border) <= r2);
+    }
   }
   return out;
 }
@@ -216,6 +221,16 @@ OccupancyGrid DilateByOffsets(const OccupancyGrid& grid,
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x)
       out.SetBlocked(x, y, (acc[size_t(y) * words + x / 64] >> (x % 64)) & 1);
+  }
+  // Cells outside the grid count as blocked: an offset that leaves it blocks.
+  for (const auto& [dx, dy] : offsets) {
+    for (int y = 0; y < h; ++y) {
+      const bool row_out = y + dy < 0 || y + dy >= h;
+      for (int x = row_out ? 0 : std::max(0, w - dx); x < w; ++x) out.SetBlocked(x, y, true);
+      if (!row_out) {
+        for (int x = 0; x < std::min(w, -dx); ++x) out.SetBlocked(x, y, true);
+      }
+    }
   }
   return out;
 }

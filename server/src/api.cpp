@@ -23,6 +23,7 @@ constexpr std::array kRoutes = {
     Route{"GET", "/v1/health", &internal::HandleHealth},
     Route{"POST", "/v1/minkowski/2d", &internal::HandleMinkowski2d},
     Route{"POST", "/v1/cspace/2d", &internal::HandleCspace2d},
+    Route{"POST", "/v1/plan/2d", &internal::HandlePlan2d},
 };
 
 // Nesting depth of arrays and objects, outside strings. A cheap pre-pass so a

@@ -22,6 +22,7 @@ constexpr const char* kUsage =
     "usage:\n"
     "  cspace minkowski2d --in FILE|-   POST /v1/minkowski/2d with the body from FILE (- = stdin)\n"
     "  cspace cspace2d --in FILE|-      POST /v1/cspace/2d\n"
+    "  cspace plan2d --in FILE|-        POST /v1/plan/2d\n"
     "  cspace movingai MAP SCEN [--robot-radius R] [--search astar]\n"
     "                                   run a Moving AI scenario file; compare with its optimal "
     "lengths\n"
@@ -37,6 +38,7 @@ struct Command {
 constexpr Command kCommands[] = {
     {"minkowski2d", "POST", "/v1/minkowski/2d"},
     {"cspace2d", "POST", "/v1/cspace/2d"},
+    {"plan2d", "POST", "/v1/plan/2d"},
 };
 
 bool ReadInput(const std::string& name, std::string* out) {

@@ -77,8 +77,8 @@ OccupancyGrid NaiveDisk(const OccupancyGrid& g, double r) {
     for (int x = 0; x < g.width(); ++x) {
       bool hit = false;
       for (size_t i = 0; i < disk.size() && !hit; ++i) {
-        hit = g.Inside(x + disk[i].first, y + disk[i].second) &&
-              g.Blocked(x + disk[i].first, y + disk[i].second);
+        const int nx = x + disk[i].first, ny = y + disk[i].second;
+        hit = !g.Inside(nx, ny) || g.Blocked(nx, ny);  // off the map counts as blocked
       }
       out.SetBlocked(x, y, hit);
     }
@@ -136,8 +136,8 @@ int RunPlan() {
                   ts / tf, agree ? "yes" : "NO");
     } else {
       // The naive loop would take minutes here; check a 256 x 256 window
-      // against it instead (cells near the window's edge see all obstacles
-      // within the radius because the window is taken with a 21-cell margin).
+      // against it instead (cells inside the window's 21-cell margin see the
+      // same obstacles as in the full grid, and no map edge).
       OccupancyGrid window(256 + 42, 256 + 42);
       for (int y = 0; y < window.height(); ++y) {
         for (int x = 0; x < window.width(); ++x)

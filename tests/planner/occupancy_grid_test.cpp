@@ -56,7 +56,8 @@ OccupancyGrid RandomGrid(std::mt19937_64& rng, int w, int h, double density) {
   return g;
 }
 
-// The definition: cell c is blocked when a blocked cell lies within radius.
+// The definition: cell c is blocked when a blocked cell, or a cell off the
+// grid, lies within radius.
 OccupancyGrid NaiveDisk(const OccupancyGrid& g, double r) {
   OccupancyGrid out(g.width(), g.height());
   const int k = static_cast<int>(std::ceil(r));
@@ -65,7 +66,8 @@ OccupancyGrid NaiveDisk(const OccupancyGrid& g, double r) {
       bool hit = false;
       for (int dy = -k; dy <= k && !hit; ++dy) {
         for (int dx = -k; dx <= k && !hit; ++dx) {
-          hit = g.Inside(x + dx, y + dy) && g.Blocked(x + dx, y + dy) && dx * dx + dy * dy <= r * r;
+          hit = dx * dx + dy * dy <= r * r &&
+                (!g.Inside(x + dx, y + dy) || g.Blocked(x + dx, y + dy));
         }
       }
       out.SetBlocked(x, y, hit);
@@ -100,7 +102,7 @@ TEST(Dilation, OffsetsEqualNaiveDefinition) {
       for (int x = 0; x < g.width(); ++x) {
         bool hit = false;
         for (const auto& [dx, dy] : offsets)
-          hit |= g.Inside(x + dx, y + dy) && g.Blocked(x + dx, y + dy);
+          hit |= !g.Inside(x + dx, y + dy) || g.Blocked(x + dx, y + dy);
         naive.SetBlocked(x, y, hit);
       }
     }

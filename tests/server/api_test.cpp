@@ -4,6 +4,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
+
+#include "cspace/planner/rasterize_2d.h"
+
 namespace cspace::server {
 namespace {
 
@@ -167,6 +171,81 @@ TEST(Api, CspaceErrorsPointIntoTheObstacleList) {
   EXPECT_EQ(
       FirstPointer(ExpectProblem(Api().Handle({"POST", "/v1/cspace/2d", bad_ref.dump()}), 422)),
       "/reference");
+}
+
+ApiResponse Plan(const Json& body) { return Api().Handle({"POST", "/v1/plan/2d", body.dump()}); }
+
+TEST(Api, PlanOnAGrid) {
+  const Json grid = {{"width", 5}, {"height", 3}, {"rows", {".....", ".@@@.", "....."}}};
+  Json r = Json::parse(Plan({{"grid", grid}, {"start", {0, 0}}, {"goal", {4, 2}}}).body);
+  EXPECT_EQ(r["status"], "found");
+  EXPECT_DOUBLE_EQ(r["length"].get<double>(), 6.0);
+  EXPECT_EQ(r["path"].front(), Json({0, 0}));
+  EXPECT_EQ(r["path"].back(), Json({4, 2}));
+  // A disk robot of radius 1 at a map corner reaches past the map edge,
+  // which counts as blocked.
+  r = Json::parse(
+      Plan({{"grid", grid}, {"robot", {{"radius", 1.0}}}, {"start", {0, 0}}, {"goal", {4, 2}}})
+          .body);
+  EXPECT_EQ(r["status"], "start_in_collision");
+  r = Json::parse(Plan({{"grid", grid}, {"start", {2, 1}}, {"goal", {4, 2}}}).body);
+  EXPECT_EQ(r["status"], "start_in_collision");
+  r = Json::parse(Plan({{"grid", grid}, {"start", {0, 0}}, {"goal", {9, 2}}}).body);
+  EXPECT_EQ(r["status"], "out_of_bounds");
+  // A polygon footprint two cells wide (cell units): it fits the top and
+  // bottom rows, but passing the wall's row needs two free cells side by
+  // side and the only free cells there are the map's two edge cells.
+  const Json bar = {{"outer", {{-0.4, -0.4}, {1.4, -0.4}, {1.4, 0.4}, {-0.4, 0.4}}}};
+  r = Json::parse(Plan({{"grid", grid}, {"robot", bar}, {"start", {0, 0}}, {"goal", {3, 0}}}).body);
+  EXPECT_EQ(r["status"], "found") << r.dump();
+  EXPECT_DOUBLE_EQ(r["length"].get<double>(), 3.0);
+  r = Json::parse(Plan({{"grid", grid}, {"robot", bar}, {"start", {0, 0}}, {"goal", {0, 2}}}).body);
+  EXPECT_EQ(r["status"], "no_path") << r.dump();
+  r = Json::parse(Plan({{"grid", grid}, {"robot", bar}, {"start", {4, 0}}, {"goal", {0, 2}}}).body);
+  EXPECT_EQ(r["status"], "start_in_collision") << r.dump();
+  const Json bad = {{"width", 3}, {"height", 2}, {"rows", {"...", ".x."}}};
+  EXPECT_EQ(
+      FirstPointer(ExpectProblem(Plan({{"grid", bad}, {"start", {0, 0}}, {"goal", {1, 0}}}), 422)),
+      "/grid/rows/1");
+}
+
+TEST(Api, PlanAmongPolygonsReturnsAFreePath) {
+  const Json box = {{"outer", {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}}};
+  const Json robot = {{"outer", {{-0.25, -0.25}, {0.25, -0.25}, {0.25, 0.25}, {-0.25, 0.25}}}};
+  const Json body = {{"obstacles", {box}},
+                     {"robot", robot},
+                     {"start", {-3, 0}},
+                     {"goal", {3, 0}},
+                     {"bounds", {{"min", {-5, -5}}, {"max", {5, 5}}}},
+                     {"resolution", 0.05}};
+  const ApiResponse res = Plan(body);
+  ASSERT_EQ(res.status, 200) << res.body;
+  const Json r = Json::parse(res.body);
+  ASSERT_EQ(r["status"], "found");
+  // Every segment misses the exact C-obstacle [-1.25, 1.25]^2.
+  const geometry::PolygonSet c = {
+      {{{-1.25, -1.25}, {1.25, -1.25}, {1.25, 1.25}, {-1.25, 1.25}}, {}}};
+  const Json& path = r["path"];
+  for (size_t k = 1; k < path.size(); ++k) {
+    const geometry::Point2 a{path[k - 1][0].get<double>(), path[k - 1][1].get<double>()};
+    const geometry::Point2 b{path[k][0].get<double>(), path[k][1].get<double>()};
+    ASSERT_FALSE(planner::SegmentHitsPolygons(a, b, c)) << k;
+  }
+  const double shortest = 2 * std::hypot(1.75, 1.25) + 2.5;
+  EXPECT_GE(r["length"].get<double>(), shortest);
+  EXPECT_LE(r["length"].get<double>(), shortest * 1.0825 + 2 * std::sqrt(2.0) * 0.05);
+  Json inside = body;
+  inside["start"] = {0, 0};
+  EXPECT_EQ(Json::parse(Plan(inside).body)["status"], "start_in_collision");
+  Json coarse = body;
+  coarse["resolution"] = 1e-6;
+  EXPECT_EQ(ExpectProblem(Plan(coarse), 422)["code"], "too_many_cells");
+  Json zero = body;
+  zero["resolution"] = 0;
+  EXPECT_EQ(FirstPointer(ExpectProblem(Plan(zero), 422)), "/resolution");
+  Json any = body;
+  any["search"] = "any_angle";
+  EXPECT_EQ(FirstPointer(ExpectProblem(Plan(any), 422)), "/search");
 }
 
 TEST(Api, TimeoutIsValidated) {

@@ -57,13 +57,15 @@ GridParse GridFromRows(int width, int height, const std::vector<std::string>& ro
 // blocked when some blocked cell's centre lies within radius of its centre
 // (the grid form of Wang, "Computing Minkowski Sum of Periodic Surface
 // Models", §5, Fig. 7: the obstacle cells dilated by the reflected footprint).
+// Cells outside the grid count as blocked (the robot stays on the map).
 // Exact squared Euclidean distance transform (Felzenszwalb & Huttenlocher),
 // two separable passes in integers: O(W * H), independent of the radius.
 OccupancyGrid DilateByDisk(const OccupancyGrid& grid, double radius);
 
 // Dilation by an arbitrary footprint given as cell offsets (dx, dy) relative
 // to the robot's cell: cell c is blocked when c + o is blocked for some
-// offset o. Word-parallel: each offset ORs one shifted bit row per row,
+// offset o, or c + o is off the grid. Word-parallel: each offset ORs one
+// shifted bit row per row,
 // O(W * H * |offsets| / 64).
 OccupancyGrid DilateByOffsets(const OccupancyGrid& grid,
                               const std::vector<std::pair<int, int>>& offsets);

@@ -1,0 +1,153 @@
+// POST /v1/plan/2d: grid planning over polygonal C-obstacles or an occupancy grid.
+#include <cmath>
+
+#include "cspace/planner/grid_astar.h"
+#include "cspace/planner/occupancy_grid.h"
+#include "cspace/planner/rasterize_2d.h"
+#include "route_support.h"
+#include "routes.h"
+
+namespace cspace::server::internal {
+namespace {
+
+namespace gm = cspace::geometry;
+namespace pl = cspace::planner;
+
+void ReadSearch(ObjectReader& reader) {
+  if (const Json* s = reader.Optional("search")) {
+    if (!s->is_string() || s->get<std::string>() != "astar") {
+      throw SchemaViolation("/search",
+                            "search must be \"astar\" (any-angle search is not available yet)");
+    }
+  }
+}
+
+Json PlanJson(pl::PlanStatus status, Json path, double length, std::size_t expanded,
+              std::size_t cells, std::chrono::steady_clock::time_point start) {
+  return {{"status", pl::PlanStatusName(status)},
+          {"path", std::move(path)},
+          {"length", length},
+          {"stats", {{"expanded", expanded}, {"cells", cells}, {"elapsed_ms", ElapsedMs(start)}}}};
+}
+
+// Footprint cells of a robot polygon in cell units (x along columns, y along
+// rows, reference at the robot's cell centre): the cells whose closed square
+// meets it.
+std::vector<std::pair<int, int>> FootprintOffsets(const gm::PolygonWithHoles& robot) {
+  double extent = 0;
+  for (const gm::Point2& p : robot.outer)
+    extent = std::max({extent, std::fabs(p.x), std::fabs(p.y)});
+  const int k = static_cast<int>(std::ceil(extent)) + 1;
+  pl::GridFrame frame{{-k - 0.5, -k - 0.5}, 1.0, 2 * k + 1, 2 * k + 1};
+  const pl::OccupancyGrid cells = pl::RasterizeConservative({robot}, frame);
+  std::vector<std::pair<int, int>> offsets;
+  for (int j = 0; j < cells.height(); ++j) {
+    for (int i = 0; i < cells.width(); ++i) {
+      if (cells.Blocked(i, j)) offsets.push_back({i - k, j - k});
+    }
+  }
+  return offsets;
+}
+
+Json PlanOnOccupancyGrid(ObjectReader& reader, const ApiLimits& limits,
+                         std::chrono::steady_clock::time_point t0) {
+  ObjectReader grid_reader(reader.Required("grid"), "/grid");
+  const Json& w = grid_reader.Required("width");
+  const Json& h = grid_reader.Required("height");
+  const Json& rows_json = grid_reader.Required("rows");
+  grid_reader.Finish();
+  if (!w.is_number_integer() || !h.is_number_integer())
+    throw SchemaViolation("/grid/width", "width and height must be integers");
+  if (!rows_json.is_array()) throw SchemaViolation("/grid/rows", "expected an array of strings");
+  std::vector<std::string> rows;
+  for (std::size_t i = 0; i < rows_json.size(); ++i) {
+    if (!rows_json[i].is_string())
+      throw SchemaViolation("/grid/rows/" + std::to_string(i), "expected a string");
+    rows.push_back(rows_json[i].get<std::string>());
+  }
+  const pl::GridParse parsed =
+      pl::GridFromRows(w.get<int>(), h.get<int>(), rows, limits.max_grid_cells);
+  if (!parsed.grid) {
+    throw Problem(422, "invalid-grid", "Invalid grid", parsed.error.message,
+                  {{"/grid/rows/" + std::to_string(parsed.error.line), parsed.error.message}});
+  }
+  pl::OccupancyGrid cspace = *parsed.grid;
+  if (const Json* robot = reader.Optional("robot")) {
+    if (robot->is_object() && robot->contains("radius")) {
+      ObjectReader rr(*robot, "/robot");
+      const double radius = DecodeNumber(rr.Required("radius"), "/robot/radius");
+      rr.Finish();
+      if (radius < 0) throw SchemaViolation("/robot/radius", "radius must be >= 0");
+      cspace = pl::DilateByDisk(cspace, radius);
+    } else {
+      const gm::PolygonWithHoles footprint = ValidOrThrow(
+          DecodePolygon(*robot, "/robot", limits.max_vertices_per_polygon), 0, {"/robot"});
+      cspace = pl::DilateByOffsets(cspace, FootprintOffsets(footprint));
+    }
+  }
+  const gm::Point2 s = DecodePoint2(reader.Required("start"), "/start");
+  const gm::Point2 g = DecodePoint2(reader.Required("goal"), "/goal");
+  ReadSearch(reader);
+  const gm::Deadline deadline = ReadDeadline(reader, limits);
+  reader.Finish();
+  const pl::GridCell sc{static_cast<int>(std::floor(s.x)), static_cast<int>(std::floor(s.y))};
+  const pl::GridCell gc{static_cast<int>(std::floor(g.x)), static_cast<int>(std::floor(g.y))};
+  const pl::GridPlan plan = pl::GridAStar(cspace, sc, gc, deadline);
+  Json path = Json::array();
+  for (const pl::GridCell& c : plan.path) path.push_back({c.x, c.y});
+  return PlanJson(plan.status, std::move(path), plan.length, plan.expanded,
+                  std::size_t(cspace.width()) * cspace.height(), t0);
+}
+
+Json PlanOnPolygons(ObjectReader& reader, const ApiLimits& limits,
+                    std::chrono::steady_clock::time_point t0) {
+  std::vector<std::string> pointers;
+  std::size_t vertices = 0;
+  const auto obstacles = DecodeObstacles(reader.Required("obstacles"), limits, pointers, vertices);
+  const gm::PolygonWithHoles robot =
+      DecodePolygon(reader.Required("robot"), "/robot", limits.max_vertices_per_polygon);
+  gm::Point2 reference{0.0, 0.0};
+  if (const Json* r = reader.Optional("reference")) reference = DecodePoint2(*r, "/reference");
+  const gm::Point2 start = DecodePoint2(reader.Required("start"), "/start");
+  const gm::Point2 goal = DecodePoint2(reader.Required("goal"), "/goal");
+  ObjectReader bounds(reader.Required("bounds"), "/bounds");
+  const gm::Point2 lo = DecodePoint2(bounds.Required("min"), "/bounds/min");
+  const gm::Point2 hi = DecodePoint2(bounds.Required("max"), "/bounds/max");
+  bounds.Finish();
+  const double res = DecodeNumber(reader.Required("resolution"), "/resolution");
+  ReadSearch(reader);
+  gm::MinkowskiOptions options;
+  options.deadline = ReadDeadline(reader, limits);
+  reader.Finish();
+  if (!(hi.x > lo.x && hi.y > lo.y))
+    throw SchemaViolation("/bounds", "bounds.max must exceed bounds.min in x and y");
+  if (!(res > 0)) throw SchemaViolation("/resolution", "resolution must be positive");
+  const double cols = std::ceil((hi.x - lo.x) / res), rows = std::ceil((hi.y - lo.y) / res);
+  if (cols * rows > static_cast<double>(limits.max_grid_cells)) {
+    throw Problem(422, "limit-exceeded", "Request exceeds a limit",
+                  "the grid would have " + std::to_string(static_cast<long long>(cols * rows)) +
+                      " cells; the limit is " + std::to_string(limits.max_grid_cells),
+                  {{"/resolution", "too many cells for these bounds"}}, "too_many_cells");
+  }
+  CheckRequestVertices(vertices + CountVertices(robot), limits);
+  pointers.push_back("/robot");
+  const Cspace2d cspace = ComputeCspace2d(obstacles, robot, reference, options, pointers);
+  const pl::GridFrame frame{lo, res, static_cast<int>(cols), static_cast<int>(rows)};
+  const pl::OccupancyGrid grid = pl::RasterizeConservative(cspace.obstacles, frame);
+  const pl::PathPlan plan =
+      pl::PlanOnCspaceGrid(cspace.obstacles, grid, frame, start, goal, options.deadline);
+  Json path = Json::array();
+  for (const gm::Point2& p : plan.path) path.push_back({p.x, p.y});
+  return PlanJson(plan.status, std::move(path), plan.length, plan.expanded, plan.cells, t0);
+}
+
+}  // namespace
+
+Json HandlePlan2d(const Json& body, const ApiLimits& limits) {
+  const auto start = std::chrono::steady_clock::now();
+  ObjectReader reader(body, "");
+  if (body.is_object() && body.contains("grid")) return PlanOnOccupancyGrid(reader, limits, start);
+  return PlanOnPolygons(reader, limits, start);
+}
+
+}  // namespace cspace::server::internal
