@@ -72,6 +72,27 @@ TEST(Contract, CspaceRequestAndResponseMatchTheirSchemas) {
   ExpectConforms("minkowski2d.response.schema.json", m.body);
 }
 
+TEST(Contract, PlanRequestsAndResponsesMatchTheirSchemas) {
+  const Json grid_body = {{"grid", {{"width", 3}, {"height", 1}, {"rows", {"..."}}}},
+                          {"robot", {{"radius", 0.5}}},
+                          {"start", {0, 0}},
+                          {"goal", {2, 0}}};
+  const Json box = {{"outer", {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}}};
+  const Json poly_body = {{"obstacles", {box}}, {"robot", box},
+                          {"start", {-3, 0}},   {"goal", {3, 0}},
+                          {"resolution", 0.25}, {"bounds", {{"min", {-5, -5}}, {"max", {5, 5}}}}};
+  for (const Json& body : {grid_body, poly_body}) {
+    const auto errors = Schemas().Check("plan2d.request.schema.json", body);
+    EXPECT_TRUE(errors.empty()) << errors[0];
+    const ApiResponse r = Api().Handle({"POST", "/v1/plan/2d", body.dump()});
+    ASSERT_EQ(r.status, 200) << r.body;
+    ExpectConforms("plan2d.response.schema.json", r.body);
+  }
+  Json both = poly_body;
+  both["grid"] = grid_body["grid"];
+  EXPECT_FALSE(Schemas().Check("plan2d.request.schema.json", both).empty());
+}
+
 TEST(Contract, EveryErrorIsAProblemDocument) {
   const Api api;
   for (const ApiRequest& req : std::vector<ApiRequest>{

@@ -59,6 +59,16 @@ void SchemaChecker::CheckNode(const std::string& file, const json& schema, const
     const json& resolved = Resolve(file, ref->get<std::string>(), target);
     CheckNode(target, resolved, value, pointer, errors);
   }
+  if (auto one = schema.find("oneOf"); one != schema.end()) {
+    int matches = 0;
+    for (const json& option : *one) {
+      std::vector<std::string> sub;
+      CheckNode(file, option, value, pointer, sub);
+      matches += sub.empty();
+    }
+    if (matches != 1)
+      fail("matches " + std::to_string(matches) + " of the oneOf schemas, not exactly one");
+  }
   if (auto t = schema.find("type"); t != schema.end()) {
     bool any = false;
     for (const json& one : t->is_array() ? *t : json::array({*t})) any |= HasType(value, one);

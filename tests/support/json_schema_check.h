@@ -1,6 +1,6 @@
 #pragma once
 // A small JSON Schema (2020-12) checker for the subset proto/ uses: $ref
-// (local and across files), type, properties, required,
+// (local and across files), oneOf, type, properties, required,
 // additionalProperties: false, items, minItems, maxItems, const, enum,
 // minimum, maximum. Tests use it to hold responses to the contract.
 
