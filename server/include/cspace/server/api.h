@@ -10,13 +10,13 @@
 namespace cspace::server {
 
 struct ApiLimits {
-  std::size_t max_body_bytes = 16u << 20;         // 16 MiB
-  std::size_t max_vertices_per_polygon = 250000;  // per polygon, all rings
-  std::size_t max_vertices_per_request = 500000;  // all polygons of a request
-  int max_json_depth = 64;                        // nesting of arrays and objects
+  std::size_t max_body_bytes = 16u << 20;              // 16 MiB
+  std::size_t max_vertices_per_polygon = 250000;       // per polygon, all rings
+  std::size_t max_vertices_per_request = 500000;       // all polygons of a request
+  int max_json_depth = 64;                             // nesting of arrays and objects
   std::size_t max_grid_cells = std::size_t{64} << 20;  // planning grids, 64 M cells
-  double default_timeout_ms = 60000;              // a request's deadline unless it sets timeout_ms
-  double max_timeout_ms = 600000;                 // ceiling of timeout_ms
+  double default_timeout_ms = 60000;  // a request's deadline unless it sets timeout_ms
+  double max_timeout_ms = 600000;     // ceiling of timeout_ms
 };
 
 struct ApiRequest {
