@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <queue>
 
 #include "cspace/geometry/predicates_2d.h"
 
@@ -21,12 +25,37 @@ std::vector<const Ring*> AllRings(const geometry::PolygonSet& set) {
   return rings;
 }
 
+// Calls f(i, j) for every in-frame cell whose closed square the segment ab
+// may meet: column by column, with a margin of 1e-7 cells above the rounding.
+template <class F>
+void ForCellsTouched(const Point2& a, const Point2& b, const GridFrame& f, F fn) {
+  const double r = f.resolution, margin = 1e-7 * r;
+  auto col = [&](double x) { return static_cast<int>(std::floor((x - f.origin.x) / r)); };
+  auto row = [&](double y) { return static_cast<int>(std::floor((y - f.origin.y) / r)); };
+  const int c0 = std::max(0, col(std::min(a.x, b.x) - margin));
+  const int c1 = std::min(f.width - 1, col(std::max(a.x, b.x) + margin));
+  for (int c = c0; c <= c1; ++c) {
+    double lo = std::min(a.y, b.y), hi = std::max(a.y, b.y);
+    if (a.x != b.x) {
+      const double xa = std::max(f.origin.x + c * r - margin, std::min(a.x, b.x));
+      const double xb = std::min(f.origin.x + (c + 1) * r + margin, std::max(a.x, b.x));
+      if (xa > xb) continue;
+      const double ya = a.y + (xa - a.x) / (b.x - a.x) * (b.y - a.y);
+      const double yb = a.y + (xb - a.x) / (b.x - a.x) * (b.y - a.y);
+      lo = std::max(lo, std::min(ya, yb));
+      hi = std::min(hi, std::max(ya, yb));
+    }
+    for (int j = std::max(0, row(lo - margin)), j1 = std::min(f.height - 1, row(hi + margin));
+         j <= j1; ++j)
+      fn(c, j);
+  }
+}
+
 }  // namespace
 
 OccupancyGrid RasterizeConservative(const geometry::PolygonSet& polygons, const GridFrame& f) {
   OccupancyGrid grid(f.width, f.height);
-  const double r = f.resolution, margin = 1e-7 * r;
-  auto col = [&](double x) { return static_cast<int>(std::floor((x - f.origin.x) / r)); };
+  const double r = f.resolution;
   auto row = [&](double y) { return static_cast<int>(std::floor((y - f.origin.y) / r)); };
   std::vector<std::vector<double>> crossings(f.height);
   for (const Ring* ring : AllRings(polygons)) {
@@ -34,25 +63,7 @@ OccupancyGrid RasterizeConservative(const geometry::PolygonSet& polygons, const 
     for (size_t k = 0; k < n; ++k) {
       const Point2& a = (*ring)[k];
       const Point2& b = (*ring)[(k + 1) % n];
-      // Cells the edge may touch, column by column.
-      const int c0 = std::max(0, col(std::min(a.x, b.x) - margin));
-      const int c1 = std::min(f.width - 1, col(std::max(a.x, b.x) + margin));
-      for (int c = c0; c <= c1; ++c) {
-        double lo = std::min(a.y, b.y), hi = std::max(a.y, b.y);
-        if (a.x != b.x) {
-          const double xa = std::max(f.origin.x + c * r - margin, std::min(a.x, b.x));
-          const double xb = std::min(f.origin.x + (c + 1) * r + margin, std::max(a.x, b.x));
-          if (xa > xb) continue;
-          const double ya = a.y + (xa - a.x) / (b.x - a.x) * (b.y - a.y);
-          const double yb = a.y + (xb - a.x) / (b.x - a.x) * (b.y - a.y);
-          lo = std::max(lo, std::min(ya, yb));
-          hi = std::min(hi, std::max(ya, yb));
-        }
-        for (int j = std::max(0, row(lo - margin)), j1 = std::min(f.height - 1, row(hi + margin));
-             j <= j1; ++j) {
-          grid.SetBlocked(c, j, true);
-        }
-      }
+      ForCellsTouched(a, b, f, [&](int c, int j) { grid.SetBlocked(c, j, true); });
       // Crossings with the rows' centre lines (half-open in y) for the fill.
       const double ylo = std::min(a.y, b.y), yhi = std::max(a.y, b.y);
       for (int j = std::max(0, row(ylo)), j1 = std::min(f.height - 1, row(yhi)); j <= j1; ++j) {
@@ -75,6 +86,66 @@ OccupancyGrid RasterizeConservative(const geometry::PolygonSet& polygons, const 
   }
   return grid;
 }
+
+namespace {
+
+// C-obstacle edges bucketed by the grid cells they may touch.
+class EdgeIndex {
+ public:
+  EdgeIndex(const geometry::PolygonSet& set, const GridFrame& f)
+      : frame_(f), first_(size_t(f.width) * f.height + 1, 0) {
+    std::vector<std::pair<uint32_t, uint32_t>> entries;  // (cell, edge)
+    for (const Ring* ring : AllRings(set)) {
+      for (size_t k = 0; k < ring->size(); ++k) {
+        const uint32_t e = static_cast<uint32_t>(edges_.size());
+        edges_.push_back({(*ring)[k], (*ring)[(k + 1) % ring->size()]});
+        ForCellsTouched(edges_.back().first, edges_.back().second, f, [&](int c, int j) {
+          entries.push_back({static_cast<uint32_t>(size_t(j) * f.width + c), e});
+        });
+      }
+    }
+    for (const auto& [cell, e] : entries) ++first_[cell + 1];
+    for (size_t c = 0; c + 1 < first_.size(); ++c) first_[c + 1] += first_[c];
+    ids_.resize(entries.size());
+    std::vector<uint32_t> fill(first_.begin(), first_.end() - 1);
+    for (const auto& [cell, e] : entries) ids_[fill[cell]++] = e;
+    stamp_.assign(edges_.size(), 0);
+  }
+
+  // True when the closed segment pq meets no edge. From a point outside
+  // every C-obstacle that means the segment is free.
+  bool Visible(const Point2& p, const Point2& q) {
+    ++query_;
+    bool visible = true;
+    ForCellsTouched(p, q, frame_, [&](int c, int j) {
+      if (!visible) return;
+      const size_t cell = size_t(j) * frame_.width + c;
+      for (uint32_t k = first_[cell]; k < first_[cell + 1] && visible; ++k) {
+        const uint32_t e = ids_[k];
+        if (stamp_[e] == query_) continue;
+        stamp_[e] = query_;
+        const auto& [a, b] = edges_[e];
+        visible = p == q
+                      ? !geometry::OnSegment(p, a, b)
+                      : geometry::ClassifySegments(p, q, a, b) == geometry::SegmentContact::kNone;
+      }
+    });
+    return visible;
+  }
+
+ private:
+  GridFrame frame_;
+  std::vector<std::pair<Point2, Point2>> edges_;
+  std::vector<uint32_t> first_, ids_, stamp_;
+  uint32_t query_ = 0;
+};
+
+// Start, goal and cell checks shared by both searches; nullopt to go on.
+std::optional<PlanStatus> CheckEnds(const geometry::PolygonSet& c_obstacles,
+                                    const OccupancyGrid& grid, GridCell s, GridCell g,
+                                    const Point2& start, const Point2& goal);
+
+}  // namespace
 
 bool SegmentHitsPolygons(const Point2& p, const Point2& q, const geometry::PolygonSet& set) {
   auto hits_ring = [&](const Ring& ring) {
@@ -104,47 +175,150 @@ bool SegmentHitsPolygons(const Point2& p, const Point2& q, const geometry::Polyg
   return false;
 }
 
+namespace {
+
+GridCell CellOf(const GridFrame& f, const Point2& p) {
+  return {static_cast<int>(std::floor((p.x - f.origin.x) / f.resolution)),
+          static_cast<int>(std::floor((p.y - f.origin.y) / f.resolution))};
+}
+
+std::optional<PlanStatus> CheckEnds(const geometry::PolygonSet& c_obstacles,
+                                    const OccupancyGrid& grid, GridCell s, GridCell g,
+                                    const Point2& start, const Point2& goal) {
+  if (!grid.Inside(s.x, s.y) || !grid.Inside(g.x, g.y)) return PlanStatus::kOutOfBounds;
+  if (grid.Blocked(s.x, s.y) || SegmentHitsPolygons(start, start, c_obstacles))
+    return PlanStatus::kStartInCollision;
+  if (grid.Blocked(g.x, g.y) || SegmentHitsPolygons(goal, goal, c_obstacles))
+    return PlanStatus::kGoalInCollision;
+  return std::nullopt;
+}
+
+// Verifies every segment exactly and measures the path; on a failed check
+// (a bug, never expected) the plan is dropped.
+void Finish(const geometry::PolygonSet& c_obstacles, PathPlan& out) {
+  out.path.erase(std::unique(out.path.begin(), out.path.end()), out.path.end());
+  out.length = 0;
+  for (size_t k = 1; k < out.path.size(); ++k) {
+    if (SegmentHitsPolygons(out.path[k - 1], out.path[k], c_obstacles)) {
+      out.status = PlanStatus::kNoPath;
+      out.path.clear();
+      out.length = 0;
+      return;
+    }
+    out.length += std::hypot(out.path[k].x - out.path[k - 1].x, out.path[k].y - out.path[k - 1].y);
+  }
+}
+
+}  // namespace
+
 PathPlan PlanOnCspaceGrid(const geometry::PolygonSet& c_obstacles, const OccupancyGrid& grid,
                           const GridFrame& f, Point2 start, Point2 goal,
                           const geometry::Deadline& deadline) {
   PathPlan out;
   out.cells = size_t(f.width) * f.height;
-  auto cell_of = [&](const Point2& p) {
-    return GridCell{static_cast<int>(std::floor((p.x - f.origin.x) / f.resolution)),
-                    static_cast<int>(std::floor((p.y - f.origin.y) / f.resolution))};
-  };
-  const GridCell s = cell_of(start), g = cell_of(goal);
-  if (!grid.Inside(s.x, s.y) || !grid.Inside(g.x, g.y)) {
-    out.status = PlanStatus::kOutOfBounds;
-    return out;
-  }
-  if (grid.Blocked(s.x, s.y) || SegmentHitsPolygons(start, start, c_obstacles)) {
-    out.status = PlanStatus::kStartInCollision;
-    return out;
-  }
-  if (grid.Blocked(g.x, g.y) || SegmentHitsPolygons(goal, goal, c_obstacles)) {
-    out.status = PlanStatus::kGoalInCollision;
+  const GridCell s = CellOf(f, start), g = CellOf(f, goal);
+  if (auto bad = CheckEnds(c_obstacles, grid, s, g, start, goal)) {
+    out.status = *bad;
     return out;
   }
   const GridPlan plan = GridAStar(grid, s, g, deadline);
   out.status = plan.status;
   out.expanded = plan.expanded;
   if (plan.status != PlanStatus::kFound) return out;
+  // Each segment stays in free closed cells, so it cannot meet a C-obstacle;
+  // Finish makes that a verified fact rather than an assumption.
   out.path.push_back(start);
   for (const GridCell& c : plan.path) out.path.push_back(f.Center(c.x, c.y));
   out.path.push_back(goal);
-  out.path.erase(std::unique(out.path.begin(), out.path.end()), out.path.end());
-  // Each segment stays in free closed cells, so it cannot meet a C-obstacle;
-  // the exact check makes that a verified fact rather than an assumption.
-  for (size_t k = 1; k < out.path.size(); ++k) {
-    if (SegmentHitsPolygons(out.path[k - 1], out.path[k], c_obstacles)) {
-      out.status = PlanStatus::kNoPath;
-      out.path.clear();
-      out.length = 0;
+  Finish(c_obstacles, out);
+  return out;
+}
+
+PathPlan PlanAnyAngle(const geometry::PolygonSet& c_obstacles, const OccupancyGrid& grid,
+                      const GridFrame& f, Point2 start, Point2 goal,
+                      const geometry::Deadline& deadline) {
+  PathPlan out;
+  out.cells = size_t(f.width) * f.height;
+  const GridCell s = CellOf(f, start), g = CellOf(f, goal);
+  if (auto bad = CheckEnds(c_obstacles, grid, s, g, start, goal)) {
+    out.status = *bad;
+    return out;
+  }
+  EdgeIndex index(c_obstacles, f);
+  const int w = f.width;
+  const size_t n = size_t(w) * f.height;
+  const uint32_t si = static_cast<uint32_t>(grid.Index(s.x, s.y)),
+                 gi = static_cast<uint32_t>(grid.Index(g.x, g.y));
+  auto pos = [&](uint32_t c) {
+    if (c == si) return start;
+    if (c == gi) return goal;
+    return f.Center(static_cast<int>(c % w), static_cast<int>(c / w));
+  };
+  auto dist = [](const Point2& a, const Point2& b) { return std::hypot(a.x - b.x, a.y - b.y); };
+  std::vector<double> gc(n, std::numeric_limits<double>::infinity());
+  std::vector<uint32_t> parent(n, UINT32_MAX);
+  std::vector<char> closed(n, 0);
+  using Item = std::pair<double, uint32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  gc[si] = 0;
+  parent[si] = si;
+  open.push({dist(start, goal), si});
+  static constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1}, kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  auto legal = [&](int x, int y, int k) {
+    const int nx = x + kDx[k], ny = y + kDy[k];
+    if (!grid.Inside(nx, ny) || grid.Blocked(nx, ny)) return false;
+    return k < 4 || (!grid.Blocked(nx, y) && !grid.Blocked(x, ny));
+  };
+  while (!open.empty()) {
+    const auto [fv, c] = open.top();
+    open.pop();
+    if (closed[c]) continue;
+    const int x = static_cast<int>(c % w), y = static_cast<int>(c / w);
+    // Lazy Theta*: the parent link was assumed visible; check it now and
+    // fall back to the best closed grid neighbour when it is not.
+    if (parent[c] != c && !index.Visible(pos(parent[c]), pos(c))) {
+      gc[c] = std::numeric_limits<double>::infinity();
+      for (int k = 0; k < 8; ++k) {
+        if (!legal(x, y, k)) continue;
+        const uint32_t nb = static_cast<uint32_t>(grid.Index(x + kDx[k], y + kDy[k]));
+        if (!closed[nb]) continue;
+        const double cand = gc[nb] + dist(pos(nb), pos(c));
+        if (cand < gc[c]) {
+          gc[c] = cand;
+          parent[c] = nb;
+        }
+      }
+    }
+    closed[c] = 1;
+    if ((++out.expanded & 4095) == 0 && deadline.Expired()) {
+      out.status = PlanStatus::kTimeout;
       return out;
     }
-    out.length += std::hypot(out.path[k].x - out.path[k - 1].x, out.path[k].y - out.path[k - 1].y);
+    if (c == gi) break;
+    for (int k = 0; k < 8; ++k) {
+      if (!legal(x, y, k)) continue;
+      const uint32_t nb = static_cast<uint32_t>(grid.Index(x + kDx[k], y + kDy[k]));
+      if (closed[nb]) continue;
+      const uint32_t p = parent[c];
+      const double cand = gc[p] + dist(pos(p), pos(nb));
+      if (cand < gc[nb]) {
+        gc[nb] = cand;
+        parent[nb] = p;
+        open.push({cand + dist(pos(nb), goal), nb});
+      }
+    }
   }
+  if (!closed[gi]) {
+    out.status = PlanStatus::kNoPath;
+    return out;
+  }
+  out.status = PlanStatus::kFound;
+  for (uint32_t c = gi;; c = parent[c]) {
+    out.path.push_back(pos(c));
+    if (c == si) break;
+  }
+  std::reverse(out.path.begin(), out.path.end());
+  Finish(c_obstacles, out);
   return out;
 }
 

@@ -13,13 +13,14 @@ namespace {
 namespace gm = cspace::geometry;
 namespace pl = cspace::planner;
 
-void ReadSearch(ObjectReader& reader) {
-  if (const Json* s = reader.Optional("search")) {
-    if (!s->is_string() || s->get<std::string>() != "astar") {
-      throw SchemaViolation("/search",
-                            "search must be \"astar\" (any-angle search is not available yet)");
-    }
-  }
+// "astar" (default) or, where allowed, "any_angle"; returns whether any-angle.
+bool ReadSearch(ObjectReader& reader, bool any_angle_allowed) {
+  const Json* s = reader.Optional("search");
+  if (s == nullptr) return false;
+  if (s->is_string() && s->get<std::string>() == "astar") return false;
+  if (any_angle_allowed && s->is_string() && s->get<std::string>() == "any_angle") return true;
+  throw SchemaViolation("/search", any_angle_allowed ? "search must be \"astar\" or \"any_angle\""
+                                                     : "search on a grid must be \"astar\"");
 }
 
 Json PlanJson(pl::PlanStatus status, Json path, double length, std::size_t expanded,
@@ -87,7 +88,7 @@ Json PlanOnOccupancyGrid(ObjectReader& reader, const ApiLimits& limits,
   }
   const gm::Point2 s = DecodePoint2(reader.Required("start"), "/start");
   const gm::Point2 g = DecodePoint2(reader.Required("goal"), "/goal");
-  ReadSearch(reader);
+  ReadSearch(reader, /*any_angle_allowed=*/false);
   const gm::Deadline deadline = ReadDeadline(reader, limits);
   reader.Finish();
   const pl::GridCell sc{static_cast<int>(std::floor(s.x)), static_cast<int>(std::floor(s.y))};
@@ -115,7 +116,7 @@ Json PlanOnPolygons(ObjectReader& reader, const ApiLimits& limits,
   const gm::Point2 hi = DecodePoint2(bounds.Required("max"), "/bounds/max");
   bounds.Finish();
   const double res = DecodeNumber(reader.Required("resolution"), "/resolution");
-  ReadSearch(reader);
+  const bool any_angle = ReadSearch(reader, /*any_angle_allowed=*/true);
   gm::MinkowskiOptions options;
   options.deadline = ReadDeadline(reader, limits);
   reader.Finish();
@@ -135,7 +136,9 @@ Json PlanOnPolygons(ObjectReader& reader, const ApiLimits& limits,
   const pl::GridFrame frame{lo, res, static_cast<int>(cols), static_cast<int>(rows)};
   const pl::OccupancyGrid grid = pl::RasterizeConservative(cspace.obstacles, frame);
   const pl::PathPlan plan =
-      pl::PlanOnCspaceGrid(cspace.obstacles, grid, frame, start, goal, options.deadline);
+      any_angle
+          ? pl::PlanAnyAngle(cspace.obstacles, grid, frame, start, goal, options.deadline)
+          : pl::PlanOnCspaceGrid(cspace.obstacles, grid, frame, start, goal, options.deadline);
   Json path = Json::array();
   for (const gm::Point2& p : plan.path) path.push_back({p.x, p.y});
   return PlanJson(plan.status, std::move(path), plan.length, plan.expanded, plan.cells, t0);

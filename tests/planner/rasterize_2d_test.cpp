@@ -83,3 +83,90 @@ TEST(PlanOnCspaceGrid, StartAndGoalInCollisionAndOutOfBounds) {
 
 }  // namespace
 }  // namespace cspace::planner
+
+namespace cspace::planner {
+namespace {
+
+struct Box {
+  double x0, y0, x1, y1;
+};
+
+// Whether segment ab meets the open box (Liang-Barsky clipping with strict
+// bounds; the test's obstacles are axis-aligned boxes).
+bool CrossesInterior(const Point2& a, const Point2& b, const Box& box) {
+  double t0 = 0, t1 = 1;
+  const double d[2] = {b.x - a.x, b.y - a.y}, p[2] = {a.x, a.y};
+  const double lo[2] = {box.x0, box.y0}, hi[2] = {box.x1, box.y1};
+  for (int k = 0; k < 2; ++k) {
+    if (d[k] == 0) {
+      if (!(lo[k] < p[k] && p[k] < hi[k])) return false;
+      continue;
+    }
+    double ta = (lo[k] - p[k]) / d[k], tb = (hi[k] - p[k]) / d[k];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  return t0 < t1;
+}
+
+// Shortest path among boxes that may touch their boundary: Dijkstra over the
+// visibility graph of start, goal and box corners.
+double VisibilityGraphShortest(const std::vector<Box>& boxes, Point2 s, Point2 t) {
+  std::vector<Point2> nodes = {s, t};
+  for (const Box& b : boxes) {
+    nodes.insert(nodes.end(), {{b.x0, b.y0}, {b.x1, b.y0}, {b.x1, b.y1}, {b.x0, b.y1}});
+  }
+  auto visible = [&](const Point2& a, const Point2& b) {
+    for (const Box& box : boxes) {
+      if (CrossesInterior(a, b, box)) return false;
+    }
+    return true;
+  };
+  std::vector<double> d(nodes.size(), 1e300);
+  std::vector<char> done(nodes.size(), 0);
+  d[0] = 0;
+  for (size_t it = 0; it < nodes.size(); ++it) {
+    size_t u = nodes.size();
+    for (size_t v = 0; v < nodes.size(); ++v) {
+      if (!done[v] && (u == nodes.size() || d[v] < d[u])) u = v;
+    }
+    done[u] = 1;
+    for (size_t v = 0; v < nodes.size(); ++v) {
+      if (!done[v] && visible(nodes[u], nodes[v])) {
+        d[v] = std::min(d[v], d[u] + std::hypot(nodes[u].x - nodes[v].x, nodes[u].y - nodes[v].y));
+      }
+    }
+  }
+  return d[1];
+}
+
+TEST(PlanAnyAngle, WithinOnePercentOfTheVisibilityGraphAndFree) {
+  const std::vector<Box> boxes = {
+      {-1.25, -1.25, 1.25, 1.25}, {2.0, -3.0, 3.0, 0.5}, {-3.5, 0.5, -2.5, 4.0}};
+  geometry::PolygonSet c_obstacles;
+  for (const Box& b : boxes) c_obstacles.push_back(testing::Rectangle(b.x0, b.y0, b.x1, b.y1));
+  const GridFrame frame{{-6, -6}, 0.05, 240, 240};
+  const OccupancyGrid grid = RasterizeConservative(c_obstacles, frame);
+  struct Query {
+    Point2 s, t;
+  };
+  for (const Query& q : {Query{{-4.5, 0}, {4.5, 0}}, Query{{-4, -4}, {4, 4}},
+                         Query{{0, -4}, {-4, 4.5}}, Query{{5, -5}, {-5, 5}}}) {
+    const PathPlan any = PlanAnyAngle(c_obstacles, grid, frame, q.s, q.t, {});
+    ASSERT_EQ(any.status, PlanStatus::kFound);
+    for (size_t k = 1; k < any.path.size(); ++k) {
+      ASSERT_FALSE(SegmentHitsPolygons(any.path[k - 1], any.path[k], c_obstacles));
+    }
+    const double shortest = VisibilityGraphShortest(boxes, q.s, q.t);
+    EXPECT_GE(any.length, shortest - 1e-9);
+    EXPECT_LE(any.length, 1.01 * shortest) << q.s.x << "," << q.s.y;
+    const PathPlan grid_path = PlanOnCspaceGrid(c_obstacles, grid, frame, q.s, q.t, {});
+    ASSERT_EQ(grid_path.status, PlanStatus::kFound);
+    EXPECT_LE(grid_path.length, shortest * 1.0825 + 2 * std::sqrt(2.0) * frame.resolution);
+    EXPECT_LE(any.length, grid_path.length + 1e-9);
+  }
+}
+
+}  // namespace
+}  // namespace cspace::planner

@@ -243,8 +243,19 @@ TEST(Api, PlanAmongPolygonsReturnsAFreePath) {
   Json zero = body;
   zero["resolution"] = 0;
   EXPECT_EQ(FirstPointer(ExpectProblem(Plan(zero), 422)), "/resolution");
+  // Any-angle: free, shorter than A*'s path and within 1 % of the shortest.
   Json any = body;
   any["search"] = "any_angle";
+  const Json a = Json::parse(Plan(any).body);
+  ASSERT_EQ(a["status"], "found");
+  for (size_t k = 1; k < a["path"].size(); ++k) {
+    const geometry::Point2 p0{a["path"][k - 1][0].get<double>(), a["path"][k - 1][1].get<double>()};
+    const geometry::Point2 p1{a["path"][k][0].get<double>(), a["path"][k][1].get<double>()};
+    ASSERT_FALSE(planner::SegmentHitsPolygons(p0, p1, c)) << k;
+  }
+  EXPECT_LE(a["length"].get<double>(), r["length"].get<double>());
+  EXPECT_LE(a["length"].get<double>(), 1.01 * shortest);
+  any["search"] = "dijkstra";
   EXPECT_EQ(FirstPointer(ExpectProblem(Plan(any), 422)), "/search");
 }
 

@@ -49,6 +49,17 @@ PathPlan PlanOnCspaceGrid(const geometry::PolygonSet& c_obstacles, const Occupan
                           const GridFrame& frame, geometry::Point2 start, geometry::Point2 goal,
                           const geometry::Deadline& deadline);
 
+// Any-angle planning on the same grid: Lazy Theta* (Nash, Koenig & Tovey,
+// AAAI 2010) whose line of sight is exact against the C-obstacle polygons:
+// a segment from a free point is visible when it meets no C-obstacle edge
+// (exact segment predicates; edges are bucketed by grid cell). Links that
+// fail the check fall back to grid moves between free cells. Returns paths
+// through C-obstacle corners' neighbourhood, not along cell centres; every
+// segment is re-checked exactly like PlanOnCspaceGrid's.
+PathPlan PlanAnyAngle(const geometry::PolygonSet& c_obstacles, const OccupancyGrid& grid,
+                      const GridFrame& frame, geometry::Point2 start, geometry::Point2 goal,
+                      const geometry::Deadline& deadline);
+
 // Whether the closed segment pq meets any polygon of the set (closed). Exact.
 bool SegmentHitsPolygons(const geometry::Point2& p, const geometry::Point2& q,
                          const geometry::PolygonSet& set);
