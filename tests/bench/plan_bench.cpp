@@ -11,8 +11,11 @@
 #include <vector>
 
 #include "bench.h"
+#include "cspace/geometry/minkowski_sum_2d.h"
 #include "cspace/planner/grid_astar.h"
 #include "cspace/planner/occupancy_grid.h"
+#include "cspace/planner/rasterize_2d.h"
+#include "random_polygons.h"
 
 namespace cspace::bench {
 namespace {
@@ -117,6 +120,38 @@ int RunPlan() {
     failures += agree ? 0 : 1;
     std::printf("%-10d %10.3f %12.2f %12.2f %14.0f %8s\n", q, plan.length, 1e3 * ta, 1e3 * td,
                 plan.expanded / ta, agree ? "yes" : "NO");
+  }
+  std::printf(
+      "polygon scene, 512x512 grid over 40 random boxes (C-obstacles): A* vs any-angle (Lazy "
+      "Theta*)\n");
+  std::printf("%-8s %10s %10s %10s %10s %8s\n", "query", "A* len", "A* ms", "any len", "any ms",
+              "free");
+  geometry::PolygonSet boxes;
+  std::mt19937_64 prng(10);
+  std::uniform_real_distribution<double> ux(0, 100), us(1, 6);
+  for (int i = 0; i < 40; ++i) {
+    const double x = ux(prng), y = ux(prng);
+    boxes.push_back(testing::Rectangle(x, y, x + us(prng), y + us(prng)));
+  }
+  auto merged = geometry::UnionPolygons(boxes);
+  const geometry::PolygonSet c_obstacles = merged.ok() ? merged.value() : geometry::PolygonSet{};
+  const planner::GridFrame frame{{0, 0}, 100.0 / 512, 512, 512};
+  const OccupancyGrid scene = planner::RasterizeConservative(c_obstacles, frame);
+  for (int q = 0; q < 4; ++q) {
+    geometry::Point2 s{ux(prng), ux(prng)}, t{ux(prng), ux(prng)};
+    auto t0 = std::chrono::steady_clock::now();
+    const planner::PathPlan a = planner::PlanOnCspaceGrid(c_obstacles, scene, frame, s, t, {});
+    const double ta = Seconds(t0);
+    t0 = std::chrono::steady_clock::now();
+    const planner::PathPlan b = planner::PlanAnyAngle(c_obstacles, scene, frame, s, t, {});
+    const double tb = Seconds(t0);
+    bool free = a.status == b.status;
+    for (size_t k = 1; k < b.path.size(); ++k)
+      free &= !planner::SegmentHitsPolygons(b.path[k - 1], b.path[k], c_obstacles);
+    free &= b.status != planner::PlanStatus::kFound || b.length <= a.length + 1e-9;
+    failures += free ? 0 : 1;
+    std::printf("%-8d %10.3f %10.2f %10.3f %10.2f %8s  (%s)\n", q, a.length, 1e3 * ta, b.length,
+                1e3 * tb, free ? "yes" : "NO", planner::PlanStatusName(b.status));
   }
   std::printf("dilation by a disk: exact distance transform vs naive cells x footprint\n");
   std::printf("%-14s %8s %12s %12s %10s %8s\n", "grid", "radius", "EDT ms", "naive ms", "ratio",
