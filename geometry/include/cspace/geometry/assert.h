@@ -1,18 +1,29 @@
 #pragma once
-// CSPACE_ASSERT checks an internal invariant (a bug if it fails, never bad
-// input: bad input is reported through Result). Enabled by the CMake option
-// CSPACE_ENABLE_ASSERTS, which is on for the tested build.
+// CSPACE_ASSERT checks an internal invariant: a failure is a bug, never bad
+// input (bad input is reported through Result). It throws
+// InvariantViolation rather than aborting, so a server answers 500 for the
+// one request and stays up, and a test fails with the file and line.
+// Enabled by the CMake option CSPACE_ENABLE_ASSERTS (on by default).
 
-#include <cstdio>
-#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+namespace cspace::geometry {
+
+class InvariantViolation : public std::logic_error {
+ public:
+  using std::logic_error::logic_error;
+};
+
+}  // namespace cspace::geometry
 
 #if defined(CSPACE_ENABLE_ASSERTS)
-#define CSPACE_ASSERT(cond)                                                                 \
-  do {                                                                                      \
-    if (!(cond)) {                                                                          \
-      std::fprintf(stderr, "%s:%d: CSPACE_ASSERT(%s) failed\n", __FILE__, __LINE__, #cond); \
-      std::abort();                                                                         \
-    }                                                                                       \
+#define CSPACE_ASSERT(cond)                                                                \
+  do {                                                                                     \
+    if (!(cond)) {                                                                         \
+      throw ::cspace::geometry::InvariantViolation(std::string(__FILE__) + ":" +           \
+                                                   std::to_string(__LINE__) + ": " #cond); \
+    }                                                                                      \
   } while (false)
 #else
 #define CSPACE_ASSERT(cond) \
