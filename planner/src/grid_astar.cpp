@@ -9,8 +9,6 @@
 namespace cspace::planner {
 namespace {
 
-constexpr double kSqrt2 = 1.4142135623730951;
-
 double Octile(GridCell a, GridCell b) {
   const int dx = std::abs(a.x - b.x), dy = std::abs(a.y - b.y);
   return std::max(dx, dy) - std::min(dx, dy) + kSqrt2 * std::min(dx, dy);
@@ -68,8 +66,6 @@ GridPlan GridAStar(const OccupancyGrid& grid, GridCell start, GridCell goal,
   const uint32_t t = static_cast<uint32_t>(grid.Index(goal.x, goal.y));
   g[s] = 0;
   open.push({Octile(start, goal), 0, s});
-  static constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
-  static constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
   while (!open.empty()) {
     const Open top = open.top();
     open.pop();
@@ -82,10 +78,8 @@ GridPlan GridAStar(const OccupancyGrid& grid, GridCell start, GridCell goal,
     if (top.cell == t) break;
     const int x = static_cast<int>(top.cell % w), y = static_cast<int>(top.cell / w);
     for (int k = 0; k < 8; ++k) {
-      const int nx = x + kDx[k], ny = y + kDy[k];
-      if (!grid.Inside(nx, ny) || grid.Blocked(nx, ny)) continue;
-      // A diagonal move may not cut a corner: both side cells must be free.
-      if (k >= 4 && (grid.Blocked(nx, y) || grid.Blocked(x, ny))) continue;
+      if (!LegalMove(grid, x, y, k)) continue;
+      const int nx = x + kMoveDx[k], ny = y + kMoveDy[k];
       const uint32_t c = static_cast<uint32_t>(grid.Index(nx, ny));
       const double ng = top.g + (k >= 4 ? kSqrt2 : 1.0);
       if (closed[c] || ng >= g[c]) continue;

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <optional>
 #include <queue>
 
 #include "cspace/geometry/predicates_2d.h"
@@ -140,11 +139,6 @@ class EdgeIndex {
   uint32_t query_ = 0;
 };
 
-// Start, goal and cell checks shared by both searches; nullopt to go on.
-std::optional<PlanStatus> CheckEnds(const geometry::PolygonSet& c_obstacles,
-                                    const OccupancyGrid& grid, GridCell s, GridCell g,
-                                    const Point2& start, const Point2& goal);
-
 }  // namespace
 
 bool SegmentHitsPolygons(const Point2& p, const Point2& q, const geometry::PolygonSet& set) {
@@ -182,15 +176,21 @@ GridCell CellOf(const GridFrame& f, const Point2& p) {
           static_cast<int>(std::floor((p.y - f.origin.y) / f.resolution))};
 }
 
-std::optional<PlanStatus> CheckEnds(const geometry::PolygonSet& c_obstacles,
-                                    const OccupancyGrid& grid, GridCell s, GridCell g,
-                                    const Point2& start, const Point2& goal) {
-  if (!grid.Inside(s.x, s.y) || !grid.Inside(g.x, g.y)) return PlanStatus::kOutOfBounds;
-  if (grid.Blocked(s.x, s.y) || SegmentHitsPolygons(start, start, c_obstacles))
-    return PlanStatus::kStartInCollision;
-  if (grid.Blocked(g.x, g.y) || SegmentHitsPolygons(goal, goal, c_obstacles))
-    return PlanStatus::kGoalInCollision;
-  return std::nullopt;
+// Start and goal checks shared by both searches: false (with out.status
+// set) when the query ends here.
+bool Begin(const geometry::PolygonSet& c_obstacles, const OccupancyGrid& grid, const GridFrame& f,
+           GridCell s, GridCell g, const Point2& start, const Point2& goal, PathPlan& out) {
+  out.cells = size_t(f.width) * f.height;
+  if (!grid.Inside(s.x, s.y) || !grid.Inside(g.x, g.y)) {
+    out.status = PlanStatus::kOutOfBounds;
+  } else if (grid.Blocked(s.x, s.y) || SegmentHitsPolygons(start, start, c_obstacles)) {
+    out.status = PlanStatus::kStartInCollision;
+  } else if (grid.Blocked(g.x, g.y) || SegmentHitsPolygons(goal, goal, c_obstacles)) {
+    out.status = PlanStatus::kGoalInCollision;
+  } else {
+    return true;
+  }
+  return false;
 }
 
 // Verifies every segment exactly and measures the path; on a failed check
@@ -215,12 +215,8 @@ PathPlan PlanOnCspaceGrid(const geometry::PolygonSet& c_obstacles, const Occupan
                           const GridFrame& f, Point2 start, Point2 goal,
                           const geometry::Deadline& deadline) {
   PathPlan out;
-  out.cells = size_t(f.width) * f.height;
   const GridCell s = CellOf(f, start), g = CellOf(f, goal);
-  if (auto bad = CheckEnds(c_obstacles, grid, s, g, start, goal)) {
-    out.status = *bad;
-    return out;
-  }
+  if (!Begin(c_obstacles, grid, f, s, g, start, goal, out)) return out;
   const GridPlan plan = GridAStar(grid, s, g, deadline);
   out.status = plan.status;
   out.expanded = plan.expanded;
@@ -238,12 +234,8 @@ PathPlan PlanAnyAngle(const geometry::PolygonSet& c_obstacles, const OccupancyGr
                       const GridFrame& f, Point2 start, Point2 goal,
                       const geometry::Deadline& deadline) {
   PathPlan out;
-  out.cells = size_t(f.width) * f.height;
   const GridCell s = CellOf(f, start), g = CellOf(f, goal);
-  if (auto bad = CheckEnds(c_obstacles, grid, s, g, start, goal)) {
-    out.status = *bad;
-    return out;
-  }
+  if (!Begin(c_obstacles, grid, f, s, g, start, goal, out)) return out;
   EdgeIndex index(c_obstacles, f);
   const int w = f.width;
   const size_t n = size_t(w) * f.height;
@@ -263,12 +255,6 @@ PathPlan PlanAnyAngle(const geometry::PolygonSet& c_obstacles, const OccupancyGr
   gc[si] = 0;
   parent[si] = si;
   open.push({dist(start, goal), si});
-  static constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1}, kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
-  auto legal = [&](int x, int y, int k) {
-    const int nx = x + kDx[k], ny = y + kDy[k];
-    if (!grid.Inside(nx, ny) || grid.Blocked(nx, ny)) return false;
-    return k < 4 || (!grid.Blocked(nx, y) && !grid.Blocked(x, ny));
-  };
   while (!open.empty()) {
     const auto [fv, c] = open.top();
     open.pop();
@@ -279,8 +265,8 @@ PathPlan PlanAnyAngle(const geometry::PolygonSet& c_obstacles, const OccupancyGr
     if (parent[c] != c && !index.Visible(pos(parent[c]), pos(c))) {
       gc[c] = std::numeric_limits<double>::infinity();
       for (int k = 0; k < 8; ++k) {
-        if (!legal(x, y, k)) continue;
-        const uint32_t nb = static_cast<uint32_t>(grid.Index(x + kDx[k], y + kDy[k]));
+        if (!LegalMove(grid, x, y, k)) continue;
+        const uint32_t nb = static_cast<uint32_t>(grid.Index(x + kMoveDx[k], y + kMoveDy[k]));
         if (!closed[nb]) continue;
         const double cand = gc[nb] + dist(pos(nb), pos(c));
         if (cand < gc[c]) {
@@ -296,8 +282,8 @@ PathPlan PlanAnyAngle(const geometry::PolygonSet& c_obstacles, const OccupancyGr
     }
     if (c == gi) break;
     for (int k = 0; k < 8; ++k) {
-      if (!legal(x, y, k)) continue;
-      const uint32_t nb = static_cast<uint32_t>(grid.Index(x + kDx[k], y + kDy[k]));
+      if (!LegalMove(grid, x, y, k)) continue;
+      const uint32_t nb = static_cast<uint32_t>(grid.Index(x + kMoveDx[k], y + kMoveDy[k]));
       if (closed[nb]) continue;
       const uint32_t p = parent[c];
       const double cand = gc[p] + dist(pos(p), pos(nb));

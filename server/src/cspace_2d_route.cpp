@@ -71,9 +71,7 @@ Json HandleCspace2d(const Json& body, const ApiLimits& limits) {
   pointers.push_back("/robot");
   const Cspace2d cspace = ComputeCspace2d(obstacles, robot, reference, options, pointers);
 
-  Json out_obstacles = Json::array();
-  for (const gm::PolygonWithHoles& p : cspace.obstacles) out_obstacles.push_back(EncodePolygon(p));
-  return {{"obstacles", std::move(out_obstacles)},
+  return {{"obstacles", EncodePolygonSet(cspace.obstacles)},
           {"area", gm::Area(cspace.obstacles)},
           {"stats",
            {{"obstacles", obstacles.size()},

@@ -131,6 +131,12 @@ Json EncodePolygon(const geometry::PolygonWithHoles& polygon) {
   return {{"outer", EncodeRing(polygon.outer)}, {"holes", std::move(holes)}};
 }
 
+Json EncodePolygonSet(const geometry::PolygonSet& set) {
+  Json out = Json::array();
+  for (const geometry::PolygonWithHoles& p : set) out.push_back(EncodePolygon(p));
+  return out;
+}
+
 std::size_t CountVertices(const geometry::PolygonWithHoles& polygon) {
   std::size_t n = polygon.outer.size();
   for (const geometry::Ring& h : polygon.holes) n += h.size();

@@ -20,12 +20,6 @@ Json EncodeSumStats(const gm::MinkowskiStats& s) {
           {"convex_path", s.convex_path}};
 }
 
-Json EncodePolygonSet(const gm::PolygonSet& set) {
-  Json out = Json::array();
-  for (const gm::PolygonWithHoles& p : set) out.push_back(EncodePolygon(p));
-  return out;
-}
-
 Json HandleMinkowski2d(const Json& body, const ApiLimits& limits) {
   const auto start = std::chrono::steady_clock::now();
   ObjectReader reader(body, "");

@@ -44,7 +44,6 @@ double Dijkstra(const OccupancyGrid& g, GridCell s, GridCell t, size_t* expanded
   dist[start] = 0;
   open.push({0, start});
   *expanded = 0;
-  static constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1}, kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
   while (!open.empty()) {
     const auto [d, c] = open.top();
     open.pop();
@@ -53,11 +52,10 @@ double Dijkstra(const OccupancyGrid& g, GridCell s, GridCell t, size_t* expanded
     if (c == goal) return d;
     const int x = c % w, y = c / w;
     for (int k = 0; k < 8; ++k) {
-      const int nx = x + kDx[k], ny = y + kDy[k];
-      if (!g.Inside(nx, ny) || g.Blocked(nx, ny)) continue;
-      if (k >= 4 && (g.Blocked(nx, y) || g.Blocked(x, ny))) continue;
+      if (!planner::LegalMove(g, x, y, k)) continue;
+      const int nx = x + planner::kMoveDx[k], ny = y + planner::kMoveDy[k];
       const uint32_t n = static_cast<uint32_t>(g.Index(nx, ny));
-      const double nd = d + (k >= 4 ? std::sqrt(2.0) : 1.0);
+      const double nd = d + (k >= 4 ? planner::kSqrt2 : 1.0);
       if (nd < dist[n]) {
         dist[n] = nd;
         open.push({nd, n});

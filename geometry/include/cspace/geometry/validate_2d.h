@@ -20,8 +20,10 @@ inline constexpr double kMaxCoordinate = 1e100;
 //   kSelfIntersection two edges of one ring meet (both edges named);
 //   kHoleNotInside    a hole meets the outer ring or lies outside it;
 //   kHolesIntersect   two holes meet, or one lies inside another.
-// Every decision uses exact predicates. O(N log N) for N vertices in all, plus
-// O(h * N) point-in-ring tests for h holes.
+// Every decision uses exact predicates. O(N log N) for N vertices in all:
+// the contact sweep, then one point location per hole against the outer ring
+// (edges bucketed in y-slabs) and against the holes whose box holds it (grid
+// buckets).
 Result<PolygonWithHoles> ValidatePolygon(const PolygonWithHoles& input, int input_id = 0);
 
 // True when the counter-clockwise simple ring turns left or goes straight at

@@ -29,6 +29,19 @@ struct GridCell {
   friend bool operator==(const GridCell&, const GridCell&) = default;
 };
 
+// The 8 moves: 0-3 straight (cost 1), 4-7 diagonal (cost sqrt(2)).
+inline constexpr int kMoveDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+inline constexpr int kMoveDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+inline constexpr double kSqrt2 = 1.4142135623730951;
+
+// Whether move k from free cell (x, y) is allowed: the target is on the grid
+// and free, and a diagonal move cuts no corner (both side cells free).
+inline bool LegalMove(const OccupancyGrid& grid, int x, int y, int k) {
+  const int nx = x + kMoveDx[k], ny = y + kMoveDy[k];
+  if (!grid.Inside(nx, ny) || grid.Blocked(nx, ny)) return false;
+  return k < 4 || (!grid.Blocked(nx, y) && !grid.Blocked(x, ny));
+}
+
 struct GridPlan {
   PlanStatus status = PlanStatus::kNoPath;
   std::vector<GridCell> path;  // start to goal, inclusive, when found

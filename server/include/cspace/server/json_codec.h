@@ -41,6 +41,7 @@ geometry::PolygonWithHoles DecodePolygon(const Json& j, const std::string& point
 
 Json EncodeRing(const geometry::Ring& ring);
 Json EncodePolygon(const geometry::PolygonWithHoles& polygon);
+Json EncodePolygonSet(const geometry::PolygonSet& set);
 
 // Vertices of all rings.
 std::size_t CountVertices(const geometry::PolygonWithHoles& polygon);
