@@ -12,6 +12,13 @@ add_library(cspace_geometry
   src/measure_2d.cpp
   src/ring_cleanup_2d.cpp
   src/status.cpp
+  src/sphere_predicates.cpp
+  src/convex_mesh.cpp
+  src/slope_diagram_overlay.cpp
+  src/minkowski_sum_3d.cpp
+  src/polytope_3d.cpp
+  src/convex_hull_3d.cpp
+  src/validate_3d.cpp
 )
 add_library(cspace::geometry ALIAS cspace_geometry)
 target_include_directories(cspace_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

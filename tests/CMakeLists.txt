@@ -11,6 +11,7 @@ cspace_test(geometry_test
   geometry/transform_2d_test.cpp
   geometry/convex_sum_2d_test.cpp
   geometry/minkowski_sum_2d_test.cpp
+  geometry/minkowski_sum_3d_test.cpp
 )
 target_link_libraries(geometry_test PRIVATE cspace::geometry cspace_testsupport)
 

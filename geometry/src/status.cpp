@@ -26,6 +26,14 @@ const char* StatusName(Status status) {
       return "limit_exceeded";
     case Status::kCancelled:
       return "cancelled";
+    case Status::kZeroVolume:
+      return "zero_volume";
+    case Status::kNotClosed:
+      return "not_closed";
+    case Status::kNonPlanarFace:
+      return "non_planar_face";
+    case Status::kWrongOrientation:
+      return "wrong_orientation";
   }
   return "unknown";
 }

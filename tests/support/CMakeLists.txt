@@ -1,10 +1,10 @@
 # Shared by the tests and cspace-bench.
-add_library(cspace_testsupport random_polygons.cpp)
+add_library(cspace_testsupport random_polygons.cpp random_polytopes.cpp polytope_checks.cpp)
 target_include_directories(cspace_testsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cspace_testsupport PUBLIC cspace::geometry PRIVATE cspace_warnings)
 
 # CGAL as the independent exact oracle; its heavy headers stay in this one file.
-add_library(cspace_cgal_oracle cgal_oracle.cpp)
+add_library(cspace_cgal_oracle cgal_oracle.cpp cgal_oracle_3d.cpp)
 target_include_directories(cspace_cgal_oracle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cspace_cgal_oracle PUBLIC cspace::geometry PRIVATE CGAL::CGAL)
 

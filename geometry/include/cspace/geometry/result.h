@@ -21,13 +21,17 @@ enum class Status {
   kNotConvex,            // a convex-only function got a non-convex polygon
   kLimitExceeded,        // input larger than the caller's limit
   kCancelled,            // the caller's deadline passed
+  kZeroVolume,           // a 3D body whose points are all coplanar
+  kNotClosed,            // a 3D boundary with an open or doubled edge, or not one sphere
+  kNonPlanarFace,        // a face whose vertices are not coplanar
+  kWrongOrientation,     // a face listed clockwise seen from outside
 };
 
 // Short stable identifier of a status, e.g. "self_intersection".
 const char* StatusName(Status status);
 
-// Where in the input an error lies. input picks the polygon; ring == kOuterRing for the outer ring,
-// otherwise the hole index; vertex is the index in the caller's input ring
+// Where in the input an error lies. input picks the polygon (or 3D body); ring == kOuterRing for
+// the outer ring, otherwise the hole index (in 3D: the face index, -1 for none); vertex is the index in the caller's input ring
 // (before duplicate vertices were removed); -1 when the whole ring is meant.
 struct Location {
   static constexpr int kOuterRing = -1;

@@ -1,0 +1,490 @@
+#include "slope_diagram_overlay.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <deque>
+#include <unordered_map>
+
+#include "cspace/geometry/assert.h"
+
+namespace cspace::geometry::detail {
+namespace {
+
+// Where a point of the sphere lies in a slope diagram: inside the spherical
+// face of a vertex, in the interior of the arc of a half-edge (either of the
+// pair), or on a node.
+struct Location {
+  enum Kind { kNone, kFace, kEdge, kNode } kind = kNone;
+  int id = -1;
+  friend bool operator==(const Location&, const Location&) = default;
+};
+
+// A walk's record. Event i is met after piece i; pieces.size() ==
+// events.size() + 1. A piece lies inside the face of a vertex (vertex >= 0)
+// or runs along the arc of a half-edge in the walk's direction (he >= 0).
+struct WalkEvent {
+  enum Kind { kCross, kNode } kind;
+  int id;  // kCross: the crossed half-edge, its arc from right to left of the walk; kNode: the face
+};
+struct WalkPiece {
+  int vertex = -1;
+  int he = -1;
+};
+struct WalkRecord {
+  std::vector<WalkEvent> events;
+  std::vector<WalkPiece> pieces;
+  std::size_t steps = 0;
+  void Clear() {
+    events.clear();
+    pieces.clear();
+  }
+};
+
+// Walks the arc from direction p to direction q (shorter than a half circle)
+// through the slope diagram of y, starting at p's location; returns q's.
+class ArcWalker {
+ public:
+  ArcWalker(const ConvexMesh& y, PredicateCounter& counter) : y_(y), counter_(counter) {}
+
+  Location Walk(const SphereDir& p, const SphereDir& q, Location start, WalkRecord& record);
+
+ private:
+  const SphereDir& NodeDir(int face) const { return y_.normal[face]; }
+  bool FromNode(int face, const SphereDir& q, WalkPiece& piece);
+  bool FromEdge(int he, const SphereDir& p, const SphereDir& q, WalkPiece& piece);
+  Location StepInFace(const SphereDir& p, const SphereDir& q, WalkPiece& piece,
+                      WalkRecord& record);
+  Location StepOnArc(const SphereDir& p, const SphereDir& q, WalkPiece& piece,
+                     WalkRecord& record);
+
+  const ConvexMesh& y_;
+  PredicateCounter& counter_;
+  std::vector<int> signs_;
+};
+
+// Leaving node `face` towards q (q not on the node): either along one of its
+// arcs (returns the piece on that arc) or into the wedge between two
+// consecutive arcs, which is the face of a vertex. The wedges are convex and
+// cover the directions around the node, so exactly one matches.
+bool ArcWalker::FromNode(int face, const SphereDir& q, WalkPiece& piece) {
+  const SphereDir& n = NodeDir(face);
+  const int begin = y_.face_begin[face], end = y_.face_begin[face + 1];
+  for (int h = begin; h < end; ++h) {
+    const SphereDir& m = NodeDir(y_.face[y_.twin[h]]);
+    const int a = Orient(n, m, q, counter_);
+    if (a == 0 && SideAlong(n, m, q, counter_) > 0) {
+      piece = {-1, h};
+      return true;
+    }
+    if (a > 0) {
+      const SphereDir& m_next = NodeDir(y_.face[y_.twin[y_.Next(h)]]);
+      if (Orient(n, q, m_next, counter_) > 0) {
+        piece = {y_.Head(h), -1};
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+// Leaving p, which lies inside the arc of he, towards q.
+bool ArcWalker::FromEdge(int he, const SphereDir& p, const SphereDir& q, WalkPiece& piece) {
+  const SphereDir& n = NodeDir(y_.face[he]);
+  const SphereDir& m = NodeDir(y_.face[y_.twin[he]]);
+  const int o = Orient(n, m, q, counter_);
+  if (o > 0) {
+    piece = {y_.Head(he), -1};
+  } else if (o < 0) {
+    piece = {y_.tail[he], -1};
+  } else {
+    piece = {-1, SideAlong(p, m, q, counter_) > 0 ? he : y_.twin[he]};
+  }
+  return true;
+}
+
+Location ArcWalker::Walk(const SphereDir& p, const SphereDir& q, Location start,
+                         WalkRecord& record) {
+  WalkPiece piece;
+  if (start.kind == Location::kNode) {
+    if (SameDirection(NodeDir(start.id), q, counter_)) return start;
+    CSPACE_ASSERT(FromNode(start.id, q, piece));
+  } else if (start.kind == Location::kEdge) {
+    FromEdge(start.id, p, q, piece);
+  } else {
+    piece = {start.id, -1};
+  }
+  while (true) {
+    const Location end = piece.vertex >= 0 ? StepInFace(p, q, piece, record)
+                                           : StepOnArc(p, q, piece, record);
+    if (end.kind != Location::kNone) {
+      record.pieces.push_back(piece);
+      return end;
+    }
+  }
+}
+
+// Inside the face of vertex piece.vertex. The great circle p -> q meets the
+// convex face in one arc; around the face boundary (counter-clockwise) the
+// node signs s_j = Orient(p, q, node_j) run from - to + where the walk leaves
+// (through an arc, or through a node with sign 0) and from + to - where it
+// entered, so the exit is found without knowing the entry.
+Location ArcWalker::StepInFace(const SphereDir& p, const SphereDir& q, WalkPiece& piece,
+                               WalkRecord& record) {
+  ++record.steps;
+  const int u = piece.vertex;
+  const int first = y_.vertex_out[u];
+  signs_.clear();
+  for (int o = first;;) {
+    signs_.push_back(Orient(p, q, NodeDir(y_.face[o]), counter_));
+    o = y_.NextAroundTail(o);
+    if (o == first) break;
+  }
+  const int d = static_cast<int>(signs_.size());
+  int o = first;
+  for (int j = 0; j < d; ++j, o = y_.NextAroundTail(o)) {
+    const int s = signs_[j], s_next = signs_[(j + 1) % d], s_prev = signs_[(j + d - 1) % d];
+    if (s < 0 && s_next > 0) {
+      // Exit through the arc of prev(o), which runs from face(o) to the next node.
+      const int e = y_.Prev(o);
+      const int t = Orient(NodeDir(y_.face[e]), NodeDir(y_.face[y_.twin[e]]), q, counter_);
+      if (t > 0) return {Location::kFace, u};
+      if (t == 0) return {Location::kEdge, e};
+      record.pieces.push_back(piece);
+      record.events.push_back({WalkEvent::kCross, e});
+      piece = {y_.tail[e], -1};
+      return {};
+    }
+    if (s == 0 && s_prev < 0 && s_next > 0) {
+      const int f = y_.face[o];
+      const int t = SideAlong(q, p, NodeDir(f), counter_);
+      if (t < 0) return {Location::kFace, u};
+      if (t == 0) return {Location::kNode, f};
+      record.pieces.push_back(piece);
+      record.events.push_back({WalkEvent::kNode, f});
+      CSPACE_ASSERT(FromNode(f, q, piece));
+      return {};
+    }
+  }
+  CSPACE_ASSERT(false && "no exit from a slope-diagram face");
+  return {};
+}
+
+// Along the arc of piece.he towards its end node m: q before m ends the walk
+// inside the arc, q == m on the node, otherwise the walk passes m.
+Location ArcWalker::StepOnArc(const SphereDir& p, const SphereDir& q, WalkPiece& piece,
+                              WalkRecord& record) {
+  const int h = piece.he;
+  const int m = y_.face[y_.twin[h]];
+  const int t = SideAlong(q, p, NodeDir(m), counter_);
+  if (t < 0) return {Location::kEdge, h};
+  if (t == 0) return {Location::kNode, m};
+  record.pieces.push_back(piece);
+  record.events.push_back({WalkEvent::kNode, m});
+  CSPACE_ASSERT(FromNode(m, q, piece));
+  return {};
+}
+
+std::uint64_t PairKey(int a, int b) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+         static_cast<std::uint32_t>(b);
+}
+
+// The node of `y` nearest to direction q, by approximate cosines: a start for
+// locating q that is never antipodal to it.
+int NearestNode(const ConvexMesh& y, const SphereDir& q) {
+  auto norm = [](const SphereDir& d) {
+    return std::sqrt(ApproxDot(d, d));
+  };
+  const double qn = norm(q);
+  int best = 0;
+  double best_cos = -2.0;
+  for (int f = 0; f < y.Faces(); ++f) {
+    const double c = ApproxDot(y.normal[f], q) / (norm(y.normal[f]) * qn);
+    if (c > best_cos) {
+      best_cos = c;
+      best = f;
+    }
+  }
+  return best;
+}
+
+struct HalfEdgeInfo {
+  int toward_side;  // 0: a node of A, 1: a node of B
+  int toward_face;  // the node at the end of the arc this half-edge lies on
+  int slot;         // at a crossing: 0 along A, 1 to B's left node, 2 back along A, 3 to B's right
+};
+
+class OverlayBuilder {
+ public:
+  OverlayBuilder(const ConvexMesh& a, const ConvexMesh& b, const Deadline& deadline)
+      : a_(a), b_(b), deadline_(deadline) {}
+
+  Result<Overlay> Build();
+
+ private:
+  bool WalkAll(int side);
+  void AddWalkA(int g, const WalkRecord& record);
+  void AddWalkB(int g, const WalkRecord& record);
+  int AddEdge(int from, int to, int a_he, int b_he, const HalfEdgeInfo& fwd,
+              const HalfEdgeInfo& back);
+  int CrossingId(int a_edge, int b_edge) const;
+  void SortAround();
+  void SortMixedNode(int v, int* first, int* last);
+  bool IsCrossing(int v) const { return v >= a_.Faces() + b_.Faces(); }
+  int BNode(int face) const { return alias_b_[face]; }
+
+  const ConvexMesh& a_;
+  const ConvexMesh& b_;
+  const Deadline& deadline_;
+  PredicateCounter counter_;
+  Overlay o_;
+  std::vector<HalfEdgeInfo> info_;
+  std::vector<Location> loc_a_, loc_b_;  // A's nodes in SD(B), B's nodes in SD(A)
+  std::vector<int> alias_b_;             // B node -> overlay vertex
+  std::unordered_map<std::uint64_t, int> crossings_;  // (A edge, B edge) -> vertex
+  std::vector<int> crossing_left_b_;  // B node left of the A arc's canonical direction
+  std::size_t steps_ = 0;
+};
+
+int OverlayBuilder::AddEdge(int from, int to, int a_he, int b_he, const HalfEdgeInfo& fwd,
+                            const HalfEdgeInfo& back) {
+  const int s = static_cast<int>(o_.origin.size());
+  o_.origin.push_back(from);
+  o_.origin.push_back(to);
+  o_.a_he.push_back(a_he);
+  o_.a_he.push_back(a_he >= 0 ? a_.twin[a_he] : -1);
+  o_.b_he.push_back(b_he);
+  o_.b_he.push_back(b_he >= 0 ? b_.twin[b_he] : -1);
+  info_.push_back(fwd);
+  info_.push_back(back);
+  return s;
+}
+
+int OverlayBuilder::CrossingId(int a_edge, int b_edge) const {
+  const auto it = crossings_.find(PairKey(a_edge, b_edge));
+  CSPACE_ASSERT(it != crossings_.end());
+  return it->second;
+}
+
+bool SameLocation(const ConvexMesh& y, const Location& l, const Location& r) {
+  if (l.kind != r.kind) return false;
+  if (l.kind == Location::kEdge) return y.edge[l.id] == y.edge[r.id];
+  return l.id == r.id;
+}
+
+// The pieces of one arc of A become overlay edges; crossings get their ids
+// here, so the walks of B's arcs find them by (A edge, B edge). Pieces along
+// an arc of B carry both edges and are made only here.
+void OverlayBuilder::AddWalkA(int g, const WalkRecord& record) {
+  const bool canonical = a_.edge_he[a_.edge[g]] == g;
+  const int first_crossing = a_.Faces() + b_.Faces();
+  int from = a_.face[g];
+  const int end = a_.face[a_.twin[g]];
+  const HalfEdgeInfo fwd{0, end, canonical ? 0 : 2}, back{0, a_.face[g], canonical ? 2 : 0};
+  for (std::size_t i = 0; i < record.pieces.size(); ++i) {
+    int to = end;
+    if (i < record.events.size()) {
+      const WalkEvent& ev = record.events[i];
+      if (ev.kind == WalkEvent::kCross) {
+        to = first_crossing + static_cast<int>(crossing_left_b_.size());
+        crossings_.emplace(PairKey(a_.edge[g], b_.edge[ev.id]), to);
+        crossing_left_b_.push_back(canonical ? b_.face[b_.twin[ev.id]] : b_.face[ev.id]);
+      } else {
+        to = a_.Faces() + ev.id;
+        CSPACE_ASSERT(alias_b_[ev.id] == to);
+      }
+    }
+    const WalkPiece& piece = record.pieces[i];
+    const int s = AddEdge(from, to, g, piece.he, fwd, back);
+    if (o_.start_he < 0) {
+      o_.start_he = s;
+      o_.start_a = a_.Head(g);
+      o_.start_b = piece.vertex >= 0 ? piece.vertex : b_.Head(piece.he);
+    }
+    from = to;
+  }
+}
+
+void OverlayBuilder::AddWalkB(int g, const WalkRecord& record) {
+  const int start_node = b_.face[g], end_node = b_.face[b_.twin[g]];
+  const int first_crossing = a_.Faces() + b_.Faces();
+  auto slot_toward = [&](int vertex, int node) {
+    if (vertex < first_crossing) return -1;
+    return crossing_left_b_[vertex - first_crossing] == node ? 1 : 3;
+  };
+  int from = BNode(start_node);
+  for (std::size_t i = 0; i < record.pieces.size(); ++i) {
+    int to = BNode(end_node);
+    if (i < record.events.size()) {
+      const WalkEvent& ev = record.events[i];
+      to = ev.kind == WalkEvent::kCross ? CrossingId(a_.edge[ev.id], b_.edge[g]) : ev.id;
+    }
+    if (record.pieces[i].vertex >= 0) {
+      AddEdge(from, to, -1, g, {1, end_node, slot_toward(from, end_node)},
+              {1, start_node, slot_toward(to, start_node)});
+    }
+    from = to;
+  }
+}
+
+// Walks every arc of one diagram (side 0: A through SD(B), 1: B through
+// SD(A)) in breadth-first order over its nodes, each walk starting at the
+// location the walk that reached its start node found.
+bool OverlayBuilder::WalkAll(int side) {
+  const ConvexMesh& x = side == 0 ? a_ : b_;
+  const ConvexMesh& y = side == 0 ? b_ : a_;
+  std::vector<Location>& loc = side == 0 ? loc_a_ : loc_b_;
+  ArcWalker walker(y, counter_);
+  WalkRecord record;
+  loc.assign(x.Faces(), {});
+  const int n0 = NearestNode(y, x.normal[0]);
+  loc[0] = walker.Walk(y.normal[n0], x.normal[0], {Location::kNode, n0}, record);
+  std::vector<char> walked(x.Edges(), 0);
+  std::deque<int> queue{0};
+  std::size_t count = 0;
+  while (!queue.empty()) {
+    const int f = queue.front();
+    queue.pop_front();
+    for (int h = x.face_begin[f]; h < x.face_begin[f + 1]; ++h) {
+      if (walked[x.edge[h]]) continue;
+      walked[x.edge[h]] = 1;
+      if (++count % 256 == 0 && deadline_.Expired()) return false;
+      const int g = x.face[x.twin[h]];
+      record.Clear();
+      const Location end = walker.Walk(x.normal[f], x.normal[g], loc[f], record);
+      if (loc[g].kind == Location::kNone) {
+        loc[g] = end;
+        queue.push_back(g);
+      } else {
+        CSPACE_ASSERT(SameLocation(y, loc[g], end));
+      }
+      if (side == 0) {
+        AddWalkA(h, record);
+      } else {
+        AddWalkB(h, record);
+      }
+    }
+  }
+  steps_ += record.steps;
+  return true;
+}
+
+// Counter-clockwise order around a node where arcs of both diagrams meet:
+// directions split into the half turn starting at the first one and the
+// other half, then ordered by orientation within each half (every half turn
+// is shorter than a half circle, so Orient orders it).
+void OverlayBuilder::SortMixedNode(int v, int* first, int* last) {
+  const SphereDir& n = v < a_.Faces() ? a_.normal[v] : b_.normal[v - a_.Faces()];
+  auto dir = [&](int s) -> const SphereDir& {
+    const HalfEdgeInfo& i = info_[s];
+    return i.toward_side == 0 ? a_.normal[i.toward_face] : b_.normal[i.toward_face];
+  };
+  const SphereDir& t0 = dir(*first);
+  auto half = [&](const SphereDir& t) {
+    const int o = Orient(n, t0, t, counter_);
+    if (o != 0) return o > 0 ? 0 : 1;
+    return SideAlong(n, t0, t, counter_) > 0 ? 0 : 1;
+  };
+  std::sort(first, last, [&](int l, int r) {
+    const SphereDir& dl = dir(l);
+    const SphereDir& dr = dir(r);
+    const int hl = half(dl), hr = half(dr);
+    if (hl != hr) return hl < hr;
+    return Orient(n, dl, dr, counter_) > 0;
+  });
+  for (int* it = first; it + 1 < last; ++it) {
+    CSPACE_ASSERT(Orient(n, dir(*it), dir(*(it + 1)), counter_) != 0 ||
+                  SideAlong(n, dir(*it), dir(*(it + 1)), counter_) < 0);
+  }
+}
+
+void OverlayBuilder::SortAround() {
+  const int half_edges = static_cast<int>(o_.origin.size());
+  o_.out_begin.assign(o_.vertices + 1, 0);
+  for (int s = 0; s < half_edges; ++s) ++o_.out_begin[o_.origin[s] + 1];
+  for (int v = 0; v < o_.vertices; ++v) o_.out_begin[v + 1] += o_.out_begin[v];
+  o_.out.resize(half_edges);
+  std::vector<int> fill(o_.out_begin.begin(), o_.out_begin.end() - 1);
+  for (int s = 0; s < half_edges; ++s) o_.out[fill[o_.origin[s]]++] = s;
+  for (int v = 0; v < o_.vertices; ++v) {
+    int* first = o_.out.data() + o_.out_begin[v];
+    int* last = o_.out.data() + o_.out_begin[v + 1];
+    if (first == last) continue;
+    if (IsCrossing(v)) {
+      CSPACE_ASSERT(last - first == 4);
+      std::sort(first, last, [&](int l, int r) { return info_[l].slot < info_[r].slot; });
+      for (int k = 0; k < 4; ++k) CSPACE_ASSERT(info_[first[k]].slot == k);
+      continue;
+    }
+    const bool only_a = std::all_of(first, last, [&](int s) { return o_.b_he[s] < 0; });
+    const bool only_b = std::all_of(first, last, [&](int s) { return o_.a_he[s] < 0; });
+    if (only_a) {
+      std::sort(first, last, [&](int l, int r) { return o_.a_he[l] < o_.a_he[r]; });
+    } else if (only_b) {
+      std::sort(first, last, [&](int l, int r) { return o_.b_he[l] < o_.b_he[r]; });
+    } else {
+      SortMixedNode(v, first, last);
+    }
+  }
+  std::vector<int> rank(half_edges);
+  for (int v = 0; v < o_.vertices; ++v) {
+    for (int k = o_.out_begin[v]; k < o_.out_begin[v + 1]; ++k) rank[o_.out[k]] = k;
+  }
+  // The face left of s continues, at s's head, with the half-edge just
+  // clockwise of s's twin.
+  o_.next.resize(half_edges);
+  for (int s = 0; s < half_edges; ++s) {
+    const int t = s ^ 1;
+    const int v = o_.origin[t];
+    const int begin = o_.out_begin[v], deg = o_.out_begin[v + 1] - begin;
+    o_.next[s] = o_.out[begin + (rank[t] - begin + deg - 1) % deg];
+  }
+}
+
+Result<Overlay> OverlayBuilder::Build() {
+  const Error cancelled{Status::kCancelled, "Minkowski sum 3D: deadline passed in the overlay", {}};
+  alias_b_.resize(b_.Faces());
+  for (int f = 0; f < b_.Faces(); ++f) alias_b_[f] = a_.Faces() + f;
+  if (!WalkAll(0)) return cancelled;
+  for (int f = 0; f < a_.Faces(); ++f) {
+    if (loc_a_[f].kind == Location::kNode) {
+      alias_b_[loc_a_[f].id] = f;
+      ++o_.stats.coincident_nodes;
+    } else if (loc_a_[f].kind == Location::kEdge) {
+      ++o_.stats.nodes_on_arcs;
+    }
+  }
+  if (!WalkAll(1)) return cancelled;
+  for (int f = 0; f < b_.Faces(); ++f) {
+    if (loc_b_[f].kind == Location::kNode) {
+      CSPACE_ASSERT(alias_b_[f] == loc_b_[f].id);
+    } else {
+      CSPACE_ASSERT(alias_b_[f] == a_.Faces() + f);
+      if (loc_b_[f].kind == Location::kEdge) ++o_.stats.nodes_on_arcs;
+    }
+  }
+  o_.vertices = a_.Faces() + b_.Faces() + static_cast<int>(crossing_left_b_.size());
+  if (deadline_.Expired()) return cancelled;
+  SortAround();
+  o_.stats.crossings = crossing_left_b_.size();
+  for (std::size_t s = 0; s < o_.origin.size(); s += 2) {
+    if (o_.a_he[s] >= 0 && o_.b_he[s] >= 0) ++o_.stats.overlapping_arcs;
+  }
+  o_.stats.walk_steps = steps_;
+  o_.stats.exact_fallbacks = counter_.exact;
+  o_.stats.overlay_edges = o_.origin.size() / 2;
+  for (int v = 0; v < o_.vertices; ++v) {
+    if (o_.out_begin[v + 1] > o_.out_begin[v]) ++o_.stats.overlay_vertices;
+  }
+  return std::move(o_);
+}
+
+}  // namespace
+
+Result<Overlay> OverlaySlopeDiagrams(const ConvexMesh& a, const ConvexMesh& b,
+                                     const Deadline& deadline) {
+  return OverlayBuilder(a, b, deadline).Build();
+}
+
+}  // namespace cspace::geometry::detail

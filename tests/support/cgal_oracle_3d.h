@@ -1,0 +1,24 @@
+#pragma once
+// Bekker & Roerdink's method 1 as the independent oracle for 3D convex sums:
+// CGAL's convex_hull_3 of all pairwise vertex sums (tests and bench only).
+
+#include <vector>
+
+#include "cspace/geometry/types_3d.h"
+
+namespace cspace::testing {
+
+struct HullOfSums {
+  std::vector<geometry::Point3> vertices;  // the hull's vertices (may include points on faces)
+  double volume = 0.0;
+  double seconds = 0.0;  // the sums and convex_hull_3 (conversion of the result excluded)
+};
+
+// exact: sums a_i + b_j exact and hull by the exact kernel (Epeck), for
+// degenerate inputs where rounded sums would move coplanar points off their
+// faces; otherwise the sums rounded once and the hull with exact predicates
+// (Epick), method 1 as a user would run it.
+HullOfSums CgalHullOfSums(const std::vector<geometry::Point3>& a,
+                          const std::vector<geometry::Point3>& b, bool exact);
+
+}  // namespace cspace::testing
