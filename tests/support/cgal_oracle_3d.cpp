@@ -2,7 +2,6 @@
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/convex_hull_3.h>
 
@@ -31,7 +30,19 @@ HullOfSums Hull(const std::vector<geometry::Point3>& a, const std::vector<geomet
     out.vertices.push_back(
         {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
   }
-  out.volume = CGAL::to_double(CGAL::Polygon_mesh_processing::volume(mesh));
+  // Relative to one hull vertex: about the origin the sum cancels badly for
+  // small bodies far from it.
+  using FT = typename K::FT;
+  const P o = mesh.point(*mesh.vertices().begin());
+  FT six_volume = 0;
+  for (const auto f : mesh.faces()) {
+    const auto h = mesh.halfedge(f);
+    const P& p = mesh.point(mesh.source(h));
+    const P& q = mesh.point(mesh.target(h));
+    const P& r = mesh.point(mesh.target(mesh.next(h)));
+    six_volume += CGAL::determinant(p - o, q - o, r - o);
+  }
+  out.volume = CGAL::to_double(six_volume / 6);
   return out;
 }
 

@@ -15,21 +15,37 @@ struct Plane {
   double nx, ny, nz, d;  // unit normal, offset: n . x = d on the plane
 };
 
-// Newell's normal of a polygon, normalised.
-Plane FacePlane(const geometry::Polytope3& p, const std::vector<int>& face) {
-  double nx = 0, ny = 0, nz = 0, cx = 0, cy = 0, cz = 0;
-  for (std::size_t i = 0; i < face.size(); ++i) {
-    const Point3& a = p.vertices[face[i]];
-    const Point3& b = p.vertices[face[(i + 1) % face.size()]];
-    nx += (a.y - b.y) * (a.z + b.z);
-    ny += (a.z - b.z) * (a.x + b.x);
-    nz += (a.x - b.x) * (a.y + b.y);
-    cx += a.x, cy += a.y, cz += a.z;
-  }
+// The plane through corner i of a face with the normal of its two edges
+// there. For a sliver (a long thin parallelogram) a corner's edges give a
+// well-conditioned normal where Newell's sum of diagonal terms does not.
+Plane CornerPlane(const geometry::Polytope3& p, const std::vector<int>& face, std::size_t i) {
+  const Point3& a = p.vertices[face[(i + face.size() - 1) % face.size()]];
+  const Point3& b = p.vertices[face[i]];
+  const Point3& c = p.vertices[face[(i + 1) % face.size()]];
+  const double ux = b.x - a.x, uy = b.y - a.y, uz = b.z - a.z;
+  const double vx = c.x - b.x, vy = c.y - b.y, vz = c.z - b.z;
+  double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
   const double len = std::sqrt(nx * nx + ny * ny + nz * nz);
-  const double k = static_cast<double>(face.size());
   nx /= len, ny /= len, nz /= len;
-  return {nx, ny, nz, (nx * cx + ny * cy + nz * cz) / k};
+  return {nx, ny, nz, nx * b.x + ny * b.y + nz * b.z};
+}
+
+double Dist(const Plane& pl, const Point3& v);
+
+// Of the corner planes, the one with the smallest largest residual.
+Plane FacePlane(const geometry::Polytope3& p, const std::vector<int>& face) {
+  Plane best{};
+  double best_residual = INFINITY;
+  for (std::size_t i = 0; i < face.size(); ++i) {
+    const Plane pl = CornerPlane(p, face, i);
+    double residual = 0.0;
+    for (int v : face) residual = std::max(residual, std::fabs(Dist(pl, p.vertices[v])));
+    if (residual < best_residual) {
+      best_residual = residual;
+      best = pl;
+    }
+  }
+  return best;
 }
 
 double Dist(const Plane& pl, const Point3& v) { return pl.nx * v.x + pl.ny * v.y + pl.nz * v.z - pl.d; }
@@ -92,7 +108,12 @@ std::string CheckConvexBoundary(const geometry::Polytope3& p, double tol) {
   for (std::size_t f = 0; f < p.faces.size(); ++f) {
     const Plane pl = FacePlane(p, p.faces[f]);
     for (int v : p.faces[f]) {
-      if (std::fabs(Dist(pl, p.vertices[v])) > tol) return "face " + std::to_string(f) + " not planar";
+      if (std::fabs(Dist(pl, p.vertices[v])) > tol) {
+        std::ostringstream s;
+        s << "face " << f << " not planar:";
+        for (int w : p.faces[f]) s << ' ' << Str(p.vertices[w]);
+        return s.str();
+      }
     }
     if (all_pairs) {
       for (const Point3& v : p.vertices) {
