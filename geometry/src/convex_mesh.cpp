@@ -1,23 +1,42 @@
 #include "convex_mesh.h"
 
-#include <cstdint>
-#include <unordered_map>
-
 #include "cspace/geometry/assert.h"
 
 namespace cspace::geometry::detail {
 namespace {
 
-std::uint64_t DirectedKey(int from, int to) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(from)) << 32) |
-         static_cast<std::uint32_t>(to);
-}
-
 // Three corners spread around the face: better conditioned normals than three
 // consecutive corners, and the same direction exactly (the face is planar).
-SphereDir FaceNormal(const std::vector<Point3>& points, const std::vector<int>& f) {
+std::array<Point3, 3> NormalSource(const std::vector<Point3>& points, const std::vector<int>& f) {
   const std::size_t k = f.size();
-  return MakeSphereDir(points[f[0]], points[f[k / 3]], points[f[(2 * k) / 3]]);
+  return {points[f[0]], points[f[k / 3]], points[f[(2 * k) / 3]]};
+}
+
+// Pairs each half-edge u -> v with v -> u, found among v's outgoing
+// half-edges (a CSR list by tail), and numbers the undirected edges.
+void LinkTwins(ConvexMesh& m) {
+  const int half_edges = static_cast<int>(m.tail.size());
+  std::vector<int> begin(m.points.size() + 1, 0);
+  for (int h = 0; h < half_edges; ++h) ++begin[m.tail[h] + 1];
+  for (std::size_t v = 0; v < m.points.size(); ++v) begin[v + 1] += begin[v];
+  std::vector<int> out(half_edges), fill(begin.begin(), begin.end() - 1);
+  for (int h = 0; h < half_edges; ++h) out[fill[m.tail[h]]++] = h;
+  m.twin.assign(half_edges, -1);
+  m.edge.assign(half_edges, -1);
+  for (int h = 0; h < half_edges; ++h) {
+    if (m.twin[h] >= 0) continue;
+    const int u = m.tail[h], v = m.Head(h);
+    for (int k = begin[v]; k < begin[v + 1]; ++k) {
+      const int t = out[k];
+      if (m.Head(t) != u) continue;
+      m.twin[h] = t;
+      m.twin[t] = h;
+      m.edge[h] = m.edge[t] = static_cast<int>(m.edge_he.size());
+      m.edge_he.push_back(h);
+      break;
+    }
+    CSPACE_ASSERT(m.twin[h] >= 0);
+  }
 }
 
 }  // namespace
@@ -27,36 +46,19 @@ ConvexMesh BuildConvexMesh(const Polytope3& polytope) {
   m.points = polytope.vertices;
   m.face_begin.reserve(polytope.faces.size() + 1);
   m.face_begin.push_back(0);
+  m.normal_source.reserve(polytope.faces.size());
   for (std::size_t f = 0; f < polytope.faces.size(); ++f) {
-    const auto& cycle = polytope.faces[f];
-    for (int v : cycle) {
+    for (int v : polytope.faces[f]) {
       m.tail.push_back(v);
       m.face.push_back(static_cast<int>(f));
     }
     m.face_begin.push_back(static_cast<int>(m.tail.size()));
-    m.normal.push_back(FaceNormal(polytope.vertices, cycle));
+    m.normal_source.push_back(NormalSource(polytope.vertices, polytope.faces[f]));
   }
-  const int half_edges = static_cast<int>(m.tail.size());
-  m.twin.assign(half_edges, -1);
-  m.edge.assign(half_edges, -1);
-  m.vertex_out.assign(polytope.vertices.size(), -1);
-  std::unordered_map<std::uint64_t, int> by_key;
-  by_key.reserve(static_cast<std::size_t>(half_edges) * 2);
-  for (int h = 0; h < half_edges; ++h) {
-    const int from = m.tail[h], to = m.Head(h);
-    m.vertex_out[from] = h;
-    const auto it = by_key.find(DirectedKey(to, from));
-    if (it != by_key.end()) {
-      m.twin[h] = it->second;
-      m.twin[it->second] = h;
-      const int e = static_cast<int>(m.edge_he.size());
-      m.edge_he.push_back(it->second);
-      m.edge[h] = m.edge[it->second] = e;
-    } else {
-      by_key.emplace(DirectedKey(from, to), h);
-    }
-  }
-  for (int h = 0; h < half_edges; ++h) CSPACE_ASSERT(m.twin[h] >= 0);
+  for (const auto& src : m.normal_source) m.normal.push_back(MakeSphereDir(src.data()));
+  LinkTwins(m);
+  m.vertex_out.assign(m.points.size(), -1);
+  for (int h = 0; h < static_cast<int>(m.tail.size()); ++h) m.vertex_out[m.tail[h]] = h;
   for (int v = 0; v < m.Vertices(); ++v) CSPACE_ASSERT(m.vertex_out[v] >= 0);
   return m;
 }

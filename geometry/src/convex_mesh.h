@@ -12,6 +12,7 @@
 // of f's half-edges are in counter-clockwise order, and the spherical face
 // between the arcs of h and next(h) is the vertex head(h).
 
+#include <array>
 #include <vector>
 
 #include "cspace/geometry/types_3d.h"
@@ -25,10 +26,16 @@ struct ConvexMesh {
   std::vector<int> tail;        // per half-edge
   std::vector<int> twin;
   std::vector<int> face;
-  std::vector<int> edge;         // undirected edge id of a half-edge
-  std::vector<int> edge_he;      // the canonical half-edge of an edge (its lower index)
-  std::vector<int> vertex_out;   // one outgoing half-edge per vertex
-  std::vector<SphereDir> normal;  // per face
+  std::vector<int> edge;          // undirected edge id of a half-edge
+  std::vector<int> edge_he;       // the canonical half-edge of an edge (its lower index)
+  std::vector<int> vertex_out;    // one outgoing half-edge per vertex
+  std::vector<SphereDir> normal;  // per face; points into normal_source
+  std::vector<std::array<Point3, 3>> normal_source;
+
+  ConvexMesh() = default;
+  ConvexMesh(ConvexMesh&&) = default;  // moving keeps normal's pointers valid
+  ConvexMesh(const ConvexMesh&) = delete;
+  ConvexMesh& operator=(const ConvexMesh&) = delete;
 
   int Faces() const { return static_cast<int>(face_begin.size()) - 1; }
   int Vertices() const { return static_cast<int>(points.size()); }
@@ -42,7 +49,7 @@ struct ConvexMesh {
 
 // Builds the mesh. Precondition: the Polytope3 invariants (a closed convex
 // boundary, every edge shared by two faces in opposite directions).
-// O(n) expected (one hash of the directed edges).
+// O(n): twins are found among the head's outgoing half-edges.
 ConvexMesh BuildConvexMesh(const Polytope3& polytope);
 
 }  // namespace cspace::geometry::detail

@@ -48,7 +48,8 @@ std::optional<Error> CheckCoordinates3(std::span<const Point3> points) {
     const Location where{0, -1, static_cast<int>(i)};
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
       return Error{Status::kNonFiniteCoordinate,
-                   "vertex " + std::to_string(i) + " has a non-finite coordinate", {where}};
+                   "vertex " + std::to_string(i) + " has a non-finite coordinate",
+                   {where}};
     }
     if (std::fabs(p.x) > kMaxCoordinate3 || std::fabs(p.y) > kMaxCoordinate3 ||
         std::fabs(p.z) > kMaxCoordinate3) {

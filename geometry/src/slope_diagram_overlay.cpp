@@ -2,9 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <deque>
-#include <unordered_map>
 
 #include "cspace/geometry/assert.h"
 
@@ -53,10 +51,8 @@ class ArcWalker {
   const SphereDir& NodeDir(int face) const { return y_.normal[face]; }
   bool FromNode(int face, const SphereDir& q, WalkPiece& piece);
   bool FromEdge(int he, const SphereDir& p, const SphereDir& q, WalkPiece& piece);
-  Location StepInFace(const SphereDir& p, const SphereDir& q, WalkPiece& piece,
-                      WalkRecord& record);
-  Location StepOnArc(const SphereDir& p, const SphereDir& q, WalkPiece& piece,
-                     WalkRecord& record);
+  Location StepInFace(const SphereDir& p, const SphereDir& q, WalkPiece& piece, WalkRecord& record);
+  Location StepOnArc(const SphereDir& p, const SphereDir& q, WalkPiece& piece, WalkRecord& record);
 
   const ConvexMesh& y_;
   PredicateCounter& counter_;
@@ -115,8 +111,8 @@ Location ArcWalker::Walk(const SphereDir& p, const SphereDir& q, Location start,
     piece = {start.id, -1};
   }
   while (true) {
-    const Location end = piece.vertex >= 0 ? StepInFace(p, q, piece, record)
-                                           : StepOnArc(p, q, piece, record);
+    const Location end =
+        piece.vertex >= 0 ? StepInFace(p, q, piece, record) : StepOnArc(p, q, piece, record);
     if (end.kind != Location::kNone) {
       record.pieces.push_back(piece);
       return end;
@@ -185,17 +181,10 @@ Location ArcWalker::StepOnArc(const SphereDir& p, const SphereDir& q, WalkPiece&
   return {};
 }
 
-std::uint64_t PairKey(int a, int b) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
-         static_cast<std::uint32_t>(b);
-}
-
 // The node of `y` nearest to direction q, by approximate cosines: a start for
 // locating q that is never antipodal to it.
 int NearestNode(const ConvexMesh& y, const SphereDir& q) {
-  auto norm = [](const SphereDir& d) {
-    return std::sqrt(ApproxDot(d, d));
-  };
+  auto norm = [](const SphereDir& d) { return std::sqrt(ApproxDot(d, d)); };
   const double qn = norm(q);
   int best = 0;
   double best_cos = -2.0;
@@ -242,7 +231,10 @@ class OverlayBuilder {
   std::vector<HalfEdgeInfo> info_;
   std::vector<Location> loc_a_, loc_b_;  // A's nodes in SD(B), B's nodes in SD(A)
   std::vector<int> alias_b_;             // B node -> overlay vertex
-  std::unordered_map<std::uint64_t, int> crossings_;  // (A edge, B edge) -> vertex
+  // Crossings, numbered in the order the walks of A's arcs meet them, so each
+  // A edge's crossings are consecutive: [a_cross_begin_[e], + a_cross_count_[e]).
+  std::vector<int> a_cross_begin_, a_cross_count_;
+  std::vector<int> crossing_b_edge_;
   std::vector<int> crossing_left_b_;  // B node left of the A arc's canonical direction
   std::size_t steps_ = 0;
 };
@@ -262,9 +254,12 @@ int OverlayBuilder::AddEdge(int from, int to, int a_he, int b_he, const HalfEdge
 }
 
 int OverlayBuilder::CrossingId(int a_edge, int b_edge) const {
-  const auto it = crossings_.find(PairKey(a_edge, b_edge));
-  CSPACE_ASSERT(it != crossings_.end());
-  return it->second;
+  const int begin = a_cross_begin_[a_edge];
+  for (int i = begin; i < begin + a_cross_count_[a_edge]; ++i) {
+    if (crossing_b_edge_[i] == b_edge) return a_.Faces() + b_.Faces() + i;
+  }
+  CSPACE_ASSERT(false && "a crossing found by a walk of B but not by the walk of A");
+  return -1;
 }
 
 bool SameLocation(const ConvexMesh& y, const Location& l, const Location& r) {
@@ -287,8 +282,10 @@ void OverlayBuilder::AddWalkA(int g, const WalkRecord& record) {
     if (i < record.events.size()) {
       const WalkEvent& ev = record.events[i];
       if (ev.kind == WalkEvent::kCross) {
-        to = first_crossing + static_cast<int>(crossing_left_b_.size());
-        crossings_.emplace(PairKey(a_.edge[g], b_.edge[ev.id]), to);
+        const int id = static_cast<int>(crossing_left_b_.size());
+        to = first_crossing + id;
+        if (a_cross_count_[a_.edge[g]]++ == 0) a_cross_begin_[a_.edge[g]] = id;
+        crossing_b_edge_.push_back(b_.edge[ev.id]);
         crossing_left_b_.push_back(canonical ? b_.face[b_.twin[ev.id]] : b_.face[ev.id]);
       } else {
         to = a_.Faces() + ev.id;
@@ -445,6 +442,8 @@ void OverlayBuilder::SortAround() {
 Result<Overlay> OverlayBuilder::Build() {
   const Error cancelled{Status::kCancelled, "Minkowski sum 3D: deadline passed in the overlay", {}};
   alias_b_.resize(b_.Faces());
+  a_cross_begin_.assign(a_.Edges(), 0);
+  a_cross_count_.assign(a_.Edges(), 0);
   for (int f = 0; f < b_.Faces(); ++f) alias_b_[f] = a_.Faces() + f;
   if (!WalkAll(0)) return cancelled;
   for (int f = 0; f < a_.Faces(); ++f) {

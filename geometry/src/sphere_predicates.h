@@ -3,12 +3,13 @@
 // any positive multiple). A direction is a face's outward normal
 // (p1 - p0) x (p2 - p0) of three of its vertices; it is never normalised.
 //
-// Each predicate evaluates its polynomial once in floating point together
-// with a running bound on the absolute error (every + - * adds its rounding
-// error and propagates the operands' bounds), and decides when |value| >
-// bound. Otherwise it evaluates the same polynomial exactly from the input
-// coordinates in CGAL::Mpzf (exact products and sums of doubles). The
-// filter's bounds are upper bounds, so a filtered answer is the exact one.
+// Each predicate evaluates its polynomial once in floating point on the
+// rounded normals and compares it with a static bound on its absolute error,
+// built from each normal's magnitude m and relative error r (see the .cpp for
+// the derivation). When the sign is not certain it evaluates the same
+// polynomial exactly from the input coordinates in CGAL::Mpzf (exact products
+// and sums of doubles). The bounds are upper bounds, so a filtered answer is
+// the exact one.
 
 #include <array>
 #include <cstddef>
@@ -17,18 +18,16 @@
 
 namespace cspace::geometry::detail {
 
-// A double with a bound on its absolute error.
-struct Bounded {
-  double v = 0.0;
-  double e = 0.0;
-};
-
+// A face normal: 48 bytes, so the walks' working set stays in cache.
 struct SphereDir {
-  std::array<Bounded, 3> n;  // the normal's components, each with its error bound
-  Point3 p0, p1, p2;         // exact source: n = (p1 - p0) x (p2 - p0)
+  double v[3];        // (p1 - p0) x (p2 - p0) rounded; |v_i - exact_i| <= r * m for each i
+  double m;           // an upper bound on every |exact_i|
+  double r;           // relative error bound
+  const Point3* src;  // p0, p1, p2: the exact source
 };
 
-SphereDir MakeSphereDir(const Point3& p0, const Point3& p1, const Point3& p2);
+// The normal of three points (src must point at p0, p1, p2 and outlive it).
+SphereDir MakeSphereDir(const Point3* src);
 
 // Counts exact evaluations; one per computation, not shared between threads.
 struct PredicateCounter {

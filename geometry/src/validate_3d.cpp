@@ -2,8 +2,8 @@
 
 #include <array>
 #include <cstdint>
-#include <optional>
 #include <numeric>
+#include <optional>
 #include <string>
 #include <unordered_map>
 
@@ -45,7 +45,7 @@ class PolytopeChecker {
   const Polytope3& p_;
   std::vector<P3> pts_;
   std::unordered_map<std::uint64_t, int> directed_;  // (u, v) -> face listing u -> v
-  std::vector<std::array<int, 3>> plane_;             // per face: three non-collinear corners
+  std::vector<std::array<int, 3>> plane_;            // per face: three non-collinear corners
 };
 
 std::optional<Error> PolytopeChecker::CheckIndices() {
@@ -110,7 +110,8 @@ std::optional<Error> PolytopeChecker::CheckClosed() {
   }
   for (std::size_t v = 0; v < used.size(); ++v) {
     if (!used[v]) {
-      return Error{Status::kNotClosed, "vertex " + std::to_string(v) + " belongs to no face",
+      return Error{Status::kNotClosed,
+                   "vertex " + std::to_string(v) + " belongs to no face",
                    {{0, -1, static_cast<int>(v)}}};
     }
   }
@@ -186,8 +187,9 @@ std::optional<Error> PolytopeChecker::CheckConvex() {
       const int u = face[(i + face.size() - 1) % face.size()], w = face[i];
       const int x = face[(i + 1) % face.size()];
       if (CGAL::orientation(pts_[u], pts_[w], pts_[x], pts_[inner]) == CGAL::POSITIVE) {
-        return FaceError(Status::kNotConvex, f, w,
-                         "reflex corner at vertex " + std::to_string(w) + " (the face is not convex)");
+        return FaceError(
+            Status::kNotConvex, f, w,
+            "reflex corner at vertex " + std::to_string(w) + " (the face is not convex)");
       }
     }
   }

@@ -24,5 +24,6 @@ inline double TimePerRun(const std::function<void()>& f, double min_seconds) {
 int RunMinkowski2dConvex();
 int RunMinkowski2d();
 int RunPlan();
+int RunMinkowski3d();
 
 }  // namespace cspace::bench

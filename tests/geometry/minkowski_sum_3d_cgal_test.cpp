@@ -59,10 +59,10 @@ TEST(ConvexMinkowskiSum3Cgal, SeededSpheresAndEllipsoids) {
     double ra[3], rb[3];
   };
   const Case cases[] = {
-      {4, 4, {1, 1, 1}, {1, 1, 1}},       {5, 9, {1, 1, 1}, {2, 2, 2}},
-      {20, 20, {1, 2, 3}, {1, 1, 1}},     {60, 30, {1, 1, 1}, {0.5, 3, 1}},
-      {200, 100, {1, 1, 1}, {1, 1, 1}},   {500, 200, {1, 1, 1}, {10, 1, 0.1}},
-      {2000, 50, {1, 1, 1}, {1, 1, 1}},   {2000, 20, {1, 1, 1}, {1, 0.01, 1}},
+      {4, 4, {1, 1, 1}, {1, 1, 1}},           {5, 9, {1, 1, 1}, {2, 2, 2}},
+      {20, 20, {1, 2, 3}, {1, 1, 1}},         {60, 30, {1, 1, 1}, {0.5, 3, 1}},
+      {200, 100, {1, 1, 1}, {1, 1, 1}},       {500, 200, {1, 1, 1}, {10, 1, 0.1}},
+      {2000, 50, {1, 1, 1}, {1, 1, 1}},       {2000, 20, {1, 1, 1}, {1, 0.01, 1}},
       {300, 300, {1e6, 1e6, 1e6}, {1, 1, 1}}, {100, 100, {1e-6, 1e-6, 1e-6}, {1e-6, 2e-6, 1e-6}},
   };
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
@@ -118,8 +118,10 @@ TEST(ConvexMinkowskiSum3Cgal, DegenerateCases) {
     std::mt19937_64 r(seed);
     std::uniform_int_distribution<int> coord(-3, 3);
     std::vector<Point3> pa, pb;
-    for (int i = 0; i < 30; ++i) pa.push_back({double(coord(r)), double(coord(r)), double(coord(r))});
-    for (int i = 0; i < 20; ++i) pb.push_back({double(coord(r)), double(coord(r)), double(coord(r))});
+    for (int i = 0; i < 30; ++i)
+      pa.push_back({double(coord(r)), double(coord(r)), double(coord(r))});
+    for (int i = 0; i < 20; ++i)
+      pb.push_back({double(coord(r)), double(coord(r)), double(coord(r))});
     ExpectMatchesOracle(pa, pb, true, "integer lattice " + std::to_string(seed));
   }
 }

@@ -53,10 +53,9 @@ TEST(ConvexHull3, DropsPointsOnEdgesAndFaces) {
 }
 
 TEST(ConvexHull3, RejectsFlatAndTooFewAndNonFinite) {
-  EXPECT_EQ(ConvexHull3(std::vector<Point3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}})
-                .error()
-                .status,
-            Status::kZeroVolume);
+  EXPECT_EQ(
+      ConvexHull3(std::vector<Point3>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}).error().status,
+      Status::kZeroVolume);
   EXPECT_EQ(ConvexHull3(std::vector<Point3>{{0, 0, 0}, {0, 0, 0}, {1, 0, 0}}).error().status,
             Status::kTooFewVertices);
   const Result<Polytope3> nan =
@@ -72,7 +71,8 @@ TEST(ConvexHull3, RejectsFlatAndTooFewAndNonFinite) {
 
 TEST(ValidateConvexPolytope, AcceptsQuadAndTriangulatedCubes) {
   for (bool tri : {false, true}) {
-    const Result<Polytope3> v = ValidateConvexPolytope(testing::CubeWithFaces({0, 0, 0}, {1, 1, 1}, tri));
+    const Result<Polytope3> v =
+        ValidateConvexPolytope(testing::CubeWithFaces({0, 0, 0}, {1, 1, 1}, tri));
     ASSERT_TRUE(v.ok()) << v.error().message;
     EXPECT_EQ(v.value().faces.size(), 6u);
   }
@@ -122,7 +122,8 @@ TEST(ValidateConvexPolytope, NamesTheOffendingFace) {
 
 // Aligned boxes: every node coincides and every arc overlaps.
 TEST(ConvexMinkowskiSum3, BoxPlusBoxIsABox) {
-  const MinkowskiSum3 s = Sum(Hull(BoxPoints({0, 0, 0}, {1, 1, 1})), Hull(BoxPoints({-1, 0, 2}, {1, 3, 6})));
+  const MinkowskiSum3 s =
+      Sum(Hull(BoxPoints({0, 0, 0}, {1, 1, 1})), Hull(BoxPoints({-1, 0, 2}, {1, 3, 6})));
   EXPECT_DOUBLE_EQ(s.volume, 3.0 * 4.0 * 5.0);
   EXPECT_EQ(s.polytope.vertices.size(), 8u);
   EXPECT_EQ(s.polytope.faces.size(), 6u);
@@ -134,7 +135,8 @@ TEST(ConvexMinkowskiSum3, BoxPlusBoxIsABox) {
 // Cube [-1,1]^3 (+) octahedron |x|+|y|+|z| <= 1: a small rhombicuboctahedron,
 // 26 faces (6 + 8 + 12 crossings); volume 8 + 6*4 + 12*2*(1/2) + 8*(1/6).
 TEST(ConvexMinkowskiSum3, CubePlusOctahedron) {
-  const MinkowskiSum3 s = Sum(Hull(BoxPoints({-1, -1, -1}, {1, 1, 1})), Hull(testing::OctahedronPoints(1)));
+  const MinkowskiSum3 s =
+      Sum(Hull(BoxPoints({-1, -1, -1}, {1, 1, 1})), Hull(testing::OctahedronPoints(1)));
   EXPECT_EQ(s.polytope.faces.size(), 26u);
   EXPECT_EQ(s.stats.crossings, 12u);
   EXPECT_EQ(s.polytope.vertices.size(), 24u);

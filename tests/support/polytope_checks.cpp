@@ -48,10 +48,13 @@ Plane FacePlane(const geometry::Polytope3& p, const std::vector<int>& face) {
   return best;
 }
 
-double Dist(const Plane& pl, const Point3& v) { return pl.nx * v.x + pl.ny * v.y + pl.nz * v.z - pl.d; }
+double Dist(const Plane& pl, const Point3& v) {
+  return pl.nx * v.x + pl.ny * v.y + pl.nz * v.z - pl.d;
+}
 
 double Distance(const Point3& a, const Point3& b) {
-  return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z));
+  return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) +
+                   (a.z - b.z) * (a.z - b.z));
 }
 
 // Vertices sorted by x for window queries.
@@ -118,7 +121,8 @@ std::string CheckConvexBoundary(const geometry::Polytope3& p, double tol) {
     if (all_pairs) {
       for (const Point3& v : p.vertices) {
         if (Dist(pl, v) > tol) {
-          return "vertex " + Str(v) + " above face " + std::to_string(f) + " (not convex or not outward)";
+          return "vertex " + Str(v) + " above face " + std::to_string(f) +
+                 " (not convex or not outward)";
         }
       }
     }
@@ -141,7 +145,8 @@ std::string CompareVertexSets(const geometry::Polytope3& ours, const std::vector
     if (!allow_on_boundary) return "oracle vertex " + Str(v) + " is missing";
     double worst = -1e300;
     for (const Plane& pl : planes) worst = std::max(worst, Dist(pl, v));
-    if (std::fabs(worst) > tol) return "oracle vertex " + Str(v) + " is neither ours nor on our boundary";
+    if (std::fabs(worst) > tol)
+      return "oracle vertex " + Str(v) + " is neither ours nor on our boundary";
   }
   return {};
 }

@@ -66,7 +66,9 @@ std::vector<Point3> OctahedronPoints(double r) {
   return {{r, 0, 0}, {-r, 0, 0}, {0, r, 0}, {0, -r, 0}, {0, 0, r}, {0, 0, -r}};
 }
 
-std::vector<Point3> TetrahedronPoints() { return {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}}; }
+std::vector<Point3> TetrahedronPoints() {
+  return {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
+}
 
 geometry::Polytope3 CubeWithFaces(Point3 lo, Point3 hi, bool triangulated) {
   geometry::Polytope3 cube;
