@@ -4,10 +4,12 @@ add_library(cspace_server
   src/api.cpp
   src/problem.cpp
   src/json_codec.cpp
+  src/json_codec_3d.cpp
   src/route_support.cpp
   src/minkowski_2d_route.cpp
   src/cspace_2d_route.cpp
   src/plan_2d_route.cpp
+  src/minkowski_3d_route.cpp
   src/http_server.cpp
 )
 add_library(cspace::server ALIAS cspace_server)

@@ -85,7 +85,7 @@ Result<MinkowskiSum3> ConvexMinkowskiSum3(const Polytope3& a, const Polytope3& b
                                           const Minkowski3Options& options) {
   const ConvexMesh ma = detail::BuildConvexMesh(a);
   const ConvexMesh mb = detail::BuildConvexMesh(b);
-  Result<Overlay> overlay = detail::OverlaySlopeDiagrams(ma, mb, options.deadline);
+  Result<Overlay> overlay = detail::OverlaySlopeDiagrams(ma, mb, options);
   if (!overlay.ok()) return overlay.error();
   const Overlay& o = overlay.value();
   std::vector<int> face_of, face_first, la, lb;

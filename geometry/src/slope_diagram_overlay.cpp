@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <string>
 
 #include "cspace/geometry/assert.h"
 
@@ -206,13 +207,13 @@ struct HalfEdgeInfo {
 
 class OverlayBuilder {
  public:
-  OverlayBuilder(const ConvexMesh& a, const ConvexMesh& b, const Deadline& deadline)
-      : a_(a), b_(b), deadline_(deadline) {}
+  OverlayBuilder(const ConvexMesh& a, const ConvexMesh& b, const Minkowski3Options& options)
+      : a_(a), b_(b), options_(options) {}
 
   Result<Overlay> Build();
 
  private:
-  bool WalkAll(int side);
+  Status WalkAll(int side);
   void AddWalkA(int g, const WalkRecord& record);
   void AddWalkB(int g, const WalkRecord& record);
   int AddEdge(int from, int to, int a_he, int b_he, const HalfEdgeInfo& fwd,
@@ -225,7 +226,7 @@ class OverlayBuilder {
 
   const ConvexMesh& a_;
   const ConvexMesh& b_;
-  const Deadline& deadline_;
+  const Minkowski3Options& options_;
   PredicateCounter counter_;
   Overlay o_;
   std::vector<HalfEdgeInfo> info_;
@@ -328,7 +329,7 @@ void OverlayBuilder::AddWalkB(int g, const WalkRecord& record) {
 // Walks every arc of one diagram (side 0: A through SD(B), 1: B through
 // SD(A)) in breadth-first order over its nodes, each walk starting at the
 // location the walk that reached its start node found.
-bool OverlayBuilder::WalkAll(int side) {
+Status OverlayBuilder::WalkAll(int side) {
   const ConvexMesh& x = side == 0 ? a_ : b_;
   const ConvexMesh& y = side == 0 ? b_ : a_;
   std::vector<Location>& loc = side == 0 ? loc_a_ : loc_b_;
@@ -346,7 +347,10 @@ bool OverlayBuilder::WalkAll(int side) {
     for (int h = x.face_begin[f]; h < x.face_begin[f + 1]; ++h) {
       if (walked[x.edge[h]]) continue;
       walked[x.edge[h]] = 1;
-      if (++count % 256 == 0 && deadline_.Expired()) return false;
+      if (++count % 256 == 0) {
+        if (options_.deadline.Expired()) return Status::kCancelled;
+        if (o_.origin.size() / 2 > options_.max_overlay_edges) return Status::kLimitExceeded;
+      }
       const int g = x.face[x.twin[h]];
       record.Clear();
       const Location end = walker.Walk(x.normal[f], x.normal[g], loc[f], record);
@@ -364,7 +368,7 @@ bool OverlayBuilder::WalkAll(int side) {
     }
   }
   steps_ += record.steps;
-  return true;
+  return o_.origin.size() / 2 > options_.max_overlay_edges ? Status::kLimitExceeded : Status::kOk;
 }
 
 // Counter-clockwise order around a node where arcs of both diagrams meet:
@@ -440,12 +444,20 @@ void OverlayBuilder::SortAround() {
 }
 
 Result<Overlay> OverlayBuilder::Build() {
-  const Error cancelled{Status::kCancelled, "Minkowski sum 3D: deadline passed in the overlay", {}};
+  auto failed = [&](Status status) {
+    if (status == Status::kCancelled) {
+      return Error{status, "Minkowski sum 3D: the deadline passed during the overlay", {}};
+    }
+    return Error{status,
+                 "Minkowski sum 3D: the sum has more than " +
+                     std::to_string(options_.max_overlay_edges) + " edges",
+                 {}};
+  };
   alias_b_.resize(b_.Faces());
   a_cross_begin_.assign(a_.Edges(), 0);
   a_cross_count_.assign(a_.Edges(), 0);
   for (int f = 0; f < b_.Faces(); ++f) alias_b_[f] = a_.Faces() + f;
-  if (!WalkAll(0)) return cancelled;
+  if (const Status s = WalkAll(0); s != Status::kOk) return failed(s);
   for (int f = 0; f < a_.Faces(); ++f) {
     if (loc_a_[f].kind == Location::kNode) {
       alias_b_[loc_a_[f].id] = f;
@@ -454,7 +466,7 @@ Result<Overlay> OverlayBuilder::Build() {
       ++o_.stats.nodes_on_arcs;
     }
   }
-  if (!WalkAll(1)) return cancelled;
+  if (const Status s = WalkAll(1); s != Status::kOk) return failed(s);
   for (int f = 0; f < b_.Faces(); ++f) {
     if (loc_b_[f].kind == Location::kNode) {
       CSPACE_ASSERT(alias_b_[f] == loc_b_[f].id);
@@ -464,7 +476,7 @@ Result<Overlay> OverlayBuilder::Build() {
     }
   }
   o_.vertices = a_.Faces() + b_.Faces() + static_cast<int>(crossing_left_b_.size());
-  if (deadline_.Expired()) return cancelled;
+  if (options_.deadline.Expired()) return failed(Status::kCancelled);
   SortAround();
   o_.stats.crossings = crossing_left_b_.size();
   for (std::size_t s = 0; s < o_.origin.size(); s += 2) {
@@ -482,8 +494,8 @@ Result<Overlay> OverlayBuilder::Build() {
 }  // namespace
 
 Result<Overlay> OverlaySlopeDiagrams(const ConvexMesh& a, const ConvexMesh& b,
-                                     const Deadline& deadline) {
-  return OverlayBuilder(a, b, deadline).Build();
+                                     const Minkowski3Options& options) {
+  return OverlayBuilder(a, b, options).Build();
 }
 
 }  // namespace cspace::geometry::detail

@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "convex_mesh.h"
-#include "cspace/geometry/deadline.h"
 #include "cspace/geometry/minkowski_sum_3d.h"
 #include "cspace/geometry/result.h"
 
@@ -41,8 +40,8 @@ struct Overlay {
 // every crossing, coincidence and order. Cost: one step per face entered,
 // O(e_A + e_B + k) steps for k crossings, each linear in the face's degree,
 // plus a sort around each node where arcs of both diagrams meet.
-// Errors: kCancelled.
+// Errors: kCancelled, kLimitExceeded (more than options.max_overlay_edges).
 Result<Overlay> OverlaySlopeDiagrams(const ConvexMesh& a, const ConvexMesh& b,
-                                     const Deadline& deadline);
+                                     const Minkowski3Options& options);
 
 }  // namespace cspace::geometry::detail

@@ -4,6 +4,7 @@
 #include <exception>
 #include <string_view>
 
+#include "cspace/server/json_codec_3d.h"
 #include "cspace/server/problem.h"
 #include "routes.h"
 #include "version.h"
@@ -17,6 +18,7 @@ struct Route {
   std::string_view method;
   std::string_view path;
   Handler handler;
+  bool obj = false;  // answers Wavefront OBJ with ?format=obj or "format": "obj"
 };
 
 constexpr std::array kRoutes = {
@@ -24,7 +26,45 @@ constexpr std::array kRoutes = {
     Route{"POST", "/v1/minkowski/2d", &internal::HandleMinkowski2d},
     Route{"POST", "/v1/cspace/2d", &internal::HandleCspace2d},
     Route{"POST", "/v1/plan/2d", &internal::HandlePlan2d},
+    Route{"POST", "/v1/minkowski/3d", &internal::HandleMinkowski3d, true},
+    Route{"POST", "/v1/cspace/3d", &internal::HandleCspace3d, true},
 };
+
+// The response format of a route that can answer OBJ: the body's "format"
+// member (removed before the handler sees the body) or else the query's.
+bool WantsObj(const Route& route, const ApiRequest& request, Json& body) {
+  std::string format = request.format;
+  if (route.obj && body.is_object() && body.contains("format")) {
+    const Json& f = body["format"];
+    if (!f.is_string()) throw SchemaViolation("/format", "expected \"json\" or \"obj\"");
+    format = f.get<std::string>();
+    body.erase("format");
+    if (format != "json" && format != "obj") {
+      throw SchemaViolation("/format", "expected \"json\" or \"obj\", got \"" + format + "\"");
+    }
+  }
+  if (format.empty() || format == "json") return false;
+  if (!route.obj) {
+    throw Problem(400, "bad-query", "Bad query parameter",
+                  "format=" + format + ": " + std::string(route.path) + " answers JSON only");
+  }
+  if (format != "obj") {
+    throw Problem(400, "bad-query", "Bad query parameter",
+                  "format must be json or obj, got " + format);
+  }
+  return true;
+}
+
+ApiResponse ObjResponse(const Json& out, std::string_view path) {
+  std::vector<const Json*> polytopes;
+  for (const char* key : {"parts", "obstacles"}) {
+    if (out.contains(key)) {
+      for (const Json& p : out[key]) polytopes.push_back(&p);
+    }
+  }
+  if (polytopes.empty()) polytopes.push_back(&out);
+  return ApiResponse{200, "model/obj", EncodeObj(polytopes, "cspace " + std::string(path)), {}};
+}
 
 // Nesting depth of arrays and objects, outside strings. A cheap pre-pass so a
 // pathological body ("[[[[...") is refused before the parser allocates for it.
@@ -80,8 +120,10 @@ ApiResponse Dispatch(const ApiRequest& request, const ApiLimits& limits) {
                     "the body has " + std::to_string(request.body.size()) +
                         " bytes; the limit is " + std::to_string(limits.max_body_bytes));
     }
-    const Json body = route.method == "GET" ? Json::object() : ParseBody(request.body, limits);
+    Json body = route.method == "GET" ? Json::object() : ParseBody(request.body, limits);
+    const bool obj = WantsObj(route, request, body);
     const Json out = route.handler(body, limits);
+    if (obj) return ObjResponse(out, route.path);
     return ApiResponse{200, "application/json", out.dump(), {}};
   }
   if (!allow.empty()) {

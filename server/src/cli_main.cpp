@@ -23,6 +23,10 @@ constexpr const char* kUsage =
     "  cspace minkowski2d --in FILE|-   POST /v1/minkowski/2d with the body from FILE (- = stdin)\n"
     "  cspace cspace2d --in FILE|-      POST /v1/cspace/2d\n"
     "  cspace plan2d --in FILE|-        POST /v1/plan/2d\n"
+    "  cspace minkowski3d --in FILE|- [--format obj]\n"
+    "                                   POST /v1/minkowski/3d (OBJ text with --format obj)\n"
+    "  cspace cspace3d --in FILE|- [--format obj]\n"
+    "                                   POST /v1/cspace/3d\n"
     "  cspace movingai MAP SCEN [--robot-radius R] [--search astar]\n"
     "                                   run a Moving AI scenario file; compare with its optimal "
     "lengths\n"
@@ -36,9 +40,9 @@ struct Command {
 };
 
 constexpr Command kCommands[] = {
-    {"minkowski2d", "POST", "/v1/minkowski/2d"},
-    {"cspace2d", "POST", "/v1/cspace/2d"},
-    {"plan2d", "POST", "/v1/plan/2d"},
+    {"minkowski2d", "POST", "/v1/minkowski/2d"}, {"cspace2d", "POST", "/v1/cspace/2d"},
+    {"plan2d", "POST", "/v1/plan/2d"},           {"minkowski3d", "POST", "/v1/minkowski/3d"},
+    {"cspace3d", "POST", "/v1/cspace/3d"},
 };
 
 bool ReadInput(const std::string& name, std::string* out) {
@@ -57,10 +61,12 @@ bool ReadInput(const std::string& name, std::string* out) {
 // Prints the response body exactly as the server would send it. Exit code 0
 // for a 2xx status, 1 otherwise (the body then holds the problem+json).
 int RunRequest(const Command& cmd, int argc, char** argv) {
-  std::string input;
+  std::string input, format;
   for (int i = 2; i < argc; ++i) {
     if (std::strcmp(argv[i], "--in") == 0 && i + 1 < argc) {
       input = argv[++i];
+    } else if (std::strcmp(argv[i], "--format") == 0 && i + 1 < argc) {
+      format = argv[++i];
     } else {
       std::fprintf(stderr, "cspace %s: unknown argument %s\n%s", cmd.name, argv[i], kUsage);
       return 2;
@@ -77,9 +83,10 @@ int RunRequest(const Command& cmd, int argc, char** argv) {
     return 2;
   }
   const cspace::server::Api api;
-  const cspace::server::ApiResponse res = api.Handle({cmd.method, cmd.path, std::move(body)});
+  const cspace::server::ApiResponse res =
+      api.Handle({cmd.method, cmd.path, std::move(body), format});
   std::fwrite(res.body.data(), 1, res.body.size(), stdout);
-  std::fputc('\n', stdout);
+  if (res.body.empty() || res.body.back() != '\n') std::fputc('\n', stdout);
   return res.status >= 200 && res.status < 300 ? 0 : 1;
 }
 

@@ -26,7 +26,8 @@ struct HttpServer::Impl {
   explicit Impl(ServerOptions o) : options(std::move(o)), api(options.limits) {}
 
   void Answer(const httplib::Request& req, httplib::Response& res, std::string body) const {
-    const ApiResponse out = api.Handle({req.method, req.path, std::move(body)});
+    const ApiResponse out =
+        api.Handle({req.method, req.path, std::move(body), req.get_param_value("format")});
     res.status = out.status;
     if (!out.allow.empty()) res.set_header("Allow", out.allow);
     res.set_content(out.body, out.content_type.c_str());

@@ -15,6 +15,8 @@ Json HandleHealth(const Json& body, const ApiLimits& limits);
 Json HandleMinkowski2d(const Json& body, const ApiLimits& limits);
 Json HandleCspace2d(const Json& body, const ApiLimits& limits);
 Json HandlePlan2d(const Json& body, const ApiLimits& limits);
+Json HandleMinkowski3d(const Json& body, const ApiLimits& limits);
+Json HandleCspace3d(const Json& body, const ApiLimits& limits);
 
 // Shared by the C-space and planning routes.
 struct Cspace2d {

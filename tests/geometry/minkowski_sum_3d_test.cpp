@@ -213,5 +213,15 @@ TEST(ConvexMinkowskiSum3, DeadlineCancels) {
   EXPECT_EQ(s.error().status, Status::kCancelled);
 }
 
+TEST(ConvexMinkowskiSum3, OverlayEdgeLimit) {
+  std::mt19937_64 rng(6);
+  const Polytope3 a = Hull(testing::EllipsoidPoints(rng, 500, 1, 1, 1, {}));
+  Minkowski3Options options;
+  options.max_overlay_edges = 100;
+  const Result<MinkowskiSum3> s = ConvexMinkowskiSum3(a, a, options);
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().status, Status::kLimitExceeded);
+}
+
 }  // namespace
 }  // namespace cspace::geometry

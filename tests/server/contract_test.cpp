@@ -93,6 +93,30 @@ TEST(Contract, PlanRequestsAndResponsesMatchTheirSchemas) {
   EXPECT_FALSE(Schemas().Check("plan2d.request.schema.json", both).empty());
 }
 
+TEST(Contract, ThreeDRequestsAndResponsesMatchTheirSchemas) {
+  const Json m = ReadJson(std::string(CSPACE_TEST_DATA_DIR) + "/minkowski3d_cube_octahedron.json");
+  EXPECT_TRUE(Schemas().Check("minkowski3d.request.schema.json", m).empty());
+  const ApiResponse r = Api().Handle({"POST", "/v1/minkowski/3d", m.dump()});
+  ASSERT_EQ(r.status, 200) << r.body;
+  ExpectConforms("minkowski3d.response.schema.json", r.body);
+  Json parts = m;
+  parts["b"] = {{"parts", {m["b"], m["b"]}}};
+  EXPECT_TRUE(Schemas().Check("minkowski3d.request.schema.json", parts).empty());
+  const ApiResponse rp = Api().Handle({"POST", "/v1/minkowski/3d", parts.dump()});
+  ASSERT_EQ(rp.status, 200) << rp.body;
+  ExpectConforms("minkowski3d.response.schema.json", rp.body);
+  EXPECT_EQ(Json::parse(rp.body)["parts"].size(), 2u);
+
+  const Json c = ReadJson(std::string(CSPACE_TEST_DATA_DIR) + "/cspace3d_boxes.json");
+  EXPECT_TRUE(Schemas().Check("cspace3d.request.schema.json", c).empty());
+  const ApiResponse rc = Api().Handle({"POST", "/v1/cspace/3d", c.dump()});
+  ASSERT_EQ(rc.status, 200) << rc.body;
+  ExpectConforms("cspace3d.response.schema.json", rc.body);
+  Json bad = m;
+  bad["a"]["extra"] = 1;
+  EXPECT_FALSE(Schemas().Check("minkowski3d.request.schema.json", bad).empty());
+}
+
 TEST(Contract, EveryErrorIsAProblemDocument) {
   const Api api;
   for (const ApiRequest& req : std::vector<ApiRequest>{
@@ -100,6 +124,9 @@ TEST(Contract, EveryErrorIsAProblemDocument) {
            {"POST", "/v1/minkowski/2d", "{\"a\": 1}"},
            {"POST", "/v1/minkowski/2d",
             R"({"a": {"outer": [[0,0],[1,1],[1,0],[0,1]]}, "b": {"outer": [[0,0],[1,0],[0,1]]}})"},
+           {"POST", "/v1/minkowski/3d",
+            R"({"a": {"vertices": [[0,0,0],[1,0,0],[0,1,0],[1,1,0]]}, "b": 1})"},
+           {"POST", "/v1/cspace/3d", R"({"obstacles": [], "robot": {"parts": []}})"},
            {"GET", "/missing", ""},
            {"PUT", "/v1/health", ""}}) {
     const ApiResponse r = api.Handle(req);

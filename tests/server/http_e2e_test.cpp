@@ -234,5 +234,42 @@ TEST_F(HttpE2e, CliExampleFromTestData) {
   EXPECT_NEAR(Json::parse(out)["area"].get<double>(), hexagon + mixed + 4.0, 1e-9);
 }
 
+// Cube [-1,1]^3 (+) unit octahedron over HTTP: JSON and OBJ (query and body
+// forms), and the CLI answers the same bytes.
+TEST_F(HttpE2e, MinkowskiSum3dJsonAndObj) {
+  const std::string file = std::string(CSPACE_TEST_DATA_DIR) + "/minkowski3d_cube_octahedron.json";
+  std::ifstream in(file);
+  const Json body = Json::parse(in);
+  auto r = Client().Post("/v1/minkowski/3d", body.dump(), "application/json");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200) << r->body;
+  const Json j = Json::parse(r->body);
+  EXPECT_EQ(j["faces"].size(), 26u);
+  EXPECT_NEAR(j["volume"].get<double>(), 8.0 + 24.0 + 12.0 + 8.0 / 6.0, 1e-12);
+
+  auto obj = Client().Post("/v1/minkowski/3d?format=obj", body.dump(), "application/json");
+  ASSERT_TRUE(obj);
+  EXPECT_EQ(obj->status, 200);
+  EXPECT_EQ(obj->get_header_value("Content-Type"), "model/obj");
+  EXPECT_NE(obj->body.find("\nv "), std::string::npos);
+  EXPECT_NE(obj->body.find("\nf "), std::string::npos);
+
+  int code = -1;
+  const std::string cli = RunCli("minkowski3d --in " + file, &code);
+  EXPECT_EQ(code, 0);
+  EXPECT_EQ(WithoutTiming(Json::parse(cli)), WithoutTiming(j));
+  const std::string cli_obj = RunCli("minkowski3d --format obj --in " + file, &code);
+  EXPECT_EQ(code, 0);
+  EXPECT_EQ(cli_obj, obj->body);
+
+  auto bad = Client().Post(
+      "/v1/cspace/3d",
+      R"({"obstacles": [{"vertices": [[0,0,0],[1,0,0],[0,1,0],[1,1,0]]}], "robot": {"vertices": [[0,0,0],[1,0,0],[0,1,0],[0,0,1]]}})",
+      "application/json");
+  ASSERT_TRUE(bad);
+  EXPECT_EQ(bad->status, 422);
+  EXPECT_NE(bad->body.find("/obstacles/0"), std::string::npos) << bad->body;
+}
+
 }  // namespace
 }  // namespace cspace::testing

@@ -11,6 +11,10 @@ namespace cspace::geometry {
 
 struct Minkowski3Options {
   Deadline deadline;
+  // Overlay edges (= edges of the sum, about 150 bytes each in flight);
+  // kLimitExceeded beyond. Two convex polytopes of n vertices can have a sum
+  // with Theta(n^2) edges.
+  std::size_t max_overlay_edges = 20'000'000;
 };
 
 struct Minkowski3Stats {
@@ -59,7 +63,7 @@ struct MinkowskiSum3 {
 // are handled as such. Preconditions: a and b satisfy the Polytope3
 // invariants (ConvexHull3 / ValidateConvexPolytope). Output: faces
 // counter-clockwise seen from outside, V - E + F = 2; vertices rounded to
-// nearest. Errors: kCancelled.
+// nearest. Errors: kCancelled, kLimitExceeded.
 Result<MinkowskiSum3> ConvexMinkowskiSum3(const Polytope3& a, const Polytope3& b,
                                           const Minkowski3Options& options = {});
 

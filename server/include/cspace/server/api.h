@@ -23,6 +23,7 @@ struct ApiRequest {
   std::string method;  // "GET", "POST", ...
   std::string path;    // "/v1/minkowski/2d"
   std::string body;
+  std::string format = {};  // the ?format= query parameter: "", "json" or "obj"
 };
 
 struct ApiResponse {

@@ -1,0 +1,136 @@
+// POST /v1/minkowski/3d and POST /v1/cspace/3d
+#include "cspace/geometry/minkowski_sum_3d.h"
+#include "cspace/geometry/polytope_3d.h"
+#include "cspace/server/json_codec_3d.h"
+#include "route_support.h"
+#include "routes.h"
+
+namespace cspace::server::internal {
+namespace {
+
+namespace gm = cspace::geometry;
+
+std::size_t CountVertices(const Body3Input& body) {
+  std::size_t n = 0;
+  for (const auto& part : body.parts) n += part.polytope.vertices.size();
+  return n;
+}
+
+// Sums of every part of a with every part of b, within one request's overlay
+// budget; totals of the statistics in stats.
+class PairwiseSums {
+ public:
+  PairwiseSums(gm::Deadline deadline, std::size_t max_edges)
+      : deadline_(deadline), budget_(max_edges) {}
+
+  Json Add(const gm::Polytope3& a, const gm::Polytope3& b) {
+    gm::Minkowski3Options options;
+    options.deadline = deadline_;
+    options.max_overlay_edges = budget_;
+    auto sum = gm::ConvexMinkowskiSum3(a, b, options);
+    if (!sum.ok()) ThrowComputationError(sum.error(), {});
+    const gm::Minkowski3Stats& s = sum.value().stats;
+    budget_ -= s.overlay_edges;
+    totals_.crossings += s.crossings;
+    totals_.coincident_nodes += s.coincident_nodes;
+    totals_.nodes_on_arcs += s.nodes_on_arcs;
+    totals_.overlapping_arcs += s.overlapping_arcs;
+    totals_.walk_steps += s.walk_steps;
+    totals_.exact_fallbacks += s.exact_fallbacks;
+    totals_.overlay_vertices += s.overlay_vertices;
+    totals_.overlay_edges += s.overlay_edges;
+    totals_.overlay_faces += s.overlay_faces;
+    return EncodePolytope3(sum.value().polytope, sum.value().volume);
+  }
+
+  Json Stats() const {
+    return {
+        {"crossings", totals_.crossings},         {"coincident_nodes", totals_.coincident_nodes},
+        {"nodes_on_arcs", totals_.nodes_on_arcs}, {"overlapping_arcs", totals_.overlapping_arcs},
+        {"walk_steps", totals_.walk_steps},       {"exact_fallbacks", totals_.exact_fallbacks},
+        {"faces", totals_.overlay_vertices},      {"edges", totals_.overlay_edges},
+        {"vertices", totals_.overlay_faces}};
+  }
+
+ private:
+  gm::Deadline deadline_;
+  std::size_t budget_;
+  gm::Minkowski3Stats totals_;
+};
+
+// Overlay edges one request may build in all (about 150 bytes each).
+constexpr std::size_t kMaxEdgesPerRequest = 20'000'000;
+
+}  // namespace
+
+Json HandleMinkowski3d(const Json& body, const ApiLimits& limits) {
+  const auto start = std::chrono::steady_clock::now();
+  ObjectReader reader(body, "");
+  const Body3Input a = DecodeBody3(reader.Required("a"), "/a", limits.max_vertices_per_polygon);
+  const Body3Input b = DecodeBody3(reader.Required("b"), "/b", limits.max_vertices_per_polygon);
+  bool reflect_b = false;
+  if (const Json* r = reader.Optional("reflect_b")) reflect_b = DecodeBool(*r, "/reflect_b");
+  const gm::Deadline deadline = ReadDeadline(reader, limits);
+  reader.Finish();
+  CheckRequestVertices(CountVertices(a) + CountVertices(b), limits);
+  const std::vector<gm::Polytope3> pa = ValidBody3OrThrow(a);
+  std::vector<gm::Polytope3> pb = ValidBody3OrThrow(b);
+  if (reflect_b) {
+    for (gm::Polytope3& p : pb) p = gm::ReflectAboutReference3(p, {0, 0, 0});
+  }
+  PairwiseSums sums(deadline, kMaxEdgesPerRequest);
+  Json parts = Json::array();
+  for (const gm::Polytope3& x : pa) {
+    for (const gm::Polytope3& y : pb) parts.push_back(sums.Add(x, y));
+  }
+  Json stats = sums.Stats();
+  stats["input_vertices"] = {CountVertices(a), CountVertices(b)};
+  stats["elapsed_ms"] = ElapsedMs(start);
+  if (!a.as_parts && !b.as_parts) {
+    Json out = std::move(parts[0]);
+    out["stats"] = std::move(stats);
+    return out;
+  }
+  return {{"parts", std::move(parts)}, {"stats", std::move(stats)}};
+}
+
+Json HandleCspace3d(const Json& body, const ApiLimits& limits) {
+  const auto start = std::chrono::steady_clock::now();
+  ObjectReader reader(body, "");
+  const Json& list = reader.Required("obstacles");
+  if (!list.is_array()) throw SchemaViolation("/obstacles", "expected an array of bodies");
+  std::vector<Body3Input> obstacles;
+  std::size_t vertices = 0;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    obstacles.push_back(
+        DecodeBody3(list[i], "/obstacles/" + std::to_string(i), limits.max_vertices_per_polygon));
+    vertices += CountVertices(obstacles.back());
+    CheckRequestVertices(vertices, limits);
+  }
+  const Body3Input robot =
+      DecodeBody3(reader.Required("robot"), "/robot", limits.max_vertices_per_polygon);
+  gm::Point3 reference{0, 0, 0};
+  if (const Json* r = reader.Optional("reference")) reference = DecodePoint3(*r, "/reference");
+  const gm::Deadline deadline = ReadDeadline(reader, limits);
+  reader.Finish();
+  CheckRequestVertices(vertices + CountVertices(robot), limits);
+
+  std::vector<gm::Polytope3> reflected = ValidBody3OrThrow(robot);
+  for (gm::Polytope3& p : reflected) p = gm::ReflectAboutReference3(p, reference);
+  PairwiseSums sums(deadline, kMaxEdgesPerRequest);
+  Json out = Json::array();
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    for (const gm::Polytope3& part : ValidBody3OrThrow(obstacles[i])) {
+      for (const gm::Polytope3& r : reflected) {
+        Json c = sums.Add(part, r);
+        c["obstacle"] = i;
+        out.push_back(std::move(c));
+      }
+    }
+  }
+  Json stats = sums.Stats();
+  stats["elapsed_ms"] = ElapsedMs(start);
+  return {{"obstacles", std::move(out)}, {"stats", std::move(stats)}};
+}
+
+}  // namespace cspace::server::internal

@@ -1,0 +1,179 @@
+// In-process tests of the 3D routes: sums, C-obstacles, OBJ output, errors
+// with pointers to the offending face or vertex.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "cspace/server/api.h"
+
+namespace cspace::server {
+namespace {
+
+using Json = nlohmann::json;
+
+Json Box(double x0, double y0, double z0, double x1, double y1, double z1) {
+  Json v = Json::array();
+  for (int i = 0; i < 8; ++i) v.push_back({i & 1 ? x1 : x0, i & 2 ? y1 : y0, i & 4 ? z1 : z0});
+  return {{"vertices", v}};
+}
+
+ApiResponse Post(const std::string& path, const Json& body, const std::string& format = "") {
+  return Api().Handle({"POST", path, body.dump(), format});
+}
+
+Json ExpectProblem(const ApiResponse& r, int status, const std::string& code) {
+  EXPECT_EQ(r.status, status) << r.body;
+  EXPECT_EQ(r.content_type, "application/problem+json");
+  const Json p = Json::parse(r.body);
+  if (!code.empty()) {
+    EXPECT_EQ(p.value("code", ""), code) << r.body;
+  }
+  return p;
+}
+
+std::string FirstPointer(const Json& problem) { return problem["errors"].at(0)["pointer"]; }
+
+TEST(Api3d, BoxPlusBox) {
+  const ApiResponse r =
+      Post("/v1/minkowski/3d", {{"a", Box(0, 0, 0, 1, 1, 1)}, {"b", Box(0, 0, 0, 2, 3, 4)}});
+  ASSERT_EQ(r.status, 200) << r.body;
+  const Json j = Json::parse(r.body);
+  EXPECT_DOUBLE_EQ(j["volume"].get<double>(), 60.0);
+  EXPECT_EQ(j["vertices"].size(), 8u);
+  EXPECT_EQ(j["faces"].size(), 6u);
+  EXPECT_EQ(j["stats"]["coincident_nodes"], 6);
+}
+
+TEST(Api3d, ReflectB) {
+  const Json body = {
+      {"a", Box(0, 0, 0, 1, 1, 1)}, {"b", Box(0, 0, 0, 1, 1, 1)}, {"reflect_b", true}};
+  const Json j = Json::parse(Post("/v1/minkowski/3d", body).body);
+  EXPECT_DOUBLE_EQ(j["volume"].get<double>(), 8.0);
+  for (const Json& v : j["vertices"]) {
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(std::fabs(v[k].get<double>()), 1.0);
+  }
+}
+
+TEST(Api3d, PartsGiveThePairwiseSums) {
+  const Json body = {{"a", {{"parts", {Box(0, 0, 0, 1, 1, 1), Box(1, 0, 0, 3, 1, 1)}}}},
+                     {"b", Box(0, 0, 0, 1, 1, 1)}};
+  const Json j = Json::parse(Post("/v1/minkowski/3d", body).body);
+  ASSERT_EQ(j["parts"].size(), 2u);
+  EXPECT_DOUBLE_EQ(j["parts"][0]["volume"].get<double>(), 8.0);
+  EXPECT_DOUBLE_EQ(j["parts"][1]["volume"].get<double>(), 12.0);
+}
+
+Json With(Json j, const char* key, const Json& value) {
+  j[key] = value;
+  return j;
+}
+
+TEST(Api3d, ObjFormatByQueryOrBody) {
+  const Json body = {{"a", Box(0, 0, 0, 1, 1, 1)}, {"b", Box(0, 0, 0, 1, 1, 1)}};
+  for (const ApiResponse& r : {Post("/v1/minkowski/3d", body, "obj"),
+                               Post("/v1/minkowski/3d", With(body, "format", "obj"))}) {
+    ASSERT_EQ(r.status, 200) << r.body;
+    EXPECT_EQ(r.content_type, "model/obj");
+    int v = 0, f = 0;
+    for (std::size_t i = 0; i < r.body.size(); ++i) {
+      if (i == 0 || r.body[i - 1] == '\n') {
+        v += r.body.compare(i, 2, "v ") == 0;
+        f += r.body.compare(i, 2, "f ") == 0;
+      }
+    }
+    EXPECT_EQ(v, 8);
+    EXPECT_EQ(f, 6);
+  }
+  ExpectProblem(Post("/v1/minkowski/3d", With(body, "format", "stl")), 422, "");
+  ExpectProblem(Post("/v1/minkowski/3d", body, "stl"), 400, "");
+  const Json square = {{"outer", {{0, 0}, {1, 0}, {1, 1}, {0, 1}}}};
+  ExpectProblem(Post("/v1/minkowski/2d", {{"a", square}, {"b", square}}, "obj"), 400, "");
+}
+
+TEST(Api3d, CspaceOfPartsNamesEachObstacle) {
+  const Json body = {
+      {"obstacles",
+       {Box(0, 0, 0, 2, 2, 1), {{"parts", {Box(5, 0, 0, 6, 1, 3), Box(5, 1, 0, 8, 2, 1)}}}}},
+      {"robot", Box(-0.5, -0.5, -0.5, 0.5, 0.5, 0.5)},
+      {"reference", {0.5, 0.5, 0.5}}};
+  const ApiResponse r = Post("/v1/cspace/3d", body);
+  ASSERT_EQ(r.status, 200) << r.body;
+  const Json j = Json::parse(r.body);
+  ASSERT_EQ(j["obstacles"].size(), 3u);
+  EXPECT_EQ(j["obstacles"][0]["obstacle"], 0);
+  EXPECT_EQ(j["obstacles"][1]["obstacle"], 1);
+  EXPECT_EQ(j["obstacles"][2]["obstacle"], 1);
+  // Box (+) (r - unit cube about 0) = box grown by 1 and moved by r: [0.5-1, ...].
+  EXPECT_DOUBLE_EQ(j["obstacles"][0]["volume"].get<double>(), 3.0 * 3.0 * 2.0);
+  double min_x = 1e9;
+  for (const Json& v : j["obstacles"][0]["vertices"]) min_x = std::min(min_x, v[0].get<double>());
+  EXPECT_DOUBLE_EQ(min_x, 0.0);
+}
+
+TEST(Api3d, ErrorsNameTheFaceOrVertex) {
+  Json cube = {
+      {"vertices",
+       {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}, {1, 1, 1.5}}},
+      {"faces",
+       {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}}}};
+  const Json box = Box(0, 0, 0, 1, 1, 1);
+  Json p =
+      ExpectProblem(Post("/v1/minkowski/3d", {{"a", box}, {"b", cube}}), 422, "non_planar_face");
+  EXPECT_EQ(FirstPointer(p).rfind("/b/faces/", 0), 0u) << FirstPointer(p);
+
+  Json open = Json::parse(
+      R"({"vertices": [[0,0,0],[1,0,0],[0,1,0],[0,0,1]], "faces": [[0,2,1],[0,1,3],[0,3,2]]})");
+  p = ExpectProblem(Post("/v1/minkowski/3d", {{"a", open}, {"b", box}}), 422, "");
+  EXPECT_EQ(FirstPointer(p).rfind("/a", 0), 0u);
+
+  const Json flat = {{"vertices", {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}}};
+  ExpectProblem(Post("/v1/minkowski/3d", {{"a", flat}, {"b", box}}), 422, "zero_volume");
+
+  // 1e400 does not fit a double: refused by the parser as malformed JSON.
+  ExpectProblem(
+      Api().Handle(
+          {"POST", "/v1/minkowski/3d",
+           R"({"a": {"vertices": [[0,0,0],[1,0,0],[0,1e400,0],[0,0,1]]}, "b": {"vertices": [[0,0,0],[1,0,0],[0,1,0],[0,0,1]]}})",
+           ""}),
+      400, "");
+  const Json wrong_type = Json::parse(R"({"vertices": [[0,0,0],[1,0,0],[0,"y",0],[0,0,1]]})");
+  p = ExpectProblem(Post("/v1/minkowski/3d", {{"a", wrong_type}, {"b", box}}), 422, "");
+  EXPECT_EQ(FirstPointer(p), "/a/vertices/2/1");
+
+  Json big = box;
+  big["vertices"][3] = {1e41, 0, 0};
+  p = ExpectProblem(Post("/v1/minkowski/3d", {{"a", box}, {"b", big}}), 422,
+                    "coordinate_too_large");
+  EXPECT_EQ(FirstPointer(p), "/b/vertices/3");
+
+  Json bad_index = cube;
+  bad_index["faces"][2][1] = 1.5;
+  p = ExpectProblem(Post("/v1/minkowski/3d", {{"a", box}, {"b", bad_index}}), 422, "");
+  EXPECT_EQ(FirstPointer(p), "/b/faces/2/1");
+
+  p = ExpectProblem(
+      Post("/v1/cspace/3d", {{"obstacles", {box}}, {"robot", {{"parts", Json::array()}}}}), 422,
+      "");
+  EXPECT_EQ(FirstPointer(p), "/robot/parts");
+  p = ExpectProblem(Post("/v1/minkowski/3d", {{"a", box}, {"b", box}, {"c", 1}}), 422, "");
+  EXPECT_EQ(FirstPointer(p), "/c");
+}
+
+TEST(Api3d, DeadlineGives503) {
+  std::mt19937_64 rng(1);
+  std::normal_distribution<double> g;
+  Json points = Json::array();
+  for (int i = 0; i < 4000; ++i) {
+    const double x = g(rng), y = g(rng), z = g(rng), n = std::sqrt(x * x + y * y + z * z);
+    points.push_back({x / n, y / n, z / n});
+  }
+  const Json ball = {{"vertices", points}};
+  const ApiResponse r =
+      Post("/v1/minkowski/3d", {{"a", ball}, {"b", ball}, {"reflect_b", true}, {"timeout_ms", 1}});
+  ExpectProblem(r, 503, "timeout");
+}
+
+}  // namespace
+}  // namespace cspace::server
