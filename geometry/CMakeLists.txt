@@ -19,6 +19,8 @@ add_library(cspace_geometry
   src/polytope_3d.cpp
   src/convex_hull_3d.cpp
   src/validate_3d.cpp
+  src/predicates_3d.cpp
+  src/convex_obstacle_3d.cpp
 )
 add_library(cspace::geometry ALIAS cspace_geometry)
 target_include_directories(cspace_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -4,6 +4,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/convex_hull_3.h>
+#include <CGAL/intersections.h>
 
 #include <chrono>
 
@@ -52,6 +53,50 @@ HullOfSums CgalHullOfSums(const std::vector<geometry::Point3>& a,
                           const std::vector<geometry::Point3>& b, bool exact) {
   if (exact) return Hull<CGAL::Exact_predicates_exact_constructions_kernel>(a, b);
   return Hull<CGAL::Exact_predicates_inexact_constructions_kernel>(a, b);
+}
+
+}  // namespace cspace::testing
+
+namespace cspace::testing {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+K::Point_3 P(const geometry::Point3& p) { return {p.x, p.y, p.z}; }
+
+bool InsidePolytope(const geometry::Polytope3& p, const geometry::Point3& x) {
+  for (const auto& f : p.faces) {
+    if (CGAL::orientation(P(p.vertices[f[0]]), P(p.vertices[f[1]]), P(p.vertices[f[2]]), P(x)) ==
+        CGAL::POSITIVE) {
+      return false;
+    }
+  }
+  return true;
+}
+
+template <class Shape>
+bool AnyTriangleMeets(const geometry::Polytope3& p, const Shape& shape) {
+  for (const auto& f : p.faces) {
+    for (std::size_t i = 1; i + 1 < f.size(); ++i) {
+      const K::Triangle_3 t(P(p.vertices[f[0]]), P(p.vertices[f[i]]), P(p.vertices[f[i + 1]]));
+      if (CGAL::do_intersect(t, shape)) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+bool CgalPolytopeMeetsBox(const geometry::Polytope3& p, const geometry::Point3& lo,
+                          const geometry::Point3& hi) {
+  return AnyTriangleMeets(p, K::Iso_cuboid_3(P(lo), P(hi))) || InsidePolytope(p, lo);
+}
+
+bool CgalPolytopeMeetsSegment(const geometry::Polytope3& p, const geometry::Point3& a,
+                              const geometry::Point3& b) {
+  // A degenerate Segment_3 is outside do_intersect's contract: a point is tested alone.
+  if (a == b) return InsidePolytope(p, a);
+  return AnyTriangleMeets(p, K::Segment_3(P(a), P(b))) || InsidePolytope(p, a);
 }
 
 }  // namespace cspace::testing

@@ -22,3 +22,15 @@ HullOfSums CgalHullOfSums(const std::vector<geometry::Point3>& a,
                           const std::vector<geometry::Point3>& b, bool exact);
 
 }  // namespace cspace::testing
+
+namespace cspace::testing {
+
+// Independent exact oracles for contact with a convex polytope given by its
+// triangulated boundary (faces fanned): CGAL do_intersect of each triangle
+// with the solid box / the segment, or the box / segment start inside.
+bool CgalPolytopeMeetsBox(const geometry::Polytope3& p, const geometry::Point3& lo,
+                          const geometry::Point3& hi);
+bool CgalPolytopeMeetsSegment(const geometry::Polytope3& p, const geometry::Point3& a,
+                              const geometry::Point3& b);
+
+}  // namespace cspace::testing
