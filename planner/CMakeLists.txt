@@ -2,6 +2,7 @@ add_library(cspace_planner
   src/occupancy_grid.cpp
   src/grid_astar.cpp
   src/rasterize_2d.cpp
+  src/voxel_3d.cpp
 )
 add_library(cspace::planner ALIAS cspace_planner)
 target_include_directories(cspace_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

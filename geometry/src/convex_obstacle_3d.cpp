@@ -21,8 +21,10 @@ Point2 Project(const Point3& p, int k) { return {Coord(p, (k + 1) % 3), Coord(p,
 ConvexObstacle3::ConvexObstacle3(const Polytope3& polytope) : v_(polytope.vertices) {
   bounds_ = {v_.front(), v_.front()};
   for (const Point3& p : v_) {
-    bounds_.lo = {std::min(bounds_.lo.x, p.x), std::min(bounds_.lo.y, p.y), std::min(bounds_.lo.z, p.z)};
-    bounds_.hi = {std::max(bounds_.hi.x, p.x), std::max(bounds_.hi.y, p.y), std::max(bounds_.hi.z, p.z)};
+    bounds_.lo = {std::min(bounds_.lo.x, p.x), std::min(bounds_.lo.y, p.y),
+                  std::min(bounds_.lo.z, p.z)};
+    bounds_.hi = {std::max(bounds_.hi.x, p.x), std::max(bounds_.hi.y, p.y),
+                  std::max(bounds_.hi.z, p.z)};
   }
   std::map<std::pair<int, int>, int> directed;  // (u, v) -> face
   for (std::size_t f = 0; f < polytope.faces.size(); ++f) {

@@ -51,24 +51,25 @@ TEST(ConvexObstacle3Cgal, TouchingContactsAreExact) {
   };
   for (const Polytope3* p : {&cube, &octa}) {
     const ConvexObstacle3 o(*p);
-    for (const BoxCase& c : {BoxCase{{1, 0.2, 0.2}, {2, 0.5, 0.5}}, BoxCase{{1, 1, 0.2}, {2, 2, 0.5}},
-                             BoxCase{{1, 1, 1}, {2, 2, 2}}, BoxCase{{up, 0, 0}, {2, 1, 1}},
-                             BoxCase{{0.5, 0.5, 0.5}, {2, 2, 2}}, BoxCase{{-3, -3, -3}, {3, 3, 3}},
-                             BoxCase{{0.5, 0.5, -1}, {1, 1, 0}}, BoxCase{{0.5, 0.5, -1}, {1, 1, -0.0001}}}) {
+    for (const BoxCase& c :
+         {BoxCase{{1, 0.2, 0.2}, {2, 0.5, 0.5}}, BoxCase{{1, 1, 0.2}, {2, 2, 0.5}},
+          BoxCase{{1, 1, 1}, {2, 2, 2}}, BoxCase{{up, 0, 0}, {2, 1, 1}},
+          BoxCase{{0.5, 0.5, 0.5}, {2, 2, 2}}, BoxCase{{-3, -3, -3}, {3, 3, 3}},
+          BoxCase{{0.5, 0.5, -1}, {1, 1, 0}}, BoxCase{{0.5, 0.5, -1}, {1, 1, -0.0001}}}) {
       EXPECT_EQ(o.MeetsBox({c.lo, c.hi}), testing::CgalPolytopeMeetsBox(*p, c.lo, c.hi));
     }
-    const Point3 segs[][2] = {{{2, 0, 0}, {0, 2, 0}}, {{2, 0, 0}, {0, 2, 0.0001}},
+    const Point3 segs[][2] = {{{2, 0, 0}, {0, 2, 0}},      {{2, 0, 0}, {0, 2, 0.0001}},
                               {{1, -1, 0.5}, {1, 2, 0.5}}, {{up, -1, 0.5}, {up, 2, 0.5}},
-                              {{-1, -1, -1}, {2, 2, 2}},  {{0.2, 0.2, 0.2}, {0.3, 0.3, 0.3}},
-                              {{1, 1, 1}, {1, 1, 1}},     {{0.5, 0.5, 2}, {0.5, 0.5, 1}}};
+                              {{-1, -1, -1}, {2, 2, 2}},   {{0.2, 0.2, 0.2}, {0.3, 0.3, 0.3}},
+                              {{1, 1, 1}, {1, 1, 1}},      {{0.5, 0.5, 2}, {0.5, 0.5, 1}}};
     for (const auto& sg : segs) {
       EXPECT_EQ(o.MeetsSegment(sg[0], sg[1]), testing::CgalPolytopeMeetsSegment(*p, sg[0], sg[1]))
           << (p == &cube ? "cube" : "octahedron") << " segment " << (&sg - segs);
     }
   }
   const ConvexObstacle3 c(cube);
-  EXPECT_TRUE(c.MeetsBox({{1, 1, 1}, {2, 2, 2}}));       // a shared corner
-  EXPECT_FALSE(c.MeetsBox({{up, 0, 0}, {2, 1, 1}}));     // one ulp away
+  EXPECT_TRUE(c.MeetsBox({{1, 1, 1}, {2, 2, 2}}));         // a shared corner
+  EXPECT_FALSE(c.MeetsBox({{up, 0, 0}, {2, 1, 1}}));       // one ulp away
   EXPECT_TRUE(c.MeetsSegment({1, -1, 0.5}, {1, 2, 0.5}));  // along a face
   EXPECT_TRUE(c.Contains({1, 1, 1}));
   EXPECT_FALSE(c.Contains({up, 1, 1}));

@@ -40,7 +40,7 @@ class ConvexObstacle3 {
 
  private:
   struct Face {
-    int v0, v1, v2;          // three corners spanning the plane, counter-clockwise outside
+    int v0, v1, v2;           // three corners spanning the plane, counter-clockwise outside
     std::array<int, 3> sign;  // signs of the outward normal's components
   };
   struct Edge {
