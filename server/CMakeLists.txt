@@ -10,6 +10,7 @@ add_library(cspace_server
   src/cspace_2d_route.cpp
   src/plan_2d_route.cpp
   src/minkowski_3d_route.cpp
+  src/plan_3d_route.cpp
   src/http_server.cpp
 )
 add_library(cspace::server ALIAS cspace_server)

@@ -28,6 +28,7 @@ constexpr std::array kRoutes = {
     Route{"POST", "/v1/plan/2d", &internal::HandlePlan2d},
     Route{"POST", "/v1/minkowski/3d", &internal::HandleMinkowski3d, true},
     Route{"POST", "/v1/cspace/3d", &internal::HandleCspace3d, true},
+    Route{"POST", "/v1/plan/3d", &internal::HandlePlan3d},
 };
 
 // The response format of a route that can answer OBJ: the body's "format"

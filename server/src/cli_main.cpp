@@ -27,6 +27,7 @@ constexpr const char* kUsage =
     "                                   POST /v1/minkowski/3d (OBJ text with --format obj)\n"
     "  cspace cspace3d --in FILE|- [--format obj]\n"
     "                                   POST /v1/cspace/3d\n"
+    "  cspace plan3d --in FILE|-        POST /v1/plan/3d\n"
     "  cspace movingai MAP SCEN [--robot-radius R] [--search astar]\n"
     "                                   run a Moving AI scenario file; compare with its optimal "
     "lengths\n"
@@ -43,6 +44,7 @@ constexpr Command kCommands[] = {
     {"minkowski2d", "POST", "/v1/minkowski/2d"}, {"cspace2d", "POST", "/v1/cspace/2d"},
     {"plan2d", "POST", "/v1/plan/2d"},           {"minkowski3d", "POST", "/v1/minkowski/3d"},
     {"cspace3d", "POST", "/v1/cspace/3d"},
+    {"plan3d", "POST", "/v1/plan/3d"},
 };
 
 bool ReadInput(const std::string& name, std::string* out) {

@@ -10,11 +10,15 @@ namespace {
 
 namespace gm = cspace::geometry;
 
-std::size_t CountVertices(const Body3Input& body) {
+}  // namespace
+
+std::size_t CountVertices3(const Body3Input& body) {
   std::size_t n = 0;
   for (const auto& part : body.parts) n += part.polytope.vertices.size();
   return n;
 }
+
+namespace {
 
 // Sums of every part of a with every part of b, within one request's overlay
 // budget; totals of the statistics in stats.
@@ -23,7 +27,9 @@ class PairwiseSums {
   PairwiseSums(gm::Deadline deadline, std::size_t max_edges)
       : deadline_(deadline), budget_(max_edges) {}
 
-  Json Add(const gm::Polytope3& a, const gm::Polytope3& b) {
+  // The sum's JSON; its polytope is appended to keep when keep is given.
+  Json Add(const gm::Polytope3& a, const gm::Polytope3& b,
+           std::vector<gm::Polytope3>* keep = nullptr) {
     gm::Minkowski3Options options;
     options.deadline = deadline_;
     options.max_overlay_edges = budget_;
@@ -40,7 +46,9 @@ class PairwiseSums {
     totals_.overlay_vertices += s.overlay_vertices;
     totals_.overlay_edges += s.overlay_edges;
     totals_.overlay_faces += s.overlay_faces;
-    return EncodePolytope3(sum.value().polytope, sum.value().volume);
+    Json out = EncodePolytope3(sum.value().polytope, sum.value().volume);
+    if (keep != nullptr) keep->push_back(std::move(sum.value().polytope));
+    return out;
   }
 
   Json Stats() const {
@@ -72,7 +80,7 @@ Json HandleMinkowski3d(const Json& body, const ApiLimits& limits) {
   if (const Json* r = reader.Optional("reflect_b")) reflect_b = DecodeBool(*r, "/reflect_b");
   const gm::Deadline deadline = ReadDeadline(reader, limits);
   reader.Finish();
-  CheckRequestVertices(CountVertices(a) + CountVertices(b), limits);
+  CheckRequestVertices(CountVertices3(a) + CountVertices3(b), limits);
   const std::vector<gm::Polytope3> pa = ValidBody3OrThrow(a);
   std::vector<gm::Polytope3> pb = ValidBody3OrThrow(b);
   if (reflect_b) {
@@ -84,7 +92,7 @@ Json HandleMinkowski3d(const Json& body, const ApiLimits& limits) {
     for (const gm::Polytope3& y : pb) parts.push_back(sums.Add(x, y));
   }
   Json stats = sums.Stats();
-  stats["input_vertices"] = {CountVertices(a), CountVertices(b)};
+  stats["input_vertices"] = {CountVertices3(a), CountVertices3(b)};
   stats["elapsed_ms"] = ElapsedMs(start);
   if (!a.as_parts && !b.as_parts) {
     Json out = std::move(parts[0]);
@@ -94,43 +102,51 @@ Json HandleMinkowski3d(const Json& body, const ApiLimits& limits) {
   return {{"parts", std::move(parts)}, {"stats", std::move(stats)}};
 }
 
-Json HandleCspace3d(const Json& body, const ApiLimits& limits) {
-  const auto start = std::chrono::steady_clock::now();
-  ObjectReader reader(body, "");
+Cspace3dInput DecodeCspace3dInput(ObjectReader& reader, const ApiLimits& limits) {
+  Cspace3dInput in;
   const Json& list = reader.Required("obstacles");
   if (!list.is_array()) throw SchemaViolation("/obstacles", "expected an array of bodies");
-  std::vector<Body3Input> obstacles;
   std::size_t vertices = 0;
   for (std::size_t i = 0; i < list.size(); ++i) {
-    obstacles.push_back(
+    in.obstacles.push_back(
         DecodeBody3(list[i], "/obstacles/" + std::to_string(i), limits.max_vertices_per_polygon));
-    vertices += CountVertices(obstacles.back());
+    vertices += CountVertices3(in.obstacles.back());
     CheckRequestVertices(vertices, limits);
   }
-  const Body3Input robot =
-      DecodeBody3(reader.Required("robot"), "/robot", limits.max_vertices_per_polygon);
-  gm::Point3 reference{0, 0, 0};
-  if (const Json* r = reader.Optional("reference")) reference = DecodePoint3(*r, "/reference");
-  const gm::Deadline deadline = ReadDeadline(reader, limits);
-  reader.Finish();
-  CheckRequestVertices(vertices + CountVertices(robot), limits);
+  in.robot = DecodeBody3(reader.Required("robot"), "/robot", limits.max_vertices_per_polygon);
+  CheckRequestVertices(vertices + CountVertices3(in.robot), limits);
+  if (const Json* r = reader.Optional("reference")) in.reference = DecodePoint3(*r, "/reference");
+  return in;
+}
 
-  std::vector<gm::Polytope3> reflected = ValidBody3OrThrow(robot);
-  for (gm::Polytope3& p : reflected) p = gm::ReflectAboutReference3(p, reference);
+Cspace3dResult ComputeCspace3d(const Cspace3dInput& in, geometry::Deadline deadline) {
+  std::vector<gm::Polytope3> reflected = ValidBody3OrThrow(in.robot);
+  for (gm::Polytope3& p : reflected) p = gm::ReflectAboutReference3(p, in.reference);
   PairwiseSums sums(deadline, kMaxEdgesPerRequest);
-  Json out = Json::array();
-  for (std::size_t i = 0; i < obstacles.size(); ++i) {
-    for (const gm::Polytope3& part : ValidBody3OrThrow(obstacles[i])) {
+  Cspace3dResult out;
+  out.encoded = Json::array();
+  for (std::size_t i = 0; i < in.obstacles.size(); ++i) {
+    for (const gm::Polytope3& part : ValidBody3OrThrow(in.obstacles[i])) {
       for (const gm::Polytope3& r : reflected) {
-        Json c = sums.Add(part, r);
+        Json c = sums.Add(part, r, &out.polytopes);
         c["obstacle"] = i;
-        out.push_back(std::move(c));
+        out.encoded.push_back(std::move(c));
       }
     }
   }
-  Json stats = sums.Stats();
-  stats["elapsed_ms"] = ElapsedMs(start);
-  return {{"obstacles", std::move(out)}, {"stats", std::move(stats)}};
+  out.stats = sums.Stats();
+  return out;
+}
+
+Json HandleCspace3d(const Json& body, const ApiLimits& limits) {
+  const auto start = std::chrono::steady_clock::now();
+  ObjectReader reader(body, "");
+  const Cspace3dInput in = DecodeCspace3dInput(reader, limits);
+  const gm::Deadline deadline = ReadDeadline(reader, limits);
+  reader.Finish();
+  Cspace3dResult c = ComputeCspace3d(in, deadline);
+  c.stats["elapsed_ms"] = ElapsedMs(start);
+  return {{"obstacles", std::move(c.encoded)}, {"stats", std::move(c.stats)}};
 }
 
 }  // namespace cspace::server::internal

@@ -8,6 +8,7 @@
 #include "cspace/geometry/minkowski_sum_2d.h"
 #include "cspace/server/api.h"
 #include "cspace/server/json_codec.h"
+#include "cspace/server/json_codec_3d.h"
 
 namespace cspace::server::internal {
 
@@ -17,6 +18,7 @@ Json HandleCspace2d(const Json& body, const ApiLimits& limits);
 Json HandlePlan2d(const Json& body, const ApiLimits& limits);
 Json HandleMinkowski3d(const Json& body, const ApiLimits& limits);
 Json HandleCspace3d(const Json& body, const ApiLimits& limits);
+Json HandlePlan3d(const Json& body, const ApiLimits& limits);
 
 // Shared by the C-space and planning routes.
 struct Cspace2d {
@@ -32,5 +34,22 @@ Cspace2d ComputeCspace2d(const std::vector<geometry::PolygonWithHoles>& obstacle
                          const geometry::PolygonWithHoles& robot, geometry::Point2 reference,
                          const geometry::MinkowskiOptions& options,
                          const std::vector<std::string>& pointers);
+
+// Shared by the 3D C-space and planning routes.
+struct Cspace3dInput {
+  std::vector<Body3Input> obstacles;
+  Body3Input robot;
+  geometry::Point3 reference{0, 0, 0};
+};
+struct Cspace3dResult {
+  std::vector<geometry::Polytope3> polytopes;  // every obstacle part (+) (reference - robot part)
+  Json encoded;                                // the same as /v1/cspace/3d's "obstacles"
+  Json stats;
+};
+std::size_t CountVertices3(const Body3Input& body);
+// Reads "obstacles", "robot" and "reference", counting vertices against the limits.
+Cspace3dInput DecodeCspace3dInput(ObjectReader& reader, const ApiLimits& limits);
+// Validates the bodies (422 naming the part) and sums every pair (503 past the deadline).
+Cspace3dResult ComputeCspace3d(const Cspace3dInput& input, geometry::Deadline deadline);
 
 }  // namespace cspace::server::internal

@@ -24,6 +24,7 @@ inline double TimePerRun(const std::function<void()>& f, double min_seconds) {
 int RunMinkowski2dConvex();
 int RunMinkowski2d();
 int RunPlan();
+int RunPlan3d();  // part of RunPlan's table
 int RunMinkowski3d();
 
 }  // namespace cspace::bench

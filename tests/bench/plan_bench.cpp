@@ -187,6 +187,7 @@ int RunPlan() {
                   "-", agree ? "yes" : "NO");
     }
   }
+  failures += RunPlan3d();
   return failures == 0 ? 0 : 1;
 }
 

@@ -161,6 +161,48 @@ TEST(Api3d, ErrorsNameTheFaceOrVertex) {
   EXPECT_EQ(FirstPointer(p), "/c");
 }
 
+// The wall of tests/data/plan3d_wall.json: a cube robot of half-size 0.25
+// grows it to x in [-0.75, 0.75], y <= 1.75; the path must pass above it.
+TEST(Api3d, PlanAroundAWall) {
+  const Json wall = Box(-0.5, -7, -3, 0.5, 1.5, 3);
+  const Json robot = Box(-0.25, -0.25, -0.25, 0.25, 0.25, 0.25);
+  Json body = {{"obstacles", {wall}},
+               {"robot", robot},
+               {"start", {-5, 0, 0.1}},
+               {"goal", {5, 0, 0.1}},
+               {"bounds", {{"min", {-6, -5.97, -2}}, {"max", {6, 6.03, 2}}}},
+               {"voxel", 0.125}};
+  const double exact = 2 * std::hypot(4.25, 1.75) + 1.5;
+  for (const char* search : {"astar", "any_angle"}) {
+    body["search"] = search;
+    const ApiResponse r = Post("/v1/plan/3d", body);
+    ASSERT_EQ(r.status, 200) << r.body;
+    const Json j = Json::parse(r.body);
+    ASSERT_EQ(j["status"], "found") << search;
+    EXPECT_GE(j["length"].get<double>(), exact - 1e-9);
+    EXPECT_LE(j["length"].get<double>(),
+              exact * (std::string(search) == "astar" ? 1.13 : 1.01) + 0.5);
+    for (const Json& p : j["path"]) {
+      const double x = p[0], y = p[1];
+      EXPECT_TRUE(std::fabs(x) > 0.75 || y > 1.75) << p.dump();
+    }
+  }
+  body["start"] = {0, 0, 0};
+  EXPECT_EQ(Json::parse(Post("/v1/plan/3d", body).body)["status"], "start_in_collision");
+  body["start"] = {-5, 0, 0.1};
+  body["goal"] = {50, 0, 0};
+  EXPECT_EQ(Json::parse(Post("/v1/plan/3d", body).body)["status"], "out_of_bounds");
+  body["goal"] = {5, 0, 0.1};
+  body["voxel"] = 0.0001;
+  Json p = ExpectProblem(Post("/v1/plan/3d", body), 422, "too_many_cells");
+  EXPECT_EQ(FirstPointer(p), "/voxel");
+  body["voxel"] = -1;
+  EXPECT_EQ(FirstPointer(ExpectProblem(Post("/v1/plan/3d", body), 422, "")), "/voxel");
+  body["voxel"] = 0.125;
+  body["search"] = "dijkstra";
+  EXPECT_EQ(FirstPointer(ExpectProblem(Post("/v1/plan/3d", body), 422, "")), "/search");
+}
+
 TEST(Api3d, DeadlineGives503) {
   std::mt19937_64 rng(1);
   std::normal_distribution<double> g;

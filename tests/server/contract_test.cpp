@@ -112,6 +112,11 @@ TEST(Contract, ThreeDRequestsAndResponsesMatchTheirSchemas) {
   const ApiResponse rc = Api().Handle({"POST", "/v1/cspace/3d", c.dump()});
   ASSERT_EQ(rc.status, 200) << rc.body;
   ExpectConforms("cspace3d.response.schema.json", rc.body);
+  const Json plan = ReadJson(std::string(CSPACE_TEST_DATA_DIR) + "/plan3d_wall.json");
+  EXPECT_TRUE(Schemas().Check("plan3d.request.schema.json", plan).empty());
+  const ApiResponse rplan = Api().Handle({"POST", "/v1/plan/3d", plan.dump()});
+  ASSERT_EQ(rplan.status, 200) << rplan.body;
+  ExpectConforms("plan3d.response.schema.json", rplan.body);
   Json bad = m;
   bad["a"]["extra"] = 1;
   EXPECT_FALSE(Schemas().Check("minkowski3d.request.schema.json", bad).empty());

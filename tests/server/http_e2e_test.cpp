@@ -271,5 +271,20 @@ TEST_F(HttpE2e, MinkowskiSum3dJsonAndObj) {
   EXPECT_NE(bad->body.find("/obstacles/0"), std::string::npos) << bad->body;
 }
 
+TEST_F(HttpE2e, Plan3dServerAndCliAgree) {
+  const std::string file = std::string(CSPACE_TEST_DATA_DIR) + "/plan3d_wall.json";
+  std::ifstream in(file);
+  const Json body = Json::parse(in);
+  auto r = Client().Post("/v1/plan/3d", body.dump(), "application/json");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200) << r->body;
+  const Json j = Json::parse(r->body);
+  EXPECT_EQ(j["status"], "found");
+  int code = -1;
+  const std::string cli = RunCli("plan3d --in " + file, &code);
+  EXPECT_EQ(code, 0);
+  EXPECT_EQ(WithoutTiming(Json::parse(cli)), WithoutTiming(j));
+}
+
 }  // namespace
 }  // namespace cspace::testing

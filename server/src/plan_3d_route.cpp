@@ -1,0 +1,83 @@
+// POST /v1/plan/3d: voxel planning over convex 3D C-obstacles.
+#include <cmath>
+
+#include "cspace/geometry/convex_obstacle_3d.h"
+#include "cspace/planner/voxel_3d.h"
+#include "route_support.h"
+#include "routes.h"
+
+namespace cspace::server::internal {
+namespace {
+
+namespace gm = cspace::geometry;
+namespace pl = cspace::planner;
+
+bool ReadSearch3d(ObjectReader& reader) {
+  const Json* s = reader.Optional("search");
+  if (s == nullptr) return false;
+  if (s->is_string() && s->get<std::string>() == "astar") return false;
+  if (s->is_string() && s->get<std::string>() == "any_angle") return true;
+  throw SchemaViolation("/search", "search must be \"astar\" or \"any_angle\"");
+}
+
+pl::VoxelFrame ReadFrame(ObjectReader& reader, const ApiLimits& limits) {
+  ObjectReader bounds(reader.Required("bounds"), "/bounds");
+  const gm::Point3 lo = DecodePoint3(bounds.Required("min"), "/bounds/min");
+  const gm::Point3 hi = DecodePoint3(bounds.Required("max"), "/bounds/max");
+  bounds.Finish();
+  const double voxel = DecodeNumber(reader.Required("voxel"), "/voxel");
+  if (!(hi.x > lo.x && hi.y > lo.y && hi.z > lo.z)) {
+    throw SchemaViolation("/bounds", "bounds.max must exceed bounds.min in x, y and z");
+  }
+  if (!(voxel > 0)) throw SchemaViolation("/voxel", "voxel must be positive");
+  const double nx = std::ceil((hi.x - lo.x) / voxel), ny = std::ceil((hi.y - lo.y) / voxel),
+               nz = std::ceil((hi.z - lo.z) / voxel);
+  if (nx * ny * nz > static_cast<double>(limits.max_grid_cells)) {
+    throw Problem(422, "limit-exceeded", "Request exceeds a limit",
+                  "the grid would have " + std::to_string(static_cast<long long>(nx * ny * nz)) +
+                      " voxels; the limit is " + std::to_string(limits.max_grid_cells),
+                  {{"/voxel", "too many voxels for these bounds"}}, "too_many_cells");
+  }
+  return {lo, voxel, static_cast<int>(nx), static_cast<int>(ny), static_cast<int>(nz)};
+}
+
+}  // namespace
+
+Json HandlePlan3d(const Json& body, const ApiLimits& limits) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ObjectReader reader(body, "");
+  const Cspace3dInput in = DecodeCspace3dInput(reader, limits);
+  const gm::Point3 start = DecodePoint3(reader.Required("start"), "/start");
+  const gm::Point3 goal = DecodePoint3(reader.Required("goal"), "/goal");
+  const pl::VoxelFrame frame = ReadFrame(reader, limits);
+  const bool any_angle = ReadSearch3d(reader);
+  const gm::Deadline deadline = ReadDeadline(reader, limits);
+  reader.Finish();
+
+  const Cspace3dResult cspace = ComputeCspace3d(in, deadline);
+  std::vector<gm::ConvexObstacle3> obstacles;
+  obstacles.reserve(cspace.polytopes.size());
+  for (const gm::Polytope3& p : cspace.polytopes) obstacles.emplace_back(p);
+  pl::VoxelGrid grid;
+  pl::PathPlan3 plan;
+  plan.cells = frame.Cells();
+  if (!pl::VoxelizeConservative(obstacles, frame, deadline, grid)) {
+    plan.status = pl::PlanStatus::kTimeout;
+  } else if (any_angle) {
+    plan = pl::PlanVoxelAnyAngle(obstacles, grid, start, goal, deadline);
+  } else {
+    plan = pl::PlanVoxelAStar(obstacles, grid, start, goal, deadline);
+  }
+  Json path = Json::array();
+  for (const gm::Point3& p : plan.path) path.push_back({p.x, p.y, p.z});
+  return {{"status", pl::PlanStatusName(plan.status)},
+          {"path", std::move(path)},
+          {"length", plan.length},
+          {"stats",
+           {{"expanded", plan.expanded},
+            {"cells", plan.cells},
+            {"c_obstacles", cspace.polytopes.size()},
+            {"elapsed_ms", ElapsedMs(t0)}}}};
+}
+
+}  // namespace cspace::server::internal
