@@ -1,6 +1,7 @@
 add_library(cspace_planner
   src/occupancy_grid.cpp
   src/grid_astar.cpp
+  src/grid_theta_star.cpp
   src/rasterize_2d.cpp
   src/voxel_3d.cpp
 )

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "cspace/planner/grid_astar.h"
+#include "cspace/planner/grid_theta_star.h"
 #include "cspace/planner/occupancy_grid.h"
 #include "cspace/server/api.h"
 #include "cspace/server/http_server.h"
@@ -28,7 +29,7 @@ constexpr const char* kUsage =
     "  cspace cspace3d --in FILE|- [--format obj]\n"
     "                                   POST /v1/cspace/3d\n"
     "  cspace plan3d --in FILE|-        POST /v1/plan/3d\n"
-    "  cspace movingai MAP SCEN [--robot-radius R] [--search astar]\n"
+    "  cspace movingai MAP SCEN [--robot-radius R] [--search astar|any_angle]\n"
     "                                   run a Moving AI scenario file; compare with its optimal "
     "lengths\n"
     "  cspace serve [server flags]      start the HTTP server (see cspace-server)\n"
@@ -43,8 +44,7 @@ struct Command {
 constexpr Command kCommands[] = {
     {"minkowski2d", "POST", "/v1/minkowski/2d"}, {"cspace2d", "POST", "/v1/cspace/2d"},
     {"plan2d", "POST", "/v1/plan/2d"},           {"minkowski3d", "POST", "/v1/minkowski/3d"},
-    {"cspace3d", "POST", "/v1/cspace/3d"},
-    {"plan3d", "POST", "/v1/plan/3d"},
+    {"cspace3d", "POST", "/v1/cspace/3d"},       {"plan3d", "POST", "/v1/plan/3d"},
 };
 
 bool ReadInput(const std::string& name, std::string* out) {
@@ -110,17 +110,19 @@ int RunMovingAi(int argc, char** argv) {
     return 2;
   }
   double radius = 0.0;
+  bool any_angle = false;
   for (int i = 4; i < argc; ++i) {
     const std::string flag = argv[i];
     if (flag == "--robot-radius" && i + 1 < argc) {
       radius = std::atof(argv[++i]);
     } else if (flag == "--search" && i + 1 < argc) {
       const std::string search = argv[++i];
-      if (search != "astar") {
-        std::fprintf(stderr, "cspace movingai: --search %s is not available; use astar\n",
+      if (search != "astar" && search != "any_angle") {
+        std::fprintf(stderr, "cspace movingai: --search must be astar or any_angle, not %s\n",
                      search.c_str());
         return 2;
       }
+      any_angle = search == "any_angle";
     } else {
       std::fprintf(stderr, "cspace movingai: unknown argument %s\n%s", flag.c_str(), kUsage);
       return 2;
@@ -148,12 +150,20 @@ int RunMovingAi(int argc, char** argv) {
   const size_t total = scen.scenarios.size();
   for (size_t i = 0; i < total; ++i) {
     const pl::Scenario& s = scen.scenarios[i];
-    const pl::GridPlan plan = pl::GridAStar(grid, s.start, s.goal);
+    const pl::GridPlan plan =
+        any_angle ? pl::GridAnyAngle(grid, s.start, s.goal) : pl::GridAStar(grid, s.start, s.goal);
     bool ok;
     if (radius > 0) {
       ok = plan.status == pl::PlanStatus::kFound || plan.status == pl::PlanStatus::kNoPath ||
            plan.status == pl::PlanStatus::kStartInCollision ||
            plan.status == pl::PlanStatus::kGoalInCollision;
+    } else if (any_angle) {
+      // Any-angle paths may only be shorter than the 8-connected optimum, never
+      // shorter than the straight line.
+      const double straight =
+          std::hypot(double(s.start.x - s.goal.x), double(s.start.y - s.goal.y));
+      ok = plan.status == pl::PlanStatus::kFound && plan.length <= s.optimal + 1e-4 &&
+           plan.length >= straight - 1e-9;
     } else {
       ok = plan.status == pl::PlanStatus::kFound && std::fabs(plan.length - s.optimal) <= 1e-4;
     }

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "cspace/planner/grid_astar.h"
+#include "cspace/planner/grid_theta_star.h"
 #include "cspace/planner/occupancy_grid.h"
 #include "cspace/planner/rasterize_2d.h"
 #include "route_support.h"
@@ -19,8 +20,7 @@ bool ReadSearch(ObjectReader& reader, bool any_angle_allowed) {
   if (s == nullptr) return false;
   if (s->is_string() && s->get<std::string>() == "astar") return false;
   if (any_angle_allowed && s->is_string() && s->get<std::string>() == "any_angle") return true;
-  throw SchemaViolation("/search", any_angle_allowed ? "search must be \"astar\" or \"any_angle\""
-                                                     : "search on a grid must be \"astar\"");
+  throw SchemaViolation("/search", "search must be \"astar\" or \"any_angle\"");
 }
 
 Json PlanJson(pl::PlanStatus status, Json path, double length, std::size_t expanded,
@@ -88,12 +88,13 @@ Json PlanOnOccupancyGrid(ObjectReader& reader, const ApiLimits& limits,
   }
   const gm::Point2 s = DecodePoint2(reader.Required("start"), "/start");
   const gm::Point2 g = DecodePoint2(reader.Required("goal"), "/goal");
-  ReadSearch(reader, /*any_angle_allowed=*/false);
+  const bool any_angle = ReadSearch(reader, /*any_angle_allowed=*/true);
   const gm::Deadline deadline = ReadDeadline(reader, limits);
   reader.Finish();
   const pl::GridCell sc{static_cast<int>(std::floor(s.x)), static_cast<int>(std::floor(s.y))};
   const pl::GridCell gc{static_cast<int>(std::floor(g.x)), static_cast<int>(std::floor(g.y))};
-  const pl::GridPlan plan = pl::GridAStar(cspace, sc, gc, deadline);
+  const pl::GridPlan plan = any_angle ? pl::GridAnyAngle(cspace, sc, gc, deadline)
+                                      : pl::GridAStar(cspace, sc, gc, deadline);
   Json path = Json::array();
   for (const pl::GridCell& c : plan.path) path.push_back({c.x, c.y});
   return PlanJson(plan.status, std::move(path), plan.length, plan.expanded,

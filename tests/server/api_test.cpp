@@ -283,5 +283,25 @@ TEST(Api, UnknownRouteAndWrongMethod) {
   EXPECT_EQ(r.allow, "POST");
 }
 
+// A 9x5 open grid: any-angle goes straight from (0, 0) to (8, 3) where
+// 8-connected A* needs 5 + 3 sqrt 2.
+TEST(Api, GridAnyAngle) {
+  const Json body = {
+      {"grid",
+       {{"width", 9},
+        {"height", 5},
+        {"rows", {".........", ".........", ".........", ".........", "........."}}}},
+      {"start", {0, 0}},
+      {"goal", {8, 3}},
+      {"search", "any_angle"}};
+  const Json j = Json::parse(Api().Handle({"POST", "/v1/plan/2d", body.dump()}).body);
+  ASSERT_EQ(j["status"], "found") << j.dump();
+  EXPECT_NEAR(j["length"].get<double>(), std::hypot(8.0, 3.0), 1e-12);
+  Json astar = body;
+  astar["search"] = "astar";
+  const Json a = Json::parse(Api().Handle({"POST", "/v1/plan/2d", astar.dump()}).body);
+  EXPECT_NEAR(a["length"].get<double>(), 5 + 3 * std::sqrt(2.0), 1e-12);
+}
+
 }  // namespace
 }  // namespace cspace::server

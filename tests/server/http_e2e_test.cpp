@@ -213,6 +213,10 @@ TEST_F(HttpE2e, CliRunsMovingAiScenarios) {
       RunCli("movingai " + maps + "corner.map " + maps + "corner.scen 2>&1", &code);
   EXPECT_EQ(code, 0) << out;
   EXPECT_NE(out.find("\n4 passed, 0 failed\n"), std::string::npos) << out;
+  const std::string any = RunCli(
+      "movingai " + maps + "corner.map " + maps + "corner.scen --search any_angle 2>&1", &code);
+  EXPECT_EQ(code, 0) << any;
+  EXPECT_NE(any.find("\n4 passed, 0 failed\n"), std::string::npos) << any;
   // A wrong optimal length fails, and says which scenario.
   const std::string bad = ::testing::TempDir() + "/cspace-bad.scen";
   std::ofstream(bad) << "version 1\n0\tcorner.map\t5\t3\t0\t0\t4\t2\t5.41421356\n";
