@@ -24,6 +24,8 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(Threads REQUIRED)
+find_package(flann REQUIRED)
+find_package(SQLite3 REQUIRED)
 
 add_subdirectory(geometry)
 add_subdirectory(planner)

@@ -4,8 +4,9 @@ add_library(cspace_planner
   src/grid_theta_star.cpp
   src/rasterize_2d.cpp
   src/voxel_3d.cpp
+  src/point_query_2d.cpp
 )
 add_library(cspace::planner ALIAS cspace_planner)
 target_include_directories(cspace_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_features(cspace_planner PUBLIC cxx_std_20)
-target_link_libraries(cspace_planner PUBLIC cspace::geometry PRIVATE cspace_warnings)
+target_link_libraries(cspace_planner PUBLIC cspace::geometry PRIVATE flann::flann_cpp Threads::Threads cspace_warnings)

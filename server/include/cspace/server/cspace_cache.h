@@ -1,0 +1,68 @@
+#pragma once
+// Computed C-spaces of stored scenes, kept in memory: an LRU with a byte
+// budget. Keys begin with the scene id, so PUT and DELETE drop a scene's
+// entries; the scene version is part of the key as well.
+
+#include <cstddef>
+#include <list>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cspace/geometry/types_2d.h"
+#include "cspace/geometry/types_3d.h"
+
+namespace cspace::planner {
+class ClearanceIndex2d;
+}
+
+namespace cspace::server {
+
+struct CachedCspace {
+  int dimension = 2;
+  geometry::PolygonSet polygons;               // 2D: the union of the C-obstacles
+  std::vector<geometry::Polytope3> polytopes;  // 3D: the convex C-obstacles
+  nlohmann::json encoded;                      // "obstacles" as /v1/cspace/{2d,3d} answers
+  nlohmann::json stats;                        // of the computation
+  std::shared_ptr<const planner::ClearanceIndex2d> clearance;  // 2D point queries
+  std::size_t bytes = 0;                                       // estimated footprint
+};
+
+struct CacheStats {
+  std::size_t hits = 0, misses = 0, entries = 0, bytes = 0, budget = 0, evictions = 0;
+};
+
+class CspaceCache {
+ public:
+  explicit CspaceCache(std::size_t budget_bytes) : budget_(budget_bytes) {}
+
+  // The entry, now most recently used; nullptr (a miss) when absent.
+  std::shared_ptr<const CachedCspace> Get(const std::string& key);
+  // Inserts, evicting least recently used entries beyond the budget. An entry
+  // larger than the whole budget is not kept.
+  void Put(const std::string& key, std::shared_ptr<const CachedCspace> value);
+  // Drops every entry of the scene.
+  void EraseScene(const std::string& scene_id);
+  CacheStats Stats() const;
+
+  // The key of (scene, version, robot, reference): the robot and reference as
+  // their canonical JSON text.
+  static std::string Key(const std::string& scene_id, long long version, const std::string& rest);
+
+ private:
+  using Entry = std::pair<std::string, std::shared_ptr<const CachedCspace>>;
+  mutable std::mutex mu_;
+  std::list<Entry> lru_;  // front = most recent
+  std::unordered_map<std::string, std::list<Entry>::iterator> index_;
+  std::size_t budget_;
+  CacheStats stats_;
+};
+
+// Estimated bytes of a computed C-space (geometry plus its JSON encoding).
+std::size_t EstimateBytes(const CachedCspace& c);
+
+}  // namespace cspace::server

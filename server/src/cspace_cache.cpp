@@ -1,0 +1,78 @@
+#include "cspace/server/cspace_cache.h"
+
+namespace cspace::server {
+
+std::string CspaceCache::Key(const std::string& scene_id, long long version,
+                             const std::string& rest) {
+  return scene_id + '\n' + std::to_string(version) + '\n' + rest;
+}
+
+std::shared_ptr<const CachedCspace> CspaceCache::Get(const std::string& key) {
+  std::lock_guard lock(mu_);
+  const auto it = index_.find(key);
+  if (it == index_.end()) {
+    ++stats_.misses;
+    return nullptr;
+  }
+  ++stats_.hits;
+  lru_.splice(lru_.begin(), lru_, it->second);
+  return it->second->second;
+}
+
+void CspaceCache::Put(const std::string& key, std::shared_ptr<const CachedCspace> value) {
+  std::lock_guard lock(mu_);
+  if (value->bytes > budget_) return;
+  if (const auto it = index_.find(key); it != index_.end()) {
+    stats_.bytes -= it->second->second->bytes;
+    lru_.erase(it->second);
+    index_.erase(it);
+  }
+  stats_.bytes += value->bytes;
+  lru_.emplace_front(key, std::move(value));
+  index_[key] = lru_.begin();
+  while (stats_.bytes > budget_ && !lru_.empty()) {
+    stats_.bytes -= lru_.back().second->bytes;
+    index_.erase(lru_.back().first);
+    lru_.pop_back();
+    ++stats_.evictions;
+  }
+}
+
+void CspaceCache::EraseScene(const std::string& scene_id) {
+  std::lock_guard lock(mu_);
+  const std::string prefix = scene_id + '\n';
+  for (auto it = lru_.begin(); it != lru_.end();) {
+    if (it->first.compare(0, prefix.size(), prefix) == 0) {
+      stats_.bytes -= it->second->bytes;
+      index_.erase(it->first);
+      it = lru_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
+CacheStats CspaceCache::Stats() const {
+  std::lock_guard lock(mu_);
+  CacheStats s = stats_;
+  s.entries = lru_.size();
+  s.budget = budget_;
+  return s;
+}
+
+std::size_t EstimateBytes(const CachedCspace& c) {
+  std::size_t bytes = 512;
+  for (const auto& p : c.polygons) {
+    bytes += 64 + 16 * p.outer.size();
+    for (const auto& h : p.holes) bytes += 32 + 16 * h.size();
+  }
+  for (const auto& p : c.polytopes) {
+    bytes += 64 + 24 * p.vertices.size();
+    for (const auto& f : p.faces) bytes += 32 + 4 * f.size();
+  }
+  // nlohmann::json nodes are about 16 bytes plus the containers.
+  bytes += 3 * c.encoded.dump().size();
+  return bytes;
+}
+
+}  // namespace cspace::server

@@ -1,0 +1,190 @@
+#include "cspace/server/scene_store.h"
+
+#include <sqlite3.h>
+
+#include <chrono>
+#include <ctime>
+#include <mutex>
+#include <random>
+
+namespace cspace::server {
+namespace {
+
+std::string NowIso() {
+  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+// 16 hex digits from the OS entropy source: unguessable enough that ids are
+// not a way to enumerate scenes.
+std::string NewId() {
+  static thread_local std::mt19937_64 rng(std::random_device{}());
+  static const char* kHex = "0123456789abcdef";
+  std::uint64_t v = rng();
+  std::string id(16, '0');
+  for (int i = 15; i >= 0; --i, v >>= 4) id[i] = kHex[v & 15];
+  return id;
+}
+
+// A prepared statement that finalizes itself.
+class Statement {
+ public:
+  Statement(sqlite3* db, const char* sql) { sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr); }
+  ~Statement() { sqlite3_finalize(stmt_); }
+  Statement(const Statement&) = delete;
+  Statement& operator=(const Statement&) = delete;
+  bool ok() const { return stmt_ != nullptr; }
+  void Bind(int i, const std::string& s) {
+    sqlite3_bind_text(stmt_, i, s.data(), static_cast<int>(s.size()), SQLITE_TRANSIENT);
+  }
+  void Bind(int i, std::int64_t v) { sqlite3_bind_int64(stmt_, i, v); }
+  int Step() { return sqlite3_step(stmt_); }
+  std::string Text(int i) const {
+    const unsigned char* t = sqlite3_column_text(stmt_, i);
+    return t ? std::string(reinterpret_cast<const char*>(t), sqlite3_column_bytes(stmt_, i)) : "";
+  }
+  std::int64_t Int(int i) const { return sqlite3_column_int64(stmt_, i); }
+
+ private:
+  sqlite3_stmt* stmt_ = nullptr;
+};
+
+constexpr const char* kSchema =
+    "CREATE TABLE IF NOT EXISTS scenes ("
+    "  seq INTEGER PRIMARY KEY AUTOINCREMENT,"
+    "  id TEXT NOT NULL UNIQUE,"
+    "  name TEXT NOT NULL,"
+    "  dimension INTEGER NOT NULL,"
+    "  version INTEGER NOT NULL,"
+    "  obstacles TEXT NOT NULL,"
+    "  created TEXT NOT NULL,"
+    "  updated TEXT NOT NULL)";
+
+}  // namespace
+
+struct SceneStore::Impl {
+  sqlite3* db = nullptr;
+  mutable std::mutex mu;
+  ~Impl() { sqlite3_close(db); }
+};
+
+SceneStore::SceneStore(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+SceneStore::~SceneStore() = default;
+
+std::unique_ptr<SceneStore> SceneStore::Open(const std::string& dir, std::string* error) {
+  auto impl = std::make_unique<Impl>();
+  const std::string path = dir + "/scenes.sqlite3";
+  if (sqlite3_open_v2(path.c_str(), &impl->db,
+                      SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX,
+                      nullptr) != SQLITE_OK) {
+    *error = "cannot open " + path + ": " + sqlite3_errmsg(impl->db);
+    return nullptr;
+  }
+  sqlite3_busy_timeout(impl->db, 5000);
+  // WAL with synchronous=FULL: a commit is on disk (the WAL fsynced) before
+  // sqlite3_step returns, so an acknowledged write survives power loss.
+  for (const char* sql : {"PRAGMA journal_mode=WAL", "PRAGMA synchronous=FULL", kSchema}) {
+    char* msg = nullptr;
+    if (sqlite3_exec(impl->db, sql, nullptr, nullptr, &msg) != SQLITE_OK) {
+      *error = std::string("cannot initialise ") + path + ": " + (msg ? msg : "?");
+      sqlite3_free(msg);
+      return nullptr;
+    }
+  }
+  return std::unique_ptr<SceneStore>(new SceneStore(std::move(impl)));
+}
+
+bool SceneStore::Create(const std::string& name, int dimension, const std::string& obstacles,
+                        Scene* out, std::string* error) {
+  std::lock_guard lock(impl_->mu);
+  Scene s{NewId(), name, dimension, 1, obstacles, NowIso(), {}};
+  s.updated = s.created;
+  Statement st(impl_->db,
+               "INSERT INTO scenes (id, name, dimension, version, obstacles, created, updated) "
+               "VALUES (?, ?, ?, 1, ?, ?, ?)");
+  st.Bind(1, s.id);
+  st.Bind(2, s.name);
+  st.Bind(3, std::int64_t{dimension});
+  st.Bind(4, s.obstacles);
+  st.Bind(5, s.created);
+  st.Bind(6, s.updated);
+  if (!st.ok() || st.Step() != SQLITE_DONE) {
+    *error = sqlite3_errmsg(impl_->db);
+    return false;
+  }
+  *out = std::move(s);
+  return true;
+}
+
+std::optional<Scene> SceneStore::Get(const std::string& id) const {
+  std::lock_guard lock(impl_->mu);
+  Statement st(impl_->db,
+               "SELECT id, name, dimension, version, obstacles, created, updated FROM scenes "
+               "WHERE id = ?");
+  st.Bind(1, id);
+  if (!st.ok() || st.Step() != SQLITE_ROW) return std::nullopt;
+  return Scene{st.Text(0), st.Text(1), static_cast<int>(st.Int(2)), st.Int(3),
+               st.Text(4), st.Text(5), st.Text(6)};
+}
+
+std::vector<Scene> SceneStore::List(std::int64_t offset, std::int64_t limit,
+                                    std::int64_t* total) const {
+  std::lock_guard lock(impl_->mu);
+  std::vector<Scene> out;
+  Statement st(impl_->db,
+               "SELECT id, name, dimension, version, created, updated FROM scenes ORDER BY seq "
+               "LIMIT ? OFFSET ?");
+  st.Bind(1, limit);
+  st.Bind(2, offset);
+  while (st.ok() && st.Step() == SQLITE_ROW) {
+    out.push_back({st.Text(0), st.Text(1), static_cast<int>(st.Int(2)), st.Int(3), "", st.Text(4),
+                   st.Text(5)});
+  }
+  Statement count(impl_->db, "SELECT COUNT(*) FROM scenes");
+  *total = count.ok() && count.Step() == SQLITE_ROW ? count.Int(0) : 0;
+  return out;
+}
+
+bool SceneStore::Replace(const std::string& id, const std::string& name, int dimension,
+                         const std::string& obstacles, Scene* out, std::string* error) {
+  std::lock_guard lock(impl_->mu);
+  const std::string now = NowIso();
+  Statement st(impl_->db,
+               "UPDATE scenes SET name = ?, dimension = ?, obstacles = ?, version = version + 1, "
+               "updated = ? WHERE id = ?");
+  st.Bind(1, name);
+  st.Bind(2, std::int64_t{dimension});
+  st.Bind(3, obstacles);
+  st.Bind(4, now);
+  st.Bind(5, id);
+  if (!st.ok() || st.Step() != SQLITE_DONE) {
+    *error = sqlite3_errmsg(impl_->db);
+    return false;
+  }
+  error->clear();
+  if (sqlite3_changes(impl_->db) == 0) return false;
+  Statement get(impl_->db, "SELECT version, created FROM scenes WHERE id = ?");
+  get.Bind(1, id);
+  get.Step();
+  *out = Scene{id, name, dimension, get.Int(0), obstacles, get.Text(1), now};
+  return true;
+}
+
+bool SceneStore::Delete(const std::string& id) {
+  std::lock_guard lock(impl_->mu);
+  Statement st(impl_->db, "DELETE FROM scenes WHERE id = ?");
+  st.Bind(1, id);
+  return st.ok() && st.Step() == SQLITE_DONE && sqlite3_changes(impl_->db) > 0;
+}
+
+std::int64_t SceneStore::Count() const {
+  std::lock_guard lock(impl_->mu);
+  Statement st(impl_->db, "SELECT COUNT(*) FROM scenes");
+  return st.ok() && st.Step() == SQLITE_ROW ? st.Int(0) : 0;
+}
+
+}  // namespace cspace::server
