@@ -11,6 +11,10 @@ add_library(cspace_server
   src/plan_2d_route.cpp
   src/minkowski_3d_route.cpp
   src/plan_3d_route.cpp
+  src/scene_routes.cpp
+  src/scene_store.cpp
+  src/cspace_cache.cpp
+  src/metrics.cpp
   src/http_server.cpp
 )
 add_library(cspace::server ALIAS cspace_server)
@@ -20,7 +24,7 @@ target_include_directories(cspace_server
 target_compile_features(cspace_server PUBLIC cxx_std_20)
 target_link_libraries(cspace_server
   PUBLIC cspace::planner cspace::geometry nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::HTTPLIB Threads::Threads cspace_warnings)
+  PRIVATE PkgConfig::HTTPLIB Threads::Threads SQLite::SQLite3 cspace_warnings)
 
 add_executable(cspace-server src/server_main.cpp)
 target_link_libraries(cspace-server PRIVATE cspace::server cspace_warnings)

@@ -91,7 +91,15 @@ int JsonDepth(std::string_view text) {
   return max_depth;
 }
 
+}  // namespace
+
+namespace internal {
 Json ParseBody(const std::string& body, const ApiLimits& limits) {
+  if (body.size() > limits.max_body_bytes) {
+    throw Problem(413, "payload-too-large", "Payload too large",
+                  "the body has " + std::to_string(body.size()) + " bytes; the limit is " +
+                      std::to_string(limits.max_body_bytes));
+  }
   if (JsonDepth(body) > limits.max_json_depth) {
     throw Problem(
         400, "malformed-json", "Malformed JSON",
@@ -103,12 +111,16 @@ Json ParseBody(const std::string& body, const ApiLimits& limits) {
     throw Problem(400, "malformed-json", "Malformed JSON", e.what());
   }
 }
+}  // namespace internal
+
+namespace {
 
 ApiResponse FromProblem(const Problem& p) {
   return ApiResponse{p.status(), "application/problem+json", p.Body(), {}};
 }
 
-ApiResponse Dispatch(const ApiRequest& request, const ApiLimits& limits) {
+ApiResponse Dispatch(const ApiRequest& request, const ApiLimits& limits, const Service& service) {
+  if (auto scene = internal::DispatchService(request, limits, service)) return *std::move(scene);
   std::string allow;
   for (const Route& route : kRoutes) {
     if (route.path != request.path) continue;
@@ -121,17 +133,20 @@ ApiResponse Dispatch(const ApiRequest& request, const ApiLimits& limits) {
                     "the body has " + std::to_string(request.body.size()) +
                         " bytes; the limit is " + std::to_string(limits.max_body_bytes));
     }
-    Json body = route.method == "GET" ? Json::object() : ParseBody(request.body, limits);
+    Json body = route.method == "GET" ? Json::object() : internal::ParseBody(request.body, limits);
     const bool obj = WantsObj(route, request, body);
     const Json out = route.handler(body, limits);
-    if (obj) return ObjResponse(out, route.path);
-    return ApiResponse{200, "application/json", out.dump(), {}};
+    ApiResponse r = obj ? ObjResponse(out, route.path)
+                        : ApiResponse{200, "application/json", out.dump(), {}};
+    r.route = std::string(route.path);
+    return r;
   }
   if (!allow.empty()) {
     ApiResponse r = FromProblem(
         Problem(405, "method-not-allowed", "Method not allowed",
                 request.method + " is not allowed on " + request.path + "; allowed: " + allow));
     r.allow = allow;
+    r.route = request.path;
     return r;
   }
   throw Problem(404, "not-found", "Not found", "no route " + request.path);
@@ -139,11 +154,11 @@ ApiResponse Dispatch(const ApiRequest& request, const ApiLimits& limits) {
 
 }  // namespace
 
-Api::Api(ApiLimits limits) : limits_(limits) {}
+Api::Api(ApiLimits limits, Service service) : limits_(limits), service_(std::move(service)) {}
 
 ApiResponse Api::Handle(const ApiRequest& request) const {
   try {
-    return Dispatch(request, limits_);
+    return Dispatch(request, limits_, service_);
   } catch (const Problem& p) {
     return FromProblem(p);
   } catch (const std::bad_alloc&) {

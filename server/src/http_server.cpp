@@ -6,31 +6,87 @@
 #include <signal.h>
 #include <sys/socket.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <thread>
 
 #include <httplib.h>
 
+#include "cspace/server/cspace_cache.h"
+#include "cspace/server/metrics.h"
 #include "cspace/server/problem.h"
+#include "cspace/server/scene_store.h"
 
 namespace cspace::server {
 
+// The scene `make run` starts with, so the web page shows something on a
+// fresh machine: walls of a 20 x 12 room with a doorway, a table, an L-shaped
+// counter and a pillar.
+constexpr const char* kDemoObstacles = R"([
+  {"outer": [[0,0],[20,0],[20,0.5],[0,0.5]]},
+  {"outer": [[0,11.5],[20,11.5],[20,12],[0,12]]},
+  {"outer": [[0,0.5],[0.5,0.5],[0.5,11.5],[0,11.5]]},
+  {"outer": [[19.5,0.5],[20,0.5],[20,11.5],[19.5,11.5]]},
+  {"outer": [[9.5,0.5],[10.5,0.5],[10.5,5],[9.5,5]]},
+  {"outer": [[9.5,7],[10.5,7],[10.5,11.5],[9.5,11.5]]},
+  {"outer": [[3,3],[7,3],[7,5],[3,5]]},
+  {"outer": [[13,2],[18,2],[18,3.5],[14.5,3.5],[14.5,8],[13,8]]},
+  {"outer": [[16,9],[17,9.5],[16.5,10.5],[15.5,10]]}
+])";
+
+std::string JsonEscape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) continue;
+    out += c;
+  }
+  return out;
+}
+
 struct HttpServer::Impl {
   ServerOptions options;
+  std::unique_ptr<SceneStore> store;
+  std::string store_error;
+  CspaceCache cache;
+  mutable Metrics metrics;
   Api api;
   httplib::Server http;
   int listen_fd = -1;
 
-  explicit Impl(ServerOptions o) : options(std::move(o)), api(options.limits) {}
+  explicit Impl(ServerOptions o)
+      : options(std::move(o)),
+        store(SceneStore::Open(options.data_dir, &store_error)),
+        cache(options.cache_mb << 20),
+        api(options.limits, Service{store.get(), &cache, &metrics, options.token}) {}
 
   void Answer(const httplib::Request& req, httplib::Response& res, std::string body) const {
-    const ApiResponse out =
-        api.Handle({req.method, req.path, std::move(body), req.get_param_value("format")});
+    const auto t0 = std::chrono::steady_clock::now();
+    ApiRequest request{req.method, req.path, std::move(body), req.get_param_value("format")};
+    for (const auto& [k, v] : req.params) request.query[k] = v;
+    request.authorization = req.get_header_value("Authorization");
+    const ApiResponse out = api.Handle(request);
     res.status = out.status;
     if (!out.allow.empty()) res.set_header("Allow", out.allow);
-    res.set_content(out.body, out.content_type.c_str());
+    if (out.status == 401) res.set_header("WWW-Authenticate", "Bearer");
+    for (const auto& [k, v] : out.headers) res.set_header(k, v);
+    if (out.status != 204) res.set_content(out.body, out.content_type.c_str());
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    // Unmatched paths share one label so a scan of random URLs cannot grow the metrics.
+    const std::string route = out.route.empty() ? "unmatched" : out.route;
+    metrics.Record(route, out.status, seconds);
+    if (options.access_log) {
+      std::fprintf(stderr,
+                   "{\"method\":\"%s\",\"route\":\"%s\",\"path\":\"%s\",\"status\":%d,"
+                   "\"ms\":%.3f,\"bytes\":%zu}\n",
+                   req.method.c_str(), route.c_str(), JsonEscape(req.path).c_str(), out.status,
+                   1e3 * seconds, out.body.size());
+    }
   }
 
   void Configure() {
@@ -109,6 +165,17 @@ HttpServer::~HttpServer() = default;
 
 int HttpServer::Bind() {
   const ServerOptions& o = impl_->options;
+  if (!impl_->store) {
+    std::fprintf(stderr, "cspace-server: %s\n", impl_->store_error.c_str());
+    return -1;
+  }
+  if (o.demo_scene && impl_->store->Count() == 0) {
+    Scene demo;
+    std::string error;
+    if (!impl_->store->Create("demo: a room with furniture", 2, kDemoObstacles, &demo, &error)) {
+      std::fprintf(stderr, "cspace-server: cannot store the demo scene: %s\n", error.c_str());
+    }
+  }
   const int port = o.port == 0 ? impl_->http.bind_to_any_port(o.host)
                                : (impl_->http.bind_to_port(o.host, o.port) ? o.port : -1);
   if (port < 0) {
@@ -127,8 +194,17 @@ bool HttpServer::Serve() { return impl_->http.listen_after_bind(); }
 void HttpServer::Stop() { impl_->http.stop(); }
 
 std::optional<std::string> ParseServerFlags(int argc, char** argv, int first, ServerOptions* o) {
+  if (const char* t = std::getenv("CSPACE_TOKEN"); t != nullptr && *t != '\0') o->token = t;
   for (int i = first; i < argc; ++i) {
     const std::string flag = argv[i];
+    if (flag == "--no-access-log") {
+      o->access_log = false;
+      continue;
+    }
+    if (flag == "--no-demo-scene") {
+      o->demo_scene = false;
+      continue;
+    }
     if (i + 1 >= argc) return "flag " + flag + " needs a value";
     const std::string value = argv[++i];
     try {
@@ -146,6 +222,27 @@ std::optional<std::string> ParseServerFlags(int argc, char** argv, int first, Se
         const int mb = std::stoi(value);
         if (mb < 1 || mb > 4096) return "--max-body-mb must be in 1..4096";
         o->limits.max_body_bytes = static_cast<std::size_t>(mb) << 20;
+      } else if (flag == "--max-vertices") {
+        const long long n = std::stoll(value);
+        if (n < 3) return "--max-vertices must be at least 3";
+        o->limits.max_vertices_per_request = static_cast<std::size_t>(n);
+        o->limits.max_vertices_per_polygon =
+            std::min(o->limits.max_vertices_per_polygon, o->limits.max_vertices_per_request);
+      } else if (flag == "--max-cells") {
+        const long long n = std::stoll(value);
+        if (n < 1) return "--max-cells must be positive";
+        o->limits.max_grid_cells = static_cast<std::size_t>(n);
+      } else if (flag == "--max-timeout-ms") {
+        const double ms = std::stod(value);
+        if (!(ms > 0)) return "--max-timeout-ms must be positive";
+        o->limits.max_timeout_ms = ms;
+        o->limits.default_timeout_ms = std::min(o->limits.default_timeout_ms, ms);
+      } else if (flag == "--cache-mb") {
+        const long long mb = std::stoll(value);
+        if (mb < 0 || mb > (1 << 20)) return "--cache-mb must be in 0..1048576";
+        o->cache_mb = static_cast<std::size_t>(mb);
+      } else if (flag == "--token") {
+        o->token = value;
       } else {
         return "unknown flag " + flag;
       }

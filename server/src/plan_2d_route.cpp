@@ -110,17 +110,29 @@ Json PlanOnPolygons(ObjectReader& reader, const ApiLimits& limits,
       DecodePolygon(reader.Required("robot"), "/robot", limits.max_vertices_per_polygon);
   gm::Point2 reference{0.0, 0.0};
   if (const Json* r = reader.Optional("reference")) reference = DecodePoint2(*r, "/reference");
-  const gm::Point2 start = DecodePoint2(reader.Required("start"), "/start");
-  const gm::Point2 goal = DecodePoint2(reader.Required("goal"), "/goal");
+  const Plan2dQuery query = ReadPlan2dQuery(reader, limits);
+  reader.Finish();
+  CheckRequestVertices(vertices + CountVertices(robot), limits);
+  pointers.push_back("/robot");
+  gm::MinkowskiOptions options;
+  options.deadline = query.deadline;
+  const Cspace2d cspace = ComputeCspace2d(obstacles, robot, reference, options, pointers);
+  return RunPlan2d(cspace.obstacles, query, t0);
+}
+
+}  // namespace
+
+Plan2dQuery ReadPlan2dQuery(ObjectReader& reader, const ApiLimits& limits) {
+  Plan2dQuery q;
+  q.start = DecodePoint2(reader.Required("start"), "/start");
+  q.goal = DecodePoint2(reader.Required("goal"), "/goal");
   ObjectReader bounds(reader.Required("bounds"), "/bounds");
   const gm::Point2 lo = DecodePoint2(bounds.Required("min"), "/bounds/min");
   const gm::Point2 hi = DecodePoint2(bounds.Required("max"), "/bounds/max");
   bounds.Finish();
   const double res = DecodeNumber(reader.Required("resolution"), "/resolution");
-  const bool any_angle = ReadSearch(reader, /*any_angle_allowed=*/true);
-  gm::MinkowskiOptions options;
-  options.deadline = ReadDeadline(reader, limits);
-  reader.Finish();
+  q.any_angle = ReadSearch(reader, /*any_angle_allowed=*/true);
+  q.deadline = ReadDeadline(reader, limits);
   if (!(hi.x > lo.x && hi.y > lo.y))
     throw SchemaViolation("/bounds", "bounds.max must exceed bounds.min in x and y");
   if (!(res > 0)) throw SchemaViolation("/resolution", "resolution must be positive");
@@ -131,21 +143,20 @@ Json PlanOnPolygons(ObjectReader& reader, const ApiLimits& limits,
                       " cells; the limit is " + std::to_string(limits.max_grid_cells),
                   {{"/resolution", "too many cells for these bounds"}}, "too_many_cells");
   }
-  CheckRequestVertices(vertices + CountVertices(robot), limits);
-  pointers.push_back("/robot");
-  const Cspace2d cspace = ComputeCspace2d(obstacles, robot, reference, options, pointers);
-  const pl::GridFrame frame{lo, res, static_cast<int>(cols), static_cast<int>(rows)};
-  const pl::OccupancyGrid grid = pl::RasterizeConservative(cspace.obstacles, frame);
+  q.frame = pl::GridFrame{lo, res, static_cast<int>(cols), static_cast<int>(rows)};
+  return q;
+}
+
+Json RunPlan2d(const geometry::PolygonSet& c_obstacles, const Plan2dQuery& q,
+               std::chrono::steady_clock::time_point t0) {
+  const pl::OccupancyGrid grid = pl::RasterizeConservative(c_obstacles, q.frame);
   const pl::PathPlan plan =
-      any_angle
-          ? pl::PlanAnyAngle(cspace.obstacles, grid, frame, start, goal, options.deadline)
-          : pl::PlanOnCspaceGrid(cspace.obstacles, grid, frame, start, goal, options.deadline);
+      q.any_angle ? pl::PlanAnyAngle(c_obstacles, grid, q.frame, q.start, q.goal, q.deadline)
+                  : pl::PlanOnCspaceGrid(c_obstacles, grid, q.frame, q.start, q.goal, q.deadline);
   Json path = Json::array();
   for (const gm::Point2& p : plan.path) path.push_back({p.x, p.y});
   return PlanJson(plan.status, std::move(path), plan.length, plan.expanded, plan.cells, t0);
 }
-
-}  // namespace
 
 Json HandlePlan2d(const Json& body, const ApiLimits& limits) {
   const auto start = std::chrono::steady_clock::now();

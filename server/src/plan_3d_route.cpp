@@ -43,30 +43,30 @@ pl::VoxelFrame ReadFrame(ObjectReader& reader, const ApiLimits& limits) {
 
 }  // namespace
 
-Json HandlePlan3d(const Json& body, const ApiLimits& limits) {
-  const auto t0 = std::chrono::steady_clock::now();
-  ObjectReader reader(body, "");
-  const Cspace3dInput in = DecodeCspace3dInput(reader, limits);
-  const gm::Point3 start = DecodePoint3(reader.Required("start"), "/start");
-  const gm::Point3 goal = DecodePoint3(reader.Required("goal"), "/goal");
-  const pl::VoxelFrame frame = ReadFrame(reader, limits);
-  const bool any_angle = ReadSearch3d(reader);
-  const gm::Deadline deadline = ReadDeadline(reader, limits);
-  reader.Finish();
+Plan3dQuery ReadPlan3dQuery(ObjectReader& reader, const ApiLimits& limits) {
+  Plan3dQuery q;
+  q.start = DecodePoint3(reader.Required("start"), "/start");
+  q.goal = DecodePoint3(reader.Required("goal"), "/goal");
+  q.frame = ReadFrame(reader, limits);
+  q.any_angle = ReadSearch3d(reader);
+  q.deadline = ReadDeadline(reader, limits);
+  return q;
+}
 
-  const Cspace3dResult cspace = ComputeCspace3d(in, deadline);
+Json RunPlan3d(const std::vector<geometry::Polytope3>& c_obstacles, std::size_t count,
+               const Plan3dQuery& q, std::chrono::steady_clock::time_point t0) {
   std::vector<gm::ConvexObstacle3> obstacles;
-  obstacles.reserve(cspace.polytopes.size());
-  for (const gm::Polytope3& p : cspace.polytopes) obstacles.emplace_back(p);
+  obstacles.reserve(c_obstacles.size());
+  for (const gm::Polytope3& p : c_obstacles) obstacles.emplace_back(p);
   pl::VoxelGrid grid;
   pl::PathPlan3 plan;
-  plan.cells = frame.Cells();
-  if (!pl::VoxelizeConservative(obstacles, frame, deadline, grid)) {
+  plan.cells = q.frame.Cells();
+  if (!pl::VoxelizeConservative(obstacles, q.frame, q.deadline, grid)) {
     plan.status = pl::PlanStatus::kTimeout;
-  } else if (any_angle) {
-    plan = pl::PlanVoxelAnyAngle(obstacles, grid, start, goal, deadline);
+  } else if (q.any_angle) {
+    plan = pl::PlanVoxelAnyAngle(obstacles, grid, q.start, q.goal, q.deadline);
   } else {
-    plan = pl::PlanVoxelAStar(obstacles, grid, start, goal, deadline);
+    plan = pl::PlanVoxelAStar(obstacles, grid, q.start, q.goal, q.deadline);
   }
   Json path = Json::array();
   for (const gm::Point3& p : plan.path) path.push_back({p.x, p.y, p.z});
@@ -76,8 +76,18 @@ Json HandlePlan3d(const Json& body, const ApiLimits& limits) {
           {"stats",
            {{"expanded", plan.expanded},
             {"cells", plan.cells},
-            {"c_obstacles", cspace.polytopes.size()},
+            {"c_obstacles", count},
             {"elapsed_ms", ElapsedMs(t0)}}}};
+}
+
+Json HandlePlan3d(const Json& body, const ApiLimits& limits) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ObjectReader reader(body, "");
+  const Cspace3dInput in = DecodeCspace3dInput(reader, limits);
+  const Plan3dQuery q = ReadPlan3dQuery(reader, limits);
+  reader.Finish();
+  const Cspace3dResult cspace = ComputeCspace3d(in, q.deadline);
+  return RunPlan3d(cspace.polytopes, cspace.polytopes.size(), q, t0);
 }
 
 }  // namespace cspace::server::internal

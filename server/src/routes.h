@@ -6,6 +6,11 @@
 #include <vector>
 
 #include "cspace/geometry/minkowski_sum_2d.h"
+#include <chrono>
+#include <optional>
+
+#include "cspace/planner/rasterize_2d.h"
+#include "cspace/planner/voxel_3d.h"
 #include "cspace/server/api.h"
 #include "cspace/server/json_codec.h"
 #include "cspace/server/json_codec_3d.h"
@@ -19,6 +24,13 @@ Json HandlePlan2d(const Json& body, const ApiLimits& limits);
 Json HandleMinkowski3d(const Json& body, const ApiLimits& limits);
 Json HandleCspace3d(const Json& body, const ApiLimits& limits);
 Json HandlePlan3d(const Json& body, const ApiLimits& limits);
+
+// The body as JSON: 413 over the size limit, 400 when malformed or nested too deep.
+Json ParseBody(const std::string& body, const ApiLimits& limits);
+
+// The stateful routes (/metrics, /v1/scenes...); nullopt when the path is none of them.
+std::optional<ApiResponse> DispatchService(const ApiRequest& request, const ApiLimits& limits,
+                                           const Service& service);
 
 // Shared by the C-space and planning routes.
 struct Cspace2d {
@@ -51,5 +63,27 @@ std::size_t CountVertices3(const Body3Input& body);
 Cspace3dInput DecodeCspace3dInput(ObjectReader& reader, const ApiLimits& limits);
 // Validates the bodies (422 naming the part) and sums every pair (503 past the deadline).
 Cspace3dResult ComputeCspace3d(const Cspace3dInput& input, geometry::Deadline deadline);
+
+// The planning part of /v1/plan/2d and /v1/plan/3d, shared with the scene routes.
+struct Plan2dQuery {
+  geometry::Point2 start, goal;
+  planner::GridFrame frame;
+  bool any_angle = false;
+  geometry::Deadline deadline;
+};
+// Reads start, goal, bounds, resolution, search and timeout_ms (422 on bad values or too many cells).
+Plan2dQuery ReadPlan2dQuery(ObjectReader& reader, const ApiLimits& limits);
+Json RunPlan2d(const geometry::PolygonSet& c_obstacles, const Plan2dQuery& query,
+               std::chrono::steady_clock::time_point t0);
+
+struct Plan3dQuery {
+  geometry::Point3 start, goal;
+  planner::VoxelFrame frame;
+  bool any_angle = false;
+  geometry::Deadline deadline;
+};
+Plan3dQuery ReadPlan3dQuery(ObjectReader& reader, const ApiLimits& limits);
+Json RunPlan3d(const std::vector<geometry::Polytope3>& c_obstacles, std::size_t count,
+               const Plan3dQuery& query, std::chrono::steady_clock::time_point t0);
 
 }  // namespace cspace::server::internal

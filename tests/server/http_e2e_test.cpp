@@ -24,7 +24,7 @@ class HttpE2e : public ::testing::Test {
   static void SetUpTestSuite() {
     server_ = new ServerProcess(
         CSPACE_SERVER_BIN,
-        {"--data-dir", ::testing::TempDir() + "/cspace-e2e", "--max-body-mb", "1"});
+        {"--data-dir", ::testing::TempDir() + "/cspace-e2e", "--max-body-mb", "1", "--no-access-log"});
     ASSERT_TRUE(server_->ok()) << "server did not start";
   }
   static void TearDownTestSuite() {

@@ -5,7 +5,10 @@
 // POST /v1/minkowski/2d answers.
 
 #include <cstddef>
+#include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace cspace::server {
 
@@ -24,6 +27,8 @@ struct ApiRequest {
   std::string path;    // "/v1/minkowski/2d"
   std::string body;
   std::string format = {};  // the ?format= query parameter: "", "json" or "obj"
+  std::map<std::string, std::string> query = {};  // all query parameters
+  std::string authorization = {};                  // the Authorization header
 };
 
 struct ApiResponse {
@@ -31,11 +36,26 @@ struct ApiResponse {
   std::string content_type = "application/json";
   std::string body;
   std::string allow;  // for 405: the methods the path accepts
+  std::string route = {};  // the matched route template, e.g. "/v1/scenes/{id}" (metrics)
+  std::vector<std::pair<std::string, std::string>> headers = {};  // extra response headers
+};
+
+class SceneStore;
+class CspaceCache;
+class Metrics;
+
+// The stateful parts a server process has and the offline CLI has not.
+struct Service {
+  SceneStore* store = nullptr;  // stored scenes (/v1/scenes...); absent: those routes are 404
+  CspaceCache* cache = nullptr;
+  Metrics* metrics = nullptr;  // GET /metrics
+  std::string token;           // when set, mutating scene routes need "Authorization: Bearer token"
+  std::size_t max_query_points = 1000000;  // per /query request
 };
 
 class Api {
  public:
-  explicit Api(ApiLimits limits = {});
+  explicit Api(ApiLimits limits = {}, Service service = {});
 
   // Never throws: every failure becomes an RFC 9457 problem+json response.
   ApiResponse Handle(const ApiRequest& request) const;
@@ -44,6 +64,7 @@ class Api {
 
  private:
   ApiLimits limits_;
+  Service service_;
 };
 
 // The semantic version of this build, e.g. "0.1.0".

@@ -15,15 +15,22 @@ struct ServerOptions {
   std::string data_dir = "./data";
   int threads = 64;  // httplib holds one worker per keep-alive connection
   ApiLimits limits;
+  std::size_t cache_mb = 256;  // C-space cache budget
+  std::string token;           // --token or CSPACE_TOKEN: bearer token for mutating scene routes
+  bool access_log = true;      // one JSON line per request on stderr
+  bool demo_scene = true;      // store a demo scene when the store is empty
 };
 
-// Reads --host, --port, --data-dir, --threads, --max-body-mb from argv[first..].
+// Reads --host, --port, --data-dir, --threads, --max-body-mb, --max-vertices,
+// --max-cells, --max-timeout-ms, --cache-mb, --token, --no-access-log and
+// --no-demo-scene from argv[first..]; CSPACE_TOKEN is the token's default.
 // Returns an error message for an unknown flag or a bad value.
 std::optional<std::string> ParseServerFlags(int argc, char** argv, int first,
                                             ServerOptions* options);
 
 class HttpServer {
  public:
+  // Opens the scene store in options.data_dir; Bind() fails when it could not.
   explicit HttpServer(ServerOptions options);
   ~HttpServer();
   HttpServer(const HttpServer&) = delete;

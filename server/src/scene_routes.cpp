@@ -1,0 +1,340 @@
+// /metrics and /v1/scenes...: stored scenes, their cached C-space, planning
+// and point queries on them.
+#include <cmath>
+
+#include "cspace/geometry/measure_2d.h"
+#include "cspace/planner/point_query_2d.h"
+#include "cspace/server/cspace_cache.h"
+#include "cspace/server/metrics.h"
+#include "cspace/server/scene_store.h"
+#include "route_support.h"
+#include "routes.h"
+
+namespace cspace::server::internal {
+namespace {
+
+namespace gm = cspace::geometry;
+
+std::vector<std::string> Segments(const std::string& path) {
+  std::vector<std::string> out;
+  std::size_t i = 1;
+  while (i <= path.size()) {
+    const std::size_t j = path.find('/', i);
+    out.push_back(path.substr(i, j == std::string::npos ? std::string::npos : j - i));
+    if (j == std::string::npos) break;
+    i = j + 1;
+  }
+  return out;
+}
+
+ApiResponse JsonResponse(int status, const Json& body, const char* route) {
+  ApiResponse r{status, "application/json", body.dump(), {}};
+  r.route = route;
+  return r;
+}
+
+void RequireToken(const Service& service, const ApiRequest& request) {
+  if (service.token.empty()) return;
+  if (request.authorization == "Bearer " + service.token) return;
+  throw Problem(401, "unauthorized", "Unauthorized",
+                request.authorization.empty() ? "this route needs Authorization: Bearer <token>"
+                                              : "the bearer token is not valid");
+}
+
+Json SceneJson(const Scene& s, bool with_obstacles) {
+  Json j = {{"id", s.id},           {"name", s.name},       {"dimension", s.dimension},
+            {"version", s.version}, {"created", s.created}, {"updated", s.updated}};
+  if (with_obstacles) j["obstacles"] = Json::parse(s.obstacles);
+  return j;
+}
+
+// Validates a scene body; returns (name, dimension, obstacles text).
+std::tuple<std::string, int, std::string> ReadSceneBody(const Json& body, const ApiLimits& limits) {
+  ObjectReader reader(body, "");
+  const Json& name = reader.Required("name");
+  if (!name.is_string() || name.get<std::string>().empty() || name.get<std::string>().size() > 200) {
+    throw SchemaViolation("/name", "name must be a string of 1 to 200 characters");
+  }
+  const Json& dim = reader.Required("dimension");
+  if (!dim.is_number_integer() || (dim.get<int>() != 2 && dim.get<int>() != 3)) {
+    throw SchemaViolation("/dimension", "dimension must be 2 or 3");
+  }
+  const Json& obstacles = reader.Required("obstacles");
+  reader.Finish();
+  if (dim.get<int>() == 2) {
+    std::vector<std::string> pointers;
+    std::size_t vertices = 0;
+    const auto polygons = DecodeObstacles(obstacles, limits, pointers, vertices);
+    for (std::size_t i = 0; i < polygons.size(); ++i) ValidOrThrow(polygons[i], int(i), pointers);
+  } else {
+    if (!obstacles.is_array()) throw SchemaViolation("/obstacles", "expected an array of bodies");
+    std::size_t vertices = 0;
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      const Body3Input b =
+          DecodeBody3(obstacles[i], "/obstacles/" + std::to_string(i), limits.max_vertices_per_polygon);
+      vertices += CountVertices3(b);
+      CheckRequestVertices(vertices, limits);
+      ValidBody3OrThrow(b);
+    }
+  }
+  return {name.get<std::string>(), dim.get<int>(), obstacles.dump()};
+}
+
+Scene LoadScene(const Service& service, const std::string& id) {
+  std::optional<Scene> s = service.store->Get(id);
+  if (!s) throw Problem(404, "scene-not-found", "Scene not found", "no scene " + id);
+  return *std::move(s);
+}
+
+Problem StorageProblem(const std::string& error) {
+  return Problem(503, "storage", "Storage failure", "the scene could not be stored: " + error);
+}
+
+// The scene's C-space for (robot, reference), from the cache or computed and
+// cached. Reads "robot" and "reference" from the reader.
+std::shared_ptr<const CachedCspace> SceneCspace(const Service& service, const Scene& scene,
+                                                ObjectReader& reader, const ApiLimits& limits,
+                                                const gm::Deadline& deadline, bool* hit) {
+  const Json& robot = reader.Required("robot");
+  const Json* reference = reader.Optional("reference");
+  const std::string key = CspaceCache::Key(scene.id, scene.version,
+                                           robot.dump() + '\n' + (reference ? reference->dump() : "-"));
+  if (service.cache) {
+    if (auto cached = service.cache->Get(key)) {
+      *hit = true;
+      return cached;
+    }
+  }
+  *hit = false;
+  auto c = std::make_shared<CachedCspace>();
+  c->dimension = scene.dimension;
+  const Json obstacles = Json::parse(scene.obstacles);
+  if (scene.dimension == 2) {
+    std::vector<std::string> pointers;
+    std::size_t vertices = 0;
+    const auto polygons = DecodeObstacles(obstacles, limits, pointers, vertices);
+    const gm::PolygonWithHoles r = DecodePolygon(robot, "/robot", limits.max_vertices_per_polygon);
+    gm::Point2 ref{0, 0};
+    if (reference) ref = DecodePoint2(*reference, "/reference");
+    pointers.push_back("/robot");
+    gm::MinkowskiOptions options;
+    options.deadline = deadline;
+    Cspace2d cs = ComputeCspace2d(polygons, r, ref, options, pointers);
+    c->encoded = EncodePolygonSet(cs.obstacles);
+    double area = 0;
+    for (const auto& p : cs.obstacles) area += gm::Area(p);
+    c->stats = {{"area", area}};
+    c->polygons = std::move(cs.obstacles);
+    c->clearance = std::make_shared<planner::ClearanceIndex2d>(c->polygons);
+  } else {
+    Cspace3dInput in;
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      in.obstacles.push_back(DecodeBody3(obstacles[i], "/obstacles/" + std::to_string(i),
+                                         limits.max_vertices_per_polygon));
+    }
+    in.robot = DecodeBody3(robot, "/robot", limits.max_vertices_per_polygon);
+    if (reference) in.reference = DecodePoint3(*reference, "/reference");
+    Cspace3dResult cs = ComputeCspace3d(in, deadline);
+    c->encoded = std::move(cs.encoded);
+    c->stats = std::move(cs.stats);
+    c->polytopes = std::move(cs.polytopes);
+  }
+  c->bytes = EstimateBytes(*c);
+  if (service.cache) service.cache->Put(key, c);
+  return c;
+}
+
+Json CacheStats(bool hit, const Scene& scene) {
+  return {{"cache", hit ? "hit" : "miss"}, {"scene_version", scene.version}};
+}
+
+ApiResponse PostCspace(const Service& service, const Scene& scene, const Json& body,
+                       const ApiLimits& limits) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ObjectReader reader(body, "");
+  const gm::Deadline deadline = ReadDeadline(reader, limits);
+  bool hit = false;
+  const auto c = SceneCspace(service, scene, reader, limits, deadline, &hit);
+  reader.Finish();
+  Json stats = CacheStats(hit, scene);
+  stats["elapsed_ms"] = ElapsedMs(t0);
+  Json out = {{"obstacles", c->encoded}, {"stats", std::move(stats)}};
+  if (c->dimension == 2) out["area"] = c->stats["area"];
+  return JsonResponse(200, out, "/v1/scenes/{id}/cspace");
+}
+
+ApiResponse PostPlan(const Service& service, const Scene& scene, const Json& body,
+                     const ApiLimits& limits) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ObjectReader reader(body, "");
+  bool hit = false;
+  Json out;
+  if (scene.dimension == 2) {
+    const Plan2dQuery q = ReadPlan2dQuery(reader, limits);
+    const auto c = SceneCspace(service, scene, reader, limits, q.deadline, &hit);
+    reader.Finish();
+    out = RunPlan2d(c->polygons, q, t0);
+  } else {
+    const Plan3dQuery q = ReadPlan3dQuery(reader, limits);
+    const auto c = SceneCspace(service, scene, reader, limits, q.deadline, &hit);
+    reader.Finish();
+    out = RunPlan3d(c->polytopes, c->polytopes.size(), q, t0);
+  }
+  out["stats"].update(CacheStats(hit, scene));
+  return JsonResponse(200, out, "/v1/scenes/{id}/plan");
+}
+
+ApiResponse PostQuery(const Service& service, const Scene& scene, const Json& body,
+                      const ApiLimits& limits) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (scene.dimension != 2) {
+    throw Problem(422, "unsupported", "Not supported",
+                  "point queries are available for 2D scenes only");
+  }
+  ObjectReader reader(body, "");
+  const Json& points_json = reader.Required("points");
+  if (!points_json.is_array()) throw SchemaViolation("/points", "expected an array of points");
+  if (points_json.size() > service.max_query_points) {
+    throw Problem(422, "limit-exceeded", "Request exceeds a limit",
+                  "the request has " + std::to_string(points_json.size()) +
+                      " points; the limit is " + std::to_string(service.max_query_points),
+                  {{"/points", "too many points"}}, "too_many_points");
+  }
+  std::vector<gm::Point2> points;
+  points.reserve(points_json.size());
+  for (std::size_t i = 0; i < points_json.size(); ++i) {
+    points.push_back(DecodePoint2(points_json[i], "/points/" + std::to_string(i)));
+  }
+  const gm::Deadline deadline = ReadDeadline(reader, limits);
+  bool hit = false;
+  const auto c = SceneCspace(service, scene, reader, limits, deadline, &hit);
+  reader.Finish();
+  std::vector<char> inside;
+  std::vector<double> distance;
+  c->clearance->Query(points, inside, distance, 2);
+  Json in = Json::array(), dist = Json::array();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    in.push_back(bool(inside[i]));
+    // No C-obstacle at all: the distance is unbounded; JSON has no infinity.
+    dist.push_back(std::isfinite(distance[i]) ? Json(distance[i]) : Json(nullptr));
+  }
+  Json stats = CacheStats(hit, scene);
+  stats["points"] = points.size();
+  stats["elapsed_ms"] = ElapsedMs(t0);
+  return JsonResponse(200, {{"inside", std::move(in)}, {"distance", std::move(dist)}, {"stats", stats}},
+                      "/v1/scenes/{id}/query");
+}
+
+ApiResponse Metrics(const Service& service) {
+  std::string extra;
+  if (service.store) {
+    extra += "# HELP cspace_scenes_stored Scenes in the store.\n# TYPE cspace_scenes_stored gauge\n";
+    extra += "cspace_scenes_stored " + std::to_string(service.store->Count()) + "\n";
+  }
+  if (service.cache) {
+    const auto s = service.cache->Stats();
+    extra += "# HELP cspace_cache_hits_total C-space cache hits.\n# TYPE cspace_cache_hits_total counter\n";
+    extra += "cspace_cache_hits_total " + std::to_string(s.hits) + "\n";
+    extra += "# HELP cspace_cache_misses_total C-space cache misses.\n# TYPE cspace_cache_misses_total counter\n";
+    extra += "cspace_cache_misses_total " + std::to_string(s.misses) + "\n";
+    extra += "# HELP cspace_cache_bytes Estimated bytes held by the C-space cache.\n# TYPE cspace_cache_bytes gauge\n";
+    extra += "cspace_cache_bytes " + std::to_string(s.bytes) + "\n";
+    extra += "# HELP cspace_cache_entries C-spaces held.\n# TYPE cspace_cache_entries gauge\n";
+    extra += "cspace_cache_entries " + std::to_string(s.entries) + "\n";
+  }
+  ApiResponse r{200, "text/plain; version=0.0.4", service.metrics->Render(extra), {}};
+  r.route = "/metrics";
+  return r;
+}
+
+ApiResponse MethodNotAllowed(const ApiRequest& request, const char* allow, const char* route) {
+  Problem p(405, "method-not-allowed", "Method not allowed",
+            request.method + " is not allowed on " + request.path + "; allowed: " + allow);
+  ApiResponse r{405, "application/problem+json", p.Body(), allow};
+  r.route = route;
+  return r;
+}
+
+}  // namespace
+
+std::optional<ApiResponse> DispatchService(const ApiRequest& request, const ApiLimits& limits,
+                                           const Service& service) {
+  if (request.path == "/metrics" && service.metrics) {
+    if (request.method != "GET") return MethodNotAllowed(request, "GET", "/metrics");
+    return Metrics(service);
+  }
+  const std::vector<std::string> seg = Segments(request.path);
+  if (seg.size() < 2 || seg[0] != "v1" || seg[1] != "scenes" || seg.size() > 4) return std::nullopt;
+  if (!service.store) {
+    throw Problem(404, "not-found", "Not found",
+                  "stored scenes are served by cspace-server, not by this process");
+  }
+  auto body = [&] { return ParseBody(request.body, limits); };
+  if (seg.size() == 2) {  // /v1/scenes
+    if (request.method == "GET") {
+      std::int64_t offset = 0, limit = 50, total = 0;
+      try {
+        if (auto it = request.query.find("offset"); it != request.query.end()) offset = std::stoll(it->second);
+        if (auto it = request.query.find("limit"); it != request.query.end()) limit = std::stoll(it->second);
+      } catch (const std::exception&) {
+        throw Problem(400, "bad-query", "Bad query parameter", "offset and limit must be integers");
+      }
+      if (offset < 0 || limit < 1 || limit > 1000) {
+        throw Problem(400, "bad-query", "Bad query parameter",
+                      "offset must be >= 0 and limit in 1..1000");
+      }
+      Json list = Json::array();
+      for (const Scene& s : service.store->List(offset, limit, &total)) list.push_back(SceneJson(s, false));
+      return JsonResponse(200, {{"scenes", list}, {"total", total}, {"offset", offset}, {"limit", limit}},
+                          "/v1/scenes");
+    }
+    if (request.method != "POST") return MethodNotAllowed(request, "GET, POST", "/v1/scenes");
+    RequireToken(service, request);
+    const auto [name, dimension, obstacles] = ReadSceneBody(body(), limits);
+    Scene scene;
+    std::string error;
+    if (!service.store->Create(name, dimension, obstacles, &scene, &error)) throw StorageProblem(error);
+    ApiResponse r = JsonResponse(201, SceneJson(scene, false), "/v1/scenes");
+    r.headers.push_back({"Location", "/v1/scenes/" + scene.id});
+    return r;
+  }
+  const std::string& id = seg[2];
+  if (seg.size() == 3) {  // /v1/scenes/{id}
+    const char* route = "/v1/scenes/{id}";
+    if (request.method == "GET") return JsonResponse(200, SceneJson(LoadScene(service, id), true), route);
+    if (request.method == "PUT") {
+      RequireToken(service, request);
+      const auto [name, dimension, obstacles] = ReadSceneBody(body(), limits);
+      Scene scene;
+      std::string error;
+      if (!service.store->Replace(id, name, dimension, obstacles, &scene, &error)) {
+        if (!error.empty()) throw StorageProblem(error);
+        throw Problem(404, "scene-not-found", "Scene not found", "no scene " + id);
+      }
+      if (service.cache) service.cache->EraseScene(id);
+      return JsonResponse(200, SceneJson(scene, false), route);
+    }
+    if (request.method == "DELETE") {
+      RequireToken(service, request);
+      if (!service.store->Delete(id)) throw Problem(404, "scene-not-found", "Scene not found", "no scene " + id);
+      if (service.cache) service.cache->EraseScene(id);
+      ApiResponse r{204, "application/json", "", {}};
+      r.route = route;
+      return r;
+    }
+    return MethodNotAllowed(request, "GET, PUT, DELETE", route);
+  }
+  const std::string& action = seg[3];
+  const char* route = action == "cspace"  ? "/v1/scenes/{id}/cspace"
+                      : action == "plan"  ? "/v1/scenes/{id}/plan"
+                      : action == "query" ? "/v1/scenes/{id}/query"
+                                          : nullptr;
+  if (route == nullptr) return std::nullopt;
+  if (request.method != "POST") return MethodNotAllowed(request, "POST", route);
+  const Scene scene = LoadScene(service, id);
+  if (action == "cspace") return PostCspace(service, scene, body(), limits);
+  if (action == "plan") return PostPlan(service, scene, body(), limits);
+  return PostQuery(service, scene, body(), limits);
+}
+
+}  // namespace cspace::server::internal
