@@ -136,8 +136,8 @@ ApiResponse Dispatch(const ApiRequest& request, const ApiLimits& limits, const S
     Json body = route.method == "GET" ? Json::object() : internal::ParseBody(request.body, limits);
     const bool obj = WantsObj(route, request, body);
     const Json out = route.handler(body, limits);
-    ApiResponse r = obj ? ObjResponse(out, route.path)
-                        : ApiResponse{200, "application/json", out.dump(), {}};
+    ApiResponse r =
+        obj ? ObjResponse(out, route.path) : ApiResponse{200, "application/json", out.dump(), {}};
     r.route = std::string(route.path);
     return r;
   }

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "cspace/geometry/minkowski_sum_2d.h"
 #include <chrono>
 #include <optional>
+#include "cspace/geometry/minkowski_sum_2d.h"
 
 #include "cspace/planner/rasterize_2d.h"
 #include "cspace/planner/voxel_3d.h"
@@ -71,7 +71,8 @@ struct Plan2dQuery {
   bool any_angle = false;
   geometry::Deadline deadline;
 };
-// Reads start, goal, bounds, resolution, search and timeout_ms (422 on bad values or too many cells).
+// Reads start, goal, bounds, resolution, search and timeout_ms (422 on bad values or too many
+// cells).
 Plan2dQuery ReadPlan2dQuery(ObjectReader& reader, const ApiLimits& limits);
 Json RunPlan2d(const geometry::PolygonSet& c_obstacles, const Plan2dQuery& query,
                std::chrono::steady_clock::time_point t0);

@@ -52,7 +52,8 @@ Json SceneJson(const Scene& s, bool with_obstacles) {
 std::tuple<std::string, int, std::string> ReadSceneBody(const Json& body, const ApiLimits& limits) {
   ObjectReader reader(body, "");
   const Json& name = reader.Required("name");
-  if (!name.is_string() || name.get<std::string>().empty() || name.get<std::string>().size() > 200) {
+  if (!name.is_string() || name.get<std::string>().empty() ||
+      name.get<std::string>().size() > 200) {
     throw SchemaViolation("/name", "name must be a string of 1 to 200 characters");
   }
   const Json& dim = reader.Required("dimension");
@@ -70,8 +71,8 @@ std::tuple<std::string, int, std::string> ReadSceneBody(const Json& body, const 
     if (!obstacles.is_array()) throw SchemaViolation("/obstacles", "expected an array of bodies");
     std::size_t vertices = 0;
     for (std::size_t i = 0; i < obstacles.size(); ++i) {
-      const Body3Input b =
-          DecodeBody3(obstacles[i], "/obstacles/" + std::to_string(i), limits.max_vertices_per_polygon);
+      const Body3Input b = DecodeBody3(obstacles[i], "/obstacles/" + std::to_string(i),
+                                       limits.max_vertices_per_polygon);
       vertices += CountVertices3(b);
       CheckRequestVertices(vertices, limits);
       ValidBody3OrThrow(b);
@@ -97,8 +98,8 @@ std::shared_ptr<const CachedCspace> SceneCspace(const Service& service, const Sc
                                                 const gm::Deadline& deadline, bool* hit) {
   const Json& robot = reader.Required("robot");
   const Json* reference = reader.Optional("reference");
-  const std::string key = CspaceCache::Key(scene.id, scene.version,
-                                           robot.dump() + '\n' + (reference ? reference->dump() : "-"));
+  const std::string key = CspaceCache::Key(
+      scene.id, scene.version, robot.dump() + '\n' + (reference ? reference->dump() : "-"));
   if (service.cache) {
     if (auto cached = service.cache->Get(key)) {
       *hit = true;
@@ -221,23 +222,31 @@ ApiResponse PostQuery(const Service& service, const Scene& scene, const Json& bo
   Json stats = CacheStats(hit, scene);
   stats["points"] = points.size();
   stats["elapsed_ms"] = ElapsedMs(t0);
-  return JsonResponse(200, {{"inside", std::move(in)}, {"distance", std::move(dist)}, {"stats", stats}},
+  return JsonResponse(200,
+                      {{"inside", std::move(in)}, {"distance", std::move(dist)}, {"stats", stats}},
                       "/v1/scenes/{id}/query");
 }
 
 ApiResponse Metrics(const Service& service) {
   std::string extra;
   if (service.store) {
-    extra += "# HELP cspace_scenes_stored Scenes in the store.\n# TYPE cspace_scenes_stored gauge\n";
+    extra +=
+        "# HELP cspace_scenes_stored Scenes in the store.\n# TYPE cspace_scenes_stored gauge\n";
     extra += "cspace_scenes_stored " + std::to_string(service.store->Count()) + "\n";
   }
   if (service.cache) {
     const auto s = service.cache->Stats();
-    extra += "# HELP cspace_cache_hits_total C-space cache hits.\n# TYPE cspace_cache_hits_total counter\n";
+    extra +=
+        "# HELP cspace_cache_hits_total C-space cache hits.\n# TYPE cspace_cache_hits_total "
+        "counter\n";
     extra += "cspace_cache_hits_total " + std::to_string(s.hits) + "\n";
-    extra += "# HELP cspace_cache_misses_total C-space cache misses.\n# TYPE cspace_cache_misses_total counter\n";
+    extra +=
+        "# HELP cspace_cache_misses_total C-space cache misses.\n# TYPE cspace_cache_misses_total "
+        "counter\n";
     extra += "cspace_cache_misses_total " + std::to_string(s.misses) + "\n";
-    extra += "# HELP cspace_cache_bytes Estimated bytes held by the C-space cache.\n# TYPE cspace_cache_bytes gauge\n";
+    extra +=
+        "# HELP cspace_cache_bytes Estimated bytes held by the C-space cache.\n# TYPE "
+        "cspace_cache_bytes gauge\n";
     extra += "cspace_cache_bytes " + std::to_string(s.bytes) + "\n";
     extra += "# HELP cspace_cache_entries C-spaces held.\n# TYPE cspace_cache_entries gauge\n";
     extra += "cspace_cache_entries " + std::to_string(s.entries) + "\n";
@@ -274,8 +283,10 @@ std::optional<ApiResponse> DispatchService(const ApiRequest& request, const ApiL
     if (request.method == "GET") {
       std::int64_t offset = 0, limit = 50, total = 0;
       try {
-        if (auto it = request.query.find("offset"); it != request.query.end()) offset = std::stoll(it->second);
-        if (auto it = request.query.find("limit"); it != request.query.end()) limit = std::stoll(it->second);
+        if (auto it = request.query.find("offset"); it != request.query.end())
+          offset = std::stoll(it->second);
+        if (auto it = request.query.find("limit"); it != request.query.end())
+          limit = std::stoll(it->second);
       } catch (const std::exception&) {
         throw Problem(400, "bad-query", "Bad query parameter", "offset and limit must be integers");
       }
@@ -284,16 +295,19 @@ std::optional<ApiResponse> DispatchService(const ApiRequest& request, const ApiL
                       "offset must be >= 0 and limit in 1..1000");
       }
       Json list = Json::array();
-      for (const Scene& s : service.store->List(offset, limit, &total)) list.push_back(SceneJson(s, false));
-      return JsonResponse(200, {{"scenes", list}, {"total", total}, {"offset", offset}, {"limit", limit}},
-                          "/v1/scenes");
+      for (const Scene& s : service.store->List(offset, limit, &total))
+        list.push_back(SceneJson(s, false));
+      return JsonResponse(
+          200, {{"scenes", list}, {"total", total}, {"offset", offset}, {"limit", limit}},
+          "/v1/scenes");
     }
     if (request.method != "POST") return MethodNotAllowed(request, "GET, POST", "/v1/scenes");
     RequireToken(service, request);
     const auto [name, dimension, obstacles] = ReadSceneBody(body(), limits);
     Scene scene;
     std::string error;
-    if (!service.store->Create(name, dimension, obstacles, &scene, &error)) throw StorageProblem(error);
+    if (!service.store->Create(name, dimension, obstacles, &scene, &error))
+      throw StorageProblem(error);
     ApiResponse r = JsonResponse(201, SceneJson(scene, false), "/v1/scenes");
     r.headers.push_back({"Location", "/v1/scenes/" + scene.id});
     return r;
@@ -301,7 +315,8 @@ std::optional<ApiResponse> DispatchService(const ApiRequest& request, const ApiL
   const std::string& id = seg[2];
   if (seg.size() == 3) {  // /v1/scenes/{id}
     const char* route = "/v1/scenes/{id}";
-    if (request.method == "GET") return JsonResponse(200, SceneJson(LoadScene(service, id), true), route);
+    if (request.method == "GET")
+      return JsonResponse(200, SceneJson(LoadScene(service, id), true), route);
     if (request.method == "PUT") {
       RequireToken(service, request);
       const auto [name, dimension, obstacles] = ReadSceneBody(body(), limits);
@@ -316,7 +331,8 @@ std::optional<ApiResponse> DispatchService(const ApiRequest& request, const ApiL
     }
     if (request.method == "DELETE") {
       RequireToken(service, request);
-      if (!service.store->Delete(id)) throw Problem(404, "scene-not-found", "Scene not found", "no scene " + id);
+      if (!service.store->Delete(id))
+        throw Problem(404, "scene-not-found", "Scene not found", "no scene " + id);
       if (service.cache) service.cache->EraseScene(id);
       ApiResponse r{204, "application/json", "", {}};
       r.route = route;

@@ -127,8 +127,8 @@ std::optional<Scene> SceneStore::Get(const std::string& id) const {
                "WHERE id = ?");
   st.Bind(1, id);
   if (!st.ok() || st.Step() != SQLITE_ROW) return std::nullopt;
-  return Scene{st.Text(0), st.Text(1), static_cast<int>(st.Int(2)), st.Int(3),
-               st.Text(4), st.Text(5), st.Text(6)};
+  return Scene{st.Text(0), st.Text(1), static_cast<int>(st.Int(2)), st.Int(3), st.Text(4),
+               st.Text(5), st.Text(6)};
 }
 
 std::vector<Scene> SceneStore::List(std::int64_t offset, std::int64_t limit,

@@ -52,7 +52,8 @@ TEST(ClearanceIndex2d, MatchesBruteForce) {
         }
         in = in || here;
         auto ring_dist = [&](const geometry::Ring& r) {
-          for (std::size_t k = 0; k < r.size(); ++k) d = std::min(d, SegDist(p, r[k], r[(k + 1) % r.size()]));
+          for (std::size_t k = 0; k < r.size(); ++k)
+            d = std::min(d, SegDist(p, r[k], r[(k + 1) % r.size()]));
         };
         ring_dist(poly.outer);
         for (const auto& hole : poly.holes) ring_dist(hole);

@@ -28,14 +28,14 @@ struct ApiRequest {
   std::string body;
   std::string format = {};  // the ?format= query parameter: "", "json" or "obj"
   std::map<std::string, std::string> query = {};  // all query parameters
-  std::string authorization = {};                  // the Authorization header
+  std::string authorization = {};                 // the Authorization header
 };
 
 struct ApiResponse {
   int status = 200;
   std::string content_type = "application/json";
   std::string body;
-  std::string allow;  // for 405: the methods the path accepts
+  std::string allow;       // for 405: the methods the path accepts
   std::string route = {};  // the matched route template, e.g. "/v1/scenes/{id}" (metrics)
   std::vector<std::pair<std::string, std::string>> headers = {};  // extra response headers
 };

@@ -1,0 +1,280 @@
+// End-to-end tests of stored scenes against the real server and its real
+// SQLite file: CRUD, cache hits and invalidation, planning and point queries
+// on scenes, persistence across SIGKILL, bearer-token auth, metrics.
+#include <signal.h>
+
+#include <gtest/gtest.h>
+#include <httplib.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+
+#include "server_process.h"
+
+namespace cspace::testing {
+namespace {
+
+using Json = nlohmann::json;
+
+Json Square(double x0, double y0, double x1, double y1) {
+  return {{"outer", {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}}};
+}
+
+const Json kRobot = Square(-0.5, -0.5, 0.5, 0.5);
+
+std::string FreshDir(const std::string& name) {
+  const std::string dir = ::testing::TempDir() + "/cspace-scenes-" + name;
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+class Server {
+ public:
+  explicit Server(const std::string& dir, std::vector<std::string> extra = {}) {
+    std::vector<std::string> args = {"--data-dir", dir, "--no-access-log", "--no-demo-scene"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    process_ = std::make_unique<ServerProcess>(CSPACE_SERVER_BIN, args);
+  }
+  bool ok() const { return process_->ok(); }
+  ServerProcess& process() { return *process_; }
+  httplib::Client Client() const {
+    httplib::Client c("127.0.0.1", process_->port());
+    c.set_read_timeout(30, 0);
+    return c;
+  }
+  httplib::Result Post(const std::string& path, const Json& body, const std::string& token = "") {
+    httplib::Headers h;
+    if (!token.empty()) h.emplace("Authorization", "Bearer " + token);
+    return Client().Post(path, h, body.dump(), "application/json");
+  }
+
+ private:
+  std::unique_ptr<ServerProcess> process_;
+};
+
+Json Body(const httplib::Result& r) { return Json::parse(r->body); }
+
+TEST(ScenesE2e, CreateReadReplaceDelete) {
+  Server s(FreshDir("crud"));
+  ASSERT_TRUE(s.ok());
+  const Json scene = {{"name", "two boxes"},
+                      {"dimension", 2},
+                      {"obstacles", {Square(0, 0, 2, 2), Square(5, 0, 6, 1)}}};
+  auto r = s.Post("/v1/scenes", scene);
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 201) << r->body;
+  const std::string id = Body(r)["id"];
+  EXPECT_EQ(r->get_header_value("Location"), "/v1/scenes/" + id);
+  EXPECT_EQ(Body(r)["version"], 1);
+
+  auto got = s.Client().Get("/v1/scenes/" + id);
+  ASSERT_EQ(got->status, 200);
+  EXPECT_EQ(Body(got)["obstacles"], scene["obstacles"]);
+  EXPECT_EQ(Body(got)["name"], "two boxes");
+
+  auto list = s.Client().Get("/v1/scenes?limit=10");
+  ASSERT_EQ(list->status, 200);
+  EXPECT_EQ(Body(list)["total"], 1);
+  EXPECT_EQ(Body(list)["scenes"][0]["id"], id);
+
+  Json replaced = scene;
+  replaced["obstacles"] = {Square(0, 0, 1, 1)};
+  httplib::Headers none;
+  auto put = s.Client().Put("/v1/scenes/" + id, none, replaced.dump(), "application/json");
+  ASSERT_EQ(put->status, 200) << put->body;
+  EXPECT_EQ(Body(put)["version"], 2);
+  EXPECT_EQ(Body(s.Client().Get("/v1/scenes/" + id))["obstacles"], replaced["obstacles"]);
+
+  EXPECT_EQ(s.Client().Delete("/v1/scenes/" + id)->status, 204);
+  EXPECT_EQ(s.Client().Get("/v1/scenes/" + id)->status, 404);
+  EXPECT_EQ(s.Client().Delete("/v1/scenes/" + id)->status, 404);
+  EXPECT_EQ(Body(s.Client().Get("/v1/scenes"))["total"], 0);
+
+  // Bad scenes are refused with pointers and nothing is stored.
+  Json bow = scene;
+  bow["obstacles"][1] = {{"outer", {{0, 0}, {1, 1}, {1, 0}, {0, 1}}}};
+  auto bad = s.Post("/v1/scenes", bow);
+  ASSERT_EQ(bad->status, 422);
+  EXPECT_EQ(Body(bad)["code"], "self_intersection");
+  Json dim = scene;
+  dim["dimension"] = 4;
+  EXPECT_EQ(Body(s.Post("/v1/scenes", dim))["errors"][0]["pointer"], "/dimension");
+  EXPECT_EQ(Body(s.Client().Get("/v1/scenes"))["total"], 0);
+  EXPECT_EQ(s.Client().Get("/v1/scenes?limit=0")->status, 400);
+  EXPECT_EQ(s.Client().Patch("/v1/scenes/" + id, "{}", "application/json")->status, 405);
+}
+
+TEST(ScenesE2e, CspaceIsCachedAndInvalidatedByReplace) {
+  Server s(FreshDir("cache"));
+  ASSERT_TRUE(s.ok());
+  auto r = s.Post("/v1/scenes",
+                  {{"name", "box"}, {"dimension", 2}, {"obstacles", {Square(0, 0, 2, 2)}}});
+  const std::string id = Body(r)["id"];
+  const Json query = {{"robot", kRobot}};
+  auto first = s.Post("/v1/scenes/" + id + "/cspace", query);
+  ASSERT_EQ(first->status, 200) << first->body;
+  EXPECT_EQ(Body(first)["stats"]["cache"], "miss");
+  EXPECT_DOUBLE_EQ(Body(first)["area"].get<double>(), 9.0);  // [-0.5, 2.5]^2
+  auto second = s.Post("/v1/scenes/" + id + "/cspace", query);
+  EXPECT_EQ(Body(second)["stats"]["cache"], "hit");
+  EXPECT_EQ(Body(second)["obstacles"], Body(first)["obstacles"]);
+  // Another robot is another entry.
+  EXPECT_EQ(Body(s.Post("/v1/scenes/" + id + "/cspace",
+                        {{"robot", Square(0, 0, 1, 1)}}))["stats"]["cache"],
+            "miss");
+  httplib::Headers none;
+  s.Client().Put(
+      "/v1/scenes/" + id, none,
+      Json{{"name", "bigger"}, {"dimension", 2}, {"obstacles", {Square(0, 0, 4, 4)}}}.dump(),
+      "application/json");
+  auto third = s.Post("/v1/scenes/" + id + "/cspace", query);
+  EXPECT_EQ(Body(third)["stats"]["cache"], "miss");
+  EXPECT_DOUBLE_EQ(Body(third)["area"].get<double>(), 25.0);
+  EXPECT_EQ(Body(third)["stats"]["scene_version"], 2);
+}
+
+TEST(ScenesE2e, PlanAndQueryOnAScene) {
+  Server s(FreshDir("plan"));
+  ASSERT_TRUE(s.ok());
+  auto r = s.Post("/v1/scenes",
+                  {{"name", "wall"}, {"dimension", 2}, {"obstacles", {Square(-1, -5, 1, 3)}}});
+  const std::string id = Body(r)["id"];
+  const Json plan = {
+      {"robot", kRobot},       {"start", {-4, 0}},
+      {"goal", {4, 0}},        {"resolution", 0.05},
+      {"search", "any_angle"}, {"bounds", {{"min", {-6.013, -6.013}}, {"max", {6, 6}}}}};
+  auto p = s.Post("/v1/scenes/" + id + "/plan", plan);
+  ASSERT_EQ(p->status, 200) << p->body;
+  EXPECT_EQ(Body(p)["status"], "found");
+  // Around the C-obstacle [-1.5, 1.5] x [-5.5, 3.5]: over its top corners.
+  const double shortest = 2 * std::hypot(2.5, 3.5) + 3.0;
+  EXPECT_GE(Body(p)["length"].get<double>(), shortest - 1e-9);
+  EXPECT_LE(Body(p)["length"].get<double>(), shortest * 1.01);
+  auto q = s.Post("/v1/scenes/" + id + "/query",
+                  {{"robot", kRobot}, {"points", {{0, 0}, {1.5, 0}, {3, 0}, {0, 5}}}});
+  ASSERT_EQ(q->status, 200) << q->body;
+  EXPECT_EQ(Body(q)["stats"]["cache"], "hit");  // the plan computed this C-space
+  EXPECT_EQ(Body(q)["inside"], Json({true, true, false, false}));
+  EXPECT_NEAR(Body(q)["distance"][0].get<double>(), 1.5, 1e-12);
+  EXPECT_NEAR(Body(q)["distance"][1].get<double>(), 0.0, 1e-12);
+  EXPECT_NEAR(Body(q)["distance"][2].get<double>(), 1.5, 1e-12);
+  EXPECT_NEAR(Body(q)["distance"][3].get<double>(), 1.5, 1e-12);
+  EXPECT_EQ(s.Post("/v1/scenes/nope/plan", plan)->status, 404);
+
+  // A 3D scene: plan works, point queries are 2D only.
+  const Json box = {{"vertices",
+                     {{-1, -5, -5},
+                      {1, -5, -5},
+                      {-1, 3, -5},
+                      {1, 3, -5},
+                      {-1, -5, 5},
+                      {1, -5, 5},
+                      {-1, 3, 5},
+                      {1, 3, 5}}}};
+  auto r3 = s.Post("/v1/scenes", {{"name", "3d"}, {"dimension", 3}, {"obstacles", {box}}});
+  ASSERT_EQ(r3->status, 201) << r3->body;
+  const std::string id3 = Body(r3)["id"];
+  const Json cube = {{"vertices",
+                      {{-0.5, -0.5, -0.5},
+                       {0.5, -0.5, -0.5},
+                       {-0.5, 0.5, -0.5},
+                       {0.5, 0.5, -0.5},
+                       {-0.5, -0.5, 0.5},
+                       {0.5, -0.5, 0.5},
+                       {-0.5, 0.5, 0.5},
+                       {0.5, 0.5, 0.5}}}};
+  auto p3 = s.Post("/v1/scenes/" + id3 + "/plan",
+                   {{"robot", cube},
+                    {"start", {-4, 0, 0}},
+                    {"goal", {4, 0, 0}},
+                    {"voxel", 0.25},
+                    {"bounds", {{"min", {-6, -6, -2}}, {"max", {6, 6, 2}}}}});
+  ASSERT_EQ(p3->status, 200) << p3->body;
+  EXPECT_EQ(Body(p3)["status"], "found");
+  EXPECT_EQ(
+      s.Post("/v1/scenes/" + id3 + "/query", {{"robot", cube}, {"points", Json::array()}})->status,
+      422);
+}
+
+// Every acknowledged write is on disk: SIGKILL right after the last 201, restart, all there.
+TEST(ScenesE2e, AcknowledgedScenesSurviveSigkill) {
+  const std::string dir = FreshDir("kill");
+  std::vector<std::string> ids;
+  {
+    Server s(dir);
+    ASSERT_TRUE(s.ok());
+    for (int i = 0; i < 25; ++i) {
+      auto r = s.Post("/v1/scenes", {{"name", "scene " + std::to_string(i)},
+                                     {"dimension", 2},
+                                     {"obstacles", {Square(i, 0, i + 1, 1)}}});
+      ASSERT_EQ(r->status, 201);
+      ids.push_back(Body(r)["id"]);
+    }
+    s.process().Stop(SIGKILL);
+  }
+  Server again(dir);
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ(Body(again.Client().Get("/v1/scenes?limit=100"))["total"], 25);
+  for (int i = 0; i < 25; ++i) {
+    auto g = again.Client().Get("/v1/scenes/" + ids[i]);
+    ASSERT_EQ(g->status, 200);
+    EXPECT_EQ(Body(g)["name"], "scene " + std::to_string(i));
+  }
+}
+
+TEST(ScenesE2e, TokenGuardsTheMutatingRoutes) {
+  Server s(FreshDir("auth"), {"--token", "s3cret"});
+  ASSERT_TRUE(s.ok());
+  const Json scene = {{"name", "x"}, {"dimension", 2}, {"obstacles", {Square(0, 0, 1, 1)}}};
+  auto none = s.Post("/v1/scenes", scene);
+  EXPECT_EQ(none->status, 401);
+  EXPECT_EQ(none->get_header_value("WWW-Authenticate"), "Bearer");
+  EXPECT_EQ(Body(none)["status"], 401);
+  EXPECT_EQ(s.Post("/v1/scenes", scene, "wrong")->status, 401);
+  auto ok = s.Post("/v1/scenes", scene, "s3cret");
+  ASSERT_EQ(ok->status, 201);
+  const std::string id = Body(ok)["id"];
+  // Reading and computing need no token; deleting does.
+  EXPECT_EQ(s.Client().Get("/v1/scenes/" + id)->status, 200);
+  EXPECT_EQ(s.Post("/v1/scenes/" + id + "/cspace", {{"robot", kRobot}})->status, 200);
+  EXPECT_EQ(s.Client().Delete("/v1/scenes/" + id)->status, 401);
+  httplib::Headers auth = {{"Authorization", "Bearer s3cret"}};
+  EXPECT_EQ(s.Client().Delete("/v1/scenes/" + id, auth)->status, 204);
+}
+
+TEST(ScenesE2e, MetricsCountRequestsAndScenes) {
+  Server s(FreshDir("metrics"));
+  ASSERT_TRUE(s.ok());
+  s.Post("/v1/scenes", {{"name", "m"}, {"dimension", 2}, {"obstacles", {Square(0, 0, 1, 1)}}});
+  s.Client().Get("/v1/health");
+  s.Client().Get("/v1/nowhere/" + std::string(40, 'x'));
+  auto m = s.Client().Get("/metrics");
+  ASSERT_EQ(m->status, 200);
+  const std::string& t = m->body;
+  EXPECT_NE(t.find("cspace_requests_total{route=\"/v1/scenes\",status=\"201\"} 1"),
+            std::string::npos)
+      << t;
+  EXPECT_NE(t.find("cspace_requests_total{route=\"/v1/health\",status=\"200\"} 1"),
+            std::string::npos);
+  EXPECT_NE(t.find("cspace_requests_total{route=\"unmatched\",status=\"404\"} 1"),
+            std::string::npos);
+  EXPECT_NE(t.find("cspace_request_duration_seconds_bucket{route=\"/v1/health\",le=\"+Inf\"} 1"),
+            std::string::npos);
+  EXPECT_NE(t.find("cspace_scenes_stored 1"), std::string::npos);
+  EXPECT_NE(t.find("cspace_cache_hits_total 0"), std::string::npos);
+}
+
+TEST(ScenesE2e, DemoSceneOnAFreshStore) {
+  ServerProcess p(CSPACE_SERVER_BIN, {"--data-dir", FreshDir("demo"), "--no-access-log"});
+  ASSERT_TRUE(p.ok());
+  httplib::Client c("127.0.0.1", p.port());
+  auto list = c.Get("/v1/scenes");
+  ASSERT_EQ(Json::parse(list->body)["total"], 1);
+  const std::string id = Json::parse(list->body)["scenes"][0]["id"];
+  auto cs =
+      c.Post("/v1/scenes/" + id + "/cspace", Json{{"robot", kRobot}}.dump(), "application/json");
+  EXPECT_EQ(cs->status, 200) << cs->body;
+}
+
+}  // namespace
+}  // namespace cspace::testing
