@@ -26,5 +26,6 @@ int RunMinkowski2d();
 int RunPlan();
 int RunPlan3d();  // part of RunPlan's table
 int RunMinkowski3d();
+int RunQuery();
 
 }  // namespace cspace::bench

@@ -12,7 +12,8 @@ int main(int argc, char** argv) {
   const Entry entries[] = {{"minkowski2d-convex", &cspace::bench::RunMinkowski2dConvex},
                            {"minkowski2d", &cspace::bench::RunMinkowski2d},
                            {"minkowski3d", &cspace::bench::RunMinkowski3d},
-                           {"plan", &cspace::bench::RunPlan}};
+                           {"plan", &cspace::bench::RunPlan},
+                           {"query", &cspace::bench::RunQuery}};
   int status = 0;
   bool found = false;
   for (const Entry& e : entries) {

@@ -1,0 +1,90 @@
+// Point queries for external planners: ClearanceIndex2d on the C-space of a
+// 100-obstacle scene, against a brute-force scan of every boundary edge with
+// exact point-in-polygon tests, in the same run, with answers compared.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "bench.h"
+#include "cspace/geometry/minkowski_sum_2d.h"
+#include "cspace/geometry/predicates_2d.h"
+#include "cspace/geometry/transform_2d.h"
+#include "cspace/planner/point_query_2d.h"
+#include "random_polygons.h"
+
+namespace cspace::bench {
+namespace {
+
+using geometry::Point2;
+
+double SegDist(Point2 p, Point2 a, Point2 b) {
+  const double dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy;
+  const double t = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / l2, 0.0, 1.0);
+  return std::hypot(a.x + t * dx - p.x, a.y + t * dy - p.y);
+}
+
+void BruteForce(const geometry::PolygonSet& set, Point2 p, bool* inside, double* distance) {
+  bool in = false;
+  double d = INFINITY;
+  for (const auto& poly : set) {
+    bool here = geometry::LocatePoint(p, poly.outer) != geometry::PointLocation::kOutside;
+    for (const auto& hole : poly.holes) {
+      if (geometry::LocatePoint(p, hole) == geometry::PointLocation::kInside) here = false;
+    }
+    in = in || here;
+    auto ring = [&](const geometry::Ring& r) {
+      for (std::size_t k = 0; k < r.size(); ++k) d = std::min(d, SegDist(p, r[k], r[(k + 1) % r.size()]));
+    };
+    ring(poly.outer);
+    for (const auto& hole : poly.holes) ring(hole);
+  }
+  *inside = in;
+  *distance = d;
+}
+
+}  // namespace
+
+int RunQuery() {
+  std::mt19937_64 rng(100);
+  std::uniform_real_distribution<double> c(0, 100);
+  std::vector<geometry::PolygonWithHoles> sums;
+  const auto robot = geometry::ReflectAboutReference(testing::Rectangle(-0.5, -0.5, 0.5, 0.5), {0, 0});
+  for (int i = 0; i < 100; ++i) {
+    const auto o = testing::RandomStar(rng, 16, 2.5, 0.4, {c(rng), c(rng)}, 0.3);
+    sums.push_back(geometry::MinkowskiSum(o, robot).value().polygons.at(0));
+  }
+  const geometry::PolygonSet cspace = geometry::UnionPolygons(sums).value();
+  auto t0 = std::chrono::steady_clock::now();
+  const planner::ClearanceIndex2d index(cspace);
+  const double t_build = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::vector<Point2> points(1'000'000);
+  for (Point2& p : points) p = {c(rng), c(rng)};
+  std::printf("query: 100 star obstacles (+) unit square, C-space of %zu polygons, %zu edges, %zu samples; index built in %.1f ms\n",
+              cspace.size(), index.Edges(), index.Samples(), 1e3 * t_build);
+  std::printf("%-10s %10s %14s %14s\n", "threads", "points", "ms", "points/s");
+  std::vector<char> inside;
+  std::vector<double> distance;
+  for (int threads : {1, 2}) {
+    t0 = std::chrono::steady_clock::now();
+    index.Query(points, inside, distance, threads);
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("%-10d %10zu %14.1f %14.0f\n", threads, points.size(), 1e3 * t, points.size() / t);
+  }
+  // Baseline on the first 20 000 points, answers compared.
+  const std::size_t n = 20000;
+  int mismatches = 0;
+  t0 = std::chrono::steady_clock::now();
+  for (std::size_t i = 0; i < n; ++i) {
+    bool in;
+    double d;
+    BruteForce(cspace, points[i], &in, &d);
+    if (in != bool(inside[i]) || std::fabs(d - distance[i]) > 1e-12 * (1 + d)) ++mismatches;
+  }
+  const double tb = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("brute force (every edge, exact point in polygon): %.0f points/s; %d of %zu answers differ\n",
+              n / tb, mismatches, n);
+  return mismatches == 0 ? 0 : 1;
+}
+
+}  // namespace cspace::bench
