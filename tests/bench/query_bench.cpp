@@ -34,7 +34,8 @@ void BruteForce(const geometry::PolygonSet& set, Point2 p, bool* inside, double*
     }
     in = in || here;
     auto ring = [&](const geometry::Ring& r) {
-      for (std::size_t k = 0; k < r.size(); ++k) d = std::min(d, SegDist(p, r[k], r[(k + 1) % r.size()]));
+      for (std::size_t k = 0; k < r.size(); ++k)
+        d = std::min(d, SegDist(p, r[k], r[(k + 1) % r.size()]));
     };
     ring(poly.outer);
     for (const auto& hole : poly.holes) ring(hole);
@@ -49,7 +50,8 @@ int RunQuery() {
   std::mt19937_64 rng(100);
   std::uniform_real_distribution<double> c(0, 100);
   std::vector<geometry::PolygonWithHoles> sums;
-  const auto robot = geometry::ReflectAboutReference(testing::Rectangle(-0.5, -0.5, 0.5, 0.5), {0, 0});
+  const auto robot =
+      geometry::ReflectAboutReference(testing::Rectangle(-0.5, -0.5, 0.5, 0.5), {0, 0});
   for (int i = 0; i < 100; ++i) {
     const auto o = testing::RandomStar(rng, 16, 2.5, 0.4, {c(rng), c(rng)}, 0.3);
     sums.push_back(geometry::MinkowskiSum(o, robot).value().polygons.at(0));
@@ -57,11 +59,14 @@ int RunQuery() {
   const geometry::PolygonSet cspace = geometry::UnionPolygons(sums).value();
   auto t0 = std::chrono::steady_clock::now();
   const planner::ClearanceIndex2d index(cspace);
-  const double t_build = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double t_build =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::vector<Point2> points(1'000'000);
   for (Point2& p : points) p = {c(rng), c(rng)};
-  std::printf("query: 100 star obstacles (+) unit square, C-space of %zu polygons, %zu edges, %zu samples; index built in %.1f ms\n",
-              cspace.size(), index.Edges(), index.Samples(), 1e3 * t_build);
+  std::printf(
+      "query: 100 star obstacles (+) unit square, C-space of %zu polygons, %zu edges, %zu samples; "
+      "index built in %.1f ms\n",
+      cspace.size(), index.Edges(), index.Samples(), 1e3 * t_build);
   std::printf("%-10s %10s %14s %14s\n", "threads", "points", "ms", "points/s");
   std::vector<char> inside;
   std::vector<double> distance;
@@ -82,8 +87,9 @@ int RunQuery() {
     if (in != bool(inside[i]) || std::fabs(d - distance[i]) > 1e-12 * (1 + d)) ++mismatches;
   }
   const double tb = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("brute force (every edge, exact point in polygon): %.0f points/s; %d of %zu answers differ\n",
-              n / tb, mismatches, n);
+  std::printf(
+      "brute force (every edge, exact point in polygon): %.0f points/s; %d of %zu answers differ\n",
+      n / tb, mismatches, n);
   return mismatches == 0 ? 0 : 1;
 }
 
