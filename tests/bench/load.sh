@@ -62,9 +62,10 @@ RSS2="$(rss)"
 kill "$SAMPLER" 2>/dev/null || true
 RSSMAX="$(sort -n "$WORK/rss" | tail -1)"
 
-python3 - "$WORK" "$RSS0" "$RSS1" "$RSS2" "$RSSMAX" <<'PY'
+python3 - "$WORK" "$RSS0" "$RSS1" "$RSS2" "$RSSMAX" "$DURATION" <<'PY'
 import re, sys
-work, rss0, rss1, rss2, rssmax = sys.argv[1], *map(int, sys.argv[2:])
+work, rss0, rss1, rss2, rssmax, duration = sys.argv[1], *map(int, sys.argv[2:])
+samples = [int(x) for x in open(f"{work}/rss")]
 ok = True
 for name in ("health", "minkowski"):
     line = [l for l in open(f"{work}/{name}.txt") if l.startswith("RESULT")][0]
@@ -82,6 +83,10 @@ for name in ("health", "minkowski"):
 growth = (rss2 - rss1) / rss1 * 100
 print(f"resident memory: start {rss0/1024:.1f} MB, after health {rss1/1024:.1f} MB, "
       f"after minkowski {rss2/1024:.1f} MB, peak {rssmax/1024:.1f} MB; growth over the Minkowski run {growth:+.1f} %")
+# Once warm (5 s into the Minkowski run, every worker's allocator arena in use).
+warm = samples[min(len(samples) - 1, duration + 5)]
+print(f"steady state: {warm/1024:.1f} MB five seconds into the Minkowski run, {rss2/1024:.1f} MB at its end "
+      f"({(rss2 - warm) / warm * 100:+.1f} %)")
 if growth > 10: print("  FAIL: memory grew more than 10 %"); ok = False
 print("targets met" if ok else "targets NOT met")
 sys.exit(0 if ok else 1)

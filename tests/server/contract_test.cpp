@@ -1,10 +1,14 @@
 // The responses of every route hold to the JSON Schemas in proto/.
+#include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "cspace/server/api.h"
+#include "cspace/server/cspace_cache.h"
+#include "cspace/server/metrics.h"
+#include "cspace/server/scene_store.h"
 #include "json_schema_check.h"
 
 namespace cspace::server {
@@ -120,6 +124,69 @@ TEST(Contract, ThreeDRequestsAndResponsesMatchTheirSchemas) {
   Json bad = m;
   bad["a"]["extra"] = 1;
   EXPECT_FALSE(Schemas().Check("minkowski3d.request.schema.json", bad).empty());
+}
+
+TEST(Contract, SceneRoutesMatchTheirSchemas) {
+  const std::string dir = ::testing::TempDir() + "/cspace-contract-scenes";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::string error;
+  auto store = SceneStore::Open(dir, &error);
+  ASSERT_TRUE(store) << error;
+  CspaceCache cache(1 << 20);
+  Metrics metrics;
+  const Api api({}, Service{store.get(), &cache, &metrics, ""});
+  const Json box = {{"outer", {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}}};
+  const Json scene = {{"name", "box"}, {"dimension", 2}, {"obstacles", {box}}};
+  EXPECT_TRUE(Schemas().Check("scene.request.schema.json", scene).empty());
+  const ApiResponse created = api.Handle({"POST", "/v1/scenes", scene.dump()});
+  ASSERT_EQ(created.status, 201) << created.body;
+  ExpectConforms("scene.response.schema.json", created.body);
+  const std::string id = Json::parse(created.body)["id"];
+  ExpectConforms("scene.response.schema.json", api.Handle({"GET", "/v1/scenes/" + id, ""}).body);
+  ExpectConforms("scenes.response.schema.json", api.Handle({"GET", "/v1/scenes", ""}).body);
+  const Json cs = {{"robot", box}};
+  EXPECT_TRUE(Schemas().Check("scene_cspace.request.schema.json", cs).empty());
+  ExpectConforms("scene_cspace.response.schema.json",
+                 api.Handle({"POST", "/v1/scenes/" + id + "/cspace", cs.dump()}).body);
+  const Json q = {{"robot", box}, {"points", {{0, 0}, {5, 5}}}};
+  EXPECT_TRUE(Schemas().Check("scene_query.request.schema.json", q).empty());
+  ExpectConforms("scene_query.response.schema.json",
+                 api.Handle({"POST", "/v1/scenes/" + id + "/query", q.dump()}).body);
+  const Json plan = {{"robot", box},
+                     {"start", {-3, 0}},
+                     {"goal", {3, 0}},
+                     {"resolution", 0.25},
+                     {"bounds", {{"min", {-5, -5}}, {"max", {5, 5}}}}};
+  ExpectConforms("plan2d.response.schema.json",
+                 api.Handle({"POST", "/v1/scenes/" + id + "/plan", plan.dump()}).body);
+  const ApiResponse m = api.Handle({"GET", "/metrics", ""});
+  EXPECT_EQ(m.status, 200);
+  EXPECT_NE(m.body.find("cspace_scenes_stored 1"), std::string::npos);
+  EXPECT_EQ(api.Handle({"DELETE", "/v1/scenes/" + id, ""}).status, 204);
+}
+
+// openapi.yaml names only schema files that exist, and every route.
+TEST(Contract, OpenApiReferencesExistingSchemasAndEveryRoute) {
+  std::ifstream in(std::string(CSPACE_PROTO_DIR) + "/openapi.yaml");
+  const std::string yaml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_NE(yaml.find("openapi: 3.1.0"), std::string::npos);
+  std::size_t refs = 0;
+  for (std::size_t at = yaml.find("$ref: '"); at != std::string::npos;
+       at = yaml.find("$ref: '", at + 1)) {
+    const std::size_t begin = at + 7, end = yaml.find('\'', begin);
+    const std::string target = yaml.substr(begin, end - begin);
+    if (target[0] == '#') continue;
+    ++refs;
+    EXPECT_TRUE(std::filesystem::exists(std::string(CSPACE_PROTO_DIR) + "/" + target)) << target;
+  }
+  EXPECT_GT(refs, 20u);
+  for (const char* route :
+       {"/v1/health:", "/metrics:", "/v1/minkowski/2d:", "/v1/cspace/2d:", "/v1/plan/2d:",
+        "/v1/minkowski/3d:", "/v1/cspace/3d:", "/v1/plan/3d:", "/v1/scenes:", "/v1/scenes/{id}:",
+        "/v1/scenes/{id}/cspace:", "/v1/scenes/{id}/plan:", "/v1/scenes/{id}/query:"}) {
+    EXPECT_NE(yaml.find(std::string("  ") + route), std::string::npos) << route;
+  }
 }
 
 TEST(Contract, EveryErrorIsAProblemDocument) {

@@ -1,0 +1,165 @@
+openapi: 3.1.0
+info:
+  title: cspace
+  version: 0.1.0
+  summary: Configuration-space obstacles and collision-free paths for motion planning.
+  description: |
+    Every request and response body is defined by the JSON Schema (2020-12) files next to this
+    document; a test holds every route's answers to them. Every error is RFC 9457
+    application/problem+json (problem.schema.json) with JSON Pointers into the request.
+    Limits (server flags): --max-body-mb (16), --max-vertices (500 000 per request, 250 000 per
+    polygon), --max-cells (64 M grid cells or voxels), --max-timeout-ms (600 000; default
+    timeout 60 000). Mutating scene routes need `Authorization: Bearer <token>` when the server
+    runs with --token or CSPACE_TOKEN.
+servers:
+  - url: http://127.0.0.1:8080
+components:
+  securitySchemes:
+    bearer:
+      type: http
+      scheme: bearer
+  responses:
+    Problem:
+      description: A problem (400 malformed JSON, 401, 404, 405, 413, 422 invalid request or geometry or limit, 503 deadline or storage).
+      content:
+        application/problem+json:
+          schema: {$ref: 'problem.schema.json'}
+  parameters:
+    SceneId:
+      name: id
+      in: path
+      required: true
+      schema: {type: string}
+paths:
+  /v1/health:
+    get:
+      summary: Liveness and version.
+      responses:
+        '200': {description: OK, content: {application/json: {schema: {$ref: 'health.response.schema.json'}}}}
+  /metrics:
+    get:
+      summary: Prometheus text exposition (requests by route and status, latency histogram, cache, stored scenes).
+      responses:
+        '200': {description: OK, content: {text/plain: {schema: {type: string}}}}
+  /v1/minkowski/2d:
+    post:
+      summary: Minkowski sum of two polygons with holes.
+      requestBody: {required: true, content: {application/json: {schema: {$ref: 'minkowski2d.request.schema.json'}}}}
+      responses:
+        '200': {description: The sum, content: {application/json: {schema: {$ref: 'minkowski2d.response.schema.json'}}}}
+        default: {$ref: '#/components/responses/Problem'}
+  /v1/cspace/2d:
+    post:
+      summary: Union of obstacle (+) (reference - robot) over 2D obstacles.
+      requestBody: {required: true, content: {application/json: {schema: {$ref: 'cspace2d.request.schema.json'}}}}
+      responses:
+        '200': {description: The C-obstacles, content: {application/json: {schema: {$ref: 'cspace2d.response.schema.json'}}}}
+        default: {$ref: '#/components/responses/Problem'}
+  /v1/plan/2d:
+    post:
+      summary: Grid planning over 2D C-obstacles or an occupancy grid.
+      requestBody: {required: true, content: {application/json: {schema: {$ref: 'plan2d.request.schema.json'}}}}
+      responses:
+        '200': {description: The plan, content: {application/json: {schema: {$ref: 'plan2d.response.schema.json'}}}}
+        default: {$ref: '#/components/responses/Problem'}
+  /v1/minkowski/3d:
+    post:
+      summary: Minkowski sum of convex polytopes (or of bodies given as convex parts).
+      parameters:
+        - {name: format, in: query, schema: {enum: [json, obj]}}
+      requestBody: {required: true, content: {application/json: {schema: {$ref: 'minkowski3d.request.schema.json'}}}}
+      responses:
+        '200':
+          description: The sum
+          content:
+            application/json: {schema: {$ref: 'minkowski3d.response.schema.json'}}
+            model/obj: {schema: {type: string}}
+        default: {$ref: '#/components/responses/Problem'}
+  /v1/cspace/3d:
+    post:
+      summary: The convex C-obstacles obstacle part (+) (reference - robot part).
+      parameters:
+        - {name: format, in: query, schema: {enum: [json, obj]}}
+      requestBody: {required: true, content: {application/json: {schema: {$ref: 'cspace3d.request.schema.json'}}}}
+      responses:
+        '200':
+          description: The C-obstacles
+          content:
+            application/json: {schema: {$ref: 'cspace3d.response.schema.json'}}
+            model/obj: {schema: {type: string}}
+        default: {$ref: '#/components/responses/Problem'}
+  /v1/plan/3d:
+    post:
+      summary: Voxel planning over 3D C-obstacles.
+      requestBody: {required: true, content: {application/json: {schema: {$ref: 'plan3d.request.schema.json'}}}}
+      responses:
+        '200': {description: The plan, content: {application/json: {schema: {$ref: 'plan3d.response.schema.json'}}}}
+        default: {$ref: '#/components/responses/Problem'}
+  /v1/scenes:
+    get:
+      summary: Stored scenes, oldest first.
+      parameters:
+        - {name: offset, in: query, schema: {type: integer, minimum: 0, default: 0}}
+        - {name: limit, in: query, schema: {type: integer, minimum: 1, maximum: 1000, default: 50}}
+      responses:
+        '200': {description: A page of scenes, content: {application/json: {schema: {$ref: 'scenes.response.schema.json'}}}}
+        default: {$ref: '#/components/responses/Problem'}
+    post:
+      summary: Store a scene (acknowledged once durable).
+      security: [{bearer: []}, {}]
+      requestBody: {required: true, content: {application/json: {schema: {$ref: 'scene.request.schema.json'}}}}
+      responses:
+        '201': {description: Stored; Location names it, content: {application/json: {schema: {$ref: 'scene.response.schema.json'}}}}
+        default: {$ref: '#/components/responses/Problem'}
+  /v1/scenes/{id}:
+    parameters: [{$ref: '#/components/parameters/SceneId'}]
+    get:
+      summary: A scene with its obstacles.
+      responses:
+        '200': {description: The scene, content: {application/json: {schema: {$ref: 'scene.response.schema.json'}}}}
+        default: {$ref: '#/components/responses/Problem'}
+    put:
+      summary: Replace a scene (its version increments; its cached C-spaces are dropped).
+      security: [{bearer: []}, {}]
+      requestBody: {required: true, content: {application/json: {schema: {$ref: 'scene.request.schema.json'}}}}
+      responses:
+        '200': {description: Replaced, content: {application/json: {schema: {$ref: 'scene.response.schema.json'}}}}
+        default: {$ref: '#/components/responses/Problem'}
+    delete:
+      summary: Delete a scene.
+      security: [{bearer: []}, {}]
+      responses:
+        '204': {description: Deleted}
+        default: {$ref: '#/components/responses/Problem'}
+  /v1/scenes/{id}/cspace:
+    parameters: [{$ref: '#/components/parameters/SceneId'}]
+    post:
+      summary: The scene's C-obstacles for a robot (cached per scene version, robot and reference).
+      requestBody: {required: true, content: {application/json: {schema: {$ref: 'scene_cspace.request.schema.json'}}}}
+      responses:
+        '200': {description: The C-obstacles, content: {application/json: {schema: {$ref: 'scene_cspace.response.schema.json'}}}}
+        default: {$ref: '#/components/responses/Problem'}
+  /v1/scenes/{id}/plan:
+    parameters: [{$ref: '#/components/parameters/SceneId'}]
+    post:
+      summary: Plan on the scene; the body of /v1/plan/2d or /v1/plan/3d without obstacles.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {description: 'plan2d.request.schema.json or plan3d.request.schema.json without "obstacles"', type: object}
+      responses:
+        '200':
+          description: The plan (stats also say cache hit or miss)
+          content:
+            application/json:
+              schema: {oneOf: [{$ref: 'plan2d.response.schema.json'}, {$ref: 'plan3d.response.schema.json'}]}
+        default: {$ref: '#/components/responses/Problem'}
+  /v1/scenes/{id}/query:
+    parameters: [{$ref: '#/components/parameters/SceneId'}]
+    post:
+      summary: For each configuration, inside a C-obstacle and distance to the nearest C-obstacle boundary (2D).
+      requestBody: {required: true, content: {application/json: {schema: {$ref: 'scene_query.request.schema.json'}}}}
+      responses:
+        '200': {description: The answers, content: {application/json: {schema: {$ref: 'scene_query.response.schema.json'}}}}
+        default: {$ref: '#/components/responses/Problem'}
