@@ -9,6 +9,7 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev
   nlohmann-json3-dev libcpp-httplib-dev libflann-dev
   libgtest-dev libgmock-dev libsqlite3-dev
+  chromium wrk
 )
 
 missing=()

@@ -1,4 +1,9 @@
 configure_file(src/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.h @ONLY)
+# The web page, embedded as a raw string literal; re-read when it changes.
+file(READ web/index.html CSPACE_INDEX_HTML)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/generated/index_html.inc
+     "R\"cspace_html(${CSPACE_INDEX_HTML})cspace_html\"")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS web/index.html)
 
 add_library(cspace_server
   src/api.cpp
@@ -12,6 +17,8 @@ add_library(cspace_server
   src/minkowski_3d_route.cpp
   src/plan_3d_route.cpp
   src/scene_routes.cpp
+  src/render_svg.cpp
+  src/web_page.cpp
   src/scene_store.cpp
   src/cspace_cache.cpp
   src/metrics.cpp

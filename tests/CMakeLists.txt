@@ -39,7 +39,7 @@ target_compile_definitions(server_e2e_test PRIVATE
 add_dependencies(server_e2e_test cspace-server cspace)
 
 cspace_test(server_scenes_test server/scenes_e2e_test.cpp server/bad_input_e2e_test.cpp
-  server/server_process.cpp)
+  server/web_e2e_test.cpp server/server_process.cpp)
 target_link_libraries(server_scenes_test PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 target_compile_definitions(server_scenes_test PRIVATE CSPACE_SERVER_BIN="$<TARGET_FILE:cspace-server>")
 add_dependencies(server_scenes_test cspace-server)

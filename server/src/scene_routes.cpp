@@ -7,8 +7,10 @@
 #include "cspace/server/cspace_cache.h"
 #include "cspace/server/metrics.h"
 #include "cspace/server/scene_store.h"
+#include "render_svg.h"
 #include "route_support.h"
 #include "routes.h"
+#include "web_page.h"
 
 namespace cspace::server::internal {
 namespace {
@@ -227,6 +229,47 @@ ApiResponse PostQuery(const Service& service, const Scene& scene, const Json& bo
                       "/v1/scenes/{id}/query");
 }
 
+// GET /v1/scenes/{id}/render.svg?robot=JSON&reference=JSON&path=JSON: the
+// obstacles, the C-obstacles of the robot when one is given, the path.
+ApiResponse RenderScene(const Service& service, const Scene& scene, const ApiRequest& request,
+                        const ApiLimits& limits) {
+  if (scene.dimension != 2) {
+    throw Problem(422, "unsupported", "Not supported", "pictures are available for 2D scenes only");
+  }
+  auto param = [&](const char* key) -> std::optional<Json> {
+    const auto it = request.query.find(key);
+    if (it == request.query.end()) return std::nullopt;
+    Json j = Json::parse(it->second, nullptr, false);
+    if (j.is_discarded()) {
+      throw Problem(400, "bad-query", "Bad query parameter",
+                    std::string(key) + " must be URL-encoded JSON");
+    }
+    return j;
+  };
+  std::vector<std::string> pointers;
+  std::size_t vertices = 0;
+  const auto obstacles = DecodeObstacles(Json::parse(scene.obstacles), limits, pointers, vertices);
+  std::shared_ptr<const CachedCspace> cspace;
+  if (auto robot = param("robot")) {
+    Json body = {{"robot", *robot}};
+    if (auto ref = param("reference")) body["reference"] = *ref;
+    ObjectReader reader(body, "");
+    bool hit = false;
+    cspace = SceneCspace(service, scene, reader, limits, ReadDeadline(reader, limits), &hit);
+  }
+  std::vector<gm::Point2> path;
+  if (auto p = param("path")) {
+    if (!p->is_array()) throw SchemaViolation("?path", "path must be an array of points");
+    for (std::size_t i = 0; i < p->size(); ++i) {
+      path.push_back(DecodePoint2((*p)[i], "?path/" + std::to_string(i)));
+    }
+  }
+  ApiResponse r{
+      200, "image/svg+xml", RenderSvg(obstacles, cspace ? &cspace->polygons : nullptr, path), {}};
+  r.route = "/v1/scenes/{id}/render.svg";
+  return r;
+}
+
 ApiResponse Metrics(const Service& service) {
   std::string extra;
   if (service.store) {
@@ -268,6 +311,12 @@ ApiResponse MethodNotAllowed(const ApiRequest& request, const char* allow, const
 
 std::optional<ApiResponse> DispatchService(const ApiRequest& request, const ApiLimits& limits,
                                            const Service& service) {
+  if (request.path == "/" || request.path == "/index.html") {
+    if (request.method != "GET") return MethodNotAllowed(request, "GET", "/");
+    ApiResponse r{200, "text/html; charset=utf-8", IndexHtml(), {}};
+    r.route = "/";
+    return r;
+  }
   if (request.path == "/metrics" && service.metrics) {
     if (request.method != "GET") return MethodNotAllowed(request, "GET", "/metrics");
     return Metrics(service);
@@ -341,6 +390,11 @@ std::optional<ApiResponse> DispatchService(const ApiRequest& request, const ApiL
     return MethodNotAllowed(request, "GET, PUT, DELETE", route);
   }
   const std::string& action = seg[3];
+  if (action == "render.svg") {
+    if (request.method != "GET")
+      return MethodNotAllowed(request, "GET", "/v1/scenes/{id}/render.svg");
+    return RenderScene(service, LoadScene(service, id), request, limits);
+  }
   const char* route = action == "cspace"  ? "/v1/scenes/{id}/cspace"
                       : action == "plan"  ? "/v1/scenes/{id}/plan"
                       : action == "query" ? "/v1/scenes/{id}/query"

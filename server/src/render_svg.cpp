@@ -1,0 +1,92 @@
+#include "render_svg.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace cspace::server::internal {
+namespace {
+
+using geometry::Point2;
+
+struct Frame {
+  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  void Add(const Point2& p) {
+    x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+  }
+};
+
+std::string Num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
+std::string RingPath(const geometry::Ring& ring) {
+  std::string d;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    d += i ? " L" : "M";
+    d += Num(ring[i].x);
+    d += ',';
+    d += Num(-ring[i].y);
+  }
+  return d + " Z";
+}
+
+std::string PolygonPath(const geometry::PolygonWithHoles& p) {
+  std::string d = RingPath(p.outer);
+  for (const auto& h : p.holes) {
+    d += ' ';
+    d += RingPath(h);
+  }
+  return d;
+}
+
+}  // namespace
+
+std::string RenderSvg(const std::vector<geometry::PolygonWithHoles>& obstacles,
+                      const geometry::PolygonSet* c_obstacles, const std::vector<Point2>& path) {
+  Frame f;
+  for (const auto& o : obstacles) {
+    for (const Point2& p : o.outer) f.Add(p);
+  }
+  if (c_obstacles) {
+    for (const auto& o : *c_obstacles) {
+      for (const Point2& p : o.outer) f.Add(p);
+    }
+  }
+  for (const Point2& p : path) f.Add(p);
+  if (!(f.x1 >= f.x0)) f = {0, 0, 1, 1};
+  const double w = std::max(f.x1 - f.x0, 1e-9), h = std::max(f.y1 - f.y0, 1e-9);
+  const double m = 0.03 * std::max(w, h), stroke = 0.004 * std::max(w, h);
+  std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"" + Num(f.x0 - m) + " " +
+                  Num(-f.y1 - m) + " " + Num(w + 2 * m) + " " + Num(h + 2 * m) +
+                  "\" width=\"800\" height=\"" + Num(800 * (h + 2 * m) / (w + 2 * m)) + "\">\n";
+  s += "<rect x=\"" + Num(f.x0 - m) + "\" y=\"" + Num(-f.y1 - m) + "\" width=\"" + Num(w + 2 * m) +
+       "\" height=\"" + Num(h + 2 * m) + "\" fill=\"white\"/>\n<g id=\"obstacles\">\n";
+  for (const auto& o : obstacles) {
+    s += "<path fill=\"#888\" fill-rule=\"evenodd\" d=\"" + PolygonPath(o) + "\"/>\n";
+  }
+  s += "</g>\n";
+  if (c_obstacles) {
+    s += "<g id=\"c-obstacles\">\n";
+    for (const auto& o : *c_obstacles) {
+      s += "<path fill=\"#d33\" fill-opacity=\"0.15\" stroke=\"#d33\" stroke-width=\"" +
+           Num(stroke) + "\" fill-rule=\"evenodd\" d=\"" + PolygonPath(o) + "\"/>\n";
+    }
+    s += "</g>\n";
+  }
+  if (!path.empty()) {
+    std::string pts;
+    for (const Point2& p : path) pts += Num(p.x) + "," + Num(-p.y) + " ";
+    s += "<polyline id=\"path\" fill=\"none\" stroke=\"#13c\" stroke-width=\"" + Num(2 * stroke) +
+         "\" points=\"" + pts + "\"/>\n";
+    for (const Point2* p : {&path.front(), &path.back()}) {
+      s += "<circle cx=\"" + Num(p->x) + "\" cy=\"" + Num(-p->y) + "\" r=\"" + Num(4 * stroke) +
+           "\" fill=\"#13c\"/>\n";
+    }
+  }
+  return s + "</svg>\n";
+}
+
+}  // namespace cspace::server::internal

@@ -1,0 +1,104 @@
+// The web page at "/" in headless Chromium against the real server: it lists
+// the stored scenes, draws the demo scene with its C-obstacles, plans between
+// the start and goal given in its URL (the code path of two clicks) and shows
+// the path.
+#include <gtest/gtest.h>
+#include <httplib.h>
+#include <nlohmann/json.hpp>
+
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+#include <regex>
+
+#include "server_process.h"
+
+namespace cspace::testing {
+namespace {
+
+// Percent-encodes a query parameter value.
+std::string Encode(const std::string& s) {
+  std::string out;
+  char buf[4];
+  for (unsigned char ch : s) {
+    if (std::isalnum(ch) || ch == '-' || ch == '.' || ch == '_') {
+      out += static_cast<char>(ch);
+    } else {
+      std::snprintf(buf, sizeof buf, "%%%02X", ch);
+      out += buf;
+    }
+  }
+  return out;
+}
+
+std::string Shell(const std::string& cmd) {
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  std::size_t n;
+  while (p && (n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+  if (p) pclose(p);
+  return out;
+}
+
+TEST(WebE2e, PagePlansOnAStoredSceneInHeadlessChromium) {
+  const std::string chromium = Shell("command -v chromium || command -v chromium-browser");
+  ASSERT_FALSE(chromium.empty())
+      << "chromium is not installed (scripts/install-deps.sh installs it)";
+  const std::string dir = ::testing::TempDir() + "/cspace-web";
+  std::filesystem::remove_all(dir);
+  ServerProcess server(CSPACE_SERVER_BIN, {"--data-dir", dir, "--no-access-log"});
+  ASSERT_TRUE(server.ok());
+  httplib::Client c("127.0.0.1", server.port());
+  auto page = c.Get("/");
+  ASSERT_EQ(page->status, 200);
+  EXPECT_EQ(page->get_header_value("Content-Type"), "text/html; charset=utf-8");
+  EXPECT_EQ(page->body.find("http"), page->body.find("http://www.w3.org"));  // no CDN
+  const auto scenes = nlohmann::json::parse(c.Get("/v1/scenes")->body);
+  ASSERT_EQ(scenes["total"], 1);
+  const std::string id = scenes["scenes"][0]["id"];
+  const std::string url = "http://127.0.0.1:" + std::to_string(server.port()) + "/?scene=" + id +
+                          "&start=2,2&goal=17,6";
+  const std::string profile = dir + "/chromium-profile";
+  const std::string dom =
+      Shell("timeout 90 " + chromium.substr(0, chromium.find('\n')) +
+            " --headless --no-sandbox --disable-gpu --no-first-run --user-data-dir=" + profile +
+            " --virtual-time-budget=15000 --dump-dom '" + url + "' 2>/dev/null");
+  ASSERT_FALSE(dom.empty()) << "chromium printed nothing";
+  EXPECT_NE(dom.find("data-state=\"planned:found\""), std::string::npos) << dom.substr(0, 2000);
+  std::smatch m;
+  ASSERT_TRUE(
+      std::regex_search(dom, m, std::regex("<polyline id=\"path\"[^>]*points=\"([^\"]+)\"")))
+      << "no path drawn";
+  const std::string points = m[1];
+  EXPECT_GE(std::count(points.begin(), points.end(), ','), 2) << points;  // at least two points
+  EXPECT_NE(dom.find("<g id=\"c-obstacles\"><path"), std::string::npos) << "no C-obstacles drawn";
+  EXPECT_NE(dom.find("demo: a room with furniture"), std::string::npos) << "scene list missing";
+  // The server answered the page's requests: the scene's C-space was computed once and reused.
+  const std::string metrics = c.Get("/metrics")->body;
+  EXPECT_NE(metrics.find("route=\"/v1/scenes/{id}/plan\",status=\"200\"} 1"), std::string::npos)
+      << metrics;
+  EXPECT_NE(metrics.find("cspace_cache_hits_total"), std::string::npos);
+}
+
+TEST(WebE2e, SvgPictureOfAScene) {
+  const std::string dir = ::testing::TempDir() + "/cspace-svg";
+  std::filesystem::remove_all(dir);
+  ServerProcess server(CSPACE_SERVER_BIN, {"--data-dir", dir, "--no-access-log"});
+  ASSERT_TRUE(server.ok());
+  httplib::Client c("127.0.0.1", server.port());
+  const std::string id = nlohmann::json::parse(c.Get("/v1/scenes")->body)["scenes"][0]["id"];
+  const std::string robot = Encode(R"({"outer":[[-0.4,-0.4],[0.4,-0.4],[0.4,0.4],[-0.4,0.4]]})");
+  const std::string path = Encode("[[2,2],[9,6],[17,6]]");
+  auto r = c.Get("/v1/scenes/" + id + "/render.svg?robot=" + robot + "&path=" + path);
+  ASSERT_EQ(r->status, 200) << r->body;
+  EXPECT_EQ(r->get_header_value("Content-Type"), "image/svg+xml");
+  EXPECT_EQ(r->body.rfind("<svg xmlns=\"http://www.w3.org/2000/svg\"", 0), 0u);
+  EXPECT_EQ(std::count(r->body.begin(), r->body.end(), '\n') > 10, true);
+  EXPECT_NE(r->body.find("<g id=\"c-obstacles\">"), std::string::npos);
+  EXPECT_NE(r->body.find("<polyline id=\"path\""), std::string::npos);
+  EXPECT_EQ(c.Get("/v1/scenes/" + id + "/render.svg?path=%5Bnot")->status, 400);
+}
+
+}  // namespace
+}  // namespace cspace::testing
