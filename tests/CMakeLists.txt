@@ -39,7 +39,8 @@ target_compile_definitions(server_e2e_test PRIVATE
 add_dependencies(server_e2e_test cspace-server cspace)
 
 cspace_test(server_scenes_test server/scenes_e2e_test.cpp server/bad_input_e2e_test.cpp
-  server/web_e2e_test.cpp server/server_process.cpp)
-target_link_libraries(server_scenes_test PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
+  server/web_e2e_test.cpp server/disconnect_e2e_test.cpp server/server_process.cpp)
+target_link_libraries(server_scenes_test PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json
+  cspace_testsupport)
 target_compile_definitions(server_scenes_test PRIVATE CSPACE_SERVER_BIN="$<TARGET_FILE:cspace-server>")
 add_dependencies(server_scenes_test cspace-server)

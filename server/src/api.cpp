@@ -152,13 +152,32 @@ ApiResponse Dispatch(const ApiRequest& request, const ApiLimits& limits, const S
   throw Problem(404, "not-found", "Not found", "no route " + request.path);
 }
 
-}  // namespace
+// The route template of a path, for metrics: the path itself for the fixed
+// routes, "/v1/scenes/{id}..." for scene paths, empty for anything else.
+std::string RouteTemplate(const std::string& path) {
+  for (const Route& route : kRoutes) {
+    if (route.path == path) return path;
+  }
+  if (path == "/" || path == "/index.html" || path == "/metrics" || path == "/v1/scenes") {
+    return path == "/index.html" ? "/" : path;
+  }
+  const std::string prefix = "/v1/scenes/";
+  if (path.compare(0, prefix.size(), prefix) != 0) return {};
+  const std::size_t slash = path.find('/', prefix.size());
+  if (slash == std::string::npos) return "/v1/scenes/{id}";
+  const std::string action = path.substr(slash + 1);
+  for (const char* a : {"cspace", "plan", "query", "render.svg"}) {
+    if (action == a) return "/v1/scenes/{id}/" + action;
+  }
+  return {};
+}
 
-Api::Api(ApiLimits limits, Service service) : limits_(limits), service_(std::move(service)) {}
-
-ApiResponse Api::Handle(const ApiRequest& request) const {
+ApiResponse HandleOrProblem(const ApiRequest& request, const ApiLimits& base,
+                            const Service& service) {
   try {
-    return Dispatch(request, limits_, service_);
+    ApiLimits limits = base;
+    limits.cancel = request.cancel;
+    return Dispatch(request, limits, service);
   } catch (const Problem& p) {
     return FromProblem(p);
   } catch (const std::bad_alloc&) {
@@ -169,6 +188,16 @@ ApiResponse Api::Handle(const ApiRequest& request) const {
   } catch (...) {
     return FromProblem(Problem(500, "internal", "Internal error", "unknown exception"));
   }
+}
+
+}  // namespace
+
+Api::Api(ApiLimits limits, Service service) : limits_(limits), service_(std::move(service)) {}
+
+ApiResponse Api::Handle(const ApiRequest& request) const {
+  ApiResponse r = HandleOrProblem(request, limits_, service_);
+  r.route = RouteTemplate(request.path);
+  return r;
 }
 
 const char* Version() { return kVersion; }

@@ -1,5 +1,6 @@
 #include "cspace/server/http_server.h"
 
+#include <arpa/inet.h>
 #include <netinet/in.h>
 #include <netinet/tcp.h>
 #include <pthread.h>
@@ -12,6 +13,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <list>
+#include <mutex>
 #include <thread>
 
 #include <httplib.h>
@@ -48,8 +51,101 @@ std::string JsonEscape(const std::string& s) {
   return out;
 }
 
+// Requests being computed, watched for clients that hang up: once a client's
+// socket reads end-of-stream (or fails) the request's cancel flag is set and
+// its computation stops at its next deadline check. httplib does not hand the
+// socket to a handler, so the watcher finds it by the connection's addresses.
+class DisconnectWatcher {
+ public:
+  struct Entry {
+    std::string peer;
+    int peer_port = -1;
+    int local_port = -1;
+    std::atomic<bool> cancel{false};
+    int fd = -1;
+    std::chrono::steady_clock::time_point since = std::chrono::steady_clock::now();
+  };
+
+  DisconnectWatcher() : thread_([this] { Loop(); }) {}
+  ~DisconnectWatcher() {
+    stop_ = true;
+    thread_.join();
+  }
+
+  std::list<Entry>::iterator Add(const httplib::Request& req) {
+    std::lock_guard lock(mu_);
+    entries_.emplace_front();
+    Entry& e = entries_.front();
+    e.peer = req.remote_addr;
+    e.peer_port = req.remote_port;
+    e.local_port = req.local_port;
+    return entries_.begin();
+  }
+  void Remove(std::list<Entry>::iterator it) {
+    std::lock_guard lock(mu_);
+    entries_.erase(it);
+  }
+
+ private:
+  static bool Matches(int fd, const Entry& e) {
+    sockaddr_storage local{}, peer{};
+    socklen_t ll = sizeof local, pl = sizeof peer;
+    if (getsockname(fd, reinterpret_cast<sockaddr*>(&local), &ll) != 0) return false;
+    if (getpeername(fd, reinterpret_cast<sockaddr*>(&peer), &pl) != 0) return false;
+    char host[INET6_ADDRSTRLEN] = {};
+    int lport = -1, pport = -1;
+    if (peer.ss_family == AF_INET) {
+      const auto* p4 = reinterpret_cast<const sockaddr_in*>(&peer);
+      inet_ntop(AF_INET, &p4->sin_addr, host, sizeof host);
+      pport = ntohs(p4->sin_port);
+      lport = ntohs(reinterpret_cast<const sockaddr_in*>(&local)->sin_port);
+    } else if (peer.ss_family == AF_INET6) {
+      const auto* p6 = reinterpret_cast<const sockaddr_in6*>(&peer);
+      inet_ntop(AF_INET6, &p6->sin6_addr, host, sizeof host);
+      pport = ntohs(p6->sin6_port);
+      lport = ntohs(reinterpret_cast<const sockaddr_in6*>(&local)->sin6_port);
+    } else {
+      return false;
+    }
+    return pport == e.peer_port && lport == e.local_port && e.peer == host;
+  }
+
+  static int FindSocket(const Entry& e) {
+    std::error_code ec;
+    for (const auto& d : std::filesystem::directory_iterator("/proc/self/fd", ec)) {
+      const int fd = std::atoi(d.path().filename().c_str());
+      if (Matches(fd, e)) return fd;
+    }
+    return -1;
+  }
+
+  void Loop() {
+    while (!stop_) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      std::lock_guard lock(mu_);
+      const auto now = std::chrono::steady_clock::now();
+      for (Entry& e : entries_) {
+        if (e.cancel || now - e.since < std::chrono::milliseconds(50)) continue;
+        if (e.fd < 0) e.fd = FindSocket(e);
+        if (e.fd < 0) continue;
+        char c;
+        const ssize_t n = recv(e.fd, &c, 1, MSG_PEEK | MSG_DONTWAIT);
+        if (n == 0 || (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR)) {
+          e.cancel = true;
+        }
+      }
+    }
+  }
+
+  std::mutex mu_;
+  std::list<Entry> entries_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
 struct HttpServer::Impl {
   ServerOptions options;
+  mutable DisconnectWatcher watcher;
   std::unique_ptr<SceneStore> store;
   std::string store_error;
   CspaceCache cache;
@@ -69,7 +165,11 @@ struct HttpServer::Impl {
     ApiRequest request{req.method, req.path, std::move(body), req.get_param_value("format")};
     for (const auto& [k, v] : req.params) request.query[k] = v;
     request.authorization = req.get_header_value("Authorization");
+    const auto watched = watcher.Add(req);
+    request.cancel = &watched->cancel;
     const ApiResponse out = api.Handle(request);
+    const bool abandoned = watched->cancel;
+    watcher.Remove(watched);
     res.status = out.status;
     if (!out.allow.empty()) res.set_header("Allow", out.allow);
     if (out.status == 401) res.set_header("WWW-Authenticate", "Bearer");
@@ -79,7 +179,8 @@ struct HttpServer::Impl {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     // Unmatched paths share one label so a scan of random URLs cannot grow the metrics.
     const std::string route = out.route.empty() ? "unmatched" : out.route;
-    metrics.Record(route, out.status, seconds);
+    // A request whose client hung up counts as 499 (nginx's "client closed request").
+    metrics.Record(route, abandoned ? 499 : out.status, seconds);
     if (options.access_log) {
       std::fprintf(stderr,
                    "{\"method\":\"%s\",\"route\":\"%s\",\"path\":\"%s\",\"status\":%d,"

@@ -34,7 +34,8 @@ geometry::Deadline ReadDeadline(ObjectReader& reader, const ApiLimits& limits) {
                                 std::to_string(static_cast<long>(limits.max_timeout_ms)) + "]");
     }
   }
-  return geometry::Deadline::In(std::chrono::milliseconds(static_cast<long>(ms)));
+  return geometry::Deadline::In(std::chrono::milliseconds(static_cast<long>(ms)))
+      .WithCancel(limits.cancel);
 }
 
 void CheckRequestVertices(std::size_t vertices, const ApiLimits& limits) {

@@ -4,6 +4,7 @@
 // knows nothing of sockets, so `cspace minkowski2d` answers exactly what
 // POST /v1/minkowski/2d answers.
 
+#include <atomic>
 #include <cstddef>
 #include <map>
 #include <string>
@@ -20,6 +21,9 @@ struct ApiLimits {
   std::size_t max_grid_cells = std::size_t{64} << 20;  // planning grids, 64 M cells
   double default_timeout_ms = 60000;  // a request's deadline unless it sets timeout_ms
   double max_timeout_ms = 600000;     // ceiling of timeout_ms
+  // Per request, set by Api::Handle from ApiRequest::cancel: every deadline the
+  // request's computations check also passes once this flag is true.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct ApiRequest {
@@ -29,6 +33,7 @@ struct ApiRequest {
   std::string format = {};  // the ?format= query parameter: "", "json" or "obj"
   std::map<std::string, std::string> query = {};  // all query parameters
   std::string authorization = {};                 // the Authorization header
+  const std::atomic<bool>* cancel = nullptr;      // true once the client has gone
 };
 
 struct ApiResponse {
