@@ -5,6 +5,7 @@ add_library(cspace_planner
   src/rasterize_2d.cpp
   src/voxel_3d.cpp
   src/point_query_2d.cpp
+  src/point_query_3d.cpp
 )
 add_library(cspace::planner ALIAS cspace_planner)
 target_include_directories(cspace_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -16,7 +16,8 @@ cspace_test(geometry_test
 target_link_libraries(geometry_test PRIVATE cspace::geometry cspace_testsupport)
 
 cspace_test(planner_test planner/occupancy_grid_test.cpp planner/grid_astar_test.cpp planner/rasterize_2d_test.cpp
-  planner/grid_theta_star_test.cpp planner/voxel_3d_test.cpp planner/point_query_2d_test.cpp)
+  planner/grid_theta_star_test.cpp planner/voxel_3d_test.cpp planner/point_query_2d_test.cpp
+  planner/point_query_3d_test.cpp)
 target_link_libraries(planner_test PRIVATE cspace::planner cspace_testsupport)
 target_compile_definitions(planner_test PRIVATE CSPACE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 

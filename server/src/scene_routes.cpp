@@ -4,6 +4,7 @@
 
 #include "cspace/geometry/measure_2d.h"
 #include "cspace/planner/point_query_2d.h"
+#include "cspace/planner/point_query_3d.h"
 #include "cspace/server/cspace_cache.h"
 #include "cspace/server/metrics.h"
 #include "cspace/server/scene_store.h"
@@ -141,6 +142,7 @@ std::shared_ptr<const CachedCspace> SceneCspace(const Service& service, const Sc
     c->encoded = std::move(cs.encoded);
     c->stats = std::move(cs.stats);
     c->polytopes = std::move(cs.polytopes);
+    c->clearance3d = std::make_shared<planner::ClearanceIndex3d>(c->polytopes);
   }
   c->bytes = EstimateBytes(*c);
   if (service.cache) service.cache->Put(key, c);
@@ -190,10 +192,6 @@ ApiResponse PostPlan(const Service& service, const Scene& scene, const Json& bod
 ApiResponse PostQuery(const Service& service, const Scene& scene, const Json& body,
                       const ApiLimits& limits) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (scene.dimension != 2) {
-    throw Problem(422, "unsupported", "Not supported",
-                  "point queries are available for 2D scenes only");
-  }
   ObjectReader reader(body, "");
   const Json& points_json = reader.Required("points");
   if (!points_json.is_array()) throw SchemaViolation("/points", "expected an array of points");
@@ -203,10 +201,15 @@ ApiResponse PostQuery(const Service& service, const Scene& scene, const Json& bo
                       " points; the limit is " + std::to_string(service.max_query_points),
                   {{"/points", "too many points"}}, "too_many_points");
   }
-  std::vector<gm::Point2> points;
-  points.reserve(points_json.size());
+  std::vector<gm::Point2> points2;
+  std::vector<gm::Point3> points3;
   for (std::size_t i = 0; i < points_json.size(); ++i) {
-    points.push_back(DecodePoint2(points_json[i], "/points/" + std::to_string(i)));
+    const std::string pointer = "/points/" + std::to_string(i);
+    if (scene.dimension == 2) {
+      points2.push_back(DecodePoint2(points_json[i], pointer));
+    } else {
+      points3.push_back(DecodePoint3(points_json[i], pointer));
+    }
   }
   const gm::Deadline deadline = ReadDeadline(reader, limits);
   bool hit = false;
@@ -214,15 +217,19 @@ ApiResponse PostQuery(const Service& service, const Scene& scene, const Json& bo
   reader.Finish();
   std::vector<char> inside;
   std::vector<double> distance;
-  c->clearance->Query(points, inside, distance, 2);
+  if (scene.dimension == 2) {
+    c->clearance->Query(points2, inside, distance, 2);
+  } else {
+    c->clearance3d->Query(points3, inside, distance, 2);
+  }
   Json in = Json::array(), dist = Json::array();
-  for (std::size_t i = 0; i < points.size(); ++i) {
+  for (std::size_t i = 0; i < inside.size(); ++i) {
     in.push_back(bool(inside[i]));
     // No C-obstacle at all: the distance is unbounded; JSON has no infinity.
     dist.push_back(std::isfinite(distance[i]) ? Json(distance[i]) : Json(nullptr));
   }
   Json stats = CacheStats(hit, scene);
-  stats["points"] = points.size();
+  stats["points"] = inside.size();
   stats["elapsed_ms"] = ElapsedMs(t0);
   return JsonResponse(200,
                       {{"inside", std::move(in)}, {"distance", std::move(dist)}, {"stats", stats}},

@@ -4,6 +4,7 @@
 #include <httplib.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
 
 #include "server_process.h"
@@ -198,6 +199,50 @@ TEST(BadInputE2e, EveryBadRequestGetsAProblemAndTheServerStaysUp) {
   }
   // No bad request stored anything.
   EXPECT_EQ(Json::parse(c.Get("/v1/scenes")->body)["total"], 1);
+}
+
+// Every limit flag, each refused with its problem while smaller requests pass.
+TEST(BadInputE2e, LimitFlags) {
+  const std::string dir = ::testing::TempDir() + "/cspace-limits";
+  std::filesystem::remove_all(dir);
+  ServerProcess server(CSPACE_SERVER_BIN, {"--data-dir", dir, "--no-access-log", "--no-demo-scene",
+                                           "--max-body-mb", "1", "--max-vertices", "100",
+                                           "--max-cells", "10000", "--max-timeout-ms", "5000"});
+  ASSERT_TRUE(server.ok());
+  httplib::Client c("127.0.0.1", server.port());
+  auto ngon = [](int n) {
+    Json ring = Json::array();
+    for (int k = 0; k < n; ++k)
+      ring.push_back({std::cos(6.283185307179586 * k / n), std::sin(6.283185307179586 * k / n)});
+    return Json{{"outer", ring}};
+  };
+  auto post = [&](const std::string& path, const Json& body) {
+    return c.Post(path, body.dump(), "application/json");
+  };
+  auto code = [](const httplib::Result& r) { return Json::parse(r->body).value("code", ""); };
+  EXPECT_EQ(post("/v1/minkowski/2d", {{"a", ngon(40)}, {"b", ngon(40)}})->status, 200);
+  auto many = post("/v1/minkowski/2d", {{"a", ngon(60)}, {"b", ngon(60)}});
+  EXPECT_EQ(many->status, 422);
+  EXPECT_EQ(code(many), "too_many_vertices");
+  const Json plan = {{"obstacles", Json::array()},
+                     {"robot", ngon(8)},
+                     {"start", {-3, 0}},
+                     {"goal", {3, 0}},
+                     {"bounds", {{"min", {-5, -5}}, {"max", {5, 5}}}}};
+  Json fine = plan, coarse = plan;
+  fine["resolution"] = 0.05;  // 40 000 cells
+  coarse["resolution"] = 0.25;
+  EXPECT_EQ(code(post("/v1/plan/2d", fine)), "too_many_cells");
+  EXPECT_EQ(post("/v1/plan/2d", coarse)->status, 200);
+  Json slow = {{"a", ngon(8)}, {"b", ngon(8)}, {"timeout_ms", 6000}};
+  auto t = post("/v1/minkowski/2d", slow);
+  EXPECT_EQ(t->status, 422);
+  EXPECT_EQ(Json::parse(t->body)["errors"][0]["pointer"], "/timeout_ms");
+  slow["timeout_ms"] = 4000;
+  EXPECT_EQ(post("/v1/minkowski/2d", slow)->status, 200);
+  const std::string big(1100000, ' ');
+  EXPECT_EQ(c.Post("/v1/minkowski/2d", "{\"a\": 1}" + big, "application/json")->status, 413);
+  EXPECT_TRUE(server.Alive());
 }
 
 }  // namespace

@@ -191,9 +191,16 @@ TEST(ScenesE2e, PlanAndQueryOnAScene) {
                     {"bounds", {{"min", {-6, -6, -2}}, {"max", {6, 6, 2}}}}});
   ASSERT_EQ(p3->status, 200) << p3->body;
   EXPECT_EQ(Body(p3)["status"], "found");
-  EXPECT_EQ(
-      s.Post("/v1/scenes/" + id3 + "/query", {{"robot", cube}, {"points", Json::array()}})->status,
-      422);
+  // Point queries in 3D: the C-obstacle is [-1.5, 1.5] x [-5.5, 3.5] x [-5.5, 5.5].
+  auto q3 = s.Post("/v1/scenes/" + id3 + "/query",
+                   {{"robot", cube}, {"points", {{0, 0, 0}, {3, 0, 0}, {3, 5.5, 0}, {1.5, 0, 0}}}});
+  ASSERT_EQ(q3->status, 200) << q3->body;
+  EXPECT_EQ(Body(q3)["inside"], Json({true, false, false, true}));
+  EXPECT_NEAR(Body(q3)["distance"][0].get<double>(), 1.5, 1e-12);  // depth below x = +-1.5
+  EXPECT_NEAR(Body(q3)["distance"][1].get<double>(), 1.5, 1e-12);
+  EXPECT_NEAR(Body(q3)["distance"][2].get<double>(), std::hypot(1.5, 2.0), 1e-12);
+  EXPECT_NEAR(Body(q3)["distance"][3].get<double>(), 0.0, 1e-12);
+  EXPECT_EQ(Body(q3)["stats"]["cache"], "hit");
 }
 
 // Every acknowledged write is on disk: SIGKILL right after the last 201, restart, all there.

@@ -18,7 +18,8 @@
 
 namespace cspace::planner {
 class ClearanceIndex2d;
-}
+class ClearanceIndex3d;
+}  // namespace cspace::planner
 
 namespace cspace::server {
 
@@ -28,8 +29,9 @@ struct CachedCspace {
   std::vector<geometry::Polytope3> polytopes;  // 3D: the convex C-obstacles
   nlohmann::json encoded;                      // "obstacles" as /v1/cspace/{2d,3d} answers
   nlohmann::json stats;                        // of the computation
-  std::shared_ptr<const planner::ClearanceIndex2d> clearance;  // 2D point queries
-  std::size_t bytes = 0;                                       // estimated footprint
+  std::shared_ptr<const planner::ClearanceIndex2d> clearance;    // 2D point queries
+  std::shared_ptr<const planner::ClearanceIndex3d> clearance3d;  // 3D point queries
+  std::size_t bytes = 0;                                         // estimated footprint
 };
 
 struct CacheStats {
