@@ -146,7 +146,6 @@ ApiResponse Dispatch(const ApiRequest& request, const ApiLimits& limits, const S
         Problem(405, "method-not-allowed", "Method not allowed",
                 request.method + " is not allowed on " + request.path + "; allowed: " + allow));
     r.allow = allow;
-    r.route = request.path;
     return r;
   }
   throw Problem(404, "not-found", "Not found", "no route " + request.path);

@@ -30,10 +30,8 @@ std::vector<std::string> Segments(const std::string& path) {
   return out;
 }
 
-ApiResponse JsonResponse(int status, const Json& body, const char* route) {
-  ApiResponse r{status, "application/json", body.dump(), {}};
-  r.route = route;
-  return r;
+ApiResponse JsonResponse(int status, const Json& body) {
+  return ApiResponse{status, "application/json", body.dump(), {}};
 }
 
 void RequireToken(const Service& service, const ApiRequest& request) {
@@ -165,7 +163,7 @@ ApiResponse PostCspace(const Service& service, const Scene& scene, const Json& b
   stats["elapsed_ms"] = ElapsedMs(t0);
   Json out = {{"obstacles", c->encoded}, {"stats", std::move(stats)}};
   if (c->dimension == 2) out["area"] = c->stats["area"];
-  return JsonResponse(200, out, "/v1/scenes/{id}/cspace");
+  return JsonResponse(200, out);
 }
 
 ApiResponse PostPlan(const Service& service, const Scene& scene, const Json& body,
@@ -186,7 +184,7 @@ ApiResponse PostPlan(const Service& service, const Scene& scene, const Json& bod
     out = RunPlan3d(c->polytopes, c->polytopes.size(), q, t0);
   }
   out["stats"].update(CacheStats(hit, scene));
-  return JsonResponse(200, out, "/v1/scenes/{id}/plan");
+  return JsonResponse(200, out);
 }
 
 ApiResponse PostQuery(const Service& service, const Scene& scene, const Json& body,
@@ -232,8 +230,7 @@ ApiResponse PostQuery(const Service& service, const Scene& scene, const Json& bo
   stats["points"] = inside.size();
   stats["elapsed_ms"] = ElapsedMs(t0);
   return JsonResponse(200,
-                      {{"inside", std::move(in)}, {"distance", std::move(dist)}, {"stats", stats}},
-                      "/v1/scenes/{id}/query");
+                      {{"inside", std::move(in)}, {"distance", std::move(dist)}, {"stats", stats}});
 }
 
 // GET /v1/scenes/{id}/render.svg?robot=JSON&reference=JSON&path=JSON: the
@@ -273,7 +270,6 @@ ApiResponse RenderScene(const Service& service, const Scene& scene, const ApiReq
   }
   ApiResponse r{
       200, "image/svg+xml", RenderSvg(obstacles, cspace ? &cspace->polygons : nullptr, path), {}};
-  r.route = "/v1/scenes/{id}/render.svg";
   return r;
 }
 
@@ -302,15 +298,13 @@ ApiResponse Metrics(const Service& service) {
     extra += "cspace_cache_entries " + std::to_string(s.entries) + "\n";
   }
   ApiResponse r{200, "text/plain; version=0.0.4", service.metrics->Render(extra), {}};
-  r.route = "/metrics";
   return r;
 }
 
-ApiResponse MethodNotAllowed(const ApiRequest& request, const char* allow, const char* route) {
+ApiResponse MethodNotAllowed(const ApiRequest& request, const char* allow) {
   Problem p(405, "method-not-allowed", "Method not allowed",
             request.method + " is not allowed on " + request.path + "; allowed: " + allow);
   ApiResponse r{405, "application/problem+json", p.Body(), allow};
-  r.route = route;
   return r;
 }
 
@@ -319,13 +313,12 @@ ApiResponse MethodNotAllowed(const ApiRequest& request, const char* allow, const
 std::optional<ApiResponse> DispatchService(const ApiRequest& request, const ApiLimits& limits,
                                            const Service& service) {
   if (request.path == "/" || request.path == "/index.html") {
-    if (request.method != "GET") return MethodNotAllowed(request, "GET", "/");
+    if (request.method != "GET") return MethodNotAllowed(request, "GET");
     ApiResponse r{200, "text/html; charset=utf-8", IndexHtml(), {}};
-    r.route = "/";
     return r;
   }
   if (request.path == "/metrics" && service.metrics) {
-    if (request.method != "GET") return MethodNotAllowed(request, "GET", "/metrics");
+    if (request.method != "GET") return MethodNotAllowed(request, "GET");
     return Metrics(service);
   }
   const std::vector<std::string> seg = Segments(request.path);
@@ -354,25 +347,22 @@ std::optional<ApiResponse> DispatchService(const ApiRequest& request, const ApiL
       for (const Scene& s : service.store->List(offset, limit, &total))
         list.push_back(SceneJson(s, false));
       return JsonResponse(
-          200, {{"scenes", list}, {"total", total}, {"offset", offset}, {"limit", limit}},
-          "/v1/scenes");
+          200, {{"scenes", list}, {"total", total}, {"offset", offset}, {"limit", limit}});
     }
-    if (request.method != "POST") return MethodNotAllowed(request, "GET, POST", "/v1/scenes");
+    if (request.method != "POST") return MethodNotAllowed(request, "GET, POST");
     RequireToken(service, request);
     const auto [name, dimension, obstacles] = ReadSceneBody(body(), limits);
     Scene scene;
     std::string error;
     if (!service.store->Create(name, dimension, obstacles, &scene, &error))
       throw StorageProblem(error);
-    ApiResponse r = JsonResponse(201, SceneJson(scene, false), "/v1/scenes");
+    ApiResponse r = JsonResponse(201, SceneJson(scene, false));
     r.headers.push_back({"Location", "/v1/scenes/" + scene.id});
     return r;
   }
   const std::string& id = seg[2];
   if (seg.size() == 3) {  // /v1/scenes/{id}
-    const char* route = "/v1/scenes/{id}";
-    if (request.method == "GET")
-      return JsonResponse(200, SceneJson(LoadScene(service, id), true), route);
+    if (request.method == "GET") return JsonResponse(200, SceneJson(LoadScene(service, id), true));
     if (request.method == "PUT") {
       RequireToken(service, request);
       const auto [name, dimension, obstacles] = ReadSceneBody(body(), limits);
@@ -383,31 +373,24 @@ std::optional<ApiResponse> DispatchService(const ApiRequest& request, const ApiL
         throw Problem(404, "scene-not-found", "Scene not found", "no scene " + id);
       }
       if (service.cache) service.cache->EraseScene(id);
-      return JsonResponse(200, SceneJson(scene, false), route);
+      return JsonResponse(200, SceneJson(scene, false));
     }
     if (request.method == "DELETE") {
       RequireToken(service, request);
       if (!service.store->Delete(id))
         throw Problem(404, "scene-not-found", "Scene not found", "no scene " + id);
       if (service.cache) service.cache->EraseScene(id);
-      ApiResponse r{204, "application/json", "", {}};
-      r.route = route;
-      return r;
+      return ApiResponse{204, "application/json", "", {}};
     }
-    return MethodNotAllowed(request, "GET, PUT, DELETE", route);
+    return MethodNotAllowed(request, "GET, PUT, DELETE");
   }
   const std::string& action = seg[3];
   if (action == "render.svg") {
-    if (request.method != "GET")
-      return MethodNotAllowed(request, "GET", "/v1/scenes/{id}/render.svg");
+    if (request.method != "GET") return MethodNotAllowed(request, "GET");
     return RenderScene(service, LoadScene(service, id), request, limits);
   }
-  const char* route = action == "cspace"  ? "/v1/scenes/{id}/cspace"
-                      : action == "plan"  ? "/v1/scenes/{id}/plan"
-                      : action == "query" ? "/v1/scenes/{id}/query"
-                                          : nullptr;
-  if (route == nullptr) return std::nullopt;
-  if (request.method != "POST") return MethodNotAllowed(request, "POST", route);
+  if (action != "cspace" && action != "plan" && action != "query") return std::nullopt;
+  if (request.method != "POST") return MethodNotAllowed(request, "POST");
   const Scene scene = LoadScene(service, id);
   if (action == "cspace") return PostCspace(service, scene, body(), limits);
   if (action == "plan") return PostPlan(service, scene, body(), limits);
