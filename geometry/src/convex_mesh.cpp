@@ -47,6 +47,11 @@ ConvexMesh BuildConvexMesh(const Polytope3& polytope) {
   m.face_begin.reserve(polytope.faces.size() + 1);
   m.face_begin.push_back(0);
   m.normal_source.reserve(polytope.faces.size());
+  std::size_t half_edges = 0;
+  for (const auto& f : polytope.faces) half_edges += f.size();
+  m.tail.reserve(half_edges);
+  m.face.reserve(half_edges);
+  m.normal.reserve(polytope.faces.size());
   for (std::size_t f = 0; f < polytope.faces.size(); ++f) {
     for (int v : polytope.faces[f]) {
       m.tail.push_back(v);

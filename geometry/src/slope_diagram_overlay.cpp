@@ -58,31 +58,51 @@ class ArcWalker {
   const ConvexMesh& y_;
   PredicateCounter& counter_;
   std::vector<int> signs_;
+  std::vector<int> outs_;
 };
 
 // Leaving node `face` towards q (q not on the node): either along one of its
 // arcs (returns the piece on that arc) or into the wedge between two
 // consecutive arcs, which is the face of a vertex. The wedges are convex and
-// cover the directions around the node, so exactly one matches.
+// cover the directions around the node, so exactly one matches. The arcs are
+// in counter-clockwise order, so the wedge is found by a binary search on
+// the angle from the first arc (a node of a face with many edges, such as a
+// prism's cap, would otherwise cost its degree on every visit).
 bool ArcWalker::FromNode(int face, const SphereDir& q, WalkPiece& piece) {
   const SphereDir& n = NodeDir(face);
   const int begin = y_.face_begin[face], end = y_.face_begin[face + 1];
-  for (int h = begin; h < end; ++h) {
-    const SphereDir& m = NodeDir(y_.face[y_.twin[h]]);
-    const int a = Orient(n, m, q, counter_);
-    if (a == 0 && SideAlong(n, m, q, counter_) > 0) {
-      piece = {-1, h};
-      return true;
-    }
-    if (a > 0) {
-      const SphereDir& m_next = NodeDir(y_.face[y_.twin[y_.Next(h)]]);
-      if (Orient(n, q, m_next, counter_) > 0) {
-        piece = {y_.Head(h), -1};
-        return true;
-      }
+  auto target = [&](int h) -> const SphereDir& { return NodeDir(y_.face[y_.twin[h]]); };
+  const SphereDir& m0 = target(begin);
+  // 0 for directions in the half turn [m0, m0 + pi), 1 for the rest.
+  auto half = [&](const SphereDir& t) {
+    const int o = Orient(n, m0, t, counter_);
+    if (o != 0) return o > 0 ? 0 : 1;
+    return SideAlong(n, m0, t, counter_) > 0 ? 0 : 1;
+  };
+  // Whether direction a comes strictly before direction b counter-clockwise from m0.
+  auto before = [&](const SphereDir& a, int ha, const SphereDir& b, int hb) {
+    return ha != hb ? ha < hb : Orient(n, a, b, counter_) > 0;
+  };
+  const int hq = half(q);
+  // The last arc at or before q: arcs [begin, lo] are not after q.
+  int lo = begin, hi = end - 1;
+  while (lo < hi) {
+    const int mid = lo + (hi - lo + 1) / 2;
+    const SphereDir& m = target(mid);
+    if (before(q, hq, m, half(m))) {
+      hi = mid - 1;
+    } else {
+      lo = mid;
     }
   }
-  return false;
+  const SphereDir& m = target(lo);
+  if (Orient(n, m, q, counter_) == 0 && SideAlong(n, m, q, counter_) > 0) {
+    piece = {-1, lo};
+  } else {
+    CSPACE_ASSERT(Orient(n, m, q, counter_) > 0 && Orient(n, q, target(y_.Next(lo)), counter_) > 0);
+    piece = {y_.Head(lo), -1};
+  }
+  return true;
 }
 
 // Leaving p, which lies inside the arc of he, towards q.
@@ -131,16 +151,25 @@ Location ArcWalker::StepInFace(const SphereDir& p, const SphereDir& q, WalkPiece
   ++record.steps;
   const int u = piece.vertex;
   const int first = y_.vertex_out[u];
-  signs_.clear();
+  outs_.clear();
   for (int o = first;;) {
-    signs_.push_back(Orient(p, q, NodeDir(y_.face[o]), counter_));
+    outs_.push_back(o);
     o = y_.NextAroundTail(o);
     if (o == first) break;
   }
-  const int d = static_cast<int>(signs_.size());
-  int o = first;
-  for (int j = 0; j < d; ++j, o = y_.NextAroundTail(o)) {
-    const int s = signs_[j], s_next = signs_[(j + 1) % d], s_prev = signs_[(j + d - 1) % d];
+  const int d = static_cast<int>(outs_.size());
+  // Signs are computed on demand: the scan stops at the exit, about half way.
+  constexpr int kUnknown = 2;
+  signs_.assign(d, kUnknown);
+  auto sign = [&](int j) {
+    j = (j + d) % d;
+    if (signs_[j] == kUnknown) signs_[j] = Orient(p, q, NodeDir(y_.face[outs_[j]]), counter_);
+    return signs_[j];
+  };
+  for (int j = 0; j < d; ++j) {
+    const int o = outs_[j];
+    const int s = sign(j), s_next = sign(j + 1);
+    const int s_prev = s == 0 ? sign(j - 1) : 0;
     if (s < 0 && s_next > 0) {
       // Exit through the arc of prev(o), which runs from face(o) to the next node.
       const int e = y_.Prev(o);
@@ -454,6 +483,11 @@ Result<Overlay> OverlayBuilder::Build() {
                  {}};
   };
   alias_b_.resize(b_.Faces());
+  // Every arc gives at least one overlay edge and each crossing two more:
+  // about 4 (e_A + e_B) half-edges for inputs of similar density.
+  const std::size_t expected = 4 * static_cast<std::size_t>(a_.Edges() + b_.Edges());
+  for (auto* v : {&o_.origin, &o_.a_he, &o_.b_he}) v->reserve(expected);
+  info_.reserve(expected);
   a_cross_begin_.assign(a_.Edges(), 0);
   a_cross_count_.assign(a_.Edges(), 0);
   for (int f = 0; f < b_.Faces(); ++f) alias_b_[f] = a_.Faces() + f;

@@ -39,8 +39,13 @@ int RunMinkowski3d() {
         testing::EllipsoidPoints(rng, k.nb, k.rb[0], k.rb[1], k.rb[2], {2, -1, 0.5}));
     if (!a.ok() || !b.ok()) return 1;
     geometry::MinkowskiSum3 ours;
-    const double t_ours = TimePerRun(
-        [&] { ours = geometry::ConvexMinkowskiSum3(a.value(), b.value()).value(); }, 0.5);
+    // The best of five 0.1 s means: the machine is shared, noise only adds time.
+    double t_ours = INFINITY;
+    for (int trial = 0; trial < 5; ++trial) {
+      t_ours = std::min(t_ours, TimePerRun([&] {
+        ours = geometry::ConvexMinkowskiSum3(a.value(), b.value()).value();
+      }, 0.1));
+    }
     const testing::HullOfSums hull =
         testing::CgalHullOfSums(a.value().vertices, b.value().vertices, false);
     double extent = 1.0;

@@ -107,6 +107,9 @@ TEST(ConvexMinkowskiSum3Cgal, DegenerateCases) {
   ExpectMatchesOracle(PrismPoints(12, 1, 1), PrismPoints(12, 2, 0.5), true, "same prisms");
   ExpectMatchesOracle(PrismPoints(12, 1, 1), PrismPoints(6, 2, 0.5), true, "12-prism+6-prism");
   ExpectMatchesOracle(PrismPoints(8, 1, 1), BoxPoints({0, 0, 0}, {1, 1, 1}), true, "prism+box");
+  // Caps of high degree that coincide: the walks' node searches are binary.
+  ExpectMatchesOracle(PrismPoints(100, 1, 1, 0.0), PrismPoints(100, 2, 0.5, 0.3), true,
+                      "100-prism+100-prism");
   ExpectMatchesOracle(testing::OctahedronPoints(1), BoxPoints({0, 0, 0}, {1, 1, 1}), true,
                       "octahedron+cube");
   ExpectMatchesOracle(testing::TetrahedronPoints(), negated(testing::TetrahedronPoints()), true,
