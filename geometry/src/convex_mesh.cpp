@@ -61,7 +61,16 @@ ConvexMesh BuildConvexMesh(const Polytope3& polytope) {
     m.normal_source.push_back(NormalSource(polytope.vertices, polytope.faces[f]));
   }
   for (const auto& src : m.normal_source) m.normal.push_back(MakeSphereDir(src.data()));
+  const int n = static_cast<int>(m.tail.size());
+  m.link.resize(n);
+  for (int h = 0; h < n; ++h) {
+    const int f = m.face[h];
+    m.link[h].next = h + 1 < m.face_begin[f + 1] ? h + 1 : m.face_begin[f];
+    m.link[h].prev = h > m.face_begin[f] ? h - 1 : m.face_begin[f + 1] - 1;
+  }
+  for (int h = 0; h < n; ++h) m.link[h].head = m.tail[m.link[h].next];
   LinkTwins(m);
+  for (int h = 0; h < n; ++h) m.link[h].around = m.twin[m.link[h].prev];
   m.vertex_out.assign(m.points.size(), -1);
   for (int h = 0; h < static_cast<int>(m.tail.size()); ++h) m.vertex_out[m.tail[h]] = h;
   for (int v = 0; v < m.Vertices(); ++v) CSPACE_ASSERT(m.vertex_out[v] >= 0);

@@ -26,9 +26,15 @@ struct ConvexMesh {
   std::vector<int> tail;        // per half-edge
   std::vector<int> twin;
   std::vector<int> face;
-  std::vector<int> edge;          // undirected edge id of a half-edge
-  std::vector<int> edge_he;       // the canonical half-edge of an edge (its lower index)
-  std::vector<int> vertex_out;    // one outgoing half-edge per vertex
+  std::vector<int> edge;        // undirected edge id of a half-edge
+  std::vector<int> edge_he;     // the canonical half-edge of an edge (its lower index)
+  std::vector<int> vertex_out;  // one outgoing half-edge per vertex
+  // Precomputed neighbours per half-edge, one record each: the walks follow
+  // them on every step, and one cache line beats four arrays.
+  struct Link {
+    int next, prev, head, around;
+  };
+  std::vector<Link> link;
   std::vector<SphereDir> normal;  // per face; points into normal_source
   std::vector<std::array<Point3, 3>> normal_source;
 
@@ -40,11 +46,11 @@ struct ConvexMesh {
   int Faces() const { return static_cast<int>(face_begin.size()) - 1; }
   int Vertices() const { return static_cast<int>(points.size()); }
   int Edges() const { return static_cast<int>(edge_he.size()); }
-  int Next(int h) const { return h + 1 < face_begin[face[h] + 1] ? h + 1 : face_begin[face[h]]; }
-  int Prev(int h) const { return h > face_begin[face[h]] ? h - 1 : face_begin[face[h] + 1] - 1; }
-  int Head(int h) const { return tail[Next(h)]; }
+  int Next(int h) const { return link[h].next; }
+  int Prev(int h) const { return link[h].prev; }
+  int Head(int h) const { return link[h].head; }
   // The next outgoing half-edge counter-clockwise around tail(h).
-  int NextAroundTail(int h) const { return twin[Prev(h)]; }
+  int NextAroundTail(int h) const { return link[h].around; }
 };
 
 // Builds the mesh. Precondition: the Polytope3 invariants (a closed convex

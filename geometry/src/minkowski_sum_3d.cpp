@@ -16,15 +16,15 @@ using detail::Overlay;
 
 // Step 4: the faces of the overlay (cycles of next), each a vertex of C.
 int OverlayFaces(const Overlay& o, std::vector<int>& face_of, std::vector<int>& face_first) {
-  face_of.assign(o.origin.size(), -1);
+  face_of.assign(o.he.size(), -1);
   int faces = 0;
-  for (std::size_t s0 = 0; s0 < o.origin.size(); ++s0) {
+  for (std::size_t s0 = 0; s0 < o.he.size(); ++s0) {
     if (face_of[s0] >= 0) continue;
     face_first.push_back(static_cast<int>(s0));
     int s = static_cast<int>(s0);
     do {
       face_of[s] = faces;
-      s = o.next[s];
+      s = o.he[s].next;
     } while (s != static_cast<int>(s0));
     ++faces;
   }
@@ -52,13 +52,13 @@ void LabelByTraversal(const Overlay& o, const ConvexMesh& a, const ConvexMesh& b
     int s = face_first[f];
     do {
       int na = la[f], nb = lb[f];
-      if (o.a_he[s] >= 0) {
-        CSPACE_ASSERT(a.Head(o.a_he[s]) == na);
-        na = a.tail[o.a_he[s]];
+      if (o.he[s].a_he >= 0) {
+        CSPACE_ASSERT(a.Head(o.he[s].a_he) == na);
+        na = a.tail[o.he[s].a_he];
       }
-      if (o.b_he[s] >= 0) {
-        CSPACE_ASSERT(b.Head(o.b_he[s]) == nb);
-        nb = b.tail[o.b_he[s]];
+      if (o.he[s].b_he >= 0) {
+        CSPACE_ASSERT(b.Head(o.he[s].b_he) == nb);
+        nb = b.tail[o.he[s].b_he];
       }
       const int g = face_of[s ^ 1];
       if (la[g] < 0) {
@@ -68,7 +68,7 @@ void LabelByTraversal(const Overlay& o, const ConvexMesh& a, const ConvexMesh& b
       } else {
         CSPACE_ASSERT(la[g] == na && lb[g] == nb);
       }
-      s = o.next[s];
+      s = o.he[s].next;
     } while (s != face_first[f]);
   }
 }
@@ -111,7 +111,7 @@ Result<MinkowskiSum3> ConvexMinkowskiSum3(const Polytope3& a, const Polytope3& b
   }
   // Step 6 as an invariant: with exact pairs the shift is zero.
   CSPACE_ASSERT(MaxX(sum.polytope.vertices) == MaxX(a.vertices) + MaxX(b.vertices));
-  const long euler = static_cast<long>(faces) - static_cast<long>(o.origin.size() / 2) +
+  const long euler = static_cast<long>(faces) - static_cast<long>(o.he.size() / 2) +
                      static_cast<long>(sum.polytope.faces.size());
   CSPACE_ASSERT(euler == 2);
   sum.volume = Volume(sum.polytope);

@@ -271,13 +271,9 @@ class OverlayBuilder {
 
 int OverlayBuilder::AddEdge(int from, int to, int a_he, int b_he, const HalfEdgeInfo& fwd,
                             const HalfEdgeInfo& back) {
-  const int s = static_cast<int>(o_.origin.size());
-  o_.origin.push_back(from);
-  o_.origin.push_back(to);
-  o_.a_he.push_back(a_he);
-  o_.a_he.push_back(a_he >= 0 ? a_.twin[a_he] : -1);
-  o_.b_he.push_back(b_he);
-  o_.b_he.push_back(b_he >= 0 ? b_.twin[b_he] : -1);
+  const int s = static_cast<int>(o_.he.size());
+  o_.he.push_back({from, a_he, b_he, -1});
+  o_.he.push_back({to, a_he >= 0 ? a_.twin[a_he] : -1, b_he >= 0 ? b_.twin[b_he] : -1, -1});
   info_.push_back(fwd);
   info_.push_back(back);
   return s;
@@ -378,7 +374,7 @@ Status OverlayBuilder::WalkAll(int side) {
       walked[x.edge[h]] = 1;
       if (++count % 256 == 0) {
         if (options_.deadline.Expired()) return Status::kCancelled;
-        if (o_.origin.size() / 2 > options_.max_overlay_edges) return Status::kLimitExceeded;
+        if (o_.he.size() / 2 > options_.max_overlay_edges) return Status::kLimitExceeded;
       }
       const int g = x.face[x.twin[h]];
       record.Clear();
@@ -397,7 +393,7 @@ Status OverlayBuilder::WalkAll(int side) {
     }
   }
   steps_ += record.steps;
-  return o_.origin.size() / 2 > options_.max_overlay_edges ? Status::kLimitExceeded : Status::kOk;
+  return o_.he.size() / 2 > options_.max_overlay_edges ? Status::kLimitExceeded : Status::kOk;
 }
 
 // Counter-clockwise order around a node where arcs of both diagrams meet:
@@ -430,13 +426,13 @@ void OverlayBuilder::SortMixedNode(int v, int* first, int* last) {
 }
 
 void OverlayBuilder::SortAround() {
-  const int half_edges = static_cast<int>(o_.origin.size());
+  const int half_edges = static_cast<int>(o_.he.size());
   o_.out_begin.assign(o_.vertices + 1, 0);
-  for (int s = 0; s < half_edges; ++s) ++o_.out_begin[o_.origin[s] + 1];
+  for (int s = 0; s < half_edges; ++s) ++o_.out_begin[o_.he[s].origin + 1];
   for (int v = 0; v < o_.vertices; ++v) o_.out_begin[v + 1] += o_.out_begin[v];
   o_.out.resize(half_edges);
   std::vector<int> fill(o_.out_begin.begin(), o_.out_begin.end() - 1);
-  for (int s = 0; s < half_edges; ++s) o_.out[fill[o_.origin[s]]++] = s;
+  for (int s = 0; s < half_edges; ++s) o_.out[fill[o_.he[s].origin]++] = s;
   for (int v = 0; v < o_.vertices; ++v) {
     int* first = o_.out.data() + o_.out_begin[v];
     int* last = o_.out.data() + o_.out_begin[v + 1];
@@ -447,12 +443,12 @@ void OverlayBuilder::SortAround() {
       for (int k = 0; k < 4; ++k) CSPACE_ASSERT(info_[first[k]].slot == k);
       continue;
     }
-    const bool only_a = std::all_of(first, last, [&](int s) { return o_.b_he[s] < 0; });
-    const bool only_b = std::all_of(first, last, [&](int s) { return o_.a_he[s] < 0; });
+    const bool only_a = std::all_of(first, last, [&](int s) { return o_.he[s].b_he < 0; });
+    const bool only_b = std::all_of(first, last, [&](int s) { return o_.he[s].a_he < 0; });
     if (only_a) {
-      std::sort(first, last, [&](int l, int r) { return o_.a_he[l] < o_.a_he[r]; });
+      std::sort(first, last, [&](int l, int r) { return o_.he[l].a_he < o_.he[r].a_he; });
     } else if (only_b) {
-      std::sort(first, last, [&](int l, int r) { return o_.b_he[l] < o_.b_he[r]; });
+      std::sort(first, last, [&](int l, int r) { return o_.he[l].b_he < o_.he[r].b_he; });
     } else {
       SortMixedNode(v, first, last);
     }
@@ -463,12 +459,11 @@ void OverlayBuilder::SortAround() {
   }
   // The face left of s continues, at s's head, with the half-edge just
   // clockwise of s's twin.
-  o_.next.resize(half_edges);
   for (int s = 0; s < half_edges; ++s) {
     const int t = s ^ 1;
-    const int v = o_.origin[t];
+    const int v = o_.he[t].origin;
     const int begin = o_.out_begin[v], deg = o_.out_begin[v + 1] - begin;
-    o_.next[s] = o_.out[begin + (rank[t] - begin + deg - 1) % deg];
+    o_.he[s].next = o_.out[begin + (rank[t] - begin + deg - 1) % deg];
   }
 }
 
@@ -486,7 +481,7 @@ Result<Overlay> OverlayBuilder::Build() {
   // Every arc gives at least one overlay edge and each crossing two more:
   // about 4 (e_A + e_B) half-edges for inputs of similar density.
   const std::size_t expected = 4 * static_cast<std::size_t>(a_.Edges() + b_.Edges());
-  for (auto* v : {&o_.origin, &o_.a_he, &o_.b_he}) v->reserve(expected);
+  o_.he.reserve(expected);
   info_.reserve(expected);
   a_cross_begin_.assign(a_.Edges(), 0);
   a_cross_count_.assign(a_.Edges(), 0);
@@ -513,12 +508,12 @@ Result<Overlay> OverlayBuilder::Build() {
   if (options_.deadline.Expired()) return failed(Status::kCancelled);
   SortAround();
   o_.stats.crossings = crossing_left_b_.size();
-  for (std::size_t s = 0; s < o_.origin.size(); s += 2) {
-    if (o_.a_he[s] >= 0 && o_.b_he[s] >= 0) ++o_.stats.overlapping_arcs;
+  for (std::size_t s = 0; s < o_.he.size(); s += 2) {
+    if (o_.he[s].a_he >= 0 && o_.he[s].b_he >= 0) ++o_.stats.overlapping_arcs;
   }
   o_.stats.walk_steps = steps_;
   o_.stats.exact_fallbacks = counter_.exact;
-  o_.stats.overlay_edges = o_.origin.size() / 2;
+  o_.stats.overlay_edges = o_.he.size() / 2;
   for (int v = 0; v < o_.vertices; ++v) {
     if (o_.out_begin[v + 1] > o_.out_begin[v]) ++o_.stats.overlay_vertices;
   }

@@ -16,16 +16,22 @@ namespace cspace::geometry::detail {
 // [FA, FA + FB) the nodes of SD(B) (an id left without edges when that node
 // coincides with a node of A, which then stands for both), then one id per
 // crossing of an arc of A with an arc of B.
-// Half-edges come in twin pairs (s, s ^ 1). a_he[s] is the half-edge of A whose
-// arc contains s in the same direction (-1: none), likewise b_he[s]; s carries
-// the edge vector head - tail of each. Around every vertex the outgoing
-// half-edges out[out_begin[v] .. out_begin[v + 1]) are counter-clockwise seen
-// from outside, and next[s] follows the face on the left of s.
+// Half-edges come in twin pairs (s, s ^ 1). he[s].a_he is the half-edge of A
+// whose arc contains s in the same direction (-1: none), likewise b_he; s
+// carries the edge vector head - tail of each. Around every vertex the
+// outgoing half-edges out[out_begin[v] .. out_begin[v + 1]) are
+// counter-clockwise seen from outside, and he[s].next follows the face on the
+// left of s.
+struct OverlayHalfEdge {
+  int origin;
+  int a_he, b_he;
+  int next;
+};
+
 struct Overlay {
   int vertices = 0;
-  std::vector<int> origin, a_he, b_he;
+  std::vector<OverlayHalfEdge> he;  // one record per half-edge: the traversals touch all four
   std::vector<int> out_begin, out;
-  std::vector<int> next;
   // One half-edge whose left face is known: it lies in the normal cones of
   // vertex start_a of A and vertex start_b of B.
   int start_he = -1;

@@ -20,8 +20,8 @@ int RunMinkowski3d() {
   std::printf(
       "minkowski3d: ours (slope-diagram overlay) vs hull of pairwise sums (CGAL convex_hull_3, "
       "Epick)\n");
-  std::printf("%-22s %9s %9s %10s %11s %9s %12s  %s\n", "case (input points)", "output E",
-              "ours ms", "hull ms", "ratio", "ns/edge", "exact evals", "agree");
+  std::printf("%-30s %9s %9s %10s %11s %9s %10s %12s  %s\n", "case (input points)", "output E",
+              "ours ms", "hull ms", "ratio", "ns/edge", "steps/edge", "exact evals", "agree");
   struct Case {
     const char* name;
     int na, nb;
@@ -42,9 +42,10 @@ int RunMinkowski3d() {
     // The best of five 0.1 s means: the machine is shared, noise only adds time.
     double t_ours = INFINITY;
     for (int trial = 0; trial < 5; ++trial) {
-      t_ours = std::min(t_ours, TimePerRun([&] {
-        ours = geometry::ConvexMinkowskiSum3(a.value(), b.value()).value();
-      }, 0.1));
+      t_ours = std::min(
+          t_ours,
+          TimePerRun([&] { ours = geometry::ConvexMinkowskiSum3(a.value(), b.value()).value(); },
+                     0.1));
     }
     const testing::HullOfSums hull =
         testing::CgalHullOfSums(a.value().vertices, b.value().vertices, false);
@@ -61,9 +62,9 @@ int RunMinkowski3d() {
     char label[40];
     std::snprintf(label, sizeof label, "%s (%zu,%zu)", k.name, a.value().vertices.size(),
                   b.value().vertices.size());
-    std::printf("%-30s %9.0f %9.3f %10.1f %10.0fx %9.1f %12zu  %s\n", label, edges, 1e3 * t_ours,
-                1e3 * hull.seconds, hull.seconds / t_ours, 1e9 * t_ours / edges,
-                ours.stats.exact_fallbacks, agree ? "yes" : "NO");
+    std::printf("%-30s %9.0f %9.3f %10.1f %10.0fx %9.1f %10.2f %12zu  %s\n", label, edges,
+                1e3 * t_ours, 1e3 * hull.seconds, hull.seconds / t_ours, 1e9 * t_ours / edges,
+                ours.stats.walk_steps / edges, ours.stats.exact_fallbacks, agree ? "yes" : "NO");
   }
   return failures == 0 ? 0 : 1;
 }
