@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <string>
+#include <unordered_map>
 
 #include "coordinates_3d.h"
 #include "cspace/geometry/polytope_3d.h"
@@ -125,6 +127,48 @@ Polytope3 DropStraightCorners(const Mesh& mesh, std::vector<std::vector<int>> fa
   return out;
 }
 
+// Faces in breadth-first order over shared edges from face 0, vertices in
+// order of first use: neighbours on the surface (and so on the slope diagram)
+// end up near each other in memory, which the overlay walks reward.
+Polytope3 OrderForLocality(const Polytope3& p) {
+  std::unordered_map<std::uint64_t, int> face_of_edge;
+  auto key = [](int u, int v) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(u)) << 32) |
+           static_cast<std::uint32_t>(v);
+  };
+  for (std::size_t f = 0; f < p.faces.size(); ++f) {
+    const auto& c = p.faces[f];
+    for (std::size_t i = 0; i < c.size(); ++i)
+      face_of_edge[key(c[i], c[(i + 1) % c.size()])] = int(f);
+  }
+  std::vector<char> seen(p.faces.size(), 0);
+  std::vector<int> order{0};
+  seen[0] = 1;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const auto& c = p.faces[order[k]];
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      const int g = face_of_edge.at(key(c[(i + 1) % c.size()], c[i]));
+      if (!seen[g]) {
+        seen[g] = 1;
+        order.push_back(g);
+      }
+    }
+  }
+  Polytope3 out;
+  std::vector<int> index(p.vertices.size(), -1);
+  for (int f : order) {
+    std::vector<int>& face = out.faces.emplace_back();
+    for (int v : p.faces[f]) {
+      if (index[v] < 0) {
+        index[v] = static_cast<int>(out.vertices.size());
+        out.vertices.push_back(p.vertices[v]);
+      }
+      face.push_back(index[v]);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 Result<Polytope3> ConvexHull3(std::span<const Point3> points) {
@@ -135,7 +179,7 @@ Result<Polytope3> ConvexHull3(std::span<const Point3> points) {
   for (const Point3& p : points) cgal_points.push_back(ToCgal(p));
   Mesh mesh;
   CGAL::convex_hull_3(cgal_points.begin(), cgal_points.end(), mesh);
-  return DropStraightCorners(mesh, MergeCoplanar(mesh));
+  return OrderForLocality(DropStraightCorners(mesh, MergeCoplanar(mesh)));
 }
 
 }  // namespace cspace::geometry
