@@ -22,9 +22,9 @@ const Json kSumBody = {{"a", kSquare}, {"b", {{"outer", {{0, 0}, {2, 0}, {0, 1}}
 class HttpE2e : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    server_ = new ServerProcess(
-        CSPACE_SERVER_BIN,
-        {"--data-dir", ::testing::TempDir() + "/cspace-e2e", "--max-body-mb", "1", "--no-access-log"});
+    server_ =
+        new ServerProcess(CSPACE_SERVER_BIN, {"--data-dir", ::testing::TempDir() + "/cspace-e2e",
+                                              "--max-body-mb", "1", "--no-access-log"});
     ASSERT_TRUE(server_->ok()) << "server did not start";
   }
   static void TearDownTestSuite() {

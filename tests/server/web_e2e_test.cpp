@@ -62,8 +62,9 @@ TEST(WebE2e, PagePlansOnAStoredSceneInHeadlessChromium) {
   const std::string profile = dir + "/chromium-profile";
   const std::string dom =
       Shell("timeout 90 " + chromium.substr(0, chromium.find('\n')) +
-            " --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --no-first-run --user-data-dir=" + profile +
-            " --virtual-time-budget=15000 --dump-dom '" + url + "' 2>/dev/null");
+            " --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --no-first-run "
+            "--user-data-dir=" +
+            profile + " --virtual-time-budget=15000 --dump-dom '" + url + "' 2>/dev/null");
   ASSERT_FALSE(dom.empty()) << "chromium printed nothing";
   EXPECT_NE(dom.find("data-state=\"planned:found\""), std::string::npos) << dom.substr(0, 2000);
   std::smatch m;

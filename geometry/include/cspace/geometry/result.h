@@ -31,8 +31,9 @@ enum class Status {
 const char* StatusName(Status status);
 
 // Where in the input an error lies. input picks the polygon (or 3D body); ring == kOuterRing for
-// the outer ring, otherwise the hole index (in 3D: the face index, -1 for none); vertex is the index in the caller's input ring
-// (before duplicate vertices were removed); -1 when the whole ring is meant.
+// the outer ring, otherwise the hole index (in 3D: the face index, -1 for none); vertex is the
+// index in the caller's input ring (before duplicate vertices were removed); -1 when the whole ring
+// is meant.
 struct Location {
   static constexpr int kOuterRing = -1;
   int input = 0;  // which input polygon: 0 or 1 for a binary operation
