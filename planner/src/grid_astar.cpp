@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
 #include <sstream>
+
+#include "graph_search.h"
 
 namespace cspace::planner {
 namespace {
@@ -13,13 +14,6 @@ double Octile(GridCell a, GridCell b) {
   const int dx = std::abs(a.x - b.x), dy = std::abs(a.y - b.y);
   return std::max(dx, dy) - std::min(dx, dy) + kSqrt2 * std::min(dx, dy);
 }
-
-struct Open {
-  double f;
-  double g;
-  uint32_t cell;
-  bool operator<(const Open& o) const { return f > o.f || (f == o.f && g < o.g); }  // min-heap on f
-};
 
 }  // namespace
 
@@ -41,64 +35,29 @@ const char* PlanStatusName(PlanStatus status) {
   return "unknown";
 }
 
+std::optional<PlanStatus> CheckEndpoints(const OccupancyGrid& grid, GridCell start, GridCell goal) {
+  if (!grid.Inside(start.x, start.y) || !grid.Inside(goal.x, goal.y)) {
+    return PlanStatus::kOutOfBounds;
+  }
+  if (grid.Blocked(start.x, start.y)) return PlanStatus::kStartInCollision;
+  if (grid.Blocked(goal.x, goal.y)) return PlanStatus::kGoalInCollision;
+  return std::nullopt;
+}
+
 GridPlan GridAStar(const OccupancyGrid& grid, GridCell start, GridCell goal,
                    const geometry::Deadline& deadline) {
-  GridPlan plan;
-  if (!grid.Inside(start.x, start.y) || !grid.Inside(goal.x, goal.y)) {
-    plan.status = PlanStatus::kOutOfBounds;
-    return plan;
-  }
-  if (grid.Blocked(start.x, start.y)) {
-    plan.status = PlanStatus::kStartInCollision;
-    return plan;
-  }
-  if (grid.Blocked(goal.x, goal.y)) {
-    plan.status = PlanStatus::kGoalInCollision;
-    return plan;
-  }
+  if (auto status = CheckEndpoints(grid, start, goal)) return GridPlan{*status, {}, 0.0, 0};
   const int w = grid.width();
-  const size_t n = size_t(w) * grid.height();
-  std::vector<double> g(n, std::numeric_limits<double>::infinity());
-  std::vector<uint32_t> parent(n, UINT32_MAX);
-  std::vector<char> closed(n, 0);
-  std::priority_queue<Open> open;
-  const uint32_t s = static_cast<uint32_t>(grid.Index(start.x, start.y));
-  const uint32_t t = static_cast<uint32_t>(grid.Index(goal.x, goal.y));
-  g[s] = 0;
-  open.push({Octile(start, goal), 0, s});
-  while (!open.empty()) {
-    const Open top = open.top();
-    open.pop();
-    if (closed[top.cell]) continue;
-    closed[top.cell] = 1;
-    if ((++plan.expanded & 4095) == 0 && deadline.Expired()) {
-      plan.status = PlanStatus::kTimeout;
-      return plan;
-    }
-    if (top.cell == t) break;
-    const int x = static_cast<int>(top.cell % w), y = static_cast<int>(top.cell / w);
-    for (int k = 0; k < 8; ++k) {
-      if (!LegalMove(grid, x, y, k)) continue;
-      const int nx = x + kMoveDx[k], ny = y + kMoveDy[k];
-      const uint32_t c = static_cast<uint32_t>(grid.Index(nx, ny));
-      const double ng = top.g + (k >= 4 ? kSqrt2 : 1.0);
-      if (closed[c] || ng >= g[c]) continue;
-      g[c] = ng;
-      parent[c] = top.cell;
-      open.push({ng + Octile({nx, ny}, goal), ng, c});
-    }
-  }
-  if (!closed[t]) {
-    plan.status = PlanStatus::kNoPath;
-    return plan;
-  }
-  plan.status = PlanStatus::kFound;
-  plan.length = g[t];
-  for (uint32_t c = t; c != UINT32_MAX; c = parent[c]) {
-    plan.path.push_back({static_cast<int>(c % w), static_cast<int>(c / w)});
-  }
-  std::reverse(plan.path.begin(), plan.path.end());
-  return plan;
+  auto cell = [w](std::uint32_t c) {
+    return GridCell{static_cast<int>(c % w), static_cast<int>(c / w)};
+  };
+  return detail::ToGridPlan(
+      grid,
+      detail::AStar(
+          std::size_t(w) * grid.height(), static_cast<std::uint32_t>(grid.Index(start.x, start.y)),
+          static_cast<std::uint32_t>(grid.Index(goal.x, goal.y)),
+          [&](std::uint32_t c, auto&& visit) { ForEachGridMove(grid, cell(c), visit); },
+          [&](std::uint32_t c) { return Octile(cell(c), goal); }, deadline));
 }
 
 ScenarioParse ParseScenarios(std::string_view text) {

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <limits>
-#include <queue>
+
+#include "graph_search.h"
 
 namespace cspace::planner {
 namespace {
@@ -51,84 +51,20 @@ bool GridLineOfSight(const OccupancyGrid& grid, GridCell a, GridCell b) {
 
 GridPlan GridAnyAngle(const OccupancyGrid& grid, GridCell start, GridCell goal,
                       const geometry::Deadline& deadline) {
-  GridPlan plan;
-  if (!grid.Inside(start.x, start.y) || !grid.Inside(goal.x, goal.y)) {
-    plan.status = PlanStatus::kOutOfBounds;
-    return plan;
-  }
-  if (grid.Blocked(start.x, start.y)) {
-    plan.status = PlanStatus::kStartInCollision;
-    return plan;
-  }
-  if (grid.Blocked(goal.x, goal.y)) {
-    plan.status = PlanStatus::kGoalInCollision;
-    return plan;
-  }
+  if (auto status = CheckEndpoints(grid, start, goal)) return GridPlan{*status, {}, 0.0, 0};
   const int w = grid.width();
-  const std::size_t n = std::size_t(w) * grid.height();
   auto cell = [w](std::uint32_t c) {
     return GridCell{static_cast<int>(c % w), static_cast<int>(c / w)};
   };
-  std::vector<double> gc(n, std::numeric_limits<double>::infinity());
-  std::vector<std::uint32_t> parent(n, UINT32_MAX);
-  std::vector<char> closed(n, 0);
-  using Item = std::pair<double, std::uint32_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  const auto si = static_cast<std::uint32_t>(grid.Index(start.x, start.y));
-  const auto gi = static_cast<std::uint32_t>(grid.Index(goal.x, goal.y));
-  gc[si] = 0;
-  parent[si] = si;
-  open.push({Dist(start, goal), si});
-  while (!open.empty()) {
-    const auto [fv, c] = open.top();
-    open.pop();
-    if (closed[c]) continue;
-    const GridCell here = cell(c);
-    // Lazy Theta*: verify the assumed parent link, else take the best closed neighbour.
-    if (parent[c] != c && !GridLineOfSight(grid, cell(parent[c]), here)) {
-      gc[c] = std::numeric_limits<double>::infinity();
-      for (int k = 0; k < 8; ++k) {
-        if (!LegalMove(grid, here.x, here.y, k)) continue;
-        const GridCell nb{here.x + kMoveDx[k], here.y + kMoveDy[k]};
-        const auto nbi = static_cast<std::uint32_t>(grid.Index(nb.x, nb.y));
-        if (closed[nbi] && gc[nbi] + Dist(nb, here) < gc[c]) {
-          gc[c] = gc[nbi] + Dist(nb, here);
-          parent[c] = nbi;
-        }
-      }
-    }
-    closed[c] = 1;
-    if ((++plan.expanded & 4095) == 0 && deadline.Expired()) {
-      plan.status = PlanStatus::kTimeout;
-      return plan;
-    }
-    if (c == gi) break;
-    for (int k = 0; k < 8; ++k) {
-      if (!LegalMove(grid, here.x, here.y, k)) continue;
-      const GridCell nb{here.x + kMoveDx[k], here.y + kMoveDy[k]};
-      const auto nbi = static_cast<std::uint32_t>(grid.Index(nb.x, nb.y));
-      if (closed[nbi]) continue;
-      const std::uint32_t p = parent[c];
-      const double cand = gc[p] + Dist(cell(p), nb);
-      if (cand < gc[nbi]) {
-        gc[nbi] = cand;
-        parent[nbi] = p;
-        open.push({cand + Dist(nb, goal), nbi});
-      }
-    }
-  }
-  if (!closed[gi]) {
-    plan.status = PlanStatus::kNoPath;
-    return plan;
-  }
-  plan.status = PlanStatus::kFound;
-  plan.length = gc[gi];
-  for (std::uint32_t c = gi;; c = parent[c]) {
-    plan.path.push_back(cell(c));
-    if (c == si) break;
-  }
-  std::reverse(plan.path.begin(), plan.path.end());
-  return plan;
+  return detail::ToGridPlan(
+      grid,
+      detail::LazyThetaStar(
+          std::size_t(w) * grid.height(), static_cast<std::uint32_t>(grid.Index(start.x, start.y)),
+          static_cast<std::uint32_t>(grid.Index(goal.x, goal.y)),
+          [&](std::uint32_t c, auto&& visit) { ForEachGridMove(grid, cell(c), visit); },
+          [&](std::uint32_t a, std::uint32_t b) { return Dist(cell(a), cell(b)); },
+          [&](std::uint32_t a, std::uint32_t b) { return GridLineOfSight(grid, cell(a), cell(b)); },
+          deadline));
 }
 
 }  // namespace cspace::planner

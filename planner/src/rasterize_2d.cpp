@@ -3,10 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <limits>
-#include <queue>
 
 #include "cspace/geometry/predicates_2d.h"
+#include "graph_search.h"
 
 namespace cspace::planner {
 
@@ -238,72 +237,29 @@ PathPlan PlanAnyAngle(const geometry::PolygonSet& c_obstacles, const OccupancyGr
   if (!Begin(c_obstacles, grid, f, s, g, start, goal, out)) return out;
   EdgeIndex index(c_obstacles, f);
   const int w = f.width;
-  const size_t n = size_t(w) * f.height;
-  const uint32_t si = static_cast<uint32_t>(grid.Index(s.x, s.y)),
-                 gi = static_cast<uint32_t>(grid.Index(g.x, g.y));
-  auto pos = [&](uint32_t c) {
+  const auto si = static_cast<std::uint32_t>(grid.Index(s.x, s.y));
+  const auto gi = static_cast<std::uint32_t>(grid.Index(g.x, g.y));
+  auto cell = [w](std::uint32_t c) {
+    return GridCell{static_cast<int>(c % w), static_cast<int>(c / w)};
+  };
+  auto pos = [&](std::uint32_t c) {
     if (c == si) return start;
     if (c == gi) return goal;
-    return f.Center(static_cast<int>(c % w), static_cast<int>(c / w));
+    const GridCell k = cell(c);
+    return f.Center(k.x, k.y);
   };
-  auto dist = [](const Point2& a, const Point2& b) { return std::hypot(a.x - b.x, a.y - b.y); };
-  std::vector<double> gc(n, std::numeric_limits<double>::infinity());
-  std::vector<uint32_t> parent(n, UINT32_MAX);
-  std::vector<char> closed(n, 0);
-  using Item = std::pair<double, uint32_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  gc[si] = 0;
-  parent[si] = si;
-  open.push({dist(start, goal), si});
-  while (!open.empty()) {
-    const auto [fv, c] = open.top();
-    open.pop();
-    if (closed[c]) continue;
-    const int x = static_cast<int>(c % w), y = static_cast<int>(c / w);
-    // Lazy Theta*: the parent link was assumed visible; check it now and
-    // fall back to the best closed grid neighbour when it is not.
-    if (parent[c] != c && !index.Visible(pos(parent[c]), pos(c))) {
-      gc[c] = std::numeric_limits<double>::infinity();
-      for (int k = 0; k < 8; ++k) {
-        if (!LegalMove(grid, x, y, k)) continue;
-        const uint32_t nb = static_cast<uint32_t>(grid.Index(x + kMoveDx[k], y + kMoveDy[k]));
-        if (!closed[nb]) continue;
-        const double cand = gc[nb] + dist(pos(nb), pos(c));
-        if (cand < gc[c]) {
-          gc[c] = cand;
-          parent[c] = nb;
-        }
-      }
-    }
-    closed[c] = 1;
-    if ((++out.expanded & 4095) == 0 && deadline.Expired()) {
-      out.status = PlanStatus::kTimeout;
-      return out;
-    }
-    if (c == gi) break;
-    for (int k = 0; k < 8; ++k) {
-      if (!LegalMove(grid, x, y, k)) continue;
-      const uint32_t nb = static_cast<uint32_t>(grid.Index(x + kMoveDx[k], y + kMoveDy[k]));
-      if (closed[nb]) continue;
-      const uint32_t p = parent[c];
-      const double cand = gc[p] + dist(pos(p), pos(nb));
-      if (cand < gc[nb]) {
-        gc[nb] = cand;
-        parent[nb] = p;
-        open.push({cand + dist(pos(nb), goal), nb});
-      }
-    }
-  }
-  if (!closed[gi]) {
-    out.status = PlanStatus::kNoPath;
-    return out;
-  }
-  out.status = PlanStatus::kFound;
-  for (uint32_t c = gi;; c = parent[c]) {
-    out.path.push_back(pos(c));
-    if (c == si) break;
-  }
-  std::reverse(out.path.begin(), out.path.end());
+  const detail::SearchOutcome search = detail::LazyThetaStar(
+      std::size_t(w) * f.height, si, gi,
+      [&](std::uint32_t c, auto&& visit) { ForEachGridMove(grid, cell(c), visit); },
+      [&](std::uint32_t a, std::uint32_t b) {
+        const Point2 p = pos(a), q = pos(b);
+        return std::hypot(p.x - q.x, p.y - q.y);
+      },
+      [&](std::uint32_t a, std::uint32_t b) { return index.Visible(pos(a), pos(b)); }, deadline);
+  out.status = search.status;
+  out.expanded = search.expanded;
+  if (search.status != PlanStatus::kFound) return out;
+  for (std::uint32_t c : search.path) out.path.push_back(pos(c));
   Finish(c_obstacles, out);
   return out;
 }

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
-#include <queue>
+
+#include "graph_search.h"
 
 namespace cspace::planner {
 namespace {
@@ -73,6 +73,22 @@ double Dist(const Point3& a, const Point3& b) {
 struct Cell3 {
   int i, j, k;
 };
+
+// The voxel of index c (x fastest, then y, then z).
+Cell3 CellAt(const VoxelFrame& f, std::uint32_t c) {
+  const std::size_t layer = std::size_t(f.nx) * f.ny;
+  return {static_cast<int>(c % f.nx), static_cast<int>((c / f.nx) % f.ny),
+          static_cast<int>(c / layer)};
+}
+
+// Calls visit(index, cost) for every legal move from voxel c.
+template <class Visit>
+void ForEachVoxelMove(const VoxelGrid& grid, Cell3 c, Visit&& visit) {
+  for (const Move& m : kMoves) {
+    if (!LegalMove3(grid, c.i, c.j, c.k, m)) continue;
+    visit(static_cast<std::uint32_t>(grid.Index(c.i + m.dx, c.j + m.dy, c.k + m.dz)), m.cost);
+  }
+}
 
 Cell3 CellOf(const VoxelFrame& f, const Point3& p) {
   return {static_cast<int>(std::floor((p.x - f.origin.x) / f.voxel)),
@@ -167,54 +183,23 @@ PathPlan3 PlanVoxelAStar(const std::vector<ConvexObstacle3>& obstacles, const Vo
   const VoxelFrame& f = grid.frame;
   const Cell3 s = CellOf(f, start), g = CellOf(f, goal);
   if (!Begin(obstacles, grid, s, g, start, goal, out)) return out;
-  const std::size_t n = f.Cells();
-  std::vector<double> gc(n, std::numeric_limits<double>::infinity());
-  std::vector<std::uint32_t> parent(n, UINT32_MAX);
-  std::vector<char> closed(n, 0);
-  struct Open {
-    double f, g;
-    std::uint32_t cell;
-    bool operator<(const Open& o) const { return f > o.f || (f == o.f && g < o.g); }
-  };
-  std::priority_queue<Open> open;
-  const auto si = static_cast<std::uint32_t>(grid.Index(s.i, s.j, s.k));
-  const auto gi = static_cast<std::uint32_t>(grid.Index(g.i, g.j, g.k));
-  gc[si] = 0;
-  open.push({Octile3(g.i - s.i, g.j - s.j, g.k - s.k), 0, si});
-  while (!open.empty()) {
-    const Open top = open.top();
-    open.pop();
-    if (closed[top.cell]) continue;
-    closed[top.cell] = 1;
-    if ((++out.expanded & 4095) == 0 && deadline.Expired()) {
-      out.status = PlanStatus::kTimeout;
-      return out;
-    }
-    if (top.cell == gi) break;
-    const int i = static_cast<int>(top.cell % f.nx), j = static_cast<int>((top.cell / f.nx) % f.ny),
-              k = static_cast<int>(top.cell / (std::size_t(f.nx) * f.ny));
-    for (const Move& m : kMoves) {
-      if (!LegalMove3(grid, i, j, k, m)) continue;
-      const auto c = static_cast<std::uint32_t>(grid.Index(i + m.dx, j + m.dy, k + m.dz));
-      const double ng = top.g + m.cost;
-      if (closed[c] || ng >= gc[c]) continue;
-      gc[c] = ng;
-      parent[c] = top.cell;
-      open.push({ng + Octile3(g.i - i - m.dx, g.j - j - m.dy, g.k - k - m.dz), ng, c});
-    }
-  }
-  if (!closed[gi]) {
-    out.status = PlanStatus::kNoPath;
-    return out;
-  }
-  out.status = PlanStatus::kFound;
-  std::vector<Point3> centres;
-  for (std::uint32_t c = gi; c != UINT32_MAX; c = parent[c]) {
-    centres.push_back(f.Center(static_cast<int>(c % f.nx), static_cast<int>((c / f.nx) % f.ny),
-                               static_cast<int>(c / (std::size_t(f.nx) * f.ny))));
-  }
+  const detail::SearchOutcome search = detail::AStar(
+      f.Cells(), static_cast<std::uint32_t>(grid.Index(s.i, s.j, s.k)),
+      static_cast<std::uint32_t>(grid.Index(g.i, g.j, g.k)),
+      [&](std::uint32_t c, auto&& visit) { ForEachVoxelMove(grid, CellAt(f, c), visit); },
+      [&](std::uint32_t c) {
+        const Cell3 k = CellAt(f, c);
+        return Octile3(g.i - k.i, g.j - k.j, g.k - k.k);
+      },
+      deadline);
+  out.status = search.status;
+  out.expanded = search.expanded;
+  if (search.status != PlanStatus::kFound) return out;
   out.path.push_back(start);
-  out.path.insert(out.path.end(), centres.rbegin(), centres.rend());
+  for (std::uint32_t c : search.path) {
+    const Cell3 k = CellAt(f, c);
+    out.path.push_back(f.Center(k.i, k.j, k.k));
+  }
   out.path.push_back(goal);
   Finish(obstacles, out);
   return out;
@@ -226,73 +211,27 @@ PathPlan3 PlanVoxelAnyAngle(const std::vector<ConvexObstacle3>& obstacles, const
   const VoxelFrame& f = grid.frame;
   const Cell3 s = CellOf(f, start), g = CellOf(f, goal);
   if (!Begin(obstacles, grid, s, g, start, goal, out)) return out;
-  const std::size_t n = f.Cells(), layer = std::size_t(f.nx) * f.ny;
   const auto si = static_cast<std::uint32_t>(grid.Index(s.i, s.j, s.k));
   const auto gi = static_cast<std::uint32_t>(grid.Index(g.i, g.j, g.k));
   auto pos = [&](std::uint32_t c) {
     if (c == si) return start;
     if (c == gi) return goal;
-    return f.Center(static_cast<int>(c % f.nx), static_cast<int>((c / f.nx) % f.ny),
-                    static_cast<int>(c / layer));
+    const Cell3 k = CellAt(f, c);
+    return f.Center(k.i, k.j, k.k);
   };
-  std::vector<double> gc(n, std::numeric_limits<double>::infinity());
-  std::vector<std::uint32_t> parent(n, UINT32_MAX);
-  std::vector<char> closed(n, 0);
-  using Item = std::pair<double, std::uint32_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  gc[si] = 0;
-  parent[si] = si;
-  open.push({Dist(start, goal), si});
-  while (!open.empty()) {
-    const auto [fv, c] = open.top();
-    open.pop();
-    if (closed[c]) continue;
-    const int i = static_cast<int>(c % f.nx), j = static_cast<int>((c / f.nx) % f.ny),
-              k = static_cast<int>(c / layer);
-    // Lazy Theta*: the parent link was assumed visible; check it now and
-    // fall back to the best closed grid neighbour when it is not.
-    if (parent[c] != c && SegmentHitsObstacles(pos(parent[c]), pos(c), obstacles)) {
-      gc[c] = std::numeric_limits<double>::infinity();
-      for (const Move& m : kMoves) {
-        if (!LegalMove3(grid, i, j, k, m)) continue;
-        const auto nb = static_cast<std::uint32_t>(grid.Index(i + m.dx, j + m.dy, k + m.dz));
-        if (!closed[nb]) continue;
-        const double cand = gc[nb] + Dist(pos(nb), pos(c));
-        if (cand < gc[c]) {
-          gc[c] = cand;
-          parent[c] = nb;
-        }
-      }
-    }
-    closed[c] = 1;
-    if ((++out.expanded & 1023) == 0 && deadline.Expired()) {
-      out.status = PlanStatus::kTimeout;
-      return out;
-    }
-    if (c == gi) break;
-    for (const Move& m : kMoves) {
-      if (!LegalMove3(grid, i, j, k, m)) continue;
-      const auto nb = static_cast<std::uint32_t>(grid.Index(i + m.dx, j + m.dy, k + m.dz));
-      if (closed[nb]) continue;
-      const std::uint32_t p = parent[c];
-      const double cand = gc[p] + Dist(pos(p), pos(nb));
-      if (cand < gc[nb]) {
-        gc[nb] = cand;
-        parent[nb] = p;
-        open.push({cand + Dist(pos(nb), goal), nb});
-      }
-    }
-  }
-  if (!closed[gi]) {
-    out.status = PlanStatus::kNoPath;
-    return out;
-  }
-  out.status = PlanStatus::kFound;
-  for (std::uint32_t c = gi;; c = parent[c]) {
-    out.path.push_back(pos(c));
-    if (c == si) break;
-  }
-  std::reverse(out.path.begin(), out.path.end());
+  // Line of sight costs an exact test per C-obstacle: check the deadline more often.
+  const detail::SearchOutcome search = detail::LazyThetaStar(
+      f.Cells(), si, gi,
+      [&](std::uint32_t c, auto&& visit) { ForEachVoxelMove(grid, CellAt(f, c), visit); },
+      [&](std::uint32_t a, std::uint32_t b) { return Dist(pos(a), pos(b)); },
+      [&](std::uint32_t a, std::uint32_t b) {
+        return !SegmentHitsObstacles(pos(a), pos(b), obstacles);
+      },
+      deadline, 1023);
+  out.status = search.status;
+  out.expanded = search.expanded;
+  if (search.status != PlanStatus::kFound) return out;
+  for (std::uint32_t c : search.path) out.path.push_back(pos(c));
   Finish(obstacles, out);
   return out;
 }

@@ -2,6 +2,7 @@
 // A* on occupancy grids.
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -41,6 +42,21 @@ inline bool LegalMove(const OccupancyGrid& grid, int x, int y, int k) {
   if (!grid.Inside(nx, ny) || grid.Blocked(nx, ny)) return false;
   return k < 4 || (!grid.Blocked(nx, y) && !grid.Blocked(x, ny));
 }
+
+// Calls visit(index, cost) for every legal move from free cell c, in move
+// order (straight moves cost 1, diagonal ones sqrt 2).
+template <class Visit>
+void ForEachGridMove(const OccupancyGrid& grid, GridCell c, Visit&& visit) {
+  for (int k = 0; k < 8; ++k) {
+    if (!LegalMove(grid, c.x, c.y, k)) continue;
+    visit(static_cast<std::uint32_t>(grid.Index(c.x + kMoveDx[k], c.y + kMoveDy[k])),
+          k >= 4 ? kSqrt2 : 1.0);
+  }
+}
+
+// The statuses every grid search answers before searching: out_of_bounds,
+// start_in_collision, goal_in_collision; nullopt when the search may start.
+std::optional<PlanStatus> CheckEndpoints(const OccupancyGrid& grid, GridCell start, GridCell goal);
 
 struct GridPlan {
   PlanStatus status = PlanStatus::kNoPath;

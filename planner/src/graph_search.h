@@ -1,0 +1,152 @@
+#pragma once
+// Internal: the two searches every planner here runs, over any graph of
+// nodes 0..n-1 given by callbacks, so grid, polygon and voxel planners share
+// one A* and one Lazy Theta* (their graphs differ, the algorithms do not).
+
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <queue>
+#include <utility>
+#include <vector>
+
+#include "cspace/geometry/deadline.h"
+#include "cspace/planner/grid_astar.h"
+
+namespace cspace::planner::detail {
+
+struct SearchOutcome {
+  PlanStatus status = PlanStatus::kNoPath;  // kFound, kNoPath or kTimeout
+  std::vector<std::uint32_t> path;          // nodes from start to goal
+  double length = 0.0;                      // of the path, in the search's own costs
+  std::size_t expanded = 0;
+};
+
+// Follows parents from the goal t back to the start s.
+inline std::vector<std::uint32_t> TracePath(const std::vector<std::uint32_t>& parent,
+                                            std::uint32_t s, std::uint32_t t) {
+  std::vector<std::uint32_t> path;
+  for (std::uint32_t c = t;; c = parent[c]) {
+    path.push_back(c);
+    if (c == s) break;
+  }
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+// A*. neighbors(c, visit) calls visit(nb, cost) for every move from c;
+// heuristic(c) is a consistent lower bound of the cost from c to t. Ties on f
+// go to the larger g. The deadline is checked every (check_mask + 1)
+// expansions. O(n log n).
+template <class Neighbors, class Heuristic>
+SearchOutcome AStar(std::size_t n, std::uint32_t s, std::uint32_t t, Neighbors&& neighbors,
+                    Heuristic&& heuristic, const geometry::Deadline& deadline,
+                    std::size_t check_mask = 4095) {
+  struct Open {
+    double f, g;
+    std::uint32_t node;
+    bool operator<(const Open& o) const { return f > o.f || (f == o.f && g < o.g); }
+  };
+  SearchOutcome out;
+  std::vector<double> g(n, std::numeric_limits<double>::infinity());
+  std::vector<std::uint32_t> parent(n, UINT32_MAX);
+  std::vector<char> closed(n, 0);
+  std::priority_queue<Open> open;
+  g[s] = 0;
+  open.push({heuristic(s), 0, s});
+  while (!open.empty()) {
+    const Open top = open.top();
+    open.pop();
+    if (closed[top.node]) continue;
+    closed[top.node] = 1;
+    if ((++out.expanded & check_mask) == 0 && deadline.Expired()) {
+      out.status = PlanStatus::kTimeout;
+      return out;
+    }
+    if (top.node == t) break;
+    neighbors(top.node, [&](std::uint32_t c, double cost) {
+      const double ng = top.g + cost;
+      if (closed[c] || ng >= g[c]) return;
+      g[c] = ng;
+      parent[c] = top.node;
+      open.push({ng + heuristic(c), ng, c});
+    });
+  }
+  if (!closed[t]) return out;
+  out.status = PlanStatus::kFound;
+  out.length = g[t];
+  out.path = TracePath(parent, s, t);
+  return out;
+}
+
+// Lazy Theta* (Nash, Koenig & Tovey, AAAI 2010) on the graph of neighbors
+// (their costs are ignored: links cost dist(a, b)). A node's parent link is
+// assumed visible when it is set and checked with visible(parent, node) when
+// the node is expanded; a failed link falls back to the best closed
+// neighbour. The heuristic is dist(node, t).
+template <class Neighbors, class Distance, class Visible>
+SearchOutcome LazyThetaStar(std::size_t n, std::uint32_t s, std::uint32_t t, Neighbors&& neighbors,
+                            Distance&& dist, Visible&& visible, const geometry::Deadline& deadline,
+                            std::size_t check_mask = 4095) {
+  SearchOutcome out;
+  std::vector<double> gc(n, std::numeric_limits<double>::infinity());
+  std::vector<std::uint32_t> parent(n, UINT32_MAX);
+  std::vector<char> closed(n, 0);
+  using Item = std::pair<double, std::uint32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  gc[s] = 0;
+  parent[s] = s;
+  open.push({dist(s, t), s});
+  while (!open.empty()) {
+    const std::uint32_t c = open.top().second;
+    open.pop();
+    if (closed[c]) continue;
+    if (parent[c] != c && !visible(parent[c], c)) {
+      gc[c] = std::numeric_limits<double>::infinity();
+      neighbors(c, [&](std::uint32_t nb, double) {
+        if (!closed[nb]) return;
+        const double cand = gc[nb] + dist(nb, c);
+        if (cand < gc[c]) {
+          gc[c] = cand;
+          parent[c] = nb;
+        }
+      });
+    }
+    closed[c] = 1;
+    if ((++out.expanded & check_mask) == 0 && deadline.Expired()) {
+      out.status = PlanStatus::kTimeout;
+      return out;
+    }
+    if (c == t) break;
+    neighbors(c, [&](std::uint32_t nb, double) {
+      if (closed[nb]) return;
+      const std::uint32_t p = parent[c];
+      const double cand = gc[p] + dist(p, nb);
+      if (cand < gc[nb]) {
+        gc[nb] = cand;
+        parent[nb] = p;
+        open.push({cand + dist(nb, t), nb});
+      }
+    });
+  }
+  if (!closed[t]) return out;
+  out.status = PlanStatus::kFound;
+  out.length = gc[t];
+  out.path = TracePath(parent, s, t);
+  return out;
+}
+
+// A search over an occupancy grid's cells as a GridPlan.
+inline GridPlan ToGridPlan(const OccupancyGrid& grid, const SearchOutcome& search) {
+  GridPlan plan;
+  plan.status = search.status;
+  plan.expanded = search.expanded;
+  plan.length = search.length;
+  const int w = grid.width();
+  for (std::uint32_t c : search.path) {
+    plan.path.push_back({static_cast<int>(c % w), static_cast<int>(c / w)});
+  }
+  return plan;
+}
+
+}  // namespace cspace::planner::detail
