@@ -4,9 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
 
 #include "cspace/geometry/predicates_2d.h"
+#include "parallel_ranges.h"
 
 namespace cspace::planner {
 namespace {
@@ -176,19 +176,9 @@ void ClearanceIndex2d::Query(std::span<const Point2> points, std::vector<char>& 
   inside.assign(points.size(), 0);
   distance.assign(points.size(), INFINITY);
   if (impl_->edges.empty()) return;
-  threads = std::max(1, std::min<int>(threads, static_cast<int>(points.size() / 4096) + 1));
-  if (threads == 1) {
-    impl_->QueryRange(points, 0, points.size(), inside, distance);
-    return;
-  }
-  std::vector<std::thread> pool;
-  const std::size_t chunk = (points.size() + threads - 1) / threads;
-  for (int t = 0; t < threads; ++t) {
-    const std::size_t b = t * chunk, e = std::min(points.size(), b + chunk);
-    if (b >= e) break;
-    pool.emplace_back([&, b, e] { impl_->QueryRange(points, b, e, inside, distance); });
-  }
-  for (auto& th : pool) th.join();
+  detail::ParallelRanges(points.size(), threads, 4096, [&](std::size_t b, std::size_t e) {
+    impl_->QueryRange(points, b, e, inside, distance);
+  });
 }
 
 }  // namespace cspace::planner

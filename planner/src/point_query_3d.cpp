@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
 
 #include "cspace/geometry/convex_obstacle_3d.h"
+#include "parallel_ranges.h"
 
 namespace cspace::planner {
 namespace {
@@ -131,15 +131,9 @@ void ClearanceIndex3d::Query(std::span<const Point3> points, std::vector<char>& 
                              std::vector<double>& distance, int threads) const {
   inside.assign(points.size(), 0);
   distance.assign(points.size(), INFINITY);
-  threads = std::max(1, std::min<int>(threads, static_cast<int>(points.size() / 1024) + 1));
-  std::vector<std::thread> pool;
-  const std::size_t chunk = (points.size() + threads - 1) / threads;
-  for (int t = 0; t < threads; ++t) {
-    const std::size_t b = t * chunk, e = std::min(points.size(), b + chunk);
-    if (b >= e) break;
-    pool.emplace_back([&, b, e] { impl_->QueryRange(points, b, e, inside, distance); });
-  }
-  for (auto& th : pool) th.join();
+  detail::ParallelRanges(points.size(), threads, 1024, [&](std::size_t b, std::size_t e) {
+    impl_->QueryRange(points, b, e, inside, distance);
+  });
 }
 
 }  // namespace cspace::planner

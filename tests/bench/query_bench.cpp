@@ -7,8 +7,8 @@
 #include <random>
 
 #include "bench.h"
+#include "clearance_oracle.h"
 #include "cspace/geometry/minkowski_sum_2d.h"
-#include "cspace/geometry/predicates_2d.h"
 #include "cspace/geometry/transform_2d.h"
 #include "cspace/planner/point_query_2d.h"
 #include "random_polygons.h"
@@ -17,32 +17,6 @@ namespace cspace::bench {
 namespace {
 
 using geometry::Point2;
-
-double SegDist(Point2 p, Point2 a, Point2 b) {
-  const double dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy;
-  const double t = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / l2, 0.0, 1.0);
-  return std::hypot(a.x + t * dx - p.x, a.y + t * dy - p.y);
-}
-
-void BruteForce(const geometry::PolygonSet& set, Point2 p, bool* inside, double* distance) {
-  bool in = false;
-  double d = INFINITY;
-  for (const auto& poly : set) {
-    bool here = geometry::LocatePoint(p, poly.outer) != geometry::PointLocation::kOutside;
-    for (const auto& hole : poly.holes) {
-      if (geometry::LocatePoint(p, hole) == geometry::PointLocation::kInside) here = false;
-    }
-    in = in || here;
-    auto ring = [&](const geometry::Ring& r) {
-      for (std::size_t k = 0; k < r.size(); ++k)
-        d = std::min(d, SegDist(p, r[k], r[(k + 1) % r.size()]));
-    };
-    ring(poly.outer);
-    for (const auto& hole : poly.holes) ring(hole);
-  }
-  *inside = in;
-  *distance = d;
-}
 
 }  // namespace
 
@@ -81,10 +55,11 @@ int RunQuery() {
   int mismatches = 0;
   t0 = std::chrono::steady_clock::now();
   for (std::size_t i = 0; i < n; ++i) {
-    bool in;
-    double d;
-    BruteForce(cspace, points[i], &in, &d);
-    if (in != bool(inside[i]) || std::fabs(d - distance[i]) > 1e-12 * (1 + d)) ++mismatches;
+    const testing::Clearance want = testing::BruteForceClearance(cspace, points[i]);
+    if (want.inside != bool(inside[i]) ||
+        std::fabs(want.distance - distance[i]) > 1e-12 * (1 + want.distance)) {
+      ++mismatches;
+    }
   }
   const double tb = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf(

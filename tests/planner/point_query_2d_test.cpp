@@ -6,20 +6,14 @@
 #include <cmath>
 #include <random>
 
+#include "clearance_oracle.h"
 #include "cspace/geometry/minkowski_sum_2d.h"
-#include "cspace/geometry/predicates_2d.h"
 #include "random_polygons.h"
 
 namespace cspace::planner {
 namespace {
 
 using geometry::Point2;
-
-double SegDist(Point2 p, Point2 a, Point2 b) {
-  const double dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy;
-  const double t = std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / l2, 0.0, 1.0);
-  return std::hypot(a.x + t * dx - p.x, a.y + t * dy - p.y);
-}
 
 TEST(ClearanceIndex2d, MatchesBruteForce) {
   for (std::uint64_t seed = 1; seed <= 4; ++seed) {
@@ -43,21 +37,9 @@ TEST(ClearanceIndex2d, MatchesBruteForce) {
     index.Query(points, inside, distance, seed % 2 ? 1 : 2);
     for (std::size_t i = 0; i < points.size(); ++i) {
       const Point2 p = points[i];
-      bool in = false;
-      double d = INFINITY;
-      for (const auto& poly : set.value()) {
-        bool here = geometry::LocatePoint(p, poly.outer) != geometry::PointLocation::kOutside;
-        for (const auto& hole : poly.holes) {
-          if (geometry::LocatePoint(p, hole) == geometry::PointLocation::kInside) here = false;
-        }
-        in = in || here;
-        auto ring_dist = [&](const geometry::Ring& r) {
-          for (std::size_t k = 0; k < r.size(); ++k)
-            d = std::min(d, SegDist(p, r[k], r[(k + 1) % r.size()]));
-        };
-        ring_dist(poly.outer);
-        for (const auto& hole : poly.holes) ring_dist(hole);
-      }
+      const testing::Clearance expected = testing::BruteForceClearance(set.value(), p);
+      const bool in = expected.inside;
+      const double d = expected.distance;
       ASSERT_EQ(bool(inside[i]), in) << "seed " << seed << " point " << p.x << " " << p.y;
       ASSERT_NEAR(distance[i], d, 1e-12 * (1 + d)) << "seed " << seed << " point " << i;
     }
