@@ -67,8 +67,11 @@ std::size_t EstimateBytes(const CachedCspace& c) {
     for (const auto& h : p.holes) bytes += 32 + 16 * h.size();
   }
   for (const auto& p : c.polytopes) {
-    bytes += 64 + 24 * p.vertices.size();
-    for (const auto& f : p.faces) bytes += 32 + 4 * f.size();
+    // The polytope, and about as much again twice over for its ConvexObstacle3
+    // (vertices, faces, edges, silhouettes) and its ClearanceIndex3d body.
+    std::size_t one = 64 + 24 * p.vertices.size();
+    for (const auto& f : p.faces) one += 32 + 4 * f.size();
+    bytes += 3 * one;
   }
   // nlohmann::json nodes are about 16 bytes plus the containers.
   bytes += 3 * c.encoded.dump().size();

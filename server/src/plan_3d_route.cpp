@@ -53,11 +53,16 @@ Plan3dQuery ReadPlan3dQuery(ObjectReader& reader, const ApiLimits& limits) {
   return q;
 }
 
-Json RunPlan3d(const std::vector<geometry::Polytope3>& c_obstacles, std::size_t count,
-               const Plan3dQuery& q, std::chrono::steady_clock::time_point t0) {
+std::vector<geometry::ConvexObstacle3> ConvexObstacles(
+    const std::vector<geometry::Polytope3>& c_obstacles) {
   std::vector<gm::ConvexObstacle3> obstacles;
   obstacles.reserve(c_obstacles.size());
   for (const gm::Polytope3& p : c_obstacles) obstacles.emplace_back(p);
+  return obstacles;
+}
+
+Json RunPlan3d(const std::vector<geometry::ConvexObstacle3>& obstacles, const Plan3dQuery& q,
+               std::chrono::steady_clock::time_point t0) {
   pl::VoxelGrid grid;
   pl::PathPlan3 plan;
   plan.cells = q.frame.Cells();
@@ -76,7 +81,7 @@ Json RunPlan3d(const std::vector<geometry::Polytope3>& c_obstacles, std::size_t 
           {"stats",
            {{"expanded", plan.expanded},
             {"cells", plan.cells},
-            {"c_obstacles", count},
+            {"c_obstacles", obstacles.size()},
             {"elapsed_ms", ElapsedMs(t0)}}}};
 }
 
@@ -87,7 +92,7 @@ Json HandlePlan3d(const Json& body, const ApiLimits& limits) {
   const Plan3dQuery q = ReadPlan3dQuery(reader, limits);
   reader.Finish();
   const Cspace3dResult cspace = ComputeCspace3d(in, q.deadline);
-  return RunPlan3d(cspace.polytopes, cspace.polytopes.size(), q, t0);
+  return RunPlan3d(ConvexObstacles(cspace.polytopes), q, t0);
 }
 
 }  // namespace cspace::server::internal

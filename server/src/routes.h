@@ -9,6 +9,7 @@
 #include <optional>
 #include "cspace/geometry/minkowski_sum_2d.h"
 
+#include "cspace/geometry/convex_obstacle_3d.h"
 #include "cspace/planner/rasterize_2d.h"
 #include "cspace/planner/voxel_3d.h"
 #include "cspace/server/api.h"
@@ -84,7 +85,10 @@ struct Plan3dQuery {
   geometry::Deadline deadline;
 };
 Plan3dQuery ReadPlan3dQuery(ObjectReader& reader, const ApiLimits& limits);
-Json RunPlan3d(const std::vector<geometry::Polytope3>& c_obstacles, std::size_t count,
-               const Plan3dQuery& query, std::chrono::steady_clock::time_point t0);
+// The exact contact tests of each C-obstacle, built once per C-space.
+std::vector<geometry::ConvexObstacle3> ConvexObstacles(
+    const std::vector<geometry::Polytope3>& c_obstacles);
+Json RunPlan3d(const std::vector<geometry::ConvexObstacle3>& c_obstacles, const Plan3dQuery& query,
+               std::chrono::steady_clock::time_point t0);
 
 }  // namespace cspace::server::internal

@@ -140,6 +140,7 @@ std::shared_ptr<const CachedCspace> SceneCspace(const Service& service, const Sc
     c->encoded = std::move(cs.encoded);
     c->stats = std::move(cs.stats);
     c->polytopes = std::move(cs.polytopes);
+    c->convex = ConvexObstacles(c->polytopes);
     c->clearance3d = std::make_shared<planner::ClearanceIndex3d>(c->polytopes);
   }
   c->bytes = EstimateBytes(*c);
@@ -181,7 +182,7 @@ ApiResponse PostPlan(const Service& service, const Scene& scene, const Json& bod
     const Plan3dQuery q = ReadPlan3dQuery(reader, limits);
     const auto c = SceneCspace(service, scene, reader, limits, q.deadline, &hit);
     reader.Finish();
-    out = RunPlan3d(c->polytopes, c->polytopes.size(), q, t0);
+    out = RunPlan3d(c->convex, q, t0);
   }
   out["stats"].update(CacheStats(hit, scene));
   return JsonResponse(200, out);

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cspace/geometry/convex_obstacle_3d.h"
 #include "cspace/geometry/types_2d.h"
 #include "cspace/geometry/types_3d.h"
 
@@ -25,10 +26,11 @@ namespace cspace::server {
 
 struct CachedCspace {
   int dimension = 2;
-  geometry::PolygonSet polygons;               // 2D: the union of the C-obstacles
-  std::vector<geometry::Polytope3> polytopes;  // 3D: the convex C-obstacles
-  nlohmann::json encoded;                      // "obstacles" as /v1/cspace/{2d,3d} answers
-  nlohmann::json stats;                        // of the computation
+  geometry::PolygonSet polygons;                  // 2D: the union of the C-obstacles
+  std::vector<geometry::Polytope3> polytopes;     // 3D: the convex C-obstacles
+  std::vector<geometry::ConvexObstacle3> convex;  // 3D: their exact contact tests (planning)
+  nlohmann::json encoded;                         // "obstacles" as /v1/cspace/{2d,3d} answers
+  nlohmann::json stats;                           // of the computation
   std::shared_ptr<const planner::ClearanceIndex2d> clearance;    // 2D point queries
   std::shared_ptr<const planner::ClearanceIndex3d> clearance3d;  // 3D point queries
   std::size_t bytes = 0;                                         // estimated footprint
