@@ -53,7 +53,12 @@ TEST(WebE2e, PagePlansOnAStoredSceneInHeadlessChromium) {
   auto page = c.Get("/");
   ASSERT_EQ(page->status, 200);
   EXPECT_EQ(page->get_header_value("Content-Type"), "text/html; charset=utf-8");
-  EXPECT_EQ(page->body.find("http"), page->body.find("http://www.w3.org"));  // no CDN
+  // No CDN: the only URLs in the page are the SVG namespace.
+  for (std::size_t at = page->body.find("http"); at != std::string::npos;
+       at = page->body.find("http", at + 1)) {
+    EXPECT_EQ(page->body.compare(at, 26, "http://www.w3.org/2000/svg"), 0)
+        << page->body.substr(at, 60);
+  }
   const auto scenes = nlohmann::json::parse(c.Get("/v1/scenes")->body);
   ASSERT_EQ(scenes["total"], 1);
   const std::string id = scenes["scenes"][0]["id"];
@@ -95,7 +100,13 @@ TEST(WebE2e, SvgPictureOfAScene) {
   ASSERT_EQ(r->status, 200) << r->body;
   EXPECT_EQ(r->get_header_value("Content-Type"), "image/svg+xml");
   EXPECT_EQ(r->body.rfind("<svg xmlns=\"http://www.w3.org/2000/svg\"", 0), 0u);
-  EXPECT_EQ(std::count(r->body.begin(), r->body.end(), '\n') > 10, true);
+  // The demo scene's nine obstacles, each a grey path.
+  std::size_t grey = 0;
+  for (std::size_t at = r->body.find("<path fill=\"#888\""); at != std::string::npos;
+       at = r->body.find("<path fill=\"#888\"", at + 1)) {
+    ++grey;
+  }
+  EXPECT_EQ(grey, 9u);
   EXPECT_NE(r->body.find("<g id=\"c-obstacles\">"), std::string::npos);
   EXPECT_NE(r->body.find("<polyline id=\"path\""), std::string::npos);
   EXPECT_EQ(c.Get("/v1/scenes/" + id + "/render.svg?path=%5Bnot")->status, 400);
