@@ -142,10 +142,7 @@ inline GridPlan ToGridPlan(const OccupancyGrid& grid, const SearchOutcome& searc
   plan.status = search.status;
   plan.expanded = search.expanded;
   plan.length = search.length;
-  const int w = grid.width();
-  for (std::uint32_t c : search.path) {
-    plan.path.push_back({static_cast<int>(c % w), static_cast<int>(c / w)});
-  }
+  for (std::uint32_t c : search.path) plan.path.push_back(CellAt(grid, c));
   return plan;
 }
 

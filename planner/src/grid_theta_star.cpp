@@ -53,9 +53,7 @@ GridPlan GridAnyAngle(const OccupancyGrid& grid, GridCell start, GridCell goal,
                       const geometry::Deadline& deadline) {
   if (auto status = CheckEndpoints(grid, start, goal)) return GridPlan{*status, {}, 0.0, 0};
   const int w = grid.width();
-  auto cell = [w](std::uint32_t c) {
-    return GridCell{static_cast<int>(c % w), static_cast<int>(c / w)};
-  };
+  auto cell = [&grid](std::uint32_t c) { return CellAt(grid, c); };
   return detail::ToGridPlan(
       grid,
       detail::LazyThetaStar(

@@ -239,9 +239,7 @@ PathPlan PlanAnyAngle(const geometry::PolygonSet& c_obstacles, const OccupancyGr
   const int w = f.width;
   const auto si = static_cast<std::uint32_t>(grid.Index(s.x, s.y));
   const auto gi = static_cast<std::uint32_t>(grid.Index(g.x, g.y));
-  auto cell = [w](std::uint32_t c) {
-    return GridCell{static_cast<int>(c % w), static_cast<int>(c / w)};
-  };
+  auto cell = [&grid](std::uint32_t c) { return CellAt(grid, c); };
   auto pos = [&](std::uint32_t c) {
     if (c == si) return start;
     if (c == gi) return goal;

@@ -43,6 +43,11 @@ inline bool LegalMove(const OccupancyGrid& grid, int x, int y, int k) {
   return k < 4 || (!grid.Blocked(nx, y) && !grid.Blocked(x, ny));
 }
 
+// The cell of index i (the inverse of OccupancyGrid::Index).
+inline GridCell CellAt(const OccupancyGrid& grid, std::size_t i) {
+  return {static_cast<int>(i % grid.width()), static_cast<int>(i / grid.width())};
+}
+
 // Calls visit(index, cost) for every legal move from free cell c, in move
 // order (straight moves cost 1, diagonal ones sqrt 2).
 template <class Visit>
