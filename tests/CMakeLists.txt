@@ -45,3 +45,18 @@ target_link_libraries(server_scenes_test PRIVATE PkgConfig::HTTPLIB nlohmann_jso
   cspace_testsupport)
 target_compile_definitions(server_scenes_test PRIVATE CSPACE_SERVER_BIN="$<TARGET_FILE:cspace-server>")
 add_dependencies(server_scenes_test cspace-server)
+
+# The regression corpus (tests/data/regressions/*.json) against the real server.
+cspace_test(server_regression_test server/regression_e2e_test.cpp server/server_process.cpp)
+target_link_libraries(server_regression_test PRIVATE cspace::geometry PkgConfig::HTTPLIB
+  nlohmann_json::nlohmann_json)
+target_compile_definitions(server_regression_test PRIVATE
+  CSPACE_SERVER_BIN="$<TARGET_FILE:cspace-server>"
+  CSPACE_REGRESSION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/regressions")
+add_dependencies(server_regression_test cspace-server)
+
+# Hostile clients: many computations at once, idle connections, token edge cases.
+cspace_test(server_overload_test server/overload_e2e_test.cpp server/server_process.cpp)
+target_link_libraries(server_overload_test PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
+target_compile_definitions(server_overload_test PRIVATE CSPACE_SERVER_BIN="$<TARGET_FILE:cspace-server>")
+add_dependencies(server_overload_test cspace-server)

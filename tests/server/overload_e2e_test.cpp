@@ -1,0 +1,189 @@
+// Hostile clients against the real server (issue 18): many expensive
+// computations at once, a thousand idle connections, a token with a NUL after
+// it. Cheap routes must keep answering; the bounds below are hang detectors
+// ten times the targets, not timings (the figures are measured by
+// tests/bench/overload.sh).
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/resource.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+#include <httplib.h>
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <thread>
+
+#include "server_process.h"
+
+namespace cspace::testing {
+namespace {
+
+using Json = nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+std::string FreshDir(const std::string& name) {
+  const std::string dir = ::testing::TempDir() + "/cspace-overload-" + name;
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+// A spiky star: n vertices alternating between radius r and r * inner.
+Json Star(int n, double r, double inner) {
+  Json ring = Json::array();
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * M_PI * i / n, rr = i % 2 ? r * inner : r;
+    ring.push_back({rr * std::cos(a), rr * std::sin(a)});
+  }
+  return {{"outer", ring}};
+}
+
+double MsSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+int Connect(int port) {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(static_cast<uint16_t>(port));
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  if (connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0) {
+    close(fd);
+    return -1;
+  }
+  return fd;
+}
+
+// The whole answer to a raw request (the server closes after it).
+std::string RawExchange(int port, const std::string& request) {
+  const int fd = Connect(port);
+  if (fd < 0) return {};
+  timeval tv{10, 0};
+  setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  (void)!write(fd, request.data(), request.size());
+  std::string out;
+  char buf[4096];
+  for (ssize_t n; (n = read(fd, buf, sizeof buf)) > 0;) out.append(buf, static_cast<size_t>(n));
+  close(fd);
+  return out;
+}
+
+TEST(OverloadE2e, HealthAnswersWhileSeventyExpensiveSumsRun) {
+  ServerProcess server(CSPACE_SERVER_BIN, {"--data-dir", FreshDir("seventy"), "--no-access-log",
+                                           "--no-demo-scene", "--compute-queue", "8"});
+  ASSERT_TRUE(server.ok());
+  // Each sum runs until its 0.5 s deadline (star 2000 + star 400 takes
+  // longer than that alone).
+  const std::string body =
+      Json{{"a", Star(2000, 10, 0.3)}, {"b", Star(400, 2, 0.4)}, {"timeout_ms", 500}}.dump();
+  std::atomic<int> done{0}, refused{0}, other{0};
+  std::vector<std::thread> clients;
+  for (int i = 0; i < 70; ++i) {
+    clients.emplace_back([&] {
+      httplib::Client c("127.0.0.1", server.port());
+      c.set_read_timeout(120, 0);
+      const auto r = c.Post("/v1/minkowski/2d", body, "application/json");
+      if (r && r->status == 503 && r->has_header("Retry-After")) {
+        ++refused;
+      } else if (r && (r->status == 200 || r->status == 503)) {
+        ++done;
+      } else {
+        ++other;
+      }
+    });
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  httplib::Client health("127.0.0.1", server.port());
+  health.set_read_timeout(30, 0);
+  double worst = 0;
+  for (int i = 0; i < 20; ++i) {
+    const auto t0 = Clock::now();
+    const auto r = health.Get("/v1/health");
+    worst = std::max(worst, MsSince(t0));
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->status, 200);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  for (std::thread& t : clients) t.join();
+  EXPECT_LT(worst, 1000) << "health took " << worst << " ms with 70 sums in flight";
+  EXPECT_EQ(other, 0);
+  EXPECT_GT(refused, 0) << "with 2 slots and a queue of 8, some of 70 must be refused";
+  EXPECT_GT(done, 0);
+  const auto metrics = health.Get("/metrics");
+  ASSERT_TRUE(metrics);
+  EXPECT_NE(metrics->body.find("cspace_admission_refused_total"), std::string::npos);
+}
+
+TEST(OverloadE2e, HealthAnswersBesideAThousandIdleConnections) {
+  rlimit lim{};
+  getrlimit(RLIMIT_NOFILE, &lim);
+  lim.rlim_cur = std::min<rlim_t>(lim.rlim_max, 8192);
+  setrlimit(RLIMIT_NOFILE, &lim);
+  ASSERT_GE(lim.rlim_cur, 1100u) << "the test needs 1100 file descriptors";
+  ServerProcess server(CSPACE_SERVER_BIN,
+                       {"--data-dir", FreshDir("idle"), "--no-access-log", "--no-demo-scene"});
+  ASSERT_TRUE(server.ok());
+  std::vector<int> idle;
+  for (int i = 0; i < 1000; ++i) {
+    const int fd = Connect(server.port());
+    ASSERT_GE(fd, 0) << "connection " << i << " refused";
+    idle.push_back(fd);
+  }
+  httplib::Client health("127.0.0.1", server.port());
+  health.set_read_timeout(30, 0);
+  double worst = 0;
+  for (int i = 0; i < 20; ++i) {
+    const auto t0 = Clock::now();
+    const auto r = health.Get("/v1/health");
+    worst = std::max(worst, MsSince(t0));
+    ASSERT_TRUE(r) << "no answer beside 1000 idle connections";
+    EXPECT_EQ(r->status, 200);
+  }
+  EXPECT_LT(worst, 1000) << "health took " << worst << " ms beside 1000 idle connections";
+  for (const int fd : idle) close(fd);
+}
+
+TEST(OverloadE2e, TokenWithANulAfterItIsRefused) {
+  ServerProcess server(CSPACE_SERVER_BIN, {"--data-dir", FreshDir("nul"), "--no-access-log",
+                                           "--no-demo-scene", "--token", "s3cret"});
+  ASSERT_TRUE(server.ok());
+  const std::string body =
+      R"({"name":"x","dimension":2,"obstacles":[{"outer":[[0,0],[1,0],[0,1]]}]})";
+  auto request = [&](const std::string& auth) {
+    return "POST /v1/scenes HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n"
+           "Authorization: " +
+           auth +
+           "\r\nContent-Type: application/json\r\nContent-Length: " + std::to_string(body.size()) +
+           "\r\n\r\n" + body;
+  };
+  for (const std::string& bad :
+       {std::string("Bearer s3cret\0", 14), std::string("Bearer s3cret\0x", 15),
+        std::string("Bearer s3cre"), std::string("Bearer s3cretX"), std::string("Bearer  s3cret"),
+        std::string("Bearer s3cret\x7f", 14), std::string("Basic s3cret"), std::string("s3cret")}) {
+    const std::string answer = RawExchange(server.port(), request(bad));
+    ASSERT_FALSE(answer.empty());
+    const std::string status = answer.substr(0, answer.find("\r\n"));
+    EXPECT_TRUE(status.find(" 401 ") != std::string::npos ||
+                status.find(" 400 ") != std::string::npos)
+        << status;
+  }
+  httplib::Client c("127.0.0.1", server.port());
+  const auto list = c.Get("/v1/scenes");
+  ASSERT_TRUE(list);
+  EXPECT_EQ(Json::parse(list->body)["total"], 0) << "a refused token stored a scene";
+  // The scheme is case-insensitive; whitespace around a header value is not
+  // part of it (RFC 9110), so these are the right token.
+  for (const char* ok : {"Bearer s3cret", "bearer s3cret", "Bearer s3cret "}) {
+    const std::string good = RawExchange(server.port(), request(ok));
+    EXPECT_NE(good.find(" 201 "), std::string::npos) << ok << ": " << good.substr(0, 200);
+  }
+}
+
+}  // namespace
+}  // namespace cspace::testing

@@ -1,0 +1,152 @@
+// The regression corpus (tests/data/regressions/*.json) against the real
+// server: every bug found or reported is kept as a file with the request that
+// showed it and what a correct answer must satisfy. One test per file; the
+// server must also stay up after each.
+//
+// A file: {"issue", "what", "setup": [request...]?, "request", "expect"},
+// request = {"method", "path", "body"?, "headers"?}; "{scene}" in a path is
+// the id of the scene the first setup request created. expect:
+//   "status": [allowed HTTP statuses]
+//   "problem_code", "pointer": for a problem answer, its code and one pointer
+//   "equals": {pointer: value}, "min": {pointer: lower bound},
+//   "finite": [pointer...] (a number, not null), "count": {pointer: array size}
+//   "simple_rings": pointer to polygons each of whose rings, alone, must pass
+//   our own validation (a simple ring of non-zero area); holes may touch the
+//   outer ring at a point, as in CGAL's output and OGC's simple features.
+#include <gtest/gtest.h>
+#include <httplib.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "cspace/geometry/validate_2d.h"
+#include "server_process.h"
+
+namespace cspace::testing {
+namespace {
+
+using Json = nlohmann::json;
+namespace fs = std::filesystem;
+
+std::vector<std::string> CorpusFiles() {
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(CSPACE_REGRESSION_DIR)) {
+    if (e.path().extension() == ".json") files.push_back(e.path().stem().string());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+geometry::Ring DecodeRing(const Json& ring) {
+  geometry::Ring r;
+  for (const Json& p : ring) r.push_back({p[0].get<double>(), p[1].get<double>()});
+  return r;
+}
+
+httplib::Result Send(httplib::Client& client, const Json& request, const std::string& scene) {
+  std::string path = request.at("path").get<std::string>();
+  if (const auto at = path.find("{scene}"); at != std::string::npos) path.replace(at, 7, scene);
+  httplib::Headers headers;
+  if (request.contains("headers")) {
+    for (const auto& [k, v] : request["headers"].items()) headers.emplace(k, v.get<std::string>());
+  }
+  const std::string method = request.at("method").get<std::string>();
+  const std::string body = request.contains("body") ? request["body"].dump() : "";
+  if (method == "GET") return client.Get(path, headers);
+  if (method == "PUT") return client.Put(path, headers, body, "application/json");
+  if (method == "DELETE") return client.Delete(path, headers);
+  return client.Post(path, headers, body, "application/json");
+}
+
+void CheckExpectations(const Json& expect, const httplib::Result& r) {
+  const std::vector<int> statuses = expect.at("status").get<std::vector<int>>();
+  ASSERT_NE(std::find(statuses.begin(), statuses.end(), r->status), statuses.end())
+      << "status " << r->status << ": " << r->body.substr(0, 2000);
+  const Json body = Json::parse(r->body, nullptr, /*allow_exceptions=*/false);
+  ASSERT_FALSE(body.is_discarded()) << "not JSON: " << r->body.substr(0, 200);
+  if (r->status >= 400) {
+    EXPECT_EQ(r->get_header_value("Content-Type"), "application/problem+json");
+  }
+  if (expect.contains("problem_code")) {
+    EXPECT_EQ(body.value("code", ""), expect["problem_code"]);
+  }
+  if (expect.contains("pointer")) {
+    bool named = false;
+    const Json errors = body.value("errors", Json::array());
+    for (const Json& e : errors) named |= e["pointer"] == expect["pointer"];
+    EXPECT_TRUE(named) << "no error names " << expect["pointer"] << ": " << body.dump();
+  }
+  const Json none = Json::object();
+  const Json& equals = expect.contains("equals") ? expect["equals"] : none;
+  const Json& mins = expect.contains("min") ? expect["min"] : none;
+  const Json& counts = expect.contains("count") ? expect["count"] : none;
+  for (const auto& [ptr, want] : equals.items()) {
+    EXPECT_EQ(body.value(Json::json_pointer(ptr), Json()), want)
+        << ptr << " in " << r->body.substr(0, 500);
+  }
+  for (const auto& [ptr, bound] : mins.items()) {
+    const Json v = body.value(Json::json_pointer(ptr), Json());
+    ASSERT_TRUE(v.is_number()) << ptr << " is " << v.dump();
+    EXPECT_GE(v.get<double>(), bound.get<double>()) << ptr;
+  }
+  const Json finite = expect.value("finite", Json::array());
+  for (const Json& ptr : finite) {
+    const Json v = body.value(Json::json_pointer(ptr.get<std::string>()), Json());
+    EXPECT_TRUE(v.is_number()) << ptr << " is " << v.dump();
+  }
+  for (const auto& [ptr, n] : counts.items()) {
+    const Json v = body.value(Json::json_pointer(ptr), Json());
+    ASSERT_TRUE(v.is_array()) << ptr << " is " << v.dump();
+    EXPECT_EQ(v.size(), n.get<std::size_t>()) << ptr << ": " << v.dump();
+  }
+  if (expect.contains("simple_rings")) {
+    const Json& polygons = body.at(Json::json_pointer(expect["simple_rings"].get<std::string>()));
+    for (std::size_t i = 0; i < polygons.size(); ++i) {
+      std::vector<Json> rings = {polygons[i]["outer"]};
+      for (const Json& h : polygons[i].value("holes", Json::array())) rings.push_back(h);
+      for (std::size_t k = 0; k < rings.size(); ++k) {
+        const auto valid = geometry::ValidatePolygon({DecodeRing(rings[k]), {}});
+        EXPECT_TRUE(valid.ok()) << "polygon " << i << " ring " << k << ": "
+                                << (valid.ok() ? "" : valid.error().message);
+      }
+    }
+  }
+}
+
+class Regression : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Regression, AnswersCorrectlyAndStaysUp) {
+  std::ifstream in(std::string(CSPACE_REGRESSION_DIR) + "/" + GetParam() + ".json");
+  const Json c = Json::parse(in);
+  SCOPED_TRACE(c.value("what", ""));
+  const std::string dir = ::testing::TempDir() + "/cspace-regression-" + GetParam();
+  fs::remove_all(dir);
+  std::vector<std::string> args = {"--data-dir", dir, "--no-access-log", "--no-demo-scene"};
+  for (const Json& a : c.value("server_args", Json::array())) args.push_back(a.get<std::string>());
+  ServerProcess server(CSPACE_SERVER_BIN, args);
+  ASSERT_TRUE(server.ok());
+  httplib::Client client("127.0.0.1", server.port());
+  // A hang detector, not a timing assertion: every corpus request is small.
+  client.set_read_timeout(120, 0);
+  std::string scene;
+  for (const Json& step : c.value("setup", Json::array())) {
+    const auto r = Send(client, step, scene);
+    ASSERT_TRUE(r) << "setup request failed";
+    ASSERT_LT(r->status, 300) << r->body;
+    if (scene.empty()) scene = Json::parse(r->body).value("id", "");
+  }
+  const auto r = Send(client, c.at("request"), scene);
+  ASSERT_TRUE(r) << "no answer (the server died or hung)";
+  CheckExpectations(c.at("expect"), r);
+  const auto health = client.Get("/v1/health");
+  ASSERT_TRUE(health) << "the server is down after the request";
+  EXPECT_EQ(health->status, 200);
+  EXPECT_TRUE(server.Alive());
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, Regression, ::testing::ValuesIn(CorpusFiles()),
+                         [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
+
+}  // namespace
+}  // namespace cspace::testing
