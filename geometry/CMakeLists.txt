@@ -12,6 +12,7 @@ add_library(cspace_geometry
   src/measure_2d.cpp
   src/ring_cleanup_2d.cpp
   src/status.cpp
+  src/precision.cpp
   src/sphere_predicates.cpp
   src/convex_mesh.cpp
   src/slope_diagram_overlay.cpp

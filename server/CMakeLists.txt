@@ -22,6 +22,7 @@ add_library(cspace_server
   src/scene_store.cpp
   src/cspace_cache.cpp
   src/metrics.cpp
+  src/admission.cpp
   src/http_server.cpp
 )
 add_library(cspace::server ALIAS cspace_server)

@@ -182,6 +182,7 @@ class CellGrid {
 
 std::size_t PruneInteriorSegments(const std::vector<const Ring*>& rings_a,
                                   const std::vector<const Ring*>& rings_b, std::size_t budget,
+                                  const Deadline& deadline,
                                   std::vector<OrientedSegment>& segments) {
   // Below this the grid costs more than the crossings it would save.
   if (segments.size() < 1024) return 0;
@@ -190,7 +191,10 @@ std::size_t PruneInteriorSegments(const std::vector<const Ring*>& rings_a,
       8192);
   CellGrid grid(segments, n);
   if (!grid.ok()) return 0;
-  for (const OrientedSegment& s : segments) grid.Need(s);
+  for (size_t i = 0; i < segments.size(); ++i) {
+    if (i % 4096 == 0 && deadline.Expired()) return 0;
+    grid.Need(segments[i]);
+  }
   grid.Link();
   size_t spent = 0;
   uint32_t id = 0;
@@ -211,19 +215,26 @@ std::size_t PruneInteriorSegments(const std::vector<const Ring*>& rings_a,
       const Point2 t = by[k];
       // A translate over cells that are all decided cannot help.
       if (!grid.AnyUndecided(bx0 + t.x, by0 + t.y, bx1 + t.x, by1 + t.y)) continue;
+      if (deadline.Expired()) return;
       spent += grid.AddTranslate(moving, t, id++);
     }
   };
   const bool a_larger = rings_a[0]->size() >= rings_b[0]->size();
   add_all(a_larger ? rings_a : rings_b, a_larger ? *rings_b[0] : *rings_a[0], kLargeTranslates);
   add_all(a_larger ? rings_b : rings_a, a_larger ? *rings_a[0] : *rings_b[0], SIZE_MAX);
+  if (deadline.Expired()) return 0;
 
   const size_t before = segments.size();
+  size_t tested = 0;
+  bool expired = false;
   segments.erase(std::remove_if(segments.begin(), segments.end(),
                                 [&](const OrientedSegment& s) {
-                                  return grid.ForCells(
-                                      s.from.Rounded(), s.to.Rounded(),
-                                      [&](size_t cell) { return grid.Inside(cell); });
+                                  // Past the deadline keep the rest: the caller stops.
+                                  if (++tested % 4096 == 0) expired = expired || deadline.Expired();
+                                  return !expired && grid.ForCells(s.from.Rounded(), s.to.Rounded(),
+                                                                   [&](size_t cell) {
+                                                                     return grid.Inside(cell);
+                                                                   });
                                 }),
                  segments.end());
   return before - segments.size();

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "convolution_2d.h"
+#include "cspace/geometry/deadline.h"
 
 namespace cspace::geometry::internal {
 
@@ -18,10 +19,11 @@ namespace cspace::geometry::internal {
 // inside that translate, so the whole closed cell is inside the sum. A
 // segment every cell of which is inside lies in the sum's interior and cannot
 // carry its boundary; it is removed. Rings have their polygon's interior on
-// the left. At most `budget` cell visits are spent on translates.
+// the left. At most `budget` cell visits are spent on translates; past the
+// deadline (checked before each translate) nothing is removed.
 // Returns the number of segments removed.
 std::size_t PruneInteriorSegments(const std::vector<const Ring*>& rings_a,
                                   const std::vector<const Ring*>& rings_b, std::size_t budget,
-                                  std::vector<OrientedSegment>& segments);
+                                  const Deadline& deadline, std::vector<OrientedSegment>& segments);
 
 }  // namespace cspace::geometry::internal

@@ -37,6 +37,7 @@ struct Box {
 };
 
 Box BoundingBox(const Ring& r) {
+  if (r.empty()) return Box{0, 0, 0, 0};  // only for invalid input; never read r[0] of nothing
   Box b{r[0].x, r[0].y, r[0].x, r[0].y};
   for (const Point2& p : r) {
     b.x0 = std::min(b.x0, p.x);
@@ -150,8 +151,8 @@ Result<MinkowskiSum2> MinkowskiSum(const PolygonWithHoles& a, const PolygonWithH
   }
   out.stats.convolution_segments = reduced.size();
   out.stats.full_convolution_segments = full.size();
-  out.stats.pruned_segments =
-      internal::PruneInteriorSegments(rings_a, rings_b, options.prune_budget, reduced);
+  out.stats.pruned_segments = internal::PruneInteriorSegments(
+      rings_a, rings_b, options.prune_budget, options.deadline, reduced);
   if (options.deadline.Expired()) return Error{Status::kCancelled, "the deadline passed", {}};
   auto set = Trim(reduced, &full, options, &out.stats);
   if (!set.ok()) return set.error();

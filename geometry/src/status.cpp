@@ -34,6 +34,8 @@ const char* StatusName(Status status) {
       return "non_planar_face";
     case Status::kWrongOrientation:
       return "wrong_orientation";
+    case Status::kPrecisionExceeded:
+      return "precision_exceeded";
   }
   return "unknown";
 }

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "cspace/geometry/index_math.h"
 #include "cspace/geometry/predicates_2d.h"
 #include "ring_sweep_2d.h"
 
@@ -143,9 +144,7 @@ std::optional<Error> CheckNesting(const std::vector<CleanRing>& rings, int input
     y1 = std::max(y1, p.y);
   }
   const double sh = (y1 - y0) / slabs;
-  auto slab = [&](double y) {
-    return sh > 0 ? std::clamp(static_cast<int>((y - y0) / sh), 0, slabs - 1) : 0;
-  };
+  auto slab = [&](double y) { return sh > 0 ? FloorIndex((y - y0) / sh, 0, slabs - 1) : 0; };
   std::vector<Ring> slab_edges(slabs);  // pairs of points: edge i is [2i, 2i+1]
   for (size_t i = 0; i < n; ++i) {
     const Point2& a = outer[i];

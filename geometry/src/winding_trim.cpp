@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <unordered_map>
 
 #include "cspace/geometry/assert.h"
 #include "cspace/geometry/measure_2d.h"
@@ -181,31 +182,10 @@ Point2 NearestPoint(const Arrangement& arr, const std::vector<OrientedSegment>& 
   return {RoundToNearest(ax + t * ex), RoundToNearest(ay + t * ey)};
 }
 
-// Follows the region boundary: after boundary half-edge h, turn clockwise
-// around its destination from h's twin to the first boundary half-edge.
-Ring TraceRing(const HalfEdges& he, const Arrangement& arr,
-               const std::vector<OrientedSegment>& segs, const std::vector<char>& boundary,
-               std::vector<char>& used, int start) {
-  std::vector<int> hs;
-  int h = start;
-  do {
-    used[h] = 1;
-    hs.push_back(h);
-    const int v = he.Dest(h);
-    const int d = he.Degree(v);
-    int slot = he.Slot(h ^ 1);
-    int next = -1;
-    for (int step = 0; step < d; ++step) {
-      slot = (slot + d - 1) % d;
-      if (boundary[he.Out(v, slot)]) {
-        next = he.Out(v, slot);
-        break;
-      }
-    }
-    CSPACE_ASSERT(next >= 0);
-    h = next;
-  } while (h != start);
-  // A vertex between two half-edges of the same direction is not a corner.
+// The ring of half-edges hs as points: a vertex between two half-edges of
+// the same direction is not a corner.
+Ring RingOfHalfEdges(const HalfEdges& he, const Arrangement& arr,
+                     const std::vector<OrientedSegment>& segs, const std::vector<int>& hs) {
   Ring ring;
   const size_t n = hs.size();
   for (size_t i = 0; i < n; ++i) {
@@ -213,6 +193,48 @@ Ring TraceRing(const HalfEdges& he, const Arrangement& arr,
     if (he.CompareDirections(in, out) != 0) ring.push_back(NearestPoint(arr, segs, he.Origin(out)));
   }
   return ring;
+}
+
+// Follows the region boundary: after boundary half-edge h, turn clockwise
+// around its destination from h's twin to the first boundary half-edge. That
+// walk keeps the region on its left but may pass a vertex twice, where a hole
+// touches the outer boundary (or two holes touch): the walk is then split at
+// each repeated vertex into closed walks that pass every vertex once, so the
+// hole comes out as its own clockwise ring, as a polygon with holes needs,
+// not as a pinch of the outer ring. Appends the rings to `rings`.
+void TraceRings(const HalfEdges& he, const Arrangement& arr,
+                const std::vector<OrientedSegment>& segs, const std::vector<char>& boundary,
+                std::vector<char>& used, int start, std::vector<Ring>& rings) {
+  std::vector<int> walk;               // half-edges of the open part of the walk
+  std::unordered_map<int, int> where;  // origin vertex -> its position in walk
+  int h = start;
+  do {
+    used[h] = 1;
+    const int v = he.Origin(h);
+    if (const auto it = where.find(v); it != where.end()) {
+      // The walk is back at v: walk[it->second..] is a closed sub-walk.
+      const std::vector<int> loop(walk.begin() + it->second, walk.end());
+      for (const int g : loop) where.erase(he.Origin(g));
+      walk.resize(walk.size() - loop.size());
+      rings.push_back(RingOfHalfEdges(he, arr, segs, loop));
+    }
+    where[v] = static_cast<int>(walk.size());
+    walk.push_back(h);
+    const int dest = he.Dest(h);
+    const int d = he.Degree(dest);
+    int slot = he.Slot(h ^ 1);
+    int next = -1;
+    for (int step = 0; step < d; ++step) {
+      slot = (slot + d - 1) % d;
+      if (boundary[he.Out(dest, slot)]) {
+        next = he.Out(dest, slot);
+        break;
+      }
+    }
+    CSPACE_ASSERT(next >= 0);
+    h = next;
+  } while (h != start);
+  rings.push_back(RingOfHalfEdges(he, arr, segs, walk));
 }
 
 // Puts each hole into the smallest outer ring that contains it. Rings are
@@ -376,7 +398,7 @@ PolygonSet RegionOfFaces(const HalfEdges& he, const Arrangement& arr,
   std::vector<char> used(nh, 0);
   std::vector<Ring> rings;
   for (int h = 0; h < nh; ++h) {
-    if (boundary[h] && !used[h]) rings.push_back(TraceRing(he, arr, segs, boundary, used, h));
+    if (boundary[h] && !used[h]) TraceRings(he, arr, segs, boundary, used, h, rings);
   }
   return AssembleRings(std::move(rings));
 }

@@ -29,14 +29,19 @@ double SegmentDistance2(const Point2& p, const Point2& a, const Point2& b, doubl
   return qx * qx + qy * qy;
 }
 
+// Points farther than this from the C-space's centre are answered without
+// the k-d tree: their squared distances would pass 1e300.
+constexpr double kFar = 1e150;
+
 }  // namespace
 
 struct ClearanceIndex2d::Impl {
   const geometry::PolygonSet* set = nullptr;
   geometry::PolygonSet polygons;
   std::vector<Edge> edges;
-  std::vector<double> coords;  // samples, x y interleaved
+  std::vector<double> coords;  // samples relative to `centre`, x y interleaved
   std::vector<int> sample_edge;
+  Point2 centre{0, 0};  // of the edges' bounding box
   double h = 1.0;
   std::unique_ptr<flann::Index<flann::L2_Simple<double>>> index;
 
@@ -84,6 +89,12 @@ ClearanceIndex2d::ClearanceIndex2d(const geometry::PolygonSet& cspace)
     for (const auto& hole : cspace[p].holes) m.AddRing(hole, static_cast<int>(p));
   }
   if (m.edges.empty()) return;
+  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+  for (const Edge& e : m.edges) {
+    x0 = std::min(x0, e.a.x), y0 = std::min(y0, e.a.y);
+    x1 = std::max(x1, e.a.x), y1 = std::max(y1, e.a.y);
+  }
+  m.centre = {x0 / 2 + x1 / 2, y0 / 2 + y1 / 2};
   double total = 0;
   for (const Edge& e : m.edges) total += std::hypot(e.b.x - e.a.x, e.b.y - e.a.y);
   m.h = std::max(total / m.edges.size(), 1e-300);
@@ -93,8 +104,8 @@ ClearanceIndex2d::ClearanceIndex2d(const geometry::PolygonSet& cspace)
     const int pieces = std::max(1, static_cast<int>(std::ceil(len / m.h)));
     for (int k = 0; k <= pieces; ++k) {
       const double t = double(k) / pieces;
-      m.coords.push_back(E.a.x + t * (E.b.x - E.a.x));
-      m.coords.push_back(E.a.y + t * (E.b.y - E.a.y));
+      m.coords.push_back(E.a.x + t * (E.b.x - E.a.x) - m.centre.x);
+      m.coords.push_back(E.a.y + t * (E.b.y - E.a.y) - m.centre.y);
       m.sample_edge.push_back(static_cast<int>(e));
     }
   }
@@ -122,8 +133,20 @@ void ClearanceIndex2d::Impl::QueryRange(std::span<const Point2> points, std::siz
   std::vector<int> seen;
   flann::SearchParams params(flann::FLANN_CHECKS_UNLIMITED, 0.0f, false);
   for (std::size_t i = begin; i < end; ++i) {
-    Point2 p = points[i];
-    flann::Matrix<double> q(&p.x, 1, 2);
+    const Point2 p = points[i];
+    // The k-d tree holds samples relative to the centre, so squared distances
+    // stay finite for every point within kFar of it. Farther points are
+    // outside, and their distance to every boundary point agrees with the
+    // distance to the centre to far below an ulp (the C-space spans at most
+    // ~1e101, coordinates being limited to 1e100).
+    Point2 local{p.x - centre.x, p.y - centre.y};
+    const double from_centre = std::hypot(local.x, local.y);
+    if (!(from_centre <= kFar)) {
+      inside[i] = 0;
+      distance[i] = from_centre;
+      continue;
+    }
+    flann::Matrix<double> q(&local.x, 1, 2);
     flann::Matrix<std::size_t> mi(idx, 1, k);
     flann::Matrix<double> md(d2s, 1, k);
     index->knnSearch(q, mi, md, k, params);
@@ -155,6 +178,11 @@ void ClearanceIndex2d::Impl::QueryRange(std::span<const Point2> points, std::siz
       const float r2 = static_cast<float>(reach * reach * (1 + 1e-6)) * (1 + 1e-6f);
       index->radiusSearch(q, r_idx, r_d2, r2, params);
       for (std::size_t s : r_idx[0]) consider(sample_edge[s]);
+    }
+    if (best_e < 0) {  // unreachable within kFar; never index edges[-1]
+      inside[i] = 0;
+      distance[i] = from_centre;
+      continue;
     }
     distance[i] = std::sqrt(best);
     if (best == 0) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "cspace/geometry/index_math.h"
 #include "cspace/geometry/predicates_2d.h"
 #include "graph_search.h"
 
@@ -23,13 +24,27 @@ std::vector<const Ring*> AllRings(const geometry::PolygonSet& set) {
   return rings;
 }
 
+using geometry::CeilIndex;
+using geometry::FloorIndex;
+
+// The slack that keeps rasterizing conservative: 1e-7 cells, plus the
+// rounding of the interpolations at the magnitude of the coordinates (a
+// C-obstacle reaching 3e12 has ulps far above a fine cell).
+double Margin(const GridFrame& f, double magnitude) {
+  return 1e-7 * f.resolution + geometry::RoundingSlack(magnitude);
+}
+
+double Magnitude(const Point2& p) { return std::max(std::fabs(p.x), std::fabs(p.y)); }
+
 // Calls f(i, j) for every in-frame cell whose closed square the segment ab
-// may meet: column by column, with a margin of 1e-7 cells above the rounding.
+// may meet: column by column, with `margin` (Margin above) around the segment.
+// Indices are clamped before conversion, so far-away segments cost nothing
+// and never overflow.
 template <class F>
-void ForCellsTouched(const Point2& a, const Point2& b, const GridFrame& f, F fn) {
-  const double r = f.resolution, margin = 1e-7 * r;
-  auto col = [&](double x) { return static_cast<int>(std::floor((x - f.origin.x) / r)); };
-  auto row = [&](double y) { return static_cast<int>(std::floor((y - f.origin.y) / r)); };
+void ForCellsTouched(const Point2& a, const Point2& b, const GridFrame& f, double margin, F fn) {
+  const double r = f.resolution;
+  auto col = [&](double x) { return FloorIndex((x - f.origin.x) / r, -1, f.width); };
+  auto row = [&](double y) { return FloorIndex((y - f.origin.y) / r, -1, f.height); };
   const int c0 = std::max(0, col(std::min(a.x, b.x) - margin));
   const int c1 = std::min(f.width - 1, col(std::max(a.x, b.x) + margin));
   for (int c = c0; c <= c1; ++c) {
@@ -54,14 +69,19 @@ void ForCellsTouched(const Point2& a, const Point2& b, const GridFrame& f, F fn)
 OccupancyGrid RasterizeConservative(const geometry::PolygonSet& polygons, const GridFrame& f) {
   OccupancyGrid grid(f.width, f.height);
   const double r = f.resolution;
-  auto row = [&](double y) { return static_cast<int>(std::floor((y - f.origin.y) / r)); };
+  auto row = [&](double y) { return FloorIndex((y - f.origin.y) / r, -1, f.height); };
+  double magnitude = std::max(Magnitude(f.origin), Magnitude(f.Center(f.width, f.height)));
+  for (const Ring* ring : AllRings(polygons)) {
+    for (const Point2& p : *ring) magnitude = std::max(magnitude, Magnitude(p));
+  }
+  const double margin = Margin(f, magnitude);
   std::vector<std::vector<double>> crossings(f.height);
   for (const Ring* ring : AllRings(polygons)) {
     const size_t n = ring->size();
     for (size_t k = 0; k < n; ++k) {
       const Point2& a = (*ring)[k];
       const Point2& b = (*ring)[(k + 1) % n];
-      ForCellsTouched(a, b, f, [&](int c, int j) { grid.SetBlocked(c, j, true); });
+      ForCellsTouched(a, b, f, margin, [&](int c, int j) { grid.SetBlocked(c, j, true); });
       // Crossings with the rows' centre lines (half-open in y) for the fill.
       const double ylo = std::min(a.y, b.y), yhi = std::max(a.y, b.y);
       for (int j = std::max(0, row(ylo)), j1 = std::min(f.height - 1, row(yhi)); j <= j1; ++j) {
@@ -71,14 +91,17 @@ OccupancyGrid RasterizeConservative(const geometry::PolygonSet& polygons, const 
       }
     }
   }
-  // Centres inside (even-odd over all rings of the disjoint polygons).
+  // Centres inside (even-odd over all rings of the disjoint polygons); each
+  // span widened by the margin, since a crossing carries the interpolation's
+  // rounding and a centre beside it need not be in a boundary cell when that
+  // rounding exceeds half a cell.
   for (int j = 0; j < f.height; ++j) {
     std::vector<double>& xs = crossings[j];
     std::sort(xs.begin(), xs.end());
     for (size_t k = 0; k + 1 < xs.size(); k += 2) {
-      const int c0 = std::max(0, static_cast<int>(std::ceil((xs[k] - f.origin.x) / r - 0.5)));
-      const int c1 =
-          std::min(f.width - 1, static_cast<int>(std::floor((xs[k + 1] - f.origin.x) / r - 0.5)));
+      const int c0 = std::max(0, CeilIndex((xs[k] - margin - f.origin.x) / r - 0.5, -1, f.width));
+      const int c1 = std::min(f.width - 1,
+                              FloorIndex((xs[k + 1] + margin - f.origin.x) / r - 0.5, -1, f.width));
       for (int c = c0; c <= c1; ++c) grid.SetBlocked(c, j, true);
     }
   }
@@ -93,11 +116,16 @@ class EdgeIndex {
   EdgeIndex(const geometry::PolygonSet& set, const GridFrame& f)
       : frame_(f), first_(size_t(f.width) * f.height + 1, 0) {
     std::vector<std::pair<uint32_t, uint32_t>> entries;  // (cell, edge)
+    double magnitude = std::max(Magnitude(f.origin), Magnitude(f.Center(f.width, f.height)));
+    for (const Ring* ring : AllRings(set)) {
+      for (const Point2& p : *ring) magnitude = std::max(magnitude, Magnitude(p));
+    }
+    margin_ = Margin(f, magnitude);
     for (const Ring* ring : AllRings(set)) {
       for (size_t k = 0; k < ring->size(); ++k) {
         const uint32_t e = static_cast<uint32_t>(edges_.size());
         edges_.push_back({(*ring)[k], (*ring)[(k + 1) % ring->size()]});
-        ForCellsTouched(edges_.back().first, edges_.back().second, f, [&](int c, int j) {
+        ForCellsTouched(edges_.back().first, edges_.back().second, f, margin_, [&](int c, int j) {
           entries.push_back({static_cast<uint32_t>(size_t(j) * f.width + c), e});
         });
       }
@@ -115,7 +143,7 @@ class EdgeIndex {
   bool Visible(const Point2& p, const Point2& q) {
     ++query_;
     bool visible = true;
-    ForCellsTouched(p, q, frame_, [&](int c, int j) {
+    ForCellsTouched(p, q, frame_, margin_, [&](int c, int j) {
       if (!visible) return;
       const size_t cell = size_t(j) * frame_.width + c;
       for (uint32_t k = first_[cell]; k < first_[cell + 1] && visible; ++k) {
@@ -133,6 +161,7 @@ class EdgeIndex {
 
  private:
   GridFrame frame_;
+  double margin_ = 0;
   std::vector<std::pair<Point2, Point2>> edges_;
   std::vector<uint32_t> first_, ids_, stamp_;
   uint32_t query_ = 0;
@@ -170,9 +199,10 @@ bool SegmentHitsPolygons(const Point2& p, const Point2& q, const geometry::Polyg
 
 namespace {
 
+// The cell of p; -1 or the width/height when p is outside the frame.
 GridCell CellOf(const GridFrame& f, const Point2& p) {
-  return {static_cast<int>(std::floor((p.x - f.origin.x) / f.resolution)),
-          static_cast<int>(std::floor((p.y - f.origin.y) / f.resolution))};
+  return {FloorIndex((p.x - f.origin.x) / f.resolution, -1, f.width),
+          FloorIndex((p.y - f.origin.y) / f.resolution, -1, f.height)};
 }
 
 // Start and goal checks shared by both searches: false (with out.status

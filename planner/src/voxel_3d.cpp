@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "cspace/geometry/index_math.h"
 #include "graph_search.h"
 
 namespace cspace::planner {
@@ -90,10 +91,11 @@ void ForEachVoxelMove(const VoxelGrid& grid, Cell3 c, Visit&& visit) {
   }
 }
 
+// The voxel of p; an index of -1 or n when p is outside the frame.
 Cell3 CellOf(const VoxelFrame& f, const Point3& p) {
-  return {static_cast<int>(std::floor((p.x - f.origin.x) / f.voxel)),
-          static_cast<int>(std::floor((p.y - f.origin.y) / f.voxel)),
-          static_cast<int>(std::floor((p.z - f.origin.z) / f.voxel))};
+  return {geometry::FloorIndex((p.x - f.origin.x) / f.voxel, -1, f.nx),
+          geometry::FloorIndex((p.y - f.origin.y) / f.voxel, -1, f.ny),
+          geometry::FloorIndex((p.z - f.origin.z) / f.voxel, -1, f.nz)};
 }
 
 // Start and goal checks shared by both searches.
@@ -157,9 +159,11 @@ bool VoxelizeConservative(const std::vector<ConvexObstacle3>& obstacles, const V
     const geometry::Box3& b = o.bounds();
     // One voxel of slack on each side covers the rounding of the division;
     // MeetsBox then decides exactly.
+    // Indices are clamped before conversion: a C-obstacle reaching 1e15 voxels
+    // away costs nothing and never overflows.
     auto range = [](double lo, double hi, double origin, double v, int n, int& a, int& z) {
-      a = std::max(0, static_cast<int>(std::floor((lo - origin) / v)) - 1);
-      z = std::min(n - 1, static_cast<int>(std::floor((hi - origin) / v)) + 1);
+      a = std::max(0, geometry::FloorIndex((lo - origin) / v, -1, n) - 1);
+      z = std::min(n - 1, geometry::FloorIndex((hi - origin) / v, -1, n) + 1);
     };
     int i0, i1, j0, j1, k0, k1;
     if (b.hi.x < f.X(0) || b.hi.y < f.Y(0) || b.hi.z < f.Z(0) || b.lo.x > f.X(f.nx) ||

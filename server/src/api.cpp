@@ -4,6 +4,7 @@
 #include <exception>
 #include <string_view>
 
+#include "admission.h"
 #include "cspace/server/json_codec_3d.h"
 #include "cspace/server/problem.h"
 #include "routes.h"
@@ -171,11 +172,40 @@ std::string RouteTemplate(const std::string& path) {
   return {};
 }
 
+// Requests that compute: every POST and PUT (sums, plans, queries, scene
+// writes, which validate geometry) and the pictures. Reads, deletes, health
+// and metrics are cheap and bypass admission.
+bool Computes(const ApiRequest& request) {
+  const std::string_view svg = "/render.svg";
+  return request.method == "POST" || request.method == "PUT" || request.method == "PATCH" ||
+         (request.path.size() >= svg.size() &&
+          request.path.compare(request.path.size() - svg.size(), svg.size(), svg) == 0);
+}
+
+ApiResponse Overloaded(const std::string& detail) {
+  ApiResponse r = FromProblem(Problem(503, "overloaded", "Server busy", detail, {}, "overloaded"));
+  r.headers.push_back({"Retry-After", "1"});
+  return r;
+}
+
 ApiResponse HandleOrProblem(const ApiRequest& request, const ApiLimits& base,
                             const Service& service) {
   try {
     ApiLimits limits = base;
     limits.cancel = request.cancel;
+    Admission* admission = Computes(request) ? service.admission : nullptr;
+    if (admission != nullptr) {
+      const auto wait = std::chrono::milliseconds(static_cast<long>(service.admission_wait_ms));
+      switch (admission->Enter(geometry::Deadline::In(wait).WithCancel(request.cancel))) {
+        case Admission::Outcome::kAdmitted:
+          break;
+        case Admission::Outcome::kQueueFull:
+          return Overloaded("every computation slot is busy and the queue is full; retry later");
+        case Admission::Outcome::kGaveUp:
+          return Overloaded("no computation slot freed in time; retry later");
+      }
+    }
+    const AdmissionSlot slot(admission);
     return Dispatch(request, limits, service);
   } catch (const Problem& p) {
     return FromProblem(p);

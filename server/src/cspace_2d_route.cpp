@@ -2,6 +2,7 @@
 #include "cspace/geometry/measure_2d.h"
 #include "cspace/geometry/minkowski_sum_2d.h"
 #include "cspace/geometry/transform_2d.h"
+#include "cspace/geometry/validate_2d.h"
 #include "route_support.h"
 #include "routes.h"
 
@@ -28,8 +29,17 @@ Cspace2d ComputeCspace2d(const std::vector<gm::PolygonWithHoles>& obstacles,
                          const gm::MinkowskiOptions& options,
                          const std::vector<std::string>& pointers) {
   const int robot_input = static_cast<int>(obstacles.size());
-  const gm::PolygonWithHoles reflected =
-      gm::ReflectAboutReference(ValidOrThrow(robot, robot_input, pointers), reference);
+  const gm::PolygonWithHoles valid_robot = ValidOrThrow(robot, robot_input, pointers);
+  CheckScaleOrThrow(gm::MeasureCspaceScale(obstacles, valid_robot, reference), pointers);
+  const gm::PolygonWithHoles reflected = gm::ReflectAboutReference(valid_robot, reference);
+  // Rounding reference - p can still fold a robot with features below the
+  // doubles' spacing there; a valid reflection is the sum's precondition.
+  if (!gm::ReflectionIsExact(valid_robot, reference) && !gm::ValidatePolygon(reflected).ok()) {
+    throw Problem(422, "limit-exceeded", "Request exceeds a limit",
+                  "the robot reflected about the reference is not a valid polygon once rounded to "
+                  "doubles; move the reference nearer the robot",
+                  {{"/reference", "the reflected robot loses its shape"}}, "precision_exceeded");
+  }
   Cspace2d out;
   std::vector<gm::PolygonWithHoles> sums;
   for (std::size_t i = 0; i < obstacles.size(); ++i) {

@@ -5,13 +5,16 @@
 #include <netinet/tcp.h>
 #include <pthread.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/socket.h>
 
 #include <algorithm>
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <deque>
 #include <filesystem>
 #include <list>
 #include <mutex>
@@ -19,6 +22,7 @@
 
 #include <httplib.h>
 
+#include "admission.h"
 #include "cspace/server/cspace_cache.h"
 #include "cspace/server/metrics.h"
 #include "cspace/server/problem.h"
@@ -143,11 +147,76 @@ class DisconnectWatcher {
   std::thread thread_;
 };
 
+// httplib's task queue: one worker per connection, started on demand up to
+// `max` and kept for reuse. httplib's own ThreadPool has a fixed size, and
+// with every worker held by an idle or slow keep-alive connection it queues
+// even /v1/health behind them; here a new connection gets a worker as long as
+// fewer than `max` are busy. Idle connections are closed by the read and
+// keep-alive timeouts, which frees their workers.
+class ElasticPool : public httplib::TaskQueue {
+ public:
+  explicit ElasticPool(int max) : max_(static_cast<std::size_t>(max)) {}
+  ~ElasticPool() override { shutdown(); }
+
+  void enqueue(std::function<void()> fn) override {
+    std::unique_lock lock(mu_);
+    jobs_.push_back(std::move(fn));
+    if (idle_ == 0 && workers_.size() < max_) {
+      workers_.emplace_back([this] { Work(); });
+    } else {
+      cv_.notify_one();
+    }
+  }
+
+  void shutdown() override {
+    {
+      std::lock_guard lock(mu_);
+      if (stop_) return;
+      stop_ = true;
+    }
+    cv_.notify_all();
+    for (std::thread& t : workers_) t.join();
+  }
+
+ private:
+  void Work() {
+    std::unique_lock lock(mu_);
+    for (;;) {
+      ++idle_;
+      cv_.wait(lock, [this] { return stop_ || !jobs_.empty(); });
+      --idle_;
+      if (jobs_.empty()) return;  // stopping, nothing left
+      std::function<void()> fn = std::move(jobs_.front());
+      jobs_.pop_front();
+      lock.unlock();
+      fn();
+      lock.lock();
+    }
+  }
+
+  const std::size_t max_;
+  std::mutex mu_;
+  std::condition_variable cv_;
+  std::deque<std::function<void()>> jobs_;
+  std::list<std::thread> workers_;
+  std::size_t idle_ = 0;
+  bool stop_ = false;
+};
+
+// True when a header value holds a control character other than tab.
+bool HasControlCharacter(const std::string& v) {
+  return std::any_of(v.begin(), v.end(), [](char ch) {
+    const auto c = static_cast<unsigned char>(ch);
+    return (c < 0x20 && c != '\t') || c == 0x7f;
+  });
+}
+
 struct HttpServer::Impl {
   ServerOptions options;
   mutable DisconnectWatcher watcher;
+  mutable Admission admission;
+  std::string store_error;  // before store: Open writes it
   std::unique_ptr<SceneStore> store;
-  std::string store_error;
   CspaceCache cache;
   mutable Metrics metrics;
   Api api;
@@ -156,12 +225,27 @@ struct HttpServer::Impl {
 
   explicit Impl(ServerOptions o)
       : options(std::move(o)),
+        admission(options.compute_slots > 0
+                      ? options.compute_slots
+                      : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())),
+                  options.compute_queue),
         store(SceneStore::Open(options.data_dir, &store_error)),
         cache(options.cache_mb << 20),
-        api(options.limits, Service{store.get(), &cache, &metrics, options.token}) {}
+        api(options.limits,
+            Service{store.get(), &cache, &metrics, options.token, 1000000, &admission}) {}
 
   void Answer(const httplib::Request& req, httplib::Response& res, std::string body) const {
     const auto t0 = std::chrono::steady_clock::now();
+    for (const auto& [name, value] : req.headers) {
+      if (HasControlCharacter(value)) {
+        const Problem p(400, "bad-header", "Bad header",
+                        "header " + JsonEscape(name) + " holds a control character");
+        res.status = p.status();
+        res.set_content(p.Body(), "application/problem+json");
+        metrics.Record("unmatched", p.status(), 0);
+        return;
+      }
+    }
     ApiRequest request{req.method, req.path, std::move(body), req.get_param_value("format")};
     for (const auto& [k, v] : req.params) request.query[k] = v;
     request.authorization = req.get_header_value("Authorization");
@@ -191,8 +275,11 @@ struct HttpServer::Impl {
   }
 
   void Configure() {
-    http.new_task_queue = [n = options.threads] { return new httplib::ThreadPool(n); };
+    http.new_task_queue = [n = options.threads] { return new ElasticPool(n); };
     http.set_keep_alive_max_count(100000);
+    // A connection that sends nothing (or too slowly) for this long is closed.
+    http.set_read_timeout(options.read_timeout_s, 0);
+    http.set_keep_alive_timeout(options.read_timeout_s);
     http.set_payload_max_length(options.limits.max_body_bytes);
     http.set_socket_options([this](socket_t sock) {
       int yes = 1;
@@ -319,6 +406,18 @@ std::optional<std::string> ParseServerFlags(int argc, char** argv, int first, Se
       } else if (flag == "--threads") {
         o->threads = std::stoi(value);
         if (o->threads < 1 || o->threads > 4096) return "--threads must be in 1..4096";
+      } else if (flag == "--compute-slots") {
+        o->compute_slots = std::stoi(value);
+        if (o->compute_slots < 0 || o->compute_slots > 1024)
+          return "--compute-slots must be in 0..1024";
+      } else if (flag == "--compute-queue") {
+        o->compute_queue = std::stoi(value);
+        if (o->compute_queue < 0 || o->compute_queue > 65536)
+          return "--compute-queue must be in 0..65536";
+      } else if (flag == "--read-timeout-s") {
+        o->read_timeout_s = std::stoi(value);
+        if (o->read_timeout_s < 1 || o->read_timeout_s > 3600)
+          return "--read-timeout-s must be in 1..3600";
       } else if (flag == "--max-body-mb") {
         const int mb = std::stoi(value);
         if (mb < 1 || mb > 4096) return "--max-body-mb must be in 1..4096";
@@ -361,6 +460,13 @@ int RunServer(const ServerOptions& options) {
     std::fprintf(stderr, "cspace-server: cannot create data dir %s: %s\n", options.data_dir.c_str(),
                  ec.message().c_str());
     return 1;
+  }
+  // One descriptor per connection: lift the soft limit (often 1024) to the
+  // hard one, so a thousand idle clients cannot exhaust it.
+  rlimit files{};
+  if (getrlimit(RLIMIT_NOFILE, &files) == 0 && files.rlim_cur < files.rlim_max) {
+    files.rlim_cur = std::min<rlim_t>(files.rlim_max, 1 << 16);
+    setrlimit(RLIMIT_NOFILE, &files);
   }
   // Block the stop signals in every thread; one thread waits for them.
   sigset_t stop_signals;

@@ -27,9 +27,10 @@ class PairwiseSums {
   PairwiseSums(gm::Deadline deadline, std::size_t max_edges)
       : deadline_(deadline), budget_(max_edges) {}
 
-  // The sum's JSON; its polytope is appended to keep when keep is given.
+  // The sum's JSON, moved by `offset`; its polytope is appended to keep when
+  // keep is given.
   Json Add(const gm::Polytope3& a, const gm::Polytope3& b,
-           std::vector<gm::Polytope3>* keep = nullptr) {
+           std::vector<gm::Polytope3>* keep = nullptr, gm::Point3 offset = {0, 0, 0}) {
     gm::Minkowski3Options options;
     options.deadline = deadline_;
     options.max_overlay_edges = budget_;
@@ -46,6 +47,11 @@ class PairwiseSums {
     totals_.overlay_vertices += s.overlay_vertices;
     totals_.overlay_edges += s.overlay_edges;
     totals_.overlay_faces += s.overlay_faces;
+    if (!(offset == gm::Point3{0, 0, 0})) {
+      for (gm::Point3& v : sum.value().polytope.vertices) {
+        v = {v.x + offset.x, v.y + offset.y, v.z + offset.z};
+      }
+    }
     Json out = EncodePolytope3(sum.value().polytope, sum.value().volume);
     if (keep != nullptr) keep->push_back(std::move(sum.value().polytope));
     return out;
@@ -119,16 +125,26 @@ Cspace3dInput DecodeCspace3dInput(ObjectReader& reader, const ApiLimits& limits)
   return in;
 }
 
+// O (+) (r - R) is computed as (O (+) -R) + r: negation is exact, so the
+// sum sees the robot's own shape however far the reference is, and the one
+// rounding of the translation is bounded by the scale check.
 Cspace3dResult ComputeCspace3d(const Cspace3dInput& in, geometry::Deadline deadline) {
+  std::vector<std::vector<gm::Polytope3>> obstacles;
+  std::vector<std::string> pointers;
+  for (std::size_t i = 0; i < in.obstacles.size(); ++i) {
+    obstacles.push_back(ValidBody3OrThrow(in.obstacles[i]));
+    pointers.push_back("/obstacles/" + std::to_string(i));
+  }
   std::vector<gm::Polytope3> reflected = ValidBody3OrThrow(in.robot);
-  for (gm::Polytope3& p : reflected) p = gm::ReflectAboutReference3(p, in.reference);
+  CheckScaleOrThrow(gm::MeasureCspaceScale(obstacles, reflected, in.reference), pointers);
+  for (gm::Polytope3& p : reflected) p = gm::ReflectAboutReference3(p, {0, 0, 0});
   PairwiseSums sums(deadline, kMaxEdgesPerRequest);
   Cspace3dResult out;
   out.encoded = Json::array();
-  for (std::size_t i = 0; i < in.obstacles.size(); ++i) {
-    for (const gm::Polytope3& part : ValidBody3OrThrow(in.obstacles[i])) {
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    for (const gm::Polytope3& part : obstacles[i]) {
       for (const gm::Polytope3& r : reflected) {
-        Json c = sums.Add(part, r, &out.polytopes);
+        Json c = sums.Add(part, r, &out.polytopes, in.reference);
         c["obstacle"] = i;
         out.encoded.push_back(std::move(c));
       }

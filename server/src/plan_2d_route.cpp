@@ -1,6 +1,7 @@
 // POST /v1/plan/2d: grid planning over polygonal C-obstacles or an occupancy grid.
 #include <cmath>
 
+#include "cspace/geometry/index_math.h"
 #include "cspace/planner/grid_astar.h"
 #include "cspace/planner/grid_theta_star.h"
 #include "cspace/planner/occupancy_grid.h"
@@ -33,18 +34,24 @@ Json PlanJson(pl::PlanStatus status, Json path, double length, std::size_t expan
 
 // Footprint cells of a robot polygon in cell units (x along columns, y along
 // rows, reference at the robot's cell centre): the cells whose closed square
-// meets it.
-std::vector<std::pair<int, int>> FootprintOffsets(const gm::PolygonWithHoles& robot) {
+// meets it. Offsets of `width` columns or `height` rows and more only read
+// cells off the map, which the dilation treats as free, so the footprint is
+// rasterized in a window of at most (2 width + 1) x (2 height + 1) cells
+// whatever its size: a footprint 20 000 cells wide on a 4 x 1 map costs 45.
+std::vector<std::pair<int, int>> FootprintOffsets(const gm::PolygonWithHoles& robot, int width,
+                                                  int height, const ApiLimits& limits) {
   double extent = 0;
   for (const gm::Point2& p : robot.outer)
     extent = std::max({extent, std::fabs(p.x), std::fabs(p.y)});
-  const int k = static_cast<int>(std::ceil(extent)) + 1;
-  pl::GridFrame frame{{-k - 0.5, -k - 0.5}, 1.0, 2 * k + 1, 2 * k + 1};
+  const int reach = gm::CeilIndex(extent, 0, std::max(width, height)) + 1;
+  const int kx = std::min(reach, width), ky = std::min(reach, height);
+  GridDimensions({2.0 * kx + 1, 2.0 * ky + 1}, 1.0, limits, "/robot");
+  pl::GridFrame frame{{-kx - 0.5, -ky - 0.5}, 1.0, 2 * kx + 1, 2 * ky + 1};
   const pl::OccupancyGrid cells = pl::RasterizeConservative({robot}, frame);
   std::vector<std::pair<int, int>> offsets;
   for (int j = 0; j < cells.height(); ++j) {
     for (int i = 0; i < cells.width(); ++i) {
-      if (cells.Blocked(i, j)) offsets.push_back({i - k, j - k});
+      if (cells.Blocked(i, j)) offsets.push_back({i - kx, j - ky});
     }
   }
   return offsets;
@@ -83,7 +90,19 @@ Json PlanOnOccupancyGrid(ObjectReader& reader, const ApiLimits& limits,
     } else {
       const gm::PolygonWithHoles footprint = ValidOrThrow(
           DecodePolygon(*robot, "/robot", limits.max_vertices_per_polygon), 0, {"/robot"});
-      cspace = pl::DilateByOffsets(cspace, FootprintOffsets(footprint));
+      const auto offsets = FootprintOffsets(footprint, cspace.width(), cspace.height(), limits);
+      // The dilation costs one pass over the grid's 64-bit words per offset.
+      const double work =
+          static_cast<double>(offsets.size()) * cspace.height() * ((cspace.width() + 63) / 64);
+      if (work > kMaxDilationWords) {
+        throw Problem(422, "limit-exceeded", "Request exceeds a limit",
+                      "dilating the grid by the footprint's " + std::to_string(offsets.size()) +
+                          " cells would take " + std::to_string(static_cast<long long>(work)) +
+                          " word operations; the limit is " +
+                          std::to_string(static_cast<long long>(kMaxDilationWords)),
+                      {{"/robot", "footprint too large for this grid"}}, "too_much_dilation");
+      }
+      cspace = pl::DilateByOffsets(cspace, offsets);
     }
   }
   const gm::Point2 s = DecodePoint2(reader.Required("start"), "/start");
@@ -91,8 +110,12 @@ Json PlanOnOccupancyGrid(ObjectReader& reader, const ApiLimits& limits,
   const bool any_angle = ReadSearch(reader, /*any_angle_allowed=*/true);
   const gm::Deadline deadline = ReadDeadline(reader, limits);
   reader.Finish();
-  const pl::GridCell sc{static_cast<int>(std::floor(s.x)), static_cast<int>(std::floor(s.y))};
-  const pl::GridCell gc{static_cast<int>(std::floor(g.x)), static_cast<int>(std::floor(g.y))};
+  // Cells off the map (clamped, so 1e300 cannot overflow) answer out_of_bounds.
+  auto cell = [&cspace](gm::Point2 p) {
+    return pl::GridCell{gm::FloorIndex(p.x, -1, cspace.width()),
+                        gm::FloorIndex(p.y, -1, cspace.height())};
+  };
+  const pl::GridCell sc = cell(s), gc = cell(g);
   const pl::GridPlan plan = any_angle ? pl::GridAnyAngle(cspace, sc, gc, deadline)
                                       : pl::GridAStar(cspace, sc, gc, deadline);
   Json path = Json::array();
@@ -136,14 +159,8 @@ Plan2dQuery ReadPlan2dQuery(ObjectReader& reader, const ApiLimits& limits) {
   if (!(hi.x > lo.x && hi.y > lo.y))
     throw SchemaViolation("/bounds", "bounds.max must exceed bounds.min in x and y");
   if (!(res > 0)) throw SchemaViolation("/resolution", "resolution must be positive");
-  const double cols = std::ceil((hi.x - lo.x) / res), rows = std::ceil((hi.y - lo.y) / res);
-  if (cols * rows > static_cast<double>(limits.max_grid_cells)) {
-    throw Problem(422, "limit-exceeded", "Request exceeds a limit",
-                  "the grid would have " + std::to_string(static_cast<long long>(cols * rows)) +
-                      " cells; the limit is " + std::to_string(limits.max_grid_cells),
-                  {{"/resolution", "too many cells for these bounds"}}, "too_many_cells");
-  }
-  q.frame = pl::GridFrame{lo, res, static_cast<int>(cols), static_cast<int>(rows)};
+  const std::vector<int> n = GridDimensions({hi.x - lo.x, hi.y - lo.y}, res, limits, "/resolution");
+  q.frame = pl::GridFrame{lo, res, n[0], n[1]};
   return q;
 }
 

@@ -30,15 +30,9 @@ pl::VoxelFrame ReadFrame(ObjectReader& reader, const ApiLimits& limits) {
     throw SchemaViolation("/bounds", "bounds.max must exceed bounds.min in x, y and z");
   }
   if (!(voxel > 0)) throw SchemaViolation("/voxel", "voxel must be positive");
-  const double nx = std::ceil((hi.x - lo.x) / voxel), ny = std::ceil((hi.y - lo.y) / voxel),
-               nz = std::ceil((hi.z - lo.z) / voxel);
-  if (nx * ny * nz > static_cast<double>(limits.max_grid_cells)) {
-    throw Problem(422, "limit-exceeded", "Request exceeds a limit",
-                  "the grid would have " + std::to_string(static_cast<long long>(nx * ny * nz)) +
-                      " voxels; the limit is " + std::to_string(limits.max_grid_cells),
-                  {{"/voxel", "too many voxels for these bounds"}}, "too_many_cells");
-  }
-  return {lo, voxel, static_cast<int>(nx), static_cast<int>(ny), static_cast<int>(nz)};
+  const std::vector<int> n =
+      GridDimensions({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z}, voxel, limits, "/voxel");
+  return {lo, voxel, n[0], n[1], n[2]};
 }
 
 }  // namespace

@@ -1,6 +1,9 @@
 #include "route_support.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 
 #include "cspace/geometry/validate_2d.h"
 
@@ -45,6 +48,44 @@ void CheckRequestVertices(std::size_t vertices, const ApiLimits& limits) {
                       std::to_string(limits.max_vertices_per_request),
                   {{"", "too many vertices in the request"}}, "too_many_vertices");
   }
+}
+
+void CheckScaleOrThrow(const geometry::ScaleReport& scale,
+                       const std::vector<std::string>& pointers) {
+  if (scale.faithful()) return;
+  const std::string pointer =
+      scale.largest >= 0 && scale.largest < static_cast<int>(pointers.size())
+          ? pointers[scale.largest]
+          : "/reference";
+  char detail[400];
+  std::snprintf(detail, sizeof detail,
+                "the C-obstacles reach coordinates of %.3g, more than 2^44 (%.3g) times the "
+                "robot's smallest side %.3g: doubles there are too far apart to keep the robot's "
+                "shape; move the scene or the reference nearer the origin, or use a larger unit",
+                scale.magnitude, geometry::kMaxScaleRatio, scale.side);
+  throw Problem(422, "limit-exceeded", "Request exceeds a limit", detail,
+                {{pointer, "coordinates too large for the robot's size"}}, "precision_exceeded");
+}
+
+std::vector<int> GridDimensions(const std::vector<double>& extents, double cell,
+                                const ApiLimits& limits, const std::string& pointer) {
+  std::vector<int> n;
+  double cells = 1;
+  for (const double extent : extents) {
+    const double k = std::max(1.0, std::ceil(extent / cell));  // inf stays inf, NaN -> 1
+    cells *= std::isfinite(k) ? k : HUGE_VAL;
+    n.push_back(k <= static_cast<double>(limits.max_grid_cells) ? static_cast<int>(k) : 0);
+  }
+  if (!(cells <= static_cast<double>(limits.max_grid_cells))) {
+    const std::string count = std::isfinite(cells)
+                                  ? std::to_string(static_cast<long long>(std::min(cells, 9.2e18)))
+                                  : "too many";
+    throw Problem(422, "limit-exceeded", "Request exceeds a limit",
+                  "the grid would have " + count + " cells; the limit is " +
+                      std::to_string(limits.max_grid_cells),
+                  {{pointer, "too many cells for these bounds"}}, "too_many_cells");
+  }
+  return n;
 }
 
 double ElapsedMs(std::chrono::steady_clock::time_point start) {

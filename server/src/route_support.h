@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cspace/geometry/deadline.h"
+#include "cspace/geometry/precision.h"
 #include "cspace/geometry/result.h"
 #include "cspace/geometry/types_2d.h"
 #include "cspace/server/api.h"
@@ -28,6 +29,22 @@ geometry::Deadline ReadDeadline(ObjectReader& reader, const ApiLimits& limits);
 
 // Throws 422 when the request holds more vertices than the limit.
 void CheckRequestVertices(std::size_t vertices, const ApiLimits& limits);
+
+// Throws 422 precision_exceeded (pointer: the reference or the obstacle with
+// the largest coordinates) when `scale` is not faithful (precision.h).
+void CheckScaleOrThrow(const geometry::ScaleReport& scale,
+                       const std::vector<std::string>& pointers);
+
+// Cells along each axis of a planning grid over `extents` at `cell` size:
+// ceil(extent / cell), at least 1. Throws 422 too_many_cells (naming
+// `pointer`) when the product exceeds limits.max_grid_cells; computed in
+// double, so bounds of 1e308 or a cell of 1e-300 cannot overflow an int.
+std::vector<int> GridDimensions(const std::vector<double>& extents, double cell,
+                                const ApiLimits& limits, const std::string& pointer);
+
+// Words of 64 cells a footprint dilation may touch in all (offsets x rows x
+// words per row; about 2 s on one core).
+constexpr double kMaxDilationWords = 4e9;
 
 // Milliseconds since start.
 double ElapsedMs(std::chrono::steady_clock::time_point start);

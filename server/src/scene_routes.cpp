@@ -1,7 +1,10 @@
 // /metrics and /v1/scenes...: stored scenes, their cached C-space, planning
 // and point queries on them.
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 
+#include "admission.h"
 #include "cspace/geometry/measure_2d.h"
 #include "cspace/planner/point_query_2d.h"
 #include "cspace/planner/point_query_3d.h"
@@ -34,9 +37,29 @@ ApiResponse JsonResponse(int status, const Json& body) {
   return ApiResponse{status, "application/json", body.dump(), {}};
 }
 
+// The whole header value against the whole expected value, in time that
+// depends only on their lengths (no early exit at the first differing byte),
+// so a client cannot find the token byte by byte from response times. A value
+// with a control character (a NUL after the right token, say) never matches.
+bool TokenMatches(const std::string& given, const std::string& expected) {
+  unsigned diff = given.size() == expected.size() ? 0u : 1u;
+  for (std::size_t i = 0; i < given.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(given[i]);
+    diff |= (c < 0x20 || c == 0x7f) ? 1u : 0u;
+    diff |= c ^ static_cast<unsigned char>(expected[i % std::max<std::size_t>(expected.size(), 1)]);
+  }
+  return diff == 0;
+}
+
 void RequireToken(const Service& service, const ApiRequest& request) {
   if (service.token.empty()) return;
-  if (request.authorization == "Bearer " + service.token) return;
+  // The scheme is case-insensitive (RFC 9110 11.1); the token is compared whole.
+  const std::string& auth = request.authorization;
+  const bool bearer = auth.size() > 7 && auth[6] == ' ' &&
+                      std::equal(auth.begin(), auth.begin() + 6, "bearer", [](char a, char b) {
+                        return std::tolower(static_cast<unsigned char>(a)) == b;
+                      });
+  if (bearer && TokenMatches(auth.substr(7), service.token)) return;
   throw Problem(401, "unauthorized", "Unauthorized",
                 request.authorization.empty() ? "this route needs Authorization: Bearer <token>"
                                               : "the bearer token is not valid");
@@ -297,6 +320,19 @@ ApiResponse Metrics(const Service& service) {
     extra += "cspace_cache_bytes " + std::to_string(s.bytes) + "\n";
     extra += "# HELP cspace_cache_entries C-spaces held.\n# TYPE cspace_cache_entries gauge\n";
     extra += "cspace_cache_entries " + std::to_string(s.entries) + "\n";
+  }
+  if (service.admission) {
+    auto metric = [&](const char* name, const char* type, const char* help, std::size_t v) {
+      extra += std::string("# HELP ") + name + " " + help + "\n# TYPE " + name + " " + type + "\n";
+      extra += std::string(name) + " " + std::to_string(v) + "\n";
+    };
+    metric("cspace_admission_running", "gauge", "Computations running.",
+           service.admission->running());
+    metric("cspace_admission_waiting", "gauge", "Computations waiting for a slot.",
+           service.admission->waiting());
+    metric("cspace_admission_refused_total", "counter",
+           "Computations refused with 503 (queue full or no slot in time).",
+           service.admission->refused());
   }
   ApiResponse r{200, "text/plain; version=0.0.4", service.metrics->Render(extra), {}};
   return r;

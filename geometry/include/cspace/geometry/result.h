@@ -25,6 +25,7 @@ enum class Status {
   kNotClosed,            // a 3D boundary with an open or doubled edge, or not one sphere
   kNonPlanarFace,        // a face whose vertices are not coplanar
   kWrongOrientation,     // a face listed clockwise seen from outside
+  kPrecisionExceeded,    // coordinates too large for the robot's size: doubles there are too coarse
 };
 
 // Short stable identifier of a status, e.g. "self_intersection".

@@ -48,6 +48,7 @@ struct ApiResponse {
 class SceneStore;
 class CspaceCache;
 class Metrics;
+class Admission;
 
 // The stateful parts a server process has and the offline CLI has not.
 struct Service {
@@ -56,6 +57,10 @@ struct Service {
   Metrics* metrics = nullptr;  // GET /metrics
   std::string token;           // when set, mutating scene routes need "Authorization: Bearer token"
   std::size_t max_query_points = 1000000;  // per /query request
+  // Bounds the computations running at once (POST/PUT routes and pictures);
+  // absent: no bound (the CLI runs one request).
+  Admission* admission = nullptr;
+  double admission_wait_ms = 30000;  // longest wait for a slot before 503
 };
 
 class Api {

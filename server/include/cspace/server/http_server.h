@@ -13,7 +13,10 @@ struct ServerOptions {
   std::string host = "127.0.0.1";
   int port = 8080;  // 0 picks a free port
   std::string data_dir = "./data";
-  int threads = 64;  // httplib holds one worker per keep-alive connection
+  int threads = 4096;      // at most this many connections are served at once (a worker each)
+  int compute_slots = 0;   // computations running at once; 0: one per core
+  int compute_queue = 64;  // computations waiting for a slot; more get 503 + Retry-After
+  int read_timeout_s = 5;  // idle or stalled connections are closed after this
   ApiLimits limits;
   std::size_t cache_mb = 256;  // C-space cache budget
   std::string token;           // --token or CSPACE_TOKEN: bearer token for mutating scene routes
