@@ -6,7 +6,12 @@ HOST ?= 127.0.0.1
 PORT ?= 8080
 DATA_DIR ?= ./data
 
-.PHONY: all deps configure build run test bench format clean
+SAN_BUILD_DIR ?= build-sanitize
+FUZZ_BUILD_DIR ?= build-fuzz
+FUZZ_SECONDS ?= 60
+FUZZERS = fuzz_api fuzz_polygon_sum fuzz_polytope_sum fuzz_readers
+
+.PHONY: all deps configure build run test test-sanitize fuzz bench format clean
 
 all: build
 
@@ -24,6 +29,32 @@ run: build
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+
+# The suite again with AddressSanitizer + UndefinedBehaviorSanitizer (CI runs
+# it after `make test`); the slowest CGAL comparisons are left to `make test`.
+test-sanitize: deps
+	@cmake -S . -B $(SAN_BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DCSPACE_SANITIZE=ON \
+	  -DCSPACE_BUILD_BENCH=OFF >/dev/null
+	@cmake --build $(SAN_BUILD_DIR) -j $(JOBS)
+	cd $(SAN_BUILD_DIR) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --output-on-failure -j $(JOBS) -E 'HundredThousandVertices|TenThousand'
+
+# Builds the libFuzzer targets with clang-15 (ASan + UBSan) and runs each for
+# FUZZ_SECONDS on its seed corpus in tests/fuzz/corpus/; new inputs go to
+# $(FUZZ_BUILD_DIR)/corpus, crashes to $(FUZZ_BUILD_DIR)/crashes.
+fuzz: deps
+	@cmake -S . -B $(FUZZ_BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++-15 \
+	  -DCSPACE_FUZZ=ON -DCSPACE_WERROR=OFF -DCSPACE_BUILD_TESTS=OFF -DCSPACE_BUILD_BENCH=OFF >/dev/null
+	@cmake --build $(FUZZ_BUILD_DIR) -j $(JOBS)
+	@mkdir -p $(FUZZ_BUILD_DIR)/crashes
+	@for f in $(FUZZERS); do \
+	  mkdir -p $(FUZZ_BUILD_DIR)/corpus/$$f; \
+	  echo "fuzz: $$f for $(FUZZ_SECONDS) s"; \
+	  $(FUZZ_BUILD_DIR)/bin/$$f -max_total_time=$(FUZZ_SECONDS) -rss_limit_mb=4096 -timeout=30 \
+	    -print_final_stats=1 -artifact_prefix=$(FUZZ_BUILD_DIR)/crashes/$$f- \
+	    $(FUZZ_BUILD_DIR)/corpus/$$f tests/fuzz/corpus/$$f || exit 1; \
+	done
 
 bench: build
 	$(BUILD_DIR)/bin/cspace-bench all

@@ -25,7 +25,8 @@ cspace_test(geometry_oracle_test geometry/convex_sum_cgal_test.cpp geometry/mink
   geometry/minkowski_sum_3d_cgal_test.cpp geometry/convex_obstacle_3d_cgal_test.cpp)
 target_link_libraries(geometry_oracle_test PRIVATE cspace::geometry cspace_testsupport cspace_cgal_oracle)
 
-cspace_test(server_api_test server/api_test.cpp server/api_3d_test.cpp server/contract_test.cpp)
+cspace_test(server_api_test server/api_test.cpp server/api_3d_test.cpp server/contract_test.cpp
+  server/far_scene_test.cpp)
 target_link_libraries(server_api_test PRIVATE cspace::server cspace_schema_check)
 target_compile_definitions(server_api_test PRIVATE
   CSPACE_PROTO_DIR="${PROJECT_SOURCE_DIR}/proto"
