@@ -20,8 +20,10 @@ if(CSPACE_FUZZ)
 endif()
 if(CSPACE_SANITIZE)
   # Any undefined behaviour aborts the test that met it (no recovery).
+  # GCC 12's -Wmaybe-uninitialized misfires inside <regex> and <functional>
+  # once instrumented; the sanitizers themselves report real uninitialised use.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer)
+                      -fno-omit-frame-pointer -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -61,3 +61,11 @@ cspace_test(server_overload_test server/overload_e2e_test.cpp server/server_proc
 target_link_libraries(server_overload_test PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 target_compile_definitions(server_overload_test PRIVATE CSPACE_SERVER_BIN="$<TARGET_FILE:cspace-server>")
 add_dependencies(server_overload_test cspace-server)
+
+# Faults at the edges: storage errors, full disk, bad data directories, other sites' pages.
+cspace_test(server_faults_test server/faults_e2e_test.cpp server/server_process.cpp)
+target_link_libraries(server_faults_test PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
+target_compile_definitions(server_faults_test PRIVATE
+  CSPACE_SERVER_BIN="$<TARGET_FILE:cspace-server>"
+  CSPACE_FAULT_SHIM="$<TARGET_FILE:cspace_fault_shim>")
+add_dependencies(server_faults_test cspace-server cspace_fault_shim)

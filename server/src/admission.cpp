@@ -4,10 +4,11 @@
 
 namespace cspace::server {
 
-Admission::Outcome Admission::Enter(const geometry::Deadline& until) {
+Admission::Outcome Admission::Enter(const geometry::Deadline& until, std::size_t bytes) {
   std::unique_lock lock(mu_);
-  if (running_ < static_cast<std::size_t>(slots_)) {
+  if (Fits(bytes)) {
     ++running_;
+    in_use_ += bytes;
     return Outcome::kAdmitted;
   }
   if (waiting_ >= static_cast<std::size_t>(queue_)) {
@@ -16,7 +17,7 @@ Admission::Outcome Admission::Enter(const geometry::Deadline& until) {
   }
   ++waiting_;
   // Wakes every 50 ms to notice the deadline or a client that has gone.
-  while (running_ >= static_cast<std::size_t>(slots_)) {
+  while (!Fits(bytes)) {
     if (until.Expired()) {
       --waiting_;
       ++refused_;
@@ -26,15 +27,17 @@ Admission::Outcome Admission::Enter(const geometry::Deadline& until) {
   }
   --waiting_;
   ++running_;
+  in_use_ += bytes;
   return Outcome::kAdmitted;
 }
 
-void Admission::Leave() {
+void Admission::Leave(std::size_t bytes) {
   {
     std::lock_guard lock(mu_);
     --running_;
+    in_use_ -= bytes;
   }
-  cv_.notify_one();
+  cv_.notify_all();  // a freed budget may admit several small requests
 }
 
 }  // namespace cspace::server

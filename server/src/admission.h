@@ -1,13 +1,15 @@
 #pragma once
 // Admission of expensive computations: at most `slots` run at once (one per
-// core by default) and at most `queue` wait for a slot; past that a request
-// is refused at once (503 with Retry-After) instead of tying up a worker.
+// core by default), together holding at most `memory_bytes` of estimated
+// working memory, and at most `queue` wait; past that a request is refused at
+// once (503 with Retry-After) instead of tying up a worker or the heap.
 // Cheap routes (health, metrics, scene reads) never pass through here, so
 // they are answered however many computations are in flight.
 
 #include <atomic>
 #include <condition_variable>
 #include <cstddef>
+#include <cstdint>
 #include <mutex>
 
 #include "cspace/geometry/deadline.h"
@@ -16,23 +18,38 @@ namespace cspace::server {
 
 class Admission {
  public:
-  Admission(int slots, int queue) : slots_(slots), queue_(queue) {}
+  Admission(int slots, int queue, std::size_t memory_bytes = SIZE_MAX)
+      : slots_(slots), queue_(queue), memory_(memory_bytes) {}
+
+  // The working memory a request with a body of n bytes is admitted for: the
+  // JSON document tree costs up to ~30 bytes per body byte (a number of 8
+  // characters becomes a 16-byte value in a vector), plus the geometry.
+  static std::size_t EstimateBytes(std::size_t body_bytes) { return 32 * body_bytes + (1u << 20); }
 
   enum class Outcome { kAdmitted, kQueueFull, kGaveUp };
 
-  // Takes a slot, waiting while the queue has room; kGaveUp once `until`
-  // passes (or its cancel flag is set) before a slot frees. On kAdmitted the
-  // caller must call Leave().
-  Outcome Enter(const geometry::Deadline& until);
-  void Leave();
+  // Takes a slot and `bytes` of the memory budget, waiting while the queue
+  // has room; kGaveUp once `until` passes (or its cancel flag is set) first.
+  // A request larger than the whole budget runs alone. On kAdmitted the
+  // caller must call Leave(bytes).
+  Outcome Enter(const geometry::Deadline& until, std::size_t bytes = 0);
+  void Leave(std::size_t bytes = 0);
 
   std::size_t running() const { return running_; }
   std::size_t waiting() const { return waiting_; }
   std::size_t refused() const { return refused_; }
+  std::size_t memory_in_use() const { return in_use_; }
 
  private:
+  bool Fits(std::size_t bytes) const {
+    return running_ < static_cast<std::size_t>(slots_) &&
+           (in_use_ == 0 || in_use_ + bytes <= memory_);
+  }
+
   const int slots_;
   const int queue_;
+  const std::size_t memory_;
+  std::atomic<std::size_t> in_use_{0};
   std::mutex mu_;
   std::condition_variable cv_;
   std::atomic<std::size_t> running_{0}, waiting_{0}, refused_{0};
@@ -41,15 +58,16 @@ class Admission {
 // Holds a slot for its lifetime.
 class AdmissionSlot {
  public:
-  explicit AdmissionSlot(Admission* a) : a_(a) {}
+  AdmissionSlot(Admission* a, std::size_t bytes) : a_(a), bytes_(bytes) {}
   ~AdmissionSlot() {
-    if (a_ != nullptr) a_->Leave();
+    if (a_ != nullptr) a_->Leave(bytes_);
   }
   AdmissionSlot(const AdmissionSlot&) = delete;
   AdmissionSlot& operator=(const AdmissionSlot&) = delete;
 
  private:
   Admission* a_;
+  std::size_t bytes_;
 };
 
 }  // namespace cspace::server

@@ -1,6 +1,7 @@
 #include "cspace/server/api.h"
 
 #include <array>
+#include <cstdio>
 #include <exception>
 #include <string_view>
 
@@ -194,9 +195,10 @@ ApiResponse HandleOrProblem(const ApiRequest& request, const ApiLimits& base,
     ApiLimits limits = base;
     limits.cancel = request.cancel;
     Admission* admission = Computes(request) ? service.admission : nullptr;
+    const std::size_t bytes = Admission::EstimateBytes(request.body.size());
     if (admission != nullptr) {
       const auto wait = std::chrono::milliseconds(static_cast<long>(service.admission_wait_ms));
-      switch (admission->Enter(geometry::Deadline::In(wait).WithCancel(request.cancel))) {
+      switch (admission->Enter(geometry::Deadline::In(wait).WithCancel(request.cancel), bytes)) {
         case Admission::Outcome::kAdmitted:
           break;
         case Admission::Outcome::kQueueFull:
@@ -205,7 +207,7 @@ ApiResponse HandleOrProblem(const ApiRequest& request, const ApiLimits& base,
           return Overloaded("no computation slot freed in time; retry later");
       }
     }
-    const AdmissionSlot slot(admission);
+    const AdmissionSlot slot(admission, bytes);
     return Dispatch(request, limits, service);
   } catch (const Problem& p) {
     return FromProblem(p);
@@ -213,9 +215,17 @@ ApiResponse HandleOrProblem(const ApiRequest& request, const ApiLimits& base,
     return FromProblem(Problem(503, "out-of-memory", "Out of memory",
                                "the request needed more memory than is available"));
   } catch (const std::exception& e) {
-    return FromProblem(Problem(500, "internal", "Internal error", e.what()));
+    // The cause (a source file and line for a broken invariant) is for the
+    // log; the client learns only that it is a bug of ours.
+    std::fprintf(stderr, "cspace-server: internal error on %s %s: %s\n", request.method.c_str(),
+                 request.path.c_str(), e.what());
+    return FromProblem(Problem(500, "internal", "Internal error",
+                               "an internal error occurred; it has been logged"));
   } catch (...) {
-    return FromProblem(Problem(500, "internal", "Internal error", "unknown exception"));
+    std::fprintf(stderr, "cspace-server: internal error on %s %s: unknown exception\n",
+                 request.method.c_str(), request.path.c_str());
+    return FromProblem(Problem(500, "internal", "Internal error",
+                               "an internal error occurred; it has been logged"));
   }
 }
 

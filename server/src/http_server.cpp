@@ -211,6 +211,26 @@ bool HasControlCharacter(const std::string& v) {
   });
 }
 
+// A browser on another site can send simple requests (text/plain POSTs) to a
+// local server without asking first; the page cannot read the answer, but the
+// request still runs. Such requests carry Origin (and Sec-Fetch-Site). A
+// request is cross-site when its Origin is not the origin it was sent to
+// (http:// + Host) nor one of --allow-origin, or when the browser itself says
+// cross-site and gives no Origin. Clients that are not browsers send neither.
+bool CrossSite(const httplib::Request& req, const std::vector<std::string>& allowed) {
+  const std::string origin = req.get_header_value("Origin");
+  if (origin.empty()) {
+    const std::string site = req.get_header_value("Sec-Fetch-Site");
+    return site == "cross-site" || site == "same-site";
+  }
+  if (origin == "http://" + req.get_header_value("Host")) return false;
+  return std::find(allowed.begin(), allowed.end(), origin) == allowed.end();
+}
+
+bool Allowed(const std::string& origin, const std::vector<std::string>& allowed) {
+  return !origin.empty() && std::find(allowed.begin(), allowed.end(), origin) != allowed.end();
+}
+
 struct HttpServer::Impl {
   ServerOptions options;
   mutable DisconnectWatcher watcher;
@@ -228,7 +248,7 @@ struct HttpServer::Impl {
         admission(options.compute_slots > 0
                       ? options.compute_slots
                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())),
-                  options.compute_queue),
+                  options.compute_queue, options.memory_mb << 20),
         store(SceneStore::Open(options.data_dir, &store_error)),
         cache(options.cache_mb << 20),
         api(options.limits,
@@ -236,16 +256,38 @@ struct HttpServer::Impl {
 
   void Answer(const httplib::Request& req, httplib::Response& res, std::string body) const {
     const auto t0 = std::chrono::steady_clock::now();
+    auto refuse = [&](const Problem& p) {
+      res.status = p.status();
+      res.set_content(p.Body(), "application/problem+json");
+      metrics.Record("unmatched", p.status(), 0);
+    };
     for (const auto& [name, value] : req.headers) {
       if (HasControlCharacter(value)) {
-        const Problem p(400, "bad-header", "Bad header",
-                        "header " + JsonEscape(name) + " holds a control character");
-        res.status = p.status();
-        res.set_content(p.Body(), "application/problem+json");
-        metrics.Record("unmatched", p.status(), 0);
+        return refuse(Problem(400, "bad-header", "Bad header",
+                              "header " + JsonEscape(name) + " holds a control character"));
+      }
+    }
+    const std::string origin = req.get_header_value("Origin");
+    if (Allowed(origin, options.allow_origins)) {
+      res.set_header("Access-Control-Allow-Origin", origin);
+      res.set_header("Vary", "Origin");
+      if (req.method == "OPTIONS" && req.has_header("Access-Control-Request-Method")) {
+        res.status = 204;
+        res.set_header("Access-Control-Allow-Methods", "GET, POST, PUT, DELETE");
+        res.set_header("Access-Control-Allow-Headers", "Content-Type, Authorization");
+        res.set_header("Access-Control-Max-Age", "600");
         return;
       }
     }
+    if (req.method != "GET" && req.method != "HEAD" && req.method != "OPTIONS" &&
+        CrossSite(req, options.allow_origins)) {
+      return refuse(Problem(403, "cross-origin", "Cross-origin request refused",
+                            "a page on " + (origin.empty() ? std::string("another site") : origin) +
+                                " may not send " + req.method +
+                                " requests here; start the server with --allow-origin to permit "
+                                "an origin"));
+    }
+
     ApiRequest request{req.method, req.path, std::move(body), req.get_param_value("format")};
     for (const auto& [k, v] : req.params) request.query[k] = v;
     request.authorization = req.get_header_value("Authorization");
@@ -258,6 +300,7 @@ struct HttpServer::Impl {
     if (!out.allow.empty()) res.set_header("Allow", out.allow);
     if (out.status == 401) res.set_header("WWW-Authenticate", "Bearer");
     for (const auto& [k, v] : out.headers) res.set_header(k, v);
+
     if (out.status != 204) res.set_content(out.body, out.content_type.c_str());
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -297,6 +340,17 @@ struct HttpServer::Impl {
       // The reader fails once the body passes the payload limit (httplib then
       // closes the connection, as the rest of the body is still unread); the
       // limit is also checked here so it holds for chunked bodies.
+      if (req.get_header_value("Content-Type").rfind("multipart/", 0) == 0) {
+        // httplib would split the parts; a body is one JSON document.
+        const Problem p(415, "unsupported-media-type", "Unsupported media type",
+                        "a body is one JSON document, sent as any content type except "
+                        "multipart/*");
+        res.status = p.status();
+        res.set_header("Connection", "close");
+        res.set_content(p.Body(), "application/problem+json");
+        metrics.Record("unmatched", p.status(), 0);
+        return;
+      }
       const size_t limit = options.limits.max_body_bytes;
       std::string body;
       bool too_large = req.get_header_value<uint64_t>("Content-Length") > limit;
@@ -324,6 +378,13 @@ struct HttpServer::Impl {
     auto without_body = [this](const httplib::Request& req, httplib::Response& res) {
       Answer(req, res, req.body);
     };
+    // Answers are whole computed documents: Range is ignored (RFC 9110 lets a
+    // server do so), or httplib would cut the JSON or answer 416. httplib
+    // parses ranges into the request before routing; they are dropped here.
+    http.set_pre_routing_handler([](const httplib::Request& req, httplib::Response&) {
+      const_cast<httplib::Request&>(req).ranges.clear();
+      return httplib::Server::HandlerResponse::Unhandled;
+    });
     http.Get(".*", without_body);
     http.Delete(".*", without_body);
     http.Options(".*", without_body);
@@ -335,10 +396,14 @@ struct HttpServer::Impl {
     http.set_error_handler(
         httplib::Server::HandlerWithResponse([](const httplib::Request&, httplib::Response& res) {
           if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
-          const char* title = res.status == 413 ? "Payload too large" : "HTTP error";
-          const Problem p(res.status, res.status == 413 ? "payload-too-large" : "http-error", title,
-                          res.status == 413 ? "the body exceeds the server's limit"
-                                            : "the request could not be processed");
+          const bool large = res.status == 413, range = res.status == 416;
+          const Problem p(res.status,
+                          large ? "payload-too-large" : range ? "bad-range" : "http-error",
+                          large ? "Payload too large" : range ? "Bad Range header" : "HTTP error",
+                          large   ? "the body exceeds the server's limit"
+                          : range ? "the Range header is malformed; answers are computed "
+                                    "documents, sent whole: send no Range header"
+                                  : "the request could not be processed");
           res.set_content(p.Body(), "application/problem+json");
           return httplib::Server::HandlerResponse::Handled;
         }));
@@ -355,7 +420,7 @@ int HttpServer::Bind() {
   const ServerOptions& o = impl_->options;
   if (!impl_->store) {
     std::fprintf(stderr, "cspace-server: %s\n", impl_->store_error.c_str());
-    return -1;
+    return -2;
   }
   if (o.demo_scene && impl_->store->Count() == 0) {
     Scene demo;
@@ -410,6 +475,10 @@ std::optional<std::string> ParseServerFlags(int argc, char** argv, int first, Se
         o->compute_slots = std::stoi(value);
         if (o->compute_slots < 0 || o->compute_slots > 1024)
           return "--compute-slots must be in 0..1024";
+      } else if (flag == "--memory-mb") {
+        const long long mb = std::stoll(value);
+        if (mb < 16 || mb > (1 << 22)) return "--memory-mb must be in 16..4194304";
+        o->memory_mb = static_cast<std::size_t>(mb);
       } else if (flag == "--compute-queue") {
         o->compute_queue = std::stoi(value);
         if (o->compute_queue < 0 || o->compute_queue > 65536)
@@ -441,6 +510,8 @@ std::optional<std::string> ParseServerFlags(int argc, char** argv, int first, Se
         const long long mb = std::stoll(value);
         if (mb < 0 || mb > (1 << 20)) return "--cache-mb must be in 0..1048576";
         o->cache_mb = static_cast<std::size_t>(mb);
+      } else if (flag == "--allow-origin") {
+        o->allow_origins.push_back(value);
       } else if (flag == "--token") {
         o->token = value;
       } else {
@@ -459,7 +530,7 @@ int RunServer(const ServerOptions& options) {
   if (ec) {
     std::fprintf(stderr, "cspace-server: cannot create data dir %s: %s\n", options.data_dir.c_str(),
                  ec.message().c_str());
-    return 1;
+    return 2;
   }
   // One descriptor per connection: lift the soft limit (often 1024) to the
   // hard one, so a thousand idle clients cannot exhaust it.
@@ -478,7 +549,7 @@ int RunServer(const ServerOptions& options) {
 
   HttpServer server(options);
   const int port = server.Bind();
-  if (port < 0) return 1;
+  if (port < 0) return port == -2 ? 2 : 1;  // 2: the data directory or store is unusable
   std::printf("cspace-server %s listening on http://%s:%d\n", Version(), options.host.c_str(),
               port);
   std::fflush(stdout);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 
 #include "admission.h"
 #include "cspace/geometry/measure_2d.h"
@@ -105,14 +106,22 @@ std::tuple<std::string, int, std::string> ReadSceneBody(const Json& body, const 
   return {name.get<std::string>(), dim.get<int>(), obstacles.dump()};
 }
 
-Scene LoadScene(const Service& service, const std::string& id) {
-  std::optional<Scene> s = service.store->Get(id);
-  if (!s) throw Problem(404, "scene-not-found", "Scene not found", "no scene " + id);
-  return *std::move(s);
+// Logged as well: an operator needs to see a failing disk.
+Problem StorageProblem(const std::string& what, const std::string& error) {
+  std::fprintf(stderr, "cspace-server: storage: %s: %s\n", what.c_str(), error.c_str());
+  return Problem(503, "storage", "Storage failure", what + ": " + error, {}, "storage");
 }
 
 Problem StorageProblem(const std::string& error) {
-  return Problem(503, "storage", "Storage failure", "the scene could not be stored: " + error);
+  return StorageProblem("the scene could not be stored", error);
+}
+
+Scene LoadScene(const Service& service, const std::string& id) {
+  std::string error;
+  std::optional<Scene> s = service.store->Get(id, &error);
+  if (!error.empty()) throw StorageProblem("the scene could not be read", error);
+  if (!s) throw Problem(404, "scene-not-found", "Scene not found", "no scene " + id);
+  return *std::move(s);
 }
 
 // The scene's C-space for (robot, reference), from the cache or computed and
@@ -330,6 +339,9 @@ ApiResponse Metrics(const Service& service) {
            service.admission->running());
     metric("cspace_admission_waiting", "gauge", "Computations waiting for a slot.",
            service.admission->waiting());
+    metric("cspace_admission_memory_bytes", "gauge",
+           "Working memory admitted to the running computations (estimated from their bodies).",
+           service.admission->memory_in_use());
     metric("cspace_admission_refused_total", "counter",
            "Computations refused with 503 (queue full or no slot in time).",
            service.admission->refused());
@@ -414,8 +426,11 @@ std::optional<ApiResponse> DispatchService(const ApiRequest& request, const ApiL
     }
     if (request.method == "DELETE") {
       RequireToken(service, request);
-      if (!service.store->Delete(id))
+      std::string error;
+      if (!service.store->Delete(id, &error)) {
+        if (!error.empty()) throw StorageProblem("the scene could not be deleted", error);
         throw Problem(404, "scene-not-found", "Scene not found", "no scene " + id);
+      }
       if (service.cache) service.cache->EraseScene(id);
       return ApiResponse{204, "application/json", "", {}};
     }

@@ -1,9 +1,14 @@
 #include "cspace/server/scene_store.h"
 
 #include <sqlite3.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <chrono>
 #include <ctime>
+#include <filesystem>
+#include <fstream>
 #include <mutex>
 #include <random>
 
@@ -64,9 +69,29 @@ constexpr const char* kSchema =
     "  created TEXT NOT NULL,"
     "  updated TEXT NOT NULL)";
 
+// Space kept free for deletes on a full disk: SQLite appends a delete to the
+// WAL like any write, so with no byte left even freeing space would fail.
+// The reserve file is given back to let a delete through, then re-created.
+constexpr std::size_t kReserveBytes = 1u << 20;
+
+bool MakeReserve(const std::string& path) {
+  if (std::filesystem::exists(path)) return true;
+  std::ofstream f(path, std::ios::binary);
+  const std::string block(64 << 10, '\0');
+  for (std::size_t n = 0; n < kReserveBytes && f; n += block.size()) f.write(block.data(), block.size());
+  f.flush();
+  if (!f) {
+    f.close();
+    std::filesystem::remove(path);
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 struct SceneStore::Impl {
+  std::string reserve;  // path of the reserve file
   sqlite3* db = nullptr;
   mutable std::mutex mu;
   ~Impl() { sqlite3_close(db); }
@@ -78,6 +103,22 @@ SceneStore::~SceneStore() = default;
 std::unique_ptr<SceneStore> SceneStore::Open(const std::string& dir, std::string* error) {
   auto impl = std::make_unique<Impl>();
   const std::string path = dir + "/scenes.sqlite3";
+  // SQLite says only "unable to open database file"; name the cause.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    *error = "cannot open " + path + ": it is a directory, not a database file";
+    return nullptr;
+  }
+  // The WAL journal needs DIR/scenes.sqlite3-wal and -shm beside the file.
+  if (access(dir.c_str(), W_OK) != 0) {
+    *error = "cannot open " + path + ": the data directory " + dir + " is not writable (" +
+             std::strerror(errno) + ")";
+    return nullptr;
+  }
+  if (std::filesystem::exists(path, ec) && access(path.c_str(), R_OK | W_OK) != 0) {
+    *error = "cannot open " + path + ": " + std::strerror(errno);
+    return nullptr;
+  }
   if (sqlite3_open_v2(path.c_str(), &impl->db,
                       SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX,
                       nullptr) != SQLITE_OK) {
@@ -90,11 +131,14 @@ std::unique_ptr<SceneStore> SceneStore::Open(const std::string& dir, std::string
   for (const char* sql : {"PRAGMA journal_mode=WAL", "PRAGMA synchronous=FULL", kSchema}) {
     char* msg = nullptr;
     if (sqlite3_exec(impl->db, sql, nullptr, nullptr, &msg) != SQLITE_OK) {
-      *error = std::string("cannot initialise ") + path + ": " + (msg ? msg : "?");
+      *error = std::string("cannot initialise ") + path + ": " + (msg ? msg : "?") +
+               " (a corrupt or foreign file: move it away to start with an empty store)";
       sqlite3_free(msg);
       return nullptr;
     }
   }
+  impl->reserve = dir + "/scenes.reserve";
+  MakeReserve(impl->reserve);
   return std::unique_ptr<SceneStore>(new SceneStore(std::move(impl)));
 }
 
@@ -120,13 +164,18 @@ bool SceneStore::Create(const std::string& name, int dimension, const std::strin
   return true;
 }
 
-std::optional<Scene> SceneStore::Get(const std::string& id) const {
+std::optional<Scene> SceneStore::Get(const std::string& id, std::string* error) const {
   std::lock_guard lock(impl_->mu);
+  if (error != nullptr) error->clear();
   Statement st(impl_->db,
                "SELECT id, name, dimension, version, obstacles, created, updated FROM scenes "
                "WHERE id = ?");
   st.Bind(1, id);
-  if (!st.ok() || st.Step() != SQLITE_ROW) return std::nullopt;
+  const int rc = st.ok() ? st.Step() : SQLITE_ERROR;
+  if (rc != SQLITE_ROW) {
+    if (rc != SQLITE_DONE && error != nullptr) *error = sqlite3_errmsg(impl_->db);
+    return std::nullopt;
+  }
   return Scene{st.Text(0), st.Text(1), static_cast<int>(st.Int(2)), st.Int(3), st.Text(4),
                st.Text(5), st.Text(6)};
 }
@@ -174,11 +223,30 @@ bool SceneStore::Replace(const std::string& id, const std::string& name, int dim
   return true;
 }
 
-bool SceneStore::Delete(const std::string& id) {
+bool SceneStore::Delete(const std::string& id, std::string* error) {
   std::lock_guard lock(impl_->mu);
-  Statement st(impl_->db, "DELETE FROM scenes WHERE id = ?");
-  st.Bind(1, id);
-  return st.ok() && st.Step() == SQLITE_DONE && sqlite3_changes(impl_->db) > 0;
+  error->clear();
+  auto attempt = [&] {
+    Statement st(impl_->db, "DELETE FROM scenes WHERE id = ?");
+    st.Bind(1, id);
+    return st.ok() ? st.Step() : SQLITE_ERROR;
+  };
+  int rc = attempt();
+  if (rc == SQLITE_FULL && std::filesystem::remove(impl_->reserve)) {
+    // The disk is full: give back the reserve so the delete (which frees
+    // space) can be logged, fold the WAL into the database, and keep a new
+    // reserve if there is room again.
+    rc = attempt();
+    if (rc == SQLITE_DONE) {
+      sqlite3_exec(impl_->db, "PRAGMA wal_checkpoint(TRUNCATE)", nullptr, nullptr, nullptr);
+    }
+    MakeReserve(impl_->reserve);
+  }
+  if (rc != SQLITE_DONE) {
+    *error = sqlite3_errmsg(impl_->db);
+    return false;
+  }
+  return sqlite3_changes(impl_->db) > 0;
 }
 
 std::int64_t SceneStore::Count() const {

@@ -12,7 +12,8 @@
 
 namespace cspace::testing {
 
-ServerProcess::ServerProcess(const std::string& binary, std::vector<std::string> args) {
+ServerProcess::ServerProcess(const std::string& binary, std::vector<std::string> args,
+                             std::vector<std::string> env) {
   int out[2];
   if (pipe(out) != 0) return;
   std::vector<std::string> argv_s = {binary, "--port", "0"};
@@ -24,6 +25,7 @@ ServerProcess::ServerProcess(const std::string& binary, std::vector<std::string>
   if (pid_ == 0) {
     // The server dies with the test process, even when the test crashes.
     prctl(PR_SET_PDEATHSIG, SIGKILL);
+    for (std::string& e : env) putenv(e.data());
     dup2(out[1], STDOUT_FILENO);
     close(out[0]);
     close(out[1]);

@@ -11,8 +11,10 @@ namespace cspace::testing {
 
 class ServerProcess {
  public:
-  // Runs `binary --port 0 args...`, waits for its "listening on" line.
-  ServerProcess(const std::string& binary, std::vector<std::string> args);
+  // Runs `binary --port 0 args...` with `env` ("NAME=value") added to its
+  // environment, waits for its "listening on" line.
+  ServerProcess(const std::string& binary, std::vector<std::string> args,
+                std::vector<std::string> env = {});
   ~ServerProcess();
   ServerProcess(const ServerProcess&) = delete;
   ServerProcess& operator=(const ServerProcess&) = delete;

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <regex>
+#include <thread>
 
 #include "server_process.h"
 
@@ -85,6 +86,51 @@ TEST(WebE2e, PagePlansOnAStoredSceneInHeadlessChromium) {
   EXPECT_NE(metrics.find("route=\"/v1/scenes/{id}/plan\",status=\"200\"} 1"), std::string::npos)
       << metrics;
   EXPECT_NE(metrics.find("cspace_cache_hits_total"), std::string::npos);
+}
+
+// A page on another origin (served here from another port) tries what any
+// web page may do without asking: no-cors text/plain POSTs to the local
+// server, to create a scene and to run a computation. The browser sends them;
+// the server must refuse both (403), so nothing is stored or computed.
+TEST(WebE2e, PageOnAnotherOriginCannotDriveTheServer) {
+  const std::string chromium = Shell("command -v chromium || command -v chromium-browser");
+  ASSERT_FALSE(chromium.empty())
+      << "chromium is not installed (scripts/install-deps.sh installs it)";
+  const std::string dir = ::testing::TempDir() + "/cspace-web-xsite";
+  std::filesystem::remove_all(dir);
+  ServerProcess server(CSPACE_SERVER_BIN, {"--data-dir", dir, "--no-access-log", "--no-demo-scene"});
+  ASSERT_TRUE(server.ok());
+  const std::string target = "http://127.0.0.1:" + std::to_string(server.port());
+  const std::string page = R"(<!doctype html><html><body><p id="out">waiting</p><script>
+const post = (path, body) => fetch(")" + target + R"(" + path,
+    {method: "POST", mode: "no-cors", headers: {"Content-Type": "text/plain"}, body});
+Promise.allSettled([
+  post("/v1/scenes", '{"name":"planted","dimension":2,"obstacles":[{"outer":[[0,0],[1,0],[0,1]]}]}'),
+  post("/v1/minkowski/2d", '{"a":{"outer":[[0,0],[1,0],[0,1]]},"b":{"outer":[[0,0],[1,0],[0,1]]}}'),
+]).then(r => { document.getElementById("out").textContent = "sent " + r.length; });
+</script></body></html>)";
+  httplib::Server other;
+  other.Get("/", [&](const httplib::Request&, httplib::Response& res) {
+    res.set_content(page, "text/html");
+  });
+  const int other_port = other.bind_to_any_port("127.0.0.1");
+  std::thread serve([&] { other.listen_after_bind(); });
+  const std::string dom = Shell(
+      "timeout 90 " + chromium.substr(0, chromium.find('\n')) +
+      " --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --no-first-run "
+      "--user-data-dir=" + dir + "/chromium-profile --virtual-time-budget=10000 --dump-dom "
+      "'http://localhost:" + std::to_string(other_port) + "/' 2>/dev/null");
+  other.stop();
+  serve.join();
+  EXPECT_NE(dom.find("sent 2"), std::string::npos) << "the page did not send: " << dom;
+  httplib::Client c("127.0.0.1", server.port());
+  EXPECT_EQ(nlohmann::json::parse(c.Get("/v1/scenes")->body)["total"], 0)
+      << "a page on another origin stored a scene";
+  const std::string metrics = c.Get("/metrics")->body;
+  EXPECT_NE(metrics.find("status=\"403\"} 2"), std::string::npos)
+      << "the browser's two requests were not refused:\n" << metrics;
+  EXPECT_EQ(metrics.find("route=\"/v1/minkowski/2d\",status=\"200\""), std::string::npos)
+      << "the other origin's computation ran";
 }
 
 TEST(WebE2e, SvgPictureOfAScene) {

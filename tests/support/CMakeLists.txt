@@ -13,3 +13,10 @@ target_link_libraries(cspace_cgal_oracle PUBLIC cspace::geometry PRIVATE CGAL::C
 add_library(cspace_schema_check json_schema_check.cpp)
 target_include_directories(cspace_schema_check PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cspace_schema_check PUBLIC nlohmann_json::nlohmann_json PRIVATE cspace_warnings)
+
+# LD_PRELOAD shim that fails the scene database's writes on demand (fault tests).
+add_library(cspace_fault_shim MODULE fault_shim.cpp)
+target_link_libraries(cspace_fault_shim PRIVATE ${CMAKE_DL_LIBS})
+# Sanitizer runtimes must not be linked into a preloaded shim.
+target_compile_options(cspace_fault_shim PRIVATE -fno-sanitize=all)
+target_link_options(cspace_fault_shim PRIVATE -fno-sanitize=all)

@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "cspace/server/api.h"
 
@@ -17,11 +18,17 @@ struct ServerOptions {
   int compute_slots = 0;   // computations running at once; 0: one per core
   int compute_queue = 64;  // computations waiting for a slot; more get 503 + Retry-After
   int read_timeout_s = 5;  // idle or stalled connections are closed after this
+  // Working memory the running computations may hold together (estimated
+  // from their bodies, Admission::EstimateBytes); more wait or get 503.
+  std::size_t memory_mb = 4096;
   ApiLimits limits;
   std::size_t cache_mb = 256;  // C-space cache budget
   std::string token;           // --token or CSPACE_TOKEN: bearer token for mutating scene routes
   bool access_log = true;      // one JSON line per request on stderr
   bool demo_scene = true;      // store a demo scene when the store is empty
+  // Origins (e.g. "http://localhost:3000") whose pages may call the API
+  // (CORS); requests from any other site's page are refused with 403.
+  std::vector<std::string> allow_origins;
 };
 
 // Reads --host, --port, --data-dir, --threads, --max-body-mb, --max-vertices,
@@ -39,7 +46,9 @@ class HttpServer {
   HttpServer(const HttpServer&) = delete;
   HttpServer& operator=(const HttpServer&) = delete;
 
-  // Binds the socket; returns the bound port, or -1 with a message on stderr.
+  // Binds the socket; returns the bound port, or with a message on stderr -2
+  // when the scene store could not be opened and -1 when the port could not
+  // be bound.
   int Bind();
   // Serves until Stop(); returns false when the socket failed.
   bool Serve();

@@ -34,7 +34,9 @@ class SceneStore {
   // Each returns false with *error set on a database failure (disk full, I/O).
   bool Create(const std::string& name, int dimension, const std::string& obstacles, Scene* out,
               std::string* error);
-  std::optional<Scene> Get(const std::string& id) const;
+  // nullopt when there is no such scene, or on a database failure, which then
+  // sets *error (when given) non-empty.
+  std::optional<Scene> Get(const std::string& id, std::string* error = nullptr) const;
   // Scenes ordered by creation, without their obstacles (summaries); *total
   // receives the number of stored scenes.
   std::vector<Scene> List(std::int64_t offset, std::int64_t limit, std::int64_t* total) const;
@@ -42,8 +44,11 @@ class SceneStore {
   // there is no such scene.
   bool Replace(const std::string& id, const std::string& name, int dimension,
                const std::string& obstacles, Scene* out, std::string* error);
-  // False when there was no such scene.
-  bool Delete(const std::string& id);
+  // False with an empty *error when there was no such scene; false with
+  // *error set on a database failure (the scene is then kept). On a full
+  // disk a 1 MiB reserve file beside the database is given back so that the
+  // delete, which frees space, goes through.
+  bool Delete(const std::string& id, std::string* error);
   std::int64_t Count() const;
 
  private:
