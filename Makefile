@@ -43,7 +43,8 @@ test-sanitize: deps
 # Builds the libFuzzer targets with clang-15 (ASan + UBSan) and runs each for
 # FUZZ_SECONDS on its seed corpus in tests/fuzz/corpus/; new inputs go to
 # $(FUZZ_BUILD_DIR)/corpus, crashes to $(FUZZ_BUILD_DIR)/crashes.
-fuzz: deps
+fuzz:
+	@scripts/install-deps.sh fuzz
 	@cmake -S . -B $(FUZZ_BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++-15 \
 	  -DCSPACE_FUZZ=ON -DCSPACE_WERROR=OFF -DCSPACE_BUILD_TESTS=OFF -DCSPACE_BUILD_BENCH=OFF >/dev/null
 	@cmake --build $(FUZZ_BUILD_DIR) -j $(JOBS)

@@ -2,6 +2,7 @@
 # Installs the Debian packages cspace builds and tests with. Idempotent: when
 # everything is present it prints nothing and touches nothing; otherwise it runs
 # one `apt-get update` and installs only what is missing.
+# `install-deps.sh fuzz` also installs clang-15 and libFuzzer (for `make fuzz`).
 set -euo pipefail
 
 packages=(
@@ -11,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libsqlite3-dev
   chromium wrk
 )
+if [ "${1:-}" = fuzz ]; then packages+=(clang-15 libfuzzer-15-dev); fi
 
 missing=()
 for p in "${packages[@]}"; do
