@@ -23,7 +23,7 @@ if(CSPACE_SANITIZE)
   # GCC 12's -Wmaybe-uninitialized misfires inside <regex> and <functional>
   # once instrumented; the sanitizers themselves report real uninitialised use.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer -Wno-maybe-uninitialized)
+                      -fno-omit-frame-pointer $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

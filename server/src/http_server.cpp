@@ -398,8 +398,12 @@ struct HttpServer::Impl {
           if (!res.body.empty()) return httplib::Server::HandlerResponse::Unhandled;
           const bool large = res.status == 413, range = res.status == 416;
           const Problem p(res.status,
-                          large ? "payload-too-large" : range ? "bad-range" : "http-error",
-                          large ? "Payload too large" : range ? "Bad Range header" : "HTTP error",
+                          large   ? "payload-too-large"
+                          : range ? "bad-range"
+                                  : "http-error",
+                          large   ? "Payload too large"
+                          : range ? "Bad Range header"
+                                  : "HTTP error",
                           large   ? "the body exceeds the server's limit"
                           : range ? "the Range header is malformed; answers are computed "
                                     "documents, sent whole: send no Range header"

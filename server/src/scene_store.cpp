@@ -4,8 +4,8 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstring>
 #include <chrono>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -78,7 +78,8 @@ bool MakeReserve(const std::string& path) {
   if (std::filesystem::exists(path)) return true;
   std::ofstream f(path, std::ios::binary);
   const std::string block(64 << 10, '\0');
-  for (std::size_t n = 0; n < kReserveBytes && f; n += block.size()) f.write(block.data(), block.size());
+  for (std::size_t n = 0; n < kReserveBytes && f; n += block.size())
+    f.write(block.data(), block.size());
   f.flush();
   if (!f) {
     f.close();

@@ -62,8 +62,8 @@ TEST(FaultsE2e, DeleteDuringAnIoErrorAnswers503AndKeepsTheScene) {
                                   "ASAN_OPTIONS=verify_asan_link_order=0"};
   std::string id;
   {
-    ServerProcess server(CSPACE_SERVER_BIN, {"--data-dir", dir, "--no-access-log",
-                                             "--no-demo-scene"}, env);
+    ServerProcess server(CSPACE_SERVER_BIN,
+                         {"--data-dir", dir, "--no-access-log", "--no-demo-scene"}, env);
     ASSERT_TRUE(server.ok());
     httplib::Client c("127.0.0.1", server.port());
     id = CreateScene(c);
@@ -174,7 +174,8 @@ TEST(FaultsE2e, RequestsFromOtherSitesPagesAreRefused) {
   ASSERT_TRUE(server.ok());
   httplib::Client c("127.0.0.1", server.port());
   const std::string self = "http://127.0.0.1:" + std::to_string(server.port());
-  const std::string sum = R"({"a":{"outer":[[0,0],[1,0],[0,1]]},"b":{"outer":[[0,0],[1,0],[0,1]]}})";
+  const std::string sum =
+      R"({"a":{"outer":[[0,0],[1,0],[0,1]]},"b":{"outer":[[0,0],[1,0],[0,1]]}})";
   for (const auto& [path, body] : std::vector<std::pair<std::string, std::string>>{
            {"/v1/scenes", kScene}, {"/v1/minkowski/2d", sum}}) {
     // A simple request a page elsewhere may send without a preflight.
@@ -183,8 +184,7 @@ TEST(FaultsE2e, RequestsFromOtherSitesPagesAreRefused) {
     EXPECT_EQ(evil->status, 403) << path;
     EXPECT_EQ(evil->get_header_value("Content-Type"), "application/problem+json");
     EXPECT_FALSE(evil->has_header("Access-Control-Allow-Origin"));
-    const auto fetch_meta =
-        c.Post(path, {{"Sec-Fetch-Site", "cross-site"}}, body, "text/plain");
+    const auto fetch_meta = c.Post(path, {{"Sec-Fetch-Site", "cross-site"}}, body, "text/plain");
     EXPECT_EQ(fetch_meta->status, 403) << path;
     const auto null_origin = c.Post(path, {{"Origin", "null"}}, body, "text/plain");
     EXPECT_EQ(null_origin->status, 403) << path;
@@ -193,19 +193,21 @@ TEST(FaultsE2e, RequestsFromOtherSitesPagesAreRefused) {
                             "application/json");
     EXPECT_LT(own->status, 300) << path << own->body;
     EXPECT_LT(c.Post(path, body, "application/json")->status, 300) << path;
-    const auto allowed = c.Post(path, {{"Origin", "http://localhost:3000"}}, body, "application/json");
+    const auto allowed =
+        c.Post(path, {{"Origin", "http://localhost:3000"}}, body, "application/json");
     EXPECT_LT(allowed->status, 300) << path;
     EXPECT_EQ(allowed->get_header_value("Access-Control-Allow-Origin"), "http://localhost:3000");
   }
-  EXPECT_EQ(Json::parse(c.Get("/v1/scenes")->body)["total"], 3) << "a refused request stored a scene";
+  EXPECT_EQ(Json::parse(c.Get("/v1/scenes")->body)["total"], 3)
+      << "a refused request stored a scene";
   // A preflight for the allowed origin; none for others.
   const auto ok = c.Options("/v1/scenes", {{"Origin", "http://localhost:3000"},
                                            {"Access-Control-Request-Method", "POST"}});
   ASSERT_TRUE(ok);
   EXPECT_EQ(ok->status, 204);
   EXPECT_NE(ok->get_header_value("Access-Control-Allow-Methods").find("POST"), std::string::npos);
-  const auto no = c.Options("/v1/scenes", {{"Origin", "http://evil.example"},
-                                           {"Access-Control-Request-Method", "POST"}});
+  const auto no = c.Options(
+      "/v1/scenes", {{"Origin", "http://evil.example"}, {"Access-Control-Request-Method", "POST"}});
   EXPECT_FALSE(no->has_header("Access-Control-Allow-Origin"));
 }
 
@@ -214,7 +216,8 @@ TEST(FaultsE2e, RangeIsIgnoredAndMultipartIsRefused) {
                        {"--data-dir", FreshDir("range"), "--no-access-log", "--no-demo-scene"});
   ASSERT_TRUE(server.ok());
   httplib::Client c("127.0.0.1", server.port());
-  const std::string sum = R"({"a":{"outer":[[0,0],[1,0],[0,1]]},"b":{"outer":[[0,0],[1,0],[0,1]]}})";
+  const std::string sum =
+      R"({"a":{"outer":[[0,0],[1,0],[0,1]]},"b":{"outer":[[0,0],[1,0],[0,1]]}})";
   const auto ranged = c.Post("/v1/minkowski/2d", {{"Range", "bytes=0-5"}}, sum, "application/json");
   ASSERT_TRUE(ranged);
   EXPECT_EQ(ranged->status, 200);

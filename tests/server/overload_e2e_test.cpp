@@ -47,6 +47,22 @@ double MsSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
+// The slowest of 20 health requests on one connection, in ms; a negative
+// value when one got no answer or not 200.
+double WorstHealthMs(int port) {
+  httplib::Client health("127.0.0.1", port);
+  health.set_read_timeout(30, 0);
+  double worst = 0;
+  for (int i = 0; i < 20; ++i) {
+    const auto t0 = Clock::now();
+    const auto r = health.Get("/v1/health");
+    if (!r || r->status != 200) return -1;
+    worst = std::max(worst, MsSince(t0));
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return worst;
+}
+
 int Connect(int port) {
   const int fd = socket(AF_INET, SOCK_STREAM, 0);
   sockaddr_in addr{};
@@ -99,23 +115,15 @@ TEST(OverloadE2e, HealthAnswersWhileSeventyExpensiveSumsRun) {
     });
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  httplib::Client health("127.0.0.1", server.port());
-  health.set_read_timeout(30, 0);
-  double worst = 0;
-  for (int i = 0; i < 20; ++i) {
-    const auto t0 = Clock::now();
-    const auto r = health.Get("/v1/health");
-    worst = std::max(worst, MsSince(t0));
-    ASSERT_TRUE(r);
-    EXPECT_EQ(r->status, 200);
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
+  const double worst = WorstHealthMs(server.port());
   for (std::thread& t : clients) t.join();
+  EXPECT_GE(worst, 0) << "a health request failed with 70 sums in flight";
   EXPECT_LT(worst, 1000) << "health took " << worst << " ms with 70 sums in flight";
   EXPECT_EQ(other, 0);
   EXPECT_GT(refused, 0) << "with 2 slots and a queue of 8, some of 70 must be refused";
   EXPECT_GT(done, 0);
-  const auto metrics = health.Get("/metrics");
+  httplib::Client c("127.0.0.1", server.port());
+  const auto metrics = c.Get("/metrics");
   ASSERT_TRUE(metrics);
   EXPECT_NE(metrics->body.find("cspace_admission_refused_total"), std::string::npos);
 }
@@ -135,16 +143,8 @@ TEST(OverloadE2e, HealthAnswersBesideAThousandIdleConnections) {
     ASSERT_GE(fd, 0) << "connection " << i << " refused";
     idle.push_back(fd);
   }
-  httplib::Client health("127.0.0.1", server.port());
-  health.set_read_timeout(30, 0);
-  double worst = 0;
-  for (int i = 0; i < 20; ++i) {
-    const auto t0 = Clock::now();
-    const auto r = health.Get("/v1/health");
-    worst = std::max(worst, MsSince(t0));
-    ASSERT_TRUE(r) << "no answer beside 1000 idle connections";
-    EXPECT_EQ(r->status, 200);
-  }
+  const double worst = WorstHealthMs(server.port());
+  EXPECT_GE(worst, 0) << "a health request failed beside 1000 idle connections";
   EXPECT_LT(worst, 1000) << "health took " << worst << " ms beside 1000 idle connections";
   for (const int fd : idle) close(fd);
 }

@@ -42,10 +42,18 @@ std::string Shell(const std::string& cmd) {
   return out;
 }
 
-TEST(WebE2e, PagePlansOnAStoredSceneInHeadlessChromium) {
+// The command line of headless Chromium that prints the DOM of `url` once
+// the page is idle (or after 15 s of virtual time); empty without Chromium.
+std::string DumpDomCommand(const std::string& profile, const std::string& url) {
   const std::string chromium = Shell("command -v chromium || command -v chromium-browser");
-  ASSERT_FALSE(chromium.empty())
-      << "chromium is not installed (scripts/install-deps.sh installs it)";
+  if (chromium.empty()) return {};
+  return "timeout 90 " + chromium.substr(0, chromium.find('\n')) +
+         " --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --no-first-run "
+         "--user-data-dir=" +
+         profile + " --virtual-time-budget=15000 --dump-dom '" + url + "' 2>/dev/null";
+}
+
+TEST(WebE2e, PagePlansOnAStoredSceneInHeadlessChromium) {
   const std::string dir = ::testing::TempDir() + "/cspace-web";
   std::filesystem::remove_all(dir);
   ServerProcess server(CSPACE_SERVER_BIN, {"--data-dir", dir, "--no-access-log"});
@@ -65,12 +73,10 @@ TEST(WebE2e, PagePlansOnAStoredSceneInHeadlessChromium) {
   const std::string id = scenes["scenes"][0]["id"];
   const std::string url = "http://127.0.0.1:" + std::to_string(server.port()) + "/?scene=" + id +
                           "&start=2,2&goal=17,6";
-  const std::string profile = dir + "/chromium-profile";
-  const std::string dom =
-      Shell("timeout 90 " + chromium.substr(0, chromium.find('\n')) +
-            " --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --no-first-run "
-            "--user-data-dir=" +
-            profile + " --virtual-time-budget=15000 --dump-dom '" + url + "' 2>/dev/null");
+  const std::string command = DumpDomCommand(dir + "/chromium-profile", url);
+  ASSERT_FALSE(command.empty())
+      << "chromium is not installed (scripts/install-deps.sh installs it)";
+  const std::string dom = Shell(command);
   ASSERT_FALSE(dom.empty()) << "chromium printed nothing";
   EXPECT_NE(dom.find("data-state=\"planned:found\""), std::string::npos) << dom.substr(0, 2000);
   std::smatch m;
@@ -93,16 +99,15 @@ TEST(WebE2e, PagePlansOnAStoredSceneInHeadlessChromium) {
 // server, to create a scene and to run a computation. The browser sends them;
 // the server must refuse both (403), so nothing is stored or computed.
 TEST(WebE2e, PageOnAnotherOriginCannotDriveTheServer) {
-  const std::string chromium = Shell("command -v chromium || command -v chromium-browser");
-  ASSERT_FALSE(chromium.empty())
-      << "chromium is not installed (scripts/install-deps.sh installs it)";
   const std::string dir = ::testing::TempDir() + "/cspace-web-xsite";
   std::filesystem::remove_all(dir);
-  ServerProcess server(CSPACE_SERVER_BIN, {"--data-dir", dir, "--no-access-log", "--no-demo-scene"});
+  ServerProcess server(CSPACE_SERVER_BIN,
+                       {"--data-dir", dir, "--no-access-log", "--no-demo-scene"});
   ASSERT_TRUE(server.ok());
   const std::string target = "http://127.0.0.1:" + std::to_string(server.port());
   const std::string page = R"(<!doctype html><html><body><p id="out">waiting</p><script>
-const post = (path, body) => fetch(")" + target + R"(" + path,
+const post = (path, body) => fetch(")" +
+                           target + R"(" + path,
     {method: "POST", mode: "no-cors", headers: {"Content-Type": "text/plain"}, body});
 Promise.allSettled([
   post("/v1/scenes", '{"name":"planted","dimension":2,"obstacles":[{"outer":[[0,0],[1,0],[0,1]]}]}'),
@@ -115,20 +120,21 @@ Promise.allSettled([
   });
   const int other_port = other.bind_to_any_port("127.0.0.1");
   std::thread serve([&] { other.listen_after_bind(); });
-  const std::string dom = Shell(
-      "timeout 90 " + chromium.substr(0, chromium.find('\n')) +
-      " --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --no-first-run "
-      "--user-data-dir=" + dir + "/chromium-profile --virtual-time-budget=10000 --dump-dom "
-      "'http://localhost:" + std::to_string(other_port) + "/' 2>/dev/null");
+  const std::string command = DumpDomCommand(
+      dir + "/chromium-profile", "http://localhost:" + std::to_string(other_port) + "/");
+  const std::string dom = command.empty() ? std::string() : Shell(command);
   other.stop();
   serve.join();
+  ASSERT_FALSE(command.empty())
+      << "chromium is not installed (scripts/install-deps.sh installs it)";
   EXPECT_NE(dom.find("sent 2"), std::string::npos) << "the page did not send: " << dom;
   httplib::Client c("127.0.0.1", server.port());
   EXPECT_EQ(nlohmann::json::parse(c.Get("/v1/scenes")->body)["total"], 0)
       << "a page on another origin stored a scene";
   const std::string metrics = c.Get("/metrics")->body;
   EXPECT_NE(metrics.find("status=\"403\"} 2"), std::string::npos)
-      << "the browser's two requests were not refused:\n" << metrics;
+      << "the browser's two requests were not refused:\n"
+      << metrics;
   EXPECT_EQ(metrics.find("route=\"/v1/minkowski/2d\",status=\"200\""), std::string::npos)
       << "the other origin's computation ran";
 }

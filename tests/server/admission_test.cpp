@@ -1,0 +1,85 @@
+// Admission of computations (server/src/admission.h): slots, queue and the
+// working-memory budget, through its own header.
+#include "admission.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+
+namespace cspace::server {
+namespace {
+
+using geometry::Deadline;
+using std::chrono::milliseconds;
+
+TEST(Admission, SlotsThenQueueThenRefusal) {
+  Admission a(/*slots=*/2, /*queue=*/1);
+  EXPECT_EQ(a.Enter(Deadline::In(milliseconds(10))), Admission::Outcome::kAdmitted);
+  EXPECT_EQ(a.Enter(Deadline::In(milliseconds(10))), Admission::Outcome::kAdmitted);
+  // The third waits in the queue (and gives up at its deadline); a fourth,
+  // arriving while it waits, finds the queue full.
+  std::atomic<bool> waiting_done{false};
+  Admission::Outcome third{};
+  std::thread t([&] {
+    third = a.Enter(Deadline::In(milliseconds(300)));
+    waiting_done = true;
+  });
+  while (a.waiting() == 0) std::this_thread::yield();
+  EXPECT_EQ(a.Enter(Deadline::In(milliseconds(10))), Admission::Outcome::kQueueFull);
+  t.join();
+  EXPECT_EQ(third, Admission::Outcome::kGaveUp);
+  EXPECT_EQ(a.refused(), 2u);
+  a.Leave();
+  EXPECT_EQ(a.Enter(Deadline::In(milliseconds(10))), Admission::Outcome::kAdmitted);
+  EXPECT_EQ(a.running(), 2u);
+}
+
+TEST(Admission, AWaiterTakesTheSlotThatFrees) {
+  Admission a(1, 4);
+  ASSERT_EQ(a.Enter(Deadline()), Admission::Outcome::kAdmitted);
+  Admission::Outcome second{};
+  std::thread t([&] { second = a.Enter(Deadline::In(milliseconds(5000))); });
+  while (a.waiting() == 0) std::this_thread::yield();
+  a.Leave();
+  t.join();
+  EXPECT_EQ(second, Admission::Outcome::kAdmitted);
+  EXPECT_EQ(a.running(), 1u);
+}
+
+TEST(Admission, CancelledWaiterGivesUp) {
+  Admission a(1, 4);
+  ASSERT_EQ(a.Enter(Deadline()), Admission::Outcome::kAdmitted);
+  std::atomic<bool> cancel{false};
+  Admission::Outcome second{};
+  std::thread t([&] { second = a.Enter(Deadline().WithCancel(&cancel)); });
+  while (a.waiting() == 0) std::this_thread::yield();
+  cancel = true;
+  t.join();
+  EXPECT_EQ(second, Admission::Outcome::kGaveUp);
+}
+
+TEST(Admission, MemoryBudgetHoldsBackLargeRequests) {
+  Admission a(/*slots=*/4, /*queue=*/0, /*memory_bytes=*/100);
+  ASSERT_EQ(a.Enter(Deadline(), 60), Admission::Outcome::kAdmitted);
+  EXPECT_EQ(a.memory_in_use(), 60u);
+  // A free slot, but 60 + 50 > 100: with no queue, refused.
+  EXPECT_EQ(a.Enter(Deadline(), 50), Admission::Outcome::kQueueFull);
+  EXPECT_EQ(a.Enter(Deadline(), 40), Admission::Outcome::kAdmitted);
+  a.Leave(60);
+  a.Leave(40);
+  // Larger than the whole budget: runs, alone.
+  EXPECT_EQ(a.Enter(Deadline(), 1000), Admission::Outcome::kAdmitted);
+  EXPECT_EQ(a.Enter(Deadline(), 1), Admission::Outcome::kQueueFull);
+  a.Leave(1000);
+  EXPECT_EQ(a.memory_in_use(), 0u);
+}
+
+TEST(Admission, EstimateGrowsWithTheBody) {
+  EXPECT_GT(Admission::EstimateBytes(16u << 20), 30u * (16u << 20));
+  EXPECT_GE(Admission::EstimateBytes(0), 1u << 20);
+}
+
+}  // namespace
+}  // namespace cspace::server
