@@ -159,47 +159,53 @@ class ElasticPool : public httplib::TaskQueue {
   ~ElasticPool() override { shutdown(); }
 
   void enqueue(std::function<void()> fn) override {
-    std::unique_lock lock(mu_);
+    std::lock_guard lock(mu_);
     jobs_.push_back(std::move(fn));
-    if (idle_ == 0 && workers_.size() < max_) {
-      workers_.emplace_back([this] { Work(); });
+    // Each queued job needs an idle worker of its own: a job is a whole
+    // keep-alive connection, so one must never wait behind another.
+    if (jobs_.size() > idle_ && live_ < max_) {
+      ++live_;
+      std::thread([this] { Work(); }).detach();
     } else {
       cv_.notify_one();
     }
   }
 
   void shutdown() override {
-    {
-      std::lock_guard lock(mu_);
-      if (stop_) return;
-      stop_ = true;
-    }
+    std::unique_lock lock(mu_);
+    stop_ = true;
     cv_.notify_all();
-    for (std::thread& t : workers_) t.join();
+    done_.wait(lock, [this] { return live_ == 0; });
   }
 
  private:
+  // Serves jobs until stopped; a worker idle for a minute ends, beyond the
+  // first kKeep, so a burst of connections does not leave its threads behind.
   void Work() {
     std::unique_lock lock(mu_);
     for (;;) {
       ++idle_;
-      cv_.wait(lock, [this] { return stop_ || !jobs_.empty(); });
+      const bool woke = cv_.wait_for(lock, std::chrono::seconds(60),
+                                     [this] { return stop_ || !jobs_.empty(); });
       --idle_;
-      if (jobs_.empty()) return;  // stopping, nothing left
+      if (jobs_.empty() && (stop_ || (!woke && live_ > kKeep))) break;
+      if (jobs_.empty()) continue;
       std::function<void()> fn = std::move(jobs_.front());
       jobs_.pop_front();
       lock.unlock();
       fn();
       lock.lock();
     }
+    if (--live_ == 0) done_.notify_all();
   }
 
+  static constexpr std::size_t kKeep = 16;
   const std::size_t max_;
   std::mutex mu_;
-  std::condition_variable cv_;
+  std::condition_variable cv_, done_;
   std::deque<std::function<void()>> jobs_;
-  std::list<std::thread> workers_;
-  std::size_t idle_ = 0;
+  std::size_t live_ = 0;  // workers started and not ended
+  std::size_t idle_ = 0;  // of them, waiting for a job
   bool stop_ = false;
 };
 

@@ -20,3 +20,9 @@ target_link_libraries(cspace_fault_shim PRIVATE ${CMAKE_DL_LIBS})
 # Sanitizer runtimes must not be linked into a preloaded shim.
 target_compile_options(cspace_fault_shim PRIVATE -fno-sanitize=all)
 target_link_options(cspace_fault_shim PRIVATE -fno-sanitize=all)
+if(CSPACE_SANITIZE)
+  # CGAL's arrangement iterators downcast between its own node types
+  # (Arrangement_2_iterators.h), which UBSan's vptr check reports; the oracle
+  # is CGAL's code, not ours, so that one check is off for its two files.
+  target_compile_options(cspace_cgal_oracle PRIVATE -fno-sanitize=vptr)
+endif()
