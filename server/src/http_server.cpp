@@ -17,7 +17,9 @@
 #include <deque>
 #include <filesystem>
 #include <list>
+#include <map>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include <httplib.h>
@@ -54,6 +56,91 @@ std::string JsonEscape(const std::string& s) {
   }
   return out;
 }
+
+// The two ends of a connected TCP socket; nullopt for anything else (the
+// listening socket, files, pipes).
+struct SocketAddresses {
+  std::string peer;
+  int peer_port = -1;
+  int local_port = -1;
+};
+
+std::optional<SocketAddresses> AddressesOf(int fd) {
+  sockaddr_storage local{}, peer{};
+  socklen_t ll = sizeof local, pl = sizeof peer;
+  if (getsockname(fd, reinterpret_cast<sockaddr*>(&local), &ll) != 0) return std::nullopt;
+  if (getpeername(fd, reinterpret_cast<sockaddr*>(&peer), &pl) != 0) return std::nullopt;
+  char host[INET6_ADDRSTRLEN] = {};
+  SocketAddresses a;
+  if (peer.ss_family == AF_INET) {
+    const auto* p4 = reinterpret_cast<const sockaddr_in*>(&peer);
+    inet_ntop(AF_INET, &p4->sin_addr, host, sizeof host);
+    a.peer_port = ntohs(p4->sin_port);
+    a.local_port = ntohs(reinterpret_cast<const sockaddr_in*>(&local)->sin_port);
+  } else if (peer.ss_family == AF_INET6) {
+    const auto* p6 = reinterpret_cast<const sockaddr_in6*>(&peer);
+    inet_ntop(AF_INET6, &p6->sin6_addr, host, sizeof host);
+    a.peer_port = ntohs(p6->sin6_port);
+    a.local_port = ntohs(reinterpret_cast<const sockaddr_in6*>(&local)->sin6_port);
+  } else {
+    return std::nullopt;
+  }
+  a.peer = host;
+  return a;
+}
+
+// Caps the connections one client address keeps open to the server: every
+// 250 ms the accepted sockets are counted per peer address (found through
+// /proc/self/fd, as httplib does not expose them), and of an address over
+// the cap the connections idle longest (TCP_INFO's last receive) are shut
+// down, which ends their httplib workers. Active connections of the same
+// address are kept, so a client behind a crowd of idle sockets still gets
+// through.
+class ConnectionLimiter {
+ public:
+  explicit ConnectionLimiter(int cap) : cap_(cap) {}
+  ~ConnectionLimiter() {
+    stop_ = true;
+    if (thread_.joinable()) thread_.join();
+  }
+  void Start(int port) {
+    if (cap_ > 0) thread_ = std::thread([this, port] { Loop(port); });
+  }
+  std::size_t evicted() const { return evicted_; }
+
+ private:
+  void Loop(int port) {
+    while (!stop_) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(250));
+      std::map<std::string, std::vector<std::pair<unsigned, int>>> by_peer;  // (idle ms, fd)
+      std::error_code ec;
+      for (const auto& d : std::filesystem::directory_iterator("/proc/self/fd", ec)) {
+        const int fd = std::atoi(d.path().filename().c_str());
+        const auto a = AddressesOf(fd);
+        if (!a || a->local_port != port) continue;
+        tcp_info info{};
+        socklen_t len = sizeof info;
+        if (getsockopt(fd, IPPROTO_TCP, TCP_INFO, &info, &len) != 0) continue;
+        by_peer[a->peer].push_back({info.tcpi_last_data_recv, fd});
+      }
+      for (auto& [peer, conns] : by_peer) {
+        if (conns.size() <= static_cast<std::size_t>(cap_)) continue;
+        std::sort(conns.begin(), conns.end(), std::greater<>());
+        for (std::size_t i = 0; i + cap_ < conns.size(); ++i) {
+          const auto again = AddressesOf(conns[i].second);  // still that client's socket?
+          if (!again || again->peer != peer || again->local_port != port) continue;
+          ::shutdown(conns[i].second, SHUT_RDWR);
+          ++evicted_;
+        }
+      }
+    }
+  }
+
+  const int cap_;
+  std::atomic<bool> stop_{false};
+  std::atomic<std::size_t> evicted_{0};
+  std::thread thread_;
+};
 
 // Requests being computed, watched for clients that hang up: once a client's
 // socket reads end-of-stream (or fails) the request's cancel flag is set and
@@ -92,26 +179,8 @@ class DisconnectWatcher {
 
  private:
   static bool Matches(int fd, const Entry& e) {
-    sockaddr_storage local{}, peer{};
-    socklen_t ll = sizeof local, pl = sizeof peer;
-    if (getsockname(fd, reinterpret_cast<sockaddr*>(&local), &ll) != 0) return false;
-    if (getpeername(fd, reinterpret_cast<sockaddr*>(&peer), &pl) != 0) return false;
-    char host[INET6_ADDRSTRLEN] = {};
-    int lport = -1, pport = -1;
-    if (peer.ss_family == AF_INET) {
-      const auto* p4 = reinterpret_cast<const sockaddr_in*>(&peer);
-      inet_ntop(AF_INET, &p4->sin_addr, host, sizeof host);
-      pport = ntohs(p4->sin_port);
-      lport = ntohs(reinterpret_cast<const sockaddr_in*>(&local)->sin_port);
-    } else if (peer.ss_family == AF_INET6) {
-      const auto* p6 = reinterpret_cast<const sockaddr_in6*>(&peer);
-      inet_ntop(AF_INET6, &p6->sin6_addr, host, sizeof host);
-      pport = ntohs(p6->sin6_port);
-      lport = ntohs(reinterpret_cast<const sockaddr_in6*>(&local)->sin6_port);
-    } else {
-      return false;
-    }
-    return pport == e.peer_port && lport == e.local_port && e.peer == host;
+    const auto a = AddressesOf(fd);
+    return a && a->peer_port == e.peer_port && a->local_port == e.local_port && a->peer == e.peer;
   }
 
   static int FindSocket(const Entry& e) {
@@ -185,8 +254,8 @@ class ElasticPool : public httplib::TaskQueue {
     std::unique_lock lock(mu_);
     for (;;) {
       ++idle_;
-      const bool woke = cv_.wait_for(lock, std::chrono::seconds(60),
-                                     [this] { return stop_ || !jobs_.empty(); });
+      const bool woke =
+          cv_.wait_for(lock, std::chrono::seconds(60), [this] { return stop_ || !jobs_.empty(); });
       --idle_;
       if (jobs_.empty() && (stop_ || (!woke && live_ > kKeep))) break;
       if (jobs_.empty()) continue;
@@ -240,6 +309,7 @@ bool Allowed(const std::string& origin, const std::vector<std::string>& allowed)
 struct HttpServer::Impl {
   ServerOptions options;
   mutable DisconnectWatcher watcher;
+  ConnectionLimiter limiter{options.max_connections_per_client};
   mutable Admission admission;
   std::string store_error;  // before store: Open writes it
   std::unique_ptr<SceneStore> store;
@@ -449,6 +519,7 @@ int HttpServer::Bind() {
   // httplib listens with a backlog of 5; a burst of connections from a load
   // generator would be refused. Linux lets listen() raise it on a bound socket.
   if (impl_->listen_fd >= 0) ::listen(impl_->listen_fd, SOMAXCONN);
+  impl_->limiter.Start(port);
   return port;
 }
 
@@ -493,6 +564,9 @@ std::optional<std::string> ParseServerFlags(int argc, char** argv, int first, Se
         o->compute_queue = std::stoi(value);
         if (o->compute_queue < 0 || o->compute_queue > 65536)
           return "--compute-queue must be in 0..65536";
+      } else if (flag == "--max-connections-per-client") {
+        o->max_connections_per_client = std::stoi(value);
+        if (o->max_connections_per_client < 0) return "--max-connections-per-client must be >= 0";
       } else if (flag == "--read-timeout-s") {
         o->read_timeout_s = std::stoi(value);
         if (o->read_timeout_s < 1 || o->read_timeout_s > 3600)

@@ -149,6 +149,36 @@ TEST(OverloadE2e, HealthAnswersBesideAThousandIdleConnections) {
   for (const int fd : idle) close(fd);
 }
 
+TEST(OverloadE2e, IdleConnectionsOfOneClientAreCapped) {
+  ServerProcess server(CSPACE_SERVER_BIN,
+                       {"--data-dir", FreshDir("cap"), "--no-access-log", "--no-demo-scene",
+                        "--max-connections-per-client", "50"});
+  ASSERT_TRUE(server.ok());
+  std::vector<int> idle;
+  for (int i = 0; i < 200; ++i) {
+    const int fd = Connect(server.port());
+    ASSERT_GE(fd, 0);
+    idle.push_back(fd);
+  }
+  // An active client of the same address, past the cap, keeps being served.
+  httplib::Client active("127.0.0.1", server.port());
+  for (int i = 0; i < 10; ++i) {
+    const auto r = active.Get("/v1/health");
+    ASSERT_TRUE(r) << "the active connection was cut";
+    EXPECT_EQ(r->status, 200);
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  int closed = 0;
+  for (const int fd : idle) {
+    char c;
+    timeval tv{2, 0};
+    setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+    closed += recv(fd, &c, 1, 0) <= 0 ? 1 : 0;
+    close(fd);
+  }
+  EXPECT_GE(closed, 150) << "the server kept more than 50 idle connections of one client";
+}
+
 TEST(OverloadE2e, TokenWithANulAfterItIsRefused) {
   ServerProcess server(CSPACE_SERVER_BIN, {"--data-dir", FreshDir("nul"), "--no-access-log",
                                            "--no-demo-scene", "--token", "s3cret"});

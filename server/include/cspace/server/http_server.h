@@ -18,6 +18,9 @@ struct ServerOptions {
   int compute_slots = 0;   // computations running at once; 0: one per core
   int compute_queue = 64;  // computations waiting for a slot; more get 503 + Retry-After
   int read_timeout_s = 5;  // idle or stalled connections are closed after this
+  // Connections one client address may keep open; past it the idlest are
+  // shut down (0: no cap).
+  int max_connections_per_client = 256;
   // Working memory the running computations may hold together (estimated
   // from their bodies, Admission::EstimateBytes); more wait or get 503.
   std::size_t memory_mb = 4096;
