@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "cspace/geometry/index_math.h"
+
 namespace cspace::geometry::internal {
 namespace {
 
@@ -110,8 +112,8 @@ class CellGrid {
         });
         // Crossings of the edge with the rows' centre lines, half-open in y.
         const double ylo = std::min(a.y, b.y), yhi = std::max(a.y, b.y);
-        const int ra = std::max(0, static_cast<int>(std::ceil((ylo - y0_) / ch_ - 0.5)));
-        const int rb = std::min(n_ - 1, static_cast<int>(std::floor((yhi - y0_) / ch_ - 0.5)));
+        const int ra = CeilIndex((ylo - y0_) / ch_ - 0.5, 0, n_);
+        const int rb = FloorIndex((yhi - y0_) / ch_ - 0.5, -1, n_ - 1);
         for (int r = ra; r <= rb; ++r) {
           const double yc = y0_ + (r + 0.5) * ch_;
           if (!(ylo <= yc && yc < yhi)) continue;
@@ -125,9 +127,8 @@ class CellGrid {
       std::vector<double>& xs = rows_[r];
       std::sort(xs.begin(), xs.end());
       for (size_t k = 0; k + 1 < xs.size(); k += 2) {
-        const int c0 = std::max(0, static_cast<int>(std::ceil((xs[k] - x0_) / cw_ - 0.5)));
-        const int c1 =
-            std::min(n_ - 1, static_cast<int>(std::floor((xs[k + 1] - x0_) / cw_ - 0.5)));
+        const int c0 = CeilIndex((xs[k] - x0_) / cw_ - 0.5, 0, n_);
+        const int c1 = FloorIndex((xs[k + 1] - x0_) / cw_ - 0.5, -1, n_ - 1);
         if (c0 > c1) continue;
         for (int c = Find(r, c0); c <= c1; c = Find(r, c + 1)) {
           const size_t cell = static_cast<size_t>(r) * n_ + c;
@@ -161,12 +162,8 @@ class CellGrid {
   }
 
   static constexpr double kInf = std::numeric_limits<double>::infinity();
-  int Col(double x) const {
-    return std::clamp(static_cast<int>(std::floor((x - x0_) / cw_)), 0, n_ - 1);
-  }
-  int Row(double y) const {
-    return std::clamp(static_cast<int>(std::floor((y - y0_) / ch_)), 0, n_ - 1);
-  }
+  int Col(double x) const { return FloorIndex((x - x0_) / cw_, 0, n_ - 1); }
+  int Row(double y) const { return FloorIndex((y - y0_) / ch_, 0, n_ - 1); }
 
   double x0_ = kInf, y0_ = kInf, cw_ = 0, ch_ = 0, margin_x_ = 0, margin_y_ = 0;
   int n_ = 1;

@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "cspace/geometry/assert.h"
+#include "cspace/geometry/index_math.h"
 #include "cspace/geometry/predicates_2d.h"
 
 namespace cspace::geometry::internal {
@@ -125,8 +126,8 @@ struct SplitOrder {
 struct Grid {
   double x0, y0, cw, ch;
   int nx, ny;
-  int Col(double x) const { return std::clamp(static_cast<int>((x - x0) / cw), 0, nx - 1); }
-  int Row(double y) const { return std::clamp(static_cast<int>((y - y0) / ch), 0, ny - 1); }
+  int Col(double x) const { return FloorIndex((x - x0) / cw, 0, nx - 1); }
+  int Row(double y) const { return FloorIndex((y - y0) / ch, 0, ny - 1); }
 };
 
 Grid MakeGrid(const std::vector<OrientedSegment>& segs) {

@@ -198,12 +198,8 @@ std::optional<Error> CheckNesting(const std::vector<CleanRing>& rings, int input
   }
   const int g = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(holes))));
   const double cw = (all.x1 - all.x0) / g, ch = (all.y1 - all.y0) / g;
-  auto col = [&](double x) {
-    return cw > 0 ? std::clamp(static_cast<int>((x - all.x0) / cw), 0, g - 1) : 0;
-  };
-  auto row = [&](double y) {
-    return ch > 0 ? std::clamp(static_cast<int>((y - all.y0) / ch), 0, g - 1) : 0;
-  };
+  auto col = [&](double x) { return cw > 0 ? FloorIndex((x - all.x0) / cw, 0, g - 1) : 0; };
+  auto row = [&](double y) { return ch > 0 ? FloorIndex((y - all.y0) / ch, 0, g - 1) : 0; };
   std::vector<std::vector<int>> cells(static_cast<size_t>(g) * g);
   for (size_t k = 0; k < holes; ++k) {
     for (int r = row(boxes[k].y0); r <= row(boxes[k].y1); ++r) {
