@@ -429,7 +429,11 @@ struct HttpServer::Impl {
       }
       const size_t limit = options.limits.max_body_bytes;
       std::string body;
-      bool too_large = req.get_header_value<uint64_t>("Content-Length") > limit;
+      const uint64_t announced = req.get_header_value<uint64_t>("Content-Length");
+      bool too_large = announced > limit;
+      // One allocation of the announced size: growing by doubling would hold
+      // up to twice the body per waiting request.
+      if (!too_large) body.reserve(announced);
       const bool read = reader([&](const char* data, size_t n) {
         if (body.size() + n > limit) {
           too_large = true;

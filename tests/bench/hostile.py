@@ -27,14 +27,20 @@ def star(n, r, inner):
 
 
 def post(port, path, body, timeout=120):
+    """The answer's status and, for a problem, its code ("503 overloaded")."""
     c = http.client.HTTPConnection("127.0.0.1", port, timeout=timeout)
     try:
         c.request("POST", path, body, {"Content-Type": "application/json"})
         r = c.getresponse()
-        r.read()
-        return r.status
-    except Exception:
-        return -1
+        text = r.read()
+        if r.status < 400:
+            return str(r.status)
+        try:
+            return f"{r.status} {json.loads(text).get('code', '')}".strip()
+        except ValueError:
+            return f"{r.status} (not JSON)"
+    except Exception as e:
+        return f"no answer ({type(e).__name__})"
     finally:
         c.close()
 
@@ -83,11 +89,15 @@ def main():
     p.wait()
 
     def body_of(mb):
-        # A polygon of as many vertices as fit: decoded whole, then refused
-        # (too_many_vertices) or summed; the peak is the document tree.
-        n = int(mb * 1e6 / 24)
-        ring = ",".join(f"[{i}.125,{(i * 7919) % 1000}.5]" for i in range(n))
-        return '{"a":{"outer":[' + ring + ']},"b":{"outer":[[0,0],[1,0],[0,1]]}}'
+        # A polygon of as many vertices as fit in mb megabytes: decoded whole,
+        # then refused (too_many_vertices); the peak is the document tree.
+        parts, size, i = [], 0, 0
+        while size < mb * 1e6 - 64:
+            v = f"[{i}.125,{(i * 7919) % 1000}.5]"
+            parts.append(v)
+            size += len(v) + 1
+            i += 1
+        return '{"a":{"outer":[' + ",".join(parts) + ']},"b":{"outer":[[0,0],[1,0],[0,1]]}}'
     for mb in (1, 4, 16):
         p, port = start()
         base = vm_hwm_mb(p.pid)
