@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sum_point_2d.h"
+
 namespace cspace::geometry {
 namespace {
 
@@ -45,51 +47,54 @@ double SmallestSide(const Polytope3& p) {
   return std::min({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
 }
 
-// a - b rounded, and whether it was exact (Knuth's TwoSum error is zero).
+// Whether a - b is a double (its TwoSum error is zero).
 bool ExactDifference(double a, double b) {
-  const double s = a - b;
-  const double bv = s - a;
-  const double av = s - bv;
-  return (a - av) + (-b - bv) == 0;
+  double s, e;
+  internal::TwoSum(a, -b, s, e);
+  return e == 0;
+}
+
+// The report from each obstacle's largest |coordinate|, the reference's and
+// the robot's, and the robot's smallest side.
+ScaleReport Report(const std::vector<double>& obstacle_max, double reference_max, double robot_max,
+                   double side) {
+  ScaleReport r;
+  double largest = reference_max, obstacles = 0;
+  for (std::size_t i = 0; i < obstacle_max.size(); ++i) {
+    obstacles = std::max(obstacles, obstacle_max[i]);
+    if (obstacle_max[i] > largest) largest = obstacle_max[i], r.largest = static_cast<int>(i);
+  }
+  r.magnitude = obstacles + reference_max + robot_max;
+  r.side = side;
+  return r;
 }
 
 }  // namespace
 
 ScaleReport MeasureCspaceScale(const std::vector<PolygonWithHoles>& obstacles,
                                const PolygonWithHoles& robot, Point2 reference) {
-  ScaleReport r;
-  const double ref = std::max(std::fabs(reference.x), std::fabs(reference.y));
-  double largest = ref, obstacle_max = 0;
-  for (std::size_t i = 0; i < obstacles.size(); ++i) {
-    const double m = MaxAbs(obstacles[i]);
-    obstacle_max = std::max(obstacle_max, m);
-    if (m > largest) largest = m, r.largest = static_cast<int>(i);
-  }
-  r.magnitude = obstacle_max + ref + MaxAbs(robot);
-  r.side = SmallestSide(robot.outer);
-  return r;
+  std::vector<double> obstacle_max;
+  for (const PolygonWithHoles& o : obstacles) obstacle_max.push_back(MaxAbs(o));
+  return Report(obstacle_max, std::max(std::fabs(reference.x), std::fabs(reference.y)),
+                MaxAbs(robot), SmallestSide(robot.outer));
 }
 
 ScaleReport MeasureCspaceScale(const std::vector<std::vector<Polytope3>>& obstacles,
                                const std::vector<Polytope3>& robot, Point3 reference) {
-  ScaleReport r;
-  const double ref =
-      std::max({std::fabs(reference.x), std::fabs(reference.y), std::fabs(reference.z)});
-  double largest = ref, obstacle_max = 0;
-  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+  std::vector<double> obstacle_max;
+  for (const std::vector<Polytope3>& parts : obstacles) {
     double m = 0;
-    for (const Polytope3& part : obstacles[i]) m = std::max(m, MaxAbs(part));
-    obstacle_max = std::max(obstacle_max, m);
-    if (m > largest) largest = m, r.largest = static_cast<int>(i);
+    for (const Polytope3& part : parts) m = std::max(m, MaxAbs(part));
+    obstacle_max.push_back(m);
   }
-  double robot_max = 0;
-  r.side = robot.empty() ? 0 : HUGE_VAL;
+  double robot_max = 0, side = robot.empty() ? 0 : HUGE_VAL;
   for (const Polytope3& part : robot) {
     robot_max = std::max(robot_max, MaxAbs(part));
-    r.side = std::min(r.side, SmallestSide(part));
+    side = std::min(side, SmallestSide(part));
   }
-  r.magnitude = obstacle_max + ref + robot_max;
-  return r;
+  return Report(obstacle_max,
+                std::max({std::fabs(reference.x), std::fabs(reference.y), std::fabs(reference.z)}),
+                robot_max, side);
 }
 
 bool ReflectionIsExact(const PolygonWithHoles& robot, Point2 reference) {

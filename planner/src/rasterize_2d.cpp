@@ -36,6 +36,15 @@ double Margin(const GridFrame& f, double magnitude) {
 
 double Magnitude(const Point2& p) { return std::max(std::fabs(p.x), std::fabs(p.y)); }
 
+// Margin for the frame and every vertex of the set.
+double MarginFor(const geometry::PolygonSet& set, const GridFrame& f) {
+  double magnitude = std::max(Magnitude(f.origin), Magnitude(f.Center(f.width, f.height)));
+  for (const Ring* ring : AllRings(set)) {
+    for (const Point2& p : *ring) magnitude = std::max(magnitude, Magnitude(p));
+  }
+  return Margin(f, magnitude);
+}
+
 // Calls f(i, j) for every in-frame cell whose closed square the segment ab
 // may meet: column by column, with `margin` (Margin above) around the segment.
 // Indices are clamped before conversion, so far-away segments cost nothing
@@ -70,11 +79,7 @@ OccupancyGrid RasterizeConservative(const geometry::PolygonSet& polygons, const 
   OccupancyGrid grid(f.width, f.height);
   const double r = f.resolution;
   auto row = [&](double y) { return FloorIndex((y - f.origin.y) / r, -1, f.height); };
-  double magnitude = std::max(Magnitude(f.origin), Magnitude(f.Center(f.width, f.height)));
-  for (const Ring* ring : AllRings(polygons)) {
-    for (const Point2& p : *ring) magnitude = std::max(magnitude, Magnitude(p));
-  }
-  const double margin = Margin(f, magnitude);
+  const double margin = MarginFor(polygons, f);
   std::vector<std::vector<double>> crossings(f.height);
   for (const Ring* ring : AllRings(polygons)) {
     const size_t n = ring->size();
@@ -114,13 +119,8 @@ namespace {
 class EdgeIndex {
  public:
   EdgeIndex(const geometry::PolygonSet& set, const GridFrame& f)
-      : frame_(f), first_(size_t(f.width) * f.height + 1, 0) {
+      : frame_(f), margin_(MarginFor(set, f)), first_(size_t(f.width) * f.height + 1, 0) {
     std::vector<std::pair<uint32_t, uint32_t>> entries;  // (cell, edge)
-    double magnitude = std::max(Magnitude(f.origin), Magnitude(f.Center(f.width, f.height)));
-    for (const Ring* ring : AllRings(set)) {
-      for (const Point2& p : *ring) magnitude = std::max(magnitude, Magnitude(p));
-    }
-    margin_ = Margin(f, magnitude);
     for (const Ring* ring : AllRings(set)) {
       for (size_t k = 0; k < ring->size(); ++k) {
         const uint32_t e = static_cast<uint32_t>(edges_.size());
@@ -161,7 +161,7 @@ class EdgeIndex {
 
  private:
   GridFrame frame_;
-  double margin_ = 0;
+  double margin_;
   std::vector<std::pair<Point2, Point2>> edges_;
   std::vector<uint32_t> first_, ids_, stamp_;
   uint32_t query_ = 0;

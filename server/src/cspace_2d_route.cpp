@@ -35,10 +35,9 @@ Cspace2d ComputeCspace2d(const std::vector<gm::PolygonWithHoles>& obstacles,
   // Rounding reference - p can still fold a robot with features below the
   // doubles' spacing there; a valid reflection is the sum's precondition.
   if (!gm::ReflectionIsExact(valid_robot, reference) && !gm::ValidatePolygon(reflected).ok()) {
-    throw Problem(422, "limit-exceeded", "Request exceeds a limit",
-                  "the robot reflected about the reference is not a valid polygon once rounded to "
-                  "doubles; move the reference nearer the robot",
-                  {{"/reference", "the reflected robot loses its shape"}}, "precision_exceeded");
+    throw PrecisionProblem("/reference",
+                           "the robot reflected about the reference is not a valid polygon once "
+                           "rounded to doubles; move the reference nearer the robot");
   }
   Cspace2d out;
   std::vector<gm::PolygonWithHoles> sums;

@@ -106,7 +106,6 @@ class ConnectionLimiter {
   void Start(int port) {
     if (cap_ > 0) thread_ = std::thread([this, port] { Loop(port); });
   }
-  std::size_t evicted() const { return evicted_; }
 
  private:
   void Loop(int port) {
@@ -130,7 +129,6 @@ class ConnectionLimiter {
           const auto again = AddressesOf(conns[i].second);  // still that client's socket?
           if (!again || again->peer != peer || again->local_port != port) continue;
           ::shutdown(conns[i].second, SHUT_RDWR);
-          ++evicted_;
         }
       }
     }
@@ -138,7 +136,6 @@ class ConnectionLimiter {
 
   const int cap_;
   std::atomic<bool> stop_{false};
-  std::atomic<std::size_t> evicted_{0};
   std::thread thread_;
 };
 
@@ -330,17 +327,19 @@ struct HttpServer::Impl {
         api(options.limits,
             Service{store.get(), &cache, &metrics, options.token, 1000000, &admission}) {}
 
+  // A request turned away before Api sees it.
+  void Refuse(httplib::Response& res, const Problem& p) const {
+    res.status = p.status();
+    res.set_content(p.Body(), "application/problem+json");
+    metrics.Record("unmatched", p.status(), 0);
+  }
+
   void Answer(const httplib::Request& req, httplib::Response& res, std::string body) const {
     const auto t0 = std::chrono::steady_clock::now();
-    auto refuse = [&](const Problem& p) {
-      res.status = p.status();
-      res.set_content(p.Body(), "application/problem+json");
-      metrics.Record("unmatched", p.status(), 0);
-    };
     for (const auto& [name, value] : req.headers) {
       if (HasControlCharacter(value)) {
-        return refuse(Problem(400, "bad-header", "Bad header",
-                              "header " + JsonEscape(name) + " holds a control character"));
+        return Refuse(res, Problem(400, "bad-header", "Bad header",
+                                   "header " + JsonEscape(name) + " holds a control character"));
       }
     }
     const std::string origin = req.get_header_value("Origin");
@@ -357,7 +356,8 @@ struct HttpServer::Impl {
     }
     if (req.method != "GET" && req.method != "HEAD" && req.method != "OPTIONS" &&
         CrossSite(req, options.allow_origins)) {
-      return refuse(Problem(403, "cross-origin", "Cross-origin request refused",
+      return Refuse(res,
+                    Problem(403, "cross-origin", "Cross-origin request refused",
                             "a page on " + (origin.empty() ? std::string("another site") : origin) +
                                 " may not send " + req.method +
                                 " requests here; start the server with --allow-origin to permit "
@@ -376,7 +376,6 @@ struct HttpServer::Impl {
     if (!out.allow.empty()) res.set_header("Allow", out.allow);
     if (out.status == 401) res.set_header("WWW-Authenticate", "Bearer");
     for (const auto& [k, v] : out.headers) res.set_header(k, v);
-
     if (out.status != 204) res.set_content(out.body, out.content_type.c_str());
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -418,14 +417,10 @@ struct HttpServer::Impl {
       // limit is also checked here so it holds for chunked bodies.
       if (req.get_header_value("Content-Type").rfind("multipart/", 0) == 0) {
         // httplib would split the parts; a body is one JSON document.
-        const Problem p(415, "unsupported-media-type", "Unsupported media type",
-                        "a body is one JSON document, sent as any content type except "
-                        "multipart/*");
-        res.status = p.status();
         res.set_header("Connection", "close");
-        res.set_content(p.Body(), "application/problem+json");
-        metrics.Record("unmatched", p.status(), 0);
-        return;
+        return Refuse(res, Problem(415, "unsupported-media-type", "Unsupported media type",
+                                   "a body is one JSON document, sent as any content type "
+                                   "except multipart/*"));
       }
       const size_t limit = options.limits.max_body_bytes;
       std::string body;

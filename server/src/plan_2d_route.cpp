@@ -45,8 +45,8 @@ std::vector<std::pair<int, int>> FootprintOffsets(const gm::PolygonWithHoles& ro
     extent = std::max({extent, std::fabs(p.x), std::fabs(p.y)});
   const int reach = gm::CeilIndex(extent, 0, std::max(width, height)) + 1;
   const int kx = std::min(reach, width), ky = std::min(reach, height);
-  GridDimensions({2.0 * kx + 1, 2.0 * ky + 1}, 1.0, limits, "/robot");
-  pl::GridFrame frame{{-kx - 0.5, -ky - 0.5}, 1.0, 2 * kx + 1, 2 * ky + 1};
+  const std::vector<int> n = GridDimensions({2.0 * kx + 1, 2.0 * ky + 1}, 1.0, limits, "/robot");
+  pl::GridFrame frame{{-kx - 0.5, -ky - 0.5}, 1.0, n[0], n[1]};
   const pl::OccupancyGrid cells = pl::RasterizeConservative({robot}, frame);
   std::vector<std::pair<int, int>> offsets;
   for (int j = 0; j < cells.height(); ++j) {

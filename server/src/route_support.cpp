@@ -50,6 +50,11 @@ void CheckRequestVertices(std::size_t vertices, const ApiLimits& limits) {
   }
 }
 
+Problem PrecisionProblem(const std::string& pointer, const std::string& detail) {
+  return Problem(422, "limit-exceeded", "Request exceeds a limit", detail,
+                 {{pointer, "coordinates too large for the robot's size"}}, "precision_exceeded");
+}
+
 void CheckScaleOrThrow(const geometry::ScaleReport& scale,
                        const std::vector<std::string>& pointers) {
   if (scale.faithful()) return;
@@ -63,18 +68,16 @@ void CheckScaleOrThrow(const geometry::ScaleReport& scale,
                 "robot's smallest side %.3g: doubles there are too far apart to keep the robot's "
                 "shape; move the scene or the reference nearer the origin, or use a larger unit",
                 scale.magnitude, geometry::kMaxScaleRatio, scale.side);
-  throw Problem(422, "limit-exceeded", "Request exceeds a limit", detail,
-                {{pointer, "coordinates too large for the robot's size"}}, "precision_exceeded");
+  throw PrecisionProblem(pointer, detail);
 }
 
 std::vector<int> GridDimensions(const std::vector<double>& extents, double cell,
                                 const ApiLimits& limits, const std::string& pointer) {
-  std::vector<int> n;
+  std::vector<double> k;
   double cells = 1;
   for (const double extent : extents) {
-    const double k = std::max(1.0, std::ceil(extent / cell));  // inf stays inf, NaN -> 1
-    cells *= std::isfinite(k) ? k : HUGE_VAL;
-    n.push_back(k <= static_cast<double>(limits.max_grid_cells) ? static_cast<int>(k) : 0);
+    k.push_back(std::max(1.0, std::ceil(extent / cell)));  // inf stays inf, NaN -> 1
+    cells *= k.back();
   }
   if (!(cells <= static_cast<double>(limits.max_grid_cells))) {
     const std::string count = std::isfinite(cells)
@@ -85,7 +88,8 @@ std::vector<int> GridDimensions(const std::vector<double>& extents, double cell,
                       std::to_string(limits.max_grid_cells),
                   {{pointer, "too many cells for these bounds"}}, "too_many_cells");
   }
-  return n;
+  // Each factor is at least 1, so each is at most the product: it fits an int.
+  return std::vector<int>(k.begin(), k.end());
 }
 
 double ElapsedMs(std::chrono::steady_clock::time_point start) {

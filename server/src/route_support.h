@@ -30,6 +30,9 @@ geometry::Deadline ReadDeadline(ObjectReader& reader, const ApiLimits& limits);
 // Throws 422 when the request holds more vertices than the limit.
 void CheckRequestVertices(std::size_t vertices, const ApiLimits& limits);
 
+// 422 precision_exceeded naming `pointer`.
+Problem PrecisionProblem(const std::string& pointer, const std::string& detail);
+
 // Throws 422 precision_exceeded (pointer: the reference or the obstacle with
 // the largest coordinates) when `scale` is not faithful (precision.h).
 void CheckScaleOrThrow(const geometry::ScaleReport& scale,

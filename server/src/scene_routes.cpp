@@ -308,33 +308,22 @@ ApiResponse RenderScene(const Service& service, const Scene& scene, const ApiReq
 
 ApiResponse Metrics(const Service& service) {
   std::string extra;
+  auto metric = [&](const char* name, const char* type, const char* help, std::size_t v) {
+    extra += std::string("# HELP ") + name + " " + help + "\n# TYPE " + name + " " + type + "\n";
+    extra += std::string(name) + " " + std::to_string(v) + "\n";
+  };
   if (service.store) {
-    extra +=
-        "# HELP cspace_scenes_stored Scenes in the store.\n# TYPE cspace_scenes_stored gauge\n";
-    extra += "cspace_scenes_stored " + std::to_string(service.store->Count()) + "\n";
+    metric("cspace_scenes_stored", "gauge", "Scenes in the store.",
+           static_cast<std::size_t>(service.store->Count()));
   }
   if (service.cache) {
     const auto s = service.cache->Stats();
-    extra +=
-        "# HELP cspace_cache_hits_total C-space cache hits.\n# TYPE cspace_cache_hits_total "
-        "counter\n";
-    extra += "cspace_cache_hits_total " + std::to_string(s.hits) + "\n";
-    extra +=
-        "# HELP cspace_cache_misses_total C-space cache misses.\n# TYPE cspace_cache_misses_total "
-        "counter\n";
-    extra += "cspace_cache_misses_total " + std::to_string(s.misses) + "\n";
-    extra +=
-        "# HELP cspace_cache_bytes Estimated bytes held by the C-space cache.\n# TYPE "
-        "cspace_cache_bytes gauge\n";
-    extra += "cspace_cache_bytes " + std::to_string(s.bytes) + "\n";
-    extra += "# HELP cspace_cache_entries C-spaces held.\n# TYPE cspace_cache_entries gauge\n";
-    extra += "cspace_cache_entries " + std::to_string(s.entries) + "\n";
+    metric("cspace_cache_hits_total", "counter", "C-space cache hits.", s.hits);
+    metric("cspace_cache_misses_total", "counter", "C-space cache misses.", s.misses);
+    metric("cspace_cache_bytes", "gauge", "Estimated bytes held by the C-space cache.", s.bytes);
+    metric("cspace_cache_entries", "gauge", "C-spaces held.", s.entries);
   }
   if (service.admission) {
-    auto metric = [&](const char* name, const char* type, const char* help, std::size_t v) {
-      extra += std::string("# HELP ") + name + " " + help + "\n# TYPE " + name + " " + type + "\n";
-      extra += std::string(name) + " " + std::to_string(v) + "\n";
-    };
     metric("cspace_admission_running", "gauge", "Computations running.",
            service.admission->running());
     metric("cspace_admission_waiting", "gauge", "Computations waiting for a slot.",

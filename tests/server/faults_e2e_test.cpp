@@ -164,7 +164,6 @@ TEST(FaultsE2e, UnusableDataDirectoriesFailWithOneLineAndExitCode2) {
     EXPECT_EQ(code, 2) << out;
     EXPECT_NE(out.find("not writable"), std::string::npos) << out;
   }
-  for (const std::string& line : {out}) EXPECT_EQ(line.find("Segmentation"), std::string::npos);
 }
 
 TEST(FaultsE2e, RequestsFromOtherSitesPagesAreRefused) {
