@@ -103,28 +103,40 @@ TEST(FarScene, CobstaclesTranslateWithTheScene3d) {
       {"vertices",
        {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}, {1, 1, 1}}}};
   const Json tet = {{"vertices", {{0, 0, 0}, {0.5, 0, 0}, {0, 0.5, 0}, {0, 0, 0.5}}}};
-  auto volume = [&](double t, int* status) {
+  // The obstacle moved by t (x) and -t (z), with the reference by as much, or
+  // only the reference moved (the case: the robot held far from its
+  // frame's origin).
+  auto cspace = [&](double t, bool only_reference, int* status, std::string* code) {
     Json moved = cube;
-    for (Json& v : moved["vertices"]) v = {v[0].get<double>() + t, v[1], v[2].get<double>() - t};
+    if (!only_reference) {
+      for (Json& v : moved["vertices"]) v = {v[0].get<double>() + t, v[1], v[2].get<double>() - t};
+    }
     const Json body = {{"obstacles", {moved}}, {"robot", tet}, {"reference", {0.25 + t, 0.25, -t}}};
     const ApiResponse r = Api().Handle({"POST", "/v1/cspace/3d", body.dump()});
     *status = r.status;
     const Json j = Json::parse(r.body);
+    *code = j.value("code", "");
     return r.status == 200 ? j["obstacles"][0]["volume"].get<double>() : 0.0;
   };
   int status = 0;
-  const double base = volume(0, &status);
+  std::string code;
+  const double base = cspace(0, false, &status, &code);
   ASSERT_EQ(status, 200);
   ASSERT_GT(base, 1.0);  // it contains the cube
   for (const double t : {1e6, 1e9, 1e12}) {
-    const double v = volume(t, &status);
+    const double v = cspace(t, false, &status, &code);
     ASSERT_EQ(status, 200) << t;
     // Surface (< 10) times the vertices' rounding at t.
     const double ulp = std::nextafter(t, INFINITY) - t;
     EXPECT_NEAR(v, base, 10 * 4 * ulp + 1e-12) << "translated by " << t;
+    EXPECT_NEAR(cspace(t, true, &status, &code), base, 10 * 4 * ulp + 1e-12)
+        << "reference at " << t;
   }
-  volume(1e16, &status);
-  EXPECT_EQ(status, 422);
+  for (const double t : {1e14, 1e16, 1e40}) {
+    cspace(t, true, &status, &code);
+    EXPECT_EQ(status, 422) << "reference at " << t;
+    EXPECT_EQ(code, "precision_exceeded") << "reference at " << t;
+  }
 }
 
 }  // namespace
