@@ -58,6 +58,14 @@ target_compile_definitions(server_regression_test PRIVATE
   CSPACE_REGRESSION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/regressions")
 add_dependencies(server_regression_test cspace-server)
 
+# The golden corpus (tests/data/golden): every route's answers, byte for byte, as recorded.
+cspace_test(server_golden_test server/golden_e2e_test.cpp server/server_process.cpp)
+target_link_libraries(server_golden_test PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
+target_compile_definitions(server_golden_test PRIVATE
+  CSPACE_SERVER_BIN="$<TARGET_FILE:cspace-server>"
+  CSPACE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/golden")
+add_dependencies(server_golden_test cspace-server)
+
 # Hostile clients: many computations at once, idle connections, token edge cases.
 cspace_test(server_overload_test server/overload_e2e_test.cpp server/server_process.cpp)
 target_link_libraries(server_overload_test PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
