@@ -11,7 +11,7 @@ FUZZ_BUILD_DIR ?= build-fuzz
 FUZZ_SECONDS ?= 60
 FUZZERS = fuzz_api fuzz_polygon_sum fuzz_polytope_sum fuzz_readers
 
-.PHONY: all deps configure build run test test-sanitize fuzz bench format clean
+.PHONY: all deps configure build check-noop-build run test test-sanitize fuzz bench format clean
 
 all: build
 
@@ -23,6 +23,13 @@ configure: deps
 
 build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
+
+# A second build with nothing changed must compile and link nothing (issue 10:
+# the embedded page used to be rewritten at every configure and relink 30 targets).
+check-noop-build: build
+	@out=$$(cmake --build $(BUILD_DIR) -j $(JOBS) 2>&1 | grep -E 'Building|Linking' || true); \
+	  if [ -n "$$out" ]; then echo "a no-op build rebuilt:"; echo "$$out"; exit 1; fi; \
+	  echo "no-op build: nothing rebuilt"
 
 run: build
 	$(BUILD_DIR)/bin/cspace-server --host $(HOST) --port $(PORT) --data-dir $(DATA_DIR)

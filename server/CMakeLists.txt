@@ -1,8 +1,12 @@
 configure_file(src/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/version.h @ONLY)
 # The web page, embedded as a raw string literal; re-read when it changes.
 file(READ web/index.html CSPACE_INDEX_HTML)
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/generated/index_html.inc
+# Written beside and copied only when different, so that a configure with an
+# unchanged page leaves the server and the tests alone (a no-op build).
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/index_html.inc.new
      "R\"cspace_html(${CSPACE_INDEX_HTML})cspace_html\"")
+file(COPY_FILE ${CMAKE_CURRENT_BINARY_DIR}/index_html.inc.new
+     ${CMAKE_CURRENT_BINARY_DIR}/generated/index_html.inc ONLY_IF_DIFFERENT)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS web/index.html)
 
 add_library(cspace_server
