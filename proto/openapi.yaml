@@ -31,6 +31,11 @@ components:
       required: true
       schema: {type: string}
 paths:
+  /:
+    get:
+      summary: The web page (also at /index.html) that draws a scene, its C-obstacles and a path.
+      responses:
+        '200': {description: OK, content: {text/html: {schema: {type: string}}}}
   /v1/health:
     get:
       summary: Liveness and version.
@@ -130,6 +135,17 @@ paths:
       security: [{bearer: []}, {}]
       responses:
         '204': {description: Deleted}
+        default: {$ref: '#/components/responses/Problem'}
+  /v1/scenes/{id}/render.svg:
+    parameters: [{$ref: '#/components/parameters/SceneId'}]
+    get:
+      summary: A picture of a 2D scene, its C-obstacles for a robot and a path.
+      parameters:
+        - {name: robot, in: query, description: 'URL-encoded JSON polygon', schema: {type: string}}
+        - {name: reference, in: query, description: 'URL-encoded JSON point [x, y]', schema: {type: string}}
+        - {name: path, in: query, description: 'URL-encoded JSON array of points', schema: {type: string}}
+      responses:
+        '200': {description: The picture, content: {image/svg+xml: {schema: {type: string}}}}
         default: {$ref: '#/components/responses/Problem'}
   /v1/scenes/{id}/cspace:
     parameters: [{$ref: '#/components/parameters/SceneId'}]

@@ -11,6 +11,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS web/index.html)
 
 add_library(cspace_server
   src/api.cpp
+  src/route_table.cpp
   src/problem.cpp
   src/json_codec.cpp
   src/json_codec_3d.cpp

@@ -16,36 +16,34 @@
 #include "cspace/planner/occupancy_grid.h"
 #include "cspace/server/api.h"
 #include "cspace/server/http_server.h"
+#include "cspace/server/route_table.h"
 
 namespace {
 
-constexpr const char* kUsage =
-    "usage:\n"
-    "  cspace minkowski2d --in FILE|-   POST /v1/minkowski/2d with the body from FILE (- = stdin)\n"
-    "  cspace cspace2d --in FILE|-      POST /v1/cspace/2d\n"
-    "  cspace plan2d --in FILE|-        POST /v1/plan/2d\n"
-    "  cspace minkowski3d --in FILE|- [--format obj]\n"
-    "                                   POST /v1/minkowski/3d (OBJ text with --format obj)\n"
-    "  cspace cspace3d --in FILE|- [--format obj]\n"
-    "                                   POST /v1/cspace/3d\n"
-    "  cspace plan3d --in FILE|-        POST /v1/plan/3d\n"
-    "  cspace movingai MAP SCEN [--robot-radius R] [--search astar|any_angle]\n"
-    "                                   run a Moving AI scenario file; compare with its optimal "
-    "lengths\n"
-    "  cspace serve [server flags]      start the HTTP server (see cspace-server)\n"
-    "  cspace version\n";
+// The request subcommands are the route table's (route_table.h); the usage
+// text lists them from it.
+std::string Usage() {
+  std::string out = "usage:\n";
+  for (const cspace::server::RouteInfo& r : cspace::server::Routes()) {
+    if (r.command.empty()) continue;
+    out += "  cspace " + std::string(r.command) + " --in FILE|-" +
+           (r.obj ? " [--format obj]" : "") + "\n      " + std::string(r.method) + " " +
+           std::string(r.path) + ": " + std::string(r.summary) + "\n";
+  }
+  return out +
+         "  cspace movingai MAP SCEN [--robot-radius R] [--search astar|any_angle]\n"
+         "                                   run a Moving AI scenario file; compare with its "
+         "optimal lengths\n"
+         "  cspace serve [server flags]      start the HTTP server (see cspace-server)\n"
+         "  cspace version\n";
+}
 
-struct Command {
-  const char* name;
-  const char* method;
-  const char* path;
-};
-
-constexpr Command kCommands[] = {
-    {"minkowski2d", "POST", "/v1/minkowski/2d"}, {"cspace2d", "POST", "/v1/cspace/2d"},
-    {"plan2d", "POST", "/v1/plan/2d"},           {"minkowski3d", "POST", "/v1/minkowski/3d"},
-    {"cspace3d", "POST", "/v1/cspace/3d"},       {"plan3d", "POST", "/v1/plan/3d"},
-};
+const cspace::server::RouteInfo* FindCommand(const std::string& name) {
+  for (const cspace::server::RouteInfo& r : cspace::server::Routes()) {
+    if (!r.command.empty() && r.command == name) return &r;
+  }
+  return nullptr;
+}
 
 bool ReadInput(const std::string& name, std::string* out) {
   if (name == "-") {
@@ -62,7 +60,8 @@ bool ReadInput(const std::string& name, std::string* out) {
 
 // Prints the response body exactly as the server would send it. Exit code 0
 // for a 2xx status, 1 otherwise (the body then holds the problem+json).
-int RunRequest(const Command& cmd, int argc, char** argv) {
+int RunRequest(const cspace::server::RouteInfo& route, int argc, char** argv) {
+  const std::string name(route.command);
   std::string input, format;
   for (int i = 2; i < argc; ++i) {
     if (std::strcmp(argv[i], "--in") == 0 && i + 1 < argc) {
@@ -70,29 +69,28 @@ int RunRequest(const Command& cmd, int argc, char** argv) {
     } else if (std::strcmp(argv[i], "--format") == 0 && i + 1 < argc) {
       format = argv[++i];
     } else {
-      std::fprintf(stderr, "cspace %s: unknown argument %s\n%s", cmd.name, argv[i], kUsage);
+      std::fprintf(stderr, "cspace %s: unknown argument %s\n%s", name.c_str(), argv[i],
+                   Usage().c_str());
       return 2;
     }
   }
   if (input.empty()) {
-    std::fprintf(stderr, "cspace %s: --in FILE is required\n%s", cmd.name, kUsage);
+    std::fprintf(stderr, "cspace %s: --in FILE is required\n%s", name.c_str(), Usage().c_str());
     return 2;
   }
   std::string body;
   if (!ReadInput(input, &body)) {
-    std::fprintf(stderr, "cspace %s: cannot read %s: %s\n", cmd.name, input.c_str(),
+    std::fprintf(stderr, "cspace %s: cannot read %s: %s\n", name.c_str(), input.c_str(),
                  std::strerror(errno));
     return 2;
   }
   const cspace::server::Api api;
-  const cspace::server::ApiResponse res =
-      api.Handle({cmd.method, cmd.path, std::move(body), format});
+  const cspace::server::ApiResponse res = api.Handle(
+      {std::string(route.method), std::string(route.path), std::move(body), format});
   std::fwrite(res.body.data(), 1, res.body.size(), stdout);
   if (res.body.empty() || res.body.back() != '\n') std::fputc('\n', stdout);
   return res.status >= 200 && res.status < 300 ? 0 : 1;
 }
-
-constexpr size_t kMaxGridCells = size_t{64} << 20;  // 64 M cells, as the server
 
 struct BucketTally {
   int passed = 0, failed = 0;
@@ -106,7 +104,7 @@ struct BucketTally {
 int RunMovingAi(int argc, char** argv) {
   namespace pl = cspace::planner;
   if (argc < 4) {
-    std::fputs(kUsage, stderr);
+    std::fputs(Usage().c_str(), stderr);
     return 2;
   }
   double radius = 0.0;
@@ -124,7 +122,8 @@ int RunMovingAi(int argc, char** argv) {
       }
       any_angle = search == "any_angle";
     } else {
-      std::fprintf(stderr, "cspace movingai: unknown argument %s\n%s", flag.c_str(), kUsage);
+      std::fprintf(stderr, "cspace movingai: unknown argument %s\n%s", flag.c_str(),
+                   Usage().c_str());
       return 2;
     }
   }
@@ -133,7 +132,7 @@ int RunMovingAi(int argc, char** argv) {
     std::fprintf(stderr, "cspace movingai: cannot read %s or %s\n", argv[2], argv[3]);
     return 2;
   }
-  const pl::GridParse map = pl::ParseMovingAiMap(map_text, kMaxGridCells);
+  const pl::GridParse map = pl::ParseMovingAiMap(map_text, cspace::server::ApiLimits{}.max_grid_cells);
   if (!map.grid) {
     std::fprintf(stderr, "%s:%d: %s\n", argv[2], map.error.line, map.error.message.c_str());
     return 2;
@@ -203,7 +202,7 @@ int RunMovingAi(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fputs(kUsage, stderr);
+    std::fputs(Usage().c_str(), stderr);
     return 2;
   }
   const std::string sub = argv[1];
@@ -220,9 +219,9 @@ int main(int argc, char** argv) {
     std::printf("cspace %s\n", cspace::server::Version());
     return 0;
   }
-  for (const Command& cmd : kCommands) {
-    if (sub == cmd.name) return RunRequest(cmd, argc, argv);
+  if (const cspace::server::RouteInfo* route = FindCommand(sub)) {
+    return RunRequest(*route, argc, argv);
   }
-  std::fprintf(stderr, "cspace: unknown command %s\n%s", sub.c_str(), kUsage);
+  std::fprintf(stderr, "cspace: unknown command %s\n%s", sub.c_str(), Usage().c_str());
   return 2;
 }

@@ -62,7 +62,8 @@ Cspace2d ComputeCspace2d(const std::vector<gm::PolygonWithHoles>& obstacles,
   return out;
 }
 
-Json HandleCspace2d(const Json& body, const ApiLimits& limits) {
+Json HandleCspace2d(const Json& body, const RequestContext& ctx) {
+  const ApiLimits& limits = ctx.limits;
   const auto start = std::chrono::steady_clock::now();
   ObjectReader reader(body, "");
   std::vector<std::string> pointers;
@@ -74,7 +75,7 @@ Json HandleCspace2d(const Json& body, const ApiLimits& limits) {
   gm::Point2 reference{0.0, 0.0};
   if (const Json* r = reader.Optional("reference")) reference = DecodePoint2(*r, "/reference");
   gm::MinkowskiOptions options;
-  options.deadline = ReadDeadline(reader, limits);
+  options.deadline = ReadDeadline(reader, ctx);
   reader.Finish();
   CheckRequestVertices(vertices + CountVertices(robot), limits);
   pointers.push_back("/robot");

@@ -20,7 +20,8 @@ Json EncodeSumStats(const gm::MinkowskiStats& s) {
           {"convex_path", s.convex_path}};
 }
 
-Json HandleMinkowski2d(const Json& body, const ApiLimits& limits) {
+Json HandleMinkowski2d(const Json& body, const RequestContext& ctx) {
+  const ApiLimits& limits = ctx.limits;
   const auto start = std::chrono::steady_clock::now();
   ObjectReader reader(body, "");
   const gm::PolygonWithHoles a =
@@ -29,7 +30,7 @@ Json HandleMinkowski2d(const Json& body, const ApiLimits& limits) {
       DecodePolygon(reader.Required("b"), "/b", limits.max_vertices_per_polygon);
   bool reflect_b = false;
   if (const Json* r = reader.Optional("reflect_b")) reflect_b = DecodeBool(*r, "/reflect_b");
-  const gm::Deadline deadline = ReadDeadline(reader, limits);
+  const gm::Deadline deadline = ReadDeadline(reader, ctx);
   reader.Finish();
   CheckRequestVertices(CountVertices(a) + CountVertices(b), limits);
 

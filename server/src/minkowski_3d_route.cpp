@@ -72,19 +72,17 @@ class PairwiseSums {
   gm::Minkowski3Stats totals_;
 };
 
-// Overlay edges one request may build in all (about 150 bytes each).
-constexpr std::size_t kMaxEdgesPerRequest = 20'000'000;
-
 }  // namespace
 
-Json HandleMinkowski3d(const Json& body, const ApiLimits& limits) {
+Json HandleMinkowski3d(const Json& body, const RequestContext& ctx) {
+  const ApiLimits& limits = ctx.limits;
   const auto start = std::chrono::steady_clock::now();
   ObjectReader reader(body, "");
   const Body3Input a = DecodeBody3(reader.Required("a"), "/a", limits.max_vertices_per_polygon);
   const Body3Input b = DecodeBody3(reader.Required("b"), "/b", limits.max_vertices_per_polygon);
   bool reflect_b = false;
   if (const Json* r = reader.Optional("reflect_b")) reflect_b = DecodeBool(*r, "/reflect_b");
-  const gm::Deadline deadline = ReadDeadline(reader, limits);
+  const gm::Deadline deadline = ReadDeadline(reader, ctx);
   reader.Finish();
   CheckRequestVertices(CountVertices3(a) + CountVertices3(b), limits);
   const std::vector<gm::Polytope3> pa = ValidBody3OrThrow(a);
@@ -92,7 +90,7 @@ Json HandleMinkowski3d(const Json& body, const ApiLimits& limits) {
   if (reflect_b) {
     for (gm::Polytope3& p : pb) p = gm::ReflectAboutReference3(p, {0, 0, 0});
   }
-  PairwiseSums sums(deadline, kMaxEdgesPerRequest);
+  PairwiseSums sums(deadline, limits.max_overlay_edges_3d);
   Json parts = Json::array();
   for (const gm::Polytope3& x : pa) {
     for (const gm::Polytope3& y : pb) parts.push_back(sums.Add(x, y));
@@ -128,7 +126,8 @@ Cspace3dInput DecodeCspace3dInput(ObjectReader& reader, const ApiLimits& limits)
 // O (+) (r - R) is computed as (O (+) -R) + r: negation is exact, so the
 // sum sees the robot's own shape however far the reference is, and the one
 // rounding of the translation is bounded by the scale check.
-Cspace3dResult ComputeCspace3d(const Cspace3dInput& in, geometry::Deadline deadline) {
+Cspace3dResult ComputeCspace3d(const Cspace3dInput& in, geometry::Deadline deadline,
+                               const ApiLimits& limits) {
   std::vector<std::vector<gm::Polytope3>> obstacles;
   std::vector<std::string> pointers;
   for (std::size_t i = 0; i < in.obstacles.size(); ++i) {
@@ -138,7 +137,7 @@ Cspace3dResult ComputeCspace3d(const Cspace3dInput& in, geometry::Deadline deadl
   std::vector<gm::Polytope3> reflected = ValidBody3OrThrow(in.robot);
   CheckScaleOrThrow(gm::MeasureCspaceScale(obstacles, reflected, in.reference), pointers);
   for (gm::Polytope3& p : reflected) p = gm::ReflectAboutReference3(p, {0, 0, 0});
-  PairwiseSums sums(deadline, kMaxEdgesPerRequest);
+  PairwiseSums sums(deadline, limits.max_overlay_edges_3d);
   Cspace3dResult out;
   out.encoded = Json::array();
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
@@ -154,13 +153,14 @@ Cspace3dResult ComputeCspace3d(const Cspace3dInput& in, geometry::Deadline deadl
   return out;
 }
 
-Json HandleCspace3d(const Json& body, const ApiLimits& limits) {
+Json HandleCspace3d(const Json& body, const RequestContext& ctx) {
+  const ApiLimits& limits = ctx.limits;
   const auto start = std::chrono::steady_clock::now();
   ObjectReader reader(body, "");
   const Cspace3dInput in = DecodeCspace3dInput(reader, limits);
-  const gm::Deadline deadline = ReadDeadline(reader, limits);
+  const gm::Deadline deadline = ReadDeadline(reader, ctx);
   reader.Finish();
-  Cspace3dResult c = ComputeCspace3d(in, deadline);
+  Cspace3dResult c = ComputeCspace3d(in, deadline, limits);
   c.stats["elapsed_ms"] = ElapsedMs(start);
   return {{"obstacles", std::move(c.encoded)}, {"stats", std::move(c.stats)}};
 }

@@ -57,8 +57,9 @@ std::vector<std::pair<int, int>> FootprintOffsets(const gm::PolygonWithHoles& ro
   return offsets;
 }
 
-Json PlanOnOccupancyGrid(ObjectReader& reader, const ApiLimits& limits,
+Json PlanOnOccupancyGrid(ObjectReader& reader, const RequestContext& ctx,
                          std::chrono::steady_clock::time_point t0) {
+  const ApiLimits& limits = ctx.limits;
   ObjectReader grid_reader(reader.Required("grid"), "/grid");
   const Json& w = grid_reader.Required("width");
   const Json& h = grid_reader.Required("height");
@@ -108,7 +109,7 @@ Json PlanOnOccupancyGrid(ObjectReader& reader, const ApiLimits& limits,
   const gm::Point2 s = DecodePoint2(reader.Required("start"), "/start");
   const gm::Point2 g = DecodePoint2(reader.Required("goal"), "/goal");
   const bool any_angle = ReadSearch(reader, /*any_angle_allowed=*/true);
-  const gm::Deadline deadline = ReadDeadline(reader, limits);
+  const gm::Deadline deadline = ReadDeadline(reader, ctx);
   reader.Finish();
   // Cells off the map (clamped, so 1e300 cannot overflow) answer out_of_bounds.
   auto cell = [&cspace](gm::Point2 p) {
@@ -124,8 +125,9 @@ Json PlanOnOccupancyGrid(ObjectReader& reader, const ApiLimits& limits,
                   std::size_t(cspace.width()) * cspace.height(), t0);
 }
 
-Json PlanOnPolygons(ObjectReader& reader, const ApiLimits& limits,
+Json PlanOnPolygons(ObjectReader& reader, const RequestContext& ctx,
                     std::chrono::steady_clock::time_point t0) {
+  const ApiLimits& limits = ctx.limits;
   std::vector<std::string> pointers;
   std::size_t vertices = 0;
   const auto obstacles = DecodeObstacles(reader.Required("obstacles"), limits, pointers, vertices);
@@ -133,7 +135,7 @@ Json PlanOnPolygons(ObjectReader& reader, const ApiLimits& limits,
       DecodePolygon(reader.Required("robot"), "/robot", limits.max_vertices_per_polygon);
   gm::Point2 reference{0.0, 0.0};
   if (const Json* r = reader.Optional("reference")) reference = DecodePoint2(*r, "/reference");
-  const Plan2dQuery query = ReadPlan2dQuery(reader, limits);
+  const Plan2dQuery query = ReadPlan2dQuery(reader, ctx);
   reader.Finish();
   CheckRequestVertices(vertices + CountVertices(robot), limits);
   pointers.push_back("/robot");
@@ -145,7 +147,8 @@ Json PlanOnPolygons(ObjectReader& reader, const ApiLimits& limits,
 
 }  // namespace
 
-Plan2dQuery ReadPlan2dQuery(ObjectReader& reader, const ApiLimits& limits) {
+Plan2dQuery ReadPlan2dQuery(ObjectReader& reader, const RequestContext& ctx) {
+  const ApiLimits& limits = ctx.limits;
   Plan2dQuery q;
   q.start = DecodePoint2(reader.Required("start"), "/start");
   q.goal = DecodePoint2(reader.Required("goal"), "/goal");
@@ -155,7 +158,7 @@ Plan2dQuery ReadPlan2dQuery(ObjectReader& reader, const ApiLimits& limits) {
   bounds.Finish();
   const double res = DecodeNumber(reader.Required("resolution"), "/resolution");
   q.any_angle = ReadSearch(reader, /*any_angle_allowed=*/true);
-  q.deadline = ReadDeadline(reader, limits);
+  q.deadline = ReadDeadline(reader, ctx);
   if (!(hi.x > lo.x && hi.y > lo.y))
     throw SchemaViolation("/bounds", "bounds.max must exceed bounds.min in x and y");
   if (!(res > 0)) throw SchemaViolation("/resolution", "resolution must be positive");
@@ -175,11 +178,11 @@ Json RunPlan2d(const geometry::PolygonSet& c_obstacles, const Plan2dQuery& q,
   return PlanJson(plan.status, std::move(path), plan.length, plan.expanded, plan.cells, t0);
 }
 
-Json HandlePlan2d(const Json& body, const ApiLimits& limits) {
+Json HandlePlan2d(const Json& body, const RequestContext& ctx) {
   const auto start = std::chrono::steady_clock::now();
   ObjectReader reader(body, "");
-  if (body.is_object() && body.contains("grid")) return PlanOnOccupancyGrid(reader, limits, start);
-  return PlanOnPolygons(reader, limits, start);
+  if (body.is_object() && body.contains("grid")) return PlanOnOccupancyGrid(reader, ctx, start);
+  return PlanOnPolygons(reader, ctx, start);
 }
 
 }  // namespace cspace::server::internal

@@ -37,13 +37,14 @@ pl::VoxelFrame ReadFrame(ObjectReader& reader, const ApiLimits& limits) {
 
 }  // namespace
 
-Plan3dQuery ReadPlan3dQuery(ObjectReader& reader, const ApiLimits& limits) {
+Plan3dQuery ReadPlan3dQuery(ObjectReader& reader, const RequestContext& ctx) {
+  const ApiLimits& limits = ctx.limits;
   Plan3dQuery q;
   q.start = DecodePoint3(reader.Required("start"), "/start");
   q.goal = DecodePoint3(reader.Required("goal"), "/goal");
   q.frame = ReadFrame(reader, limits);
   q.any_angle = ReadSearch3d(reader);
-  q.deadline = ReadDeadline(reader, limits);
+  q.deadline = ReadDeadline(reader, ctx);
   return q;
 }
 
@@ -79,13 +80,14 @@ Json RunPlan3d(const std::vector<geometry::ConvexObstacle3>& obstacles, const Pl
             {"elapsed_ms", ElapsedMs(t0)}}}};
 }
 
-Json HandlePlan3d(const Json& body, const ApiLimits& limits) {
+Json HandlePlan3d(const Json& body, const RequestContext& ctx) {
+  const ApiLimits& limits = ctx.limits;
   const auto t0 = std::chrono::steady_clock::now();
   ObjectReader reader(body, "");
   const Cspace3dInput in = DecodeCspace3dInput(reader, limits);
-  const Plan3dQuery q = ReadPlan3dQuery(reader, limits);
+  const Plan3dQuery q = ReadPlan3dQuery(reader, ctx);
   reader.Finish();
-  const Cspace3dResult cspace = ComputeCspace3d(in, q.deadline);
+  const Cspace3dResult cspace = ComputeCspace3d(in, q.deadline, limits);
   return RunPlan3d(ConvexObstacles(cspace.polytopes), q, t0);
 }
 

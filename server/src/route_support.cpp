@@ -27,7 +27,8 @@ void ThrowComputationError(const geometry::Error& error, const std::vector<std::
   throw GeometryProblem(error, pointers);
 }
 
-geometry::Deadline ReadDeadline(ObjectReader& reader, const ApiLimits& limits) {
+geometry::Deadline ReadDeadline(ObjectReader& reader, const RequestContext& ctx) {
+  const ApiLimits& limits = ctx.limits;
   double ms = limits.default_timeout_ms;
   if (const Json* t = reader.Optional("timeout_ms")) {
     ms = DecodeNumber(*t, "/timeout_ms");
@@ -38,7 +39,7 @@ geometry::Deadline ReadDeadline(ObjectReader& reader, const ApiLimits& limits) {
     }
   }
   return geometry::Deadline::In(std::chrono::milliseconds(static_cast<long>(ms)))
-      .WithCancel(limits.cancel);
+      .WithCancel(ctx.cancel());
 }
 
 void CheckRequestVertices(std::size_t vertices, const ApiLimits& limits) {

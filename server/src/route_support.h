@@ -11,6 +11,7 @@
 #include "cspace/geometry/types_2d.h"
 #include "cspace/server/api.h"
 #include "cspace/server/json_codec.h"
+#include "request_context.h"
 
 namespace cspace::server::internal {
 
@@ -24,8 +25,9 @@ geometry::PolygonWithHoles ValidOrThrow(const geometry::PolygonWithHoles& polygo
 [[noreturn]] void ThrowComputationError(const geometry::Error& error,
                                         const std::vector<std::string>& pointers);
 
-// The request's deadline from its optional "timeout_ms" member.
-geometry::Deadline ReadDeadline(ObjectReader& reader, const ApiLimits& limits);
+// The request's deadline from its optional "timeout_ms" member, passed as
+// well once the request's cancel flag is set.
+geometry::Deadline ReadDeadline(ObjectReader& reader, const RequestContext& ctx);
 
 // Throws 422 when the request holds more vertices than the limit.
 void CheckRequestVertices(std::size_t vertices, const ApiLimits& limits);

@@ -1,6 +1,7 @@
 #pragma once
-// Internal: the route handlers. Each takes the parsed body and returns the
-// 200 response document, or throws Problem.
+// Internal: the use cases behind the route table (route_table.cpp). The
+// stateless ones take the parsed body and return the 200 document; the
+// stateful ones answer a whole response. Both throw Problem.
 
 #include <string>
 #include <vector>
@@ -15,23 +16,35 @@
 #include "cspace/server/api.h"
 #include "cspace/server/json_codec.h"
 #include "cspace/server/json_codec_3d.h"
+#include "request_context.h"
 
 namespace cspace::server::internal {
 
-Json HandleHealth(const Json& body, const ApiLimits& limits);
-Json HandleMinkowski2d(const Json& body, const ApiLimits& limits);
-Json HandleCspace2d(const Json& body, const ApiLimits& limits);
-Json HandlePlan2d(const Json& body, const ApiLimits& limits);
-Json HandleMinkowski3d(const Json& body, const ApiLimits& limits);
-Json HandleCspace3d(const Json& body, const ApiLimits& limits);
-Json HandlePlan3d(const Json& body, const ApiLimits& limits);
+// POST bodies in, 200 documents out (route_table.cpp encodes them as JSON or OBJ).
+Json HandleHealth(const Json& body, const RequestContext& ctx);
+Json HandleMinkowski2d(const Json& body, const RequestContext& ctx);
+Json HandleCspace2d(const Json& body, const RequestContext& ctx);
+Json HandlePlan2d(const Json& body, const RequestContext& ctx);
+Json HandleMinkowski3d(const Json& body, const RequestContext& ctx);
+Json HandleCspace3d(const Json& body, const RequestContext& ctx);
+Json HandlePlan3d(const Json& body, const RequestContext& ctx);
+
+// The page, /metrics and the stored scenes (scene_routes.cpp); ctx.params[0]
+// is the scene id.
+ApiResponse HandleIndex(const RequestContext& ctx);
+ApiResponse HandleMetrics(const RequestContext& ctx);
+ApiResponse HandleListScenes(const RequestContext& ctx);
+ApiResponse HandleCreateScene(const RequestContext& ctx);
+ApiResponse HandleGetScene(const RequestContext& ctx);
+ApiResponse HandleReplaceScene(const RequestContext& ctx);
+ApiResponse HandleDeleteScene(const RequestContext& ctx);
+ApiResponse HandleRenderScene(const RequestContext& ctx);
+ApiResponse HandleSceneCspace(const RequestContext& ctx);
+ApiResponse HandleScenePlan(const RequestContext& ctx);
+ApiResponse HandleSceneQuery(const RequestContext& ctx);
 
 // The body as JSON: 413 over the size limit, 400 when malformed or nested too deep.
 Json ParseBody(const std::string& body, const ApiLimits& limits);
-
-// The stateful routes (/metrics, /v1/scenes...); nullopt when the path is none of them.
-std::optional<ApiResponse> DispatchService(const ApiRequest& request, const ApiLimits& limits,
-                                           const Service& service);
 
 // Shared by the C-space and planning routes.
 struct Cspace2d {
@@ -63,7 +76,8 @@ std::size_t CountVertices3(const Body3Input& body);
 // Reads "obstacles", "robot" and "reference", counting vertices against the limits.
 Cspace3dInput DecodeCspace3dInput(ObjectReader& reader, const ApiLimits& limits);
 // Validates the bodies (422 naming the part) and sums every pair (503 past the deadline).
-Cspace3dResult ComputeCspace3d(const Cspace3dInput& input, geometry::Deadline deadline);
+Cspace3dResult ComputeCspace3d(const Cspace3dInput& input, geometry::Deadline deadline,
+                               const ApiLimits& limits);
 
 // The planning part of /v1/plan/2d and /v1/plan/3d, shared with the scene routes.
 struct Plan2dQuery {
@@ -74,7 +88,7 @@ struct Plan2dQuery {
 };
 // Reads start, goal, bounds, resolution, search and timeout_ms (422 on bad values or too many
 // cells).
-Plan2dQuery ReadPlan2dQuery(ObjectReader& reader, const ApiLimits& limits);
+Plan2dQuery ReadPlan2dQuery(ObjectReader& reader, const RequestContext& ctx);
 Json RunPlan2d(const geometry::PolygonSet& c_obstacles, const Plan2dQuery& query,
                std::chrono::steady_clock::time_point t0);
 
@@ -84,7 +98,7 @@ struct Plan3dQuery {
   bool any_angle = false;
   geometry::Deadline deadline;
 };
-Plan3dQuery ReadPlan3dQuery(ObjectReader& reader, const ApiLimits& limits);
+Plan3dQuery ReadPlan3dQuery(ObjectReader& reader, const RequestContext& ctx);
 // The exact contact tests of each C-obstacle, built once per C-space.
 std::vector<geometry::ConvexObstacle3> ConvexObstacles(
     const std::vector<geometry::Polytope3>& c_obstacles);

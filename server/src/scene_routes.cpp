@@ -22,48 +22,8 @@ namespace {
 
 namespace gm = cspace::geometry;
 
-std::vector<std::string> Segments(const std::string& path) {
-  std::vector<std::string> out;
-  std::size_t i = 1;
-  while (i <= path.size()) {
-    const std::size_t j = path.find('/', i);
-    out.push_back(path.substr(i, j == std::string::npos ? std::string::npos : j - i));
-    if (j == std::string::npos) break;
-    i = j + 1;
-  }
-  return out;
-}
-
 ApiResponse JsonResponse(int status, const Json& body) {
   return ApiResponse{status, "application/json", body.dump(), {}};
-}
-
-// The whole header value against the whole expected value, in time that
-// depends only on their lengths (no early exit at the first differing byte),
-// so a client cannot find the token byte by byte from response times. A value
-// with a control character (a NUL after the right token, say) never matches.
-bool TokenMatches(const std::string& given, const std::string& expected) {
-  unsigned diff = given.size() == expected.size() ? 0u : 1u;
-  for (std::size_t i = 0; i < given.size(); ++i) {
-    const unsigned char c = static_cast<unsigned char>(given[i]);
-    diff |= (c < 0x20 || c == 0x7f) ? 1u : 0u;
-    diff |= c ^ static_cast<unsigned char>(expected[i % std::max<std::size_t>(expected.size(), 1)]);
-  }
-  return diff == 0;
-}
-
-void RequireToken(const Service& service, const ApiRequest& request) {
-  if (service.token.empty()) return;
-  // The scheme is case-insensitive (RFC 9110 11.1); the token is compared whole.
-  const std::string& auth = request.authorization;
-  const bool bearer = auth.size() > 7 && auth[6] == ' ' &&
-                      std::equal(auth.begin(), auth.begin() + 6, "bearer", [](char a, char b) {
-                        return std::tolower(static_cast<unsigned char>(a)) == b;
-                      });
-  if (bearer && TokenMatches(auth.substr(7), service.token)) return;
-  throw Problem(401, "unauthorized", "Unauthorized",
-                request.authorization.empty() ? "this route needs Authorization: Bearer <token>"
-                                              : "the bearer token is not valid");
 }
 
 Json SceneJson(const Scene& s, bool with_obstacles) {
@@ -168,7 +128,7 @@ std::shared_ptr<const CachedCspace> SceneCspace(const Service& service, const Sc
     }
     in.robot = DecodeBody3(robot, "/robot", limits.max_vertices_per_polygon);
     if (reference) in.reference = DecodePoint3(*reference, "/reference");
-    Cspace3dResult cs = ComputeCspace3d(in, deadline);
+    Cspace3dResult cs = ComputeCspace3d(in, deadline, limits);
     c->encoded = std::move(cs.encoded);
     c->stats = std::move(cs.stats);
     c->polytopes = std::move(cs.polytopes);
@@ -184,11 +144,12 @@ Json CacheStats(bool hit, const Scene& scene) {
   return {{"cache", hit ? "hit" : "miss"}, {"scene_version", scene.version}};
 }
 
-ApiResponse PostCspace(const Service& service, const Scene& scene, const Json& body,
-                       const ApiLimits& limits) {
+ApiResponse PostCspace(const RequestContext& ctx, const Scene& scene, const Json& body) {
+  const Service& service = ctx.service;
+  const ApiLimits& limits = ctx.limits;
   const auto t0 = std::chrono::steady_clock::now();
   ObjectReader reader(body, "");
-  const gm::Deadline deadline = ReadDeadline(reader, limits);
+  const gm::Deadline deadline = ReadDeadline(reader, ctx);
   bool hit = false;
   const auto c = SceneCspace(service, scene, reader, limits, deadline, &hit);
   reader.Finish();
@@ -199,19 +160,20 @@ ApiResponse PostCspace(const Service& service, const Scene& scene, const Json& b
   return JsonResponse(200, out);
 }
 
-ApiResponse PostPlan(const Service& service, const Scene& scene, const Json& body,
-                     const ApiLimits& limits) {
+ApiResponse PostPlan(const RequestContext& ctx, const Scene& scene, const Json& body) {
+  const Service& service = ctx.service;
+  const ApiLimits& limits = ctx.limits;
   const auto t0 = std::chrono::steady_clock::now();
   ObjectReader reader(body, "");
   bool hit = false;
   Json out;
   if (scene.dimension == 2) {
-    const Plan2dQuery q = ReadPlan2dQuery(reader, limits);
+    const Plan2dQuery q = ReadPlan2dQuery(reader, ctx);
     const auto c = SceneCspace(service, scene, reader, limits, q.deadline, &hit);
     reader.Finish();
     out = RunPlan2d(c->polygons, q, t0);
   } else {
-    const Plan3dQuery q = ReadPlan3dQuery(reader, limits);
+    const Plan3dQuery q = ReadPlan3dQuery(reader, ctx);
     const auto c = SceneCspace(service, scene, reader, limits, q.deadline, &hit);
     reader.Finish();
     out = RunPlan3d(c->convex, q, t0);
@@ -220,8 +182,9 @@ ApiResponse PostPlan(const Service& service, const Scene& scene, const Json& bod
   return JsonResponse(200, out);
 }
 
-ApiResponse PostQuery(const Service& service, const Scene& scene, const Json& body,
-                      const ApiLimits& limits) {
+ApiResponse PostQuery(const RequestContext& ctx, const Scene& scene, const Json& body) {
+  const Service& service = ctx.service;
+  const ApiLimits& limits = ctx.limits;
   const auto t0 = std::chrono::steady_clock::now();
   ObjectReader reader(body, "");
   const Json& points_json = reader.Required("points");
@@ -242,7 +205,7 @@ ApiResponse PostQuery(const Service& service, const Scene& scene, const Json& bo
       points3.push_back(DecodePoint3(points_json[i], pointer));
     }
   }
-  const gm::Deadline deadline = ReadDeadline(reader, limits);
+  const gm::Deadline deadline = ReadDeadline(reader, ctx);
   bool hit = false;
   const auto c = SceneCspace(service, scene, reader, limits, deadline, &hit);
   reader.Finish();
@@ -268,8 +231,10 @@ ApiResponse PostQuery(const Service& service, const Scene& scene, const Json& bo
 
 // GET /v1/scenes/{id}/render.svg?robot=JSON&reference=JSON&path=JSON: the
 // obstacles, the C-obstacles of the robot when one is given, the path.
-ApiResponse RenderScene(const Service& service, const Scene& scene, const ApiRequest& request,
-                        const ApiLimits& limits) {
+ApiResponse RenderScene(const RequestContext& ctx, const Scene& scene) {
+  const Service& service = ctx.service;
+  const ApiLimits& limits = ctx.limits;
+  const ApiRequest& request = ctx.request;
   if (scene.dimension != 2) {
     throw Problem(422, "unsupported", "Not supported", "pictures are available for 2D scenes only");
   }
@@ -292,7 +257,7 @@ ApiResponse RenderScene(const Service& service, const Scene& scene, const ApiReq
     if (auto ref = param("reference")) body["reference"] = *ref;
     ObjectReader reader(body, "");
     bool hit = false;
-    cspace = SceneCspace(service, scene, reader, limits, ReadDeadline(reader, limits), &hit);
+    cspace = SceneCspace(service, scene, reader, limits, ReadDeadline(reader, ctx), &hit);
   }
   std::vector<gm::Point2> path;
   if (auto p = param("path")) {
@@ -306,7 +271,12 @@ ApiResponse RenderScene(const Service& service, const Scene& scene, const ApiReq
   return r;
 }
 
-ApiResponse Metrics(const Service& service) {
+}  // namespace
+
+ApiResponse HandleMetrics(const RequestContext& ctx) {
+  const Service& service = ctx.service;
+  // The CLI has no metrics: the path is then no route of its.
+  if (!service.metrics) throw Problem(404, "not-found", "Not found", "no route /metrics");
   std::string extra;
   auto metric = [&](const char* name, const char* type, const char* help, std::size_t v) {
     extra += std::string("# HELP ") + name + " " + help + "\n# TYPE " + name + " " + type + "\n";
@@ -339,103 +309,92 @@ ApiResponse Metrics(const Service& service) {
   return r;
 }
 
-ApiResponse MethodNotAllowed(const ApiRequest& request, const char* allow) {
-  Problem p(405, "method-not-allowed", "Method not allowed",
-            request.method + " is not allowed on " + request.path + "; allowed: " + allow);
-  ApiResponse r{405, "application/problem+json", p.Body(), allow};
+ApiResponse HandleIndex(const RequestContext&) {
+  return ApiResponse{200, "text/html; charset=utf-8", IndexHtml(), {}};
+}
+
+ApiResponse HandleListScenes(const RequestContext& ctx) {
+  const ApiRequest& request = ctx.request;
+  std::int64_t offset = 0, limit = 50, total = 0;
+  try {
+    if (auto it = request.query.find("offset"); it != request.query.end())
+      offset = std::stoll(it->second);
+    if (auto it = request.query.find("limit"); it != request.query.end())
+      limit = std::stoll(it->second);
+  } catch (const std::exception&) {
+    throw Problem(400, "bad-query", "Bad query parameter", "offset and limit must be integers");
+  }
+  if (offset < 0 || limit < 1 || limit > 1000) {
+    throw Problem(400, "bad-query", "Bad query parameter",
+                  "offset must be >= 0 and limit in 1..1000");
+  }
+  Json list = Json::array();
+  for (const Scene& s : ctx.service.store->List(offset, limit, &total))
+    list.push_back(SceneJson(s, false));
+  return JsonResponse(200,
+                      {{"scenes", list}, {"total", total}, {"offset", offset}, {"limit", limit}});
+}
+
+ApiResponse HandleCreateScene(const RequestContext& ctx) {
+  const auto [name, dimension, obstacles] =
+      ReadSceneBody(ParseBody(ctx.request.body, ctx.limits), ctx.limits);
+  Scene scene;
+  std::string error;
+  if (!ctx.service.store->Create(name, dimension, obstacles, &scene, &error))
+    throw StorageProblem(error);
+  ApiResponse r = JsonResponse(201, SceneJson(scene, false));
+  r.headers.push_back({"Location", "/v1/scenes/" + scene.id});
   return r;
 }
 
-}  // namespace
+ApiResponse HandleGetScene(const RequestContext& ctx) {
+  return JsonResponse(200, SceneJson(LoadScene(ctx.service, ctx.params[0]), true));
+}
 
-std::optional<ApiResponse> DispatchService(const ApiRequest& request, const ApiLimits& limits,
-                                           const Service& service) {
-  if (request.path == "/" || request.path == "/index.html") {
-    if (request.method != "GET") return MethodNotAllowed(request, "GET");
-    ApiResponse r{200, "text/html; charset=utf-8", IndexHtml(), {}};
-    return r;
+ApiResponse HandleReplaceScene(const RequestContext& ctx) {
+  const std::string& id = ctx.params[0];
+  const auto [name, dimension, obstacles] =
+      ReadSceneBody(ParseBody(ctx.request.body, ctx.limits), ctx.limits);
+  Scene scene;
+  std::string error;
+  if (!ctx.service.store->Replace(id, name, dimension, obstacles, &scene, &error)) {
+    if (!error.empty()) throw StorageProblem(error);
+    throw Problem(404, "scene-not-found", "Scene not found", "no scene " + id);
   }
-  if (request.path == "/metrics" && service.metrics) {
-    if (request.method != "GET") return MethodNotAllowed(request, "GET");
-    return Metrics(service);
+  if (ctx.service.cache) ctx.service.cache->EraseScene(id);
+  return JsonResponse(200, SceneJson(scene, false));
+}
+
+ApiResponse HandleDeleteScene(const RequestContext& ctx) {
+  const std::string& id = ctx.params[0];
+  std::string error;
+  if (!ctx.service.store->Delete(id, &error)) {
+    if (!error.empty()) throw StorageProblem("the scene could not be deleted", error);
+    throw Problem(404, "scene-not-found", "Scene not found", "no scene " + id);
   }
-  const std::vector<std::string> seg = Segments(request.path);
-  if (seg.size() < 2 || seg[0] != "v1" || seg[1] != "scenes" || seg.size() > 4) return std::nullopt;
-  if (!service.store) {
-    throw Problem(404, "not-found", "Not found",
-                  "stored scenes are served by cspace-server, not by this process");
-  }
-  auto body = [&] { return ParseBody(request.body, limits); };
-  if (seg.size() == 2) {  // /v1/scenes
-    if (request.method == "GET") {
-      std::int64_t offset = 0, limit = 50, total = 0;
-      try {
-        if (auto it = request.query.find("offset"); it != request.query.end())
-          offset = std::stoll(it->second);
-        if (auto it = request.query.find("limit"); it != request.query.end())
-          limit = std::stoll(it->second);
-      } catch (const std::exception&) {
-        throw Problem(400, "bad-query", "Bad query parameter", "offset and limit must be integers");
-      }
-      if (offset < 0 || limit < 1 || limit > 1000) {
-        throw Problem(400, "bad-query", "Bad query parameter",
-                      "offset must be >= 0 and limit in 1..1000");
-      }
-      Json list = Json::array();
-      for (const Scene& s : service.store->List(offset, limit, &total))
-        list.push_back(SceneJson(s, false));
-      return JsonResponse(
-          200, {{"scenes", list}, {"total", total}, {"offset", offset}, {"limit", limit}});
-    }
-    if (request.method != "POST") return MethodNotAllowed(request, "GET, POST");
-    RequireToken(service, request);
-    const auto [name, dimension, obstacles] = ReadSceneBody(body(), limits);
-    Scene scene;
-    std::string error;
-    if (!service.store->Create(name, dimension, obstacles, &scene, &error))
-      throw StorageProblem(error);
-    ApiResponse r = JsonResponse(201, SceneJson(scene, false));
-    r.headers.push_back({"Location", "/v1/scenes/" + scene.id});
-    return r;
-  }
-  const std::string& id = seg[2];
-  if (seg.size() == 3) {  // /v1/scenes/{id}
-    if (request.method == "GET") return JsonResponse(200, SceneJson(LoadScene(service, id), true));
-    if (request.method == "PUT") {
-      RequireToken(service, request);
-      const auto [name, dimension, obstacles] = ReadSceneBody(body(), limits);
-      Scene scene;
-      std::string error;
-      if (!service.store->Replace(id, name, dimension, obstacles, &scene, &error)) {
-        if (!error.empty()) throw StorageProblem(error);
-        throw Problem(404, "scene-not-found", "Scene not found", "no scene " + id);
-      }
-      if (service.cache) service.cache->EraseScene(id);
-      return JsonResponse(200, SceneJson(scene, false));
-    }
-    if (request.method == "DELETE") {
-      RequireToken(service, request);
-      std::string error;
-      if (!service.store->Delete(id, &error)) {
-        if (!error.empty()) throw StorageProblem("the scene could not be deleted", error);
-        throw Problem(404, "scene-not-found", "Scene not found", "no scene " + id);
-      }
-      if (service.cache) service.cache->EraseScene(id);
-      return ApiResponse{204, "application/json", "", {}};
-    }
-    return MethodNotAllowed(request, "GET, PUT, DELETE");
-  }
-  const std::string& action = seg[3];
-  if (action == "render.svg") {
-    if (request.method != "GET") return MethodNotAllowed(request, "GET");
-    return RenderScene(service, LoadScene(service, id), request, limits);
-  }
-  if (action != "cspace" && action != "plan" && action != "query") return std::nullopt;
-  if (request.method != "POST") return MethodNotAllowed(request, "POST");
-  const Scene scene = LoadScene(service, id);
-  if (action == "cspace") return PostCspace(service, scene, body(), limits);
-  if (action == "plan") return PostPlan(service, scene, body(), limits);
-  return PostQuery(service, scene, body(), limits);
+  if (ctx.service.cache) ctx.service.cache->EraseScene(id);
+  return ApiResponse{204, "application/json", "", {}};
+}
+
+// The scene is loaded before the body is read: a missing scene is a 404
+// whatever the body holds.
+ApiResponse HandleRenderScene(const RequestContext& ctx) {
+  return RenderScene(ctx, LoadScene(ctx.service, ctx.params[0]));
+}
+
+ApiResponse HandleSceneCspace(const RequestContext& ctx) {
+  const Scene scene = LoadScene(ctx.service, ctx.params[0]);
+  return PostCspace(ctx, scene, ParseBody(ctx.request.body, ctx.limits));
+}
+
+ApiResponse HandleScenePlan(const RequestContext& ctx) {
+  const Scene scene = LoadScene(ctx.service, ctx.params[0]);
+  return PostPlan(ctx, scene, ParseBody(ctx.request.body, ctx.limits));
+}
+
+ApiResponse HandleSceneQuery(const RequestContext& ctx) {
+  const Scene scene = LoadScene(ctx.service, ctx.params[0]);
+  return PostQuery(ctx, scene, ParseBody(ctx.request.body, ctx.limits));
 }
 
 }  // namespace cspace::server::internal

@@ -1,6 +1,7 @@
 // The responses of every route hold to the JSON Schemas in proto/.
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -8,6 +9,7 @@
 #include "cspace/server/api.h"
 #include "cspace/server/cspace_cache.h"
 #include "cspace/server/metrics.h"
+#include "cspace/server/route_table.h"
 #include "cspace/server/scene_store.h"
 #include "json_schema_check.h"
 
@@ -30,6 +32,72 @@ void ExpectConforms(const std::string& schema, const std::string& body) {
 Json ReadJson(const std::string& path) {
   std::ifstream in(path);
   return Json::parse(in);
+}
+
+// "METHOD path" of every operation in proto/openapi.yaml: a path is a line
+// "  /...:" under "paths:", an operation a line "    get:" (or post, ...) under it.
+std::set<std::string> OpenApiOperations() {
+  std::ifstream in(std::string(CSPACE_PROTO_DIR) + "/openapi.yaml");
+  std::set<std::string> out;
+  std::string line, path;
+  bool in_paths = false;
+  while (std::getline(in, line)) {
+    if (line == "paths:") {
+      in_paths = true;
+      continue;
+    }
+    if (!in_paths) continue;
+    if (!line.empty() && line[0] != ' ') break;  // the next top-level key
+    if (line.size() > 3 && line.compare(0, 3, "  /") == 0 && line.back() == ':') {
+      path = line.substr(2, line.size() - 3);
+      continue;
+    }
+    for (const char* m : {"get", "post", "put", "delete", "patch"}) {
+      if (line == std::string("    ") + m + ":") {
+        std::string method = m;
+        for (char& c : method) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+        out.insert(method + " " + path);
+      }
+    }
+  }
+  return out;
+}
+
+TEST(Contract, OpenApiListsExactlyTheRouteTable) {
+  std::set<std::string> table;
+  for (const RouteInfo& r : Routes()) {
+    EXPECT_TRUE(table.insert(std::string(r.method) + " " + std::string(r.path)).second)
+        << "twice in the table: " << r.method << " " << r.path;
+  }
+  const std::set<std::string> documented = OpenApiOperations();
+  ASSERT_FALSE(documented.empty());
+  for (const std::string& op : table) EXPECT_TRUE(documented.count(op)) << "not in openapi: " << op;
+  for (const std::string& op : documented) EXPECT_TRUE(table.count(op)) << "no route: " << op;
+}
+
+TEST(Contract, MetricsLabelsAreTheTableTemplates) {
+  EXPECT_EQ(RouteLabel("/v1/health"), "/v1/health");
+  EXPECT_EQ(RouteLabel("/index.html"), "/");
+  EXPECT_EQ(RouteLabel("/v1/scenes"), "/v1/scenes");
+  EXPECT_EQ(RouteLabel("/v1/scenes/ab12"), "/v1/scenes/{id}");
+  EXPECT_EQ(RouteLabel("/v1/scenes/ab12/render.svg"), "/v1/scenes/{id}/render.svg");
+  EXPECT_EQ(RouteLabel("/v1/scenes/ab12/plan"), "/v1/scenes/{id}/plan");
+  EXPECT_EQ(RouteLabel("/v1/scenes/ab12/frobnicate"), "");
+  EXPECT_EQ(RouteLabel("/v1/scenes/ab12/plan/x"), "");
+  EXPECT_EQ(RouteLabel("/v1/health/"), "");
+  EXPECT_EQ(RouteLabel("v1/health"), "");
+}
+
+// The offline CLI answers the stateless routes; its subcommands are theirs.
+TEST(Contract, CliCommandsAreTheStatelessRoutes) {
+  std::set<std::string> commands;
+  for (const RouteInfo& r : Routes()) {
+    if (r.command.empty()) continue;
+    EXPECT_TRUE(commands.insert(std::string(r.command)).second) << r.command;
+    EXPECT_EQ(r.path.find('{'), std::string_view::npos) << r.path;
+  }
+  EXPECT_EQ(commands, (std::set<std::string>{"minkowski2d", "cspace2d", "plan2d", "minkowski3d",
+                                             "cspace3d", "plan3d"}));
 }
 
 TEST(Contract, CheckerRejectsWhatTheSchemaForbids) {

@@ -21,9 +21,9 @@ struct ApiLimits {
   std::size_t max_grid_cells = std::size_t{64} << 20;  // planning grids, 64 M cells
   double default_timeout_ms = 60000;  // a request's deadline unless it sets timeout_ms
   double max_timeout_ms = 600000;     // ceiling of timeout_ms
-  // Per request, set by Api::Handle from ApiRequest::cancel: every deadline the
-  // request's computations check also passes once this flag is true.
-  const std::atomic<bool>* cancel = nullptr;
+  // Slope-diagram overlay edges one 3D request may build in all (about 150
+  // bytes each).
+  std::size_t max_overlay_edges_3d = 20'000'000;
 };
 
 struct ApiRequest {

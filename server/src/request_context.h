@@ -1,0 +1,29 @@
+#pragma once
+// Internal: what one request carries through its use case, apart from the
+// server's configuration (STYLE.md, "per-request state travels in an explicit
+// context argument"): its limits, its cancel flag, its path parameters and the
+// stateful parts of the process.
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+#include "cspace/server/api.h"
+#include "cspace/server/route_table.h"
+
+namespace cspace::server::internal {
+
+struct RequestContext {
+  const ApiRequest& request;
+  const ApiLimits& limits;
+  const Service& service;
+  const RouteInfo& route;  // the matched route
+  // The values of the route template's {...} segments, in order
+  // ("/v1/scenes/{id}/plan" on "/v1/scenes/ab12/plan" gives {"ab12"}).
+  std::vector<std::string> params = {};
+
+  // True once the client has gone; every deadline of the request checks it.
+  const std::atomic<bool>* cancel() const { return request.cancel; }
+};
+
+}  // namespace cspace::server::internal

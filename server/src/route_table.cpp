@@ -1,0 +1,235 @@
+// The one route table: every route's method, path template and use case, and
+// the dispatch over it (matching, 404/405, the token, the response format).
+#include "cspace/server/route_table.h"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+
+#include "cspace/server/problem.h"
+#include "route_table_internal.h"
+#include "routes.h"
+
+namespace cspace::server {
+namespace internal {
+namespace {
+
+using Handler = ApiResponse (*)(const RequestContext&);
+
+enum Flags : unsigned {
+  kComputes = 1,    // waits for a computation slot (admission.h)
+  kNeedsStore = 2,  // served only by a process with a scene store
+  kNeedsToken = 4,  // mutates stored scenes: needs the bearer token when one is set
+};
+
+struct Route {
+  RouteInfo info;
+  Handler handler;
+  unsigned flags = 0;
+  std::string_view alias = {};  // another path answering the same (metrics: the template's label)
+};
+
+// The response format of a route that can answer OBJ: the body's "format"
+// member (removed before the use case sees the body) or else the query's.
+bool WantsObj(const RouteInfo& route, const ApiRequest& request, Json& body) {
+  std::string format = request.format;
+  if (route.obj && body.is_object() && body.contains("format")) {
+    const Json& f = body["format"];
+    if (!f.is_string()) throw SchemaViolation("/format", "expected \"json\" or \"obj\"");
+    format = f.get<std::string>();
+    body.erase("format");
+    if (format != "json" && format != "obj") {
+      throw SchemaViolation("/format", "expected \"json\" or \"obj\", got \"" + format + "\"");
+    }
+  }
+  if (format.empty() || format == "json") return false;
+  if (!route.obj) {
+    throw Problem(400, "bad-query", "Bad query parameter",
+                  "format=" + format + ": " + std::string(route.path) + " answers JSON only");
+  }
+  if (format != "obj") {
+    throw Problem(400, "bad-query", "Bad query parameter",
+                  "format must be json or obj, got " + format);
+  }
+  return true;
+}
+
+ApiResponse ObjResponse(const Json& out, std::string_view path) {
+  std::vector<const Json*> polytopes;
+  for (const char* key : {"parts", "obstacles"}) {
+    if (out.contains(key)) {
+      for (const Json& p : out[key]) polytopes.push_back(&p);
+    }
+  }
+  if (polytopes.empty()) polytopes.push_back(&out);
+  return ApiResponse{200, "model/obj", EncodeObj(polytopes, "cspace " + std::string(path)), {}};
+}
+
+// A stateless use case behind a route: the body parsed (a GET's is the empty
+// object), the format chosen, the document encoded as JSON or OBJ.
+template <Json (*UseCase)(const Json&, const RequestContext&)>
+ApiResponse Stateless(const RequestContext& ctx) {
+  const ApiRequest& request = ctx.request;
+  Json body =
+      request.method == "GET" ? Json::object() : internal::ParseBody(request.body, ctx.limits);
+  const bool obj = WantsObj(ctx.route, request, body);
+  const Json out = UseCase(body, ctx);
+  return obj ? ObjResponse(out, ctx.route.path)
+             : ApiResponse{200, "application/json", out.dump(), {}};
+}
+
+// clang-format off
+const std::array kTable = {
+  Route{{"GET", "/", "the web page", ""}, &HandleIndex, 0, "/index.html"},
+  Route{{"GET", "/metrics", "Prometheus metrics", ""}, &HandleMetrics},
+  Route{{"GET", "/v1/health", "liveness and version", ""}, &Stateless<HandleHealth>},
+  Route{{"POST", "/v1/minkowski/2d", "Minkowski sum of two polygons with holes", "minkowski2d"},
+        &Stateless<HandleMinkowski2d>, kComputes},
+  Route{{"POST", "/v1/cspace/2d", "C-obstacles of polygons for a translating polygon", "cspace2d"},
+        &Stateless<HandleCspace2d>, kComputes},
+  Route{{"POST", "/v1/plan/2d", "a path on a grid over C-obstacles or an occupancy grid", "plan2d"},
+        &Stateless<HandlePlan2d>, kComputes},
+  Route{{"POST", "/v1/minkowski/3d", "Minkowski sum of two convex polytopes (or parts)",
+         "minkowski3d", true}, &Stateless<HandleMinkowski3d>, kComputes},
+  Route{{"POST", "/v1/cspace/3d", "C-obstacles of polytopes for a translating polytope", "cspace3d",
+         true}, &Stateless<HandleCspace3d>, kComputes},
+  Route{{"POST", "/v1/plan/3d", "a path on a voxel grid over 3D C-obstacles", "plan3d"},
+        &Stateless<HandlePlan3d>, kComputes},
+  Route{{"GET", "/v1/scenes", "list stored scenes", ""}, &HandleListScenes, kNeedsStore},
+  Route{{"POST", "/v1/scenes", "store a scene", ""}, &HandleCreateScene,
+        kComputes | kNeedsStore | kNeedsToken},
+  Route{{"GET", "/v1/scenes/{id}", "a stored scene", ""}, &HandleGetScene, kNeedsStore},
+  Route{{"PUT", "/v1/scenes/{id}", "replace a stored scene", ""}, &HandleReplaceScene,
+        kComputes | kNeedsStore | kNeedsToken},
+  Route{{"DELETE", "/v1/scenes/{id}", "delete a stored scene", ""}, &HandleDeleteScene,
+        kNeedsStore | kNeedsToken},
+  Route{{"GET", "/v1/scenes/{id}/render.svg", "a picture of a 2D scene", ""}, &HandleRenderScene,
+        kComputes | kNeedsStore},
+  Route{{"POST", "/v1/scenes/{id}/cspace", "a stored scene's C-space (cached)", ""},
+        &HandleSceneCspace, kComputes | kNeedsStore},
+  Route{{"POST", "/v1/scenes/{id}/plan", "a path in a stored scene", ""}, &HandleScenePlan,
+        kComputes | kNeedsStore},
+  Route{{"POST", "/v1/scenes/{id}/query", "inside and clearance of points in a stored scene", ""},
+        &HandleSceneQuery, kComputes | kNeedsStore},
+};
+// clang-format on
+
+// Segment by segment; a "{...}" segment of the template matches any one
+// segment of the path (its value is appended to params).
+bool Matches(std::string_view tmpl, std::string_view path, std::vector<std::string>* params) {
+  if (tmpl.empty() || path.empty() || tmpl[0] != '/' || path[0] != '/') return false;
+  std::size_t i = 1, j = 1;
+  for (;;) {
+    const std::size_t ti = std::min(tmpl.find('/', i), tmpl.size());
+    const std::size_t pj = std::min(path.find('/', j), path.size());
+    const std::string_view t = tmpl.substr(i, ti - i), p = path.substr(j, pj - j);
+    if (t.size() >= 2 && t.front() == '{' && t.back() == '}') {
+      if (params) params->emplace_back(p);
+    } else if (t != p) {
+      return false;
+    }
+    const bool t_end = ti == tmpl.size(), p_end = pj == path.size();
+    if (t_end || p_end) return t_end && p_end;
+    i = ti + 1;
+    j = pj + 1;
+  }
+}
+
+bool PathMatches(const Route& route, std::string_view path, std::vector<std::string>* params) {
+  return Matches(route.info.path, path, params) || (!route.alias.empty() && route.alias == path);
+}
+
+// The whole header value against the whole expected value, in time that
+// depends only on their lengths (no early exit at the first differing byte),
+// so a client cannot find the token byte by byte from response times. A value
+// with a control character (a NUL after the right token, say) never matches.
+bool TokenMatches(const std::string& given, const std::string& expected) {
+  unsigned diff = given.size() == expected.size() ? 0u : 1u;
+  for (std::size_t i = 0; i < given.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(given[i]);
+    diff |= (c < 0x20 || c == 0x7f) ? 1u : 0u;
+    diff |= c ^ static_cast<unsigned char>(expected[i % std::max<std::size_t>(expected.size(), 1)]);
+  }
+  return diff == 0;
+}
+
+void RequireToken(const Service& service, const ApiRequest& request) {
+  if (service.token.empty()) return;
+  // The scheme is case-insensitive (RFC 9110 11.1); the token is compared whole.
+  const std::string& auth = request.authorization;
+  const bool bearer = auth.size() > 7 && auth[6] == ' ' &&
+                      std::equal(auth.begin(), auth.begin() + 6, "bearer", [](char a, char b) {
+                        return std::tolower(static_cast<unsigned char>(a)) == b;
+                      });
+  if (bearer && TokenMatches(auth.substr(7), service.token)) return;
+  throw Problem(401, "unauthorized", "Unauthorized",
+                request.authorization.empty() ? "this route needs Authorization: Bearer <token>"
+                                              : "the bearer token is not valid");
+}
+
+
+}  // namespace
+
+MatchedRoute MatchRoute(const ApiRequest& request) {
+  MatchedRoute m;
+  std::string allow;
+  bool path_known = false, needs_store = false;
+  for (const Route& route : kTable) {
+    std::vector<std::string> params;
+    if (!PathMatches(route, request.path, &params)) continue;
+    path_known = true;
+    needs_store |= (route.flags & kNeedsStore) != 0;
+    if (route.info.method != request.method) {
+      allow += (allow.empty() ? "" : ", ") + std::string(route.info.method);
+      continue;
+    }
+    m.route = &route.info;
+    m.handler = route.handler;
+    m.params = std::move(params);
+    m.computes = (route.flags & kComputes) != 0;
+    m.needs_store = needs_store || (route.flags & kNeedsStore) != 0;
+    m.needs_token = (route.flags & kNeedsToken) != 0;
+    return m;
+  }
+  m.path_known = path_known;
+  m.needs_store = needs_store;
+  m.allow = std::move(allow);
+  return m;
+}
+
+ApiResponse RunRoute(const MatchedRoute& m, const ApiRequest& request, const ApiLimits& limits,
+                     const Service& service) {
+  if (m.needs_store && !service.store) {
+    throw Problem(404, "not-found", "Not found",
+                  "stored scenes are served by cspace-server, not by this process");
+  }
+  if (m.route == nullptr) {
+    if (!m.path_known) throw Problem(404, "not-found", "Not found", "no route " + request.path);
+    Problem p(405, "method-not-allowed", "Method not allowed",
+              request.method + " is not allowed on " + request.path + "; allowed: " + m.allow);
+    return ApiResponse{405, "application/problem+json", p.Body(), m.allow};
+  }
+  if (m.needs_token) RequireToken(service, request);
+  const RequestContext ctx{request, limits, service, *m.route, m.params};
+  return m.handler(ctx);
+}
+
+}  // namespace internal
+
+const std::vector<RouteInfo>& Routes() {
+  static const std::vector<RouteInfo> routes = [] {
+    std::vector<RouteInfo> out;
+    for (const internal::Route& r : internal::kTable) out.push_back(r.info);
+    return out;
+  }();
+  return routes;
+}
+
+std::string RouteLabel(std::string_view path) {
+  for (const internal::Route& r : internal::kTable) {
+    if (internal::PathMatches(r, path, nullptr)) return std::string(r.info.path);
+  }
+  return {};
+}
+
+}  // namespace cspace::server
