@@ -41,6 +41,11 @@ paths:
       summary: Liveness and version.
       responses:
         '200': {description: OK, content: {application/json: {schema: {$ref: 'health.response.schema.json'}}}}
+  /v1/version:
+    get:
+      summary: The version of this build and every route it answers.
+      responses:
+        '200': {description: OK, content: {application/json: {schema: {$ref: 'version.response.schema.json'}}}}
   /metrics:
     get:
       summary: Prometheus text exposition (requests by route and status, latency histogram, cache, stored scenes).

@@ -130,5 +130,11 @@ Json HandleHealth(const Json&, const RequestContext&) {
   return {{"status", "ok"}, {"version", kVersion}};
 }
 
+Json HandleVersion(const Json&, const RequestContext&) {
+  Json routes = Json::array();
+  for (const RouteInfo& r : Routes()) routes.push_back({{"method", r.method}, {"path", r.path}});
+  return {{"version", kVersion}, {"routes", std::move(routes)}};
+}
+
 }  // namespace internal
 }  // namespace cspace::server

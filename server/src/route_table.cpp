@@ -83,6 +83,8 @@ const std::array kTable = {
   Route{{"GET", "/", "the web page", ""}, &HandleIndex, 0, "/index.html"},
   Route{{"GET", "/metrics", "Prometheus metrics", ""}, &HandleMetrics},
   Route{{"GET", "/v1/health", "liveness and version", ""}, &Stateless<HandleHealth>},
+  Route{{"GET", "/v1/version", "the version and the routes it answers", ""},
+        &Stateless<HandleVersion>},
   Route{{"POST", "/v1/minkowski/2d", "Minkowski sum of two polygons with holes", "minkowski2d"},
         &Stateless<HandleMinkowski2d>, kComputes},
   Route{{"POST", "/v1/cspace/2d", "C-obstacles of polygons for a translating polygon", "cspace2d"},

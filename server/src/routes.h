@@ -22,6 +22,7 @@ namespace cspace::server::internal {
 
 // POST bodies in, 200 documents out (route_table.cpp encodes them as JSON or OBJ).
 Json HandleHealth(const Json& body, const RequestContext& ctx);
+Json HandleVersion(const Json& body, const RequestContext& ctx);
 Json HandleMinkowski2d(const Json& body, const RequestContext& ctx);
 Json HandleCspace2d(const Json& body, const RequestContext& ctx);
 Json HandlePlan2d(const Json& body, const RequestContext& ctx);

@@ -124,6 +124,9 @@ TEST(Contract, ExampleRequestsMatchTheRequestSchema) {
 TEST(Contract, ResponsesMatchTheResponseSchemas) {
   const Api api;
   ExpectConforms("health.response.schema.json", api.Handle({"GET", "/v1/health", ""}).body);
+  const std::string version = api.Handle({"GET", "/v1/version", ""}).body;
+  ExpectConforms("version.response.schema.json", version);
+  EXPECT_EQ(Json::parse(version)["routes"].size(), Routes().size());
   const Json body =
       ReadJson(std::string(CSPACE_TEST_DATA_DIR) + "/minkowski2d_hexagon_square.json");
   const ApiResponse r = api.Handle({"POST", "/v1/minkowski/2d", body.dump()});

@@ -28,6 +28,7 @@ def case(name, method, path, body=None, raw=None, headers=None, setup=None, serv
 # fixed routes
 case("health","GET","/v1/health")
 case("health_post_405","POST","/v1/health",raw="{}")
+case("version","GET","/v1/version")
 case("unknown_404","GET","/v1/nope")
 case("index_html","GET","/")
 case("index_post_405","POST","/",raw="")
