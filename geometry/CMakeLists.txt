@@ -22,6 +22,8 @@ add_library(cspace_geometry
   src/validate_3d.cpp
   src/predicates_3d.cpp
   src/convex_obstacle_3d.cpp
+  src/cspace_2d.cpp
+  src/cspace_3d.cpp
 )
 add_library(cspace::geometry ALIAS cspace_geometry)
 target_include_directories(cspace_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

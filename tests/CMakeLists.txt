@@ -12,6 +12,7 @@ cspace_test(geometry_test
   geometry/convex_sum_2d_test.cpp
   geometry/minkowski_sum_2d_test.cpp
   geometry/minkowski_sum_3d_test.cpp
+  geometry/cspace_test.cpp
 )
 target_link_libraries(geometry_test PRIVATE cspace::geometry cspace_testsupport)
 

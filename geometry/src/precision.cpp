@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "sum_point_2d.h"
 
@@ -104,6 +105,19 @@ bool ReflectionIsExact(const PolygonWithHoles& robot, Point2 reference) {
     });
   };
   return exact(robot.outer) && std::all_of(robot.holes.begin(), robot.holes.end(), exact);
+}
+
+Error ScaleError(const ScaleReport& scale, std::size_t obstacle_count) {
+  const int input = scale.largest >= 0 && scale.largest < static_cast<int>(obstacle_count)
+                        ? scale.largest
+                        : static_cast<int>(obstacle_count) + 1;
+  char detail[400];
+  std::snprintf(detail, sizeof detail,
+                "the C-obstacles reach coordinates of %.3g, more than 2^44 (%.3g) times the "
+                "robot's smallest side %.3g: doubles there are too far apart to keep the robot's "
+                "shape; move the scene or the reference nearer the origin, or use a larger unit",
+                scale.magnitude, kMaxScaleRatio, scale.side);
+  return Error{Status::kPrecisionExceeded, detail, {Location{input, Location::kOuterRing, -1}}};
 }
 
 }  // namespace cspace::geometry

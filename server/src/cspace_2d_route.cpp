@@ -1,8 +1,6 @@
 // POST /v1/cspace/2d: the union of obstacle (+) (reference - robot).
+#include "cspace/geometry/cspace_2d.h"
 #include "cspace/geometry/measure_2d.h"
-#include "cspace/geometry/minkowski_sum_2d.h"
-#include "cspace/geometry/transform_2d.h"
-#include "cspace/geometry/validate_2d.h"
 #include "route_support.h"
 #include "routes.h"
 
@@ -24,42 +22,14 @@ std::vector<gm::PolygonWithHoles> DecodeObstacles(const Json& list, const ApiLim
   return obstacles;
 }
 
-Cspace2d ComputeCspace2d(const std::vector<gm::PolygonWithHoles>& obstacles,
-                         const gm::PolygonWithHoles& robot, gm::Point2 reference,
-                         const gm::MinkowskiOptions& options,
-                         const std::vector<std::string>& pointers) {
-  const int robot_input = static_cast<int>(obstacles.size());
-  const gm::PolygonWithHoles valid_robot = ValidOrThrow(robot, robot_input, pointers);
-  CheckScaleOrThrow(gm::MeasureCspaceScale(obstacles, valid_robot, reference), pointers);
-  const gm::PolygonWithHoles reflected = gm::ReflectAboutReference(valid_robot, reference);
-  // Rounding reference - p can still fold a robot with features below the
-  // doubles' spacing there; a valid reflection is the sum's precondition.
-  if (!gm::ReflectionIsExact(valid_robot, reference) && !gm::ValidatePolygon(reflected).ok()) {
-    throw PrecisionProblem("/reference",
-                           "the robot reflected about the reference is not a valid polygon once "
-                           "rounded to doubles; move the reference nearer the robot");
-  }
-  Cspace2d out;
-  std::vector<gm::PolygonWithHoles> sums;
-  for (std::size_t i = 0; i < obstacles.size(); ++i) {
-    const gm::PolygonWithHoles valid = ValidOrThrow(obstacles[i], static_cast<int>(i), pointers);
-    auto sum = gm::MinkowskiSum(valid, reflected, options);
-    if (!sum.ok()) ThrowComputationError(sum.error(), pointers);
-    const gm::MinkowskiStats& s = sum.value().stats;
-    out.totals.convolution_segments += s.convolution_segments;
-    out.totals.intersections += s.intersections;
-    out.totals.faces += s.faces;
-    for (gm::PolygonWithHoles& p : sum.value().polygons) sums.push_back(std::move(p));
-  }
-  // One obstacle's sum is already disjoint polygons; several may overlap.
-  if (obstacles.size() <= 1) {
-    out.obstacles = std::move(sums);
-  } else {
-    auto merged = gm::UnionPolygons(sums, options);
-    if (!merged.ok()) ThrowComputationError(merged.error(), pointers);
-    out.obstacles = std::move(merged).value();
-  }
-  return out;
+gm::Cspace2 ComputeCspace2d(const std::vector<gm::PolygonWithHoles>& obstacles,
+                            const gm::PolygonWithHoles& robot, gm::Point2 reference,
+                            const gm::MinkowskiOptions& options,
+                            std::vector<std::string> pointers) {
+  pointers.push_back("/reference");  // input n + 1 of BuildCspace2
+  auto cspace = gm::BuildCspace2(obstacles, robot, reference, options);
+  if (!cspace.ok()) ThrowComputationError(cspace.error(), pointers);
+  return std::move(cspace).value();
 }
 
 Json HandleCspace2d(const Json& body, const RequestContext& ctx) {
@@ -79,7 +49,7 @@ Json HandleCspace2d(const Json& body, const RequestContext& ctx) {
   reader.Finish();
   CheckRequestVertices(vertices + CountVertices(robot), limits);
   pointers.push_back("/robot");
-  const Cspace2d cspace = ComputeCspace2d(obstacles, robot, reference, options, pointers);
+  const gm::Cspace2 cspace = ComputeCspace2d(obstacles, robot, reference, options, pointers);
 
   return {{"obstacles", EncodePolygonSet(cspace.obstacles)},
           {"area", gm::Area(cspace.obstacles)},

@@ -62,19 +62,17 @@ CacheStats CspaceCache::Stats() const {
 
 std::size_t EstimateBytes(const CachedCspace& c) {
   std::size_t bytes = 512;
-  for (const auto& p : c.polygons) {
+  for (const auto& p : c.cspace2.obstacles) {
     bytes += 64 + 16 * p.outer.size();
     for (const auto& h : p.holes) bytes += 32 + 16 * h.size();
   }
-  for (const auto& p : c.polytopes) {
+  for (const auto& p : c.cspace3.obstacles) {
     // The polytope, and about as much again twice over for its ConvexObstacle3
     // (vertices, faces, edges, silhouettes) and its ClearanceIndex3d body.
     std::size_t one = 64 + 24 * p.vertices.size();
     for (const auto& f : p.faces) one += 32 + 4 * f.size();
     bytes += 3 * one;
   }
-  // nlohmann::json nodes are about 16 bytes plus the containers.
-  bytes += 3 * c.encoded.dump().size();
   return bytes;
 }
 

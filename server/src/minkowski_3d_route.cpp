@@ -1,4 +1,5 @@
 // POST /v1/minkowski/3d and POST /v1/cspace/3d
+#include "cspace/geometry/cspace_3d.h"
 #include "cspace/geometry/minkowski_sum_3d.h"
 #include "cspace/geometry/polytope_3d.h"
 #include "cspace/server/json_codec_3d.h"
@@ -20,57 +21,13 @@ std::size_t CountVertices3(const Body3Input& body) {
 
 namespace {
 
-// Sums of every part of a with every part of b, within one request's overlay
-// budget; totals of the statistics in stats.
-class PairwiseSums {
- public:
-  PairwiseSums(gm::Deadline deadline, std::size_t max_edges)
-      : deadline_(deadline), budget_(max_edges) {}
-
-  // The sum's JSON, moved by `offset`; its polytope is appended to keep when
-  // keep is given.
-  Json Add(const gm::Polytope3& a, const gm::Polytope3& b,
-           std::vector<gm::Polytope3>* keep = nullptr, gm::Point3 offset = {0, 0, 0}) {
-    gm::Minkowski3Options options;
-    options.deadline = deadline_;
-    options.max_overlay_edges = budget_;
-    auto sum = gm::ConvexMinkowskiSum3(a, b, options);
-    if (!sum.ok()) ThrowComputationError(sum.error(), {});
-    const gm::Minkowski3Stats& s = sum.value().stats;
-    budget_ -= s.overlay_edges;
-    totals_.crossings += s.crossings;
-    totals_.coincident_nodes += s.coincident_nodes;
-    totals_.nodes_on_arcs += s.nodes_on_arcs;
-    totals_.overlapping_arcs += s.overlapping_arcs;
-    totals_.walk_steps += s.walk_steps;
-    totals_.exact_fallbacks += s.exact_fallbacks;
-    totals_.overlay_vertices += s.overlay_vertices;
-    totals_.overlay_edges += s.overlay_edges;
-    totals_.overlay_faces += s.overlay_faces;
-    if (!(offset == gm::Point3{0, 0, 0})) {
-      for (gm::Point3& v : sum.value().polytope.vertices) {
-        v = {v.x + offset.x, v.y + offset.y, v.z + offset.z};
-      }
-    }
-    Json out = EncodePolytope3(sum.value().polytope, sum.value().volume);
-    if (keep != nullptr) keep->push_back(std::move(sum.value().polytope));
-    return out;
-  }
-
-  Json Stats() const {
-    return {
-        {"crossings", totals_.crossings},         {"coincident_nodes", totals_.coincident_nodes},
-        {"nodes_on_arcs", totals_.nodes_on_arcs}, {"overlapping_arcs", totals_.overlapping_arcs},
-        {"walk_steps", totals_.walk_steps},       {"exact_fallbacks", totals_.exact_fallbacks},
-        {"faces", totals_.overlay_vertices},      {"edges", totals_.overlay_edges},
-        {"vertices", totals_.overlay_faces}};
-  }
-
- private:
-  gm::Deadline deadline_;
-  std::size_t budget_;
-  gm::Minkowski3Stats totals_;
-};
+Json EncodeStats(const gm::Minkowski3Stats& s) {
+  return {{"crossings", s.crossings},         {"coincident_nodes", s.coincident_nodes},
+          {"nodes_on_arcs", s.nodes_on_arcs}, {"overlapping_arcs", s.overlapping_arcs},
+          {"walk_steps", s.walk_steps},       {"exact_fallbacks", s.exact_fallbacks},
+          {"faces", s.overlay_vertices},      {"edges", s.overlay_edges},
+          {"vertices", s.overlay_faces}};
+}
 
 }  // namespace
 
@@ -90,12 +47,16 @@ Json HandleMinkowski3d(const Json& body, const RequestContext& ctx) {
   if (reflect_b) {
     for (gm::Polytope3& p : pb) p = gm::ReflectAboutReference3(p, {0, 0, 0});
   }
-  PairwiseSums sums(deadline, limits.max_overlay_edges_3d);
+  gm::Minkowski3Options options;
+  options.deadline = deadline;
+  options.max_overlay_edges = limits.max_overlay_edges_3d;
+  const auto sums = gm::SumConvexParts3(pa, pb, options);
+  if (!sums.ok()) ThrowComputationError(sums.error(), {});
   Json parts = Json::array();
-  for (const gm::Polytope3& x : pa) {
-    for (const gm::Polytope3& y : pb) parts.push_back(sums.Add(x, y));
+  for (std::size_t k = 0; k < sums.value().sums.size(); ++k) {
+    parts.push_back(EncodePolytope3(sums.value().sums[k], sums.value().volumes[k]));
   }
-  Json stats = sums.Stats();
+  Json stats = EncodeStats(sums.value().totals);
   stats["input_vertices"] = {CountVertices3(a), CountVertices3(b)};
   stats["elapsed_ms"] = ElapsedMs(start);
   if (!a.as_parts && !b.as_parts) {
@@ -123,33 +84,36 @@ Cspace3dInput DecodeCspace3dInput(ObjectReader& reader, const ApiLimits& limits)
   return in;
 }
 
-// O (+) (r - R) is computed as (O (+) -R) + r: negation is exact, so the
-// sum sees the robot's own shape however far the reference is, and the one
-// rounding of the translation is bounded by the scale check.
-Cspace3dResult ComputeCspace3d(const Cspace3dInput& in, geometry::Deadline deadline,
-                               const ApiLimits& limits) {
+gm::Cspace3 ComputeCspace3d(const Cspace3dInput& in, geometry::Deadline deadline,
+                            const ApiLimits& limits) {
   std::vector<std::vector<gm::Polytope3>> obstacles;
   std::vector<std::string> pointers;
   for (std::size_t i = 0; i < in.obstacles.size(); ++i) {
     obstacles.push_back(ValidBody3OrThrow(in.obstacles[i]));
     pointers.push_back("/obstacles/" + std::to_string(i));
   }
-  std::vector<gm::Polytope3> reflected = ValidBody3OrThrow(in.robot);
-  CheckScaleOrThrow(gm::MeasureCspaceScale(obstacles, reflected, in.reference), pointers);
-  for (gm::Polytope3& p : reflected) p = gm::ReflectAboutReference3(p, {0, 0, 0});
-  PairwiseSums sums(deadline, limits.max_overlay_edges_3d);
-  Cspace3dResult out;
-  out.encoded = Json::array();
-  for (std::size_t i = 0; i < obstacles.size(); ++i) {
-    for (const gm::Polytope3& part : obstacles[i]) {
-      for (const gm::Polytope3& r : reflected) {
-        Json c = sums.Add(part, r, &out.polytopes, in.reference);
-        c["obstacle"] = i;
-        out.encoded.push_back(std::move(c));
-      }
-    }
+  const std::vector<gm::Polytope3> robot = ValidBody3OrThrow(in.robot);
+  pointers.push_back("/robot");
+  pointers.push_back("/reference");
+  gm::Minkowski3Options options;
+  options.deadline = deadline;
+  options.max_overlay_edges = limits.max_overlay_edges_3d;
+  auto cspace = gm::BuildCspace3(obstacles, robot, in.reference, options);
+  if (!cspace.ok()) {
+    // The sums' own errors name no input of this request.
+    const bool named = cspace.error().status == gm::Status::kPrecisionExceeded;
+    ThrowComputationError(cspace.error(), named ? pointers : std::vector<std::string>{});
   }
-  out.stats = sums.Stats();
+  return std::move(cspace).value();
+}
+
+Json EncodeCspace3Obstacles(const gm::Cspace3& cspace) {
+  Json out = Json::array();
+  for (std::size_t k = 0; k < cspace.obstacles.size(); ++k) {
+    Json c = EncodePolytope3(cspace.obstacles[k], cspace.volumes[k]);
+    c["obstacle"] = cspace.source[k];
+    out.push_back(std::move(c));
+  }
   return out;
 }
 
@@ -160,9 +124,10 @@ Json HandleCspace3d(const Json& body, const RequestContext& ctx) {
   const Cspace3dInput in = DecodeCspace3dInput(reader, limits);
   const gm::Deadline deadline = ReadDeadline(reader, ctx);
   reader.Finish();
-  Cspace3dResult c = ComputeCspace3d(in, deadline, limits);
-  c.stats["elapsed_ms"] = ElapsedMs(start);
-  return {{"obstacles", std::move(c.encoded)}, {"stats", std::move(c.stats)}};
+  const gm::Cspace3 c = ComputeCspace3d(in, deadline, limits);
+  Json stats = EncodeStats(c.totals);
+  stats["elapsed_ms"] = ElapsedMs(start);
+  return {{"obstacles", EncodeCspace3Obstacles(c)}, {"stats", std::move(stats)}};
 }
 
 }  // namespace cspace::server::internal

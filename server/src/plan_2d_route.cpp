@@ -141,7 +141,7 @@ Json PlanOnPolygons(ObjectReader& reader, const RequestContext& ctx,
   pointers.push_back("/robot");
   gm::MinkowskiOptions options;
   options.deadline = query.deadline;
-  const Cspace2d cspace = ComputeCspace2d(obstacles, robot, reference, options, pointers);
+  const gm::Cspace2 cspace = ComputeCspace2d(obstacles, robot, reference, options, pointers);
   return RunPlan2d(cspace.obstacles, query, t0);
 }
 

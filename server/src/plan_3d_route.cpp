@@ -87,8 +87,8 @@ Json HandlePlan3d(const Json& body, const RequestContext& ctx) {
   const Cspace3dInput in = DecodeCspace3dInput(reader, limits);
   const Plan3dQuery q = ReadPlan3dQuery(reader, ctx);
   reader.Finish();
-  const Cspace3dResult cspace = ComputeCspace3d(in, q.deadline, limits);
-  return RunPlan3d(ConvexObstacles(cspace.polytopes), q, t0);
+  const geometry::Cspace3 cspace = ComputeCspace3d(in, q.deadline, limits);
+  return RunPlan3d(ConvexObstacles(cspace.obstacles), q, t0);
 }
 
 }  // namespace cspace::server::internal

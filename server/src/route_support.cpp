@@ -20,6 +20,13 @@ void ThrowComputationError(const geometry::Error& error, const std::vector<std::
   if (error.status == geometry::Status::kCancelled) {
     throw Problem(503, "timeout", "Deadline exceeded", error.message, {}, "timeout");
   }
+  if (error.status == geometry::Status::kPrecisionExceeded) {
+    const int input = error.locations.empty() ? -1 : error.locations[0].input;
+    throw PrecisionProblem(input >= 0 && input < static_cast<int>(pointers.size())
+                               ? pointers[input]
+                               : std::string("/reference"),
+                           error.message);
+  }
   if (error.status == geometry::Status::kLimitExceeded) {
     throw Problem(422, "limit-exceeded", "Request exceeds a limit", error.message, {},
                   "arrangement_too_large");
@@ -54,22 +61,6 @@ void CheckRequestVertices(std::size_t vertices, const ApiLimits& limits) {
 Problem PrecisionProblem(const std::string& pointer, const std::string& detail) {
   return Problem(422, "limit-exceeded", "Request exceeds a limit", detail,
                  {{pointer, "coordinates too large for the robot's size"}}, "precision_exceeded");
-}
-
-void CheckScaleOrThrow(const geometry::ScaleReport& scale,
-                       const std::vector<std::string>& pointers) {
-  if (scale.faithful()) return;
-  const std::string pointer =
-      scale.largest >= 0 && scale.largest < static_cast<int>(pointers.size())
-          ? pointers[scale.largest]
-          : "/reference";
-  char detail[400];
-  std::snprintf(detail, sizeof detail,
-                "the C-obstacles reach coordinates of %.3g, more than 2^44 (%.3g) times the "
-                "robot's smallest side %.3g: doubles there are too far apart to keep the robot's "
-                "shape; move the scene or the reference nearer the origin, or use a larger unit",
-                scale.magnitude, geometry::kMaxScaleRatio, scale.side);
-  throw PrecisionProblem(pointer, detail);
 }
 
 std::vector<int> GridDimensions(const std::vector<double>& extents, double cell,

@@ -20,8 +20,9 @@ namespace cspace::server::internal {
 geometry::PolygonWithHoles ValidOrThrow(const geometry::PolygonWithHoles& polygon, int input,
                                         const std::vector<std::string>& pointers);
 
-// Maps a failed computation: kCancelled -> 503 timeout, kLimitExceeded ->
-// 422 limit-exceeded, anything else -> 422 invalid-geometry.
+// Maps a failed computation: kCancelled -> 503 timeout, kPrecisionExceeded ->
+// 422 precision_exceeded naming pointers[input], kLimitExceeded -> 422
+// limit-exceeded, anything else -> 422 invalid-geometry.
 [[noreturn]] void ThrowComputationError(const geometry::Error& error,
                                         const std::vector<std::string>& pointers);
 
@@ -34,11 +35,6 @@ void CheckRequestVertices(std::size_t vertices, const ApiLimits& limits);
 
 // 422 precision_exceeded naming `pointer`.
 Problem PrecisionProblem(const std::string& pointer, const std::string& detail);
-
-// Throws 422 precision_exceeded (pointer: the reference or the obstacle with
-// the largest coordinates) when `scale` is not faithful (precision.h).
-void CheckScaleOrThrow(const geometry::ScaleReport& scale,
-                       const std::vector<std::string>& pointers);
 
 // Cells along each axis of a planning grid over `extents` at `cell` size:
 // ceil(extent / cell), at least 1. Throws 422 too_many_cells (naming

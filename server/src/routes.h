@@ -8,6 +8,8 @@
 
 #include <chrono>
 #include <optional>
+#include "cspace/geometry/cspace_2d.h"
+#include "cspace/geometry/cspace_3d.h"
 #include "cspace/geometry/minkowski_sum_2d.h"
 
 #include "cspace/geometry/convex_obstacle_3d.h"
@@ -48,19 +50,16 @@ ApiResponse HandleSceneQuery(const RequestContext& ctx);
 Json ParseBody(const std::string& body, const ApiLimits& limits);
 
 // Shared by the C-space and planning routes.
-struct Cspace2d {
-  geometry::PolygonSet obstacles;
-  geometry::MinkowskiStats totals;
-};
 // Decodes "/obstacles", appending each one's pointer; counts vertices against the limit.
 std::vector<geometry::PolygonWithHoles> DecodeObstacles(const Json& list, const ApiLimits& limits,
                                                         std::vector<std::string>& pointers,
                                                         std::size_t& vertices);
-// The union of obstacle (+) (reference - robot); pointers: obstacles, then the robot.
-Cspace2d ComputeCspace2d(const std::vector<geometry::PolygonWithHoles>& obstacles,
-                         const geometry::PolygonWithHoles& robot, geometry::Point2 reference,
-                         const geometry::MinkowskiOptions& options,
-                         const std::vector<std::string>& pointers);
+// geometry::BuildCspace2, its errors as problems; pointers: the obstacles', then the robot's.
+geometry::Cspace2 ComputeCspace2d(const std::vector<geometry::PolygonWithHoles>& obstacles,
+                                  const geometry::PolygonWithHoles& robot,
+                                  geometry::Point2 reference,
+                                  const geometry::MinkowskiOptions& options,
+                                  std::vector<std::string> pointers);
 
 // Shared by the 3D C-space and planning routes.
 struct Cspace3dInput {
@@ -68,17 +67,15 @@ struct Cspace3dInput {
   Body3Input robot;
   geometry::Point3 reference{0, 0, 0};
 };
-struct Cspace3dResult {
-  std::vector<geometry::Polytope3> polytopes;  // every obstacle part (+) (reference - robot part)
-  Json encoded;                                // the same as /v1/cspace/3d's "obstacles"
-  Json stats;
-};
 std::size_t CountVertices3(const Body3Input& body);
 // Reads "obstacles", "robot" and "reference", counting vertices against the limits.
 Cspace3dInput DecodeCspace3dInput(ObjectReader& reader, const ApiLimits& limits);
 // Validates the bodies (422 naming the part) and sums every pair (503 past the deadline).
-Cspace3dResult ComputeCspace3d(const Cspace3dInput& input, geometry::Deadline deadline,
-                               const ApiLimits& limits);
+// geometry::BuildCspace3 on the validated bodies, its errors as problems.
+geometry::Cspace3 ComputeCspace3d(const Cspace3dInput& input, geometry::Deadline deadline,
+                                  const ApiLimits& limits);
+// The "obstacles" of /v1/cspace/3d: each C-obstacle with its volume and input obstacle.
+Json EncodeCspace3Obstacles(const geometry::Cspace3& cspace);
 
 // The planning part of /v1/plan/2d and /v1/plan/3d, shared with the scene routes.
 struct Plan2dQuery {

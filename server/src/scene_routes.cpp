@@ -113,13 +113,8 @@ std::shared_ptr<const CachedCspace> SceneCspace(const Service& service, const Sc
     pointers.push_back("/robot");
     gm::MinkowskiOptions options;
     options.deadline = deadline;
-    Cspace2d cs = ComputeCspace2d(polygons, r, ref, options, pointers);
-    c->encoded = EncodePolygonSet(cs.obstacles);
-    double area = 0;
-    for (const auto& p : cs.obstacles) area += gm::Area(p);
-    c->stats = {{"area", area}};
-    c->polygons = std::move(cs.obstacles);
-    c->clearance = std::make_shared<planner::ClearanceIndex2d>(c->polygons);
+    c->cspace2 = ComputeCspace2d(polygons, r, ref, options, pointers);
+    c->clearance = std::make_shared<planner::ClearanceIndex2d>(c->cspace2.obstacles);
   } else {
     Cspace3dInput in;
     for (std::size_t i = 0; i < obstacles.size(); ++i) {
@@ -128,12 +123,9 @@ std::shared_ptr<const CachedCspace> SceneCspace(const Service& service, const Sc
     }
     in.robot = DecodeBody3(robot, "/robot", limits.max_vertices_per_polygon);
     if (reference) in.reference = DecodePoint3(*reference, "/reference");
-    Cspace3dResult cs = ComputeCspace3d(in, deadline, limits);
-    c->encoded = std::move(cs.encoded);
-    c->stats = std::move(cs.stats);
-    c->polytopes = std::move(cs.polytopes);
-    c->convex = ConvexObstacles(c->polytopes);
-    c->clearance3d = std::make_shared<planner::ClearanceIndex3d>(c->polytopes);
+    c->cspace3 = ComputeCspace3d(in, deadline, limits);
+    c->convex = ConvexObstacles(c->cspace3.obstacles);
+    c->clearance3d = std::make_shared<planner::ClearanceIndex3d>(c->cspace3.obstacles);
   }
   c->bytes = EstimateBytes(*c);
   if (service.cache) service.cache->Put(key, c);
@@ -155,8 +147,13 @@ ApiResponse PostCspace(const RequestContext& ctx, const Scene& scene, const Json
   reader.Finish();
   Json stats = CacheStats(hit, scene);
   stats["elapsed_ms"] = ElapsedMs(t0);
-  Json out = {{"obstacles", c->encoded}, {"stats", std::move(stats)}};
-  if (c->dimension == 2) out["area"] = c->stats["area"];
+  if (c->dimension == 3) {
+    return JsonResponse(
+        200, {{"obstacles", EncodeCspace3Obstacles(c->cspace3)}, {"stats", std::move(stats)}});
+  }
+  const Json out = {{"obstacles", EncodePolygonSet(c->cspace2.obstacles)},
+                    {"area", gm::Area(c->cspace2.obstacles)},
+                    {"stats", std::move(stats)}};
   return JsonResponse(200, out);
 }
 
@@ -171,7 +168,7 @@ ApiResponse PostPlan(const RequestContext& ctx, const Scene& scene, const Json& 
     const Plan2dQuery q = ReadPlan2dQuery(reader, ctx);
     const auto c = SceneCspace(service, scene, reader, limits, q.deadline, &hit);
     reader.Finish();
-    out = RunPlan2d(c->polygons, q, t0);
+    out = RunPlan2d(c->cspace2.obstacles, q, t0);
   } else {
     const Plan3dQuery q = ReadPlan3dQuery(reader, ctx);
     const auto c = SceneCspace(service, scene, reader, limits, q.deadline, &hit);
@@ -267,7 +264,7 @@ ApiResponse RenderScene(const RequestContext& ctx, const Scene& scene) {
     }
   }
   ApiResponse r{
-      200, "image/svg+xml", RenderSvg(obstacles, cspace ? &cspace->polygons : nullptr, path), {}};
+      200, "image/svg+xml", RenderSvg(obstacles, cspace ? &cspace->cspace2.obstacles : nullptr, path), {}};
   return r;
 }
 

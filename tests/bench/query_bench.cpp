@@ -8,8 +8,7 @@
 
 #include "bench.h"
 #include "clearance_oracle.h"
-#include "cspace/geometry/minkowski_sum_2d.h"
-#include "cspace/geometry/transform_2d.h"
+#include "cspace/geometry/cspace_2d.h"
 #include "cspace/planner/point_query_2d.h"
 #include "random_polygons.h"
 
@@ -23,14 +22,14 @@ using geometry::Point2;
 int RunQuery() {
   std::mt19937_64 rng(100);
   std::uniform_real_distribution<double> c(0, 100);
-  std::vector<geometry::PolygonWithHoles> sums;
-  const auto robot =
-      geometry::ReflectAboutReference(testing::Rectangle(-0.5, -0.5, 0.5, 0.5), {0, 0});
+  std::vector<geometry::PolygonWithHoles> obstacles;
   for (int i = 0; i < 100; ++i) {
-    const auto o = testing::RandomStar(rng, 16, 2.5, 0.4, {c(rng), c(rng)}, 0.3);
-    sums.push_back(geometry::MinkowskiSum(o, robot).value().polygons.at(0));
+    obstacles.push_back(testing::RandomStar(rng, 16, 2.5, 0.4, {c(rng), c(rng)}, 0.3));
   }
-  const geometry::PolygonSet cspace = geometry::UnionPolygons(sums).value();
+  const geometry::PolygonSet cspace =
+      geometry::BuildCspace2(obstacles, testing::Rectangle(-0.5, -0.5, 0.5, 0.5), {0, 0})
+          .value()
+          .obstacles;
   auto t0 = std::chrono::steady_clock::now();
   const planner::ClearanceIndex2d index(cspace);
   const double t_build =

@@ -8,8 +8,10 @@
 // false "free"). The C-space routes refuse such requests instead:
 // M <= kMaxScaleRatio * s, so doubles there are at most s / 256 apart.
 
+#include <cstddef>
 #include <vector>
 
+#include "cspace/geometry/result.h"
 #include "cspace/geometry/types_2d.h"
 #include "cspace/geometry/types_3d.h"
 
@@ -29,6 +31,11 @@ ScaleReport MeasureCspaceScale(const std::vector<PolygonWithHoles>& obstacles,
                                const PolygonWithHoles& robot, Point2 reference);
 ScaleReport MeasureCspaceScale(const std::vector<std::vector<Polytope3>>& obstacles,
                                const std::vector<Polytope3>& robot, Point3 reference);
+
+// The refusal of an unfaithful scale: kPrecisionExceeded naming the obstacle
+// whose coordinates dominate (input scale.largest) or else the reference
+// (input obstacle_count + 1, as Cspace2 and Cspace3 number their inputs).
+Error ScaleError(const ScaleReport& scale, std::size_t obstacle_count);
 
 // True when reference - p is exact for every vertex p (no rounding). O(n).
 bool ReflectionIsExact(const PolygonWithHoles& robot, Point2 reference);

@@ -11,11 +11,9 @@
 #include <unordered_map>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "cspace/geometry/convex_obstacle_3d.h"
-#include "cspace/geometry/types_2d.h"
-#include "cspace/geometry/types_3d.h"
+#include "cspace/geometry/cspace_2d.h"
+#include "cspace/geometry/cspace_3d.h"
 
 namespace cspace::planner {
 class ClearanceIndex2d;
@@ -24,13 +22,13 @@ class ClearanceIndex3d;
 
 namespace cspace::server {
 
+// A scene's C-space for one robot and reference: the domain objects, and
+// what the queries on it need, built once. Encoders read these.
 struct CachedCspace {
   int dimension = 2;
-  geometry::PolygonSet polygons;                  // 2D: the union of the C-obstacles
-  std::vector<geometry::Polytope3> polytopes;     // 3D: the convex C-obstacles
-  std::vector<geometry::ConvexObstacle3> convex;  // 3D: their exact contact tests (planning)
-  nlohmann::json encoded;                         // "obstacles" as /v1/cspace/{2d,3d} answers
-  nlohmann::json stats;                           // of the computation
+  geometry::Cspace2 cspace2;                      // 2D
+  geometry::Cspace3 cspace3;                      // 3D
+  std::vector<geometry::ConvexObstacle3> convex;  // 3D: exact contact tests (planning)
   std::shared_ptr<const planner::ClearanceIndex2d> clearance;    // 2D point queries
   std::shared_ptr<const planner::ClearanceIndex3d> clearance3d;  // 3D point queries
   std::size_t bytes = 0;                                         // estimated footprint
@@ -66,7 +64,7 @@ class CspaceCache {
   CacheStats stats_;
 };
 
-// Estimated bytes of a computed C-space (geometry plus its JSON encoding).
+// Estimated bytes of a computed C-space and its query structures.
 std::size_t EstimateBytes(const CachedCspace& c);
 
 }  // namespace cspace::server
