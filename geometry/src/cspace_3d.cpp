@@ -1,5 +1,7 @@
 #include "cspace/geometry/cspace_3d.h"
 
+#include <string>
+
 #include "cspace/geometry/polytope_3d.h"
 #include "cspace/geometry/precision.h"
 
@@ -28,6 +30,13 @@ Result<PartSums3> SumConvexParts3(const std::vector<Polytope3>& a,
   for (const Polytope3& x : a) {
     for (const Polytope3& y : b) {
       auto sum = ConvexMinkowskiSum3(x, y, left);
+      if (!sum.ok() && sum.error().limit == Limit::kOverlayEdges3d) {
+        // The budget is the pairs' together: say so, not what this pair had left.
+        Error e = sum.error();
+        e.message = "Minkowski sum 3D: the sums have more than " +
+                    std::to_string(options.max_overlay_edges) + " edges in all";
+        return e;
+      }
       if (!sum.ok()) return sum.error();
       left.max_overlay_edges -= sum.value().stats.overlay_edges;
       AddTotals(sum.value().stats, out.totals);

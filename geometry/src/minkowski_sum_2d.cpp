@@ -77,13 +77,24 @@ std::vector<const Ring*> Rings(const PolygonWithHoles& p) {
   return rings;
 }
 
-Error ArrangementFailure(internal::ArrangementError e) {
-  return e == internal::ArrangementError::kCancelled
-             ? Error{Status::kCancelled, "the deadline passed while computing the arrangement", {}}
-             : Error{Status::kLimitExceeded,
-                     "the convolution arrangement exceeds its size limit (candidate pairs or "
-                     "crossings)",
-                     {}};
+Error ArrangementFailure(internal::ArrangementError e, const MinkowskiOptions& options) {
+  switch (e) {
+    case internal::ArrangementError::kCancelled:
+      return Error{Status::kCancelled, "the deadline passed while computing the arrangement", {}};
+    case internal::ArrangementError::kTooManyPairs:
+      return Error{Status::kLimitExceeded,
+                   "the convolution arrangement has more than " +
+                       std::to_string(options.max_candidate_pairs) + " candidate segment pairs",
+                   {},
+                   Limit::kCandidatePairs};
+    case internal::ArrangementError::kTooManyCrossings:
+      break;
+  }
+  return Error{Status::kLimitExceeded,
+               "the convolution arrangement has more than " +
+                   std::to_string(options.max_crossings) + " crossings",
+               {},
+               Limit::kCrossings};
 }
 
 // The winding >= 1 region of closed cycles of segments, or, when `full` is
@@ -95,7 +106,7 @@ Result<PolygonSet> Trim(const std::vector<internal::OrientedSegment>& segments,
   internal::ArrangementError err{};
   const auto arr = internal::BuildArrangement(
       segments, {options.deadline, options.max_candidate_pairs, options.max_crossings}, &err);
-  if (!arr) return ArrangementFailure(err);
+  if (!arr) return ArrangementFailure(err, options);
   internal::TrimStats trim_stats;
   auto set = full == nullptr
                  ? internal::TrimByWinding(*arr, segments, 1, options.deadline, &trim_stats)
@@ -145,7 +156,8 @@ Result<MinkowskiSum2> MinkowskiSum(const PolygonWithHoles& a, const PolygonWithH
         return Error{Status::kLimitExceeded,
                      "the convolution has more than " +
                          std::to_string(options.max_convolution_segments) + " segments",
-                     {}};
+                     {},
+                     Limit::kConvolutionSegments};
       }
     }
   }

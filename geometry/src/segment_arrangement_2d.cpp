@@ -207,7 +207,7 @@ bool ForEachCandidatePair(const std::vector<OrientedSegment>& segs, size_t limit
         visit(i, j);
         if ((++visited & 0xfffff) == 0) {
           if (visited > limit) {
-            *error = ArrangementError::kTooLarge;
+            *error = ArrangementError::kTooManyPairs;
             return false;
           }
           if (deadline.Expired()) {
@@ -321,7 +321,7 @@ std::optional<Arrangement> BuildArrangement(const std::vector<OrientedSegment>& 
     return std::nullopt;
   }
   if (too_many) {
-    *error = ArrangementError::kTooLarge;
+    *error = ArrangementError::kTooManyCrossings;
     return std::nullopt;
   }
   if (options.deadline.Expired()) {

@@ -37,7 +37,7 @@ struct Arrangement {
   std::size_t crossings = 0;  // proper crossings and touchings found
 };
 
-enum class ArrangementError { kCancelled, kTooLarge };
+enum class ArrangementError { kCancelled, kTooManyPairs, kTooManyCrossings };
 
 struct ArrangementOptions {
   Deadline deadline;
@@ -54,7 +54,8 @@ struct ArrangementOptions {
 //
 // Broad phase: a uniform grid, each segment entered in the cells its bbox
 // meets column by column. O(N + P log P + K log K) for P candidate pairs and
-// K split points; fails with kTooLarge beyond max_candidate_pairs.
+// K split points; fails with kTooManyPairs beyond max_candidate_pairs and
+// kTooManyCrossings beyond max_crossings.
 std::optional<Arrangement> BuildArrangement(const std::vector<OrientedSegment>& segments,
                                             const ArrangementOptions& options,
                                             ArrangementError* error);

@@ -475,7 +475,8 @@ Result<Overlay> OverlayBuilder::Build() {
     return Error{status,
                  "Minkowski sum 3D: the sum has more than " +
                      std::to_string(options_.max_overlay_edges) + " edges",
-                 {}};
+                 {},
+                 Limit::kOverlayEdges3d};
   };
   alias_b_.resize(b_.Faces());
   // Every arc gives at least one overlay edge and each crossing two more:

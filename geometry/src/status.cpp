@@ -40,4 +40,20 @@ const char* StatusName(Status status) {
   return "unknown";
 }
 
+const char* LimitName(Limit limit) {
+  switch (limit) {
+    case Limit::kNone:
+      return "";
+    case Limit::kCandidatePairs:
+      return "too_many_candidate_pairs";
+    case Limit::kCrossings:
+      return "too_many_crossings";
+    case Limit::kConvolutionSegments:
+      return "too_many_convolution_segments";
+    case Limit::kOverlayEdges3d:
+      return "too_many_edges_3d";
+  }
+  return "";
+}
+
 }  // namespace cspace::geometry

@@ -44,8 +44,7 @@ Json HandleCspace2d(const Json& body, const RequestContext& ctx) {
       DecodePolygon(reader.Required("robot"), "/robot", limits.max_vertices_per_polygon);
   gm::Point2 reference{0.0, 0.0};
   if (const Json* r = reader.Optional("reference")) reference = DecodePoint2(*r, "/reference");
-  gm::MinkowskiOptions options;
-  options.deadline = ReadDeadline(reader, ctx);
+  const gm::MinkowskiOptions options = SumOptions(limits, ReadDeadline(reader, ctx));
   reader.Finish();
   CheckRequestVertices(vertices + CountVertices(robot), limits);
   pointers.push_back("/robot");

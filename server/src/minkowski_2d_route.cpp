@@ -39,8 +39,7 @@ Json HandleMinkowski2d(const Json& body, const RequestContext& ctx) {
   gm::PolygonWithHoles vb = ValidOrThrow(b, 1, inputs);
   if (reflect_b) vb = gm::ReflectAboutReference(vb, {0.0, 0.0});
 
-  gm::MinkowskiOptions options;
-  options.deadline = deadline;
+  const gm::MinkowskiOptions options = SumOptions(limits, deadline);
   auto sum = gm::MinkowskiSum(va, vb, options);
   if (!sum.ok()) ThrowComputationError(sum.error(), inputs);
 

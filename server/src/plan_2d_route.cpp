@@ -139,8 +139,7 @@ Json PlanOnPolygons(ObjectReader& reader, const RequestContext& ctx,
   reader.Finish();
   CheckRequestVertices(vertices + CountVertices(robot), limits);
   pointers.push_back("/robot");
-  gm::MinkowskiOptions options;
-  options.deadline = query.deadline;
+  const gm::MinkowskiOptions options = SumOptions(limits, query.deadline);
   const gm::Cspace2 cspace = ComputeCspace2d(obstacles, robot, reference, options, pointers);
   return RunPlan2d(cspace.obstacles, query, t0);
 }

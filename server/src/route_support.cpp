@@ -28,8 +28,9 @@ void ThrowComputationError(const geometry::Error& error, const std::vector<std::
                            error.message);
   }
   if (error.status == geometry::Status::kLimitExceeded) {
+    const char* code = geometry::LimitName(error.limit);
     throw Problem(422, "limit-exceeded", "Request exceeds a limit", error.message, {},
-                  "arrangement_too_large");
+                  *code != '\0' ? code : "limit_exceeded");
   }
   throw GeometryProblem(error, pointers);
 }
@@ -47,6 +48,15 @@ geometry::Deadline ReadDeadline(ObjectReader& reader, const RequestContext& ctx)
   }
   return geometry::Deadline::In(std::chrono::milliseconds(static_cast<long>(ms)))
       .WithCancel(ctx.cancel());
+}
+
+geometry::MinkowskiOptions SumOptions(const ApiLimits& limits, geometry::Deadline deadline) {
+  geometry::MinkowskiOptions options;
+  options.deadline = deadline;
+  options.max_candidate_pairs = limits.max_candidate_pairs;
+  options.max_crossings = limits.max_crossings;
+  options.max_convolution_segments = limits.max_convolution_segments;
+  return options;
 }
 
 void CheckRequestVertices(std::size_t vertices, const ApiLimits& limits) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cspace/geometry/deadline.h"
+#include "cspace/geometry/minkowski_sum_2d.h"
 #include "cspace/geometry/precision.h"
 #include "cspace/geometry/result.h"
 #include "cspace/geometry/types_2d.h"
@@ -29,6 +30,9 @@ geometry::PolygonWithHoles ValidOrThrow(const geometry::PolygonWithHoles& polygo
 // The request's deadline from its optional "timeout_ms" member, passed as
 // well once the request's cancel flag is set.
 geometry::Deadline ReadDeadline(ObjectReader& reader, const RequestContext& ctx);
+
+// The 2D sums' options: the request's deadline and the limits' budgets.
+geometry::MinkowskiOptions SumOptions(const ApiLimits& limits, geometry::Deadline deadline);
 
 // Throws 422 when the request holds more vertices than the limit.
 void CheckRequestVertices(std::size_t vertices, const ApiLimits& limits);

@@ -111,8 +111,7 @@ std::shared_ptr<const CachedCspace> SceneCspace(const Service& service, const Sc
     gm::Point2 ref{0, 0};
     if (reference) ref = DecodePoint2(*reference, "/reference");
     pointers.push_back("/robot");
-    gm::MinkowskiOptions options;
-    options.deadline = deadline;
+    const gm::MinkowskiOptions options = SumOptions(limits, deadline);
     c->cspace2 = ComputeCspace2d(polygons, r, ref, options, pointers);
     c->clearance = std::make_shared<planner::ClearanceIndex2d>(c->cspace2.obstacles);
   } else {

@@ -276,6 +276,49 @@ TEST(Api, Limits) {
   ExpectProblem(Post(Json{{"a", kSquare}, {"b", kSquare}}.dump(), tiny_body), 413);
 }
 
+// Each budget of the sums has its own code, so a client knows which one to
+// raise or which input to simplify.
+TEST(Api, EveryBudgetHasItsOwnCode) {
+  const Json l_shape = {{"outer", {{0, 0}, {4, 0}, {4, 1}, {1, 1}, {1, 4}, {0, 4}}}};
+  const std::string l_plus_l = Json{{"a", l_shape}, {"b", l_shape}}.dump();
+  ASSERT_EQ(Post(l_plus_l).status, 200);
+
+  ApiLimits segments;
+  segments.max_convolution_segments = 4;
+  Json p = ExpectProblem(Post(l_plus_l, segments), 422);
+  EXPECT_EQ(p["code"], "too_many_convolution_segments") << p.dump();
+
+  ApiLimits crossings;
+  crossings.max_crossings = 1;
+  p = ExpectProblem(Post(l_plus_l, crossings), 422);
+  EXPECT_EQ(p["code"], "too_many_crossings") << p.dump();
+  EXPECT_NE(p["detail"].get<std::string>().find("more than 1 crossings"), std::string::npos);
+
+  // The broad phase counts its pairs in blocks of 2^20: a comb of 200 teeth
+  // against itself has millions of candidate pairs.
+  Json comb = Json::array();
+  for (int i = 0; i < 200; ++i) {
+    comb.push_back({2 * i, 0});
+    comb.push_back({2 * i + 1, 50});
+  }
+  comb.push_back({400, -1});
+  comb.push_back({0, -1});
+  ApiLimits pairs;
+  pairs.max_candidate_pairs = 1;
+  const Json comb_body = {{"a", {{"outer", comb}}}, {"b", {{"outer", comb}}}};
+  p = ExpectProblem(Post(comb_body.dump(), pairs), 422);
+  EXPECT_EQ(p["code"], "too_many_candidate_pairs") << p.dump();
+
+  ApiLimits edges;
+  edges.max_overlay_edges_3d = 5;
+  const Json cube = {{"vertices", {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0, 0, 1},
+                                   {1, 0, 1}, {0, 1, 1}, {1, 1, 1}}}};
+  p = ExpectProblem(Api(edges).Handle({"POST", "/v1/minkowski/3d",
+                                       Json{{"a", cube}, {"b", cube}}.dump()}),
+                    422);
+  EXPECT_EQ(p["code"], "too_many_edges_3d") << p.dump();
+}
+
 TEST(Api, UnknownRouteAndWrongMethod) {
   ExpectProblem(Api().Handle({"GET", "/v1/nothing", ""}), 404);
   const ApiResponse r = Api().Handle({"GET", "/v1/minkowski/2d", ""});

@@ -31,6 +31,19 @@ enum class Status {
 // Short stable identifier of a status, e.g. "self_intersection".
 const char* StatusName(Status status);
 
+// Which budget a kLimitExceeded error ran out of: each has its own reason, so a
+// client learns which option or input to change.
+enum class Limit {
+  kNone,
+  kCandidatePairs,       // 2D arrangement broad phase (MinkowskiOptions::max_candidate_pairs)
+  kCrossings,            // 2D arrangement vertices (MinkowskiOptions::max_crossings)
+  kConvolutionSegments,  // 2D convolution (MinkowskiOptions::max_convolution_segments)
+  kOverlayEdges3d,       // 3D slope-diagram overlay (Minkowski3Options::max_overlay_edges)
+};
+
+// Short stable identifier of a limit, e.g. "too_many_crossings"; "" for kNone.
+const char* LimitName(Limit limit);
+
 // Where in the input an error lies. input picks the polygon (or 3D body); ring == kOuterRing for
 // the outer ring, otherwise the hole index (in 3D: the face index, -1 for none); vertex is the
 // index in the caller's input ring (before duplicate vertices were removed); -1 when the whole ring
@@ -47,6 +60,7 @@ struct Error {
   Status status = Status::kOk;
   std::string message;
   std::vector<Location> locations;
+  Limit limit = Limit::kNone;  // with kLimitExceeded: the budget exceeded
 };
 
 template <class T>

@@ -21,9 +21,13 @@ struct ApiLimits {
   std::size_t max_grid_cells = std::size_t{64} << 20;  // planning grids, 64 M cells
   double default_timeout_ms = 60000;  // a request's deadline unless it sets timeout_ms
   double max_timeout_ms = 600000;     // ceiling of timeout_ms
-  // Slope-diagram overlay edges one 3D request may build in all (about 150
-  // bytes each).
-  std::size_t max_overlay_edges_3d = 20'000'000;
+  // Budgets of the 2D sums (per sum; minkowski_sum_2d.h) and of the 3D
+  // overlay edges (per request, about 150 bytes each); each has its own code
+  // when exceeded.
+  std::size_t max_candidate_pairs = 200'000'000;      // too_many_candidate_pairs
+  std::size_t max_crossings = 4'000'000;              // too_many_crossings
+  std::size_t max_convolution_segments = 20'000'000;  // too_many_convolution_segments
+  std::size_t max_overlay_edges_3d = 20'000'000;      // too_many_edges_3d
 };
 
 struct ApiRequest {
