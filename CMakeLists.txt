@@ -47,6 +47,24 @@ add_subdirectory(geometry)
 add_subdirectory(planner)
 add_subdirectory(server)
 
+# `cmake --install` gives find_package(cspace) with cspace::geometry and
+# cspace::planner (static libraries; their private dependencies are found again
+# by cspaceConfig.cmake). The server is an application, not installed as a library.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS cspace_geometry cspace_planner EXPORT cspaceTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY geometry/include/cspace/geometry planner/include/cspace/planner
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/cspace)
+install(EXPORT cspaceTargets NAMESPACE cspace:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cspace)
+configure_package_config_file(cmake/cspaceConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/cspaceConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cspace)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/cspaceConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/cspaceConfig.cmake ${PROJECT_BINARY_DIR}/cspaceConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/cspace)
+install(TARGETS cspace-server cspace RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
 if(CSPACE_BUILD_TESTS OR CSPACE_BUILD_BENCH)
   add_subdirectory(tests/support)
 endif()

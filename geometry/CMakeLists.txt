@@ -26,9 +26,11 @@ add_library(cspace_geometry
   src/cspace_3d.cpp
 )
 add_library(cspace::geometry ALIAS cspace_geometry)
-target_include_directories(cspace_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+set_target_properties(cspace_geometry PROPERTIES EXPORT_NAME geometry)
+target_include_directories(cspace_geometry PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_compile_features(cspace_geometry PUBLIC cxx_std_20)
-target_link_libraries(cspace_geometry PRIVATE CGAL::CGAL cspace_warnings)
+target_link_libraries(cspace_geometry PRIVATE CGAL::CGAL $<BUILD_INTERFACE:cspace_warnings>)
 if(CSPACE_ENABLE_ASSERTS)
   target_compile_definitions(cspace_geometry PUBLIC CSPACE_ENABLE_ASSERTS=1)
 endif()

@@ -8,6 +8,9 @@ add_library(cspace_planner
   src/point_query_3d.cpp
 )
 add_library(cspace::planner ALIAS cspace_planner)
-target_include_directories(cspace_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+set_target_properties(cspace_planner PROPERTIES EXPORT_NAME planner)
+target_include_directories(cspace_planner PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_compile_features(cspace_planner PUBLIC cxx_std_20)
-target_link_libraries(cspace_planner PUBLIC cspace::geometry PRIVATE flann::flann_cpp Threads::Threads cspace_warnings)
+target_link_libraries(cspace_planner PUBLIC cspace::geometry
+  PRIVATE flann::flann_cpp Threads::Threads $<BUILD_INTERFACE:cspace_warnings>)

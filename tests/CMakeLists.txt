@@ -80,3 +80,14 @@ target_compile_definitions(server_faults_test PRIVATE
   CSPACE_SERVER_BIN="$<TARGET_FILE:cspace-server>"
   CSPACE_FAULT_SHIM="$<TARGET_FILE:cspace_fault_shim>")
 add_dependencies(server_faults_test cspace-server cspace_fault_shim)
+
+# The installed package: find_package(cspace) from a project outside this tree.
+# Not in the sanitizer build (its static libraries need the sanitizer runtime).
+if(NOT CSPACE_SANITIZE)
+  add_test(NAME InstalledPackage.ConsumerBuildsAndRuns
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+      -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -DCXX=${CMAKE_CXX_COMPILER}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+  set_tests_properties(InstalledPackage.ConsumerBuildsAndRuns PROPERTIES TIMEOUT 600)
+endif()
