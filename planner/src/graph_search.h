@@ -12,6 +12,7 @@
 
 #include "cspace/geometry/deadline.h"
 #include "cspace/planner/grid_astar.h"
+#include "cspace/planner/plan.h"
 
 namespace cspace::planner::detail {
 
@@ -136,9 +137,22 @@ SearchOutcome LazyThetaStar(std::size_t n, std::uint32_t s, std::uint32_t t, Nei
   return out;
 }
 
+// The search a query picked, over one graph: A* with `heuristic`, or Lazy
+// Theta* with `dist` and `visible` (its deadline checked every
+// any_angle_check_mask + 1 expansions: line of sight may be costly).
+template <class Neighbors, class Heuristic, class Distance, class Visible>
+SearchOutcome RunSearch(Search search, std::size_t n, std::uint32_t s, std::uint32_t t,
+                        Neighbors&& neighbors, Heuristic&& heuristic, Distance&& dist,
+                        Visible&& visible, const geometry::Deadline& deadline,
+                        std::size_t any_angle_check_mask = 4095) {
+  if (search == Search::kAStar) return AStar(n, s, t, neighbors, heuristic, deadline);
+  return LazyThetaStar(n, s, t, neighbors, dist, visible, deadline, any_angle_check_mask);
+}
+
 // A search over an occupancy grid's cells as a GridPlan.
 inline GridPlan ToGridPlan(const OccupancyGrid& grid, const SearchOutcome& search) {
   GridPlan plan;
+  plan.cells = std::size_t(grid.width()) * grid.height();
   plan.status = search.status;
   plan.expanded = search.expanded;
   plan.length = search.length;

@@ -5,17 +5,18 @@
 #include <limits>
 #include <sstream>
 
+#include "cspace/planner/grid_theta_star.h"
+#include "cspace/planner/plan.h"
 #include "graph_search.h"
 
 namespace cspace::planner {
 namespace {
 
-double Octile(GridCell a, GridCell b) {
-  const int dx = std::abs(a.x - b.x), dy = std::abs(a.y - b.y);
-  return std::max(dx, dy) - std::min(dx, dy) + kSqrt2 * std::min(dx, dy);
-}
+double Dist(GridCell a, GridCell b) { return std::hypot(double(a.x - b.x), double(a.y - b.y)); }
 
 }  // namespace
+
+const char* SearchName(Search search) { return search == Search::kAStar ? "astar" : "any_angle"; }
 
 const char* PlanStatusName(PlanStatus status) {
   switch (status) {
@@ -44,18 +45,25 @@ std::optional<PlanStatus> CheckEndpoints(const OccupancyGrid& grid, GridCell sta
   return std::nullopt;
 }
 
-GridPlan GridAStar(const OccupancyGrid& grid, GridCell start, GridCell goal,
-                   const geometry::Deadline& deadline) {
-  if (auto status = CheckEndpoints(grid, start, goal)) return GridPlan{*status, {}, 0.0, 0};
-  const int w = grid.width();
+GridPlan Plan(const OccupancyGrid& grid, const PlanQuery<GridCell>& q) {
+  if (auto status = CheckEndpoints(grid, q.start, q.goal)) {
+    GridPlan out;
+    out.status = *status;
+    out.cells = std::size_t(grid.width()) * grid.height();
+    return out;
+  }
   auto cell = [&grid](std::uint32_t c) { return CellAt(grid, c); };
   return detail::ToGridPlan(
       grid,
-      detail::AStar(
-          std::size_t(w) * grid.height(), static_cast<std::uint32_t>(grid.Index(start.x, start.y)),
-          static_cast<std::uint32_t>(grid.Index(goal.x, goal.y)),
+      detail::RunSearch(
+          q.search, std::size_t(grid.width()) * grid.height(),
+          static_cast<std::uint32_t>(grid.Index(q.start.x, q.start.y)),
+          static_cast<std::uint32_t>(grid.Index(q.goal.x, q.goal.y)),
           [&](std::uint32_t c, auto&& visit) { ForEachGridMove(grid, cell(c), visit); },
-          [&](std::uint32_t c) { return Octile(cell(c), goal); }, deadline));
+          [&](std::uint32_t c) { return Octile(cell(c), q.goal); },
+          [&](std::uint32_t a, std::uint32_t b) { return Dist(cell(a), cell(b)); },
+          [&](std::uint32_t a, std::uint32_t b) { return GridLineOfSight(grid, cell(a), cell(b)); },
+          q.deadline));
 }
 
 ScenarioParse ParseScenarios(std::string_view text) {

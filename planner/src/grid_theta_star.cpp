@@ -4,8 +4,6 @@
 #include <cmath>
 #include <cstdint>
 
-#include "graph_search.h"
-
 namespace cspace::planner {
 namespace {
 
@@ -19,8 +17,6 @@ bool Free(const OccupancyGrid& g, std::int64_t x, std::int64_t y) {
   return x >= 0 && y >= 0 && x < g.width() && y < g.height() &&
          !g.Blocked(static_cast<int>(x), static_cast<int>(y));
 }
-
-double Dist(GridCell a, GridCell b) { return std::hypot(double(a.x - b.x), double(a.y - b.y)); }
 
 }  // namespace
 
@@ -47,22 +43,6 @@ bool GridLineOfSight(const OccupancyGrid& grid, GridCell a, GridCell b) {
     }
   }
   return true;
-}
-
-GridPlan GridAnyAngle(const OccupancyGrid& grid, GridCell start, GridCell goal,
-                      const geometry::Deadline& deadline) {
-  if (auto status = CheckEndpoints(grid, start, goal)) return GridPlan{*status, {}, 0.0, 0};
-  const int w = grid.width();
-  auto cell = [&grid](std::uint32_t c) { return CellAt(grid, c); };
-  return detail::ToGridPlan(
-      grid,
-      detail::LazyThetaStar(
-          std::size_t(w) * grid.height(), static_cast<std::uint32_t>(grid.Index(start.x, start.y)),
-          static_cast<std::uint32_t>(grid.Index(goal.x, goal.y)),
-          [&](std::uint32_t c, auto&& visit) { ForEachGridMove(grid, cell(c), visit); },
-          [&](std::uint32_t a, std::uint32_t b) { return Dist(cell(a), cell(b)); },
-          [&](std::uint32_t a, std::uint32_t b) { return GridLineOfSight(grid, cell(a), cell(b)); },
-          deadline));
 }
 
 }  // namespace cspace::planner

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 
 #include "cspace/geometry/index_math.h"
 #include "cspace/geometry/predicates_2d.h"
+#include "cspace/planner/plan.h"
 #include "graph_search.h"
 
 namespace cspace::planner {
@@ -240,54 +242,47 @@ void Finish(const geometry::PolygonSet& c_obstacles, PathPlan& out) {
 
 }  // namespace
 
-PathPlan PlanOnCspaceGrid(const geometry::PolygonSet& c_obstacles, const OccupancyGrid& grid,
-                          const GridFrame& f, Point2 start, Point2 goal,
-                          const geometry::Deadline& deadline) {
+PathPlan Plan(const PolygonGrid2& space, const PlanQuery<Point2>& q) {
+  const geometry::PolygonSet& c_obstacles = space.c_obstacles;
+  const OccupancyGrid& grid = space.grid;
+  const GridFrame& f = space.frame;
   PathPlan out;
-  const GridCell s = CellOf(f, start), g = CellOf(f, goal);
-  if (!Begin(c_obstacles, grid, f, s, g, start, goal, out)) return out;
-  const GridPlan plan = GridAStar(grid, s, g, deadline);
-  out.status = plan.status;
-  out.expanded = plan.expanded;
-  if (plan.status != PlanStatus::kFound) return out;
-  // Each segment stays in free closed cells, so it cannot meet a C-obstacle;
-  // Finish makes that a verified fact rather than an assumption.
-  out.path.push_back(start);
-  for (const GridCell& c : plan.path) out.path.push_back(f.Center(c.x, c.y));
-  out.path.push_back(goal);
-  Finish(c_obstacles, out);
-  return out;
-}
-
-PathPlan PlanAnyAngle(const geometry::PolygonSet& c_obstacles, const OccupancyGrid& grid,
-                      const GridFrame& f, Point2 start, Point2 goal,
-                      const geometry::Deadline& deadline) {
-  PathPlan out;
-  const GridCell s = CellOf(f, start), g = CellOf(f, goal);
-  if (!Begin(c_obstacles, grid, f, s, g, start, goal, out)) return out;
-  EdgeIndex index(c_obstacles, f);
-  const int w = f.width;
+  const GridCell s = CellOf(f, q.start), g = CellOf(f, q.goal);
+  if (!Begin(c_obstacles, grid, f, s, g, q.start, q.goal, out)) return out;
+  const bool any_angle = q.search == Search::kAnyAngle;
+  // Only the any-angle search looks through the C-obstacles' edges.
+  std::optional<EdgeIndex> index;
+  if (any_angle) index.emplace(c_obstacles, f);
   const auto si = static_cast<std::uint32_t>(grid.Index(s.x, s.y));
   const auto gi = static_cast<std::uint32_t>(grid.Index(g.x, g.y));
   auto cell = [&grid](std::uint32_t c) { return CellAt(grid, c); };
   auto pos = [&](std::uint32_t c) {
-    if (c == si) return start;
-    if (c == gi) return goal;
+    if (c == si) return q.start;
+    if (c == gi) return q.goal;
     const GridCell k = cell(c);
     return f.Center(k.x, k.y);
   };
-  const detail::SearchOutcome search = detail::LazyThetaStar(
-      std::size_t(w) * f.height, si, gi,
+  const detail::SearchOutcome search = detail::RunSearch(
+      q.search, std::size_t(f.width) * f.height, si, gi,
       [&](std::uint32_t c, auto&& visit) { ForEachGridMove(grid, cell(c), visit); },
+      [&](std::uint32_t c) { return Octile(cell(c), g); },
       [&](std::uint32_t a, std::uint32_t b) {
-        const Point2 p = pos(a), q = pos(b);
-        return std::hypot(p.x - q.x, p.y - q.y);
+        const Point2 p = pos(a), r = pos(b);
+        return std::hypot(p.x - r.x, p.y - r.y);
       },
-      [&](std::uint32_t a, std::uint32_t b) { return index.Visible(pos(a), pos(b)); }, deadline);
+      [&](std::uint32_t a, std::uint32_t b) { return index->Visible(pos(a), pos(b)); }, q.deadline);
   out.status = search.status;
   out.expanded = search.expanded;
   if (search.status != PlanStatus::kFound) return out;
-  for (std::uint32_t c : search.path) out.path.push_back(pos(c));
+  if (any_angle) {
+    for (std::uint32_t c : search.path) out.path.push_back(pos(c));
+  } else {
+    // Each segment stays in free closed cells, so it cannot meet a
+    // C-obstacle; Finish makes that a verified fact rather than an assumption.
+    out.path.push_back(q.start);
+    for (std::uint32_t c : search.path) out.path.push_back(f.Center(cell(c).x, cell(c).y));
+    out.path.push_back(q.goal);
+  }
   Finish(c_obstacles, out);
   return out;
 }

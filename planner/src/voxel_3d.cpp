@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "cspace/geometry/index_math.h"
+#include "cspace/planner/plan.h"
 #include "graph_search.h"
 
 namespace cspace::planner {
@@ -181,61 +182,48 @@ bool VoxelizeConservative(const std::vector<ConvexObstacle3>& obstacles, const V
   return true;
 }
 
-PathPlan3 PlanVoxelAStar(const std::vector<ConvexObstacle3>& obstacles, const VoxelGrid& grid,
-                         Point3 start, Point3 goal, const geometry::Deadline& deadline) {
+PathPlan3 Plan(const VoxelSpace3& space, const PlanQuery<Point3>& q) {
+  const std::vector<ConvexObstacle3>& obstacles = space.c_obstacles;
+  const VoxelGrid& grid = space.grid;
   PathPlan3 out;
   const VoxelFrame& f = grid.frame;
-  const Cell3 s = CellOf(f, start), g = CellOf(f, goal);
-  if (!Begin(obstacles, grid, s, g, start, goal, out)) return out;
-  const detail::SearchOutcome search = detail::AStar(
-      f.Cells(), static_cast<std::uint32_t>(grid.Index(s.i, s.j, s.k)),
-      static_cast<std::uint32_t>(grid.Index(g.i, g.j, g.k)),
+  const Cell3 s = CellOf(f, q.start), g = CellOf(f, q.goal);
+  if (!Begin(obstacles, grid, s, g, q.start, q.goal, out)) return out;
+  const auto si = static_cast<std::uint32_t>(grid.Index(s.i, s.j, s.k));
+  const auto gi = static_cast<std::uint32_t>(grid.Index(g.i, g.j, g.k));
+  auto pos = [&](std::uint32_t c) {
+    if (c == si) return q.start;
+    if (c == gi) return q.goal;
+    const Cell3 k = CellAt(f, c);
+    return f.Center(k.i, k.j, k.k);
+  };
+  // Line of sight costs an exact test per C-obstacle: the any-angle search
+  // checks the deadline more often.
+  const detail::SearchOutcome search = detail::RunSearch(
+      q.search, f.Cells(), si, gi,
       [&](std::uint32_t c, auto&& visit) { ForEachVoxelMove(grid, CellAt(f, c), visit); },
       [&](std::uint32_t c) {
         const Cell3 k = CellAt(f, c);
         return Octile3(g.i - k.i, g.j - k.j, g.k - k.k);
       },
-      deadline);
-  out.status = search.status;
-  out.expanded = search.expanded;
-  if (search.status != PlanStatus::kFound) return out;
-  out.path.push_back(start);
-  for (std::uint32_t c : search.path) {
-    const Cell3 k = CellAt(f, c);
-    out.path.push_back(f.Center(k.i, k.j, k.k));
-  }
-  out.path.push_back(goal);
-  Finish(obstacles, out);
-  return out;
-}
-
-PathPlan3 PlanVoxelAnyAngle(const std::vector<ConvexObstacle3>& obstacles, const VoxelGrid& grid,
-                            Point3 start, Point3 goal, const geometry::Deadline& deadline) {
-  PathPlan3 out;
-  const VoxelFrame& f = grid.frame;
-  const Cell3 s = CellOf(f, start), g = CellOf(f, goal);
-  if (!Begin(obstacles, grid, s, g, start, goal, out)) return out;
-  const auto si = static_cast<std::uint32_t>(grid.Index(s.i, s.j, s.k));
-  const auto gi = static_cast<std::uint32_t>(grid.Index(g.i, g.j, g.k));
-  auto pos = [&](std::uint32_t c) {
-    if (c == si) return start;
-    if (c == gi) return goal;
-    const Cell3 k = CellAt(f, c);
-    return f.Center(k.i, k.j, k.k);
-  };
-  // Line of sight costs an exact test per C-obstacle: check the deadline more often.
-  const detail::SearchOutcome search = detail::LazyThetaStar(
-      f.Cells(), si, gi,
-      [&](std::uint32_t c, auto&& visit) { ForEachVoxelMove(grid, CellAt(f, c), visit); },
       [&](std::uint32_t a, std::uint32_t b) { return Dist(pos(a), pos(b)); },
       [&](std::uint32_t a, std::uint32_t b) {
         return !SegmentHitsObstacles(pos(a), pos(b), obstacles);
       },
-      deadline, 1023);
+      q.deadline, 1023);
   out.status = search.status;
   out.expanded = search.expanded;
   if (search.status != PlanStatus::kFound) return out;
-  for (std::uint32_t c : search.path) out.path.push_back(pos(c));
+  if (q.search == Search::kAnyAngle) {
+    for (std::uint32_t c : search.path) out.path.push_back(pos(c));
+  } else {
+    out.path.push_back(q.start);
+    for (std::uint32_t c : search.path) {
+      const Cell3 k = CellAt(f, c);
+      out.path.push_back(f.Center(k.i, k.j, k.k));
+    }
+    out.path.push_back(q.goal);
+  }
   Finish(obstacles, out);
   return out;
 }

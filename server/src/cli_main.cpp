@@ -14,6 +14,7 @@
 #include "cspace/planner/grid_astar.h"
 #include "cspace/planner/grid_theta_star.h"
 #include "cspace/planner/occupancy_grid.h"
+#include "cspace/planner/plan.h"
 #include "cspace/server/api.h"
 #include "cspace/server/http_server.h"
 #include "cspace/server/route_table.h"
@@ -85,8 +86,8 @@ int RunRequest(const cspace::server::RouteInfo& route, int argc, char** argv) {
     return 2;
   }
   const cspace::server::Api api;
-  const cspace::server::ApiResponse res = api.Handle(
-      {std::string(route.method), std::string(route.path), std::move(body), format});
+  const cspace::server::ApiResponse res =
+      api.Handle({std::string(route.method), std::string(route.path), std::move(body), format});
   std::fwrite(res.body.data(), 1, res.body.size(), stdout);
   if (res.body.empty() || res.body.back() != '\n') std::fputc('\n', stdout);
   return res.status >= 200 && res.status < 300 ? 0 : 1;
@@ -132,7 +133,8 @@ int RunMovingAi(int argc, char** argv) {
     std::fprintf(stderr, "cspace movingai: cannot read %s or %s\n", argv[2], argv[3]);
     return 2;
   }
-  const pl::GridParse map = pl::ParseMovingAiMap(map_text, cspace::server::ApiLimits{}.max_grid_cells);
+  const pl::GridParse map =
+      pl::ParseMovingAiMap(map_text, cspace::server::ApiLimits{}.max_grid_cells);
   if (!map.grid) {
     std::fprintf(stderr, "%s:%d: %s\n", argv[2], map.error.line, map.error.message.c_str());
     return 2;
@@ -150,7 +152,7 @@ int RunMovingAi(int argc, char** argv) {
   for (size_t i = 0; i < total; ++i) {
     const pl::Scenario& s = scen.scenarios[i];
     const pl::GridPlan plan =
-        any_angle ? pl::GridAnyAngle(grid, s.start, s.goal) : pl::GridAStar(grid, s.start, s.goal);
+        pl::Plan(grid, {s.start, s.goal, any_angle ? pl::Search::kAnyAngle : pl::Search::kAStar});
     bool ok;
     if (radius > 0) {
       ok = plan.status == pl::PlanStatus::kFound || plan.status == pl::PlanStatus::kNoPath ||

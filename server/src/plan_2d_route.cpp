@@ -5,6 +5,7 @@
 #include "cspace/planner/grid_astar.h"
 #include "cspace/planner/grid_theta_star.h"
 #include "cspace/planner/occupancy_grid.h"
+#include "cspace/planner/plan.h"
 #include "cspace/planner/rasterize_2d.h"
 #include "route_support.h"
 #include "routes.h"
@@ -117,8 +118,8 @@ Json PlanOnOccupancyGrid(ObjectReader& reader, const RequestContext& ctx,
                         gm::FloorIndex(p.y, -1, cspace.height())};
   };
   const pl::GridCell sc = cell(s), gc = cell(g);
-  const pl::GridPlan plan = any_angle ? pl::GridAnyAngle(cspace, sc, gc, deadline)
-                                      : pl::GridAStar(cspace, sc, gc, deadline);
+  const pl::GridPlan plan =
+      pl::Plan(cspace, {sc, gc, any_angle ? pl::Search::kAnyAngle : pl::Search::kAStar, deadline});
   Json path = Json::array();
   for (const pl::GridCell& c : plan.path) path.push_back({c.x, c.y});
   return PlanJson(plan.status, std::move(path), plan.length, plan.expanded,
@@ -169,9 +170,9 @@ Plan2dQuery ReadPlan2dQuery(ObjectReader& reader, const RequestContext& ctx) {
 Json RunPlan2d(const geometry::PolygonSet& c_obstacles, const Plan2dQuery& q,
                std::chrono::steady_clock::time_point t0) {
   const pl::OccupancyGrid grid = pl::RasterizeConservative(c_obstacles, q.frame);
-  const pl::PathPlan plan =
-      q.any_angle ? pl::PlanAnyAngle(c_obstacles, grid, q.frame, q.start, q.goal, q.deadline)
-                  : pl::PlanOnCspaceGrid(c_obstacles, grid, q.frame, q.start, q.goal, q.deadline);
+  const pl::PathPlan plan = pl::Plan(
+      pl::PolygonGrid2{c_obstacles, grid, q.frame},
+      {q.start, q.goal, q.any_angle ? pl::Search::kAnyAngle : pl::Search::kAStar, q.deadline});
   Json path = Json::array();
   for (const gm::Point2& p : plan.path) path.push_back({p.x, p.y});
   return PlanJson(plan.status, std::move(path), plan.length, plan.expanded, plan.cells, t0);

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "cspace/geometry/convex_obstacle_3d.h"
+#include "cspace/planner/plan.h"
 #include "cspace/planner/voxel_3d.h"
 #include "route_support.h"
 #include "routes.h"
@@ -63,10 +64,10 @@ Json RunPlan3d(const std::vector<geometry::ConvexObstacle3>& obstacles, const Pl
   plan.cells = q.frame.Cells();
   if (!pl::VoxelizeConservative(obstacles, q.frame, q.deadline, grid)) {
     plan.status = pl::PlanStatus::kTimeout;
-  } else if (q.any_angle) {
-    plan = pl::PlanVoxelAnyAngle(obstacles, grid, q.start, q.goal, q.deadline);
   } else {
-    plan = pl::PlanVoxelAStar(obstacles, grid, q.start, q.goal, q.deadline);
+    plan = pl::Plan(
+        pl::VoxelSpace3{obstacles, grid},
+        {q.start, q.goal, q.any_angle ? pl::Search::kAnyAngle : pl::Search::kAStar, q.deadline});
   }
   Json path = Json::array();
   for (const gm::Point3& p : plan.path) path.push_back({p.x, p.y, p.z});

@@ -12,6 +12,7 @@
 
 #include "bench.h"
 #include "cspace/geometry/polytope_3d.h"
+#include "cspace/planner/plan.h"
 #include "cspace/planner/voxel_3d.h"
 #include "random_polytopes.h"
 
@@ -25,7 +26,7 @@ double Since(std::chrono::steady_clock::time_point t0) {
 }
 
 // Independent 26-connected Dijkstra: a move needs every voxel of its block
-// free, as PlanVoxelAStar's. Returns the centre-to-centre length, -1 if none.
+// free, as Plan's A* on a VoxelSpace3. Returns the centre-to-centre length, -1 if none.
 double Dijkstra3(const VoxelGrid& g, std::array<int, 3> s, std::array<int, 3> t) {
   const auto& f = g.frame;
   std::vector<double> dist(f.Cells(), std::numeric_limits<double>::infinity());
@@ -95,7 +96,8 @@ int RunPlan3d() {
   std::uniform_int_distribution<int> v(0, 127);
   // One untimed search first: the first touch of the per-voxel arrays (27 MB)
   // costs page faults that later searches do not pay.
-  planner::PlanVoxelAStar(obstacles, grid, f.Center(0, 0, 0), f.Center(1, 1, 1), {});
+  planner::Plan(planner::VoxelSpace3{obstacles, grid},
+                {f.Center(0, 0, 0), f.Center(1, 1, 1), planner::Search::kAStar});
   for (int q = 0; q < 4; ++q) {
     std::array<int, 3> s{}, t{};
     do s = {v(rng), v(rng), v(rng)};
@@ -104,13 +106,15 @@ int RunPlan3d() {
     while (grid.Blocked(t[0], t[1], t[2]) || t == s);
     const geometry::Point3 ps = f.Center(s[0], s[1], s[2]), pt = f.Center(t[0], t[1], t[2]);
     t0 = std::chrono::steady_clock::now();
-    const planner::PathPlan3 a = planner::PlanVoxelAStar(obstacles, grid, ps, pt, {});
+    const planner::PathPlan3 a =
+        planner::Plan(planner::VoxelSpace3{obstacles, grid}, {ps, pt, planner::Search::kAStar});
     const double ta = Since(t0);
     t0 = std::chrono::steady_clock::now();
     const double d = Dijkstra3(grid, s, t);
     const double td = Since(t0);
     t0 = std::chrono::steady_clock::now();
-    const planner::PathPlan3 any = planner::PlanVoxelAnyAngle(obstacles, grid, ps, pt, {});
+    const planner::PathPlan3 any =
+        planner::Plan(planner::VoxelSpace3{obstacles, grid}, {ps, pt, planner::Search::kAnyAngle});
     const double tn = Since(t0);
     const bool found = a.status == planner::PlanStatus::kFound;
     const bool agree = found ? std::fabs(a.length - d) < 1e-9 &&

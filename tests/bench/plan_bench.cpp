@@ -14,6 +14,7 @@
 #include "cspace/geometry/minkowski_sum_2d.h"
 #include "cspace/planner/grid_astar.h"
 #include "cspace/planner/occupancy_grid.h"
+#include "cspace/planner/plan.h"
 #include "cspace/planner/rasterize_2d.h"
 #include "random_polygons.h"
 
@@ -107,7 +108,7 @@ int RunPlan() {
     while (grid.Blocked(s.x, s.y)) s = {coord(rng), coord(rng)};
     while (grid.Blocked(t.x, t.y)) t = {coord(rng), coord(rng)};
     auto t0 = std::chrono::steady_clock::now();
-    const planner::GridPlan plan = planner::GridAStar(grid, s, t);
+    const planner::GridPlan plan = planner::Plan(grid, {s, t, planner::Search::kAStar});
     const double ta = Seconds(t0);
     size_t dexp = 0;
     t0 = std::chrono::steady_clock::now();
@@ -138,10 +139,12 @@ int RunPlan() {
   for (int q = 0; q < 4; ++q) {
     geometry::Point2 s{ux(prng), ux(prng)}, t{ux(prng), ux(prng)};
     auto t0 = std::chrono::steady_clock::now();
-    const planner::PathPlan a = planner::PlanOnCspaceGrid(c_obstacles, scene, frame, s, t, {});
+    const planner::PathPlan a = planner::Plan(planner::PolygonGrid2{c_obstacles, scene, frame},
+                                              {s, t, planner::Search::kAStar});
     const double ta = Seconds(t0);
     t0 = std::chrono::steady_clock::now();
-    const planner::PathPlan b = planner::PlanAnyAngle(c_obstacles, scene, frame, s, t, {});
+    const planner::PathPlan b = planner::Plan(planner::PolygonGrid2{c_obstacles, scene, frame},
+                                              {s, t, planner::Search::kAnyAngle});
     const double tb = Seconds(t0);
     bool free = a.status == b.status;
     for (size_t k = 1; k < b.path.size(); ++k)

@@ -1,4 +1,5 @@
 #include "cspace/planner/grid_astar.h"
+#include "cspace/planner/plan.h"
 
 #include <cmath>
 #include <fstream>
@@ -22,10 +23,10 @@ constexpr double kSqrt2 = 1.4142135623730951;
 
 TEST(GridAStar, OpenGridIsOctile) {
   const OccupancyGrid g = Map("open5.map");
-  EXPECT_NEAR(GridAStar(g, {0, 0}, {4, 4}).length, 4 * kSqrt2, 1e-12);
-  EXPECT_NEAR(GridAStar(g, {0, 0}, {4, 0}).length, 4.0, 1e-12);
-  EXPECT_NEAR(GridAStar(g, {0, 0}, {4, 2}).length, 2 + 2 * kSqrt2, 1e-12);
-  const GridPlan same = GridAStar(g, {2, 2}, {2, 2});
+  EXPECT_NEAR(Plan(g, {{0, 0}, {4, 4}, Search::kAStar}).length, 4 * kSqrt2, 1e-12);
+  EXPECT_NEAR(Plan(g, {{0, 0}, {4, 0}, Search::kAStar}).length, 4.0, 1e-12);
+  EXPECT_NEAR(Plan(g, {{0, 0}, {4, 2}, Search::kAStar}).length, 2 + 2 * kSqrt2, 1e-12);
+  const GridPlan same = Plan(g, {{2, 2}, {2, 2}, Search::kAStar});
   EXPECT_EQ(same.status, PlanStatus::kFound);
   EXPECT_EQ(same.length, 0.0);
   EXPECT_EQ(same.path.size(), 1u);
@@ -34,7 +35,7 @@ TEST(GridAStar, OpenGridIsOctile) {
 TEST(GridAStar, NoCornerCutting) {
   const OccupancyGrid g = Map("corner.map");
   // With corner cutting (0,0)->(4,2) would be 3 + sqrt(2) + 1.
-  const GridPlan p = GridAStar(g, {0, 0}, {4, 2});
+  const GridPlan p = Plan(g, {{0, 0}, {4, 2}, Search::kAStar});
   ASSERT_EQ(p.status, PlanStatus::kFound);
   EXPECT_NEAR(p.length, 6.0, 1e-12);
   // Every step is a legal move on free cells.
@@ -51,11 +52,11 @@ TEST(GridAStar, NoCornerCutting) {
 }
 
 TEST(GridAStar, DiagonalSqueezeIsRefused) {
-  EXPECT_EQ(GridAStar(Map("squeeze.map"), {0, 0}, {1, 1}).status, PlanStatus::kNoPath);
+  EXPECT_EQ(Plan(Map("squeeze.map"), {{0, 0}, {1, 1}, Search::kAStar}).status, PlanStatus::kNoPath);
 }
 
 TEST(GridAStar, OneCellCorridor) {
-  const GridPlan p = GridAStar(Map("corridor.map"), {0, 1}, {6, 1});
+  const GridPlan p = Plan(Map("corridor.map"), {{0, 1}, {6, 1}, Search::kAStar});
   ASSERT_EQ(p.status, PlanStatus::kFound);
   EXPECT_EQ(p.length, 6.0);
   EXPECT_EQ(p.path.size(), 7u);
@@ -63,17 +64,18 @@ TEST(GridAStar, OneCellCorridor) {
 
 TEST(GridAStar, StatusesForImpossibleQueries) {
   const OccupancyGrid g = Map("wall.map");
-  EXPECT_EQ(GridAStar(g, {0, 0}, {4, 0}).status, PlanStatus::kNoPath);
-  EXPECT_EQ(GridAStar(g, {0, 0}, {2, 1}).status, PlanStatus::kGoalInCollision);
-  EXPECT_EQ(GridAStar(g, {2, 0}, {0, 0}).status, PlanStatus::kStartInCollision);
-  EXPECT_EQ(GridAStar(g, {0, 0}, {5, 0}).status, PlanStatus::kOutOfBounds);
-  EXPECT_EQ(GridAStar(g, {-1, 0}, {0, 0}).status, PlanStatus::kOutOfBounds);
+  EXPECT_EQ(Plan(g, {{0, 0}, {4, 0}, Search::kAStar}).status, PlanStatus::kNoPath);
+  EXPECT_EQ(Plan(g, {{0, 0}, {2, 1}, Search::kAStar}).status, PlanStatus::kGoalInCollision);
+  EXPECT_EQ(Plan(g, {{2, 0}, {0, 0}, Search::kAStar}).status, PlanStatus::kStartInCollision);
+  EXPECT_EQ(Plan(g, {{0, 0}, {5, 0}, Search::kAStar}).status, PlanStatus::kOutOfBounds);
+  EXPECT_EQ(Plan(g, {{-1, 0}, {0, 0}, Search::kAStar}).status, PlanStatus::kOutOfBounds);
 }
 
 TEST(GridAStar, DeadlineStopsTheSearch) {
   OccupancyGrid big(2000, 2000);
-  const GridPlan p =
-      GridAStar(big, {0, 0}, {1999, 1999}, geometry::Deadline::In(std::chrono::milliseconds(0)));
+  const GridPlan p = Plan(
+      big,
+      {{0, 0}, {1999, 1999}, Search::kAStar, geometry::Deadline::In(std::chrono::milliseconds(0))});
   // An octile-perfect straight run may finish before the first check; any
   // other outcome must be a timeout.
   if (p.status != PlanStatus::kFound) {
@@ -83,9 +85,12 @@ TEST(GridAStar, DeadlineStopsTheSearch) {
   for (int y = 1; y < 2000; y += 2) {
     for (int x = 0; x < 1999; ++x) maze.SetBlocked((y / 2) % 2 ? x + 1 : x, y, true);
   }
-  EXPECT_EQ(GridAStar(maze, {0, 0}, {0, 1998}, geometry::Deadline::In(std::chrono::milliseconds(0)))
-                .status,
-            PlanStatus::kTimeout);
+  EXPECT_EQ(
+      Plan(
+          maze,
+          {{0, 0}, {0, 1998}, Search::kAStar, geometry::Deadline::In(std::chrono::milliseconds(0))})
+          .status,
+      PlanStatus::kTimeout);
 }
 
 TEST(Scenarios, ParseAndErrors) {

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "cspace/geometry/predicates_2d.h"
+#include "cspace/planner/plan.h"
 
 namespace cspace::planner {
 namespace {
@@ -72,7 +73,7 @@ TEST(GridLineOfSight, CornersCountAsTouching) {
 
 TEST(GridAnyAngle, StraightInOpenSpaceAndNeverLongerThanAStar) {
   const OccupancyGrid open = RandomGrid(50, 40, 0.0, 1);
-  const GridPlan p = GridAnyAngle(open, {1, 2}, {45, 31});
+  const GridPlan p = Plan(open, {{1, 2}, {45, 31}, Search::kAnyAngle});
   ASSERT_EQ(p.status, PlanStatus::kFound);
   EXPECT_NEAR(p.length, std::hypot(44.0, 29.0), 1e-12);
   EXPECT_EQ(p.path.size(), 2u);
@@ -83,8 +84,8 @@ TEST(GridAnyAngle, StraightInOpenSpaceAndNeverLongerThanAStar) {
     GridCell s{x(rng), y(rng)}, t{x(rng), y(rng)};
     while (g.Blocked(s.x, s.y)) s = {x(rng), y(rng)};
     while (g.Blocked(t.x, t.y)) t = {x(rng), y(rng)};
-    const GridPlan a = GridAStar(g, s, t);
-    const GridPlan b = GridAnyAngle(g, s, t);
+    const GridPlan a = Plan(g, {s, t, Search::kAStar});
+    const GridPlan b = Plan(g, {s, t, Search::kAnyAngle});
     ASSERT_EQ(a.status, b.status) << seed;
     if (a.status != PlanStatus::kFound) continue;
     EXPECT_LE(b.length, a.length + 1e-9);
@@ -94,8 +95,8 @@ TEST(GridAnyAngle, StraightInOpenSpaceAndNeverLongerThanAStar) {
     }
   }
   const OccupancyGrid wall = FromRows({"..@..", "..@..", "..@.."});
-  EXPECT_EQ(GridAnyAngle(wall, {0, 0}, {4, 0}).status, PlanStatus::kNoPath);
-  EXPECT_EQ(GridAnyAngle(wall, {2, 0}, {4, 0}).status, PlanStatus::kStartInCollision);
+  EXPECT_EQ(Plan(wall, {{0, 0}, {4, 0}, Search::kAnyAngle}).status, PlanStatus::kNoPath);
+  EXPECT_EQ(Plan(wall, {{2, 0}, {4, 0}, Search::kAnyAngle}).status, PlanStatus::kStartInCollision);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include "cspace/geometry/predicates_2d.h"
 #include "cspace/geometry/validate_2d.h"
+#include "cspace/planner/plan.h"
 #include "random_polygons.h"
 
 namespace cspace::planner {
@@ -58,7 +59,8 @@ TEST(PlanOnCspaceGrid, PathAroundABoxIsFreeAndNearShortest) {
   const geometry::PolygonSet c_obstacles = {testing::Rectangle(-1, -1, 1, 1)};
   const GridFrame frame{{-5, -5}, 0.05, 200, 200};
   const OccupancyGrid grid = RasterizeConservative(c_obstacles, frame);
-  const PathPlan plan = PlanOnCspaceGrid(c_obstacles, grid, frame, {-3, 0}, {3, 0}, {});
+  const PathPlan plan =
+      Plan(PolygonGrid2{c_obstacles, grid, frame}, {{-3, 0}, {3, 0}, Search::kAStar});
   ASSERT_EQ(plan.status, PlanStatus::kFound);
   for (size_t k = 1; k < plan.path.size(); ++k) {
     ASSERT_FALSE(SegmentHitsPolygons(plan.path[k - 1], plan.path[k], c_obstacles));
@@ -73,11 +75,11 @@ TEST(PlanOnCspaceGrid, StartAndGoalInCollisionAndOutOfBounds) {
   const geometry::PolygonSet c_obstacles = {testing::Rectangle(-1, -1, 1, 1)};
   const GridFrame frame{{-5, -5}, 0.1, 100, 100};
   const OccupancyGrid grid = RasterizeConservative(c_obstacles, frame);
-  EXPECT_EQ(PlanOnCspaceGrid(c_obstacles, grid, frame, {0, 0}, {3, 0}, {}).status,
+  EXPECT_EQ(Plan(PolygonGrid2{c_obstacles, grid, frame}, {{0, 0}, {3, 0}, Search::kAStar}).status,
             PlanStatus::kStartInCollision);
-  EXPECT_EQ(PlanOnCspaceGrid(c_obstacles, grid, frame, {3, 0}, {1, 0}, {}).status,
+  EXPECT_EQ(Plan(PolygonGrid2{c_obstacles, grid, frame}, {{3, 0}, {1, 0}, Search::kAStar}).status,
             PlanStatus::kGoalInCollision);
-  EXPECT_EQ(PlanOnCspaceGrid(c_obstacles, grid, frame, {3, 0}, {9, 0}, {}).status,
+  EXPECT_EQ(Plan(PolygonGrid2{c_obstacles, grid, frame}, {{3, 0}, {9, 0}, Search::kAStar}).status,
             PlanStatus::kOutOfBounds);
 }
 
@@ -153,7 +155,8 @@ TEST(PlanAnyAngle, WithinOnePercentOfTheVisibilityGraphAndFree) {
   };
   for (const Query& q : {Query{{-4.5, 0}, {4.5, 0}}, Query{{-4, -4}, {4, 4}},
                          Query{{0, -4}, {-4, 4.5}}, Query{{5, -5}, {-5, 5}}}) {
-    const PathPlan any = PlanAnyAngle(c_obstacles, grid, frame, q.s, q.t, {});
+    const PathPlan any =
+        Plan(PolygonGrid2{c_obstacles, grid, frame}, {q.s, q.t, Search::kAnyAngle});
     ASSERT_EQ(any.status, PlanStatus::kFound);
     for (size_t k = 1; k < any.path.size(); ++k) {
       ASSERT_FALSE(SegmentHitsPolygons(any.path[k - 1], any.path[k], c_obstacles));
@@ -161,7 +164,8 @@ TEST(PlanAnyAngle, WithinOnePercentOfTheVisibilityGraphAndFree) {
     const double shortest = VisibilityGraphShortest(boxes, q.s, q.t);
     EXPECT_GE(any.length, shortest - 1e-9);
     EXPECT_LE(any.length, 1.01 * shortest) << q.s.x << "," << q.s.y;
-    const PathPlan grid_path = PlanOnCspaceGrid(c_obstacles, grid, frame, q.s, q.t, {});
+    const PathPlan grid_path =
+        Plan(PolygonGrid2{c_obstacles, grid, frame}, {q.s, q.t, Search::kAStar});
     ASSERT_EQ(grid_path.status, PlanStatus::kFound);
     EXPECT_LE(grid_path.length, shortest * 1.0825 + 2 * std::sqrt(2.0) * frame.resolution);
     EXPECT_LE(any.length, grid_path.length + 1e-9);

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "cspace/geometry/polytope_3d.h"
+#include "cspace/planner/plan.h"
 #include "random_polytopes.h"
 
 namespace cspace::planner {
@@ -63,10 +64,12 @@ TEST(Voxelize3d, EqualsTheBoxTestOnEveryVoxel) {
 TEST(VoxelAStar, OctileLengthsInFreeSpace) {
   const VoxelFrame f{{0, 0, 0}, 1.0, 10, 10, 10};
   const VoxelGrid grid = Voxelize({}, f);
-  const PathPlan3 p = PlanVoxelAStar({}, grid, f.Center(1, 1, 1), f.Center(4, 3, 2), {});
+  const PathPlan3 p =
+      Plan(VoxelSpace3{{}, grid}, {f.Center(1, 1, 1), f.Center(4, 3, 2), Search::kAStar});
   ASSERT_EQ(p.status, PlanStatus::kFound);
   EXPECT_NEAR(p.length, std::sqrt(3.0) + std::sqrt(2.0) + 1.0, 1e-12);
-  const PathPlan3 q = PlanVoxelAnyAngle({}, grid, {1.2, 1.3, 1.1}, {8.7, 6.1, 4.4}, {});
+  const PathPlan3 q =
+      Plan(VoxelSpace3{{}, grid}, {{1.2, 1.3, 1.1}, {8.7, 6.1, 4.4}, Search::kAnyAngle});
   ASSERT_EQ(q.status, PlanStatus::kFound);
   EXPECT_NEAR(q.length, Dist({1.2, 1.3, 1.1}, {8.7, 6.1, 4.4}), 1e-12);
   EXPECT_EQ(q.path.size(), 2u);
@@ -82,9 +85,9 @@ TEST(VoxelPlanning, AroundAWallEdge) {
   const VoxelGrid grid = Voxelize(wall, f);
   const Point3 start{-5, 0, 0.1}, goal{5, 0, 0.1};
   const double exact = 2 * std::hypot(4.5, 2.0) + 1.0;
-  const PathPlan3 a = PlanVoxelAStar(wall, grid, start, goal, {});
+  const PathPlan3 a = Plan(VoxelSpace3{wall, grid}, {start, goal, Search::kAStar});
   ASSERT_EQ(a.status, PlanStatus::kFound);
-  const PathPlan3 t = PlanVoxelAnyAngle(wall, grid, start, goal, {});
+  const PathPlan3 t = Plan(VoxelSpace3{wall, grid}, {start, goal, Search::kAnyAngle});
   ASSERT_EQ(t.status, PlanStatus::kFound);
   EXPECT_GE(t.length, exact - 1e-9);
   EXPECT_LE(t.length, exact * 1.01);
@@ -106,18 +109,22 @@ TEST(VoxelPlanning, Statuses) {
                                         Box({1, 1, 1}, {4, 1.5, 4}), Box({1, 3.5, 1}, {4, 4, 4})};
   const VoxelFrame f{{0, 0, 0}, 0.5, 12, 12, 12};
   const VoxelGrid grid = Voxelize(shell, f);
-  EXPECT_EQ(PlanVoxelAStar(shell, grid, {0.2, 0.2, 0.2}, {2.5, 2.5, 2.5}, {}).status,
-            PlanStatus::kNoPath);
-  EXPECT_EQ(PlanVoxelAnyAngle(shell, grid, {0.2, 0.2, 0.2}, {2.5, 2.5, 2.5}, {}).status,
-            PlanStatus::kNoPath);
-  EXPECT_EQ(PlanVoxelAStar(shell, grid, {1.2, 1.2, 1.2}, {5.5, 5.5, 5.5}, {}).status,
-            PlanStatus::kStartInCollision);
-  EXPECT_EQ(PlanVoxelAStar(shell, grid, {0.2, 0.2, 0.2}, {4, 2, 2}, {}).status,
+  EXPECT_EQ(
+      Plan(VoxelSpace3{shell, grid}, {{0.2, 0.2, 0.2}, {2.5, 2.5, 2.5}, Search::kAStar}).status,
+      PlanStatus::kNoPath);
+  EXPECT_EQ(
+      Plan(VoxelSpace3{shell, grid}, {{0.2, 0.2, 0.2}, {2.5, 2.5, 2.5}, Search::kAnyAngle}).status,
+      PlanStatus::kNoPath);
+  EXPECT_EQ(
+      Plan(VoxelSpace3{shell, grid}, {{1.2, 1.2, 1.2}, {5.5, 5.5, 5.5}, Search::kAStar}).status,
+      PlanStatus::kStartInCollision);
+  EXPECT_EQ(Plan(VoxelSpace3{shell, grid}, {{0.2, 0.2, 0.2}, {4, 2, 2}, Search::kAStar}).status,
             PlanStatus::kGoalInCollision);  // on the closed boundary
-  EXPECT_EQ(PlanVoxelAStar(shell, grid, {0.2, 0.2, 0.2}, {7, 2, 2}, {}).status,
+  EXPECT_EQ(Plan(VoxelSpace3{shell, grid}, {{0.2, 0.2, 0.2}, {7, 2, 2}, Search::kAStar}).status,
             PlanStatus::kOutOfBounds);
-  EXPECT_EQ(PlanVoxelAStar(shell, grid, {0.2, 0.2, 0.2}, {5.5, 5.5, 5.5}, {}).status,
-            PlanStatus::kFound);
+  EXPECT_EQ(
+      Plan(VoxelSpace3{shell, grid}, {{0.2, 0.2, 0.2}, {5.5, 5.5, 5.5}, Search::kAStar}).status,
+      PlanStatus::kFound);
 }
 
 TEST(VoxelPlanning, DeadlineStopsTheSearch) {
@@ -126,10 +133,11 @@ TEST(VoxelPlanning, DeadlineStopsTheSearch) {
   const std::vector<ConvexObstacle3> wall = {Box({50, -1, -1}, {51, 101, 101})};
   const VoxelFrame f{{0, 0, 0}, 1.0, 100, 100, 100};
   const VoxelGrid grid = Voxelize(wall, f);
-  for (auto plan : {&PlanVoxelAStar, &PlanVoxelAnyAngle}) {
-    const PathPlan3 p = plan(wall, grid, {0.5, 0.5, 0.5}, {99.5, 0.5, 99.5},
-                             geometry::Deadline(geometry::Deadline::Clock::now()));
-    EXPECT_EQ(p.status, PlanStatus::kTimeout);
+  for (const Search search : {Search::kAStar, Search::kAnyAngle}) {
+    const PathPlan3 p = Plan(VoxelSpace3{wall, grid},
+                             {{0.5, 0.5, 0.5}, {99.5, 0.5, 99.5}, search,
+                              geometry::Deadline(geometry::Deadline::Clock::now())});
+    EXPECT_EQ(p.status, PlanStatus::kTimeout) << SearchName(search);
   }
 }
 

@@ -1,5 +1,6 @@
 #pragma once
-// A* on occupancy grids.
+// Moves and endpoint checks of the grid planners (plan.h), and Moving AI
+// scenario files.
 
 #include <cstddef>
 #include <optional>
@@ -43,6 +44,14 @@ inline bool LegalMove(const OccupancyGrid& grid, int x, int y, int k) {
   return k < 4 || (!grid.Blocked(nx, y) && !grid.Blocked(x, ny));
 }
 
+// The octile distance between cells: the 8-connected shortest path length on
+// an empty grid, a consistent A* heuristic.
+inline double Octile(GridCell a, GridCell b) {
+  const int dx = a.x > b.x ? a.x - b.x : b.x - a.x, dy = a.y > b.y ? a.y - b.y : b.y - a.y;
+  const int lo = dx < dy ? dx : dy, hi = dx < dy ? dy : dx;
+  return hi - lo + kSqrt2 * lo;
+}
+
 // The cell of index i (the inverse of OccupancyGrid::Index).
 inline GridCell CellAt(const OccupancyGrid& grid, std::size_t i) {
   return {static_cast<int>(i % grid.width()), static_cast<int>(i / grid.width())};
@@ -62,21 +71,6 @@ void ForEachGridMove(const OccupancyGrid& grid, GridCell c, Visit&& visit) {
 // The statuses every grid search answers before searching: out_of_bounds,
 // start_in_collision, goal_in_collision; nullopt when the search may start.
 std::optional<PlanStatus> CheckEndpoints(const OccupancyGrid& grid, GridCell start, GridCell goal);
-
-struct GridPlan {
-  PlanStatus status = PlanStatus::kNoPath;
-  std::vector<GridCell> path;  // start to goal, inclusive, when found
-  double length = 0.0;         // in cell units
-  std::size_t expanded = 0;    // nodes taken off the open list
-};
-
-// Shortest 8-connected path: straight moves cost 1, diagonal moves sqrt(2)
-// and need both side cells free (no corner cutting), as in the Moving AI
-// benchmarks. A* with the octile heuristic (consistent, so the first time
-// the goal is expanded its cost is optimal), ties broken towards larger g.
-// The deadline is checked every 4096 expansions. O(N log N) for N cells.
-GridPlan GridAStar(const OccupancyGrid& grid, GridCell start, GridCell goal,
-                   const geometry::Deadline& deadline = {});
 
 // One line of a Moving AI scenario file.
 struct Scenario {

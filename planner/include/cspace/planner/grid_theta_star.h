@@ -1,7 +1,6 @@
 #pragma once
-// Any-angle planning on occupancy grids.
+// Line of sight on occupancy grids (the any-angle search of plan.h).
 
-#include "cspace/geometry/deadline.h"
 #include "cspace/planner/grid_astar.h"
 #include "cspace/planner/occupancy_grid.h"
 
@@ -13,12 +12,5 @@ namespace cspace::planner {
 // centres are half-integers, so the supercover is computed in doubled
 // integer coordinates. O(cells crossed).
 bool GridLineOfSight(const OccupancyGrid& grid, GridCell a, GridCell b);
-
-// Lazy Theta* (Nash, Koenig & Tovey, AAAI 2010) on the 8-connected grid of
-// GridAStar (same legal moves as fallback) with GridLineOfSight: the path is
-// the list of turning cells, its length the Euclidean length between their
-// centres, never longer than the 8-connected optimum. Statuses as GridAStar.
-GridPlan GridAnyAngle(const OccupancyGrid& grid, GridCell start, GridCell goal,
-                      const geometry::Deadline& deadline = {});
 
 }  // namespace cspace::planner

@@ -1,6 +1,5 @@
 #pragma once
-// Conservative voxelization of convex 3D C-obstacles and planning on it:
-// 26-connected A* and Lazy Theta* with exact line of sight.
+// Conservative voxelization of convex 3D C-obstacles (planned on by plan.h).
 
 #include <cstddef>
 #include <cstdint>
@@ -9,7 +8,6 @@
 #include "cspace/geometry/convex_obstacle_3d.h"
 #include "cspace/geometry/deadline.h"
 #include "cspace/geometry/types_3d.h"
-#include "cspace/planner/grid_astar.h"
 
 namespace cspace::planner {
 
@@ -55,33 +53,6 @@ struct VoxelGrid {
 bool VoxelizeConservative(const std::vector<geometry::ConvexObstacle3>& obstacles,
                           const VoxelFrame& frame, const geometry::Deadline& deadline,
                           VoxelGrid& grid);
-
-struct PathPlan3 {
-  PlanStatus status = PlanStatus::kNoPath;
-  std::vector<geometry::Point3> path;  // start, voxel centres (A*) or turning points, goal
-  double length = 0.0;
-  std::size_t expanded = 0;
-  std::size_t cells = 0;
-};
-
-// 26-connected A* on the voxel grid: a move to any of the 26 neighbours costs
-// its Euclidean length (1, sqrt 2, sqrt 3) and needs every voxel of its 2x2x2
-// (or 2x2) block free, so the segment between centres stays in free voxels;
-// the heuristic is the exact 3D octile distance. The path start -> centres ->
-// goal is re-checked exactly against the C-obstacles (touching is collision).
-// start_in_collision / goal_in_collision when the point lies in a C-obstacle
-// or its voxel is blocked; out_of_bounds outside the frame.
-PathPlan3 PlanVoxelAStar(const std::vector<geometry::ConvexObstacle3>& obstacles,
-                         const VoxelGrid& grid, geometry::Point3 start, geometry::Point3 goal,
-                         const geometry::Deadline& deadline);
-
-// Lazy Theta* (Nash, Koenig & Tovey, AAAI 2010) on the same 26-neighbour
-// graph, with line of sight decided exactly: a link is visible when the
-// closed segment meets no C-obstacle (ConvexObstacle3::MeetsSegment). Links
-// that fail fall back to grid moves. Every segment is re-checked.
-PathPlan3 PlanVoxelAnyAngle(const std::vector<geometry::ConvexObstacle3>& obstacles,
-                            const VoxelGrid& grid, geometry::Point3 start, geometry::Point3 goal,
-                            const geometry::Deadline& deadline);
 
 // Whether the closed segment pq meets any obstacle. Exact.
 bool SegmentHitsObstacles(const geometry::Point3& p, const geometry::Point3& q,

@@ -1,0 +1,90 @@
+#pragma once
+// The planner front end: one Plan(space, query) per kind of space, the search
+// a parameter of the query, one result type. The spaces: an occupancy grid
+// (cells), a conservative grid over exact 2D C-obstacles, a conservative
+// voxel grid over exact convex 3D C-obstacles. Both searches run on the same
+// graph code (src/graph_search.h).
+
+#include <cstddef>
+#include <vector>
+
+#include "cspace/geometry/convex_obstacle_3d.h"
+#include "cspace/geometry/deadline.h"
+#include "cspace/geometry/types_2d.h"
+#include "cspace/geometry/types_3d.h"
+#include "cspace/planner/grid_astar.h"
+#include "cspace/planner/occupancy_grid.h"
+#include "cspace/planner/rasterize_2d.h"
+#include "cspace/planner/voxel_3d.h"
+
+namespace cspace::planner {
+
+enum class Search {
+  kAStar,     // 8- (2D) or 26-connected (3D) A*, the octile heuristic: shortest on the grid
+  kAnyAngle,  // Lazy Theta* (Nash, Koenig & Tovey, AAAI 2010): turning points, exact sight
+};
+
+// "astar" or "any_angle".
+const char* SearchName(Search search);
+
+template <class Point>
+struct PlanQuery {
+  Point start, goal;
+  Search search = Search::kAStar;
+  geometry::Deadline deadline = {};
+};
+
+template <class Point>
+struct PlanResult {
+  PlanStatus status = PlanStatus::kNoPath;
+  std::vector<Point> path;   // start to goal when found
+  double length = 0.0;       // of the path (cell units on an occupancy grid)
+  std::size_t expanded = 0;  // nodes taken off the open list
+  std::size_t cells = 0;     // of the grid searched
+};
+
+using GridPlan = PlanResult<GridCell>;
+using PathPlan = PlanResult<geometry::Point2>;
+using PathPlan3 = PlanResult<geometry::Point3>;
+
+// Exact 2D C-obstacles and a conservative grid of them (RasterizeConservative
+// on frame); both must outlive the call.
+struct PolygonGrid2 {
+  const geometry::PolygonSet& c_obstacles;
+  const OccupancyGrid& grid;
+  GridFrame frame;
+};
+
+// Exact convex 3D C-obstacles and a conservative voxel grid of them
+// (VoxelizeConservative); both must outlive the call.
+struct VoxelSpace3 {
+  const std::vector<geometry::ConvexObstacle3>& c_obstacles;
+  const VoxelGrid& grid;
+};
+
+// A path between two cells of an occupancy grid. A*: shortest 8-connected
+// path, straight moves cost 1, diagonal ones sqrt 2 and need both side cells
+// free (no corner cutting, as in the Moving AI benchmarks); ties towards
+// larger g. Any-angle: the turning cells, visible pairs by GridLineOfSight,
+// never longer than the A* optimum. Statuses out_of_bounds,
+// start_in_collision, goal_in_collision before searching; timeout when the
+// deadline passes (checked every 4096 expansions). O(N log N) for N cells.
+GridPlan Plan(const OccupancyGrid& grid, const PlanQuery<GridCell>& query);
+
+// A path among 2D C-obstacles: the search on the grid between the cells of
+// start and goal; A* answers start -> cell centres -> goal, any-angle the
+// turning points, seen exactly against the C-obstacle polygons (exact segment
+// predicates, edges bucketed by cell). Every segment is checked against the
+// exact C-obstacles (touching counts as collision) before it is returned;
+// start_in_collision / goal_in_collision when the point lies in a C-obstacle
+// or its cell is blocked; out_of_bounds outside the frame.
+PathPlan Plan(const PolygonGrid2& space, const PlanQuery<geometry::Point2>& query);
+
+// A path among convex 3D C-obstacles: the 26-neighbour graph (a move costs its
+// Euclidean length and needs every voxel of its 2x2x2 or 2x2 block free, so
+// the segment between centres stays in free voxels; heuristic: the exact 3D
+// octile distance). Any-angle sees exactly (ConvexObstacle3::MeetsSegment;
+// deadline checked every 1024 expansions). Checks and statuses as in 2D.
+PathPlan3 Plan(const VoxelSpace3& space, const PlanQuery<geometry::Point3>& query);
+
+}  // namespace cspace::planner
