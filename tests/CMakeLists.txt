@@ -13,8 +13,11 @@ cspace_test(geometry_test
   geometry/minkowski_sum_2d_test.cpp
   geometry/minkowski_sum_3d_test.cpp
   geometry/cspace_test.cpp
+  geometry/internals_test.cpp
 )
 target_link_libraries(geometry_test PRIVATE cspace::geometry cspace_testsupport)
+# Internals tested through their own headers (arrangement, winding trim, sphere predicates, overlay).
+target_include_directories(geometry_test PRIVATE ${PROJECT_SOURCE_DIR}/geometry/src)
 
 cspace_test(planner_test planner/occupancy_grid_test.cpp planner/grid_astar_test.cpp planner/rasterize_2d_test.cpp
   planner/grid_theta_star_test.cpp planner/voxel_3d_test.cpp planner/point_query_2d_test.cpp

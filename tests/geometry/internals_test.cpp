@@ -1,0 +1,220 @@
+// The geometry internals through their own headers (geometry/src): the exact
+// segment arrangement, winding-number trimming, the sphere predicates and the
+// slope-diagram overlay. Each answer is small enough to count by hand.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "convex_mesh.h"
+#include "cspace/geometry/measure_2d.h"
+#include "cspace/geometry/minkowski_sum_3d.h"
+#include "cspace/geometry/polytope_3d.h"
+#include "random_polytopes.h"
+#include "segment_arrangement_2d.h"
+#include "slope_diagram_overlay.h"
+#include "sphere_predicates.h"
+#include "winding_trim.h"
+
+namespace cspace::geometry {
+namespace {
+
+using internal::Arrangement;
+using internal::ArrangementError;
+using internal::ArrangementOptions;
+using internal::OrientedSegment;
+
+OrientedSegment Seg(Point2 a, Point2 b) { return {internal::FromPoint(a), internal::FromPoint(b)}; }
+
+// The oriented boundary of the axis box, counter-clockwise.
+std::vector<OrientedSegment> Square(double x0, double y0, double x1, double y1) {
+  return {Seg({x0, y0}, {x1, y0}), Seg({x1, y0}, {x1, y1}), Seg({x1, y1}, {x0, y1}),
+          Seg({x0, y1}, {x0, y0})};
+}
+
+Arrangement Build(const std::vector<OrientedSegment>& segs) {
+  ArrangementError error{};
+  auto arr = internal::BuildArrangement(segs, ArrangementOptions{}, &error);
+  EXPECT_TRUE(arr.has_value());
+  return arr.value_or(Arrangement{});
+}
+
+TEST(SegmentArrangement, CrossingSplitsBothSegments) {
+  const Arrangement arr = Build({Seg({0, 0}, {2, 2}), Seg({0, 2}, {2, 0})});
+  EXPECT_EQ(arr.vertices.size(), 5u);
+  EXPECT_EQ(arr.edges.size(), 4u);
+  EXPECT_EQ(arr.crossings, 1u);
+  // The crossing is not an input endpoint; it is the exact (1, 1).
+  const auto it = std::find(arr.vertices.begin(), arr.vertices.end(), Point2{1, 1});
+  ASSERT_NE(it, arr.vertices.end());
+  EXPECT_FALSE(arr.exact[it - arr.vertices.begin()]);
+}
+
+TEST(SegmentArrangement, OverlapsMergeIntoWeightedEdges) {
+  // Same direction over [1, 2]: weight 2 there; opposite direction: 0.
+  const Arrangement same = Build({Seg({0, 0}, {2, 0}), Seg({1, 0}, {3, 0})});
+  ASSERT_EQ(same.edges.size(), 3u);
+  std::vector<int> weights;
+  for (const auto& e : same.edges) weights.push_back(std::abs(e.weight()));
+  std::sort(weights.begin(), weights.end());
+  EXPECT_EQ(weights, (std::vector<int>{1, 1, 2}));
+
+  const Arrangement opposite = Build({Seg({0, 0}, {2, 0}), Seg({2, 0}, {0, 0})});
+  ASSERT_EQ(opposite.edges.size(), 1u);
+  EXPECT_EQ(opposite.edges[0].forward, 1);
+  EXPECT_EQ(opposite.edges[0].backward, 1);
+  EXPECT_EQ(opposite.edges[0].weight(), 0);
+}
+
+TEST(SegmentArrangement, EndpointOnInteriorSplitsWithoutACrossingVertex) {
+  const Arrangement arr = Build({Seg({0, 0}, {4, 0}), Seg({2, 0}, {2, 3})});
+  EXPECT_EQ(arr.vertices.size(), 4u);
+  EXPECT_EQ(arr.edges.size(), 3u);
+  for (char exact : arr.exact) EXPECT_TRUE(exact);  // (2, 0) is an input endpoint
+}
+
+TEST(SegmentArrangement, CrossingBudgetIsItsOwnError) {
+  std::vector<OrientedSegment> grid;
+  for (int i = 0; i < 10; ++i) {
+    grid.push_back(Seg({double(i), -1}, {double(i), 10}));
+    grid.push_back(Seg({-1, double(i)}, {10, double(i)}));
+  }
+  ArrangementOptions options;
+  options.max_crossings = 50;  // there are 100
+  ArrangementError error{};
+  EXPECT_FALSE(internal::BuildArrangement(grid, options, &error).has_value());
+  EXPECT_EQ(error, ArrangementError::kTooManyCrossings);
+}
+
+TEST(WindingTrim, OverlappingSquaresByWinding) {
+  std::vector<OrientedSegment> segs = Square(0, 0, 2, 2);
+  const auto second = Square(1, 1, 3, 3);
+  segs.insert(segs.end(), second.begin(), second.end());
+  const Arrangement arr = Build(segs);
+  internal::TrimStats stats;
+  const auto union_region = internal::TrimByWinding(arr, segs, 1, {}, &stats);
+  ASSERT_TRUE(union_region.has_value());
+  ASSERT_EQ(union_region->size(), 1u);
+  EXPECT_DOUBLE_EQ(Area(*union_region), 7.0);
+  EXPECT_EQ(union_region->at(0).outer.size(), 8u);  // an L-shaped octagon, no collinear vertices
+  EXPECT_EQ(stats.components, 1u);  // the two boundaries cross: one component
+  const auto both = internal::TrimByWinding(arr, segs, 2, {}, nullptr);
+  ASSERT_TRUE(both.has_value());
+  ASSERT_EQ(both->size(), 1u);
+  EXPECT_DOUBLE_EQ(Area(*both), 1.0);
+}
+
+TEST(WindingTrim, AClockwiseInnerSquareIsAHole) {
+  std::vector<OrientedSegment> segs = Square(0, 0, 4, 4);
+  for (const OrientedSegment& s : Square(1, 1, 3, 3)) segs.push_back({s.to, s.from});
+  const auto region = internal::TrimByWinding(Build(segs), segs, 1, {}, nullptr);
+  ASSERT_TRUE(region.has_value());
+  ASSERT_EQ(region->size(), 1u);
+  ASSERT_EQ(region->at(0).holes.size(), 1u);
+  EXPECT_DOUBLE_EQ(Area(*region), 12.0);
+}
+
+TEST(WindingTrim, WindingLeftOfCountsExactly) {
+  const auto segs = Square(0, 0, 2, 2);
+  EXPECT_EQ(internal::WindingLeftOf(internal::FromPoint({1, 1}), segs), 1);
+  EXPECT_EQ(internal::WindingLeftOf(internal::FromPoint({3, 1}), segs), 0);
+  // Just left of the right edge is inside; just left of the left edge is out.
+  EXPECT_EQ(internal::WindingLeftOf(internal::FromPoint({2, 1}), segs), 1);
+  EXPECT_EQ(internal::WindingLeftOf(internal::FromPoint({0, 1}), segs), 0);
+}
+
+// A normal direction from three points kept alive by the caller.
+struct Dir {
+  std::array<Point3, 3> p;
+  detail::SphereDir d;
+  explicit Dir(std::array<Point3, 3> pts) : p(pts), d(detail::MakeSphereDir(p.data())) {}
+};
+
+// The direction n as the normal of a right triangle at the origin.
+std::array<Point3, 3> Along(Point3 n) {
+  // (e1 x e2) = n for e1, e2 spanning the plane orthogonal to n, scaled.
+  const Point3 a = std::fabs(n.x) < 0.9 ? Point3{1, 0, 0} : Point3{0, 1, 0};
+  const Point3 e1{n.y * a.z - n.z * a.y, n.z * a.x - n.x * a.z, n.x * a.y - n.y * a.x};
+  const Point3 e2{n.y * e1.z - n.z * e1.y, n.z * e1.x - n.x * e1.z, n.x * e1.y - n.y * e1.x};
+  return {Point3{0, 0, 0}, e2, Point3{-e1.x, -e1.y, -e1.z}};
+}
+
+TEST(SpherePredicates, OrientOfTheAxes) {
+  const Dir x(Along({1, 0, 0})), y(Along({0, 1, 0})), z(Along({0, 0, 1}));
+  detail::PredicateCounter counter;
+  EXPECT_EQ(detail::Orient(x.d, y.d, z.d, counter), 1);
+  EXPECT_EQ(detail::Orient(y.d, x.d, z.d, counter), -1);
+  const Dir xy(Along({1, 1, 0}));
+  EXPECT_EQ(detail::Orient(x.d, y.d, xy.d, counter), 0);  // on the great circle through x, y
+  EXPECT_TRUE(detail::SameDirection(x.d, Dir(Along({3, 0, 0})).d, counter));
+  EXPECT_FALSE(detail::SameDirection(x.d, Dir(Along({-1, 0, 0})).d, counter));
+  EXPECT_EQ(detail::SideAlong(z.d, x.d, xy.d, counter), 1);
+  EXPECT_EQ(detail::SideAlong(z.d, x.d, Dir(Along({-1, 0, 0})).d, counter), -1);
+}
+
+TEST(SpherePredicates, NearlyCoplanarNormalsFallBackToExact) {
+  // c = x + y + (tiny z): the filter cannot certify the sign, the exact
+  // evaluation finds it positive; with tiny = 0 it is exactly 0.
+  const Dir x(Along({1, 0, 0})), y(Along({0, 1, 0}));
+  const Dir tilted(Along({1, 1, 1e-300}));
+  const Dir flat(Along({1, 1, 0}));
+  detail::PredicateCounter counter;
+  EXPECT_EQ(detail::Orient(x.d, y.d, tilted.d, counter), 1);
+  EXPECT_GT(counter.exact, 0u);
+  EXPECT_EQ(detail::Orient(x.d, y.d, flat.d, counter), 0);
+}
+
+TEST(SlopeDiagramOverlay, CubeAndCubeShareEveryNode) {
+  const Polytope3 cube = ConvexHull3(testing::BoxPoints({0, 0, 0}, {1, 1, 1})).value();
+  const detail::ConvexMesh a = detail::BuildConvexMesh(cube), b = detail::BuildConvexMesh(cube);
+  const auto overlay = detail::OverlaySlopeDiagrams(a, b, {});
+  ASSERT_TRUE(overlay.ok());
+  // Parallel faces coincide: the overlay is the cube's own diagram, 12 edges.
+  EXPECT_EQ(overlay.value().stats.coincident_nodes, 6u);
+  EXPECT_EQ(overlay.value().he.size(), 2u * 12u);
+  EXPECT_EQ(overlay.value().stats.crossings, 0u);
+}
+
+TEST(SlopeDiagramOverlay, TurnedCubeCrossesTheCubesArcs) {
+  // A cube turned about z and then about x: no normal of one is parallel to
+  // a normal of the other, so arcs meet in proper crossings (each splits two
+  // arcs) or at a node of one on an arc of the other (which splits that arc).
+  // The overlay is the dual of the sum: its vertices are the sum's faces, its
+  // faces the sum's vertices, V - E + F = 2.
+  // Rotations by Pythagorean triples (3, 4, 5) about z and (5, 12, 13) about
+  // x, scaled to integers: the turned cube's faces are exactly planar.
+  std::vector<Point3> turned;
+  for (Point3 p : testing::BoxPoints({-1, -1, -1}, {1, 1, 1})) {
+    const Point3 q{3 * p.x - 4 * p.y, 4 * p.x + 3 * p.y, 5 * p.z};
+    turned.push_back({13 * q.x, 12 * q.y - 5 * q.z, 5 * q.y + 12 * q.z});
+  }
+  const Polytope3 cube = ConvexHull3(testing::BoxPoints({-1, -1, -1}, {1, 1, 1})).value();
+  const Polytope3 rotated = ConvexHull3(turned).value();
+  const detail::ConvexMesh a = detail::BuildConvexMesh(cube), b = detail::BuildConvexMesh(rotated);
+  const auto overlay = detail::OverlaySlopeDiagrams(a, b, {});
+  ASSERT_TRUE(overlay.ok());
+  const auto& o = overlay.value();
+  EXPECT_EQ(o.stats.coincident_nodes, 0u);
+  EXPECT_GT(o.stats.crossings, 0u);
+  std::vector<int> origins;
+  for (const auto& h : o.he) origins.push_back(h.origin);
+  std::sort(origins.begin(), origins.end());
+  const long v = std::unique(origins.begin(), origins.end()) - origins.begin();
+  const long e = static_cast<long>(o.he.size() / 2);
+  EXPECT_EQ(v, 6 + 6 + static_cast<long>(o.stats.crossings));
+  EXPECT_EQ(e, 12 + 12 + 2 * static_cast<long>(o.stats.crossings) +
+                   static_cast<long>(o.stats.nodes_on_arcs));
+  const auto sum = ConvexMinkowskiSum3(cube, rotated);
+  ASSERT_TRUE(sum.ok());
+  EXPECT_EQ(static_cast<long>(sum.value().polytope.faces.size()), v);
+  EXPECT_EQ(v - e + static_cast<long>(sum.value().polytope.vertices.size()), 2);
+
+  Minkowski3Options tight;
+  tight.max_overlay_edges = static_cast<std::size_t>(e) - 1;
+  const auto refused = detail::OverlaySlopeDiagrams(a, b, tight);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().limit, Limit::kOverlayEdges3d);
+}
+
+}  // namespace
+}  // namespace cspace::geometry
