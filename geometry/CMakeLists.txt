@@ -23,6 +23,7 @@ add_library(cspace_geometry
   src/predicates_3d.cpp
   src/convex_obstacle_3d.cpp
   src/cspace_2d.cpp
+  src/bucket_grid_2d.cpp
   src/cspace_3d.cpp
 )
 add_library(cspace::geometry ALIAS cspace_geometry)

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "cspace/geometry/bucket_grid_2d.h"
 #include "cspace/geometry/index_math.h"
 
 namespace cspace::geometry::internal {
@@ -18,18 +19,20 @@ constexpr size_t kLargeTranslates = 16;
 class CellGrid {
  public:
   CellGrid(const std::vector<OrientedSegment>& segs, int n) {
-    double x1 = -kInf, y1 = -kInf;
+    Box2 box{kInf, kInf, -kInf, -kInf};
     for (const auto& s : segs) {
-      x0_ = std::min({x0_, s.from.x, s.to.x});
-      y0_ = std::min({y0_, s.from.y, s.to.y});
-      x1 = std::max({x1, s.from.x, s.to.x});
-      y1 = std::max({y1, s.from.y, s.to.y});
+      box.x0 = std::min({box.x0, s.from.x, s.to.x});
+      box.y0 = std::min({box.y0, s.from.y, s.to.y});
+      box.x1 = std::max({box.x1, s.from.x, s.to.x});
+      box.y1 = std::max({box.y1, s.from.y, s.to.y});
     }
-    n_ = n;
-    cw_ = (x1 - x0_) / n;
-    ch_ = (y1 - y0_) / n;
-    margin_x_ = 1e-6 * cw_;
-    margin_y_ = 1e-6 * ch_;
+    // A flat or unbounded set of segments has no interior to prune.
+    ok_ = box.x1 > box.x0 && box.y1 > box.y0 && std::isfinite(box.x1 - box.x0) &&
+          std::isfinite(box.y1 - box.y0);
+    g_ = BucketGrid::Over(box, n, n);
+    n_ = n;  // with ok_, g_ has n x n cells
+    margin_x_ = 1e-6 * g_.cw;
+    margin_y_ = 1e-6 * g_.ch;
     inside_.assign(static_cast<size_t>(n) * n, 0);
     stamp_.assign(static_cast<size_t>(n) * n, UINT32_MAX);
     rows_.resize(n);
@@ -62,36 +65,19 @@ class CellGrid {
 
   // Whether any undecided cell lies in the box [x0,x1] x [y0,y1].
   bool AnyUndecided(double x0, double y0, double x1, double y1) {
-    const int c0 = Col(x0), c1 = Col(x1);
-    for (int r = Row(y0), r1 = Row(y1); r <= r1; ++r) {
+    const int c0 = g_.ColIn(x0), c1 = g_.ColIn(x1);
+    for (int r = g_.RowIn(y0), r1 = g_.RowIn(y1); r <= r1; ++r) {
       if (Find(r, c0) <= c1) return true;
     }
     return false;
   }
-  bool ok() const { return cw_ > 0 && ch_ > 0 && std::isfinite(cw_) && std::isfinite(ch_); }
+  bool ok() const { return ok_; }
 
   // Calls f(cell) for every cell the closed segment may touch, with a margin
   // far above the rounding of the interpolation; stops when f is false.
   template <class F>
   bool ForCells(Point2 a, Point2 b, F f) const {
-    const int c0 = Col(std::min(a.x, b.x) - margin_x_), c1 = Col(std::max(a.x, b.x) + margin_x_);
-    for (int c = c0; c <= c1; ++c) {
-      double lo = std::min(a.y, b.y), hi = std::max(a.y, b.y);
-      if (a.x != b.x) {
-        const double xa = std::max(x0_ + c * cw_ - margin_x_, std::min(a.x, b.x));
-        const double xb = std::min(x0_ + (c + 1) * cw_ + margin_x_, std::max(a.x, b.x));
-        if (xa <= xb) {
-          const double ya = a.y + (xa - a.x) / (b.x - a.x) * (b.y - a.y);
-          const double yb = a.y + (xb - a.x) / (b.x - a.x) * (b.y - a.y);
-          lo = std::max(lo, std::min(ya, yb));
-          hi = std::min(hi, std::max(ya, yb));
-        }
-      }
-      for (int r = Row(lo - margin_y_), r1 = Row(hi + margin_y_); r <= r1; ++r) {
-        if (!f(static_cast<size_t>(r) * n_ + c)) return false;
-      }
-    }
-    return true;
+    return g_.ForCellsNear(a, b, margin_x_, margin_y_, [&](int c, int r) { return f(g_.Cell(c, r)); });
   }
 
   // Marks the cells wholly inside the polygon `rings` moved by t (even-odd
@@ -112,10 +98,10 @@ class CellGrid {
         });
         // Crossings of the edge with the rows' centre lines, half-open in y.
         const double ylo = std::min(a.y, b.y), yhi = std::max(a.y, b.y);
-        const int ra = CeilIndex((ylo - y0_) / ch_ - 0.5, 0, n_);
-        const int rb = FloorIndex((yhi - y0_) / ch_ - 0.5, -1, n_ - 1);
+        const int ra = CeilIndex((ylo - g_.y0) / g_.ch - 0.5, 0, n_);
+        const int rb = FloorIndex((yhi - g_.y0) / g_.ch - 0.5, -1, n_ - 1);
         for (int r = ra; r <= rb; ++r) {
-          const double yc = y0_ + (r + 0.5) * ch_;
+          const double yc = g_.y0 + (r + 0.5) * g_.ch;
           if (!(ylo <= yc && yc < yhi)) continue;
           rows_[r].push_back(a.x + (yc - a.y) / (b.y - a.y) * (b.x - a.x));
           r_lo = std::min(r_lo, r);
@@ -127,8 +113,8 @@ class CellGrid {
       std::vector<double>& xs = rows_[r];
       std::sort(xs.begin(), xs.end());
       for (size_t k = 0; k + 1 < xs.size(); k += 2) {
-        const int c0 = CeilIndex((xs[k] - x0_) / cw_ - 0.5, 0, n_);
-        const int c1 = FloorIndex((xs[k + 1] - x0_) / cw_ - 0.5, -1, n_ - 1);
+        const int c0 = CeilIndex((xs[k] - g_.x0) / g_.cw - 0.5, 0, n_);
+        const int c1 = FloorIndex((xs[k + 1] - g_.x0) / g_.cw - 0.5, -1, n_ - 1);
         if (c0 > c1) continue;
         for (int c = Find(r, c0); c <= c1; c = Find(r, c + 1)) {
           const size_t cell = static_cast<size_t>(r) * n_ + c;
@@ -162,10 +148,9 @@ class CellGrid {
   }
 
   static constexpr double kInf = std::numeric_limits<double>::infinity();
-  int Col(double x) const { return FloorIndex((x - x0_) / cw_, 0, n_ - 1); }
-  int Row(double y) const { return FloorIndex((y - y0_) / ch_, 0, n_ - 1); }
-
-  double x0_ = kInf, y0_ = kInf, cw_ = 0, ch_ = 0, margin_x_ = 0, margin_y_ = 0;
+  BucketGrid g_;
+  bool ok_ = false;
+  double margin_x_ = 0, margin_y_ = 0;
   int n_ = 1;
   std::vector<char> inside_;
   std::vector<uint32_t> stamp_;

@@ -1,5 +1,6 @@
 #include "cspace/geometry/measure_2d.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace cspace::geometry {
@@ -26,6 +27,18 @@ double Area(const PolygonSet& set) {
   double area = 0.0;
   for (const PolygonWithHoles& p : set) area += Area(p);
   return area;
+}
+
+Box2 BoundingBox(const Ring& ring) {
+  if (ring.empty()) return Box2{};
+  Box2 b{ring[0].x, ring[0].y, ring[0].x, ring[0].y};
+  for (const Point2& p : ring) {
+    b.x0 = std::min(b.x0, p.x);
+    b.y0 = std::min(b.y0, p.y);
+    b.x1 = std::max(b.x1, p.x);
+    b.y1 = std::max(b.y1, p.y);
+  }
+  return b;
 }
 
 }  // namespace cspace::geometry

@@ -32,28 +32,12 @@ PolygonWithHoles WithoutCollinear(const PolygonWithHoles& p) {
   return out;
 }
 
-struct Box {
-  double x0, y0, x1, y1;
-};
-
-Box BoundingBox(const Ring& r) {
-  if (r.empty()) return Box{0, 0, 0, 0};  // only for invalid input; never read r[0] of nothing
-  Box b{r[0].x, r[0].y, r[0].x, r[0].y};
-  for (const Point2& p : r) {
-    b.x0 = std::min(b.x0, p.x);
-    b.y0 = std::min(b.y0, p.y);
-    b.x1 = std::max(b.x1, p.x);
-    b.y1 = std::max(b.y1, p.y);
-  }
-  return b;
-}
-
 // True when no translate of a region with outer ring `other` fits strictly
 // inside `hole`: the other's box is at least as wide or as tall (exact), or
 // its area is no smaller, up to a relative margin that only errs towards
 // filling.
 bool CannotContain(const Ring& hole, const Ring& other) {
-  const Box h = BoundingBox(hole), o = BoundingBox(other);
+  const Box2 h = BoundingBox(hole), o = BoundingBox(other);
   if (o.x1 - o.x0 >= h.x1 - h.x0 || o.y1 - o.y0 >= h.y1 - h.y0) return true;
   return std::fabs(SignedArea(hole)) <= std::fabs(SignedArea(other)) * (1.0 + 1e-9);
 }

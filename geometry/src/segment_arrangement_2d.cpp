@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "cspace/geometry/assert.h"
+#include "cspace/geometry/bucket_grid_2d.h"
 #include "cspace/geometry/index_math.h"
 #include "cspace/geometry/predicates_2d.h"
 
@@ -123,85 +124,51 @@ struct SplitOrder {
   bool operator()(const Split& p, const Split& q) const { return Compare(p, q) < 0; }
 };
 
-struct Grid {
-  double x0, y0, cw, ch;
-  int nx, ny;
-  int Col(double x) const { return FloorIndex((x - x0) / cw, 0, nx - 1); }
-  int Row(double y) const { return FloorIndex((y - y0) / ch, 0, ny - 1); }
-};
-
-Grid MakeGrid(const std::vector<OrientedSegment>& segs) {
-  double x0 = kInf, y0 = kInf, x1 = -kInf, y1 = -kInf;
+// The broad-phase grid: about 1.5 sqrt(N) cells per side over the segments' box.
+BucketGrid MakeGrid(const std::vector<OrientedSegment>& segs) {
+  Box2 box{kInf, kInf, -kInf, -kInf};
   for (const auto& s : segs) {
-    x0 = std::min({x0, s.from.x, s.to.x});
-    x1 = std::max({x1, s.from.x, s.to.x});
-    y0 = std::min({y0, s.from.y, s.to.y});
-    y1 = std::max({y1, s.from.y, s.to.y});
+    box.x0 = std::min({box.x0, s.from.x, s.to.x});
+    box.x1 = std::max({box.x1, s.from.x, s.to.x});
+    box.y0 = std::min({box.y0, s.from.y, s.to.y});
+    box.y1 = std::max({box.y1, s.from.y, s.to.y});
   }
   const int n =
       std::clamp(static_cast<int>(std::sqrt(static_cast<double>(segs.size())) * 1.5), 1, 4096);
-  Grid g{x0, y0, (x1 - x0) / n, (y1 - y0) / n, n, n};
-  if (!(g.cw > 0)) {
-    g.cw = 1;
-    g.nx = 1;
-  }
-  if (!(g.ch > 0)) {
-    g.ch = 1;
-    g.ny = 1;
-  }
-  return g;
+  return BucketGrid::Over(box, n, n);
 }
 
 // Calls visit(i, j), i < j, once for every pair of segments that share a grid
-// cell. Cells and their segments are kept in CSR form; a per-segment mark
-// deduplicates pairs that share several cells. False (with *error) past
-// `limit` pairs or the deadline.
+// cell; a per-segment mark deduplicates pairs that share several cells. False
+// (with *error) past `limit` pairs or the deadline.
 template <class Visit>
 bool ForEachCandidatePair(const std::vector<OrientedSegment>& segs, size_t limit,
                           const Deadline& deadline, ArrangementError* error, Visit visit) {
-  const Grid g = MakeGrid(segs);
+  const BucketGrid g = MakeGrid(segs);
   const size_t n = segs.size();
-  std::vector<uint32_t> seg_first(n + 1, 0), seg_cells;  // cells of each segment
+  // (cell, segment) in segment order: segment i's cells are
+  // entries[seg_first[i] .. seg_first[i + 1]). Column bounds and y-ranges
+  // are rounded, so both are widened by a margin far above that rounding (in
+  // x too: clipping a steep segment to a column bound off by an ulp would cut
+  // a long piece of its y-range): the grid only needs to be conservative, the
+  // pair test is exact.
+  std::vector<std::pair<uint32_t, uint32_t>> entries;
+  std::vector<uint32_t> seg_first(n + 1, 0);
   for (size_t i = 0; i < n; ++i) {
-    const SumPoint& a = segs[i].from;
-    const SumPoint& b = segs[i].to;
-    const int c0 = g.Col(std::min(a.x, b.x)), c1 = g.Col(std::max(a.x, b.x));
-    for (int c = c0; c <= c1; ++c) {
-      // The segment's y-range over this column. Interpolation is rounded, so
-      // widen by a margin far above its error: the grid only needs to be
-      // conservative, the pair test is exact.
-      double lo = std::min(a.y, b.y), hi = std::max(a.y, b.y);
-      if (c0 != c1) {
-        const double xa = std::max(g.x0 + c * g.cw, std::min(a.x, b.x));
-        const double xb = std::min(g.x0 + (c + 1) * g.cw, std::max(a.x, b.x));
-        const double ya = a.y + (xa - a.x) / (b.x - a.x) * (b.y - a.y);
-        const double yb = a.y + (xb - a.x) / (b.x - a.x) * (b.y - a.y);
-        const double margin = 1e-7 * g.ch;
-        lo = std::max(lo, std::min(ya, yb) - margin);
-        hi = std::min(hi, std::max(ya, yb) + margin);
-      }
-      for (int r = g.Row(lo), r1 = g.Row(hi); r <= r1; ++r) seg_cells.push_back(r * g.nx + c);
-    }
-    seg_first[i + 1] = static_cast<uint32_t>(seg_cells.size());
+    g.ForCellsNear(segs[i].from.Rounded(), segs[i].to.Rounded(), 1e-7 * g.cw, 1e-7 * g.ch,
+                   [&](int c, int r) {
+                     entries.push_back({static_cast<uint32_t>(g.Cell(c, r)),
+                                        static_cast<uint32_t>(i)});
+                     return true;
+                   });
+    seg_first[i + 1] = static_cast<uint32_t>(entries.size());
   }
-  const size_t cells = static_cast<size_t>(g.nx) * g.ny;
-  std::vector<uint32_t> cell_first(cells + 1, 0), cell_segs(seg_cells.size());
-  for (uint32_t c : seg_cells) ++cell_first[c + 1];
-  for (size_t c = 0; c < cells; ++c) cell_first[c + 1] += cell_first[c];
-  {
-    std::vector<uint32_t> fill(cell_first.begin(), cell_first.end() - 1);
-    for (size_t i = 0; i < n; ++i) {
-      for (uint32_t k = seg_first[i]; k < seg_first[i + 1]; ++k)
-        cell_segs[fill[seg_cells[k]]++] = i;
-    }
-  }
+  const CellBuckets buckets(g.Cells(), entries);
   std::vector<uint32_t> mark(n, UINT32_MAX);
   size_t visited = 0;
   for (size_t i = 0; i < n; ++i) {
     for (uint32_t k = seg_first[i]; k < seg_first[i + 1]; ++k) {
-      const uint32_t c = seg_cells[k];
-      for (uint32_t m = cell_first[c]; m < cell_first[c + 1]; ++m) {
-        const uint32_t j = cell_segs[m];
+      for (const uint32_t j : buckets.Items(entries[k].first)) {
         if (j <= i || mark[j] == i) continue;
         mark[j] = static_cast<uint32_t>(i);
         visit(i, j);

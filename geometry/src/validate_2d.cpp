@@ -6,7 +6,9 @@
 #include <optional>
 #include <string>
 
+#include "cspace/geometry/bucket_grid_2d.h"
 #include "cspace/geometry/index_math.h"
+#include "cspace/geometry/measure_2d.h"
 #include "cspace/geometry/predicates_2d.h"
 #include "ring_sweep_2d.h"
 
@@ -181,41 +183,30 @@ std::optional<Error> CheckNesting(const std::vector<CleanRing>& rings, int input
   // boxes on a grid so that each hole is tested against few others.
   const size_t holes = rings.size() - 1;
   if (holes < 2) return std::nullopt;
-  struct Box {
-    double x0, y0, x1, y1;
-  };
-  std::vector<Box> boxes(holes);
-  Box all{kMaxCoordinate, kMaxCoordinate, -kMaxCoordinate, -kMaxCoordinate};
+  std::vector<Box2> boxes(holes);
+  Box2 all{kMaxCoordinate, kMaxCoordinate, -kMaxCoordinate, -kMaxCoordinate};
   for (size_t h = 0; h < holes; ++h) {
-    Box b{rings[h + 1].points[0].x, rings[h + 1].points[0].y, rings[h + 1].points[0].x,
-          rings[h + 1].points[0].y};
-    for (const Point2& p : rings[h + 1].points) {
-      b = {std::min(b.x0, p.x), std::min(b.y0, p.y), std::max(b.x1, p.x), std::max(b.y1, p.y)};
-    }
-    boxes[h] = b;
-    all = {std::min(all.x0, b.x0), std::min(all.y0, b.y0), std::max(all.x1, b.x1),
-           std::max(all.y1, b.y1)};
+    boxes[h] = BoundingBox(rings[h + 1].points);
+    all = {std::min(all.x0, boxes[h].x0), std::min(all.y0, boxes[h].y0),
+           std::max(all.x1, boxes[h].x1), std::max(all.y1, boxes[h].y1)};
   }
   const int g = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(holes))));
-  const double cw = (all.x1 - all.x0) / g, ch = (all.y1 - all.y0) / g;
-  auto col = [&](double x) { return cw > 0 ? FloorIndex((x - all.x0) / cw, 0, g - 1) : 0; };
-  auto row = [&](double y) { return ch > 0 ? FloorIndex((y - all.y0) / ch, 0, g - 1) : 0; };
-  std::vector<std::vector<int>> cells(static_cast<size_t>(g) * g);
+  const BucketGrid grid = BucketGrid::Over(all, g, g);
+  std::vector<std::pair<uint32_t, uint32_t>> entries;
   for (size_t k = 0; k < holes; ++k) {
-    for (int r = row(boxes[k].y0); r <= row(boxes[k].y1); ++r) {
-      for (int c = col(boxes[k].x0); c <= col(boxes[k].x1); ++c)
-        cells[r * g + c].push_back(static_cast<int>(k));
-    }
+    grid.ForCellsOfBox(boxes[k], [&](int c, int r) {
+      entries.push_back({static_cast<uint32_t>(grid.Cell(c, r)), static_cast<uint32_t>(k)});
+    });
   }
+  const CellBuckets cells(grid.Cells(), entries);
   for (size_t h = 0; h < holes; ++h) {
     const Point2& p = rings[h + 1].points[0];
-    for (const int k : cells[row(p.y) * g + col(p.x)]) {
-      if (static_cast<size_t>(k) == h || p.x < boxes[k].x0 || p.x > boxes[k].x1 ||
-          p.y < boxes[k].y0 || p.y > boxes[k].y1 ||
-          LocatePoint(p, rings[k + 1].points) != PointLocation::kInside) {
+    for (const uint32_t k : cells.Items(grid.Cell(grid.ColIn(p.x), grid.RowIn(p.y)))) {
+      if (k == h || p.x < boxes[k].x0 || p.x > boxes[k].x1 || p.y < boxes[k].y0 ||
+          p.y > boxes[k].y1 || LocatePoint(p, rings[k + 1].points) != PointLocation::kInside) {
         continue;
       }
-      const int inner = static_cast<int>(h), outer_hole = k;
+      const int inner = static_cast<int>(h), outer_hole = static_cast<int>(k);
       return MakeError(Status::kHolesIntersect,
                        RingName(inner) + " lies inside " + RingName(outer_hole),
                        {{input_id, inner, -1}, {input_id, outer_hole, -1}});

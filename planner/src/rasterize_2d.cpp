@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "cspace/geometry/bucket_grid_2d.h"
 #include "cspace/geometry/index_math.h"
 #include "cspace/geometry/predicates_2d.h"
 #include "cspace/planner/plan.h"
@@ -47,32 +48,10 @@ double MarginFor(const geometry::PolygonSet& set, const GridFrame& f) {
   return Margin(f, magnitude);
 }
 
-// Calls f(i, j) for every in-frame cell whose closed square the segment ab
-// may meet: column by column, with `margin` (Margin above) around the segment.
-// Indices are clamped before conversion, so far-away segments cost nothing
-// and never overflow.
-template <class F>
-void ForCellsTouched(const Point2& a, const Point2& b, const GridFrame& f, double margin, F fn) {
-  const double r = f.resolution;
-  auto col = [&](double x) { return FloorIndex((x - f.origin.x) / r, -1, f.width); };
-  auto row = [&](double y) { return FloorIndex((y - f.origin.y) / r, -1, f.height); };
-  const int c0 = std::max(0, col(std::min(a.x, b.x) - margin));
-  const int c1 = std::min(f.width - 1, col(std::max(a.x, b.x) + margin));
-  for (int c = c0; c <= c1; ++c) {
-    double lo = std::min(a.y, b.y), hi = std::max(a.y, b.y);
-    if (a.x != b.x) {
-      const double xa = std::max(f.origin.x + c * r - margin, std::min(a.x, b.x));
-      const double xb = std::min(f.origin.x + (c + 1) * r + margin, std::max(a.x, b.x));
-      if (xa > xb) continue;
-      const double ya = a.y + (xa - a.x) / (b.x - a.x) * (b.y - a.y);
-      const double yb = a.y + (xb - a.x) / (b.x - a.x) * (b.y - a.y);
-      lo = std::max(lo, std::min(ya, yb));
-      hi = std::min(hi, std::max(ya, yb));
-    }
-    for (int j = std::max(0, row(lo - margin)), j1 = std::min(f.height - 1, row(hi + margin));
-         j <= j1; ++j)
-      fn(c, j);
-  }
+// The frame's cells as the geometry's bucket grid: cell (i, j) is the same
+// closed square.
+geometry::BucketGrid Buckets(const GridFrame& f) {
+  return {f.origin.x, f.origin.y, f.resolution, f.resolution, f.width, f.height};
 }
 
 }  // namespace
@@ -82,13 +61,17 @@ OccupancyGrid RasterizeConservative(const geometry::PolygonSet& polygons, const 
   const double r = f.resolution;
   auto row = [&](double y) { return FloorIndex((y - f.origin.y) / r, -1, f.height); };
   const double margin = MarginFor(polygons, f);
+  const geometry::BucketGrid buckets = Buckets(f);
   std::vector<std::vector<double>> crossings(f.height);
   for (const Ring* ring : AllRings(polygons)) {
     const size_t n = ring->size();
     for (size_t k = 0; k < n; ++k) {
       const Point2& a = (*ring)[k];
       const Point2& b = (*ring)[(k + 1) % n];
-      ForCellsTouched(a, b, f, margin, [&](int c, int j) { grid.SetBlocked(c, j, true); });
+      buckets.ForCellsNear(a, b, margin, margin, [&](int c, int j) {
+        grid.SetBlocked(c, j, true);
+        return true;
+      });
       // Crossings with the rows' centre lines (half-open in y) for the fill.
       const double ylo = std::min(a.y, b.y), yhi = std::max(a.y, b.y);
       for (int j = std::max(0, row(ylo)), j1 = std::min(f.height - 1, row(yhi)); j <= j1; ++j) {
@@ -121,22 +104,20 @@ namespace {
 class EdgeIndex {
  public:
   EdgeIndex(const geometry::PolygonSet& set, const GridFrame& f)
-      : frame_(f), margin_(MarginFor(set, f)), first_(size_t(f.width) * f.height + 1, 0) {
+      : grid_(Buckets(f)), margin_(MarginFor(set, f)) {
     std::vector<std::pair<uint32_t, uint32_t>> entries;  // (cell, edge)
     for (const Ring* ring : AllRings(set)) {
       for (size_t k = 0; k < ring->size(); ++k) {
         const uint32_t e = static_cast<uint32_t>(edges_.size());
         edges_.push_back({(*ring)[k], (*ring)[(k + 1) % ring->size()]});
-        ForCellsTouched(edges_.back().first, edges_.back().second, f, margin_, [&](int c, int j) {
-          entries.push_back({static_cast<uint32_t>(size_t(j) * f.width + c), e});
-        });
+        grid_.ForCellsNear(edges_.back().first, edges_.back().second, margin_, margin_,
+                           [&](int c, int j) {
+                             entries.push_back({static_cast<uint32_t>(grid_.Cell(c, j)), e});
+                             return true;
+                           });
       }
     }
-    for (const auto& [cell, e] : entries) ++first_[cell + 1];
-    for (size_t c = 0; c + 1 < first_.size(); ++c) first_[c + 1] += first_[c];
-    ids_.resize(entries.size());
-    std::vector<uint32_t> fill(first_.begin(), first_.end() - 1);
-    for (const auto& [cell, e] : entries) ids_[fill[cell]++] = e;
+    buckets_ = geometry::CellBuckets(grid_.Cells(), entries);
     stamp_.assign(edges_.size(), 0);
   }
 
@@ -144,28 +125,26 @@ class EdgeIndex {
   // every C-obstacle that means the segment is free.
   bool Visible(const Point2& p, const Point2& q) {
     ++query_;
-    bool visible = true;
-    ForCellsTouched(p, q, frame_, margin_, [&](int c, int j) {
-      if (!visible) return;
-      const size_t cell = size_t(j) * frame_.width + c;
-      for (uint32_t k = first_[cell]; k < first_[cell + 1] && visible; ++k) {
-        const uint32_t e = ids_[k];
+    return grid_.ForCellsNear(p, q, margin_, margin_, [&](int c, int j) {
+      for (const uint32_t e : buckets_.Items(grid_.Cell(c, j))) {
         if (stamp_[e] == query_) continue;
         stamp_[e] = query_;
         const auto& [a, b] = edges_[e];
-        visible = p == q
-                      ? !geometry::OnSegment(p, a, b)
-                      : geometry::ClassifySegments(p, q, a, b) == geometry::SegmentContact::kNone;
+        const bool meets = p == q ? geometry::OnSegment(p, a, b)
+                                  : geometry::ClassifySegments(p, q, a, b) !=
+                                        geometry::SegmentContact::kNone;
+        if (meets) return false;
       }
+      return true;
     });
-    return visible;
   }
 
  private:
-  GridFrame frame_;
+  geometry::BucketGrid grid_;
   double margin_;
   std::vector<std::pair<Point2, Point2>> edges_;
-  std::vector<uint32_t> first_, ids_, stamp_;
+  geometry::CellBuckets buckets_;
+  std::vector<uint32_t> stamp_;
   uint32_t query_ = 0;
 };
 

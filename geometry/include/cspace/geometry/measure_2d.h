@@ -16,4 +16,7 @@ double Area(const PolygonWithHoles& polygon);
 // Total area of a set of interior-disjoint polygons. O(n).
 double Area(const PolygonSet& set);
 
+// The smallest box holding every vertex; {0, 0, 0, 0} for an empty ring. O(n).
+Box2 BoundingBox(const Ring& ring);
+
 }  // namespace cspace::geometry

@@ -26,6 +26,12 @@ inline bool LexLess(const Point2& a, const Point2& b) {
   return a.x < b.x || (a.x == b.x && a.y < b.y);
 }
 
+// The closed axis-parallel box [x0, x1] x [y0, y1].
+struct Box2 {
+  double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;
+  friend bool operator==(const Box2&, const Box2&) = default;
+};
+
 // A closed ring of vertices; the closing vertex is not repeated.
 using Ring = std::vector<Point2>;
 
