@@ -1,7 +1,9 @@
 #pragma once
 // Internal: the convolution of two polygon boundaries as oriented segments.
 
+#include <algorithm>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 #include "cspace/geometry/deadline.h"
@@ -16,6 +18,19 @@ struct OrientedSegment {
   SumPoint from;
   SumPoint to;
 };
+
+// The box of the segments' rounded endpoints; inverted (x0 = +inf) when empty.
+inline Box2 SegmentsBox(const std::vector<OrientedSegment>& segments) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  Box2 box{kInf, kInf, -kInf, -kInf};
+  for (const OrientedSegment& s : segments) {
+    box.x0 = std::min({box.x0, s.from.x, s.to.x});
+    box.y0 = std::min({box.y0, s.from.y, s.to.y});
+    box.x1 = std::max({box.x1, s.from.x, s.to.x});
+    box.y1 = std::max({box.y1, s.from.y, s.to.y});
+  }
+  return box;
+}
 
 // Appends the convolution of ring p (of polygon P) with ring q (of polygon
 // Q) to out. Both rings must have their polygon's interior on the left

@@ -19,13 +19,7 @@ constexpr size_t kLargeTranslates = 16;
 class CellGrid {
  public:
   CellGrid(const std::vector<OrientedSegment>& segs, int n) {
-    Box2 box{kInf, kInf, -kInf, -kInf};
-    for (const auto& s : segs) {
-      box.x0 = std::min({box.x0, s.from.x, s.to.x});
-      box.y0 = std::min({box.y0, s.from.y, s.to.y});
-      box.x1 = std::max({box.x1, s.from.x, s.to.x});
-      box.y1 = std::max({box.y1, s.from.y, s.to.y});
-    }
+    const Box2 box = SegmentsBox(segs);
     // A flat or unbounded set of segments has no interior to prune.
     ok_ = box.x1 > box.x0 && box.y1 > box.y0 && std::isfinite(box.x1 - box.x0) &&
           std::isfinite(box.y1 - box.y0);
@@ -147,7 +141,6 @@ class CellGrid {
     return static_cast<int>(root - static_cast<size_t>(r) * (n_ + 1));
   }
 
-  static constexpr double kInf = std::numeric_limits<double>::infinity();
   BucketGrid g_;
   bool ok_ = false;
   double margin_x_ = 0, margin_y_ = 0;

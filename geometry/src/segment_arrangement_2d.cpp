@@ -126,16 +126,9 @@ struct SplitOrder {
 
 // The broad-phase grid: about 1.5 sqrt(N) cells per side over the segments' box.
 BucketGrid MakeGrid(const std::vector<OrientedSegment>& segs) {
-  Box2 box{kInf, kInf, -kInf, -kInf};
-  for (const auto& s : segs) {
-    box.x0 = std::min({box.x0, s.from.x, s.to.x});
-    box.x1 = std::max({box.x1, s.from.x, s.to.x});
-    box.y0 = std::min({box.y0, s.from.y, s.to.y});
-    box.y1 = std::max({box.y1, s.from.y, s.to.y});
-  }
   const int n =
       std::clamp(static_cast<int>(std::sqrt(static_cast<double>(segs.size())) * 1.5), 1, 4096);
-  return BucketGrid::Over(box, n, n);
+  return BucketGrid::Over(SegmentsBox(segs), n, n);
 }
 
 // Calls visit(i, j), i < j, once for every pair of segments that share a grid
