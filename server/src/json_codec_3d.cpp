@@ -110,31 +110,31 @@ Json EncodePolytope3(const geometry::Polytope3& polytope, double volume) {
   return {{"vertices", std::move(vertices)}, {"faces", polytope.faces}, {"volume", volume}};
 }
 
-std::string EncodeObj(const std::vector<const Json*>& polytopes, const std::string& comment) {
+std::string EncodeObj(const std::vector<geometry::Polytope3>& polytopes,
+                      const std::string& comment) {
   std::string out = "# ";
   out += comment;
   out += '\n';
   std::size_t base = 1;
   char line[128];
   for (std::size_t i = 0; i < polytopes.size(); ++i) {
-    const Json& p = *polytopes[i];
+    const geometry::Polytope3& p = polytopes[i];
     out += "o part_";
     out += std::to_string(i);
     out += '\n';
-    for (const Json& v : p.at("vertices")) {
-      std::snprintf(line, sizeof line, "v %.17g %.17g %.17g\n", v[0].get<double>(),
-                    v[1].get<double>(), v[2].get<double>());
+    for (const geometry::Point3& v : p.vertices) {
+      std::snprintf(line, sizeof line, "v %.17g %.17g %.17g\n", v.x, v.y, v.z);
       out += line;
     }
-    for (const Json& f : p.at("faces")) {
+    for (const auto& f : p.faces) {
       out += "f";
-      for (const Json& k : f) {
+      for (const auto k : f) {
         out += ' ';
-        out += std::to_string(base + k.get<std::size_t>());
+        out += std::to_string(base + static_cast<std::size_t>(k));
       }
       out += "\n";
     }
-    base += p.at("vertices").size();
+    base += p.vertices.size();
   }
   return out;
 }

@@ -31,7 +31,7 @@ Json EncodeStats(const gm::Minkowski3Stats& s) {
 
 }  // namespace
 
-Json HandleMinkowski3d(const Json& body, const RequestContext& ctx) {
+Solids3 HandleMinkowski3d(const Json& body, const RequestContext& ctx) {
   const ApiLimits& limits = ctx.limits;
   const auto start = std::chrono::steady_clock::now();
   ObjectReader reader(body, "");
@@ -59,12 +59,13 @@ Json HandleMinkowski3d(const Json& body, const RequestContext& ctx) {
   Json stats = EncodeStats(sums.value().totals);
   stats["input_vertices"] = {CountVertices3(a), CountVertices3(b)};
   stats["elapsed_ms"] = ElapsedMs(start);
+  std::vector<gm::Polytope3> polytopes = std::move(sums).value().sums;
   if (!a.as_parts && !b.as_parts) {
     Json out = std::move(parts[0]);
     out["stats"] = std::move(stats);
-    return out;
+    return {std::move(out), std::move(polytopes)};
   }
-  return {{"parts", std::move(parts)}, {"stats", std::move(stats)}};
+  return {{{"parts", std::move(parts)}, {"stats", std::move(stats)}}, std::move(polytopes)};
 }
 
 Cspace3dInput DecodeCspace3dInput(ObjectReader& reader, const ApiLimits& limits) {
@@ -117,17 +118,18 @@ Json EncodeCspace3Obstacles(const gm::Cspace3& cspace) {
   return out;
 }
 
-Json HandleCspace3d(const Json& body, const RequestContext& ctx) {
+Solids3 HandleCspace3d(const Json& body, const RequestContext& ctx) {
   const ApiLimits& limits = ctx.limits;
   const auto start = std::chrono::steady_clock::now();
   ObjectReader reader(body, "");
   const Cspace3dInput in = DecodeCspace3dInput(reader, limits);
   const gm::Deadline deadline = ReadDeadline(reader, ctx);
   reader.Finish();
-  const gm::Cspace3 c = ComputeCspace3d(in, deadline, limits);
+  gm::Cspace3 c = ComputeCspace3d(in, deadline, limits);
   Json stats = EncodeStats(c.totals);
   stats["elapsed_ms"] = ElapsedMs(start);
-  return {{"obstacles", EncodeCspace3Obstacles(c)}, {"stats", std::move(stats)}};
+  Json document = {{"obstacles", EncodeCspace3Obstacles(c)}, {"stats", std::move(stats)}};
+  return {std::move(document), std::move(c.obstacles)};
 }
 
 }  // namespace cspace::server::internal

@@ -54,28 +54,33 @@ bool WantsObj(const RouteInfo& route, const ApiRequest& request, Json& body) {
   return true;
 }
 
-ApiResponse ObjResponse(const Json& out, std::string_view path) {
-  std::vector<const Json*> polytopes;
-  for (const char* key : {"parts", "obstacles"}) {
-    if (out.contains(key)) {
-      for (const Json& p : out[key]) polytopes.push_back(&p);
-    }
-  }
-  if (polytopes.empty()) polytopes.push_back(&out);
-  return ApiResponse{200, "model/obj", EncodeObj(polytopes, "cspace " + std::string(path)), {}};
-}
-
-// A stateless use case behind a route: the body parsed (a GET's is the empty
-// object), the format chosen, the document encoded as JSON or OBJ.
-template <Json (*UseCase)(const Json&, const RequestContext&)>
-ApiResponse Stateless(const RequestContext& ctx) {
+// The body of a stateless route: parsed (a GET's is the empty object) and
+// its format chosen (true: OBJ).
+Json StatelessBody(const RequestContext& ctx, bool* obj) {
   const ApiRequest& request = ctx.request;
   Json body =
       request.method == "GET" ? Json::object() : internal::ParseBody(request.body, ctx.limits);
-  const bool obj = WantsObj(ctx.route, request, body);
-  const Json out = UseCase(body, ctx);
-  return obj ? ObjResponse(out, ctx.route.path)
-             : ApiResponse{200, "application/json", out.dump(), {}};
+  *obj = WantsObj(ctx.route, request, body);
+  return body;
+}
+
+// A stateless use case behind a route, its document sent as JSON.
+template <Json (*UseCase)(const Json&, const RequestContext&)>
+ApiResponse Stateless(const RequestContext& ctx) {
+  bool obj = false;
+  const Json body = StatelessBody(ctx, &obj);
+  return ApiResponse{200, "application/json", UseCase(body, ctx).dump(), {}};
+}
+
+// A 3D use case: its document as JSON, or its polytopes as Wavefront OBJ.
+template <Solids3 (*UseCase)(const Json&, const RequestContext&)>
+ApiResponse StatelessSolids(const RequestContext& ctx) {
+  bool obj = false;
+  const Json body = StatelessBody(ctx, &obj);
+  const Solids3 out = UseCase(body, ctx);
+  if (!obj) return ApiResponse{200, "application/json", out.document.dump(), {}};
+  return ApiResponse{
+      200, "model/obj", EncodeObj(out.polytopes, "cspace " + std::string(ctx.route.path)), {}};
 }
 
 // clang-format off
@@ -92,9 +97,9 @@ const std::array kTable = {
   Route{{"POST", "/v1/plan/2d", "a path on a grid over C-obstacles or an occupancy grid", "plan2d"},
         &Stateless<HandlePlan2d>, kComputes},
   Route{{"POST", "/v1/minkowski/3d", "Minkowski sum of two convex polytopes (or parts)",
-         "minkowski3d", true}, &Stateless<HandleMinkowski3d>, kComputes},
+         "minkowski3d", true}, &StatelessSolids<HandleMinkowski3d>, kComputes},
   Route{{"POST", "/v1/cspace/3d", "C-obstacles of polytopes for a translating polytope", "cspace3d",
-         true}, &Stateless<HandleCspace3d>, kComputes},
+         true}, &StatelessSolids<HandleCspace3d>, kComputes},
   Route{{"POST", "/v1/plan/3d", "a path on a voxel grid over 3D C-obstacles", "plan3d"},
         &Stateless<HandlePlan3d>, kComputes},
   Route{{"GET", "/v1/scenes", "list stored scenes", ""}, &HandleListScenes, kNeedsStore},

@@ -22,15 +22,22 @@
 
 namespace cspace::server::internal {
 
-// POST bodies in, 200 documents out (route_table.cpp encodes them as JSON or OBJ).
+// Bodies in, 200 documents out (route_table.cpp sends them as JSON).
 Json HandleHealth(const Json& body, const RequestContext& ctx);
 Json HandleVersion(const Json& body, const RequestContext& ctx);
 Json HandleMinkowski2d(const Json& body, const RequestContext& ctx);
 Json HandleCspace2d(const Json& body, const RequestContext& ctx);
 Json HandlePlan2d(const Json& body, const RequestContext& ctx);
-Json HandleMinkowski3d(const Json& body, const RequestContext& ctx);
-Json HandleCspace3d(const Json& body, const RequestContext& ctx);
 Json HandlePlan3d(const Json& body, const RequestContext& ctx);
+
+// The 3D sums answer their document and the polytopes it describes, so that
+// OBJ is written from the geometry, not read back from the JSON.
+struct Solids3 {
+  Json document;
+  std::vector<geometry::Polytope3> polytopes;
+};
+Solids3 HandleMinkowski3d(const Json& body, const RequestContext& ctx);
+Solids3 HandleCspace3d(const Json& body, const RequestContext& ctx);
 
 // The page, /metrics and the stored scenes (scene_routes.cpp); ctx.params[0]
 // is the scene id.

@@ -38,7 +38,8 @@ std::vector<geometry::Polytope3> ValidBody3OrThrow(const Body3Input& body);
 Json EncodePolytope3(const geometry::Polytope3& polytope, double volume);
 
 // Wavefront OBJ of polytopes (one "o" object each, 1-based indices).
-std::string EncodeObj(const std::vector<const Json*>& polytopes, const std::string& comment);
+std::string EncodeObj(const std::vector<geometry::Polytope3>& polytopes,
+                      const std::string& comment);
 
 // A 422 invalid-geometry problem for a 3D error of the polytope at pointer.
 Problem Polytope3Problem(const geometry::Error& error, const std::string& pointer);
