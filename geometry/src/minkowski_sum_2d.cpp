@@ -61,47 +61,27 @@ std::vector<const Ring*> Rings(const PolygonWithHoles& p) {
   return rings;
 }
 
-Error ArrangementFailure(internal::ArrangementError e, const MinkowskiOptions& options) {
-  switch (e) {
-    case internal::ArrangementError::kCancelled:
-      return Error{Status::kCancelled, "the deadline passed while computing the arrangement", {}};
-    case internal::ArrangementError::kTooManyPairs:
-      return Error{Status::kLimitExceeded,
-                   "the convolution arrangement has more than " +
-                       std::to_string(options.max_candidate_pairs) + " candidate segment pairs",
-                   {},
-                   Limit::kCandidatePairs};
-    case internal::ArrangementError::kTooManyCrossings:
-      break;
-  }
-  return Error{Status::kLimitExceeded,
-               "the convolution arrangement has more than " +
-                   std::to_string(options.max_crossings) + " crossings",
-               {},
-               Limit::kCrossings};
-}
-
 // The winding >= 1 region of closed cycles of segments, or, when `full` is
 // given, the Minkowski sum from the reduced convolution `segments`.
 Result<PolygonSet> Trim(const std::vector<internal::OrientedSegment>& segments,
                         const std::vector<internal::OrientedSegment>* full,
                         const MinkowskiOptions& options, MinkowskiStats* stats) {
   if (segments.empty()) return PolygonSet{};
-  internal::ArrangementError err{};
   const auto arr = internal::BuildArrangement(
-      segments, {options.deadline, options.max_candidate_pairs, options.max_crossings}, &err);
-  if (!arr) return ArrangementFailure(err, options);
+      segments, {options.deadline, options.max_candidate_pairs, options.max_crossings});
+  if (!arr.ok()) return arr.error();
   internal::TrimStats trim_stats;
-  auto set = full == nullptr
-                 ? internal::TrimByWinding(*arr, segments, 1, options.deadline, &trim_stats)
-                 : internal::TrimReduced(*arr, segments, *full, options.deadline, &trim_stats);
-  if (!set) return Error{Status::kCancelled, "the deadline passed while trimming", {}};
-  stats->intersections += arr->crossings;
-  stats->vertices += arr->vertices.size();
-  stats->edges += arr->edges.size();
+  auto set =
+      full == nullptr
+          ? internal::TrimByWinding(arr.value(), segments, 1, options.deadline, &trim_stats)
+          : internal::TrimReduced(arr.value(), segments, *full, options.deadline, &trim_stats);
+  if (!set.ok()) return set.error();
+  stats->intersections += arr.value().crossings;
+  stats->vertices += arr.value().vertices.size();
+  stats->edges += arr.value().edges.size();
   stats->faces += trim_stats.cycles;
   stats->exact_face_tests += trim_stats.exact_tests;
-  return std::move(*set);
+  return std::move(set).value();
 }
 
 }  // namespace

@@ -131,12 +131,16 @@ BucketGrid MakeGrid(const std::vector<OrientedSegment>& segs) {
   return BucketGrid::Over(SegmentsBox(segs), n, n);
 }
 
+Error Cancelled() {
+  return Error{Status::kCancelled, "the deadline passed while computing the arrangement", {}};
+}
+
 // Calls visit(i, j), i < j, once for every pair of segments that share a grid
-// cell; a per-segment mark deduplicates pairs that share several cells. False
-// (with *error) past `limit` pairs or the deadline.
+// cell; a per-segment mark deduplicates pairs that share several cells. An
+// error past `limit` pairs or the deadline.
 template <class Visit>
-bool ForEachCandidatePair(const std::vector<OrientedSegment>& segs, size_t limit,
-                          const Deadline& deadline, ArrangementError* error, Visit visit) {
+std::optional<Error> ForEachCandidatePair(const std::vector<OrientedSegment>& segs, size_t limit,
+                                          const Deadline& deadline, Visit visit) {
   const BucketGrid g = MakeGrid(segs);
   const size_t n = segs.size();
   // (cell, segment) in segment order: segment i's cells are
@@ -167,18 +171,18 @@ bool ForEachCandidatePair(const std::vector<OrientedSegment>& segs, size_t limit
         visit(i, j);
         if ((++visited & 0xfffff) == 0) {
           if (visited > limit) {
-            *error = ArrangementError::kTooManyPairs;
-            return false;
+            return Error{Status::kLimitExceeded,
+                         "the convolution arrangement has more than " + std::to_string(limit) +
+                             " candidate segment pairs",
+                         {},
+                         Limit::kCandidatePairs};
           }
-          if (deadline.Expired()) {
-            *error = ArrangementError::kCancelled;
-            return false;
-          }
+          if (deadline.Expired()) return Cancelled();
         }
       }
     }
   }
-  return true;
+  return std::nullopt;
 }
 
 bool BoxesOverlap(const OrientedSegment& s, const OrientedSegment& o) {
@@ -206,9 +210,8 @@ double PointTError(const OrientedSegment& s, const SumPoint& p) {
 
 }  // namespace
 
-std::optional<Arrangement> BuildArrangement(const std::vector<OrientedSegment>& segs,
-                                            const ArrangementOptions& options,
-                                            ArrangementError* error) {
+Result<Arrangement> BuildArrangement(const std::vector<OrientedSegment>& segs,
+                                     const ArrangementOptions& options) {
   Arrangement arr;
   UnionFind uf;
   std::vector<Point2> coords;
@@ -276,18 +279,18 @@ std::optional<Arrangement> BuildArrangement(const std::vector<OrientedSegment>& 
     splits[i].push_back(si);
     splits[j].push_back(sj);
   };
-  if (!ForEachCandidatePair(segs, options.max_candidate_pairs, options.deadline, error,
-                            test_pair)) {
-    return std::nullopt;
+  if (auto error =
+          ForEachCandidatePair(segs, options.max_candidate_pairs, options.deadline, test_pair)) {
+    return *error;
   }
   if (too_many) {
-    *error = ArrangementError::kTooManyCrossings;
-    return std::nullopt;
+    return Error{Status::kLimitExceeded,
+                 "the convolution arrangement has more than " +
+                     std::to_string(options.max_crossings) + " crossings",
+                 {},
+                 Limit::kCrossings};
   }
-  if (options.deadline.Expired()) {
-    *error = ArrangementError::kCancelled;
-    return std::nullopt;
-  }
+  if (options.deadline.Expired()) return Cancelled();
 
   // Order the splits along each segment; equal points are one vertex.
   for (size_t i = 0; i < segs.size(); ++i) {

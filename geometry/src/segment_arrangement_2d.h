@@ -7,6 +7,7 @@
 
 #include "convolution_2d.h"
 #include "cspace/geometry/deadline.h"
+#include "cspace/geometry/result.h"
 
 namespace cspace::geometry::internal {
 
@@ -37,8 +38,6 @@ struct Arrangement {
   std::size_t crossings = 0;  // proper crossings and touchings found
 };
 
-enum class ArrangementError { kCancelled, kTooManyPairs, kTooManyCrossings };
-
 struct ArrangementOptions {
   Deadline deadline;
   std::size_t max_candidate_pairs = 200'000'000;
@@ -54,10 +53,9 @@ struct ArrangementOptions {
 //
 // Broad phase: a uniform grid, each segment entered in the cells its bbox
 // meets column by column. O(N + P log P + K log K) for P candidate pairs and
-// K split points; fails with kTooManyPairs beyond max_candidate_pairs and
-// kTooManyCrossings beyond max_crossings.
-std::optional<Arrangement> BuildArrangement(const std::vector<OrientedSegment>& segments,
-                                            const ArrangementOptions& options,
-                                            ArrangementError* error);
+// K split points. Errors: kCancelled; kLimitExceeded with Limit::kCandidatePairs
+// beyond max_candidate_pairs, Limit::kCrossings beyond max_crossings.
+Result<Arrangement> BuildArrangement(const std::vector<OrientedSegment>& segments,
+                                     const ArrangementOptions& options);
 
 }  // namespace cspace::geometry::internal

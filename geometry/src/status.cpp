@@ -36,6 +36,8 @@ const char* StatusName(Status status) {
       return "wrong_orientation";
     case Status::kPrecisionExceeded:
       return "precision_exceeded";
+    case Status::kMalformedText:
+      return "malformed_text";
   }
   return "unknown";
 }
@@ -52,6 +54,8 @@ const char* LimitName(Limit limit) {
       return "too_many_convolution_segments";
     case Limit::kOverlayEdges3d:
       return "too_many_edges_3d";
+    case Limit::kGridCells:
+      return "too_many_cells";
   }
   return "";
 }

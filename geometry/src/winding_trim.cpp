@@ -403,12 +403,13 @@ PolygonSet RegionOfFaces(const HalfEdges& he, const Arrangement& arr,
   return AssembleRings(std::move(rings));
 }
 
+Error TrimCancelled() { return Error{Status::kCancelled, "the deadline passed while trimming", {}}; }
+
 }  // namespace
 
-std::optional<PolygonSet> TrimReduced(const Arrangement& arr,
-                                      const std::vector<OrientedSegment>& reduced,
-                                      const std::vector<OrientedSegment>& full,
-                                      const Deadline& deadline, TrimStats* stats) {
+Result<PolygonSet> TrimReduced(const Arrangement& arr, const std::vector<OrientedSegment>& reduced,
+                               const std::vector<OrientedSegment>& full, const Deadline& deadline,
+                               TrimStats* stats) {
   TrimStats local;
   if (stats == nullptr) stats = &local;
   const HalfEdges he(arr, reduced);
@@ -421,17 +422,16 @@ std::optional<PolygonSet> TrimReduced(const Arrangement& arr,
   }
   for (size_t c = 0; c < cycle_start.size(); ++c) {
     if (inside[c]) continue;
-    if (deadline.Expired()) return std::nullopt;
+    if (deadline.Expired()) return TrimCancelled();
     ++stats->exact_tests;
     inside[c] = NearPointWinding(he, arr, reduced, cycle_start[c]).Winding(full) >= 1;
   }
   return RegionOfFaces(he, arr, reduced, cycle_of, inside);
 }
 
-std::optional<PolygonSet> TrimByWinding(const Arrangement& arr,
-                                        const std::vector<OrientedSegment>& segments,
-                                        int min_winding, const Deadline& deadline,
-                                        TrimStats* stats) {
+Result<PolygonSet> TrimByWinding(const Arrangement& arr,
+                                 const std::vector<OrientedSegment>& segments, int min_winding,
+                                 const Deadline& deadline, TrimStats* stats) {
   TrimStats local;
   if (stats == nullptr) stats = &local;
   const HalfEdges he(arr, segments);
@@ -439,7 +439,7 @@ std::optional<PolygonSet> TrimByWinding(const Arrangement& arr,
   BoundaryCycles(he, cycle_of, cycle_start);
   stats->cycles = cycle_start.size();
   if (!FaceWindings(he, arr, segments, deadline, cycle_of, cycle_start, winding, stats)) {
-    return std::nullopt;
+    return TrimCancelled();
   }
   std::vector<char> inside(cycle_start.size());
   for (size_t c = 0; c < inside.size(); ++c) inside[c] = winding[c] >= min_winding;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cspace/geometry/deadline.h"
+#include "cspace/geometry/result.h"
 #include "cspace/geometry/types_2d.h"
 #include "segment_arrangement_2d.h"
 
@@ -27,11 +28,10 @@ struct TrimStats {
 // counter-clockwise, holes clockwise), collinear vertices merged (exactly:
 // by the directions of the supporting input segments); each hole is put in
 // the smallest outer ring that contains it. O(E log E + C * N) for E edges, C
-// components and N segments. nullopt when the deadline passes.
-std::optional<PolygonSet> TrimByWinding(const Arrangement& arrangement,
-                                        const std::vector<OrientedSegment>& segments,
-                                        int min_winding, const Deadline& deadline,
-                                        TrimStats* stats);
+// components and N segments. Errors: kCancelled (the deadline passed).
+Result<PolygonSet> TrimByWinding(const Arrangement& arrangement,
+                                 const std::vector<OrientedSegment>& segments, int min_winding,
+                                 const Deadline& deadline, TrimStats* stats);
 
 // The Minkowski sum from the arrangement of a reduced convolution (segments
 // at convex vertices only; Behar & Lien, IROS 2011): the sum's boundary lies
@@ -42,10 +42,11 @@ std::optional<PolygonSet> TrimByWinding(const Arrangement& arrangement,
 // (infinitesimally past a boundary vertex along the boundary and to its left,
 // evaluated symbolically): >= 1 is inside (MinkowskiSum's precondition on
 // holes makes this exact). O(E log E + F * N_full) for F such faces.
-std::optional<PolygonSet> TrimReduced(const Arrangement& arrangement,
-                                      const std::vector<OrientedSegment>& reduced,
-                                      const std::vector<OrientedSegment>& full,
-                                      const Deadline& deadline, TrimStats* stats);
+// Errors: kCancelled.
+Result<PolygonSet> TrimReduced(const Arrangement& arrangement,
+                               const std::vector<OrientedSegment>& reduced,
+                               const std::vector<OrientedSegment>& full, const Deadline& deadline,
+                               TrimStats* stats);
 
 // Exact winding number of the segments around the point infinitesimally to
 // the left of p (p - (eps, 0)), with the ray at height p.y + delta, delta << eps.

@@ -66,8 +66,8 @@ GridPlan Plan(const OccupancyGrid& grid, const PlanQuery<GridCell>& q) {
           q.deadline));
 }
 
-ScenarioParse ParseScenarios(std::string_view text) {
-  ScenarioParse out;
+geometry::Result<std::vector<Scenario>> ParseScenarios(std::string_view text) {
+  std::vector<Scenario> out;
   std::istringstream in{std::string(text)};
   std::string line;
   int number = 0;
@@ -80,12 +80,14 @@ ScenarioParse ParseScenarios(std::string_view text) {
     Scenario s;
     if (!(fields >> s.bucket >> s.map >> s.width >> s.height >> s.start.x >> s.start.y >>
           s.goal.x >> s.goal.y >> s.optimal)) {
-      out.error = {number,
-                   "expected \"bucket map width height start_x start_y goal_x goal_y optimal\""};
-      out.scenarios.clear();
-      return out;
+      return geometry::Error{
+          geometry::Status::kMalformedText,
+          "expected \"bucket map width height start_x start_y goal_x goal_y optimal\"",
+          {},
+          geometry::Limit::kNone,
+          number};
     }
-    out.scenarios.push_back(std::move(s));
+    out.push_back(std::move(s));
   }
   return out;
 }

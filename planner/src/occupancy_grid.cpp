@@ -32,7 +32,18 @@ std::string_view Trim(std::string_view s) {
   return s;
 }
 
-GridParse Fail(int line, std::string message) { return {std::nullopt, {line, std::move(message)}}; }
+geometry::Error Fail(int line, std::string message) {
+  return {geometry::Status::kMalformedText, std::move(message), {}, geometry::Limit::kNone, line};
+}
+
+geometry::Error TooManyCells(int line, size_t cells, size_t max_cells) {
+  return {geometry::Status::kLimitExceeded,
+          "the grid has " + std::to_string(cells) + " cells; the limit is " +
+              std::to_string(max_cells),
+          {},
+          geometry::Limit::kGridCells,
+          line};
+}
 
 // Reads "key N" with 1 <= N <= 1e6.
 bool ReadHeader(std::string_view line, std::string_view key, int* value) {
@@ -50,7 +61,7 @@ bool ReadHeader(std::string_view line, std::string_view key, int* value) {
   return v >= 1 && v <= 1000000;
 }
 
-GridParse FillRow(OccupancyGrid& grid, int y, std::string_view row, int line) {
+std::optional<geometry::Error> FillRow(OccupancyGrid& grid, int y, std::string_view row, int line) {
   if (static_cast<int>(row.size()) != grid.width()) {
     return Fail(line, "row " + std::to_string(y) + " has " + std::to_string(row.size()) +
                           " cells, expected " + std::to_string(grid.width()));
@@ -63,7 +74,7 @@ GridParse FillRow(OccupancyGrid& grid, int y, std::string_view row, int line) {
     }
     grid.SetBlocked(x, y, v == 1);
   }
-  return {};
+  return std::nullopt;
 }
 
 // Felzenszwalb & Huttenlocher's 1D squared distance transform of f into d.
@@ -100,7 +111,7 @@ void Transform1d(const std::vector<int64_t>& f, std::vector<int64_t>& d, std::ve
 
 }  // namespace
 
-GridParse ParseMovingAiMap(std::string_view text, size_t max_cells) {
+geometry::Result<OccupancyGrid> ParseMovingAiMap(std::string_view text, size_t max_cells) {
   std::vector<std::string_view> lines;
   for (size_t start = 0; start <= text.size();) {
     const size_t end = text.find('\n', start);
@@ -117,41 +128,34 @@ GridParse ParseMovingAiMap(std::string_view text, size_t max_cells) {
   if (!ReadHeader(lines[2], "width", &width))
     return Fail(3, "expected \"width W\" with 1 <= W <= 1000000");
   if (Trim(lines[3]) != "map") return Fail(4, "expected \"map\"");
-  if (size_t(width) * height > max_cells) {
-    return Fail(2, "the grid has " + std::to_string(size_t(width) * height) +
-                       " cells; the limit is " + std::to_string(max_cells));
-  }
+  if (size_t(width) * height > max_cells) return TooManyCells(2, size_t(width) * height, max_cells);
   OccupancyGrid grid(width, height);
   for (int y = 0; y < height; ++y) {
     const size_t li = 4 + size_t(y);
     if (li >= lines.size())
       return Fail(static_cast<int>(li + 1), "missing row " + std::to_string(y));
-    GridParse row = FillRow(grid, y, Trim(lines[li]), static_cast<int>(li + 1));
-    if (!row.error.message.empty()) return row;
+    if (auto error = FillRow(grid, y, Trim(lines[li]), static_cast<int>(li + 1))) return *error;
   }
   for (size_t li = 4 + size_t(height); li < lines.size(); ++li) {
     if (!Trim(lines[li]).empty()) return Fail(static_cast<int>(li + 1), "text after the last row");
   }
-  return {std::move(grid), {}};
+  return grid;
 }
 
-GridParse GridFromRows(int width, int height, const std::vector<std::string>& rows,
-                       size_t max_cells) {
+geometry::Result<OccupancyGrid> GridFromRows(int width, int height,
+                                             const std::vector<std::string>& rows,
+                                             size_t max_cells) {
   if (width < 1 || height < 1) return Fail(0, "width and height must be at least 1");
-  if (size_t(width) * height > max_cells) {
-    return Fail(0, "the grid has " + std::to_string(size_t(width) * height) +
-                       " cells; the limit is " + std::to_string(max_cells));
-  }
+  if (size_t(width) * height > max_cells) return TooManyCells(0, size_t(width) * height, max_cells);
   if (static_cast<int>(rows.size()) != height) {
     return Fail(static_cast<int>(std::min<size_t>(rows.size(), height)),
                 std::to_string(rows.size()) + " rows, expected " + std::to_string(height));
   }
   OccupancyGrid grid(width, height);
   for (int y = 0; y < height; ++y) {
-    GridParse row = FillRow(grid, y, rows[y], y);
-    if (!row.error.message.empty()) return row;
+    if (auto error = FillRow(grid, y, rows[y], y)) return *error;
   }
-  return {std::move(grid), {}};
+  return grid;
 }
 
 OccupancyGrid DilateByDisk(const OccupancyGrid& grid, double radius) {

@@ -152,8 +152,10 @@ bool SegmentHitsObstacles(const Point3& p, const Point3& q,
   return false;
 }
 
-bool VoxelizeConservative(const std::vector<ConvexObstacle3>& obstacles, const VoxelFrame& f,
-                          const geometry::Deadline& deadline, VoxelGrid& grid) {
+geometry::Result<VoxelGrid> VoxelizeConservative(const std::vector<ConvexObstacle3>& obstacles,
+                                                 const VoxelFrame& f,
+                                                 const geometry::Deadline& deadline) {
+  VoxelGrid grid;
   grid.frame = f;
   grid.blocked.assign(f.Cells(), 0);
   for (const ConvexObstacle3& o : obstacles) {
@@ -175,11 +177,15 @@ bool VoxelizeConservative(const std::vector<ConvexObstacle3>& obstacles, const V
     range(b.lo.y, b.hi.y, f.origin.y, f.voxel, f.ny, j0, j1);
     range(b.lo.z, b.hi.z, f.origin.z, f.voxel, f.nz, k0, k1);
     for (int k = k0; k <= k1; ++k) {
-      if (deadline.Expired()) return false;
+      if (deadline.Expired()) {
+        return geometry::Error{geometry::Status::kCancelled,
+                               "the deadline passed during voxelization",
+                               {}};
+      }
       for (int j = j0; j <= j1; ++j) VoxelizeRow(o, f, i0, i1, j, k, grid);
     }
   }
-  return true;
+  return grid;
 }
 
 PathPlan3 Plan(const VoxelSpace3& space, const PlanQuery<Point3>& q) {

@@ -133,24 +133,23 @@ int RunMovingAi(int argc, char** argv) {
     std::fprintf(stderr, "cspace movingai: cannot read %s or %s\n", argv[2], argv[3]);
     return 2;
   }
-  const pl::GridParse map =
-      pl::ParseMovingAiMap(map_text, cspace::server::ApiLimits{}.max_grid_cells);
-  if (!map.grid) {
-    std::fprintf(stderr, "%s:%d: %s\n", argv[2], map.error.line, map.error.message.c_str());
+  const auto map = pl::ParseMovingAiMap(map_text, cspace::server::ApiLimits{}.max_grid_cells);
+  if (!map.ok()) {
+    std::fprintf(stderr, "%s:%d: %s\n", argv[2], map.error().line, map.error().message.c_str());
     return 2;
   }
-  const pl::ScenarioParse scen = pl::ParseScenarios(scen_text);
-  if (!scen.error.message.empty()) {
-    std::fprintf(stderr, "%s:%d: %s\n", argv[3], scen.error.line, scen.error.message.c_str());
+  const auto scen = pl::ParseScenarios(scen_text);
+  if (!scen.ok()) {
+    std::fprintf(stderr, "%s:%d: %s\n", argv[3], scen.error().line, scen.error().message.c_str());
     return 2;
   }
-  const pl::OccupancyGrid grid = radius > 0 ? pl::DilateByDisk(*map.grid, radius) : *map.grid;
+  const pl::OccupancyGrid grid = radius > 0 ? pl::DilateByDisk(map.value(), radius) : map.value();
   std::vector<BucketTally> buckets;
   int passed = 0, failed = 0;
   const bool tty = isatty(STDERR_FILENO);
-  const size_t total = scen.scenarios.size();
+  const size_t total = scen.value().size();
   for (size_t i = 0; i < total; ++i) {
-    const pl::Scenario& s = scen.scenarios[i];
+    const pl::Scenario& s = scen.value()[i];
     const pl::GridPlan plan =
         pl::Plan(grid, {s.start, s.goal, any_angle ? pl::Search::kAnyAngle : pl::Search::kAStar});
     bool ok;

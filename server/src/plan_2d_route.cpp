@@ -75,13 +75,17 @@ Json PlanOnOccupancyGrid(ObjectReader& reader, const RequestContext& ctx,
       throw SchemaViolation("/grid/rows/" + std::to_string(i), "expected a string");
     rows.push_back(rows_json[i].get<std::string>());
   }
-  const pl::GridParse parsed =
-      pl::GridFromRows(w.get<int>(), h.get<int>(), rows, limits.max_grid_cells);
-  if (!parsed.grid) {
-    throw Problem(422, "invalid-grid", "Invalid grid", parsed.error.message,
-                  {{"/grid/rows/" + std::to_string(parsed.error.line), parsed.error.message}});
+  auto parsed = pl::GridFromRows(w.get<int>(), h.get<int>(), rows, limits.max_grid_cells);
+  if (!parsed.ok()) {
+    const gm::Error& e = parsed.error();
+    if (e.status == gm::Status::kLimitExceeded) {
+      throw Problem(422, "limit-exceeded", "Request exceeds a limit", e.message,
+                    {{"/grid", "too many cells"}}, gm::LimitName(e.limit));
+    }
+    throw Problem(422, "invalid-grid", "Invalid grid", e.message,
+                  {{"/grid/rows/" + std::to_string(e.line), e.message}});
   }
-  pl::OccupancyGrid cspace = *parsed.grid;
+  pl::OccupancyGrid cspace = std::move(parsed).value();
   if (const Json* robot = reader.Optional("robot")) {
     if (robot->is_object() && robot->contains("radius")) {
       ObjectReader rr(*robot, "/robot");

@@ -59,14 +59,14 @@ std::vector<geometry::ConvexObstacle3> ConvexObstacles(
 
 Json RunPlan3d(const std::vector<geometry::ConvexObstacle3>& obstacles, const Plan3dQuery& q,
                std::chrono::steady_clock::time_point t0) {
-  pl::VoxelGrid grid;
   pl::PathPlan3 plan;
   plan.cells = q.frame.Cells();
-  if (!pl::VoxelizeConservative(obstacles, q.frame, q.deadline, grid)) {
+  const auto grid = pl::VoxelizeConservative(obstacles, q.frame, q.deadline);
+  if (!grid.ok()) {
     plan.status = pl::PlanStatus::kTimeout;
   } else {
     plan = pl::Plan(
-        pl::VoxelSpace3{obstacles, grid},
+        pl::VoxelSpace3{obstacles, grid.value()},
         {q.start, q.goal, q.any_angle ? pl::Search::kAnyAngle : pl::Search::kAStar, q.deadline});
   }
   Json path = Json::array();

@@ -81,9 +81,8 @@ int RunPlan3d() {
     obstacles.emplace_back(hull.value());
   }
   const planner::VoxelFrame f{{0, 0, 0}, 1.0, 128, 128, 128};
-  VoxelGrid grid;
   auto t0 = std::chrono::steady_clock::now();
-  planner::VoxelizeConservative(obstacles, f, {}, grid);
+  const VoxelGrid grid = planner::VoxelizeConservative(obstacles, f, {}).value();
   const double tv = Since(t0);
   std::size_t blocked = 0;
   for (auto b : grid.blocked) blocked += b;

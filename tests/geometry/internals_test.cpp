@@ -20,7 +20,6 @@ namespace cspace::geometry {
 namespace {
 
 using internal::Arrangement;
-using internal::ArrangementError;
 using internal::ArrangementOptions;
 using internal::OrientedSegment;
 
@@ -33,10 +32,9 @@ std::vector<OrientedSegment> Square(double x0, double y0, double x1, double y1) 
 }
 
 Arrangement Build(const std::vector<OrientedSegment>& segs) {
-  ArrangementError error{};
-  auto arr = internal::BuildArrangement(segs, ArrangementOptions{}, &error);
-  EXPECT_TRUE(arr.has_value());
-  return arr.value_or(Arrangement{});
+  auto arr = internal::BuildArrangement(segs, ArrangementOptions{});
+  EXPECT_TRUE(arr.ok());
+  return arr.ok() ? std::move(arr).value() : Arrangement{};
 }
 
 TEST(SegmentArrangement, CrossingSplitsBothSegments) {
@@ -81,9 +79,10 @@ TEST(SegmentArrangement, CrossingBudgetIsItsOwnError) {
   }
   ArrangementOptions options;
   options.max_crossings = 50;  // there are 100
-  ArrangementError error{};
-  EXPECT_FALSE(internal::BuildArrangement(grid, options, &error).has_value());
-  EXPECT_EQ(error, ArrangementError::kTooManyCrossings);
+  const auto refused = internal::BuildArrangement(grid, options);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().status, Status::kLimitExceeded);
+  EXPECT_EQ(refused.error().limit, Limit::kCrossings);
 }
 
 TEST(WindingTrim, OverlappingSquaresByWinding) {
@@ -93,25 +92,25 @@ TEST(WindingTrim, OverlappingSquaresByWinding) {
   const Arrangement arr = Build(segs);
   internal::TrimStats stats;
   const auto union_region = internal::TrimByWinding(arr, segs, 1, {}, &stats);
-  ASSERT_TRUE(union_region.has_value());
-  ASSERT_EQ(union_region->size(), 1u);
-  EXPECT_DOUBLE_EQ(Area(*union_region), 7.0);
-  EXPECT_EQ(union_region->at(0).outer.size(), 8u);  // an L-shaped octagon, no collinear vertices
+  ASSERT_TRUE(union_region.ok());
+  ASSERT_EQ(union_region.value().size(), 1u);
+  EXPECT_DOUBLE_EQ(Area(union_region.value()), 7.0);
+  EXPECT_EQ(union_region.value().at(0).outer.size(), 8u);  // an L-shaped octagon, no collinear vertices
   EXPECT_EQ(stats.components, 1u);  // the two boundaries cross: one component
   const auto both = internal::TrimByWinding(arr, segs, 2, {}, nullptr);
-  ASSERT_TRUE(both.has_value());
-  ASSERT_EQ(both->size(), 1u);
-  EXPECT_DOUBLE_EQ(Area(*both), 1.0);
+  ASSERT_TRUE(both.ok());
+  ASSERT_EQ(both.value().size(), 1u);
+  EXPECT_DOUBLE_EQ(Area(both.value()), 1.0);
 }
 
 TEST(WindingTrim, AClockwiseInnerSquareIsAHole) {
   std::vector<OrientedSegment> segs = Square(0, 0, 4, 4);
   for (const OrientedSegment& s : Square(1, 1, 3, 3)) segs.push_back({s.to, s.from});
   const auto region = internal::TrimByWinding(Build(segs), segs, 1, {}, nullptr);
-  ASSERT_TRUE(region.has_value());
-  ASSERT_EQ(region->size(), 1u);
-  ASSERT_EQ(region->at(0).holes.size(), 1u);
-  EXPECT_DOUBLE_EQ(Area(*region), 12.0);
+  ASSERT_TRUE(region.ok());
+  ASSERT_EQ(region.value().size(), 1u);
+  ASSERT_EQ(region.value().at(0).holes.size(), 1u);
+  EXPECT_DOUBLE_EQ(Area(region.value()), 12.0);
 }
 
 TEST(WindingTrim, WindingLeftOfCountsExactly) {

@@ -14,9 +14,9 @@ OccupancyGrid Map(const std::string& name) {
   std::ifstream in(std::string(CSPACE_TEST_DATA_DIR) + "/maps/" + name);
   std::stringstream ss;
   ss << in.rdbuf();
-  const GridParse p = ParseMovingAiMap(ss.str(), 1 << 20);
-  EXPECT_TRUE(p.grid) << name << ": " << p.error.message;
-  return p.grid ? *p.grid : OccupancyGrid();
+  const auto p = ParseMovingAiMap(ss.str(), 1 << 20);
+  EXPECT_TRUE(p.ok()) << name << ": " << (p.ok() ? "" : p.error().message);
+  return p.ok() ? p.value() : OccupancyGrid();
 }
 
 constexpr double kSqrt2 = 1.4142135623730951;
@@ -94,11 +94,13 @@ TEST(GridAStar, DeadlineStopsTheSearch) {
 }
 
 TEST(Scenarios, ParseAndErrors) {
-  const ScenarioParse ok = ParseScenarios("version 1\n0\tm.map\t5\t3\t0\t0\t4\t2\t6.0\n");
-  ASSERT_TRUE(ok.error.message.empty());
-  ASSERT_EQ(ok.scenarios.size(), 1u);
-  EXPECT_EQ(ok.scenarios[0].goal, (GridCell{4, 2}));
-  EXPECT_EQ(ParseScenarios("version 1\n0 m.map 5 3 0 0 4\n").error.line, 2);
+  const auto ok = ParseScenarios("version 1\n0\tm.map\t5\t3\t0\t0\t4\t2\t6.0\n");
+  ASSERT_TRUE(ok.ok());
+  ASSERT_EQ(ok.value().size(), 1u);
+  EXPECT_EQ(ok.value()[0].goal, (GridCell{4, 2}));
+  EXPECT_EQ(ParseScenarios("version 1\n0 m.map 5 3 0 0 4\n").error().line, 2);
+  EXPECT_EQ(ParseScenarios("version 1\n0 m.map 5 3 0 0 4\n").error().status,
+            geometry::Status::kMalformedText);
 }
 
 }  // namespace

@@ -15,9 +15,9 @@ namespace {
 using geometry::Point2;
 
 OccupancyGrid FromRows(const std::vector<std::string>& rows) {
-  return *GridFromRows(static_cast<int>(rows[0].size()), static_cast<int>(rows.size()), rows,
+  return GridFromRows(static_cast<int>(rows[0].size()), static_cast<int>(rows.size()), rows,
                        1 << 20)
-              .grid;
+              .value();
 }
 
 OccupancyGrid RandomGrid(int w, int h, double density, std::uint64_t seed) {

@@ -17,34 +17,37 @@ std::string ReadMap(const std::string& name) {
 }
 
 TEST(MovingAiMap, ParsesEveryCellKind) {
-  const GridParse p = ParseMovingAiMap(ReadMap("corridor.map"), 1000);
-  ASSERT_TRUE(p.grid) << p.error.message;
-  EXPECT_EQ(p.grid->width(), 7);
-  EXPECT_EQ(p.grid->height(), 3);
-  EXPECT_TRUE(p.grid->Blocked(0, 0));   // T
-  EXPECT_FALSE(p.grid->Blocked(0, 1));  // S
-  EXPECT_FALSE(p.grid->Blocked(6, 1));  // G
-  EXPECT_TRUE(p.grid->Blocked(3, 2));   // W
+  const auto parsed = ParseMovingAiMap(ReadMap("corridor.map"), 1000);
+  ASSERT_TRUE(parsed.ok()) << parsed.error().message;
+  const OccupancyGrid* grid = &parsed.value();
+  EXPECT_EQ(grid->width(), 7);
+  EXPECT_EQ(grid->height(), 3);
+  EXPECT_TRUE(grid->Blocked(0, 0));   // T
+  EXPECT_FALSE(grid->Blocked(0, 1));  // S
+  EXPECT_FALSE(grid->Blocked(6, 1));  // G
+  EXPECT_TRUE(grid->Blocked(3, 2));   // W
 }
 
 TEST(MovingAiMap, ErrorsNameTheLine) {
-  EXPECT_EQ(ParseMovingAiMap("type grid\nheight 1\nwidth 1\nmap\n.\n", 10).error.line, 1);
-  EXPECT_EQ(ParseMovingAiMap("type octile\nheight x\nwidth 1\nmap\n.\n", 10).error.line, 2);
-  EXPECT_EQ(ParseMovingAiMap("type octile\nheight 2\nwidth 2\nmap\n..\n.#\n", 10).error.line, 6);
-  EXPECT_EQ(ParseMovingAiMap("type octile\nheight 2\nwidth 2\nmap\n..\n", 10).error.line, 6);
-  EXPECT_EQ(ParseMovingAiMap("type octile\nheight 2\nwidth 2\nmap\n...\n..\n", 10).error.line, 5);
-  const GridParse big = ParseMovingAiMap("type octile\nheight 1000\nwidth 1000\nmap\n", 999999);
-  EXPECT_FALSE(big.grid);
-  EXPECT_NE(big.error.message.find("limit"), std::string::npos);
+  EXPECT_EQ(ParseMovingAiMap("type grid\nheight 1\nwidth 1\nmap\n.\n", 10).error().line, 1);
+  EXPECT_EQ(ParseMovingAiMap("type octile\nheight x\nwidth 1\nmap\n.\n", 10).error().line, 2);
+  EXPECT_EQ(ParseMovingAiMap("type octile\nheight 2\nwidth 2\nmap\n..\n.#\n", 10).error().line, 6);
+  EXPECT_EQ(ParseMovingAiMap("type octile\nheight 2\nwidth 2\nmap\n..\n", 10).error().line, 6);
+  EXPECT_EQ(ParseMovingAiMap("type octile\nheight 2\nwidth 2\nmap\n...\n..\n", 10).error().line, 5);
+  const auto big = ParseMovingAiMap("type octile\nheight 1000\nwidth 1000\nmap\n", 999999);
+  ASSERT_FALSE(big.ok());
+  EXPECT_EQ(big.error().limit, geometry::Limit::kGridCells);
+  EXPECT_NE(big.error().message.find("limit"), std::string::npos);
   // Windows line ends are fine.
-  EXPECT_TRUE(ParseMovingAiMap("type octile\r\nheight 1\r\nwidth 2\r\nmap\r\n.@\r\n", 10).grid);
+  EXPECT_TRUE(ParseMovingAiMap("type octile\r\nheight 1\r\nwidth 2\r\nmap\r\n.@\r\n", 10).ok());
 }
 
 TEST(GridRows, BadCharacterNamesRowAndColumn) {
-  const GridParse p = GridFromRows(3, 2, {"...", ".x."}, 100);
-  ASSERT_FALSE(p.grid);
-  EXPECT_EQ(p.error.line, 1);
-  EXPECT_NE(p.error.message.find("column 1"), std::string::npos);
+  const auto p = GridFromRows(3, 2, {"...", ".x."}, 100);
+  ASSERT_FALSE(p.ok());
+  EXPECT_EQ(p.error().status, geometry::Status::kMalformedText);
+  EXPECT_EQ(p.error().line, 1);
+  EXPECT_NE(p.error().message.find("column 1"), std::string::npos);
 }
 
 OccupancyGrid RandomGrid(std::mt19937_64& rng, int w, int h, double density) {

@@ -22,9 +22,9 @@ ConvexObstacle3 Box(Point3 lo, Point3 hi) {
 }
 
 VoxelGrid Voxelize(const std::vector<ConvexObstacle3>& obstacles, const VoxelFrame& f) {
-  VoxelGrid grid;
-  EXPECT_TRUE(VoxelizeConservative(obstacles, f, {}, grid));
-  return grid;
+  auto grid = VoxelizeConservative(obstacles, f, {});
+  EXPECT_TRUE(grid.ok());
+  return grid.ok() ? std::move(grid).value() : VoxelGrid{};
 }
 
 double Dist(const Point3& a, const Point3& b) {

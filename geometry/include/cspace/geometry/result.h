@@ -26,6 +26,7 @@ enum class Status {
   kNonPlanarFace,        // a face whose vertices are not coplanar
   kWrongOrientation,     // a face listed clockwise seen from outside
   kPrecisionExceeded,    // coordinates too large for the robot's size: doubles there are too coarse
+  kMalformedText,        // a text format (a Moving AI map or scenario file, grid rows) that does not parse
 };
 
 // Short stable identifier of a status, e.g. "self_intersection".
@@ -39,6 +40,7 @@ enum class Limit {
   kCrossings,            // 2D arrangement vertices (MinkowskiOptions::max_crossings)
   kConvolutionSegments,  // 2D convolution (MinkowskiOptions::max_convolution_segments)
   kOverlayEdges3d,       // 3D slope-diagram overlay (Minkowski3Options::max_overlay_edges)
+  kGridCells,            // cells of a planning grid (planner: the caller's max_cells)
 };
 
 // Short stable identifier of a limit, e.g. "too_many_crossings"; "" for kNone.
@@ -61,6 +63,7 @@ struct Error {
   std::string message;
   std::vector<Location> locations;
   Limit limit = Limit::kNone;  // with kLimitExceeded: the budget exceeded
+  int line = 0;                // with kMalformedText: the line (as the parser documents it)
 };
 
 template <class T>

@@ -81,13 +81,8 @@ struct Scenario {
   double optimal = 0.0;
 };
 
-struct ScenarioParse {
-  std::vector<Scenario> scenarios;
-  ParseError error;  // message set on failure
-};
-
 // Parses "version 1" and then lines "bucket map width height sx sy gx gy
-// optimal". Errors name the 1-based line.
-ScenarioParse ParseScenarios(std::string_view text);
+// optimal". Errors: kMalformedText naming the 1-based line (Error::line).
+geometry::Result<std::vector<Scenario>> ParseScenarios(std::string_view text);
 
 }  // namespace cspace::planner

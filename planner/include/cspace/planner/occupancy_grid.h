@@ -7,6 +7,8 @@
 #include <string_view>
 #include <vector>
 
+#include "cspace/geometry/result.h"
+
 namespace cspace::planner {
 
 // A width x height grid of cells, row-major from the top row (y = 0), as in
@@ -31,27 +33,18 @@ class OccupancyGrid {
   std::vector<uint8_t> blocked_;
 };
 
-// A parse failure: the 1-based line and what is wrong there.
-struct ParseError {
-  int line = 0;
-  std::string message;
-};
-
-struct GridParse {
-  std::optional<OccupancyGrid> grid;
-  ParseError error;  // set when grid is empty
-};
-
 // Parses a Moving AI map ("type octile", "height H", "width W", "map", then H
 // rows of W characters). Passable: . G S; blocked: @ O T W. Any other
-// character, a short or long row, a missing header line or a grid over
-// max_cells cells is an error naming the line. O(W * H).
-GridParse ParseMovingAiMap(std::string_view text, size_t max_cells);
+// character, a short or long row or a missing header line is kMalformedText
+// naming the 1-based line (Error::line); a grid over max_cells cells is
+// kLimitExceeded (Limit::kGridCells, line 2). O(W * H).
+geometry::Result<OccupancyGrid> ParseMovingAiMap(std::string_view text, size_t max_cells);
 
 // The same grid from rows of characters (as in {"rows": ["..@", ...]}).
-// Errors name the 0-based row in `line`.
-GridParse GridFromRows(int width, int height, const std::vector<std::string>& rows,
-                       size_t max_cells);
+// Errors as ParseMovingAiMap's, naming the 0-based row in Error::line.
+geometry::Result<OccupancyGrid> GridFromRows(int width, int height,
+                                             const std::vector<std::string>& rows,
+                                             size_t max_cells);
 
 // The configuration-space grid of a disk robot of `radius` cells: a cell is
 // blocked when some blocked cell's centre lies within radius of its centre

@@ -7,6 +7,7 @@
 
 #include "cspace/geometry/convex_obstacle_3d.h"
 #include "cspace/geometry/deadline.h"
+#include "cspace/geometry/result.h"
 #include "cspace/geometry/types_3d.h"
 
 namespace cspace::planner {
@@ -49,10 +50,10 @@ struct VoxelGrid {
 // decided by ConvexObstacle3::MeetsBox. Per obstacle only the voxels of its
 // bounding box are visited; in each row the blocked voxels are contiguous (a
 // convex set meets an interval of a row of boxes), so a row costs the tests
-// from both ends to the first hit. Returns false when the deadline passed.
-bool VoxelizeConservative(const std::vector<geometry::ConvexObstacle3>& obstacles,
-                          const VoxelFrame& frame, const geometry::Deadline& deadline,
-                          VoxelGrid& grid);
+// from both ends to the first hit. Errors: kCancelled (the deadline passed).
+geometry::Result<VoxelGrid> VoxelizeConservative(
+    const std::vector<geometry::ConvexObstacle3>& obstacles, const VoxelFrame& frame,
+    const geometry::Deadline& deadline);
 
 // Whether the closed segment pq meets any obstacle. Exact.
 bool SegmentHitsObstacles(const geometry::Point3& p, const geometry::Point3& q,
