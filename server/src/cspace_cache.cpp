@@ -1,6 +1,59 @@
 #include "cspace/server/cspace_cache.h"
 
+#include "cspace/planner/point_query_2d.h"
+#include "cspace/planner/point_query_3d.h"
+
 namespace cspace::server {
+namespace {
+
+std::size_t EstimateBytes(const geometry::Cspace2& c2, const geometry::Cspace3& c3) {
+  std::size_t bytes = 512;
+  for (const auto& p : c2.obstacles) {
+    bytes += 64 + 16 * p.outer.size();
+    for (const auto& h : p.holes) bytes += 32 + 16 * h.size();
+  }
+  for (const auto& p : c3.obstacles) {
+    // The polytope, and about as much again twice over for its ConvexObstacle3
+    // (vertices, faces, edges, silhouettes) and its ClearanceIndex3d body.
+    std::size_t one = 64 + 24 * p.vertices.size();
+    for (const auto& f : p.faces) one += 32 + 4 * f.size();
+    bytes += 3 * one;
+  }
+  return bytes;
+}
+
+}  // namespace
+
+CachedCspace::CachedCspace(geometry::Cspace2 cspace)
+    : dimension_(2), cspace2_(std::move(cspace)), bytes_(EstimateBytes(cspace2_, cspace3_)) {}
+
+CachedCspace::CachedCspace(geometry::Cspace3 cspace)
+    : dimension_(3), cspace3_(std::move(cspace)), bytes_(EstimateBytes(cspace2_, cspace3_)) {}
+
+CachedCspace::~CachedCspace() = default;
+
+const std::vector<geometry::ConvexObstacle3>& CachedCspace::Contacts() const {
+  std::call_once(contacts_once_, [&] {
+    contacts_.reserve(cspace3_.obstacles.size());
+    for (const geometry::Polytope3& p : cspace3_.obstacles) contacts_.emplace_back(p);
+  });
+  return contacts_;
+}
+
+const planner::ClearanceIndex2d& CachedCspace::Clearance2() const {
+  std::call_once(clearance_once_, [&] {
+    clearance2_ = std::make_unique<planner::ClearanceIndex2d>(cspace2_.obstacles);
+  });
+  return *clearance2_;
+}
+
+const planner::ClearanceIndex3d& CachedCspace::Clearance3() const {
+  std::call_once(clearance_once_, [&] {
+    clearance3_ = std::make_unique<planner::ClearanceIndex3d>(cspace3_.obstacles);
+  });
+  return *clearance3_;
+}
+
 
 std::string CspaceCache::Key(const std::string& scene_id, long long version,
                              const std::string& rest) {
@@ -21,17 +74,17 @@ std::shared_ptr<const CachedCspace> CspaceCache::Get(const std::string& key) {
 
 void CspaceCache::Put(const std::string& key, std::shared_ptr<const CachedCspace> value) {
   std::lock_guard lock(mu_);
-  if (value->bytes > budget_) return;
+  if (value->bytes() > budget_) return;
   if (const auto it = index_.find(key); it != index_.end()) {
-    stats_.bytes -= it->second->second->bytes;
+    stats_.bytes -= it->second->second->bytes();
     lru_.erase(it->second);
     index_.erase(it);
   }
-  stats_.bytes += value->bytes;
+  stats_.bytes += value->bytes();
   lru_.emplace_front(key, std::move(value));
   index_[key] = lru_.begin();
   while (stats_.bytes > budget_ && !lru_.empty()) {
-    stats_.bytes -= lru_.back().second->bytes;
+    stats_.bytes -= lru_.back().second->bytes();
     index_.erase(lru_.back().first);
     lru_.pop_back();
     ++stats_.evictions;
@@ -43,7 +96,7 @@ void CspaceCache::EraseScene(const std::string& scene_id) {
   const std::string prefix = scene_id + '\n';
   for (auto it = lru_.begin(); it != lru_.end();) {
     if (it->first.compare(0, prefix.size(), prefix) == 0) {
-      stats_.bytes -= it->second->bytes;
+      stats_.bytes -= it->second->bytes();
       index_.erase(it->first);
       it = lru_.erase(it);
     } else {
@@ -58,22 +111,6 @@ CacheStats CspaceCache::Stats() const {
   s.entries = lru_.size();
   s.budget = budget_;
   return s;
-}
-
-std::size_t EstimateBytes(const CachedCspace& c) {
-  std::size_t bytes = 512;
-  for (const auto& p : c.cspace2.obstacles) {
-    bytes += 64 + 16 * p.outer.size();
-    for (const auto& h : p.holes) bytes += 32 + 16 * h.size();
-  }
-  for (const auto& p : c.cspace3.obstacles) {
-    // The polytope, and about as much again twice over for its ConvexObstacle3
-    // (vertices, faces, edges, silhouettes) and its ClearanceIndex3d body.
-    std::size_t one = 64 + 24 * p.vertices.size();
-    for (const auto& f : p.faces) one += 32 + 4 * f.size();
-    bytes += 3 * one;
-  }
-  return bytes;
 }
 
 }  // namespace cspace::server

@@ -100,8 +100,7 @@ std::shared_ptr<const CachedCspace> SceneCspace(const Service& service, const Sc
     }
   }
   *hit = false;
-  auto c = std::make_shared<CachedCspace>();
-  c->dimension = scene.dimension;
+  std::shared_ptr<const CachedCspace> c;
   const Json obstacles = Json::parse(scene.obstacles);
   if (scene.dimension == 2) {
     std::vector<std::string> pointers;
@@ -112,8 +111,7 @@ std::shared_ptr<const CachedCspace> SceneCspace(const Service& service, const Sc
     if (reference) ref = DecodePoint2(*reference, "/reference");
     pointers.push_back("/robot");
     const gm::MinkowskiOptions options = SumOptions(limits, deadline);
-    c->cspace2 = ComputeCspace2d(polygons, r, ref, options, pointers);
-    c->clearance = std::make_shared<planner::ClearanceIndex2d>(c->cspace2.obstacles);
+    c = std::make_shared<CachedCspace>(ComputeCspace2d(polygons, r, ref, options, pointers));
   } else {
     Cspace3dInput in;
     for (std::size_t i = 0; i < obstacles.size(); ++i) {
@@ -122,11 +120,8 @@ std::shared_ptr<const CachedCspace> SceneCspace(const Service& service, const Sc
     }
     in.robot = DecodeBody3(robot, "/robot", limits.max_vertices_per_polygon);
     if (reference) in.reference = DecodePoint3(*reference, "/reference");
-    c->cspace3 = ComputeCspace3d(in, deadline, limits);
-    c->convex = ConvexObstacles(c->cspace3.obstacles);
-    c->clearance3d = std::make_shared<planner::ClearanceIndex3d>(c->cspace3.obstacles);
+    c = std::make_shared<CachedCspace>(ComputeCspace3d(in, deadline, limits));
   }
-  c->bytes = EstimateBytes(*c);
   if (service.cache) service.cache->Put(key, c);
   return c;
 }
@@ -146,12 +141,12 @@ ApiResponse PostCspace(const RequestContext& ctx, const Scene& scene, const Json
   reader.Finish();
   Json stats = CacheStats(hit, scene);
   stats["elapsed_ms"] = ElapsedMs(t0);
-  if (c->dimension == 3) {
+  if (c->dimension() == 3) {
     return JsonResponse(
-        200, {{"obstacles", EncodeCspace3Obstacles(c->cspace3)}, {"stats", std::move(stats)}});
+        200, {{"obstacles", EncodeCspace3Obstacles(c->cspace3())}, {"stats", std::move(stats)}});
   }
-  const Json out = {{"obstacles", EncodePolygonSet(c->cspace2.obstacles)},
-                    {"area", gm::Area(c->cspace2.obstacles)},
+  const Json out = {{"obstacles", EncodePolygonSet(c->cspace2().obstacles)},
+                    {"area", gm::Area(c->cspace2().obstacles)},
                     {"stats", std::move(stats)}};
   return JsonResponse(200, out);
 }
@@ -167,12 +162,12 @@ ApiResponse PostPlan(const RequestContext& ctx, const Scene& scene, const Json& 
     const Plan2dQuery q = ReadPlan2dQuery(reader, ctx);
     const auto c = SceneCspace(service, scene, reader, limits, q.deadline, &hit);
     reader.Finish();
-    out = RunPlan2d(c->cspace2.obstacles, q, t0);
+    out = RunPlan2d(c->cspace2().obstacles, q, t0);
   } else {
     const Plan3dQuery q = ReadPlan3dQuery(reader, ctx);
     const auto c = SceneCspace(service, scene, reader, limits, q.deadline, &hit);
     reader.Finish();
-    out = RunPlan3d(c->convex, q, t0);
+    out = RunPlan3d(c->Contacts(), q, t0);
   }
   out["stats"].update(CacheStats(hit, scene));
   return JsonResponse(200, out);
@@ -208,9 +203,9 @@ ApiResponse PostQuery(const RequestContext& ctx, const Scene& scene, const Json&
   std::vector<char> inside;
   std::vector<double> distance;
   if (scene.dimension == 2) {
-    c->clearance->Query(points2, inside, distance, 2);
+    c->Clearance2().Query(points2, inside, distance, 2);
   } else {
-    c->clearance3d->Query(points3, inside, distance, 2);
+    c->Clearance3().Query(points3, inside, distance, 2);
   }
   Json in = Json::array(), dist = Json::array();
   for (std::size_t i = 0; i < inside.size(); ++i) {
@@ -263,7 +258,7 @@ ApiResponse RenderScene(const RequestContext& ctx, const Scene& scene) {
     }
   }
   ApiResponse r{
-      200, "image/svg+xml", RenderSvg(obstacles, cspace ? &cspace->cspace2.obstacles : nullptr, path), {}};
+      200, "image/svg+xml", RenderSvg(obstacles, cspace ? &cspace->cspace2().obstacles : nullptr, path), {}};
   return r;
 }
 

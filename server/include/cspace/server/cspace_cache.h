@@ -22,16 +22,36 @@ class ClearanceIndex3d;
 
 namespace cspace::server {
 
-// A scene's C-space for one robot and reference: the domain objects, and
-// what the queries on it need, built once. Encoders read these.
-struct CachedCspace {
-  int dimension = 2;
-  geometry::Cspace2 cspace2;                      // 2D
-  geometry::Cspace3 cspace3;                      // 3D
-  std::vector<geometry::ConvexObstacle3> convex;  // 3D: exact contact tests (planning)
-  std::shared_ptr<const planner::ClearanceIndex2d> clearance;    // 2D point queries
-  std::shared_ptr<const planner::ClearanceIndex3d> clearance3d;  // 3D point queries
-  std::size_t bytes = 0;                                         // estimated footprint
+// A scene's C-space for one robot and reference: the domain objects (the
+// encoders read them), and what each kind of query needs, built on its first
+// use (a scene only planned on never builds the clearance index). Shared
+// between requests: the lazy parts are built once, under their own flag.
+class CachedCspace {
+ public:
+  explicit CachedCspace(geometry::Cspace2 cspace);
+  explicit CachedCspace(geometry::Cspace3 cspace);
+  ~CachedCspace();
+
+  int dimension() const { return dimension_; }
+  const geometry::Cspace2& cspace2() const { return cspace2_; }
+  const geometry::Cspace3& cspace3() const { return cspace3_; }
+  // 3D: the exact contact tests of the C-obstacles (planning).
+  const std::vector<geometry::ConvexObstacle3>& Contacts() const;
+  // The point queries' index (2D or 3D).
+  const planner::ClearanceIndex2d& Clearance2() const;
+  const planner::ClearanceIndex3d& Clearance3() const;
+  // Estimated bytes, the lazy parts included (whether built or not).
+  std::size_t bytes() const { return bytes_; }
+
+ private:
+  int dimension_;
+  geometry::Cspace2 cspace2_;
+  geometry::Cspace3 cspace3_;
+  std::size_t bytes_ = 0;
+  mutable std::once_flag contacts_once_, clearance_once_;
+  mutable std::vector<geometry::ConvexObstacle3> contacts_;
+  mutable std::unique_ptr<const planner::ClearanceIndex2d> clearance2_;
+  mutable std::unique_ptr<const planner::ClearanceIndex3d> clearance3_;
 };
 
 struct CacheStats {
@@ -64,7 +84,5 @@ class CspaceCache {
   CacheStats stats_;
 };
 
-// Estimated bytes of a computed C-space and its query structures.
-std::size_t EstimateBytes(const CachedCspace& c);
 
 }  // namespace cspace::server
