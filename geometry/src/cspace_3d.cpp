@@ -22,8 +22,7 @@ void AddTotals(const Minkowski3Stats& s, Minkowski3Stats& totals) {
 
 }  // namespace
 
-Result<PartSums3> SumConvexParts3(const std::vector<Polytope3>& a,
-                                  const std::vector<Polytope3>& b,
+Result<PartSums3> SumConvexParts3(const std::vector<Polytope3>& a, const std::vector<Polytope3>& b,
                                   const Minkowski3Options& options) {
   PartSums3 out;
   Minkowski3Options left = options;  // the budget still unspent

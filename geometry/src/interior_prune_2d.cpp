@@ -71,7 +71,8 @@ class CellGrid {
   // far above the rounding of the interpolation; stops when f is false.
   template <class F>
   bool ForCells(Point2 a, Point2 b, F f) const {
-    return g_.ForCellsNear(a, b, margin_x_, margin_y_, [&](int c, int r) { return f(g_.Cell(c, r)); });
+    return g_.ForCellsNear(a, b, margin_x_, margin_y_,
+                           [&](int c, int r) { return f(g_.Cell(c, r)); });
   }
 
   // Marks the cells wholly inside the polygon `rings` moved by t (even-odd

@@ -152,12 +152,11 @@ std::optional<Error> ForEachCandidatePair(const std::vector<OrientedSegment>& se
   std::vector<std::pair<uint32_t, uint32_t>> entries;
   std::vector<uint32_t> seg_first(n + 1, 0);
   for (size_t i = 0; i < n; ++i) {
-    g.ForCellsNear(segs[i].from.Rounded(), segs[i].to.Rounded(), 1e-7 * g.cw, 1e-7 * g.ch,
-                   [&](int c, int r) {
-                     entries.push_back({static_cast<uint32_t>(g.Cell(c, r)),
-                                        static_cast<uint32_t>(i)});
-                     return true;
-                   });
+    g.ForCellsNear(
+        segs[i].from.Rounded(), segs[i].to.Rounded(), 1e-7 * g.cw, 1e-7 * g.ch, [&](int c, int r) {
+          entries.push_back({static_cast<uint32_t>(g.Cell(c, r)), static_cast<uint32_t>(i)});
+          return true;
+        });
     seg_first[i + 1] = static_cast<uint32_t>(entries.size());
   }
   const CellBuckets buckets(g.Cells(), entries);

@@ -403,7 +403,9 @@ PolygonSet RegionOfFaces(const HalfEdges& he, const Arrangement& arr,
   return AssembleRings(std::move(rings));
 }
 
-Error TrimCancelled() { return Error{Status::kCancelled, "the deadline passed while trimming", {}}; }
+Error TrimCancelled() {
+  return Error{Status::kCancelled, "the deadline passed while trimming", {}};
+}
 
 }  // namespace
 

@@ -37,12 +37,12 @@ geometry::Error Fail(int line, std::string message) {
 }
 
 geometry::Error TooManyCells(int line, size_t cells, size_t max_cells) {
-  return {geometry::Status::kLimitExceeded,
-          "the grid has " + std::to_string(cells) + " cells; the limit is " +
-              std::to_string(max_cells),
-          {},
-          geometry::Limit::kGridCells,
-          line};
+  return {
+      geometry::Status::kLimitExceeded,
+      "the grid has " + std::to_string(cells) + " cells; the limit is " + std::to_string(max_cells),
+      {},
+      geometry::Limit::kGridCells,
+      line};
 }
 
 // Reads "key N" with 1 <= N <= 1e6.

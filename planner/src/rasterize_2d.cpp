@@ -130,9 +130,9 @@ class EdgeIndex {
         if (stamp_[e] == query_) continue;
         stamp_[e] = query_;
         const auto& [a, b] = edges_[e];
-        const bool meets = p == q ? geometry::OnSegment(p, a, b)
-                                  : geometry::ClassifySegments(p, q, a, b) !=
-                                        geometry::SegmentContact::kNone;
+        const bool meets =
+            p == q ? geometry::OnSegment(p, a, b)
+                   : geometry::ClassifySegments(p, q, a, b) != geometry::SegmentContact::kNone;
         if (meets) return false;
       }
       return true;

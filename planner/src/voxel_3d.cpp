@@ -178,9 +178,8 @@ geometry::Result<VoxelGrid> VoxelizeConservative(const std::vector<ConvexObstacl
     range(b.lo.z, b.hi.z, f.origin.z, f.voxel, f.nz, k0, k1);
     for (int k = k0; k <= k1; ++k) {
       if (deadline.Expired()) {
-        return geometry::Error{geometry::Status::kCancelled,
-                               "the deadline passed during voxelization",
-                               {}};
+        return geometry::Error{
+            geometry::Status::kCancelled, "the deadline passed during voxelization", {}};
       }
       for (int j = j0; j <= j1; ++j) VoxelizeRow(o, f, i0, i1, j, k, grid);
     }

@@ -54,7 +54,6 @@ const planner::ClearanceIndex3d& CachedCspace::Clearance3() const {
   return *clearance3_;
 }
 
-
 std::string CspaceCache::Key(const std::string& scene_id, long long version,
                              const std::string& rest) {
   return scene_id + '\n' + std::to_string(version) + '\n' + rest;

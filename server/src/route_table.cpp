@@ -174,7 +174,6 @@ void RequireToken(const Service& service, const ApiRequest& request) {
                                               : "the bearer token is not valid");
 }
 
-
 }  // namespace
 
 MatchedRoute MatchRoute(const ApiRequest& request) {

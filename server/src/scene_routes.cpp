@@ -257,8 +257,10 @@ ApiResponse RenderScene(const RequestContext& ctx, const Scene& scene) {
       path.push_back(DecodePoint2((*p)[i], "?path/" + std::to_string(i)));
     }
   }
-  ApiResponse r{
-      200, "image/svg+xml", RenderSvg(obstacles, cspace ? &cspace->cspace2().obstacles : nullptr, path), {}};
+  ApiResponse r{200,
+                "image/svg+xml",
+                RenderSvg(obstacles, cspace ? &cspace->cspace2().obstacles : nullptr, path),
+                {}};
   return r;
 }
 

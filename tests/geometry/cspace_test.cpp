@@ -86,8 +86,8 @@ TEST(Cspace3, CubeAmongCubesIsTheDilatedCubes) {
   // Unit cubes, a robot cube of side 0.5 about the reference [1, 1, 1]
   // (its centre): each C-obstacle is a cube of side 1.5, volume 3.375,
   // translated by the reference.
-  const Polytope3 robot = ConvexHull3(testing::BoxPoints({0.75, 0.75, 0.75}, {1.25, 1.25, 1.25}))
-                              .value();
+  const Polytope3 robot =
+      ConvexHull3(testing::BoxPoints({0.75, 0.75, 0.75}, {1.25, 1.25, 1.25})).value();
   const auto cspace = BuildCspace3({{Cube(0, 1)}, {Cube(3, 4)}}, {robot}, {1, 1, 1});
   ASSERT_TRUE(cspace.ok()) << cspace.error().message;
   ASSERT_EQ(cspace.value().obstacles.size(), 2u);

@@ -95,7 +95,8 @@ TEST(WindingTrim, OverlappingSquaresByWinding) {
   ASSERT_TRUE(union_region.ok());
   ASSERT_EQ(union_region.value().size(), 1u);
   EXPECT_DOUBLE_EQ(Area(union_region.value()), 7.0);
-  EXPECT_EQ(union_region.value().at(0).outer.size(), 8u);  // an L-shaped octagon, no collinear vertices
+  EXPECT_EQ(union_region.value().at(0).outer.size(),
+            8u);                    // an L-shaped octagon, no collinear vertices
   EXPECT_EQ(stats.components, 1u);  // the two boundaries cross: one component
   const auto both = internal::TrimByWinding(arr, segs, 2, {}, nullptr);
   ASSERT_TRUE(both.ok());

@@ -16,8 +16,8 @@ using geometry::Point2;
 
 OccupancyGrid FromRows(const std::vector<std::string>& rows) {
   return GridFromRows(static_cast<int>(rows[0].size()), static_cast<int>(rows.size()), rows,
-                       1 << 20)
-              .value();
+                      1 << 20)
+      .value();
 }
 
 OccupancyGrid RandomGrid(int w, int h, double density, std::uint64_t seed) {

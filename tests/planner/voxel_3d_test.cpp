@@ -134,9 +134,11 @@ TEST(VoxelPlanning, DeadlineStopsTheSearch) {
   const VoxelFrame f{{0, 0, 0}, 1.0, 100, 100, 100};
   const VoxelGrid grid = Voxelize(wall, f);
   for (const Search search : {Search::kAStar, Search::kAnyAngle}) {
-    const PathPlan3 p = Plan(VoxelSpace3{wall, grid},
-                             {{0.5, 0.5, 0.5}, {99.5, 0.5, 99.5}, search,
-                              geometry::Deadline(geometry::Deadline::Clock::now())});
+    const PathPlan3 p =
+        Plan(VoxelSpace3{wall, grid}, {{0.5, 0.5, 0.5},
+                                       {99.5, 0.5, 99.5},
+                                       search,
+                                       geometry::Deadline(geometry::Deadline::Clock::now())});
     EXPECT_EQ(p.status, PlanStatus::kTimeout) << SearchName(search);
   }
 }

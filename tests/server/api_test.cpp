@@ -311,11 +311,11 @@ TEST(Api, EveryBudgetHasItsOwnCode) {
 
   ApiLimits edges;
   edges.max_overlay_edges_3d = 5;
-  const Json cube = {{"vertices", {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0, 0, 1},
-                                   {1, 0, 1}, {0, 1, 1}, {1, 1, 1}}}};
-  p = ExpectProblem(Api(edges).Handle({"POST", "/v1/minkowski/3d",
-                                       Json{{"a", cube}, {"b", cube}}.dump()}),
-                    422);
+  const Json cube = {
+      {"vertices",
+       {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}, {1, 1, 1}}}};
+  p = ExpectProblem(
+      Api(edges).Handle({"POST", "/v1/minkowski/3d", Json{{"a", cube}, {"b", cube}}.dump()}), 422);
   EXPECT_EQ(p["code"], "too_many_edges_3d") << p.dump();
 }
 

@@ -23,8 +23,7 @@ struct PartSums3 {
 // options.max_overlay_edges. Preconditions: every part satisfies the
 // Polytope3 invariants. O(sum over pairs of their overlay). Errors:
 // kCancelled, kLimitExceeded.
-Result<PartSums3> SumConvexParts3(const std::vector<Polytope3>& a,
-                                  const std::vector<Polytope3>& b,
+Result<PartSums3> SumConvexParts3(const std::vector<Polytope3>& a, const std::vector<Polytope3>& b,
                                   const Minkowski3Options& options = {});
 
 struct Cspace3 {

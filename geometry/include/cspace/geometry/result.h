@@ -26,7 +26,8 @@ enum class Status {
   kNonPlanarFace,        // a face whose vertices are not coplanar
   kWrongOrientation,     // a face listed clockwise seen from outside
   kPrecisionExceeded,    // coordinates too large for the robot's size: doubles there are too coarse
-  kMalformedText,        // a text format (a Moving AI map or scenario file, grid rows) that does not parse
+  kMalformedText,  // a text format (a Moving AI map or scenario file, grid rows) that does not
+                   // parse
 };
 
 // Short stable identifier of a status, e.g. "self_intersection".

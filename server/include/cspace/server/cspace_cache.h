@@ -84,5 +84,4 @@ class CspaceCache {
   CacheStats stats_;
 };
 
-
 }  // namespace cspace::server
