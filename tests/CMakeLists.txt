@@ -69,6 +69,9 @@ target_compile_definitions(server_golden_test PRIVATE
   CSPACE_SERVER_BIN="$<TARGET_FILE:cspace-server>"
   CSPACE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/golden")
 add_dependencies(server_golden_test cspace-server)
+# One test per case: relink (and so list the cases again) when the cases change.
+set_property(TARGET server_golden_test APPEND PROPERTY
+  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/golden/cases.json)
 
 # Hostile clients: many computations at once, idle connections, token edge cases.
 cspace_test(server_overload_test server/overload_e2e_test.cpp server/server_process.cpp)
