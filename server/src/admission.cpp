@@ -31,6 +31,20 @@ Admission::Outcome Admission::Enter(const geometry::Deadline& until, std::size_t
   return Outcome::kAdmitted;
 }
 
+bool Admission::Grow(std::size_t held, std::size_t extra, const geometry::Deadline& until) {
+  std::unique_lock lock(mu_);
+  auto fits = [&] { return in_use_ == held || in_use_ + extra <= memory_; };
+  while (!fits()) {
+    if (until.Expired()) {
+      ++refused_;
+      return false;
+    }
+    cv_.wait_for(lock, std::chrono::milliseconds(50));
+  }
+  in_use_ += extra;
+  return true;
+}
+
 void Admission::Leave(std::size_t bytes) {
   {
     std::lock_guard lock(mu_);

@@ -35,6 +35,13 @@ class Admission {
   Outcome Enter(const geometry::Deadline& until, std::size_t bytes = 0);
   void Leave(std::size_t bytes = 0);
 
+  // For a running request that holds `held` bytes and learns it needs `extra`
+  // more (a planning grid, known once its bounds are read): takes them,
+  // waiting until they fit or `until` passes (false). A request holding all
+  // the memory in use may always grow, as a request larger than the budget
+  // runs alone.
+  bool Grow(std::size_t held, std::size_t extra, const geometry::Deadline& until);
+
   std::size_t running() const { return running_; }
   std::size_t waiting() const { return waiting_; }
   std::size_t refused() const { return refused_; }
@@ -64,6 +71,14 @@ class AdmissionSlot {
   }
   AdmissionSlot(const AdmissionSlot&) = delete;
   AdmissionSlot& operator=(const AdmissionSlot&) = delete;
+
+  // Admission::Grow for this slot; true at once without admission (the CLI).
+  bool Grow(std::size_t extra, const geometry::Deadline& until) {
+    if (a_ == nullptr) return true;
+    if (!a_->Grow(bytes_, extra, until)) return false;
+    bytes_ += extra;
+    return true;
+  }
 
  private:
   Admission* a_;

@@ -90,10 +90,12 @@ ApiResponse HandleOrProblem(const ApiRequest& request, const ApiLimits& limits,
           return Overloaded("no computation slot freed in time; retry later");
       }
     }
-    const AdmissionSlot slot(admission, bytes);
-    return internal::RunRoute(match, request, limits, service);
+    AdmissionSlot slot(admission, bytes);
+    return internal::RunRoute(match, request, limits, service, &slot);
   } catch (const Problem& p) {
-    return FromProblem(p);
+    ApiResponse r = FromProblem(p);
+    if (p.code() == "overloaded") r.headers.push_back({"Retry-After", "1"});
+    return r;
   } catch (const std::bad_alloc&) {
     return FromProblem(Problem(503, "out-of-memory", "Out of memory",
                                "the request needed more memory than is available"));

@@ -86,6 +86,7 @@ Json PlanOnOccupancyGrid(ObjectReader& reader, const RequestContext& ctx,
                   {{"/grid/rows/" + std::to_string(e.line), e.message}});
   }
   pl::OccupancyGrid cspace = std::move(parsed).value();
+  ReserveGridMemory(ctx, double(cspace.width()) * cspace.height(), "/grid");
   if (const Json* robot = reader.Optional("robot")) {
     if (robot->is_object() && robot->contains("radius")) {
       ObjectReader rr(*robot, "/robot");
@@ -168,6 +169,7 @@ Plan2dQuery ReadPlan2dQuery(ObjectReader& reader, const RequestContext& ctx) {
   if (!(res > 0)) throw SchemaViolation("/resolution", "resolution must be positive");
   const std::vector<int> n = GridDimensions({hi.x - lo.x, hi.y - lo.y}, res, limits, "/resolution");
   q.frame = pl::GridFrame{lo, res, n[0], n[1]};
+  ReserveGridMemory(ctx, double(n[0]) * n[1], "/resolution");
   return q;
 }
 

@@ -44,6 +44,7 @@ Plan3dQuery ReadPlan3dQuery(ObjectReader& reader, const RequestContext& ctx) {
   q.start = DecodePoint3(reader.Required("start"), "/start");
   q.goal = DecodePoint3(reader.Required("goal"), "/goal");
   q.frame = ReadFrame(reader, limits);
+  ReserveGridMemory(ctx, static_cast<double>(q.frame.Cells()), "/voxel");
   q.any_angle = ReadSearch3d(reader);
   q.deadline = ReadDeadline(reader, ctx);
   return q;

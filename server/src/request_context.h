@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "admission.h"
 #include "cspace/server/api.h"
 #include "cspace/server/route_table.h"
 
@@ -21,6 +22,9 @@ struct RequestContext {
   // The values of the route template's {...} segments, in order
   // ("/v1/scenes/{id}/plan" on "/v1/scenes/ab12/plan" gives {"ab12"}).
   std::vector<std::string> params = {};
+  // The request's computation slot, to grow its memory once a use case knows
+  // what it needs (a planning grid); null when the route does not compute.
+  AdmissionSlot* slot = nullptr;
 
   // True once the client has gone; every deadline of the request checks it.
   const std::atomic<bool>* cancel() const { return request.cancel; }

@@ -47,6 +47,16 @@ Problem PrecisionProblem(const std::string& pointer, const std::string& detail);
 std::vector<int> GridDimensions(const std::vector<double>& extents, double cell,
                                 const ApiLimits& limits, const std::string& pointer);
 
+// Working memory of a planning grid per cell: the grid, the search's cost,
+// parent and closed arrays and its open list (measured: a 64 M-cell 2D plan
+// peaks at 1.67 GB, 26 bytes a cell).
+constexpr double kGridBytesPerCell = 26;
+
+// Takes the memory of a `cells`-cell planning grid from the request's
+// admission slot, waiting as for a slot; 503 overloaded (naming `pointer`)
+// when it does not free in time. Without admission (the CLI) it returns.
+void ReserveGridMemory(const RequestContext& ctx, double cells, const std::string& pointer);
+
 // Words of 64 cells a footprint dilation may touch in all (offsets x rows x
 // words per row; about 2 s on one core).
 constexpr double kMaxDilationWords = 4e9;

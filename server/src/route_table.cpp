@@ -204,7 +204,7 @@ MatchedRoute MatchRoute(const ApiRequest& request) {
 }
 
 ApiResponse RunRoute(const MatchedRoute& m, const ApiRequest& request, const ApiLimits& limits,
-                     const Service& service) {
+                     const Service& service, AdmissionSlot* slot) {
   if (m.needs_store && !service.store) {
     throw Problem(404, "not-found", "Not found",
                   "stored scenes are served by cspace-server, not by this process");
@@ -216,7 +216,7 @@ ApiResponse RunRoute(const MatchedRoute& m, const ApiRequest& request, const Api
     return ApiResponse{405, "application/problem+json", p.Body(), m.allow};
   }
   if (m.needs_token) RequireToken(service, request);
-  const RequestContext ctx{request, limits, service, *m.route, m.params};
+  const RequestContext ctx{request, limits, service, *m.route, m.params, slot};
   return m.handler(ctx);
 }
 

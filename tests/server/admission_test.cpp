@@ -81,5 +81,35 @@ TEST(Admission, EstimateGrowsWithTheBody) {
   EXPECT_GE(Admission::EstimateBytes(0), 1u << 20);
 }
 
+// A running request may grow its memory (a planning grid): alone it always
+// may; beside another it waits for that one's memory, or gives up at its
+// deadline; what it grew is given back with the slot.
+TEST(Admission, GrowingWaitsForTheBudget) {
+  Admission a(/*slots=*/2, /*queue=*/4, /*memory_bytes=*/100);
+  {
+    ASSERT_EQ(a.Enter(Deadline::In(milliseconds(10)), 10), Admission::Outcome::kAdmitted);
+    AdmissionSlot alone(&a, 10);  // gives the slot and its memory back
+    EXPECT_TRUE(alone.Grow(500, Deadline::In(milliseconds(10))));  // alone: over the budget is fine
+    EXPECT_EQ(a.memory_in_use(), 510u);
+  }
+  EXPECT_EQ(a.memory_in_use(), 0u);
+
+  ASSERT_EQ(a.Enter(Deadline::In(milliseconds(10)), 60), Admission::Outcome::kAdmitted);
+  {
+    ASSERT_EQ(a.Enter(Deadline::In(milliseconds(10)), 10), Admission::Outcome::kAdmitted);
+    AdmissionSlot second(&a, 10);
+    EXPECT_FALSE(second.Grow(50, Deadline::In(milliseconds(50))));  // 60 + 10 + 50 > 100
+    std::thread leave([&] {
+      std::this_thread::sleep_for(milliseconds(50));
+      a.Leave(60);
+    });
+    EXPECT_TRUE(second.Grow(50, Deadline::In(milliseconds(5000))));  // once the 60 are back
+    leave.join();
+    EXPECT_EQ(a.memory_in_use(), 60u);
+  }
+  EXPECT_EQ(a.memory_in_use(), 0u);
+  EXPECT_EQ(a.running(), 0u);
+}
+
 }  // namespace
 }  // namespace cspace::server

@@ -128,6 +128,63 @@ TEST(OverloadE2e, HealthAnswersWhileSeventyExpensiveSumsRun) {
   EXPECT_NE(metrics->body.find("cspace_admission_refused_total"), std::string::npos);
 }
 
+// Planning grids count against the memory budget (issue 19): with 16 MB for
+// all computations, a 3 M-cell plan (78 MB: it runs alone) and a 0.5 M-cell
+// plan (13 MB) sent just after it do not run side by side. The small one is
+// quick (its start sees its goal) and the large one slow (a wall leaves no
+// path: half the grid is searched), so without the budget the small one would
+// answer first; with it, it waits for the large one's memory.
+TEST(OverloadE2e, PlanningGridsWaitForTheMemoryBudget) {
+  ServerProcess server(CSPACE_SERVER_BIN, {"--data-dir", FreshDir("grids"), "--no-access-log",
+                                           "--no-demo-scene", "--memory-mb", "16"});
+  ASSERT_TRUE(server.ok());
+  const Json square = {{"outer", {{-0.25, -0.25}, {0.25, -0.25}, {0.25, 0.25}, {-0.25, 0.25}}}};
+  const Json wall = {{"outer", {{500, -10}, {501, -10}, {501, 2010}, {500, 2010}}}};
+  const Json large = {{"obstacles", {wall}}, {"robot", square},
+                      {"start", {10, 10}},   {"goal", {990, 10}},
+                      {"resolution", 1},     {"bounds", {{"min", {0, 0}}, {"max", {1500, 2000}}}}};
+  const Json small = {{"obstacles", Json::array()},
+                      {"robot", square},
+                      {"start", {10, 10}},
+                      {"goal", {20, 10}},
+                      {"resolution", 1},
+                      {"bounds", {{"min", {0, 0}}, {"max", {1000, 500}}}}};
+  Clock::time_point large_done{}, small_done{};
+  std::string large_status, small_status;
+  auto run = [&](const Json& body, Clock::time_point* done, std::string* status) {
+    httplib::Client c("127.0.0.1", server.port());
+    c.set_read_timeout(120, 0);
+    const auto r = c.Post("/v1/plan/2d", body.dump(), "application/json");
+    *done = Clock::now();
+    *status = r ? std::to_string(r->status) + " " + Json::parse(r->body).value("status", "")
+                : "no answer";
+  };
+  std::thread first(run, large, &large_done, &large_status);
+  // The small plan is sent once the large one holds its grid's memory.
+  httplib::Client probe("127.0.0.1", server.port());
+  bool held = false;
+  for (int i = 0; i < 2000 && !held; ++i) {
+    const auto m = probe.Get("/metrics");
+    const std::string key = "\ncspace_admission_memory_bytes ";  // the sample, not its # HELP
+    const auto at = m ? m->body.find(key) : std::string::npos;
+    held = at != std::string::npos && std::stod(m->body.substr(at + key.size())) > 70e6;
+    if (!held) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  if (!held) first.join();
+  ASSERT_TRUE(held) << "the large plan never held its grid's memory";
+  std::thread second(run, small, &small_done, &small_status);
+  first.join();
+  second.join();
+  EXPECT_EQ(large_status, "200 no_path");
+  EXPECT_EQ(small_status, "200 found");
+  EXPECT_GE(small_done, large_done) << "the small plan ran beside the large one";
+  // Every byte taken, the grids' included, is given back.
+  httplib::Client c("127.0.0.1", server.port());
+  const auto metrics = c.Get("/metrics");
+  ASSERT_TRUE(metrics);
+  EXPECT_NE(metrics->body.find("cspace_admission_memory_bytes 0\n"), std::string::npos);
+}
+
 TEST(OverloadE2e, HealthAnswersBesideAThousandIdleConnections) {
   rlimit lim{};
   getrlimit(RLIMIT_NOFILE, &lim);
