@@ -133,7 +133,9 @@ TEST(OverloadE2e, HealthAnswersWhileSeventyExpensiveSumsRun) {
 // plan (13 MB) sent just after it do not run side by side. The small one is
 // quick (its start sees its goal) and the large one slow (a wall leaves no
 // path: half the grid is searched), so without the budget the small one would
-// answer first; with it, it waits for the large one's memory.
+// answer while the large one still computes; with it, it waits for the large
+// one's memory, which is given back only after the large one's computation
+// (its stats.elapsed_ms, counted from after its request was sent) ends.
 TEST(OverloadE2e, PlanningGridsWaitForTheMemoryBudget) {
   ServerProcess server(CSPACE_SERVER_BIN, {"--data-dir", FreshDir("grids"), "--no-access-log",
                                            "--no-demo-scene", "--memory-mb", "16"});
@@ -149,17 +151,21 @@ TEST(OverloadE2e, PlanningGridsWaitForTheMemoryBudget) {
                       {"goal", {20, 10}},
                       {"resolution", 1},
                       {"bounds", {{"min", {0, 0}}, {"max", {1000, 500}}}}};
-  Clock::time_point large_done{}, small_done{};
+  Clock::time_point small_done{};
   std::string large_status, small_status;
-  auto run = [&](const Json& body, Clock::time_point* done, std::string* status) {
+  double large_ms = 0, small_ms = 0;
+  auto run = [&](const Json& body, Clock::time_point* done, std::string* status, double* ms) {
     httplib::Client c("127.0.0.1", server.port());
     c.set_read_timeout(120, 0);
     const auto r = c.Post("/v1/plan/2d", body.dump(), "application/json");
     *done = Clock::now();
-    *status = r ? std::to_string(r->status) + " " + Json::parse(r->body).value("status", "")
-                : "no answer";
+    const Json answer = r ? Json::parse(r->body, nullptr, false) : Json();
+    *status = r ? std::to_string(r->status) + " " + answer.value("status", "") : "no answer";
+    *ms = r && answer.contains("stats") ? answer["stats"].value("elapsed_ms", 0.0) : 0.0;
   };
-  std::thread first(run, large, &large_done, &large_status);
+  Clock::time_point large_done{};
+  const Clock::time_point large_sent = Clock::now();
+  std::thread first(run, large, &large_done, &large_status, &large_ms);
   // The small plan is sent once the large one holds its grid's memory.
   httplib::Client probe("127.0.0.1", server.port());
   bool held = false;
@@ -172,12 +178,15 @@ TEST(OverloadE2e, PlanningGridsWaitForTheMemoryBudget) {
   }
   if (!held) first.join();
   ASSERT_TRUE(held) << "the large plan never held its grid's memory";
-  std::thread second(run, small, &small_done, &small_status);
+  std::thread second(run, small, &small_done, &small_status, &small_ms);
   first.join();
   second.join();
   EXPECT_EQ(large_status, "200 no_path");
   EXPECT_EQ(small_status, "200 found");
-  EXPECT_GE(small_done, large_done) << "the small plan ran beside the large one";
+  const auto large_computed =
+      large_sent + std::chrono::microseconds(static_cast<long long>(large_ms * 1000));
+  EXPECT_GE(small_done, large_computed)
+      << "the small plan (" << small_ms << " ms) ran beside the large one (" << large_ms << " ms)";
   // Every byte taken, the grids' included, is given back.
   httplib::Client c("127.0.0.1", server.port());
   const auto metrics = c.Get("/metrics");
