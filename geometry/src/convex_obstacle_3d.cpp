@@ -123,4 +123,11 @@ bool ConvexObstacle3::MeetsSegment(const Point3& p, const Point3& q) const {
   return true;
 }
 
+std::vector<ConvexObstacle3> ContactTests(const std::vector<Polytope3>& polytopes) {
+  std::vector<ConvexObstacle3> out;
+  out.reserve(polytopes.size());
+  for (const Polytope3& p : polytopes) out.emplace_back(p);
+  return out;
+}
+
 }  // namespace cspace::geometry

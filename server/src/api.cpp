@@ -63,20 +63,20 @@ Json ParseBody(const std::string& body, const ApiLimits& limits) {
 
 namespace {
 
+// An overloaded server says when to come back, whichever step refused.
 ApiResponse FromProblem(const Problem& p) {
-  return ApiResponse{p.status(), "application/problem+json", p.Body(), {}};
-}
-
-ApiResponse Overloaded(const std::string& detail) {
-  ApiResponse r = FromProblem(Problem(503, "overloaded", "Server busy", detail, {}, "overloaded"));
-  r.headers.push_back({"Retry-After", "1"});
+  ApiResponse r{p.status(), "application/problem+json", p.Body(), {}};
+  if (p.code() == "overloaded") r.headers.push_back({"Retry-After", "1"});
   return r;
 }
 
-ApiResponse HandleOrProblem(const ApiRequest& request, const ApiLimits& limits,
-                            const Service& service) {
+ApiResponse Overloaded(const std::string& detail) {
+  return FromProblem(Problem(503, "overloaded", "Server busy", detail, {}, "overloaded"));
+}
+
+ApiResponse HandleOrProblem(const internal::MatchedRoute& match, const ApiRequest& request,
+                            const ApiLimits& limits, const Service& service) {
   try {
-    const internal::MatchedRoute match = internal::MatchRoute(request);
     Admission* admission = match.computes ? service.admission : nullptr;
     const std::size_t bytes = Admission::EstimateBytes(request.body.size());
     if (admission != nullptr) {
@@ -93,9 +93,7 @@ ApiResponse HandleOrProblem(const ApiRequest& request, const ApiLimits& limits,
     AdmissionSlot slot(admission, bytes);
     return internal::RunRoute(match, request, limits, service, &slot);
   } catch (const Problem& p) {
-    ApiResponse r = FromProblem(p);
-    if (p.code() == "overloaded") r.headers.push_back({"Retry-After", "1"});
-    return r;
+    return FromProblem(p);
   } catch (const std::bad_alloc&) {
     return FromProblem(Problem(503, "out-of-memory", "Out of memory",
                                "the request needed more memory than is available"));
@@ -119,8 +117,9 @@ ApiResponse HandleOrProblem(const ApiRequest& request, const ApiLimits& limits,
 Api::Api(ApiLimits limits, Service service) : limits_(limits), service_(std::move(service)) {}
 
 ApiResponse Api::Handle(const ApiRequest& request) const {
-  ApiResponse r = HandleOrProblem(request, limits_, service_);
-  r.route = RouteLabel(request.path);
+  const internal::MatchedRoute match = internal::MatchRoute(request);
+  ApiResponse r = HandleOrProblem(match, request, limits_, service_);
+  r.route = match.label;
   return r;
 }
 

@@ -12,7 +12,6 @@
 #include <string>
 
 #include "cspace/planner/grid_astar.h"
-#include "cspace/planner/grid_theta_star.h"
 #include "cspace/planner/occupancy_grid.h"
 #include "cspace/planner/plan.h"
 #include "cspace/server/api.h"

@@ -33,10 +33,7 @@ CachedCspace::CachedCspace(geometry::Cspace3 cspace)
 CachedCspace::~CachedCspace() = default;
 
 const std::vector<geometry::ConvexObstacle3>& CachedCspace::Contacts() const {
-  std::call_once(contacts_once_, [&] {
-    contacts_.reserve(cspace3_.obstacles.size());
-    for (const geometry::Polytope3& p : cspace3_.obstacles) contacts_.emplace_back(p);
-  });
+  std::call_once(contacts_once_, [&] { contacts_ = geometry::ContactTests(cspace3_.obstacles); });
   return contacts_;
 }
 

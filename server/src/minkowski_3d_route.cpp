@@ -47,10 +47,7 @@ Solids3 HandleMinkowski3d(const Json& body, const RequestContext& ctx) {
   if (reflect_b) {
     for (gm::Polytope3& p : pb) p = gm::ReflectAboutReference3(p, {0, 0, 0});
   }
-  gm::Minkowski3Options options;
-  options.deadline = deadline;
-  options.max_overlay_edges = limits.max_overlay_edges_3d;
-  const auto sums = gm::SumConvexParts3(pa, pb, options);
+  auto sums = gm::SumConvexParts3(pa, pb, SumOptions3(limits, deadline));
   if (!sums.ok()) ThrowComputationError(sums.error(), {});
   Json parts = Json::array();
   for (std::size_t k = 0; k < sums.value().sums.size(); ++k) {
@@ -96,15 +93,8 @@ gm::Cspace3 ComputeCspace3d(const Cspace3dInput& in, geometry::Deadline deadline
   const std::vector<gm::Polytope3> robot = ValidBody3OrThrow(in.robot);
   pointers.push_back("/robot");
   pointers.push_back("/reference");
-  gm::Minkowski3Options options;
-  options.deadline = deadline;
-  options.max_overlay_edges = limits.max_overlay_edges_3d;
-  auto cspace = gm::BuildCspace3(obstacles, robot, in.reference, options);
-  if (!cspace.ok()) {
-    // The sums' own errors name no input of this request.
-    const bool named = cspace.error().status == gm::Status::kPrecisionExceeded;
-    ThrowComputationError(cspace.error(), named ? pointers : std::vector<std::string>{});
-  }
+  auto cspace = gm::BuildCspace3(obstacles, robot, in.reference, SumOptions3(limits, deadline));
+  if (!cspace.ok()) ThrowComputationError(cspace.error(), pointers);
   return std::move(cspace).value();
 }
 

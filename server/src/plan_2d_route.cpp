@@ -3,7 +3,6 @@
 
 #include "cspace/geometry/index_math.h"
 #include "cspace/planner/grid_astar.h"
-#include "cspace/planner/grid_theta_star.h"
 #include "cspace/planner/occupancy_grid.h"
 #include "cspace/planner/plan.h"
 #include "cspace/planner/rasterize_2d.h"

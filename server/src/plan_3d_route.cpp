@@ -50,14 +50,6 @@ Plan3dQuery ReadPlan3dQuery(ObjectReader& reader, const RequestContext& ctx) {
   return q;
 }
 
-std::vector<geometry::ConvexObstacle3> ConvexObstacles(
-    const std::vector<geometry::Polytope3>& c_obstacles) {
-  std::vector<gm::ConvexObstacle3> obstacles;
-  obstacles.reserve(c_obstacles.size());
-  for (const gm::Polytope3& p : c_obstacles) obstacles.emplace_back(p);
-  return obstacles;
-}
-
 Json RunPlan3d(const std::vector<geometry::ConvexObstacle3>& obstacles, const Plan3dQuery& q,
                std::chrono::steady_clock::time_point t0) {
   pl::PathPlan3 plan;
@@ -90,7 +82,7 @@ Json HandlePlan3d(const Json& body, const RequestContext& ctx) {
   const Plan3dQuery q = ReadPlan3dQuery(reader, ctx);
   reader.Finish();
   const geometry::Cspace3 cspace = ComputeCspace3d(in, q.deadline, limits);
-  return RunPlan3d(ConvexObstacles(cspace.obstacles), q, t0);
+  return RunPlan3d(gm::ContactTests(cspace.obstacles), q, t0);
 }
 
 }  // namespace cspace::server::internal

@@ -59,6 +59,13 @@ geometry::MinkowskiOptions SumOptions(const ApiLimits& limits, geometry::Deadlin
   return options;
 }
 
+geometry::Minkowski3Options SumOptions3(const ApiLimits& limits, geometry::Deadline deadline) {
+  geometry::Minkowski3Options options;
+  options.deadline = deadline;
+  options.max_overlay_edges = limits.max_overlay_edges_3d;
+  return options;
+}
+
 void CheckRequestVertices(std::size_t vertices, const ApiLimits& limits) {
   if (vertices > limits.max_vertices_per_request) {
     throw Problem(422, "limit-exceeded", "Request exceeds a limit",

@@ -7,6 +7,7 @@
 
 #include "cspace/geometry/deadline.h"
 #include "cspace/geometry/minkowski_sum_2d.h"
+#include "cspace/geometry/minkowski_sum_3d.h"
 #include "cspace/geometry/precision.h"
 #include "cspace/geometry/result.h"
 #include "cspace/geometry/types_2d.h"
@@ -31,8 +32,9 @@ geometry::PolygonWithHoles ValidOrThrow(const geometry::PolygonWithHoles& polygo
 // well once the request's cancel flag is set.
 geometry::Deadline ReadDeadline(ObjectReader& reader, const RequestContext& ctx);
 
-// The 2D sums' options: the request's deadline and the limits' budgets.
+// The sums' options: the request's deadline and the limits' budgets (2D, 3D).
 geometry::MinkowskiOptions SumOptions(const ApiLimits& limits, geometry::Deadline deadline);
+geometry::Minkowski3Options SumOptions3(const ApiLimits& limits, geometry::Deadline deadline);
 
 // Throws 422 when the request holds more vertices than the limit.
 void CheckRequestVertices(std::size_t vertices, const ApiLimits& limits);

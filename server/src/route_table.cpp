@@ -178,28 +178,23 @@ void RequireToken(const Service& service, const ApiRequest& request) {
 
 MatchedRoute MatchRoute(const ApiRequest& request) {
   MatchedRoute m;
-  std::string allow;
-  bool path_known = false, needs_store = false;
   for (const Route& route : kTable) {
     std::vector<std::string> params;
     if (!PathMatches(route, request.path, &params)) continue;
-    path_known = true;
-    needs_store |= (route.flags & kNeedsStore) != 0;
+    if (m.label.empty()) m.label = route.info.path;
+    m.needs_store |= (route.flags & kNeedsStore) != 0;
     if (route.info.method != request.method) {
-      allow += (allow.empty() ? "" : ", ") + std::string(route.info.method);
+      m.allow += (m.allow.empty() ? "" : ", ") + std::string(route.info.method);
       continue;
     }
     m.route = &route.info;
     m.handler = route.handler;
     m.params = std::move(params);
     m.computes = (route.flags & kComputes) != 0;
-    m.needs_store = needs_store || (route.flags & kNeedsStore) != 0;
     m.needs_token = (route.flags & kNeedsToken) != 0;
+    m.allow.clear();
     return m;
   }
-  m.path_known = path_known;
-  m.needs_store = needs_store;
-  m.allow = std::move(allow);
   return m;
 }
 
@@ -210,7 +205,7 @@ ApiResponse RunRoute(const MatchedRoute& m, const ApiRequest& request, const Api
                   "stored scenes are served by cspace-server, not by this process");
   }
   if (m.route == nullptr) {
-    if (!m.path_known) throw Problem(404, "not-found", "Not found", "no route " + request.path);
+    if (m.allow.empty()) throw Problem(404, "not-found", "Not found", "no route " + request.path);
     Problem p(405, "method-not-allowed", "Method not allowed",
               request.method + " is not allowed on " + request.path + "; allowed: " + m.allow);
     return ApiResponse{405, "application/problem+json", p.Body(), m.allow};
@@ -232,10 +227,9 @@ const std::vector<RouteInfo>& Routes() {
 }
 
 std::string RouteLabel(std::string_view path) {
-  for (const internal::Route& r : internal::kTable) {
-    if (internal::PathMatches(r, path, nullptr)) return std::string(r.info.path);
-  }
-  return {};
+  ApiRequest request;
+  request.path = std::string(path);
+  return internal::MatchRoute(request).label;
 }
 
 }  // namespace cspace::server

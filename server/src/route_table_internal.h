@@ -17,8 +17,8 @@ struct MatchedRoute {
   bool computes = false;     // the use case waits for a computation slot
   bool needs_store = false;  // the path belongs to the stored scenes
   bool needs_token = false;
-  bool path_known = false;  // with no route: some route has the path (405, not 404)
-  std::string allow;        // with no route: the methods the path accepts
+  std::string allow;  // with no route: the methods the path accepts (empty: 404, else 405)
+  std::string label;  // the metrics label of the path (RouteLabel), whatever the method
 };
 
 // The route of (method, path); cheap, no I/O, never throws.

@@ -104,9 +104,6 @@ struct Plan3dQuery {
   geometry::Deadline deadline;
 };
 Plan3dQuery ReadPlan3dQuery(ObjectReader& reader, const RequestContext& ctx);
-// The exact contact tests of each C-obstacle, built once per C-space.
-std::vector<geometry::ConvexObstacle3> ConvexObstacles(
-    const std::vector<geometry::Polytope3>& c_obstacles);
 Json RunPlan3d(const std::vector<geometry::ConvexObstacle3>& c_obstacles, const Plan3dQuery& query,
                std::chrono::steady_clock::time_point t0);
 

@@ -60,4 +60,7 @@ class ConvexObstacle3 {
   Box3 bounds_{};
 };
 
+// The contact tests of each polytope, in order. O(total size).
+std::vector<ConvexObstacle3> ContactTests(const std::vector<Polytope3>& polytopes);
+
 }  // namespace cspace::geometry
