@@ -110,7 +110,7 @@ bool ReflectionIsExact(const PolygonWithHoles& robot, Point2 reference) {
 Error ScaleError(const ScaleReport& scale, std::size_t obstacle_count) {
   const int input = scale.largest >= 0 && scale.largest < static_cast<int>(obstacle_count)
                         ? scale.largest
-                        : static_cast<int>(obstacle_count) + 1;
+                        : ReferenceInput(obstacle_count);
   char detail[400];
   std::snprintf(detail, sizeof detail,
                 "the C-obstacles reach coordinates of %.3g, more than 2^44 (%.3g) times the "

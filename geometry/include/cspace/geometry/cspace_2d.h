@@ -22,13 +22,6 @@ struct Cspace2 {
   MinkowskiStats totals;
 };
 
-// Input numbering of Cspace2 errors (Error::locations[].input): obstacle i is
-// input i, the robot is input n = obstacles.size(), the reference n + 1.
-inline int RobotInput(std::size_t obstacle_count) { return static_cast<int>(obstacle_count); }
-inline int ReferenceInput(std::size_t obstacle_count) {
-  return static_cast<int>(obstacle_count) + 1;
-}
-
 // The C-space of `robot` (reference point `reference`) among `obstacles`.
 //
 // Steps: validate the robot (ValidatePolygon); refuse, with
@@ -38,7 +31,8 @@ inline int ReferenceInput(std::size_t obstacle_count) {
 // each obstacle and sum it with the reflected robot (MinkowskiSum: Lee, Kim &
 // Elber §3, convolution with winding-number trimming); union the sums of
 // several obstacles (UnionPolygons). Inputs need not be validated; every
-// error names its input by the numbering above, and its ring and vertex.
+// error names its input (RobotInput / ReferenceInput, result.h), ring and
+// vertex.
 // Cost: the sums' (O(nm) convolution segments each, plus the arrangement) and
 // the union's. Errors: the validation statuses, kPrecisionExceeded,
 // kCancelled (options.deadline), kLimitExceeded (options' budgets).

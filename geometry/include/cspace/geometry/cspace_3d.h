@@ -39,7 +39,7 @@ struct Cspace3 {
 
 // The C-space of `robot` (its convex parts; reference point `reference`)
 // among `obstacles` (each its convex parts). Inputs are numbered for errors as
-// in 2D: obstacle i is input i, the robot n, the reference n + 1.
+// in 2D (RobotInput / ReferenceInput, result.h).
 //
 // Computed as (O (+) -R) + reference: negation is exact, so each sum sees the
 // robot's own shape however far the reference is, and the one rounding of the

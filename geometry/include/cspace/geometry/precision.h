@@ -34,7 +34,7 @@ ScaleReport MeasureCspaceScale(const std::vector<std::vector<Polytope3>>& obstac
 
 // The refusal of an unfaithful scale: kPrecisionExceeded naming the obstacle
 // whose coordinates dominate (input scale.largest) or else the reference
-// (input obstacle_count + 1, as Cspace2 and Cspace3 number their inputs).
+// (ReferenceInput(obstacle_count), result.h).
 Error ScaleError(const ScaleReport& scale, std::size_t obstacle_count);
 
 // True when reference - p is exact for every vertex p (no rounding). O(n).

@@ -2,6 +2,7 @@
 // Errors are values across module boundaries: geometry and planner functions
 // return Result<T> and never throw through their public API.
 
+#include <cstddef>
 #include <string>
 #include <utility>
 #include <variant>
@@ -58,6 +59,14 @@ struct Location {
   int vertex = -1;
   friend bool operator==(const Location&, const Location&) = default;
 };
+
+// How the C-space builders (BuildCspace2, BuildCspace3) and the scale check
+// number their inputs in Location::input: obstacle i is input i, the robot
+// input n = obstacle_count, the reference n + 1.
+inline int RobotInput(std::size_t obstacle_count) { return static_cast<int>(obstacle_count); }
+inline int ReferenceInput(std::size_t obstacle_count) {
+  return static_cast<int>(obstacle_count) + 1;
+}
 
 struct Error {
   Status status = Status::kOk;
