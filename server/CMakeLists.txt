@@ -28,6 +28,7 @@ add_library(cspace_server
   src/cspace_cache.cpp
   src/metrics.cpp
   src/admission.cpp
+  src/http_connection.cpp
   src/http_server.cpp
 )
 add_library(cspace::server ALIAS cspace_server)

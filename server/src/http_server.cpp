@@ -29,6 +29,7 @@
 #include "cspace/server/metrics.h"
 #include "cspace/server/problem.h"
 #include "cspace/server/scene_store.h"
+#include "http_connection.h"
 
 namespace cspace::server {
 
@@ -140,17 +141,19 @@ class ConnectionLimiter {
 };
 
 // Requests being computed, watched for clients that hang up: once a client's
-// socket reads end-of-stream (or fails) the request's cancel flag is set and
-// its computation stops at its next deadline check. httplib does not hand the
-// socket to a handler, so the watcher finds it by the connection's addresses.
+// socket fails, or the client is gone, the request's cancel flag is set and
+// its computation stops at its next deadline check. A FIN alone does not say
+// which: the client may have closed, or only half-closed and still be
+// waiting. So on a FIN the watcher writes an interim "100 Continue" (HTTP/1.1
+// clients must accept unexpected 1xx answers, RFC 9110 15.2): a closed client's
+// kernel answers it with a reset, which cancels; a waiting client reads on.
 class DisconnectWatcher {
  public:
   struct Entry {
-    std::string peer;
-    int peer_port = -1;
-    int local_port = -1;
-    std::atomic<bool> cancel{false};
     int fd = -1;
+    bool http11 = false;
+    bool probed = false;
+    std::atomic<bool> cancel{false};
     std::chrono::steady_clock::time_point since = std::chrono::steady_clock::now();
   };
 
@@ -160,33 +163,39 @@ class DisconnectWatcher {
     thread_.join();
   }
 
+  // For the request this thread is handling.
   std::list<Entry>::iterator Add(const httplib::Request& req) {
     std::lock_guard lock(mu_);
     entries_.emplace_front();
     Entry& e = entries_.front();
-    e.peer = req.remote_addr;
-    e.peer_port = req.remote_port;
-    e.local_port = req.local_port;
+    e.fd = HttpConnections::CurrentSocket();
+    e.http11 = req.version == "HTTP/1.1";
     return entries_.begin();
   }
+  // After Remove returns the watcher writes nothing more to the socket.
   void Remove(std::list<Entry>::iterator it) {
     std::lock_guard lock(mu_);
     entries_.erase(it);
   }
 
  private:
-  static bool Matches(int fd, const Entry& e) {
-    const auto a = AddressesOf(fd);
-    return a && a->peer_port == e.peer_port && a->local_port == e.local_port && a->peer == e.peer;
-  }
-
-  static int FindSocket(const Entry& e) {
-    std::error_code ec;
-    for (const auto& d : std::filesystem::directory_iterator("/proc/self/fd", ec)) {
-      const int fd = std::atoi(d.path().filename().c_str());
-      if (Matches(fd, e)) return fd;
+  static bool Gone(Entry& e) {
+    char c;
+    const ssize_t n = recv(e.fd, &c, 1, MSG_PEEK | MSG_DONTWAIT);
+    if (n > 0 || (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR))) {
+      return false;
     }
-    return -1;
+    if (n < 0 || !e.http11) return true;
+    if (!e.probed) {
+      e.probed = true;
+      static constexpr char kContinue[] = "HTTP/1.1 100 Continue\r\n\r\n";
+      return ::send(e.fd, kContinue, sizeof kContinue - 1, MSG_NOSIGNAL | MSG_DONTWAIT) < 0 &&
+             errno != EAGAIN && errno != EWOULDBLOCK;
+    }
+    tcp_info info{};
+    socklen_t len = sizeof info;
+    return getsockopt(e.fd, IPPROTO_TCP, TCP_INFO, &info, &len) != 0 ||
+           info.tcpi_state == TCP_CLOSE;
   }
 
   void Loop() {
@@ -195,14 +204,8 @@ class DisconnectWatcher {
       std::lock_guard lock(mu_);
       const auto now = std::chrono::steady_clock::now();
       for (Entry& e : entries_) {
-        if (e.cancel || now - e.since < std::chrono::milliseconds(50)) continue;
-        if (e.fd < 0) e.fd = FindSocket(e);
-        if (e.fd < 0) continue;
-        char c;
-        const ssize_t n = recv(e.fd, &c, 1, MSG_PEEK | MSG_DONTWAIT);
-        if (n == 0 || (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR)) {
-          e.cancel = true;
-        }
+        if (e.cancel || e.fd < 0 || now - e.since < std::chrono::milliseconds(50)) continue;
+        if (Gone(e)) e.cancel = true;
       }
     }
   }
@@ -313,7 +316,7 @@ struct HttpServer::Impl {
   CspaceCache cache;
   mutable Metrics metrics;
   Api api;
-  httplib::Server http;
+  HttpConnections http;
   int listen_fd = -1;
 
   explicit Impl(ServerOptions o)

@@ -4,8 +4,10 @@
 // server must also stay up after each.
 //
 // A file: {"issue", "what", "setup": [request...]?, "request", "expect"},
-// request = {"method", "path", "body"?, "headers"?}; "{scene}" in a path is
-// the id of the scene the first setup request created. expect:
+// request = {"method", "path", "body"?, "headers"?, "half_close"?}; "{scene}"
+// in a path is the id of the scene the first setup request created; with
+// "half_close": true the request is sent on a raw socket whose sending side
+// is then shut down (the answer must still arrive). expect:
 //   "status": [allowed HTTP statuses]
 //   "problem_code", "pointer": for a problem answer, its code and one pointer
 //   "equals": {pointer: value}, "min": {pointer: lower bound},
@@ -17,8 +19,15 @@
 #include <httplib.h>
 #include <nlohmann/json.hpp>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include "cspace/geometry/validate_2d.h"
 #include "server_process.h"
@@ -44,7 +53,64 @@ geometry::Ring DecodeRing(const Json& ring) {
   return r;
 }
 
-httplib::Result Send(httplib::Client& client, const Json& request, const std::string& scene) {
+struct Answer {
+  int status = 0;
+  std::string body;
+  std::string content_type;
+};
+
+// The request written by hand on a socket that is half-closed once the
+// request is sent; the answer read to end of stream, interim 1xx answers
+// skipped. nullopt when no final answer arrives.
+std::optional<Answer> SendHalfClosed(int port, const std::string& method, const std::string& path,
+                                     const std::string& body) {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(static_cast<uint16_t>(port));
+  inet_pton(AF_INET, "127.0.0.1", &addr.sin_addr);
+  timeval timeout{120, 0};  // a hang detector
+  setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
+  std::string text;
+  if (connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0) {
+    const std::string request = method + " " + path +
+                                " HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\n"
+                                "Content-Length: " +
+                                std::to_string(body.size()) + "\r\n\r\n" + body;
+    if (send(fd, request.data(), request.size(), MSG_NOSIGNAL) ==
+        static_cast<ssize_t>(request.size())) {
+      shutdown(fd, SHUT_WR);
+      char buf[65536];
+      for (ssize_t n; (n = recv(fd, buf, sizeof buf, 0)) > 0;) text.append(buf, n);
+    }
+  }
+  close(fd);
+  for (;;) {
+    const auto head_end = text.find("\r\n\r\n");
+    if (text.rfind("HTTP/1.1 ", 0) != 0 || head_end == std::string::npos) return std::nullopt;
+    Answer a;
+    a.status = std::atoi(text.c_str() + 9);
+    const std::string head = text.substr(0, head_end + 2);
+    text.erase(0, head_end + 4);
+    if (a.status < 200) continue;
+    for (const char* name : {"Content-Type: ", "Content-Length: "}) {
+      const auto at = head.find(name);
+      if (at == std::string::npos) continue;
+      const std::string value =
+          head.substr(at + std::strlen(name), head.find("\r\n", at) - at - std::strlen(name));
+      if (name[8] == 'L') {
+        if (text.size() != std::stoul(value)) return std::nullopt;  // cut short
+      } else {
+        a.content_type = value;
+      }
+    }
+    a.body = text;
+    return a;
+  }
+}
+
+std::optional<Answer> Send(httplib::Client& client, int port, const Json& request,
+                           const std::string& scene) {
   std::string path = request.at("path").get<std::string>();
   if (const auto at = path.find("{scene}"); at != std::string::npos) path.replace(at, 7, scene);
   httplib::Headers headers;
@@ -53,20 +119,24 @@ httplib::Result Send(httplib::Client& client, const Json& request, const std::st
   }
   const std::string method = request.at("method").get<std::string>();
   const std::string body = request.contains("body") ? request["body"].dump() : "";
-  if (method == "GET") return client.Get(path, headers);
-  if (method == "PUT") return client.Put(path, headers, body, "application/json");
-  if (method == "DELETE") return client.Delete(path, headers);
-  return client.Post(path, headers, body, "application/json");
+  if (request.value("half_close", false)) return SendHalfClosed(port, method, path, body);
+  const httplib::Result r = method == "GET"   ? client.Get(path, headers)
+                            : method == "PUT" ? client.Put(path, headers, body, "application/json")
+                            : method == "DELETE"
+                                ? client.Delete(path, headers)
+                                : client.Post(path, headers, body, "application/json");
+  if (!r) return std::nullopt;
+  return Answer{r->status, r->body, r->get_header_value("Content-Type")};
 }
 
-void CheckExpectations(const Json& expect, const httplib::Result& r) {
+void CheckExpectations(const Json& expect, const std::optional<Answer>& r) {
   const std::vector<int> statuses = expect.at("status").get<std::vector<int>>();
   ASSERT_NE(std::find(statuses.begin(), statuses.end(), r->status), statuses.end())
       << "status " << r->status << ": " << r->body.substr(0, 2000);
   const Json body = Json::parse(r->body, nullptr, /*allow_exceptions=*/false);
   ASSERT_FALSE(body.is_discarded()) << "not JSON: " << r->body.substr(0, 200);
   if (r->status >= 400) {
-    EXPECT_EQ(r->get_header_value("Content-Type"), "application/problem+json");
+    EXPECT_EQ(r->content_type, "application/problem+json");
   }
   if (expect.contains("problem_code")) {
     EXPECT_EQ(body.value("code", ""), expect["problem_code"]);
@@ -131,12 +201,12 @@ TEST_P(Regression, AnswersCorrectlyAndStaysUp) {
   client.set_read_timeout(120, 0);
   std::string scene;
   for (const Json& step : c.value("setup", Json::array())) {
-    const auto r = Send(client, step, scene);
+    const auto r = Send(client, server.port(), step, scene);
     ASSERT_TRUE(r) << "setup request failed";
     ASSERT_LT(r->status, 300) << r->body;
     if (scene.empty()) scene = Json::parse(r->body).value("id", "");
   }
-  const auto r = Send(client, c.at("request"), scene);
+  const auto r = Send(client, server.port(), c.at("request"), scene);
   ASSERT_TRUE(r) << "no answer (the server died or hung)";
   CheckExpectations(c.at("expect"), r);
   const auto health = client.Get("/v1/health");
