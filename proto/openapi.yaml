@@ -20,7 +20,7 @@ components:
       scheme: bearer
   responses:
     Problem:
-      description: A problem (400 malformed JSON or bad header, 401, 403 cross-origin, 404, 405, 413, 415 multipart, 416 malformed Range, 422 invalid request or geometry or limit, 500 internal, 503 deadline, overload or storage).
+      description: A problem (400 malformed JSON or bad header, 401, 403 cross-origin, 404, 405 (also a write to a store served --read-only), 413, 415 multipart, 416 malformed Range, 422 invalid request or geometry or limit, 500 internal, 503 deadline, overload or storage).
       content:
         application/problem+json:
           schema: {$ref: 'problem.schema.json'}

@@ -325,7 +325,7 @@ struct HttpServer::Impl {
                       ? options.compute_slots
                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())),
                   options.compute_queue, options.memory_mb << 20),
-        store(SceneStore::Open(options.data_dir, &store_error)),
+        store(SceneStore::Open(options.data_dir, &store_error, options.read_only)),
         cache(options.cache_mb << 20),
         api(options.limits,
             Service{store.get(), &cache, &metrics, options.token, 1000000, &admission}) {}
@@ -504,7 +504,7 @@ int HttpServer::Bind() {
     std::fprintf(stderr, "cspace-server: %s\n", impl_->store_error.c_str());
     return -2;
   }
-  if (o.demo_scene && impl_->store->Count() == 0) {
+  if (o.demo_scene && !o.read_only && impl_->store->Count() == 0) {
     Scene demo;
     std::string error;
     if (!impl_->store->Create("demo: a room with furniture", 2, kDemoObstacles, &demo, &error)) {
@@ -539,6 +539,10 @@ std::optional<std::string> ParseServerFlags(int argc, char** argv, int first, Se
     }
     if (flag == "--no-demo-scene") {
       o->demo_scene = false;
+      continue;
+    }
+    if (flag == "--read-only") {
+      o->read_only = true;
       continue;
     }
     if (i + 1 >= argc) return "flag " + flag + " needs a value";

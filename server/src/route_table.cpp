@@ -7,6 +7,7 @@
 #include <cctype>
 
 #include "cspace/server/problem.h"
+#include "cspace/server/scene_store.h"
 #include "route_table_internal.h"
 #include "routes.h"
 
@@ -174,6 +175,22 @@ void RequireToken(const Service& service, const ApiRequest& request) {
                                               : "the bearer token is not valid");
 }
 
+// A write to a store served read-only (--read-only): the method is not
+// allowed here, and Allow names the methods on this path that only read.
+ApiResponse ReadOnlyRefusal(const ApiRequest& request) {
+  std::string allow;
+  for (const Route& route : kTable) {
+    std::vector<std::string> params;
+    if ((route.flags & kNeedsToken) != 0 || !PathMatches(route, request.path, &params)) continue;
+    allow += (allow.empty() ? "" : ", ") + std::string(route.info.method);
+  }
+  const Problem p(405, "method-not-allowed", "Method not allowed",
+                  "the server serves its scene store read-only (--read-only): " + request.method +
+                      " " + request.path + " would write it",
+                  {}, "read_only");
+  return ApiResponse{405, "application/problem+json", p.Body(), allow};
+}
+
 }  // namespace
 
 MatchedRoute MatchRoute(const ApiRequest& request) {
@@ -211,6 +228,7 @@ ApiResponse RunRoute(const MatchedRoute& m, const ApiRequest& request, const Api
     return ApiResponse{405, "application/problem+json", p.Body(), m.allow};
   }
   if (m.needs_token) RequireToken(service, request);
+  if (m.needs_token && service.store->read_only()) return ReadOnlyRefusal(request);
   const RequestContext ctx{request, limits, service, *m.route, m.params, slot};
   return m.handler(ctx);
 }

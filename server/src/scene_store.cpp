@@ -94,6 +94,7 @@ bool MakeReserve(const std::string& path) {
 struct SceneStore::Impl {
   std::string reserve;  // path of the reserve file
   sqlite3* db = nullptr;
+  bool read_only = false;
   mutable std::mutex mu;
   ~Impl() { sqlite3_close(db); }
 };
@@ -101,8 +102,48 @@ struct SceneStore::Impl {
 SceneStore::SceneStore(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 SceneStore::~SceneStore() = default;
 
-std::unique_ptr<SceneStore> SceneStore::Open(const std::string& dir, std::string* error) {
+namespace {
+
+// A read-only store: the file is opened for reading only. SQLite reads a WAL
+// database only with its -shm beside it, which a read-only directory cannot
+// hold once the last writer has closed (and removed it); with no -wal file
+// left the database is complete in itself and is opened as immutable.
+bool OpenReadOnly(const std::string& dir, const std::string& path, sqlite3** db,
+                  std::string* error) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    *error = "cannot open " + path + " read-only: there is no store there";
+    return false;
+  }
+  if (access(path.c_str(), R_OK) != 0) {
+    *error = "cannot open " + path + " read-only: " + std::strerror(errno);
+    return false;
+  }
+  const bool immutable =
+      access(dir.c_str(), W_OK) != 0 && !std::filesystem::exists(path + "-wal", ec);
+  const std::string uri = "file:" + path + (immutable ? "?immutable=1" : "?mode=ro");
+  if (sqlite3_open_v2(uri.c_str(), db,
+                      SQLITE_OPEN_READONLY | SQLITE_OPEN_URI | SQLITE_OPEN_FULLMUTEX,
+                      nullptr) != SQLITE_OK) {
+    *error = "cannot open " + path + " read-only: " + sqlite3_errmsg(*db);
+    return false;
+  }
+  char* msg = nullptr;
+  if (sqlite3_exec(*db, "SELECT COUNT(*) FROM scenes", nullptr, nullptr, &msg) != SQLITE_OK) {
+    *error = "cannot read " + path + ": " + (msg ? msg : "?") +
+             " (a corrupt or foreign file, or not a scene store)";
+    sqlite3_free(msg);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::unique_ptr<SceneStore> SceneStore::Open(const std::string& dir, std::string* error,
+                                             bool read_only) {
   auto impl = std::make_unique<Impl>();
+  impl->read_only = read_only;
   const std::string path = dir + "/scenes.sqlite3";
   // SQLite says only "unable to open database file"; name the cause.
   std::error_code ec;
@@ -110,10 +151,14 @@ std::unique_ptr<SceneStore> SceneStore::Open(const std::string& dir, std::string
     *error = "cannot open " + path + ": it is a directory, not a database file";
     return nullptr;
   }
+  if (read_only) {
+    if (!OpenReadOnly(dir, path, &impl->db, error)) return nullptr;
+    return std::unique_ptr<SceneStore>(new SceneStore(std::move(impl)));
+  }
   // The WAL journal needs DIR/scenes.sqlite3-wal and -shm beside the file.
   if (access(dir.c_str(), W_OK) != 0) {
     *error = "cannot open " + path + ": the data directory " + dir + " is not writable (" +
-             std::strerror(errno) + ")";
+             std::strerror(errno) + "); --read-only serves its scenes without writing";
     return nullptr;
   }
   if (std::filesystem::exists(path, ec) && access(path.c_str(), R_OK | W_OK) != 0) {
@@ -249,6 +294,8 @@ bool SceneStore::Delete(const std::string& id, std::string* error) {
   }
   return sqlite3_changes(impl_->db) > 0;
 }
+
+bool SceneStore::read_only() const { return impl_->read_only; }
 
 std::int64_t SceneStore::Count() const {
   std::lock_guard lock(impl_->mu);

@@ -1,7 +1,8 @@
 // Faults at the edges (issue 19) against the real server and real SQLite
 // files: storage errors on delete (an LD_PRELOAD shim failing the database's
 // writes) and a full disk (a 1 MiB tmpfs), unusable data directories,
-// requests from other sites' pages, Range and multipart bodies.
+// requests from other sites' pages, Range and multipart bodies, a store
+// served read-only.
 #include <sys/mount.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -164,6 +165,67 @@ TEST(FaultsE2e, UnusableDataDirectoriesFailWithOneLineAndExitCode2) {
     EXPECT_EQ(code, 2) << out;
     EXPECT_NE(out.find("not writable"), std::string::npos) << out;
   }
+}
+
+// What a read-only server must answer: reads and computations on stored
+// scenes as before, writes 405 read_only with Allow: GET.
+void ExpectReadOnlyService(const std::string& dir, const std::string& id) {
+  ServerProcess server(CSPACE_SERVER_BIN,
+                       {"--data-dir", dir, "--read-only", "--no-access-log", "--no-demo-scene"});
+  ASSERT_TRUE(server.ok());
+  httplib::Client c("127.0.0.1", server.port());
+  const auto got = c.Get("/v1/scenes/" + id);
+  ASSERT_TRUE(got);
+  EXPECT_EQ(got->status, 200) << got->body;
+  EXPECT_EQ(Json::parse(c.Get("/v1/scenes")->body)["total"], 1);
+  const std::string robot = R"({"robot":{"outer":[[0,0],[0.2,0],[0,0.2]]}})";
+  const auto cspace = c.Post("/v1/scenes/" + id + "/cspace", robot, "application/json");
+  ASSERT_TRUE(cspace);
+  EXPECT_EQ(cspace->status, 200) << cspace->body;
+  const auto refused = {c.Post("/v1/scenes", kScene, "application/json"),
+                        c.Put("/v1/scenes/" + id, kScene, "application/json"),
+                        c.Delete("/v1/scenes/" + id)};
+  for (const auto& r : refused) {
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->status, 405) << r->body;
+    EXPECT_EQ(Json::parse(r->body).value("code", ""), "read_only") << r->body;
+    EXPECT_EQ(r->get_header_value("Allow"), "GET");
+  }
+  EXPECT_EQ(c.Get("/v1/scenes/" + id)->status, 200) << "a refused write changed the store";
+}
+
+TEST(FaultsE2e, AReadOnlyStoreServesReadsAndRefusesWrites) {
+  const std::string base = FreshDir("readonly");
+  const std::string dir = base + "/store";
+  std::string id;
+  {
+    ServerProcess server(CSPACE_SERVER_BIN,
+                         {"--data-dir", dir, "--no-access-log", "--no-demo-scene"});
+    ASSERT_TRUE(server.ok());
+    httplib::Client c("127.0.0.1", server.port());
+    id = CreateScene(c);
+    ASSERT_FALSE(id.empty());
+  }
+  // A writable directory, the file opened read-only.
+  ExpectReadOnlyService(dir, id);
+  // No store to serve.
+  auto [code, out] = RunServer("", "--read-only --data-dir " + base + "/none");
+  EXPECT_EQ(code, 2) << out;
+  EXPECT_NE(out.find("there is no store"), std::string::npos) << out;
+  // A read-only mount of the directory (as a container's read-only volume).
+  const std::string ro = base + "/ro";
+  fs::create_directories(ro);
+  if (mount(dir.c_str(), ro.c_str(), nullptr, MS_BIND, nullptr) != 0 ||
+      mount(nullptr, ro.c_str(), nullptr, MS_REMOUNT | MS_BIND | MS_RDONLY, nullptr) != 0) {
+    umount2(ro.c_str(), MNT_DETACH);
+    GTEST_SKIP() << "cannot make a read-only bind mount here (needs root): "
+                 << std::strerror(errno);
+  }
+  std::tie(code, out) = RunServer("", "--data-dir " + ro);
+  EXPECT_EQ(code, 2) << out;
+  EXPECT_NE(out.find("--read-only"), std::string::npos) << "the message names the way out: " << out;
+  ExpectReadOnlyService(ro, id);
+  umount2(ro.c_str(), MNT_DETACH);
 }
 
 TEST(FaultsE2e, RequestsFromOtherSitesPagesAreRefused) {

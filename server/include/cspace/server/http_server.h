@@ -29,6 +29,7 @@ struct ServerOptions {
   std::string token;           // --token or CSPACE_TOKEN: bearer token for mutating scene routes
   bool access_log = true;      // one JSON line per request on stderr
   bool demo_scene = true;      // store a demo scene when the store is empty
+  bool read_only = false;      // serve an existing store without writing it
   // Origins (e.g. "http://localhost:3000") whose pages may call the API
   // (CORS); requests from any other site's page are refused with 403.
   std::vector<std::string> allow_origins;

@@ -25,8 +25,11 @@ struct Scene {
 class SceneStore {
  public:
   // Opens (creating if needed) DIR/scenes.sqlite3. Returns nullptr and sets
-  // *error when the file cannot be opened or initialised.
-  static std::unique_ptr<SceneStore> Open(const std::string& dir, std::string* error);
+  // *error when the file cannot be opened or initialised. With read_only the
+  // file must exist and is only read (a read-only directory or mount); the
+  // writes then fail, and the server refuses them before they get here.
+  static std::unique_ptr<SceneStore> Open(const std::string& dir, std::string* error,
+                                          bool read_only = false);
   ~SceneStore();
   SceneStore(const SceneStore&) = delete;
   SceneStore& operator=(const SceneStore&) = delete;
@@ -50,6 +53,7 @@ class SceneStore {
   // delete, which frees space, goes through.
   bool Delete(const std::string& id, std::string* error);
   std::int64_t Count() const;
+  bool read_only() const;
 
  private:
   struct Impl;
