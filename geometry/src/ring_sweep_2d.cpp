@@ -1,17 +1,13 @@
 #include "ring_sweep_2d.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <set>
 
 #include "cspace/geometry/assert.h"
 
 namespace cspace::geometry::internal {
 namespace {
-
-struct Oriented {
-  Point2 left;   // lexicographically smaller endpoint
-  Point2 right;  // lexicographically larger endpoint
-};
 
 bool Allowed(const RingEdge& e, const RingEdge& f, SegmentContact contact) {
   if (contact != SegmentContact::kTouch || e.ring != f.ring) return false;
@@ -26,11 +22,11 @@ bool Allowed(const RingEdge& e, const RingEdge& f, SegmentContact contact) {
 // the index so the order stays strict.
 class BelowOrder {
  public:
-  explicit BelowOrder(const std::vector<Oriented>& seg) : seg_(&seg) {}
+  explicit BelowOrder(const std::vector<RingEdge>& seg) : seg_(&seg) {}
   bool operator()(int s, int t) const {
     if (s == t) return false;
-    const Oriented& a = (*seg_)[s];
-    const Oriented& b = (*seg_)[t];
+    const RingEdge& a = (*seg_)[s];
+    const RingEdge& b = (*seg_)[t];
     if (!LexLess(a.left, b.left)) {
       int o = Orientation(b.left, b.right, a.left);
       if (o == 0) o = Orientation(b.left, b.right, a.right);
@@ -42,37 +38,39 @@ class BelowOrder {
   }
 
  private:
-  const std::vector<Oriented>* seg_;
+  const std::vector<RingEdge>* seg_;
 };
 
-struct Event {
-  Point2 at;
-  bool insert;  // false: removal; removals precede insertions at one point
-  int edge;
-};
+// An event as one code: edge * 2 + 1 inserts the edge at its left endpoint,
+// edge * 2 removes it at its right one.
+using Event = std::uint32_t;
+int EdgeOf(Event e) { return static_cast<int>(e >> 1); }
+bool Inserts(Event e) { return (e & 1) != 0; }
 
 }  // namespace
 
 std::optional<EdgeContact> FindForbiddenContact(const std::vector<RingEdge>& edges) {
-  std::vector<Oriented> seg(edges.size());
+  CSPACE_ASSERT(edges.size() < (std::size_t{1} << 31));
+  auto at = [&](Event e) -> const Point2& {
+    return Inserts(e) ? edges[EdgeOf(e)].left : edges[EdgeOf(e)].right;
+  };
   std::vector<Event> events;
   events.reserve(2 * edges.size());
-  for (size_t i = 0; i < edges.size(); ++i) {
-    const RingEdge& e = edges[i];
-    CSPACE_ASSERT(!(e.from == e.to));
-    const bool forward = LexLess(e.from, e.to);
-    seg[i] = forward ? Oriented{e.from, e.to} : Oriented{e.to, e.from};
-    events.push_back({seg[i].left, true, static_cast<int>(i)});
-    events.push_back({seg[i].right, false, static_cast<int>(i)});
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    CSPACE_ASSERT(LexLess(edges[i].left, edges[i].right));
+    events.push_back(static_cast<Event>(2 * i + 1));
+    events.push_back(static_cast<Event>(2 * i));
   }
-  std::sort(events.begin(), events.end(), [](const Event& a, const Event& b) {
-    if (LexLess(a.at, b.at)) return true;
-    if (LexLess(b.at, a.at)) return false;
-    return !a.insert && b.insert;
+  // Removals precede insertions at one point.
+  std::sort(events.begin(), events.end(), [&](Event a, Event b) {
+    if (LexLess(at(a), at(b))) return true;
+    if (LexLess(at(b), at(a))) return false;
+    return !Inserts(a) && Inserts(b);
   });
 
   auto check = [&](int s, int t) -> std::optional<EdgeContact> {
-    const SegmentContact c = ClassifySegments(seg[s].left, seg[s].right, seg[t].left, seg[t].right);
+    const SegmentContact c =
+        ClassifySegments(edges[s].left, edges[s].right, edges[t].left, edges[t].right);
     if (c == SegmentContact::kNone || Allowed(edges[s], edges[t], c)) return std::nullopt;
     return EdgeContact{std::min(s, t), std::max(s, t), c};
   };
@@ -83,32 +81,32 @@ std::optional<EdgeContact> FindForbiddenContact(const std::vector<RingEdge>& edg
   auto check_incident = [&](size_t first, size_t last) -> std::optional<EdgeContact> {
     for (size_t i = first; i < last; ++i) {
       for (size_t k = i + 1; k < last; ++k) {
-        if (auto hit = check(events[i].edge, events[k].edge)) return hit;
+        if (auto hit = check(EdgeOf(events[i]), EdgeOf(events[k]))) return hit;
       }
     }
     return std::nullopt;
   };
 
-  std::set<int, BelowOrder> status{BelowOrder(seg)};
+  std::set<int, BelowOrder> status{BelowOrder(edges)};
   std::vector<std::set<int, BelowOrder>::iterator> where(edges.size(), status.end());
   size_t group_end = 0;
   for (size_t e = 0; e < events.size(); ++e) {
-    const Event& ev = events[e];
+    const int edge = EdgeOf(events[e]);
     if (e == group_end) {
-      while (group_end < events.size() && events[group_end].at == ev.at) ++group_end;
+      while (group_end < events.size() && at(events[group_end]) == at(events[e])) ++group_end;
       if (auto hit = check_incident(e, group_end)) return hit;
     }
-    if (ev.insert) {
-      auto it = status.insert(ev.edge).first;
-      where[ev.edge] = it;
+    if (Inserts(events[e])) {
+      auto it = status.insert(edge).first;
+      where[edge] = it;
       if (auto up = std::next(it); up != status.end()) {
-        if (auto hit = check(ev.edge, *up)) return hit;
+        if (auto hit = check(edge, *up)) return hit;
       }
       if (it != status.begin()) {
-        if (auto hit = check(ev.edge, *std::prev(it))) return hit;
+        if (auto hit = check(edge, *std::prev(it))) return hit;
       }
     } else {
-      auto it = where[ev.edge];
+      auto it = where[edge];
       CSPACE_ASSERT(it != status.end());
       auto up = std::next(it);
       const bool has_below = it != status.begin();

@@ -59,6 +59,8 @@ std::optional<Error> CheckCoordinates(const Ring& ring, int ring_id, int input_i
 // Removes consecutive duplicates, cyclically (a repeated closing vertex too).
 CleanRing RemoveDuplicates(const Ring& ring) {
   CleanRing out;
+  out.points.reserve(ring.size());
+  out.source.reserve(ring.size());
   for (size_t i = 0; i < ring.size(); ++i) {
     if (!out.points.empty() && out.points.back() == ring[i]) continue;
     out.points.push_back(ring[i]);
@@ -100,11 +102,15 @@ std::string EdgeName(const CleanRing& ring, int edge) {
 // ring_ids: -1 for the outer ring, then the hole indices.
 std::optional<Error> CheckContacts(const std::vector<CleanRing>& rings, int input_id) {
   std::vector<internal::RingEdge> edges;
+  std::size_t total = 0;
+  for (const CleanRing& ring : rings) total += ring.points.size();
+  edges.reserve(total);
   for (size_t r = 0; r < rings.size(); ++r) {
     const Ring& pts = rings[r].points;
     const int n = static_cast<int>(pts.size());
     for (int i = 0; i < n; ++i) {
-      edges.push_back({pts[i], pts[(i + 1) % n], static_cast<int>(r) - 1, i, n});
+      edges.push_back(
+          internal::RingEdge::Of(pts[i], pts[(i + 1) % n], static_cast<int>(r) - 1, i, n));
     }
   }
   const auto hit = internal::FindForbiddenContact(edges);
