@@ -9,7 +9,7 @@ DATA_DIR ?= ./data
 SAN_BUILD_DIR ?= build-sanitize
 FUZZ_BUILD_DIR ?= build-fuzz
 FUZZ_SECONDS ?= 60
-FUZZERS = fuzz_api fuzz_polygon_sum fuzz_polytope_sum fuzz_readers
+FUZZERS = fuzz_api fuzz_document fuzz_polygon_sum fuzz_polytope_sum fuzz_readers
 
 .PHONY: all deps configure build check-noop-build run test test-sanitize fuzz bench format clean
 

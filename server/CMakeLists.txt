@@ -14,6 +14,7 @@ add_library(cspace_server
   src/route_table.cpp
   src/problem.cpp
   src/json_codec.cpp
+  src/json_document.cpp
   src/json_codec_3d.cpp
   src/route_support.cpp
   src/minkowski_2d_route.cpp

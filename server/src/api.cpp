@@ -8,6 +8,7 @@
 #include "admission.h"
 #include "cspace/server/json_codec_3d.h"
 #include "cspace/server/problem.h"
+#include "json_document.h"
 #include "route_table_internal.h"
 #include "routes.h"
 #include "version.h"
@@ -54,7 +55,7 @@ Json ParseBody(const std::string& body, const ApiLimits& limits) {
         "JSON nesting is deeper than " + std::to_string(limits.max_json_depth) + " levels");
   }
   try {
-    return Json::parse(body);
+    return ParseDocument(body);
   } catch (const Json::exception& e) {
     throw Problem(400, "malformed-json", "Malformed JSON", e.what());
   }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "json_document.h"
+
 namespace cspace::server {
 namespace {
 
@@ -76,24 +78,27 @@ geometry::Point2 DecodePoint2(const Json& j, const std::string& pointer) {
 namespace {
 
 geometry::Ring DecodeRing(const Json& j, const std::string& pointer, std::size_t& budget) {
-  if (!j.is_array()) {
+  const bool packed = IsPackedRing(j);
+  if (!packed && !j.is_array()) {
     throw SchemaViolation(pointer, std::string("expected an array of points, got ") + TypeName(j));
   }
-  if (j.size() < 3) {
-    throw SchemaViolation(pointer,
-                          "a ring needs at least 3 vertices, got " + std::to_string(j.size()));
+  const std::size_t n = packed ? PackedRingSize(j) : j.size();
+  if (n < 3) {
+    throw SchemaViolation(pointer, "a ring needs at least 3 vertices, got " + std::to_string(n));
   }
-  if (j.size() > budget) {
+  if (n > budget) {
     throw Problem(422, "limit-exceeded", "Request exceeds a limit",
                   "polygon has more vertices than the limit allows",
                   {{pointer, "too many vertices (limit reached at this ring)"}},
                   "too_many_vertices");
   }
-  budget -= j.size();
+  budget -= n;
   geometry::Ring ring;
-  ring.reserve(j.size());
-  for (std::size_t i = 0; i < j.size(); ++i) {
-    ring.push_back(DecodePoint2(j[i], pointer + "/" + std::to_string(i)));
+  ring.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    // A packed vertex is two numbers, and JSON numbers are finite.
+    ring.push_back(packed ? PackedRingVertex(j, i)
+                          : DecodePoint2(j[i], pointer + "/" + std::to_string(i)));
   }
   return ring;
 }

@@ -10,6 +10,7 @@
 #include "cspace/server/cspace_cache.h"
 #include "cspace/server/metrics.h"
 #include "cspace/server/scene_store.h"
+#include "json_document.h"
 #include "render_svg.h"
 #include "route_support.h"
 #include "routes.h"
@@ -61,7 +62,7 @@ std::tuple<std::string, int, std::string> ReadSceneBody(const Json& body, const 
       ValidBody3OrThrow(b);
     }
   }
-  return {name.get<std::string>(), dim.get<int>(), obstacles.dump()};
+  return {name.get<std::string>(), dim.get<int>(), DumpDocument(obstacles)};
 }
 
 // Logged as well: an operator needs to see a failing disk.
@@ -90,7 +91,7 @@ std::shared_ptr<const CachedCspace> SceneCspace(const Service& service, const Sc
   const Json& robot = reader.Required("robot");
   const Json* reference = reader.Optional("reference");
   const std::string key = CspaceCache::Key(
-      scene.id, scene.version, robot.dump() + '\n' + (reference ? reference->dump() : "-"));
+      scene.id, scene.version, DumpDocument(robot) + '\n' + (reference ? reference->dump() : "-"));
   if (service.cache) {
     if (auto cached = service.cache->Get(key)) {
       *hit = true;
@@ -99,7 +100,7 @@ std::shared_ptr<const CachedCspace> SceneCspace(const Service& service, const Sc
   }
   *hit = false;
   std::shared_ptr<const CachedCspace> c;
-  const Json obstacles = Json::parse(scene.obstacles);
+  const Json obstacles = ParseDocument(scene.obstacles);
   if (scene.dimension == 2) {
     std::vector<std::string> pointers;
     std::size_t vertices = 0;
@@ -239,7 +240,8 @@ ApiResponse RenderScene(const RequestContext& ctx, const Scene& scene) {
   };
   std::vector<std::string> pointers;
   std::size_t vertices = 0;
-  const auto obstacles = DecodeObstacles(Json::parse(scene.obstacles), limits, pointers, vertices);
+  const auto obstacles =
+      DecodeObstacles(ParseDocument(scene.obstacles), limits, pointers, vertices);
   std::shared_ptr<const CachedCspace> cspace;
   if (auto robot = param("robot")) {
     Json body = {{"robot", *robot}};

@@ -1,0 +1,176 @@
+// ParseDocument against nlohmann's own parser as the oracle: the same tree
+// (compared through DumpDocument, which writes packed rings out again), the
+// same parse errors, the same decoding errors at the same JSON Pointers;
+// rings packed bit-identically and in a fraction of the tree's memory.
+#include <malloc.h>
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "cspace/server/json_codec.h"
+#include "json_document.h"
+
+namespace cspace::server {
+namespace {
+
+void ExpectSameDocument(const std::string& text) {
+  SCOPED_TRACE(text.substr(0, 300));
+  const Json oracle = Json::parse(text);
+  const Json doc = ParseDocument(text);
+  EXPECT_EQ(DumpDocument(doc), oracle.dump());
+}
+
+TEST(JsonDocument, SameTreeAsNlohmannForRingsAndEverythingElse) {
+  for (const char* text : {
+           R"({"outer": [[0,0],[1,0],[0,1]]})",
+           R"({"outer": [[0,0.5],[-1e300,2],[0.1,-0.0],[3,4e-7]], "holes": [[[1,1],[2,2],[1,2]]]})",
+           R"({"outer": []})",
+           R"({"outer": [[0,0],[1,0,5],[0,1]]})",         // a vertex of three numbers
+           R"({"outer": [[0,0],[1],[0,1]]})",             // of one
+           R"({"outer": [[0,0],[],[0,1]]})",              // of none
+           R"({"outer": [[0,0],[1,"a"],[0,1]]})",         // a string coordinate
+           R"({"outer": [[0,0],[[1,2]],[0,1]]})",         // a nested array
+           R"({"outer": [[0,0],{"x":1},[0,1]]})",         // an object vertex
+           R"({"outer": [[0,0],null,true,[0,1]]})",       // scalars
+           R"({"outer": [[0,0],[1,2]], "outer": 5})",     // a duplicate key: the last wins
+           R"({"outer": [[9007199254740993,0],[1,1]]})",  // an integer not exact as a double
+           R"({"outer": [[18446744073709551615,1],[2,2]]})",
+           R"({"outer": [[-9007199254740992,9007199254740992],[1,1]]})",
+           R"({"outer": 7, "holes": [5, [[0,0],[1,1]], "x", [], [[1,2],[3]]]})",
+           R"({"holes": {"outer": [[1,2]]}})",
+           R"([[0,0],[1,1]])",  // not under "outer": as parsed
+           R"({"a": {"outer": [[1,2],[3,4]], "holes": []}, "b": [{"outer": [[5,6]]}]})",
+           R"({"grid": {"rows": ["..", "#."]}, "start": [0,0], "outer_x": [[1,2]]})",
+           R"("just a string")",
+           R"(42)",
+       }) {
+    ExpectSameDocument(text);
+  }
+}
+
+TEST(JsonDocument, SameTreeOnRandomDocuments) {
+  std::mt19937_64 rng(19);
+  const std::vector<std::string> atoms = {"0",     "-3",       "2.5",    "1e5", "-0.0",
+                                          "\"s\"", "null",     "true",   "[]",  "{}",
+                                          "[1,2]", "[1.5,-2]", "[1,2,3]"};
+  for (int trial = 0; trial < 2000; ++trial) {
+    auto pick = [&](std::size_t n) { return static_cast<std::size_t>(rng() % n); };
+    std::string ring = "[";
+    const std::size_t n = pick(6);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i > 0) ring += ",";
+      if (pick(4) == 0) {
+        ring.append(atoms[pick(atoms.size())]);
+        continue;
+      }
+      ring.append("[").append(std::to_string(static_cast<int>(pick(100)) - 50));
+      ring.append(pick(2) ? ".25," : ",").append(std::to_string(pick(7))).append("]");
+    }
+    ring.append("]");
+    std::string text;
+    if (pick(2)) {
+      text.append(R"({"outer":)").append(ring).append(R"(,"holes":[)").append(ring);
+      text.append(",").append(atoms[pick(atoms.size())]).append("]}");
+    } else {
+      text.append(R"({"b":{"outer":)").append(ring).append("}}");
+    }
+    ExpectSameDocument(text);
+  }
+}
+
+TEST(JsonDocument, RingsArePackedBitIdentically) {
+  const std::string text =
+      R"({"outer": [[0.1,-2.5e-300],[1.7976931348623157e308,3],[-0.0,5e-324]], "holes": [[[1,1],[2,2],[1,2]]]})";
+  const Json oracle = Json::parse(text);
+  const Json doc = ParseDocument(text);
+  ASSERT_TRUE(IsPackedRing(doc["outer"]));
+  ASSERT_TRUE(IsPackedRing(doc["holes"][0]));
+  ASSERT_EQ(PackedRingSize(doc["outer"]), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const geometry::Point2 p = PackedRingVertex(doc["outer"], i);
+    const double want[2] = {oracle["outer"][i][0].get<double>(),
+                            oracle["outer"][i][1].get<double>()};
+    EXPECT_EQ(std::memcmp(&p.x, &want[0], sizeof(double)), 0) << i;
+    EXPECT_EQ(std::memcmp(&p.y, &want[1], sizeof(double)), 0) << i;
+  }
+  EXPECT_FALSE(IsPackedRing(ParseDocument(R"({"outer": [[0,0],[1,0,5]]})")["outer"]));
+}
+
+TEST(JsonDocument, ParseErrorsAreNlohmanns) {
+  for (const char* text : {"", "{", R"({"outer": [[0,0],[1,)", R"({"outer": [[0,0]]]})",
+                           R"({"outer": [[1e999,0]]})", "[1,2] x", R"({"outer": [[0,0],[1,0)"}) {
+    std::string want, got;
+    try {
+      const Json j = Json::parse(text);
+    } catch (const Json::exception& e) {
+      want = e.what();
+    }
+    try {
+      const Json j = ParseDocument(text);
+    } catch (const Json::exception& e) {
+      got = e.what();
+    }
+    EXPECT_FALSE(want.empty()) << text;
+    EXPECT_EQ(got, want) << text;
+  }
+}
+
+TEST(JsonDocument, DecodingErrorsNameTheSamePointers) {
+  for (const char* text : {
+           R"({"outer": [[0,0],[1,0]]})",
+           R"({"outer": [[0,0],[1,0],[1,"x"]]})",
+           R"({"outer": [[0,0],[1,0],[1,1,1]]})",
+           R"({"outer": [[0,0],[1,0],[1,1]], "holes": [[[0,0],[1]]]})",
+           R"({"outer": [[0,0],[1,0],[1,1]], "holes": [5]})",
+           R"({"outer": [[0,0],[1,0],[1,1],[2,2],[3,3]]})",  // over the vertex limit below
+           R"({"outer": 3})",
+       }) {
+    std::string want, got;
+    try {
+      (void)DecodePolygon(Json::parse(text), "/a", 4);
+    } catch (const Problem& p) {
+      want = p.Body();
+    }
+    try {
+      (void)DecodePolygon(ParseDocument(text), "/a", 4);
+    } catch (const Problem& p) {
+      got = p.Body();
+    }
+    EXPECT_FALSE(want.empty()) << text;
+    EXPECT_EQ(got, want) << text;
+  }
+  const std::string ok = R"({"outer": [[0,0],[1,0.5],[1,1]], "holes": []})";
+  EXPECT_EQ(DecodePolygon(ParseDocument(ok), "/a", 10).outer,
+            DecodePolygon(Json::parse(ok), "/a", 10).outer);
+}
+
+#if !defined(__SANITIZE_ADDRESS__)
+std::size_t HeapInUse() { return mallinfo2().uordblks; }
+
+// The figure the packing exists for: a ring's memory per vertex.
+TEST(JsonDocument, ARingCostsAboutSixteenBytesAVertex) {
+  constexpr int kVertices = 200000;
+  std::string text = R"({"outer": [)";
+  for (int i = 0; i < kVertices; ++i) {
+    text.append(i ? ",[" : "[").append(std::to_string(i)).append(".125,");
+    text.append(std::to_string(i % 977)).append(".5]");
+  }
+  text += "]}";
+  const std::size_t before = HeapInUse();
+  const Json doc = ParseDocument(text);
+  const double packed = double(HeapInUse() - before) / kVertices;
+  const std::size_t middle = HeapInUse();
+  const Json tree = Json::parse(text);
+  const double parsed = double(HeapInUse() - middle) / kVertices;
+  // 16.25 bytes a vertex, and at most as much again of the buffer's growth.
+  EXPECT_LE(packed, 2 * 16.25 + 1) << "nlohmann's tree: " << parsed;
+  EXPECT_GT(parsed, 2 * packed);
+}
+#endif
+
+}  // namespace
+}  // namespace cspace::server
