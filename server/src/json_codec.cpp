@@ -75,14 +75,30 @@ geometry::Point2 DecodePoint2(const Json& j, const std::string& pointer) {
   return {DecodeNumber(j[0], pointer + "/0"), DecodeNumber(j[1], pointer + "/1")};
 }
 
+std::vector<geometry::Point2> DecodePoints2(const Json& list, const std::string& pointer) {
+  std::vector<geometry::Point2> out;
+  out.reserve(ListSize(list));
+  const bool packed = IsPackedPoints(list);
+  for (std::size_t i = 0; i < ListSize(list); ++i) {
+    // A packed point of the right dimension is numbers, and JSON numbers are
+    // finite; any other is decoded as parsed, for the same error.
+    if (packed && PackedPointDimension(list) == 2) {
+      out.push_back({PackedCoordinate(list, i, 0), PackedCoordinate(list, i, 1)});
+    } else {
+      out.push_back(
+          DecodePoint2(packed ? PackedPoint(list, i) : list[i], pointer + "/" + std::to_string(i)));
+    }
+  }
+  return out;
+}
+
 namespace {
 
 geometry::Ring DecodeRing(const Json& j, const std::string& pointer, std::size_t& budget) {
-  const bool packed = IsPackedRing(j);
-  if (!packed && !j.is_array()) {
+  if (!IsList(j)) {
     throw SchemaViolation(pointer, std::string("expected an array of points, got ") + TypeName(j));
   }
-  const std::size_t n = packed ? PackedRingSize(j) : j.size();
+  const std::size_t n = ListSize(j);
   if (n < 3) {
     throw SchemaViolation(pointer, "a ring needs at least 3 vertices, got " + std::to_string(n));
   }
@@ -93,14 +109,7 @@ geometry::Ring DecodeRing(const Json& j, const std::string& pointer, std::size_t
                   "too_many_vertices");
   }
   budget -= n;
-  geometry::Ring ring;
-  ring.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    // A packed vertex is two numbers, and JSON numbers are finite.
-    ring.push_back(packed ? PackedRingVertex(j, i)
-                          : DecodePoint2(j[i], pointer + "/" + std::to_string(i)));
-  }
-  return ring;
+  return DecodePoints2(j, pointer);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "cspace/geometry/polytope_3d.h"
+#include "json_document.h"
 
 namespace cspace::server {
 namespace {
@@ -25,24 +26,21 @@ Body3Input::Part DecodePolytope3(const Json& j, const std::string& pointer,
   part.pointer = pointer;
   const Json& vertices = reader.Required("vertices");
   const std::string vp = pointer + "/vertices";
-  if (!vertices.is_array()) {
+  if (!IsList(vertices)) {
     throw SchemaViolation(vp,
                           std::string("expected an array of points, got ") + TypeName(vertices));
   }
-  if (vertices.size() < 4) {
-    throw SchemaViolation(
-        vp, "a polytope needs at least 4 vertices, got " + std::to_string(vertices.size()));
+  const std::size_t n = ListSize(vertices);
+  if (n < 4) {
+    throw SchemaViolation(vp, "a polytope needs at least 4 vertices, got " + std::to_string(n));
   }
-  if (vertices.size() > max_vertices) {
+  if (n > max_vertices) {
     throw Problem(422, "limit-exceeded", "Request exceeds a limit",
-                  "polytope has " + std::to_string(vertices.size()) + " vertices; the limit is " +
+                  "polytope has " + std::to_string(n) + " vertices; the limit is " +
                       std::to_string(max_vertices),
                   {{vp, "too many vertices"}}, "too_many_vertices");
   }
-  part.polytope.vertices.reserve(vertices.size());
-  for (std::size_t i = 0; i < vertices.size(); ++i) {
-    part.polytope.vertices.push_back(DecodePoint3(vertices[i], vp + "/" + std::to_string(i)));
-  }
+  part.polytope.vertices = DecodePoints3(vertices, vp);
   if (const Json* faces = reader.Optional("faces")) {
     const std::string fp = pointer + "/faces";
     if (!faces->is_array()) {
@@ -66,6 +64,22 @@ Body3Input::Part DecodePolytope3(const Json& j, const std::string& pointer,
 }
 
 }  // namespace
+
+std::vector<geometry::Point3> DecodePoints3(const Json& list, const std::string& pointer) {
+  std::vector<geometry::Point3> out;
+  out.reserve(ListSize(list));
+  const bool packed = IsPackedPoints(list);
+  for (std::size_t i = 0; i < ListSize(list); ++i) {
+    if (packed && PackedPointDimension(list) == 3) {
+      out.push_back({PackedCoordinate(list, i, 0), PackedCoordinate(list, i, 1),
+                     PackedCoordinate(list, i, 2)});
+    } else {
+      out.push_back(
+          DecodePoint3(packed ? PackedPoint(list, i) : list[i], pointer + "/" + std::to_string(i)));
+    }
+  }
+  return out;
+}
 
 geometry::Point3 DecodePoint3(const Json& j, const std::string& pointer) {
   if (!j.is_array() || j.size() != 3) throw SchemaViolation(pointer, "expected a point [x, y, z]");

@@ -9,70 +9,80 @@
 namespace cspace::server {
 namespace {
 
-// The binary subtype that marks a packed ring. A JSON text has no binary
-// values, so nothing else in a parsed document carries it.
-constexpr std::uint64_t kPackedRing = 0xC5;
-constexpr std::size_t kHeader = sizeof(std::uint64_t);  // the vertex count
+// The binary subtype that marks a packed point list. A JSON text has no
+// binary values, so nothing else in a parsed document carries it.
+constexpr std::uint64_t kPackedPoints = 0xC5;
+// The header: the point count (8 bytes) and the dimension (8 bytes).
+constexpr std::size_t kHeader = 2 * sizeof(std::uint64_t);
 // Integers up to 2^53 in magnitude are exact as doubles; larger ones stay
 // unpacked. (Compared as integers: converted, 2^53 + 1 would pass.)
 constexpr std::int64_t kExactInteger = std::int64_t{1} << 53;
 
-// A ring being packed: [count][x0 y0 x1 y1 ...] as doubles, and one bit per
-// coordinate that says it was written as an integer.
-class RingPacker {
+// A point list being packed: [count][dimension][coordinates as doubles],
+// then one bit per coordinate that says it was written as an integer. The
+// first point fixes the dimension (2 or 3); every point must have it.
+class PointPacker {
  public:
   void Start() {
     bytes_.assign(kHeader, 0);
     integer_bits_.clear();
+    dimension_ = 0;
     coordinates_ = 0;
-    in_vertex_ = false;
+    in_point_ = false;
     count_ = 0;
   }
-  bool in_vertex() const { return in_vertex_; }
+  bool in_point() const { return in_point_; }
   std::size_t coordinates() const { return coordinates_; }
 
-  // Each returns false when the ring cannot be packed from here on.
-  bool BeginVertex() {
-    if (in_vertex_) return false;
-    in_vertex_ = true;
+  // Each returns false when the list cannot be packed from here on.
+  bool BeginPoint() {
+    if (in_point_) return false;
+    in_point_ = true;
     coordinates_ = 0;
     return true;
   }
   bool Coordinate(double v, bool integer) {
-    if (!in_vertex_ || coordinates_ == 2) return false;
+    if (!in_point_ || coordinates_ == 3 || (dimension_ != 0 && coordinates_ == dimension_)) {
+      return false;
+    }
     pending_[coordinates_] = v;
     pending_integer_[coordinates_++] = integer;
     return true;
   }
-  bool EndVertex() {
-    if (coordinates_ != 2) return false;
-    for (int k = 0; k < 2; ++k) {
+  bool EndPoint() {
+    if (dimension_ == 0 && (coordinates_ == 2 || coordinates_ == 3)) dimension_ = coordinates_;
+    if (dimension_ == 0 || coordinates_ != dimension_) return false;
+    for (std::size_t k = 0; k < dimension_; ++k) {
       const auto* raw = reinterpret_cast<const std::uint8_t*>(&pending_[k]);
       bytes_.insert(bytes_.end(), raw, raw + sizeof(double));
-      const std::size_t bit = 2 * count_ + k;
+      const std::size_t bit = dimension_ * count_ + k;
       if (bit % 8 == 0) integer_bits_.push_back(0);
       if (pending_integer_[k]) integer_bits_.back() |= std::uint8_t(1u << (bit % 8));
     }
     ++count_;
-    in_vertex_ = false;
+    in_point_ = false;
     return true;
   }
 
   Json Finish() {
-    const std::uint64_t n = count_;
-    std::memcpy(bytes_.data(), &n, kHeader);
+    const std::uint64_t header[2] = {count_, dimension_};
+    std::memcpy(bytes_.data(), header, kHeader);
     bytes_.insert(bytes_.end(), integer_bits_.begin(), integer_bits_.end());
-    return Json::binary(std::move(bytes_), kPackedRing);
+    return Json::binary(std::move(bytes_), kPackedPoints);
   }
 
-  // The vertices so far as parsed arrays; the open vertex's coordinates
-  // through pending().
+  // The points so far as parsed arrays; the open point's coordinates
+  // through PendingValue.
   std::size_t count() const { return count_; }
-  Json VertexValue(std::size_t i, int k) const {
-    double v;
-    std::memcpy(&v, bytes_.data() + kHeader + (2 * i + k) * sizeof(double), sizeof v);
-    const std::size_t bit = 2 * i + k;
-    return NumberValue(v, (integer_bits_[bit / 8] >> (bit % 8)) & 1);
+  Json PointValue(std::size_t i) const {
+    Json point = Json::array();
+    for (std::size_t k = 0; k < dimension_; ++k) {
+      double v;
+      std::memcpy(&v, bytes_.data() + kHeader + (dimension_ * i + k) * sizeof(double), sizeof v);
+      const std::size_t bit = dimension_ * i + k;
+      point.push_back(NumberValue(v, (integer_bits_[bit / 8] >> (bit % 8)) & 1));
+    }
+    return point;
   }
   Json PendingValue(std::size_t k) const { return NumberValue(pending_[k], pending_integer_[k]); }
 
@@ -84,15 +94,16 @@ class RingPacker {
   std::vector<std::uint8_t> bytes_;
   std::vector<std::uint8_t> integer_bits_;
   std::size_t count_ = 0;
-  double pending_[2] = {0, 0};
-  bool pending_integer_[2] = {false, false};
+  std::size_t dimension_ = 0;  // 0 until the first point ends
+  double pending_[3] = {0, 0, 0};
+  bool pending_integer_[3] = {false, false, false};
   std::size_t coordinates_ = 0;
-  bool in_vertex_ = false;
+  bool in_point_ = false;
 };
 
 // nlohmann's SAX interface, building the tree as its own DOM parser does
 // (a stack of open containers; a key's slot receives the next value), with
-// rings diverted to the packer.
+// point lists diverted to the packer.
 class DocumentBuilder {
  public:
   using number_integer_t = Json::number_integer_t;
@@ -130,7 +141,7 @@ class DocumentBuilder {
     return true;
   }
   bool key(string_t& k) {
-    key_is_outer_ = k == "outer";
+    key_holds_points_ = k == "outer" || k == "points" || k == "vertices";
     key_is_holes_ = k == "holes";
     slot_ = &(*stack_.back())[k];
     return true;
@@ -142,11 +153,11 @@ class DocumentBuilder {
   }
 
   bool start_array(std::size_t) {
-    if (packing_ && packer_.BeginVertex()) return true;
+    if (packing_ && packer_.BeginPoint()) return true;
     if (!Unpack()) return false;
     const bool parent_object = !stack_.empty() && stack_.back()->is_object();
-    const bool ring = !stack_.empty() && ((parent_object && key_is_outer_) || holes_.back());
-    if (ring) {
+    const bool points = !stack_.empty() && ((parent_object && key_holds_points_) || holes_.back());
+    if (points) {
       packing_ = true;
       packer_.Start();
       return true;
@@ -156,8 +167,8 @@ class DocumentBuilder {
   }
   bool end_array() {
     if (packing_) {
-      if (packer_.in_vertex()) {
-        if (packer_.EndVertex()) return true;
+      if (packer_.in_point()) {
+        if (packer_.EndPoint()) return true;
       } else {
         packing_ = false;
         Value(packer_.Finish());
@@ -195,28 +206,27 @@ class DocumentBuilder {
     *slot_ = Json(std::forward<V>(v));
     return slot_;
   }
-  void Open(Json* container, bool holds_rings) {
+  void Open(Json* container, bool holds_point_lists) {
     stack_.push_back(container);
-    holes_.push_back(holds_rings);
+    holes_.push_back(holds_point_lists);
   }
 
-  // The ring being packed turned out not to be [[x, y], ...]: it becomes
-  // the parsed arrays it would have been, left open where the parser is.
+  // The list being packed turned out not to be points of one dimension: it
+  // becomes the parsed arrays it would have been, left open where the
+  // parser is.
   bool Unpack() {
     if (!packing_) return true;
     packing_ = false;
-    Json* ring = Value(Json::value_t::array);
-    auto& vertices = ring->get_ref<Json::array_t&>();
-    for (std::size_t i = 0; i < packer_.count(); ++i) {
-      vertices.push_back(Json::array({packer_.VertexValue(i, 0), packer_.VertexValue(i, 1)}));
-    }
-    Open(ring, false);
-    if (packer_.in_vertex()) {
-      Json* vertex = Value(Json::value_t::array);
+    Json* list = Value(Json::value_t::array);
+    auto& points = list->get_ref<Json::array_t&>();
+    for (std::size_t i = 0; i < packer_.count(); ++i) points.push_back(packer_.PointValue(i));
+    Open(list, false);
+    if (packer_.in_point()) {
+      Json* point = Value(Json::value_t::array);
       for (std::size_t k = 0; k < packer_.coordinates(); ++k) {
-        vertex->push_back(packer_.PendingValue(k));
+        point->push_back(packer_.PendingValue(k));
       }
-      Open(vertex, false);
+      Open(point, false);
     }
     return true;
   }
@@ -225,22 +235,22 @@ class DocumentBuilder {
   std::vector<Json*> stack_;
   std::vector<bool> holes_;  // per open container: an array of rings ("holes")
   Json* slot_ = nullptr;
-  bool key_is_outer_ = false, key_is_holes_ = false;
+  bool key_holds_points_ = false, key_is_holes_ = false;
   bool packing_ = false;
-  RingPacker packer_;
+  PointPacker packer_;
 };
 
-bool HoldsPackedRing(const Json& j) {
-  if (IsPackedRing(j)) return true;
+bool HoldsPackedPoints(const Json& j) {
+  if (IsPackedPoints(j)) return true;
   if (!j.is_structured()) return false;
   for (const Json& e : j) {
-    if (HoldsPackedRing(e)) return true;
+    if (HoldsPackedPoints(e)) return true;
   }
   return false;
 }
 
 // As Json::dump writes a number (its float printer appends ".0" to an
-// integral value), so a packed ring dumps to the same text as the parsed one:
+// integral value), so a packed list dumps to the same text as the parsed one:
 // the document's cache keys and stored text do not depend on packing.
 void AppendNumber(std::string& out, double v, bool integer) {
   char buf[64];
@@ -250,21 +260,18 @@ void AppendNumber(std::string& out, double v, bool integer) {
 }
 
 void Dump(const Json& j, std::string& out) {
-  if (IsPackedRing(j)) {
-    const auto& bytes = j.get_binary();
-    const std::size_t n = PackedRingSize(j);
-    const std::uint8_t* bits = bytes.data() + kHeader + 2 * n * sizeof(double);
+  if (IsPackedPoints(j)) {
     out.push_back('[');
-    for (std::size_t i = 0; i < n; ++i) {
-      const geometry::Point2 p = PackedRingVertex(j, i);
+    for (std::size_t i = 0; i < PackedPointCount(j); ++i) {
       out.append(i == 0 ? "[" : ",[");
-      AppendNumber(out, p.x, (bits[(2 * i) / 8] >> ((2 * i) % 8)) & 1);
-      out.push_back(',');
-      AppendNumber(out, p.y, (bits[(2 * i + 1) / 8] >> ((2 * i + 1) % 8)) & 1);
+      for (int k = 0; k < PackedPointDimension(j); ++k) {
+        if (k > 0) out.push_back(',');
+        AppendNumber(out, PackedCoordinate(j, i, k), PackedIsInteger(j, i, k));
+      }
       out.push_back(']');
     }
     out.push_back(']');
-  } else if (!HoldsPackedRing(j)) {
+  } else if (!HoldsPackedPoints(j)) {
     out.append(j.dump());
   } else if (j.is_object()) {
     out.push_back('{');
@@ -292,20 +299,42 @@ Json ParseDocument(std::string_view text) {
   return builder.Take();
 }
 
-bool IsPackedRing(const Json& j) {
-  return j.is_binary() && j.get_binary().has_subtype() && j.get_binary().subtype() == kPackedRing;
+bool IsPackedPoints(const Json& j) {
+  return j.is_binary() && j.get_binary().has_subtype() && j.get_binary().subtype() == kPackedPoints;
 }
 
-std::size_t PackedRingSize(const Json& j) {
-  std::uint64_t n;
-  std::memcpy(&n, j.get_binary().data(), kHeader);
-  return static_cast<std::size_t>(n);
+namespace {
+std::uint64_t HeaderField(const Json& j, int field) {
+  std::uint64_t v;
+  std::memcpy(&v, j.get_binary().data() + field * sizeof v, sizeof v);
+  return v;
+}
+}  // namespace
+
+std::size_t PackedPointCount(const Json& j) { return static_cast<std::size_t>(HeaderField(j, 0)); }
+
+int PackedPointDimension(const Json& j) { return static_cast<int>(HeaderField(j, 1)); }
+
+double PackedCoordinate(const Json& j, std::size_t i, int k) {
+  double v;
+  const std::size_t at = PackedPointDimension(j) * i + k;
+  std::memcpy(&v, j.get_binary().data() + kHeader + at * sizeof v, sizeof v);
+  return v;
 }
 
-geometry::Point2 PackedRingVertex(const Json& j, std::size_t i) {
-  double xy[2];
-  std::memcpy(xy, j.get_binary().data() + kHeader + 2 * i * sizeof(double), sizeof xy);
-  return {xy[0], xy[1]};
+bool PackedIsInteger(const Json& j, std::size_t i, int k) {
+  const std::size_t d = PackedPointDimension(j), bit = d * i + k;
+  const std::uint8_t* bits =
+      j.get_binary().data() + kHeader + d * PackedPointCount(j) * sizeof(double);
+  return (bits[bit / 8] >> (bit % 8)) & 1;
+}
+
+Json PackedPoint(const Json& j, std::size_t i) {
+  Json point = Json::array();
+  for (int k = 0; k < PackedPointDimension(j); ++k) {
+    point.push_back(PointPacker::NumberValue(PackedCoordinate(j, i, k), PackedIsInteger(j, i, k)));
+  }
+  return point;
 }
 
 std::string DumpDocument(const Json& j) {

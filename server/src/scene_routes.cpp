@@ -178,22 +178,19 @@ ApiResponse PostQuery(const RequestContext& ctx, const Scene& scene, const Json&
   const auto t0 = std::chrono::steady_clock::now();
   ObjectReader reader(body, "");
   const Json& points_json = reader.Required("points");
-  if (!points_json.is_array()) throw SchemaViolation("/points", "expected an array of points");
-  if (points_json.size() > service.max_query_points) {
+  if (!IsList(points_json)) throw SchemaViolation("/points", "expected an array of points");
+  if (ListSize(points_json) > service.max_query_points) {
     throw Problem(422, "limit-exceeded", "Request exceeds a limit",
-                  "the request has " + std::to_string(points_json.size()) +
+                  "the request has " + std::to_string(ListSize(points_json)) +
                       " points; the limit is " + std::to_string(service.max_query_points),
                   {{"/points", "too many points"}}, "too_many_points");
   }
   std::vector<gm::Point2> points2;
   std::vector<gm::Point3> points3;
-  for (std::size_t i = 0; i < points_json.size(); ++i) {
-    const std::string pointer = "/points/" + std::to_string(i);
-    if (scene.dimension == 2) {
-      points2.push_back(DecodePoint2(points_json[i], pointer));
-    } else {
-      points3.push_back(DecodePoint3(points_json[i], pointer));
-    }
+  if (scene.dimension == 2) {
+    points2 = DecodePoints2(points_json, "/points");
+  } else {
+    points3 = DecodePoints3(points_json, "/points");
   }
   const gm::Deadline deadline = ReadDeadline(reader, ctx);
   bool hit = false;

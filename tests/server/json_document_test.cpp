@@ -1,7 +1,7 @@
 // ParseDocument against nlohmann's own parser as the oracle: the same tree
 // (compared through DumpDocument, which writes packed rings out again), the
 // same parse errors, the same decoding errors at the same JSON Pointers;
-// rings packed bit-identically and in a fraction of the tree's memory.
+// point lists packed bit-identically and in a fraction of the tree's memory.
 #include <malloc.h>
 
 #include <gtest/gtest.h>
@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cspace/server/json_codec.h"
+#include "cspace/server/json_codec_3d.h"
 #include "json_document.h"
 
 namespace cspace::server {
@@ -45,6 +46,11 @@ TEST(JsonDocument, SameTreeAsNlohmannForRingsAndEverythingElse) {
            R"([[0,0],[1,1]])",  // not under "outer": as parsed
            R"({"a": {"outer": [[1,2],[3,4]], "holes": []}, "b": [{"outer": [[5,6]]}]})",
            R"({"grid": {"rows": ["..", "#."]}, "start": [0,0], "outer_x": [[1,2]]})",
+           R"({"vertices": [[0,0,0],[1,0,0],[0,1,0],[0,0,1]], "faces": [[0,1,2],[0,2,3]]})",
+           R"({"vertices": [[0,0,0],[1,0],[0,1,0]]})",  // a 2D point in a 3D list
+           R"({"points": [[0,0],[1,0],[0,1,2]]})",      // a 3D point in a 2D list
+           R"({"points": [[1,2,3,4],[5,6,7,8]]})",      // 4D
+           R"({"parts": [{"vertices": [[1,2,3]]}, {"vertices": [[4,5]]}]})",
            R"("just a string")",
            R"(42)",
        }) {
@@ -68,7 +74,8 @@ TEST(JsonDocument, SameTreeOnRandomDocuments) {
         continue;
       }
       ring.append("[").append(std::to_string(static_cast<int>(pick(100)) - 50));
-      ring.append(pick(2) ? ".25," : ",").append(std::to_string(pick(7))).append("]");
+      ring.append(pick(2) ? ".25," : ",").append(std::to_string(pick(7)));
+      ring.append(pick(3) == 0 ? ",1]" : "]");
     }
     ring.append("]");
     std::string text;
@@ -76,28 +83,40 @@ TEST(JsonDocument, SameTreeOnRandomDocuments) {
       text.append(R"({"outer":)").append(ring).append(R"(,"holes":[)").append(ring);
       text.append(",").append(atoms[pick(atoms.size())]).append("]}");
     } else {
-      text.append(R"({"b":{"outer":)").append(ring).append("}}");
+      const char* keys[] = {"outer", "points", "vertices", "faces"};
+      text.append(R"({"b":{")").append(keys[pick(4)]).append(R"(":)").append(ring).append("}}");
     }
     ExpectSameDocument(text);
   }
 }
 
-TEST(JsonDocument, RingsArePackedBitIdentically) {
+TEST(JsonDocument, PointListsArePackedBitIdentically) {
   const std::string text =
-      R"({"outer": [[0.1,-2.5e-300],[1.7976931348623157e308,3],[-0.0,5e-324]], "holes": [[[1,1],[2,2],[1,2]]]})";
+      R"({"outer": [[0.1,-2.5e-300],[1.7976931348623157e308,3],[-0.0,5e-324]],
+          "holes": [[[1,1],[2,2],[1,2]]], "vertices": [[1,2,3.5],[4,5,6]], "points": [[7,8]]})";
   const Json oracle = Json::parse(text);
   const Json doc = ParseDocument(text);
-  ASSERT_TRUE(IsPackedRing(doc["outer"]));
-  ASSERT_TRUE(IsPackedRing(doc["holes"][0]));
-  ASSERT_EQ(PackedRingSize(doc["outer"]), 3u);
-  for (std::size_t i = 0; i < 3; ++i) {
-    const geometry::Point2 p = PackedRingVertex(doc["outer"], i);
-    const double want[2] = {oracle["outer"][i][0].get<double>(),
-                            oracle["outer"][i][1].get<double>()};
-    EXPECT_EQ(std::memcmp(&p.x, &want[0], sizeof(double)), 0) << i;
-    EXPECT_EQ(std::memcmp(&p.y, &want[1], sizeof(double)), 0) << i;
+  for (const char* key : {"outer", "vertices", "points"}) {
+    const Json& list = doc[key];
+    ASSERT_TRUE(IsPackedPoints(list)) << key;
+    ASSERT_EQ(PackedPointCount(list), oracle[key].size()) << key;
+    ASSERT_EQ(PackedPointDimension(list), static_cast<int>(oracle[key][0].size())) << key;
+    for (std::size_t i = 0; i < PackedPointCount(list); ++i) {
+      for (int k = 0; k < PackedPointDimension(list); ++k) {
+        const double got = PackedCoordinate(list, i, k), want = oracle[key][i][k].get<double>();
+        EXPECT_EQ(std::memcmp(&got, &want, sizeof got), 0) << key << " " << i << " " << k;
+        EXPECT_EQ(PackedIsInteger(list, i, k), oracle[key][i][k].is_number_integer());
+      }
+      EXPECT_EQ(PackedPoint(list, i), oracle[key][i]);
+    }
   }
-  EXPECT_FALSE(IsPackedRing(ParseDocument(R"({"outer": [[0,0],[1,0,5]]})")["outer"]));
+  EXPECT_TRUE(IsPackedPoints(doc["holes"][0]));
+  // Lists of mixed or other dimensions, and arrays under other keys, stay parsed.
+  for (const char* other : {R"({"outer": [[0,0],[1,0,5]]})", R"({"vertices": [[1,2,3,4]]})",
+                            R"({"points": [[1]]})", R"({"faces": [[0,1,2]]})"}) {
+    const Json d = ParseDocument(other);
+    EXPECT_FALSE(IsPackedPoints(d.begin().value())) << other;
+  }
 }
 
 TEST(JsonDocument, ParseErrorsAreNlohmanns) {
@@ -121,13 +140,13 @@ TEST(JsonDocument, ParseErrorsAreNlohmanns) {
 
 TEST(JsonDocument, DecodingErrorsNameTheSamePointers) {
   for (const char* text : {
-           R"({"outer": [[0,0],[1,0]]})",
-           R"({"outer": [[0,0],[1,0],[1,"x"]]})",
+           R"({"outer": [[0,0],[1,0]]})", R"({"outer": [[0,0],[1,0],[1,"x"]]})",
            R"({"outer": [[0,0],[1,0],[1,1,1]]})",
            R"({"outer": [[0,0],[1,0],[1,1]], "holes": [[[0,0],[1]]]})",
            R"({"outer": [[0,0],[1,0],[1,1]], "holes": [5]})",
            R"({"outer": [[0,0],[1,0],[1,1],[2,2],[3,3]]})",  // over the vertex limit below
            R"({"outer": 3})",
+           R"({"outer": [[0,0,1],[1,0,1],[1,1,1]]})",  // 3D points in a ring
        }) {
     std::string want, got;
     try {
@@ -142,6 +161,24 @@ TEST(JsonDocument, DecodingErrorsNameTheSamePointers) {
     }
     EXPECT_FALSE(want.empty()) << text;
     EXPECT_EQ(got, want) << text;
+  }
+  for (const char* text : {R"({"points": [[0,0],[1,0]]})", R"({"points": [[0,0,0],[1,0,1]]})"}) {
+    for (bool three : {false, true}) {
+      std::string want, got;
+      auto decode = [&](const Json& doc) {
+        try {
+          if (three) {
+            (void)DecodePoints3(doc["points"], "/points");
+          } else {
+            (void)DecodePoints2(doc["points"], "/points");
+          }
+        } catch (const Problem& p) {
+          return p.Body();
+        }
+        return std::string("ok");
+      };
+      EXPECT_EQ(decode(ParseDocument(text)), decode(Json::parse(text))) << text << three;
+    }
   }
   const std::string ok = R"({"outer": [[0,0],[1,0.5],[1,1]], "holes": []})";
   EXPECT_EQ(DecodePolygon(ParseDocument(ok), "/a", 10).outer,

@@ -33,6 +33,9 @@ class ObjectReader {
 double DecodeNumber(const Json& j, const std::string& pointer);
 bool DecodeBool(const Json& j, const std::string& pointer);
 geometry::Point2 DecodePoint2(const Json& j, const std::string& pointer);
+// The points of a list, parsed or as ParseDocument packed it; element i's
+// errors name pointer/i. Precondition: the list is an array or packed.
+std::vector<geometry::Point2> DecodePoints2(const Json& list, const std::string& pointer);
 
 // {"outer": [[x,y],...], "holes": [[[x,y],...],...]}. Throws a 422 "limit"
 // problem when the rings hold more than max_vertices vertices in all.

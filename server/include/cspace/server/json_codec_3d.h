@@ -15,6 +15,8 @@
 namespace cspace::server {
 
 geometry::Point3 DecodePoint3(const Json& j, const std::string& pointer);
+// The points of a list, parsed or packed (DecodePoints2's 3D twin).
+std::vector<geometry::Point3> DecodePoints3(const Json& list, const std::string& pointer);
 
 struct Body3Input {
   struct Part {
