@@ -21,9 +21,11 @@ class Admission {
   Admission(int slots, int queue, std::size_t memory_bytes = SIZE_MAX)
       : slots_(slots), queue_(queue), memory_(memory_bytes) {}
 
-  // The working memory a request with a body of n bytes is admitted for: the
-  // JSON document tree costs up to ~30 bytes per body byte (a number of 8
-  // characters becomes a 16-byte value in a vector), plus the geometry.
+  // The working memory a request with a body of n bytes is admitted for. Point
+  // lists are parsed packed (json_document.h: 8 bytes a coordinate, about
+  // the size of their text), but the rest of the document tree still costs up
+  // to ~30 bytes per body byte (a face index of 2 characters becomes a
+  // 16-byte value in a vector), plus the geometry.
   static std::size_t EstimateBytes(std::size_t body_bytes) { return 32 * body_bytes + (1u << 20); }
 
   enum class Outcome { kAdmitted, kQueueFull, kGaveUp };
