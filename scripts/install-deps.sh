@@ -11,6 +11,7 @@ packages=(
   nlohmann-json3-dev libcpp-httplib-dev libflann-dev
   libgtest-dev libgmock-dev libsqlite3-dev
   chromium wrk
+  python3 python3-pytest python3-numpy libompl-dev
 )
 if [ "${1:-}" = fuzz ]; then packages+=(clang-15 libfuzzer-15-dev); fi
 

@@ -98,3 +98,12 @@ if(NOT CSPACE_SANITIZE)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
   set_tests_properties(InstalledPackage.ConsumerBuildsAndRuns PROPERTIES TIMEOUT 600)
 endif()
+
+# The Python client (clients/python) against the real server, with pytest.
+# Debian's interpreter: install-deps installs python3-pytest and python3-numpy for it.
+find_program(CSPACE_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME PythonClient.Pytest
+  COMMAND ${CSPACE_PYTHON3} -m pytest -q -p no:cacheprovider
+    ${PROJECT_SOURCE_DIR}/clients/python/tests)
+set_tests_properties(PythonClient.Pytest PROPERTIES TIMEOUT 600 ENVIRONMENT
+  "CSPACE_SERVER_BIN=$<TARGET_FILE:cspace-server>;CSPACE_FAULT_SHIM=$<TARGET_FILE:cspace_fault_shim>;PYTHONDONTWRITEBYTECODE=1")

@@ -1,0 +1,337 @@
+"""The client: one method per route of cspace-server.
+
+    import cspace
+    with cspace.Client("http://127.0.0.1:8080") as c:
+        s = c.minkowski_2d([[0, 0], [1, 0], [0, 1]], [[0, 0], [2, 0], [2, 2], [0, 2]])
+        print(s.area, s.polygons[0].outer)
+
+One keep-alive connection per client, reused across calls (a client is not
+thread-safe: give each thread its own). Standard library only; numpy arrays
+in and out when numpy is installed.
+"""
+
+import http.client
+import json
+import socket
+import urllib.parse
+from typing import Any, Dict, Optional, Sequence, Tuple
+
+from . import errors as _errors
+from .types import (Cspace2d, Cspace3d, Minkowski2d, Minkowski3d, Plan, Polygon, Polytope, Query,
+                    Scene, SceneList, body_in, points_in, points_out, polygon_in)
+
+_RETRYABLE = (http.client.RemoteDisconnected, ConnectionResetError, BrokenPipeError,
+              ConnectionAbortedError)
+
+
+class Client:
+    """A cspace-server at ``url``. ``token``: the bearer token the server was
+    started with (sent on every request). ``timeout``: seconds to wait for a
+    connection and for each answer (a computation's own limit is the
+    ``timeout_ms`` argument of the compute calls)."""
+
+    def __init__(self, url: str = "http://127.0.0.1:8080", token: Optional[str] = None,
+                 timeout: float = 60.0):
+        parts = urllib.parse.urlsplit(url)
+        if parts.scheme != "http" or not parts.hostname:
+            raise ValueError(f"url must be http://host[:port], got {url!r}")
+        self._host = parts.hostname
+        self._port = parts.port or 80
+        self._token = token
+        self._timeout = timeout
+        self._conn: Optional[http.client.HTTPConnection] = None
+        self._used = False  # the connection has carried a request already
+
+    def close(self) -> None:
+        """Closes the kept-alive connection (a later call opens a new one)."""
+        if self._conn is not None:
+            self._conn.close()
+            self._conn = None
+
+    def __enter__(self) -> "Client":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    # --- transport -------------------------------------------------------
+
+    def request(self, method: str, path: str, body: Any = None,
+                query: Optional[Dict[str, str]] = None,
+                headers: Optional[Dict[str, str]] = None) -> Tuple[int, Dict[str, str], bytes]:
+        """Sends one request and returns (status, headers, body) of a 2xx
+        answer; raises the problem's exception class for any other. ``body``
+        is JSON-encoded unless it is bytes or str. The low-level call every
+        method uses, for routes or headers they do not cover."""
+        if query:
+            path += "?" + urllib.parse.urlencode(query)
+        if body is None:
+            data = None
+        elif isinstance(body, (bytes, str)):
+            data = body.encode() if isinstance(body, str) else body
+        else:
+            data = json.dumps(body, allow_nan=False).encode()
+        h = {"Accept": "application/json"}
+        if data is not None:
+            h["Content-Type"] = "application/json"
+        if self._token:
+            h["Authorization"] = "Bearer " + self._token
+        h.update(headers or {})
+        status, answer_headers, payload = self._send(method, path, data, h)
+        if status >= 400:
+            raise self._problem(status, answer_headers, payload)
+        return status, answer_headers, payload
+
+    def _send(self, method, path, data, headers):
+        # A kept-alive connection the server has closed meanwhile (after its
+        # read timeout) fails before any answer: the request never ran, so it
+        # is sent once more on a new connection.
+        for attempt in (0, 1):
+            if self._conn is None:
+                self._conn = http.client.HTTPConnection(self._host, self._port,
+                                                        timeout=self._timeout)
+                self._used = False
+            reused = self._used
+            try:
+                self._conn.request(method, path, body=data, headers=headers)
+                self._used = True
+                r = self._conn.getresponse()
+                payload = r.read()
+                answer_headers = {k.lower(): v for k, v in r.getheaders()}
+                if answer_headers.get("connection", "").lower() == "close":
+                    self.close()
+                return r.status, answer_headers, payload
+            except _RETRYABLE as e:
+                self.close()
+                if not reused or attempt == 1:
+                    raise _errors.TransportError(f"{method} {path}: {e!r}") from e
+            except (socket.timeout, OSError, http.client.HTTPException) as e:
+                self.close()
+                raise _errors.TransportError(f"{method} {path}: {e!r}") from e
+        raise AssertionError("unreachable")
+
+    @staticmethod
+    def _problem(status, headers, payload) -> _errors.CspaceError:
+        try:
+            body = json.loads(payload)
+        except ValueError:
+            return _errors.UnexpectedResponse(payload[:200].decode(errors="replace"),
+                                              status=status)
+        if not isinstance(body, dict):
+            return _errors.UnexpectedResponse(str(body)[:200], status=status)
+        return _errors.error_from_problem(status, body, headers.get("retry-after"))
+
+    def _json(self, method, path, body=None, query=None) -> Any:
+        _, _, payload = self.request(method, path, body, query)
+        try:
+            return json.loads(payload)
+        except ValueError as e:
+            raise _errors.UnexpectedResponse(f"{path}: not JSON: {payload[:100]!r}") from e
+
+    @staticmethod
+    def _options(body: dict, **optional) -> dict:
+        for k, v in optional.items():
+            if v is not None:
+                body[k] = v
+        return body
+
+    # --- service ---------------------------------------------------------
+
+    def health(self) -> dict:
+        """GET /v1/health: ``{"status": "ok", "version": ...}``."""
+        return self._json("GET", "/v1/health")
+
+    def version(self) -> dict:
+        """GET /v1/version: the version and every route this server answers."""
+        return self._json("GET", "/v1/version")
+
+    def metrics(self) -> str:
+        """GET /metrics: Prometheus text."""
+        return self.request("GET", "/metrics")[2].decode()
+
+    # --- stateless 2D ----------------------------------------------------
+
+    def minkowski_2d(self, a, b, reflect_b: bool = False,
+                     timeout_ms: Optional[int] = None) -> Minkowski2d:
+        """POST /v1/minkowski/2d: a ⊕ b (a ⊕ −b with ``reflect_b``), exact.
+        Polygons as Polygon, dict or point sequences (outer rings)."""
+        j = self._json("POST", "/v1/minkowski/2d", self._options(
+            {"a": polygon_in(a), "b": polygon_in(b)},
+            reflect_b=reflect_b or None, timeout_ms=timeout_ms))
+        return Minkowski2d([Polygon.from_json(p) for p in j["polygons"]], j["area"], j["stats"])
+
+    def cspace_2d(self, obstacles: Sequence, robot, reference: Sequence[float] = (0.0, 0.0),
+                  timeout_ms: Optional[int] = None) -> Cspace2d:
+        """POST /v1/cspace/2d: the C-obstacles (obstacle ⊕ −robot about
+        ``reference``) of a translating polygonal robot."""
+        j = self._json("POST", "/v1/cspace/2d", self._options(
+            {"obstacles": [polygon_in(o) for o in obstacles], "robot": polygon_in(robot),
+             "reference": list(reference)}, timeout_ms=timeout_ms))
+        return Cspace2d([Polygon.from_json(p) for p in j["obstacles"]], j["area"], j["stats"])
+
+    def plan_2d(self, start: Sequence[float], goal: Sequence[float], *, obstacles=None,
+                robot=None, reference: Optional[Sequence[float]] = None, bounds=None,
+                resolution: Optional[float] = None, grid: Optional[dict] = None,
+                robot_radius: Optional[float] = None, search: Optional[str] = None,
+                timeout_ms: Optional[int] = None) -> Plan:
+        """POST /v1/plan/2d. Among polygons: ``obstacles``, ``robot``,
+        ``bounds=((xmin, ymin), (xmax, ymax))`` and ``resolution``. On an
+        occupancy grid: ``grid={"width", "height", "rows"}`` (Moving AI
+        characters) with ``robot`` a polygon or ``robot_radius``. ``search``:
+        "astar" (default) or "any_angle"."""
+        body: Dict[str, Any] = {"start": list(start), "goal": list(goal)}
+        if grid is not None:
+            body["grid"] = grid
+            if robot_radius is not None:
+                body["robot"] = {"radius": robot_radius}
+            elif robot is not None:
+                body["robot"] = polygon_in(robot)
+        else:
+            if obstacles is None or robot is None or bounds is None or resolution is None:
+                raise ValueError("a polygon plan needs obstacles, robot, bounds and resolution")
+            body["obstacles"] = [polygon_in(o) for o in obstacles]
+            body["robot"] = polygon_in(robot)
+            body["bounds"] = {"min": list(bounds[0]), "max": list(bounds[1])}
+            body["resolution"] = resolution
+        self._options(body, reference=list(reference) if reference is not None else None,
+                      search=search, timeout_ms=timeout_ms)
+        return self._plan(self._json("POST", "/v1/plan/2d", body), 2)
+
+    @staticmethod
+    def _plan(j: dict, dim: int) -> Plan:
+        return Plan(j["status"], points_out(j.get("path", []), dim), j.get("length", 0.0),
+                    j.get("stats", {}))
+
+    # --- stateless 3D ----------------------------------------------------
+
+    def minkowski_3d(self, a, b, reflect_b: bool = False,
+                     timeout_ms: Optional[int] = None) -> Minkowski3d:
+        """POST /v1/minkowski/3d: the sum of two convex polytopes (or of
+        bodies given as convex parts). Bodies as Polytope, dict, or an (n, 3)
+        point set."""
+        j = self._json("POST", "/v1/minkowski/3d", self._options(
+            {"a": body_in(a), "b": body_in(b)}, reflect_b=reflect_b or None,
+            timeout_ms=timeout_ms))
+        if "parts" in j:
+            return Minkowski3d(None, [Polytope.from_json(p) for p in j["parts"]], j["stats"])
+        return Minkowski3d(Polytope.from_json(j), [], j["stats"])
+
+    def cspace_3d(self, obstacles: Sequence, robot,
+                  reference: Sequence[float] = (0.0, 0.0, 0.0),
+                  timeout_ms: Optional[int] = None) -> Cspace3d:
+        """POST /v1/cspace/3d: the convex C-obstacles of a translating
+        polytope (one per convex part of each obstacle)."""
+        j = self._json("POST", "/v1/cspace/3d", self._options(
+            {"obstacles": [body_in(o) for o in obstacles], "robot": body_in(robot),
+             "reference": list(reference)}, timeout_ms=timeout_ms))
+        return Cspace3d([Polytope.from_json(p) for p in j["obstacles"]], j["stats"])
+
+    def plan_3d(self, start: Sequence[float], goal: Sequence[float], *, obstacles, robot,
+                bounds, voxel: float, reference: Optional[Sequence[float]] = None,
+                search: Optional[str] = None, timeout_ms: Optional[int] = None) -> Plan:
+        """POST /v1/plan/3d: a path on a voxel grid over the 3D C-obstacles."""
+        body = self._options(
+            {"obstacles": [body_in(o) for o in obstacles], "robot": body_in(robot),
+             "bounds": {"min": list(bounds[0]), "max": list(bounds[1])}, "voxel": voxel,
+             "start": list(start), "goal": list(goal)},
+            reference=list(reference) if reference is not None else None, search=search,
+            timeout_ms=timeout_ms)
+        return self._plan(self._json("POST", "/v1/plan/3d", body), 3)
+
+    # --- stored scenes ---------------------------------------------------
+
+    def create_scene(self, name: str, obstacles: Sequence, dimension: int = 2) -> Scene:
+        """POST /v1/scenes: stores the obstacles (validated) and returns the
+        scene's summary with its id."""
+        return Scene.from_json(self._json("POST", "/v1/scenes",
+                                          self._scene_body(name, obstacles, dimension)))
+
+    def list_scenes(self, offset: int = 0, limit: int = 100) -> SceneList:
+        """GET /v1/scenes: summaries in creation order."""
+        j = self._json("GET", "/v1/scenes", query={"offset": str(offset), "limit": str(limit)})
+        return SceneList([Scene.from_json(s) for s in j["scenes"]], j["total"], j["offset"],
+                         j["limit"])
+
+    def get_scene(self, scene_id: str) -> Scene:
+        """GET /v1/scenes/{id}: the scene with its obstacles."""
+        return Scene.from_json(self._json("GET", "/v1/scenes/" + _id(scene_id)))
+
+    def replace_scene(self, scene_id: str, name: str, obstacles: Sequence,
+                      dimension: int = 2) -> Scene:
+        """PUT /v1/scenes/{id}: replaces it (its version goes up by one)."""
+        return Scene.from_json(self._json("PUT", "/v1/scenes/" + _id(scene_id),
+                                          self._scene_body(name, obstacles, dimension)))
+
+    def delete_scene(self, scene_id: str) -> None:
+        """DELETE /v1/scenes/{id}."""
+        self.request("DELETE", "/v1/scenes/" + _id(scene_id))
+
+    @staticmethod
+    def _scene_body(name, obstacles, dimension) -> dict:
+        to_json = polygon_in if dimension == 2 else body_in
+        return {"name": name, "dimension": dimension, "obstacles": [to_json(o) for o in obstacles]}
+
+    def scene_cspace(self, scene_id: str, robot, reference: Optional[Sequence[float]] = None,
+                     timeout_ms: Optional[int] = None):
+        """POST /v1/scenes/{id}/cspace: the scene's C-space for this robot
+        (cached by the server): a Cspace2d or a Cspace3d."""
+        j = self._json("POST", f"/v1/scenes/{_id(scene_id)}/cspace",
+                       self._scene_robot(robot, reference, timeout_ms))
+        if "area" in j:
+            return Cspace2d([Polygon.from_json(p) for p in j["obstacles"]], j["area"], j["stats"])
+        return Cspace3d([Polytope.from_json(p) for p in j["obstacles"]], j["stats"])
+
+    def scene_plan(self, scene_id: str, robot, start: Sequence[float], goal: Sequence[float],
+                   bounds, resolution: Optional[float] = None, voxel: Optional[float] = None,
+                   reference: Optional[Sequence[float]] = None, search: Optional[str] = None,
+                   timeout_ms: Optional[int] = None) -> Plan:
+        """POST /v1/scenes/{id}/plan: a path in a stored scene (``resolution``
+        in 2D, ``voxel`` in 3D)."""
+        body = self._scene_robot(robot, reference, timeout_ms)
+        body.update({"start": list(start), "goal": list(goal),
+                     "bounds": {"min": list(bounds[0]), "max": list(bounds[1])}})
+        self._options(body, resolution=resolution, voxel=voxel, search=search)
+        return self._plan(self._json("POST", f"/v1/scenes/{_id(scene_id)}/plan", body),
+                          len(start))
+
+    def scene_query(self, scene_id: str, robot, points,
+                    reference: Optional[Sequence[float]] = None,
+                    timeout_ms: Optional[int] = None) -> Query:
+        """POST /v1/scenes/{id}/query: for each point (an (n, 2) or (n, 3)
+        array or sequence), inside a C-obstacle and the distance to the
+        nearest C-obstacle boundary."""
+        body = self._scene_robot(robot, reference, timeout_ms)
+        body["points"] = points_in(points)
+        j = self._json("POST", f"/v1/scenes/{_id(scene_id)}/query", body)
+        inside, distance = j["inside"], j["distance"]
+        try:
+            import numpy as np
+            inside, distance = np.asarray(inside, dtype=bool), np.asarray(distance, dtype=float)
+        except ImportError:
+            pass
+        return Query(inside, distance, j["stats"])
+
+    def render_svg(self, scene_id: str, robot=None, reference=None, path=None) -> str:
+        """GET /v1/scenes/{id}/render.svg: obstacles, and with ``robot`` the
+        C-obstacles, and a ``path``, as SVG text (2D scenes)."""
+        query = {}
+        if robot is not None:
+            query["robot"] = json.dumps(polygon_in(robot))
+        if reference is not None:
+            query["reference"] = json.dumps(list(reference))
+        if path is not None:
+            query["path"] = json.dumps(points_in(path))
+        return self.request("GET", f"/v1/scenes/{_id(scene_id)}/render.svg", query=query)[2].decode()
+
+    def _scene_robot(self, robot, reference, timeout_ms) -> dict:
+        if isinstance(robot, (Polytope, Polygon)) or isinstance(robot, dict):
+            is_3d = isinstance(robot, Polytope) or ("vertices" in robot or "parts" in robot)
+        else:  # a point sequence: an (n, 3) one is a 3D point set
+            is_3d = len(robot) > 0 and len(robot[0]) == 3
+        body = {"robot": body_in(robot) if is_3d else polygon_in(robot)}
+        return self._options(body, reference=list(reference) if reference is not None else None,
+                             timeout_ms=timeout_ms)
+
+
+def _id(scene_id: str) -> str:
+    return urllib.parse.quote(scene_id, safe="")

@@ -1,0 +1,192 @@
+"""Results of the client's calls, and the conversions of their geometry.
+
+Point lists come back as numpy arrays (shape ``(n, 2)`` or ``(n, 3)``, float64)
+when numpy is installed, and as lists of tuples otherwise; inputs may be
+either, or plain nested lists.
+"""
+
+from dataclasses import dataclass, field
+from typing import Any, Dict, List, Optional, Sequence
+
+try:  # numpy is optional: used when present
+    import numpy as _np
+except ImportError:  # pragma: no cover - exercised on machines without numpy
+    _np = None
+
+HAVE_NUMPY = _np is not None
+
+
+def points_out(rows: Sequence[Sequence[float]], dim: int = 2):
+    """A list of points from the server: an (n, dim) array, or tuples."""
+    if _np is not None:
+        return _np.asarray(rows, dtype=float).reshape(len(rows), dim)
+    return [tuple(float(v) for v in p) for p in rows]
+
+
+def points_in(points) -> List[List[float]]:
+    """Points to send: numpy arrays, tuples or lists, as nested lists of floats.
+    Integers stay integers (the server reads both)."""
+    if _np is not None and isinstance(points, _np.ndarray):
+        return points.tolist()
+    return [list(p) for p in points]
+
+
+@dataclass
+class Polygon:
+    """A polygon with holes: ``outer`` counter-clockwise, ``holes`` clockwise
+    in answers (any orientation is accepted in requests)."""
+
+    outer: Any
+    holes: List[Any] = field(default_factory=list)
+
+    def to_json(self) -> dict:
+        body = {"outer": points_in(self.outer)}
+        if self.holes:
+            body["holes"] = [points_in(h) for h in self.holes]
+        return body
+
+    @classmethod
+    def from_json(cls, j: dict) -> "Polygon":
+        return cls(points_out(j["outer"]), [points_out(h) for h in j.get("holes", [])])
+
+
+def polygon_in(p) -> dict:
+    """A polygon to send: a Polygon, a dict ``{"outer", "holes"?}``, or a
+    sequence (or (n, 2) array) of points taken as the outer ring."""
+    if isinstance(p, Polygon):
+        return p.to_json()
+    if isinstance(p, dict):
+        out = {"outer": points_in(p["outer"])}
+        if p.get("holes"):
+            out["holes"] = [points_in(h) for h in p["holes"]]
+        return out
+    return {"outer": points_in(p)}
+
+
+@dataclass
+class Polytope:
+    """A convex polytope: vertices (n, 3), faces as lists of vertex indices
+    (counter-clockwise seen from outside), and its volume. ``obstacle`` is the
+    index of the obstacle a C-obstacle belongs to, when it is one."""
+
+    vertices: Any
+    faces: List[List[int]]
+    volume: Optional[float] = None
+    obstacle: Optional[int] = None
+
+    def to_json(self) -> dict:
+        return {"vertices": points_in(self.vertices), "faces": [list(f) for f in self.faces]}
+
+    @classmethod
+    def from_json(cls, j: dict) -> "Polytope":
+        return cls(points_out(j["vertices"], 3), [list(f) for f in j["faces"]], j.get("volume"),
+                   j.get("obstacle"))
+
+
+def body_in(b) -> dict:
+    """A 3D body to send: a Polytope, a dict (``{"vertices", "faces"?}`` or
+    ``{"parts": [...]}``, passed through), or an (n, 3) point set whose convex
+    hull the server takes."""
+    if isinstance(b, Polytope):
+        return b.to_json()
+    if isinstance(b, dict):
+        out = dict(b)
+        if "vertices" in out:
+            out["vertices"] = points_in(out["vertices"])
+        if "parts" in out:
+            out["parts"] = [body_in(p) for p in out["parts"]]
+        return out
+    return {"vertices": points_in(b)}
+
+
+@dataclass
+class Minkowski2d:
+    """POST /v1/minkowski/2d: the sum's polygons, its area and the stats."""
+
+    polygons: List[Polygon]
+    area: float
+    stats: Dict[str, Any]
+
+
+@dataclass
+class Cspace2d:
+    """The C-obstacles of a 2D C-space (their union's area and the stats)."""
+
+    obstacles: List[Polygon]
+    area: float
+    stats: Dict[str, Any]
+
+
+@dataclass
+class Minkowski3d:
+    """POST /v1/minkowski/3d: the sum as one polytope, or as ``parts`` when
+    either body was given as convex parts."""
+
+    polytope: Optional[Polytope]
+    parts: List[Polytope]
+    stats: Dict[str, Any]
+
+
+@dataclass
+class Cspace3d:
+    """The convex C-obstacles of a 3D C-space."""
+
+    obstacles: List[Polytope]
+    stats: Dict[str, Any]
+
+
+@dataclass
+class Plan:
+    """A plan's answer: ``status`` is found, no_path, start_in_collision,
+    goal_in_collision, out_of_bounds or timeout; ``path`` the waypoints
+    (empty unless found) and ``length`` its length."""
+
+    status: str
+    path: Any
+    length: float
+    stats: Dict[str, Any]
+
+    @property
+    def found(self) -> bool:
+        return self.status == "found"
+
+
+@dataclass
+class Query:
+    """Point query on a scene: per point, inside a C-obstacle (boundary
+    included) and the distance to the nearest C-obstacle boundary."""
+
+    inside: Any
+    distance: Any
+    stats: Dict[str, Any]
+
+
+@dataclass
+class Scene:
+    """A stored scene; ``obstacles`` only when the scene itself was fetched."""
+
+    id: str
+    name: str
+    dimension: int
+    version: int
+    created: str
+    updated: str
+    obstacles: Optional[List[Any]] = None
+
+    @classmethod
+    def from_json(cls, j: dict) -> "Scene":
+        obstacles = j.get("obstacles")
+        if obstacles is not None:
+            obstacles = [Polygon.from_json(o) if j["dimension"] == 2 else o for o in obstacles]
+        return cls(j["id"], j["name"], j["dimension"], j["version"], j["created"], j["updated"],
+                   obstacles)
+
+
+@dataclass
+class SceneList:
+    """GET /v1/scenes: a page of scene summaries and the number stored."""
+
+    scenes: List[Scene]
+    total: int
+    offset: int
+    limit: int

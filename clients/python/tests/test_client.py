@@ -1,0 +1,284 @@
+"""The Python client against the real server: every route, every problem
+class, keep-alive reuse and reconnection, numpy in and out, and the README's
+example run as written."""
+
+import json
+import math
+import os
+import pathlib
+import re
+import socket
+import subprocess
+import sys
+import threading
+import time
+
+import pytest
+
+import cspace
+from conftest import ROOT, SERVER
+
+np = pytest.importorskip("numpy") if cspace.HAVE_NUMPY else None
+
+SQUARE = [[-0.25, -0.25], [0.25, -0.25], [0.25, 0.25], [-0.25, 0.25]]
+CUBE = [[x, y, z] for x in (-0.25, 0.25) for y in (-0.25, 0.25) for z in (-0.25, 0.25)]
+
+
+def star(n, r, inner):
+    return [[(r * inner if i % 2 else r) * math.cos(2 * math.pi * i / n),
+             (r * inner if i % 2 else r) * math.sin(2 * math.pi * i / n)] for i in range(n)]
+
+
+def box(x0, y0, x1, y1):
+    return [[x0, y0], [x1, y0], [x1, y1], [x0, y1]]
+
+
+def box3(x0, y0, z0, x1, y1, z1):
+    return [[x, y, z] for x in (x0, x1) for y in (y0, y1) for z in (z0, z1)]
+
+
+@pytest.fixture
+def client(server):
+    with cspace.Client(server.url) as c:
+        yield c
+
+
+# --- routes ---------------------------------------------------------------
+
+
+def test_service_routes(client):
+    assert client.health()["status"] == "ok"
+    routes = {(r["method"], r["path"]) for r in client.version()["routes"]}
+    assert ("POST", "/v1/minkowski/2d") in routes and ("GET", "/v1/scenes/{id}") in routes
+    assert "cspace_requests_total" in client.metrics()
+
+
+def test_minkowski_2d_exact_area_and_numpy_arrays(client):
+    a = np.array(box(0, 0, 2, 1)) if np is not None else box(0, 0, 2, 1)
+    s = client.minkowski_2d(a, box(0, 0, 1, 1))
+    assert s.area == pytest.approx(6.0, abs=0)  # 3 x 2, exact
+    assert len(s.polygons) == 1 and s.stats["input_vertices"] == [4, 4]
+    if np is not None:
+        assert isinstance(s.polygons[0].outer, np.ndarray) and s.polygons[0].outer.shape == (4, 2)
+    with_hole = cspace.Polygon(box(0, 0, 10, 10), [box(2, 2, 8, 8)])
+    t = client.minkowski_2d(with_hole, box(0, 0, 1, 1), reflect_b=True)
+    assert len(t.polygons[0].holes) == 1
+    assert t.area == pytest.approx(11 * 11 - 5 * 5, abs=1e-12)
+
+
+def test_cspace_and_plan_2d(client):
+    obstacles = [box(4, -3, 5, 3), {"outer": box(6, 0, 8, 3)}]
+    c = client.cspace_2d(obstacles, SQUARE)
+    assert len(c.obstacles) == 2 and c.area == pytest.approx(1.5 * 6.5 + 2.5 * 3.5)
+    p = client.plan_2d((0, 0), (9, 0), obstacles=obstacles, robot=SQUARE,
+                       bounds=((-1, -5), (10, 5)), resolution=0.25, search="any_angle")
+    assert p.found and p.length > 9 and len(p.path) >= 3
+    assert list(p.path[0]) == [0, 0] and list(p.path[-1]) == [9, 0]
+    blocked = client.plan_2d((4.5, 0), (9, 0), obstacles=obstacles, robot=SQUARE,
+                             bounds=((-1, -5), (10, 5)), resolution=0.25)
+    assert blocked.status == "start_in_collision" and not blocked.found
+    grid = client.plan_2d((0, 1), (5, 2), grid={"width": 6, "height": 4,
+                                                "rows": ["......", ".@@@@.", "......", "@@@@.."]},
+                          robot_radius=0)
+    assert grid.found and grid.length >= math.hypot(5, 1)
+
+
+def test_3d_routes(client):
+    s = client.minkowski_3d(CUBE, box3(-1, -1, -1, 1, 1, 1))
+    assert s.polytope is not None and s.polytope.volume == pytest.approx(2.5 ** 3)
+    parts = client.minkowski_3d({"parts": [{"vertices": box3(0, 0, 0, 1, 1, 1)},
+                                           {"vertices": box3(1, 0, 0, 2, 1, 1)}]}, CUBE)
+    assert len(parts.parts) == 2 and parts.polytope is None
+    c = client.cspace_3d([box3(1, -1, -1, 2, 1, 1)], CUBE)
+    assert len(c.obstacles) == 1 and c.obstacles[0].obstacle == 0
+    p = client.plan_3d((-2, 0, 0), (4, 0, 0), obstacles=[box3(1, -1, -1, 2, 1, 1)], robot=CUBE,
+                       bounds=((-3, -3, -3), (5, 3, 3)), voxel=0.25)
+    assert p.found and len(p.path[0]) == 3
+
+
+def test_scene_lifecycle_and_scene_routes(client):
+    scene = client.create_scene("py room", [box(4, -3, 5, 3), box(6, 0, 8, 3)])
+    assert scene.dimension == 2 and scene.version == 1
+    assert any(s.id == scene.id for s in client.list_scenes(limit=1000).scenes)
+    got = client.get_scene(scene.id)
+    assert len(got.obstacles) == 2 and isinstance(got.obstacles[0], cspace.Polygon)
+    cs = client.scene_cspace(scene.id, SQUARE)
+    assert isinstance(cs, cspace.Cspace2d) and len(cs.obstacles) == 2
+    again = client.scene_cspace(scene.id, SQUARE)
+    assert again.stats["cache"] == "hit"
+    plan = client.scene_plan(scene.id, SQUARE, (0, 0), (9, 0), ((-1, -5), (10, 5)),
+                             resolution=0.25)
+    assert plan.found
+    pts = [[0, 0], [4.5, 0], [5.5, 1.5]]
+    pts = np.array(pts) if np is not None else pts
+    q = client.scene_query(scene.id, SQUARE, pts)
+    assert list(q.inside) == [False, True, False]
+    assert q.distance[0] == pytest.approx(3.75) and q.distance[2] == pytest.approx(0.25)
+    svg = client.render_svg(scene.id, robot=SQUARE, path=[[0, 0], [9, 0]])
+    assert svg.startswith("<svg") and "obstacles" in svg
+    replaced = client.replace_scene(scene.id, "renamed", [box(4, -3, 5, 3)])
+    assert replaced.version == 2 and replaced.name == "renamed"
+    client.delete_scene(scene.id)
+    with pytest.raises(cspace.SceneNotFound) as e:
+        client.get_scene(scene.id)
+    assert e.value.status == 404
+
+
+def test_3d_scene(client):
+    scene = client.create_scene("py 3d", [{"vertices": box3(1, -1, -1, 2, 1, 1)}], dimension=3)
+    cs = client.scene_cspace(scene.id, CUBE)
+    assert isinstance(cs, cspace.Cspace3d) and len(cs.obstacles) == 1
+    q = client.scene_query(scene.id, CUBE, [[1.5, 0, 0], [-2, 0, 0]])
+    assert list(q.inside) == [True, False]
+    with pytest.raises(cspace.Unsupported):
+        client.render_svg(scene.id)
+
+
+# --- errors ----------------------------------------------------------------
+
+
+def test_request_errors_carry_pointers_and_codes(client):
+    with pytest.raises(cspace.InvalidGeometry) as e:
+        client.minkowski_2d([[0, 0], [1, 1], [1, 0], [0, 1]], SQUARE)
+    assert e.value.code == "self_intersection" and e.value.status == 422
+    assert e.value.errors[0].pointer.startswith("/a/outer/")
+    with pytest.raises(cspace.InvalidRequest) as e:
+        client.request("POST", "/v1/minkowski/2d", {"a": {"outer": SQUARE}})
+    assert e.value.errors[0].pointer == "/b"
+    with pytest.raises(cspace.MalformedJson):
+        client.request("POST", "/v1/minkowski/2d", "{")
+    with pytest.raises(cspace.LimitExceeded) as e:
+        client.plan_2d((0, 0), (1, 1), obstacles=[], robot=SQUARE, bounds=((0, 0), (1e7, 1e7)),
+                       resolution=1e-3)
+    assert e.value.code == "too_many_cells"
+    with pytest.raises(cspace.InvalidGrid):
+        client.plan_2d((0, 0), (1, 0), grid={"width": 3, "height": 1, "rows": ["..x"]},
+                       robot_radius=0)
+    with pytest.raises(cspace.BadQuery):
+        client.list_scenes(limit=0)
+    with pytest.raises(cspace.NotFound):
+        client.request("GET", "/v1/nope")
+    with pytest.raises(cspace.MethodNotAllowed):
+        client.request("PATCH", "/v1/scenes", "{}")
+    with pytest.raises(cspace.CrossOrigin):
+        client.request("POST", "/v1/minkowski/2d", "{}", headers={"Origin": "http://evil.example"})
+    with pytest.raises(cspace.UnsupportedMediaType):
+        client.request("POST", "/v1/minkowski/2d", "x",
+                       headers={"Content-Type": "multipart/form-data; boundary=x"})
+    with pytest.raises(cspace.BadRange):
+        client.request("GET", "/v1/health", headers={"Range": "bytes=oops"})
+    with pytest.raises(cspace.Timeout):
+        client.minkowski_2d(star(2000, 10, 0.3), star(400, 2, 0.4), timeout_ms=1)
+    assert client.health()["status"] == "ok"  # the connection survives every error
+
+
+def raw_problem(port, request: bytes):
+    """Sends bytes the standard library would not, half-closed, and reads
+    the problem answer."""
+    with socket.create_connection(("127.0.0.1", port), timeout=30) as s:
+        s.sendall(request)
+        s.shutdown(socket.SHUT_WR)
+        data = b""
+        while chunk := s.recv(65536):
+            data += chunk
+    head, _, rest = data.partition(b"\r\n\r\n")
+    length = int(re.search(rb"Content-Length: (\d+)", head).group(1))
+    status = int(head.split()[1])
+    return cspace.errors.error_from_problem(status, json.loads(rest[:length]))
+
+
+def test_errors_only_raw_bytes_can_cause(server):
+    e = raw_problem(server.port, b"GET /v1/health HTTP/1.1\r\nHost: x\r\nX-Bad: a\x01b\r\n\r\n")
+    assert isinstance(e, cspace.BadHeader) and e.status == 400
+    e = raw_problem(server.port, b"POST /v1/minkowski/2d HTTP/1.1\r\nHost: x\r\n"
+                                 b"Content-Length: 100\r\n\r\n{\"a\":")
+    assert isinstance(e, cspace.IncompleteBody)
+    e = raw_problem(server.port, b"NONSENSE\r\n\r\n")
+    assert isinstance(e, cspace.HttpError) and e.status == 400
+
+
+def test_token_limits_overload_and_storage(start_server):
+    s = start_server("--compute-slots", "1", "--compute-queue", "0", "--max-body-mb", "1",
+                     "--token", "s3cret")
+    with cspace.Client(s.url) as anonymous, pytest.raises(cspace.Unauthorized) as e:
+        anonymous.create_scene("x", [SQUARE])
+    assert e.value.status == 401
+    c = cspace.Client(s.url, token="s3cret")
+    assert c.create_scene("x", [SQUARE]).version == 1
+    with pytest.raises(cspace.PayloadTooLarge):
+        c.request("POST", "/v1/minkowski/2d", "[" + "0," * 600000 + "0]")
+    busy = threading.Thread(target=lambda: _ignore(lambda: cspace.Client(s.url).minkowski_2d(
+        star(2000, 10, 0.3), star(400, 2, 0.4), timeout_ms=3000)))
+    busy.start()
+    time.sleep(0.5)
+    with pytest.raises(cspace.Overloaded) as e:
+        c.cspace_2d([SQUARE], SQUARE)
+    assert e.value.retry_after == 1
+    busy.join()
+    shim = os.environ.get("CSPACE_FAULT_SHIM")
+    if shim:
+        trigger = s.dir + "/fail-now"
+        f = start_server(env={"LD_PRELOAD": shim, "CSPACE_FAULT_TRIGGER": trigger,
+                              "ASAN_OPTIONS": "verify_asan_link_order=0"})
+        fc = cspace.Client(f.url)
+        scene = fc.create_scene("kept", [SQUARE])
+        pathlib.Path(trigger).write_text("1")
+        with pytest.raises(cspace.Storage) as e:
+            fc.delete_scene(scene.id)
+        assert e.value.code == "storage"
+        pathlib.Path(trigger).unlink()
+        assert fc.get_scene(scene.id).name == "kept"
+
+
+def _ignore(f):
+    try:
+        f()
+    except cspace.CspaceError:
+        pass
+
+
+def test_every_problem_type_has_its_class():
+    for slug, cls in cspace.PROBLEM_CLASSES.items():
+        e = cspace.errors.error_from_problem(
+            503, {"type": "/problems/" + slug, "title": "t", "detail": "d", "status": 503,
+                  "errors": [{"pointer": "/x", "message": "m"}], "code": "c"}, "2")
+        assert type(e) is cls and isinstance(e, cspace.CspaceError)
+        assert e.errors == [cspace.FieldError("/x", "m")] and e.retry_after == 2.0
+        assert getattr(cspace, cls.__name__) is cls
+    unknown = cspace.errors.error_from_problem(418, {"type": "/problems/teapot", "detail": "d"})
+    assert type(unknown) is cspace.CspaceError
+    # Every slug the server's source can send is known to the client.
+    sent = set()
+    for src in (ROOT / "server" / "src").glob("*.cpp"):
+        sent |= set(re.findall(r'\b\d{3},\s*"([a-z]+(?:-[a-z]+)+)"', src.read_text()))
+        sent |= set(re.findall(r'[?:]\s*"([a-z]+(?:-[a-z]+)+)"\s*[,\n]', src.read_text()))
+    assert sent and sent <= set(cspace.PROBLEM_CLASSES), sent - set(cspace.PROBLEM_CLASSES)
+
+
+# --- transport -------------------------------------------------------------
+
+
+def test_keep_alive_reuse_and_reconnect(start_server):
+    s = start_server("--read-timeout-s", "1")
+    c = cspace.Client(s.url)
+    c.health()
+    first = c._conn
+    for _ in range(20):
+        c.health()
+    assert c._conn is first  # one connection for all of them
+    time.sleep(1.6)  # the server closes the idle connection
+    assert c.health()["status"] == "ok"  # and the client opens a new one
+    assert c._conn is not first
+    c.close()
+    with pytest.raises(cspace.TransportError):
+        cspace.Client("http://127.0.0.1:9", timeout=2).health()
+
+
+def test_readme_example_runs(server):
+    readme = (ROOT / "clients" / "python" / "README.md").read_text()
+    code = re.search(r"```python\n(.*?)```", readme, re.S).group(1)
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120,
+                         env={**os.environ, "CSPACE_URL": server.url,
+                              "PYTHONPATH": str(ROOT / "clients" / "python")})
+    assert out.returncode == 0, out.stderr
+    assert "path found" in out.stdout
