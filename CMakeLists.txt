@@ -46,6 +46,7 @@ find_package(SQLite3 REQUIRED)
 add_subdirectory(geometry)
 add_subdirectory(planner)
 add_subdirectory(server)
+add_subdirectory(ompl)
 
 # `cmake --install` gives find_package(cspace) with cspace::geometry and
 # cspace::planner (static libraries; their private dependencies are found again

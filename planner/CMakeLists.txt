@@ -2,6 +2,7 @@ add_library(cspace_planner
   src/occupancy_grid.cpp
   src/grid_astar.cpp
   src/grid_theta_star.cpp
+  src/free_space_2d.cpp
   src/rasterize_2d.cpp
   src/voxel_3d.cpp
   src/point_query_2d.cpp

@@ -21,7 +21,7 @@ target_include_directories(geometry_test PRIVATE ${PROJECT_SOURCE_DIR}/geometry/
 
 cspace_test(planner_test planner/occupancy_grid_test.cpp planner/grid_astar_test.cpp planner/rasterize_2d_test.cpp
   planner/grid_theta_star_test.cpp planner/voxel_3d_test.cpp planner/point_query_2d_test.cpp
-  planner/point_query_3d_test.cpp)
+  planner/point_query_3d_test.cpp planner/free_space_2d_test.cpp)
 target_link_libraries(planner_test PRIVATE cspace::planner cspace_testsupport)
 target_compile_definitions(planner_test PRIVATE CSPACE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
@@ -107,3 +107,17 @@ add_test(NAME PythonClient.Pytest
     ${PROJECT_SOURCE_DIR}/clients/python/tests)
 set_tests_properties(PythonClient.Pytest PROPERTIES TIMEOUT 600 ENVIRONMENT
   "CSPACE_SERVER_BIN=$<TARGET_FILE:cspace-server>;CSPACE_FAULT_SHIM=$<TARGET_FILE:cspace_fault_shim>;PYTHONDONTWRITEBYTECODE=1")
+
+# The OMPL adapter, when OMPL is installed (ompl/CMakeLists.txt).
+if(TARGET cspace_ompl)
+  cspace_test(ompl_adapter_test ompl/ompl_adapter_test.cpp)
+  target_link_libraries(ompl_adapter_test PRIVATE cspace_ompl cspace_testsupport)
+endif()
+if(TARGET cspace-ompl-demo)
+  # The demo on a small room: three planners, each path exactly free.
+  add_test(NAME OmplDemo.RoomPathsAreExactlyFree
+    COMMAND cspace-ompl-demo ${CMAKE_CURRENT_SOURCE_DIR}/data/plan2d_room.json --time 0.2)
+  set_tests_properties(OmplDemo.RoomPathsAreExactlyFree PROPERTIES
+    PASS_REGULAR_EXPRESSION "RRTConnect[^\n]*exactly free: yes.*RRT\\*[^\n]*exactly free: yes.*any-angle[^\n]*exactly free: yes"
+    FAIL_REGULAR_EXPRESSION "exactly free: NO;no path")
+endif()

@@ -150,7 +150,7 @@ class EdgeIndex {
 
 }  // namespace
 
-bool SegmentHitsPolygons(const Point2& p, const Point2& q, const geometry::PolygonSet& set) {
+bool SegmentHitsPolygon(const Point2& p, const Point2& q, const geometry::PolygonWithHoles& poly) {
   auto hits_ring = [&](const Ring& ring) {
     const size_t n = ring.size();
     for (size_t k = 0; k < n; ++k) {
@@ -163,19 +163,22 @@ bool SegmentHitsPolygons(const Point2& p, const Point2& q, const geometry::Polyg
     }
     return false;
   };
-  for (const auto& poly : set) {
-    if (hits_ring(poly.outer)) return true;
-    for (const Ring& h : poly.holes) {
-      if (hits_ring(h)) return true;
-    }
-    // No boundary contact: the segment is wholly inside or outside; p decides.
-    if (geometry::LocatePoint(p, poly.outer) != geometry::PointLocation::kInside) continue;
-    bool in_hole = false;
-    for (const Ring& h : poly.holes)
-      in_hole |= geometry::LocatePoint(p, h) == geometry::PointLocation::kInside;
-    if (!in_hole) return true;
+  if (hits_ring(poly.outer)) return true;
+  for (const Ring& h : poly.holes) {
+    if (hits_ring(h)) return true;
   }
-  return false;
+  // No boundary contact: the segment is wholly inside or outside; p decides.
+  if (geometry::LocatePoint(p, poly.outer) != geometry::PointLocation::kInside) return false;
+  for (const Ring& h : poly.holes) {
+    if (geometry::LocatePoint(p, h) == geometry::PointLocation::kInside) return false;
+  }
+  return true;
+}
+
+bool SegmentHitsPolygons(const Point2& p, const Point2& q, const geometry::PolygonSet& set) {
+  return std::any_of(set.begin(), set.end(), [&](const geometry::PolygonWithHoles& poly) {
+    return SegmentHitsPolygon(p, q, poly);
+  });
 }
 
 namespace {

@@ -28,6 +28,11 @@ struct GridFrame {
 // come within the margin. O(cells + sum of edge lengths in cells).
 OccupancyGrid RasterizeConservative(const geometry::PolygonSet& polygons, const GridFrame& frame);
 
+// Whether the closed segment pq meets the closed polygon (its holes' insides
+// excluded). Exact; O(its vertices).
+bool SegmentHitsPolygon(const geometry::Point2& p, const geometry::Point2& q,
+                        const geometry::PolygonWithHoles& polygon);
+
 // Whether the closed segment pq meets any polygon of the set (closed). Exact.
 bool SegmentHitsPolygons(const geometry::Point2& p, const geometry::Point2& q,
                          const geometry::PolygonSet& set);
