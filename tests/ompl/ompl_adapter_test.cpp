@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <random>
+#include <thread>
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
@@ -186,6 +187,34 @@ TEST(OmplAdapter, StatesMotionsAndClearanceAreExact) {
   }
   EXPECT_GT(invalid, 0);
   EXPECT_GT(blocked, invalid);
+}
+
+// OMPL may call the checkers from several planner threads at once: the
+// answers must be those of one thread.
+TEST(OmplAdapter, CheckersAnswerTheSameFromManyThreads) {
+  std::mt19937_64 rng(9);
+  const RandomScene s = MakeScene(rng);
+  auto index = std::make_shared<const Cspace2dIndex>(s.c_obstacles);
+  const auto si = MakeSpaceInformation(index, {0, 0}, {20, 20});
+  std::uniform_real_distribution<double> u(0.0, 20.0);
+  std::vector<Point2> points(4000);
+  for (Point2& p : points) p = {u(rng), u(rng)};
+  auto answers = [&] {
+    ob::ScopedState<ob::RealVectorStateSpace> a(si->getStateSpace()), b(si->getStateSpace());
+    std::vector<int> out;
+    for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+      a[0] = points[i].x, a[1] = points[i].y, b[0] = points[i + 1].x, b[1] = points[i + 1].y;
+      out.push_back(si->isValid(a.get()) + 2 * si->checkMotion(a.get(), b.get()) +
+                    4 * (si->getStateValidityChecker()->clearance(a.get()) > 0));
+    }
+    return out;
+  };
+  const std::vector<int> alone = answers();
+  std::vector<std::vector<int>> together(4);
+  std::vector<std::thread> threads;
+  for (auto& t : together) threads.emplace_back([&t, &answers] { t = answers(); });
+  for (auto& t : threads) t.join();
+  for (const auto& t : together) EXPECT_EQ(t, alone);
 }
 
 }  // namespace

@@ -40,6 +40,7 @@ class Polygon:
     holes: List[Any] = field(default_factory=list)
 
     def to_json(self) -> dict:
+        """The polygon as the server reads it."""
         body = {"outer": points_in(self.outer)}
         if self.holes:
             body["holes"] = [points_in(h) for h in self.holes]
@@ -47,6 +48,7 @@ class Polygon:
 
     @classmethod
     def from_json(cls, j: dict) -> "Polygon":
+        """A polygon of an answer."""
         return cls(points_out(j["outer"]), [points_out(h) for h in j.get("holes", [])])
 
 
@@ -75,10 +77,12 @@ class Polytope:
     obstacle: Optional[int] = None
 
     def to_json(self) -> dict:
+        """The polytope as the server reads it."""
         return {"vertices": points_in(self.vertices), "faces": [list(f) for f in self.faces]}
 
     @classmethod
     def from_json(cls, j: dict) -> "Polytope":
+        """A polytope of an answer."""
         return cls(points_out(j["vertices"], 3), [list(f) for f in j["faces"]], j.get("volume"),
                    j.get("obstacle"))
 
@@ -148,6 +152,7 @@ class Plan:
 
     @property
     def found(self) -> bool:
+        """Whether a path was found."""
         return self.status == "found"
 
 
@@ -175,6 +180,7 @@ class Scene:
 
     @classmethod
     def from_json(cls, j: dict) -> "Scene":
+        """A scene (or its summary) of an answer."""
         obstacles = j.get("obstacles")
         if obstacles is not None:
             obstacles = [Polygon.from_json(o) if j["dimension"] == 2 else o for o in obstacles]
