@@ -20,12 +20,8 @@
 #include <string>
 #include <vector>
 
-#include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
-#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/geometric/PathGeometric.h>
-#include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
@@ -115,31 +111,6 @@ double Length(const std::vector<gm::Point2>& path) {
   return l;
 }
 
-// Plans from start to goal with `planner` for up to `seconds`; the path
-// (simplified when asked) or empty.
-std::vector<gm::Point2> Solve(const ob::SpaceInformationPtr& si, const Scene& s,
-                              const ob::PlannerPtr& planner, double seconds, bool simplify) {
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  ob::ScopedState<ob::RealVectorStateSpace> start(si->getStateSpace()), goal(si->getStateSpace());
-  start[0] = s.start.x;
-  start[1] = s.start.y;
-  goal[0] = s.goal.x;
-  goal[1] = s.goal.y;
-  pdef->setStartAndGoalStates(start, goal);
-  pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
-  planner->setProblemDefinition(pdef);
-  planner->setup();
-  if (planner->solve(seconds) != ob::PlannerStatus::EXACT_SOLUTION) return {};
-  auto& path = *pdef->getSolutionPath()->as<og::PathGeometric>();
-  if (simplify) og::PathSimplifier(si).simplifyMax(path);
-  std::vector<gm::Point2> out;
-  for (const ob::State* st : path.getStates()) {
-    const auto* v = st->as<ob::RealVectorStateSpace::StateType>();
-    out.push_back({v->values[0], v->values[1]});
-  }
-  return out;
-}
-
 void Report(const char* name, const std::vector<gm::Point2>& path, double seconds,
             const gm::PolygonSet& c_obstacles) {
   if (path.empty()) {
@@ -203,7 +174,8 @@ void Bench(const ob::SpaceInformationPtr& si, const Scene& s, const Flags& flags
   http_si->setStateValidityCheckingResolution(0.01);
   http_si->setup();
   const auto t1 = std::chrono::steady_clock::now();
-  const auto path = Solve(http_si, s, std::make_shared<og::RRTConnect>(http_si), 120, false);
+  const auto path = cspace::ompl_adapter::SolvePath(
+      http_si, std::make_shared<og::RRTConnect>(http_si), s.start, s.goal, 120, false);
   std::printf("RRTConnect, per-state HTTP   %s in %.3f s, %zu server calls\n",
               path.empty() ? "no path" : "a path", Seconds(t1), http->calls_);
 }
@@ -257,10 +229,12 @@ int main(int argc, char** argv) {
                 s.obstacles.size(), c.size(), Seconds(t0));
 
     t0 = std::chrono::steady_clock::now();
-    const auto connect = Solve(si, s, std::make_shared<og::RRTConnect>(si), flags->seconds, true);
+    const auto connect = cspace::ompl_adapter::SolvePath(si, std::make_shared<og::RRTConnect>(si),
+                                                         s.start, s.goal, flags->seconds, true);
     Report("OMPL RRTConnect + simplify", connect, Seconds(t0), c);
     t0 = std::chrono::steady_clock::now();
-    const auto star = Solve(si, s, std::make_shared<og::RRTstar>(si), flags->seconds, false);
+    const auto star = cspace::ompl_adapter::SolvePath(si, std::make_shared<og::RRTstar>(si),
+                                                      s.start, s.goal, flags->seconds, false);
     Report("OMPL RRT* (all of --time)", star, Seconds(t0), c);
     t0 = std::chrono::steady_clock::now();
     const int w = static_cast<int>(std::ceil((s.hi.x - s.lo.x) / s.resolution));

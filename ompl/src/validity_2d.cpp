@@ -1,6 +1,11 @@
 #include "cspace/ompl/validity_2d.h"
 
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
 
 #include <span>
 #include <vector>
@@ -78,6 +83,29 @@ bool MotionValidator2d::checkMotion(const ::ompl::base::State* s1, const ::ompl:
   si->setMotionValidator(std::make_shared<MotionValidator2d>(si, index));
   si->setup();
   return si;
+}
+
+std::vector<geometry::Point2> SolvePath(const ::ompl::base::SpaceInformationPtr& si,
+                                        const ::ompl::base::PlannerPtr& planner,
+                                        geometry::Point2 start, geometry::Point2 goal,
+                                        double seconds, bool simplify) {
+  namespace ob = ::ompl::base;
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<ob::RealVectorStateSpace> a(si->getStateSpace()), b(si->getStateSpace());
+  a[0] = start.x;
+  a[1] = start.y;
+  b[0] = goal.x;
+  b[1] = goal.y;
+  pdef->setStartAndGoalStates(a, b);
+  pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  if (planner->solve(seconds) != ob::PlannerStatus::EXACT_SOLUTION) return {};
+  auto& path = *pdef->getSolutionPath()->as<::ompl::geometric::PathGeometric>();
+  if (simplify) ::ompl::geometric::PathSimplifier(si).simplifyMax(path);
+  std::vector<geometry::Point2> out;
+  for (const ob::State* state : path.getStates()) out.push_back(PointOf(state));
+  return out;
 }
 
 }  // namespace cspace::ompl_adapter

@@ -9,11 +9,8 @@
 #include <random>
 #include <thread>
 
-#include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/geometric/PathGeometric.h>
-#include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
@@ -96,25 +93,7 @@ ob::SpaceInformationPtr DiscreteSpace(std::shared_ptr<const Cspace2dIndex> index
 
 // RRTConnect (then simplified) from start to goal; the waypoints, or empty.
 std::vector<Point2> Plan(const ob::SpaceInformationPtr& si, const RandomScene& s) {
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  ob::ScopedState<ob::RealVectorStateSpace> a(si->getStateSpace()), b(si->getStateSpace());
-  a[0] = s.start.x;
-  a[1] = s.start.y;
-  b[0] = s.goal.x;
-  b[1] = s.goal.y;
-  pdef->setStartAndGoalStates(a, b);
-  og::RRTConnect planner(si);
-  planner.setProblemDefinition(pdef);
-  planner.setup();
-  if (planner.ob::Planner::solve(1.0) != ob::PlannerStatus::EXACT_SOLUTION) return {};
-  auto& path = *pdef->getSolutionPath()->as<og::PathGeometric>();
-  og::PathSimplifier(si).simplifyMax(path);
-  std::vector<Point2> out;
-  for (const ob::State* st : path.getStates()) {
-    const auto* v = st->as<ob::RealVectorStateSpace::StateType>();
-    out.push_back({v->values[0], v->values[1]});
-  }
-  return out;
+  return SolvePath(si, std::make_shared<og::RRTConnect>(si), s.start, s.goal, 1.0, true);
 }
 
 bool PathTouches(const std::vector<Point2>& path, const geometry::PolygonSet& set) {

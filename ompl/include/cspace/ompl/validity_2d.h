@@ -11,8 +11,10 @@
 
 #include <memory>
 #include <utility>
+#include <vector>
 
 #include <ompl/base/MotionValidator.h>
+#include <ompl/base/Planner.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateValidityChecker.h>
 
@@ -65,5 +67,13 @@ class MotionValidator2d : public ::ompl::base::MotionValidator {
 // installed, set up and ready for a planner.
 ::ompl::base::SpaceInformationPtr MakeSpaceInformation(std::shared_ptr<const Cspace2dIndex> index,
                                                        geometry::Point2 lo, geometry::Point2 hi);
+
+// Runs `planner` (built on si) from start to goal for up to `seconds`,
+// minimising path length, and returns the waypoints (simplified by OMPL's
+// PathSimplifier when `simplify`), or nothing without an exact solution.
+std::vector<geometry::Point2> SolvePath(const ::ompl::base::SpaceInformationPtr& si,
+                                        const ::ompl::base::PlannerPtr& planner,
+                                        geometry::Point2 start, geometry::Point2 goal,
+                                        double seconds, bool simplify);
 
 }  // namespace cspace::ompl_adapter
