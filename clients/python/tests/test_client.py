@@ -210,7 +210,10 @@ def test_token_limits_overload_and_storage(start_server):
     busy = threading.Thread(target=lambda: _ignore(lambda: cspace.Client(s.url).minkowski_2d(
         star(2000, 10, 0.3), star(400, 2, 0.4), timeout_ms=3000)))
     busy.start()
-    time.sleep(0.5)
+    for _ in range(200):  # until the expensive sum holds the one slot
+        if "cspace_admission_running 1" in c.metrics():
+            break
+        time.sleep(0.05)
     with pytest.raises(cspace.Overloaded) as e:
         c.cspace_2d([SQUARE], SQUARE)
     assert e.value.retry_after == 1
