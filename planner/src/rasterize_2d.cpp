@@ -189,16 +189,17 @@ GridCell CellOf(const GridFrame& f, const Point2& p) {
           FloorIndex((p.y - f.origin.y) / f.resolution, -1, f.height)};
 }
 
-// Start and goal checks shared by both searches: false (with out.status
-// set) when the query ends here.
+// Start and goal checks shared by both searches, by the exact C-obstacles
+// (the conservative grid may block the cell of a free endpoint): false (with
+// out.status set) when the query ends here.
 bool Begin(const geometry::PolygonSet& c_obstacles, const OccupancyGrid& grid, const GridFrame& f,
            GridCell s, GridCell g, const Point2& start, const Point2& goal, PathPlan& out) {
   out.cells = size_t(f.width) * f.height;
   if (!grid.Inside(s.x, s.y) || !grid.Inside(g.x, g.y)) {
     out.status = PlanStatus::kOutOfBounds;
-  } else if (grid.Blocked(s.x, s.y) || SegmentHitsPolygons(start, start, c_obstacles)) {
+  } else if (SegmentHitsPolygons(start, start, c_obstacles)) {
     out.status = PlanStatus::kStartInCollision;
-  } else if (grid.Blocked(g.x, g.y) || SegmentHitsPolygons(goal, goal, c_obstacles)) {
+  } else if (SegmentHitsPolygons(goal, goal, c_obstacles)) {
     out.status = PlanStatus::kGoalInCollision;
   } else {
     return true;
@@ -222,6 +223,25 @@ void Finish(const geometry::PolygonSet& c_obstacles, PathPlan& out) {
   }
 }
 
+// The free cells within `radius` cells of p's cell `at` whose centres p sees
+// exactly (p exactly free), in index order, for the smallest radius of 1, 2,
+// 4, 8, 16 that has any; *radius receives it. Empty when none has.
+std::vector<std::uint32_t> JoinCells(const OccupancyGrid& grid, const GridFrame& f, GridCell at,
+                                     const Point2& p, EdgeIndex& index, int* radius) {
+  std::vector<std::uint32_t> out;
+  for (*radius = 1; *radius <= 16; *radius *= 2) {
+    for (int y = at.y - *radius; y <= at.y + *radius; ++y) {
+      for (int x = at.x - *radius; x <= at.x + *radius; ++x) {
+        if (grid.Inside(x, y) && !grid.Blocked(x, y) && index.Visible(p, f.Center(x, y))) {
+          out.push_back(static_cast<std::uint32_t>(grid.Index(x, y)));
+        }
+      }
+    }
+    if (!out.empty()) return out;
+  }
+  return out;
+}
+
 }  // namespace
 
 PathPlan Plan(const PolygonGrid2& space, const PlanQuery<Point2>& q) {
@@ -232,22 +252,61 @@ PathPlan Plan(const PolygonGrid2& space, const PlanQuery<Point2>& q) {
   const GridCell s = CellOf(f, q.start), g = CellOf(f, q.goal);
   if (!Begin(c_obstacles, grid, f, s, g, q.start, q.goal, out)) return out;
   const bool any_angle = q.search == Search::kAnyAngle;
-  // Only the any-angle search looks through the C-obstacles' edges.
+  // An endpoint is exactly free, but the conservative grid may block its
+  // cell: it then becomes a node of its own, joined by exactly seen
+  // segments to the free cells near it.
+  const bool join_start = grid.Blocked(s.x, s.y), join_goal = grid.Blocked(g.x, g.y);
+  // The any-angle search, and joining, look through the C-obstacles' edges.
   std::optional<EdgeIndex> index;
-  if (any_angle) index.emplace(c_obstacles, f);
-  const auto si = static_cast<std::uint32_t>(grid.Index(s.x, s.y));
-  const auto gi = static_cast<std::uint32_t>(grid.Index(g.x, g.y));
+  if (any_angle || join_start || join_goal) index.emplace(c_obstacles, f);
+  if ((join_start || join_goal) && index->Visible(q.start, q.goal)) {
+    out.status = PlanStatus::kFound;
+    out.path = {q.start, q.goal};
+    Finish(c_obstacles, out);
+    return out;
+  }
+  const auto cells = static_cast<std::uint32_t>(std::size_t(f.width) * f.height);
+  const std::uint32_t kStart = cells, kGoal = cells + 1;  // the joined endpoints' nodes
+  std::vector<std::uint32_t> entries, exits;
+  int entry_radius = 0, exit_radius = 0;
+  if (join_start) entries = JoinCells(grid, f, s, q.start, *index, &entry_radius);
+  if (join_goal) exits = JoinCells(grid, f, g, q.goal, *index, &exit_radius);
+  if ((join_start && entries.empty()) || (join_goal && exits.empty())) return out;  // no_path
+  const std::uint32_t source =
+      join_start ? kStart : static_cast<std::uint32_t>(grid.Index(s.x, s.y));
+  const std::uint32_t target = join_goal ? kGoal : static_cast<std::uint32_t>(grid.Index(g.x, g.y));
   auto cell = [&grid](std::uint32_t c) { return CellAt(grid, c); };
   auto pos = [&](std::uint32_t c) {
-    if (c == si) return q.start;
-    if (c == gi) return q.goal;
+    if (c == source) return q.start;
+    if (c == target) return q.goal;
     const GridCell k = cell(c);
     return f.Center(k.x, k.y);
   };
+  auto cells_to = [&](std::uint32_t c, const Point2& p) {  // in the grid's cost unit
+    const Point2 m = pos(c);
+    return std::hypot(m.x - p.x, m.y - p.y) / f.resolution;
+  };
+  auto joined = [](const std::vector<std::uint32_t>& v, std::uint32_t c) {
+    return std::binary_search(v.begin(), v.end(), c);
+  };
   const detail::SearchOutcome search = detail::RunSearch(
-      q.search, std::size_t(f.width) * f.height, si, gi,
-      [&](std::uint32_t c, auto&& visit) { ForEachGridMove(grid, cell(c), visit); },
-      [&](std::uint32_t c) { return Octile(cell(c), g); },
+      q.search, std::size_t(cells) + 2, source, target,
+      [&](std::uint32_t c, auto&& visit) {
+        if (c >= cells) {
+          for (std::uint32_t e : c == kStart ? entries : exits) visit(e, cells_to(e, pos(c)));
+          return;
+        }
+        ForEachGridMove(grid, cell(c), visit);
+        if (join_start && joined(entries, c)) visit(kStart, cells_to(c, q.start));
+        if (join_goal && joined(exits, c)) visit(kGoal, cells_to(c, q.goal));
+      },
+      // Octile to the goal's cell; with a joined goal the path may end at any
+      // exit, up to sqrt 2 * exit_radius cells nearer: lowered by that, the
+      // heuristic stays a consistent lower bound.
+      [&](std::uint32_t c) {
+        if (c >= cells) return 0.0;
+        return std::max(0.0, Octile(cell(c), g) - kSqrt2 * exit_radius);
+      },
       [&](std::uint32_t a, std::uint32_t b) {
         const Point2 p = pos(a), r = pos(b);
         return std::hypot(p.x - r.x, p.y - r.y);
@@ -259,10 +318,13 @@ PathPlan Plan(const PolygonGrid2& space, const PlanQuery<Point2>& q) {
   if (any_angle) {
     for (std::uint32_t c : search.path) out.path.push_back(pos(c));
   } else {
-    // Each segment stays in free closed cells, so it cannot meet a
-    // C-obstacle; Finish makes that a verified fact rather than an assumption.
+    // Each segment stays in free closed cells (or was seen exactly, to a
+    // joined endpoint), so it cannot meet a C-obstacle; Finish makes that a
+    // verified fact rather than an assumption.
     out.path.push_back(q.start);
-    for (std::uint32_t c : search.path) out.path.push_back(f.Center(cell(c).x, cell(c).y));
+    for (std::uint32_t c : search.path) {
+      if (c < cells) out.path.push_back(f.Center(cell(c).x, cell(c).y));
+    }
     out.path.push_back(q.goal);
   }
   Finish(c_obstacles, out);

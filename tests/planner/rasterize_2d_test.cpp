@@ -83,6 +83,65 @@ TEST(PlanOnCspaceGrid, StartAndGoalInCollisionAndOutOfBounds) {
             PlanStatus::kOutOfBounds);
 }
 
+// Issue 17: an endpoint outside every C-obstacle by less than a cell has its
+// cell blocked by the conservative raster; it must still be judged free and
+// joined to the grid, never answered start/goal_in_collision.
+TEST(PlanOnCspaceGrid, ExactlyFreeEndpointsInBlockedCellsAreJoined) {
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int joined = 0, found = 0;
+  for (int scene = 0; scene < 40; ++scene) {
+    geometry::PolygonSet c_obstacles;
+    for (int i = 0; i < 12; ++i) {
+      c_obstacles.push_back(testing::RandomConvexPolygon(rng, 3 + static_cast<int>(rng() % 5),
+                                                         0.3 + u(rng), 0.2 + u(rng),
+                                                         {1 + 18 * u(rng), 1 + 18 * u(rng)}));
+    }
+    const GridFrame frame{{0, 0}, 0.25, 80, 80};
+    const OccupancyGrid grid = RasterizeConservative(c_obstacles, frame);
+    // Just outside a vertex of an obstacle, along the ray from its centroid.
+    const geometry::Ring& ring = c_obstacles[rng() % c_obstacles.size()].outer;
+    Point2 centre{0, 0};
+    for (const Point2& v : ring)
+      centre = {centre.x + v.x / ring.size(), centre.y + v.y / ring.size()};
+    const Point2 v = ring[rng() % ring.size()];
+    const double len = std::hypot(v.x - centre.x, v.y - centre.y), d = 1e-6 + 0.2 * u(rng);
+    const Point2 near{v.x + (v.x - centre.x) / len * d, v.y + (v.y - centre.y) / len * d};
+    Point2 far{0.1, 0.1};
+    if (SegmentHitsPolygons(near, near, c_obstacles) || SegmentHitsPolygons(far, far, c_obstacles))
+      continue;
+    const GridCell cell{static_cast<int>(near.x / 0.25), static_cast<int>(near.y / 0.25)};
+    joined += grid.Blocked(cell.x, cell.y);
+    for (const Search search : {Search::kAStar, Search::kAnyAngle}) {
+      for (const auto& [start, goal] : {std::pair{near, far}, std::pair{far, near}}) {
+        const PathPlan plan = Plan(PolygonGrid2{c_obstacles, grid, frame}, {start, goal, search});
+        ASSERT_NE(plan.status, PlanStatus::kStartInCollision) << scene;
+        ASSERT_NE(plan.status, PlanStatus::kGoalInCollision) << scene;
+        if (plan.status != PlanStatus::kFound) continue;
+        ++found;
+        ASSERT_EQ(plan.path.front(), start);
+        ASSERT_EQ(plan.path.back(), goal);
+        for (std::size_t k = 1; k < plan.path.size(); ++k) {
+          ASSERT_FALSE(SegmentHitsPolygons(plan.path[k - 1], plan.path[k], c_obstacles)) << scene;
+        }
+      }
+    }
+  }
+  EXPECT_GT(joined, 10) << "too few endpoints had their cell blocked to test the joining";
+  EXPECT_GT(found, 4 * joined / 2);
+}
+
+TEST(PlanOnCspaceGrid, EndpointsThatSeeEachOtherInBlockedCellsGetTheSegment) {
+  const geometry::PolygonSet c_obstacles = {testing::Rectangle(0, 0, 1, 1)};
+  const GridFrame frame{{-2, -2}, 1.0, 5, 5};
+  const OccupancyGrid grid = RasterizeConservative(c_obstacles, frame);
+  const PathPlan plan =
+      Plan(PolygonGrid2{c_obstacles, grid, frame}, {{1.1, 0.2}, {1.1, 0.8}, Search::kAStar});
+  ASSERT_EQ(plan.status, PlanStatus::kFound);
+  EXPECT_EQ(plan.path, (std::vector<Point2>{{1.1, 0.2}, {1.1, 0.8}}));
+  EXPECT_NEAR(plan.length, 0.6, 1e-12);
+}
+
 }  // namespace
 }  // namespace cspace::planner
 

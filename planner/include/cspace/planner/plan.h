@@ -76,8 +76,13 @@ GridPlan Plan(const OccupancyGrid& grid, const PlanQuery<GridCell>& query);
 // turning points, seen exactly against the C-obstacle polygons (exact segment
 // predicates, edges bucketed by cell). Every segment is checked against the
 // exact C-obstacles (touching counts as collision) before it is returned;
-// start_in_collision / goal_in_collision when the point lies in a C-obstacle
-// or its cell is blocked; out_of_bounds outside the frame.
+// start_in_collision / goal_in_collision exactly when the point lies in or on
+// a C-obstacle; out_of_bounds outside the frame. A free endpoint whose cell
+// the conservative grid blocks becomes a node of its own, joined by exactly
+// seen segments to the free cells within 1, 2, 4, 8 or 16 cells of it (the
+// first radius that has any; no_path when none has); two such endpoints
+// that see each other get the straight segment. A* keeps a consistent
+// heuristic by lowering the octile distance by sqrt 2 times the goal's radius.
 PathPlan Plan(const PolygonGrid2& space, const PlanQuery<geometry::Point2>& query);
 
 // A path among convex 3D C-obstacles: the 26-neighbour graph (a move costs its
