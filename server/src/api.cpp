@@ -1,6 +1,8 @@
 #include "cspace/server/api.h"
 
+#include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <exception>
 #include <string_view>
@@ -9,6 +11,7 @@
 #include "cspace/server/json_codec_3d.h"
 #include "cspace/server/problem.h"
 #include "json_document.h"
+#include "request_context.h"
 #include "route_table_internal.h"
 #include "routes.h"
 #include "version.h"
@@ -71,15 +74,32 @@ ApiResponse FromProblem(const Problem& p) {
   return r;
 }
 
+// W3C Server-Timing: queue (admission), parse, compute (decoding,
+// validation and the computation: what is left), encode, and total, from the
+// whole body received to the answer ready, in milliseconds.
+std::string ServerTiming(const internal::RequestTimes& t,
+                         std::chrono::steady_clock::time_point t0) {
+  const double total =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const double compute = std::max(0.0, total - t.queue_ms - t.parse_ms - t.encode_ms);
+  char buf[160];
+  std::snprintf(buf, sizeof buf,
+                "queue;dur=%.3f, parse;dur=%.3f, compute;dur=%.3f, encode;dur=%.3f, total;dur=%.3f",
+                t.queue_ms, t.parse_ms, compute, t.encode_ms, total);
+  return buf;
+}
+
 ApiResponse Overloaded(const std::string& detail) {
   return FromProblem(Problem(503, "overloaded", "Server busy", detail, {}, "overloaded"));
 }
 
 ApiResponse HandleOrProblem(const internal::MatchedRoute& match, const ApiRequest& request,
-                            const ApiLimits& limits, const Service& service) {
+                            const ApiLimits& limits, const Service& service,
+                            internal::RequestTimes* times) {
   try {
     Admission* admission = match.computes ? service.admission : nullptr;
     const std::size_t bytes = Admission::EstimateBytes(request.body.size());
+    const auto queued = std::chrono::steady_clock::now();
     if (admission != nullptr) {
       const auto wait = std::chrono::milliseconds(static_cast<long>(service.admission_wait_ms));
       switch (admission->Enter(geometry::Deadline::In(wait).WithCancel(request.cancel), bytes)) {
@@ -91,8 +111,11 @@ ApiResponse HandleOrProblem(const internal::MatchedRoute& match, const ApiReques
           return Overloaded("no computation slot freed in time; retry later");
       }
     }
+    times->queue_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - queued)
+            .count();
     AdmissionSlot slot(admission, bytes);
-    return internal::RunRoute(match, request, limits, service, &slot);
+    return internal::RunRoute(match, request, limits, service, &slot, times);
   } catch (const Problem& p) {
     return FromProblem(p);
   } catch (const std::bad_alloc&) {
@@ -118,9 +141,12 @@ ApiResponse HandleOrProblem(const internal::MatchedRoute& match, const ApiReques
 Api::Api(ApiLimits limits, Service service) : limits_(limits), service_(std::move(service)) {}
 
 ApiResponse Api::Handle(const ApiRequest& request) const {
+  const auto t0 = std::chrono::steady_clock::now();
   const internal::MatchedRoute match = internal::MatchRoute(request);
-  ApiResponse r = HandleOrProblem(match, request, limits_, service_);
+  internal::RequestTimes times;
+  ApiResponse r = HandleOrProblem(match, request, limits_, service_, &times);
   r.route = match.label;
+  r.headers.push_back({"Server-Timing", ServerTiming(times, t0)});
   return r;
 }
 

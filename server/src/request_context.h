@@ -14,6 +14,13 @@
 
 namespace cspace::server::internal {
 
+// Where a request's time went, for its Server-Timing header (W3C): waiting
+// for admission, parsing the body, encoding the answer, in milliseconds; the
+// rest of its handling (decoding, validation, the computation) is compute.
+struct RequestTimes {
+  double queue_ms = 0, parse_ms = 0, encode_ms = 0;
+};
+
 struct RequestContext {
   const ApiRequest& request;
   const ApiLimits& limits;
@@ -25,6 +32,8 @@ struct RequestContext {
   // The request's computation slot, to grow its memory once a use case knows
   // what it needs (a planning grid); null when the route does not compute.
   AdmissionSlot* slot = nullptr;
+  // Filled in by ParseBodyOf and EncodeJson (routes.h); null in tests.
+  RequestTimes* times = nullptr;
 
   // True once the client has gone; every deadline of the request checks it.
   const std::atomic<bool>* cancel() const { return request.cancel; }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <chrono>
 
 #include "cspace/server/problem.h"
 #include "cspace/server/scene_store.h"
@@ -55,12 +56,33 @@ bool WantsObj(const RouteInfo& route, const ApiRequest& request, Json& body) {
   return true;
 }
 
+double MillisecondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+Json ParseBodyOf(const RequestContext& ctx) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Json body = ParseBody(ctx.request.body, ctx.limits);
+  if (ctx.times) ctx.times->parse_ms += MillisecondsSince(t0);
+  return body;
+}
+
+std::string EncodeJson(const RequestContext& ctx, const Json& document) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::string text = document.dump();
+  if (ctx.times) ctx.times->encode_ms += MillisecondsSince(t0);
+  return text;
+}
+
+namespace {
+
 // The body of a stateless route: parsed (a GET's is the empty object) and
 // its format chosen (true: OBJ).
 Json StatelessBody(const RequestContext& ctx, bool* obj) {
   const ApiRequest& request = ctx.request;
-  Json body =
-      request.method == "GET" ? Json::object() : internal::ParseBody(request.body, ctx.limits);
+  Json body = request.method == "GET" ? Json::object() : ParseBodyOf(ctx);
   *obj = WantsObj(ctx.route, request, body);
   return body;
 }
@@ -70,7 +92,7 @@ template <Json (*UseCase)(const Json&, const RequestContext&)>
 ApiResponse Stateless(const RequestContext& ctx) {
   bool obj = false;
   const Json body = StatelessBody(ctx, &obj);
-  return ApiResponse{200, "application/json", UseCase(body, ctx).dump(), {}};
+  return ApiResponse{200, "application/json", EncodeJson(ctx, UseCase(body, ctx)), {}};
 }
 
 // A 3D use case: its document as JSON, or its polytopes as Wavefront OBJ.
@@ -79,9 +101,11 @@ ApiResponse StatelessSolids(const RequestContext& ctx) {
   bool obj = false;
   const Json body = StatelessBody(ctx, &obj);
   const Solids3 out = UseCase(body, ctx);
-  if (!obj) return ApiResponse{200, "application/json", out.document.dump(), {}};
-  return ApiResponse{
-      200, "model/obj", EncodeObj(out.polytopes, "cspace " + std::string(ctx.route.path)), {}};
+  if (!obj) return ApiResponse{200, "application/json", EncodeJson(ctx, out.document), {}};
+  const auto t0 = std::chrono::steady_clock::now();
+  std::string text = EncodeObj(out.polytopes, "cspace " + std::string(ctx.route.path));
+  if (ctx.times) ctx.times->encode_ms += MillisecondsSince(t0);
+  return ApiResponse{200, "model/obj", std::move(text), {}};
 }
 
 // clang-format off
@@ -216,7 +240,7 @@ MatchedRoute MatchRoute(const ApiRequest& request) {
 }
 
 ApiResponse RunRoute(const MatchedRoute& m, const ApiRequest& request, const ApiLimits& limits,
-                     const Service& service, AdmissionSlot* slot) {
+                     const Service& service, AdmissionSlot* slot, RequestTimes* times) {
   if (m.needs_store && !service.store) {
     throw Problem(404, "not-found", "Not found",
                   "stored scenes are served by cspace-server, not by this process");
@@ -229,7 +253,7 @@ ApiResponse RunRoute(const MatchedRoute& m, const ApiRequest& request, const Api
   }
   if (m.needs_token) RequireToken(service, request);
   if (m.needs_token && service.store->read_only()) return ReadOnlyRefusal(request);
-  const RequestContext ctx{request, limits, service, *m.route, m.params, slot};
+  const RequestContext ctx{request, limits, service, *m.route, m.params, slot, times};
   return m.handler(ctx);
 }
 

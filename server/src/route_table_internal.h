@@ -27,6 +27,6 @@ MatchedRoute MatchRoute(const ApiRequest& request);
 // Answers the matched route: 404 or 405 without one, 401 without the token,
 // else its use case. Throws Problem.
 ApiResponse RunRoute(const MatchedRoute& match, const ApiRequest& request, const ApiLimits& limits,
-                     const Service& service, AdmissionSlot* slot);
+                     const Service& service, AdmissionSlot* slot, RequestTimes* times);
 
 }  // namespace cspace::server::internal

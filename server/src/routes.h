@@ -55,6 +55,10 @@ ApiResponse HandleSceneQuery(const RequestContext& ctx);
 
 // The body as JSON: 413 over the size limit, 400 when malformed or nested too deep.
 Json ParseBody(const std::string& body, const ApiLimits& limits);
+// The request's body parsed (ParseBody), and a document encoded as JSON text,
+// their time counted in ctx.times.
+Json ParseBodyOf(const RequestContext& ctx);
+std::string EncodeJson(const RequestContext& ctx, const Json& document);
 
 // Shared by the C-space and planning routes.
 // Decodes "/obstacles", appending each one's pointer; counts vertices against the limit.

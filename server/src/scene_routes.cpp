@@ -21,8 +21,8 @@ namespace {
 
 namespace gm = cspace::geometry;
 
-ApiResponse JsonResponse(int status, const Json& body) {
-  return ApiResponse{status, "application/json", body.dump(), {}};
+ApiResponse JsonResponse(const RequestContext& ctx, int status, const Json& body) {
+  return ApiResponse{status, "application/json", EncodeJson(ctx, body), {}};
 }
 
 Json SceneJson(const Scene& s, bool with_obstacles) {
@@ -142,12 +142,13 @@ ApiResponse PostCspace(const RequestContext& ctx, const Scene& scene, const Json
   stats["elapsed_ms"] = ElapsedMs(t0);
   if (c->dimension() == 3) {
     return JsonResponse(
-        200, {{"obstacles", EncodeCspace3Obstacles(c->cspace3())}, {"stats", std::move(stats)}});
+        ctx, 200,
+        {{"obstacles", EncodeCspace3Obstacles(c->cspace3())}, {"stats", std::move(stats)}});
   }
   const Json out = {{"obstacles", EncodePolygonSet(c->cspace2().obstacles)},
                     {"area", gm::Area(c->cspace2().obstacles)},
                     {"stats", std::move(stats)}};
-  return JsonResponse(200, out);
+  return JsonResponse(ctx, 200, out);
 }
 
 ApiResponse PostPlan(const RequestContext& ctx, const Scene& scene, const Json& body) {
@@ -169,7 +170,7 @@ ApiResponse PostPlan(const RequestContext& ctx, const Scene& scene, const Json& 
     out = RunPlan3d(c->Contacts(), q, t0);
   }
   out["stats"].update(CacheStats(hit, scene));
-  return JsonResponse(200, out);
+  return JsonResponse(ctx, 200, out);
 }
 
 ApiResponse PostQuery(const RequestContext& ctx, const Scene& scene, const Json& body) {
@@ -212,7 +213,7 @@ ApiResponse PostQuery(const RequestContext& ctx, const Scene& scene, const Json&
   Json stats = CacheStats(hit, scene);
   stats["points"] = inside.size();
   stats["elapsed_ms"] = ElapsedMs(t0);
-  return JsonResponse(200,
+  return JsonResponse(ctx, 200,
                       {{"inside", std::move(in)}, {"distance", std::move(dist)}, {"stats", stats}});
 }
 
@@ -321,30 +322,28 @@ ApiResponse HandleListScenes(const RequestContext& ctx) {
   Json list = Json::array();
   for (const Scene& s : ctx.service.store->List(offset, limit, &total))
     list.push_back(SceneJson(s, false));
-  return JsonResponse(200,
+  return JsonResponse(ctx, 200,
                       {{"scenes", list}, {"total", total}, {"offset", offset}, {"limit", limit}});
 }
 
 ApiResponse HandleCreateScene(const RequestContext& ctx) {
-  const auto [name, dimension, obstacles] =
-      ReadSceneBody(ParseBody(ctx.request.body, ctx.limits), ctx.limits);
+  const auto [name, dimension, obstacles] = ReadSceneBody(ParseBodyOf(ctx), ctx.limits);
   Scene scene;
   std::string error;
   if (!ctx.service.store->Create(name, dimension, obstacles, &scene, &error))
     throw StorageProblem(error);
-  ApiResponse r = JsonResponse(201, SceneJson(scene, false));
+  ApiResponse r = JsonResponse(ctx, 201, SceneJson(scene, false));
   r.headers.push_back({"Location", "/v1/scenes/" + scene.id});
   return r;
 }
 
 ApiResponse HandleGetScene(const RequestContext& ctx) {
-  return JsonResponse(200, SceneJson(LoadScene(ctx.service, ctx.params[0]), true));
+  return JsonResponse(ctx, 200, SceneJson(LoadScene(ctx.service, ctx.params[0]), true));
 }
 
 ApiResponse HandleReplaceScene(const RequestContext& ctx) {
   const std::string& id = ctx.params[0];
-  const auto [name, dimension, obstacles] =
-      ReadSceneBody(ParseBody(ctx.request.body, ctx.limits), ctx.limits);
+  const auto [name, dimension, obstacles] = ReadSceneBody(ParseBodyOf(ctx), ctx.limits);
   Scene scene;
   std::string error;
   if (!ctx.service.store->Replace(id, name, dimension, obstacles, &scene, &error)) {
@@ -352,7 +351,7 @@ ApiResponse HandleReplaceScene(const RequestContext& ctx) {
     throw Problem(404, "scene-not-found", "Scene not found", "no scene " + id);
   }
   if (ctx.service.cache) ctx.service.cache->EraseScene(id);
-  return JsonResponse(200, SceneJson(scene, false));
+  return JsonResponse(ctx, 200, SceneJson(scene, false));
 }
 
 ApiResponse HandleDeleteScene(const RequestContext& ctx) {
@@ -374,17 +373,17 @@ ApiResponse HandleRenderScene(const RequestContext& ctx) {
 
 ApiResponse HandleSceneCspace(const RequestContext& ctx) {
   const Scene scene = LoadScene(ctx.service, ctx.params[0]);
-  return PostCspace(ctx, scene, ParseBody(ctx.request.body, ctx.limits));
+  return PostCspace(ctx, scene, ParseBodyOf(ctx));
 }
 
 ApiResponse HandleScenePlan(const RequestContext& ctx) {
   const Scene scene = LoadScene(ctx.service, ctx.params[0]);
-  return PostPlan(ctx, scene, ParseBody(ctx.request.body, ctx.limits));
+  return PostPlan(ctx, scene, ParseBodyOf(ctx));
 }
 
 ApiResponse HandleSceneQuery(const RequestContext& ctx) {
   const Scene scene = LoadScene(ctx.service, ctx.params[0]);
-  return PostQuery(ctx, scene, ParseBody(ctx.request.body, ctx.limits));
+  return PostQuery(ctx, scene, ParseBodyOf(ctx));
 }
 
 }  // namespace cspace::server::internal

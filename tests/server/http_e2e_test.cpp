@@ -3,6 +3,8 @@
 
 #include <cstdio>
 #include <fstream>
+#include <map>
+#include <regex>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -83,6 +85,42 @@ TEST_F(HttpE2e, MinkowskiSum) {
     twice_area += p[0].get<double>() * q[1].get<double>() - p[1].get<double>() * q[0].get<double>();
   }
   EXPECT_DOUBLE_EQ(twice_area / 2, 5.0);
+}
+
+// Server-Timing (W3C) on every answer: queue, parse, compute, encode and
+// total in milliseconds, the parts adding up to the total, the use case's own
+// elapsed_ms within it.
+std::map<std::string, double> ServerTiming(const httplib::Result& r) {
+  std::map<std::string, double> out;
+  std::regex metric(R"(([a-z]+);dur=([0-9.]+))");
+  const std::string h = r->get_header_value("Server-Timing");
+  for (auto it = std::sregex_iterator(h.begin(), h.end(), metric); it != std::sregex_iterator();
+       ++it) {
+    out[(*it)[1]] = std::stod((*it)[2]);
+  }
+  return out;
+}
+
+TEST_F(HttpE2e, EveryAnswerCarriesServerTiming) {
+  auto c = Client();
+  const auto sum = c.Post("/v1/minkowski/2d", kSumBody.dump(), "application/json");
+  const auto health = c.Get("/v1/health");
+  const auto problem = c.Post("/v1/minkowski/2d", "{", "application/json");
+  for (const auto* r : {&sum, &health, &problem}) {
+    ASSERT_TRUE(*r);
+    const auto t = ServerTiming(*r);
+    ASSERT_EQ(t.size(), 5u) << (*r)->get_header_value("Server-Timing");
+    for (const char* name : {"queue", "parse", "compute", "encode", "total"}) {
+      EXPECT_TRUE(t.count(name)) << name;
+    }
+    // Each part is rounded to a microsecond in the header.
+    EXPECT_NEAR(t.at("queue") + t.at("parse") + t.at("compute") + t.at("encode"), t.at("total"),
+                0.003);
+  }
+  const auto t = ServerTiming(sum);
+  EXPECT_GT(t.at("parse"), 0);
+  EXPECT_GT(t.at("encode"), 0);
+  EXPECT_LE(Json::parse(sum->body)["stats"]["elapsed_ms"].get<double>(), t.at("total") + 0.001);
 }
 
 // curl's default content type is form-encoded; httplib caps such bodies at
