@@ -128,9 +128,7 @@ class HttpChecker : public ob::StateValidityChecker {
       : ob::StateValidityChecker(si),
         client_(flags.server),
         path_("/v1/scenes/" + flags.scene_id + "/query") {
-    Json robot = {{"outer", Json::array()}};
-    for (const gm::Point2& p : s.robot.outer) robot["outer"].push_back({p.x, p.y});
-    robot_ = robot.dump();
+    robot_ = cspace::server::EncodePolygon(s.robot).dump();
     reference_ = Json::array({s.reference.x, s.reference.y}).dump();
   }
   bool isValid(const ob::State* state) const override {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <optional>
 
 #include "cspace/geometry/bucket_grid_2d.h"
@@ -223,23 +224,34 @@ void Finish(const geometry::PolygonSet& c_obstacles, PathPlan& out) {
   }
 }
 
-// The free cells within `radius` cells of p's cell `at` whose centres p sees
-// exactly (p exactly free), in index order, for the smallest radius of 1, 2,
-// 4, 8, 16 that has any; *radius receives it. Empty when none has.
-std::vector<std::uint32_t> JoinCells(const OccupancyGrid& grid, const GridFrame& f, GridCell at,
-                                     const Point2& p, EdgeIndex& index, int* radius) {
-  std::vector<std::uint32_t> out;
-  for (*radius = 1; *radius <= 16; *radius *= 2) {
-    for (int y = at.y - *radius; y <= at.y + *radius; ++y) {
-      for (int x = at.x - *radius; x <= at.x + *radius; ++x) {
+// A free endpoint joined to the grid: the free cells whose centres it sees
+// exactly (in index order), all within `radius` cells of its own.
+struct Join {
+  std::vector<std::uint32_t> cells;
+  int radius = 0;
+};
+
+// The join of p (exactly free, in cell `at`) for the smallest radius of 1, 2,
+// 4, 8, 16 that has any cell; each ring of cells is looked through once.
+// No cells when none has.
+Join JoinCells(const OccupancyGrid& grid, const GridFrame& f, GridCell at, const Point2& p,
+               EdgeIndex& index) {
+  Join join;
+  for (int inner = 0, radius = 1; radius <= 16; inner = radius, radius *= 2) {
+    for (int y = at.y - radius; y <= at.y + radius; ++y) {
+      for (int x = at.x - radius; x <= at.x + radius; ++x) {
+        if (std::max(std::abs(x - at.x), std::abs(y - at.y)) <= inner) continue;  // seen
         if (grid.Inside(x, y) && !grid.Blocked(x, y) && index.Visible(p, f.Center(x, y))) {
-          out.push_back(static_cast<std::uint32_t>(grid.Index(x, y)));
+          join.cells.push_back(static_cast<std::uint32_t>(grid.Index(x, y)));
         }
       }
     }
-    if (!out.empty()) return out;
+    if (!join.cells.empty()) {
+      join.radius = radius;
+      return join;
+    }
   }
-  return out;
+  return join;
 }
 
 }  // namespace
@@ -267,10 +279,10 @@ PathPlan Plan(const PolygonGrid2& space, const PlanQuery<Point2>& q) {
   }
   const auto cells = static_cast<std::uint32_t>(std::size_t(f.width) * f.height);
   const std::uint32_t kStart = cells, kGoal = cells + 1;  // the joined endpoints' nodes
-  std::vector<std::uint32_t> entries, exits;
-  int entry_radius = 0, exit_radius = 0;
-  if (join_start) entries = JoinCells(grid, f, s, q.start, *index, &entry_radius);
-  if (join_goal) exits = JoinCells(grid, f, g, q.goal, *index, &exit_radius);
+  const Join entry = join_start ? JoinCells(grid, f, s, q.start, *index) : Join{};
+  const Join exit = join_goal ? JoinCells(grid, f, g, q.goal, *index) : Join{};
+  const std::vector<std::uint32_t>& entries = entry.cells;
+  const std::vector<std::uint32_t>& exits = exit.cells;
   if ((join_start && entries.empty()) || (join_goal && exits.empty())) return out;  // no_path
   const std::uint32_t source =
       join_start ? kStart : static_cast<std::uint32_t>(grid.Index(s.x, s.y));
@@ -301,11 +313,11 @@ PathPlan Plan(const PolygonGrid2& space, const PlanQuery<Point2>& q) {
         if (join_goal && joined(exits, c)) visit(kGoal, cells_to(c, q.goal));
       },
       // Octile to the goal's cell; with a joined goal the path may end at any
-      // exit, up to sqrt 2 * exit_radius cells nearer: lowered by that, the
+      // exit, up to sqrt 2 * exit.radius cells nearer: lowered by that, the
       // heuristic stays a consistent lower bound.
       [&](std::uint32_t c) {
         if (c >= cells) return 0.0;
-        return std::max(0.0, Octile(cell(c), g) - kSqrt2 * exit_radius);
+        return std::max(0.0, Octile(cell(c), g) - kSqrt2 * exit.radius);
       },
       [&](std::uint32_t a, std::uint32_t b) {
         const Point2 p = pos(a), r = pos(b);

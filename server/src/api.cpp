@@ -12,6 +12,7 @@
 #include "cspace/server/problem.h"
 #include "json_document.h"
 #include "request_context.h"
+#include "route_support.h"
 #include "route_table_internal.h"
 #include "routes.h"
 #include "version.h"
@@ -79,8 +80,7 @@ ApiResponse FromProblem(const Problem& p) {
 // whole body received to the answer ready, in milliseconds.
 std::string ServerTiming(const internal::RequestTimes& t,
                          std::chrono::steady_clock::time_point t0) {
-  const double total =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const double total = internal::ElapsedMs(t0);
   const double compute = std::max(0.0, total - t.queue_ms - t.parse_ms - t.encode_ms);
   char buf[160];
   std::snprintf(buf, sizeof buf,
@@ -111,9 +111,7 @@ ApiResponse HandleOrProblem(const internal::MatchedRoute& match, const ApiReques
           return Overloaded("no computation slot freed in time; retry later");
       }
     }
-    times->queue_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - queued)
-            .count();
+    times->queue_ms = internal::ElapsedMs(queued);
     AdmissionSlot slot(admission, bytes);
     return internal::RunRoute(match, request, limits, service, &slot, times);
   } catch (const Problem& p) {

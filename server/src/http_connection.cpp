@@ -26,20 +26,6 @@ int WaitFor(int fd, short events, int timeout_ms) {
   }
 }
 
-void IpAndPort(const sockaddr_storage& a, std::string& ip, int& port) {
-  char host[INET6_ADDRSTRLEN] = {};
-  if (a.ss_family == AF_INET) {
-    const auto* a4 = reinterpret_cast<const sockaddr_in*>(&a);
-    inet_ntop(AF_INET, &a4->sin_addr, host, sizeof host);
-    port = ntohs(a4->sin_port);
-  } else if (a.ss_family == AF_INET6) {
-    const auto* a6 = reinterpret_cast<const sockaddr_in6*>(&a);
-    inet_ntop(AF_INET6, &a6->sin6_addr, host, sizeof host);
-    port = ntohs(a6->sin6_port);
-  }
-  ip = host;
-}
-
 // A connected socket with httplib's timeouts and a read buffer (httplib reads
 // request lines a byte at a time). Writable means the socket takes bytes
 // within the write timeout: nothing asks whether the peer still sends.
@@ -74,19 +60,17 @@ class SocketStream final : public httplib::Stream {
     }
   }
 
-  void get_remote_ip_and_port(std::string& ip, int& port) const override {
-    sockaddr_storage a{};
-    socklen_t len = sizeof a;
-    if (::getpeername(fd_, reinterpret_cast<sockaddr*>(&a), &len) == 0) IpAndPort(a, ip, port);
-  }
-  void get_local_ip_and_port(std::string& ip, int& port) const override {
-    sockaddr_storage a{};
-    socklen_t len = sizeof a;
-    if (::getsockname(fd_, reinterpret_cast<sockaddr*>(&a), &len) == 0) IpAndPort(a, ip, port);
-  }
+  void get_remote_ip_and_port(std::string& ip, int& port) const override { Get(true, ip, port); }
+  void get_local_ip_and_port(std::string& ip, int& port) const override { Get(false, ip, port); }
   socket_t socket() const override { return fd_; }
 
  private:
+  void Get(bool peer, std::string& ip, int& port) const {
+    if (const auto end = SocketEndOf(fd_, peer)) {
+      ip = end->ip;
+      port = end->port;
+    }
+  }
   ssize_t Receive(char* ptr, size_t size) {
     if (WaitFor(fd_, POLLIN, read_ms_) <= 0) return -1;
     for (;;) {
@@ -102,6 +86,28 @@ class SocketStream final : public httplib::Stream {
 };
 
 }  // namespace
+
+std::optional<SocketEnd> SocketEndOf(int fd, bool peer) {
+  sockaddr_storage a{};
+  socklen_t len = sizeof a;
+  auto* sa = reinterpret_cast<sockaddr*>(&a);
+  if ((peer ? ::getpeername(fd, sa, &len) : ::getsockname(fd, sa, &len)) != 0) return std::nullopt;
+  char host[INET6_ADDRSTRLEN] = {};
+  SocketEnd end;
+  if (a.ss_family == AF_INET) {
+    const auto* a4 = reinterpret_cast<const sockaddr_in*>(&a);
+    inet_ntop(AF_INET, &a4->sin_addr, host, sizeof host);
+    end.port = ntohs(a4->sin_port);
+  } else if (a.ss_family == AF_INET6) {
+    const auto* a6 = reinterpret_cast<const sockaddr_in6*>(&a);
+    inet_ntop(AF_INET6, &a6->sin6_addr, host, sizeof host);
+    end.port = ntohs(a6->sin6_port);
+  } else {
+    return std::nullopt;
+  }
+  end.ip = host;
+  return end;
+}
 
 int HttpConnections::CurrentSocket() { return current_socket; }
 

@@ -8,9 +8,20 @@
 //  - A handler learns its connection's socket (CurrentSocket), so the
 //    disconnect watcher need not search /proc/self/fd by address.
 
+#include <optional>
+#include <string>
+
 #include <httplib.h>
 
 namespace cspace::server {
+
+// One end of a connected TCP socket: the peer's (peer = true) or ours.
+// nullopt for anything else (a listening socket, files, pipes).
+struct SocketEnd {
+  std::string ip;
+  int port = -1;
+};
+std::optional<SocketEnd> SocketEndOf(int fd, bool peer);
 
 class HttpConnections : public httplib::Server {
  public:

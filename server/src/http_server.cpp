@@ -1,6 +1,5 @@
 #include "cspace/server/http_server.h"
 
-#include <arpa/inet.h>
 #include <netinet/in.h>
 #include <netinet/tcp.h>
 #include <pthread.h>
@@ -58,8 +57,8 @@ std::string JsonEscape(const std::string& s) {
   return out;
 }
 
-// The two ends of a connected TCP socket; nullopt for anything else (the
-// listening socket, files, pipes).
+// A connected TCP socket's peer address and both ports; nullopt for anything
+// else (the listening socket, files, pipes).
 struct SocketAddresses {
   std::string peer;
   int peer_port = -1;
@@ -67,27 +66,10 @@ struct SocketAddresses {
 };
 
 std::optional<SocketAddresses> AddressesOf(int fd) {
-  sockaddr_storage local{}, peer{};
-  socklen_t ll = sizeof local, pl = sizeof peer;
-  if (getsockname(fd, reinterpret_cast<sockaddr*>(&local), &ll) != 0) return std::nullopt;
-  if (getpeername(fd, reinterpret_cast<sockaddr*>(&peer), &pl) != 0) return std::nullopt;
-  char host[INET6_ADDRSTRLEN] = {};
-  SocketAddresses a;
-  if (peer.ss_family == AF_INET) {
-    const auto* p4 = reinterpret_cast<const sockaddr_in*>(&peer);
-    inet_ntop(AF_INET, &p4->sin_addr, host, sizeof host);
-    a.peer_port = ntohs(p4->sin_port);
-    a.local_port = ntohs(reinterpret_cast<const sockaddr_in*>(&local)->sin_port);
-  } else if (peer.ss_family == AF_INET6) {
-    const auto* p6 = reinterpret_cast<const sockaddr_in6*>(&peer);
-    inet_ntop(AF_INET6, &p6->sin6_addr, host, sizeof host);
-    a.peer_port = ntohs(p6->sin6_port);
-    a.local_port = ntohs(reinterpret_cast<const sockaddr_in6*>(&local)->sin6_port);
-  } else {
-    return std::nullopt;
-  }
-  a.peer = host;
-  return a;
+  const auto peer = SocketEndOf(fd, true);
+  const auto local = SocketEndOf(fd, false);
+  if (!peer || !local) return std::nullopt;
+  return SocketAddresses{peer->ip, peer->port, local->port};
 }
 
 // Caps the connections one client address keeps open to the server: every

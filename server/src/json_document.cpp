@@ -71,19 +71,7 @@ class PointPacker {
     return Json::binary(std::move(bytes_), kPackedPoints);
   }
 
-  // The points so far as parsed arrays; the open point's coordinates
-  // through PendingValue.
-  std::size_t count() const { return count_; }
-  Json PointValue(std::size_t i) const {
-    Json point = Json::array();
-    for (std::size_t k = 0; k < dimension_; ++k) {
-      double v;
-      std::memcpy(&v, bytes_.data() + kHeader + (dimension_ * i + k) * sizeof(double), sizeof v);
-      const std::size_t bit = dimension_ * i + k;
-      point.push_back(NumberValue(v, (integer_bits_[bit / 8] >> (bit % 8)) & 1));
-    }
-    return point;
-  }
+  // The open point's coordinates, as parsed values.
   Json PendingValue(std::size_t k) const { return NumberValue(pending_[k], pending_integer_[k]); }
 
   static Json NumberValue(double v, bool integer) {
@@ -217,9 +205,10 @@ class DocumentBuilder {
   bool Unpack() {
     if (!packing_) return true;
     packing_ = false;
+    const Json packed = packer_.Finish();  // the points so far
     Json* list = Value(Json::value_t::array);
-    auto& points = list->get_ref<Json::array_t&>();
-    for (std::size_t i = 0; i < packer_.count(); ++i) points.push_back(packer_.PointValue(i));
+    for (std::size_t i = 0; i < PackedPointCount(packed); ++i)
+      list->push_back(PackedPoint(packed, i));
     Open(list, false);
     if (packer_.in_point()) {
       Json* point = Value(Json::value_t::array);

@@ -9,6 +9,7 @@
 
 #include "cspace/server/problem.h"
 #include "cspace/server/scene_store.h"
+#include "route_support.h"
 #include "route_table_internal.h"
 #include "routes.h"
 
@@ -56,23 +57,19 @@ bool WantsObj(const RouteInfo& route, const ApiRequest& request, Json& body) {
   return true;
 }
 
-double MillisecondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
 }  // namespace
 
 Json ParseBodyOf(const RequestContext& ctx) {
   const auto t0 = std::chrono::steady_clock::now();
   Json body = ParseBody(ctx.request.body, ctx.limits);
-  if (ctx.times) ctx.times->parse_ms += MillisecondsSince(t0);
+  if (ctx.times) ctx.times->parse_ms += ElapsedMs(t0);
   return body;
 }
 
 std::string EncodeJson(const RequestContext& ctx, const Json& document) {
   const auto t0 = std::chrono::steady_clock::now();
   std::string text = document.dump();
-  if (ctx.times) ctx.times->encode_ms += MillisecondsSince(t0);
+  if (ctx.times) ctx.times->encode_ms += ElapsedMs(t0);
   return text;
 }
 
@@ -104,7 +101,7 @@ ApiResponse StatelessSolids(const RequestContext& ctx) {
   if (!obj) return ApiResponse{200, "application/json", EncodeJson(ctx, out.document), {}};
   const auto t0 = std::chrono::steady_clock::now();
   std::string text = EncodeObj(out.polytopes, "cspace " + std::string(ctx.route.path));
-  if (ctx.times) ctx.times->encode_ms += MillisecondsSince(t0);
+  if (ctx.times) ctx.times->encode_ms += ElapsedMs(t0);
   return ApiResponse{200, "model/obj", std::move(text), {}};
 }
 

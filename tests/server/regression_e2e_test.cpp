@@ -24,7 +24,6 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -93,17 +92,15 @@ std::optional<Answer> SendHalfClosed(int port, const std::string& method, const 
     const std::string head = text.substr(0, head_end + 2);
     text.erase(0, head_end + 4);
     if (a.status < 200) continue;
-    for (const char* name : {"Content-Type: ", "Content-Length: "}) {
-      const auto at = head.find(name);
-      if (at == std::string::npos) continue;
-      const std::string value =
-          head.substr(at + std::strlen(name), head.find("\r\n", at) - at - std::strlen(name));
-      if (name[8] == 'L') {
-        if (text.size() != std::stoul(value)) return std::nullopt;  // cut short
-      } else {
-        a.content_type = value;
-      }
-    }
+    auto header = [&head](const std::string& name) {
+      const auto at = head.find(name + ": ");
+      if (at == std::string::npos) return std::string();
+      const auto from = at + name.size() + 2;
+      return head.substr(from, head.find("\r\n", from) - from);
+    };
+    a.content_type = header("Content-Type");
+    const std::string length = header("Content-Length");
+    if (!length.empty() && text.size() != std::stoul(length)) return std::nullopt;  // cut short
     a.body = text;
     return a;
   }

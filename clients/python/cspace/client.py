@@ -18,7 +18,7 @@ from typing import Any, Dict, Optional, Sequence, Tuple
 
 from . import errors as _errors
 from .types import (Cspace2d, Cspace3d, Minkowski2d, Minkowski3d, Plan, Polygon, Polytope, Query,
-                    Scene, SceneList, body_in, points_in, points_out, polygon_in)
+                    Scene, SceneList, body_in, points_in, points_out, polygon_in, values_out)
 
 _RETRYABLE = (http.client.RemoteDisconnected, ConnectionResetError, BrokenPipeError,
               ConnectionAbortedError)
@@ -303,13 +303,7 @@ class Client:
         body = self._scene_robot(robot, reference, timeout_ms)
         body["points"] = points_in(points)
         j = self._json("POST", f"/v1/scenes/{_id(scene_id)}/query", body)
-        inside, distance = j["inside"], j["distance"]
-        try:
-            import numpy as np
-            inside, distance = np.asarray(inside, dtype=bool), np.asarray(distance, dtype=float)
-        except ImportError:
-            pass
-        return Query(inside, distance, j["stats"])
+        return Query(values_out(j["inside"], bool), values_out(j["distance"], float), j["stats"])
 
     def render_svg(self, scene_id: str, robot=None, reference=None, path=None) -> str:
         """GET /v1/scenes/{id}/render.svg: obstacles, and with ``robot`` the

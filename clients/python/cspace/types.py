@@ -23,6 +23,14 @@ def points_out(rows: Sequence[Sequence[float]], dim: int = 2):
     return [tuple(float(v) for v in p) for p in rows]
 
 
+def values_out(values: Sequence, dtype):
+    """A list of numbers or booleans from the server: a 1-D array of dtype
+    (float or bool), or the list itself without numpy."""
+    if _np is not None:
+        return _np.asarray(values, dtype=dtype)
+    return list(values)
+
+
 def points_in(points) -> List[List[float]]:
     """Points to send: numpy arrays, tuples or lists, as nested lists of floats.
     Integers stay integers (the server reads both)."""

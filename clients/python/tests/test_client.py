@@ -18,7 +18,10 @@ import pytest
 import cspace
 from conftest import ROOT, SERVER
 
-np = pytest.importorskip("numpy") if cspace.HAVE_NUMPY else None
+if cspace.HAVE_NUMPY:
+    import numpy as np
+else:  # the client without numpy: plain lists
+    np = None
 
 SQUARE = [[-0.25, -0.25], [0.25, -0.25], [0.25, 0.25], [-0.25, 0.25]]
 CUBE = [[x, y, z] for x in (-0.25, 0.25) for y in (-0.25, 0.25) for z in (-0.25, 0.25)]
