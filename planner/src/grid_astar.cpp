@@ -16,7 +16,17 @@ double Dist(GridCell a, GridCell b) { return std::hypot(double(a.x - b.x), doubl
 
 }  // namespace
 
-const char* SearchName(Search search) { return search == Search::kAStar ? "astar" : "any_angle"; }
+const char* SearchName(Search search) {
+  switch (search) {
+    case Search::kAStar:
+      return "astar";
+    case Search::kAnyAngle:
+      return "any_angle";
+    case Search::kExact:
+      return "exact";
+  }
+  return "unknown";
+}
 
 const char* PlanStatusName(PlanStatus status) {
   switch (status) {
@@ -32,6 +42,8 @@ const char* PlanStatusName(PlanStatus status) {
       return "out_of_bounds";
     case PlanStatus::kTimeout:
       return "timeout";
+    case PlanStatus::kLimitExceeded:
+      return "limit_exceeded";
   }
   return "unknown";
 }

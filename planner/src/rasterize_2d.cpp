@@ -190,13 +190,15 @@ GridCell CellOf(const GridFrame& f, const Point2& p) {
           FloorIndex((p.y - f.origin.y) / f.resolution, -1, f.height)};
 }
 
-// Start and goal checks shared by both searches, by the exact C-obstacles
-// (the conservative grid may block the cell of a free endpoint): false (with
-// out.status set) when the query ends here.
-bool Begin(const geometry::PolygonSet& c_obstacles, const OccupancyGrid& grid, const GridFrame& f,
-           GridCell s, GridCell g, const Point2& start, const Point2& goal, PathPlan& out) {
-  out.cells = size_t(f.width) * f.height;
-  if (!grid.Inside(s.x, s.y) || !grid.Inside(g.x, g.y)) {
+// Start and goal checks shared by every search, by the frame and the exact
+// C-obstacles (the conservative grid may block the cell of a free endpoint):
+// false (with out.status set) when the query ends here.
+bool Begin(const geometry::PolygonSet& c_obstacles, const GridFrame& f, const Point2& start,
+           const Point2& goal, PathPlan& out) {
+  auto inside = [&f](GridCell c) {
+    return c.x >= 0 && c.y >= 0 && c.x < f.width && c.y < f.height;
+  };
+  if (!inside(CellOf(f, start)) || !inside(CellOf(f, goal))) {
     out.status = PlanStatus::kOutOfBounds;
   } else if (SegmentHitsPolygons(start, start, c_obstacles)) {
     out.status = PlanStatus::kStartInCollision;
@@ -254,15 +256,15 @@ Join JoinCells(const OccupancyGrid& grid, const GridFrame& f, GridCell at, const
   return join;
 }
 
-}  // namespace
-
-PathPlan Plan(const PolygonGrid2& space, const PlanQuery<Point2>& q) {
+// The search on the grid (Plan's contract without paths or refine).
+PathPlan PlanOnGrid(const PolygonGrid2& space, const PlanQuery<Point2>& q) {
   const geometry::PolygonSet& c_obstacles = space.c_obstacles;
   const OccupancyGrid& grid = space.grid;
   const GridFrame& f = space.frame;
   PathPlan out;
   const GridCell s = CellOf(f, q.start), g = CellOf(f, q.goal);
-  if (!Begin(c_obstacles, grid, f, s, g, q.start, q.goal, out)) return out;
+  out.cells = size_t(f.width) * f.height;
+  if (!Begin(c_obstacles, f, q.start, q.goal, out)) return out;
   const bool any_angle = q.search == Search::kAnyAngle;
   // An endpoint is exactly free, but the conservative grid may block its
   // cell: it then becomes a node of its own, joined by exactly seen
@@ -283,7 +285,11 @@ PathPlan Plan(const PolygonGrid2& space, const PlanQuery<Point2>& q) {
   const Join exit = join_goal ? JoinCells(grid, f, g, q.goal, *index) : Join{};
   const std::vector<std::uint32_t>& entries = entry.cells;
   const std::vector<std::uint32_t>& exits = exit.cells;
-  if ((join_start && entries.empty()) || (join_goal && exits.empty())) return out;  // no_path
+  if ((join_start && entries.empty()) || (join_goal && exits.empty())) {
+    // A path with clearance above a cell's diagonal starts in a free cell.
+    out.complete_to = 2 * kSqrt2 * f.resolution * (1 + 1e-6);
+    return out;
+  }
   const std::uint32_t source =
       join_start ? kStart : static_cast<std::uint32_t>(grid.Index(s.x, s.y));
   const std::uint32_t target = join_goal ? kGoal : static_cast<std::uint32_t>(grid.Index(g.x, g.y));
@@ -326,6 +332,10 @@ PathPlan Plan(const PolygonGrid2& space, const PlanQuery<Point2>& q) {
       [&](std::uint32_t a, std::uint32_t b) { return index->Visible(pos(a), pos(b)); }, q.deadline);
   out.status = search.status;
   out.expanded = search.expanded;
+  if (search.status == PlanStatus::kNoPath) {
+    out.complete_to = 2 * kSqrt2 * f.resolution * (1 + 1e-6);
+    return out;
+  }
   if (search.status != PlanStatus::kFound) return out;
   if (any_angle) {
     for (std::uint32_t c : search.path) out.path.push_back(pos(c));
@@ -340,6 +350,42 @@ PathPlan Plan(const PolygonGrid2& space, const PlanQuery<Point2>& q) {
     out.path.push_back(q.goal);
   }
   Finish(c_obstacles, out);
+  return out;
+}
+
+// The exact search inside the frame's box, as a PathPlan.
+PathPlan PlanExact(const PolygonGrid2& space, const PlanQuery<Point2>& q, PathPlan out) {
+  const GridFrame& f = space.frame;
+  const geometry::Box2 box{f.origin.x, f.origin.y, f.origin.x + f.width * f.resolution,
+                           f.origin.y + f.height * f.resolution};
+  const ExactPath exact = space.paths->Shortest(box, q.start, q.goal, q.deadline);
+  out.answered_by = Search::kExact;
+  out.status = exact.status;
+  out.expanded += exact.expanded;
+  out.path = exact.path;
+  out.complete_to = exact.status == PlanStatus::kNoPath ? exact.complete_to : 0.0;
+  Finish(space.c_obstacles, out);
+  return out;
+}
+
+}  // namespace
+
+PathPlan Plan(const PolygonGrid2& space, const PlanQuery<Point2>& q) {
+  if (q.search == Search::kExact) {
+    PathPlan out;
+    out.answered_by = Search::kExact;
+    if (space.paths == nullptr || !Begin(space.c_obstacles, space.frame, q.start, q.goal, out))
+      return out;
+    return PlanExact(space, q, out);
+  }
+  PathPlan out = PlanOnGrid(space, q);
+  out.answered_by = q.search;
+  if (space.paths == nullptr || !q.refine) return out;
+  if (out.status == PlanStatus::kNoPath) return PlanExact(space, q, out);
+  if (out.status == PlanStatus::kFound) {
+    out.path = space.paths->Tighten(std::move(out.path), q.deadline);
+    Finish(space.c_obstacles, out);
+  }
   return out;
 }
 

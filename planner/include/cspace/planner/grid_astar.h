@@ -19,10 +19,12 @@ enum class PlanStatus {
   kStartInCollision,
   kGoalInCollision,
   kOutOfBounds,
-  kTimeout
+  kTimeout,
+  kLimitExceeded
 };
 
-// "found", "no_path", "start_in_collision", "goal_in_collision", "out_of_bounds", "timeout".
+// "found", "no_path", "start_in_collision", "goal_in_collision", "out_of_bounds", "timeout",
+// "limit_exceeded".
 const char* PlanStatusName(PlanStatus status);
 
 struct GridCell {

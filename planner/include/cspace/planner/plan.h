@@ -15,6 +15,7 @@
 #include "cspace/planner/grid_astar.h"
 #include "cspace/planner/occupancy_grid.h"
 #include "cspace/planner/rasterize_2d.h"
+#include "cspace/planner/shortest_path_2d.h"
 #include "cspace/planner/voxel_3d.h"
 
 namespace cspace::planner {
@@ -22,9 +23,10 @@ namespace cspace::planner {
 enum class Search {
   kAStar,     // 8- (2D) or 26-connected (3D) A*, the octile heuristic: shortest on the grid
   kAnyAngle,  // Lazy Theta* (Nash, Koenig & Tovey, AAAI 2010): turning points, exact sight
+  kExact,     // 2D C-obstacles only: the visibility graph (ShortestPaths2d), no grid
 };
 
-// "astar" or "any_angle".
+// "astar", "any_angle" or "exact".
 const char* SearchName(Search search);
 
 template <class Point>
@@ -32,6 +34,9 @@ struct PlanQuery {
   Point start, goal;
   Search search = Search::kAStar;
   geometry::Deadline deadline = {};
+  // 2D C-obstacles with PolygonGrid2::paths: a grid path is tightened to a
+  // locally shortest one, and a grid no_path retried by the exact search.
+  bool refine = true;
 };
 
 template <class Point>
@@ -41,6 +46,11 @@ struct PlanResult {
   double length = 0.0;       // of the path (cell units on an occupancy grid)
   std::size_t expanded = 0;  // nodes taken off the open list
   std::size_t cells = 0;     // of the grid searched
+  // On no_path among 2D C-obstacles: no path keeps a clearance above
+  // complete_to / 2 from every C-obstacle (its endpoints included), so every
+  // path would need a gap at most complete_to wide. 0 when not stated.
+  double complete_to = 0.0;
+  Search answered_by = Search::kAStar;  // the search whose path (or no_path) this is
 };
 
 using GridPlan = PlanResult<GridCell>;
@@ -48,11 +58,14 @@ using PathPlan = PlanResult<geometry::Point2>;
 using PathPlan3 = PlanResult<geometry::Point3>;
 
 // Exact 2D C-obstacles and a conservative grid of them (RasterizeConservative
-// on frame); both must outlive the call.
+// on frame; any grid, an empty one too, for Search::kExact, which plans
+// inside the frame's box without it), and optionally the shortest-path
+// structure of the same C-obstacles; all must outlive the call.
 struct PolygonGrid2 {
   const geometry::PolygonSet& c_obstacles;
   const OccupancyGrid& grid;
   GridFrame frame;
+  const ShortestPaths2d* paths = nullptr;  // needed by kExact and by refine
 };
 
 // Exact convex 3D C-obstacles and a conservative voxel grid of them
@@ -83,6 +96,12 @@ GridPlan Plan(const OccupancyGrid& grid, const PlanQuery<GridCell>& query);
 // first radius that has any; no_path when none has); two such endpoints
 // that see each other get the straight segment. A* keeps a consistent
 // heuristic by lowering the octile distance by sqrt 2 times the goal's radius.
+// A grid no_path has complete_to = 2 sqrt 2 resolution (1 + 1e-6): a path
+// with more clearance than a cell's diagonal only visits free cells.
+// With paths and query.refine: a found path is tightened
+// (ShortestPaths2d::Tighten), a no_path retried by ShortestPaths2d::Shortest
+// (answered_by kExact; its complete_to when it finds none). Search::kExact
+// runs Shortest alone (paths required; no_path without it).
 PathPlan Plan(const PolygonGrid2& space, const PlanQuery<geometry::Point2>& query);
 
 // A path among convex 3D C-obstacles: the 26-neighbour graph (a move costs its

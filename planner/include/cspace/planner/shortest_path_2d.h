@@ -1,0 +1,101 @@
+#pragma once
+// Exact shortest paths for a translating robot among 2D C-obstacles: the
+// visibility graph of the C-obstacles' convex corners, searched lazily, and
+// the taut-string shortening of any free path within its homotopy class.
+//
+// The C-obstacles are closed (touching is collision), so a shortest path
+// only has an infimum: it wraps the convex corners it turns at. Both searches
+// here turn at points moved off each corner by the tolerance eta (along the
+// corner's outer bisector) instead, and check every segment exactly, so each
+// path they return is exactly free and longer than the infimum by at most
+// about 2 eta per turn.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "cspace/geometry/deadline.h"
+#include "cspace/geometry/types_2d.h"
+#include "cspace/planner/free_space_2d.h"
+#include "cspace/planner/grid_astar.h"
+
+namespace cspace::planner {
+
+// The answer of an exact search. complete_to (on no_path): no path exists
+// through any gap wider than it (four times the tolerance).
+struct ExactPath {
+  PlanStatus status = PlanStatus::kNoPath;
+  std::vector<geometry::Point2> path;  // start to goal when found
+  double length = 0.0;
+  std::size_t expanded = 0;  // corners taken off the open list
+  double complete_to = 0.0;
+};
+
+class ShortestPaths2d {
+ public:
+  // The C-obstacles (closed polygons with holes, which may overlap) and
+  // their candidate turning points: every corner that is convex for its
+  // polygon (reflex ones are never on a shortest path, nor are the crossings
+  // of overlapping polygons' edges, where the union is reflex), moved out by
+  // eta = 2^-40 times the largest coordinate magnitude (at least 1), and kept
+  // when the moved point is exactly free. O(n) for n vertices, plus the
+  // exact freedom test of each corner.
+  explicit ShortestPaths2d(geometry::PolygonSet c_obstacles);
+
+  // The shortest path from start to goal inside the closed box `bounds`
+  // (the visibility graph of Lozano-Perez and Wesley, CACM 1979, searched
+  // as lazy A* in the manner of Bohlin and Kavraki's Lazy PRM, ICRA 2000:
+  // the Euclidean heuristic, and an edge checked exactly, by
+  // FreeSpace2d::FreeMotion, only when it is taken off the open list; only
+  // edges tangent to the corners at both ends are generated, Rohnert's
+  // condition, IPL 1986).
+  // Preconditions: start and goal exactly free and inside bounds (the caller
+  // answers the collision and bounds statuses). Statuses: found, no_path (no
+  // path through a gap wider than complete_to), timeout (the deadline,
+  // checked every 64 expansions), limit_exceeded (more than 2^22 open
+  // entries, 64 MB). O(E log E) time for the E tangent pairs generated,
+  // O(E) memory; the lengths are exact up to the rounding of sums of
+  // hypotenuses.
+  ExactPath Shortest(const geometry::Box2& bounds, const geometry::Point2& start,
+                     const geometry::Point2& goal, const geometry::Deadline& deadline) const;
+
+  // The path shortened within its homotopy class to a locally shortest one
+  // (the problem of Hershberger and Snoeyink, CGTA 1994, here by local steps):
+  // while a turning point w_i can go, the sub-path w_{i-1} w_i w_{i+1} is
+  // replaced by the convex chain of C-obstacle corners inside its triangle
+  // (obstacles enter that triangle only through its third side, so the chain
+  // sweeps no obstacle), each moved off its corner as above, and kept only
+  // when every new segment is exactly free and the path gets shorter. The
+  // endpoints stay. Precondition: every segment of path is exactly free.
+  // Stops after 64 passes without change or at the deadline; O(passes *
+  // (corners in the triangles + segment checks)).
+  std::vector<geometry::Point2> Tighten(std::vector<geometry::Point2> path,
+                                        const geometry::Deadline& deadline) const;
+
+  // eta: how far a turning point sits off its corner.
+  double tolerance() const { return eta_; }
+  const FreeSpace2d& free_space() const { return free_; }
+
+ private:
+  // A convex corner: its vertex, its ring neighbours (the tangent test), its
+  // turning point off the corner and whether that point is exactly free.
+  struct Corner {
+    geometry::Point2 at, prev, next, turn;
+    bool usable = false;
+  };
+
+  // Whether the line from p to c.at is tangent to c's polygon at c.
+  static bool Tangent(const Corner& c, const geometry::Point2& p);
+  // The corners' turning points that replace b in a -> b -> c: the convex
+  // chain of the corners inside the triangle abc; false (chain empty) when
+  // there is none, a chain corner has no usable turning point, or the chain
+  // is not exactly free and shorter.
+  bool TautChain(const geometry::Point2& a, const geometry::Point2& b, const geometry::Point2& c,
+                 std::vector<geometry::Point2>& chain) const;
+
+  FreeSpace2d free_;
+  double eta_ = 0.0;
+  std::vector<Corner> corners_;  // every convex corner of every ring
+};
+
+}  // namespace cspace::planner

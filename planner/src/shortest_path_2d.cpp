@@ -1,0 +1,234 @@
+#include "cspace/planner/shortest_path_2d.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "cspace/geometry/measure_2d.h"
+#include "cspace/geometry/predicates_2d.h"
+#include "graph_search.h"
+
+namespace cspace::planner {
+namespace {
+
+using geometry::Orientation;
+using geometry::Point2;
+
+constexpr std::size_t kMaxOpen = std::size_t(1) << 22;  // 64 MB of 16-byte entries
+constexpr int kMaxPasses = 64;
+
+double Dist(const Point2& a, const Point2& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+double Length(const std::vector<Point2>& path) {
+  double sum = 0;
+  for (std::size_t k = 1; k < path.size(); ++k) sum += Dist(path[k - 1], path[k]);
+  return sum;
+}
+
+geometry::Vector2 Unit(geometry::Vector2 v) {
+  const double n = std::hypot(v.x, v.y);
+  return {v.x / n, v.y / n};
+}
+
+double Scale(const geometry::PolygonSet& set) {
+  double scale = 1.0;
+  auto grow = [&scale](const geometry::Ring& ring) {
+    for (const Point2& p : ring) scale = std::max({scale, std::fabs(p.x), std::fabs(p.y)});
+  };
+  for (const auto& polygon : set) {
+    grow(polygon.outer);
+    for (const auto& hole : polygon.holes) grow(hole);
+  }
+  return scale;
+}
+
+bool InBox(const geometry::Box2& b, const Point2& p) {
+  return b.x0 <= p.x && p.x <= b.x1 && b.y0 <= p.y && p.y <= b.y1;
+}
+
+// The convex hull of points (exact orientations, collinear points dropped),
+// counter-clockwise, as indices into points (Andrew's monotone chain).
+std::vector<std::uint32_t> Hull(const std::vector<Point2>& points) {
+  std::vector<std::uint32_t> order(points.size());
+  for (std::uint32_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return geometry::LexLess(points[a], points[b]);
+  });
+  order.erase(std::unique(order.begin(), order.end(),
+                          [&](std::uint32_t a, std::uint32_t b) { return points[a] == points[b]; }),
+              order.end());
+  if (order.size() < 3) return order;
+  std::vector<std::uint32_t> hull(2 * order.size());
+  std::size_t k = 0;
+  auto add = [&](std::uint32_t i, std::size_t floor) {
+    while (k >= floor && Orientation(points[hull[k - 2]], points[hull[k - 1]], points[i]) <= 0) --k;
+    hull[k++] = i;
+  };
+  for (std::uint32_t i : order) add(i, 2);
+  const std::size_t lower = k + 1;
+  for (std::size_t j = order.size() - 1; j-- > 0;) add(order[j], lower);
+  hull.resize(k - 1);
+  return hull;
+}
+
+}  // namespace
+
+ShortestPaths2d::ShortestPaths2d(geometry::PolygonSet c_obstacles) : free_(std::move(c_obstacles)) {
+  const geometry::PolygonSet& set = free_.c_obstacles();
+  eta_ = std::ldexp(Scale(set), -40);
+  auto add_ring = [&](const geometry::Ring& ring, bool outer) {
+    // The polygon lies left of a counter-clockwise outer ring and of a
+    // clockwise hole; a corner is convex for it when the ring turns that way.
+    const int left = (geometry::SignedArea(ring) > 0) == outer ? 1 : -1;
+    const std::size_t n = ring.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const Point2& prev = ring[(k + n - 1) % n];
+      const Point2& at = ring[k];
+      const Point2& next = ring[(k + 1) % n];
+      if (Orientation(prev, at, next) != left) continue;
+      // Off the corner along its outer bisector: d1 - d2 (the inward bisector
+      // reversed) and the edges' outer normals both point that way, one
+      // vanishing at a flat corner, the other at a spike; their sum never.
+      const geometry::Vector2 d1 = Unit(at - prev), d2 = Unit(next - at);
+      const geometry::Vector2 out =
+          Unit({d1.x - d2.x + left * (d1.y + d2.y), d1.y - d2.y - left * (d1.x + d2.x)});
+      const Point2 turn{at.x + eta_ * out.x, at.y + eta_ * out.y};
+      corners_.push_back({at, prev, next, turn, free_.Free(turn)});
+    }
+  };
+  for (const auto& polygon : set) {
+    add_ring(polygon.outer, true);
+    for (const auto& hole : polygon.holes) add_ring(hole, false);
+  }
+}
+
+bool ShortestPaths2d::Tangent(const Corner& c, const Point2& p) {
+  // A shortest path turning at c keeps both of c's edges on one side of
+  // each of its segments there (Rohnert's tangent condition).
+  return Orientation(p, c.at, c.prev) * Orientation(p, c.at, c.next) >= 0;
+}
+
+ExactPath ShortestPaths2d::Shortest(const geometry::Box2& bounds, const Point2& start,
+                                    const Point2& goal, const geometry::Deadline& deadline) const {
+  ExactPath out;
+  out.complete_to = 4 * eta_;
+  if (free_.FreeMotion(start, goal)) {
+    out.status = PlanStatus::kFound;
+    out.path = {start, goal};
+    out.length = Dist(start, goal);
+    return out;
+  }
+  std::vector<const Corner*> nodes;
+  for (const Corner& c : corners_) {
+    if (c.usable && InBox(bounds, c.turn)) nodes.push_back(&c);
+  }
+  const auto n = static_cast<std::uint32_t>(nodes.size());
+  const std::uint32_t s = n, t = n + 1;
+  auto pos = [&](std::uint32_t k) { return k < n ? nodes[k]->turn : k == s ? start : goal; };
+  auto at = [&](std::uint32_t k) { return k < n ? nodes[k]->at : k == s ? start : goal; };
+  auto dist = [&](std::uint32_t a, std::uint32_t b) { return Dist(pos(a), pos(b)); };
+  const detail::SearchOutcome search = detail::LazyAStar(
+      std::size_t(n) + 2, s, t,
+      [&](std::uint32_t v, auto&& visit) {
+        const Point2 p = at(v);
+        for (std::uint32_t w = 0; w < n; ++w) {
+          if (w == v) continue;
+          const Point2 q = nodes[w]->at;
+          if (Tangent(*nodes[w], p) && (v >= n || Tangent(*nodes[v], q))) visit(w);
+        }
+        if (v < n && Tangent(*nodes[v], goal)) visit(t);
+      },
+      [&](std::uint32_t k) { return Dist(pos(k), goal); }, dist,
+      [&](std::uint32_t a, std::uint32_t b) { return free_.FreeMotion(pos(a), pos(b)); }, deadline,
+      kMaxOpen);
+  out.status = search.status;
+  out.expanded = search.expanded;
+  if (search.status != PlanStatus::kFound) return out;
+  for (std::uint32_t k : search.path) out.path.push_back(pos(k));
+  out.length = Length(out.path);
+  return out;
+}
+
+std::vector<Point2> ShortestPaths2d::Tighten(std::vector<Point2> path,
+                                             const geometry::Deadline& deadline) const {
+  std::vector<Point2> chain;
+  for (int pass = 0; pass < kMaxPasses && path.size() > 2; ++pass) {
+    bool changed = false;
+    for (std::size_t i = 1; i + 1 < path.size();) {
+      if (deadline.Expired()) return path;
+      const Point2 a = path[i - 1], b = path[i], c = path[i + 1];
+      if (free_.FreeMotion(a, c)) {
+        path.erase(path.begin() + std::ptrdiff_t(i));
+        changed = true;
+        continue;
+      }
+      if (TautChain(a, b, c, chain)) {
+        path.erase(path.begin() + std::ptrdiff_t(i));
+        path.insert(path.begin() + std::ptrdiff_t(i), chain.begin(), chain.end());
+        i += chain.size();
+        changed = true;
+        continue;
+      }
+      ++i;
+    }
+    if (!changed) break;
+  }
+  return path;
+}
+
+bool ShortestPaths2d::TautChain(const Point2& a, const Point2& b, const Point2& c,
+                                std::vector<Point2>& chain) const {
+  chain.clear();
+  const int turn = Orientation(a, b, c);
+  if (turn == 0) return false;
+  // The corners in the triangle abc, off its third side ac (on it they
+  // cannot bend the chain). Obstacles enter the triangle only through ac, as
+  // ab and bc are free, so the chain around these corners sweeps none.
+  std::vector<Point2> points = {a, c};
+  std::vector<const Corner*> of = {nullptr, nullptr};
+  const geometry::Box2 box{std::min({a.x, b.x, c.x}), std::min({a.y, b.y, c.y}),
+                           std::max({a.x, b.x, c.x}), std::max({a.y, b.y, c.y})};
+  for (const Corner& k : corners_) {
+    const Point2& p = k.at;
+    if (!InBox(box, p)) continue;
+    if (Orientation(a, b, p) * turn >= 0 && Orientation(b, c, p) * turn >= 0 &&
+        Orientation(c, a, p) * turn > 0) {
+      points.push_back(p);
+      of.push_back(&k);
+    }
+  }
+  if (points.size() == 2) return false;
+  const std::vector<std::uint32_t> hull = Hull(points);  // counter-clockwise
+  const auto ia = std::find(hull.begin(), hull.end(), 0u) - hull.begin();
+  const auto ic = std::find(hull.begin(), hull.end(), 1u) - hull.begin();
+  const auto h = static_cast<std::ptrdiff_t>(hull.size());
+  if (ia == h || ic == h) return false;
+  // The arc from a to c on b's side (the other one is the side ac): the hull
+  // runs counter-clockwise, so backwards from a when b is left of a->c (a, b,
+  // c clockwise), forwards when it is right.
+  const bool backwards = turn < 0;
+  std::vector<Point2> turns;
+  for (std::ptrdiff_t k = ia;;) {
+    k = backwards ? (k + h - 1) % h : (k + 1) % h;
+    if (k == ic) break;
+    const Corner* corner = of[hull[std::size_t(k)]];
+    if (corner == nullptr || !corner->usable) return false;
+    if (turns.empty() || turns.back() != corner->turn) turns.push_back(corner->turn);
+  }
+  if (turns.empty()) return false;
+  // Kept only when exactly free and shorter.
+  Point2 from = a;
+  double length = 0;
+  for (const Point2& p : turns) {
+    if (!free_.FreeMotion(from, p)) return false;
+    length += Dist(from, p);
+    from = p;
+  }
+  if (!free_.FreeMotion(from, c)) return false;
+  length += Dist(from, c);
+  if (!(length < Dist(a, b) + Dist(b, c))) return false;
+  chain = std::move(turns);
+  return true;
+}
+
+}  // namespace cspace::planner

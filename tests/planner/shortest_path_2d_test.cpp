@@ -1,0 +1,362 @@
+// ShortestPaths2d against an independent visibility graph written here: every
+// vertex of every ring (reflex ones too, no tangent pruning), an edge kept when
+// no piece of it between two boundary contacts lies inside a polygon, and
+// Dijkstra over all pairs. It measures the infimum (paths may touch the
+// C-obstacles); the planner's paths must be exactly free, never shorter, and
+// longer by at most 1e-9 relative. Scenes: random convex and star-shaped
+// polygons that may overlap, and walls with doors from -1e-3 to a few cells.
+#include "cspace/planner/shortest_path_2d.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <random>
+
+#include "cspace/geometry/predicates_2d.h"
+#include "cspace/planner/plan.h"
+#include "cspace/planner/rasterize_2d.h"
+#include "random_polygons.h"
+
+namespace cspace::planner {
+namespace {
+
+using geometry::Point2;
+using geometry::PointLocation;
+using geometry::PolygonSet;
+
+double Dist(Point2 a, Point2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+// Strictly inside the polygon (outside its holes and off every boundary).
+bool Inside(const Point2& p, const geometry::PolygonWithHoles& poly) {
+  if (geometry::LocatePoint(p, poly.outer) != PointLocation::kInside) return false;
+  return std::none_of(poly.holes.begin(), poly.holes.end(), [&](const geometry::Ring& h) {
+    return geometry::LocatePoint(p, h) != PointLocation::kOutside;
+  });
+}
+
+struct Edge {
+  Point2 c, d;
+  std::size_t polygon;
+};
+
+// Every ring edge of the set, with the index of its polygon.
+std::vector<Edge> Edges(const PolygonSet& set) {
+  std::vector<Edge> edges;
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    auto ring = [&](const geometry::Ring& r) {
+      for (std::size_t k = 0; k < r.size(); ++k) edges.push_back({r[k], r[(k + 1) % r.size()], i});
+    };
+    ring(set[i].outer);
+    for (const auto& h : set[i].holes) ring(h);
+  }
+  return edges;
+}
+
+// Whether the segment uv stays out of every polygon's interior: split at every
+// contact with an edge; each piece between contacts is inside or outside a
+// polygon as a whole, and its midpoint says which (rounded, but far from the
+// boundary in these scenes), except for a piece along an edge of the polygon,
+// which is on its boundary.
+bool Touches(const Point2& u, const Point2& v, const PolygonSet& set,
+             const std::vector<Edge>& edges) {
+  const double dx = v.x - u.x, dy = v.y - u.y, len2 = dx * dx + dy * dy;
+  std::vector<double> ts = {0.0, 1.0};
+  struct Along {
+    double t0, t1;
+    std::size_t polygon;
+  };
+  std::vector<Along> along;
+  auto param = [&](const Point2& p) { return ((p.x - u.x) * dx + (p.y - u.y) * dy) / len2; };
+  for (const auto& [c, d, polygon] : edges) {
+    const geometry::SegmentContact k = geometry::ClassifySegments(u, v, c, d);
+    if (k == geometry::SegmentContact::kNone) continue;
+    if (k == geometry::SegmentContact::kOverlap) {
+      ts.push_back(param(c));
+      ts.push_back(param(d));
+      along.push_back({std::min(param(c), param(d)), std::max(param(c), param(d)), polygon});
+      continue;
+    }
+    const double ex = d.x - c.x, ey = d.y - c.y, den = dx * ey - dy * ex;
+    ts.push_back(den == 0 ? param(c) : ((c.x - u.x) * ey - (c.y - u.y) * ex) / den);
+  }
+  std::sort(ts.begin(), ts.end());
+  for (std::size_t k = 1; k < ts.size(); ++k) {
+    const double a = std::clamp(ts[k - 1], 0.0, 1.0), b = std::clamp(ts[k], 0.0, 1.0);
+    if (b - a < 1e-12) continue;
+    const double m = 0.5 * (a + b);
+    const Point2 mid{u.x + m * dx, u.y + m * dy};
+    for (std::size_t i = 0; i < set.size(); ++i) {
+      const bool on_edge = std::any_of(along.begin(), along.end(), [&](const Along& e) {
+        return e.polygon == i && e.t0 <= m && m <= e.t1;
+      });
+      if (!on_edge && Inside(mid, set[i])) return false;
+    }
+  }
+  return true;
+}
+
+// The infimum of the lengths of free paths from s to t inside box: Dijkstra
+// on the full visibility graph. Infinity when there is none.
+double OracleLength(const PolygonSet& set, const geometry::Box2& box, Point2 s, Point2 t) {
+  std::vector<Point2> nodes = {s, t};
+  auto in_box = [&](Point2 p) {
+    return box.x0 <= p.x && p.x <= box.x1 && box.y0 <= p.y && p.y <= box.y1;
+  };
+  for (const auto& poly : set) {
+    for (const Point2& p : poly.outer) {
+      if (in_box(p)) nodes.push_back(p);
+    }
+    for (const auto& h : poly.holes) {
+      for (const Point2& p : h) {
+        if (in_box(p)) nodes.push_back(p);
+      }
+    }
+  }
+  const auto edges = Edges(set);
+  const std::size_t n = nodes.size();
+  std::vector<double> g(n, std::numeric_limits<double>::infinity());
+  std::vector<char> done(n, 0);
+  using Item = std::pair<double, std::size_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  g[0] = 0;
+  open.push({0, 0});
+  while (!open.empty()) {
+    const auto [d, i] = open.top();
+    open.pop();
+    if (done[i]) continue;
+    done[i] = 1;
+    if (i == 1) return d;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (done[j] || nodes[i] == nodes[j]) continue;
+      const double nd = d + Dist(nodes[i], nodes[j]);
+      if (nd < g[j] && Touches(nodes[i], nodes[j], set, edges)) {
+        g[j] = nd;
+        open.push({nd, j});
+      }
+    }
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+// The test's own exact check of a returned path: every closed segment misses
+// every closed polygon.
+void ExpectExactlyFree(const std::vector<Point2>& path, const PolygonSet& set, int scene) {
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    for (const auto& poly : set) {
+      for (const auto& [c, d, i] : Edges({poly})) {
+        ASSERT_EQ(geometry::ClassifySegments(path[k - 1], path[k], c, d),
+                  geometry::SegmentContact::kNone)
+            << "scene " << scene << " segment " << k;
+      }
+      ASSERT_FALSE(Inside(path[k], poly)) << "scene " << scene << " point " << k;
+    }
+  }
+}
+
+struct Scene {
+  PolygonSet set;
+  Point2 start, goal;
+  double door = 0;  // the width of the only gap through the wall; 0 when no wall
+};
+
+// Random polygons, overlapping at times, and a start and goal outside them.
+Scene RandomScene(std::mt19937_64& rng, int index) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Scene scene;
+  const int count = 6 + index % 10;
+  for (int i = 0; i < count; ++i) {
+    const Point2 c{1 + 18 * u(rng), 1 + 18 * u(rng)};
+    scene.set.push_back(
+        i % 3 == 2 ? testing::RandomStar(rng, 6 + int(rng() % 8), 0.6 + 1.5 * u(rng), 0.5, c, 0.4)
+                   : testing::RandomConvexPolygon(rng, 3 + int(rng() % 6), 0.4 + 2 * u(rng),
+                                                  0.3 + u(rng), c));
+  }
+  auto free = [&](Point2 p) {
+    return std::none_of(scene.set.begin(), scene.set.end(),
+                        [&](const auto& poly) { return SegmentHitsPolygon(p, p, poly); });
+  };
+  do scene.start = {20 * u(rng), 20 * u(rng)};
+  while (!free(scene.start));
+  do scene.goal = {20 * u(rng), 20 * u(rng)};
+  while (!free(scene.goal));
+  return scene;
+}
+
+// A wall across the room at x = 10 with one door of the given width (below
+// zero: the two halves overlap), and a few boxes on either side.
+Scene DoorScene(std::mt19937_64& rng, double door) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Scene scene;
+  const double y = 5 + 10 * u(rng);
+  scene.set.push_back(testing::Rectangle(9.8, -1, 10.2, y));
+  scene.set.push_back(testing::Rectangle(9.8 + 0.3 * u(rng), y + door, 10.3, 21));
+  for (int i = 0; i < 4; ++i) {
+    scene.set.push_back(
+        testing::RandomConvexPolygon(rng, 4 + int(rng() % 4), 0.5 + u(rng), 0.4,
+                                     {2 + 6 * u(rng) + (i % 2) * 10, 2 + 16 * u(rng)}));
+  }
+  scene.door = door;
+  scene.start = {0.5, 0.5 + 19 * u(rng)};
+  scene.goal = {19.5, 0.5 + 19 * u(rng)};
+  for (const auto& poly : scene.set) {
+    if (SegmentHitsPolygon(scene.start, scene.start, poly)) scene.start.x = 0.1;
+    if (SegmentHitsPolygon(scene.goal, scene.goal, poly)) scene.goal.x = 19.9;
+  }
+  return scene;
+}
+
+const geometry::Box2 kBox{-0.5, -0.5, 20.5, 20.5};
+
+TEST(ShortestPaths2d, EqualsTheFullVisibilityGraphOn100Scenes) {
+  std::mt19937_64 rng(1717);
+  int found = 0;
+  for (int index = 0; index < 100; ++index) {
+    const Scene scene = RandomScene(rng, index);
+    const ShortestPaths2d paths(scene.set);
+    const ExactPath got = paths.Shortest(kBox, scene.start, scene.goal, {});
+    const double want = OracleLength(scene.set, kBox, scene.start, scene.goal);
+    if (std::isinf(want)) {
+      EXPECT_EQ(got.status, PlanStatus::kNoPath) << "scene " << index;
+      continue;
+    }
+    ASSERT_EQ(got.status, PlanStatus::kFound) << "scene " << index;
+    ++found;
+    ASSERT_EQ(got.path.front(), scene.start);
+    ASSERT_EQ(got.path.back(), scene.goal);
+    ExpectExactlyFree(got.path, scene.set, index);
+    EXPECT_GE(got.length, want * (1 - 1e-15)) << "scene " << index;
+    EXPECT_LE(got.length, want * (1 + 1e-9)) << "scene " << index;
+  }
+  EXPECT_GT(found, 90);
+}
+
+TEST(ShortestPaths2d, FindsEveryDoorWiderThanCompleteTo) {
+  std::mt19937_64 rng(1718);
+  const double doors[] = {-1e-3, 0.0, 1e-12, 1e-9, 1e-6, 1e-3, 0.05, 0.2, 0.5};
+  for (int index = 0; index < 45; ++index) {
+    const double door = doors[index % 9];
+    const Scene scene = DoorScene(rng, door);
+    const ShortestPaths2d paths(scene.set);
+    const ExactPath got = paths.Shortest(kBox, scene.start, scene.goal, {});
+    ASSERT_GT(got.complete_to, 0);
+    ASSERT_LT(got.complete_to, 1e-9);
+    if (got.status == PlanStatus::kFound) {
+      ExpectExactlyFree(got.path, scene.set, index);
+      EXPECT_GT(door, 0) << "scene " << index << ": a path through a closed wall";
+      // Through a real door the infimum is the visibility graph's.
+      if (door > 1e-9) {
+        const double want = OracleLength(scene.set, kBox, scene.start, scene.goal);
+        EXPECT_LE(got.length, want * (1 + 1e-9)) << "scene " << index;
+        EXPECT_GE(got.length, want * (1 - 1e-15)) << "scene " << index;
+      }
+    } else {
+      EXPECT_EQ(got.status, PlanStatus::kNoPath);
+      EXPECT_LE(door, got.complete_to)
+          << "scene " << index << ": no_path through a door of " << door;
+    }
+  }
+}
+
+// Grid paths tightened: still exactly free, never longer, never shorter than
+// the optimum, and locally shortest (no turning point can be cut).
+TEST(ShortestPaths2d, TightenedGridPathsAreFreeAndLocallyShortest) {
+  std::mt19937_64 rng(1719);
+  int tightened = 0, optimal = 0;
+  for (int index = 0; index < 40; ++index) {
+    const Scene scene = RandomScene(rng, index);
+    const ShortestPaths2d paths(scene.set);
+    const GridFrame frame{{-0.5, -0.5}, 0.25, 84, 84};
+    const OccupancyGrid grid = RasterizeConservative(scene.set, frame);
+    const double best = OracleLength(scene.set, kBox, scene.start, scene.goal);
+    for (const Search search : {Search::kAStar, Search::kAnyAngle}) {
+      PlanQuery<Point2> q{scene.start, scene.goal, search};
+      q.refine = false;
+      const PathPlan raw = Plan(PolygonGrid2{scene.set, grid, frame, &paths}, q);
+      if (raw.status != PlanStatus::kFound) continue;
+      const std::vector<Point2> taut = paths.Tighten(raw.path, {});
+      ASSERT_EQ(taut.front(), scene.start);
+      ASSERT_EQ(taut.back(), scene.goal);
+      ExpectExactlyFree(taut, scene.set, index);
+      double length = 0;
+      for (std::size_t k = 1; k < taut.size(); ++k) length += Dist(taut[k - 1], taut[k]);
+      EXPECT_LE(length, raw.length * (1 + 1e-12)) << "scene " << index;
+      EXPECT_GE(length, best * (1 - 1e-15)) << "scene " << index;
+      tightened += length < raw.length;
+      optimal += length <= best * (1 + 1e-9);
+      for (std::size_t k = 1; k + 1 < taut.size(); ++k) {
+        EXPECT_FALSE(paths.free_space().FreeMotion(taut[k - 1], taut[k + 1]))
+            << "scene " << index << ": turning point " << k << " can be cut";
+      }
+      // Through Plan with refine, the same path comes back.
+      q.refine = true;
+      const PathPlan refined = Plan(PolygonGrid2{scene.set, grid, frame, &paths}, q);
+      ASSERT_EQ(refined.status, PlanStatus::kFound);
+      EXPECT_EQ(refined.path, taut);
+      EXPECT_EQ(refined.length, length);
+    }
+  }
+  EXPECT_GT(tightened, 40);
+  EXPECT_GT(optimal, 40);
+}
+
+// A door narrower than the grid can see: the grid answers no_path with
+// complete_to two cell diagonals; refined, the exact search finds the door.
+TEST(ShortestPaths2d, AGridNoPathIsRetriedExactly) {
+  std::mt19937_64 rng(1720);
+  const Scene scene = DoorScene(rng, 0.01);
+  const ShortestPaths2d paths(scene.set);
+  const GridFrame frame{{-0.5, -0.5}, 0.1, 210, 210};
+  const OccupancyGrid grid = RasterizeConservative(scene.set, frame);
+  for (const Search search : {Search::kAStar, Search::kAnyAngle}) {
+    PlanQuery<Point2> q{scene.start, scene.goal, search};
+    q.refine = false;
+    const PathPlan coarse = Plan(PolygonGrid2{scene.set, grid, frame, &paths}, q);
+    ASSERT_EQ(coarse.status, PlanStatus::kNoPath);
+    EXPECT_DOUBLE_EQ(coarse.complete_to, 2 * std::sqrt(2.0) * 0.1 * (1 + 1e-6));
+    EXPECT_GT(coarse.complete_to, scene.door);
+    q.refine = true;
+    const PathPlan fine = Plan(PolygonGrid2{scene.set, grid, frame, &paths}, q);
+    ASSERT_EQ(fine.status, PlanStatus::kFound);
+    EXPECT_EQ(fine.answered_by, Search::kExact);
+    ExpectExactlyFree(fine.path, scene.set, 0);
+  }
+  // A closed wall: no_path from both, the exact one complete to 4 eta.
+  const Scene closed = DoorScene(rng, 0.0);
+  const ShortestPaths2d closed_paths(closed.set);
+  const OccupancyGrid closed_grid = RasterizeConservative(closed.set, frame);
+  const PathPlan none = Plan(PolygonGrid2{closed.set, closed_grid, frame, &closed_paths},
+                             {closed.start, closed.goal});
+  EXPECT_EQ(none.status, PlanStatus::kNoPath);
+  EXPECT_EQ(none.answered_by, Search::kExact);
+  EXPECT_EQ(none.complete_to, 4 * closed_paths.tolerance());
+}
+
+TEST(ShortestPaths2d, ExactSearchThroughThePlanFrontEnd) {
+  const PolygonSet set = {testing::Rectangle(-1, -1, 1, 1)};
+  const ShortestPaths2d paths(set);
+  const OccupancyGrid none;
+  const GridFrame frame{{-5, -5}, 0.5, 20, 20};
+  const PolygonGrid2 space{set, none, frame, &paths};
+  const PathPlan plan = Plan(space, {{-3, 0}, {3, 0}, Search::kExact});
+  ASSERT_EQ(plan.status, PlanStatus::kFound);
+  EXPECT_EQ(plan.answered_by, Search::kExact);
+  ASSERT_EQ(plan.path.size(), 4u);  // over two corners of the box
+  const double shortest = 2 * std::sqrt(5.0) + 2;
+  EXPECT_GT(plan.length, shortest);
+  EXPECT_LT(plan.length, shortest + 8 * paths.tolerance());
+  EXPECT_EQ(Plan(space, {{0, 0}, {3, 0}, Search::kExact}).status, PlanStatus::kStartInCollision);
+  EXPECT_EQ(Plan(space, {{3, 0}, {1, 1}, Search::kExact}).status, PlanStatus::kGoalInCollision);
+  EXPECT_EQ(Plan(space, {{3, 0}, {6, 0}, Search::kExact}).status, PlanStatus::kOutOfBounds);
+  // Corners outside the frame are not used: the box fills the frame's height.
+  const PolygonSet wall = {testing::Rectangle(-1, -6, 1, 6)};
+  const ShortestPaths2d wall_paths(wall);
+  const PathPlan blocked =
+      Plan(PolygonGrid2{wall, none, frame, &wall_paths}, {{-3, 0}, {3, 0}, Search::kExact});
+  EXPECT_EQ(blocked.status, PlanStatus::kNoPath);
+}
+
+}  // namespace
+}  // namespace cspace::planner
