@@ -2,15 +2,18 @@
 
 #include "cspace/planner/point_query_2d.h"
 #include "cspace/planner/point_query_3d.h"
+#include "cspace/planner/shortest_path_2d.h"
 
 namespace cspace::server {
 namespace {
 
 std::size_t EstimateBytes(const geometry::Cspace2& c2, const geometry::Cspace3& c3) {
   std::size_t bytes = 512;
+  // 2D: the polygons, and for the shortest paths a copy of them, their
+  // boxes and a corner (72 bytes) per vertex at most.
   for (const auto& p : c2.obstacles) {
-    bytes += 64 + 16 * p.outer.size();
-    for (const auto& h : p.holes) bytes += 32 + 16 * h.size();
+    bytes += 2 * (64 + 16 * p.outer.size()) + 32 + 72 * p.outer.size();
+    for (const auto& h : p.holes) bytes += 2 * (32 + 16 * h.size()) + 72 * h.size();
   }
   for (const auto& p : c3.obstacles) {
     // The polytope, and about as much again twice over for its ConvexObstacle3
@@ -49,6 +52,12 @@ const planner::ClearanceIndex3d& CachedCspace::Clearance3() const {
     clearance3_ = std::make_unique<planner::ClearanceIndex3d>(cspace3_.obstacles);
   });
   return *clearance3_;
+}
+
+const planner::ShortestPaths2d& CachedCspace::Paths2() const {
+  std::call_once(paths_once_,
+                 [&] { paths2_ = std::make_unique<planner::ShortestPaths2d>(cspace2_.obstacles); });
+  return *paths2_;
 }
 
 std::string CspaceCache::Key(const std::string& scene_id, long long version,

@@ -6,6 +6,7 @@
 #include "cspace/planner/occupancy_grid.h"
 #include "cspace/planner/plan.h"
 #include "cspace/planner/rasterize_2d.h"
+#include "cspace/planner/shortest_path_2d.h"
 #include "route_support.h"
 #include "routes.h"
 
@@ -15,13 +16,22 @@ namespace {
 namespace gm = cspace::geometry;
 namespace pl = cspace::planner;
 
-// "astar" (default) or, where allowed, "any_angle"; returns whether any-angle.
-bool ReadSearch(ObjectReader& reader, bool any_angle_allowed) {
+// "astar" (default), "any_angle" or, where allowed (polygon C-obstacles),
+// "exact".
+pl::Search ReadSearch(ObjectReader& reader, bool exact_allowed) {
   const Json* s = reader.Optional("search");
-  if (s == nullptr) return false;
-  if (s->is_string() && s->get<std::string>() == "astar") return false;
-  if (any_angle_allowed && s->is_string() && s->get<std::string>() == "any_angle") return true;
-  throw SchemaViolation("/search", "search must be \"astar\" or \"any_angle\"");
+  if (s == nullptr) return pl::Search::kAStar;
+  const std::string name = s->is_string() ? s->get<std::string>() : "";
+  if (name == "astar") return pl::Search::kAStar;
+  if (name == "any_angle") return pl::Search::kAnyAngle;
+  if (exact_allowed && name == "exact") return pl::Search::kExact;
+  if (name == "exact") {
+    throw SchemaViolation("/search",
+                          "search \"exact\" needs polygon obstacles, not an occupancy grid");
+  }
+  throw SchemaViolation("/search", exact_allowed
+                                       ? "search must be \"astar\", \"any_angle\" or \"exact\""
+                                       : "search must be \"astar\" or \"any_angle\"");
 }
 
 Json PlanJson(pl::PlanStatus status, Json path, double length, std::size_t expanded,
@@ -113,7 +123,7 @@ Json PlanOnOccupancyGrid(ObjectReader& reader, const RequestContext& ctx,
   }
   const gm::Point2 s = DecodePoint2(reader.Required("start"), "/start");
   const gm::Point2 g = DecodePoint2(reader.Required("goal"), "/goal");
-  const bool any_angle = ReadSearch(reader, /*any_angle_allowed=*/true);
+  const pl::Search search = ReadSearch(reader, /*exact_allowed=*/false);
   const gm::Deadline deadline = ReadDeadline(reader, ctx);
   reader.Finish();
   // Cells off the map (clamped, so 1e300 cannot overflow) answer out_of_bounds.
@@ -122,8 +132,7 @@ Json PlanOnOccupancyGrid(ObjectReader& reader, const RequestContext& ctx,
                         gm::FloorIndex(p.y, -1, cspace.height())};
   };
   const pl::GridCell sc = cell(s), gc = cell(g);
-  const pl::GridPlan plan =
-      pl::Plan(cspace, {sc, gc, any_angle ? pl::Search::kAnyAngle : pl::Search::kAStar, deadline});
+  const pl::GridPlan plan = pl::Plan(cspace, {sc, gc, search, deadline});
   Json path = Json::array();
   for (const pl::GridCell& c : plan.path) path.push_back({c.x, c.y});
   return PlanJson(plan.status, std::move(path), plan.length, plan.expanded,
@@ -145,8 +154,8 @@ Json PlanOnPolygons(ObjectReader& reader, const RequestContext& ctx,
   CheckRequestVertices(vertices + CountVertices(robot), limits);
   pointers.push_back("/robot");
   const gm::MinkowskiOptions options = SumOptions(limits, query.deadline);
-  const gm::Cspace2 cspace = ComputeCspace2d(obstacles, robot, reference, options, pointers);
-  return RunPlan2d(cspace.obstacles, query, t0);
+  gm::Cspace2 cspace = ComputeCspace2d(obstacles, robot, reference, options, pointers);
+  return RunPlan2d(pl::ShortestPaths2d(std::move(cspace.obstacles)), query, t0);
 }
 
 }  // namespace
@@ -160,27 +169,48 @@ Plan2dQuery ReadPlan2dQuery(ObjectReader& reader, const RequestContext& ctx) {
   const gm::Point2 lo = DecodePoint2(bounds.Required("min"), "/bounds/min");
   const gm::Point2 hi = DecodePoint2(bounds.Required("max"), "/bounds/max");
   bounds.Finish();
-  const double res = DecodeNumber(reader.Required("resolution"), "/resolution");
-  q.any_angle = ReadSearch(reader, /*any_angle_allowed=*/true);
+  q.search = ReadSearch(reader, /*exact_allowed=*/true);
+  const bool exact = q.search == pl::Search::kExact;
+  const Json* res_json = exact ? reader.Optional("resolution") : &reader.Required("resolution");
+  if (const Json* r = reader.Optional("refine")) {
+    if (!r->is_boolean()) throw SchemaViolation("/refine", "refine must be true or false");
+    q.refine = r->get<bool>();
+  }
   q.deadline = ReadDeadline(reader, ctx);
   if (!(hi.x > lo.x && hi.y > lo.y))
     throw SchemaViolation("/bounds", "bounds.max must exceed bounds.min in x and y");
+  if (exact && res_json == nullptr) {
+    // No grid: the frame only rounds the bounds up, to 1/4096 of the longer side.
+    const double side = std::max(hi.x - lo.x, hi.y - lo.y);
+    const double res = side / 4096;
+    q.frame = pl::GridFrame{lo, res, gm::CeilIndex((hi.x - lo.x) / res, 1, 4096),
+                            gm::CeilIndex((hi.y - lo.y) / res, 1, 4096)};
+    return q;
+  }
+  const double res = DecodeNumber(*res_json, "/resolution");
   if (!(res > 0)) throw SchemaViolation("/resolution", "resolution must be positive");
   const std::vector<int> n = GridDimensions({hi.x - lo.x, hi.y - lo.y}, res, limits, "/resolution");
   q.frame = pl::GridFrame{lo, res, n[0], n[1]};
-  ReserveGridMemory(ctx, double(n[0]) * n[1], "/resolution");
+  if (!exact) ReserveGridMemory(ctx, double(n[0]) * n[1], "/resolution");
   return q;
 }
 
-Json RunPlan2d(const geometry::PolygonSet& c_obstacles, const Plan2dQuery& q,
+Json RunPlan2d(const planner::ShortestPaths2d& paths, const Plan2dQuery& q,
                std::chrono::steady_clock::time_point t0) {
-  const pl::OccupancyGrid grid = pl::RasterizeConservative(c_obstacles, q.frame);
-  const pl::PathPlan plan = pl::Plan(
-      pl::PolygonGrid2{c_obstacles, grid, q.frame},
-      {q.start, q.goal, q.any_angle ? pl::Search::kAnyAngle : pl::Search::kAStar, q.deadline});
+  const gm::PolygonSet& c_obstacles = paths.free_space().c_obstacles();
+  // The exact search needs no grid.
+  const pl::OccupancyGrid grid = q.search == pl::Search::kExact
+                                     ? pl::OccupancyGrid()
+                                     : pl::RasterizeConservative(c_obstacles, q.frame);
+  pl::PlanQuery<gm::Point2> query{q.start, q.goal, q.search, q.deadline};
+  query.refine = q.refine;
+  const pl::PathPlan plan = pl::Plan(pl::PolygonGrid2{c_obstacles, grid, q.frame, &paths}, query);
   Json path = Json::array();
   for (const gm::Point2& p : plan.path) path.push_back({p.x, p.y});
-  return PlanJson(plan.status, std::move(path), plan.length, plan.expanded, plan.cells, t0);
+  Json out = PlanJson(plan.status, std::move(path), plan.length, plan.expanded, plan.cells, t0);
+  out["answered_by"] = pl::SearchName(plan.answered_by);
+  if (plan.complete_to > 0) out["complete_to"] = plan.complete_to;
+  return out;
 }
 
 Json HandlePlan2d(const Json& body, const RequestContext& ctx) {

@@ -13,6 +13,7 @@
 #include "cspace/geometry/minkowski_sum_2d.h"
 
 #include "cspace/geometry/convex_obstacle_3d.h"
+#include "cspace/planner/plan.h"
 #include "cspace/planner/rasterize_2d.h"
 #include "cspace/planner/voxel_3d.h"
 #include "cspace/server/api.h"
@@ -92,13 +93,16 @@ Json EncodeCspace3Obstacles(const geometry::Cspace3& cspace);
 struct Plan2dQuery {
   geometry::Point2 start, goal;
   planner::GridFrame frame;
-  bool any_angle = false;
+  planner::Search search = planner::Search::kAStar;
+  bool refine = true;
   geometry::Deadline deadline;
 };
-// Reads start, goal, bounds, resolution, search and timeout_ms (422 on bad values or too many
-// cells).
+// Reads start, goal, bounds, resolution (optional for search "exact"),
+// search, refine and timeout_ms (422 on bad values or too many cells).
 Plan2dQuery ReadPlan2dQuery(ObjectReader& reader, const RequestContext& ctx);
-Json RunPlan2d(const geometry::PolygonSet& c_obstacles, const Plan2dQuery& query,
+// Plans over the C-obstacles of paths; answers status, path, length,
+// answered_by, complete_to (on a stated no_path) and stats.
+Json RunPlan2d(const planner::ShortestPaths2d& paths, const Plan2dQuery& query,
                std::chrono::steady_clock::time_point t0);
 
 struct Plan3dQuery {

@@ -162,7 +162,7 @@ ApiResponse PostPlan(const RequestContext& ctx, const Scene& scene, const Json& 
     const Plan2dQuery q = ReadPlan2dQuery(reader, ctx);
     const auto c = SceneCspace(service, scene, reader, limits, q.deadline, &hit);
     reader.Finish();
-    out = RunPlan2d(c->cspace2().obstacles, q, t0);
+    out = RunPlan2d(c->Paths2(), q, t0);
   } else {
     const Plan3dQuery q = ReadPlan3dQuery(reader, ctx);
     const auto c = SceneCspace(service, scene, reader, limits, q.deadline, &hit);

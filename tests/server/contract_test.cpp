@@ -156,7 +156,13 @@ TEST(Contract, PlanRequestsAndResponsesMatchTheirSchemas) {
   const Json poly_body = {{"obstacles", {box}}, {"robot", box},
                           {"start", {-3, 0}},   {"goal", {3, 0}},
                           {"resolution", 0.25}, {"bounds", {{"min", {-5, -5}}, {"max", {5, 5}}}}};
-  for (const Json& body : {grid_body, poly_body}) {
+  Json exact_body = poly_body;  // no resolution: the exact search needs none
+  exact_body.erase("resolution");
+  exact_body["search"] = "exact";
+  Json walled = poly_body;  // no path: the answer states complete_to
+  walled["obstacles"] = {{{"outer", {{-1, -9}, {1, -9}, {1, 9}, {-1, 9}}}}};
+  walled["refine"] = false;
+  for (const Json& body : {grid_body, poly_body, exact_body, walled}) {
     const auto errors = Schemas().Check("plan2d.request.schema.json", body);
     EXPECT_TRUE(errors.empty()) << errors[0];
     const ApiResponse r = Api().Handle({"POST", "/v1/plan/2d", body.dump()});
@@ -166,6 +172,11 @@ TEST(Contract, PlanRequestsAndResponsesMatchTheirSchemas) {
   Json both = poly_body;
   both["grid"] = grid_body["grid"];
   EXPECT_FALSE(Schemas().Check("plan2d.request.schema.json", both).empty());
+  // Without a resolution only the exact search is a valid request.
+  Json grid_search = exact_body;
+  grid_search["search"] = "any_angle";
+  EXPECT_FALSE(Schemas().Check("plan2d.request.schema.json", grid_search).empty());
+  EXPECT_EQ(Api().Handle({"POST", "/v1/plan/2d", grid_search.dump()}).status, 422);
 }
 
 TEST(Contract, ThreeDRequestsAndResponsesMatchTheirSchemas) {

@@ -10,7 +10,7 @@
 // is then shut down (the answer must still arrive). expect:
 //   "status": [allowed HTTP statuses]
 //   "problem_code", "pointer": for a problem answer, its code and one pointer
-//   "equals": {pointer: value}, "min": {pointer: lower bound},
+//   "equals": {pointer: value}, "min" / "max": {pointer: lower / upper bound},
 //   "finite": [pointer...] (a number, not null), "count": {pointer: array size}
 //   "simple_rings": pointer to polygons each of whose rings, alone, must pass
 //   our own validation (a simple ring of non-zero area); holes may touch the
@@ -147,6 +147,7 @@ void CheckExpectations(const Json& expect, const std::optional<Answer>& r) {
   const Json none = Json::object();
   const Json& equals = expect.contains("equals") ? expect["equals"] : none;
   const Json& mins = expect.contains("min") ? expect["min"] : none;
+  const Json& maxes = expect.contains("max") ? expect["max"] : none;
   const Json& counts = expect.contains("count") ? expect["count"] : none;
   for (const auto& [ptr, want] : equals.items()) {
     EXPECT_EQ(body.value(Json::json_pointer(ptr), Json()), want)
@@ -156,6 +157,11 @@ void CheckExpectations(const Json& expect, const std::optional<Answer>& r) {
     const Json v = body.value(Json::json_pointer(ptr), Json());
     ASSERT_TRUE(v.is_number()) << ptr << " is " << v.dump();
     EXPECT_GE(v.get<double>(), bound.get<double>()) << ptr;
+  }
+  for (const auto& [ptr, bound] : maxes.items()) {
+    const Json v = body.value(Json::json_pointer(ptr), Json());
+    ASSERT_TRUE(v.is_number()) << ptr << " is " << v.dump();
+    EXPECT_LE(v.get<double>(), bound.get<double>()) << ptr;
   }
   const Json finite = expect.value("finite", Json::array());
   for (const Json& ptr : finite) {

@@ -69,6 +69,14 @@ void SchemaChecker::CheckNode(const std::string& file, const json& schema, const
     if (matches != 1)
       fail("matches " + std::to_string(matches) + " of the oneOf schemas, not exactly one");
   }
+  // if / then / else (draft 2020-12): the branch the "if" schema picks applies.
+  if (auto cond = schema.find("if"); cond != schema.end()) {
+    std::vector<std::string> sub;
+    CheckNode(file, *cond, value, pointer, sub);
+    const char* branch = sub.empty() ? "then" : "else";
+    if (auto b = schema.find(branch); b != schema.end())
+      CheckNode(file, *b, value, pointer, errors);
+  }
   if (auto t = schema.find("type"); t != schema.end()) {
     bool any = false;
     for (const json& one : t->is_array() ? *t : json::array({*t})) any |= HasType(value, one);

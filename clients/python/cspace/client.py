@@ -173,12 +173,15 @@ class Client:
                 robot=None, reference: Optional[Sequence[float]] = None, bounds=None,
                 resolution: Optional[float] = None, grid: Optional[dict] = None,
                 robot_radius: Optional[float] = None, search: Optional[str] = None,
-                timeout_ms: Optional[int] = None) -> Plan:
+                refine: Optional[bool] = None, timeout_ms: Optional[int] = None) -> Plan:
         """POST /v1/plan/2d. Among polygons: ``obstacles``, ``robot``,
-        ``bounds=((xmin, ymin), (xmax, ymax))`` and ``resolution``. On an
-        occupancy grid: ``grid={"width", "height", "rows"}`` (Moving AI
-        characters) with ``robot`` a polygon or ``robot_radius``. ``search``:
-        "astar" (default) or "any_angle"."""
+        ``bounds=((xmin, ymin), (xmax, ymax))`` and ``resolution`` (optional
+        for ``search="exact"``, the shortest path itself). On an occupancy
+        grid: ``grid={"width", "height", "rows"}`` (Moving AI characters) with
+        ``robot`` a polygon or ``robot_radius``. ``search``: "astar" (default),
+        "any_angle" or, among polygons, "exact". ``refine=False`` keeps the raw
+        grid path (by default it is tightened, and a grid no_path is retried
+        exactly)."""
         body: Dict[str, Any] = {"start": list(start), "goal": list(goal)}
         if grid is not None:
             body["grid"] = grid
@@ -187,20 +190,22 @@ class Client:
             elif robot is not None:
                 body["robot"] = polygon_in(robot)
         else:
-            if obstacles is None or robot is None or bounds is None or resolution is None:
-                raise ValueError("a polygon plan needs obstacles, robot, bounds and resolution")
+            if obstacles is None or robot is None or bounds is None:
+                raise ValueError("a polygon plan needs obstacles, robot and bounds")
+            if resolution is None and search != "exact":
+                raise ValueError("a grid search needs a resolution (or use search=\"exact\")")
             body["obstacles"] = [polygon_in(o) for o in obstacles]
             body["robot"] = polygon_in(robot)
             body["bounds"] = {"min": list(bounds[0]), "max": list(bounds[1])}
-            body["resolution"] = resolution
-        self._options(body, reference=list(reference) if reference is not None else None,
-                      search=search, timeout_ms=timeout_ms)
+        self._options(body, resolution=resolution,
+                      reference=list(reference) if reference is not None else None,
+                      search=search, refine=refine, timeout_ms=timeout_ms)
         return self._plan(self._json("POST", "/v1/plan/2d", body), 2)
 
     @staticmethod
     def _plan(j: dict, dim: int) -> Plan:
         return Plan(j["status"], points_out(j.get("path", []), dim), j.get("length", 0.0),
-                    j.get("stats", {}))
+                    j.get("stats", {}), j.get("answered_by"), j.get("complete_to"))
 
     # --- stateless 3D ----------------------------------------------------
 
@@ -284,13 +289,14 @@ class Client:
     def scene_plan(self, scene_id: str, robot, start: Sequence[float], goal: Sequence[float],
                    bounds, resolution: Optional[float] = None, voxel: Optional[float] = None,
                    reference: Optional[Sequence[float]] = None, search: Optional[str] = None,
-                   timeout_ms: Optional[int] = None) -> Plan:
+                   refine: Optional[bool] = None, timeout_ms: Optional[int] = None) -> Plan:
         """POST /v1/scenes/{id}/plan: a path in a stored scene (``resolution``
-        in 2D, ``voxel`` in 3D)."""
+        in 2D, none needed for ``search="exact"``; ``voxel`` in 3D). The
+        scene's C-space and its exact-search structure stay cached."""
         body = self._scene_robot(robot, reference, timeout_ms)
         body.update({"start": list(start), "goal": list(goal),
                      "bounds": {"min": list(bounds[0]), "max": list(bounds[1])}})
-        self._options(body, resolution=resolution, voxel=voxel, search=search)
+        self._options(body, resolution=resolution, voxel=voxel, search=search, refine=refine)
         return self._plan(self._json("POST", f"/v1/scenes/{_id(scene_id)}/plan", body),
                           len(start))
 

@@ -150,13 +150,17 @@ class Cspace3d:
 @dataclass
 class Plan:
     """A plan's answer: ``status`` is found, no_path, start_in_collision,
-    goal_in_collision, out_of_bounds or timeout; ``path`` the waypoints
-    (empty unless found) and ``length`` its length."""
+    goal_in_collision, out_of_bounds, timeout or limit_exceeded; ``path`` the
+    waypoints (empty unless found) and ``length`` its length. Among 2D
+    polygons also ``answered_by`` (the search whose answer it is) and, on a
+    no_path, ``complete_to``: no path keeps a clearance above half of it."""
 
     status: str
     path: Any
     length: float
     stats: Dict[str, Any]
+    answered_by: Optional[str] = None
+    complete_to: Optional[float] = None
 
     @property
     def found(self) -> bool:

@@ -86,6 +86,32 @@ def test_cspace_and_plan_2d(client):
     assert grid.found and grid.length >= math.hypot(5, 1)
 
 
+def test_exact_and_refined_plans_2d(client):
+    # One box: the C-obstacle is [3.75, 5.25] x [-3.25, 3.25]; the shortest
+    # path from (0, 0) to (9, 0) goes over two of its corners.
+    obstacles, bounds = [box(4, -3, 5, 3)], ((-1, -5), (10, 5))
+    shortest = 2 * math.hypot(3.75, 3.25) + 1.5
+    exact = client.plan_2d((0, 0), (9, 0), obstacles=obstacles, robot=SQUARE, bounds=bounds,
+                           search="exact")
+    assert exact.found and exact.answered_by == "exact" and len(exact.path) == 4
+    assert shortest < exact.length < shortest * (1 + 1e-9)
+    raw = client.plan_2d((0, 0), (9, 0), obstacles=obstacles, robot=SQUARE, bounds=bounds,
+                         resolution=0.25, refine=False)
+    tight = client.plan_2d((0, 0), (9, 0), obstacles=obstacles, robot=SQUARE, bounds=bounds,
+                           resolution=0.25)
+    assert raw.length > shortest * 1.05 and tight.length < shortest * (1 + 1e-9)
+    with pytest.raises(ValueError):
+        client.plan_2d((0, 0), (9, 0), obstacles=obstacles, robot=SQUARE, bounds=bounds)
+    # A wall across the bounds: no path, and what that no_path guarantees.
+    wall = [box(4, -9, 5, 9)]
+    coarse = client.plan_2d((0, 0), (9, 0), obstacles=wall, robot=SQUARE, bounds=bounds,
+                            resolution=0.25, refine=False)
+    assert coarse.status == "no_path" and coarse.complete_to == pytest.approx(0.5 * math.sqrt(2) * (1 + 1e-6))
+    none = client.plan_2d((0, 0), (9, 0), obstacles=wall, robot=SQUARE, bounds=bounds,
+                          search="exact")
+    assert none.status == "no_path" and 0 < none.complete_to < 1e-9
+
+
 def test_3d_routes(client):
     s = client.minkowski_3d(CUBE, box3(-1, -1, -1, 1, 1, 1))
     assert s.polytope is not None and s.polytope.volume == pytest.approx(2.5 ** 3)

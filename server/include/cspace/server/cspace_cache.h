@@ -18,6 +18,7 @@
 namespace cspace::planner {
 class ClearanceIndex2d;
 class ClearanceIndex3d;
+class ShortestPaths2d;
 }  // namespace cspace::planner
 
 namespace cspace::server {
@@ -40,6 +41,8 @@ class CachedCspace {
   // The point queries' index (2D or 3D).
   const planner::ClearanceIndex2d& Clearance2() const;
   const planner::ClearanceIndex3d& Clearance3() const;
+  // 2D: the exact shortest paths' corners and index (planning).
+  const planner::ShortestPaths2d& Paths2() const;
   // Estimated bytes, the lazy parts included (whether built or not).
   std::size_t bytes() const { return bytes_; }
 
@@ -48,10 +51,11 @@ class CachedCspace {
   geometry::Cspace2 cspace2_;
   geometry::Cspace3 cspace3_;
   std::size_t bytes_ = 0;
-  mutable std::once_flag contacts_once_, clearance_once_;
+  mutable std::once_flag contacts_once_, clearance_once_, paths_once_;
   mutable std::vector<geometry::ConvexObstacle3> contacts_;
   mutable std::unique_ptr<const planner::ClearanceIndex2d> clearance2_;
   mutable std::unique_ptr<const planner::ClearanceIndex3d> clearance3_;
+  mutable std::unique_ptr<const planner::ShortestPaths2d> paths2_;
 };
 
 struct CacheStats {
