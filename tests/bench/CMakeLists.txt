@@ -5,3 +5,10 @@ add_executable(cspace-bench bench_main.cpp minkowski2d_convex_bench.cpp
                             plan3d_bench.cpp query_bench.cpp)
 target_link_libraries(cspace-bench PRIVATE cspace::geometry cspace::planner cspace_testsupport cspace_cgal_oracle
                                            cspace_warnings)
+# plan2d-exact runs OMPL's RRTConnect on our exact checkers beside our exact
+# search: built when the OMPL adapter is.
+if(TARGET cspace_ompl)
+  target_sources(cspace-bench PRIVATE plan2d_exact_bench.cpp)
+  target_link_libraries(cspace-bench PRIVATE cspace_ompl)
+  target_compile_definitions(cspace-bench PRIVATE CSPACE_BENCH_OMPL=1)
+endif()

@@ -27,5 +27,6 @@ int RunPlan();
 int RunPlan3d();  // part of RunPlan's table
 int RunMinkowski3d();
 int RunQuery();
+int RunPlan2dExact();  // with the OMPL adapter only
 
 }  // namespace cspace::bench

@@ -9,11 +9,16 @@ int main(int argc, char** argv) {
     const char* name;
     int (*run)();
   };
-  const Entry entries[] = {{"minkowski2d-convex", &cspace::bench::RunMinkowski2dConvex},
-                           {"minkowski2d", &cspace::bench::RunMinkowski2d},
-                           {"minkowski3d", &cspace::bench::RunMinkowski3d},
-                           {"plan", &cspace::bench::RunPlan},
-                           {"query", &cspace::bench::RunQuery}};
+  const Entry entries[] = {
+      {"minkowski2d-convex", &cspace::bench::RunMinkowski2dConvex},
+      {"minkowski2d", &cspace::bench::RunMinkowski2d},
+      {"minkowski3d", &cspace::bench::RunMinkowski3d},
+      {"plan", &cspace::bench::RunPlan},
+      {"query", &cspace::bench::RunQuery},
+#ifdef CSPACE_BENCH_OMPL
+      {"plan2d-exact", &cspace::bench::RunPlan2dExact},
+#endif
+  };
   int status = 0;
   bool found = false;
   for (const Entry& e : entries) {
