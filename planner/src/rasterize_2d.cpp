@@ -257,14 +257,12 @@ Join JoinCells(const OccupancyGrid& grid, const GridFrame& f, GridCell at, const
 }
 
 // The search on the grid (Plan's contract without paths or refine).
-PathPlan PlanOnGrid(const PolygonGrid2& space, const PlanQuery<Point2>& q) {
+// Precondition: Begin passed on out.
+PathPlan PlanOnGrid(const PolygonGrid2& space, const PlanQuery<Point2>& q, PathPlan out) {
   const geometry::PolygonSet& c_obstacles = space.c_obstacles;
   const OccupancyGrid& grid = space.grid;
   const GridFrame& f = space.frame;
-  PathPlan out;
   const GridCell s = CellOf(f, q.start), g = CellOf(f, q.goal);
-  out.cells = size_t(f.width) * f.height;
-  if (!Begin(c_obstacles, f, q.start, q.goal, out)) return out;
   const bool any_angle = q.search == Search::kAnyAngle;
   // An endpoint is exactly free, but the conservative grid may block its
   // cell: it then becomes a node of its own, joined by exactly seen
@@ -368,18 +366,42 @@ PathPlan PlanExact(const PolygonGrid2& space, const PlanQuery<Point2>& q, PathPl
   return out;
 }
 
+// A proof that no path exists, when one ring does it: a hole of a
+// C-obstacle that holds exactly one of the two (free) endpoints. Every path
+// between them crosses that closed ring. O(n) point locations.
+std::optional<Separation> Separate(const geometry::PolygonSet& c_obstacles, const Point2& start,
+                                   const Point2& goal) {
+  using geometry::PointLocation;
+  for (std::size_t i = 0; i < c_obstacles.size(); ++i) {
+    const auto& holes = c_obstacles[i].holes;
+    for (std::size_t h = 0; h < holes.size(); ++h) {
+      const bool s = geometry::LocatePoint(start, holes[h]) == PointLocation::kInside;
+      const bool g = geometry::LocatePoint(goal, holes[h]) == PointLocation::kInside;
+      if (s != g) return Separation{i, h, s};
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 PathPlan Plan(const PolygonGrid2& space, const PlanQuery<Point2>& q) {
-  if (q.search == Search::kExact) {
-    PathPlan out;
-    out.answered_by = Search::kExact;
-    if (space.paths == nullptr || !Begin(space.c_obstacles, space.frame, q.start, q.goal, out))
-      return out;
-    return PlanExact(space, q, out);
-  }
-  PathPlan out = PlanOnGrid(space, q);
+  const GridFrame& f = space.frame;
+  const bool exact = q.search == Search::kExact;
+  PathPlan out;
   out.answered_by = q.search;
+  out.cells = exact ? 0 : size_t(f.width) * f.height;
+  if (exact && space.paths == nullptr) return out;
+  if (!Begin(space.c_obstacles, f, q.start, q.goal, out)) return out;
+  if (space.paths != nullptr && (exact || q.refine)) {
+    // Cheaper than any search, and it settles the question.
+    if (auto proof = Separate(space.c_obstacles, q.start, q.goal)) {
+      out.proof = proof;
+      return out;
+    }
+  }
+  if (exact) return PlanExact(space, q, out);
+  out = PlanOnGrid(space, q, out);
   if (space.paths == nullptr || !q.refine) return out;
   if (out.status == PlanStatus::kNoPath) return PlanExact(space, q, out);
   if (out.status == PlanStatus::kFound) {

@@ -209,7 +209,15 @@ Json RunPlan2d(const planner::ShortestPaths2d& paths, const Plan2dQuery& q,
   for (const gm::Point2& p : plan.path) path.push_back({p.x, p.y});
   Json out = PlanJson(plan.status, std::move(path), plan.length, plan.expanded, plan.cells, t0);
   out["answered_by"] = pl::SearchName(plan.answered_by);
-  if (plan.complete_to > 0) out["complete_to"] = plan.complete_to;
+  if (plan.proof) {
+    // Proven: no path at all, through any gap.
+    out["complete_to"] = 0.0;
+    out["proof"] = {{"c_obstacle", plan.proof->c_obstacle},
+                    {"hole", plan.proof->hole},
+                    {"enclosed", plan.proof->start_inside ? "start" : "goal"}};
+  } else if (plan.complete_to > 0) {
+    out["complete_to"] = plan.complete_to;
+  }
   return out;
 }
 

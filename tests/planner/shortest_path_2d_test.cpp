@@ -14,6 +14,7 @@
 #include <limits>
 #include <queue>
 #include <random>
+#include <tuple>
 
 #include "cspace/geometry/predicates_2d.h"
 #include "cspace/planner/plan.h"
@@ -332,6 +333,39 @@ TEST(ShortestPaths2d, AGridNoPathIsRetriedExactly) {
   EXPECT_EQ(none.status, PlanStatus::kNoPath);
   EXPECT_EQ(none.answered_by, Search::kExact);
   EXPECT_EQ(none.complete_to, 4 * closed_paths.tolerance());
+}
+
+// A goal in a courtyard (a hole of a C-obstacle): no search runs, the
+// answer is the ring that separates it; both endpoints inside get a path.
+TEST(ShortestPaths2d, AnEnclosedEndpointIsProvenUnreachable) {
+  geometry::PolygonWithHoles yard = testing::Rectangle(0, 0, 10, 10);
+  yard.holes.push_back({{2, 2}, {2, 8}, {8, 8}, {8, 2}});
+  const PolygonSet set = {testing::Rectangle(-4, -4, -3, -3), yard};
+  const ShortestPaths2d paths(set);
+  const GridFrame frame{{-5, -5}, 0.5, 32, 32};
+  const OccupancyGrid grid = RasterizeConservative(set, frame);
+  for (const Search search : {Search::kAStar, Search::kAnyAngle, Search::kExact}) {
+    for (const auto& [s, g, inside] : {std::tuple{Point2{-2, 5}, Point2{5, 5}, false},
+                                       std::tuple{Point2{5, 5}, Point2{-2, 5}, true}}) {
+      const PathPlan plan = Plan(PolygonGrid2{set, grid, frame, &paths}, {s, g, search});
+      EXPECT_EQ(plan.status, PlanStatus::kNoPath);
+      ASSERT_TRUE(plan.proof.has_value());
+      EXPECT_EQ(plan.proof->c_obstacle, 1u);
+      EXPECT_EQ(plan.proof->hole, 0u);
+      EXPECT_EQ(plan.proof->start_inside, inside);
+      EXPECT_EQ(plan.expanded, 0u);
+    }
+    const PathPlan within = Plan(PolygonGrid2{set, grid, frame, &paths}, {{3, 3}, {7, 6}, search});
+    EXPECT_EQ(within.status, PlanStatus::kFound);
+    EXPECT_FALSE(within.proof.has_value());
+  }
+  // Without refine the grid answers as before, with no proof.
+  PlanQuery<Point2> raw{{-2, 5}, {5, 5}, Search::kAStar};
+  raw.refine = false;
+  const PathPlan plan = Plan(PolygonGrid2{set, grid, frame, &paths}, raw);
+  EXPECT_EQ(plan.status, PlanStatus::kNoPath);
+  EXPECT_FALSE(plan.proof.has_value());
+  EXPECT_GT(plan.expanded, 0u);
 }
 
 TEST(ShortestPaths2d, ExactSearchThroughThePlanFrontEnd) {

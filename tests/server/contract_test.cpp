@@ -162,13 +162,19 @@ TEST(Contract, PlanRequestsAndResponsesMatchTheirSchemas) {
   Json walled = poly_body;  // no path: the answer states complete_to
   walled["obstacles"] = {{{"outer", {{-1, -9}, {1, -9}, {1, 9}, {-1, 9}}}}};
   walled["refine"] = false;
-  for (const Json& body : {grid_body, poly_body, exact_body, walled}) {
+  Json enclosed = poly_body;  // the goal in a courtyard: no_path with a proof
+  enclosed["obstacles"] = {{{"outer", {{0, -4.5}, {8, -4.5}, {8, 4.5}, {0, 4.5}}},
+                            {"holes", {{{1, -3.5}, {1, 3.5}, {7, 3.5}, {7, -3.5}}}}}};
+  enclosed["goal"] = {4, 0};
+  for (const Json& body : {grid_body, poly_body, exact_body, walled, enclosed}) {
     const auto errors = Schemas().Check("plan2d.request.schema.json", body);
     EXPECT_TRUE(errors.empty()) << errors[0];
     const ApiResponse r = Api().Handle({"POST", "/v1/plan/2d", body.dump()});
     ASSERT_EQ(r.status, 200) << r.body;
     ExpectConforms("plan2d.response.schema.json", r.body);
   }
+  EXPECT_TRUE(
+      Json::parse(Api().Handle({"POST", "/v1/plan/2d", enclosed.dump()}).body).contains("proof"));
   Json both = poly_body;
   both["grid"] = grid_body["grid"];
   EXPECT_FALSE(Schemas().Check("plan2d.request.schema.json", both).empty());

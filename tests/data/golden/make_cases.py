@@ -57,6 +57,9 @@ case("plan2d_bad_refine","POST","/v1/plan/2d",dict(plan2,refine="yes"))
 door2=dict(plan2,obstacles=[sq(4,-6,5,-0.255),sq(4,0.255,5,6)])
 case("plan2d_narrow_door_retried","POST","/v1/plan/2d",door2)
 case("plan2d_narrow_door_unrefined","POST","/v1/plan/2d",dict(door2,refine=False))
+# The goal in a courtyard: a hole of the C-obstacle encloses it, a proof without a search.
+ring=lambda x0,y0,x1,y1,t: {"outer":[[x0,y0],[x1,y0],[x1,y1],[x0,y1]],"holes":[[[x0+t,y0+t],[x0+t,y1-t],[x1-t,y1-t],[x1-t,y0+t]]]}
+case("plan2d_enclosed_goal","POST","/v1/plan/2d",dict(plan2,obstacles=[ring(6,-3,10,3,1)],goal=[8,0]))
 case("plan2d_closed_wall_exact","POST","/v1/plan/2d",dict(door2,obstacles=[sq(4,-6,5,6)],search="exact"))
 case("plan2d_grid","POST","/v1/plan/2d",{"grid":{"width":6,"height":4,"rows":["......","..@@..","..@@..","......"]},
      "start":[0,1],"goal":[5,2]})

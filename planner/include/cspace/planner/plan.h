@@ -6,6 +6,7 @@
 // graph code (src/graph_search.h).
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "cspace/geometry/convex_obstacle_3d.h"
@@ -39,6 +40,13 @@ struct PlanQuery {
   bool refine = true;
 };
 
+// A proof that no path exists: hole `hole` of C-obstacle `c_obstacle` holds
+// one endpoint (the start when start_inside) and not the other.
+struct Separation {
+  std::size_t c_obstacle = 0, hole = 0;
+  bool start_inside = false;
+};
+
 template <class Point>
 struct PlanResult {
   PlanStatus status = PlanStatus::kNoPath;
@@ -50,6 +58,7 @@ struct PlanResult {
   // complete_to / 2 from every C-obstacle (its endpoints included), so every
   // path would need a gap at most complete_to wide. 0 when not stated.
   double complete_to = 0.0;
+  std::optional<Separation> proof;      // on no_path when proven: no path at all
   Search answered_by = Search::kAStar;  // the search whose path (or no_path) this is
 };
 
@@ -101,7 +110,9 @@ GridPlan Plan(const OccupancyGrid& grid, const PlanQuery<GridCell>& query);
 // With paths and query.refine: a found path is tightened
 // (ShortestPaths2d::Tighten), a no_path retried by ShortestPaths2d::Shortest
 // (answered_by kExact; its complete_to when it finds none). Search::kExact
-// runs Shortest alone (paths required; no_path without it).
+// runs Shortest alone (paths required; no_path without it). With paths (and
+// refine or kExact), no search runs when a hole of one C-obstacle holds
+// exactly one endpoint: no_path with that proof.
 PathPlan Plan(const PolygonGrid2& space, const PlanQuery<geometry::Point2>& query);
 
 // A path among convex 3D C-obstacles: the 26-neighbour graph (a move costs its
