@@ -17,7 +17,7 @@
 namespace cspace::planner::detail {
 
 struct SearchOutcome {
-  PlanStatus status = PlanStatus::kNoPath;  // kFound, kNoPath, kTimeout or kLimitExceeded
+  PlanStatus status = PlanStatus::kNoPath;  // kFound, kNoPath or kTimeout
   std::vector<std::uint32_t> path;          // nodes from start to goal
   double length = 0.0;                      // of the path, in the search's own costs
   std::size_t expanded = 0;
@@ -133,64 +133,6 @@ SearchOutcome LazyThetaStar(std::size_t n, std::uint32_t s, std::uint32_t t, Nei
   if (!closed[t]) return out;
   out.status = PlanStatus::kFound;
   out.length = gc[t];
-  out.path = TracePath(parent, s, t);
-  return out;
-}
-
-// Lazy A*: an edge is generated optimistically and checked with
-// valid(parent, node) only when its entry comes off the open list (Bohlin and
-// Kavraki's lazy collision checking, ICRA 2000), so only the edges of
-// expanded nodes are ever checked. Every generated edge keeps its own entry
-// (a node may be reached through any of them), which keeps the search exact:
-// the node is closed by its cheapest entry whose edge holds. An entry is 16
-// bytes; past max_open entries the search stops with kLimitExceeded. The
-// deadline is checked every (check_mask + 1) expansions. O(E log E) for the
-// E edges generated.
-template <class Neighbors, class Heuristic, class Distance, class Valid>
-SearchOutcome LazyAStar(std::size_t n, std::uint32_t s, std::uint32_t t, Neighbors&& neighbors,
-                        Heuristic&& heuristic, Distance&& dist, Valid&& valid,
-                        const geometry::Deadline& deadline, std::size_t max_open,
-                        std::size_t check_mask = 63) {
-  struct Entry {
-    double f;
-    std::uint32_t node, parent;
-    bool operator<(const Entry& o) const { return f > o.f; }
-  };
-  SearchOutcome out;
-  std::vector<double> g(n, std::numeric_limits<double>::infinity());
-  std::vector<std::uint32_t> parent(n, UINT32_MAX);
-  std::vector<char> closed(n, 0);
-  std::priority_queue<Entry> open;
-  open.push({heuristic(s), s, s});
-  while (!open.empty()) {
-    const Entry top = open.top();
-    open.pop();
-    if (closed[top.node]) continue;
-    // The same sum as when the entry was made, so g is bit-identical to it.
-    const double ng = top.node == s ? 0.0 : g[top.parent] + dist(top.parent, top.node);
-    if (top.node != s && !valid(top.parent, top.node)) continue;
-    closed[top.node] = 1;
-    g[top.node] = ng;
-    parent[top.node] = top.parent;
-    if ((++out.expanded & check_mask) == 0 && deadline.Expired()) {
-      out.status = PlanStatus::kTimeout;
-      return out;
-    }
-    if (top.node == t) break;
-    bool full = false;
-    neighbors(top.node, [&](std::uint32_t c) {
-      if (closed[c] || full) return;
-      open.push({ng + dist(top.node, c) + heuristic(c), c, top.node});
-      full = open.size() > max_open;
-    });
-    if (full) {
-      out.status = PlanStatus::kLimitExceeded;
-      return out;
-    }
-  }
-  if (!closed[t]) return out;
-  out.status = PlanStatus::kFound;
-  out.length = g[t];
   out.path = TracePath(parent, s, t);
   return out;
 }

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <queue>
 
 #include "cspace/geometry/measure_2d.h"
 #include "cspace/geometry/predicates_2d.h"
-#include "graph_search.h"
 
 namespace cspace::planner {
 namespace {
@@ -17,7 +17,13 @@ using geometry::Point2;
 constexpr std::size_t kMaxOpen = std::size_t(1) << 22;  // 64 MB of 16-byte entries
 constexpr int kMaxPasses = 64;
 
-double Dist(const Point2& a, const Point2& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+// sqrt(dx^2 + dy^2), a few times faster than std::hypot (which the search
+// calls for every corner it expands past); hypot only where the squares
+// overflow.
+double Dist(const Point2& a, const Point2& b) {
+  const double dx = a.x - b.x, dy = a.y - b.y, d2 = dx * dx + dy * dy;
+  return d2 <= std::numeric_limits<double>::max() ? std::sqrt(d2) : std::hypot(dx, dy);
+}
 
 double Length(const std::vector<Point2>& path) {
   double sum = 0;
@@ -108,6 +114,11 @@ bool ShortestPaths2d::Tangent(const Corner& c, const Point2& p) {
   return Orientation(p, c.at, c.prev) * Orientation(p, c.at, c.next) >= 0;
 }
 
+int ShortestPaths2d::Side(const Point2& from, const Corner& c) {
+  const int a = Orientation(from, c.at, c.prev);
+  return a != 0 ? a : Orientation(from, c.at, c.next);
+}
+
 ExactPath ShortestPaths2d::Shortest(const geometry::Box2& bounds, const Point2& start,
                                     const Point2& goal, const geometry::Deadline& deadline) const {
   ExactPath out;
@@ -123,28 +134,108 @@ ExactPath ShortestPaths2d::Shortest(const geometry::Box2& bounds, const Point2& 
     if (c.usable && InBox(bounds, c.turn)) nodes.push_back(&c);
   }
   const auto n = static_cast<std::uint32_t>(nodes.size());
-  const std::uint32_t s = n, t = n + 1;
+  const std::uint32_t s = n, t = n + 1, kNone = UINT32_MAX;
   auto pos = [&](std::uint32_t k) { return k < n ? nodes[k]->turn : k == s ? start : goal; };
   auto at = [&](std::uint32_t k) { return k < n ? nodes[k]->at : k == s ? start : goal; };
-  auto dist = [&](std::uint32_t a, std::uint32_t b) { return Dist(pos(a), pos(b)); };
-  const detail::SearchOutcome search = detail::LazyAStar(
-      std::size_t(n) + 2, s, t,
-      [&](std::uint32_t v, auto&& visit) {
-        const Point2 p = at(v);
-        for (std::uint32_t w = 0; w < n; ++w) {
-          if (w == v) continue;
-          const Point2 q = nodes[w]->at;
-          if (Tangent(*nodes[w], p) && (v >= n || Tangent(*nodes[v], q))) visit(w);
-        }
-        if (v < n && Tangent(*nodes[v], goal)) visit(t);
-      },
-      [&](std::uint32_t k) { return Dist(pos(k), goal); }, dist,
-      [&](std::uint32_t a, std::uint32_t b) { return free_.FreeMotion(pos(a), pos(b)); }, deadline,
-      kMaxOpen);
-  out.status = search.status;
-  out.expanded = search.expanded;
-  if (search.status != PlanStatus::kFound) return out;
-  for (std::uint32_t k : search.path) out.path.push_back(pos(k));
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::vector<double> g(n + 2, kInf), best(n + 2, kInf);
+  std::vector<std::uint32_t> parent(n + 2, kNone), closed_list;
+  std::vector<char> closed(n + 2, 0);
+  std::vector<std::vector<std::uint32_t>> failed(n + 2);  // parents whose edge did not hold
+  struct Entry {
+    double f;
+    std::uint32_t node, from;
+    bool operator<(const Entry& o) const { return f > o.f; }
+  };
+  std::priority_queue<Entry> open;
+  std::vector<signed char> side(n + 2, 0);  // of a closed corner: Side(its parent, it)
+  // Whether the edge from closed c to w can lie on a shortest path: taut at
+  // c (a shortest path that reached c bends round its corner, so it turns
+  // towards the side the corner lies on, or goes straight on; one turning
+  // away could be cut short) and tangent to the corners at both ends
+  // (Rohnert). The cheapest test first.
+  auto candidate = [&](std::uint32_t c, std::uint32_t w) {
+    const Point2 q = at(w);
+    if (c != s) {
+      const Corner& k = *nodes[c];
+      const int turn = Orientation(at(parent[c]), k.at, q);
+      if (turn != 0 && side[c] != 0 && turn != side[c]) return false;
+      if (!Tangent(k, q)) return false;
+    }
+    return w >= n || Tangent(*nodes[w], at(c));
+  };
+  // A* with lazy edges and dominance: w keeps one open entry, its best
+  // candidate parent among the closed nodes; only a better one is pushed. An
+  // edge is checked exactly when its entry comes off the list; when it fails,
+  // w's best remaining candidate among the closed nodes takes its place, so
+  // no candidate is lost and the first entry of w that holds is optimal.
+  auto offer = [&](std::uint32_t c, std::uint32_t w) {
+    const double ng = g[c] + Dist(pos(c), pos(w));
+    if (!(ng < best[w]) || !candidate(c, w)) return;
+    best[w] = ng;
+    open.push({ng + Dist(pos(w), goal), w, c});
+  };
+  auto expand = [&](std::uint32_t v) {
+    for (std::uint32_t w = 0; w < n; ++w) {
+      if (!closed[w]) offer(v, w);
+    }
+    offer(v, t);
+  };
+  auto replace = [&](std::uint32_t w) {
+    best[w] = kInf;
+    std::uint32_t from = kNone;
+    for (const std::uint32_t c : closed_list) {
+      const double ng = g[c] + Dist(pos(c), pos(w));
+      if (ng < best[w] && candidate(c, w) &&
+          std::find(failed[w].begin(), failed[w].end(), c) == failed[w].end()) {
+        best[w] = ng;
+        from = c;
+      }
+    }
+    if (from != kNone) open.push({best[w] + Dist(pos(w), goal), w, from});
+  };
+  g[s] = 0;
+  parent[s] = s;
+  closed[s] = 1;
+  closed_list.push_back(s);
+  expand(s);
+  while (!open.empty()) {
+    const Entry top = open.top();
+    open.pop();
+    const std::uint32_t w = top.node, from = top.from;
+    if (closed[w]) continue;
+    // Stale (a better candidate came since): if that one fails, the
+    // replacement finds this one again.
+    const double ng = g[from] + Dist(pos(from), pos(w));
+    if (ng > best[w]) continue;
+    if (!free_.FreeMotion(pos(from), pos(w))) {
+      failed[w].push_back(from);
+      replace(w);
+      continue;
+    }
+    closed[w] = 1;
+    g[w] = ng;
+    parent[w] = from;
+    if (w < n) side[w] = static_cast<signed char>(Side(at(from), *nodes[w]));
+    closed_list.push_back(w);
+    if ((++out.expanded & 63) == 0 && deadline.Expired()) {
+      out.status = PlanStatus::kTimeout;
+      return out;
+    }
+    if (w == t) break;
+    expand(w);
+    if (open.size() > kMaxOpen) {
+      out.status = PlanStatus::kLimitExceeded;
+      return out;
+    }
+  }
+  if (!closed[t]) return out;
+  out.status = PlanStatus::kFound;
+  for (std::uint32_t k = t;; k = parent[k]) {
+    out.path.push_back(pos(k));
+    if (k == s) break;
+  }
+  std::reverse(out.path.begin(), out.path.end());
   out.length = Length(out.path);
   return out;
 }

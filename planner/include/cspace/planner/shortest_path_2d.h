@@ -46,16 +46,19 @@ class ShortestPaths2d {
   // (the visibility graph of Lozano-Perez and Wesley, CACM 1979, searched
   // as lazy A* in the manner of Bohlin and Kavraki's Lazy PRM, ICRA 2000:
   // the Euclidean heuristic, and an edge checked exactly, by
-  // FreeSpace2d::FreeMotion, only when it is taken off the open list; only
-  // edges tangent to the corners at both ends are generated, Rohnert's
-  // condition, IPL 1986).
-  // Preconditions: start and goal exactly free and inside bounds (the caller
-  // answers the collision and bounds statuses). Statuses: found, no_path (no
-  // path through a gap wider than complete_to), timeout (the deadline,
-  // checked every 64 expansions), limit_exceeded (more than 2^22 open
-  // entries, 64 MB). O(E log E) time for the E tangent pairs generated,
-  // O(E) memory; the lengths are exact up to the rounding of sums of
-  // hypotenuses.
+  // FreeSpace2d::FreeMotion, only when it is taken off the open list). Only
+  // edges that can lie on a shortest path are generated: tangent to the
+  // corners at both ends (Rohnert's condition, IPL 1986) and taut at the
+  // corner they leave (the path bends round it); each corner keeps one open
+  // entry, its best candidate parent, replaced by the next best when its
+  // edge fails. Preconditions: start and goal exactly free and inside
+  // bounds (the caller answers the collision and bounds statuses). Statuses:
+  // found, no_path (no path through a gap wider than complete_to), timeout
+  // (the deadline, checked every 64 expansions), limit_exceeded (more than
+  // 2^22 open entries, 64 MB). O(X V) time for X expansions of the V
+  // corners in bounds, plus a segment check per failed edge; O(V + open
+  // entries) memory. The length is exact up to the rounding of the sum of
+  // its hypotenuses.
   ExactPath Shortest(const geometry::Box2& bounds, const geometry::Point2& start,
                      const geometry::Point2& goal, const geometry::Deadline& deadline) const;
 
@@ -86,6 +89,9 @@ class ShortestPaths2d {
 
   // Whether the line from p to c.at is tangent to c's polygon at c.
   static bool Tangent(const Corner& c, const geometry::Point2& p);
+  // The side of the line from `from` through c.at that c's edges lie on
+  // (+1 left, -1 right, 0 when both are on it).
+  static int Side(const geometry::Point2& from, const Corner& c);
   // The corners' turning points that replace b in a -> b -> c: the convex
   // chain of the corners inside the triangle abc; false (chain empty) when
   // there is none, a chain corner has no usable turning point, or the chain
