@@ -118,6 +118,6 @@ if(TARGET cspace-ompl-demo)
   add_test(NAME OmplDemo.RoomPathsAreExactlyFree
     COMMAND cspace-ompl-demo ${CMAKE_CURRENT_SOURCE_DIR}/data/plan2d_room.json --time 0.2)
   set_tests_properties(OmplDemo.RoomPathsAreExactlyFree PROPERTIES
-    PASS_REGULAR_EXPRESSION "RRTConnect[^\n]*exactly free: yes.*RRT\\*[^\n]*exactly free: yes.*any-angle[^\n]*exactly free: yes"
+    PASS_REGULAR_EXPRESSION "RRTConnect[^\n]*exactly free: yes.*RRT\\*[^\n]*exactly free: yes.*any-angle[^\n]*exactly free: yes.*exact \\(shortest\\)[^\n]*exactly free: yes"
     FAIL_REGULAR_EXPRESSION "exactly free: NO;no path")
 endif()

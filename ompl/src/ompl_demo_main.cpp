@@ -1,5 +1,5 @@
 // cspace-ompl-demo: OMPL planning on our exact C-space, beside our own
-// any-angle planner, on one scene.
+// any-angle and exact planners, on one scene.
 //
 //   cspace-ompl-demo SCENE.json [--time S] [--seed N] [--server URL --scene ID] [--bench]
 //
@@ -7,7 +7,8 @@
 // start, goal, resolution). With --server and --scene the obstacles are the
 // stored scene's (GET /v1/scenes/ID). Prints the C-space's build time, then
 // RRTConnect (+ simplification) and RRT* with the exact checkers, then our
-// any-angle plan; every path is checked exactly. --bench adds validity checks
+// any-angle plan (tightened) and our exact shortest path; every path is
+// checked exactly. --bench adds validity checks
 // per second, and with --server RRTConnect with a checker that asks the
 // server about each state (POST /v1/scenes/ID/query), to show the difference.
 #include <chrono>
@@ -31,6 +32,7 @@
 #include "cspace/ompl/validity_2d.h"
 #include "cspace/planner/plan.h"
 #include "cspace/planner/rasterize_2d.h"
+#include "cspace/planner/shortest_path_2d.h"
 #include "cspace/server/json_codec.h"
 
 // Last: it brings <resolv.h>, whose macro _res breaks Eigen (inside OMPL) if it comes first.
@@ -239,10 +241,16 @@ int main(int argc, char** argv) {
     const int h = static_cast<int>(std::ceil((s.hi.y - s.lo.y) / s.resolution));
     const cspace::planner::GridFrame frame{s.lo, s.resolution, w, h};
     const auto grid = cspace::planner::RasterizeConservative(c, frame);
-    const auto plan = cspace::planner::Plan(cspace::planner::PolygonGrid2{c, grid, frame},
-                                            {s.start, s.goal, cspace::planner::Search::kAnyAngle});
+    const cspace::planner::ShortestPaths2d paths(c);
+    const cspace::planner::PolygonGrid2 space{c, grid, frame, &paths};
+    const auto plan =
+        cspace::planner::Plan(space, {s.start, s.goal, cspace::planner::Search::kAnyAngle});
     const double planned = Seconds(t0);
-    Report("cspace any-angle (grid)", plan.path, planned, c);
+    Report("cspace any-angle, tightened", plan.path, planned, c);
+    t0 = std::chrono::steady_clock::now();
+    const auto exact =
+        cspace::planner::Plan(space, {s.start, s.goal, cspace::planner::Search::kExact});
+    Report("cspace exact (shortest)", exact.path, Seconds(t0), c);
     if (flags->bench) Bench(si, s, *flags);
   } catch (const cspace::server::Problem& p) {
     std::fprintf(stderr, "cspace-ompl-demo: %s\n", p.Body().c_str());
