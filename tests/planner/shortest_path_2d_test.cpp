@@ -261,6 +261,37 @@ TEST(ShortestPaths2d, FindsEveryDoorWiderThanCompleteTo) {
   }
 }
 
+// Degenerate contacts the closed C-obstacles make: two squares touching at a
+// corner (a pinch, no way through), two sharing an edge, and a path that
+// would graze an edge (start and goal on the line of a square's top). Every
+// search returns exactly free paths; lengths are the analytic infima.
+TEST(ShortestPaths2d, PinchesAbuttingEdgesAndGrazingStayExactlyFree) {
+  const GridFrame frame{{-5, -5}, 0.1, 100, 100};
+  auto run = [&](const PolygonSet& set, Point2 s, Point2 g, double infimum, const char* what) {
+    const ShortestPaths2d paths(set);
+    const OccupancyGrid grid = RasterizeConservative(set, frame);
+    for (const Search search : {Search::kAStar, Search::kAnyAngle, Search::kExact}) {
+      const PathPlan plan = Plan(PolygonGrid2{set, grid, frame, &paths}, {s, g, search});
+      ASSERT_EQ(plan.status, PlanStatus::kFound) << what << " " << SearchName(search);
+      ExpectExactlyFree(plan.path, set, 0);
+      // Never shorter (a detour of eta round a corner may not show in the sum).
+      EXPECT_GE(plan.length, infimum) << what << " " << SearchName(search);
+      if (search == Search::kExact) {
+        EXPECT_LT(plan.length, infimum * (1 + 1e-9)) << what;
+      }
+    }
+  };
+  // The pinch at (0, 0): from (-1, 1) to (1, -1) round three corners of a
+  // square, 4 + 2 sqrt 2, not through the point the squares share (2 sqrt 2).
+  run({testing::Rectangle(-2, -2, 0, 0), testing::Rectangle(0, 0, 2, 2)}, {-1, 1}, {1, -1},
+      4 + 2 * std::sqrt(2.0), "pinch");
+  // Two squares sharing the edge x = 0 form one wall 4 long: round its end.
+  run({testing::Rectangle(-1, -2, 0, 2), testing::Rectangle(0, -2, 1, 2)}, {-3, 0}, {3, 0},
+      2 * std::hypot(2.0, 2.0) + 2, "abutting");
+  // Grazing: the straight line runs along the square's top edge.
+  run({testing::Rectangle(-1, -1, 1, 1)}, {-3, 1}, {3, 1}, 6, "grazing");
+}
+
 // Grid paths tightened: still exactly free, never longer, never shorter than
 // the optimum, and locally shortest (no turning point can be cut).
 TEST(ShortestPaths2d, TightenedGridPathsAreFreeAndLocallyShortest) {
