@@ -5,6 +5,7 @@
 #include <limits>
 #include <queue>
 
+#include "cspace/geometry/index_math.h"
 #include "cspace/geometry/measure_2d.h"
 #include "cspace/geometry/predicates_2d.h"
 
@@ -16,6 +17,7 @@ using geometry::Point2;
 
 constexpr std::size_t kMaxOpen = std::size_t(1) << 22;  // 64 MB of 16-byte entries
 constexpr int kMaxPasses = 64;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // sqrt(dx^2 + dy^2), a few times faster than std::hypot (which the search
 // calls for every corner it expands past); hypot only where the squares
@@ -106,6 +108,57 @@ ShortestPaths2d::ShortestPaths2d(geometry::PolygonSet c_obstacles) : free_(std::
     add_ring(polygon.outer, true);
     for (const auto& hole : polygon.holes) add_ring(hole, false);
   }
+  IndexEdges();
+}
+
+void ShortestPaths2d::IndexEdges() {
+  const geometry::PolygonSet& set = free_.c_obstacles();
+  geometry::Box2 box{kInfinity, kInfinity, -kInfinity, -kInfinity};
+  auto ring_edges = [&](const geometry::Ring& ring) {
+    for (std::size_t k = 0; k < ring.size(); ++k) {
+      const Point2 &a = ring[k], &b = ring[(k + 1) % ring.size()];
+      edges_.push_back({a, b});
+      box = {std::min(box.x0, a.x), std::min(box.y0, a.y), std::max(box.x1, a.x),
+             std::max(box.y1, a.y)};
+    }
+  };
+  for (const auto& polygon : set) {
+    ring_edges(polygon.outer);
+    for (const auto& hole : polygon.holes) ring_edges(hole);
+  }
+  if (edges_.empty()) return;
+  // About one edge per cell; the margin covers the rounding of the cells'
+  // bounds and of the interpolation at these magnitudes.
+  const int side =
+      std::clamp(static_cast<int>(std::ceil(std::sqrt(double(edges_.size())))), 1, 1024);
+  edge_grid_ = geometry::BucketGrid::Over(box, side, side);
+  margin_ = 1e-7 * std::max(edge_grid_.cw, edge_grid_.ch) +
+            geometry::RoundingSlack(std::max(
+                {std::fabs(box.x0), std::fabs(box.y0), std::fabs(box.x1), std::fabs(box.y1)}));
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> entries;  // (cell, edge)
+  for (std::uint32_t e = 0; e < edges_.size(); ++e) {
+    edge_grid_.ForCellsNear(edges_[e].first, edges_[e].second, margin_, margin_, [&](int c, int r) {
+      entries.push_back({static_cast<std::uint32_t>(edge_grid_.Cell(c, r)), e});
+      return true;
+    });
+  }
+  edge_buckets_ = geometry::CellBuckets(edge_grid_.Cells(), entries);
+}
+
+bool ShortestPaths2d::Clear(const Point2& p, const Point2& q) const {
+  if (edges_.empty()) return true;
+  // An edge spanning several cells the segment crosses is tested in each:
+  // the same answer, at the price of a repeat.
+  return edge_grid_.ForCellsNear(p, q, margin_, margin_, [&](int c, int r) {
+    for (const std::uint32_t e : edge_buckets_.Items(edge_grid_.Cell(c, r))) {
+      const auto& [a, b] = edges_[e];
+      const bool meets =
+          p == q ? geometry::OnSegment(p, a, b)
+                 : geometry::ClassifySegments(p, q, a, b) != geometry::SegmentContact::kNone;
+      if (meets) return false;
+    }
+    return true;
+  });
 }
 
 bool ShortestPaths2d::Tangent(const Corner& c, const Point2& p) {
@@ -123,7 +176,7 @@ ExactPath ShortestPaths2d::Shortest(const geometry::Box2& bounds, const Point2& 
                                     const Point2& goal, const geometry::Deadline& deadline) const {
   ExactPath out;
   out.complete_to = 4 * eta_;
-  if (free_.FreeMotion(start, goal)) {
+  if (Clear(start, goal)) {
     out.status = PlanStatus::kFound;
     out.path = {start, goal};
     out.length = Dist(start, goal);
@@ -208,7 +261,7 @@ ExactPath ShortestPaths2d::Shortest(const geometry::Box2& bounds, const Point2& 
     // replacement finds this one again.
     const double ng = g[from] + Dist(pos(from), pos(w));
     if (ng > best[w]) continue;
-    if (!free_.FreeMotion(pos(from), pos(w))) {
+    if (!Clear(pos(from), pos(w))) {
       failed[w].push_back(from);
       replace(w);
       continue;
@@ -248,7 +301,7 @@ std::vector<Point2> ShortestPaths2d::Tighten(std::vector<Point2> path,
     for (std::size_t i = 1; i + 1 < path.size();) {
       if (deadline.Expired()) return path;
       const Point2 a = path[i - 1], b = path[i], c = path[i + 1];
-      if (free_.FreeMotion(a, c)) {
+      if (Clear(a, c)) {
         path.erase(path.begin() + std::ptrdiff_t(i));
         changed = true;
         continue;
@@ -311,11 +364,11 @@ bool ShortestPaths2d::TautChain(const Point2& a, const Point2& b, const Point2& 
   Point2 from = a;
   double length = 0;
   for (const Point2& p : turns) {
-    if (!free_.FreeMotion(from, p)) return false;
+    if (!Clear(from, p)) return false;
     length += Dist(from, p);
     from = p;
   }
-  if (!free_.FreeMotion(from, c)) return false;
+  if (!Clear(from, c)) return false;
   length += Dist(from, c);
   if (!(length < Dist(a, b) + Dist(b, c))) return false;
   chain = std::move(turns);

@@ -12,8 +12,10 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
+#include "cspace/geometry/bucket_grid_2d.h"
 #include "cspace/geometry/deadline.h"
 #include "cspace/geometry/types_2d.h"
 #include "cspace/planner/free_space_2d.h"
@@ -99,9 +101,21 @@ class ShortestPaths2d {
   bool TautChain(const geometry::Point2& a, const geometry::Point2& b, const geometry::Point2& c,
                  std::vector<geometry::Point2>& chain) const;
 
+  // Buckets every ring edge by the cells of a grid over the C-obstacles
+  // (about one edge per cell). O(n + cells).
+  void IndexEdges();
+  // Whether the closed segment pq meets no C-obstacle edge: from a free p,
+  // whether pq is free (no boundary crossed, so it stays in p's face).
+  // Exact (ClassifySegments on the edges of the cells pq passes).
+  bool Clear(const geometry::Point2& p, const geometry::Point2& q) const;
+
   FreeSpace2d free_;
   double eta_ = 0.0;
   std::vector<Corner> corners_;  // every convex corner of every ring
+  std::vector<std::pair<geometry::Point2, geometry::Point2>> edges_;
+  geometry::BucketGrid edge_grid_;
+  geometry::CellBuckets edge_buckets_;
+  double margin_ = 0.0;
 };
 
 }  // namespace cspace::planner
