@@ -271,7 +271,8 @@ ExactPath ShortestPaths2d::Shortest(const geometry::Box2& bounds, const Point2& 
     parent[w] = from;
     if (w < n) side[w] = static_cast<signed char>(Side(at(from), *nodes[w]));
     closed_list.push_back(w);
-    if ((++out.expanded & 63) == 0 && deadline.Expired()) {
+    ++out.expanded;
+    if (deadline.Expired()) {  // an expansion costs O(V): the clock is cheap beside it
       out.status = PlanStatus::kTimeout;
       return out;
     }

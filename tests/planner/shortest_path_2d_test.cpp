@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -415,6 +416,8 @@ TEST(ShortestPaths2d, ExactSearchThroughThePlanFrontEnd) {
   EXPECT_EQ(Plan(space, {{0, 0}, {3, 0}, Search::kExact}).status, PlanStatus::kStartInCollision);
   EXPECT_EQ(Plan(space, {{3, 0}, {1, 1}, Search::kExact}).status, PlanStatus::kGoalInCollision);
   EXPECT_EQ(Plan(space, {{3, 0}, {6, 0}, Search::kExact}).status, PlanStatus::kOutOfBounds);
+  const geometry::Deadline passed = geometry::Deadline::In(std::chrono::milliseconds(-1));
+  EXPECT_EQ(Plan(space, {{-3, 0}, {3, 0}, Search::kExact, passed}).status, PlanStatus::kTimeout);
   // Corners outside the frame are not used: the box fills the frame's height.
   const PolygonSet wall = {testing::Rectangle(-1, -6, 1, 6)};
   const ShortestPaths2d wall_paths(wall);

@@ -56,7 +56,7 @@ class ShortestPaths2d {
   // edge fails. Preconditions: start and goal exactly free and inside
   // bounds (the caller answers the collision and bounds statuses). Statuses:
   // found, no_path (no path through a gap wider than complete_to), timeout
-  // (the deadline, checked every 64 expansions), limit_exceeded (more than
+  // (the deadline, checked at every expansion), limit_exceeded (more than
   // 2^22 open entries, 64 MB). O(X V) time for X expansions of the V
   // corners in bounds, plus a segment check per failed edge; O(V + open
   // entries) memory. The length is exact up to the rounding of the sum of
