@@ -9,6 +9,7 @@
 #include "cspace/geometry/bucket_grid_2d.h"
 #include "cspace/geometry/index_math.h"
 #include "cspace/geometry/predicates_2d.h"
+#include "cspace/planner/edge_index_2d.h"
 #include "cspace/planner/plan.h"
 #include "graph_search.h"
 
@@ -101,52 +102,15 @@ OccupancyGrid RasterizeConservative(const geometry::PolygonSet& polygons, const 
 
 namespace {
 
-// C-obstacle edges bucketed by the grid cells they may touch.
-class EdgeIndex {
- public:
-  EdgeIndex(const geometry::PolygonSet& set, const GridFrame& f)
-      : grid_(Buckets(f)), margin_(MarginFor(set, f)) {
-    std::vector<std::pair<uint32_t, uint32_t>> entries;  // (cell, edge)
-    for (const Ring* ring : AllRings(set)) {
-      for (size_t k = 0; k < ring->size(); ++k) {
-        const uint32_t e = static_cast<uint32_t>(edges_.size());
-        edges_.push_back({(*ring)[k], (*ring)[(k + 1) % ring->size()]});
-        grid_.ForCellsNear(edges_.back().first, edges_.back().second, margin_, margin_,
-                           [&](int c, int j) {
-                             entries.push_back({static_cast<uint32_t>(grid_.Cell(c, j)), e});
-                             return true;
-                           });
-      }
-    }
-    buckets_ = geometry::CellBuckets(grid_.Cells(), entries);
-    stamp_.assign(edges_.size(), 0);
-  }
-
-  // True when the closed segment pq meets no edge. From a point outside
-  // every C-obstacle that means the segment is free.
-  bool Visible(const Point2& p, const Point2& q) {
-    ++query_;
-    return grid_.ForCellsNear(p, q, margin_, margin_, [&](int c, int j) {
-      for (const uint32_t e : buckets_.Items(grid_.Cell(c, j))) {
-        if (stamp_[e] == query_) continue;
-        stamp_[e] = query_;
-        const auto& [a, b] = edges_[e];
-        const bool meets =
-            p == q ? geometry::OnSegment(p, a, b)
-                   : geometry::ClassifySegments(p, q, a, b) != geometry::SegmentContact::kNone;
-        if (meets) return false;
-      }
-      return true;
-    });
-  }
-
- private:
-  geometry::BucketGrid grid_;
-  double margin_;
-  std::vector<std::pair<Point2, Point2>> edges_;
-  geometry::CellBuckets buckets_;
-  std::vector<uint32_t> stamp_;
-  uint32_t query_ = 0;
+// The C-obstacles' edges bucketed by the frame's cells, with the planner's
+// scratch, for line of sight.
+struct SightIndex {
+  SightIndex(const geometry::PolygonSet& set, const GridFrame& f)
+      : edges(set, Buckets(f), MarginFor(set, f)) {}
+  // True when the closed segment pq meets no edge: from a free point, free.
+  bool Visible(const Point2& p, const Point2& q) { return edges.Clear(p, q, &seen); }
+  EdgeIndex2d edges;
+  EdgeIndex2d::Seen seen;
 };
 
 }  // namespace
@@ -237,7 +201,7 @@ struct Join {
 // 4, 8, 16 that has any cell; each ring of cells is looked through once.
 // No cells when none has.
 Join JoinCells(const OccupancyGrid& grid, const GridFrame& f, GridCell at, const Point2& p,
-               EdgeIndex& index) {
+               SightIndex& index) {
   Join join;
   for (int inner = 0, radius = 1; radius <= 16; inner = radius, radius *= 2) {
     for (int y = at.y - radius; y <= at.y + radius; ++y) {
@@ -269,7 +233,7 @@ PathPlan PlanOnGrid(const PolygonGrid2& space, const PlanQuery<Point2>& q, PathP
   // segments to the free cells near it.
   const bool join_start = grid.Blocked(s.x, s.y), join_goal = grid.Blocked(g.x, g.y);
   // The any-angle search, and joining, look through the C-obstacles' edges.
-  std::optional<EdgeIndex> index;
+  std::optional<SightIndex> index;
   if (any_angle || join_start || join_goal) index.emplace(c_obstacles, f);
   if ((join_start || join_goal) && index->Visible(q.start, q.goal)) {
     out.status = PlanStatus::kFound;

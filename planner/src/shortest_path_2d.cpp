@@ -113,52 +113,28 @@ ShortestPaths2d::ShortestPaths2d(geometry::PolygonSet c_obstacles) : free_(std::
 
 void ShortestPaths2d::IndexEdges() {
   const geometry::PolygonSet& set = free_.c_obstacles();
+  std::size_t count = 0;
   geometry::Box2 box{kInfinity, kInfinity, -kInfinity, -kInfinity};
-  auto ring_edges = [&](const geometry::Ring& ring) {
-    for (std::size_t k = 0; k < ring.size(); ++k) {
-      const Point2 &a = ring[k], &b = ring[(k + 1) % ring.size()];
-      edges_.push_back({a, b});
+  auto grow = [&](const geometry::Ring& ring) {
+    count += ring.size();
+    for (const Point2& a : ring) {
       box = {std::min(box.x0, a.x), std::min(box.y0, a.y), std::max(box.x1, a.x),
              std::max(box.y1, a.y)};
     }
   };
   for (const auto& polygon : set) {
-    ring_edges(polygon.outer);
-    for (const auto& hole : polygon.holes) ring_edges(hole);
+    grow(polygon.outer);
+    for (const auto& hole : polygon.holes) grow(hole);
   }
-  if (edges_.empty()) return;
+  if (count == 0) return;
   // About one edge per cell; the margin covers the rounding of the cells'
   // bounds and of the interpolation at these magnitudes.
-  const int side =
-      std::clamp(static_cast<int>(std::ceil(std::sqrt(double(edges_.size())))), 1, 1024);
-  edge_grid_ = geometry::BucketGrid::Over(box, side, side);
-  margin_ = 1e-7 * std::max(edge_grid_.cw, edge_grid_.ch) +
-            geometry::RoundingSlack(std::max(
-                {std::fabs(box.x0), std::fabs(box.y0), std::fabs(box.x1), std::fabs(box.y1)}));
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> entries;  // (cell, edge)
-  for (std::uint32_t e = 0; e < edges_.size(); ++e) {
-    edge_grid_.ForCellsNear(edges_[e].first, edges_[e].second, margin_, margin_, [&](int c, int r) {
-      entries.push_back({static_cast<std::uint32_t>(edge_grid_.Cell(c, r)), e});
-      return true;
-    });
-  }
-  edge_buckets_ = geometry::CellBuckets(edge_grid_.Cells(), entries);
-}
-
-bool ShortestPaths2d::Clear(const Point2& p, const Point2& q) const {
-  if (edges_.empty()) return true;
-  // An edge spanning several cells the segment crosses is tested in each:
-  // the same answer, at the price of a repeat.
-  return edge_grid_.ForCellsNear(p, q, margin_, margin_, [&](int c, int r) {
-    for (const std::uint32_t e : edge_buckets_.Items(edge_grid_.Cell(c, r))) {
-      const auto& [a, b] = edges_[e];
-      const bool meets =
-          p == q ? geometry::OnSegment(p, a, b)
-                 : geometry::ClassifySegments(p, q, a, b) != geometry::SegmentContact::kNone;
-      if (meets) return false;
-    }
-    return true;
-  });
+  const int side = std::clamp(static_cast<int>(std::ceil(std::sqrt(double(count)))), 1, 1024);
+  const geometry::BucketGrid grid = geometry::BucketGrid::Over(box, side, side);
+  const double margin = 1e-7 * std::max(grid.cw, grid.ch) +
+                        geometry::RoundingSlack(std::max({std::fabs(box.x0), std::fabs(box.y0),
+                                                          std::fabs(box.x1), std::fabs(box.y1)}));
+  edges_ = EdgeIndex2d(set, grid, margin);
 }
 
 bool ShortestPaths2d::Tangent(const Corner& c, const Point2& p) {
@@ -176,7 +152,7 @@ ExactPath ShortestPaths2d::Shortest(const geometry::Box2& bounds, const Point2& 
                                     const Point2& goal, const geometry::Deadline& deadline) const {
   ExactPath out;
   out.complete_to = 4 * eta_;
-  if (Clear(start, goal)) {
+  if (edges_.Clear(start, goal)) {
     out.status = PlanStatus::kFound;
     out.path = {start, goal};
     out.length = Dist(start, goal);
@@ -261,7 +237,7 @@ ExactPath ShortestPaths2d::Shortest(const geometry::Box2& bounds, const Point2& 
     // replacement finds this one again.
     const double ng = g[from] + Dist(pos(from), pos(w));
     if (ng > best[w]) continue;
-    if (!Clear(pos(from), pos(w))) {
+    if (!edges_.Clear(pos(from), pos(w))) {
       failed[w].push_back(from);
       replace(w);
       continue;
@@ -302,7 +278,7 @@ std::vector<Point2> ShortestPaths2d::Tighten(std::vector<Point2> path,
     for (std::size_t i = 1; i + 1 < path.size();) {
       if (deadline.Expired()) return path;
       const Point2 a = path[i - 1], b = path[i], c = path[i + 1];
-      if (Clear(a, c)) {
+      if (edges_.Clear(a, c)) {
         path.erase(path.begin() + std::ptrdiff_t(i));
         changed = true;
         continue;
@@ -365,11 +341,11 @@ bool ShortestPaths2d::TautChain(const Point2& a, const Point2& b, const Point2& 
   Point2 from = a;
   double length = 0;
   for (const Point2& p : turns) {
-    if (!Clear(from, p)) return false;
+    if (!edges_.Clear(from, p)) return false;
     length += Dist(from, p);
     from = p;
   }
-  if (!Clear(from, c)) return false;
+  if (!edges_.Clear(from, c)) return false;
   length += Dist(from, c);
   if (!(length < Dist(a, b) + Dist(b, c))) return false;
   chain = std::move(turns);

@@ -12,12 +12,11 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <utility>
 #include <vector>
 
-#include "cspace/geometry/bucket_grid_2d.h"
 #include "cspace/geometry/deadline.h"
 #include "cspace/geometry/types_2d.h"
+#include "cspace/planner/edge_index_2d.h"
 #include "cspace/planner/free_space_2d.h"
 #include "cspace/planner/grid_astar.h"
 
@@ -104,18 +103,12 @@ class ShortestPaths2d {
   // Buckets every ring edge by the cells of a grid over the C-obstacles
   // (about one edge per cell). O(n + cells).
   void IndexEdges();
-  // Whether the closed segment pq meets no C-obstacle edge: from a free p,
-  // whether pq is free (no boundary crossed, so it stays in p's face).
-  // Exact (ClassifySegments on the edges of the cells pq passes).
-  bool Clear(const geometry::Point2& p, const geometry::Point2& q) const;
 
   FreeSpace2d free_;
   double eta_ = 0.0;
   std::vector<Corner> corners_;  // every convex corner of every ring
-  std::vector<std::pair<geometry::Point2, geometry::Point2>> edges_;
-  geometry::BucketGrid edge_grid_;
-  geometry::CellBuckets edge_buckets_;
-  double margin_ = 0.0;
+  // The segment checks: both ends of every segment checked are known free.
+  EdgeIndex2d edges_;
 };
 
 }  // namespace cspace::planner
