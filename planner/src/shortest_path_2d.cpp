@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <queue>
+#include <utility>
 
 #include "cspace/geometry/index_math.h"
 #include "cspace/geometry/measure_2d.h"
@@ -38,16 +39,26 @@ geometry::Vector2 Unit(geometry::Vector2 v) {
   return {v.x / n, v.y / n};
 }
 
-double Scale(const geometry::PolygonSet& set) {
-  double scale = 1.0;
-  auto grow = [&scale](const geometry::Ring& ring) {
-    for (const Point2& p : ring) scale = std::max({scale, std::fabs(p.x), std::fabs(p.y)});
+// The box of every vertex of the set (empty: x0 > x1) and the vertex count.
+std::pair<geometry::Box2, std::size_t> Extent(const geometry::PolygonSet& set) {
+  geometry::Box2 box{kInfinity, kInfinity, -kInfinity, -kInfinity};
+  std::size_t count = 0;
+  auto grow = [&](const geometry::Ring& ring) {
+    count += ring.size();
+    for (const Point2& a : ring) {
+      box = {std::min(box.x0, a.x), std::min(box.y0, a.y), std::max(box.x1, a.x),
+             std::max(box.y1, a.y)};
+    }
   };
   for (const auto& polygon : set) {
     grow(polygon.outer);
     for (const auto& hole : polygon.holes) grow(hole);
   }
-  return scale;
+  return {box, count};
+}
+
+double Magnitude(const geometry::Box2& box) {
+  return std::max({std::fabs(box.x0), std::fabs(box.y0), std::fabs(box.x1), std::fabs(box.y1)});
 }
 
 bool InBox(const geometry::Box2& b, const Point2& p) {
@@ -83,7 +94,8 @@ std::vector<std::uint32_t> Hull(const std::vector<Point2>& points) {
 
 ShortestPaths2d::ShortestPaths2d(geometry::PolygonSet c_obstacles) : free_(std::move(c_obstacles)) {
   const geometry::PolygonSet& set = free_.c_obstacles();
-  eta_ = std::ldexp(Scale(set), -40);
+  const auto [box, vertices] = Extent(set);
+  eta_ = std::ldexp(vertices == 0 ? 1.0 : std::max(1.0, Magnitude(box)), -40);
   auto add_ring = [&](const geometry::Ring& ring, bool outer) {
     // The polygon lies left of a counter-clockwise outer ring and of a
     // clockwise hole; a corner is convex for it when the ring turns that way.
@@ -108,33 +120,14 @@ ShortestPaths2d::ShortestPaths2d(geometry::PolygonSet c_obstacles) : free_(std::
     add_ring(polygon.outer, true);
     for (const auto& hole : polygon.holes) add_ring(hole, false);
   }
-  IndexEdges();
-}
-
-void ShortestPaths2d::IndexEdges() {
-  const geometry::PolygonSet& set = free_.c_obstacles();
-  std::size_t count = 0;
-  geometry::Box2 box{kInfinity, kInfinity, -kInfinity, -kInfinity};
-  auto grow = [&](const geometry::Ring& ring) {
-    count += ring.size();
-    for (const Point2& a : ring) {
-      box = {std::min(box.x0, a.x), std::min(box.y0, a.y), std::max(box.x1, a.x),
-             std::max(box.y1, a.y)};
-    }
-  };
-  for (const auto& polygon : set) {
-    grow(polygon.outer);
-    for (const auto& hole : polygon.holes) grow(hole);
-  }
-  if (count == 0) return;
-  // About one edge per cell; the margin covers the rounding of the cells'
-  // bounds and of the interpolation at these magnitudes.
-  const int side = std::clamp(static_cast<int>(std::ceil(std::sqrt(double(count)))), 1, 1024);
+  if (vertices == 0) return;
+  // The segment checks: edges bucketed about one per cell; the margin covers
+  // the rounding of the cells' bounds and of the interpolation at these
+  // magnitudes.
+  const int side = std::clamp(static_cast<int>(std::ceil(std::sqrt(double(vertices)))), 1, 1024);
   const geometry::BucketGrid grid = geometry::BucketGrid::Over(box, side, side);
-  const double margin = 1e-7 * std::max(grid.cw, grid.ch) +
-                        geometry::RoundingSlack(std::max({std::fabs(box.x0), std::fabs(box.y0),
-                                                          std::fabs(box.x1), std::fabs(box.y1)}));
-  edges_ = EdgeIndex2d(set, grid, margin);
+  edges_ = EdgeIndex2d(set, grid,
+                       1e-7 * std::max(grid.cw, grid.ch) + geometry::RoundingSlack(Magnitude(box)));
 }
 
 bool ShortestPaths2d::Tangent(const Corner& c, const Point2& p) {
@@ -166,8 +159,7 @@ ExactPath ShortestPaths2d::Shortest(const geometry::Box2& bounds, const Point2& 
   const std::uint32_t s = n, t = n + 1, kNone = UINT32_MAX;
   auto pos = [&](std::uint32_t k) { return k < n ? nodes[k]->turn : k == s ? start : goal; };
   auto at = [&](std::uint32_t k) { return k < n ? nodes[k]->at : k == s ? start : goal; };
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  std::vector<double> g(n + 2, kInf), best(n + 2, kInf);
+  std::vector<double> g(n + 2, kInfinity), best(n + 2, kInfinity);
   std::vector<std::uint32_t> parent(n + 2, kNone), closed_list;
   std::vector<char> closed(n + 2, 0);
   std::vector<std::vector<std::uint32_t>> failed(n + 2);  // parents whose edge did not hold
@@ -211,7 +203,7 @@ ExactPath ShortestPaths2d::Shortest(const geometry::Box2& bounds, const Point2& 
     offer(v, t);
   };
   auto replace = [&](std::uint32_t w) {
-    best[w] = kInf;
+    best[w] = kInfinity;
     std::uint32_t from = kNone;
     for (const std::uint32_t c : closed_list) {
       const double ng = g[c] + Dist(pos(c), pos(w));

@@ -100,10 +100,6 @@ class ShortestPaths2d {
   bool TautChain(const geometry::Point2& a, const geometry::Point2& b, const geometry::Point2& c,
                  std::vector<geometry::Point2>& chain) const;
 
-  // Buckets every ring edge by the cells of a grid over the C-obstacles
-  // (about one edge per cell). O(n + cells).
-  void IndexEdges();
-
   FreeSpace2d free_;
   double eta_ = 0.0;
   std::vector<Corner> corners_;  // every convex corner of every ring
