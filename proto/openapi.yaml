@@ -7,6 +7,10 @@ info:
     Every request and response body is defined by the JSON Schema (2020-12) files next to this
     document; a test holds every route's answers to them. Every error is RFC 9457
     application/problem+json (problem.schema.json) with JSON Pointers into the request.
+    Bodies may also be CBOR (Content-Type application/cbor, RFC 8949; tags refused) or
+    MessagePack (application/msgpack, application/x-msgpack or application/vnd.msgpack): the same
+    documents and schemas. Answers come in the first of JSON, CBOR or MessagePack that the Accept
+    header names (JSON by default); problems are always JSON.
     Limits (server flags): --max-body-mb (16), --max-vertices (500 000 per request, 250 000 per
     polygon), --max-cells (64 M grid cells or voxels), --max-timeout-ms (600 000; default
     timeout 60 000). Mutating scene routes need `Authorization: Bearer <token>` when the server

@@ -26,7 +26,12 @@ class Admission {
   // the size of their text), but the rest of the document tree still costs up
   // to ~30 bytes per body byte (a face index of 2 characters becomes a
   // 16-byte value in a vector), plus the geometry.
-  static std::size_t EstimateBytes(std::size_t body_bytes) { return 32 * body_bytes + (1u << 20); }
+  // A CBOR or MessagePack body is denser: an empty array is one byte
+  // against a 16-byte value and its vector (measured: 4 MB of them peak at
+  // 256 MB, 64x), so it counts 80 bytes a byte.
+  static std::size_t EstimateBytes(std::size_t body_bytes, bool binary = false) {
+    return (binary ? 80 : 32) * body_bytes + (1u << 20);
+  }
 
   enum class Outcome { kAdmitted, kQueueFull, kGaveUp };
 

@@ -18,50 +18,29 @@
 #include "version.h"
 
 namespace cspace::server {
-namespace {
-
-// Nesting depth of arrays and objects, outside strings. A cheap pre-pass so a
-// pathological body ("[[[[...") is refused before the parser allocates for it.
-int JsonDepth(std::string_view text) {
-  int depth = 0, max_depth = 0;
-  bool in_string = false;
-  for (size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (in_string) {
-      if (c == '\\') {
-        ++i;
-      } else if (c == '"') {
-        in_string = false;
-      }
-    } else if (c == '"') {
-      in_string = true;
-    } else if (c == '[' || c == '{') {
-      max_depth = std::max(max_depth, ++depth);
-    } else if (c == ']' || c == '}') {
-      --depth;
-    }
-  }
-  return max_depth;
-}
-
-}  // namespace
 
 namespace internal {
-Json ParseBody(const std::string& body, const ApiLimits& limits) {
+Json ParseBody(const std::string& body, const ApiLimits& limits, BodyFormat format) {
   if (body.size() > limits.max_body_bytes) {
     throw Problem(413, "payload-too-large", "Payload too large",
                   "the body has " + std::to_string(body.size()) + " bytes; the limit is " +
                       std::to_string(limits.max_body_bytes));
   }
-  if (JsonDepth(body) > limits.max_json_depth) {
-    throw Problem(
-        400, "malformed-json", "Malformed JSON",
-        "JSON nesting is deeper than " + std::to_string(limits.max_json_depth) + " levels");
-  }
+  const char* what = format == BodyFormat::kJson   ? "JSON"
+                     : format == BodyFormat::kCbor ? "CBOR"
+                                                   : "MessagePack";
   try {
-    return ParseDocument(body);
+    // The depth is checked as containers open, so "[[[[..." is refused
+    // before the parser allocates (or, for CBOR, recurses) any further.
+    return ParseDocument(body, format,
+                         static_cast<std::size_t>(std::max(0, limits.max_json_depth)));
+  } catch (const DocumentTooDeep&) {
+    throw Problem(400, "malformed-json", "Malformed JSON",
+                  std::string(what) + " nesting is deeper than " +
+                      std::to_string(limits.max_json_depth) + " levels");
   } catch (const Json::exception& e) {
-    throw Problem(400, "malformed-json", "Malformed JSON", e.what());
+    throw Problem(400, "malformed-json", "Malformed JSON",
+                  format == BodyFormat::kJson ? e.what() : std::string(what) + ": " + e.what());
   }
 }
 }  // namespace internal
@@ -98,7 +77,8 @@ ApiResponse HandleOrProblem(const internal::MatchedRoute& match, const ApiReques
                             internal::RequestTimes* times) {
   try {
     Admission* admission = match.computes ? service.admission : nullptr;
-    const std::size_t bytes = Admission::EstimateBytes(request.body.size());
+    const std::size_t bytes = Admission::EstimateBytes(
+        request.body.size(), FormatOfContentType(request.content_type) != BodyFormat::kJson);
     const auto queued = std::chrono::steady_clock::now();
     if (admission != nullptr) {
       const auto wait = std::chrono::milliseconds(static_cast<long>(service.admission_wait_ms));

@@ -352,6 +352,8 @@ struct HttpServer::Impl {
     ApiRequest request{req.method, req.path, std::move(body), req.get_param_value("format")};
     for (const auto& [k, v] : req.params) request.query[k] = v;
     request.authorization = req.get_header_value("Authorization");
+    request.content_type = req.get_header_value("Content-Type");
+    request.accept = req.get_header_value("Accept");
     const auto watched = watcher.Add(req);
     request.cancel = &watched->cancel;
     const ApiResponse out = api.Handle(request);

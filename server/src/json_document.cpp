@@ -1,8 +1,11 @@
 #include "json_document.h"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cstdint>
 #include <cstring>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -10,7 +13,9 @@ namespace cspace::server {
 namespace {
 
 // The binary subtype that marks a packed point list. A JSON text has no
-// binary values, so nothing else in a parsed document carries it.
+// binary values, and the builder clears the subtype of a CBOR or
+// MessagePack byte string (a MessagePack ext of type -59 would arrive as
+// subtype 0xC5), so nothing else in a parsed document carries it.
 constexpr std::uint64_t kPackedPoints = 0xC5;
 // The header: the point count (8 bytes) and the dimension (8 bytes).
 constexpr std::size_t kHeader = 2 * sizeof(std::uint64_t);
@@ -121,9 +126,15 @@ class DocumentBuilder {
     return Unpack() && Value(v);
   }
   bool string(string_t& v) { return Unpack() && Value(std::move(v)); }
-  bool binary(binary_t& v) { return Unpack() && Value(Json::binary(std::move(v))); }
+  bool binary(binary_t& v) {
+    v.clear_subtype();  // never taken for a packed list
+    return Unpack() && Value(Json::binary(std::move(v)));
+  }
+
+  explicit DocumentBuilder(std::size_t max_depth) : max_depth_(max_depth) {}
 
   bool start_object(std::size_t) {
+    Deeper();
     if (!Unpack()) return false;
     Open(Value(Json::value_t::object), false);
     return true;
@@ -135,12 +146,14 @@ class DocumentBuilder {
     return true;
   }
   bool end_object() {
+    --depth_;
     stack_.pop_back();
     holes_.pop_back();
     return true;
   }
 
   bool start_array(std::size_t) {
+    Deeper();
     if (packing_ && packer_.BeginPoint()) return true;
     if (!Unpack()) return false;
     const bool parent_object = !stack_.empty() && stack_.back()->is_object();
@@ -154,6 +167,7 @@ class DocumentBuilder {
     return true;
   }
   bool end_array() {
+    --depth_;
     if (packing_) {
       if (packer_.in_point()) {
         if (packer_.EndPoint()) return true;
@@ -220,6 +234,13 @@ class DocumentBuilder {
     return true;
   }
 
+  void Deeper() {
+    if (++depth_ > max_depth_) {
+      throw DocumentTooDeep("nesting is deeper than " + std::to_string(max_depth_) + " levels");
+    }
+  }
+
+  std::size_t depth_ = 0, max_depth_;
   Json root_;
   std::vector<Json*> stack_;
   std::vector<bool> holes_;  // per open container: an array of rings ("holes")
@@ -282,10 +303,86 @@ void Dump(const Json& j, std::string& out) {
 
 }  // namespace
 
-Json ParseDocument(std::string_view text) {
-  DocumentBuilder builder;
-  Json::sax_parse(text, &builder);
+Json ParseDocument(std::string_view bytes, BodyFormat format, std::size_t max_depth) {
+  DocumentBuilder builder(max_depth);
+  switch (format) {
+    case BodyFormat::kJson:
+      Json::sax_parse(bytes, &builder);
+      break;
+    case BodyFormat::kCbor:
+      Json::sax_parse(bytes, &builder, Json::input_format_t::cbor);
+      break;
+    case BodyFormat::kMessagePack:
+      Json::sax_parse(bytes, &builder, Json::input_format_t::msgpack);
+      break;
+  }
   return builder.Take();
+}
+
+namespace {
+
+// The media type of one element of a header list, lower case, without its
+// parameters or surrounding blanks.
+std::string MediaRange(std::string_view item) {
+  item = item.substr(0, item.find(';'));
+  const auto b = item.find_first_not_of(" \t"), e = item.find_last_not_of(" \t");
+  std::string out = b == std::string_view::npos ? "" : std::string(item.substr(b, e - b + 1));
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+std::optional<BodyFormat> FormatNamed(const std::string& media) {
+  if (media == "application/cbor") return BodyFormat::kCbor;
+  if (media == "application/msgpack" || media == "application/x-msgpack" ||
+      media == "application/vnd.msgpack") {
+    return BodyFormat::kMessagePack;
+  }
+  if (media == "application/json" || media == "application/*" || media == "*/*") {
+    return BodyFormat::kJson;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+BodyFormat FormatOfContentType(std::string_view content_type) {
+  return FormatNamed(MediaRange(content_type)).value_or(BodyFormat::kJson);
+}
+
+BodyFormat FormatOfAccept(std::string_view accept) {
+  for (std::size_t at = 0; at <= accept.size();) {
+    const std::size_t comma = std::min(accept.find(',', at), accept.size());
+    if (auto format = FormatNamed(MediaRange(accept.substr(at, comma - at)))) return *format;
+    at = comma + 1;
+  }
+  return BodyFormat::kJson;
+}
+
+const char* MediaType(BodyFormat format) {
+  switch (format) {
+    case BodyFormat::kCbor:
+      return "application/cbor";
+    case BodyFormat::kMessagePack:
+      return "application/msgpack";
+    case BodyFormat::kJson:
+      break;
+  }
+  return "application/json";
+}
+
+std::string EncodeDocument(const Json& document, BodyFormat format) {
+  std::string out;
+  switch (format) {
+    case BodyFormat::kJson:
+      return document.dump();
+    case BodyFormat::kCbor:
+      Json::to_cbor(document, nlohmann::detail::output_adapter<char>(out));
+      break;
+    case BodyFormat::kMessagePack:
+      Json::to_msgpack(document, nlohmann::detail::output_adapter<char>(out));
+      break;
+  }
+  return out;
 }
 
 bool IsPackedPoints(const Json& j) {

@@ -11,6 +11,8 @@
 // the same errors at the same JSON Pointers as before.
 
 #include <cstddef>
+#include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
@@ -20,10 +22,37 @@ namespace cspace::server {
 
 using Json = nlohmann::json;
 
-// Json::parse(text), point lists packed; throws the same Json::parse_error.
-// O(text) time; memory: the tree without the point lists, plus 8.125 bytes
-// a coordinate (up to twice that while a list's buffer grows).
-Json ParseDocument(std::string_view text);
+// The encodings a body may come in (issue 14): the same documents, the same
+// schema, as JSON text (RFC 8259), CBOR (RFC 8949) or MessagePack.
+enum class BodyFormat { kJson, kCbor, kMessagePack };
+
+// The format a request's Content-Type names: application/cbor;
+// application/msgpack, application/x-msgpack or application/vnd.msgpack;
+// JSON for anything else (parameters and case ignored).
+BodyFormat FormatOfContentType(std::string_view content_type);
+// The format an Accept header asks for: the first of its media ranges that
+// names one of ours (q-values are not weighed); JSON when none does.
+BodyFormat FormatOfAccept(std::string_view accept);
+// "application/json", "application/cbor" or "application/msgpack".
+const char* MediaType(BodyFormat format);
+
+// Thrown by ParseDocument when arrays and objects nest deeper than allowed.
+struct DocumentTooDeep : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Json::parse(bytes) (or from_cbor, from_msgpack), point lists packed;
+// throws the same Json::parse_error, and DocumentTooDeep past max_depth
+// nested containers (before the parser recurses further: the binary
+// readers recurse). CBOR tags are refused. O(bytes) time; memory: the tree
+// without the point lists, plus 8.125 bytes a coordinate (up to twice that
+// while a list's buffer grows).
+Json ParseDocument(std::string_view bytes, BodyFormat format = BodyFormat::kJson,
+                   std::size_t max_depth = SIZE_MAX);
+
+// The document as bytes of the format (JSON text: Json::dump, shortest
+// round-trip numbers). Precondition: no packed point lists in it.
+std::string EncodeDocument(const Json& document, BodyFormat format);
 
 // A point list that ParseDocument packed.
 bool IsPackedPoints(const Json& j);

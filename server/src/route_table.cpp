@@ -61,16 +61,18 @@ bool WantsObj(const RouteInfo& route, const ApiRequest& request, Json& body) {
 
 Json ParseBodyOf(const RequestContext& ctx) {
   const auto t0 = std::chrono::steady_clock::now();
-  Json body = ParseBody(ctx.request.body, ctx.limits);
+  Json body =
+      ParseBody(ctx.request.body, ctx.limits, FormatOfContentType(ctx.request.content_type));
   if (ctx.times) ctx.times->parse_ms += ElapsedMs(t0);
   return body;
 }
 
-std::string EncodeJson(const RequestContext& ctx, const Json& document) {
+ApiResponse DocumentResponse(const RequestContext& ctx, int status, const Json& document) {
   const auto t0 = std::chrono::steady_clock::now();
-  std::string text = document.dump();
+  const BodyFormat format = FormatOfAccept(ctx.request.accept);
+  ApiResponse r{status, MediaType(format), EncodeDocument(document, format), {}};
   if (ctx.times) ctx.times->encode_ms += ElapsedMs(t0);
-  return text;
+  return r;
 }
 
 namespace {
@@ -89,7 +91,7 @@ template <Json (*UseCase)(const Json&, const RequestContext&)>
 ApiResponse Stateless(const RequestContext& ctx) {
   bool obj = false;
   const Json body = StatelessBody(ctx, &obj);
-  return ApiResponse{200, "application/json", EncodeJson(ctx, UseCase(body, ctx)), {}};
+  return DocumentResponse(ctx, 200, UseCase(body, ctx));
 }
 
 // A 3D use case: its document as JSON, or its polytopes as Wavefront OBJ.
@@ -98,7 +100,7 @@ ApiResponse StatelessSolids(const RequestContext& ctx) {
   bool obj = false;
   const Json body = StatelessBody(ctx, &obj);
   const Solids3 out = UseCase(body, ctx);
-  if (!obj) return ApiResponse{200, "application/json", EncodeJson(ctx, out.document), {}};
+  if (!obj) return DocumentResponse(ctx, 200, out.document);
   const auto t0 = std::chrono::steady_clock::now();
   std::string text = EncodeObj(out.polytopes, "cspace " + std::string(ctx.route.path));
   if (ctx.times) ctx.times->encode_ms += ElapsedMs(t0);

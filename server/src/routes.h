@@ -19,11 +19,13 @@
 #include "cspace/server/api.h"
 #include "cspace/server/json_codec.h"
 #include "cspace/server/json_codec_3d.h"
+#include "json_document.h"
 #include "request_context.h"
 
 namespace cspace::server::internal {
 
-// Bodies in, 200 documents out (route_table.cpp sends them as JSON).
+// Bodies in, 200 documents out (route_table.cpp sends them as the client
+// asked: JSON, CBOR or MessagePack).
 Json HandleHealth(const Json& body, const RequestContext& ctx);
 Json HandleVersion(const Json& body, const RequestContext& ctx);
 Json HandleMinkowski2d(const Json& body, const RequestContext& ctx);
@@ -55,11 +57,13 @@ ApiResponse HandleScenePlan(const RequestContext& ctx);
 ApiResponse HandleSceneQuery(const RequestContext& ctx);
 
 // The body as JSON: 413 over the size limit, 400 when malformed or nested too deep.
-Json ParseBody(const std::string& body, const ApiLimits& limits);
-// The request's body parsed (ParseBody), and a document encoded as JSON text,
-// their time counted in ctx.times.
+Json ParseBody(const std::string& body, const ApiLimits& limits,
+               BodyFormat format = BodyFormat::kJson);
+// The request's body parsed (ParseBody, in the format its Content-Type
+// names), and an answer: the document in the format its Accept asks for
+// (JSON, CBOR or MessagePack), their time counted in ctx.times.
 Json ParseBodyOf(const RequestContext& ctx);
-std::string EncodeJson(const RequestContext& ctx, const Json& document);
+ApiResponse DocumentResponse(const RequestContext& ctx, int status, const Json& document);
 
 // Shared by the C-space and planning routes.
 // Decodes "/obstacles", appending each one's pointer; counts vertices against the limit.

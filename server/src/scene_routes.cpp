@@ -21,10 +21,6 @@ namespace {
 
 namespace gm = cspace::geometry;
 
-ApiResponse JsonResponse(const RequestContext& ctx, int status, const Json& body) {
-  return ApiResponse{status, "application/json", EncodeJson(ctx, body), {}};
-}
-
 Json SceneJson(const Scene& s, bool with_obstacles) {
   Json j = {{"id", s.id},           {"name", s.name},       {"dimension", s.dimension},
             {"version", s.version}, {"created", s.created}, {"updated", s.updated}};
@@ -141,14 +137,14 @@ ApiResponse PostCspace(const RequestContext& ctx, const Scene& scene, const Json
   Json stats = CacheStats(hit, scene);
   stats["elapsed_ms"] = ElapsedMs(t0);
   if (c->dimension() == 3) {
-    return JsonResponse(
+    return DocumentResponse(
         ctx, 200,
         {{"obstacles", EncodeCspace3Obstacles(c->cspace3())}, {"stats", std::move(stats)}});
   }
   const Json out = {{"obstacles", EncodePolygonSet(c->cspace2().obstacles)},
                     {"area", gm::Area(c->cspace2().obstacles)},
                     {"stats", std::move(stats)}};
-  return JsonResponse(ctx, 200, out);
+  return DocumentResponse(ctx, 200, out);
 }
 
 ApiResponse PostPlan(const RequestContext& ctx, const Scene& scene, const Json& body) {
@@ -170,7 +166,7 @@ ApiResponse PostPlan(const RequestContext& ctx, const Scene& scene, const Json& 
     out = RunPlan3d(c->Contacts(), q, t0);
   }
   out["stats"].update(CacheStats(hit, scene));
-  return JsonResponse(ctx, 200, out);
+  return DocumentResponse(ctx, 200, out);
 }
 
 ApiResponse PostQuery(const RequestContext& ctx, const Scene& scene, const Json& body) {
@@ -213,8 +209,8 @@ ApiResponse PostQuery(const RequestContext& ctx, const Scene& scene, const Json&
   Json stats = CacheStats(hit, scene);
   stats["points"] = inside.size();
   stats["elapsed_ms"] = ElapsedMs(t0);
-  return JsonResponse(ctx, 200,
-                      {{"inside", std::move(in)}, {"distance", std::move(dist)}, {"stats", stats}});
+  return DocumentResponse(
+      ctx, 200, {{"inside", std::move(in)}, {"distance", std::move(dist)}, {"stats", stats}});
 }
 
 // GET /v1/scenes/{id}/render.svg?robot=JSON&reference=JSON&path=JSON: the
@@ -322,8 +318,8 @@ ApiResponse HandleListScenes(const RequestContext& ctx) {
   Json list = Json::array();
   for (const Scene& s : ctx.service.store->List(offset, limit, &total))
     list.push_back(SceneJson(s, false));
-  return JsonResponse(ctx, 200,
-                      {{"scenes", list}, {"total", total}, {"offset", offset}, {"limit", limit}});
+  return DocumentResponse(
+      ctx, 200, {{"scenes", list}, {"total", total}, {"offset", offset}, {"limit", limit}});
 }
 
 ApiResponse HandleCreateScene(const RequestContext& ctx) {
@@ -332,13 +328,13 @@ ApiResponse HandleCreateScene(const RequestContext& ctx) {
   std::string error;
   if (!ctx.service.store->Create(name, dimension, obstacles, &scene, &error))
     throw StorageProblem(error);
-  ApiResponse r = JsonResponse(ctx, 201, SceneJson(scene, false));
+  ApiResponse r = DocumentResponse(ctx, 201, SceneJson(scene, false));
   r.headers.push_back({"Location", "/v1/scenes/" + scene.id});
   return r;
 }
 
 ApiResponse HandleGetScene(const RequestContext& ctx) {
-  return JsonResponse(ctx, 200, SceneJson(LoadScene(ctx.service, ctx.params[0]), true));
+  return DocumentResponse(ctx, 200, SceneJson(LoadScene(ctx.service, ctx.params[0]), true));
 }
 
 ApiResponse HandleReplaceScene(const RequestContext& ctx) {
@@ -351,7 +347,7 @@ ApiResponse HandleReplaceScene(const RequestContext& ctx) {
     throw Problem(404, "scene-not-found", "Scene not found", "no scene " + id);
   }
   if (ctx.service.cache) ctx.service.cache->EraseScene(id);
-  return JsonResponse(ctx, 200, SceneJson(scene, false));
+  return DocumentResponse(ctx, 200, SceneJson(scene, false));
 }
 
 ApiResponse HandleDeleteScene(const RequestContext& ctx) {

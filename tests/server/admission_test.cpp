@@ -79,6 +79,8 @@ TEST(Admission, MemoryBudgetHoldsBackLargeRequests) {
 TEST(Admission, EstimateGrowsWithTheBody) {
   EXPECT_GT(Admission::EstimateBytes(16u << 20), 30u * (16u << 20));
   EXPECT_GE(Admission::EstimateBytes(0), 1u << 20);
+  // A binary body: 4 MB of CBOR empty arrays peaked at 64 bytes a byte.
+  EXPECT_GE(Admission::EstimateBytes(4u << 20, true), 64u * (4u << 20));
 }
 
 // A running request may grow its memory (a planning grid): alone it always

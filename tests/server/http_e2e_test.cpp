@@ -123,6 +123,60 @@ TEST_F(HttpE2e, EveryAnswerCarriesServerTiming) {
   EXPECT_LE(Json::parse(sum->body)["stats"]["elapsed_ms"].get<double>(), t.at("total") + 0.001);
 }
 
+// Binary bodies (issue 14): a CBOR or MessagePack request, answered in the
+// format Accept asks for, is the same document as the JSON exchange; errors
+// stay problem+json; a malformed or too deeply nested binary body is a 400.
+TEST_F(HttpE2e, CborAndMessagePackBodiesAndAnswers) {
+  auto c = Client();
+  const auto json = c.Post("/v1/minkowski/2d", kSumBody.dump(), "application/json");
+  ASSERT_TRUE(json);
+  Json want = Json::parse(json->body);
+  want["stats"].erase("elapsed_ms");
+  struct Case {
+    const char* type;
+    std::vector<std::uint8_t> (*encode)(const Json&);
+    Json (*decode)(const std::string&);
+    char array_of_one;  // the byte that opens an array of one element
+  };
+  const Case cases[] = {
+      {"application/cbor", [](const Json& j) { return Json::to_cbor(j); },
+       [](const std::string& b) { return Json::from_cbor(b); }, '\x81'},
+      {"application/msgpack", [](const Json& j) { return Json::to_msgpack(j); },
+       [](const std::string& b) { return Json::from_msgpack(b); }, '\x91'},
+  };
+  for (const Case& k : cases) {
+    SCOPED_TRACE(k.type);
+    const std::vector<std::uint8_t> bytes = k.encode(kSumBody);
+    const std::string body(bytes.begin(), bytes.end());
+    const auto r = c.Post("/v1/minkowski/2d", {{"Accept", k.type}}, body, k.type);
+    ASSERT_TRUE(r);
+    ASSERT_EQ(r->status, 200);
+    EXPECT_EQ(r->get_header_value("Content-Type"), k.type);
+    EXPECT_TRUE(r->has_header("Server-Timing"));
+    Json got = k.decode(r->body);
+    got["stats"].erase("elapsed_ms");
+    EXPECT_EQ(got, want);
+    // A binary request answered as JSON (no Accept), and the reverse.
+    const auto as_json = c.Post("/v1/minkowski/2d", body, k.type);
+    ASSERT_TRUE(as_json);
+    EXPECT_EQ(as_json->get_header_value("Content-Type"), "application/json");
+    Json got_json = Json::parse(as_json->body);
+    got_json["stats"].erase("elapsed_ms");
+    EXPECT_EQ(got_json, want);
+    const auto binary_answer =
+        c.Post("/v1/minkowski/2d", {{"Accept", k.type}}, kSumBody.dump(), "application/json");
+    ASSERT_TRUE(binary_answer);
+    Json got_binary = k.decode(binary_answer->body);
+    got_binary["stats"].erase("elapsed_ms");
+    EXPECT_EQ(got_binary, want);
+    // Errors: malformed, truncated, too deep; all problem+json.
+    ExpectProblem(
+        c.Post("/v1/minkowski/2d", {{"Accept", k.type}}, body.substr(0, body.size() / 2), k.type),
+        400);
+    ExpectProblem(c.Post("/v1/minkowski/2d", std::string(100000, k.array_of_one), k.type), 400);
+  }
+}
+
 // curl's default content type is form-encoded; httplib caps such bodies at
 // 8 KiB unless the body is read as a stream. A 40-vertex polygon body is
 // larger than that and must still be parsed as JSON.

@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -88,6 +90,117 @@ TEST(JsonDocument, SameTreeOnRandomDocuments) {
     }
     ExpectSameDocument(text);
   }
+}
+
+// CBOR and MessagePack (issue 14): the same documents as JSON through the
+// same builder, against nlohmann's own readers as the oracle, on the same
+// random documents.
+TEST(JsonDocument, CborAndMessagePackGiveTheSameTreeAsTheirJson) {
+  std::mt19937_64 rng(14);
+  std::uniform_real_distribution<double> u(-1e3, 1e3);
+  for (int trial = 0; trial < 300; ++trial) {
+    Json doc = {{"name", "t" + std::to_string(trial)}, {"outer", Json::array()}};
+    const int n = static_cast<int>(rng() % 7);
+    for (int i = 0; i < n; ++i) {
+      if (rng() % 5 == 0) {
+        doc["outer"].push_back(static_cast<int>(rng() % 100) - 50);  // an integer vertex: kept
+      } else {
+        doc["outer"].push_back({u(rng), rng() % 2 ? Json(u(rng)) : Json(int(rng() % 9))});
+      }
+    }
+    if (rng() % 2) doc["holes"] = {doc["outer"], Json::array()};
+    if (rng() % 3 == 0) doc["vertices"] = {{1, 2, 3}, {4.5, 5, -6}};
+    for (const BodyFormat format : {BodyFormat::kCbor, BodyFormat::kMessagePack}) {
+      const std::string bytes = EncodeDocument(doc, format);
+      const Json parsed = ParseDocument(bytes, format);
+      EXPECT_EQ(DumpDocument(parsed), doc.dump()) << trial;
+      const std::vector<std::uint8_t> raw(bytes.begin(), bytes.end());
+      EXPECT_EQ(format == BodyFormat::kCbor ? Json::from_cbor(raw) : Json::from_msgpack(raw), doc);
+    }
+  }
+}
+
+// Hostile binary bodies: deep nesting is refused before the (recursive)
+// reader goes deeper, a CBOR tag and truncated input are parse errors, and a
+// MessagePack ext whose type would read as the packed-list subtype is a
+// plain byte string, never taken for packed points.
+TEST(JsonDocument, HostileBinaryBodies) {
+  std::string deep_cbor(100000, '\x81');  // arrays of one element, 100 000 deep
+  deep_cbor.push_back('\x01');
+  EXPECT_THROW(ParseDocument(deep_cbor, BodyFormat::kCbor, 64), DocumentTooDeep);
+  std::string deep_msgpack(100000, '\x91');
+  deep_msgpack.push_back('\x01');
+  EXPECT_THROW(ParseDocument(deep_msgpack, BodyFormat::kMessagePack, 64), DocumentTooDeep);
+  EXPECT_THROW(ParseDocument(std::string(80, '['), BodyFormat::kJson, 64), DocumentTooDeep);
+  EXPECT_NO_THROW(ParseDocument("[[[1]]]", BodyFormat::kJson, 3));
+  EXPECT_THROW(ParseDocument("[[[[1]]]]", BodyFormat::kJson, 3), DocumentTooDeep);
+  // A tagged CBOR value (tag 1, an epoch time) and a truncated map.
+  EXPECT_THROW(ParseDocument(std::string("\xc1\x01", 2), BodyFormat::kCbor), Json::parse_error);
+  EXPECT_THROW(ParseDocument(std::string("\xa1\x61", 2), BodyFormat::kCbor), Json::parse_error);
+  // {"outer": fixext16 of type -59 (0xc5)}: a map of one pair, the key, the ext.
+  const std::string ext =
+      std::string("\x81\xa5outer", 7) + std::string("\xd8\xc5", 2) + std::string(16, '\xff');
+  const Json forged = ParseDocument(ext, BodyFormat::kMessagePack);
+  ASSERT_TRUE(forged.contains("outer"));
+  EXPECT_TRUE(forged["outer"].is_binary());
+  EXPECT_FALSE(IsPackedPoints(forged["outer"]));
+  EXPECT_FALSE(IsList(forged["outer"]));
+}
+
+TEST(JsonDocument, FormatsFromContentTypeAndAccept) {
+  EXPECT_EQ(FormatOfContentType("application/cbor"), BodyFormat::kCbor);
+  EXPECT_EQ(FormatOfContentType("Application/CBOR; charset=binary"), BodyFormat::kCbor);
+  EXPECT_EQ(FormatOfContentType("application/msgpack"), BodyFormat::kMessagePack);
+  EXPECT_EQ(FormatOfContentType("application/x-msgpack"), BodyFormat::kMessagePack);
+  EXPECT_EQ(FormatOfContentType("application/vnd.msgpack"), BodyFormat::kMessagePack);
+  for (const char* json :
+       {"", "application/json", "text/plain", "application/x-www-form-urlencoded"})
+    EXPECT_EQ(FormatOfContentType(json), BodyFormat::kJson) << json;
+  EXPECT_EQ(FormatOfAccept(""), BodyFormat::kJson);
+  EXPECT_EQ(FormatOfAccept("*/*"), BodyFormat::kJson);
+  EXPECT_EQ(FormatOfAccept("application/cbor"), BodyFormat::kCbor);
+  EXPECT_EQ(FormatOfAccept("text/html, application/msgpack;q=0.9, */*;q=0.1"),
+            BodyFormat::kMessagePack);
+  EXPECT_EQ(FormatOfAccept("application/json, application/cbor"), BodyFormat::kJson);
+  EXPECT_STREQ(MediaType(BodyFormat::kCbor), "application/cbor");
+  EXPECT_STREQ(MediaType(BodyFormat::kMessagePack), "application/msgpack");
+  EXPECT_STREQ(MediaType(BodyFormat::kJson), "application/json");
+}
+
+// Every double written as JSON reads back bit-identical (nlohmann writes the
+// shortest text that round-trips, Grisu2 with a fallback): random bit
+// patterns over the whole range, subnormals, the extremes and -0.
+TEST(JsonDocument, EveryWrittenDoubleReadsBackBitIdentical) {
+  std::mt19937_64 rng(1414);
+  std::vector<double> values = {0.0,
+                                -0.0,
+                                std::numeric_limits<double>::min(),
+                                std::numeric_limits<double>::denorm_min(),
+                                -std::numeric_limits<double>::denorm_min(),
+                                std::numeric_limits<double>::max(),
+                                -std::numeric_limits<double>::max(),
+                                0.1,
+                                1.0 / 3,
+                                9007199254740993.0,
+                                5e-324};
+  while (values.size() < 200000) {
+    const std::uint64_t bits = rng();
+    double v;
+    std::memcpy(&v, &bits, sizeof v);
+    if (std::isfinite(v)) values.push_back(v);
+  }
+  std::size_t shortest = 0;
+  for (const double v : values) {
+    const Json doc = {{"outer", {{v, -v}}}};
+    const Json back = ParseDocument(EncodeDocument(doc, BodyFormat::kJson));
+    const double x = PackedCoordinate(back["outer"], 0, 0),
+                 y = PackedCoordinate(back["outer"], 0, 1);
+    ASSERT_EQ(std::memcmp(&x, &v, sizeof v), 0) << EncodeDocument(doc, BodyFormat::kJson);
+    const double mv = -v;
+    ASSERT_EQ(std::memcmp(&y, &mv, sizeof v), 0);
+    shortest += Json(v).dump().size() <= 24;
+  }
+  EXPECT_EQ(shortest, values.size());  // never more than 17 digits, sign and exponent
 }
 
 TEST(JsonDocument, PointListsArePackedBitIdentically) {

@@ -37,7 +37,9 @@ struct ApiRequest {
   std::string format = {};  // the ?format= query parameter: "", "json" or "obj"
   std::map<std::string, std::string> query = {};  // all query parameters
   std::string authorization = {};                 // the Authorization header
-  const std::atomic<bool>* cancel = nullptr;      // true once the client has gone
+  std::string content_type = {};  // the body's: JSON unless it names CBOR or MessagePack
+  std::string accept = {};        // the Accept header: the answer's format likewise
+  const std::atomic<bool>* cancel = nullptr;  // true once the client has gone
 };
 
 struct ApiResponse {
