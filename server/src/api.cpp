@@ -34,13 +34,12 @@ Json ParseBody(const std::string& body, const ApiLimits& limits, BodyFormat form
     // before the parser allocates (or, for CBOR, recurses) any further.
     return ParseDocument(body, format,
                          static_cast<std::size_t>(std::max(0, limits.max_json_depth)));
-  } catch (const DocumentTooDeep&) {
-    throw Problem(400, "malformed-json", "Malformed JSON",
-                  std::string(what) + " nesting is deeper than " +
-                      std::to_string(limits.max_json_depth) + " levels");
+  } catch (const DocumentRefused& e) {
+    // One problem type for every format (the vocabulary's), titled by it.
+    throw Problem(400, "malformed-json", "Malformed " + std::string(what),
+                  std::string(what) + " " + e.what());
   } catch (const Json::exception& e) {
-    throw Problem(400, "malformed-json", "Malformed JSON",
-                  format == BodyFormat::kJson ? e.what() : std::string(what) + ": " + e.what());
+    throw Problem(400, "malformed-json", "Malformed " + std::string(what), e.what());
   }
 }
 }  // namespace internal

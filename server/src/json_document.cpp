@@ -97,6 +97,39 @@ class PointPacker {
 // nlohmann's SAX interface, building the tree as its own DOM parser does
 // (a stack of open containers; a key's slot receives the next value), with
 // point lists diverted to the packer.
+// Well-formed UTF-8 (RFC 3629): no overlong forms, no surrogates, nothing
+// past U+10FFFF; what the JSON lexer accepts.
+bool ValidUtf8(std::string_view s) {
+  for (std::size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    std::size_t n = 0;
+    std::uint32_t lo = 0x80, hi = 0xBF;  // the range of the second byte
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if (c >= 0xC2 && c <= 0xDF) {
+      n = 1;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      n = 2;
+      if (c == 0xE0) lo = 0xA0;
+      if (c == 0xED) hi = 0x9F;  // no surrogates
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      n = 3;
+      if (c == 0xF0) lo = 0x90;
+      if (c == 0xF4) hi = 0x8F;
+    } else {
+      return false;
+    }
+    if (i + n >= s.size()) return false;  // cut short
+    for (std::size_t k = 1; k <= n; ++k) {
+      const auto b = static_cast<unsigned char>(s[i + k]);
+      if (b < (k == 1 ? lo : 0x80) || b > (k == 1 ? hi : 0xBF)) return false;
+    }
+    i += n + 1;
+  }
+  return true;
+}
+
 class DocumentBuilder {
  public:
   using number_integer_t = Json::number_integer_t;
@@ -125,13 +158,17 @@ class DocumentBuilder {
     if (packing_ && packer_.Coordinate(v, false)) return true;
     return Unpack() && Value(v);
   }
-  bool string(string_t& v) { return Unpack() && Value(std::move(v)); }
+  bool string(string_t& v) {
+    CheckText(v);
+    return Unpack() && Value(std::move(v));
+  }
   bool binary(binary_t& v) {
     v.clear_subtype();  // never taken for a packed list
     return Unpack() && Value(Json::binary(std::move(v)));
   }
 
-  explicit DocumentBuilder(std::size_t max_depth) : max_depth_(max_depth) {}
+  DocumentBuilder(std::size_t max_depth, bool check_utf8)
+      : max_depth_(max_depth), check_utf8_(check_utf8) {}
 
   bool start_object(std::size_t) {
     Deeper();
@@ -140,6 +177,7 @@ class DocumentBuilder {
     return true;
   }
   bool key(string_t& k) {
+    CheckText(k);
     key_holds_points_ = k == "outer" || k == "points" || k == "vertices";
     key_is_holes_ = k == "holes";
     slot_ = &(*stack_.back())[k];
@@ -236,11 +274,16 @@ class DocumentBuilder {
 
   void Deeper() {
     if (++depth_ > max_depth_) {
-      throw DocumentTooDeep("nesting is deeper than " + std::to_string(max_depth_) + " levels");
+      throw DocumentRefused("nesting is deeper than " + std::to_string(max_depth_) + " levels");
     }
   }
 
+  void CheckText(const string_t& text) const {
+    if (check_utf8_ && !ValidUtf8(text)) throw DocumentRefused("string is not UTF-8");
+  }
+
   std::size_t depth_ = 0, max_depth_;
+  bool check_utf8_;
   Json root_;
   std::vector<Json*> stack_;
   std::vector<bool> holes_;  // per open container: an array of rings ("holes")
@@ -304,7 +347,7 @@ void Dump(const Json& j, std::string& out) {
 }  // namespace
 
 Json ParseDocument(std::string_view bytes, BodyFormat format, std::size_t max_depth) {
-  DocumentBuilder builder(max_depth);
+  DocumentBuilder builder(max_depth, /*check_utf8=*/format != BodyFormat::kJson);
   switch (format) {
     case BodyFormat::kJson:
       Json::sax_parse(bytes, &builder);

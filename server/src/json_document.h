@@ -36,15 +36,18 @@ BodyFormat FormatOfAccept(std::string_view accept);
 // "application/json", "application/cbor" or "application/msgpack".
 const char* MediaType(BodyFormat format);
 
-// Thrown by ParseDocument when arrays and objects nest deeper than allowed.
-struct DocumentTooDeep : std::runtime_error {
+// Thrown by ParseDocument when arrays and objects nest deeper than allowed,
+// or a CBOR or MessagePack string is not UTF-8.
+struct DocumentRefused : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
 // Json::parse(bytes) (or from_cbor, from_msgpack), point lists packed;
-// throws the same Json::parse_error, and DocumentTooDeep past max_depth
+// throws the same Json::parse_error, and DocumentRefused past max_depth
 // nested containers (before the parser recurses further: the binary
-// readers recurse). CBOR tags are refused. O(bytes) time; memory: the tree
+// readers recurse) or for a string or key of a binary format that is not
+// UTF-8 (the binary readers do not check; the JSON lexer does, and no JSON
+// answer could carry it). CBOR tags are refused. O(bytes) time; memory: the tree
 // without the point lists, plus 8.125 bytes a coordinate (up to twice that
 // while a list's buffer grows).
 Json ParseDocument(std::string_view bytes, BodyFormat format = BodyFormat::kJson,

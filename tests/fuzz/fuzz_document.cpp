@@ -3,8 +3,9 @@
 // as JSON, as CBOR and as MessagePack. Each pair must agree on whether the
 // bytes parse and on the error, and the packed document must dump to the
 // same text as nlohmann's tree (binary values compared without subtypes,
-// which the parser clears). A binary document nested deeper than 64 levels
-// must be refused (the readers recurse, so the oracle is not asked).
+// which the parser clears). A binary document nested deeper than 64 levels,
+// or with a string that is not UTF-8, must be refused (the readers recurse,
+// and nlohmann cannot write such a string, so the oracle is not asked).
 #include <cstdint>
 #include <cstdlib>
 #include <string>
@@ -31,7 +32,9 @@ void Check(std::string_view bytes, BodyFormat format) {
   Json oracle, doc;
   try {
     doc = cspace::server::ParseDocument(bytes, format, format == BodyFormat::kJson ? SIZE_MAX : 64);
-  } catch (const cspace::server::DocumentTooDeep&) {
+  } catch (const cspace::server::DocumentRefused&) {
+    // Too deep or not UTF-8; JSON text is neither here (no depth limit, and
+    // its lexer checks UTF-8 first).
     if (format == BodyFormat::kJson) std::abort();
   } catch (const Json::exception& e) {
     got = e.what();

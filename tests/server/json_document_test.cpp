@@ -127,13 +127,13 @@ TEST(JsonDocument, CborAndMessagePackGiveTheSameTreeAsTheirJson) {
 TEST(JsonDocument, HostileBinaryBodies) {
   std::string deep_cbor(100000, '\x81');  // arrays of one element, 100 000 deep
   deep_cbor.push_back('\x01');
-  EXPECT_THROW(ParseDocument(deep_cbor, BodyFormat::kCbor, 64), DocumentTooDeep);
+  EXPECT_THROW(ParseDocument(deep_cbor, BodyFormat::kCbor, 64), DocumentRefused);
   std::string deep_msgpack(100000, '\x91');
   deep_msgpack.push_back('\x01');
-  EXPECT_THROW(ParseDocument(deep_msgpack, BodyFormat::kMessagePack, 64), DocumentTooDeep);
-  EXPECT_THROW(ParseDocument(std::string(80, '['), BodyFormat::kJson, 64), DocumentTooDeep);
+  EXPECT_THROW(ParseDocument(deep_msgpack, BodyFormat::kMessagePack, 64), DocumentRefused);
+  EXPECT_THROW(ParseDocument(std::string(80, '['), BodyFormat::kJson, 64), DocumentRefused);
   EXPECT_NO_THROW(ParseDocument("[[[1]]]", BodyFormat::kJson, 3));
-  EXPECT_THROW(ParseDocument("[[[[1]]]]", BodyFormat::kJson, 3), DocumentTooDeep);
+  EXPECT_THROW(ParseDocument("[[[[1]]]]", BodyFormat::kJson, 3), DocumentRefused);
   // A tagged CBOR value (tag 1, an epoch time) and a truncated map.
   EXPECT_THROW(ParseDocument(std::string("\xc1\x01", 2), BodyFormat::kCbor), Json::parse_error);
   EXPECT_THROW(ParseDocument(std::string("\xa1\x61", 2), BodyFormat::kCbor), Json::parse_error);
@@ -145,6 +145,28 @@ TEST(JsonDocument, HostileBinaryBodies) {
   EXPECT_TRUE(forged["outer"].is_binary());
   EXPECT_FALSE(IsPackedPoints(forged["outer"]));
   EXPECT_FALSE(IsList(forged["outer"]));
+}
+
+// Strings of a binary body must be UTF-8, as JSON's are: the lexer checks
+// JSON text, nothing checks CBOR or MessagePack.
+TEST(JsonDocument, BinaryStringsMustBeUtf8) {
+  auto cbor_text = [](const std::string& s) {
+    return std::string(1, static_cast<char>(0x60 + s.size())) + s;  // a short text string
+  };
+  for (const std::string ok : {"", "abc", "\xc3\xa9", "\xe2\x82\xac", "\xf0\x9f\x98\x80",
+                               "\xed\x9f\xbf", "\xf4\x8f\xbf\xbf"}) {
+    EXPECT_EQ(ParseDocument(cbor_text(ok), BodyFormat::kCbor), Json(ok)) << ok;
+    EXPECT_NO_THROW(Json(ok).dump());
+  }
+  for (const std::string bad : {"\xff", "\xc0\x80", "\xc3", "\xe0\x80\x80", "\xed\xa0\x80",
+                                "\xf4\x90\x80\x80", "\xf5\x80\x80\x80", "a\x80"}) {
+    EXPECT_THROW(ParseDocument(cbor_text(bad), BodyFormat::kCbor), DocumentRefused) << bad;
+    // The JSON lexer refuses the same bytes.
+    EXPECT_THROW(Json::parse("\"" + bad + "\""), Json::parse_error) << bad;
+  }
+  // A key too: {"\xff": 1} in MessagePack.
+  EXPECT_THROW(ParseDocument(std::string("\x81\xa1\xff\x01", 4), BodyFormat::kMessagePack),
+               DocumentRefused);
 }
 
 TEST(JsonDocument, FormatsFromContentTypeAndAccept) {

@@ -4,7 +4,8 @@
 // server must also stay up after each.
 //
 // A file: {"issue", "what", "setup": [request...]?, "request", "expect"},
-// request = {"method", "path", "body"?, "headers"?, "half_close"?}; "{scene}"
+// request = {"method", "path", "body"? (or "body_hex": raw bytes, with
+// "content_type"), "headers"?, "half_close"?}; "{scene}"
 // in a path is the id of the scene the first setup request created; with
 // "half_close": true the request is sent on a raw socket whose sending side
 // is then shut down (the answer must still arrive). expect:
@@ -115,13 +116,19 @@ std::optional<Answer> Send(httplib::Client& client, int port, const Json& reques
     for (const auto& [k, v] : request["headers"].items()) headers.emplace(k, v.get<std::string>());
   }
   const std::string method = request.at("method").get<std::string>();
-  const std::string body = request.contains("body") ? request["body"].dump() : "";
+  std::string body = request.contains("body") ? request["body"].dump() : "";
+  if (request.contains("body_hex")) {  // raw bytes: a CBOR or MessagePack body
+    const std::string hex = request["body_hex"].get<std::string>();
+    body.clear();
+    for (std::size_t k = 0; k + 1 < hex.size(); k += 2)
+      body.push_back(static_cast<char>(std::stoi(hex.substr(k, 2), nullptr, 16)));
+  }
+  const std::string type = request.value("content_type", "application/json");
   if (request.value("half_close", false)) return SendHalfClosed(port, method, path, body);
   const httplib::Result r = method == "GET"   ? client.Get(path, headers)
-                            : method == "PUT" ? client.Put(path, headers, body, "application/json")
-                            : method == "DELETE"
-                                ? client.Delete(path, headers)
-                                : client.Post(path, headers, body, "application/json");
+                            : method == "PUT" ? client.Put(path, headers, body, type.c_str())
+                            : method == "DELETE" ? client.Delete(path, headers)
+                                                 : client.Post(path, headers, body, type.c_str());
   if (!r) return std::nullopt;
   return Answer{r->status, r->body, r->get_header_value("Content-Type")};
 }
