@@ -240,6 +240,25 @@ bool IsConvex(const Ring& ring) {
   return true;
 }
 
+bool IsStrictlyConvexSimple(const Ring& ring) {
+  const size_t n = ring.size();
+  if (n < 3) return false;
+  const int turn = Orientation(ring[n - 1], ring[0], ring[1]);
+  if (turn == 0) return false;
+  size_t wraps = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const Point2& a = ring[i];
+    const Point2& b = ring[(i + 1) % n];
+    const Point2& c = ring[(i + 2) % n];
+    if (Orientation(a, b, c) != turn) return false;
+    // Turning left by less than pi, the next edge's polar angle is larger
+    // unless the turn crosses angle 0: each such wrap is one turn round.
+    const int order = ComparePolarAngle(a, b, b, c);
+    wraps += turn > 0 ? order > 0 : order < 0;
+  }
+  return wraps == 1;
+}
+
 Result<PolygonWithHoles> ValidatePolygon(const PolygonWithHoles& input, int input_id) {
   if (auto err = CheckCoordinates(input.outer, Location::kOuterRing, input_id)) return *err;
   for (size_t h = 0; h < input.holes.size(); ++h) {
@@ -252,8 +271,12 @@ Result<PolygonWithHoles> ValidatePolygon(const PolygonWithHoles& input, int inpu
   for (size_t r = 0; r < rings.size(); ++r) {
     if (auto err = CheckRingShape(rings[r], static_cast<int>(r) - 1, input_id)) return *err;
   }
-  if (auto err = CheckContacts(rings, input_id)) return *err;
-  if (auto err = CheckNesting(rings, input_id)) return *err;
+  // A lone strictly convex ring that goes round once is simple: no sweep.
+  const bool convex = rings.size() == 1 && IsStrictlyConvexSimple(rings[0].points);
+  if (!convex) {
+    if (auto err = CheckContacts(rings, input_id)) return *err;
+    if (auto err = CheckNesting(rings, input_id)) return *err;
+  }
 
   PolygonWithHoles out;
   out.outer = std::move(rings[0].points);

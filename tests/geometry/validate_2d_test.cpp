@@ -1,5 +1,6 @@
 #include "cspace/geometry/validate_2d.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -196,6 +197,52 @@ TEST(Validate, LargeStarPolygonIsSimple) {
   auto r = ValidatePolygon(Poly(star));
   ASSERT_TRUE(r.ok()) << r.error().message;
   EXPECT_EQ(r.value().outer.size(), static_cast<size_t>(n));
+}
+
+// The O(n) path (issue 14): a lone ring that turns strictly one way and goes
+// round once is simple without the sweep. Rings that turn one way but wind
+// two or three times (pentagrams, heptagrams) must still be refused, and
+// every ring the test makes is judged against the all-pairs definition.
+TEST(Validate, StrictlyConvexRingsSkipTheSweepAndMultiWoundOnesAreCaught) {
+  std::mt19937_64 rng(14);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int fast = 0, wound = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const int n = 3 + static_cast<int>(rng() % 12);
+    const int winds = 1 + static_cast<int>(rng() % 3);  // times round the centre
+    // Angles increasing by less than pi: strictly convex when it winds once
+    // (points on a circle), a star polygon {n/winds} when more.
+    Ring ring;
+    for (int i = 0; i < n; ++i) {
+      const double t = 2 * M_PI * winds * (i + 0.3 * u(rng)) / n;
+      ring.push_back({std::cos(t) * 10, std::sin(t) * 10});
+    }
+    if (trial % 2) std::reverse(ring.begin(), ring.end());
+    bool strict_turns = true;
+    int turn = 0;
+    for (int i = 0; i < n; ++i) {
+      const int o = Orientation(ring[(i + n - 1) % n], ring[i], ring[(i + 1) % n]);
+      if (o == 0 || (turn != 0 && o != turn)) strict_turns = false;
+      turn = o;
+    }
+    const bool simple = BruteForceSimple(ring);
+    EXPECT_EQ(IsStrictlyConvexSimple(ring), strict_turns && simple) << "trial " << trial;
+    auto r = ValidatePolygon(Poly(ring));
+    if (!r.ok() && r.error().status == Status::kZeroArea) continue;
+    ASSERT_EQ(r.ok(), simple) << "trial " << trial << " winds " << winds;
+    if (r.ok()) {
+      EXPECT_EQ(RingOrientation(r.value().outer), 1);
+    }
+    fast += IsStrictlyConvexSimple(ring);
+    wound += strict_turns && !simple;
+  }
+  EXPECT_GT(fast, 500);
+  EXPECT_GT(wound, 300);
+  // Collinear vertices and a reflex one take the sweep, and are judged by it.
+  EXPECT_FALSE(IsStrictlyConvexSimple({{0, 0}, {2, 0}, {4, 0}, {4, 4}}));
+  EXPECT_TRUE(ValidatePolygon(Poly({{0, 0}, {2, 0}, {4, 0}, {4, 4}})).ok());
+  EXPECT_FALSE(IsStrictlyConvexSimple({{0, 0}, {4, 0}, {1, 1}, {0, 4}}));
+  EXPECT_TRUE(IsStrictlyConvexSimple(kSquare));
 }
 
 TEST(IsConvex, DetectsReflexVertex) {

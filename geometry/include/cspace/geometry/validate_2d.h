@@ -23,12 +23,21 @@ inline constexpr double kMaxCoordinate = 1e100;
 // Every decision uses exact predicates. O(N log N) for N vertices in all:
 // the contact sweep, then one point location per hole against the outer ring
 // (edges bucketed in y-slabs) and against the holes whose box holds it (grid
-// buckets).
+// buckets). A polygon without holes whose ring is strictly convex and goes
+// round once (IsStrictlyConvexSimple) is simple without the sweep: O(N).
 Result<PolygonWithHoles> ValidatePolygon(const PolygonWithHoles& input, int input_id = 0);
 
 // True when the counter-clockwise simple ring turns left or goes straight at
 // every vertex. O(n), exact.
 bool IsConvex(const Ring& ccw_ring);
+
+// True when the ring (no repeated consecutive vertices) turns strictly the
+// same way at every vertex and its edges' directions go round exactly once:
+// then it is a simple, strictly convex polygon (a locally convex closed
+// polygon with turning number 1), so no sweep is needed to know it. A ring
+// that turns one way but winds twice (a pentagram) is not. O(n), exact
+// (orientations, and exact polar-angle comparisons to count the wraps).
+bool IsStrictlyConvexSimple(const Ring& ring);
 
 // +1 when the simple ring is counter-clockwise, -1 when clockwise: the turn at
 // its lexicographically smallest vertex. O(n), exact.
