@@ -36,6 +36,7 @@ void Check(std::string_view bytes, BodyFormat format) {
     // Too deep or not UTF-8; JSON text is neither here (no depth limit, and
     // its lexer checks UTF-8 first).
     if (format == BodyFormat::kJson) std::abort();
+    return;
   } catch (const Json::exception& e) {
     got = e.what();
   }
