@@ -170,8 +170,9 @@ class DocumentBuilder {
   DocumentBuilder(std::size_t max_depth, bool check_utf8)
       : max_depth_(max_depth), check_utf8_(check_utf8) {}
 
-  bool start_object(std::size_t) {
+  bool start_object(std::size_t len) {
     Deeper();
+    Sized(len, Json::object_t().max_size(), "object");
     if (!Unpack()) return false;
     Open(Value(Json::value_t::object), false);
     return true;
@@ -190,8 +191,9 @@ class DocumentBuilder {
     return true;
   }
 
-  bool start_array(std::size_t) {
+  bool start_array(std::size_t len) {
     Deeper();
+    Sized(len, Json::array_t().max_size(), "array");
     if (packing_ && packer_.BeginPoint()) return true;
     if (!Unpack()) return false;
     const bool parent_object = !stack_.empty() && stack_.back()->is_object();
@@ -275,6 +277,16 @@ class DocumentBuilder {
   void Deeper() {
     if (++depth_ > max_depth_) {
       throw DocumentRefused("nesting is deeper than " + std::to_string(max_depth_) + " levels");
+    }
+  }
+
+  // A binary format states a container's size up front: one no container
+  // can hold is nlohmann's error 408, as its own reader raises it.
+  static void Sized(std::size_t len, std::size_t max, const char* what) {
+    if (len != static_cast<std::size_t>(-1) && len > max) {
+      throw Json::out_of_range::create(
+          408, std::string("excessive ") + what + " size: " + std::to_string(len),
+          static_cast<const Json*>(nullptr));
     }
   }
 

@@ -99,7 +99,7 @@ TEST(JsonDocument, CborAndMessagePackGiveTheSameTreeAsTheirJson) {
   std::mt19937_64 rng(14);
   std::uniform_real_distribution<double> u(-1e3, 1e3);
   for (int trial = 0; trial < 300; ++trial) {
-    Json doc = {{"name", "t" + std::to_string(trial)}, {"outer", Json::array()}};
+    Json doc = {{"name", std::to_string(trial)}, {"outer", Json::array()}};
     const int n = static_cast<int>(rng() % 7);
     for (int i = 0; i < n; ++i) {
       if (rng() % 5 == 0) {
@@ -134,6 +134,21 @@ TEST(JsonDocument, HostileBinaryBodies) {
   EXPECT_THROW(ParseDocument(std::string(80, '['), BodyFormat::kJson, 64), DocumentRefused);
   EXPECT_NO_THROW(ParseDocument("[[[1]]]", BodyFormat::kJson, 3));
   EXPECT_THROW(ParseDocument("[[[[1]]]]", BodyFormat::kJson, 3), DocumentRefused);
+  // An array stated larger than any can be (found by fuzz_document): the
+  // same error as nlohmann's reader, not a later one.
+  std::string huge(9, '\x9b');  // an array, its 8-byte length 0x9b9b...
+  huge.push_back('\x01');
+  try {
+    ParseDocument(huge, BodyFormat::kCbor);
+    ADD_FAILURE() << "parsed";
+  } catch (const Json::exception& e) {
+    try {
+      const Json parsed = Json::from_cbor(std::vector<std::uint8_t>(huge.begin(), huge.end()));
+      ADD_FAILURE() << "the oracle parsed " << parsed.dump();
+    } catch (const Json::exception& oracle) {
+      EXPECT_STREQ(e.what(), oracle.what());
+    }
+  }
   // A tagged CBOR value (tag 1, an epoch time) and a truncated map.
   EXPECT_THROW(ParseDocument(std::string("\xc1\x01", 2), BodyFormat::kCbor), Json::parse_error);
   EXPECT_THROW(ParseDocument(std::string("\xa1\x61", 2), BodyFormat::kCbor), Json::parse_error);
