@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <optional>
@@ -155,6 +156,7 @@ class DocumentBuilder {
     return Unpack() && Value(v);
   }
   bool number_float(number_float_t v, const string_t&) {
+    if (binary_ && !std::isfinite(v)) throw DocumentRefused("number is not finite");
     if (packing_ && packer_.Coordinate(v, false)) return true;
     return Unpack() && Value(v);
   }
@@ -167,8 +169,9 @@ class DocumentBuilder {
     return Unpack() && Value(Json::binary(std::move(v)));
   }
 
-  DocumentBuilder(std::size_t max_depth, bool check_utf8)
-      : max_depth_(max_depth), check_utf8_(check_utf8) {}
+  // binary: a CBOR or MessagePack body, whose strings and numbers the
+  // reader does not hold to what JSON text can say.
+  DocumentBuilder(std::size_t max_depth, bool binary) : max_depth_(max_depth), binary_(binary) {}
 
   bool start_object(std::size_t len) {
     Deeper();
@@ -291,11 +294,11 @@ class DocumentBuilder {
   }
 
   void CheckText(const string_t& text) const {
-    if (check_utf8_ && !ValidUtf8(text)) throw DocumentRefused("string is not UTF-8");
+    if (binary_ && !ValidUtf8(text)) throw DocumentRefused("string is not UTF-8");
   }
 
   std::size_t depth_ = 0, max_depth_;
-  bool check_utf8_;
+  bool binary_;
   Json root_;
   std::vector<Json*> stack_;
   std::vector<bool> holes_;  // per open container: an array of rings ("holes")
@@ -359,7 +362,7 @@ void Dump(const Json& j, std::string& out) {
 }  // namespace
 
 Json ParseDocument(std::string_view bytes, BodyFormat format, std::size_t max_depth) {
-  DocumentBuilder builder(max_depth, /*check_utf8=*/format != BodyFormat::kJson);
+  DocumentBuilder builder(max_depth, /*binary=*/format != BodyFormat::kJson);
   switch (format) {
     case BodyFormat::kJson:
       Json::sax_parse(bytes, &builder);

@@ -37,7 +37,7 @@ BodyFormat FormatOfAccept(std::string_view accept);
 const char* MediaType(BodyFormat format);
 
 // Thrown by ParseDocument when arrays and objects nest deeper than allowed,
-// or a CBOR or MessagePack string is not UTF-8.
+// or a CBOR or MessagePack string is not UTF-8 or a number not finite.
 struct DocumentRefused : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
@@ -46,8 +46,9 @@ struct DocumentRefused : std::runtime_error {
 // throws the same Json::parse_error, and DocumentRefused past max_depth
 // nested containers (before the parser recurses further: the binary
 // readers recurse) or for a string or key of a binary format that is not
-// UTF-8 (the binary readers do not check; the JSON lexer does, and no JSON
-// answer could carry it). CBOR tags are refused. O(bytes) time; memory: the tree
+// UTF-8, or a NaN or infinite number in one (the binary readers take both;
+// JSON text can say neither, and no JSON answer could carry them). CBOR
+// tags are refused. O(bytes) time; memory: the tree
 // without the point lists, plus 8.125 bytes a coordinate (up to twice that
 // while a list's buffer grows).
 Json ParseDocument(std::string_view bytes, BodyFormat format = BodyFormat::kJson,

@@ -162,9 +162,9 @@ TEST(JsonDocument, HostileBinaryBodies) {
   EXPECT_FALSE(IsList(forged["outer"]));
 }
 
-// Strings of a binary body must be UTF-8, as JSON's are: the lexer checks
-// JSON text, nothing checks CBOR or MessagePack.
-TEST(JsonDocument, BinaryStringsMustBeUtf8) {
+// Strings of a binary body must be UTF-8 and its numbers finite, as JSON's
+// are: the lexer checks JSON text, nothing checks CBOR or MessagePack.
+TEST(JsonDocument, BinaryStringsMustBeUtf8AndNumbersFinite) {
   auto cbor_text = [](const std::string& s) {
     return std::string(1, static_cast<char>(0x60 + s.size())) + s;  // a short text string
   };
@@ -179,6 +179,15 @@ TEST(JsonDocument, BinaryStringsMustBeUtf8) {
     // The JSON lexer refuses the same bytes.
     EXPECT_THROW(Json::parse("\"" + bad + "\""), Json::parse_error) << bad;
   }
+  // Nor NaN or infinity, which JSON text cannot say (1e999 overflows).
+  for (const double v : {std::nan(""), std::numeric_limits<double>::infinity(),
+                         -std::numeric_limits<double>::infinity()}) {
+    const std::string doc = EncodeDocument(Json{{"outer", {{v, 0}, {1, 0}}}}, BodyFormat::kCbor);
+    EXPECT_THROW(ParseDocument(doc, BodyFormat::kCbor), DocumentRefused) << v;
+    const std::string mp = EncodeDocument(Json::array({v}), BodyFormat::kMessagePack);
+    EXPECT_THROW(ParseDocument(mp, BodyFormat::kMessagePack), DocumentRefused) << v;
+  }
+  EXPECT_THROW({ const Json j = Json::parse("[1e999]"); }, Json::out_of_range);
   // A key too: {"\xff": 1} in MessagePack.
   EXPECT_THROW(ParseDocument(std::string("\x81\xa1\xff\x01", 4), BodyFormat::kMessagePack),
                DocumentRefused);
