@@ -428,6 +428,18 @@ const char* MediaType(BodyFormat format) {
   return "application/json";
 }
 
+const char* FormatName(BodyFormat format) {
+  switch (format) {
+    case BodyFormat::kCbor:
+      return "CBOR";
+    case BodyFormat::kMessagePack:
+      return "MessagePack";
+    case BodyFormat::kJson:
+      break;
+  }
+  return "JSON";
+}
+
 std::string EncodeDocument(const Json& document, BodyFormat format) {
   std::string out;
   switch (format) {

@@ -35,6 +35,8 @@ BodyFormat FormatOfContentType(std::string_view content_type);
 BodyFormat FormatOfAccept(std::string_view accept);
 // "application/json", "application/cbor" or "application/msgpack".
 const char* MediaType(BodyFormat format);
+// "JSON", "CBOR" or "MessagePack", for messages.
+const char* FormatName(BodyFormat format);
 
 // Thrown by ParseDocument when arrays and objects nest deeper than allowed,
 // or a CBOR or MessagePack string is not UTF-8 or a number not finite.

@@ -211,6 +211,7 @@ TEST(JsonDocument, FormatsFromContentTypeAndAccept) {
   EXPECT_STREQ(MediaType(BodyFormat::kCbor), "application/cbor");
   EXPECT_STREQ(MediaType(BodyFormat::kMessagePack), "application/msgpack");
   EXPECT_STREQ(MediaType(BodyFormat::kJson), "application/json");
+  EXPECT_STREQ(FormatName(BodyFormat::kMessagePack), "MessagePack");
 }
 
 // Every double written as JSON reads back bit-identical (nlohmann writes the
