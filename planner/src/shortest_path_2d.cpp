@@ -92,7 +92,8 @@ std::vector<std::uint32_t> Hull(const std::vector<Point2>& points) {
 
 }  // namespace
 
-ShortestPaths2d::ShortestPaths2d(geometry::PolygonSet c_obstacles) : free_(std::move(c_obstacles)) {
+ShortestPaths2d::ShortestPaths2d(geometry::PolygonSet c_obstacles, std::size_t keep_corners)
+    : free_(std::move(c_obstacles)) {
   const geometry::PolygonSet& set = free_.c_obstacles();
   const auto [box, vertices] = Extent(set);
   eta_ = std::ldexp(vertices == 0 ? 1.0 : std::max(1.0, Magnitude(box)), -40);
@@ -120,6 +121,10 @@ ShortestPaths2d::ShortestPaths2d(geometry::PolygonSet c_obstacles) : free_(std::
     add_ring(polygon.outer, true);
     for (const auto& hole : polygon.holes) add_ring(hole, false);
   }
+  if (corners_.size() <= keep_corners) {
+    mutual_once_ = std::make_unique<std::once_flag[]>(corners_.size());
+    mutual_.resize(corners_.size());
+  }
   if (vertices == 0) return;
   // The segment checks: edges bucketed about one per cell; the margin covers
   // the rounding of the cells' bounds and of the interpolation at these
@@ -128,6 +133,18 @@ ShortestPaths2d::ShortestPaths2d(geometry::PolygonSet c_obstacles) : free_(std::
   const geometry::BucketGrid grid = geometry::BucketGrid::Over(box, side, side);
   edges_ = EdgeIndex2d(set, grid,
                        1e-7 * std::max(grid.cw, grid.ch) + geometry::RoundingSlack(Magnitude(box)));
+}
+
+const std::vector<std::uint32_t>* ShortestPaths2d::Mutual(std::uint32_t i) const {
+  if (!mutual_once_) return nullptr;
+  std::call_once(mutual_once_[i], [&] {
+    const Corner& c = corners_[i];
+    for (std::uint32_t j = 0; j < corners_.size(); ++j) {
+      const Corner& d = corners_[j];
+      if (j != i && d.usable && Tangent(c, d.at) && Tangent(d, c.at)) mutual_[i].push_back(j);
+    }
+  });
+  return &mutual_[i];
 }
 
 bool ShortestPaths2d::Tangent(const Corner& c, const Point2& p) {
@@ -151,12 +168,18 @@ ExactPath ShortestPaths2d::Shortest(const geometry::Box2& bounds, const Point2& 
     out.length = Dist(start, goal);
     return out;
   }
+  constexpr std::uint32_t kNone = UINT32_MAX;
   std::vector<const Corner*> nodes;
-  for (const Corner& c : corners_) {
-    if (c.usable && InBox(bounds, c.turn)) nodes.push_back(&c);
+  std::vector<std::uint32_t> node_of(corners_.size(), kNone), corner_of;
+  for (std::uint32_t i = 0; i < corners_.size(); ++i) {
+    const Corner& c = corners_[i];
+    if (!c.usable || !InBox(bounds, c.turn)) continue;
+    node_of[i] = static_cast<std::uint32_t>(nodes.size());
+    nodes.push_back(&c);
+    corner_of.push_back(i);
   }
   const auto n = static_cast<std::uint32_t>(nodes.size());
-  const std::uint32_t s = n, t = n + 1, kNone = UINT32_MAX;
+  const std::uint32_t s = n, t = n + 1;
   auto pos = [&](std::uint32_t k) { return k < n ? nodes[k]->turn : k == s ? start : goal; };
   auto at = [&](std::uint32_t k) { return k < n ? nodes[k]->at : k == s ? start : goal; };
   std::vector<double> g(n + 2, kInfinity), best(n + 2, kInfinity);
@@ -175,14 +198,13 @@ ExactPath ShortestPaths2d::Shortest(const geometry::Box2& bounds, const Point2& 
   // towards the side the corner lies on, or goes straight on; one turning
   // away could be cut short) and tangent to the corners at both ends
   // (Rohnert). The cheapest test first.
+  auto taut = [&](std::uint32_t c, const Point2& q) {
+    const int turn = Orientation(at(parent[c]), nodes[c]->at, q);
+    return turn == 0 || side[c] == 0 || turn == side[c];
+  };
   auto candidate = [&](std::uint32_t c, std::uint32_t w) {
     const Point2 q = at(w);
-    if (c != s) {
-      const Corner& k = *nodes[c];
-      const int turn = Orientation(at(parent[c]), k.at, q);
-      if (turn != 0 && side[c] != 0 && turn != side[c]) return false;
-      if (!Tangent(k, q)) return false;
-    }
+    if (c != s && (!taut(c, q) || !Tangent(*nodes[c], q))) return false;
     return w >= n || Tangent(*nodes[w], at(c));
   };
   // A* with lazy edges and dominance: w keeps one open entry, its best
@@ -196,9 +218,23 @@ ExactPath ShortestPaths2d::Shortest(const geometry::Box2& bounds, const Point2& 
     best[w] = ng;
     open.push({ng + Dist(pos(w), goal), w, c});
   };
+  // From a corner whose mutually tangent corners are known, only those
+  // (then only tautness is left to test).
   auto expand = [&](std::uint32_t v) {
-    for (std::uint32_t w = 0; w < n; ++w) {
-      if (!closed[w]) offer(v, w);
+    const std::vector<std::uint32_t>* mutual = v < n ? Mutual(corner_of[v]) : nullptr;
+    if (mutual == nullptr) {
+      for (std::uint32_t w = 0; w < n; ++w) {
+        if (!closed[w]) offer(v, w);
+      }
+    } else {
+      for (const std::uint32_t j : *mutual) {
+        const std::uint32_t w = node_of[j];
+        if (w == kNone || closed[w]) continue;
+        const double ng = g[v] + Dist(pos(v), pos(w));
+        if (!(ng < best[w]) || !taut(v, nodes[w]->at)) continue;
+        best[w] = ng;
+        open.push({ng + Dist(pos(w), goal), w, v});
+      }
     }
     offer(v, t);
   };

@@ -1,5 +1,7 @@
 #include "cspace/server/cspace_cache.h"
 
+#include <algorithm>
+
 #include "cspace/planner/point_query_2d.h"
 #include "cspace/planner/point_query_3d.h"
 #include "cspace/planner/shortest_path_2d.h"
@@ -10,11 +12,20 @@ namespace {
 std::size_t EstimateBytes(const geometry::Cspace2& c2, const geometry::Cspace3& c3) {
   std::size_t bytes = 512;
   // 2D: the polygons, and for the shortest paths a copy of them, their
-  // boxes and a corner (72 bytes) per vertex at most.
+  // boxes, a corner (72 bytes) and an indexed edge per vertex at most, and
+  // the corners' kept tangent lists (about V^2 / 4 4-byte entries, for at
+  // most kKeepCorners corners).
+  std::size_t vertices = 0;
   for (const auto& p : c2.obstacles) {
-    bytes += 2 * (64 + 16 * p.outer.size()) + 32 + 72 * p.outer.size();
-    for (const auto& h : p.holes) bytes += 2 * (32 + 16 * h.size()) + 72 * h.size();
+    bytes += 2 * (64 + 16 * p.outer.size()) + 32 + 120 * p.outer.size();
+    vertices += p.outer.size();
+    for (const auto& h : p.holes) {
+      bytes += 2 * (32 + 16 * h.size()) + 120 * h.size();
+      vertices += h.size();
+    }
   }
+  const std::size_t kept = std::min(vertices, planner::ShortestPaths2d::kKeepCorners);
+  bytes += kept * kept;
   for (const auto& p : c3.obstacles) {
     // The polytope, and about as much again twice over for its ConvexObstacle3
     // (vertices, faces, edges, silhouettes) and its ClearanceIndex3d body.

@@ -235,6 +235,24 @@ TEST(ShortestPaths2d, EqualsTheFullVisibilityGraphOn100Scenes) {
   EXPECT_GT(found, 90);
 }
 
+// The corners' kept lists of mutually tangent corners change no answer:
+// the same paths, bit for bit, with them (warm, after a first query) and
+// without (every corner tested on every expansion).
+TEST(ShortestPaths2d, KeptTangentListsChangeNoAnswer) {
+  std::mt19937_64 rng(1721);
+  for (int index = 0; index < 40; ++index) {
+    const Scene scene = RandomScene(rng, index);
+    const ShortestPaths2d kept(scene.set), unkept(scene.set, 0);
+    for (int round = 0; round < 2; ++round) {  // cold, then warm
+      const ExactPath a = kept.Shortest(kBox, scene.start, scene.goal, {});
+      const ExactPath b = unkept.Shortest(kBox, scene.start, scene.goal, {});
+      ASSERT_EQ(a.status, b.status) << index;
+      EXPECT_EQ(a.path, b.path) << index;
+      EXPECT_EQ(a.expanded, b.expanded) << index;
+    }
+  }
+}
+
 TEST(ShortestPaths2d, FindsEveryDoorWiderThanCompleteTo) {
   std::mt19937_64 rng(1718);
   const double doors[] = {-1e-3, 0.0, 1e-12, 1e-9, 1e-6, 1e-3, 0.05, 0.2, 0.5};

@@ -12,6 +12,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <mutex>
 #include <vector>
 
 #include "cspace/geometry/deadline.h"
@@ -41,7 +43,11 @@ class ShortestPaths2d {
   // eta = 2^-40 times the largest coordinate magnitude (at least 1), and kept
   // when the moved point is exactly free. O(n) for n vertices, plus the
   // exact freedom test of each corner.
-  explicit ShortestPaths2d(geometry::PolygonSet c_obstacles);
+  // keep_corners: the most corners for which each one's mutually tangent
+  // corners are kept once computed (see Mutual).
+  explicit ShortestPaths2d(geometry::PolygonSet c_obstacles,
+                           std::size_t keep_corners = kKeepCorners);
+  static constexpr std::size_t kKeepCorners = 3072;
 
   // The shortest path from start to goal inside the closed box `bounds`
   // (the visibility graph of Lozano-Perez and Wesley, CACM 1979, searched
@@ -102,7 +108,17 @@ class ShortestPaths2d {
 
   FreeSpace2d free_;
   double eta_ = 0.0;
+  // The usable corners mutually tangent with usable corner i (indices into
+  // corners_): computed on i's first expansion and kept, so a scene's later
+  // queries scan only those, not all V. Kept while there are at most
+  // keep_corners corners (at most V^2 4-byte entries: 36 MB at 3072; about
+  // a quarter of that in practice); null otherwise (the search tests every
+  // corner). Thread-safe (one flag per corner).
+  const std::vector<std::uint32_t>* Mutual(std::uint32_t i) const;
+
   std::vector<Corner> corners_;  // every convex corner of every ring
+  std::unique_ptr<std::once_flag[]> mutual_once_;
+  mutable std::vector<std::vector<std::uint32_t>> mutual_;
   // The segment checks: both ends of every segment checked are known free.
   EdgeIndex2d edges_;
 };
