@@ -154,19 +154,27 @@ GridCell CellOf(const GridFrame& f, const Point2& p) {
           FloorIndex((p.y - f.origin.y) / f.resolution, -1, f.height)};
 }
 
+// Whether the closed segment pq (a point when p == q) meets a C-obstacle:
+// exact either way, through the space's FreeSpace2d index when it has one
+// (its C-obstacles are the same), else against every polygon.
+bool Hits(const PolygonGrid2& space, const Point2& p, const Point2& q) {
+  if (space.paths != nullptr) return !space.paths->free_space().FreeMotion(p, q);
+  return SegmentHitsPolygons(p, q, space.c_obstacles);
+}
+
 // Start and goal checks shared by every search, by the frame and the exact
 // C-obstacles (the conservative grid may block the cell of a free endpoint):
 // false (with out.status set) when the query ends here.
-bool Begin(const geometry::PolygonSet& c_obstacles, const GridFrame& f, const Point2& start,
-           const Point2& goal, PathPlan& out) {
+bool Begin(const PolygonGrid2& space, const Point2& start, const Point2& goal, PathPlan& out) {
+  const GridFrame& f = space.frame;
   auto inside = [&f](GridCell c) {
     return c.x >= 0 && c.y >= 0 && c.x < f.width && c.y < f.height;
   };
   if (!inside(CellOf(f, start)) || !inside(CellOf(f, goal))) {
     out.status = PlanStatus::kOutOfBounds;
-  } else if (SegmentHitsPolygons(start, start, c_obstacles)) {
+  } else if (Hits(space, start, start)) {
     out.status = PlanStatus::kStartInCollision;
-  } else if (SegmentHitsPolygons(goal, goal, c_obstacles)) {
+  } else if (Hits(space, goal, goal)) {
     out.status = PlanStatus::kGoalInCollision;
   } else {
     return true;
@@ -176,11 +184,11 @@ bool Begin(const geometry::PolygonSet& c_obstacles, const GridFrame& f, const Po
 
 // Verifies every segment exactly and measures the path; on a failed check
 // (a bug, never expected) the plan is dropped.
-void Finish(const geometry::PolygonSet& c_obstacles, PathPlan& out) {
+void Finish(const PolygonGrid2& space, PathPlan& out) {
   out.path.erase(std::unique(out.path.begin(), out.path.end()), out.path.end());
   out.length = 0;
   for (size_t k = 1; k < out.path.size(); ++k) {
-    if (SegmentHitsPolygons(out.path[k - 1], out.path[k], c_obstacles)) {
+    if (Hits(space, out.path[k - 1], out.path[k])) {
       out.status = PlanStatus::kNoPath;
       out.path.clear();
       out.length = 0;
@@ -189,6 +197,10 @@ void Finish(const geometry::PolygonSet& c_obstacles, PathPlan& out) {
     out.length += std::hypot(out.path[k].x - out.path[k - 1].x, out.path[k].y - out.path[k - 1].y);
   }
 }
+
+// What a grid no_path guarantees: a path with more clearance than a cell's
+// diagonal only visits free cells (and starts in one), so none has.
+double GridCompleteTo(const GridFrame& f) { return 2 * kSqrt2 * f.resolution * (1 + 1e-6); }
 
 // A free endpoint joined to the grid: the free cells whose centres it sees
 // exactly (in index order), all within `radius` cells of its own.
@@ -238,7 +250,7 @@ PathPlan PlanOnGrid(const PolygonGrid2& space, const PlanQuery<Point2>& q, PathP
   if ((join_start || join_goal) && index->Visible(q.start, q.goal)) {
     out.status = PlanStatus::kFound;
     out.path = {q.start, q.goal};
-    Finish(c_obstacles, out);
+    Finish(space, out);
     return out;
   }
   const auto cells = static_cast<std::uint32_t>(std::size_t(f.width) * f.height);
@@ -248,8 +260,7 @@ PathPlan PlanOnGrid(const PolygonGrid2& space, const PlanQuery<Point2>& q, PathP
   const std::vector<std::uint32_t>& entries = entry.cells;
   const std::vector<std::uint32_t>& exits = exit.cells;
   if ((join_start && entries.empty()) || (join_goal && exits.empty())) {
-    // A path with clearance above a cell's diagonal starts in a free cell.
-    out.complete_to = 2 * kSqrt2 * f.resolution * (1 + 1e-6);
+    out.complete_to = GridCompleteTo(f);
     return out;
   }
   const std::uint32_t source =
@@ -295,7 +306,7 @@ PathPlan PlanOnGrid(const PolygonGrid2& space, const PlanQuery<Point2>& q, PathP
   out.status = search.status;
   out.expanded = search.expanded;
   if (search.status == PlanStatus::kNoPath) {
-    out.complete_to = 2 * kSqrt2 * f.resolution * (1 + 1e-6);
+    out.complete_to = GridCompleteTo(f);
     return out;
   }
   if (search.status != PlanStatus::kFound) return out;
@@ -311,7 +322,7 @@ PathPlan PlanOnGrid(const PolygonGrid2& space, const PlanQuery<Point2>& q, PathP
     }
     out.path.push_back(q.goal);
   }
-  Finish(c_obstacles, out);
+  Finish(space, out);
   return out;
 }
 
@@ -326,7 +337,7 @@ PathPlan PlanExact(const PolygonGrid2& space, const PlanQuery<Point2>& q, PathPl
   out.expanded += exact.expanded;
   out.path = exact.path;
   out.complete_to = exact.status == PlanStatus::kNoPath ? exact.complete_to : 0.0;
-  Finish(space.c_obstacles, out);
+  Finish(space, out);
   return out;
 }
 
@@ -356,7 +367,7 @@ PathPlan Plan(const PolygonGrid2& space, const PlanQuery<Point2>& q) {
   out.answered_by = q.search;
   out.cells = exact ? 0 : size_t(f.width) * f.height;
   if (exact && space.paths == nullptr) return out;
-  if (!Begin(space.c_obstacles, f, q.start, q.goal, out)) return out;
+  if (!Begin(space, q.start, q.goal, out)) return out;
   if (space.paths != nullptr && (exact || q.refine)) {
     // Cheaper than any search, and it settles the question.
     if (auto proof = Separate(space.c_obstacles, q.start, q.goal)) {
@@ -370,7 +381,7 @@ PathPlan Plan(const PolygonGrid2& space, const PlanQuery<Point2>& q) {
   if (out.status == PlanStatus::kNoPath) return PlanExact(space, q, out);
   if (out.status == PlanStatus::kFound) {
     out.path = space.paths->Tighten(std::move(out.path), q.deadline);
-    Finish(space.c_obstacles, out);
+    Finish(space, out);
   }
   return out;
 }
