@@ -10,10 +10,6 @@
 namespace cspace::planner {
 namespace {
 
-bool Contains(const geometry::Box2& b, const geometry::Point2& p) {
-  return b.x0 <= p.x && p.x <= b.x1 && b.y0 <= p.y && p.y <= b.y1;
-}
-
 bool Overlap(const geometry::Box2& a, const geometry::Box2& b) {
   return a.x0 <= b.x1 && b.x0 <= a.x1 && a.y0 <= b.y1 && b.y0 <= a.y1;
 }
@@ -24,10 +20,7 @@ FreeSpace2d::FreeSpace2d(geometry::PolygonSet c_obstacles) : set_(std::move(c_ob
   boxes_.reserve(set_.size());
   for (const auto& polygon : set_) boxes_.push_back(geometry::BoundingBox(polygon.outer));
   if (!boxes_.empty()) extent_ = boxes_[0];
-  for (const geometry::Box2& b : boxes_) {
-    extent_ = {std::min(extent_.x0, b.x0), std::min(extent_.y0, b.y0), std::max(extent_.x1, b.x1),
-               std::max(extent_.y1, b.y1)};
-  }
+  for (const geometry::Box2& b : boxes_) extent_ = geometry::Union(extent_, b);
   const int side = std::clamp(static_cast<int>(std::ceil(std::sqrt(4.0 * set_.size()))), 1, 512);
   grid_ = geometry::BucketGrid::Over(extent_, side, side);
   std::vector<std::pair<std::uint32_t, std::uint32_t>> entries;
@@ -40,9 +33,9 @@ FreeSpace2d::FreeSpace2d(geometry::PolygonSet c_obstacles) : set_(std::move(c_ob
 }
 
 bool FreeSpace2d::Free(const geometry::Point2& p) const {
-  if (set_.empty() || !Contains(extent_, p)) return true;
+  if (set_.empty() || !geometry::Contains(extent_, p)) return true;
   for (const std::uint32_t i : buckets_.Items(grid_.Cell(grid_.ColIn(p.x), grid_.RowIn(p.y)))) {
-    if (!Contains(boxes_[i], p)) continue;
+    if (!geometry::Contains(boxes_[i], p)) continue;
     const geometry::PolygonWithHoles& polygon = set_[i];
     const geometry::PointLocation outer = geometry::LocatePoint(p, polygon.outer);
     if (outer == geometry::PointLocation::kOutside) continue;

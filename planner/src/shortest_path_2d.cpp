@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <queue>
+#include <type_traits>
 #include <utility>
 
 #include "cspace/geometry/index_math.h"
@@ -39,16 +40,16 @@ geometry::Vector2 Unit(geometry::Vector2 v) {
   return {v.x / n, v.y / n};
 }
 
-// The box of every vertex of the set (empty: x0 > x1) and the vertex count.
+// The box of every vertex of the set and the vertex count ({0, 0, 0, 0}
+// and 0 when there are none).
 std::pair<geometry::Box2, std::size_t> Extent(const geometry::PolygonSet& set) {
-  geometry::Box2 box{kInfinity, kInfinity, -kInfinity, -kInfinity};
+  geometry::Box2 box;
   std::size_t count = 0;
   auto grow = [&](const geometry::Ring& ring) {
+    if (ring.empty()) return;
+    box = count == 0 ? geometry::BoundingBox(ring)
+                     : geometry::Union(box, geometry::BoundingBox(ring));
     count += ring.size();
-    for (const Point2& a : ring) {
-      box = {std::min(box.x0, a.x), std::min(box.y0, a.y), std::max(box.x1, a.x),
-             std::max(box.y1, a.y)};
-    }
   };
   for (const auto& polygon : set) {
     grow(polygon.outer);
@@ -59,10 +60,6 @@ std::pair<geometry::Box2, std::size_t> Extent(const geometry::PolygonSet& set) {
 
 double Magnitude(const geometry::Box2& box) {
   return std::max({std::fabs(box.x0), std::fabs(box.y0), std::fabs(box.x1), std::fabs(box.y1)});
-}
-
-bool InBox(const geometry::Box2& b, const Point2& p) {
-  return b.x0 <= p.x && p.x <= b.x1 && b.y0 <= p.y && p.y <= b.y1;
 }
 
 // The convex hull of points (exact orientations, collinear points dropped),
@@ -173,7 +170,7 @@ ExactPath ShortestPaths2d::Shortest(const geometry::Box2& bounds, const Point2& 
   std::vector<std::uint32_t> node_of(corners_.size(), kNone), corner_of;
   for (std::uint32_t i = 0; i < corners_.size(); ++i) {
     const Corner& c = corners_[i];
-    if (!c.usable || !InBox(bounds, c.turn)) continue;
+    if (!c.usable || !geometry::Contains(bounds, c.turn)) continue;
     node_of[i] = static_cast<std::uint32_t>(nodes.size());
     nodes.push_back(&c);
     corner_of.push_back(i);
@@ -212,31 +209,33 @@ ExactPath ShortestPaths2d::Shortest(const geometry::Box2& bounds, const Point2& 
   // edge is checked exactly when its entry comes off the list; when it fails,
   // w's best remaining candidate among the closed nodes takes its place, so
   // no candidate is lost and the first entry of w that holds is optimal.
-  auto offer = [&](std::uint32_t c, std::uint32_t w) {
+  // tangent (std::true_type): c and w are known to be mutually tangent
+  // (Mutual), so only tautness is left to test.
+  auto offer = [&](std::uint32_t c, std::uint32_t w, auto tangent) {
     const double ng = g[c] + Dist(pos(c), pos(w));
-    if (!(ng < best[w]) || !candidate(c, w)) return;
+    if (!(ng < best[w])) return;
+    if constexpr (decltype(tangent)::value) {
+      if (!taut(c, at(w))) return;
+    } else if (!candidate(c, w)) {
+      return;
+    }
     best[w] = ng;
     open.push({ng + Dist(pos(w), goal), w, c});
   };
-  // From a corner whose mutually tangent corners are known, only those
-  // (then only tautness is left to test).
+  // From a corner whose mutually tangent corners are known, only those.
   auto expand = [&](std::uint32_t v) {
     const std::vector<std::uint32_t>* mutual = v < n ? Mutual(corner_of[v]) : nullptr;
     if (mutual == nullptr) {
       for (std::uint32_t w = 0; w < n; ++w) {
-        if (!closed[w]) offer(v, w);
+        if (!closed[w]) offer(v, w, std::false_type{});
       }
     } else {
       for (const std::uint32_t j : *mutual) {
         const std::uint32_t w = node_of[j];
-        if (w == kNone || closed[w]) continue;
-        const double ng = g[v] + Dist(pos(v), pos(w));
-        if (!(ng < best[w]) || !taut(v, nodes[w]->at)) continue;
-        best[w] = ng;
-        open.push({ng + Dist(pos(w), goal), w, v});
+        if (w != kNone && !closed[w]) offer(v, w, std::true_type{});
       }
     }
-    offer(v, t);
+    offer(v, t, std::false_type{});
   };
   auto replace = [&](std::uint32_t w) {
     best[w] = kInfinity;
@@ -339,7 +338,7 @@ bool ShortestPaths2d::TautChain(const Point2& a, const Point2& b, const Point2& 
                            std::max({a.x, b.x, c.x}), std::max({a.y, b.y, c.y})};
   for (const Corner& k : corners_) {
     const Point2& p = k.at;
-    if (!InBox(box, p)) continue;
+    if (!geometry::Contains(box, p)) continue;
     if (Orientation(a, b, p) * turn >= 0 && Orientation(b, c, p) * turn >= 0 &&
         Orientation(c, a, p) * turn > 0) {
       points.push_back(p);

@@ -52,8 +52,9 @@ class ShortestPaths2d {
   // The shortest path from start to goal inside the closed box `bounds`
   // (the visibility graph of Lozano-Perez and Wesley, CACM 1979, searched
   // as lazy A* in the manner of Bohlin and Kavraki's Lazy PRM, ICRA 2000:
-  // the Euclidean heuristic, and an edge checked exactly, by
-  // FreeSpace2d::FreeMotion, only when it is taken off the open list). Only
+  // the Euclidean heuristic, and an edge checked exactly, against the
+  // C-obstacle edges near it (EdgeIndex2d), only when it is taken off the
+  // open list). Only
   // edges that can lie on a shortest path are generated: tangent to the
   // corners at both ends (Rohnert's condition, IPL 1986) and taut at the
   // corner they leave (the path bends round it); each corner keeps one open
