@@ -26,7 +26,6 @@ Json ParseBody(const std::string& body, const ApiLimits& limits, BodyFormat form
                   "the body has " + std::to_string(body.size()) + " bytes; the limit is " +
                       std::to_string(limits.max_body_bytes));
   }
-  const std::string what = FormatName(format);
   try {
     // The depth is checked as containers open, so "[[[[..." is refused
     // before the parser allocates (or, for CBOR, recurses) any further.
@@ -34,9 +33,10 @@ Json ParseBody(const std::string& body, const ApiLimits& limits, BodyFormat form
                          static_cast<std::size_t>(std::max(0, limits.max_json_depth)));
   } catch (const DocumentRefused& e) {
     // One problem type for every format (the vocabulary's), titled by it.
+    const std::string what = FormatName(format);
     throw Problem(400, "malformed-json", "Malformed " + what, what + " " + e.what());
   } catch (const Json::exception& e) {
-    throw Problem(400, "malformed-json", "Malformed " + what, e.what());
+    throw Problem(400, "malformed-json", std::string("Malformed ") + FormatName(format), e.what());
   }
 }
 }  // namespace internal

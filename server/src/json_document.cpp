@@ -95,9 +95,6 @@ class PointPacker {
   bool in_point_ = false;
 };
 
-// nlohmann's SAX interface, building the tree as its own DOM parser does
-// (a stack of open containers; a key's slot receives the next value), with
-// point lists diverted to the packer.
 // Well-formed UTF-8 (RFC 3629): no overlong forms, no surrogates, nothing
 // past U+10FFFF; what the JSON lexer accepts.
 bool ValidUtf8(std::string_view s) {
@@ -131,6 +128,14 @@ bool ValidUtf8(std::string_view s) {
   return true;
 }
 
+// The largest container sizes the tree can hold (nlohmann's DOM parser
+// refuses a stated size beyond them).
+const std::size_t kMaxArray = Json::array_t().max_size();
+const std::size_t kMaxObject = Json::object_t().max_size();
+
+// nlohmann's SAX interface, building the tree as its own DOM parser does
+// (a stack of open containers; a key's slot receives the next value), with
+// point lists diverted to the packer.
 class DocumentBuilder {
  public:
   using number_integer_t = Json::number_integer_t;
@@ -138,6 +143,10 @@ class DocumentBuilder {
   using number_float_t = Json::number_float_t;
   using string_t = Json::string_t;
   using binary_t = Json::binary_t;
+
+  // binary: a CBOR or MessagePack body, whose strings and numbers the
+  // reader does not hold to what JSON text can say.
+  DocumentBuilder(std::size_t max_depth, bool binary) : max_depth_(max_depth), binary_(binary) {}
 
   Json Take() { return std::move(root_); }
 
@@ -169,13 +178,9 @@ class DocumentBuilder {
     return Unpack() && Value(Json::binary(std::move(v)));
   }
 
-  // binary: a CBOR or MessagePack body, whose strings and numbers the
-  // reader does not hold to what JSON text can say.
-  DocumentBuilder(std::size_t max_depth, bool binary) : max_depth_(max_depth), binary_(binary) {}
-
   bool start_object(std::size_t len) {
     Deeper();
-    Sized(len, Json::object_t().max_size(), "object");
+    Sized(len, kMaxObject, "object");
     if (!Unpack()) return false;
     Open(Value(Json::value_t::object), false);
     return true;
@@ -196,7 +201,7 @@ class DocumentBuilder {
 
   bool start_array(std::size_t len) {
     Deeper();
-    Sized(len, Json::array_t().max_size(), "array");
+    Sized(len, kMaxArray, "array");
     if (packing_ && packer_.BeginPoint()) return true;
     if (!Unpack()) return false;
     const bool parent_object = !stack_.empty() && stack_.back()->is_object();

@@ -56,8 +56,9 @@ struct DocumentRefused : std::runtime_error {
 Json ParseDocument(std::string_view bytes, BodyFormat format = BodyFormat::kJson,
                    std::size_t max_depth = SIZE_MAX);
 
-// The document as bytes of the format (JSON text: Json::dump, shortest
-// round-trip numbers). Precondition: no packed point lists in it.
+// The document as bytes of the format (JSON text: Json::dump, whose
+// numbers read back bit-identical: Grisu2, at most 17 digits, though not
+// always the fewest). Precondition: no packed point lists in it.
 std::string EncodeDocument(const Json& document, BodyFormat format);
 
 // A point list that ParseDocument packed.
