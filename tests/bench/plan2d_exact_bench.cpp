@@ -92,7 +92,7 @@ void RunScene(int count, std::uint64_t seed, Totals& totals) {
   const double grid_ms = 1e3 * Seconds(t0);
   const planner::PolygonGrid2 space{c, grid, frame, &paths};
 
-  std::vector<double> exact_ms, rrt_ms, any_ratio, rrt_ratio;
+  std::vector<double> exact_ms, any_ms, rrt_ms, any_ratio, rrt_ratio;
   for (int q = 0; q < 5; ++q) {
     Point2 s, g;
     do s = {50 * u(rng), 50 * u(rng)};
@@ -127,22 +127,25 @@ void RunScene(int count, std::uint64_t seed, Totals& totals) {
                   static_cast<unsigned long long>(seed), q, l, la, lr);
     }
     exact_ms.push_back(1e3 * e);
+    any_ms.push_back(1e3 * a);
     rrt_ms.push_back(1e3 * r);
     any_ratio.push_back(la / l);
     rrt_ratio.push_back(lr / l);
-    (void)a;
   }
-  std::printf("%9d %8zu %9.2f %8.2f %8.2f %8.2f | %8.3f %8.3f %6.2fx | %9.6f %9.6f | %7.3f\n",
+  std::printf("%9d %8zu %9.2f %8.2f %8.2f %8.2f | %8.3f %8.3f %8.3f %6.2fx | %9.6f %9.6f | %7.3f\n",
               count, c.size(), cspace_ms, ours_setup_ms, grid_ms, ompl_setup_ms, Median(exact_ms),
-              Median(rrt_ms), Median(rrt_ms) / std::max(Median(exact_ms), 1e-9), Median(any_ratio),
+              Median(any_ms), Median(rrt_ms), Median(rrt_ms) / std::max(Median(exact_ms), 1e-9),
+              Median(any_ratio),
               any_ratio.empty() ? 0.0 : *std::max_element(any_ratio.begin(), any_ratio.end()),
               Median(rrt_ratio));
-  totals.exact_ms.insert(totals.exact_ms.end(), exact_ms.begin(), exact_ms.end());
-  totals.rrt_ms.insert(totals.rrt_ms.end(), rrt_ms.begin(), rrt_ms.end());
-  totals.any_ratio.insert(totals.any_ratio.end(), any_ratio.begin(), any_ratio.end());
-  totals.rrt_ratio.insert(totals.rrt_ratio.end(), rrt_ratio.begin(), rrt_ratio.end());
-  if (count == 100)
-    totals.exact_ms_100.insert(totals.exact_ms_100.end(), exact_ms.begin(), exact_ms.end());
+  auto append = [](std::vector<double>& to, const std::vector<double>& from) {
+    to.insert(to.end(), from.begin(), from.end());
+  };
+  append(totals.exact_ms, exact_ms);
+  append(totals.rrt_ms, rrt_ms);
+  append(totals.any_ratio, any_ratio);
+  append(totals.rrt_ratio, rrt_ratio);
+  if (count == 100) append(totals.exact_ms_100, exact_ms);
 }
 
 }  // namespace
@@ -154,11 +157,12 @@ int RunPlan2dExact() {
       "plan2d-exact: 50 x 50 rooms of random convex obstacles, robot 0.6 x 0.4, 5 queries each\n"
       "(start and goal >= 25 apart); setup in ms: the C-space (shared), our corners' structure,\n"
       "our 0.1 grid (any-angle only), OMPL's checkers' index + SpaceInformation. Queries: exact\n"
-      "(cached scene) against RRTConnect + simplify (exact checkers), medians in ms; lengths\n"
-      "over the exact optimum: our refined any-angle (0.1 grid) median / max, RRTConnect median\n"
-      "%9s %8s %9s %8s %8s %8s | %8s %8s %7s | %9s %9s | %7s\n",
-      "obstacles", "C-obst", "C-space", "corners", "grid", "OMPL", "exact", "RRTConn", "ratio",
-      "any med", "any max", "RRT len");
+      "(cached scene) and our refined any-angle (0.1 grid) against RRTConnect + simplify (exact\n"
+      "checkers), medians in ms; lengths over the exact optimum: our refined any-angle median /\n"
+      "max, RRTConnect median\n"
+      "%9s %8s %9s %8s %8s %8s | %8s %8s %8s %7s | %9s %9s | %7s\n",
+      "obstacles", "C-obst", "C-space", "corners", "grid", "OMPL", "exact", "any", "RRTConn",
+      "ratio", "any med", "any max", "RRT len");
   Totals totals;
   std::uint64_t seed = 2017;
   for (int count : {10, 30, 100, 300}) {
