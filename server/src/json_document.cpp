@@ -421,29 +421,24 @@ BodyFormat FormatOfAccept(std::string_view accept) {
   return BodyFormat::kJson;
 }
 
-const char* MediaType(BodyFormat format) {
-  switch (format) {
-    case BodyFormat::kCbor:
-      return "application/cbor";
-    case BodyFormat::kMessagePack:
-      return "application/msgpack";
-    case BodyFormat::kJson:
-      break;
-  }
-  return "application/json";
-}
+namespace {
 
-const char* FormatName(BodyFormat format) {
-  switch (format) {
-    case BodyFormat::kCbor:
-      return "CBOR";
-    case BodyFormat::kMessagePack:
-      return "MessagePack";
-    case BodyFormat::kJson:
-      break;
-  }
-  return "JSON";
-}
+// Per format, in BodyFormat's order: its media type and its name.
+struct FormatNames {
+  const char* media;
+  const char* name;
+};
+constexpr FormatNames kFormatNames[] = {
+    {"application/json", "JSON"},
+    {"application/cbor", "CBOR"},
+    {"application/msgpack", "MessagePack"},
+};
+
+}  // namespace
+
+const char* MediaType(BodyFormat format) { return kFormatNames[static_cast<int>(format)].media; }
+
+const char* FormatName(BodyFormat format) { return kFormatNames[static_cast<int>(format)].name; }
 
 std::string EncodeDocument(const Json& document, BodyFormat format) {
   std::string out;

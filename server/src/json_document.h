@@ -24,7 +24,11 @@ using Json = nlohmann::json;
 
 // The encodings a body may come in (issue 14): the same documents, the same
 // schema, as JSON text (RFC 8259), CBOR (RFC 8949) or MessagePack.
-enum class BodyFormat { kJson, kCbor, kMessagePack };
+enum class BodyFormat {
+  kJson,
+  kCbor,
+  kMessagePack
+};  // in this order (json_document.cpp names them)
 
 // The format a request's Content-Type names: application/cbor;
 // application/msgpack, application/x-msgpack or application/vnd.msgpack;
