@@ -313,54 +313,104 @@ class DocumentBuilder {
   PointPacker packer_;
 };
 
-bool HoldsPackedPoints(const Json& j) {
-  if (IsPackedPoints(j)) return true;
-  if (!j.is_structured()) return false;
-  for (const Json& e : j) {
-    if (HoldsPackedPoints(e)) return true;
+// A number as the shortest text that reads back to the same double
+// (std::to_chars: Ryu), with ".0" appended to an integral value as
+// Json::dump does, so the text still reads back as a float. A NaN or an
+// infinity (which no answer should hold) is null, as Json::dump writes it.
+void AppendFloat(std::string& out, double v) {
+  if (!std::isfinite(v)) {
+    out.append("null");
+    return;
   }
-  return false;
+  char buf[32];
+  const char* end = std::to_chars(buf, buf + sizeof buf, v).ptr;
+  out.append(buf, static_cast<std::size_t>(end - buf));
+  if (std::none_of(static_cast<const char*>(buf), end,
+                   [](char c) { return c == '.' || c == 'e'; })) {
+    out.append(".0");
+  }
 }
 
-// As Json::dump writes a number (its float printer appends ".0" to an
-// integral value), so a packed list dumps to the same text as the parsed one:
-// the document's cache keys and stored text do not depend on packing.
-void AppendNumber(std::string& out, double v, bool integer) {
-  char buf[64];
-  char* end = integer ? std::to_chars(buf, buf + sizeof buf, static_cast<std::int64_t>(v)).ptr
-                      : nlohmann::detail::to_chars(buf, buf + sizeof buf, v);
+template <typename Integer>
+void AppendInteger(std::string& out, Integer v) {
+  char buf[24];
+  const char* end = std::to_chars(buf, buf + sizeof buf, v).ptr;
   out.append(buf, static_cast<std::size_t>(end - buf));
 }
 
-void Dump(const Json& j, std::string& out) {
+// A string needs escaping, or UTF-8 checking, only if it has a quote, a
+// backslash, a control character or a byte past ASCII; Json::dump does
+// both (and throws on text that is not UTF-8) for those few.
+void AppendString(std::string& out, const std::string& s) {
+  const bool plain = std::all_of(s.begin(), s.end(), [](char c) {
+    const auto b = static_cast<unsigned char>(c);
+    return b >= 0x20 && b < 0x80 && b != '"' && b != '\\';
+  });
+  if (plain) {
+    out.push_back('"');
+    out.append(s);
+    out.push_back('"');
+  } else {
+    out.append(Json(s).dump());
+  }
+}
+
+void Write(const Json& j, std::string& out) {
   if (IsPackedPoints(j)) {
     out.push_back('[');
     for (std::size_t i = 0; i < PackedPointCount(j); ++i) {
       out.append(i == 0 ? "[" : ",[");
       for (int k = 0; k < PackedPointDimension(j); ++k) {
         if (k > 0) out.push_back(',');
-        AppendNumber(out, PackedCoordinate(j, i, k), PackedIsInteger(j, i, k));
+        const double v = PackedCoordinate(j, i, k);
+        if (PackedIsInteger(j, i, k)) {
+          AppendInteger(out, static_cast<std::int64_t>(v));
+        } else {
+          AppendFloat(out, v);
+        }
       }
       out.push_back(']');
     }
     out.push_back(']');
-  } else if (!HoldsPackedPoints(j)) {
-    out.append(j.dump());
-  } else if (j.is_object()) {
-    out.push_back('{');
-    for (auto it = j.begin(); it != j.end(); ++it) {
-      if (it != j.begin()) out.push_back(',');
-      out.append(Json(it.key()).dump()).push_back(':');
-      Dump(it.value(), out);
+    return;
+  }
+  switch (j.type()) {
+    case Json::value_t::object: {
+      out.push_back('{');
+      bool first = true;
+      for (const auto& [key, value] : j.items()) {
+        if (!first) out.push_back(',');
+        first = false;
+        AppendString(out, key);
+        out.push_back(':');
+        Write(value, out);
+      }
+      out.push_back('}');
+      return;
     }
-    out.push_back('}');
-  } else {
-    out.push_back('[');
-    for (std::size_t i = 0; i < j.size(); ++i) {
-      if (i > 0) out.push_back(',');
-      Dump(j[i], out);
-    }
-    out.push_back(']');
+    case Json::value_t::array:
+      out.push_back('[');
+      for (std::size_t i = 0; i < j.size(); ++i) {
+        if (i > 0) out.push_back(',');
+        Write(j[i], out);
+      }
+      out.push_back(']');
+      return;
+    case Json::value_t::string:
+      AppendString(out, j.get_ref<const std::string&>());
+      return;
+    case Json::value_t::number_float:
+      AppendFloat(out, j.get<double>());
+      return;
+    case Json::value_t::number_integer:
+      AppendInteger(out, j.get<std::int64_t>());
+      return;
+    case Json::value_t::number_unsigned:
+      AppendInteger(out, j.get<std::uint64_t>());
+      return;
+    default:  // null, booleans, and binary values (a CBOR byte string) as Json::dump writes them
+      out.append(j.dump());
+      return;
   }
 }
 
@@ -444,7 +494,8 @@ std::string EncodeDocument(const Json& document, BodyFormat format) {
   std::string out;
   switch (format) {
     case BodyFormat::kJson:
-      return document.dump();
+      Write(document, out);
+      break;
     case BodyFormat::kCbor:
       Json::to_cbor(document, nlohmann::detail::output_adapter<char>(out));
       break;
@@ -495,7 +546,7 @@ Json PackedPoint(const Json& j, std::size_t i) {
 
 std::string DumpDocument(const Json& j) {
   std::string out;
-  Dump(j, out);
+  Write(j, out);
   return out;
 }
 

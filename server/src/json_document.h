@@ -60,9 +60,12 @@ struct DocumentRefused : std::runtime_error {
 Json ParseDocument(std::string_view bytes, BodyFormat format = BodyFormat::kJson,
                    std::size_t max_depth = SIZE_MAX);
 
-// The document as bytes of the format (JSON text: Json::dump, whose
-// numbers read back bit-identical: Grisu2, at most 17 digits, though not
-// always the fewest). Precondition: no packed point lists in it.
+// The document as bytes of the format. JSON text is Json::dump's, compact,
+// except for its numbers: each double is written as the shortest text that
+// reads back bit-identical (std::to_chars; Json::dump's Grisu2 is not always
+// the shortest), with ".0" after an integral one. Packed point lists are
+// written as the arrays they came from (CBOR and MessagePack: precondition,
+// there are none).
 std::string EncodeDocument(const Json& document, BodyFormat format);
 
 // A point list that ParseDocument packed.
@@ -83,8 +86,9 @@ inline std::size_t ListSize(const Json& j) {
   return IsPackedPoints(j) ? PackedPointCount(j) : j.size();
 }
 
-// j.dump() with packed point lists written out as arrays again, number for number
-// as Json::dump writes them: the text is what the unpacked tree dumps to.
+// EncodeDocument(j, kJson): packed point lists written out as arrays again,
+// so the text is what the unpacked tree encodes to (the cache keys and the
+// stored text of a scene do not depend on packing).
 std::string DumpDocument(const Json& j);
 
 }  // namespace cspace::server

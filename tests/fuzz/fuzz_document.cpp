@@ -59,7 +59,7 @@ void Check(std::string_view bytes, BodyFormat format) {
   if (want != got) std::abort();
   if (!want.empty()) return;
   ClearSubtypes(oracle);
-  if (cspace::server::DumpDocument(doc) != oracle.dump()) std::abort();
+  if (cspace::server::DumpDocument(doc) != cspace::server::DumpDocument(oracle)) std::abort();
 }
 
 }  // namespace

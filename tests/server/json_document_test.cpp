@@ -24,7 +24,9 @@ void ExpectSameDocument(const std::string& text) {
   SCOPED_TRACE(text.substr(0, 300));
   const Json oracle = Json::parse(text);
   const Json doc = ParseDocument(text);
-  EXPECT_EQ(DumpDocument(doc), oracle.dump());
+  EXPECT_EQ(DumpDocument(doc), DumpDocument(oracle));
+  // And the writer's text is the oracle's tree, read by the oracle's parser.
+  EXPECT_EQ(Json::parse(DumpDocument(doc)), oracle);
 }
 
 TEST(JsonDocument, SameTreeAsNlohmannForRingsAndEverythingElse) {
@@ -113,7 +115,7 @@ TEST(JsonDocument, CborAndMessagePackGiveTheSameTreeAsTheirJson) {
     for (const BodyFormat format : {BodyFormat::kCbor, BodyFormat::kMessagePack}) {
       const std::string bytes = EncodeDocument(doc, format);
       const Json parsed = ParseDocument(bytes, format);
-      EXPECT_EQ(DumpDocument(parsed), doc.dump()) << trial;
+      EXPECT_EQ(DumpDocument(parsed), DumpDocument(doc)) << trial;
       const std::vector<std::uint8_t> raw(bytes.begin(), bytes.end());
       EXPECT_EQ(format == BodyFormat::kCbor ? Json::from_cbor(raw) : Json::from_msgpack(raw), doc);
     }
@@ -214,11 +216,16 @@ TEST(JsonDocument, FormatsFromContentTypeAndAccept) {
   EXPECT_STREQ(FormatName(BodyFormat::kMessagePack), "MessagePack");
 }
 
-// Every double written as JSON reads back bit-identical (nlohmann's Grisu2
-// writes at most 17 significant digits; not always the fewest: 628 of 1 M
-// random doubles come out a digit longer than std::to_chars's): random bit
-// patterns over the whole range, subnormals, the extremes and -0.
-TEST(JsonDocument, EveryWrittenDoubleReadsBackBitIdentical) {
+// Every double written as JSON reads back bit-identical, and as short as
+// it can be: no longer than the fewest significant digits in exponent form
+// (found by rounding with printf to 1, 2, ... 17 digits until strtod reads
+// the value back), and in those fewest digits unless it is an integer
+// written out in full (std::to_chars picks the shorter of the two forms;
+// "87888002481077984" beats "8.788800248107798e+16"). nlohmann's Grisu2 is
+// not always the fewest: 628 of 1 M random doubles come out a digit longer
+// from Json::dump. Random bit patterns over the whole range, subnormals, the
+// extremes and -0, as a float of the tree and in a packed point list.
+TEST(JsonDocument, EveryWrittenDoubleReadsBackBitIdenticalInTheFewestDigits) {
   std::mt19937_64 rng(1414);
   std::vector<double> values = {0.0,
                                 -0.0,
@@ -230,22 +237,74 @@ TEST(JsonDocument, EveryWrittenDoubleReadsBackBitIdentical) {
                                 0.1,
                                 1.0 / 3,
                                 9007199254740993.0,
-                                5e-324};
-  while (values.size() < 200000) {
+                                5e-324,
+                                1e21,
+                                123456789012345680.0,
+                                2.0};
+  while (values.size() < 100000) {
     const std::uint64_t bits = rng();
     double v;
     std::memcpy(&v, &bits, sizeof v);
     if (std::isfinite(v)) values.push_back(v);
   }
+  int shorter_than_nlohmann = 0;
   for (const double v : values) {
+    const std::string text = EncodeDocument(Json(v), BodyFormat::kJson);
+    const double back = std::strtod(text.c_str(), nullptr);
+    ASSERT_EQ(std::memcmp(&back, &v, sizeof v), 0) << text;
+    ASSERT_TRUE(Json::parse(text).is_number_float()) << text;  // "2.0", not "2"
+    std::string exponent_form;
+    for (int n = 1; n <= 17; ++n) {
+      char buf[40];
+      std::snprintf(buf, sizeof buf, "%.*e", n - 1, v);
+      const double rounded = std::strtod(buf, nullptr);
+      if (std::memcmp(&rounded, &v, sizeof v) == 0) {
+        exponent_form = buf;
+        break;
+      }
+    }
+    ASSERT_FALSE(exponent_form.empty()) << text;
+    // The text without an integral value's ".0", and its significant
+    // digits (without the sign, the point, leading and trailing zeros).
+    const bool integral = text.size() > 2 && text.compare(text.size() - 2, 2, ".0") == 0;
+    const std::string bare = integral ? text.substr(0, text.size() - 2) : text;
+    EXPECT_LE(bare.size(), exponent_form.size()) << text << " is longer than " << exponent_form;
+    auto digits = [](const std::string& t) {
+      std::string d;
+      for (const char c : t.substr(0, t.find('e'))) {
+        if (c >= '0' && c <= '9') d.push_back(c);
+      }
+      d.erase(0, d.find_first_not_of('0'));
+      if (!d.empty()) d.erase(d.find_last_not_of('0') + 1);
+      return d.empty() ? std::string("0") : d;
+    };
+    if (!integral) {
+      ASSERT_EQ(digits(bare).size(), digits(exponent_form).size())
+          << text << " has more digits than " << exponent_form;
+    }
+    if (text.size() < Json(v).dump().size()) ++shorter_than_nlohmann;
     const Json doc = {{"outer", {{v, -v}}}};
-    const Json back = ParseDocument(EncodeDocument(doc, BodyFormat::kJson));
-    const double x = PackedCoordinate(back["outer"], 0, 0),
-                 y = PackedCoordinate(back["outer"], 0, 1);
+    const Json parsed = ParseDocument(EncodeDocument(doc, BodyFormat::kJson));
+    const double x = PackedCoordinate(parsed["outer"], 0, 0),
+                 y = PackedCoordinate(parsed["outer"], 0, 1);
     ASSERT_EQ(std::memcmp(&x, &v, sizeof v), 0) << EncodeDocument(doc, BodyFormat::kJson);
     const double mv = -v;
     ASSERT_EQ(std::memcmp(&y, &mv, sizeof v), 0);
+    ASSERT_EQ(DumpDocument(parsed), EncodeDocument(doc, BodyFormat::kJson));
   }
+  EXPECT_GT(shorter_than_nlohmann, 0);
+}
+
+// Text that needs escaping is escaped as Json::dump escapes it; text that
+// is not UTF-8 is refused as Json::dump refuses it.
+TEST(JsonDocument, StringsAreEscapedAsNlohmannDoes) {
+  const Json doc = {{"a\"b", "line\nbreak\ttab\x01"}, {"ümlaut", "\\"}, {"plain", "x"}};
+  EXPECT_EQ(EncodeDocument(doc, BodyFormat::kJson), doc.dump());
+  EXPECT_THROW(EncodeDocument(Json("\xff"), BodyFormat::kJson), Json::type_error);
+  EXPECT_EQ(
+      EncodeDocument(Json{{"n", nullptr}, {"t", true}, {"i", -3}, {"u", 18446744073709551615u}},
+                     BodyFormat::kJson),
+      R"({"i":-3,"n":null,"t":true,"u":18446744073709551615})");
 }
 
 TEST(JsonDocument, PointListsArePackedBitIdentically) {
