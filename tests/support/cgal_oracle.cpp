@@ -14,6 +14,22 @@
 #include <cmath>
 
 namespace cspace::testing {
+
+int OracleCrossSign(const geometry::Point2& a, const geometry::Point2& b, const geometry::Point2& c,
+                    const geometry::Point2& d) {
+  using FT = CGAL::Epeck::FT;
+  const FT l = (FT(b.x) - FT(a.x)) * (FT(d.y) - FT(c.y));
+  const FT r = (FT(b.y) - FT(a.y)) * (FT(d.x) - FT(c.x));
+  return static_cast<int>(CGAL::sign(l - r));
+}
+
+int OracleDotSign(const geometry::Point2& a, const geometry::Point2& b, const geometry::Point2& c,
+                  const geometry::Point2& d) {
+  using FT = CGAL::Epeck::FT;
+  const FT l = (FT(b.x) - FT(a.x)) * (FT(d.x) - FT(c.x));
+  const FT r = (FT(b.y) - FT(a.y)) * (FT(d.y) - FT(c.y));
+  return static_cast<int>(CGAL::sign(l + r));
+}
 namespace {
 
 using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;

@@ -8,6 +8,13 @@
 
 namespace cspace::testing {
 
+// The signs of (b - a) x (d - c) and (b - a) . (d - c) in CGAL's exact
+// rationals (Epeck's field type), for testing the predicates.
+int OracleCrossSign(const geometry::Point2& a, const geometry::Point2& b, const geometry::Point2& c,
+                    const geometry::Point2& d);
+int OracleDotSign(const geometry::Point2& a, const geometry::Point2& b, const geometry::Point2& c,
+                  const geometry::Point2& d);
+
 struct OracleSum {
   double area = 0.0;               // exact area, rounded once
   std::size_t components = 0;      // polygons with holes
