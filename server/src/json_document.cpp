@@ -10,6 +10,8 @@
 #include <utility>
 #include <vector>
 
+#include "plain_json_reader.h"
+
 namespace cspace::server {
 namespace {
 
@@ -419,9 +421,14 @@ void Write(const Json& j, std::string& out) {
 Json ParseDocument(std::string_view bytes, BodyFormat format, std::size_t max_depth) {
   DocumentBuilder builder(max_depth, /*binary=*/format != BodyFormat::kJson);
   switch (format) {
-    case BodyFormat::kJson:
-      Json::sax_parse(bytes, &builder);
-      break;
+    case BodyFormat::kJson: {
+      // The plain reader first; for text it does not read, nlohmann's
+      // parser, from the start, with a new tree.
+      if (internal::PlainJsonReader<DocumentBuilder>(bytes, &builder).Read()) break;
+      DocumentBuilder again(max_depth, /*binary=*/false);
+      Json::sax_parse(bytes, &again);
+      return again.Take();
+    }
     case BodyFormat::kCbor:
       Json::sax_parse(bytes, &builder, Json::input_format_t::cbor);
       break;

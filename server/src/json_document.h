@@ -49,6 +49,8 @@ struct DocumentRefused : std::runtime_error {
 };
 
 // Json::parse(bytes) (or from_cbor, from_msgpack), point lists packed;
+// JSON text of printable ASCII without escapes is read by a faster reader
+// (plain_json_reader.h) that makes the same calls; any other, by nlohmann's;
 // throws the same Json::parse_error, and DocumentRefused past max_depth
 // nested containers (before the parser recurses further: the binary
 // readers recurse) or for a string or key of a binary format that is not

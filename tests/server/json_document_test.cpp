@@ -16,6 +16,7 @@
 #include "cspace/server/json_codec.h"
 #include "cspace/server/json_codec_3d.h"
 #include "json_document.h"
+#include "plain_json_reader.h"
 
 namespace cspace::server {
 namespace {
@@ -97,6 +98,108 @@ TEST(JsonDocument, SameTreeOnRandomDocuments) {
 // CBOR and MessagePack (issue 14): the same documents as JSON through the
 // same builder, against nlohmann's own readers as the oracle, on the same
 // random documents.
+// The plain reader (plain_json_reader.h) against nlohmann's parser, both
+// through nlohmann's own DOM builder: on text it reads, the same tree, value
+// type for value type; on any other, it says it stopped (and ParseDocument
+// then gives nlohmann's tree or error, checked above and by fuzz_document).
+Json ReadPlain(const std::string& text, bool* read) {
+  Json tree;
+  nlohmann::detail::json_sax_dom_parser<Json> sax(tree);
+  *read = internal::PlainJsonReader<decltype(sax)>(text, &sax).Read();
+  return tree;
+}
+
+TEST(JsonDocument, PlainReaderGivesNlohmannsTreeOrStops) {
+  const std::vector<std::string> plain = {
+      "0",
+      "-0",
+      "-0.0",
+      "1E5",
+      "1e-5",
+      "2.5E+3",
+      "[]",
+      "{}",
+      " [ ] ",
+      "true",
+      "null",
+      "\t{\"a\" :\r\n[false, null, {} , [[]]]}\n",
+      "[9223372036854775807, -9223372036854775808, 18446744073709551615]",
+      "[18446744073709551616, -9223372036854775809]",  // floats, as nlohmann has them
+      "[1.7976931348623157e308, 2.2250738585072014e-308, 0.1, 123456789012345678901234567890]",
+      R"({"outer": [[0,0],[1,0.5],[0,1]], "holes": [], "name": "x y ~!"})",
+      R"({"k": 1, "k": 2})"};
+  for (const std::string& text : plain) {
+    bool read = false;
+    const Json tree = ReadPlain(text, &read);
+    EXPECT_TRUE(read) << text;
+    const Json want = Json::parse(text);
+    EXPECT_EQ(tree, want) << text;
+    EXPECT_EQ(tree.dump(), want.dump()) << text;  // and the same number types
+  }
+  // An escape, text past ASCII, a control character, what JSON does not
+  // allow, a float that overflows or underflows.
+  for (const std::string text :
+       {R"("a\"b")", R"("\u00e9")", "\"\xc3\xa9\"", "\"a\tb\"",  "",        " ",
+        "01",        "-",           "1.",           ".5",        "1e",      "+1",
+        "[1,]",      "[1 2]",       "{\"a\":1,}",   "{\"a\" 1}", "{1:2}",   "[1]]",
+        "[1] x",     "tru",         "nul",          "[",         "{\"a\":", "\xef\xbb\xbf[]",
+        "1e400",     "1e-400",      "[1e999]"}) {
+    bool read = true;
+    ReadPlain(text, &read);
+    EXPECT_FALSE(read) << text;
+    // ParseDocument still answers as nlohmann does.
+    std::string want, got;
+    Json want_tree, got_tree;
+    try {
+      want_tree = Json::parse(text);
+    } catch (const Json::exception& e) {
+      want = e.what();
+    }
+    try {
+      got_tree = ParseDocument(text);
+    } catch (const Json::exception& e) {
+      got = e.what();
+    }
+    EXPECT_EQ(got, want) << text;
+    EXPECT_EQ(DumpDocument(got_tree), DumpDocument(want_tree)) << text;
+  }
+  // Random plain numbers: as nlohmann reads them, bit for bit.
+  std::mt19937_64 rng(77);
+  std::uniform_int_distribution<int> exponent(-330, 330);
+  for (int trial = 0; trial < 20000; ++trial) {
+    char buf[64];
+    const std::uint64_t bits = rng();
+    double v;
+    std::memcpy(&v, &bits, sizeof v);
+    if (!std::isfinite(v)) continue;
+    switch (trial % 4) {
+      case 0:
+        std::snprintf(buf, sizeof buf, "%.17g", v);
+        break;
+      case 1:
+        std::snprintf(buf, sizeof buf, "%.*e", static_cast<int>(rng() % 20), v);
+        break;
+      case 2:
+        std::snprintf(buf, sizeof buf, "%lld", static_cast<long long>(bits));
+        break;
+      default:
+        std::snprintf(buf, sizeof buf, "%llue%d", static_cast<unsigned long long>(bits % 100000),
+                      exponent(rng));
+        break;
+    }
+    const std::string text = std::string("[") + buf + "]";
+    bool read = false;
+    const Json tree = ReadPlain(text, &read);
+    if (!read) continue;  // an underflow; nlohmann's then, as above
+    const Json want = Json::parse(text);
+    ASSERT_EQ(tree.dump(), want.dump()) << text;
+    if (want[0].is_number_float()) {
+      const double a = tree[0].get<double>(), b = want[0].get<double>();
+      ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0) << text;
+    }
+  }
+}
+
 TEST(JsonDocument, CborAndMessagePackGiveTheSameTreeAsTheirJson) {
   std::mt19937_64 rng(14);
   std::uniform_real_distribution<double> u(-1e3, 1e3);
