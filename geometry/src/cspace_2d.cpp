@@ -1,11 +1,17 @@
 #include "cspace/geometry/cspace_2d.h"
 
+#include <chrono>
+
 #include "cspace/geometry/precision.h"
 #include "cspace/geometry/transform_2d.h"
 #include "cspace/geometry/validate_2d.h"
 
 namespace cspace::geometry {
 namespace {
+
+double MsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
 
 void AddTotals(const MinkowskiStats& s, MinkowskiStats& totals) {
   totals.convolution_segments += s.convolution_segments;
@@ -19,6 +25,8 @@ Result<Cspace2> BuildCspace2(const std::vector<PolygonWithHoles>& obstacles,
                              const PolygonWithHoles& robot, Point2 reference,
                              const MinkowskiOptions& options) {
   const std::size_t n = obstacles.size();
+  Cspace2 out;
+  auto t0 = std::chrono::steady_clock::now();
   auto valid_robot = ValidatePolygon(robot, RobotInput(n));
   if (!valid_robot.ok()) return valid_robot.error();
   const ScaleReport scale = MeasureCspaceScale(obstacles, valid_robot.value(), reference);
@@ -32,11 +40,13 @@ Result<Cspace2> BuildCspace2(const std::vector<PolygonWithHoles>& obstacles,
                  "to doubles; move the reference nearer the robot",
                  {Location{ReferenceInput(n), Location::kOuterRing, -1}}};
   }
-  Cspace2 out;
+  out.validate_ms += MsSince(t0);
   out.obstacle_count = n;
   std::vector<PolygonWithHoles> sums;
   for (std::size_t i = 0; i < n; ++i) {
+    t0 = std::chrono::steady_clock::now();
     auto valid = ValidatePolygon(obstacles[i], static_cast<int>(i));
+    out.validate_ms += MsSince(t0);
     if (!valid.ok()) return valid.error();
     auto sum = MinkowskiSum(valid.value(), reflected, options);
     if (!sum.ok()) return sum.error();

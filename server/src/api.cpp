@@ -50,17 +50,20 @@ ApiResponse FromProblem(const Problem& p) {
   return r;
 }
 
-// W3C Server-Timing: queue (admission), parse, compute (decoding,
-// validation and the computation: what is left), encode, and total, from the
-// whole body received to the answer ready, in milliseconds.
+// W3C Server-Timing: queue (admission), parse, validate (the geometry's
+// validity), compute (decoding and the computation: what is left), encode,
+// and total, from the whole body received to the answer ready, in
+// milliseconds.
 std::string ServerTiming(const internal::RequestTimes& t,
                          std::chrono::steady_clock::time_point t0) {
   const double total = internal::ElapsedMs(t0);
-  const double compute = std::max(0.0, total - t.queue_ms - t.parse_ms - t.encode_ms);
-  char buf[160];
+  const double compute =
+      std::max(0.0, total - t.queue_ms - t.parse_ms - t.validate_ms - t.encode_ms);
+  char buf[200];
   std::snprintf(buf, sizeof buf,
-                "queue;dur=%.3f, parse;dur=%.3f, compute;dur=%.3f, encode;dur=%.3f, total;dur=%.3f",
-                t.queue_ms, t.parse_ms, compute, t.encode_ms, total);
+                "queue;dur=%.3f, parse;dur=%.3f, validate;dur=%.3f, compute;dur=%.3f, "
+                "encode;dur=%.3f, total;dur=%.3f",
+                t.queue_ms, t.parse_ms, t.validate_ms, compute, t.encode_ms, total);
   return buf;
 }
 

@@ -24,11 +24,12 @@ std::vector<gm::PolygonWithHoles> DecodeObstacles(const Json& list, const ApiLim
 
 gm::Cspace2 ComputeCspace2d(const std::vector<gm::PolygonWithHoles>& obstacles,
                             const gm::PolygonWithHoles& robot, gm::Point2 reference,
-                            const gm::MinkowskiOptions& options,
-                            std::vector<std::string> pointers) {
+                            const gm::MinkowskiOptions& options, std::vector<std::string> pointers,
+                            RequestTimes* times) {
   pointers.push_back("/reference");  // input n + 1 of BuildCspace2
   auto cspace = gm::BuildCspace2(obstacles, robot, reference, options);
   if (!cspace.ok()) ThrowComputationError(cspace.error(), pointers);
+  if (times) times->validate_ms += cspace.value().validate_ms;
   return std::move(cspace).value();
 }
 
@@ -48,7 +49,8 @@ Json HandleCspace2d(const Json& body, const RequestContext& ctx) {
   reader.Finish();
   CheckRequestVertices(vertices + CountVertices(robot), limits);
   pointers.push_back("/robot");
-  const gm::Cspace2 cspace = ComputeCspace2d(obstacles, robot, reference, options, pointers);
+  const gm::Cspace2 cspace =
+      ComputeCspace2d(obstacles, robot, reference, options, pointers, ctx.times);
 
   return {{"obstacles", EncodePolygonSet(cspace.obstacles)},
           {"area", gm::Area(cspace.obstacles)},

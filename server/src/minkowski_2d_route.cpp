@@ -35,8 +35,8 @@ Json HandleMinkowski2d(const Json& body, const RequestContext& ctx) {
   CheckRequestVertices(CountVertices(a) + CountVertices(b), limits);
 
   const std::vector<std::string> inputs = {"/a", "/b"};
-  const gm::PolygonWithHoles va = ValidOrThrow(a, 0, inputs);
-  gm::PolygonWithHoles vb = ValidOrThrow(b, 1, inputs);
+  const gm::PolygonWithHoles va = ValidOrThrow(a, 0, inputs, ctx.times);
+  gm::PolygonWithHoles vb = ValidOrThrow(b, 1, inputs, ctx.times);
   if (reflect_b) vb = gm::ReflectAboutReference(vb, {0.0, 0.0});
 
   const gm::MinkowskiOptions options = SumOptions(limits, deadline);

@@ -42,8 +42,8 @@ Solids3 HandleMinkowski3d(const Json& body, const RequestContext& ctx) {
   const gm::Deadline deadline = ReadDeadline(reader, ctx);
   reader.Finish();
   CheckRequestVertices(CountVertices3(a) + CountVertices3(b), limits);
-  const std::vector<gm::Polytope3> pa = ValidBody3OrThrow(a);
-  std::vector<gm::Polytope3> pb = ValidBody3OrThrow(b);
+  const std::vector<gm::Polytope3> pa = ValidBody3OrThrow(a, ctx.times);
+  std::vector<gm::Polytope3> pb = ValidBody3OrThrow(b, ctx.times);
   if (reflect_b) {
     for (gm::Polytope3& p : pb) p = gm::ReflectAboutReference3(p, {0, 0, 0});
   }
@@ -83,14 +83,14 @@ Cspace3dInput DecodeCspace3dInput(ObjectReader& reader, const ApiLimits& limits)
 }
 
 gm::Cspace3 ComputeCspace3d(const Cspace3dInput& in, geometry::Deadline deadline,
-                            const ApiLimits& limits) {
+                            const ApiLimits& limits, RequestTimes* times) {
   std::vector<std::vector<gm::Polytope3>> obstacles;
   std::vector<std::string> pointers;
   for (std::size_t i = 0; i < in.obstacles.size(); ++i) {
-    obstacles.push_back(ValidBody3OrThrow(in.obstacles[i]));
+    obstacles.push_back(ValidBody3OrThrow(in.obstacles[i], times));
     pointers.push_back("/obstacles/" + std::to_string(i));
   }
-  const std::vector<gm::Polytope3> robot = ValidBody3OrThrow(in.robot);
+  const std::vector<gm::Polytope3> robot = ValidBody3OrThrow(in.robot, times);
   pointers.push_back("/robot");
   pointers.push_back("/reference");
   auto cspace = gm::BuildCspace3(obstacles, robot, in.reference, SumOptions3(limits, deadline));
@@ -115,7 +115,7 @@ Solids3 HandleCspace3d(const Json& body, const RequestContext& ctx) {
   const Cspace3dInput in = DecodeCspace3dInput(reader, limits);
   const gm::Deadline deadline = ReadDeadline(reader, ctx);
   reader.Finish();
-  gm::Cspace3 c = ComputeCspace3d(in, deadline, limits);
+  gm::Cspace3 c = ComputeCspace3d(in, deadline, limits, ctx.times);
   Json stats = EncodeStats(c.totals);
   stats["elapsed_ms"] = ElapsedMs(start);
   Json document = {{"obstacles", EncodeCspace3Obstacles(c)}, {"stats", std::move(stats)}};

@@ -104,8 +104,9 @@ Json PlanOnOccupancyGrid(ObjectReader& reader, const RequestContext& ctx,
       if (radius < 0) throw SchemaViolation("/robot/radius", "radius must be >= 0");
       cspace = pl::DilateByDisk(cspace, radius);
     } else {
-      const gm::PolygonWithHoles footprint = ValidOrThrow(
-          DecodePolygon(*robot, "/robot", limits.max_vertices_per_polygon), 0, {"/robot"});
+      const gm::PolygonWithHoles footprint =
+          ValidOrThrow(DecodePolygon(*robot, "/robot", limits.max_vertices_per_polygon), 0,
+                       {"/robot"}, ctx.times);
       const auto offsets = FootprintOffsets(footprint, cspace.width(), cspace.height(), limits);
       // The dilation costs one pass over the grid's 64-bit words per offset.
       const double work =
@@ -154,7 +155,7 @@ Json PlanOnPolygons(ObjectReader& reader, const RequestContext& ctx,
   CheckRequestVertices(vertices + CountVertices(robot), limits);
   pointers.push_back("/robot");
   const gm::MinkowskiOptions options = SumOptions(limits, query.deadline);
-  gm::Cspace2 cspace = ComputeCspace2d(obstacles, robot, reference, options, pointers);
+  gm::Cspace2 cspace = ComputeCspace2d(obstacles, robot, reference, options, pointers, ctx.times);
   return RunPlan2d(pl::ShortestPaths2d(std::move(cspace.obstacles)), query, t0);
 }
 

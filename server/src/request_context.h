@@ -15,10 +15,11 @@
 namespace cspace::server::internal {
 
 // Where a request's time went, for its Server-Timing header (W3C): waiting
-// for admission, parsing the body, encoding the answer, in milliseconds; the
-// rest of its handling (decoding, validation, the computation) is compute.
+// for admission, parsing the body, validating its geometry, encoding the
+// answer, in milliseconds; the rest of its handling (decoding, the
+// computation) is compute.
 struct RequestTimes {
-  double queue_ms = 0, parse_ms = 0, encode_ms = 0;
+  double queue_ms = 0, parse_ms = 0, validate_ms = 0, encode_ms = 0;
 };
 
 struct RequestContext {

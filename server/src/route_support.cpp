@@ -10,10 +10,20 @@
 namespace cspace::server::internal {
 
 geometry::PolygonWithHoles ValidOrThrow(const geometry::PolygonWithHoles& polygon, int input,
-                                        const std::vector<std::string>& pointers) {
+                                        const std::vector<std::string>& pointers,
+                                        RequestTimes* times) {
+  const auto t0 = std::chrono::steady_clock::now();
   auto valid = geometry::ValidatePolygon(polygon, input);
+  if (times) times->validate_ms += ElapsedMs(t0);
   if (!valid.ok()) throw GeometryProblem(valid.error(), pointers);
   return std::move(valid).value();
+}
+
+std::vector<geometry::Polytope3> ValidBody3OrThrow(const Body3Input& body, RequestTimes* times) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<geometry::Polytope3> valid = server::ValidBody3OrThrow(body);
+  if (times) times->validate_ms += ElapsedMs(t0);
+  return valid;
 }
 
 void ThrowComputationError(const geometry::Error& error, const std::vector<std::string>& pointers) {

@@ -13,14 +13,19 @@
 #include "cspace/geometry/types_2d.h"
 #include "cspace/server/api.h"
 #include "cspace/server/json_codec.h"
+#include "cspace/server/json_codec_3d.h"
 #include "request_context.h"
 
 namespace cspace::server::internal {
 
 // Validates polygon `input` (its pointer is pointers[input]); throws a 422
-// invalid-geometry problem naming the ring and vertex.
+// invalid-geometry problem naming the ring and vertex. Its time is counted
+// in times (when not null) as validate.
 geometry::PolygonWithHoles ValidOrThrow(const geometry::PolygonWithHoles& polygon, int input,
-                                        const std::vector<std::string>& pointers);
+                                        const std::vector<std::string>& pointers,
+                                        RequestTimes* times);
+// ValidBody3OrThrow (json_codec_3d.h), its time counted in times as validate.
+std::vector<geometry::Polytope3> ValidBody3OrThrow(const Body3Input& body, RequestTimes* times);
 
 // Maps a failed computation: kCancelled -> 503 timeout, kPrecisionExceeded ->
 // 422 precision_exceeded naming pointers[input], kLimitExceeded -> 422

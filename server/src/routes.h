@@ -71,11 +71,12 @@ std::vector<geometry::PolygonWithHoles> DecodeObstacles(const Json& list, const 
                                                         std::vector<std::string>& pointers,
                                                         std::size_t& vertices);
 // geometry::BuildCspace2, its errors as problems; pointers: the obstacles', then the robot's.
+// Its validation time is counted in times (when not null).
 geometry::Cspace2 ComputeCspace2d(const std::vector<geometry::PolygonWithHoles>& obstacles,
                                   const geometry::PolygonWithHoles& robot,
                                   geometry::Point2 reference,
                                   const geometry::MinkowskiOptions& options,
-                                  std::vector<std::string> pointers);
+                                  std::vector<std::string> pointers, RequestTimes* times);
 
 // Shared by the 3D C-space and planning routes.
 struct Cspace3dInput {
@@ -89,7 +90,7 @@ Cspace3dInput DecodeCspace3dInput(ObjectReader& reader, const ApiLimits& limits)
 // Validates the bodies (422 naming the part) and sums every pair (503 past the deadline).
 // geometry::BuildCspace3 on the validated bodies, its errors as problems.
 geometry::Cspace3 ComputeCspace3d(const Cspace3dInput& input, geometry::Deadline deadline,
-                                  const ApiLimits& limits);
+                                  const ApiLimits& limits, RequestTimes* times);
 // The "obstacles" of /v1/cspace/3d: each C-obstacle with its volume and input obstacle.
 Json EncodeCspace3Obstacles(const geometry::Cspace3& cspace);
 

@@ -29,7 +29,9 @@ Json SceneJson(const Scene& s, bool with_obstacles) {
 }
 
 // Validates a scene body; returns (name, dimension, obstacles text).
-std::tuple<std::string, int, std::string> ReadSceneBody(const Json& body, const ApiLimits& limits) {
+std::tuple<std::string, int, std::string> ReadSceneBody(const Json& body,
+                                                        const RequestContext& ctx) {
+  const ApiLimits& limits = ctx.limits;
   ObjectReader reader(body, "");
   const Json& name = reader.Required("name");
   if (!name.is_string() || name.get<std::string>().empty() ||
@@ -46,7 +48,9 @@ std::tuple<std::string, int, std::string> ReadSceneBody(const Json& body, const 
     std::vector<std::string> pointers;
     std::size_t vertices = 0;
     const auto polygons = DecodeObstacles(obstacles, limits, pointers, vertices);
-    for (std::size_t i = 0; i < polygons.size(); ++i) ValidOrThrow(polygons[i], int(i), pointers);
+    for (std::size_t i = 0; i < polygons.size(); ++i) {
+      ValidOrThrow(polygons[i], int(i), pointers, ctx.times);
+    }
   } else {
     if (!obstacles.is_array()) throw SchemaViolation("/obstacles", "expected an array of bodies");
     std::size_t vertices = 0;
@@ -55,7 +59,7 @@ std::tuple<std::string, int, std::string> ReadSceneBody(const Json& body, const 
                                        limits.max_vertices_per_polygon);
       vertices += CountVertices3(b);
       CheckRequestVertices(vertices, limits);
-      ValidBody3OrThrow(b);
+      ValidBody3OrThrow(b, ctx.times);
     }
   }
   return {name.get<std::string>(), dim.get<int>(), DumpDocument(obstacles)};
@@ -81,9 +85,11 @@ Scene LoadScene(const Service& service, const std::string& id) {
 
 // The scene's C-space for (robot, reference), from the cache or computed and
 // cached. Reads "robot" and "reference" from the reader.
-std::shared_ptr<const CachedCspace> SceneCspace(const Service& service, const Scene& scene,
-                                                ObjectReader& reader, const ApiLimits& limits,
-                                                const gm::Deadline& deadline, bool* hit) {
+std::shared_ptr<const CachedCspace> SceneCspace(const RequestContext& ctx, const Scene& scene,
+                                                ObjectReader& reader, const gm::Deadline& deadline,
+                                                bool* hit) {
+  const Service& service = ctx.service;
+  const ApiLimits& limits = ctx.limits;
   const Json& robot = reader.Required("robot");
   const Json* reference = reader.Optional("reference");
   const std::string key = CspaceCache::Key(
@@ -106,7 +112,8 @@ std::shared_ptr<const CachedCspace> SceneCspace(const Service& service, const Sc
     if (reference) ref = DecodePoint2(*reference, "/reference");
     pointers.push_back("/robot");
     const gm::MinkowskiOptions options = SumOptions(limits, deadline);
-    c = std::make_shared<CachedCspace>(ComputeCspace2d(polygons, r, ref, options, pointers));
+    c = std::make_shared<CachedCspace>(
+        ComputeCspace2d(polygons, r, ref, options, pointers, ctx.times));
   } else {
     Cspace3dInput in;
     for (std::size_t i = 0; i < obstacles.size(); ++i) {
@@ -115,7 +122,7 @@ std::shared_ptr<const CachedCspace> SceneCspace(const Service& service, const Sc
     }
     in.robot = DecodeBody3(robot, "/robot", limits.max_vertices_per_polygon);
     if (reference) in.reference = DecodePoint3(*reference, "/reference");
-    c = std::make_shared<CachedCspace>(ComputeCspace3d(in, deadline, limits));
+    c = std::make_shared<CachedCspace>(ComputeCspace3d(in, deadline, limits, ctx.times));
   }
   if (service.cache) service.cache->Put(key, c);
   return c;
@@ -126,13 +133,11 @@ Json CacheStats(bool hit, const Scene& scene) {
 }
 
 ApiResponse PostCspace(const RequestContext& ctx, const Scene& scene, const Json& body) {
-  const Service& service = ctx.service;
-  const ApiLimits& limits = ctx.limits;
   const auto t0 = std::chrono::steady_clock::now();
   ObjectReader reader(body, "");
   const gm::Deadline deadline = ReadDeadline(reader, ctx);
   bool hit = false;
-  const auto c = SceneCspace(service, scene, reader, limits, deadline, &hit);
+  const auto c = SceneCspace(ctx, scene, reader, deadline, &hit);
   reader.Finish();
   Json stats = CacheStats(hit, scene);
   stats["elapsed_ms"] = ElapsedMs(t0);
@@ -148,20 +153,18 @@ ApiResponse PostCspace(const RequestContext& ctx, const Scene& scene, const Json
 }
 
 ApiResponse PostPlan(const RequestContext& ctx, const Scene& scene, const Json& body) {
-  const Service& service = ctx.service;
-  const ApiLimits& limits = ctx.limits;
   const auto t0 = std::chrono::steady_clock::now();
   ObjectReader reader(body, "");
   bool hit = false;
   Json out;
   if (scene.dimension == 2) {
     const Plan2dQuery q = ReadPlan2dQuery(reader, ctx);
-    const auto c = SceneCspace(service, scene, reader, limits, q.deadline, &hit);
+    const auto c = SceneCspace(ctx, scene, reader, q.deadline, &hit);
     reader.Finish();
     out = RunPlan2d(c->Paths2(), q, t0);
   } else {
     const Plan3dQuery q = ReadPlan3dQuery(reader, ctx);
-    const auto c = SceneCspace(service, scene, reader, limits, q.deadline, &hit);
+    const auto c = SceneCspace(ctx, scene, reader, q.deadline, &hit);
     reader.Finish();
     out = RunPlan3d(c->Contacts(), q, t0);
   }
@@ -171,7 +174,6 @@ ApiResponse PostPlan(const RequestContext& ctx, const Scene& scene, const Json& 
 
 ApiResponse PostQuery(const RequestContext& ctx, const Scene& scene, const Json& body) {
   const Service& service = ctx.service;
-  const ApiLimits& limits = ctx.limits;
   const auto t0 = std::chrono::steady_clock::now();
   ObjectReader reader(body, "");
   const Json& points_json = reader.Required("points");
@@ -191,7 +193,7 @@ ApiResponse PostQuery(const RequestContext& ctx, const Scene& scene, const Json&
   }
   const gm::Deadline deadline = ReadDeadline(reader, ctx);
   bool hit = false;
-  const auto c = SceneCspace(service, scene, reader, limits, deadline, &hit);
+  const auto c = SceneCspace(ctx, scene, reader, deadline, &hit);
   reader.Finish();
   std::vector<char> inside;
   std::vector<double> distance;
@@ -216,7 +218,6 @@ ApiResponse PostQuery(const RequestContext& ctx, const Scene& scene, const Json&
 // GET /v1/scenes/{id}/render.svg?robot=JSON&reference=JSON&path=JSON: the
 // obstacles, the C-obstacles of the robot when one is given, the path.
 ApiResponse RenderScene(const RequestContext& ctx, const Scene& scene) {
-  const Service& service = ctx.service;
   const ApiLimits& limits = ctx.limits;
   const ApiRequest& request = ctx.request;
   if (scene.dimension != 2) {
@@ -242,7 +243,7 @@ ApiResponse RenderScene(const RequestContext& ctx, const Scene& scene) {
     if (auto ref = param("reference")) body["reference"] = *ref;
     ObjectReader reader(body, "");
     bool hit = false;
-    cspace = SceneCspace(service, scene, reader, limits, ReadDeadline(reader, ctx), &hit);
+    cspace = SceneCspace(ctx, scene, reader, ReadDeadline(reader, ctx), &hit);
   }
   std::vector<gm::Point2> path;
   if (auto p = param("path")) {
@@ -323,7 +324,7 @@ ApiResponse HandleListScenes(const RequestContext& ctx) {
 }
 
 ApiResponse HandleCreateScene(const RequestContext& ctx) {
-  const auto [name, dimension, obstacles] = ReadSceneBody(ParseBodyOf(ctx), ctx.limits);
+  const auto [name, dimension, obstacles] = ReadSceneBody(ParseBodyOf(ctx), ctx);
   Scene scene;
   std::string error;
   if (!ctx.service.store->Create(name, dimension, obstacles, &scene, &error))
@@ -339,7 +340,7 @@ ApiResponse HandleGetScene(const RequestContext& ctx) {
 
 ApiResponse HandleReplaceScene(const RequestContext& ctx) {
   const std::string& id = ctx.params[0];
-  const auto [name, dimension, obstacles] = ReadSceneBody(ParseBodyOf(ctx), ctx.limits);
+  const auto [name, dimension, obstacles] = ReadSceneBody(ParseBodyOf(ctx), ctx);
   Scene scene;
   std::string error;
   if (!ctx.service.store->Replace(id, name, dimension, obstacles, &scene, &error)) {

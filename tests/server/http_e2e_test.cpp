@@ -1,6 +1,7 @@
 // End-to-end: the real cspace-server binary over HTTP, and the cspace CLI.
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -87,9 +88,9 @@ TEST_F(HttpE2e, MinkowskiSum) {
   EXPECT_DOUBLE_EQ(twice_area / 2, 5.0);
 }
 
-// Server-Timing (W3C) on every answer: queue, parse, compute, encode and
-// total in milliseconds, the parts adding up to the total, the use case's own
-// elapsed_ms within it.
+// Server-Timing (W3C) on every answer: queue, parse, validate, compute,
+// encode and total in milliseconds, the parts adding up to the total, the use
+// case's own elapsed_ms within it.
 std::map<std::string, double> ServerTiming(const httplib::Result& r) {
   std::map<std::string, double> out;
   std::regex metric(R"(([a-z]+);dur=([0-9.]+))");
@@ -109,17 +110,36 @@ TEST_F(HttpE2e, EveryAnswerCarriesServerTiming) {
   for (const auto* r : {&sum, &health, &problem}) {
     ASSERT_TRUE(*r);
     const auto t = ServerTiming(*r);
-    ASSERT_EQ(t.size(), 5u) << (*r)->get_header_value("Server-Timing");
-    for (const char* name : {"queue", "parse", "compute", "encode", "total"}) {
+    ASSERT_EQ(t.size(), 6u) << (*r)->get_header_value("Server-Timing");
+    for (const char* name : {"queue", "parse", "validate", "compute", "encode", "total"}) {
       EXPECT_TRUE(t.count(name)) << name;
     }
     // Each part is rounded to a microsecond in the header.
-    EXPECT_NEAR(t.at("queue") + t.at("parse") + t.at("compute") + t.at("encode"), t.at("total"),
-                0.003);
+    EXPECT_NEAR(t.at("queue") + t.at("parse") + t.at("validate") + t.at("compute") + t.at("encode"),
+                t.at("total"), 0.004);
   }
   const auto t = ServerTiming(sum);
   EXPECT_GT(t.at("parse"), 0);
   EXPECT_GT(t.at("encode"), 0);
+  EXPECT_EQ(ServerTiming(health).at("validate"), 0);  // nothing to validate
+  // A star of 2000 vertices is not convex: its ring is swept for contacts,
+  // which takes more than the header's microsecond, as a summand and as an
+  // obstacle (validated inside the library's C-space build).
+  Json star = {{"outer", Json::array()}};
+  for (int i = 0; i < 2000; ++i) {
+    const double r = i % 2 ? 1.0 : 3.0, a = 2 * M_PI * i / 2000;
+    star["outer"].push_back({r * std::cos(a), r * std::sin(a)});
+  }
+  const Json triangle = kSumBody["b"];
+  const auto star_sum =
+      c.Post("/v1/minkowski/2d", Json{{"a", star}, {"b", triangle}}.dump(), "application/json");
+  const auto cspace = c.Post("/v1/cspace/2d", Json{{"obstacles", {star}}, {"robot", triangle}}.dump(),
+                             "application/json");
+  for (const auto* r : {&star_sum, &cspace}) {
+    ASSERT_TRUE(*r);
+    ASSERT_EQ((*r)->status, 200) << (*r)->body;
+    EXPECT_GT(ServerTiming(*r).at("validate"), 0) << (*r)->get_header_value("Server-Timing");
+  }
   EXPECT_LE(Json::parse(sum->body)["stats"]["elapsed_ms"].get<double>(), t.at("total") + 0.001);
 }
 

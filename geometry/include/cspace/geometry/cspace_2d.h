@@ -20,6 +20,10 @@ struct Cspace2 {
   std::size_t obstacle_count = 0;  // input obstacles
   // Summed over the obstacles: convolution_segments, intersections, faces.
   MinkowskiStats totals;
+  // Of the build's time, how much went to validating the inputs (robot,
+  // reflected robot, obstacles), in milliseconds: what a service reports as
+  // validation apart from the computation.
+  double validate_ms = 0.0;
 };
 
 // The C-space of `robot` (reference point `reference`) among `obstacles`.
