@@ -24,7 +24,7 @@ components:
       scheme: bearer
   responses:
     Problem:
-      description: A problem (400 malformed JSON or bad header, 401, 403 cross-origin, 404, 405 (also a write to a store served --read-only), 413, 415 multipart, 416 malformed Range, 422 invalid request or geometry or limit, 500 internal, 503 deadline, overload or storage).
+      description: A problem (400 malformed JSON or bad header, 401, 403 cross-origin, 404, 405 (also a write to a store served --read-only), 413, 415 multipart or octet-stream where points are not taken, 416 malformed Range, 422 invalid request or geometry or limit, 500 internal, 503 deadline, overload or storage).
       content:
         application/problem+json:
           schema: {$ref: 'problem.schema.json'}
@@ -183,8 +183,31 @@ paths:
   /v1/scenes/{id}/query:
     parameters: [{$ref: '#/components/parameters/SceneId'}]
     post:
-      summary: For each configuration, inside a C-obstacle and distance to the nearest C-obstacle boundary (2D).
-      requestBody: {required: true, content: {application/json: {schema: {$ref: 'scene_query.request.schema.json'}}}}
+      summary: For each configuration, inside a C-obstacle and distance to the nearest C-obstacle boundary (2D and 3D).
+      description: |
+        A JSON (CBOR, MessagePack) document, or raw points: an application/octet-stream body of
+        N x D little-endian float64 (D the scene's dimension), with shape, robot, reference and
+        timeout_ms in the query string, answered as application/octet-stream: the N inside bits
+        packed (bit i of byte i / 8, least significant first: numpy packbits(bitorder="little")),
+        zero bytes to a multiple of 8, then the N distances as little-endian float64 (+infinity
+        when the scene has no C-obstacle). Headers Cspace-Points, Cspace-Cache (hit or miss),
+        Cspace-Scene-Version and Cspace-Elapsed-Ms stand for the document's stats. A body whose
+        length is not N x D x 8 is a 400 bad-body; a coordinate that is not finite, a 422 naming
+        /points/i/k; octet-stream on any other route, a 415.
+      parameters:
+        - {name: shape, in: query, description: 'raw points only: "N,D"', schema: {type: string, pattern: '^[0-9]+,[23]$'}}
+        - {name: robot, in: query, description: 'raw points only: URL-encoded JSON robot, as in the document', schema: {type: string}}
+        - {name: reference, in: query, description: 'raw points only: URL-encoded JSON point', schema: {type: string}}
+        - {name: timeout_ms, in: query, description: 'raw points only', schema: {type: number, exclusiveMinimum: 0}}
+      requestBody:
+        required: true
+        content:
+          application/json: {schema: {$ref: 'scene_query.request.schema.json'}}
+          application/octet-stream: {schema: {type: string, contentMediaType: application/octet-stream}}
       responses:
-        '200': {description: The answers, content: {application/json: {schema: {$ref: 'scene_query.response.schema.json'}}}}
+        '200':
+          description: The answers
+          content:
+            application/json: {schema: {$ref: 'scene_query.response.schema.json'}}
+            application/octet-stream: {schema: {type: string, contentMediaType: application/octet-stream}}
         default: {$ref: '#/components/responses/Problem'}

@@ -32,6 +32,12 @@ class Admission {
   static std::size_t EstimateBytes(std::size_t body_bytes, bool binary = false) {
     return (binary ? 80 : 32) * body_bytes + (1u << 20);
   }
+  // Raw float64 points (a scene's point query) are copied once into points,
+  // and answered with a bit and a double each: 4 bytes a body byte covers
+  // the body, the points, the answer and the query's own vectors.
+  static std::size_t EstimateRawBytes(std::size_t body_bytes) {
+    return 4 * body_bytes + (1u << 20);
+  }
 
   enum class Outcome { kAdmitted, kQueueFull, kGaveUp };
 

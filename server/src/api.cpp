@@ -76,8 +76,12 @@ ApiResponse HandleOrProblem(const internal::MatchedRoute& match, const ApiReques
                             internal::RequestTimes* times) {
   try {
     Admission* admission = match.computes ? service.admission : nullptr;
-    const std::size_t bytes = Admission::EstimateBytes(
-        request.body.size(), FormatOfContentType(request.content_type) != BodyFormat::kJson);
+    const std::size_t bytes =
+        IsRawPoints(request.content_type)
+            ? Admission::EstimateRawBytes(request.body.size())
+            : Admission::EstimateBytes(
+                  request.body.size(),
+                  FormatOfContentType(request.content_type) != BodyFormat::kJson);
     const auto queued = std::chrono::steady_clock::now();
     if (admission != nullptr) {
       const auto wait = std::chrono::milliseconds(static_cast<long>(service.admission_wait_ms));

@@ -469,6 +469,10 @@ BodyFormat FormatOfContentType(std::string_view content_type) {
   return FormatNamed(MediaRange(content_type)).value_or(BodyFormat::kJson);
 }
 
+bool IsRawPoints(std::string_view content_type) {
+  return MediaRange(content_type) == "application/octet-stream";
+}
+
 BodyFormat FormatOfAccept(std::string_view accept) {
   for (std::size_t at = 0; at <= accept.size();) {
     const std::size_t comma = std::min(accept.find(',', at), accept.size());

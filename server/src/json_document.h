@@ -37,6 +37,9 @@ BodyFormat FormatOfContentType(std::string_view content_type);
 // The format an Accept header asks for: the first of its media ranges that
 // names one of ours (q-values are not weighed); JSON when none does.
 BodyFormat FormatOfAccept(std::string_view accept);
+// Whether a Content-Type is application/octet-stream: raw little-endian
+// float64 points, which only a scene's point query takes (no document).
+bool IsRawPoints(std::string_view content_type);
 // "application/json", "application/cbor" or "application/msgpack".
 const char* MediaType(BodyFormat format);
 // "JSON", "CBOR" or "MessagePack", for messages.

@@ -60,6 +60,13 @@ bool WantsObj(const RouteInfo& route, const ApiRequest& request, Json& body) {
 }  // namespace
 
 Json ParseBodyOf(const RequestContext& ctx) {
+  if (IsRawPoints(ctx.request.content_type)) {
+    throw Problem(415, "unsupported-media-type", "Unsupported media type",
+                  "application/octet-stream (raw float64 points) is taken only by POST "
+                  "/v1/scenes/{id}/query; " +
+                      std::string(ctx.route.path) +
+                      " takes application/json, application/cbor or application/msgpack");
+  }
   const auto t0 = std::chrono::steady_clock::now();
   Json body =
       ParseBody(ctx.request.body, ctx.limits, FormatOfContentType(ctx.request.content_type));

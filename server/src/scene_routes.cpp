@@ -1,7 +1,11 @@
 // /metrics and /v1/scenes...: stored scenes, their cached C-space, planning
 // and point queries on them.
+#include <algorithm>
+#include <bit>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 #include "admission.h"
 #include "cspace/geometry/measure_2d.h"
@@ -259,6 +263,135 @@ ApiResponse RenderScene(const RequestContext& ctx, const Scene& scene) {
   return r;
 }
 
+// The query string of a raw points query, as the document a JSON query
+// would have: "robot" and "reference" are JSON text (the same values),
+// "timeout_ms" a number; the shape "N,D" (N points of the scene's D
+// coordinates) is returned. Any other parameter is refused by name.
+Json RawQueryDocument(const RequestContext& ctx, int dimension, std::size_t* count) {
+  Json doc = Json::object();
+  bool shaped = false;
+  for (const auto& [key, value] : ctx.request.query) {
+    if (key == "shape") {
+      std::size_t n = 0, d = 0;
+      const char* end = value.data() + value.size();
+      auto r = std::from_chars(value.data(), end, n);
+      if (r.ec == std::errc() && r.ptr != end && *r.ptr == ',') {
+        r = std::from_chars(r.ptr + 1, end, d);
+      }
+      if (r.ec != std::errc() || r.ptr != end || d != static_cast<std::size_t>(dimension)) {
+        throw Problem(400, "bad-query", "Bad query parameter",
+                      "shape must be N," + std::to_string(dimension) + " (N points of the " +
+                          std::to_string(dimension) + "D scene's coordinates), got \"" + value +
+                          "\"");
+      }
+      *count = n;
+      shaped = true;
+    } else if (key == "robot" || key == "reference") {
+      try {
+        doc[key] = ParseDocument(value, BodyFormat::kJson,
+                                 static_cast<std::size_t>(std::max(0, ctx.limits.max_json_depth)));
+      } catch (const std::exception& e) {
+        throw Problem(400, "bad-query", "Bad query parameter",
+                      key + " must be JSON text (URL-encoded): " + e.what());
+      }
+    } else if (key == "timeout_ms") {
+      double ms = 0;
+      const auto r = std::from_chars(value.data(), value.data() + value.size(), ms);
+      if (r.ec != std::errc() || r.ptr != value.data() + value.size()) {
+        throw Problem(400, "bad-query", "Bad query parameter",
+                      "timeout_ms must be a number, got \"" + value + "\"");
+      }
+      doc[key] = ms;
+    } else {
+      throw Problem(400, "bad-query", "Bad query parameter",
+                    "unknown parameter " + key +
+                        " for raw points (shape, robot, reference and timeout_ms are known)");
+    }
+  }
+  if (!shaped) {
+    throw Problem(400, "bad-query", "Bad query parameter",
+                  "shape=N," + std::to_string(dimension) +
+                      " is required with an application/octet-stream body");
+  }
+  return doc;
+}
+
+// Points as raw little-endian float64 (issue 14: pipelines that send
+// millions): the body is N x D doubles, the answer the inside bits packed
+// (bit i of byte i / 8, least significant first: numpy's
+// packbits(bitorder="little")), zeros to a multiple of 8 bytes, then the N
+// distances as float64 (+infinity when the scene has no C-obstacle).
+ApiResponse PostRawQuery(const RequestContext& ctx, const Scene& scene) {
+  static_assert(std::endian::native == std::endian::little, "raw points are little-endian");
+  const Service& service = ctx.service;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::size_t count = 0;
+  const Json doc = RawQueryDocument(ctx, scene.dimension, &count);
+  if (count > service.max_query_points) {
+    throw Problem(422, "limit-exceeded", "Request exceeds a limit",
+                  "the request has " + std::to_string(count) + " points; the limit is " +
+                      std::to_string(service.max_query_points),
+                  {{"/points", "too many points"}}, "too_many_points");
+  }
+  const std::string& body = ctx.request.body;
+  const std::size_t width = sizeof(double) * static_cast<std::size_t>(scene.dimension);
+  if (body.size() != count * width) {
+    throw Problem(400, "bad-body", "Body does not match its shape",
+                  "shape " + std::to_string(count) + "," + std::to_string(scene.dimension) +
+                      " needs " + std::to_string(count * width) +
+                      " bytes of float64; the body has " + std::to_string(body.size()));
+  }
+  std::vector<gm::Point2> points2;
+  std::vector<gm::Point3> points3;
+  const auto parse = std::chrono::steady_clock::now();
+  auto finite = [&](std::size_t i, const double* c) {
+    for (int k = 0; k < scene.dimension; ++k) {
+      if (!std::isfinite(c[k])) {
+        throw SchemaViolation("/points/" + std::to_string(i) + "/" + std::to_string(k),
+                              "coordinates must be finite (point " + std::to_string(i) +
+                                  ", bytes " + std::to_string(i * width) + " to " +
+                                  std::to_string((i + 1) * width) + ")");
+      }
+    }
+  };
+  if (scene.dimension == 2) {
+    points2.resize(count);
+    if (count > 0) std::memcpy(points2.data(), body.data(), body.size());
+    for (std::size_t i = 0; i < count; ++i) finite(i, &points2[i].x);
+  } else {
+    points3.resize(count);
+    if (count > 0) std::memcpy(points3.data(), body.data(), body.size());
+    for (std::size_t i = 0; i < count; ++i) finite(i, &points3[i].x);
+  }
+  if (ctx.times) ctx.times->parse_ms += ElapsedMs(parse);
+  ObjectReader reader(doc, "");
+  const gm::Deadline deadline = ReadDeadline(reader, ctx);
+  bool hit = false;
+  const auto c = SceneCspace(ctx, scene, reader, deadline, &hit);
+  reader.Finish();
+  std::vector<char> inside;
+  std::vector<double> distance;
+  if (scene.dimension == 2) {
+    c->Clearance2().Query(points2, inside, distance, 2);
+  } else {
+    c->Clearance3().Query(points3, inside, distance, 2);
+  }
+  const auto encode = std::chrono::steady_clock::now();
+  const std::size_t mask_bytes = (count + 7) / 8 + (8 - (count + 7) / 8 % 8) % 8;
+  std::string out(mask_bytes + count * sizeof(double), '\0');
+  for (std::size_t i = 0; i < count; ++i) {
+    if (inside[i]) out[i / 8] = static_cast<char>(out[i / 8] | (1u << (i % 8)));
+  }
+  if (count > 0) std::memcpy(out.data() + mask_bytes, distance.data(), count * sizeof(double));
+  if (ctx.times) ctx.times->encode_ms += ElapsedMs(encode);
+  ApiResponse r{200, "application/octet-stream", std::move(out), {}};
+  r.headers.push_back({"Cspace-Points", std::to_string(count)});
+  r.headers.push_back({"Cspace-Cache", hit ? "hit" : "miss"});
+  r.headers.push_back({"Cspace-Scene-Version", std::to_string(scene.version)});
+  r.headers.push_back({"Cspace-Elapsed-Ms", std::to_string(ElapsedMs(t0))});
+  return r;
+}
+
 }  // namespace
 
 ApiResponse HandleMetrics(const RequestContext& ctx) {
@@ -380,6 +513,7 @@ ApiResponse HandleScenePlan(const RequestContext& ctx) {
 
 ApiResponse HandleSceneQuery(const RequestContext& ctx) {
   const Scene scene = LoadScene(ctx.service, ctx.params[0]);
+  if (IsRawPoints(ctx.request.content_type)) return PostRawQuery(ctx, scene);
   return PostQuery(ctx, scene, ParseBodyOf(ctx));
 }
 

@@ -1,11 +1,15 @@
 // libFuzzer target: the JSON decoders of every route, through Api::Handle as
 // the server calls it (in process, a real SQLite store on /dev/shm for the
-// scene routes). The first byte picks the route, the rest is the body.
+// scene routes). The first byte picks the route, the rest is the body; for
+// raw points (application/octet-stream on a scene's query), the rest up to
+// the first newline is the query string (k=v&k=v, already decoded) and the
+// bytes after it the body.
 // Invariants: never a 5xx other than 503 (timeout, overload, storage),
 // every answer's body parses as JSON (or is OBJ / HTML / SVG / Prometheus
 // text where the route says so), every 4xx is problem+json.
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <filesystem>
 #include <memory>
@@ -25,6 +29,7 @@ using cspace::server::ApiRequest;
 struct Route {
   const char* method;
   const char* path;
+  bool raw = false;  // raw float64 points
 };
 
 constexpr std::array kRoutes = {
@@ -34,6 +39,7 @@ constexpr std::array kRoutes = {
     Route{"POST", "/v1/scenes"},           Route{"POST", "/v1/scenes/{id}/cspace"},
     Route{"POST", "/v1/scenes/{id}/plan"}, Route{"POST", "/v1/scenes/{id}/query"},
     Route{"PUT", "/v1/scenes/{id}"},       Route{"GET", "/v1/health"},
+    Route{"POST", "/v1/scenes/{id}/query", true},
 };
 
 struct World {
@@ -72,6 +78,19 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     path.replace(at, 4, world.scene_id);
   ApiRequest request{route.method, path,
                      std::string(reinterpret_cast<const char*>(data + 1), size - 1)};
+  if (route.raw) {
+    request.content_type = "application/octet-stream";
+    const std::size_t newline = request.body.find('\n');
+    const std::string query = request.body.substr(0, newline);
+    request.body = newline == std::string::npos ? "" : request.body.substr(newline + 1);
+    for (std::size_t at = 0; at <= query.size();) {
+      const std::size_t amp = std::min(query.find('&', at), query.size());
+      const std::string item = query.substr(at, amp - at);
+      const std::size_t eq = item.find('=');
+      request.query[item.substr(0, eq)] = eq == std::string::npos ? "" : item.substr(eq + 1);
+      at = amp + 1;
+    }
+  }
   const cspace::server::ApiResponse r = world.api->Handle(request);
   CSPACE_FUZZ_CHECK(r.status < 500 || r.status == 503, "status %d on %s: %s", r.status,
                     path.c_str(), r.body.substr(0, 300).c_str());

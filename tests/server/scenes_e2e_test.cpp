@@ -7,7 +7,10 @@
 #include <httplib.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <random>
 
 #include "server_process.h"
 
@@ -201,6 +204,137 @@ TEST(ScenesE2e, PlanAndQueryOnAScene) {
   EXPECT_NEAR(Body(q3)["distance"][2].get<double>(), std::hypot(1.5, 2.0), 1e-12);
   EXPECT_NEAR(Body(q3)["distance"][3].get<double>(), 0.0, 1e-12);
   EXPECT_EQ(Body(q3)["stats"]["cache"], "hit");
+}
+
+// Raw points (issue 14): an application/octet-stream body of little-endian
+// float64, its shape and robot in the query string, answered by the inside
+// bits packed and the distances as float64: the same answers, bit for bit,
+// as the JSON query on the same points (whose numbers round-trip). Bad
+// shapes, lengths, parameters and coordinates are clear errors.
+std::string RawQueryPath(const std::string& id, std::size_t n, int d, const Json& robot) {
+  return "/v1/scenes/" + id + "/query?shape=" + std::to_string(n) + "," + std::to_string(d) +
+         "&robot=" + httplib::detail::encode_query_param(robot.dump());
+}
+
+TEST(ScenesE2e, RawFloat64PointQueries) {
+  Server s(FreshDir("raw"));
+  ASSERT_TRUE(s.ok());
+  auto r = s.Post("/v1/scenes", {{"name", "two boxes"},
+                                 {"dimension", 2},
+                                 {"obstacles", {Square(-1, -5, 1, 3), Square(3, 3, 5, 4)}}});
+  ASSERT_EQ(r->status, 201) << r->body;
+  const std::string id = Body(r)["id"];
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-7, 7);
+  const std::size_t n = 1003;  // not a multiple of 8: the bitmask's last byte is partial
+  std::vector<double> xy;
+  Json points = Json::array();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = i == 0 ? 1.5 : u(rng), y = i == 0 ? 0.0 : u(rng);  // 0: on a boundary
+    xy.insert(xy.end(), {x, y});
+    points.push_back({x, y});
+  }
+  const std::string raw(reinterpret_cast<const char*>(xy.data()), xy.size() * sizeof(double));
+  auto c = s.Client();
+  auto q = c.Post(RawQueryPath(id, n, 2, kRobot), raw, "application/octet-stream");
+  ASSERT_EQ(q->status, 200) << q->body;
+  EXPECT_EQ(q->get_header_value("Content-Type"), "application/octet-stream");
+  EXPECT_EQ(q->get_header_value("Cspace-Points"), std::to_string(n));
+  EXPECT_EQ(q->get_header_value("Cspace-Cache"), "miss");
+  const std::size_t mask = 128;  // ceil(1003 / 8) = 126, padded to a multiple of 8
+  ASSERT_EQ(q->body.size(), mask + n * sizeof(double));
+  auto j = s.Post("/v1/scenes/" + id + "/query", {{"robot", kRobot}, {"points", points}});
+  ASSERT_EQ(j->status, 200) << j->body;
+  EXPECT_EQ(Body(j)["stats"]["cache"], "hit");  // the raw query computed the C-space
+  std::size_t inside = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool bit = (static_cast<unsigned char>(q->body[i / 8]) >> (i % 8)) & 1;
+    ASSERT_EQ(bit, Body(j)["inside"][i].get<bool>()) << i;
+    inside += bit;
+    double d;
+    std::memcpy(&d, q->body.data() + mask + i * sizeof(double), sizeof d);
+    const double want = Body(j)["distance"][i].get<double>();
+    ASSERT_EQ(std::memcmp(&d, &want, sizeof d), 0) << i << ": " << d << " vs " << want;
+  }
+  EXPECT_GT(inside, 0u);
+  EXPECT_LT(inside, n);
+  for (std::size_t i = n; i < mask * 8; ++i) {
+    EXPECT_EQ((static_cast<unsigned char>(q->body[i / 8]) >> (i % 8)) & 1, 0) << i;  // padding
+  }
+
+  // Errors: each names what is wrong.
+  auto problem = [&](const std::string& path, const std::string& body) {
+    auto p = c.Post(path, body, "application/octet-stream");
+    EXPECT_EQ(p->get_header_value("Content-Type"), "application/problem+json");
+    return std::make_pair(p->status, Json::parse(p->body));
+  };
+  const std::string base = "/v1/scenes/" + id + "/query";
+  const std::string robot = "&robot=" + httplib::detail::encode_query_param(kRobot.dump());
+  auto [st1, p1] = problem(base + "?shape=1002,2" + robot, raw);  // 16 bytes too many
+  EXPECT_EQ(st1, 400);
+  EXPECT_EQ(p1["type"].get<std::string>().find("bad-body") != std::string::npos, true) << p1;
+  EXPECT_NE(p1["detail"].get<std::string>().find("16032 bytes"), std::string::npos) << p1;
+  auto [st2, p2] = problem(base + "?shape=1003,3" + robot, raw);
+  EXPECT_EQ(st2, 400);
+  EXPECT_NE(p2["detail"].get<std::string>().find("shape must be N,2"), std::string::npos) << p2;
+  auto [st3, p3] = problem(base + "?shape=1003,2", raw);  // no robot
+  EXPECT_EQ(st3, 422);
+  EXPECT_EQ(p3["errors"][0]["pointer"], "/robot") << p3;
+  auto [st4, p4] = problem(base + "?shape=1003,2&robto=1" + robot, raw);
+  EXPECT_EQ(st4, 400);
+  EXPECT_NE(p4["detail"].get<std::string>().find("robto"), std::string::npos) << p4;
+  auto [st5, p5] = problem(base + "?shape=1003,2&robot=%7B", raw);
+  EXPECT_EQ(st5, 400);
+  EXPECT_NE(p5["detail"].get<std::string>().find("robot must be JSON"), std::string::npos) << p5;
+  std::string nan = raw;
+  const double bad = std::nan("");
+  std::memcpy(nan.data() + 5 * 16 + 8, &bad, sizeof bad);
+  auto [st6, p6] = problem(base + "?shape=1003,2" + robot, nan);
+  EXPECT_EQ(st6, 422);
+  EXPECT_EQ(p6["errors"][0]["pointer"], "/points/5/1") << p6;
+  auto [st7, p7] = problem(base + "?shape=2000000,2" + robot, std::string(32000000, '\0'));
+  EXPECT_EQ(st7, 413) << p7;  // the body limit (16 MiB) before the point limit
+  auto [st8, p8] = problem("/v1/minkowski/2d", raw);
+  EXPECT_EQ(st8, 415);
+  EXPECT_NE(p8["detail"].get<std::string>().find("/v1/minkowski/2d"), std::string::npos) << p8;
+  auto empty = c.Post(base + "?shape=0,2" + robot, "", "application/octet-stream");
+  EXPECT_EQ(empty->status, 200);  // no points: an empty answer
+  EXPECT_EQ(empty->body.size(), 0u);
+
+  // 3D: the same layout with three coordinates a point, against the JSON query.
+  const Json box = {{"vertices",
+                     {{-1, -5, -5},
+                      {1, -5, -5},
+                      {-1, 3, -5},
+                      {1, 3, -5},
+                      {-1, -5, 5},
+                      {1, -5, 5},
+                      {-1, 3, 5},
+                      {1, 3, 5}}}};
+  auto r3 = s.Post("/v1/scenes", {{"name", "3d"}, {"dimension", 3}, {"obstacles", {box}}});
+  ASSERT_EQ(r3->status, 201) << r3->body;
+  const std::string id3 = Body(r3)["id"];
+  const Json cube = {{"vertices",
+                      {{-0.5, -0.5, -0.5},
+                       {0.5, -0.5, -0.5},
+                       {-0.5, 0.5, -0.5},
+                       {0.5, 0.5, -0.5},
+                       {-0.5, -0.5, 0.5},
+                       {0.5, -0.5, 0.5},
+                       {-0.5, 0.5, 0.5},
+                       {0.5, 0.5, 0.5}}}};
+  const std::vector<double> xyz = {0, 0, 0, 3, 0, 0, 3, 5.5, 0};
+  auto q3 = c.Post(RawQueryPath(id3, 3, 3, cube),
+                   std::string(reinterpret_cast<const char*>(xyz.data()), 72),
+                   "application/octet-stream");
+  ASSERT_EQ(q3->status, 200) << q3->body;
+  ASSERT_EQ(q3->body.size(), 8u + 24u);
+  EXPECT_EQ(static_cast<unsigned char>(q3->body[0]), 0b001);
+  double d3[3];
+  std::memcpy(d3, q3->body.data() + 8, sizeof d3);
+  EXPECT_NEAR(d3[0], 1.5, 1e-12);
+  EXPECT_NEAR(d3[1], 1.5, 1e-12);
+  EXPECT_NEAR(d3[2], std::hypot(1.5, 2.0), 1e-12);
 }
 
 // Every acknowledged write is on disk: SIGKILL right after the last 201, restart, all there.

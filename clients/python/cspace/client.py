@@ -13,12 +13,18 @@ in and out when numpy is installed.
 import http.client
 import json
 import socket
+import struct
 import urllib.parse
 from typing import Any, Dict, Optional, Sequence, Tuple
 
 from . import errors as _errors
 from .types import (Cspace2d, Cspace3d, Minkowski2d, Minkowski3d, Plan, Polygon, Polytope, Query,
                     Scene, SceneList, body_in, points_in, points_out, polygon_in, values_out)
+
+try:  # numpy is optional: raw point queries use it when present
+    import numpy as _np
+except ImportError:  # pragma: no cover - exercised on machines without numpy
+    _np = None
 
 _RETRYABLE = (http.client.RemoteDisconnected, ConnectionResetError, BrokenPipeError,
               ConnectionAbortedError)
@@ -310,6 +316,50 @@ class Client:
         body["points"] = points_in(points)
         j = self._json("POST", f"/v1/scenes/{_id(scene_id)}/query", body)
         return Query(values_out(j["inside"], bool), values_out(j["distance"], float), j["stats"])
+
+    def scene_query_raw(self, scene_id: str, robot, points,
+                        reference: Optional[Sequence[float]] = None,
+                        timeout_ms: Optional[int] = None) -> Query:
+        """scene_query for many points: sent as raw little-endian float64
+        (application/octet-stream, the shape and robot in the query string)
+        and answered as the inside bits packed and the distances as float64,
+        with no JSON either way. The same answers, bit for bit; ``stats``
+        from the answer's headers. Distances are +inf, not None, when the
+        scene has no C-obstacle."""
+        body = self._scene_robot(robot, reference, timeout_ms)
+        robot_json = body["robot"]
+        dim = 3 if isinstance(robot_json, dict) and (
+            "vertices" in robot_json or "parts" in robot_json) else 2
+        if _np is not None:
+            arr = _np.ascontiguousarray(_np.asarray(points, dtype="<f8").reshape(-1, dim))
+            n, data = arr.shape[0], arr.tobytes()
+        else:
+            flat = [float(c) for p in points for c in p]
+            n, data = len(flat) // dim, struct.pack(f"<{len(flat)}d", *flat)
+        query = {"shape": f"{n},{dim}", "robot": json.dumps(robot_json)}
+        if "reference" in body:
+            query["reference"] = json.dumps(body["reference"])
+        if "timeout_ms" in body:
+            query["timeout_ms"] = str(body["timeout_ms"])
+        _, headers, payload = self.request(
+            "POST", f"/v1/scenes/{_id(scene_id)}/query", data, query=query,
+            headers={"Content-Type": "application/octet-stream",
+                     "Accept": "application/octet-stream"})
+        mask = ((n + 7) // 8 + 7) // 8 * 8
+        if len(payload) != mask + 8 * n:
+            raise _errors.UnexpectedResponse(f"raw query: {len(payload)} bytes for {n} points")
+        if _np is not None:
+            bits = _np.frombuffer(payload, dtype=_np.uint8, count=(n + 7) // 8)
+            inside = _np.unpackbits(bits, bitorder="little")[:n].astype(bool)
+            distance = _np.frombuffer(payload, dtype="<f8", count=n, offset=mask).copy()
+        else:
+            inside = [bool(payload[i // 8] >> (i % 8) & 1) for i in range(n)]
+            distance = list(struct.unpack_from(f"<{n}d", payload, mask))
+        stats = {"cache": headers.get("cspace-cache"),
+                 "scene_version": int(headers.get("cspace-scene-version", 0)),
+                 "points": int(headers.get("cspace-points", n)),
+                 "elapsed_ms": float(headers.get("cspace-elapsed-ms", 0))}
+        return Query(inside, distance, stats)
 
     def render_svg(self, scene_id: str, robot=None, reference=None, path=None) -> str:
         """GET /v1/scenes/{id}/render.svg: obstacles, and with ``robot`` the

@@ -75,6 +75,7 @@ def _problem(slug: str, doc: str) -> Type[CspaceError]:
 MalformedJson = _problem("malformed-json", "400: the body is not JSON (or nests too deeply).")
 BadHeader = _problem("bad-header", "400: a header value holds a control character.")
 BadQuery = _problem("bad-query", "400: a query parameter is malformed.")
+BadBody = _problem("bad-body", "400: raw points whose length does not match their shape.")
 BadRange = _problem("bad-range", "416: a malformed Range header.")
 IncompleteBody = _problem("incomplete-body", "400: the body could not be read whole.")
 HttpError = _problem("http-error", "A request httplib itself could not process.")
@@ -86,7 +87,9 @@ MethodNotAllowed = _problem("method-not-allowed",
                             "405: the method is not allowed here (also: a write to a store "
                             "served --read-only, code read_only).")
 PayloadTooLarge = _problem("payload-too-large", "413: the body is over the server's limit.")
-UnsupportedMediaType = _problem("unsupported-media-type", "415: multipart bodies are refused.")
+UnsupportedMediaType = _problem("unsupported-media-type",
+                                "415: multipart bodies are refused, and raw points (octet-stream) "
+                                "on a route that does not take them.")
 InvalidRequest = _problem("invalid-request",
                           "422: the body does not match the schema (errors name the fields).")
 InvalidGeometry = _problem("invalid-geometry",

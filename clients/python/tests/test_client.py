@@ -6,6 +6,7 @@ import json
 import math
 import os
 import pathlib
+import random
 import re
 import socket
 import subprocess
@@ -143,6 +144,19 @@ def test_scene_lifecycle_and_scene_routes(client):
     q = client.scene_query(scene.id, SQUARE, pts)
     assert list(q.inside) == [False, True, False]
     assert q.distance[0] == pytest.approx(3.75) and q.distance[2] == pytest.approx(0.25)
+    # Raw float64 points: the same answers, bit for bit, and the same stats.
+    rng = random.Random(5)
+    many = [[rng.uniform(-2, 12), rng.uniform(-5, 5)] for _ in range(1001)]
+    many = np.array(many) if np is not None else many
+    raw = client.scene_query_raw(scene.id, SQUARE, many)
+    doc = client.scene_query(scene.id, SQUARE, many)
+    assert list(raw.inside) == list(doc.inside) and list(raw.distance) == list(doc.distance)
+    assert 0 < sum(raw.inside) < 1001
+    assert raw.stats["cache"] == "hit" and raw.stats["points"] == 1001
+    assert raw.stats["scene_version"] == doc.stats["scene_version"]
+    with pytest.raises(cspace.InvalidRequest) as e:
+        client.scene_query_raw(scene.id, SQUARE, [[0, float("nan")]])
+    assert e.value.errors[0].pointer == "/points/0/1"
     svg = client.render_svg(scene.id, robot=SQUARE, path=[[0, 0], [9, 0]])
     assert svg.startswith("<svg") and "obstacles" in svg
     replaced = client.replace_scene(scene.id, "renamed", [box(4, -3, 5, 3)])
@@ -159,6 +173,8 @@ def test_3d_scene(client):
     assert isinstance(cs, cspace.Cspace3d) and len(cs.obstacles) == 1
     q = client.scene_query(scene.id, CUBE, [[1.5, 0, 0], [-2, 0, 0]])
     assert list(q.inside) == [True, False]
+    raw = client.scene_query_raw(scene.id, CUBE, [[1.5, 0, 0], [-2, 0, 0]])
+    assert list(raw.inside) == [True, False] and list(raw.distance) == list(q.distance)
     with pytest.raises(cspace.Unsupported):
         client.render_svg(scene.id)
 
