@@ -1,97 +1,44 @@
 #include "cspace/geometry/predicates_2d.h"
 
-#include <cmath>
-
 #include <CGAL/Mpzf.h>
+
+#include "expansion.h"
 
 namespace cspace::geometry {
 namespace detail {
 
 namespace {
 
-// x - y == s + e exactly (Knuth's TwoSum on x and -y; Shewchuk's Two_Diff);
-// e is 0 exactly when the difference is a double. No overflow assumed: an
-// infinite s gives a NaN e, never 0.
-inline double DiffError(double x, double y, double s) {
-  const double bv = x - s;
-  const double av = s + bv;
-  return (x - av) + (bv - y);
-}
-
-// Shewchuk's Grow-Expansion: adds t to the nonoverlapping expansion e[0..n)
-// (increasing magnitude), which stays one, one component longer.
-inline void Grow(double* e, int& n, double t) {
-  for (int i = 0; i < n; ++i) {
-    const double s = t + e[i];
-    const double bv = s - t;
-    e[i] = (t - (s - bv)) + (e[i] - bv);
-    t = s;
-  }
-  e[n++] = t;
-}
-
-// A product's rounding error is a double (fma gives it exactly) unless the
-// product is near underflow; and no sum of four overflows below 2^1000.
-inline bool ProductInRange(double p, double u, double v) {
-  const double m = std::fabs(p);
-  return (m >= 0x1p-960 && m <= 0x1p1000) || u == 0 || v == 0;
-}
-
-// The sign of u1 v1 + sign * u2 v2, exactly, for coordinate differences
-// that are doubles: each product split into its double and its exact error
-// (fma), the four terms summed as an expansion, whose largest nonzero
-// component has the sum's sign. Returns 0x7fff when a product is out of
-// range. The case of parallel edges, whose products are often equal.
-int ProductSumSign(double u1, double v1, double u2, double v2, double sign) {
-  const double p = u1 * v1, q = sign * (u2 * v2);
-  if (!ProductInRange(p, u1, v1) || !ProductInRange(q, u2, v2)) return 0x7fff;
-  const double ep = std::fma(u1, v1, -p), eq = sign * std::fma(u2, v2, -sign * q);
-  double e[4];
-  int n = 0;
-  Grow(e, n, p);
-  Grow(e, n, q);
-  Grow(e, n, ep);
-  Grow(e, n, eq);
-  for (int i = n - 1; i >= 0; --i) {
-    if (e[i] != 0) return e[i] > 0 ? 1 : -1;
-  }
-  return 0;
-}
-
-// The differences b - a and d - c, when all four are doubles.
+// The differences b - a and d - c, when all four are doubles in the range
+// where products of two are exact as expansions.
 bool ExactDifferences(const Point2& a, const Point2& b, const Point2& c, const Point2& d,
                       double out[4]) {
   out[0] = b.x - a.x;
   out[1] = b.y - a.y;
   out[2] = d.x - c.x;
   out[3] = d.y - c.y;
-  return DiffError(b.x, a.x, out[0]) == 0 && DiffError(b.y, a.y, out[1]) == 0 &&
-         DiffError(d.x, c.x, out[2]) == 0 && DiffError(d.y, c.y, out[3]) == 0;
+  return DiffError(b.x, a.x) == 0 && DiffError(b.y, a.y) == 0 && DiffError(d.x, c.x) == 0 &&
+         DiffError(d.y, c.y) == 0 && ExactRange(out[0], 2) && ExactRange(out[1], 2) &&
+         ExactRange(out[2], 2) && ExactRange(out[3], 2);
 }
 
 }  // namespace
 
 // First with the differences as doubles when they are (neighbouring
-// vertices of a ring mostly are: Sterbenz), and the products exact through
-// fma; otherwise CGAL::Mpzf, which represents every double exactly and
-// multiplies and adds without error.
+// vertices of a ring mostly are: Sterbenz), the products split exactly by
+// fma and summed as an expansion (expansion.h); otherwise CGAL::Mpzf, which
+// represents every double exactly and multiplies and adds without error.
 int CrossSignExact(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
-  double v[4];
-  if (ExactDifferences(a, b, c, d, v)) {
-    const int s = ProductSumSign(v[0], v[3], v[1], v[2], -1.0);
-    if (s != 0x7fff) return s;
-  }
+  double v[4], h[4];
+  if (ExactDifferences(a, b, c, d, v)) return Sign(h, TwoByTwo(v[0], v[3], v[1], v[2], h));
   const CGAL::Mpzf l = (CGAL::Mpzf(b.x) - a.x) * (CGAL::Mpzf(d.y) - c.y);
   const CGAL::Mpzf r = (CGAL::Mpzf(b.y) - a.y) * (CGAL::Mpzf(d.x) - c.x);
   return CGAL::sign(l - r);
 }
 
 int DotSignExact(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
-  double v[4];
-  if (ExactDifferences(a, b, c, d, v)) {
-    const int s = ProductSumSign(v[0], v[2], v[1], v[3], 1.0);
-    if (s != 0x7fff) return s;
-  }
+  double v[4], h[4];
+  if (ExactDifferences(a, b, c, d, v)) return Sign(h, TwoByTwo(v[0], v[2], -v[1], v[3], h));
   const CGAL::Mpzf l = (CGAL::Mpzf(b.x) - a.x) * (CGAL::Mpzf(d.x) - c.x);
   const CGAL::Mpzf r = (CGAL::Mpzf(b.y) - a.y) * (CGAL::Mpzf(d.y) - c.y);
   return CGAL::sign(l + r);

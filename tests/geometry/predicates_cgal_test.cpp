@@ -11,12 +11,14 @@
 
 #include "cgal_oracle.h"
 #include "cspace/geometry/predicates_2d.h"
+#include "cspace/geometry/predicates_3d.h"
 
 namespace cspace::geometry {
 namespace {
 
 using testing::OracleCrossSign;
 using testing::OracleDotSign;
+using testing::OracleOrient3d;
 
 Point2 Scaled(Point2 p, double s) { return {p.x * s, p.y * s}; }
 Point2 NextUp(Point2 p, int k) {
@@ -70,6 +72,47 @@ TEST(PredicatesVsCgal, DegenerateCrossAndDotSignsAreExact) {
     for (int j : {i, (i + 1) % n, (i + n / 2) % n}) check(a, b, ring[j], ring[(j + 1) % n]);
   }
   EXPECT_GT(zeros, cases / 20);  // the degenerate answers were exercised
+}
+
+// Orient3d where the filter cannot decide: lattice points (coplanar and
+// not), points rounded onto a plane and one unit in the last place off,
+// at scales from 2^-400 to 2^400, where the differences are doubles and
+// where they are not.
+TEST(PredicatesVsCgal, DegenerateOrient3dIsExact) {
+  std::mt19937_64 rng(2027);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_int_distribution<int> lattice(-3, 3);
+  std::size_t cases = 0, zeros = 0;
+  auto check = [&](Point3 a, Point3 b, Point3 c, Point3 d) {
+    ++cases;
+    const int want = OracleOrient3d(a, b, c, d);
+    zeros += want == 0;
+    ASSERT_EQ(Orient3d(a, b, c, d), want)
+        << a.x << "," << a.y << "," << a.z << " " << b.x << "," << b.y << "," << b.z << " " << c.x
+        << "," << c.y << "," << c.z << " " << d.x << "," << d.y << "," << d.z;
+  };
+  auto scaled = [](Point3 p, double s) { return Point3{p.x * s, p.y * s, p.z * s}; };
+  for (const double s : {1.0, 0x1p-40, 0x1p40, 0x1p-400, 0x1p400, 0.1, 3.0}) {
+    for (int trial = 0; trial < 3000; ++trial) {
+      auto l = [&] {
+        return scaled({double(lattice(rng)), double(lattice(rng)), double(lattice(rng))}, s);
+      };
+      check(l(), l(), l(), l());
+      // On the plane through a, b, c (rounded), and one unit in the last place off.
+      const Point3 a = scaled({u(rng), u(rng), u(rng)}, s), b = scaled({u(rng), u(rng), u(rng)}, s),
+                   c = scaled({u(rng), u(rng), u(rng)}, s);
+      const double p = u(rng), q = u(rng);
+      const Point3 on{a.x + p * (b.x - a.x) + q * (c.x - a.x),
+                      a.y + p * (b.y - a.y) + q * (c.y - a.y),
+                      a.z + p * (b.z - a.z) + q * (c.z - a.z)};
+      check(a, b, c, on);
+      check(a, b, c, {std::nextafter(on.x, INFINITY), on.y, on.z});
+      // Neighbours: differences that are doubles.
+      const Point3 n1{a.x + s * 1e-7 * u(rng), a.y, a.z}, n2{a.x, a.y + s * 1e-7 * u(rng), a.z};
+      check(a, n1, n2, {a.x + (n1.x - a.x), a.y + (n2.y - a.y), a.z});
+    }
+  }
+  EXPECT_GT(zeros, cases / 10);
 }
 
 }  // namespace

@@ -23,6 +23,16 @@ int OracleCrossSign(const geometry::Point2& a, const geometry::Point2& b, const 
   return static_cast<int>(CGAL::sign(l - r));
 }
 
+int OracleOrient3d(const geometry::Point3& a, const geometry::Point3& b, const geometry::Point3& c,
+                   const geometry::Point3& d) {
+  using FT = CGAL::Epeck::FT;
+  const FT ax = FT(b.x) - FT(a.x), ay = FT(b.y) - FT(a.y), az = FT(b.z) - FT(a.z);
+  const FT bx = FT(c.x) - FT(a.x), by = FT(c.y) - FT(a.y), bz = FT(c.z) - FT(a.z);
+  const FT cx = FT(d.x) - FT(a.x), cy = FT(d.y) - FT(a.y), cz = FT(d.z) - FT(a.z);
+  return static_cast<int>(
+      CGAL::sign(ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx)));
+}
+
 int OracleDotSign(const geometry::Point2& a, const geometry::Point2& b, const geometry::Point2& c,
                   const geometry::Point2& d) {
   using FT = CGAL::Epeck::FT;

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "cspace/geometry/types_2d.h"
+#include "cspace/geometry/types_3d.h"
 
 namespace cspace::testing {
 
@@ -14,6 +15,9 @@ int OracleCrossSign(const geometry::Point2& a, const geometry::Point2& b, const 
                     const geometry::Point2& d);
 int OracleDotSign(const geometry::Point2& a, const geometry::Point2& b, const geometry::Point2& c,
                   const geometry::Point2& d);
+// sign(det[b - a; c - a; d - a]) likewise (Orient3d's).
+int OracleOrient3d(const geometry::Point3& a, const geometry::Point3& b, const geometry::Point3& c,
+                   const geometry::Point3& d);
 
 struct OracleSum {
   double area = 0.0;               // exact area, rounded once
