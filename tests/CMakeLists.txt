@@ -26,7 +26,7 @@ target_link_libraries(planner_test PRIVATE cspace::planner cspace_testsupport)
 target_compile_definitions(planner_test PRIVATE CSPACE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 cspace_test(geometry_oracle_test geometry/convex_sum_cgal_test.cpp geometry/minkowski_sum_cgal_test.cpp
-  geometry/predicates_cgal_test.cpp
+  geometry/predicates_cgal_test.cpp geometry/convex_hull_3d_cgal_test.cpp
   geometry/minkowski_sum_3d_cgal_test.cpp geometry/convex_obstacle_3d_cgal_test.cpp)
 target_link_libraries(geometry_oracle_test PRIVATE cspace::geometry cspace_testsupport cspace_cgal_oracle)
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <vector>
 
 #include "bench.h"
 #include "cgal_oracle_3d.h"
@@ -65,6 +66,46 @@ int RunMinkowski3d() {
     std::printf("%-30s %9.0f %9.3f %10.1f %10.0fx %9.1f %10.2f %12zu  %s\n", label, edges,
                 1e3 * t_ours, 1e3 * hull.seconds, hull.seconds / t_ours, 1e9 * t_ours / edges,
                 ours.stats.walk_steps / edges, ours.stats.exact_fallbacks, agree ? "yes" : "NO");
+  }
+  // The hulls a request's point sets need (validate in Server-Timing):
+  // ConvexHull3 (exact quickhull, coplanar triangles merged) against CGAL's
+  // convex_hull_3 with the same normal form, the same faces checked.
+  std::printf(
+      "\nhulls: ConvexHull3 (exact quickhull) vs CGAL convex_hull_3 (Epick) + the same merge\n");
+  std::printf("%-30s %9s %9s %10s %11s  %s\n", "case (points)", "faces", "ours ms", "CGAL ms",
+              "ratio", "agree");
+  struct HullCase {
+    const char* name;
+    std::vector<geometry::Point3> points;
+  };
+  std::mt19937_64 rng(77);
+  std::vector<geometry::Point3> lattice;
+  for (int x = 0; x < 10; ++x)
+    for (int y = 0; y < 10; ++y)
+      for (int z = 0; z < 10; ++z) lattice.push_back({double(x), double(y), double(z)});
+  std::shuffle(lattice.begin(), lattice.end(), rng);
+  const HullCase hulls[] = {
+      {"sphere 100", testing::EllipsoidPoints(rng, 100, 1, 1, 1, {0, 0, 0})},
+      {"sphere 1000", testing::EllipsoidPoints(rng, 1000, 1, 1, 1, {0, 0, 0})},
+      {"sphere 10000", testing::EllipsoidPoints(rng, 10000, 1, 1, 1, {0, 0, 0})},
+      {"lattice 10^3", lattice}};
+  for (const HullCase& k : hulls) {
+    geometry::Polytope3 ours, cgal;
+    double t_ours = INFINITY, t_cgal = INFINITY;
+    for (int trial = 0; trial < 5; ++trial) {
+      t_ours = std::min(t_ours,
+                        TimePerRun([&] { ours = geometry::ConvexHull3(k.points).value(); }, 0.05));
+      t_cgal =
+          std::min(t_cgal, TimePerRun([&] { cgal = testing::CgalConvexHull3(k.points); }, 0.05));
+    }
+    const bool agree = ours.faces.size() == cgal.faces.size() &&
+                       ours.vertices.size() == cgal.vertices.size() &&
+                       testing::CompareVertexSets(ours, cgal.vertices, 0.0, false).empty() &&
+                       std::fabs(geometry::Volume(ours) - geometry::Volume(cgal)) <=
+                           1e-12 * geometry::Volume(cgal);
+    failures += agree ? 0 : 1;
+    std::printf("%-30s %9zu %9.3f %10.3f %10.1fx  %s\n", k.name, ours.faces.size(), 1e3 * t_ours,
+                1e3 * t_cgal, t_cgal / t_ours, agree ? "yes" : "NO");
   }
   return failures == 0 ? 0 : 1;
 }

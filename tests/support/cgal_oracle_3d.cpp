@@ -7,9 +7,93 @@
 #include <CGAL/intersections.h>
 
 #include <chrono>
+#include <numeric>
 
 namespace cspace::testing {
 namespace {
+
+// The hull of points as the library computed it before its own quickhull:
+// CGAL's convex_hull_3 (Epick) into a Surface_mesh, exactly coplanar
+// triangles merged, vertices exactly on a hull edge dropped.
+using HullKernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using P3 = HullKernel::Point_3;
+using Mesh = CGAL::Surface_mesh<P3>;
+
+int Find(std::vector<int>& parent, int x) {
+  while (parent[x] != x) x = parent[x] = parent[parent[x]];
+  return x;
+}
+
+// Merges exactly coplanar neighbouring triangles into one face: a union-find
+// over faces, then each group's boundary cycle.
+std::vector<std::vector<int>> MergeCoplanar(const Mesh& mesh) {
+  const int nf = static_cast<int>(mesh.number_of_faces());
+  std::vector<int> parent(nf);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (const auto e : mesh.edges()) {
+    const auto h = mesh.halfedge(e);
+    const auto t = mesh.opposite(h);
+    const P3& p = mesh.point(mesh.source(h));
+    const P3& q = mesh.point(mesh.target(h));
+    const P3& r = mesh.point(mesh.target(mesh.next(h)));
+    const P3& s = mesh.point(mesh.target(mesh.next(t)));
+    if (CGAL::coplanar(p, q, r, s)) {
+      parent[Find(parent, static_cast<int>(mesh.face(h)))] =
+          Find(parent, static_cast<int>(mesh.face(t)));
+    }
+  }
+  auto group = [&](Mesh::Halfedge_index h) { return Find(parent, static_cast<int>(mesh.face(h))); };
+  std::vector<char> used(mesh.number_of_halfedges(), 0);
+  std::vector<std::vector<int>> faces;
+  for (const auto h0 : mesh.halfedges()) {
+    if (used[h0] || group(h0) == group(mesh.opposite(h0))) continue;
+    const int g = group(h0);
+    std::vector<int>& cycle = faces.emplace_back();
+    auto h = h0;
+    do {
+      used[h] = 1;
+      cycle.push_back(static_cast<int>(mesh.target(h)));
+      auto n = mesh.next(h);
+      while (group(mesh.opposite(n)) == g) n = mesh.next(mesh.opposite(n));
+      h = n;
+    } while (h != h0);
+  }
+  return faces;
+}
+
+// Drops corners lying exactly on the segment between their neighbours (a
+// point on a hull edge), then renumbers the vertices that remain.
+geometry::Polytope3 DropStraightCorners(const Mesh& mesh, std::vector<std::vector<int>> faces) {
+  const int nv = static_cast<int>(mesh.number_of_vertices());
+  for (auto& f : faces) {
+    bool changed = true;
+    while (changed && f.size() > 3) {
+      changed = false;
+      for (std::size_t i = 0; i < f.size() && f.size() > 3; ++i) {
+        const int u = f[(i + f.size() - 1) % f.size()], w = f[i], x = f[(i + 1) % f.size()];
+        using VI = Mesh::Vertex_index;
+        if (CGAL::collinear(mesh.point(VI(u)), mesh.point(VI(w)), mesh.point(VI(x)))) {
+          f.erase(f.begin() + static_cast<long>(i));
+          changed = true;
+        }
+      }
+    }
+  }
+  std::vector<int> index(nv, -1);
+  geometry::Polytope3 out;
+  for (auto& f : faces) {
+    for (int& v : f) {
+      if (index[v] < 0) {
+        index[v] = static_cast<int>(out.vertices.size());
+        const P3& p = mesh.point(Mesh::Vertex_index(v));
+        out.vertices.push_back({p.x(), p.y(), p.z()});
+      }
+      v = index[v];
+    }
+  }
+  out.faces = std::move(faces);
+  return out;
+}
 
 template <class K>
 HullOfSums Hull(const std::vector<geometry::Point3>& a, const std::vector<geometry::Point3>& b) {
@@ -97,6 +181,14 @@ bool CgalPolytopeMeetsSegment(const geometry::Polytope3& p, const geometry::Poin
   // A degenerate Segment_3 is outside do_intersect's contract: a point is tested alone.
   if (a == b) return InsidePolytope(p, a);
   return AnyTriangleMeets(p, K::Segment_3(P(a), P(b))) || InsidePolytope(p, a);
+}
+
+geometry::Polytope3 CgalConvexHull3(const std::vector<geometry::Point3>& points) {
+  std::vector<P3> cgal_points;
+  for (const geometry::Point3& p : points) cgal_points.emplace_back(p.x, p.y, p.z);
+  Mesh mesh;
+  CGAL::convex_hull_3(cgal_points.begin(), cgal_points.end(), mesh);
+  return DropStraightCorners(mesh, MergeCoplanar(mesh));
 }
 
 }  // namespace cspace::testing

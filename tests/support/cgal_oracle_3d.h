@@ -21,6 +21,12 @@ struct HullOfSums {
 HullOfSums CgalHullOfSums(const std::vector<geometry::Point3>& a,
                           const std::vector<geometry::Point3>& b, bool exact);
 
+// The hull of points by CGAL's convex_hull_3 (Epick, exact predicates),
+// exactly coplanar triangles merged into faces and vertices exactly on a
+// hull edge dropped: the oracle of geometry::ConvexHull3. Precondition: the
+// points span a tetrahedron.
+geometry::Polytope3 CgalConvexHull3(const std::vector<geometry::Point3>& points);
+
 }  // namespace cspace::testing
 
 namespace cspace::testing {

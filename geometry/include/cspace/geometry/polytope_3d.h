@@ -9,10 +9,13 @@
 
 namespace cspace::geometry {
 
-// The convex hull of points as a Polytope3: CGAL's convex_hull_3 (exact
-// predicates), then triangles that are exactly coplanar merged into one
-// polygonal face and vertices lying exactly on a hull edge removed, so the
-// result satisfies the Polytope3 invariants.
+// The convex hull of points as a Polytope3: quickhull (Barber, Dobkin &
+// Huhdanpaa 1996) with every visibility decided by the exact Orient3d, a
+// point joining the hull only when some triangle sees it strictly; then
+// triangles that are exactly coplanar merged into one polygonal face and
+// vertices lying exactly on a hull edge removed, so the result satisfies the
+// Polytope3 invariants (the same faces as CGAL's convex_hull_3 with that
+// merge: tests/geometry/convex_hull_3d_cgal_test.cpp).
 // Errors (Location::vertex names the point): kNonFiniteCoordinate,
 // kTooFewVertices (fewer than 4 distinct points), kZeroVolume (all points
 // coplanar). O(n log n) expected.
