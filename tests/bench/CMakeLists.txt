@@ -5,6 +5,13 @@ add_executable(cspace-bench bench_main.cpp minkowski2d_convex_bench.cpp
                             plan3d_bench.cpp query_bench.cpp)
 target_link_libraries(cspace-bench PRIVATE cspace::geometry cspace::planner cspace_testsupport cspace_cgal_oracle
                                            cspace_warnings)
+# e2e runs the real server (built first) and talks to it over loopback.
+target_sources(cspace-bench PRIVATE e2e_bench.cpp ${PROJECT_SOURCE_DIR}/tests/server/server_process.cpp)
+target_include_directories(cspace-bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/server)
+target_link_libraries(cspace-bench PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
+target_compile_definitions(cspace-bench PRIVATE CSPACE_SERVER_BIN="$<TARGET_FILE:cspace-server>"
+                                                CSPACE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+add_dependencies(cspace-bench cspace-server)
 # plan2d-exact runs OMPL's RRTConnect on our exact checkers beside our exact
 # search: built when the OMPL adapter is.
 if(TARGET cspace_ompl)

@@ -28,5 +28,6 @@ int RunPlan3d();  // part of RunPlan's table
 int RunMinkowski3d();
 int RunQuery();
 int RunPlan2dExact();  // with the OMPL adapter only
+int RunE2e();          // the real server on loopback
 
 }  // namespace cspace::bench

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
       {"minkowski3d", &cspace::bench::RunMinkowski3d},
       {"plan", &cspace::bench::RunPlan},
       {"query", &cspace::bench::RunQuery},
+      {"e2e", &cspace::bench::RunE2e},
 #ifdef CSPACE_BENCH_OMPL
       {"plan2d-exact", &cspace::bench::RunPlan2dExact},
 #endif
