@@ -52,7 +52,7 @@ Json HandleCspace2d(const Json& body, const RequestContext& ctx) {
   const gm::Cspace2 cspace =
       ComputeCspace2d(obstacles, robot, reference, options, pointers, ctx.times);
 
-  return {{"obstacles", EncodePolygonSet(cspace.obstacles)},
+  return {{"obstacles", EncodePolygonSetPacked(cspace.obstacles)},
           {"area", gm::Area(cspace.obstacles)},
           {"stats",
            {{"obstacles", obstacles.size()},

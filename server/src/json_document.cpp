@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -20,6 +21,9 @@ namespace {
 // MessagePack byte string (a MessagePack ext of type -59 would arrive as
 // subtype 0xC5), so nothing else in a parsed document carries it.
 constexpr std::uint64_t kPackedPoints = 0xC5;
+// The subtype of packed index lists (an answer's polytope faces), which only
+// answers hold: [count][count + 1 offsets][the indices as int32].
+constexpr std::uint64_t kPackedIndexLists = 0xC6;
 // The header: the point count (8 bytes) and the dimension (8 bytes).
 constexpr std::size_t kHeader = 2 * sizeof(std::uint64_t);
 // Integers up to 2^53 in magnitude are exact as doubles; larger ones stay
@@ -358,6 +362,20 @@ void AppendString(std::string& out, const std::string& s) {
 }
 
 void Write(const Json& j, std::string& out) {
+  if (IsPackedIndexLists(j)) {
+    out.push_back('[');
+    for (std::size_t i = 0; i < PackedListCount(j); ++i) {
+      out.append(i == 0 ? "[" : ",[");
+      const std::size_t n = PackedListSize(j, i);
+      for (std::size_t k = 0; k < n; ++k) {
+        if (k > 0) out.push_back(',');
+        AppendInteger(out, PackedListIndex(j, i, k));
+      }
+      out.push_back(']');
+    }
+    out.push_back(']');
+    return;
+  }
   if (IsPackedPoints(j)) {
     out.push_back('[');
     for (std::size_t i = 0; i < PackedPointCount(j); ++i) {
@@ -415,6 +433,136 @@ void Write(const Json& j, std::string& out) {
       return;
   }
 }
+
+// CBOR or MessagePack as nlohmann's to_cbor / to_msgpack would write the
+// tree with its packed lists written out as arrays, byte for byte: the
+// containers' headers here (nlohmann's choices of width), every other
+// value, and each number of a packed list, by nlohmann's writer.
+class BinaryWriter {
+ public:
+  BinaryWriter(BodyFormat format, std::string& out)
+      : cbor_(format == BodyFormat::kCbor),
+        out_(out),
+        writer_(nlohmann::detail::output_adapter<char>(out)) {}
+
+  void Write(const Json& j) {
+    if (IsPackedPoints(j)) {
+      const std::size_t n = PackedPointCount(j);
+      const int d = PackedPointDimension(j);
+      Header(kArray, n);
+      for (std::size_t i = 0; i < n; ++i) {
+        Header(kArray, static_cast<std::size_t>(d));
+        for (int k = 0; k < d; ++k) {
+          const double v = PackedCoordinate(j, i, k);
+          if (PackedIsInteger(j, i, k) || !std::isfinite(v)) {
+            Leaf(PackedIsInteger(j, i, k) ? Json(static_cast<std::int64_t>(v)) : Json(v));
+          } else {
+            Float(v);
+          }
+        }
+      }
+    } else if (IsPackedIndexLists(j)) {
+      const std::size_t n = PackedListCount(j);
+      Header(kArray, n);
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t m = PackedListSize(j, i);
+        Header(kArray, m);
+        for (std::size_t k = 0; k < m; ++k) Leaf(Json(PackedListIndex(j, i, k)));
+      }
+    } else if (!HoldsPacked(j)) {
+      Leaf(j);
+    } else if (j.is_object()) {
+      Header(kMap, j.size());
+      for (const auto& [key, value] : j.items()) {
+        Leaf(Json(key));
+        Write(value);
+      }
+    } else {
+      Header(kArray, j.size());
+      for (const Json& e : j) Write(e);
+    }
+  }
+
+ private:
+  enum Kind { kArray, kMap };
+
+  void Leaf(const Json& j) {
+    if (cbor_) {
+      writer_.write_cbor(j);
+    } else {
+      writer_.write_msgpack(j);
+    }
+  }
+
+  // A finite double as nlohmann's write_compact_float: as a float when it is
+  // one exactly (CBOR 0xFA, MessagePack 0xCA), else as a double (0xFB, 0xCB),
+  // big-endian.
+  void Float(double v) {
+    const bool single = v >= static_cast<double>(std::numeric_limits<float>::lowest()) &&
+                        v <= static_cast<double>(std::numeric_limits<float>::max()) &&
+                        static_cast<double>(static_cast<float>(v)) == v;
+    if (single) {
+      const float f = static_cast<float>(v);
+      std::uint32_t bits;
+      std::memcpy(&bits, &f, sizeof bits);
+      out_.push_back(static_cast<char>(cbor_ ? 0xFA : 0xCA));
+      Bytes(bits, 4);
+    } else {
+      std::uint64_t bits;
+      std::memcpy(&bits, &v, sizeof bits);
+      out_.push_back(static_cast<char>(cbor_ ? 0xFB : 0xCB));
+      Bytes(bits, 8);
+    }
+  }
+
+  void Bytes(std::uint64_t v, int width) {
+    for (int b = width - 1; b >= 0; --b) out_.push_back(static_cast<char>((v >> (8 * b)) & 0xFF));
+  }
+
+  // As nlohmann's writers: CBOR's major type 4 or 5 with the shortest
+  // length; MessagePack's fix forms up to 15, then 16 and 32 bits.
+  void Header(Kind kind, std::size_t n) {
+    if (cbor_) {
+      const int major = kind == kArray ? 0x80 : 0xA0;
+      if (n <= 0x17) {
+        out_.push_back(static_cast<char>(major + n));
+      } else if (n <= 0xFF) {
+        out_.push_back(static_cast<char>(major + 0x18));
+        Bytes(n, 1);
+      } else if (n <= 0xFFFF) {
+        out_.push_back(static_cast<char>(major + 0x19));
+        Bytes(n, 2);
+      } else if (n <= 0xFFFFFFFFu) {
+        out_.push_back(static_cast<char>(major + 0x1A));
+        Bytes(n, 4);
+      } else {
+        out_.push_back(static_cast<char>(major + 0x1B));
+        Bytes(n, 8);
+      }
+    } else if (n <= 15) {
+      out_.push_back(static_cast<char>((kind == kArray ? 0x90 : 0x80) | n));
+    } else if (n <= 0xFFFF) {
+      out_.push_back(static_cast<char>(kind == kArray ? 0xDC : 0xDE));
+      Bytes(n, 2);
+    } else {
+      out_.push_back(static_cast<char>(kind == kArray ? 0xDD : 0xDF));
+      Bytes(n, 4);
+    }
+  }
+
+  static bool HoldsPacked(const Json& j) {
+    if (IsPackedPoints(j) || IsPackedIndexLists(j)) return true;
+    if (!j.is_structured()) return false;
+    for (const Json& e : j) {
+      if (HoldsPacked(e)) return true;
+    }
+    return false;
+  }
+
+  bool cbor_;
+  std::string& out_;
+  nlohmann::detail::binary_writer<Json, char> writer_;
+};
 
 }  // namespace
 
@@ -508,10 +656,8 @@ std::string EncodeDocument(const Json& document, BodyFormat format) {
       Write(document, out);
       break;
     case BodyFormat::kCbor:
-      Json::to_cbor(document, nlohmann::detail::output_adapter<char>(out));
-      break;
     case BodyFormat::kMessagePack:
-      Json::to_msgpack(document, nlohmann::detail::output_adapter<char>(out));
+      BinaryWriter(format, out).Write(document);
       break;
   }
   return out;
@@ -553,6 +699,66 @@ Json PackedPoint(const Json& j, std::size_t i) {
     point.push_back(PointPacker::NumberValue(PackedCoordinate(j, i, k), PackedIsInteger(j, i, k)));
   }
   return point;
+}
+
+Json PackPoints(const void* coordinates, std::size_t count, int dimension) {
+  const std::size_t values = count * static_cast<std::size_t>(dimension);
+  std::vector<std::uint8_t> bytes(kHeader + values * sizeof(double) + (values + 7) / 8, 0);
+  const std::uint64_t header[2] = {count, static_cast<std::uint64_t>(dimension)};
+  std::memcpy(bytes.data(), header, kHeader);
+  if (values > 0) std::memcpy(bytes.data() + kHeader, coordinates, values * sizeof(double));
+  return Json::binary(std::move(bytes), kPackedPoints);
+}
+
+Json PackIndexLists(const std::vector<std::vector<int>>& lists) {
+  std::size_t total = 0;
+  for (const auto& l : lists) total += l.size();
+  const std::size_t n = lists.size();
+  std::vector<std::uint64_t> offsets(n + 2);
+  offsets[0] = n;
+  std::vector<std::int32_t> indices;
+  indices.reserve(total);
+  for (std::size_t i = 0; i < n; ++i) {
+    offsets[1 + i] = indices.size();
+    indices.insert(indices.end(), lists[i].begin(), lists[i].end());
+  }
+  offsets[1 + n] = indices.size();
+  const std::size_t head = offsets.size() * sizeof(std::uint64_t);
+  std::vector<std::uint8_t> bytes(head + indices.size() * sizeof(std::int32_t));
+  std::memcpy(bytes.data(), offsets.data(), head);
+  if (!indices.empty()) {
+    std::memcpy(bytes.data() + head, indices.data(), indices.size() * sizeof(std::int32_t));
+  }
+  return Json::binary(std::move(bytes), kPackedIndexLists);
+}
+
+bool IsPackedIndexLists(const Json& j) {
+  return j.is_binary() && j.get_binary().has_subtype() &&
+         j.get_binary().subtype() == kPackedIndexLists;
+}
+
+namespace {
+std::uint64_t ListHeader(const Json& j, std::size_t field) {
+  std::uint64_t v;
+  std::memcpy(&v, j.get_binary().data() + field * sizeof v, sizeof v);
+  return v;
+}
+}  // namespace
+
+std::size_t PackedListCount(const Json& j) { return static_cast<std::size_t>(ListHeader(j, 0)); }
+
+std::size_t PackedListSize(const Json& j, std::size_t i) {
+  return static_cast<std::size_t>(ListHeader(j, 2 + i) - ListHeader(j, 1 + i));
+}
+
+int PackedListIndex(const Json& j, std::size_t i, std::size_t k) {
+  const std::size_t n = PackedListCount(j);
+  std::int32_t v;
+  std::memcpy(&v,
+              j.get_binary().data() + sizeof(std::uint64_t) * (n + 2) +
+                  sizeof(std::int32_t) * (ListHeader(j, 1 + i) + k),
+              sizeof v);
+  return v;
 }
 
 std::string DumpDocument(const Json& j) {

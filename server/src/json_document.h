@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -68,9 +69,10 @@ Json ParseDocument(std::string_view bytes, BodyFormat format = BodyFormat::kJson
 // The document as bytes of the format. JSON text is Json::dump's, compact,
 // except for its numbers: each double is written as the shortest text that
 // reads back bit-identical (std::to_chars; Json::dump's Grisu2 is not always
-// the shortest), with ".0" after an integral one. Packed point lists are
-// written as the arrays they came from (CBOR and MessagePack: precondition,
-// there are none).
+// the shortest), with ".0" after an integral one. CBOR and MessagePack are
+// Json::to_cbor's and to_msgpack's, byte for byte. Packed lists (of points,
+// parsed or PackPoints; of indices, PackIndexLists) are written as the
+// arrays they stand for.
 std::string EncodeDocument(const Json& document, BodyFormat format);
 
 // A point list that ParseDocument packed.
@@ -84,6 +86,21 @@ double PackedCoordinate(const Json& j, std::size_t i, int k);
 bool PackedIsInteger(const Json& j, std::size_t i, int k);
 // Point i as the array it was parsed from, for decoders to report on.
 Json PackedPoint(const Json& j, std::size_t i);
+
+// Answers' large lists without a tree node per number (issue 14: building
+// and freeing the tree of an 8192-vertex answer took longer than the sum):
+// `count` points of `dimension` coordinates, all doubles, as ParseDocument
+// packs a list (IsPackedPoints and the accessors above read it); and lists
+// of indices (a polytope's faces). Only EncodeDocument and DumpDocument
+// write them; Json::dump would write their bytes.
+Json PackPoints(const void* coordinates, std::size_t count, int dimension);
+Json PackIndexLists(const std::vector<std::vector<int>>& lists);
+bool IsPackedIndexLists(const Json& j);
+// Their list count, list i's size and its index k. Preconditions:
+// IsPackedIndexLists(j), i < count, k < size.
+std::size_t PackedListCount(const Json& j);
+std::size_t PackedListSize(const Json& j, std::size_t i);
+int PackedListIndex(const Json& j, std::size_t i, std::size_t k);
 
 // For decoders, a list packed or parsed: whether it is one, and its size.
 inline bool IsList(const Json& j) { return j.is_array() || IsPackedPoints(j); }

@@ -46,7 +46,7 @@ Json HandleMinkowski2d(const Json& body, const RequestContext& ctx) {
   Json stats = EncodeSumStats(sum.value().stats);
   stats["input_vertices"] = {CountVertices(a), CountVertices(b)};
   stats["elapsed_ms"] = ElapsedMs(start);
-  return {{"polygons", EncodePolygonSet(sum.value().polygons)},
+  return {{"polygons", EncodePolygonSetPacked(sum.value().polygons)},
           {"area", sum.value().area},
           {"stats", std::move(stats)}};
 }

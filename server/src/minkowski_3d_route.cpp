@@ -51,7 +51,7 @@ Solids3 HandleMinkowski3d(const Json& body, const RequestContext& ctx) {
   if (!sums.ok()) ThrowComputationError(sums.error(), {});
   Json parts = Json::array();
   for (std::size_t k = 0; k < sums.value().sums.size(); ++k) {
-    parts.push_back(EncodePolytope3(sums.value().sums[k], sums.value().volumes[k]));
+    parts.push_back(EncodePolytope3Packed(sums.value().sums[k], sums.value().volumes[k]));
   }
   Json stats = EncodeStats(sums.value().totals);
   stats["input_vertices"] = {CountVertices3(a), CountVertices3(b)};
@@ -101,7 +101,7 @@ gm::Cspace3 ComputeCspace3d(const Cspace3dInput& in, geometry::Deadline deadline
 Json EncodeCspace3Obstacles(const gm::Cspace3& cspace) {
   Json out = Json::array();
   for (std::size_t k = 0; k < cspace.obstacles.size(); ++k) {
-    Json c = EncodePolytope3(cspace.obstacles[k], cspace.volumes[k]);
+    Json c = EncodePolytope3Packed(cspace.obstacles[k], cspace.volumes[k]);
     c["obstacle"] = cspace.source[k];
     out.push_back(std::move(c));
   }

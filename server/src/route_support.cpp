@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "cspace/geometry/validate_2d.h"
+#include "json_document.h"
 
 namespace cspace::server::internal {
 
@@ -24,6 +25,30 @@ std::vector<geometry::Polytope3> ValidBody3OrThrow(const Body3Input& body, Reque
   std::vector<geometry::Polytope3> valid = server::ValidBody3OrThrow(body);
   if (times) times->validate_ms += ElapsedMs(t0);
   return valid;
+}
+
+namespace {
+// Points are two or three doubles, as PackPoints reads them.
+static_assert(sizeof(geometry::Point2) == 2 * sizeof(double));
+static_assert(sizeof(geometry::Point3) == 3 * sizeof(double));
+
+Json PackRing(const geometry::Ring& ring) { return PackPoints(ring.data(), ring.size(), 2); }
+}  // namespace
+
+Json EncodePolygonSetPacked(const geometry::PolygonSet& set) {
+  Json out = Json::array();
+  for (const geometry::PolygonWithHoles& p : set) {
+    Json holes = Json::array();
+    for (const geometry::Ring& h : p.holes) holes.push_back(PackRing(h));
+    out.push_back({{"outer", PackRing(p.outer)}, {"holes", std::move(holes)}});
+  }
+  return out;
+}
+
+Json EncodePolytope3Packed(const geometry::Polytope3& polytope, double volume) {
+  return {{"vertices", PackPoints(polytope.vertices.data(), polytope.vertices.size(), 3)},
+          {"faces", PackIndexLists(polytope.faces)},
+          {"volume", volume}};
 }
 
 void ThrowComputationError(const geometry::Error& error, const std::vector<std::string>& pointers) {

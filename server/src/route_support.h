@@ -27,6 +27,12 @@ geometry::PolygonWithHoles ValidOrThrow(const geometry::PolygonWithHoles& polygo
 // ValidBody3OrThrow (json_codec_3d.h), its time counted in times as validate.
 std::vector<geometry::Polytope3> ValidBody3OrThrow(const Body3Input& body, RequestTimes* times);
 
+// EncodePolygonSet and EncodePolytope3 (json_codec.h, json_codec_3d.h) with
+// their point lists and faces packed (json_document.h): the same answer once
+// written by EncodeDocument, without a tree node per number.
+Json EncodePolygonSetPacked(const geometry::PolygonSet& set);
+Json EncodePolytope3Packed(const geometry::Polytope3& polytope, double volume);
+
 // Maps a failed computation: kCancelled -> 503 timeout, kPrecisionExceeded ->
 // 422 precision_exceeded naming pointers[input], kLimitExceeded -> 422
 // limit-exceeded, anything else -> 422 invalid-geometry.

@@ -150,7 +150,7 @@ ApiResponse PostCspace(const RequestContext& ctx, const Scene& scene, const Json
         ctx, 200,
         {{"obstacles", EncodeCspace3Obstacles(c->cspace3())}, {"stats", std::move(stats)}});
   }
-  const Json out = {{"obstacles", EncodePolygonSet(c->cspace2().obstacles)},
+  const Json out = {{"obstacles", EncodePolygonSetPacked(c->cspace2().obstacles)},
                     {"area", gm::Area(c->cspace2().obstacles)},
                     {"stats", std::move(stats)}};
   return DocumentResponse(ctx, 200, out);

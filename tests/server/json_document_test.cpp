@@ -17,6 +17,7 @@
 #include "cspace/server/json_codec_3d.h"
 #include "json_document.h"
 #include "plain_json_reader.h"
+#include "route_support.h"
 
 namespace cspace::server {
 namespace {
@@ -408,6 +409,46 @@ TEST(JsonDocument, StringsAreEscapedAsNlohmannDoes) {
       EncodeDocument(Json{{"n", nullptr}, {"t", true}, {"i", -3}, {"u", 18446744073709551615u}},
                      BodyFormat::kJson),
       R"({"i":-3,"n":null,"t":true,"u":18446744073709551615})");
+}
+
+// Answers with packed lists (route_support.h) encode to the bytes of the
+// same answer as a plain tree: JSON text as our writer writes the tree, CBOR
+// and MessagePack as nlohmann's to_cbor and to_msgpack, byte for byte, at
+// every width of their array and map headers (lists of 0 to 70 000 items).
+TEST(JsonDocument, PackedAnswersEncodeAsTheirPlainTrees) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1e3, 1e3);
+  for (const std::size_t n : {0u, 3u, 15u, 16u, 23u, 24u, 255u, 256u, 65535u, 65536u, 70000u}) {
+    geometry::PolygonWithHoles p;
+    for (std::size_t i = 0; i < n; ++i) {
+      // Integral values too: written 2.0, and as CBOR's shortest float.
+      p.outer.push_back({i % 3 == 0 ? std::round(u(rng)) : u(rng), i % 5 == 0 ? 0.5 : u(rng)});
+    }
+    p.holes = {p.outer, {}};
+    const geometry::PolygonSet set = {p, p};
+    geometry::Polytope3 poly;
+    for (std::size_t i = 0; i < std::min<std::size_t>(n, 3000); ++i) {
+      poly.vertices.push_back({u(rng), u(rng), 1.0});
+    }
+    for (std::size_t f = 0; f < std::min<std::size_t>(n, 300); ++f) {
+      poly.faces.push_back(std::vector<int>(f % 40, static_cast<int>(f)));
+    }
+    Json packed = {{"polygons", internal::EncodePolygonSetPacked(set)},
+                   {"polytope", internal::EncodePolytope3Packed(poly, 2.5)},
+                   {"stats", {{"n", n}}}};
+    Json plain = {{"polygons", EncodePolygonSet(set)},
+                  {"polytope", EncodePolytope3(poly, 2.5)},
+                  {"stats", {{"n", n}}}};
+    SCOPED_TRACE(n);
+    EXPECT_EQ(EncodeDocument(packed, BodyFormat::kJson), EncodeDocument(plain, BodyFormat::kJson));
+    EXPECT_EQ(DumpDocument(packed), EncodeDocument(plain, BodyFormat::kJson));
+    const std::vector<std::uint8_t> cbor = Json::to_cbor(plain), msgpack = Json::to_msgpack(plain);
+    EXPECT_TRUE(EncodeDocument(packed, BodyFormat::kCbor) == std::string(cbor.begin(), cbor.end()));
+    EXPECT_TRUE(EncodeDocument(packed, BodyFormat::kMessagePack) ==
+                std::string(msgpack.begin(), msgpack.end()));
+    EXPECT_TRUE(IsPackedIndexLists(packed["polytope"]["faces"]));
+    EXPECT_FALSE(IsPackedPoints(packed["polytope"]["faces"]));
+  }
 }
 
 TEST(JsonDocument, PointListsArePackedBitIdentically) {
