@@ -449,6 +449,7 @@ class BinaryWriter {
     if (IsPackedPoints(j)) {
       const std::size_t n = PackedPointCount(j);
       const int d = PackedPointDimension(j);
+      out_.reserve(out_.size() + 5 + n * (3 + 9 * static_cast<std::size_t>(d)));
       Header(kArray, n);
       for (std::size_t i = 0; i < n; ++i) {
         Header(kArray, static_cast<std::size_t>(d));
@@ -501,18 +502,25 @@ class BinaryWriter {
     const bool single = v >= static_cast<double>(std::numeric_limits<float>::lowest()) &&
                         v <= static_cast<double>(std::numeric_limits<float>::max()) &&
                         static_cast<double>(static_cast<float>(v)) == v;
+    char buf[9];
+    std::uint64_t bits;
+    int width;
     if (single) {
       const float f = static_cast<float>(v);
-      std::uint32_t bits;
-      std::memcpy(&bits, &f, sizeof bits);
-      out_.push_back(static_cast<char>(cbor_ ? 0xFA : 0xCA));
-      Bytes(bits, 4);
+      std::uint32_t b32;
+      std::memcpy(&b32, &f, sizeof b32);
+      bits = b32;
+      width = 4;
+      buf[0] = static_cast<char>(cbor_ ? 0xFA : 0xCA);
     } else {
-      std::uint64_t bits;
       std::memcpy(&bits, &v, sizeof bits);
-      out_.push_back(static_cast<char>(cbor_ ? 0xFB : 0xCB));
-      Bytes(bits, 8);
+      width = 8;
+      buf[0] = static_cast<char>(cbor_ ? 0xFB : 0xCB);
     }
+    for (int b = 0; b < width; ++b) {
+      buf[1 + b] = static_cast<char>((bits >> (8 * (width - 1 - b))) & 0xFF);
+    }
+    out_.append(buf, static_cast<std::size_t>(1 + width));
   }
 
   void Bytes(std::uint64_t v, int width) {
