@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "plain_cbor_reader.h"
 #include "plain_json_reader.h"
 
 namespace cspace::server {
@@ -585,9 +586,13 @@ Json ParseDocument(std::string_view bytes, BodyFormat format, std::size_t max_de
       Json::sax_parse(bytes, &again);
       return again.Take();
     }
-    case BodyFormat::kCbor:
-      Json::sax_parse(bytes, &builder, Json::input_format_t::cbor);
-      break;
+    case BodyFormat::kCbor: {
+      // Likewise for CBOR: the plain reader, else nlohmann's from the start.
+      if (internal::PlainCborReader<DocumentBuilder>(bytes, &builder).Read()) break;
+      DocumentBuilder again(max_depth, /*binary=*/true);
+      Json::sax_parse(bytes, &again, Json::input_format_t::cbor);
+      return again.Take();
+    }
     case BodyFormat::kMessagePack:
       Json::sax_parse(bytes, &builder, Json::input_format_t::msgpack);
       break;

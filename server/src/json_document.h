@@ -53,8 +53,9 @@ struct DocumentRefused : std::runtime_error {
 };
 
 // Json::parse(bytes) (or from_cbor, from_msgpack), point lists packed;
-// JSON text of printable ASCII without escapes is read by a faster reader
-// (plain_json_reader.h) that makes the same calls; any other, by nlohmann's;
+// JSON text of printable ASCII without escapes, and CBOR of definite
+// lengths, are read by faster readers (plain_json_reader.h,
+// plain_cbor_reader.h) that make the same calls; any other, by nlohmann's;
 // throws the same Json::parse_error, and DocumentRefused past max_depth
 // nested containers (before the parser recurses further: the binary
 // readers recurse) or for a string or key of a binary format that is not

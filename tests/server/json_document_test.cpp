@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <random>
 #include <string>
@@ -16,6 +17,7 @@
 #include "cspace/server/json_codec.h"
 #include "cspace/server/json_codec_3d.h"
 #include "json_document.h"
+#include "plain_cbor_reader.h"
 #include "plain_json_reader.h"
 #include "route_support.h"
 
@@ -198,6 +200,108 @@ TEST(JsonDocument, PlainReaderGivesNlohmannsTreeOrStops) {
       const double a = tree[0].get<double>(), b = want[0].get<double>();
       ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0) << text;
     }
+  }
+}
+
+// The plain CBOR reader (plain_cbor_reader.h) likewise: nlohmann's tree
+// through nlohmann's DOM builder on the CBOR it reads (every document
+// to_cbor writes: random trees of every value type and width), and a stop
+// on any other, after which ParseDocument answers as nlohmann does.
+TEST(JsonDocument, PlainCborReaderGivesNlohmannsTreeOrStops) {
+  auto read = [](const std::string& bytes, bool* ok) {
+    Json tree;
+    nlohmann::detail::json_sax_dom_parser<Json> sax(tree);
+    *ok = internal::PlainCborReader<decltype(sax)>(bytes, &sax).Read();
+    return tree;
+  };
+  auto cbor = [](const Json& j) {
+    const std::vector<std::uint8_t> v = Json::to_cbor(j);
+    return std::string(v.begin(), v.end());
+  };
+  std::mt19937_64 rng(8);
+  std::function<Json(int)> random_value = [&](int depth) -> Json {
+    switch (rng() % (depth > 3 ? 6 : 8)) {
+      case 0:
+        return Json(static_cast<std::int64_t>(rng()) >> (rng() % 64));
+      case 1:
+        return Json(static_cast<std::uint64_t>(rng()) >> (rng() % 64));
+      case 2: {
+        double v;
+        const std::uint64_t bits = rng();
+        std::memcpy(&v, &bits, sizeof v);
+        if (!std::isfinite(v)) return Json(0.5);
+        // Half the time a float32 value (written as one), never one that overflows it.
+        return rng() % 2 || std::fabs(v) > 1e38 ? Json(v)
+                                                : Json(static_cast<double>(static_cast<float>(v)));
+      }
+      case 3:
+        return Json(std::string(rng() % 40, static_cast<char>('a' + rng() % 26)));
+      case 4:
+        return Json(rng() % 2 == 0);
+      case 5:
+        return Json(nullptr);
+      case 6: {
+        Json a = Json::array();
+        const int n = static_cast<int>(rng() % 30);
+        for (int i = 0; i < n; ++i) a.push_back(random_value(depth + 1));
+        return a;
+      }
+      default: {
+        Json o = Json::object();
+        const int n = static_cast<int>(rng() % 30);
+        for (int i = 0; i < n; ++i) o["k" + std::to_string(rng() % 1000)] = random_value(depth + 1);
+        return o;
+      }
+    }
+  };
+  for (int trial = 0; trial < 500; ++trial) {
+    const Json doc = random_value(0);
+    const std::string bytes = cbor(doc);
+    bool ok = false;
+    const Json tree = read(bytes, &ok);
+    ASSERT_TRUE(ok) << doc.dump().substr(0, 200);
+    const Json want = Json::from_cbor(std::vector<std::uint8_t>(bytes.begin(), bytes.end()));
+    ASSERT_EQ(tree, want);
+    ASSERT_EQ(tree.dump(), want.dump());  // the same number types
+  }
+  // Long containers and strings: 16- and 32-bit lengths.
+  for (const std::size_t n : {24u, 300u, 70000u}) {
+    bool ok = false;
+    const Json doc = {{"list", Json(std::vector<int>(n, 7))}, {"text", std::string(n, 'x')}};
+    EXPECT_EQ(read(cbor(doc), &ok), doc);
+    EXPECT_TRUE(ok);
+  }
+  using B = std::vector<std::uint8_t>;
+  for (const B& bytes :
+       {B{0x9F, 0x01, 0xFF}, B{0x41, 'a'}, B{0xC1, 0x00}, B{0xF9, 0x3C, 0x00}, B{0xF7},
+        B{0x82, 0x01}, B{0x01, 0x01}, B{0xA1, 0x01, 0x02},
+        B{0x3B, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF, 0xFF}, B{0x1C}, B{},
+        B{0x7F, 0x61, 'a', 0xFF}, B{0x62, 0xC3, 0x28}, B{0xFB, 0x7F, 0xF0, 0, 0, 0, 0, 0, 0}}) {
+    const std::string text(bytes.begin(), bytes.end());
+    bool ok = true;
+    read(text, &ok);
+    // 0x62 C3 28 (not UTF-8) and the infinity are read, and refused by
+    // ParseDocument's builder as by nlohmann's path.
+    if (bytes.empty() || (bytes[0] != 0x62 && bytes[0] != 0xFB)) {
+      EXPECT_FALSE(ok) << ::testing::PrintToString(bytes);
+    }
+    std::string want, got;
+    Json want_tree, got_tree;
+    try {
+      want_tree = Json::from_cbor(bytes);
+    } catch (const Json::exception& e) {
+      want = e.what();
+    }
+    try {
+      got_tree = ParseDocument(text, BodyFormat::kCbor);
+    } catch (const Json::exception& e) {
+      got = e.what();
+    } catch (const DocumentRefused& e) {
+      got = std::string("refused: ") + e.what();
+    }
+    if (got.rfind("refused: ", 0) == 0) continue;  // stricter than nlohmann: UTF-8, finite
+    EXPECT_EQ(got, want) << ::testing::PrintToString(bytes);
+    EXPECT_EQ(DumpDocument(got_tree), DumpDocument(want_tree)) << ::testing::PrintToString(bytes);
   }
 }
 
