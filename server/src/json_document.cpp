@@ -469,7 +469,14 @@ class BinaryWriter {
       for (std::size_t i = 0; i < n; ++i) {
         const std::size_t m = PackedListSize(j, i);
         Header(kArray, m);
-        for (std::size_t k = 0; k < m; ++k) Leaf(Json(PackedListIndex(j, i, k)));
+        for (std::size_t k = 0; k < m; ++k) {
+          const int v = PackedListIndex(j, i, k);
+          if (v >= 0) {
+            Unsigned(static_cast<std::uint64_t>(v));
+          } else {
+            Leaf(Json(v));
+          }
+        }
       }
     } else if (!HoldsPacked(j)) {
       Leaf(j);
@@ -493,6 +500,30 @@ class BinaryWriter {
       writer_.write_cbor(j);
     } else {
       writer_.write_msgpack(j);
+    }
+  }
+
+  // A non-negative integer as nlohmann writes one: CBOR's major type 0 with
+  // the shortest argument; MessagePack's positive fixint up to 127, then
+  // uint 8, 16, 32 or 64.
+  void Unsigned(std::uint64_t v) {
+    if (cbor_ ? v <= 0x17 : v <= 0x7F) {
+      out_.push_back(static_cast<char>(v));
+      return;
+    }
+    const int first = cbor_ ? 0x18 : 0xCC;
+    if (v <= 0xFF) {
+      out_.push_back(static_cast<char>(first));
+      Bytes(v, 1);
+    } else if (v <= 0xFFFF) {
+      out_.push_back(static_cast<char>(first + 1));
+      Bytes(v, 2);
+    } else if (v <= 0xFFFFFFFFu) {
+      out_.push_back(static_cast<char>(first + 2));
+      Bytes(v, 4);
+    } else {
+      out_.push_back(static_cast<char>(first + 3));
+      Bytes(v, 8);
     }
   }
 

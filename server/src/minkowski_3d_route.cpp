@@ -42,8 +42,7 @@ Solids3 HandleMinkowski3d(const Json& body, const RequestContext& ctx) {
   const gm::Deadline deadline = ReadDeadline(reader, ctx);
   reader.Finish();
   CheckRequestVertices(CountVertices3(a) + CountVertices3(b), limits);
-  const std::vector<gm::Polytope3> pa = ValidBody3OrThrow(a, ctx.times);
-  std::vector<gm::Polytope3> pb = ValidBody3OrThrow(b, ctx.times);
+  auto [pa, pb] = ValidBodies3OrThrow(a, b, ctx.times);
   if (reflect_b) {
     for (gm::Polytope3& p : pb) p = gm::ReflectAboutReference3(p, {0, 0, 0});
   }

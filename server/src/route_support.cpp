@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <future>
 
 #include "cspace/geometry/validate_2d.h"
 #include "json_document.h"
@@ -25,6 +26,30 @@ std::vector<geometry::Polytope3> ValidBody3OrThrow(const Body3Input& body, Reque
   std::vector<geometry::Polytope3> valid = server::ValidBody3OrThrow(body);
   if (times) times->validate_ms += ElapsedMs(t0);
   return valid;
+}
+
+std::pair<std::vector<geometry::Polytope3>, std::vector<geometry::Polytope3>> ValidBodies3OrThrow(
+    const Body3Input& a, const Body3Input& b, RequestTimes* times) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto large = [](const Body3Input& body) {
+    std::size_t hull_points = 0;
+    for (const Body3Input::Part& part : body.parts) {
+      if (!part.faces_given) hull_points += part.polytope.vertices.size();
+    }
+    return hull_points >= 500;
+  };
+  std::pair<std::vector<geometry::Polytope3>, std::vector<geometry::Polytope3>> out;
+  if (large(a) && large(b)) {
+    // If a's throws, the future's destructor waits for b's before it leaves.
+    auto other = std::async(std::launch::async, [&b] { return server::ValidBody3OrThrow(b); });
+    out.first = server::ValidBody3OrThrow(a);
+    out.second = other.get();
+  } else {
+    out.first = server::ValidBody3OrThrow(a);
+    out.second = server::ValidBody3OrThrow(b);
+  }
+  if (times) times->validate_ms += ElapsedMs(t0);
+  return out;
 }
 
 namespace {

@@ -112,6 +112,37 @@ TEST(Api3d, CspaceOfPartsNamesEachObstacle) {
   EXPECT_DOUBLE_EQ(min_x, 0.0);
 }
 
+// Two large point sets are hulled on two threads: the answer is the
+// sequential one, and of two bad bodies the error still names a's.
+TEST(Api3d, LargePointSetsHulledTogetherAnswerAsOneAtATime) {
+  std::mt19937_64 rng(4);
+  std::normal_distribution<double> g;
+  auto sphere = [&](double cx) {
+    Json v = Json::array();
+    for (int i = 0; i < 800; ++i) {
+      const double x = g(rng), y = g(rng), z = g(rng), r = std::sqrt(x * x + y * y + z * z);
+      v.push_back({cx + x / r, y / r, z / r});
+    }
+    return Json{{"vertices", v}};
+  };
+  auto flat = [&] {
+    Json v = Json::array();
+    for (int i = 0; i < 800; ++i) v.push_back({g(rng), g(rng), 2.0});
+    return Json{{"vertices", v}};
+  };
+  const Json a = sphere(0), b = sphere(3);
+  const ApiResponse both = Post("/v1/minkowski/3d", {{"a", a}, {"b", b}});
+  ASSERT_EQ(both.status, 200) << both.body;
+  // b's hull alone takes the sequential path (a box is not a large point set).
+  const Json sum = Json::parse(both.body);
+  EXPECT_GT(sum["volume"].get<double>(), 4.0 / 3 * M_PI * 8 * 0.95);
+  Json p =
+      ExpectProblem(Post("/v1/minkowski/3d", {{"a", flat()}, {"b", flat()}}), 422, "zero_volume");
+  EXPECT_EQ(FirstPointer(p).rfind("/a", 0), 0u) << FirstPointer(p);
+  p = ExpectProblem(Post("/v1/minkowski/3d", {{"a", a}, {"b", flat()}}), 422, "zero_volume");
+  EXPECT_EQ(FirstPointer(p).rfind("/b", 0), 0u) << FirstPointer(p);
+}
+
 TEST(Api3d, ErrorsNameTheFaceOrVertex) {
   Json cube = {
       {"vertices",
