@@ -176,6 +176,22 @@ ApiResponse PostPlan(const RequestContext& ctx, const Scene& scene, const Json& 
   return DocumentResponse(ctx, 200, out);
 }
 
+// The scene's C-space for the reader's robot and reference (its deadline
+// the reader's timeout_ms), and for each point (points2 in a 2D scene,
+// points3 in 3D) whether it is inside a C-obstacle and its distance.
+void QueryScene(const RequestContext& ctx, const Scene& scene, ObjectReader& reader,
+                const std::vector<gm::Point2>& points2, const std::vector<gm::Point3>& points3,
+                bool* hit, std::vector<char>& inside, std::vector<double>& distance) {
+  const gm::Deadline deadline = ReadDeadline(reader, ctx);
+  const auto c = SceneCspace(ctx, scene, reader, deadline, hit);
+  reader.Finish();
+  if (scene.dimension == 2) {
+    c->Clearance2().Query(points2, inside, distance, 2);
+  } else {
+    c->Clearance3().Query(points3, inside, distance, 2);
+  }
+}
+
 ApiResponse PostQuery(const RequestContext& ctx, const Scene& scene, const Json& body) {
   const Service& service = ctx.service;
   const auto t0 = std::chrono::steady_clock::now();
@@ -195,17 +211,10 @@ ApiResponse PostQuery(const RequestContext& ctx, const Scene& scene, const Json&
   } else {
     points3 = DecodePoints3(points_json, "/points");
   }
-  const gm::Deadline deadline = ReadDeadline(reader, ctx);
   bool hit = false;
-  const auto c = SceneCspace(ctx, scene, reader, deadline, &hit);
-  reader.Finish();
   std::vector<char> inside;
   std::vector<double> distance;
-  if (scene.dimension == 2) {
-    c->Clearance2().Query(points2, inside, distance, 2);
-  } else {
-    c->Clearance3().Query(points3, inside, distance, 2);
-  }
+  QueryScene(ctx, scene, reader, points2, points3, &hit, inside, distance);
   Json in = Json::array(), dist = Json::array();
   for (std::size_t i = 0; i < inside.size(); ++i) {
     in.push_back(bool(inside[i]));
@@ -365,17 +374,10 @@ ApiResponse PostRawQuery(const RequestContext& ctx, const Scene& scene) {
   }
   if (ctx.times) ctx.times->parse_ms += ElapsedMs(parse);
   ObjectReader reader(doc, "");
-  const gm::Deadline deadline = ReadDeadline(reader, ctx);
   bool hit = false;
-  const auto c = SceneCspace(ctx, scene, reader, deadline, &hit);
-  reader.Finish();
   std::vector<char> inside;
   std::vector<double> distance;
-  if (scene.dimension == 2) {
-    c->Clearance2().Query(points2, inside, distance, 2);
-  } else {
-    c->Clearance3().Query(points3, inside, distance, 2);
-  }
+  QueryScene(ctx, scene, reader, points2, points3, &hit, inside, distance);
   const auto encode = std::chrono::steady_clock::now();
   const std::size_t mask_bytes = (count + 7) / 8 + (8 - (count + 7) / 8 % 8) % 8;
   std::string out(mask_bytes + count * sizeof(double), '\0');

@@ -25,6 +25,13 @@ Json Square(double x0, double y0, double x1, double y1) {
 
 const Json kRobot = Square(-0.5, -0.5, 0.5, 0.5);
 
+// A box's eight corners, x fastest.
+Json Box3(double x0, double y0, double z0, double x1, double y1, double z1) {
+  Json v = Json::array();
+  for (int i = 0; i < 8; ++i) v.push_back({i & 1 ? x1 : x0, i & 2 ? y1 : y0, i & 4 ? z1 : z0});
+  return {{"vertices", v}};
+}
+
 std::string FreshDir(const std::string& name) {
   const std::string dir = ::testing::TempDir() + "/cspace-scenes-" + name;
   std::filesystem::remove_all(dir);
@@ -165,27 +172,11 @@ TEST(ScenesE2e, PlanAndQueryOnAScene) {
   EXPECT_EQ(s.Post("/v1/scenes/nope/plan", plan)->status, 404);
 
   // A 3D scene: plan works, point queries are 2D only.
-  const Json box = {{"vertices",
-                     {{-1, -5, -5},
-                      {1, -5, -5},
-                      {-1, 3, -5},
-                      {1, 3, -5},
-                      {-1, -5, 5},
-                      {1, -5, 5},
-                      {-1, 3, 5},
-                      {1, 3, 5}}}};
+  const Json box = Box3(-1, -5, -5, 1, 3, 5);
   auto r3 = s.Post("/v1/scenes", {{"name", "3d"}, {"dimension", 3}, {"obstacles", {box}}});
   ASSERT_EQ(r3->status, 201) << r3->body;
   const std::string id3 = Body(r3)["id"];
-  const Json cube = {{"vertices",
-                      {{-0.5, -0.5, -0.5},
-                       {0.5, -0.5, -0.5},
-                       {-0.5, 0.5, -0.5},
-                       {0.5, 0.5, -0.5},
-                       {-0.5, -0.5, 0.5},
-                       {0.5, -0.5, 0.5},
-                       {-0.5, 0.5, 0.5},
-                       {0.5, 0.5, 0.5}}}};
+  const Json cube = Box3(-0.5, -0.5, -0.5, 0.5, 0.5, 0.5);
   auto p3 = s.Post("/v1/scenes/" + id3 + "/plan",
                    {{"robot", cube},
                     {"start", {-4, 0, 0}},
@@ -302,27 +293,11 @@ TEST(ScenesE2e, RawFloat64PointQueries) {
   EXPECT_EQ(empty->body.size(), 0u);
 
   // 3D: the same layout with three coordinates a point, against the JSON query.
-  const Json box = {{"vertices",
-                     {{-1, -5, -5},
-                      {1, -5, -5},
-                      {-1, 3, -5},
-                      {1, 3, -5},
-                      {-1, -5, 5},
-                      {1, -5, 5},
-                      {-1, 3, 5},
-                      {1, 3, 5}}}};
+  const Json box = Box3(-1, -5, -5, 1, 3, 5);
   auto r3 = s.Post("/v1/scenes", {{"name", "3d"}, {"dimension", 3}, {"obstacles", {box}}});
   ASSERT_EQ(r3->status, 201) << r3->body;
   const std::string id3 = Body(r3)["id"];
-  const Json cube = {{"vertices",
-                      {{-0.5, -0.5, -0.5},
-                       {0.5, -0.5, -0.5},
-                       {-0.5, 0.5, -0.5},
-                       {0.5, 0.5, -0.5},
-                       {-0.5, -0.5, 0.5},
-                       {0.5, -0.5, 0.5},
-                       {-0.5, 0.5, 0.5},
-                       {0.5, 0.5, 0.5}}}};
+  const Json cube = Box3(-0.5, -0.5, -0.5, 0.5, 0.5, 0.5);
   const std::vector<double> xyz = {0, 0, 0, 3, 0, 0, 3, 5.5, 0};
   auto q3 = c.Post(RawQueryPath(id3, 3, 3, cube),
                    std::string(reinterpret_cast<const char*>(xyz.data()), 72),
