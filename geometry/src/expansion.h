@@ -11,21 +11,19 @@
 
 namespace cspace::geometry::detail {
 
-// s + e == a + b exactly (Knuth's TwoSum).
+// Knuth's TwoSum: s + e == a + b exactly, s = fl(a + b).
 inline void TwoSum(double a, double b, double& s, double& e) {
   s = a + b;
   const double bv = s - a;
-  const double av = s - bv;
-  e = (a - av) + (b - bv);
+  e = (a - (s - bv)) + (b - bv);
 }
 
-// The error of the difference a - b, which is a double exactly when the
-// error is 0 (an infinite difference gives a NaN error, never 0).
-inline double DiffError(double a, double b) {
-  const double s = a - b;
-  const double bv = a - s;
-  const double av = s + bv;
-  return (a - av) + (bv - b);
+// Whether a - b is a double: its TwoSum error is zero (an infinite
+// difference gives a NaN error, never zero).
+inline bool ExactDifference(double a, double b) {
+  double s, e;
+  TwoSum(a, -b, s, e);
+  return e == 0;
 }
 
 // Whether a coordinate difference d is one expansions can take in products of

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "sum_point_2d.h"
+#include "expansion.h"
 
 namespace cspace::geometry {
 namespace {
@@ -46,13 +46,6 @@ double SmallestSide(const Polytope3& p) {
     hi = {std::max(hi.x, v.x), std::max(hi.y, v.y), std::max(hi.z, v.z)};
   }
   return std::min({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
-}
-
-// Whether a - b is a double (its TwoSum error is zero).
-bool ExactDifference(double a, double b) {
-  double s, e;
-  internal::TwoSum(a, -b, s, e);
-  return e == 0;
 }
 
 // The report from each obstacle's largest |coordinate|, the reference's and
@@ -101,7 +94,7 @@ ScaleReport MeasureCspaceScale(const std::vector<std::vector<Polytope3>>& obstac
 bool ReflectionIsExact(const PolygonWithHoles& robot, Point2 reference) {
   auto exact = [&](const Ring& ring) {
     return std::all_of(ring.begin(), ring.end(), [&](const Point2& p) {
-      return ExactDifference(reference.x, p.x) && ExactDifference(reference.y, p.y);
+      return detail::ExactDifference(reference.x, p.x) && detail::ExactDifference(reference.y, p.y);
     });
   };
   return exact(robot.outer) && std::all_of(robot.holes.begin(), robot.holes.end(), exact);

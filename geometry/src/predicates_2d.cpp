@@ -17,8 +17,8 @@ bool ExactDifferences(const Point2& a, const Point2& b, const Point2& c, const P
   out[1] = b.y - a.y;
   out[2] = d.x - c.x;
   out[3] = d.y - c.y;
-  return DiffError(b.x, a.x) == 0 && DiffError(b.y, a.y) == 0 && DiffError(d.x, c.x) == 0 &&
-         DiffError(d.y, c.y) == 0 && ExactRange(out[0], 2) && ExactRange(out[1], 2) &&
+  return ExactDifference(b.x, a.x) && ExactDifference(b.y, a.y) && ExactDifference(d.x, c.x) &&
+         ExactDifference(d.y, c.y) && ExactRange(out[0], 2) && ExactRange(out[1], 2) &&
          ExactRange(out[2], 2) && ExactRange(out[3], 2);
 }
 

@@ -18,7 +18,7 @@ int DetOfDifferencesExact(const Point3& a0, const Point3& a1, const Point3& b0, 
   const double to[9] = {a1.x, a1.y, a1.z, b1.x, b1.y, b1.z, c1.x, c1.y, c1.z};
   bool exact = true;
   for (int i = 0; i < 9 && exact; ++i)
-    exact = DiffError(to[i], from[i]) == 0 && ExactRange(d[i], 3);
+    exact = ExactDifference(to[i], from[i]) && ExactRange(d[i], 3);
   if (exact) {
     const double ax = d[0], ay = d[1], az = d[2], bx = d[3], by = d[4], bz = d[5], cx = d[6],
                  cy = d[7], cz = d[8];

@@ -14,6 +14,7 @@
 #include <functional>
 
 #include "cspace/geometry/predicates_2d.h"
+#include "expansion.h"
 
 namespace cspace::geometry::internal {
 
@@ -25,18 +26,11 @@ struct SumPoint {
   friend bool operator==(const SumPoint&, const SumPoint&) = default;
 };
 
-// Knuth's TwoSum: s + e == a + b exactly, s = fl(a + b).
-inline void TwoSum(double a, double b, double& s, double& e) {
-  s = a + b;
-  const double bv = s - a;
-  e = (a - (s - bv)) + (b - bv);
-}
-
 // Adding +0.0 turns -0.0 into +0.0, so equal values have equal bits.
 inline SumPoint Sum(const Point2& a, const Point2& b) {
   SumPoint p;
-  TwoSum(a.x, b.x, p.x, p.xl);
-  TwoSum(a.y, b.y, p.y, p.yl);
+  detail::TwoSum(a.x, b.x, p.x, p.xl);
+  detail::TwoSum(a.y, b.y, p.y, p.yl);
   p.x += 0.0;
   p.y += 0.0;
   p.xl += 0.0;
