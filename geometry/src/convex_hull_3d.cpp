@@ -1,5 +1,3 @@
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -14,11 +12,6 @@
 
 namespace cspace::geometry {
 namespace {
-
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using P3 = Kernel::Point_3;
-
-P3 ToCgal(const Point3& p) { return {p.x, p.y, p.z}; }
 
 int Find(std::vector<int>& parent, int x) {
   while (parent[x] != x) x = parent[x] = parent[parent[x]];
@@ -48,14 +41,11 @@ Result<Span> CheckSpan(std::span<const Point3> points) {
     return Error{Status::kTooFewVertices, "a polytope needs at least 4 distinct points", {}};
   }
   for (i2 = i1 + 1; i2 < n; ++i2) {
-    if (!CGAL::collinear(ToCgal(points[0]), ToCgal(points[i1]), ToCgal(points[i2]))) break;
+    if (!Collinear(points[0], points[i1], points[i2])) break;
   }
   if (i2 >= n) return Error{Status::kZeroVolume, "all points are collinear", {}};
   for (i3 = i2 + 1; i3 < n; ++i3) {
-    if (!CGAL::coplanar(ToCgal(points[0]), ToCgal(points[i1]), ToCgal(points[i2]),
-                        ToCgal(points[i3]))) {
-      break;
-    }
+    if (Orient3d(points[0], points[i1], points[i2], points[i3]) != 0) break;
   }
   if (i3 >= n) return Error{Status::kZeroVolume, "all points are coplanar: the body is flat", {}};
   return Span{0, static_cast<int>(i1), static_cast<int>(i2), static_cast<int>(i3)};
@@ -72,21 +62,20 @@ Span WideSpan(std::span<const Point3> p, Span fallback) {
     if (p[i].x < p[a].x) a = i;
     if (p[i].x > p[b].x) b = i;
   }
-  const double ux = p[b].x - p[a].x, uy = p[b].y - p[a].y, uz = p[b].z - p[a].z;
+  const double ax = p[b].x - p[a].x, ay = p[b].y - p[a].y, az = p[b].z - p[a].z;
   int c = -1;
   double best = 0;
   for (int i = 0; i < n; ++i) {
     const double wx = p[i].x - p[a].x, wy = p[i].y - p[a].y, wz = p[i].z - p[a].z;
-    const double cx = uy * wz - uz * wy, cy = uz * wx - ux * wz, cz = ux * wy - uy * wx;
+    const double cx = ay * wz - az * wy, cy = az * wx - ax * wz, cz = ax * wy - ay * wx;
     const double m = cx * cx + cy * cy + cz * cz;
     if (m > best) best = m, c = i;
   }
   if (c < 0 || a == b || Collinear(p[a], p[b], p[c])) return fallback;
   int d = -1;
   best = 0;
+  const double bx = p[c].x - p[a].x, by = p[c].y - p[a].y, bz = p[c].z - p[a].z;
   for (int i = 0; i < n; ++i) {
-    const double ax = p[b].x - p[a].x, ay = p[b].y - p[a].y, az = p[b].z - p[a].z;
-    const double bx = p[c].x - p[a].x, by = p[c].y - p[a].y, bz = p[c].z - p[a].z;
     const double qx = p[i].x - p[a].x, qy = p[i].y - p[a].y, qz = p[i].z - p[a].z;
     const double h =
         std::fabs(qx * (ay * bz - az * by) + qy * (az * bx - ax * bz) + qz * (ax * by - ay * bx));
@@ -150,9 +139,6 @@ class Quickhull {
     t.v[1] = b;
     t.v[2] = c;
     t.nb[0] = t.nb[1] = t.nb[2] = -1;
-    t.first_point = t.furthest = -1;
-    t.alive = true;
-    t.visited = -1;
     tris_.push_back(t);
     return static_cast<int>(tris_.size()) - 1;
   }
