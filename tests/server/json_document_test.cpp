@@ -518,7 +518,8 @@ TEST(JsonDocument, StringsAreEscapedAsNlohmannDoes) {
 // Answers with packed lists (route_support.h) encode to the bytes of the
 // same answer as a plain tree: JSON text as our writer writes the tree, CBOR
 // and MessagePack as nlohmann's to_cbor and to_msgpack, byte for byte, at
-// every width of their array and map headers (lists of 0 to 70 000 items).
+// every width of their array, map and string headers (lists and strings of
+// 0 to 70 000 items).
 TEST(JsonDocument, PackedAnswersEncodeAsTheirPlainTrees) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(-1e3, 1e3);
@@ -539,10 +540,10 @@ TEST(JsonDocument, PackedAnswersEncodeAsTheirPlainTrees) {
     }
     Json packed = {{"polygons", internal::EncodePolygonSetPacked(set)},
                    {"polytope", internal::EncodePolytope3Packed(poly, 2.5)},
-                   {"stats", {{"n", n}}}};
+                   {"stats", {{"n", n}, {std::string(n % 300, 'k'), std::string(n, 's')}}}};
     Json plain = {{"polygons", EncodePolygonSet(set)},
                   {"polytope", EncodePolytope3(poly, 2.5)},
-                  {"stats", {{"n", n}}}};
+                  {"stats", {{"n", n}, {std::string(n % 300, 'k'), std::string(n, 's')}}}};
     SCOPED_TRACE(n);
     EXPECT_EQ(EncodeDocument(packed, BodyFormat::kJson), EncodeDocument(plain, BodyFormat::kJson));
     EXPECT_EQ(DumpDocument(packed), EncodeDocument(plain, BodyFormat::kJson));
