@@ -437,8 +437,9 @@ void Write(const Json& j, std::string& out) {
 
 // CBOR or MessagePack as nlohmann's to_cbor / to_msgpack would write the
 // tree with its packed lists written out as arrays, byte for byte: the
-// containers' headers here (nlohmann's choices of width), every other
-// value, and each number of a packed list, by nlohmann's writer.
+// heads of containers, strings and the integers of packed lists, and the
+// floats of packed lists, here (nlohmann's choices of width); every other
+// value by nlohmann's writer.
 class BinaryWriter {
  public:
   BinaryWriter(BodyFormat format, std::string& out)
@@ -451,49 +452,62 @@ class BinaryWriter {
       const std::size_t n = PackedPointCount(j);
       const int d = PackedPointDimension(j);
       out_.reserve(out_.size() + 5 + n * (3 + 9 * static_cast<std::size_t>(d)));
-      Header(kArray, n);
+      Head(kArray, n);
       for (std::size_t i = 0; i < n; ++i) {
-        Header(kArray, static_cast<std::size_t>(d));
+        Head(kArray, static_cast<std::size_t>(d));
         for (int k = 0; k < d; ++k) {
           const double v = PackedCoordinate(j, i, k);
-          if (PackedIsInteger(j, i, k) || !std::isfinite(v)) {
-            Leaf(PackedIsInteger(j, i, k) ? Json(static_cast<std::int64_t>(v)) : Json(v));
-          } else {
+          if (PackedIsInteger(j, i, k)) {
+            Leaf(Json(static_cast<std::int64_t>(v)));
+          } else if (std::isfinite(v)) {
             Float(v);
-          }
-        }
-      }
-    } else if (IsPackedIndexLists(j)) {
-      const std::size_t n = PackedListCount(j);
-      Header(kArray, n);
-      for (std::size_t i = 0; i < n; ++i) {
-        const std::size_t m = PackedListSize(j, i);
-        Header(kArray, m);
-        for (std::size_t k = 0; k < m; ++k) {
-          const int v = PackedListIndex(j, i, k);
-          if (v >= 0) {
-            Unsigned(static_cast<std::uint64_t>(v));
           } else {
             Leaf(Json(v));
           }
         }
       }
-    } else if (!HoldsPacked(j)) {
-      Leaf(j);
-    } else if (j.is_object()) {
-      Header(kMap, j.size());
-      for (const auto& [key, value] : j.items()) {
-        Leaf(Json(key));
-        Write(value);
+      return;
+    }
+    if (IsPackedIndexLists(j)) {
+      const std::size_t n = PackedListCount(j);
+      Head(kArray, n);
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t m = PackedListSize(j, i);
+        Head(kArray, m);
+        for (std::size_t k = 0; k < m; ++k) {
+          const int v = PackedListIndex(j, i, k);
+          if (v >= 0) {
+            Head(kUnsigned, static_cast<std::uint64_t>(v));
+          } else {
+            Leaf(Json(v));
+          }
+        }
       }
-    } else {
-      Header(kArray, j.size());
-      for (const Json& e : j) Write(e);
+      return;
+    }
+    switch (j.type()) {
+      case Json::value_t::object:
+        Head(kMap, j.size());
+        for (const auto& [key, value] : j.items()) {
+          Text(key);
+          Write(value);
+        }
+        return;
+      case Json::value_t::array:
+        Head(kArray, j.size());
+        for (const Json& e : j) Write(e);
+        return;
+      case Json::value_t::string:
+        Text(j.get_ref<const std::string&>());
+        return;
+      default:  // numbers, booleans, null, binary values
+        Leaf(j);
+        return;
     }
   }
 
  private:
-  enum Kind { kArray, kMap };
+  enum Kind { kUnsigned, kText, kArray, kMap };
 
   void Leaf(const Json& j) {
     if (cbor_) {
@@ -503,27 +517,52 @@ class BinaryWriter {
     }
   }
 
-  // A non-negative integer as nlohmann writes one: CBOR's major type 0 with
-  // the shortest argument; MessagePack's positive fixint up to 127, then
-  // uint 8, 16, 32 or 64.
-  void Unsigned(std::uint64_t v) {
-    if (cbor_ ? v <= 0x17 : v <= 0x7F) {
-      out_.push_back(static_cast<char>(v));
+  void Text(const std::string& s) {
+    Head(kText, s.size());
+    out_.append(s);
+  }
+
+  // A non-negative integer, or the length of a string, array or map, as
+  // nlohmann writes it. CBOR: the major type with the shortest argument.
+  // MessagePack: the fix form (positive fixint up to 127, fixstr up to 31,
+  // fixarray and fixmap up to 15), then the narrowest of the kind's wider
+  // forms (strings and integers have an 8-bit one, containers do not;
+  // only integers a 64-bit one).
+  void Head(Kind kind, std::uint64_t n) {
+    if (cbor_) {
+      static constexpr int kMajor[] = {0x00, 0x60, 0x80, 0xA0};
+      if (n <= 0x17) {
+        out_.push_back(static_cast<char>(kMajor[kind] + n));
+        return;
+      }
+      const int w = n <= 0xFF ? 0 : n <= 0xFFFF ? 1 : n <= 0xFFFFFFFFu ? 2 : 3;
+      out_.push_back(static_cast<char>(kMajor[kind] + 0x18 + w));
+      Bytes(n, 1 << w);
       return;
     }
-    const int first = cbor_ ? 0x18 : 0xCC;
-    if (v <= 0xFF) {
-      out_.push_back(static_cast<char>(first));
-      Bytes(v, 1);
-    } else if (v <= 0xFFFF) {
-      out_.push_back(static_cast<char>(first + 1));
-      Bytes(v, 2);
-    } else if (v <= 0xFFFFFFFFu) {
-      out_.push_back(static_cast<char>(first + 2));
-      Bytes(v, 4);
+    struct Forms {
+      std::uint64_t fix_max;
+      int fix, u8, u16, u32, u64;  // -1: the kind has no such form
+    };
+    static constexpr Forms kForms[] = {{0x7F, 0x00, 0xCC, 0xCD, 0xCE, 0xCF},
+                                       {31, 0xA0, 0xD9, 0xDA, 0xDB, -1},
+                                       {15, 0x90, -1, 0xDC, 0xDD, -1},
+                                       {15, 0x80, -1, 0xDE, 0xDF, -1}};
+    const Forms& f = kForms[kind];
+    if (n <= f.fix_max) {
+      out_.push_back(static_cast<char>(f.fix | n));
+    } else if (n <= 0xFF && f.u8 >= 0) {
+      out_.push_back(static_cast<char>(f.u8));
+      Bytes(n, 1);
+    } else if (n <= 0xFFFF) {
+      out_.push_back(static_cast<char>(f.u16));
+      Bytes(n, 2);
+    } else if (n <= 0xFFFFFFFFu || f.u64 < 0) {
+      out_.push_back(static_cast<char>(f.u32));
+      Bytes(n, 4);
     } else {
-      out_.push_back(static_cast<char>(first + 3));
-      Bytes(v, 8);
+      out_.push_back(static_cast<char>(f.u64));
+      Bytes(n, 8);
     }
   }
 
@@ -534,69 +573,25 @@ class BinaryWriter {
     const bool single = v >= static_cast<double>(std::numeric_limits<float>::lowest()) &&
                         v <= static_cast<double>(std::numeric_limits<float>::max()) &&
                         static_cast<double>(static_cast<float>(v)) == v;
-    char buf[9];
-    std::uint64_t bits;
-    int width;
     if (single) {
       const float f = static_cast<float>(v);
-      std::uint32_t b32;
-      std::memcpy(&b32, &f, sizeof b32);
-      bits = b32;
-      width = 4;
-      buf[0] = static_cast<char>(cbor_ ? 0xFA : 0xCA);
+      std::uint32_t bits;
+      std::memcpy(&bits, &f, sizeof bits);
+      out_.push_back(static_cast<char>(cbor_ ? 0xFA : 0xCA));
+      Bytes(bits, 4);
     } else {
+      std::uint64_t bits;
       std::memcpy(&bits, &v, sizeof bits);
-      width = 8;
-      buf[0] = static_cast<char>(cbor_ ? 0xFB : 0xCB);
+      out_.push_back(static_cast<char>(cbor_ ? 0xFB : 0xCB));
+      Bytes(bits, 8);
     }
-    for (int b = 0; b < width; ++b) {
-      buf[1 + b] = static_cast<char>((bits >> (8 * (width - 1 - b))) & 0xFF);
-    }
-    out_.append(buf, static_cast<std::size_t>(1 + width));
   }
 
+  // v's low `width` bytes, big-endian, in one append.
   void Bytes(std::uint64_t v, int width) {
-    for (int b = width - 1; b >= 0; --b) out_.push_back(static_cast<char>((v >> (8 * b)) & 0xFF));
-  }
-
-  // As nlohmann's writers: CBOR's major type 4 or 5 with the shortest
-  // length; MessagePack's fix forms up to 15, then 16 and 32 bits.
-  void Header(Kind kind, std::size_t n) {
-    if (cbor_) {
-      const int major = kind == kArray ? 0x80 : 0xA0;
-      if (n <= 0x17) {
-        out_.push_back(static_cast<char>(major + n));
-      } else if (n <= 0xFF) {
-        out_.push_back(static_cast<char>(major + 0x18));
-        Bytes(n, 1);
-      } else if (n <= 0xFFFF) {
-        out_.push_back(static_cast<char>(major + 0x19));
-        Bytes(n, 2);
-      } else if (n <= 0xFFFFFFFFu) {
-        out_.push_back(static_cast<char>(major + 0x1A));
-        Bytes(n, 4);
-      } else {
-        out_.push_back(static_cast<char>(major + 0x1B));
-        Bytes(n, 8);
-      }
-    } else if (n <= 15) {
-      out_.push_back(static_cast<char>((kind == kArray ? 0x90 : 0x80) | n));
-    } else if (n <= 0xFFFF) {
-      out_.push_back(static_cast<char>(kind == kArray ? 0xDC : 0xDE));
-      Bytes(n, 2);
-    } else {
-      out_.push_back(static_cast<char>(kind == kArray ? 0xDD : 0xDF));
-      Bytes(n, 4);
-    }
-  }
-
-  static bool HoldsPacked(const Json& j) {
-    if (IsPackedPoints(j) || IsPackedIndexLists(j)) return true;
-    if (!j.is_structured()) return false;
-    for (const Json& e : j) {
-      if (HoldsPacked(e)) return true;
-    }
-    return false;
+    char buf[8];
+    for (int b = 0; b < width; ++b) buf[b] = static_cast<char>((v >> (8 * (width - 1 - b))) & 0xFF);
+    out_.append(buf, static_cast<std::size_t>(width));
   }
 
   bool cbor_;
@@ -712,7 +707,8 @@ bool IsPackedPoints(const Json& j) {
 }
 
 namespace {
-std::uint64_t HeaderField(const Json& j, int field) {
+// The field-th 64-bit word of a packed value (its header; a list's offsets).
+std::uint64_t HeaderField(const Json& j, std::size_t field) {
   std::uint64_t v;
   std::memcpy(&v, j.get_binary().data() + field * sizeof v, sizeof v);
   return v;
@@ -781,18 +777,10 @@ bool IsPackedIndexLists(const Json& j) {
          j.get_binary().subtype() == kPackedIndexLists;
 }
 
-namespace {
-std::uint64_t ListHeader(const Json& j, std::size_t field) {
-  std::uint64_t v;
-  std::memcpy(&v, j.get_binary().data() + field * sizeof v, sizeof v);
-  return v;
-}
-}  // namespace
-
-std::size_t PackedListCount(const Json& j) { return static_cast<std::size_t>(ListHeader(j, 0)); }
+std::size_t PackedListCount(const Json& j) { return static_cast<std::size_t>(HeaderField(j, 0)); }
 
 std::size_t PackedListSize(const Json& j, std::size_t i) {
-  return static_cast<std::size_t>(ListHeader(j, 2 + i) - ListHeader(j, 1 + i));
+  return static_cast<std::size_t>(HeaderField(j, 2 + i) - HeaderField(j, 1 + i));
 }
 
 int PackedListIndex(const Json& j, std::size_t i, std::size_t k) {
@@ -800,7 +788,7 @@ int PackedListIndex(const Json& j, std::size_t i, std::size_t k) {
   std::int32_t v;
   std::memcpy(&v,
               j.get_binary().data() + sizeof(std::uint64_t) * (n + 2) +
-                  sizeof(std::int32_t) * (ListHeader(j, 1 + i) + k),
+                  sizeof(std::int32_t) * (HeaderField(j, 1 + i) + k),
               sizeof v);
   return v;
 }
