@@ -41,27 +41,18 @@ class PlainJsonReader {
       if (p_ == end_) return false;
       // A value.
       const char c = *p_;
-      if (c == '{') {
+      if (c == '{' || c == '[') {
+        const bool object = c == '{';
         ++p_;
-        if (!sax_->start_object(static_cast<std::size_t>(-1))) return false;
+        const std::size_t unknown = static_cast<std::size_t>(-1);  // JSON states no sizes
+        if (!(object ? sax_->start_object(unknown) : sax_->start_array(unknown))) return false;
         SkipBlank();
-        if (p_ != end_ && *p_ == '}') {
+        if (p_ != end_ && *p_ == (object ? '}' : ']')) {
           ++p_;
-          if (!sax_->end_object()) return false;
+          if (!(object ? sax_->end_object() : sax_->end_array())) return false;
         } else {
-          open.push_back(true);
-          if (!Key()) return false;
-          continue;
-        }
-      } else if (c == '[') {
-        ++p_;
-        if (!sax_->start_array(static_cast<std::size_t>(-1))) return false;
-        SkipBlank();
-        if (p_ != end_ && *p_ == ']') {
-          ++p_;
-          if (!sax_->end_array()) return false;
-        } else {
-          open.push_back(false);
+          open.push_back(object);
+          if (object && !Key()) return false;
           continue;
         }
       } else if (c == '"') {
