@@ -176,6 +176,16 @@ ApiResponse PostPlan(const RequestContext& ctx, const Scene& scene, const Json& 
   return DocumentResponse(ctx, 200, out);
 }
 
+// A point query asks for at most the service's max_query_points.
+void CheckQueryPoints(std::size_t count, const Service& service) {
+  if (count > service.max_query_points) {
+    throw Problem(422, "limit-exceeded", "Request exceeds a limit",
+                  "the request has " + std::to_string(count) + " points; the limit is " +
+                      std::to_string(service.max_query_points),
+                  {{"/points", "too many points"}}, "too_many_points");
+  }
+}
+
 // The scene's C-space for the reader's robot and reference (its deadline
 // the reader's timeout_ms), and for each point (points2 in a 2D scene,
 // points3 in 3D) whether it is inside a C-obstacle and its distance.
@@ -193,17 +203,11 @@ void QueryScene(const RequestContext& ctx, const Scene& scene, ObjectReader& rea
 }
 
 ApiResponse PostQuery(const RequestContext& ctx, const Scene& scene, const Json& body) {
-  const Service& service = ctx.service;
   const auto t0 = std::chrono::steady_clock::now();
   ObjectReader reader(body, "");
   const Json& points_json = reader.Required("points");
   if (!IsList(points_json)) throw SchemaViolation("/points", "expected an array of points");
-  if (ListSize(points_json) > service.max_query_points) {
-    throw Problem(422, "limit-exceeded", "Request exceeds a limit",
-                  "the request has " + std::to_string(ListSize(points_json)) +
-                      " points; the limit is " + std::to_string(service.max_query_points),
-                  {{"/points", "too many points"}}, "too_many_points");
-  }
+  CheckQueryPoints(ListSize(points_json), ctx.service);
   std::vector<gm::Point2> points2;
   std::vector<gm::Point3> points3;
   if (scene.dimension == 2) {
@@ -325,6 +329,29 @@ Json RawQueryDocument(const RequestContext& ctx, int dimension, std::size_t* cou
   return doc;
 }
 
+// The body's count points of P's doubles (precondition: the body holds
+// count x sizeof(P) bytes), each coordinate finite, else a 422 naming
+// /points/i/k and its bytes.
+template <class P>
+std::vector<P> RawPoints(const std::string& body, std::size_t count) {
+  constexpr std::size_t kD = sizeof(P) / sizeof(double);
+  std::vector<P> points(count);
+  if (count > 0) std::memcpy(points.data(), body.data(), count * sizeof(P));
+  for (std::size_t i = 0; i < count; ++i) {
+    double c[kD];
+    std::memcpy(c, &points[i], sizeof c);
+    for (std::size_t k = 0; k < kD; ++k) {
+      if (!std::isfinite(c[k])) {
+        throw SchemaViolation("/points/" + std::to_string(i) + "/" + std::to_string(k),
+                              "coordinates must be finite (point " + std::to_string(i) +
+                                  ", bytes " + std::to_string(i * sizeof(P)) + " to " +
+                                  std::to_string((i + 1) * sizeof(P)) + ")");
+      }
+    }
+  }
+  return points;
+}
+
 // Points as raw little-endian float64 (issue 14: pipelines that send
 // millions): the body is N x D doubles, the answer the inside bits packed
 // (bit i of byte i / 8, least significant first: numpy's
@@ -332,16 +359,10 @@ Json RawQueryDocument(const RequestContext& ctx, int dimension, std::size_t* cou
 // distances as float64 (+infinity when the scene has no C-obstacle).
 ApiResponse PostRawQuery(const RequestContext& ctx, const Scene& scene) {
   static_assert(std::endian::native == std::endian::little, "raw points are little-endian");
-  const Service& service = ctx.service;
   const auto t0 = std::chrono::steady_clock::now();
   std::size_t count = 0;
   const Json doc = RawQueryDocument(ctx, scene.dimension, &count);
-  if (count > service.max_query_points) {
-    throw Problem(422, "limit-exceeded", "Request exceeds a limit",
-                  "the request has " + std::to_string(count) + " points; the limit is " +
-                      std::to_string(service.max_query_points),
-                  {{"/points", "too many points"}}, "too_many_points");
-  }
+  CheckQueryPoints(count, ctx.service);
   const std::string& body = ctx.request.body;
   const std::size_t width = sizeof(double) * static_cast<std::size_t>(scene.dimension);
   if (body.size() != count * width) {
@@ -350,27 +371,13 @@ ApiResponse PostRawQuery(const RequestContext& ctx, const Scene& scene) {
                       " needs " + std::to_string(count * width) +
                       " bytes of float64; the body has " + std::to_string(body.size()));
   }
+  const auto parse = std::chrono::steady_clock::now();
   std::vector<gm::Point2> points2;
   std::vector<gm::Point3> points3;
-  const auto parse = std::chrono::steady_clock::now();
-  auto finite = [&](std::size_t i, const double* c) {
-    for (int k = 0; k < scene.dimension; ++k) {
-      if (!std::isfinite(c[k])) {
-        throw SchemaViolation("/points/" + std::to_string(i) + "/" + std::to_string(k),
-                              "coordinates must be finite (point " + std::to_string(i) +
-                                  ", bytes " + std::to_string(i * width) + " to " +
-                                  std::to_string((i + 1) * width) + ")");
-      }
-    }
-  };
   if (scene.dimension == 2) {
-    points2.resize(count);
-    if (count > 0) std::memcpy(points2.data(), body.data(), body.size());
-    for (std::size_t i = 0; i < count; ++i) finite(i, &points2[i].x);
+    points2 = RawPoints<gm::Point2>(body, count);
   } else {
-    points3.resize(count);
-    if (count > 0) std::memcpy(points3.data(), body.data(), body.size());
-    for (std::size_t i = 0; i < count; ++i) finite(i, &points3[i].x);
+    points3 = RawPoints<gm::Point3>(body, count);
   }
   if (ctx.times) ctx.times->parse_ms += ElapsedMs(parse);
   ObjectReader reader(doc, "");
@@ -379,7 +386,7 @@ ApiResponse PostRawQuery(const RequestContext& ctx, const Scene& scene) {
   std::vector<double> distance;
   QueryScene(ctx, scene, reader, points2, points3, &hit, inside, distance);
   const auto encode = std::chrono::steady_clock::now();
-  const std::size_t mask_bytes = (count + 7) / 8 + (8 - (count + 7) / 8 % 8) % 8;
+  const std::size_t mask_bytes = ((count + 7) / 8 + 7) / 8 * 8;  // the bits, padded to 8 bytes
   std::string out(mask_bytes + count * sizeof(double), '\0');
   for (std::size_t i = 0; i < count; ++i) {
     if (inside[i]) out[i / 8] = static_cast<char>(out[i / 8] | (1u << (i % 8)));
