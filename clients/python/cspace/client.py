@@ -19,12 +19,8 @@ from typing import Any, Dict, Optional, Sequence, Tuple
 
 from . import errors as _errors
 from .types import (Cspace2d, Cspace3d, Minkowski2d, Minkowski3d, Plan, Polygon, Polytope, Query,
-                    Scene, SceneList, body_in, points_in, points_out, polygon_in, values_out)
-
-try:  # numpy is optional: raw point queries use it when present
-    import numpy as _np
-except ImportError:  # pragma: no cover - exercised on machines without numpy
-    _np = None
+                    Scene, SceneList, _np, body_in, points_in, points_out, polygon_in,
+                    values_out)
 
 _RETRYABLE = (http.client.RemoteDisconnected, ConnectionResetError, BrokenPipeError,
               ConnectionAbortedError)
@@ -328,8 +324,7 @@ class Client:
         scene has no C-obstacle."""
         body = self._scene_robot(robot, reference, timeout_ms)
         robot_json = body["robot"]
-        dim = 3 if isinstance(robot_json, dict) and (
-            "vertices" in robot_json or "parts" in robot_json) else 2
+        dim = 3 if _is_3d_robot(robot) else 2
         if _np is not None:
             arr = _np.ascontiguousarray(_np.asarray(points, dtype="<f8").reshape(-1, dim))
             n, data = arr.shape[0], arr.tobytes()
@@ -374,13 +369,16 @@ class Client:
         return self.request("GET", f"/v1/scenes/{_id(scene_id)}/render.svg", query=query)[2].decode()
 
     def _scene_robot(self, robot, reference, timeout_ms) -> dict:
-        if isinstance(robot, (Polytope, Polygon)) or isinstance(robot, dict):
-            is_3d = isinstance(robot, Polytope) or ("vertices" in robot or "parts" in robot)
-        else:  # a point sequence: an (n, 3) one is a 3D point set
-            is_3d = len(robot) > 0 and len(robot[0]) == 3
-        body = {"robot": body_in(robot) if is_3d else polygon_in(robot)}
+        body = {"robot": body_in(robot) if _is_3d_robot(robot) else polygon_in(robot)}
         return self._options(body, reference=list(reference) if reference is not None else None,
                              timeout_ms=timeout_ms)
+
+
+def _is_3d_robot(robot) -> bool:
+    """A Polytope, a body dict, or an (n, 3) point set; else a 2D polygon."""
+    if isinstance(robot, (Polytope, Polygon)) or isinstance(robot, dict):
+        return isinstance(robot, Polytope) or ("vertices" in robot or "parts" in robot)
+    return len(robot) > 0 and len(robot[0]) == 3  # a point sequence
 
 
 def _id(scene_id: str) -> str:
