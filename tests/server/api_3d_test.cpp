@@ -6,6 +6,8 @@
 #include <cmath>
 #include <random>
 
+#include "cspace/geometry/minkowski_sum_3d.h"
+#include "cspace/geometry/polytope_3d.h"
 #include "cspace/server/api.h"
 
 namespace cspace::server {
@@ -133,9 +135,17 @@ TEST(Api3d, LargePointSetsHulledTogetherAnswerAsOneAtATime) {
   const Json a = sphere(0), b = sphere(3);
   const ApiResponse both = Post("/v1/minkowski/3d", {{"a", a}, {"b", b}});
   ASSERT_EQ(both.status, 200) << both.body;
-  // b's hull alone takes the sequential path (a box is not a large point set).
+  // The sum of the same hulls taken one after the other, in the library.
+  auto hull = [](const Json& body) {
+    std::vector<geometry::Point3> points;
+    for (const Json& v : body["vertices"]) points.push_back({v[0], v[1], v[2]});
+    return geometry::ConvexHull3(points).value();
+  };
+  const auto one_at_a_time = geometry::ConvexMinkowskiSum3(hull(a), hull(b)).value();
   const Json sum = Json::parse(both.body);
-  EXPECT_GT(sum["volume"].get<double>(), 4.0 / 3 * M_PI * 8 * 0.95);
+  EXPECT_EQ(sum["volume"].get<double>(), one_at_a_time.volume);
+  EXPECT_EQ(sum["vertices"].size(), one_at_a_time.polytope.vertices.size());
+  EXPECT_EQ(sum["faces"].size(), one_at_a_time.polytope.faces.size());
   Json p =
       ExpectProblem(Post("/v1/minkowski/3d", {{"a", flat()}, {"b", flat()}}), 422, "zero_volume");
   EXPECT_EQ(FirstPointer(p).rfind("/a", 0), 0u) << FirstPointer(p);
