@@ -301,11 +301,10 @@ Json RawQueryDocument(const RequestContext& ctx, int dimension, std::size_t* cou
       shaped = true;
     } else if (key == "robot" || key == "reference") {
       try {
-        doc[key] = ParseDocument(value, BodyFormat::kJson,
-                                 static_cast<std::size_t>(std::max(0, ctx.limits.max_json_depth)));
-      } catch (const std::exception& e) {
+        doc[key] = ParseBody(value, ctx.limits, BodyFormat::kJson);  // as a body's, depth and all
+      } catch (const Problem& p) {
         throw Problem(400, "bad-query", "Bad query parameter",
-                      key + " must be JSON text (URL-encoded): " + e.what());
+                      key + " must be JSON text (URL-encoded): " + p.detail());
       }
     } else if (key == "timeout_ms") {
       double ms = 0;
