@@ -1,6 +1,5 @@
 // /metrics and /v1/scenes...: stored scenes, their cached C-space, planning
 // and point queries on them.
-#include <algorithm>
 #include <bit>
 #include <charconv>
 #include <cmath>
