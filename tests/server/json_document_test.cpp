@@ -24,6 +24,34 @@
 namespace cspace::server {
 namespace {
 
+// ParseDocument gives nlohmann's tree or nlohmann's error message for
+// bytes of the format. For CBOR and MessagePack, a DocumentRefused (a string
+// not UTF-8, a number not finite: stricter than nlohmann) is accepted as the
+// answer; JSON text can say neither, so there one fails the test.
+void ExpectAnswersAsNlohmann(const std::string& bytes, BodyFormat format) {
+  SCOPED_TRACE(::testing::PrintToString(bytes.substr(0, 100)));
+  std::string want, got;
+  Json want_tree, got_tree;
+  try {
+    const std::vector<std::uint8_t> raw(bytes.begin(), bytes.end());
+    want_tree = format == BodyFormat::kJson   ? Json::parse(bytes)
+                : format == BodyFormat::kCbor ? Json::from_cbor(raw)
+                                              : Json::from_msgpack(raw);
+  } catch (const Json::exception& e) {
+    want = e.what();
+  }
+  try {
+    got_tree = ParseDocument(bytes, format);
+  } catch (const Json::exception& e) {
+    got = e.what();
+  } catch (const DocumentRefused&) {
+    if (format != BodyFormat::kJson) return;
+    throw;
+  }
+  EXPECT_EQ(got, want);
+  EXPECT_EQ(DumpDocument(got_tree), DumpDocument(want_tree));
+}
+
 void ExpectSameDocument(const std::string& text) {
   SCOPED_TRACE(text.substr(0, 300));
   const Json oracle = Json::parse(text);
@@ -150,21 +178,7 @@ TEST(JsonDocument, PlainReaderGivesNlohmannsTreeOrStops) {
     bool read = true;
     ReadPlain(text, &read);
     EXPECT_FALSE(read) << text;
-    // ParseDocument still answers as nlohmann does.
-    std::string want, got;
-    Json want_tree, got_tree;
-    try {
-      want_tree = Json::parse(text);
-    } catch (const Json::exception& e) {
-      want = e.what();
-    }
-    try {
-      got_tree = ParseDocument(text);
-    } catch (const Json::exception& e) {
-      got = e.what();
-    }
-    EXPECT_EQ(got, want) << text;
-    EXPECT_EQ(DumpDocument(got_tree), DumpDocument(want_tree)) << text;
+    ExpectAnswersAsNlohmann(text, BodyFormat::kJson);  // ParseDocument still does
   }
   // Random plain numbers: as nlohmann reads them, bit for bit.
   std::mt19937_64 rng(77);
@@ -285,23 +299,7 @@ TEST(JsonDocument, PlainCborReaderGivesNlohmannsTreeOrStops) {
     if (bytes.empty() || (bytes[0] != 0x62 && bytes[0] != 0xFB)) {
       EXPECT_FALSE(ok) << ::testing::PrintToString(bytes);
     }
-    std::string want, got;
-    Json want_tree, got_tree;
-    try {
-      want_tree = Json::from_cbor(bytes);
-    } catch (const Json::exception& e) {
-      want = e.what();
-    }
-    try {
-      got_tree = ParseDocument(text, BodyFormat::kCbor);
-    } catch (const Json::exception& e) {
-      got = e.what();
-    } catch (const DocumentRefused& e) {
-      got = std::string("refused: ") + e.what();
-    }
-    if (got.rfind("refused: ", 0) == 0) continue;  // stricter than nlohmann: UTF-8, finite
-    EXPECT_EQ(got, want) << ::testing::PrintToString(bytes);
-    EXPECT_EQ(DumpDocument(got_tree), DumpDocument(want_tree)) << ::testing::PrintToString(bytes);
+    ExpectAnswersAsNlohmann(text, BodyFormat::kCbor);
   }
 }
 
