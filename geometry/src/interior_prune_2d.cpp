@@ -66,6 +66,10 @@ class CellGrid {
     return false;
   }
   bool ok() const { return ok_; }
+  // Whether a and b are less than a cell apart in x and in y.
+  bool WithinCell(const Point2& a, const Point2& b) const {
+    return std::fabs(a.x - b.x) < g_.cw && std::fabs(a.y - b.y) < g_.ch;
+  }
 
   // Calls f(cell) for every cell the closed segment may touch, with a margin
   // far above the rounding of the interpolation; stops when f is false.
@@ -187,12 +191,17 @@ std::size_t PruneInteriorSegments(const std::vector<const Ring*>& rings_a,
       bx1 = std::max(bx1, v.x);
       by1 = std::max(by1, v.y);
     }
+    Point2 last{INFINITY, INFINITY};
     for (size_t k = 0; k < by.size() && spent < budget && grid.undecided() > 0; k += step) {
       const Point2 t = by[k];
+      // A translate within a cell of the last one certifies almost the same
+      // cells (a finely divided convex ring, such as a disk's, has many).
+      if (grid.WithinCell(t, last)) continue;
       // A translate over cells that are all decided cannot help.
       if (!grid.AnyUndecided(bx0 + t.x, by0 + t.y, bx1 + t.x, by1 + t.y)) continue;
       if (deadline.Expired()) return;
       spent += grid.AddTranslate(moving, t, id++);
+      last = t;
     }
   };
   const bool a_larger = rings_a[0]->size() >= rings_b[0]->size();
