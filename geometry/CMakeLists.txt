@@ -22,6 +22,8 @@ add_library(cspace_geometry
   src/validate_3d.cpp
   src/predicates_3d.cpp
   src/convex_obstacle_3d.cpp
+  src/convex_hull_2d.cpp
+  src/rounded_shape_2d.cpp
   src/cspace_2d.cpp
   src/bucket_grid_2d.cpp
   src/cspace_3d.cpp

@@ -13,6 +13,7 @@ cspace_test(geometry_test
   geometry/minkowski_sum_2d_test.cpp
   geometry/minkowski_sum_3d_test.cpp
   geometry/cspace_test.cpp
+  geometry/rounded_shape_2d_test.cpp
   geometry/internals_test.cpp
 )
 target_link_libraries(geometry_test PRIVATE cspace::geometry cspace_testsupport)

@@ -1,6 +1,8 @@
 #include "cspace/geometry/cspace_2d.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "cspace/geometry/precision.h"
 #include "cspace/geometry/transform_2d.h"
@@ -61,6 +63,47 @@ Result<Cspace2> BuildCspace2(const std::vector<PolygonWithHoles>& obstacles,
   auto merged = UnionPolygons(sums, options);
   if (!merged.ok()) return merged.error();
   out.obstacles = std::move(merged).value();
+  return out;
+}
+
+double DefaultCurveTolerance(const std::vector<RoundedShape2>& obstacles,
+                             const RoundedShape2& robot) {
+  std::vector<RoundedShape2> all = obstacles;
+  all.push_back(robot);
+  const double extent = ShapeExtent(all);
+  return extent > 0 ? 1e-6 * extent : 1e-6;
+}
+
+Result<Cspace2> BuildCurvedCspace2(const std::vector<RoundedShape2>& obstacles,
+                                   const RoundedShape2& robot, Point2 reference, double tolerance,
+                                   const MinkowskiOptions& options) {
+  const std::size_t n = obstacles.size();
+  bool obstacles_curved = false;
+  double obstacle_magnitude = 0;
+  for (const RoundedShape2& o : obstacles) {
+    obstacles_curved = obstacles_curved || o.curved();
+    obstacle_magnitude = std::max(obstacle_magnitude, ShapeMagnitude(o));
+  }
+  const double magnitude = obstacle_magnitude + ShapeMagnitude(robot) +
+                           std::max(std::fabs(reference.x), std::fabs(reference.y));
+  const double share = obstacles_curved && robot.curved() ? tolerance / 2 : tolerance;
+
+  std::vector<PolygonWithHoles> polygons;
+  double obstacle_bound = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    auto p = ConservativePolygon(obstacles[i], share, magnitude, options, static_cast<int>(i));
+    if (!p.ok()) return p.error();
+    obstacle_bound = std::max(obstacle_bound, p.value().bound);
+    polygons.push_back(std::move(p.value().polygon));
+  }
+  auto r = ConservativePolygon(robot, share, magnitude, options, RobotInput(n));
+  if (!r.ok()) return r.error();
+  auto cspace = BuildCspace2(polygons, r.value().polygon, reference, options);
+  if (!cspace.ok()) return cspace.error();
+  Cspace2 out = std::move(cspace).value();
+  out.curved = obstacles_curved || robot.curved();
+  out.curve_bound = out.curved ? obstacle_bound + r.value().bound : 0.0;
+  out.curve_tolerance = out.curved ? tolerance : 0.0;
   return out;
 }
 

@@ -56,6 +56,8 @@ const char* LimitName(Limit limit) {
       return "too_many_edges_3d";
     case Limit::kGridCells:
       return "too_many_cells";
+    case Limit::kDiskVertices:
+      return "too_many_disk_vertices";
   }
   return "";
 }

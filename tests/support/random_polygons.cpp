@@ -4,29 +4,11 @@
 #include <cmath>
 #include <numbers>
 
-#include "cspace/geometry/predicates_2d.h"
+#include "cspace/geometry/convex_hull_2d.h"
 
 namespace cspace::testing {
 
 using geometry::Point2;
-
-geometry::Ring ConvexHull(std::vector<Point2> pts) {
-  std::sort(pts.begin(), pts.end(), geometry::LexLess);
-  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
-  if (pts.size() < 3) return pts;
-  geometry::Ring hull(2 * pts.size());
-  size_t k = 0;
-  for (size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && geometry::Orientation(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
-    hull[k++] = pts[i];
-  }
-  for (size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && geometry::Orientation(hull[k - 2], hull[k - 1], pts[i]) <= 0) --k;
-    hull[k++] = pts[i];
-  }
-  hull.resize(k - 1);
-  return hull;
-}
 
 geometry::PolygonWithHoles RandomConvexPolygon(std::mt19937_64& rng, int n, double rx, double ry,
                                                Point2 center) {
@@ -40,7 +22,7 @@ geometry::PolygonWithHoles RandomConvexPolygon(std::mt19937_64& rng, int n, doub
     const double x = rx * std::cos(t), y = ry * std::sin(t);
     pts.push_back({center.x + c * x - s * y, center.y + s * x + c * y});
   }
-  return {ConvexHull(std::move(pts)), {}};
+  return {geometry::ConvexHull2(std::move(pts)), {}};
 }
 
 geometry::PolygonWithHoles RegularPolygon(int n, double r, Point2 center, double phase) {

@@ -22,10 +22,6 @@ geometry::PolygonWithHoles RegularPolygon(int n, double r, geometry::Point2 cent
 // Axis-aligned rectangle, counter-clockwise.
 geometry::PolygonWithHoles Rectangle(double x0, double y0, double x1, double y1);
 
-// Strict convex hull (no collinear vertices), counter-clockwise, by Andrew's
-// monotone chain with exact orientation.
-geometry::Ring ConvexHull(std::vector<geometry::Point2> points);
-
 // Star-shaped simple polygon: n vertices at evenly spaced angles, radius
 // r * (1 - jitter * U[0,1)); alternate vertices pulled in by `spike` (0..1).
 geometry::PolygonWithHoles RandomStar(std::mt19937_64& rng, int n, double r, double jitter,

@@ -8,6 +8,7 @@
 
 #include "cspace/geometry/minkowski_sum_2d.h"
 #include "cspace/geometry/result.h"
+#include "cspace/geometry/rounded_shape_2d.h"
 #include "cspace/geometry/types_2d.h"
 
 namespace cspace::geometry {
@@ -24,6 +25,12 @@ struct Cspace2 {
   // reflected robot, obstacles), in milliseconds: what a service reports as
   // validation apart from the computation.
   double validate_ms = 0.0;
+  // With curved inputs (BuildCurvedCspace2): every C-obstacle contains the
+  // exact one and lies within curve_bound <= curve_tolerance (the one asked
+  // for) of it. Both 0 with polygons only.
+  bool curved = false;
+  double curve_bound = 0.0;
+  double curve_tolerance = 0.0;
 };
 
 // The C-space of `robot` (reference point `reference`) among `obstacles`.
@@ -43,5 +50,29 @@ struct Cspace2 {
 Result<Cspace2> BuildCspace2(const std::vector<PolygonWithHoles>& obstacles,
                              const PolygonWithHoles& robot, Point2 reference,
                              const MinkowskiOptions& options = {});
+
+// The C-space of a robot and obstacles that may have round boundaries
+// (rounded_shape_2d.h): each curved shape replaced by its ConservativePolygon
+// and the result built by BuildCspace2. Exactly:
+// C_i = O_i (+) (reference - R) is an offset of core sums,
+// (P_i (+) (reference - Q)) (+) D_(r_i + r_R), and the C-obstacle returned
+// contains it and lies within curve_bound <= tolerance of it. The tolerance
+// goes to the robot alone, or the obstacles alone, when only one side is
+// curved, and half to each when both are. The rounding margin of each
+// conservative polygon is taken at the whole scene's magnitude, so it covers
+// the reflection and sum as well (RoundingMargin); the crossing points of
+// overlapping C-obstacles are constructions, as in UnionPolygons.
+// Preconditions: tolerance > 0. Errors: ConservativePolygon's (naming the
+// obstacle or RobotInput) and BuildCspace2's.
+// Cost: BuildCspace2's on polygons with a disk polygon's vertices added at
+// each convex corner (about pi sqrt(r / 2 tolerance) around a full turn).
+Result<Cspace2> BuildCurvedCspace2(const std::vector<RoundedShape2>& obstacles,
+                                   const RoundedShape2& robot, Point2 reference, double tolerance,
+                                   const MinkowskiOptions& options = {});
+
+// The default tolerance of curved inputs: 1e-6 of ShapeExtent of the
+// obstacles and robot together (1e-6 when that extent is 0).
+double DefaultCurveTolerance(const std::vector<RoundedShape2>& obstacles,
+                             const RoundedShape2& robot);
 
 }  // namespace cspace::geometry

@@ -43,6 +43,7 @@ enum class Limit {
   kConvolutionSegments,  // 2D convolution (MinkowskiOptions::max_convolution_segments)
   kOverlayEdges3d,       // 3D slope-diagram overlay (Minkowski3Options::max_overlay_edges)
   kGridCells,            // cells of a planning grid (planner: the caller's max_cells)
+  kDiskVertices,  // sides of a disk's circumscribed polygon (MinkowskiOptions::max_disk_vertices)
 };
 
 // Short stable identifier of a limit, e.g. "too_many_crossings"; "" for kNone.
@@ -54,7 +55,8 @@ const char* LimitName(Limit limit);
 // is meant.
 struct Location {
   static constexpr int kOuterRing = -1;
-  int input = 0;  // which input polygon: 0 or 1 for a binary operation
+  static constexpr int kWholeInput = -2;  // ring: the input as a whole (a disk's radius, say)
+  int input = 0;                          // which input polygon: 0 or 1 for a binary operation
   int ring = kOuterRing;
   int vertex = -1;
   friend bool operator==(const Location&, const Location&) = default;

@@ -1,0 +1,131 @@
+#pragma once
+// Shapes with round boundaries: a core (a point, a segment or a polygon with
+// holes) grown by a disk. A disk is a point core, a capsule a segment core,
+// a rounded polygon a polygon core; a radius of 0 leaves the core (a polygon
+// core with radius 0 is the polygon itself).
+//
+// The family is closed under Minkowski sums: (A (+) D_r) (+) (B (+) D_s) is
+// (A (+) B) (+) D_(r + s); its boundary is the offset of A (+) B, line
+// segments and circular arcs (Lee, Kim & Elber, "Polynomial/Rational
+// Approximation of Minkowski Sum Boundary Curves", §3.3: the winding-number
+// theory applies to offsets when O2 is a circle at the origin).
+//
+// What planning uses is a conservative polygon: one that contains the shape
+// and lies within a stated distance of it. Here the disk is replaced by a
+// regular polygon circumscribed about a slightly larger disk, checked
+// exactly, and the sum with the core is the exact polygon sum
+// (MinkowskiSum). The piecewise-linear approximation of the circle is the
+// conventional one the seed paper starts from (its §2, "Conventional
+// convolution curve approximation methods use piecewise linear
+// approximations"); circumscribing instead of inscribing makes it contain
+// the exact sum rather than lie inside it.
+
+#include <cstddef>
+
+#include "cspace/geometry/minkowski_sum_2d.h"
+#include "cspace/geometry/result.h"
+#include "cspace/geometry/types_2d.h"
+
+namespace cspace::geometry {
+
+// Radii above this are refused (kCoordinateTooLarge): the exact containment
+// test squares products of coordinates, and a disk this large is not a robot.
+inline constexpr double kMaxRadius = 1e60;
+
+struct RoundedShape2 {
+  enum class Core { kPoint, kSegment, kPolygon };
+  Core core = Core::kPolygon;
+  PolygonWithHoles polygon;  // the core, when kPolygon
+  Point2 a, b;               // the core point (a) or segment (a to b)
+  double radius = 0.0;       // >= 0
+  bool curved() const { return radius > 0; }
+};
+
+inline RoundedShape2 MakeDisk(Point2 center, double radius) {
+  return {RoundedShape2::Core::kPoint, {}, center, center, radius};
+}
+inline RoundedShape2 MakeCapsule(Point2 a, Point2 b, double radius) {
+  return {RoundedShape2::Core::kSegment, {}, a, b, radius};
+}
+inline RoundedShape2 MakeRoundedPolygon(PolygonWithHoles polygon, double radius) {
+  return {RoundedShape2::Core::kPolygon, std::move(polygon), {}, {}, radius};
+}
+
+// -shape, exactly (negated coordinates; rings keep their orientation, since
+// a point reflection is a rotation). O(n).
+RoundedShape2 Negated(const RoundedShape2& shape);
+
+// A convex polygon about the origin that contains the closed disk of radius
+// `inner` about the origin (checked exactly), counter-clockwise, symmetric in
+// both axes (its vertex count a multiple of 4), every vertex within `outer`
+// of the origin.
+struct DiskPolygon {
+  Ring ring;
+  double inner = 0.0;
+  double outer = 0.0;  // an upper bound on the largest vertex norm
+};
+
+// The polygon circumscribed about the disk of radius `inner` with the fewest
+// sides (a multiple of 4, at least 4) whose vertices all lie within `outer`
+// of the origin: n >= pi / acos(inner / outer), so about
+// pi * sqrt(inner / (2 (outer - inner))) sides.
+//
+// Every edge's distance from the origin is checked against `inner` exactly
+// (squared, in CGAL::Mpzf): the polygon contains the disk whatever the
+// rounding of its vertices.
+// Preconditions: 0 < inner < outer <= kMaxRadius. O(n).
+// Errors: kLimitExceeded (Limit::kDiskVertices) past max_vertices sides;
+// kPrecisionExceeded when outer - inner is too small for doubles near inner.
+Result<DiskPolygon> CircumscribedDisk(double inner, double outer, std::size_t max_vertices);
+
+struct ConservativePolygon2 {
+  PolygonWithHoles polygon;  // contains the shape; valid (ValidatePolygon)
+  // Hausdorff distance from the polygon to the shape is at most this: every
+  // point of the polygon lies within `bound` of the shape. 0 for a polygon.
+  double bound = 0.0;
+  std::size_t disk_vertices = 0;  // sides of the circumscribed disk used
+};
+
+// Distance that covers rounding to doubles near `magnitude` in the steps a
+// conservative polygon goes through afterwards: each of the translation or
+// sum with the core, the reflection of a robot about its reference and its
+// sum with an obstacle moves a vertex by at most half an ulp per coordinate
+// (0.71 ulp in all), so 8 ulps cover them with room. magnitude * 2^-49.
+double RoundingMargin(double magnitude);
+
+// A polygon containing `shape` within `tolerance` of it: the core (+) a
+// circumscribed polygon of the disk of radius shape.radius +
+// RoundingMargin(magnitude). Because a vertex that moves by d moves the
+// boundary by at most d, and the winding number of a point farther than d
+// from the boundary does not change along the straight-line motion, the
+// polygon still contains the shape after the later roundings that
+// RoundingMargin covers.
+//
+// Cores: a point or segment gives the convex hull of the rounded vertices of
+// its disk polygon at each end (exact orientation predicates); a polygon
+// core is validated (errors name input_id, its rings and vertices) and
+// summed with MinkowskiSum, its result one polygon with holes (a connected
+// core plus a convex polygon is connected). Radius 0: the core polygon
+// unchanged (not validated here); a point or segment core needs a radius.
+//
+// `magnitude` bounds |coordinate| of everything the polygon will be used
+// with (for a C-space: obstacles, robot and reference); at least the
+// shape's own. Preconditions: tolerance > 0.
+// Cost: O(n) for a point or segment core with an n-gon disk, the sum's cost
+// for a polygon core (O(k + n) when convex).
+// Errors: kNonFiniteCoordinate / kCoordinateTooLarge (radius or points),
+// kZeroArea (a point or segment core without a radius), kPrecisionExceeded
+// (tolerance not above the rounding margin, or a disk too small to keep its
+// shape at its distance from the origin), CircumscribedDisk's and
+// MinkowskiSum's errors. Every error names input_id.
+Result<ConservativePolygon2> ConservativePolygon(const RoundedShape2& shape, double tolerance,
+                                                 double magnitude, const MinkowskiOptions& options,
+                                                 int input_id);
+
+// The larger side of the bounding box of the shapes (cores grown by their
+// radii): what a default tolerance is relative to. O(total vertices).
+double ShapeExtent(const std::vector<RoundedShape2>& shapes);
+// The largest |coordinate| of the shape's core plus its radius. O(n).
+double ShapeMagnitude(const RoundedShape2& shape);
+
+}  // namespace cspace::geometry

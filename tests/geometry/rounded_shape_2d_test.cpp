@@ -1,0 +1,378 @@
+// Shapes with round boundaries (rounded_shape_2d.h) and the C-space over them
+// (BuildCurvedCspace2): analytic areas, exact containment of points of the
+// exact sum, the distance bound, and a seeded corpus of shapes.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "cspace/geometry/cspace_2d.h"
+#include "cspace/geometry/measure_2d.h"
+#include "cspace/geometry/predicates_2d.h"
+#include "cspace/geometry/rounded_shape_2d.h"
+#include "cspace/geometry/validate_2d.h"
+#include "random_polygons.h"
+
+namespace cspace::geometry {
+namespace {
+
+using testing::Rectangle;
+constexpr double kPi = std::numbers::pi;
+
+// Closed membership in a polygon with holes, exact.
+bool InsideOrOn(const Point2& p, const PolygonWithHoles& polygon) {
+  if (LocatePoint(p, polygon.outer) == PointLocation::kOutside) return false;
+  for (const Ring& h : polygon.holes) {
+    if (LocatePoint(p, h) == PointLocation::kInside) return false;
+  }
+  return true;
+}
+
+bool InsideOrOn(const Point2& p, const PolygonSet& set) {
+  return std::any_of(set.begin(), set.end(),
+                     [&](const PolygonWithHoles& q) { return InsideOrOn(p, q); });
+}
+
+double SegmentDistance(const Point2& p, const Point2& a, const Point2& b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double len2 = dx * dx + dy * dy;
+  double t = len2 > 0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0;
+  t = std::clamp(t, 0.0, 1.0);
+  return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
+}
+
+// Distance from p to the core of the shape (0 inside a polygon core).
+double CoreDistance(const Point2& p, const RoundedShape2& s) {
+  if (s.core == RoundedShape2::Core::kPoint) return std::hypot(p.x - s.a.x, p.y - s.a.y);
+  if (s.core == RoundedShape2::Core::kSegment) return SegmentDistance(p, s.a, s.b);
+  if (InsideOrOn(p, s.polygon)) return 0;
+  double d = INFINITY;
+  auto ring = [&](const Ring& r) {
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      d = std::min(d, SegmentDistance(p, r[i], r[(i + 1) % r.size()]));
+    }
+  };
+  ring(s.polygon.outer);
+  for (const Ring& h : s.polygon.holes) ring(h);
+  return d;
+}
+
+// Points of the exact shape core (+) D_r, computed independently of the
+// code under test: circles of radius r about every core vertex (or the
+// point, or both segment ends), and offsets by r along every edge's normal.
+// Each is within two ulps of the exact sum, well inside the rounding margin.
+std::vector<Point2> ExactSumPoints(const RoundedShape2& s, int per_circle) {
+  std::vector<Point2> centers;
+  std::vector<std::pair<Point2, Point2>> edges;
+  if (s.core == RoundedShape2::Core::kPolygon) {
+    auto ring = [&](const Ring& r) {
+      for (std::size_t i = 0; i < r.size(); ++i) {
+        centers.push_back(r[i]);
+        edges.push_back({r[i], r[(i + 1) % r.size()]});
+      }
+    };
+    ring(s.polygon.outer);
+    for (const Ring& h : s.polygon.holes) ring(h);
+  } else {
+    centers.push_back(s.a);
+    if (s.core == RoundedShape2::Core::kSegment) {
+      centers.push_back(s.b);
+      edges.push_back({s.a, s.b});
+      edges.push_back({s.b, s.a});
+    }
+  }
+  std::vector<Point2> out;
+  for (const Point2& c : centers) {
+    for (int k = 0; k < per_circle; ++k) {
+      const double t = 2 * kPi * (k + 0.5) / per_circle;
+      out.push_back({c.x + s.radius * std::cos(t), c.y + s.radius * std::sin(t)});
+    }
+  }
+  for (const auto& [a, b] : edges) {
+    const double len = std::hypot(b.x - a.x, b.y - a.y);
+    const double nx = (b.y - a.y) / len, ny = -(b.x - a.x) / len;  // the right side
+    for (double t : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+      out.push_back({a.x + t * (b.x - a.x) + s.radius * nx, a.y + t * (b.y - a.y) + s.radius * ny});
+    }
+  }
+  return out;
+}
+
+// The conservative polygon's two promises, checked: it contains the exact
+// points, and every vertex and edge midpoint lies within radius + bound of
+// the core.
+void ExpectConservative(const RoundedShape2& s, const ConservativePolygon2& c,
+                        const std::string& what, int per_circle = 24) {
+  ASSERT_TRUE(ValidatePolygon(c.polygon).ok()) << what;
+  for (const Point2& p : ExactSumPoints(s, per_circle)) {
+    ASSERT_TRUE(InsideOrOn(p, c.polygon))
+        << what << ": exact point (" << p.x << ", " << p.y << ") outside";
+  }
+  auto ring = [&](const Ring& r) {
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      const Point2& a = r[i];
+      const Point2& b = r[(i + 1) % r.size()];
+      const Point2 mid{(a.x + b.x) / 2, (a.y + b.y) / 2};
+      ASSERT_LE(CoreDistance(a, s), s.radius + c.bound) << what << ": vertex " << i;
+      ASSERT_LE(CoreDistance(mid, s), s.radius + c.bound) << what << ": edge " << i;
+    }
+  };
+  ring(c.polygon.outer);
+  for (const Ring& h : c.polygon.holes) ring(h);
+}
+
+TEST(CircumscribedDisk, ContainsTheDiskWithTheFewestSides) {
+  for (double inner : {1e-30, 1e-3, 1.0, 7.25, 1e40}) {
+    for (double rel : {1.0, 1e-2, 1e-4, 1e-6, 1e-9}) {
+      const double outer = inner * (1 + rel);
+      auto d = CircumscribedDisk(inner, outer, 1 << 20);
+      ASSERT_TRUE(d.ok()) << inner << " " << rel << ": " << d.error().message;
+      const Ring& ring = d.value().ring;
+      const std::size_t n = ring.size();
+      ASSERT_EQ(n % 4, 0u);
+      ASSERT_GE(n, 4u);
+      EXPECT_LE(d.value().outer, outer);
+      for (std::size_t i = 0; i < n; ++i) {
+        const Point2& p = ring[i];
+        const Point2& q = ring[(i + 1) % n];
+        EXPECT_LE(std::hypot(p.x, p.y), d.value().outer);
+        // Distance of the edge's line from the origin, and convexity.
+        const long double cross = (long double)p.x * q.y - (long double)p.y * q.x;
+        const long double len = std::hypot((long double)q.x - p.x, (long double)q.y - p.y);
+        EXPECT_GE(cross / len, inner * (1 - 1e-18L)) << "edge " << i;
+        EXPECT_EQ(Orientation(p, q, ring[(i + 2) % n]), 1);
+      }
+      // Four sides fewer would leave a vertex beyond outer.
+      if (n > 4) {
+        EXPECT_GT(inner / std::cos(kPi / (n - 4)), outer / (1 + 0x1p-34)) << n;
+      }
+    }
+  }
+}
+
+TEST(CircumscribedDisk, RefusesWhatDoublesCannotHold) {
+  auto fine = CircumscribedDisk(1.0, 1.0 + 1e-15, 1 << 20);
+  ASSERT_FALSE(fine.ok());
+  EXPECT_EQ(fine.error().status, Status::kPrecisionExceeded);
+  auto many = CircumscribedDisk(1.0, 1.0 + 1e-9, 1000);
+  ASSERT_FALSE(many.ok());
+  EXPECT_EQ(many.error().status, Status::kLimitExceeded);
+  EXPECT_EQ(many.error().limit, Limit::kDiskVertices);
+}
+
+TEST(RoundedShape2, DiskAreaAndContainment) {
+  for (double r : {1e-6, 0.5, 3.0, 1e9}) {
+    const RoundedShape2 disk = MakeDisk({2.5, -1.0}, r);
+    auto c = ConservativePolygon(disk, r * 1e-4, 0, {}, 0);
+    ASSERT_TRUE(c.ok()) << c.error().message;
+    EXPECT_LE(c.value().bound, r * 1e-4);
+    EXPECT_GE(Area(c.value().polygon), kPi * r * r);
+    EXPECT_LE(Area(c.value().polygon), kPi * (r + c.value().bound) * (r + c.value().bound));
+    ExpectConservative(disk, c.value(), "disk " + std::to_string(r));
+  }
+}
+
+TEST(RoundedShape2, ConvexPolygonPlusDiskHasTheSteinerArea) {
+  // Area of a convex K (+) D_r: A + P r + pi r^2 (Steiner). The polygon lies
+  // between that and the same for radius r + bound. The area itself is
+  // summed in doubles: 1e-12 relative covers its rounding.
+  std::mt19937_64 rng(11);
+  for (int trial = 0; trial < 20; ++trial) {
+    const PolygonWithHoles k = testing::RandomConvexPolygon(rng, 5 + trial * 7, 3, 2, {1, 1});
+    double perimeter = 0;
+    for (std::size_t i = 0; i < k.outer.size(); ++i) {
+      const Point2& a = k.outer[i];
+      const Point2& b = k.outer[(i + 1) % k.outer.size()];
+      perimeter += std::hypot(b.x - a.x, b.y - a.y);
+    }
+    const double r = 0.05 + 0.1 * trial;
+    const RoundedShape2 s = MakeRoundedPolygon(k, r);
+    auto c = ConservativePolygon(s, 1e-5, 0, {}, 0);
+    ASSERT_TRUE(c.ok()) << c.error().message;
+    const double b = r + c.value().bound;
+    const double lo = Area(k) + perimeter * r + kPi * r * r;
+    const double hi = Area(k) + perimeter * b + kPi * b * b;
+    EXPECT_GE(Area(c.value().polygon), lo * (1 - 1e-12)) << trial;
+    EXPECT_LE(Area(c.value().polygon), hi * (1 + 1e-12)) << trial;
+    ExpectConservative(s, c.value(), "convex " + std::to_string(trial));
+  }
+}
+
+TEST(RoundedShape2, ReflexCornersGiveNoArc) {
+  // An L of area 3 (three unit squares), perimeter 8, five convex corners
+  // (quarter turns: five quarter disks) and one reflex corner, where the two
+  // offset strips overlap in an r x r square: A + P r + (5 pi / 4 - 1) r^2.
+  const PolygonWithHoles l{{{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}, {}};
+  for (double r : {0.01, 0.2, 0.45}) {
+    const RoundedShape2 s = MakeRoundedPolygon(l, r);
+    auto c = ConservativePolygon(s, 1e-7, 0, {}, 0);
+    ASSERT_TRUE(c.ok()) << c.error().message;
+    auto area = [](double q) { return 3 + 8 * q + (5 * kPi / 4 - 1) * q * q; };
+    EXPECT_GE(Area(c.value().polygon), area(r) * (1 - 1e-12));
+    EXPECT_LE(Area(c.value().polygon), area(r + c.value().bound) * (1 + 1e-12));
+    ExpectConservative(s, c.value(), "L " + std::to_string(r));
+  }
+}
+
+TEST(RoundedShape2, CapsuleArea) {
+  const RoundedShape2 s = MakeCapsule({-1, 2}, {3, 5}, 0.75);  // length 5
+  auto c = ConservativePolygon(s, 1e-6, 0, {}, 0);
+  ASSERT_TRUE(c.ok()) << c.error().message;
+  const double r = 0.75, b = r + c.value().bound;
+  EXPECT_GE(Area(c.value().polygon), 2 * r * 5 + kPi * r * r);
+  EXPECT_LE(Area(c.value().polygon), 2 * b * 5 + kPi * b * b);
+  ExpectConservative(s, c.value(), "capsule");
+}
+
+TEST(RoundedShape2, ErrorsNameTheirInput) {
+  auto no_radius = ConservativePolygon(MakeDisk({0, 0}, 0), 1e-3, 0, {}, 4);
+  ASSERT_FALSE(no_radius.ok());
+  EXPECT_EQ(no_radius.error().status, Status::kZeroArea);
+  EXPECT_EQ(no_radius.error().locations.at(0).input, 4);
+  auto huge = ConservativePolygon(MakeDisk({0, 0}, 1e70), 1e60, 0, {}, 2);
+  ASSERT_FALSE(huge.ok());
+  EXPECT_EQ(huge.error().status, Status::kCoordinateTooLarge);
+  auto nan = ConservativePolygon(MakeCapsule({0, 0}, {NAN, 1}, 1), 1e-3, 0, {}, 1);
+  ASSERT_FALSE(nan.ok());
+  EXPECT_EQ(nan.error().status, Status::kNonFiniteCoordinate);
+  // Far from the origin, doubles are 2 apart at 1e16: a tolerance of 1e-3
+  // is below the rounding margin there.
+  auto far = ConservativePolygon(MakeDisk({1e16, 0}, 1), 1e-3, 0, {}, 3);
+  ASSERT_FALSE(far.ok());
+  EXPECT_EQ(far.error().status, Status::kPrecisionExceeded);
+  EXPECT_EQ(far.error().locations.at(0).input, 3);
+  // A bow-tie core: the validation's own error, naming the input and ring.
+  const PolygonWithHoles bowtie{{{0, 0}, {1, 1}, {1, 0}, {0, 1}}, {}};
+  auto bad = ConservativePolygon(MakeRoundedPolygon(bowtie, 0.1), 1e-3, 0, {}, 5);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().status, Status::kSelfIntersection);
+  EXPECT_EQ(bad.error().locations.at(0).input, 5);
+}
+
+// A seeded corpus: stars, combs, spirals, squares with holes, convex blobs,
+// capsules and disks; radii from tiny to huge against the core, tolerances
+// from 1e-2 to 1e-9 of the radius. Every case keeps both promises.
+TEST(RoundedShape2, SeededCorpusNeverUnderAndWithinBound) {
+  const unsigned seed = 20261216;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  int cases = 0;
+  for (int i = 0; i < 300; ++i) {
+    const double size = std::pow(10.0, -3 + 6 * u(rng));
+    const double radius = size * std::pow(10.0, -3 + 3.5 * u(rng));
+    const double tolerance = radius * std::pow(10.0, -2 - 7 * u(rng));
+    RoundedShape2 s;
+    switch (i % 7) {
+      case 0:
+        s = MakeRoundedPolygon(testing::RandomStar(rng, 8 + i % 40, size, 0.3, {0, 0}, 0.6),
+                               radius);
+        break;
+      case 1:
+        s = MakeRoundedPolygon(testing::Comb(2 + i % 6, size / 10, size, size / 20), radius);
+        break;
+      case 2:
+        s = MakeRoundedPolygon(testing::Spiral(1.5, 24, size / 10), radius);
+        break;
+      case 3:
+        s = MakeRoundedPolygon(testing::SquareWithHoles(2 + i % 3, size, size / 8), radius);
+        break;
+      case 4:
+        s = MakeRoundedPolygon(testing::RandomConvexPolygon(rng, 3 + i % 30, size, size / 3,
+                                                            {size * u(rng), -size * u(rng)}),
+                               radius);
+        break;
+      case 5:
+        s = MakeCapsule({size * u(rng), size * u(rng)}, {-size * u(rng), size * u(rng)}, radius);
+        break;
+      default:
+        s = MakeDisk({size * (u(rng) - 0.5), size * (u(rng) - 0.5)}, radius);
+    }
+    auto c = ConservativePolygon(s, tolerance, 0, {}, 0);
+    if (!c.ok() && c.error().status == Status::kLimitExceeded) continue;  // too many sides
+    ASSERT_TRUE(c.ok()) << "seed " << seed << " case " << i << ": " << c.error().message;
+    EXPECT_LE(c.value().bound, tolerance) << "case " << i;
+    ExpectConservative(s, c.value(), "seed " + std::to_string(seed) + " case " + std::to_string(i),
+                       8);
+    ++cases;
+  }
+  EXPECT_GE(cases, 280);
+}
+
+TEST(CurvedCspace2, DiskPlusDiskIsTheDiskOfTheSummedRadii) {
+  const Point2 center{3, -2};
+  auto cspace =
+      BuildCurvedCspace2({MakeDisk(center, 1.25)}, MakeDisk({0.5, 0.5}, 0.5), {0.5, 0.5}, 1e-6);
+  ASSERT_TRUE(cspace.ok()) << cspace.error().message;
+  const Cspace2& c = cspace.value();
+  EXPECT_TRUE(c.curved);
+  EXPECT_LE(c.curve_bound, 1e-6);
+  ASSERT_EQ(c.obstacles.size(), 1u);
+  const RoundedShape2 exact = MakeDisk(center, 1.75);
+  for (const Point2& p : ExactSumPoints(exact, 720)) EXPECT_TRUE(InsideOrOn(p, c.obstacles));
+  for (const Point2& v : c.obstacles[0].outer) {
+    const double d = std::hypot(v.x - center.x, v.y - center.y);
+    EXPECT_GE(d, 1.75);
+    EXPECT_LE(d, 1.75 + c.curve_bound);
+  }
+}
+
+TEST(CurvedCspace2, DiskRobotAmongPolygonsIsTheirOffset) {
+  const std::vector<RoundedShape2> obstacles = {
+      MakeRoundedPolygon(Rectangle(0, 0, 1, 1), 0),
+      MakeRoundedPolygon(PolygonWithHoles{{{3, 0}, {5, 0}, {5, 1}, {4, 1}, {4, 2}, {3, 2}}, {}},
+                         0)};
+  auto cspace = BuildCurvedCspace2(obstacles, MakeDisk({0, 0}, 0.3), {0, 0}, 1e-6);
+  ASSERT_TRUE(cspace.ok()) << cspace.error().message;
+  EXPECT_LE(cspace.value().curve_bound, 1e-6);
+  for (const RoundedShape2& o : obstacles) {
+    const RoundedShape2 exact = MakeRoundedPolygon(o.polygon, 0.3);
+    for (const Point2& p : ExactSumPoints(exact, 64)) {
+      EXPECT_TRUE(InsideOrOn(p, cspace.value().obstacles)) << p.x << " " << p.y;
+    }
+  }
+  // Two disjoint offsets; areas 1 + 4 r + pi r^2 and the L's
+  // 3 + 8 r + (5 pi / 4 - 1) r^2.
+  auto area = [](double r) {
+    return 1 + 4 * r + kPi * r * r + 3 + 8 * r + (5 * kPi / 4 - 1) * r * r;
+  };
+  EXPECT_EQ(cspace.value().obstacles.size(), 2u);
+  EXPECT_GE(Area(cspace.value().obstacles), area(0.3) * (1 - 1e-12));
+  EXPECT_LE(Area(cspace.value().obstacles), area(0.3 + cspace.value().curve_bound) * (1 + 1e-12));
+}
+
+TEST(CurvedCspace2, BothSidesCurvedShareTheTolerance) {
+  // A rounded box (+) a disk robot: the offset of the box by 0.5 + 0.25.
+  auto cspace = BuildCurvedCspace2({MakeRoundedPolygon(Rectangle(0, 0, 2, 1), 0.5)},
+                                   MakeDisk({0, 0}, 0.25), {0, 0}, 1e-4);
+  ASSERT_TRUE(cspace.ok()) << cspace.error().message;
+  EXPECT_LE(cspace.value().curve_bound, 1e-4);
+  const RoundedShape2 exact = MakeRoundedPolygon(Rectangle(0, 0, 2, 1), 0.75);
+  for (const Point2& p : ExactSumPoints(exact, 256)) {
+    EXPECT_TRUE(InsideOrOn(p, cspace.value().obstacles));
+  }
+  for (const Point2& v : cspace.value().obstacles.at(0).outer) {
+    EXPECT_LE(CoreDistance(v, exact), 0.75 + cspace.value().curve_bound);
+  }
+}
+
+TEST(CurvedCspace2, PolygonsOnlyAreNotCurved) {
+  auto cspace =
+      BuildCurvedCspace2({MakeRoundedPolygon(Rectangle(0, 0, 1, 1), 0)},
+                         MakeRoundedPolygon(Rectangle(-0.5, -0.5, 0.5, 0.5), 0), {0, 0}, 1e-6);
+  ASSERT_TRUE(cspace.ok());
+  EXPECT_FALSE(cspace.value().curved);
+  EXPECT_EQ(cspace.value().curve_bound, 0.0);
+  EXPECT_DOUBLE_EQ(Area(cspace.value().obstacles), 4.0);
+}
+
+TEST(CurvedCspace2, ARobotErrorNamesTheRobot) {
+  auto cspace = BuildCurvedCspace2({MakeRoundedPolygon(Rectangle(0, 0, 1, 1), 0)},
+                                   MakeDisk({0, 0}, -1), {0, 0}, 1e-6);
+  ASSERT_FALSE(cspace.ok());
+  EXPECT_EQ(cspace.error().locations.at(0).input, RobotInput(1));
+}
+
+}  // namespace
+}  // namespace cspace::geometry
