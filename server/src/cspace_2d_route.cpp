@@ -8,29 +8,57 @@ namespace cspace::server::internal {
 
 namespace gm = cspace::geometry;
 
-std::vector<gm::PolygonWithHoles> DecodeObstacles(const Json& list, const ApiLimits& limits,
-                                                  std::vector<std::string>& pointers,
-                                                  std::size_t& vertices) {
+std::vector<gm::RoundedShape2> DecodeObstacles(const Json& list, const ApiLimits& limits,
+                                               std::vector<std::string>& pointers,
+                                               std::size_t& vertices) {
   if (!list.is_array()) throw SchemaViolation("/obstacles", "expected an array of polygons");
-  std::vector<gm::PolygonWithHoles> obstacles;
+  std::vector<gm::RoundedShape2> obstacles;
   for (std::size_t i = 0; i < list.size(); ++i) {
-    pointers.push_back("/obstacles/" + std::to_string(i));
-    obstacles.push_back(DecodePolygon(list[i], pointers.back(), limits.max_vertices_per_polygon));
+    std::string core;
+    obstacles.push_back(DecodeShape2(list[i], "/obstacles/" + std::to_string(i),
+                                     limits.max_vertices_per_polygon, &core));
+    pointers.push_back(std::move(core));
     vertices += CountVertices(obstacles.back());
     CheckRequestVertices(vertices, limits);
   }
   return obstacles;
 }
 
-gm::Cspace2 ComputeCspace2d(const std::vector<gm::PolygonWithHoles>& obstacles,
-                            const gm::PolygonWithHoles& robot, gm::Point2 reference,
+double ReadTolerance(ObjectReader& reader) {
+  const Json* t = reader.Optional("tolerance");
+  if (t == nullptr) return 0;
+  const double tolerance = DecodeNumber(*t, "/tolerance");
+  if (!(tolerance > 0)) throw SchemaViolation("/tolerance", "tolerance must be > 0");
+  return tolerance;
+}
+
+gm::Cspace2 ComputeCspace2d(const std::vector<gm::RoundedShape2>& obstacles,
+                            const gm::RoundedShape2& robot, gm::Point2 reference, double tolerance,
                             const gm::MinkowskiOptions& options, std::vector<std::string> pointers,
                             RequestTimes* times) {
   pointers.push_back("/reference");  // input n + 1 of BuildCspace2
-  auto cspace = gm::BuildCspace2(obstacles, robot, reference, options);
+  if (tolerance <= 0) tolerance = gm::DefaultCurveTolerance(obstacles, robot);
+  auto cspace = gm::BuildCurvedCspace2(obstacles, robot, reference, tolerance, options);
   if (!cspace.ok()) ThrowComputationError(cspace.error(), pointers);
   if (times) times->validate_ms += cspace.value().validate_ms;
   return std::move(cspace).value();
+}
+
+Json CurvedJson(const gm::Cspace2& cspace) {
+  return {
+      {"conservative", true}, {"tolerance", cspace.curve_tolerance}, {"bound", cspace.curve_bound}};
+}
+
+std::vector<gm::PolygonWithHoles> ShapePolygons(const std::vector<gm::RoundedShape2>& shapes,
+                                                const std::vector<std::string>& pointers) {
+  std::vector<gm::PolygonWithHoles> out;
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    const double tolerance = gm::DefaultCurveTolerance({shapes[i]}, shapes[i]);
+    auto p = gm::ConservativePolygon(shapes[i], tolerance, 0, {}, static_cast<int>(i));
+    if (!p.ok()) ThrowComputationError(p.error(), pointers);
+    out.push_back(std::move(p.value().polygon));
+  }
+  return out;
 }
 
 Json HandleCspace2d(const Json& body, const RequestContext& ctx) {
@@ -39,28 +67,32 @@ Json HandleCspace2d(const Json& body, const RequestContext& ctx) {
   ObjectReader reader(body, "");
   std::vector<std::string> pointers;
   std::size_t vertices = 0;
-  const std::vector<gm::PolygonWithHoles> obstacles =
+  const std::vector<gm::RoundedShape2> obstacles =
       DecodeObstacles(reader.Required("obstacles"), limits, pointers, vertices);
-  const gm::PolygonWithHoles robot =
-      DecodePolygon(reader.Required("robot"), "/robot", limits.max_vertices_per_polygon);
+  std::string robot_pointer;
+  const gm::RoundedShape2 robot = DecodeShape2(reader.Required("robot"), "/robot",
+                                               limits.max_vertices_per_polygon, &robot_pointer);
   gm::Point2 reference{0.0, 0.0};
   if (const Json* r = reader.Optional("reference")) reference = DecodePoint2(*r, "/reference");
+  const double tolerance = ReadTolerance(reader);
   const gm::MinkowskiOptions options = SumOptions(limits, ReadDeadline(reader, ctx));
   reader.Finish();
   CheckRequestVertices(vertices + CountVertices(robot), limits);
-  pointers.push_back("/robot");
+  pointers.push_back(robot_pointer);
   const gm::Cspace2 cspace =
-      ComputeCspace2d(obstacles, robot, reference, options, pointers, ctx.times);
+      ComputeCspace2d(obstacles, robot, reference, tolerance, options, pointers, ctx.times);
 
-  return {{"obstacles", EncodePolygonSetPacked(cspace.obstacles)},
-          {"area", gm::Area(cspace.obstacles)},
-          {"stats",
-           {{"obstacles", obstacles.size()},
-            {"components", cspace.obstacles.size()},
-            {"convolution_segments", cspace.totals.convolution_segments},
-            {"intersections", cspace.totals.intersections},
-            {"faces", cspace.totals.faces},
-            {"elapsed_ms", ElapsedMs(start)}}}};
+  Json out = {{"obstacles", EncodePolygonSetPacked(cspace.obstacles)},
+              {"area", gm::Area(cspace.obstacles)},
+              {"stats",
+               {{"obstacles", obstacles.size()},
+                {"components", cspace.obstacles.size()},
+                {"convolution_segments", cspace.totals.convolution_segments},
+                {"intersections", cspace.totals.intersections},
+                {"faces", cspace.totals.faces},
+                {"elapsed_ms", ElapsedMs(start)}}}};
+  if (cspace.curved) out["curved"] = CurvedJson(cspace);
+  return out;
 }
 
 }  // namespace cspace::server::internal

@@ -12,6 +12,7 @@ const char* TypeName(const Json& j) { return j.is_number() ? "number" : j.type_n
 
 std::string LocationPointer(const geometry::Location& at, const std::string& polygon) {
   std::string p = polygon;
+  if (at.ring == geometry::Location::kWholeInput) return p;
   if (at.ring == geometry::Location::kOuterRing) {
     p.append("/outer");
   } else {
@@ -133,6 +134,55 @@ geometry::PolygonWithHoles DecodePolygon(const Json& j, const std::string& point
   return polygon;
 }
 
+namespace {
+
+double DecodeRadius(const Json& j, const std::string& pointer, bool zero_allowed) {
+  const double r = DecodeNumber(j, pointer);
+  if (r < 0 || (r == 0 && !zero_allowed)) {
+    throw SchemaViolation(pointer, zero_allowed ? "radius must be >= 0" : "radius must be > 0");
+  }
+  if (r > geometry::kMaxRadius) throw SchemaViolation(pointer, "radius must be at most 1e60");
+  return r;
+}
+
+}  // namespace
+
+geometry::RoundedShape2 DecodeShape2(const Json& j, const std::string& pointer,
+                                     std::size_t max_vertices, std::string* core_pointer) {
+  *core_pointer = pointer;
+  if (!j.is_object() || j.contains("outer")) {
+    return geometry::MakeRoundedPolygon(DecodePolygon(j, pointer, max_vertices), 0);
+  }
+  ObjectReader reader(j, pointer);
+  geometry::RoundedShape2 shape;
+  if (const Json* disk = reader.Optional("disk")) {
+    geometry::Point2 center{0, 0};
+    if (const Json* c = reader.Optional("center"))
+      center = DecodePoint2(*c, reader.PointerTo("center"));
+    shape = geometry::MakeDisk(center, DecodeRadius(*disk, reader.PointerTo("disk"), false));
+  } else if (const Json* capsule = reader.Optional("capsule")) {
+    const std::string cp = reader.PointerTo("capsule");
+    if (!capsule->is_array() || capsule->size() != 2) {
+      throw SchemaViolation(cp, "expected a segment [[x, y], [x, y]]");
+    }
+    shape = geometry::MakeCapsule(
+        DecodePoint2((*capsule)[0], cp + "/0"), DecodePoint2((*capsule)[1], cp + "/1"),
+        DecodeRadius(reader.Required("radius"), reader.PointerTo("radius"), false));
+  } else if (const Json* polygon = reader.Optional("polygon")) {
+    *core_pointer = reader.PointerTo("polygon");
+    shape = geometry::MakeRoundedPolygon(
+        DecodePolygon(*polygon, *core_pointer, max_vertices),
+        DecodeRadius(reader.Required("radius"), reader.PointerTo("radius"), true));
+  } else {
+    throw SchemaViolation(pointer,
+                          "expected a polygon {\"outer\": ...}, a disk {\"disk\": r}, a capsule "
+                          "{\"capsule\": [a, b], \"radius\": r} or a rounded polygon "
+                          "{\"polygon\": ..., \"radius\": r}");
+  }
+  reader.Finish();
+  return shape;
+}
+
 Json EncodeRing(const geometry::Ring& ring) {
   Json out = Json::array();
   for (const geometry::Point2& p : ring) out.push_back({p.x, p.y});
@@ -155,6 +205,18 @@ std::size_t CountVertices(const geometry::PolygonWithHoles& polygon) {
   std::size_t n = polygon.outer.size();
   for (const geometry::Ring& h : polygon.holes) n += h.size();
   return n;
+}
+
+std::size_t CountVertices(const geometry::RoundedShape2& shape) {
+  switch (shape.core) {
+    case geometry::RoundedShape2::Core::kPoint:
+      return 1;
+    case geometry::RoundedShape2::Core::kSegment:
+      return 2;
+    case geometry::RoundedShape2::Core::kPolygon:
+      break;
+  }
+  return CountVertices(shape.polygon);
 }
 
 Problem GeometryProblem(const geometry::Error& error,

@@ -1,4 +1,5 @@
 // POST /v1/minkowski/2d
+#include "cspace/geometry/measure_2d.h"
 #include "cspace/geometry/minkowski_sum_2d.h"
 #include "cspace/geometry/transform_2d.h"
 #include "route_support.h"
@@ -20,26 +21,52 @@ Json EncodeSumStats(const gm::MinkowskiStats& s) {
           {"convex_path", s.convex_path}};
 }
 
+// a (+) b with a curved summand: the C-space of the robot -b (b when
+// reflect_b) at the origin among {a}, conservative within the tolerance.
+Json CurvedMinkowski2d(const gm::RoundedShape2& a, const gm::RoundedShape2& b, bool reflect_b,
+                       double tolerance, const gm::MinkowskiOptions& options,
+                       const std::vector<std::string>& pointers, const RequestContext& ctx,
+                       std::chrono::steady_clock::time_point start) {
+  const gm::Cspace2 sum = ComputeCspace2d({a}, reflect_b ? b : gm::Negated(b), {0.0, 0.0},
+                                          tolerance, options, pointers, ctx.times);
+  return {{"polygons", EncodePolygonSetPacked(sum.obstacles)},
+          {"area", gm::Area(sum.obstacles)},
+          {"stats",
+           {{"convolution_segments", sum.totals.convolution_segments},
+            {"intersections", sum.totals.intersections},
+            {"faces", sum.totals.faces},
+            {"input_vertices", {CountVertices(a), CountVertices(b)}},
+            {"elapsed_ms", ElapsedMs(start)}}},
+          {"curved", CurvedJson(sum)}};
+}
+
 Json HandleMinkowski2d(const Json& body, const RequestContext& ctx) {
   const ApiLimits& limits = ctx.limits;
   const auto start = std::chrono::steady_clock::now();
   ObjectReader reader(body, "");
-  const gm::PolygonWithHoles a =
-      DecodePolygon(reader.Required("a"), "/a", limits.max_vertices_per_polygon);
-  const gm::PolygonWithHoles b =
-      DecodePolygon(reader.Required("b"), "/b", limits.max_vertices_per_polygon);
+  std::vector<std::string> inputs(2);
+  const gm::RoundedShape2 sa =
+      DecodeShape2(reader.Required("a"), "/a", limits.max_vertices_per_polygon, &inputs[0]);
+  const gm::RoundedShape2 sb =
+      DecodeShape2(reader.Required("b"), "/b", limits.max_vertices_per_polygon, &inputs[1]);
   bool reflect_b = false;
   if (const Json* r = reader.Optional("reflect_b")) reflect_b = DecodeBool(*r, "/reflect_b");
+  const double tolerance = ReadTolerance(reader);
   const gm::Deadline deadline = ReadDeadline(reader, ctx);
   reader.Finish();
-  CheckRequestVertices(CountVertices(a) + CountVertices(b), limits);
+  CheckRequestVertices(CountVertices(sa) + CountVertices(sb), limits);
+  const gm::MinkowskiOptions options = SumOptions(limits, deadline);
+  if (sa.curved() || sb.curved()) {
+    return CurvedMinkowski2d(sa, sb, reflect_b, tolerance, options,
+                             {inputs[0], inputs[1], "/reflect_b"}, ctx, start);
+  }
 
-  const std::vector<std::string> inputs = {"/a", "/b"};
+  const gm::PolygonWithHoles& a = sa.polygon;
+  const gm::PolygonWithHoles& b = sb.polygon;
   const gm::PolygonWithHoles va = ValidOrThrow(a, 0, inputs, ctx.times);
   gm::PolygonWithHoles vb = ValidOrThrow(b, 1, inputs, ctx.times);
   if (reflect_b) vb = gm::ReflectAboutReference(vb, {0.0, 0.0});
 
-  const gm::MinkowskiOptions options = SumOptions(limits, deadline);
   auto sum = gm::MinkowskiSum(va, vb, options);
   if (!sum.ok()) ThrowComputationError(sum.error(), inputs);
 

@@ -146,17 +146,23 @@ Json PlanOnPolygons(ObjectReader& reader, const RequestContext& ctx,
   std::vector<std::string> pointers;
   std::size_t vertices = 0;
   const auto obstacles = DecodeObstacles(reader.Required("obstacles"), limits, pointers, vertices);
-  const gm::PolygonWithHoles robot =
-      DecodePolygon(reader.Required("robot"), "/robot", limits.max_vertices_per_polygon);
+  std::string robot_pointer;
+  const gm::RoundedShape2 robot = DecodeShape2(reader.Required("robot"), "/robot",
+                                               limits.max_vertices_per_polygon, &robot_pointer);
   gm::Point2 reference{0.0, 0.0};
   if (const Json* r = reader.Optional("reference")) reference = DecodePoint2(*r, "/reference");
+  const double tolerance = ReadTolerance(reader);
   const Plan2dQuery query = ReadPlan2dQuery(reader, ctx);
   reader.Finish();
   CheckRequestVertices(vertices + CountVertices(robot), limits);
-  pointers.push_back("/robot");
+  pointers.push_back(robot_pointer);
   const gm::MinkowskiOptions options = SumOptions(limits, query.deadline);
-  gm::Cspace2 cspace = ComputeCspace2d(obstacles, robot, reference, options, pointers, ctx.times);
-  return RunPlan2d(pl::ShortestPaths2d(std::move(cspace.obstacles)), query, t0);
+  gm::Cspace2 cspace =
+      ComputeCspace2d(obstacles, robot, reference, tolerance, options, pointers, ctx.times);
+  const Json curved = cspace.curved ? CurvedJson(cspace) : Json();
+  Json out = RunPlan2d(pl::ShortestPaths2d(std::move(cspace.obstacles)), query, t0);
+  if (!curved.is_null()) out["curved"] = curved;
+  return out;
 }
 
 }  // namespace

@@ -80,17 +80,22 @@ void ThrowComputationError(const geometry::Error& error, const std::vector<std::
   if (error.status == geometry::Status::kCancelled) {
     throw Problem(503, "timeout", "Deadline exceeded", error.message, {}, "timeout");
   }
+  const int input = error.locations.empty() ? -1 : error.locations[0].input;
+  const bool named = input >= 0 && input < static_cast<int>(pointers.size());
+  // A curved shape's errors concern the shape as a whole (its tolerance).
+  const bool shape = !error.locations.empty() &&
+                     error.locations[0].ring == geometry::Location::kWholeInput && named;
   if (error.status == geometry::Status::kPrecisionExceeded) {
-    const int input = error.locations.empty() ? -1 : error.locations[0].input;
-    throw PrecisionProblem(input >= 0 && input < static_cast<int>(pointers.size())
-                               ? pointers[input]
-                               : std::string("/reference"),
-                           error.message);
+    throw PrecisionProblem(
+        named ? pointers[input] : std::string("/reference"), error.message,
+        shape ? "the tolerance is too fine for doubles at this magnitude" : kScaleMessage);
   }
   if (error.status == geometry::Status::kLimitExceeded) {
     const char* code = geometry::LimitName(error.limit);
-    throw Problem(422, "limit-exceeded", "Request exceeds a limit", error.message, {},
-                  *code != '\0' ? code : "limit_exceeded");
+    std::vector<FieldError> fields;
+    if (shape) fields.push_back({pointers[input], "too many sides for one disk"});
+    throw Problem(422, "limit-exceeded", "Request exceeds a limit", error.message,
+                  std::move(fields), *code != '\0' ? code : "limit_exceeded");
   }
   throw GeometryProblem(error, pointers);
 }
@@ -135,9 +140,10 @@ void CheckRequestVertices(std::size_t vertices, const ApiLimits& limits) {
   }
 }
 
-Problem PrecisionProblem(const std::string& pointer, const std::string& detail) {
-  return Problem(422, "limit-exceeded", "Request exceeds a limit", detail,
-                 {{pointer, "coordinates too large for the robot's size"}}, "precision_exceeded");
+Problem PrecisionProblem(const std::string& pointer, const std::string& detail,
+                         const char* message) {
+  return Problem(422, "limit-exceeded", "Request exceeds a limit", detail, {{pointer, message}},
+                 "precision_exceeded");
 }
 
 std::vector<int> GridDimensions(const std::vector<double>& extents, double cell,

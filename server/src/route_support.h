@@ -55,8 +55,10 @@ geometry::Minkowski3Options SumOptions3(const ApiLimits& limits, geometry::Deadl
 // Throws 422 when the request holds more vertices than the limit.
 void CheckRequestVertices(std::size_t vertices, const ApiLimits& limits);
 
-// 422 precision_exceeded naming `pointer`.
-Problem PrecisionProblem(const std::string& pointer, const std::string& detail);
+// 422 precision_exceeded naming `pointer` with `message`.
+inline constexpr const char* kScaleMessage = "coordinates too large for the robot's size";
+Problem PrecisionProblem(const std::string& pointer, const std::string& detail,
+                         const char* message = kScaleMessage);
 
 // Cells along each axis of a planning grid over `extents` at `cell` size:
 // ceil(extent / cell), at least 1. Throws 422 too_many_cells (naming

@@ -66,17 +66,28 @@ Json ParseBodyOf(const RequestContext& ctx);
 ApiResponse DocumentResponse(const RequestContext& ctx, int status, const Json& document);
 
 // Shared by the C-space and planning routes.
-// Decodes "/obstacles", appending each one's pointer; counts vertices against the limit.
-std::vector<geometry::PolygonWithHoles> DecodeObstacles(const Json& list, const ApiLimits& limits,
-                                                        std::vector<std::string>& pointers,
-                                                        std::size_t& vertices);
-// geometry::BuildCspace2, its errors as problems; pointers: the obstacles', then the robot's.
-// Its validation time is counted in times (when not null).
-geometry::Cspace2 ComputeCspace2d(const std::vector<geometry::PolygonWithHoles>& obstacles,
-                                  const geometry::PolygonWithHoles& robot,
-                                  geometry::Point2 reference,
-                                  const geometry::MinkowskiOptions& options,
+// Decodes "/obstacles" (shapes: DecodeShape2), appending each one's core
+// pointer; counts vertices against the limit.
+std::vector<geometry::RoundedShape2> DecodeObstacles(const Json& list, const ApiLimits& limits,
+                                                     std::vector<std::string>& pointers,
+                                                     std::size_t& vertices);
+// The optional "tolerance" of curved shapes: > 0, or 0 when absent (the
+// default, DefaultCurveTolerance).
+double ReadTolerance(ObjectReader& reader);
+// geometry::BuildCurvedCspace2 (tolerance 0: the default), its errors as
+// problems; pointers: the obstacles', then the robot's. Its validation time
+// is counted in times (when not null).
+geometry::Cspace2 ComputeCspace2d(const std::vector<geometry::RoundedShape2>& obstacles,
+                                  const geometry::RoundedShape2& robot, geometry::Point2 reference,
+                                  double tolerance, const geometry::MinkowskiOptions& options,
                                   std::vector<std::string> pointers, RequestTimes* times);
+// The answer's "curved" member for a C-space with curved inputs:
+// {"conservative": true, "tolerance": asked (or default), "bound": achieved}.
+Json CurvedJson(const geometry::Cspace2& cspace);
+// The shapes as polygons that contain them, at the default tolerance of
+// each: what a picture draws. Errors as problems naming pointers[i].
+std::vector<geometry::PolygonWithHoles> ShapePolygons(
+    const std::vector<geometry::RoundedShape2>& shapes, const std::vector<std::string>& pointers);
 
 // Shared by the 3D C-space and planning routes.
 struct Cspace3dInput {

@@ -50,9 +50,13 @@ std::tuple<std::string, int, std::string> ReadSceneBody(const Json& body,
   if (dim.get<int>() == 2) {
     std::vector<std::string> pointers;
     std::size_t vertices = 0;
-    const auto polygons = DecodeObstacles(obstacles, limits, pointers, vertices);
-    for (std::size_t i = 0; i < polygons.size(); ++i) {
-      ValidOrThrow(polygons[i], int(i), pointers, ctx.times);
+    const auto shapes = DecodeObstacles(obstacles, limits, pointers, vertices);
+    for (std::size_t i = 0; i < shapes.size(); ++i) {
+      if (shapes[i].curved()) {
+        ShapePolygons({shapes[i]}, {pointers[i]});
+      } else {
+        ValidOrThrow(shapes[i].polygon, int(i), pointers, ctx.times);
+      }
     }
   } else {
     if (!obstacles.is_array()) throw SchemaViolation("/obstacles", "expected an array of bodies");
@@ -95,8 +99,11 @@ std::shared_ptr<const CachedCspace> SceneCspace(const RequestContext& ctx, const
   const ApiLimits& limits = ctx.limits;
   const Json& robot = reader.Required("robot");
   const Json* reference = reader.Optional("reference");
-  const std::string key = CspaceCache::Key(
-      scene.id, scene.version, DumpDocument(robot) + '\n' + (reference ? reference->dump() : "-"));
+  const double tolerance = ReadTolerance(reader);
+  const std::string key =
+      CspaceCache::Key(scene.id, scene.version,
+                       DumpDocument(robot) + '\n' + (reference ? reference->dump() : "-") +
+                           (tolerance > 0 ? '\n' + DumpDocument(Json(tolerance)) : std::string()));
   if (service.cache) {
     if (auto cached = service.cache->Get(key)) {
       *hit = true;
@@ -109,14 +116,16 @@ std::shared_ptr<const CachedCspace> SceneCspace(const RequestContext& ctx, const
   if (scene.dimension == 2) {
     std::vector<std::string> pointers;
     std::size_t vertices = 0;
-    const auto polygons = DecodeObstacles(obstacles, limits, pointers, vertices);
-    const gm::PolygonWithHoles r = DecodePolygon(robot, "/robot", limits.max_vertices_per_polygon);
+    const auto shapes = DecodeObstacles(obstacles, limits, pointers, vertices);
+    std::string robot_pointer;
+    const gm::RoundedShape2 r =
+        DecodeShape2(robot, "/robot", limits.max_vertices_per_polygon, &robot_pointer);
     gm::Point2 ref{0, 0};
     if (reference) ref = DecodePoint2(*reference, "/reference");
-    pointers.push_back("/robot");
+    pointers.push_back(robot_pointer);
     const gm::MinkowskiOptions options = SumOptions(limits, deadline);
     c = std::make_shared<CachedCspace>(
-        ComputeCspace2d(polygons, r, ref, options, pointers, ctx.times));
+        ComputeCspace2d(shapes, r, ref, tolerance, options, pointers, ctx.times));
   } else {
     Cspace3dInput in;
     for (std::size_t i = 0; i < obstacles.size(); ++i) {
@@ -149,9 +158,10 @@ ApiResponse PostCspace(const RequestContext& ctx, const Scene& scene, const Json
         ctx, 200,
         {{"obstacles", EncodeCspace3Obstacles(c->cspace3())}, {"stats", std::move(stats)}});
   }
-  const Json out = {{"obstacles", EncodePolygonSetPacked(c->cspace2().obstacles)},
-                    {"area", gm::Area(c->cspace2().obstacles)},
-                    {"stats", std::move(stats)}};
+  Json out = {{"obstacles", EncodePolygonSetPacked(c->cspace2().obstacles)},
+              {"area", gm::Area(c->cspace2().obstacles)},
+              {"stats", std::move(stats)}};
+  if (c->cspace2().curved) out["curved"] = CurvedJson(c->cspace2());
   return DocumentResponse(ctx, 200, out);
 }
 
@@ -165,6 +175,7 @@ ApiResponse PostPlan(const RequestContext& ctx, const Scene& scene, const Json& 
     const auto c = SceneCspace(ctx, scene, reader, q.deadline, &hit);
     reader.Finish();
     out = RunPlan2d(c->Paths2(), q, t0);
+    if (c->cspace2().curved) out["curved"] = CurvedJson(c->cspace2());
   } else {
     const Plan3dQuery q = ReadPlan3dQuery(reader, ctx);
     const auto c = SceneCspace(ctx, scene, reader, q.deadline, &hit);
@@ -251,8 +262,8 @@ ApiResponse RenderScene(const RequestContext& ctx, const Scene& scene) {
   };
   std::vector<std::string> pointers;
   std::size_t vertices = 0;
-  const auto obstacles =
-      DecodeObstacles(ParseDocument(scene.obstacles), limits, pointers, vertices);
+  const auto obstacles = ShapePolygons(
+      DecodeObstacles(ParseDocument(scene.obstacles), limits, pointers, vertices), pointers);
   std::shared_ptr<const CachedCspace> cspace;
   if (auto robot = param("robot")) {
     Json body = {{"robot", *robot}};

@@ -133,8 +133,8 @@ TEST_F(HttpE2e, EveryAnswerCarriesServerTiming) {
   const Json triangle = kSumBody["b"];
   const auto star_sum =
       c.Post("/v1/minkowski/2d", Json{{"a", star}, {"b", triangle}}.dump(), "application/json");
-  const auto cspace = c.Post("/v1/cspace/2d", Json{{"obstacles", {star}}, {"robot", triangle}}.dump(),
-                             "application/json");
+  const auto cspace = c.Post(
+      "/v1/cspace/2d", Json{{"obstacles", {star}}, {"robot", triangle}}.dump(), "application/json");
   for (const auto* r : {&star_sum, &cspace}) {
     ASSERT_TRUE(*r);
     ASSERT_EQ((*r)->status, 200) << (*r)->body;
@@ -146,6 +146,53 @@ TEST_F(HttpE2e, EveryAnswerCarriesServerTiming) {
 // Binary bodies (issue 14): a CBOR or MessagePack request, answered in the
 // format Accept asks for, is the same document as the JSON exchange; errors
 // stay problem+json; a malformed or too deeply nested binary body is a 400.
+// A disk robot through the real server, in JSON and CBOR: the same
+// conservative C-space, and a plan that keeps the disk clear of the wall.
+TEST_F(HttpE2e, DiskRobotThroughTheServer) {
+  auto c = Client();
+  const Json wall_lo = {{"outer", {{4.5, -1}, {5.5, -1}, {5.5, 4.4}, {4.5, 4.4}}}};
+  const Json wall_hi = {{"outer", {{4.5, 5.6}, {5.5, 5.6}, {5.5, 11}, {4.5, 11}}}};
+  const Json body = {{"obstacles", {wall_lo, wall_hi}},
+                     {"robot", {{"disk", 0.5}}},
+                     {"tolerance", 0.01},
+                     {"start", {2, 5}},
+                     {"goal", {8, 5}},
+                     {"resolution", 0.02},
+                     {"bounds", {{"min", {0, 0}}, {"max", {10, 10}}}}};
+  const auto plan = c.Post("/v1/plan/2d", body.dump(), "application/json");
+  ASSERT_TRUE(plan);
+  ASSERT_EQ(plan->status, 200) << plan->body;
+  const Json p = Json::parse(plan->body);
+  ASSERT_EQ(p["status"], "found");
+  EXPECT_EQ(p["curved"]["conservative"], true);
+  EXPECT_LE(p["curved"]["bound"].get<double>(), 0.01);
+  // The gap is 1.2 wide for a disk of diameter 1: the path crosses the wall
+  // at |y - 5| < 0.1, where the disk clears both walls.
+  const Json& path = p["path"];
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    for (int i = 0; i <= 1000; ++i) {
+      const double t = i / 1000.0;
+      const double x = path[k - 1][0].get<double>() * (1 - t) + path[k][0].get<double>() * t;
+      const double y = path[k - 1][1].get<double>() * (1 - t) + path[k][1].get<double>() * t;
+      if (x > 4.5 - 0.5 && x < 5.5 + 0.5) {
+        EXPECT_LT(std::fabs(y - 5), 0.1) << x << " " << y;
+      }
+    }
+  }
+  Json cs = {{"obstacles", body["obstacles"]}, {"robot", body["robot"]}, {"tolerance", 0.01}};
+  const auto json = c.Post("/v1/cspace/2d", cs.dump(), "application/json");
+  const std::vector<std::uint8_t> cbor_body = Json::to_cbor(cs);
+  const auto cbor = c.Post("/v1/cspace/2d", {{"Accept", "application/cbor"}},
+                           std::string(cbor_body.begin(), cbor_body.end()), "application/cbor");
+  ASSERT_TRUE(json && cbor);
+  ASSERT_EQ(json->status, 200) << json->body;
+  ASSERT_EQ(cbor->status, 200) << cbor->body;
+  const Json a = Json::parse(json->body);
+  const Json b = Json::from_cbor(cbor->body);
+  EXPECT_EQ(a["area"], b["area"]);
+  EXPECT_EQ(a["curved"], b["curved"]);
+}
+
 TEST_F(HttpE2e, CborAndMessagePackBodiesAndAnswers) {
   auto c = Client();
   const auto json = c.Post("/v1/minkowski/2d", kSumBody.dump(), "application/json");

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cspace/geometry/result.h"
+#include "cspace/geometry/rounded_shape_2d.h"
 #include "cspace/geometry/types_2d.h"
 #include "cspace/server/problem.h"
 
@@ -42,12 +43,24 @@ std::vector<geometry::Point2> DecodePoints2(const Json& list, const std::string&
 geometry::PolygonWithHoles DecodePolygon(const Json& j, const std::string& pointer,
                                          std::size_t max_vertices);
 
+// A 2D shape (proto: common.schema.json#/$defs/Shape): a polygon as above,
+// or {"disk": r, "center": [x, y]} (center default [0, 0]),
+// {"capsule": [a, b], "radius": r}, {"polygon": polygon, "radius": r}.
+// Radii are finite and at most 1e60, above 0 (a rounded polygon's may be 0).
+// core_pointer receives the pointer that geometry errors on the shape are
+// relative to (pointer/polygon for a rounded polygon). Vertex limit as
+// DecodePolygon's.
+geometry::RoundedShape2 DecodeShape2(const Json& j, const std::string& pointer,
+                                     std::size_t max_vertices, std::string* core_pointer);
+
 Json EncodeRing(const geometry::Ring& ring);
 Json EncodePolygon(const geometry::PolygonWithHoles& polygon);
 Json EncodePolygonSet(const geometry::PolygonSet& set);
 
 // Vertices of all rings.
 std::size_t CountVertices(const geometry::PolygonWithHoles& polygon);
+// Vertices of a shape's core: its polygon's, or 1 or 2 for a point or segment.
+std::size_t CountVertices(const geometry::RoundedShape2& shape);
 
 // A 422 "invalid-geometry" problem for a geometry error. input_pointers[i] is
 // the JSON Pointer of the polygon that Location::input == i refers to.

@@ -1,0 +1,250 @@
+// Curved shapes through the request core: disks, capsules and rounded
+// polygons in every 2D route, their errors' pointers, the "curved" member,
+// and planning that never calls a colliding path free.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "cspace/server/api.h"
+#include "cspace/server/cspace_cache.h"
+#include "cspace/server/metrics.h"
+#include "cspace/server/scene_store.h"
+#include "json_schema_check.h"
+
+namespace cspace::server {
+namespace {
+
+using Json = nlohmann::json;
+constexpr double kPi = std::numbers::pi;
+
+const testing::SchemaChecker& Schemas() {
+  static const testing::SchemaChecker checker(CSPACE_PROTO_DIR);
+  return checker;
+}
+
+void ExpectConforms(const std::string& schema, const Json& value) {
+  const auto errors = Schemas().Check(schema, value);
+  EXPECT_TRUE(errors.empty()) << schema << ": " << (errors.empty() ? "" : errors[0]);
+}
+
+Json Box(double x0, double y0, double x1, double y1) {
+  return {{"outer", {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}}};
+}
+
+Json Ok(const Api& api, const std::string& path, const Json& body) {
+  const ApiResponse r = api.Handle({"POST", path, body.dump()});
+  EXPECT_EQ(r.status, 200) << path << ": " << r.body;
+  return Json::parse(r.body);
+}
+
+// The first error pointer of a 422 answer.
+std::string Pointer422(const std::string& path, const Json& body) {
+  const ApiResponse r = Api().Handle({"POST", path, body.dump()});
+  EXPECT_EQ(r.status, 422) << r.body;
+  const Json p = Json::parse(r.body);
+  return p["errors"].empty() ? "" : p["errors"][0]["pointer"].get<std::string>();
+}
+
+TEST(CurvedApi, DiskRobotCspaceIsTheOffsetWithinTheBound) {
+  const Json body = {{"obstacles", {Box(0, 0, 1, 1)}}, {"robot", {{"disk", 0.25}}}};
+  ExpectConforms("cspace2d.request.schema.json", body);
+  const Json j = Ok(Api(), "/v1/cspace/2d", body);
+  ExpectConforms("cspace2d.response.schema.json", j);
+  ASSERT_TRUE(j.contains("curved"));
+  EXPECT_EQ(j["curved"]["conservative"], true);
+  // Default tolerance: 1e-6 of the shapes' extent, here [-0.25, 1] in x and y.
+  EXPECT_DOUBLE_EQ(j["curved"]["tolerance"].get<double>(), 1.25e-6);
+  const double bound = j["curved"]["bound"].get<double>();
+  EXPECT_GT(bound, 0);
+  EXPECT_LE(bound, 1.25e-6);
+  // Steiner: 1 + 4 r + pi r^2 at most, at least; the polygon lies between.
+  auto area = [](double r) { return 1 + 4 * r + kPi * r * r; };
+  EXPECT_GE(j["area"].get<double>(), area(0.25));
+  EXPECT_LE(j["area"].get<double>(), area(0.25 + bound));
+}
+
+TEST(CurvedApi, PolygonsOnlyHaveNoCurvedMember) {
+  const Json j =
+      Ok(Api(), "/v1/cspace/2d", {{"obstacles", {Box(0, 0, 1, 1)}}, {"robot", Box(0, 0, 1, 1)}});
+  EXPECT_FALSE(j.contains("curved"));
+}
+
+TEST(CurvedApi, ShapesInTheMinkowskiRoute) {
+  // Square (+) disk of radius 1: 1 + 4 + pi.
+  const Json sum = Ok(Api(), "/v1/minkowski/2d",
+                      {{"a", Box(0, 0, 1, 1)}, {"b", {{"disk", 1}}}, {"tolerance", 1e-4}});
+  ExpectConforms("minkowski2d.response.schema.json", sum);
+  EXPECT_GE(sum["area"].get<double>(), 5 + kPi);
+  EXPECT_LE(sum["curved"]["bound"].get<double>(), 1e-4);
+  // With reflect_b the disk about (3, 0) is -(3, 0) away: the sum's box
+  // spans x in [-4 - bound, -1 + bound].
+  const Json refl = Ok(Api(), "/v1/minkowski/2d",
+                       {{"a", Box(0, 0, 1, 1)},
+                        {"b", {{"disk", 1}, {"center", {3, 0}}}},
+                        {"reflect_b", true},
+                        {"tolerance", 1e-4}});
+  double x0 = INFINITY, x1 = -INFINITY;
+  for (const Json& p : refl["polygons"][0]["outer"]) {
+    x0 = std::min(x0, p[0].get<double>());
+    x1 = std::max(x1, p[0].get<double>());
+  }
+  EXPECT_LE(x0, -4.0);
+  EXPECT_GE(x0, -4.0 - 1e-4);
+  EXPECT_GE(x1, -1.0);
+  EXPECT_LE(x1, -1.0 + 1e-4);
+  // Capsule (+) capsule: both curved, the tolerance shared.
+  const Json caps = Ok(Api(), "/v1/minkowski/2d",
+                       {{"a", {{"capsule", {{0, 0}, {2, 0}}}, {"radius", 0.5}}},
+                        {"b", {{"capsule", {{0, 0}, {0, 2}}}, {"radius", 0.5}}},
+                        {"tolerance", 1e-3}});
+  // [0,2] x [0,2] square offset by 1: 4 + 8 + pi.
+  EXPECT_GE(caps["area"].get<double>(), 12 + kPi);
+  EXPECT_LE(caps["area"].get<double>(), 4 + 8 * 1.001 + kPi * 1.001 * 1.001);
+  ExpectConforms(
+      "minkowski2d.request.schema.json",
+      Json{{"a", {{"polygon", Box(0, 0, 1, 1)}, {"radius", 0.5}}}, {"b", Box(0, 0, 1, 1)}});
+}
+
+TEST(CurvedApi, ErrorsNameTheField) {
+  const Json square = Box(0, 0, 1, 1);
+  auto cs = [&](const Json& obstacle, const Json& robot) {
+    return Pointer422("/v1/cspace/2d", {{"obstacles", {square, obstacle}}, {"robot", robot}});
+  };
+  EXPECT_EQ(cs(square, {{"disk", -1}}), "/robot/disk");
+  EXPECT_EQ(cs(square, {{"disk", 0}}), "/robot/disk");
+  EXPECT_EQ(cs(square, {{"disk", 1}, {"centre", {0, 0}}}), "/robot/centre");
+  EXPECT_EQ(cs(square, {{"circle", 1}}), "/robot");
+  EXPECT_EQ(cs({{"capsule", {{0, 0}}}, {"radius", 1}}, square), "/obstacles/1/capsule");
+  EXPECT_EQ(cs({{"capsule", {{0, 0}, {1, 1}}}}, square), "/obstacles/1/radius");
+  EXPECT_EQ(cs({{"polygon", square}}, square), "/obstacles/1/radius");
+  EXPECT_EQ(cs({{"polygon", square}, {"radius", 1e61}}, square), "/obstacles/1/radius");
+  const Json bowtie = {{"outer", {{0, 0}, {1, 1}, {1, 0}, {0, 1}}}};
+  EXPECT_EQ(cs({{"polygon", bowtie}, {"radius", 0.1}}, square), "/obstacles/1/polygon/outer/0");
+  EXPECT_EQ(Pointer422("/v1/cspace/2d",
+                       {{"obstacles", {square}}, {"robot", {{"disk", 1}}}, {"tolerance", -1}}),
+            "/tolerance");
+  // Doubles near 1e16 are 2 apart: a tolerance of 1e-3 cannot be kept there.
+  const ApiResponse far = Api().Handle({"POST", "/v1/cspace/2d",
+                                        Json{{"obstacles", {Box(1e16, 0, 1e16 + 64, 64)}},
+                                             {"robot", {{"disk", 1}}},
+                                             {"tolerance", 1e-3}}
+                                            .dump()});
+  ASSERT_EQ(far.status, 422) << far.body;
+  const Json p = Json::parse(far.body);
+  EXPECT_EQ(p["code"], "precision_exceeded");
+  EXPECT_EQ(p["errors"][0]["pointer"], "/robot");
+}
+
+// The distance from p to the closed box [x0, x1] x [y0, y1].
+double BoxDistance(double px, double py, const double b[4]) {
+  const double dx = std::max({b[0] - px, 0.0, px - b[2]});
+  const double dy = std::max({b[1] - py, 0.0, py - b[3]});
+  return std::hypot(dx, dy);
+}
+
+// The distance from segment pq to the box, by dense sampling (the box is
+// convex, so the distance along the segment is convex too: 1e-4 steps
+// bound it well below the margins tested).
+double SegmentBoxDistance(const Json& p, const Json& q, const double b[4]) {
+  double d = INFINITY;
+  for (int k = 0; k <= 10000; ++k) {
+    const double t = k / 10000.0;
+    const double x = p[0].get<double>() + t * (q[0].get<double>() - p[0].get<double>());
+    const double y = p[1].get<double>() + t * (q[1].get<double>() - p[1].get<double>());
+    d = std::min(d, BoxDistance(x, y, b));
+  }
+  return d;
+}
+
+TEST(CurvedApi, ADiskRobotThroughAGapOfItsDiameterIsBlocked) {
+  // A wall at x in [4.5, 5.5] with a gap in y of width w about y = 5; a disk
+  // robot of radius 0.5. Touching is collision: at w = 2r no path exists.
+  const double r = 0.5, eps = 0.05;
+  auto body = [&](double w, const char* search) {
+    return Json{{"obstacles", {Box(4.5, -1, 5.5, 5 - w / 2), Box(4.5, 5 + w / 2, 5.5, 11)}},
+                {"robot", {{"disk", r}}},
+                {"start", {2, 5}},
+                {"goal", {8, 5}},
+                {"bounds", {{"min", {0, 0}}, {"max", {10, 10}}}},
+                {"resolution", eps / 4},
+                {"tolerance", eps / 2},
+                {"search", search}};
+  };
+  for (const char* search : {"astar", "any_angle", "exact"}) {
+    const Json blocked = Ok(Api(), "/v1/plan/2d", body(2 * r, search));
+    EXPECT_EQ(blocked["status"], "no_path") << search;
+    ExpectConforms("plan2d.response.schema.json", blocked);
+    // 2 r + 2 eps: the C-space gap is at least 2 eps - 2 (eps / 2) wide.
+    const Json open = Ok(Api(), "/v1/plan/2d", body(2 * r + 2 * eps, search));
+    ASSERT_EQ(open["status"], "found") << search;
+    EXPECT_LE(open["curved"]["bound"].get<double>(), eps / 2);
+    // The disk along the path keeps clear of both boxes.
+    const double lower[4] = {4.5, -1, 5.5, 5 - r - eps};
+    const double upper[4] = {4.5, 5 + r + eps, 5.5, 11};
+    const Json& path = open["path"];
+    for (std::size_t k = 1; k < path.size(); ++k) {
+      EXPECT_GT(SegmentBoxDistance(path[k - 1], path[k], lower), r) << search << " " << k;
+      EXPECT_GT(SegmentBoxDistance(path[k - 1], path[k], upper), r) << search << " " << k;
+    }
+  }
+}
+
+TEST(CurvedApi, ScenesTakeCurvedObstaclesAndRobots) {
+  const std::string dir = ::testing::TempDir() + "/cspace-curved-scenes";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::string error;
+  auto store = SceneStore::Open(dir, &error);
+  ASSERT_TRUE(store) << error;
+  CspaceCache cache(64 << 20);
+  Metrics metrics;
+  const Api api({}, Service{store.get(), &cache, &metrics, ""});
+  const Json scene = {
+      {"name", "round"},
+      {"dimension", 2},
+      {"obstacles",
+       {{{"disk", 1}, {"center", {0, 0}}}, {{"capsule", {{4, -2}, {4, 2}}}, {"radius", 0.5}}}}};
+  ExpectConforms("scene.request.schema.json", scene);
+  const ApiResponse created = api.Handle({"POST", "/v1/scenes", scene.dump()});
+  ASSERT_EQ(created.status, 201) << created.body;
+  const std::string id = Json::parse(created.body)["id"];
+  const Json cs = {{"robot", {{"disk", 0.5}}}, {"tolerance", 1e-5}};
+  ExpectConforms("scene_cspace.request.schema.json", cs);
+  const Json c = Ok(api, "/v1/scenes/" + id + "/cspace", cs);
+  ExpectConforms("scene_cspace.response.schema.json", c);
+  EXPECT_EQ(c["curved"]["tolerance"], 1e-5);
+  EXPECT_LE(c["curved"]["bound"].get<double>(), 1e-5);
+  // Disk of radius 1.5 and the capsule of radius 1: area pi 1.5^2 + 4 * 2 + pi.
+  EXPECT_GE(c["area"].get<double>(), kPi * 2.25 + 8 + kPi);
+  EXPECT_LE(c["area"].get<double>(), kPi * 2.25 + 8 + kPi + 20e-5);
+  // Another tolerance is another C-space, not the cached one.
+  Json other = cs;
+  other["tolerance"] = 1e-3;
+  const Json c2 = Ok(api, "/v1/scenes/" + id + "/cspace", other);
+  EXPECT_EQ(c2["stats"]["cache"], "miss");
+  EXPECT_EQ(c2["curved"]["tolerance"], 1e-3);
+  EXPECT_EQ(Ok(api, "/v1/scenes/" + id + "/cspace", cs)["stats"]["cache"], "hit");
+  // Point queries: 1.5 from the disk's centre is contact (inside or on);
+  // 1.5 + 2e-5 is outside (beyond the bound); the gap between is ours.
+  const Json q = Ok(api, "/v1/scenes/" + id + "/query",
+                    {{"robot", {{"disk", 0.5}}},
+                     {"tolerance", 1e-5},
+                     {"points", {{1.5, 0}, {0, -1.5}, {1.5 + 2e-5, 0}, {4, 2.99999}}}});
+  EXPECT_EQ(q["inside"], Json({true, true, false, true}));
+  // A scene with a bad curved obstacle is refused before it is stored.
+  const Json bad = {{"name", "bad"}, {"dimension", 2}, {"obstacles", {{{"disk", -2}}}}};
+  const ApiResponse refused = api.Handle({"POST", "/v1/scenes", bad.dump()});
+  EXPECT_EQ(refused.status, 422);
+  EXPECT_EQ(Json::parse(refused.body)["errors"][0]["pointer"], "/obstacles/0/disk");
+  // The picture draws the curved obstacles as their polygons.
+  const ApiResponse svg = api.Handle({"GET", "/v1/scenes/" + id + "/render.svg", ""});
+  EXPECT_EQ(svg.status, 200);
+  EXPECT_NE(svg.body.find("<path"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace cspace::server
