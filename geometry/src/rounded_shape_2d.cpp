@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 
@@ -16,6 +17,13 @@ namespace cspace::geometry {
 namespace {
 
 constexpr double kUlp = 0x1p-52;  // relative spacing of doubles
+
+// A number as a message shows it: 6 significant digits.
+std::string Num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
 
 Error ShapeError(Status status, std::string message, int input_id) {
   return Error{status, std::move(message), {Location{input_id, Location::kWholeInput, -1}}};
@@ -86,9 +94,9 @@ Result<DiskPolygon> CircumscribedDisk(double inner, double outer, std::size_t ma
   const double delta = (target - inner) / target;  // 1 - cos(pi / n) at the most
   if (!(delta > 256 * kUlp)) {
     return Error{Status::kPrecisionExceeded,
-                 "the tolerance is too small for doubles at this radius: a circumscribed polygon "
-                 "cannot be placed between radius " +
-                     std::to_string(inner) + " and " + std::to_string(outer),
+                 "the tolerance is too small for doubles at this radius: " + Num(outer - inner) +
+                     " between radius " + Num(inner) +
+                     " and the bound leaves no room for a circumscribed polygon",
                  {}};
   }
   // acos(1 - delta) = 2 asin(sqrt(delta / 2)), without the cancellation.
@@ -119,7 +127,7 @@ Result<DiskPolygon> CircumscribedDisk(double inner, double outer, std::size_t ma
     return out;
   }
   return Error{Status::kPrecisionExceeded,
-               "no circumscribed polygon of the disk of radius " + std::to_string(inner) +
+               "no circumscribed polygon of the disk of radius " + Num(inner) +
                    " passed the exact containment test",
                {}};
 }
@@ -194,8 +202,8 @@ Result<ConservativePolygon2> ConservativePolygon(const RoundedShape2& shape, dou
   const double outer = shape.radius + tolerance - margin;
   if (!(outer > inner * (1 + 512 * kUlp)) || outer > kMaxRadius) {
     return ShapeError(Status::kPrecisionExceeded,
-                      "the tolerance " + std::to_string(tolerance) +
-                          " is not above twice the rounding margin " + std::to_string(margin) +
+                      "the tolerance " + Num(tolerance) +
+                          " is not above twice the rounding margin " + Num(margin) +
                           " of doubles at this magnitude; ask for a larger tolerance",
                       input_id);
   }
