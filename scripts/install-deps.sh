@@ -9,7 +9,7 @@ packages=(
   build-essential cmake pkg-config
   libcgal-dev libgmp-dev libmpfr-dev libeigen3-dev
   nlohmann-json3-dev libcpp-httplib-dev libflann-dev
-  libgtest-dev libgmock-dev libsqlite3-dev
+  libgtest-dev libgmock-dev libsqlite3-dev libpolyclipping-dev
   chromium wrk
   python3 python3-pytest python3-numpy libompl-dev
 )

@@ -29,5 +29,6 @@ int RunMinkowski3d();
 int RunQuery();
 int RunPlan2dExact();  // with the OMPL adapter only
 int RunE2e();          // the real server on loopback
+int RunCurved();       // polygon (+) disk against Clipper and CGAL
 
 }  // namespace cspace::bench

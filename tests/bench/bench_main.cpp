@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
       {"plan", &cspace::bench::RunPlan},
       {"query", &cspace::bench::RunQuery},
       {"e2e", &cspace::bench::RunE2e},
+      {"curved", &cspace::bench::RunCurved},
 #ifdef CSPACE_BENCH_OMPL
       {"plan2d-exact", &cspace::bench::RunPlan2dExact},
 #endif

@@ -5,7 +5,7 @@ target_include_directories(cspace_testsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(cspace_testsupport PUBLIC cspace::geometry PRIVATE cspace_warnings)
 
 # CGAL as the independent exact oracle; its heavy headers stay in this one file.
-add_library(cspace_cgal_oracle cgal_oracle.cpp cgal_oracle_3d.cpp)
+add_library(cspace_cgal_oracle cgal_oracle.cpp cgal_oracle_3d.cpp cgal_offset_oracle.cpp)
 target_include_directories(cspace_cgal_oracle PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cspace_cgal_oracle PUBLIC cspace::geometry PRIVATE CGAL::CGAL)
 
