@@ -28,7 +28,8 @@ target_compile_definitions(planner_test PRIVATE CSPACE_TEST_DATA_DIR="${CMAKE_CU
 
 cspace_test(geometry_oracle_test geometry/convex_sum_cgal_test.cpp geometry/minkowski_sum_cgal_test.cpp
   geometry/predicates_cgal_test.cpp geometry/convex_hull_3d_cgal_test.cpp
-  geometry/minkowski_sum_3d_cgal_test.cpp geometry/convex_obstacle_3d_cgal_test.cpp)
+  geometry/minkowski_sum_3d_cgal_test.cpp geometry/convex_obstacle_3d_cgal_test.cpp
+  geometry/rounded_shape_cgal_test.cpp)
 target_link_libraries(geometry_oracle_test PRIVATE cspace::geometry cspace_testsupport cspace_cgal_oracle)
 
 cspace_test(server_api_test server/api_test.cpp server/api_3d_test.cpp server/contract_test.cpp
