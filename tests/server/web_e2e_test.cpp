@@ -94,6 +94,38 @@ TEST(WebE2e, PagePlansOnAStoredSceneInHeadlessChromium) {
   EXPECT_NE(metrics.find("cspace_cache_hits_total"), std::string::npos);
 }
 
+// A scene of curved obstacles, planned for a disk robot: the page draws the
+// disk as a circle and the capsule as a round-capped stroke, and plans.
+TEST(WebE2e, PageDrawsCurvedObstaclesAndPlansForADisk) {
+  const std::string dir = ::testing::TempDir() + "/cspace-web-curved";
+  std::filesystem::remove_all(dir);
+  ServerProcess server(CSPACE_SERVER_BIN, {"--data-dir", dir, "--no-access-log"});
+  ASSERT_TRUE(server.ok());
+  httplib::Client c("127.0.0.1", server.port());
+  const nlohmann::json scene = {
+      {"name", "round"},
+      {"dimension", 2},
+      {"obstacles",
+       {{{"disk", 2}, {"center", {8, 4}}}, {{"capsule", {{14, 0}, {14, 6}}}, {"radius", 0.5}}}}};
+  const auto created = c.Post("/v1/scenes", scene.dump(), "application/json");
+  ASSERT_TRUE(created);
+  ASSERT_EQ(created->status, 201) << created->body;
+  const std::string id = nlohmann::json::parse(created->body)["id"];
+  const std::string url = "http://127.0.0.1:" + std::to_string(server.port()) + "/?scene=" + id +
+                          "&robot=disk&start=5.5,0&goal=15.2,3";
+  const std::string command = DumpDomCommand(dir + "/chromium-profile", url);
+  ASSERT_FALSE(command.empty())
+      << "chromium is not installed (scripts/install-deps.sh installs it)";
+  const std::string dom = Shell(command);
+  ASSERT_FALSE(dom.empty()) << "chromium printed nothing";
+  EXPECT_NE(dom.find("data-state=\"planned:found\""), std::string::npos) << dom.substr(0, 2000);
+  EXPECT_NE(dom.find("<circle cx=\"8\" cy=\"-4\" r=\"2\""), std::string::npos) << "no disk drawn";
+  EXPECT_NE(dom.find("stroke-linecap=\"round\""), std::string::npos) << "no capsule drawn";
+  const std::string metrics = c.Get("/metrics")->body;
+  EXPECT_NE(metrics.find("route=\"/v1/scenes/{id}/plan\",status=\"200\"} 1"), std::string::npos)
+      << metrics;
+}
+
 // A page on another origin (served here from another port) tries what any
 // web page may do without asking: no-cors text/plain POSTs to the local
 // server, to create a scene and to run a computation. The browser sends them;
