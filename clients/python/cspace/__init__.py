@@ -8,6 +8,6 @@ from .client import Client
 from .errors import *  # noqa: F401,F403  (one class per problem type)
 from .errors import PROBLEM_CLASSES, CspaceError, FieldError, TransportError, UnexpectedResponse
 from .types import (HAVE_NUMPY, Cspace2d, Cspace3d, Minkowski2d, Minkowski3d, Plan, Polygon,
-                    Polytope, Query, Scene, SceneList)
+                    Polytope, Query, Scene, SceneList, capsule, disk, rounded)
 
 __version__ = "0.1.0"

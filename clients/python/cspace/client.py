@@ -19,7 +19,7 @@ from typing import Any, Dict, Optional, Sequence, Tuple
 
 from . import errors as _errors
 from .types import (Cspace2d, Cspace3d, Minkowski2d, Minkowski3d, Plan, Polygon, Polytope, Query,
-                    Scene, SceneList, _np, body_in, points_in, points_out, polygon_in,
+                    Scene, SceneList, _np, body_in, points_in, points_out, polygon_in, shape_in,
                     values_out)
 
 _RETRYABLE = (http.client.RemoteDisconnected, ConnectionResetError, BrokenPipeError,
@@ -153,29 +153,35 @@ class Client:
 
     # --- stateless 2D ----------------------------------------------------
 
-    def minkowski_2d(self, a, b, reflect_b: bool = False,
-                     timeout_ms: Optional[int] = None) -> Minkowski2d:
+    def minkowski_2d(self, a, b, reflect_b: bool = False, timeout_ms: Optional[int] = None,
+                     tolerance: Optional[float] = None) -> Minkowski2d:
         """POST /v1/minkowski/2d: a ⊕ b (a ⊕ −b with ``reflect_b``), exact.
-        Polygons as Polygon, dict or point sequences (outer rings)."""
+        Polygons as Polygon, dict or point sequences (outer rings), or curved
+        shapes (``disk``, ``capsule``, ``rounded``), conservative within
+        ``tolerance``."""
         j = self._json("POST", "/v1/minkowski/2d", self._options(
-            {"a": polygon_in(a), "b": polygon_in(b)},
-            reflect_b=reflect_b or None, timeout_ms=timeout_ms))
-        return Minkowski2d([Polygon.from_json(p) for p in j["polygons"]], j["area"], j["stats"])
+            {"a": shape_in(a), "b": shape_in(b)},
+            reflect_b=reflect_b or None, timeout_ms=timeout_ms, tolerance=tolerance))
+        return Minkowski2d([Polygon.from_json(p) for p in j["polygons"]], j["area"], j["stats"],
+                           j.get("curved"))
 
     def cspace_2d(self, obstacles: Sequence, robot, reference: Sequence[float] = (0.0, 0.0),
-                  timeout_ms: Optional[int] = None) -> Cspace2d:
+                  timeout_ms: Optional[int] = None,
+                  tolerance: Optional[float] = None) -> Cspace2d:
         """POST /v1/cspace/2d: the C-obstacles (obstacle ⊕ −robot about
-        ``reference``) of a translating polygonal robot."""
+        ``reference``) of a translating robot; shapes as minkowski_2d takes them."""
         j = self._json("POST", "/v1/cspace/2d", self._options(
-            {"obstacles": [polygon_in(o) for o in obstacles], "robot": polygon_in(robot),
-             "reference": list(reference)}, timeout_ms=timeout_ms))
-        return Cspace2d([Polygon.from_json(p) for p in j["obstacles"]], j["area"], j["stats"])
+            {"obstacles": [shape_in(o) for o in obstacles], "robot": shape_in(robot),
+             "reference": list(reference)}, timeout_ms=timeout_ms, tolerance=tolerance))
+        return Cspace2d([Polygon.from_json(p) for p in j["obstacles"]], j["area"], j["stats"],
+                        j.get("curved"))
 
     def plan_2d(self, start: Sequence[float], goal: Sequence[float], *, obstacles=None,
                 robot=None, reference: Optional[Sequence[float]] = None, bounds=None,
                 resolution: Optional[float] = None, grid: Optional[dict] = None,
                 robot_radius: Optional[float] = None, search: Optional[str] = None,
-                refine: Optional[bool] = None, timeout_ms: Optional[int] = None) -> Plan:
+                refine: Optional[bool] = None, timeout_ms: Optional[int] = None,
+                tolerance: Optional[float] = None) -> Plan:
         """POST /v1/plan/2d. Among polygons: ``obstacles``, ``robot``,
         ``bounds=((xmin, ymin), (xmax, ymax))`` and ``resolution`` (optional
         for ``search="exact"``, the shortest path itself). On an occupancy
@@ -196,10 +202,10 @@ class Client:
                 raise ValueError("a polygon plan needs obstacles, robot and bounds")
             if resolution is None and search != "exact":
                 raise ValueError("a grid search needs a resolution (or use search=\"exact\")")
-            body["obstacles"] = [polygon_in(o) for o in obstacles]
-            body["robot"] = polygon_in(robot)
+            body["obstacles"] = [shape_in(o) for o in obstacles]
+            body["robot"] = shape_in(robot)
             body["bounds"] = {"min": list(bounds[0]), "max": list(bounds[1])}
-        self._options(body, resolution=resolution,
+        self._options(body, resolution=resolution, tolerance=tolerance,
                       reference=list(reference) if reference is not None else None,
                       search=search, refine=refine, timeout_ms=timeout_ms)
         return self._plan(self._json("POST", "/v1/plan/2d", body), 2)
@@ -275,7 +281,7 @@ class Client:
 
     @staticmethod
     def _scene_body(name, obstacles, dimension) -> dict:
-        to_json = polygon_in if dimension == 2 else body_in
+        to_json = shape_in if dimension == 2 else body_in
         return {"name": name, "dimension": dimension, "obstacles": [to_json(o) for o in obstacles]}
 
     def scene_cspace(self, scene_id: str, robot, reference: Optional[Sequence[float]] = None,
@@ -291,7 +297,8 @@ class Client:
     def scene_plan(self, scene_id: str, robot, start: Sequence[float], goal: Sequence[float],
                    bounds, resolution: Optional[float] = None, voxel: Optional[float] = None,
                    reference: Optional[Sequence[float]] = None, search: Optional[str] = None,
-                   refine: Optional[bool] = None, timeout_ms: Optional[int] = None) -> Plan:
+                   refine: Optional[bool] = None, timeout_ms: Optional[int] = None,
+                tolerance: Optional[float] = None) -> Plan:
         """POST /v1/scenes/{id}/plan: a path in a stored scene (``resolution``
         in 2D, none needed for ``search="exact"``; ``voxel`` in 3D). The
         scene's C-space and its exact-search structure stay cached."""
@@ -361,7 +368,7 @@ class Client:
         C-obstacles, and a ``path``, as SVG text (2D scenes)."""
         query = {}
         if robot is not None:
-            query["robot"] = json.dumps(polygon_in(robot))
+            query["robot"] = json.dumps(shape_in(robot))
         if reference is not None:
             query["reference"] = json.dumps(list(reference))
         if path is not None:
@@ -369,7 +376,7 @@ class Client:
         return self.request("GET", f"/v1/scenes/{_id(scene_id)}/render.svg", query=query)[2].decode()
 
     def _scene_robot(self, robot, reference, timeout_ms) -> dict:
-        body = {"robot": body_in(robot) if _is_3d_robot(robot) else polygon_in(robot)}
+        body = {"robot": body_in(robot) if _is_3d_robot(robot) else shape_in(robot)}
         return self._options(body, reference=list(reference) if reference is not None else None,
                              timeout_ms=timeout_ms)
 

@@ -73,6 +73,32 @@ def polygon_in(p) -> dict:
     return {"outer": points_in(p)}
 
 
+def disk(radius: float, center: Sequence[float] = (0.0, 0.0)) -> dict:
+    """A disk to send as a 2D robot or obstacle."""
+    return {"disk": float(radius), "center": [float(center[0]), float(center[1])]}
+
+
+def capsule(a: Sequence[float], b: Sequence[float], radius: float) -> dict:
+    """The points within ``radius`` of the segment ab."""
+    return {"capsule": [[float(a[0]), float(a[1])], [float(b[0]), float(b[1])]],
+            "radius": float(radius)}
+
+
+def rounded(polygon, radius: float) -> dict:
+    """The points within ``radius`` of a polygon (its offset)."""
+    return {"polygon": polygon_in(polygon), "radius": float(radius)}
+
+
+def shape_in(p) -> dict:
+    """A 2D shape to send: a polygon as polygon_in takes it, or a curved
+    shape (disk, capsule, rounded) as a dict."""
+    if isinstance(p, dict) and "polygon" in p:
+        return {**p, "polygon": polygon_in(p["polygon"])}
+    if isinstance(p, dict) and ("disk" in p or "capsule" in p):
+        return dict(p)
+    return polygon_in(p)
+
+
 @dataclass
 class Polytope:
     """A convex polytope: vertices (n, 3), faces as lists of vertex indices
@@ -118,6 +144,7 @@ class Minkowski2d:
     polygons: List[Polygon]
     area: float
     stats: Dict[str, Any]
+    curved: Optional[Dict[str, Any]] = None  # {"conservative", "tolerance", "bound"} when curved
 
 
 @dataclass
@@ -127,6 +154,7 @@ class Cspace2d:
     obstacles: List[Polygon]
     area: float
     stats: Dict[str, Any]
+    curved: Optional[Dict[str, Any]] = None  # {"conservative", "tolerance", "bound"} when curved
 
 
 @dataclass

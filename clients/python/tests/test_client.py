@@ -87,6 +87,23 @@ def test_cspace_and_plan_2d(client):
     assert grid.found and grid.length >= math.hypot(5, 1)
 
 
+def test_curved_shapes_2d(client):
+    # A unit square (+) a disk of radius 0.5: Steiner's 1 + 4 r + pi r^2, from above.
+    m = client.minkowski_2d(box(0, 0, 1, 1), cspace.disk(0.5), tolerance=1e-4)
+    exact = 1 + 2 + math.pi * 0.25
+    assert m.curved["conservative"] and m.curved["bound"] <= 1e-4
+    assert exact <= m.area <= exact + 5e-4
+    c = client.cspace_2d([cspace.capsule((0, 0), (2, 0), 0.25)], cspace.disk(0.25))
+    assert c.curved["tolerance"] > 0 and c.area >= 2 * 2 * 0.5 + math.pi * 0.25
+    walls = [box(4.5, -1, 5.5, 4.5), cspace.rounded(box(4.5, 5.5, 5.5, 11), 0.0)]
+    p = client.plan_2d((2, 5), (8, 5), obstacles=walls, robot=cspace.disk(0.5),
+                       bounds=((0, 0), (10, 10)), search="exact")
+    assert p.status == "no_path"  # the gap is exactly the disk's diameter
+    with pytest.raises(cspace.InvalidRequest) as e:
+        client.cspace_2d([box(0, 0, 1, 1)], cspace.disk(-1))
+    assert e.value.errors[0].pointer == "/robot/disk"
+
+
 def test_exact_and_refined_plans_2d(client):
     # One box: the C-obstacle is [3.75, 5.25] x [-3.25, 3.25]; the shortest
     # path from (0, 0) to (9, 0) goes over two of its corners.
