@@ -61,29 +61,6 @@ std::vector<const Ring*> Rings(const PolygonWithHoles& p) {
   return rings;
 }
 
-// The winding >= 1 region of closed cycles of segments, or, when `full` is
-// given, the Minkowski sum from the reduced convolution `segments`.
-Result<PolygonSet> Trim(const std::vector<internal::OrientedSegment>& segments,
-                        const std::vector<internal::OrientedSegment>* full,
-                        const MinkowskiOptions& options, MinkowskiStats* stats) {
-  if (segments.empty()) return PolygonSet{};
-  const auto arr = internal::BuildArrangement(
-      segments, {options.deadline, options.max_candidate_pairs, options.max_crossings});
-  if (!arr.ok()) return arr.error();
-  internal::TrimStats trim_stats;
-  auto set =
-      full == nullptr
-          ? internal::TrimByWinding(arr.value(), segments, 1, options.deadline, &trim_stats)
-          : internal::TrimReduced(arr.value(), segments, *full, options.deadline, &trim_stats);
-  if (!set.ok()) return set.error();
-  stats->intersections += arr.value().crossings;
-  stats->vertices += arr.value().vertices.size();
-  stats->edges += arr.value().edges.size();
-  stats->faces += trim_stats.cycles;
-  stats->exact_face_tests += trim_stats.exact_tests;
-  return std::move(set).value();
-}
-
 }  // namespace
 
 Result<MinkowskiSum2> MinkowskiSum(const PolygonWithHoles& a, const PolygonWithHoles& b,
@@ -130,27 +107,44 @@ Result<MinkowskiSum2> MinkowskiSum(const PolygonWithHoles& a, const PolygonWithH
   out.stats.pruned_segments = internal::PruneInteriorSegments(
       rings_a, rings_b, options.prune_budget, options.deadline, reduced);
   if (options.deadline.Expired()) return Error{Status::kCancelled, "the deadline passed", {}};
-  auto set = Trim(reduced, &full, options, &out.stats);
+  auto set = internal::TrimSegments(reduced, &full, options, &out.stats);
   if (!set.ok()) return set.error();
   out.polygons = std::move(set).value();
   out.area = Area(out.polygons);
   return out;
 }
 
-Result<PolygonSet> UnionPolygons(const std::vector<PolygonWithHoles>& polygons,
-                                 const MinkowskiOptions& options) {
+namespace {
+
+Result<PolygonSet> RegionOfCycles(const std::vector<const Ring*>& cycles,
+                                  const MinkowskiOptions& options) {
   std::vector<internal::OrientedSegment> segments;
-  for (const PolygonWithHoles& p : polygons) {
-    for (const Ring* r : Rings(p)) {
-      for (size_t i = 0; i < r->size(); ++i) {
-        const Point2& u = (*r)[i];
-        const Point2& v = (*r)[(i + 1) % r->size()];
-        if (!(u == v)) segments.push_back({internal::FromPoint(u), internal::FromPoint(v)});
-      }
+  for (const Ring* r : cycles) {
+    for (size_t i = 0; i < r->size(); ++i) {
+      const Point2& u = (*r)[i];
+      const Point2& v = (*r)[(i + 1) % r->size()];
+      if (!(u == v)) segments.push_back({internal::FromPoint(u), internal::FromPoint(v)});
     }
   }
   MinkowskiStats stats;
-  return Trim(segments, nullptr, options, &stats);
+  return internal::TrimSegments(segments, nullptr, options, &stats);
+}
+
+}  // namespace
+
+Result<PolygonSet> WindingRegion(const std::vector<Ring>& cycles, const MinkowskiOptions& options) {
+  std::vector<const Ring*> rings;
+  for (const Ring& r : cycles) rings.push_back(&r);
+  return RegionOfCycles(rings, options);
+}
+
+Result<PolygonSet> UnionPolygons(const std::vector<PolygonWithHoles>& polygons,
+                                 const MinkowskiOptions& options) {
+  std::vector<const Ring*> rings;
+  for (const PolygonWithHoles& p : polygons) {
+    for (const Ring* r : Rings(p)) rings.push_back(r);
+  }
+  return RegionOfCycles(rings, options);
 }
 
 }  // namespace cspace::geometry

@@ -12,6 +12,8 @@
 #include "cspace/geometry/convex_hull_2d.h"
 #include "cspace/geometry/predicates_2d.h"
 #include "cspace/geometry/validate_2d.h"
+#include "interior_prune_2d.h"
+#include "winding_trim.h"
 
 namespace cspace::geometry {
 namespace {
@@ -80,6 +82,123 @@ Error CheckedPoint(const Point2& p, int input_id, bool* ok) {
   }
   *ok = true;
   return {};
+}
+
+// The offset curve of a ring (material on its left) at distance `radius`,
+// its arcs replaced by polylines that keep winding numbers at least the
+// exact curve's. By Lee, Kim & Elber's convolution rules (§3.3.2) a ring (+)
+// a circle is: each edge translated along its outward normal by the radius,
+// and at each vertex the circle's arc over the vertex's normal cone, about
+// the vertex. At a convex vertex the arc is replaced by a polyline on
+// tangents of the circle, pieces of at most `step` radians (so outside the
+// circle: the winding numbers it sweeps over go up by one); at a reflex
+// vertex, where the arc runs backwards, by the two radii through the vertex
+// (as Chen & McMains, "Polygon Offsetting by Computing Winding Numbers",
+// 2005; the sector swept also goes up by one). Vertices are computed in
+// doubles, each within about 2 ulps of its place: the radius carries the
+// rounding margin for that. O(n + arc pieces).
+struct OffsetCurve {
+  Ring ring;
+  std::vector<char> spoke;  // spoke[k]: edge ring[k] -> ring[k + 1] is a radius at a reflex vertex
+};
+
+OffsetCurve OffsetCycle(const Ring& ring, double radius, double step) {
+  const std::size_t n = ring.size();
+  std::vector<Point2> normal(n);  // outward unit normal of edge i, as (x, y)
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point2& a = ring[i];
+    const Point2& b = ring[(i + 1) % n];
+    const double len = std::hypot(b.x - a.x, b.y - a.y);
+    normal[i] = {(b.y - a.y) / len, -(b.x - a.x) / len};
+  }
+  std::vector<int> turn(n);  // at vertex i + 1, the end of edge i
+  for (std::size_t i = 0; i < n; ++i) {
+    turn[i] = Orientation(ring[i], ring[(i + 1) % n], ring[(i + 2) % n]);
+  }
+  OffsetCurve curve;
+  Ring& out = curve.ring;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point2& a = ring[i];
+    const Point2& b = ring[(i + 1) % n];
+    const Point2& nu = normal[i];
+    const Point2& nv = normal[(i + 1) % n];
+    // An edge between convex vertices needs no endpoints of its own: the
+    // tangent polylines at both ends start and end on its offset line.
+    if (turn[(i + n - 1) % n] <= 0) out.push_back({a.x + radius * nu.x, a.y + radius * nu.y});
+    if (turn[i] <= 0) out.push_back({b.x + radius * nu.x, b.y + radius * nu.y});
+    if (turn[i] < 0) {
+      curve.spoke.resize(out.size() + 1);
+      curve.spoke[out.size() - 1] = curve.spoke[out.size()] = 1;  // into b and out of it
+      out.push_back(b);
+    }
+    if (turn[i] <= 0) continue;  // collinear: the next edge's offset starts here
+    const double t0 = std::atan2(nu.y, nu.x);
+    double phi = std::atan2(nv.y, nv.x) - t0;
+    if (phi < 0) phi += 2 * std::numbers::pi;
+    const double pieces = std::max(1.0, std::ceil(phi / step));
+    const double half = phi / (2 * pieces);
+    const double rho = radius / std::cos(half);
+    for (double j = 0; j < pieces; ++j) {
+      const double t = t0 + (2 * j + 1) * half;
+      out.push_back({b.x + rho * std::cos(t), b.y + rho * std::sin(t)});
+    }
+  }
+  curve.spoke.resize(out.size());
+  return curve;
+}
+
+// Holes of a validated polygon that no disk of radius `radius` fits in: area
+// at most pi radius^2 (with a margin towards filling). Filling one adds only
+// points within `radius` of the polygon's boundary (its inradius is below
+// radius), and with the rest no disk of the offset can hold a whole hole, so
+// winding numbers count the components of polygon n disk (Lee, Kim & Elber
+// §3: the winding theory for objects whose holes are large enough).
+PolygonWithHoles FillHolesBelow(const PolygonWithHoles& p, double radius) {
+  PolygonWithHoles out{p.outer, {}};
+  const double disk = std::numbers::pi * radius * radius * (1 + 1e-9);
+  for (const Ring& h : p.holes) {
+    double twice = 0;
+    for (std::size_t i = 0; i < h.size(); ++i) {
+      const Point2& a = h[i];
+      const Point2& b = h[(i + 1) % h.size()];
+      twice += a.x * b.y - a.y * b.x;
+    }
+    if (std::fabs(twice) / 2 > disk) out.holes.push_back(h);
+  }
+  return out;
+}
+
+// The winding >= 1 region of the offset curves, as MinkowskiSum trims a
+// convolution: the arrangement is built from the curves without their
+// radii at reflex vertices (those lie in the sum's interior, within the
+// radius of their vertex), less the segments certified interior by
+// translates of the core by points of the disk (the disk polygon scaled
+// by `shrink` < 1 into the disk itself); the full curves decide the faces
+// the rest leaves open (TrimReduced). Every face left of an offset edge or a
+// tangent piece is inside: it is within the radius of the core, or in the
+// lune a tangent piece sweeps, where the winding number is one more.
+Result<PolygonSet> TrimOffset(const PolygonWithHoles& core, const std::vector<OffsetCurve>& curves,
+                              const Ring& disk, double shrink, const MinkowskiOptions& options) {
+  std::vector<internal::OrientedSegment> reduced, full;
+  for (const OffsetCurve& c : curves) {
+    for (std::size_t k = 0; k < c.ring.size(); ++k) {
+      const Point2& u = c.ring[k];
+      const Point2& v = c.ring[(k + 1) % c.ring.size()];
+      if (u == v) continue;
+      const internal::OrientedSegment s{internal::FromPoint(u), internal::FromPoint(v)};
+      full.push_back(s);
+      if (!c.spoke[k]) reduced.push_back(s);
+    }
+  }
+  Ring inscribed;
+  for (const Point2& u : disk) inscribed.push_back({u.x * shrink * 0.999, u.y * shrink * 0.999});
+  std::vector<const Ring*> rings_core = {&core.outer};
+  for (const Ring& h : core.holes) rings_core.push_back(&h);
+  internal::PruneInteriorSegments(rings_core, {&inscribed}, options.prune_budget, options.deadline,
+                                  reduced);
+  if (options.deadline.Expired()) return Error{Status::kCancelled, "the deadline passed", {}};
+  MinkowskiStats stats;
+  return internal::TrimSegments(reduced, &full, options, &stats);
 }
 
 }  // namespace
@@ -219,16 +338,30 @@ Result<ConservativePolygon2> ConservativePolygon(const RoundedShape2& shape, dou
   if (shape.core == Core::kPolygon) {
     auto core = ValidatePolygon(shape.polygon, input_id);
     if (!core.ok()) return core.error();
-    auto sum = MinkowskiSum(core.value(), PolygonWithHoles{disk.value().ring, {}}, options);
-    if (!sum.ok()) return sum.error();
-    if (sum.value().polygons.size() != 1) {
+    // Edges offset by exactly `inner`, arcs by pieces of the disk polygon's
+    // angle: its vertices' radius, disk.outer, bounds theirs.
+    const double step = 2 * std::numbers::pi / static_cast<double>(out.disk_vertices);
+    const PolygonWithHoles filled = FillHolesBelow(core.value(), outer);
+    std::vector<OffsetCurve> curves = {OffsetCycle(filled.outer, inner, step)};
+    for (const Ring& h : filled.holes) curves.push_back(OffsetCycle(h, inner, step));
+    // A convex core's curve is convex and simple but for rounding: taken as
+    // it is when it validates, in O(n).
+    if (filled.holes.empty() && IsConvex(filled.outer)) {
+      auto simple = ValidatePolygon(PolygonWithHoles{curves[0].ring, {}});
+      if (simple.ok()) {
+        out.polygon = std::move(simple).value();
+        return out;
+      }
+    }
+    auto region = TrimOffset(filled, curves, disk.value().ring, inner / outer, options);
+    if (!region.ok()) return region.error();
+    if (region.value().size() != 1) {
       return ShapeError(Status::kPrecisionExceeded,
-                        "the rounded polygon came out as " +
-                            std::to_string(sum.value().polygons.size()) +
+                        "the rounded polygon came out as " + std::to_string(region.value().size()) +
                             " pieces once rounded to doubles",
                         input_id);
     }
-    out.polygon = std::move(sum.value().polygons.front());
+    out.polygon = std::move(region.value().front());
     return out;
   }
   // A point or segment core: the hull of the disk polygon at each end. The

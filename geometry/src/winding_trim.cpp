@@ -465,4 +465,24 @@ int WindingLeftOf(const SumPoint& p, const std::vector<OrientedSegment>& segment
   return w;
 }
 
+Result<PolygonSet> TrimSegments(const std::vector<OrientedSegment>& segments,
+                                const std::vector<OrientedSegment>* full,
+                                const MinkowskiOptions& options, MinkowskiStats* stats) {
+  if (segments.empty()) return PolygonSet{};
+  const auto arr = BuildArrangement(
+      segments, {options.deadline, options.max_candidate_pairs, options.max_crossings});
+  if (!arr.ok()) return arr.error();
+  TrimStats trim_stats;
+  auto set = full == nullptr
+                 ? TrimByWinding(arr.value(), segments, 1, options.deadline, &trim_stats)
+                 : TrimReduced(arr.value(), segments, *full, options.deadline, &trim_stats);
+  if (!set.ok()) return set.error();
+  stats->intersections += arr.value().crossings;
+  stats->vertices += arr.value().vertices.size();
+  stats->edges += arr.value().edges.size();
+  stats->faces += trim_stats.cycles;
+  stats->exact_face_tests += trim_stats.exact_tests;
+  return std::move(set).value();
+}
+
 }  // namespace cspace::geometry::internal

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cspace/geometry/deadline.h"
+#include "cspace/geometry/minkowski_sum_2d.h"
 #include "cspace/geometry/result.h"
 #include "cspace/geometry/types_2d.h"
 #include "segment_arrangement_2d.h"
@@ -47,6 +48,15 @@ Result<PolygonSet> TrimReduced(const Arrangement& arrangement,
                                const std::vector<OrientedSegment>& reduced,
                                const std::vector<OrientedSegment>& full, const Deadline& deadline,
                                TrimStats* stats);
+
+// The arrangement of `segments` (BuildArrangement, under the options'
+// budgets) trimmed to winding >= 1 (TrimByWinding: segments that form closed
+// cycles) or, when `full` is given, as a reduced convolution (TrimReduced);
+// the arrangement's and the trim's counts are added to stats. Errors:
+// BuildArrangement's and the trims'.
+Result<PolygonSet> TrimSegments(const std::vector<OrientedSegment>& segments,
+                                const std::vector<OrientedSegment>* full,
+                                const MinkowskiOptions& options, MinkowskiStats* stats);
 
 // Exact winding number of the segments around the point infinitesimally to
 // the left of p (p - (eps, 0)), with the ray at height p.y + delta, delta << eps.

@@ -5,8 +5,8 @@
 // Every case checks ours: points of the exact sum (circles about the
 // vertices, offsets of the edges) lie inside or on it, and its area is at
 // least the exact area's lower bound. Area errors are relative to a
-// reference, ours at 1e-7 of the size, whose area A_ref is within
-// perimeter * 1e-7 * size above the exact one: "-" means inside the exact sum.
+// reference, ours at a finer tolerance, whose area A_ref is within its
+// perimeter x bound above the exact one: "-" means inside the exact sum.
 #include <polyclipping/clipper.hpp>
 
 #include <algorithm>
@@ -116,16 +116,18 @@ ClipperResult ClipperRoundOffset(const PolygonWithHoles& p, double r, double eps
 }  // namespace
 
 int RunCurved() {
-  constexpr double kTolerance = 1e-3, kReference = 1e-7, kRadius = 0.02;
+  // The reference's tolerance: 1e-7 x size, 1e-5 above 2000 vertices (finer
+  // arcs on 5000 needle tips cross past the arrangement's budget).
+  constexpr double kTolerance = 1e-3, kRadius = 0.02;
   std::printf(
       "curved: polygon (+) disk of radius %.2f x size at tolerance %.0e x size: ours "
       "(ConservativePolygon) vs Clipper 6.4 round offset and CGAL approximated_offset_2 (up to "
       "2000 "
       "vertices)\n",
       kRadius, kTolerance);
-  std::printf("%-8s %6s %9s %8s %10s %9s %8s %10s %9s %10s %8s %8s %s\n", "case", "n", "ours ms",
-              "ours out", "ours area", "Clip ms", "Clip out", "Clip area", "CGAL ms", "CGAL area",
-              "CGAL/us", "Clip/us", "ok");
+  std::printf("%-8s %6s %9s %8s %10s %9s %8s %10s %9s %10s %8s %8s %9s %s\n", "case", "n",
+              "ours ms", "ours out", "ours area", "Clip ms", "Clip out", "Clip area", "CGAL ms",
+              "CGAL area", "CGAL/us", "Clip/us", "ref +-", "ok");
   int failures = 0;
   for (const Case& c : Suite()) {
     const auto valid = geometry::ValidatePolygon(c.polygon);
@@ -148,7 +150,8 @@ int RunCurved() {
           if (ok) ours = std::move(q).value();
         },
         0.3);
-    auto ref = geometry::ConservativePolygon(shape, kReference * size, 0, {}, 0);
+    const double reference = p.outer.size() <= 2000 ? 1e-7 : 1e-5;
+    auto ref = geometry::ConservativePolygon(shape, reference * size, 0, {}, 0);
     if (!ok || !ref.ok()) {
       std::printf("%-8s %6zu failed\n", c.name.c_str(), p.outer.size());
       ++failures;
@@ -169,18 +172,18 @@ int RunCurved() {
       std::snprintf(cgal_ratio, sizeof cgal_ratio, "%.0fx", cgal.seconds / ours_s);
       std::snprintf(cgal_area, sizeof cgal_area, "%+.2e", (cgal.area - a_ref) / a_ref);
     }
-    std::printf("%-8s %6zu %9.2f %8zu %+10.2e %9.2f %8zu %+10.2e %9s %10s %8s %7.2fx %s\n",
+    std::printf("%-8s %6zu %9.2f %8zu %+10.2e %9.2f %8zu %+10.2e %9s %10s %8s %7.2fx %9.1e %s\n",
                 c.name.c_str(), p.outer.size(), 1e3 * ours_s, ours.polygon.outer.size(),
                 (a_ours - a_ref) / a_ref, 1e3 * clip.seconds, clip.vertices,
                 (clip.area - a_ref) / a_ref, cgal_ms, cgal_area, cgal_ratio, clip.seconds / ours_s,
-                correct ? "yes" : "NO");
+                (a_ref - exact_lo) / a_ref, correct ? "yes" : "NO");
     std::fflush(stdout);
   }
   std::printf(
-      "area: (A - A_ref) / A_ref, A_ref ours at %.0e x size (the exact area is within its "
-      "perimeter x bound below it); ok: ours contains sampled points of the exact sum and its "
-      "area is at least the exact one's lower bound\n",
-      kReference);
+      "area: (A - A_ref) / A_ref, A_ref ours at 1e-7 x size (1e-5 above 2000 vertices); the "
+      "exact area is below A_ref by at most its perimeter x bound (ref +-, relative); ok: ours "
+      "contains sampled points of the exact sum and its area is at least the exact one's lower "
+      "bound\n");
   return failures == 0 ? 0 : 1;
 }
 

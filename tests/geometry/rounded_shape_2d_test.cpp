@@ -216,6 +216,28 @@ TEST(RoundedShape2, ReflexCornersGiveNoArc) {
   }
 }
 
+TEST(RoundedShape2, HolesShrinkOrFill) {
+  // A 10 x 10 square offset by 1: 100 + 40 + pi. A 4 x 4 hole shrinks to
+  // 2 x 2 (its corners are reflex for the material: no arcs); a 1 x 1 hole,
+  // which no disk of radius 1 fits in, is filled.
+  const double outer = 100 + 40 + kPi;
+  for (const auto& [side, hole_area] : {std::pair{4.0, 4.0}, std::pair{1.0, 0.0}}) {
+    const double lo = 5 - side / 2, hi = 5 + side / 2;
+    const PolygonWithHoles p{{{0, 0}, {10, 0}, {10, 10}, {0, 10}},
+                             {{{lo, lo}, {lo, hi}, {hi, hi}, {hi, lo}}}};
+    const RoundedShape2 s = MakeRoundedPolygon(p, 1.0);
+    auto c = ConservativePolygon(s, 1e-6, 0, {}, 0);
+    ASSERT_TRUE(c.ok()) << c.error().message;
+    EXPECT_EQ(c.value().polygon.holes.size(), hole_area > 0 ? 1u : 0u) << side;
+    const double b = c.value().bound;
+    EXPECT_GE(Area(c.value().polygon), (outer - hole_area) * (1 - 1e-12)) << side;
+    // The outer boundary (perimeter 40 + 2 pi) and the hole's (8) move by at most b.
+    EXPECT_LE(Area(c.value().polygon), outer - hole_area + (40 + 2 * kPi + 8) * b * (1 + 1e-9))
+        << side;
+    ExpectConservative(s, c.value(), "hole " + std::to_string(side));
+  }
+}
+
 TEST(RoundedShape2, CapsuleArea) {
   const RoundedShape2 s = MakeCapsule({-1, 2}, {3, 5}, 0.75);  // length 5
   auto c = ConservativePolygon(s, 1e-6, 0, {}, 0);

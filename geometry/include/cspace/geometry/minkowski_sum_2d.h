@@ -68,6 +68,14 @@ struct MinkowskiSum2 {
 Result<MinkowskiSum2> MinkowskiSum(const PolygonWithHoles& a, const PolygonWithHoles& b,
                                    const MinkowskiOptions& options = {});
 
+// The points of winding number >= 1 with respect to closed polygonal cycles
+// (each a ring, its closing edge implied; any orientation, self-crossing and
+// overlapping allowed), as disjoint polygons with holes. Same exactness as
+// MinkowskiSum: an arrangement of the cycles' edges, every face decided by
+// its exact winding number. O((n + k) log n) for n edges and k crossings.
+Result<PolygonSet> WindingRegion(const std::vector<Ring>& cycles,
+                                 const MinkowskiOptions& options = {});
+
 // The union of polygon sets, as disjoint polygons with holes: the winding >= 1
 // region of all their rings (outer counter-clockwise, holes clockwise). Same
 // exactness as MinkowskiSum.

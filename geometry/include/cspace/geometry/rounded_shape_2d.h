@@ -11,14 +11,18 @@
 // theory applies to offsets when O2 is a circle at the origin).
 //
 // What planning uses is a conservative polygon: one that contains the shape
-// and lies within a stated distance of it. Here the disk is replaced by a
-// regular polygon circumscribed about a slightly larger disk, checked
-// exactly, and the sum with the core is the exact polygon sum
-// (MinkowskiSum). The piecewise-linear approximation of the circle is the
-// conventional one the seed paper starts from (its §2, "Conventional
-// convolution curve approximation methods use piecewise linear
-// approximations"); circumscribing instead of inscribing makes it contain
-// the exact sum rather than lie inside it.
+// and lies within a stated distance of it. A polygon core is offset by the
+// seed's convolution rules for a polygon and a circle (§3.3.2): edges moved
+// out along their normals by the radius (exactly, up to rounding covered by
+// a margin), arcs at convex vertices replaced by polylines on the circle's
+// tangents, and the curve trimmed by winding numbers (§3, §6) as
+// MinkowskiSum trims a convolution. A point or segment core is grown by a
+// regular polygon circumscribed about the disk, checked exactly. The
+// piecewise-linear approximation of the circle is the conventional one the
+// seed paper starts from (its §2, "Conventional convolution curve
+// approximation methods use piecewise linear approximations");
+// circumscribing instead of inscribing makes the result contain the exact
+// sum rather than lie inside it.
 
 #include <cstddef>
 
@@ -93,26 +97,39 @@ struct ConservativePolygon2 {
 // (0.71 ulp in all), so 8 ulps cover them with room. magnitude * 2^-49.
 double RoundingMargin(double magnitude);
 
-// A polygon containing `shape` within `tolerance` of it: the core (+) a
-// circumscribed polygon of the disk of radius shape.radius +
-// RoundingMargin(magnitude). Because a vertex that moves by d moves the
-// boundary by at most d, and the winding number of a point farther than d
-// from the boundary does not change along the straight-line motion, the
-// polygon still contains the shape after the later roundings that
-// RoundingMargin covers.
+// A polygon containing `shape` within `tolerance` of it, for the disk of
+// radius R = shape.radius + RoundingMargin(magnitude). Because a vertex that
+// moves by d moves the boundary by at most d, and the winding number of a
+// point farther than d from the boundary does not change along the
+// straight-line motion, the polygon still contains the shape after the
+// later roundings that RoundingMargin covers (and the construction's own,
+// about 2 ulps a vertex).
 //
 // Cores: a point or segment gives the convex hull of the rounded vertices of
-// its disk polygon at each end (exact orientation predicates); a polygon
-// core is validated (errors name input_id, its rings and vertices) and
-// summed with MinkowskiSum, its result one polygon with holes (a connected
-// core plus a convex polygon is connected). Radius 0: the core polygon
-// unchanged (not validated here); a point or segment core needs a radius.
+// its disk polygon (CircumscribedDisk) at each end (exact orientation
+// predicates). A polygon core is validated (errors name input_id, its rings
+// and vertices); holes with area at most pi outer^2 (outer = shape.radius
+// + tolerance - the margin, the bound the disk polygon keeps) are filled (no
+// disk of the offset fits in them, so filling adds only points within the
+// bound); then every ring's offset curve: edges at distance R, and at a
+// convex vertex tangent pieces of the circle of at most 2 pi / n radians (n
+// the disk polygon's sides), so every piece lies outside the disk and within
+// the disk polygon's outer radius of the vertex; at a reflex vertex the two
+// radii through it (Chen & McMains 2005). Each replacement only raises
+// winding numbers, so the winding >= 1 region (built as MinkowskiSum builds
+// one: reduced curve, interior pruning by translates of the core by points
+// of the disk, exact face tests against the full curve) contains the exact
+// offset; it lies within the bound, and is one polygon with holes. A convex
+// core's curve is taken as it is when it validates, in O(n). Radius 0: the
+// core polygon unchanged (not validated here); a point or segment core
+// needs a radius.
 //
 // `magnitude` bounds |coordinate| of everything the polygon will be used
 // with (for a C-space: obstacles, robot and reference); at least the
 // shape's own. Preconditions: tolerance > 0.
-// Cost: O(n) for a point or segment core with an n-gon disk, the sum's cost
-// for a polygon core (O(k + n) when convex).
+// Cost: O(n) for a point or segment core with an n-gon disk; for a polygon
+// core of k vertices, O(k + n) when convex, else the arrangement of its
+// offset curve (about k + n x turning / 2 pi segments, and their crossings).
 // Errors: kNonFiniteCoordinate / kCoordinateTooLarge (radius or points),
 // kZeroArea (a point or segment core without a radius), kPrecisionExceeded
 // (tolerance not above the rounding margin, or a disk too small to keep its
