@@ -102,7 +102,10 @@ struct OffsetCurve {
   std::vector<char> spoke;  // spoke[k]: edge ring[k] -> ring[k + 1] is a radius at a reflex vertex
 };
 
-OffsetCurve OffsetCycle(const Ring& ring, double radius, double step) {
+// Stops (returning what it has, *over set) once the curve would pass
+// `limit` vertices.
+OffsetCurve OffsetCycle(const Ring& ring, double radius, double step, std::size_t limit,
+                        bool* over) {
   const std::size_t n = ring.size();
   std::vector<Point2> normal(n);  // outward unit normal of edge i, as (x, y)
   for (std::size_t i = 0; i < n; ++i) {
@@ -136,6 +139,10 @@ OffsetCurve OffsetCycle(const Ring& ring, double radius, double step) {
     double phi = std::atan2(nv.y, nv.x) - t0;
     if (phi < 0) phi += 2 * std::numbers::pi;
     const double pieces = std::max(1.0, std::ceil(phi / step));
+    if (static_cast<double>(out.size()) + pieces > static_cast<double>(limit)) {
+      *over = true;
+      return curve;
+    }
     const double half = phi / (2 * pieces);
     const double rho = radius / std::cos(half);
     for (double j = 0; j < pieces; ++j) {
@@ -342,8 +349,25 @@ Result<ConservativePolygon2> ConservativePolygon(const RoundedShape2& shape, dou
     // angle: its vertices' radius, disk.outer, bounds theirs.
     const double step = 2 * std::numbers::pi / static_cast<double>(out.disk_vertices);
     const PolygonWithHoles filled = FillHolesBelow(core.value(), outer);
-    std::vector<OffsetCurve> curves = {OffsetCycle(filled.outer, inner, step)};
-    for (const Ring& h : filled.holes) curves.push_back(OffsetCycle(h, inner, step));
+    // The curves' vertices are the convolution's segments: the same budget.
+    std::size_t left = options.max_convolution_segments;
+    bool over = false;
+    std::vector<const Ring*> rings = {&filled.outer};
+    for (const Ring& h : filled.holes) rings.push_back(&h);
+    std::vector<OffsetCurve> curves;
+    for (const Ring* r : rings) {
+      curves.push_back(OffsetCycle(*r, inner, step, left, &over));
+      if (over) break;
+      left -= curves.back().ring.size();
+    }
+    if (over) {
+      return Error{Status::kLimitExceeded,
+                   "the offset curve has more than " +
+                       std::to_string(options.max_convolution_segments) +
+                       " segments at this tolerance",
+                   {Location{input_id, Location::kWholeInput, -1}},
+                   Limit::kConvolutionSegments};
+    }
     // A convex core's curve is convex and simple but for rounding: taken as
     // it is when it validates, in O(n).
     if (filled.holes.empty() && IsConvex(filled.outer)) {

@@ -93,7 +93,11 @@ void ThrowComputationError(const geometry::Error& error, const std::vector<std::
   if (error.status == geometry::Status::kLimitExceeded) {
     const char* code = geometry::LimitName(error.limit);
     std::vector<FieldError> fields;
-    if (shape) fields.push_back({pointers[input], "too many sides for one disk"});
+    if (shape) {
+      fields.push_back({pointers[input], error.limit == geometry::Limit::kDiskVertices
+                                             ? "too many sides for one disk"
+                                             : "too many segments at this tolerance"});
+    }
     throw Problem(422, "limit-exceeded", "Request exceeds a limit", error.message,
                   std::move(fields), *code != '\0' ? code : "limit_exceeded");
   }

@@ -265,6 +265,17 @@ TEST(RoundedShape2, ErrorsNameTheirInput) {
   ASSERT_FALSE(far.ok());
   EXPECT_EQ(far.error().status, Status::kPrecisionExceeded);
   EXPECT_EQ(far.error().locations.at(0).input, 3);
+  // A fine tolerance on many sharp corners: past the convolution budget.
+  MinkowskiOptions small;
+  small.max_convolution_segments = 5000;
+  std::mt19937_64 rng(3);
+  auto busy = ConservativePolygon(
+      MakeRoundedPolygon(testing::RandomStar(rng, 100, 1, 0.2, {0, 0}, 0.8), 0.5), 1e-7, 0, small,
+      6);
+  ASSERT_FALSE(busy.ok());
+  EXPECT_EQ(busy.error().status, Status::kLimitExceeded);
+  EXPECT_EQ(busy.error().limit, Limit::kConvolutionSegments);
+  EXPECT_EQ(busy.error().locations.at(0).input, 6);
   // A bow-tie core: the validation's own error, naming the input and ring.
   const PolygonWithHoles bowtie{{{0, 0}, {1, 1}, {1, 0}, {0, 1}}, {}};
   auto bad = ConservativePolygon(MakeRoundedPolygon(bowtie, 0.1), 1e-3, 0, {}, 5);
