@@ -102,29 +102,42 @@ struct OffsetCurve {
   std::vector<char> spoke;  // spoke[k]: edge ring[k] -> ring[k + 1] is a radius at a reflex vertex
 };
 
-// Stops (returning what it has, *over set) once the curve would pass
-// `limit` vertices.
+// Returns an empty curve, *over set, when it would pass `limit` vertices
+// (counted before any is made).
 OffsetCurve OffsetCycle(const Ring& ring, double radius, double step, std::size_t limit,
                         bool* over) {
   const std::size_t n = ring.size();
   std::vector<Point2> normal(n);  // outward unit normal of edge i, as (x, y)
+  std::vector<double> angle(n);   // its polar angle
   for (std::size_t i = 0; i < n; ++i) {
     const Point2& a = ring[i];
     const Point2& b = ring[(i + 1) % n];
     const double len = std::hypot(b.x - a.x, b.y - a.y);
     normal[i] = {(b.y - a.y) / len, -(b.x - a.x) / len};
+    angle[i] = std::atan2(normal[i].y, normal[i].x);
   }
-  std::vector<int> turn(n);  // at vertex i + 1, the end of edge i
+  std::vector<int> turn(n);      // at vertex i + 1, the end of edge i
+  std::vector<double> sweep(n);  // the arc's angle there, when convex
+  double vertices = 0;
   for (std::size_t i = 0; i < n; ++i) {
     turn[i] = Orientation(ring[i], ring[(i + 1) % n], ring[(i + 2) % n]);
+    vertices += turn[i] > 0 ? 0 : 3;
+    if (turn[i] <= 0) continue;
+    sweep[i] = angle[(i + 1) % n] - angle[i];
+    if (sweep[i] < 0) sweep[i] += 2 * std::numbers::pi;
+    vertices += std::max(1.0, std::ceil(sweep[i] / step));
   }
   OffsetCurve curve;
+  if (vertices > static_cast<double>(limit)) {
+    *over = true;
+    return curve;
+  }
   Ring& out = curve.ring;
+  out.reserve(static_cast<std::size_t>(vertices));
   for (std::size_t i = 0; i < n; ++i) {
     const Point2& a = ring[i];
     const Point2& b = ring[(i + 1) % n];
     const Point2& nu = normal[i];
-    const Point2& nv = normal[(i + 1) % n];
     // An edge between convex vertices needs no endpoints of its own: the
     // tangent polylines at both ends start and end on its offset line.
     if (turn[(i + n - 1) % n] <= 0) out.push_back({a.x + radius * nu.x, a.y + radius * nu.y});
@@ -135,18 +148,11 @@ OffsetCurve OffsetCycle(const Ring& ring, double radius, double step, std::size_
       out.push_back(b);
     }
     if (turn[i] <= 0) continue;  // collinear: the next edge's offset starts here
-    const double t0 = std::atan2(nu.y, nu.x);
-    double phi = std::atan2(nv.y, nv.x) - t0;
-    if (phi < 0) phi += 2 * std::numbers::pi;
-    const double pieces = std::max(1.0, std::ceil(phi / step));
-    if (static_cast<double>(out.size()) + pieces > static_cast<double>(limit)) {
-      *over = true;
-      return curve;
-    }
-    const double half = phi / (2 * pieces);
+    const double pieces = std::max(1.0, std::ceil(sweep[i] / step));
+    const double half = sweep[i] / (2 * pieces);
     const double rho = radius / std::cos(half);
     for (double j = 0; j < pieces; ++j) {
-      const double t = t0 + (2 * j + 1) * half;
+      const double t = angle[i] + (2 * j + 1) * half;
       out.push_back({b.x + rho * std::cos(t), b.y + rho * std::sin(t)});
     }
   }
