@@ -11,8 +11,9 @@ using geometry::Point2;
 
 struct Frame {
   double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
-  void Add(const Point2& p) {
-    x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+  void Add(const Point2& p, double r = 0) {
+    x0 = std::min(x0, p.x - r), y0 = std::min(y0, p.y - r);
+    x1 = std::max(x1, p.x + r), y1 = std::max(y1, p.y + r);
   }
 };
 
@@ -42,13 +43,40 @@ std::string PolygonPath(const geometry::PolygonWithHoles& p) {
   return d;
 }
 
+std::string ShapeElement(const geometry::RoundedShape2& o) {
+  using Core = geometry::RoundedShape2::Core;
+  const std::string width = Num(2 * o.radius);
+  switch (o.core) {
+    case Core::kPoint:
+      return "<circle fill=\"#888\" cx=\"" + Num(o.a.x) + "\" cy=\"" + Num(-o.a.y) + "\" r=\"" +
+             Num(o.radius) + "\"/>\n";
+    case Core::kSegment:
+      return "<path fill=\"none\" stroke=\"#888\" stroke-linecap=\"round\" stroke-width=\"" +
+             width + "\" d=\"M" + Num(o.a.x) + "," + Num(-o.a.y) + " L" + Num(o.b.x) + "," +
+             Num(-o.b.y) + "\"/>\n";
+    case Core::kPolygon:
+      break;
+  }
+  if (!o.curved()) {
+    return "<path fill=\"#888\" fill-rule=\"evenodd\" d=\"" + PolygonPath(o.polygon) + "\"/>\n";
+  }
+  return "<path fill=\"#888\" fill-rule=\"evenodd\" stroke=\"#888\" stroke-linejoin=\"round\" "
+         "stroke-width=\"" +
+         width + "\" d=\"" + PolygonPath(o.polygon) + "\"/>\n";
+}
+
 }  // namespace
 
-std::string RenderSvg(const std::vector<geometry::PolygonWithHoles>& obstacles,
+std::string RenderSvg(const std::vector<geometry::RoundedShape2>& obstacles,
                       const geometry::PolygonSet* c_obstacles, const std::vector<Point2>& path) {
   Frame f;
   for (const auto& o : obstacles) {
-    for (const Point2& p : o.outer) f.Add(p);
+    if (o.core == geometry::RoundedShape2::Core::kPolygon) {
+      for (const Point2& p : o.polygon.outer) f.Add(p, o.radius);
+    } else {
+      f.Add(o.a, o.radius);
+      f.Add(o.b, o.radius);
+    }
   }
   if (c_obstacles) {
     for (const auto& o : *c_obstacles) {
@@ -64,9 +92,7 @@ std::string RenderSvg(const std::vector<geometry::PolygonWithHoles>& obstacles,
                   "\" width=\"800\" height=\"" + Num(800 * (h + 2 * m) / (w + 2 * m)) + "\">\n";
   s += "<rect x=\"" + Num(f.x0 - m) + "\" y=\"" + Num(-f.y1 - m) + "\" width=\"" + Num(w + 2 * m) +
        "\" height=\"" + Num(h + 2 * m) + "\" fill=\"white\"/>\n<g id=\"obstacles\">\n";
-  for (const auto& o : obstacles) {
-    s += "<path fill=\"#888\" fill-rule=\"evenodd\" d=\"" + PolygonPath(o) + "\"/>\n";
-  }
+  for (const auto& o : obstacles) s += ShapeElement(o);
   s += "</g>\n";
   if (c_obstacles) {
     s += "<g id=\"c-obstacles\">\n";

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "cspace/geometry/rounded_shape_2d.h"
 #include "cspace/geometry/types_2d.h"
 
 namespace cspace::server::internal {
@@ -11,8 +12,11 @@ namespace cspace::server::internal {
 // Obstacles filled grey, C-obstacles (when given) outlined red over them, the
 // path (when given) as a blue polyline with start and goal marked. y points
 // up (the picture is flipped into SVG's y-down frame). Holes cut out by the
-// even-odd rule.
-std::string RenderSvg(const std::vector<geometry::PolygonWithHoles>& obstacles,
+// even-odd rule. Curved obstacles are drawn exactly, as SVG strokes are
+// Minkowski sums with a disk: a disk as a circle, a capsule as its segment
+// stroked with round caps, a rounded polygon filled and stroked with round
+// joins, the stroke twice the radius wide.
+std::string RenderSvg(const std::vector<geometry::RoundedShape2>& obstacles,
                       const geometry::PolygonSet* c_obstacles,
                       const std::vector<geometry::Point2>& path);
 

@@ -262,8 +262,8 @@ ApiResponse RenderScene(const RequestContext& ctx, const Scene& scene) {
   };
   std::vector<std::string> pointers;
   std::size_t vertices = 0;
-  const auto obstacles = ShapePolygons(
-      DecodeObstacles(ParseDocument(scene.obstacles), limits, pointers, vertices), pointers);
+  const auto obstacles =
+      DecodeObstacles(ParseDocument(scene.obstacles), limits, pointers, vertices);
   std::shared_ptr<const CachedCspace> cspace;
   if (auto robot = param("robot")) {
     Json body = {{"robot", *robot}};

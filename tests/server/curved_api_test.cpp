@@ -240,10 +240,15 @@ TEST(CurvedApi, ScenesTakeCurvedObstaclesAndRobots) {
   const ApiResponse refused = api.Handle({"POST", "/v1/scenes", bad.dump()});
   EXPECT_EQ(refused.status, 422);
   EXPECT_EQ(Json::parse(refused.body)["errors"][0]["pointer"], "/obstacles/0/disk");
-  // The picture draws the curved obstacles as their polygons.
+  // The picture draws the curved obstacles exactly: the disk as a circle,
+  // the capsule as its segment stroked 2 r wide with round caps.
   const ApiResponse svg = api.Handle({"GET", "/v1/scenes/" + id + "/render.svg", ""});
   EXPECT_EQ(svg.status, 200);
-  EXPECT_NE(svg.body.find("<path"), std::string::npos);
+  EXPECT_NE(svg.body.find("<circle fill=\"#888\" cx=\"0\" cy=\"-0\" r=\"1\"/>"), std::string::npos)
+      << svg.body;
+  EXPECT_NE(svg.body.find("stroke-linecap=\"round\" stroke-width=\"1\" d=\"M4,2 L4,-2\""),
+            std::string::npos)
+      << svg.body;
 }
 
 }  // namespace
