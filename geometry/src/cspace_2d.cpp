@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "cspace/geometry/precision.h"
+#include "cspace/geometry/rounded_shape_2d.h"
 #include "cspace/geometry/transform_2d.h"
 #include "cspace/geometry/validate_2d.h"
 
@@ -74,6 +75,56 @@ double DefaultCurveTolerance(const std::vector<RoundedShape2>& obstacles,
   return extent > 0 ? 1e-6 * extent : 1e-6;
 }
 
+namespace {
+
+// The shape moved by t (its coordinates rounded once, a rounding that
+// RoundingMargin covers).
+RoundedShape2 Moved(const RoundedShape2& shape, Vector2 t, double radius) {
+  RoundedShape2 out = shape;
+  out.radius = radius;
+  if (t.x == 0 && t.y == 0) return out;
+  out.polygon = Translate(shape.polygon, t);
+  out.a = shape.a + t;
+  out.b = shape.b + t;
+  return out;
+}
+
+// A disk robot (a point core at c): C_i = O_i (+) (reference - c) (+) D_r is
+// obstacle i moved by reference - c with its radius grown by r, one shape
+// whose conservative polygon is the C-obstacle itself: the offset curve of
+// a polygon core, so the whole tolerance goes to its arcs.
+Result<Cspace2> DiskRobotCspace(const std::vector<RoundedShape2>& obstacles,
+                                const RoundedShape2& robot, Point2 reference, double tolerance,
+                                double magnitude, const MinkowskiOptions& options) {
+  const std::size_t n = obstacles.size();
+  // The robot's own errors (its radius, its centre) name the robot.
+  auto r = ConservativePolygon(robot, tolerance, magnitude, options, RobotInput(n));
+  if (!r.ok()) return r.error();
+  const Vector2 t = reference - robot.a;
+  Cspace2 out;
+  out.obstacle_count = n;
+  out.curved = true;
+  out.curve_tolerance = tolerance;
+  PolygonSet sums;
+  for (std::size_t i = 0; i < n; ++i) {
+    const RoundedShape2 c = Moved(obstacles[i], t, obstacles[i].radius + robot.radius);
+    auto p = ConservativePolygon(c, tolerance, magnitude, options, static_cast<int>(i));
+    if (!p.ok()) return p.error();
+    out.curve_bound = std::max(out.curve_bound, p.value().bound);
+    sums.push_back(std::move(p.value().polygon));
+  }
+  if (n <= 1) {
+    out.obstacles = std::move(sums);
+    return out;
+  }
+  auto merged = UnionPolygons(sums, options);
+  if (!merged.ok()) return merged.error();
+  out.obstacles = std::move(merged).value();
+  return out;
+}
+
+}  // namespace
+
 Result<Cspace2> BuildCurvedCspace2(const std::vector<RoundedShape2>& obstacles,
                                    const RoundedShape2& robot, Point2 reference, double tolerance,
                                    const MinkowskiOptions& options) {
@@ -86,6 +137,9 @@ Result<Cspace2> BuildCurvedCspace2(const std::vector<RoundedShape2>& obstacles,
   }
   const double magnitude = obstacle_magnitude + ShapeMagnitude(robot) +
                            std::max(std::fabs(reference.x), std::fabs(reference.y));
+  if (robot.core == RoundedShape2::Core::kPoint) {
+    return DiskRobotCspace(obstacles, robot, reference, tolerance, magnitude, options);
+  }
   const double share = obstacles_curved && robot.curved() ? tolerance / 2 : tolerance;
 
   std::vector<PolygonWithHoles> polygons;

@@ -375,8 +375,25 @@ TEST(CurvedCspace2, DiskRobotAmongPolygonsIsTheirOffset) {
   EXPECT_LE(Area(cspace.value().obstacles), area(0.3 + cspace.value().curve_bound) * (1 + 1e-12));
 }
 
-TEST(CurvedCspace2, BothSidesCurvedShareTheTolerance) {
-  // A rounded box (+) a disk robot: the offset of the box by 0.5 + 0.25.
+TEST(CurvedCspace2, CapsuleRobotAndRoundedObstacleShareTheTolerance) {
+  // A rounded box (+) -(capsule [-0.5, 0.5] x {0}, radius 0.25): the box
+  // widened by the segment, [-0.5, 2.5] x [0, 1], offset by 0.5 + 0.25.
+  auto cspace = BuildCurvedCspace2({MakeRoundedPolygon(Rectangle(0, 0, 2, 1), 0.5)},
+                                   MakeCapsule({-0.5, 0}, {0.5, 0}, 0.25), {0, 0}, 1e-4);
+  ASSERT_TRUE(cspace.ok()) << cspace.error().message;
+  EXPECT_LE(cspace.value().curve_bound, 1e-4);
+  const RoundedShape2 exact = MakeRoundedPolygon(Rectangle(-0.5, 0, 2.5, 1), 0.75);
+  for (const Point2& p : ExactSumPoints(exact, 256)) {
+    EXPECT_TRUE(InsideOrOn(p, cspace.value().obstacles));
+  }
+  for (const Point2& v : cspace.value().obstacles.at(0).outer) {
+    EXPECT_LE(CoreDistance(v, exact), 0.75 + cspace.value().curve_bound);
+  }
+}
+
+TEST(CurvedCspace2, ADiskRobotGrowsEachObstacleByItsRadius) {
+  // A rounded box (+) a disk robot: the offset of the box by 0.5 + 0.25,
+  // one offset with the whole tolerance.
   auto cspace = BuildCurvedCspace2({MakeRoundedPolygon(Rectangle(0, 0, 2, 1), 0.5)},
                                    MakeDisk({0, 0}, 0.25), {0, 0}, 1e-4);
   ASSERT_TRUE(cspace.ok()) << cspace.error().message;

@@ -56,7 +56,11 @@ Result<Cspace2> BuildCspace2(const std::vector<PolygonWithHoles>& obstacles,
 // and the result built by BuildCspace2. Exactly:
 // C_i = O_i (+) (reference - R) is an offset of core sums,
 // (P_i (+) (reference - Q)) (+) D_(r_i + r_R), and the C-obstacle returned
-// contains it and lies within curve_bound <= tolerance of it. The tolerance
+// contains it and lies within curve_bound <= tolerance of it. A disk robot
+// (a point core) makes each C-obstacle one shape, obstacle i moved by
+// reference - centre with radius r_i + r_R, whose ConservativePolygon (the
+// offset curve of a polygon core) has the whole tolerance. Otherwise each
+// curved shape is made a polygon and BuildCspace2 sums them: the tolerance
 // goes to the robot alone, or the obstacles alone, when only one side is
 // curved, and half to each when both are. The rounding margin of each
 // conservative polygon is taken at the whole scene's magnitude, so it covers
