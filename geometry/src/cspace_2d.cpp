@@ -22,6 +22,19 @@ void AddTotals(const MinkowskiStats& s, MinkowskiStats& totals) {
   totals.faces += s.faces;
 }
 
+// out with its obstacles the sums', united: one obstacle's sum is already
+// disjoint polygons, several may overlap (UnionPolygons).
+Result<Cspace2> UniteSums(Cspace2 out, PolygonSet sums, const MinkowskiOptions& options) {
+  if (out.obstacle_count <= 1) {
+    out.obstacles = std::move(sums);
+    return out;
+  }
+  auto merged = UnionPolygons(sums, options);
+  if (!merged.ok()) return merged.error();
+  out.obstacles = std::move(merged).value();
+  return out;
+}
+
 }  // namespace
 
 Result<Cspace2> BuildCspace2(const std::vector<PolygonWithHoles>& obstacles,
@@ -56,15 +69,7 @@ Result<Cspace2> BuildCspace2(const std::vector<PolygonWithHoles>& obstacles,
     AddTotals(sum.value().stats, out.totals);
     for (PolygonWithHoles& p : sum.value().polygons) sums.push_back(std::move(p));
   }
-  // One obstacle's sum is already disjoint polygons; several may overlap.
-  if (n <= 1) {
-    out.obstacles = std::move(sums);
-    return out;
-  }
-  auto merged = UnionPolygons(sums, options);
-  if (!merged.ok()) return merged.error();
-  out.obstacles = std::move(merged).value();
-  return out;
+  return UniteSums(std::move(out), std::move(sums), options);
 }
 
 double DefaultCurveTolerance(const std::vector<RoundedShape2>& obstacles,
@@ -113,14 +118,7 @@ Result<Cspace2> DiskRobotCspace(const std::vector<RoundedShape2>& obstacles,
     out.curve_bound = std::max(out.curve_bound, p.value().bound);
     sums.push_back(std::move(p.value().polygon));
   }
-  if (n <= 1) {
-    out.obstacles = std::move(sums);
-    return out;
-  }
-  auto merged = UnionPolygons(sums, options);
-  if (!merged.ok()) return merged.error();
-  out.obstacles = std::move(merged).value();
-  return out;
+  return UniteSums(std::move(out), std::move(sums), options);
 }
 
 }  // namespace

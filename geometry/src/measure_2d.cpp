@@ -17,6 +17,16 @@ double SignedArea(const Ring& ring) {
   return static_cast<double>(twice / 2.0L);
 }
 
+double Perimeter(const Ring& ring) {
+  double p = 0;
+  for (size_t i = 0; i < ring.size(); ++i) {
+    const Point2& a = ring[i];
+    const Point2& b = ring[(i + 1) % ring.size()];
+    p += std::hypot(b.x - a.x, b.y - a.y);
+  }
+  return p;
+}
+
 double Area(const PolygonWithHoles& polygon) {
   double area = std::fabs(SignedArea(polygon.outer));
   for (const Ring& hole : polygon.holes) area -= std::fabs(SignedArea(hole));

@@ -10,6 +10,7 @@
 
 #include "cspace/geometry/assert.h"
 #include "cspace/geometry/convex_hull_2d.h"
+#include "cspace/geometry/measure_2d.h"
 #include "cspace/geometry/predicates_2d.h"
 #include "cspace/geometry/validate_2d.h"
 #include "interior_prune_2d.h"
@@ -170,13 +171,7 @@ PolygonWithHoles FillHolesBelow(const PolygonWithHoles& p, double radius) {
   PolygonWithHoles out{p.outer, {}};
   const double disk = std::numbers::pi * radius * radius * (1 + 1e-9);
   for (const Ring& h : p.holes) {
-    double twice = 0;
-    for (std::size_t i = 0; i < h.size(); ++i) {
-      const Point2& a = h[i];
-      const Point2& b = h[(i + 1) % h.size()];
-      twice += a.x * b.y - a.y * b.x;
-    }
-    if (std::fabs(twice) / 2 > disk) out.holes.push_back(h);
+    if (std::fabs(SignedArea(h)) > disk) out.holes.push_back(h);
   }
   return out;
 }

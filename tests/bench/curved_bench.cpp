@@ -49,16 +49,6 @@ std::vector<Case> Suite() {
   return out;
 }
 
-double Perimeter(const geometry::Ring& ring) {
-  double p = 0;
-  for (std::size_t i = 0; i < ring.size(); ++i) {
-    const Point2& a = ring[i];
-    const Point2& b = ring[(i + 1) % ring.size()];
-    p += std::hypot(b.x - a.x, b.y - a.y);
-  }
-  return p;
-}
-
 // Points of the exact polygon (+) disk that lie outside ours: circles of
 // radius r about up to 400 vertices (16 points each) and offsets of as
 // many edges along their outward normals.
@@ -158,7 +148,8 @@ int RunCurved() {
       continue;
     }
     const double a_ref = geometry::Area(ref.value().polygon);
-    const double exact_lo = a_ref - Perimeter(ref.value().polygon.outer) * ref.value().bound;
+    const double exact_lo =
+        a_ref - geometry::Perimeter(ref.value().polygon.outer) * ref.value().bound;
     const double a_ours = geometry::Area(ours.polygon);
     const bool correct =
         a_ours >= exact_lo && ours.bound <= eps && OutsidePoints(p, r, ours.polygon) == 0;

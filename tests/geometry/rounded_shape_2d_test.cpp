@@ -181,12 +181,7 @@ TEST(RoundedShape2, ConvexPolygonPlusDiskHasTheSteinerArea) {
   std::mt19937_64 rng(11);
   for (int trial = 0; trial < 20; ++trial) {
     const PolygonWithHoles k = testing::RandomConvexPolygon(rng, 5 + trial * 7, 3, 2, {1, 1});
-    double perimeter = 0;
-    for (std::size_t i = 0; i < k.outer.size(); ++i) {
-      const Point2& a = k.outer[i];
-      const Point2& b = k.outer[(i + 1) % k.outer.size()];
-      perimeter += std::hypot(b.x - a.x, b.y - a.y);
-    }
+    const double perimeter = Perimeter(k.outer);
     const double r = 0.05 + 0.1 * trial;
     const RoundedShape2 s = MakeRoundedPolygon(k, r);
     auto c = ConservativePolygon(s, 1e-5, 0, {}, 0);

@@ -17,16 +17,6 @@
 namespace cspace::geometry {
 namespace {
 
-double Perimeter(const Ring& ring) {
-  double p = 0;
-  for (std::size_t i = 0; i < ring.size(); ++i) {
-    const Point2& a = ring[i];
-    const Point2& b = ring[(i + 1) % ring.size()];
-    p += std::hypot(b.x - a.x, b.y - a.y);
-  }
-  return p;
-}
-
 TEST(RoundedShapeCgal, AreasAgreeWithApproximatedOffset) {
   const unsigned seed = 1216;
   std::mt19937_64 rng(seed);

@@ -53,6 +53,16 @@ std::string DumpDomCommand(const std::string& profile, const std::string& url) {
          profile + " --virtual-time-budget=15000 --dump-dom '" + url + "' 2>/dev/null";
 }
 
+// Loads url in headless Chromium (its profile under dir) into *dom; fails
+// the test when Chromium is missing or prints nothing.
+void LoadPage(const std::string& dir, const std::string& url, std::string* dom) {
+  const std::string command = DumpDomCommand(dir + "/chromium-profile", url);
+  ASSERT_FALSE(command.empty())
+      << "chromium is not installed (scripts/install-deps.sh installs it)";
+  *dom = Shell(command);
+  ASSERT_FALSE(dom->empty()) << "chromium printed nothing";
+}
+
 TEST(WebE2e, PagePlansOnAStoredSceneInHeadlessChromium) {
   const std::string dir = ::testing::TempDir() + "/cspace-web";
   std::filesystem::remove_all(dir);
@@ -73,11 +83,8 @@ TEST(WebE2e, PagePlansOnAStoredSceneInHeadlessChromium) {
   const std::string id = scenes["scenes"][0]["id"];
   const std::string url = "http://127.0.0.1:" + std::to_string(server.port()) + "/?scene=" + id +
                           "&start=2,2&goal=17,6";
-  const std::string command = DumpDomCommand(dir + "/chromium-profile", url);
-  ASSERT_FALSE(command.empty())
-      << "chromium is not installed (scripts/install-deps.sh installs it)";
-  const std::string dom = Shell(command);
-  ASSERT_FALSE(dom.empty()) << "chromium printed nothing";
+  std::string dom;
+  ASSERT_NO_FATAL_FAILURE(LoadPage(dir, url, &dom));
   EXPECT_NE(dom.find("data-state=\"planned:found\""), std::string::npos) << dom.substr(0, 2000);
   std::smatch m;
   ASSERT_TRUE(
@@ -113,11 +120,8 @@ TEST(WebE2e, PageDrawsCurvedObstaclesAndPlansForADisk) {
   const std::string id = nlohmann::json::parse(created->body)["id"];
   const std::string url = "http://127.0.0.1:" + std::to_string(server.port()) + "/?scene=" + id +
                           "&robot=disk&start=5.5,0&goal=15.2,3";
-  const std::string command = DumpDomCommand(dir + "/chromium-profile", url);
-  ASSERT_FALSE(command.empty())
-      << "chromium is not installed (scripts/install-deps.sh installs it)";
-  const std::string dom = Shell(command);
-  ASSERT_FALSE(dom.empty()) << "chromium printed nothing";
+  std::string dom;
+  ASSERT_NO_FATAL_FAILURE(LoadPage(dir, url, &dom));
   EXPECT_NE(dom.find("data-state=\"planned:found\""), std::string::npos) << dom.substr(0, 2000);
   EXPECT_NE(dom.find("<circle cx=\"8\" cy=\"-4\" r=\"2\""), std::string::npos) << "no disk drawn";
   EXPECT_NE(dom.find("stroke-linecap=\"round\""), std::string::npos) << "no capsule drawn";

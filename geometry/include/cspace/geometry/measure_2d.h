@@ -10,6 +10,9 @@ namespace cspace::geometry {
 // n * 2^-64 times the sum of the absolute terms.
 double SignedArea(const Ring& ring);
 
+// Length of a ring's boundary, its closing edge included. O(n).
+double Perimeter(const Ring& ring);
+
 // Area of a normalized polygon with holes (outer area minus hole areas). O(n).
 double Area(const PolygonWithHoles& polygon);
 
