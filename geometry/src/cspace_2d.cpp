@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "cspace/geometry/measure_2d.h"
 #include "cspace/geometry/precision.h"
 #include "cspace/geometry/rounded_shape_2d.h"
 #include "cspace/geometry/transform_2d.h"
@@ -74,9 +75,9 @@ Result<Cspace2> BuildCspace2(const std::vector<PolygonWithHoles>& obstacles,
 
 double DefaultCurveTolerance(const std::vector<RoundedShape2>& obstacles,
                              const RoundedShape2& robot) {
-  std::vector<RoundedShape2> all = obstacles;
-  all.push_back(robot);
-  const double extent = ShapeExtent(all);
+  Box2 all = ShapeBox(robot);
+  for (const RoundedShape2& o : obstacles) all = Union(all, ShapeBox(o));
+  const double extent = std::max(all.x1 - all.x0, all.y1 - all.y0);
   return extent > 0 ? 1e-6 * extent : 1e-6;
 }
 

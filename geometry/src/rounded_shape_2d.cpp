@@ -12,6 +12,7 @@
 #include "cspace/geometry/convex_hull_2d.h"
 #include "cspace/geometry/measure_2d.h"
 #include "cspace/geometry/predicates_2d.h"
+#include "cspace/geometry/transform_2d.h"
 #include "cspace/geometry/validate_2d.h"
 #include "interior_prune_2d.h"
 #include "winding_trim.h"
@@ -72,18 +73,6 @@ bool ContainsDisk(const Ring& ring, std::size_t quadrant, double r) {
 }
 
 double MaxAbs(const Point2& p) { return std::max(std::fabs(p.x), std::fabs(p.y)); }
-
-Error CheckedPoint(const Point2& p, int input_id, bool* ok) {
-  *ok = false;
-  if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
-    return ShapeError(Status::kNonFiniteCoordinate, "a coordinate is not finite", input_id);
-  }
-  if (MaxAbs(p) > kMaxCoordinate) {
-    return ShapeError(Status::kCoordinateTooLarge, "a coordinate exceeds 1e100", input_id);
-  }
-  *ok = true;
-  return {};
-}
 
 // The offset curve of a ring (material on its left) at distance `radius`,
 // its arcs replaced by polylines that keep winding numbers at least the
@@ -261,11 +250,7 @@ Result<DiskPolygon> CircumscribedDisk(double inner, double outer, std::size_t ma
 
 RoundedShape2 Negated(const RoundedShape2& shape) {
   RoundedShape2 out = shape;
-  auto negate = [](Ring& ring) {
-    for (Point2& p : ring) p = {-p.x, -p.y};
-  };
-  negate(out.polygon.outer);
-  for (Ring& h : out.polygon.holes) negate(h);
+  out.polygon = ReflectAboutReference(shape.polygon, {0, 0});
   out.a = {-shape.a.x, -shape.a.y};
   out.b = {-shape.b.x, -shape.b.y};
   return out;
@@ -284,26 +269,13 @@ double ShapeMagnitude(const RoundedShape2& shape) {
   return m + shape.radius;
 }
 
-double ShapeExtent(const std::vector<RoundedShape2>& shapes) {
-  double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
-  for (const RoundedShape2& s : shapes) {
-    auto grow = [&](const Point2& p) {
-      x0 = std::min(x0, p.x - s.radius), x1 = std::max(x1, p.x + s.radius);
-      y0 = std::min(y0, p.y - s.radius), y1 = std::max(y1, p.y + s.radius);
-    };
-    if (s.core == RoundedShape2::Core::kPolygon) {
-      for (const Point2& p : s.polygon.outer) grow(p);
-    } else {
-      grow(s.a);
-      grow(s.b);
-    }
-  }
-  return x1 >= x0 ? std::max(x1 - x0, y1 - y0) : 0.0;
+Box2 ShapeBox(const RoundedShape2& s) {
+  const Box2 b = s.core == RoundedShape2::Core::kPolygon ? BoundingBox(s.polygon.outer)
+                                                         : BoundingBox(Ring{s.a, s.b});
+  return {b.x0 - s.radius, b.y0 - s.radius, b.x1 + s.radius, b.y1 + s.radius};
 }
 
-Result<ConservativePolygon2> ConservativePolygon(const RoundedShape2& shape, double tolerance,
-                                                 double magnitude, const MinkowskiOptions& options,
-                                                 int input_id) {
+Result<RoundedShape2> ValidateShape(const RoundedShape2& shape, int input_id) {
   using Core = RoundedShape2::Core;
   if (!std::isfinite(shape.radius)) {
     return ShapeError(Status::kNonFiniteCoordinate, "the radius is not finite", input_id);
@@ -312,17 +284,35 @@ Result<ConservativePolygon2> ConservativePolygon(const RoundedShape2& shape, dou
   if (shape.radius > kMaxRadius) {
     return ShapeError(Status::kCoordinateTooLarge, "the radius exceeds 1e60", input_id);
   }
-  if (shape.core != Core::kPolygon) {
-    bool ok = false;
-    for (const Point2& p : {shape.a, shape.b}) {
-      Error e = CheckedPoint(p, input_id, &ok);
-      if (!ok) return e;
+  if (shape.core == Core::kPolygon) {
+    auto core = ValidatePolygon(shape.polygon, input_id);
+    if (!core.ok()) return core.error();
+    return MakeRoundedPolygon(std::move(core).value(), shape.radius);
+  }
+  for (const Point2& p : {shape.a, shape.b}) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
+      return ShapeError(Status::kNonFiniteCoordinate, "a coordinate is not finite", input_id);
     }
-    if (shape.radius == 0) {
-      return ShapeError(Status::kZeroArea, "a disk or capsule needs a radius above 0", input_id);
+    if (MaxAbs(p) > kMaxCoordinate) {
+      return ShapeError(Status::kCoordinateTooLarge, "a coordinate exceeds 1e100", input_id);
     }
   }
-  if (shape.radius == 0) return ConservativePolygon2{shape.polygon, 0.0, 0};
+  if (shape.radius == 0) {
+    return ShapeError(Status::kZeroArea, "a disk or capsule needs a radius above 0", input_id);
+  }
+  return shape;
+}
+
+Result<ConservativePolygon2> ConservativePolygon(const RoundedShape2& input, double tolerance,
+                                                 double magnitude, const MinkowskiOptions& options,
+                                                 int input_id) {
+  using Core = RoundedShape2::Core;
+  if (input.core == Core::kPolygon && input.radius == 0) {
+    return ConservativePolygon2{input.polygon, 0.0, 0};
+  }
+  auto valid = ValidateShape(input, input_id);
+  if (!valid.ok()) return valid.error();
+  const RoundedShape2& shape = valid.value();
 
   const double margin = RoundingMargin(std::max(magnitude, ShapeMagnitude(shape)));
   const double inner = shape.radius + margin;
@@ -344,12 +334,10 @@ Result<ConservativePolygon2> ConservativePolygon(const RoundedShape2& shape, dou
   out.bound = disk.value().outer - shape.radius + margin;
   out.disk_vertices = disk.value().ring.size();
   if (shape.core == Core::kPolygon) {
-    auto core = ValidatePolygon(shape.polygon, input_id);
-    if (!core.ok()) return core.error();
     // Edges offset by exactly `inner`, arcs by pieces of the disk polygon's
     // angle: its vertices' radius, disk.outer, bounds theirs.
     const double step = 2 * std::numbers::pi / static_cast<double>(out.disk_vertices);
-    const PolygonWithHoles filled = FillHolesBelow(core.value(), outer);
+    const PolygonWithHoles filled = FillHolesBelow(shape.polygon, outer);
     // The curves' vertices are the convolution's segments: the same budget.
     std::size_t left = options.max_convolution_segments;
     bool over = false;

@@ -49,18 +49,6 @@ Json CurvedJson(const gm::Cspace2& cspace) {
       {"conservative", true}, {"tolerance", cspace.curve_tolerance}, {"bound", cspace.curve_bound}};
 }
 
-std::vector<gm::PolygonWithHoles> ShapePolygons(const std::vector<gm::RoundedShape2>& shapes,
-                                                const std::vector<std::string>& pointers) {
-  std::vector<gm::PolygonWithHoles> out;
-  for (std::size_t i = 0; i < shapes.size(); ++i) {
-    const double tolerance = gm::DefaultCurveTolerance({shapes[i]}, shapes[i]);
-    auto p = gm::ConservativePolygon(shapes[i], tolerance, 0, {}, static_cast<int>(i));
-    if (!p.ok()) ThrowComputationError(p.error(), pointers);
-    out.push_back(std::move(p.value().polygon));
-  }
-  return out;
-}
-
 Json HandleCspace2d(const Json& body, const RequestContext& ctx) {
   const ApiLimits& limits = ctx.limits;
   const auto start = std::chrono::steady_clock::now();

@@ -84,10 +84,6 @@ geometry::Cspace2 ComputeCspace2d(const std::vector<geometry::RoundedShape2>& ob
 // The answer's "curved" member for a C-space with curved inputs:
 // {"conservative": true, "tolerance": asked (or default), "bound": achieved}.
 Json CurvedJson(const geometry::Cspace2& cspace);
-// The shapes as polygons that contain them, at the default tolerance of
-// each: what a picture draws. Errors as problems naming pointers[i].
-std::vector<geometry::PolygonWithHoles> ShapePolygons(
-    const std::vector<geometry::RoundedShape2>& shapes, const std::vector<std::string>& pointers);
 
 // Shared by the 3D C-space and planning routes.
 struct Cspace3dInput {

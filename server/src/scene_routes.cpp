@@ -53,7 +53,8 @@ std::tuple<std::string, int, std::string> ReadSceneBody(const Json& body,
     const auto shapes = DecodeObstacles(obstacles, limits, pointers, vertices);
     for (std::size_t i = 0; i < shapes.size(); ++i) {
       if (shapes[i].curved()) {
-        ShapePolygons({shapes[i]}, {pointers[i]});
+        const auto valid = gm::ValidateShape(shapes[i], int(i));
+        if (!valid.ok()) throw GeometryProblem(valid.error(), pointers);
       } else {
         ValidOrThrow(shapes[i].polygon, int(i), pointers, ctx.times);
       }

@@ -74,8 +74,8 @@ Result<Cspace2> BuildCurvedCspace2(const std::vector<RoundedShape2>& obstacles,
                                    const RoundedShape2& robot, Point2 reference, double tolerance,
                                    const MinkowskiOptions& options = {});
 
-// The default tolerance of curved inputs: 1e-6 of ShapeExtent of the
-// obstacles and robot together (1e-6 when that extent is 0).
+// The default tolerance of curved inputs: 1e-6 of the larger side of the
+// obstacles' and robot's bounding box (ShapeBox; 1e-6 when that is 0).
 double DefaultCurveTolerance(const std::vector<RoundedShape2>& obstacles,
                              const RoundedShape2& robot);
 

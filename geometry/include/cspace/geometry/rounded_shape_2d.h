@@ -55,6 +55,12 @@ inline RoundedShape2 MakeRoundedPolygon(PolygonWithHoles polygon, double radius)
   return {RoundedShape2::Core::kPolygon, std::move(polygon), {}, {}, radius};
 }
 
+// The shape checked: radius finite, 0 to kMaxRadius (above 0 for a point or
+// segment core: kZeroArea), points finite and within kMaxCoordinate, a
+// polygon core valid (ValidatePolygon: its normal form, errors naming its
+// rings and vertices). Every error names input_id. O(n log n).
+Result<RoundedShape2> ValidateShape(const RoundedShape2& shape, int input_id);
+
 // -shape, exactly (negated coordinates; rings keep their orientation, since
 // a point reflection is a rotation). O(n).
 RoundedShape2 Negated(const RoundedShape2& shape);
@@ -139,9 +145,8 @@ Result<ConservativePolygon2> ConservativePolygon(const RoundedShape2& shape, dou
                                                  double magnitude, const MinkowskiOptions& options,
                                                  int input_id);
 
-// The larger side of the bounding box of the shapes (cores grown by their
-// radii): what a default tolerance is relative to. O(total vertices).
-double ShapeExtent(const std::vector<RoundedShape2>& shapes);
+// The bounding box of the shape: its core's, grown by its radius. O(n).
+Box2 ShapeBox(const RoundedShape2& shape);
 // The largest |coordinate| of the shape's core plus its radius. O(n).
 double ShapeMagnitude(const RoundedShape2& shape);
 
