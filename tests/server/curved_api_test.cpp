@@ -219,8 +219,12 @@ TEST(CurvedApi, ScenesTakeCurvedObstaclesAndRobots) {
   EXPECT_EQ(c["curved"]["tolerance"], 1e-5);
   EXPECT_LE(c["curved"]["bound"].get<double>(), 1e-5);
   // Disk of radius 1.5 and the capsule of radius 1: area pi 1.5^2 + 4 * 2 + pi.
-  EXPECT_GE(c["area"].get<double>(), kPi * 2.25 + 8 + kPi);
-  EXPECT_LE(c["area"].get<double>(), kPi * 2.25 + 8 + kPi + 20e-5);
+  // At most the same shapes' areas with both radii grown by the bound.
+  auto area = [](double b) {
+    return kPi * (1.5 + b) * (1.5 + b) + 4 * 2 * (1 + b) + kPi * (1 + b) * (1 + b);
+  };
+  EXPECT_GE(c["area"].get<double>(), area(0));
+  EXPECT_LE(c["area"].get<double>(), area(c["curved"]["bound"].get<double>()));
   // Another tolerance is another C-space, not the cached one.
   Json other = cs;
   other["tolerance"] = 1e-3;
