@@ -26,6 +26,7 @@ add_library(cspace_geometry
   src/rounded_shape_2d.cpp
   src/cspace_2d.cpp
   src/bucket_grid_2d.cpp
+  src/cspace_se2.cpp
   src/cspace_3d.cpp
 )
 add_library(cspace::geometry ALIAS cspace_geometry)

@@ -4,6 +4,7 @@ add_library(cspace_planner
   src/grid_theta_star.cpp
   src/free_space_2d.cpp
   src/rasterize_2d.cpp
+  src/plan_se2.cpp
   src/shortest_path_2d.cpp
   src/edge_index_2d.cpp
   src/voxel_3d.cpp

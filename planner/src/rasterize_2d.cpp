@@ -12,6 +12,7 @@
 #include "cspace/planner/edge_index_2d.h"
 #include "cspace/planner/plan.h"
 #include "graph_search.h"
+#include "grid_join.h"
 
 namespace cspace::planner {
 
@@ -100,13 +101,21 @@ OccupancyGrid RasterizeConservative(const geometry::PolygonSet& polygons, const 
   return grid;
 }
 
+EdgeIndex2d FrameEdgeIndex(const geometry::PolygonSet& set, const GridFrame& f) {
+  return EdgeIndex2d(set, Buckets(f), MarginFor(set, f));
+}
+
 namespace {
+
+using detail::CellOf;
+using detail::InFrame;
+using detail::Join;
+using detail::JoinCells;
 
 // The C-obstacles' edges bucketed by the frame's cells, with the planner's
 // scratch, for line of sight.
 struct SightIndex {
-  SightIndex(const geometry::PolygonSet& set, const GridFrame& f)
-      : edges(set, Buckets(f), MarginFor(set, f)) {}
+  SightIndex(const geometry::PolygonSet& set, const GridFrame& f) : edges(FrameEdgeIndex(set, f)) {}
   // True when the closed segment pq meets no edge: from a free point, free.
   bool Visible(const Point2& p, const Point2& q) { return edges.Clear(p, q, &seen); }
   EdgeIndex2d edges;
@@ -148,12 +157,6 @@ bool SegmentHitsPolygons(const Point2& p, const Point2& q, const geometry::Polyg
 
 namespace {
 
-// The cell of p; -1 or the width/height when p is outside the frame.
-GridCell CellOf(const GridFrame& f, const Point2& p) {
-  return {FloorIndex((p.x - f.origin.x) / f.resolution, -1, f.width),
-          FloorIndex((p.y - f.origin.y) / f.resolution, -1, f.height)};
-}
-
 // Whether the closed segment pq (a point when p == q) meets a C-obstacle:
 // exact either way, through the space's FreeSpace2d index when it has one
 // (its C-obstacles are the same), else against every polygon.
@@ -167,10 +170,7 @@ bool Hits(const PolygonGrid2& space, const Point2& p, const Point2& q) {
 // false (with out.status set) when the query ends here.
 bool Begin(const PolygonGrid2& space, const Point2& start, const Point2& goal, PathPlan& out) {
   const GridFrame& f = space.frame;
-  auto inside = [&f](GridCell c) {
-    return c.x >= 0 && c.y >= 0 && c.x < f.width && c.y < f.height;
-  };
-  if (!inside(CellOf(f, start)) || !inside(CellOf(f, goal))) {
+  if (!InFrame(f, CellOf(f, start)) || !InFrame(f, CellOf(f, goal))) {
     out.status = PlanStatus::kOutOfBounds;
   } else if (Hits(space, start, start)) {
     out.status = PlanStatus::kStartInCollision;
@@ -202,36 +202,6 @@ void Finish(const PolygonGrid2& space, PathPlan& out) {
 // diagonal only visits free cells (and starts in one), so none has.
 double GridCompleteTo(const GridFrame& f) { return 2 * kSqrt2 * f.resolution * (1 + 1e-6); }
 
-// A free endpoint joined to the grid: the free cells whose centres it sees
-// exactly (in index order), all within `radius` cells of its own.
-struct Join {
-  std::vector<std::uint32_t> cells;
-  int radius = 0;
-};
-
-// The join of p (exactly free, in cell `at`) for the smallest radius of 1, 2,
-// 4, 8, 16 that has any cell; each ring of cells is looked through once.
-// No cells when none has.
-Join JoinCells(const OccupancyGrid& grid, const GridFrame& f, GridCell at, const Point2& p,
-               SightIndex& index) {
-  Join join;
-  for (int inner = 0, radius = 1; radius <= 16; inner = radius, radius *= 2) {
-    for (int y = at.y - radius; y <= at.y + radius; ++y) {
-      for (int x = at.x - radius; x <= at.x + radius; ++x) {
-        if (std::max(std::abs(x - at.x), std::abs(y - at.y)) <= inner) continue;  // seen
-        if (grid.Inside(x, y) && !grid.Blocked(x, y) && index.Visible(p, f.Center(x, y))) {
-          join.cells.push_back(static_cast<std::uint32_t>(grid.Index(x, y)));
-        }
-      }
-    }
-    if (!join.cells.empty()) {
-      join.radius = radius;
-      return join;
-    }
-  }
-  return join;
-}
-
 // The search on the grid (Plan's contract without paths or refine).
 // Precondition: Begin passed on out.
 PathPlan PlanOnGrid(const PolygonGrid2& space, const PlanQuery<Point2>& q, PathPlan out) {
@@ -255,8 +225,11 @@ PathPlan PlanOnGrid(const PolygonGrid2& space, const PlanQuery<Point2>& q, PathP
   }
   const auto cells = static_cast<std::uint32_t>(std::size_t(f.width) * f.height);
   const std::uint32_t kStart = cells, kGoal = cells + 1;  // the joined endpoints' nodes
-  const Join entry = join_start ? JoinCells(grid, f, s, q.start, *index) : Join{};
-  const Join exit = join_goal ? JoinCells(grid, f, g, q.goal, *index) : Join{};
+  auto seen_from = [&index](const Point2& p) {
+    return [&index, p](const Point2& centre) { return index->Visible(p, centre); };
+  };
+  const Join entry = join_start ? JoinCells(grid, f, s, seen_from(q.start)) : Join{};
+  const Join exit = join_goal ? JoinCells(grid, f, g, seen_from(q.goal)) : Join{};
   const std::vector<std::uint32_t>& entries = entry.cells;
   const std::vector<std::uint32_t>& exits = exit.cells;
   if ((join_start && entries.empty()) || (join_goal && exits.empty())) {

@@ -180,4 +180,105 @@ bool CgalInSum(const geometry::PolygonWithHoles& a, const geometry::PolygonWithH
   return CGAL::do_intersect(ToCgal(a), xb);
 }
 
+double DifferenceArea(const geometry::PolygonSet& x, const geometry::PolygonSet& y) {
+  CGAL::Polygon_set_2<Kernel> sx, sy;
+  for (const geometry::PolygonWithHoles& p : x) sx.join(ToCgal(p));
+  for (const geometry::PolygonWithHoles& p : y) sy.join(ToCgal(p));
+  sx.difference(sy);
+  return CGAL::to_double(SetArea(sx));
+}
+
+namespace {
+
+using Segment = Kernel::Segment_2;
+
+// Closed membership: in or on the outer ring and in no hole's inside.
+bool InClosed(const PolygonHoles& poly, const Point& x) {
+  if (poly.outer_boundary().bounded_side(x) == CGAL::ON_UNBOUNDED_SIDE) return false;
+  for (auto h = poly.holes_begin(); h != poly.holes_end(); ++h) {
+    if (h->bounded_side(x) == CGAL::ON_BOUNDED_SIDE) return false;
+  }
+  return true;
+}
+
+std::vector<Segment> Edges(const PolygonHoles& poly) {
+  std::vector<Segment> out;
+  auto add = [&out](const Polygon& ring) {
+    for (auto e = ring.edges_begin(); e != ring.edges_end(); ++e) out.push_back(*e);
+  };
+  add(poly.outer_boundary());
+  for (auto h = poly.holes_begin(); h != poly.holes_end(); ++h) add(*h);
+  return out;
+}
+
+bool Meet(const PolygonHoles& a, const PolygonHoles& b) {
+  const std::vector<Segment> ea = Edges(a), eb = Edges(b);
+  for (const Segment& s : ea) {
+    for (const Segment& t : eb) {
+      if (CGAL::do_intersect(s, t)) return true;
+    }
+  }
+  return InClosed(b, ea.front().source()) || InClosed(a, eb.front().source());
+}
+
+bool SegmentMeets(const Segment& s, const PolygonHoles& poly) {
+  for (const Segment& t : Edges(poly)) {
+    if (CGAL::do_intersect(s, t)) return true;
+  }
+  return InClosed(poly, s.source());
+}
+
+PolygonHoles Placed(const geometry::PolygonWithHoles& robot, const Kernel::Vector_2& at) {
+  auto ring = [&at](const geometry::Ring& r) {
+    Polygon p;
+    for (const geometry::Point2& v : r) p.push_back(Point(v.x, v.y) + at);
+    return p;
+  };
+  PolygonHoles out(ring(robot.outer));
+  for (const geometry::Ring& h : robot.holes) out.add_hole(ring(h));
+  return out;
+}
+
+std::vector<PolygonHoles> ToCgal(const geometry::PolygonSet& set) {
+  std::vector<PolygonHoles> out;
+  for (const geometry::PolygonWithHoles& p : set) out.push_back(ToCgal(p));
+  return out;
+}
+
+}  // namespace
+
+bool CgalPlacedMeets(const geometry::PolygonWithHoles& robot, geometry::Point2 at,
+                     const geometry::PolygonSet& obstacles) {
+  const PolygonHoles placed = Placed(robot, Kernel::Vector_2(at.x, at.y));
+  for (const PolygonHoles& o : ToCgal(obstacles)) {
+    if (Meet(placed, o)) return true;
+  }
+  return false;
+}
+
+bool CgalSweepMeets(const geometry::PolygonWithHoles& robot, geometry::Point2 a, geometry::Point2 b,
+                    const geometry::PolygonSet& obstacles) {
+  const Kernel::Vector_2 va(a.x, a.y), vb(b.x, b.y), d = vb - va;
+  const std::vector<PolygonHoles> obs = ToCgal(obstacles);
+  const PolygonHoles at_a = Placed(robot, va), at_b = Placed(robot, vb);
+  std::vector<PolygonHoles> pieces{at_a, at_b};
+  std::vector<Segment> tracks;
+  for (const Segment& e : Edges(at_a)) {
+    tracks.push_back(Segment(e.source(), e.source() + d));
+    if (CGAL::collinear(e.source(), e.target(), e.source() + d)) continue;
+    Polygon p;
+    for (const Point& v : {e.source(), e.target(), e.target() + d, e.source() + d}) p.push_back(v);
+    pieces.push_back(PolygonHoles(p));
+  }
+  for (const PolygonHoles& o : obs) {
+    for (const PolygonHoles& piece : pieces) {
+      if (Meet(piece, o)) return true;
+    }
+    for (const Segment& t : tracks) {
+      if (SegmentMeets(t, o)) return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace cspace::testing

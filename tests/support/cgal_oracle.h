@@ -58,6 +58,22 @@ OracleComparison CompareWithCgal(const geometry::PolygonWithHoles& a,
 // operations), for metamorphic tests.
 double SymmetricDifferenceArea(const geometry::PolygonSet& x, const geometry::PolygonSet& y);
 
+// Area of x minus y (exact Boolean operations, rounded once): 0 exactly when
+// y contains x but for a set of no area. The containment oracle.
+double DifferenceArea(const geometry::PolygonSet& x, const geometry::PolygonSet& y);
+
+// Whether `robot` (its coordinates relative to its reference point) placed
+// with the reference at `at` meets an obstacle, as closed sets: some edges
+// meet or a vertex of one lies in the other (exact kernel, the placement an
+// exact translation). Independent of any Minkowski sum.
+bool CgalPlacedMeets(const geometry::PolygonWithHoles& robot, geometry::Point2 at,
+                     const geometry::PolygonSet& obstacles);
+// Whether the robot translating from a to b meets an obstacle: the region it
+// sweeps is the robot at a and at b, each edge's parallelogram and each
+// vertex's track, every piece tested as above.
+bool CgalSweepMeets(const geometry::PolygonWithHoles& robot, geometry::Point2 a, geometry::Point2 b,
+                    const geometry::PolygonSet& obstacles);
+
 // Exact membership of x in a (+) b: whether a and x - b intersect (closed
 // sets), decided by CGAL's Boolean do_intersect with the exact kernel.
 // Independent of any convolution: the oracle for sampled points.

@@ -41,6 +41,7 @@ using Ring = std::vector<Point2>;
 struct PolygonWithHoles {
   Ring outer;
   std::vector<Ring> holes;
+  friend bool operator==(const PolygonWithHoles&, const PolygonWithHoles&) = default;
 };
 
 // Pairwise interior-disjoint polygons with holes.

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cspace/geometry/types_2d.h"
+#include "cspace/planner/edge_index_2d.h"
 #include "cspace/planner/occupancy_grid.h"
 
 namespace cspace::planner {
@@ -27,6 +28,12 @@ struct GridFrame {
 // inside. Never misses a cell that meets a polygon; may block a few that only
 // come within the margin. O(cells + sum of edge lengths in cells).
 OccupancyGrid RasterizeConservative(const geometry::PolygonSet& polygons, const GridFrame& frame);
+
+// The edges of the set bucketed by the frame's cells, with the margin
+// RasterizeConservative uses (it covers the rounding of the cell bounds at
+// the coordinates' magnitude): line of sight for the planners. O(n + cells
+// the edges touch).
+EdgeIndex2d FrameEdgeIndex(const geometry::PolygonSet& set, const GridFrame& frame);
 
 // Whether the closed segment pq meets the closed polygon (its holes' insides
 // excluded). Exact; O(its vertices).

@@ -1,0 +1,100 @@
+#pragma once
+// Planning for a robot that translates and turns, over orientation layers
+// (geometry/cspace_se2.h): a grid per layer on one frame, A* or Lazy Theta*
+// over (cell, layer), and every returned motion checked exactly.
+//
+// The model: layer i's C-obstacles hold every placement at which the robot,
+// at some heading of interval i, meets an obstacle. A move inside layer i
+// translates at heading theta_i; a turn at a point goes to a neighbouring
+// layer and needs the point free in both (the turn sweeps half of each
+// interval). So a path found is free at every heading it passes through, and
+// no_path means no path exists in this conservative layered model at this
+// resolution; a real path that needs finer headings or cells, or more
+// clearance than the layers leave, may still exist.
+
+#include <cstddef>
+#include <vector>
+
+#include "cspace/geometry/deadline.h"
+#include "cspace/geometry/types_2d.h"
+#include "cspace/planner/free_space_2d.h"
+#include "cspace/planner/grid_astar.h"
+#include "cspace/planner/occupancy_grid.h"
+#include "cspace/planner/plan.h"
+#include "cspace/planner/rasterize_2d.h"
+
+namespace cspace::planner {
+
+// A placement of the robot's reference point and its heading (radians).
+struct Pose2 {
+  geometry::Point2 p;
+  double theta = 0.0;
+  friend bool operator==(const Pose2&, const Pose2&) = default;
+};
+
+// The layers' C-obstacles (layer i of K the headings LayerHeading(i, K)
+// covers, as CspaceSe2::layers[i].obstacles), each indexed for exact checks
+// (FreeSpace2d) and rasterized conservatively on `frame`.
+class LayeredGrid2 {
+ public:
+  // O(K (n + cells)) on up to `threads` threads. Preconditions: K >= 4
+  // (geometry::kMinHeadings), a frame of at least one cell.
+  LayeredGrid2(std::vector<geometry::PolygonSet> layers, const GridFrame& frame, int threads = 1);
+
+  std::size_t headings() const { return spaces_.size(); }
+  const GridFrame& frame() const { return frame_; }
+  const OccupancyGrid& grid(std::size_t layer) const { return grids_[layer]; }
+  // Exact (FreeSpace2d), thread-safe.
+  const FreeSpace2d& space(std::size_t layer) const { return spaces_[layer]; }
+
+ private:
+  std::vector<FreeSpace2d> spaces_;
+  GridFrame frame_;
+  std::vector<OccupancyGrid> grids_;
+};
+
+struct Se2Query {
+  Pose2 start, goal;
+  Search search = Search::kAStar;  // kAStar or kAnyAngle (inside a layer)
+  // What turning one radian costs, in length units (the reach of the robot:
+  // how far its farthest point moves). 0 makes turns free.
+  double turn_cost = 0.0;
+  geometry::Deadline deadline = {};
+};
+
+struct Se2Plan {
+  PlanStatus status = PlanStatus::kNoPath;
+  // Start to goal when found: consecutive poses differ either in p (a
+  // translation at that heading) or in theta (a turn in place, the shorter
+  // way round, never more than a layer's step). Headings are in [0, 2 pi)
+  // but for the start's and goal's, which are as given.
+  std::vector<Pose2> path;
+  double length = 0.0;   // of the translations
+  double turning = 0.0;  // radians turned in all
+  double cost = 0.0;     // length + turn_cost * turning
+  std::size_t expanded = 0;
+  std::size_t cells = 0;  // cells times layers
+};
+
+// A path from query.start to query.goal. start_space and goal_space hold the
+// exact C-obstacles at the start's and goal's headings (CspaceAtHeading),
+// which decide start_in_collision and goal_in_collision exactly and see the
+// endpoint's first (last) translation at its own heading: to a free cell of
+// its layer (its own when the layer's grid leaves it free; else those it
+// sees within 1, 2, 4, 8 or 16 cells, as Plan for PolygonGrid2 joins an
+// endpoint), where it turns to the layer's heading. Moves: the 8 grid moves
+// inside a layer (no corner cutting) or, with kAnyAngle, straight segments
+// seen exactly against the layer's edges; turns to a neighbouring layer at a
+// cell free in both. Costs: length plus turn_cost per radian; A* with the
+// octile distance plus the turn to the goal's layer (consistent).
+// Every motion is checked exactly before the path is returned: a
+// translation against the layer of its heading (or the endpoint's exact
+// C-obstacles), a turn against every layer its headings cross.
+// Statuses: out_of_bounds, start_in_collision, goal_in_collision, found,
+// no_path (in the layered model), timeout (deadline checked every 4096
+// expansions), limit_exceeded when N + 2 does not fit 32-bit node ids.
+// O(N log N) for N = K x cells.
+Se2Plan PlanSe2(const LayeredGrid2& space, const FreeSpace2d& start_space,
+                const FreeSpace2d& goal_space, const Se2Query& query);
+
+}  // namespace cspace::planner
