@@ -80,6 +80,20 @@ paths:
       responses:
         '200': {description: The plan, content: {application/json: {schema: {$ref: 'plan2d.response.schema.json'}}}}
         default: {$ref: '#/components/responses/Problem'}
+  /v1/cspace/se2:
+    post:
+      summary: Orientation layers of the C-space of a robot that turns, each conservative for its heading interval.
+      requestBody: {required: true, content: {application/json: {schema: {$ref: 'cspacese2.request.schema.json'}}}}
+      responses:
+        '200': {description: The layers, content: {application/json: {schema: {$ref: 'cspacese2.response.schema.json'}}}}
+        default: {$ref: '#/components/responses/Problem'}
+  /v1/plan/se2:
+    post:
+      summary: A path over (x, y, theta) on orientation layers; every motion checked exactly.
+      requestBody: {required: true, content: {application/json: {schema: {$ref: 'planse2.request.schema.json'}}}}
+      responses:
+        '200': {description: The plan, content: {application/json: {schema: {$ref: 'planse2.response.schema.json'}}}}
+        default: {$ref: '#/components/responses/Problem'}
   /v1/minkowski/3d:
     post:
       summary: Minkowski sum of convex polytopes (or of bodies given as convex parts).

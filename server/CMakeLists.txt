@@ -20,6 +20,7 @@ add_library(cspace_server
   src/minkowski_2d_route.cpp
   src/cspace_2d_route.cpp
   src/plan_2d_route.cpp
+  src/se2_routes.cpp
   src/minkowski_3d_route.cpp
   src/plan_3d_route.cpp
   src/scene_routes.cpp

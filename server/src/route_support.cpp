@@ -151,9 +151,10 @@ Problem PrecisionProblem(const std::string& pointer, const std::string& detail,
 }
 
 std::vector<int> GridDimensions(const std::vector<double>& extents, double cell,
-                                const ApiLimits& limits, const std::string& pointer) {
+                                const ApiLimits& limits, const std::string& pointer,
+                                double layers) {
   std::vector<double> k;
-  double cells = 1;
+  double cells = layers;
   for (const double extent : extents) {
     k.push_back(std::max(1.0, std::ceil(extent / cell)));  // inf stays inf, NaN -> 1
     cells *= k.back();

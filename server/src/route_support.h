@@ -62,10 +62,12 @@ Problem PrecisionProblem(const std::string& pointer, const std::string& detail,
 
 // Cells along each axis of a planning grid over `extents` at `cell` size:
 // ceil(extent / cell), at least 1. Throws 422 too_many_cells (naming
-// `pointer`) when the product exceeds limits.max_grid_cells; computed in
-// double, so bounds of 1e308 or a cell of 1e-300 cannot overflow an int.
+// `pointer`) when the product, times `layers` grids of that size, exceeds
+// limits.max_grid_cells; computed in double, so bounds of 1e308 or a cell of
+// 1e-300 cannot overflow an int.
 std::vector<int> GridDimensions(const std::vector<double>& extents, double cell,
-                                const ApiLimits& limits, const std::string& pointer);
+                                const ApiLimits& limits, const std::string& pointer,
+                                double layers = 1);
 
 // Working memory of a planning grid per cell: the grid, the search's cost,
 // parent and closed arrays and its open list (measured: a 64 M-cell 2D plan

@@ -32,6 +32,9 @@ Json HandleMinkowski2d(const Json& body, const RequestContext& ctx);
 Json HandleCspace2d(const Json& body, const RequestContext& ctx);
 Json HandlePlan2d(const Json& body, const RequestContext& ctx);
 Json HandlePlan3d(const Json& body, const RequestContext& ctx);
+// A turning robot's orientation layers, and a path over (x, y, theta) (se2_routes.cpp).
+Json HandleCspaceSe2(const Json& body, const RequestContext& ctx);
+Json HandlePlanSe2(const Json& body, const RequestContext& ctx);
 
 // The 3D sums answer their document and the polytopes it describes, so that
 // OBJ is written from the geometry, not read back from the JSON.

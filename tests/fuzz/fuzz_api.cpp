@@ -33,13 +33,21 @@ struct Route {
 };
 
 constexpr std::array kRoutes = {
-    Route{"POST", "/v1/minkowski/2d"},     Route{"POST", "/v1/cspace/2d"},
-    Route{"POST", "/v1/plan/2d"},          Route{"POST", "/v1/minkowski/3d"},
-    Route{"POST", "/v1/cspace/3d"},        Route{"POST", "/v1/plan/3d"},
-    Route{"POST", "/v1/scenes"},           Route{"POST", "/v1/scenes/{id}/cspace"},
-    Route{"POST", "/v1/scenes/{id}/plan"}, Route{"POST", "/v1/scenes/{id}/query"},
-    Route{"PUT", "/v1/scenes/{id}"},       Route{"GET", "/v1/health"},
+    Route{"POST", "/v1/minkowski/2d"},
+    Route{"POST", "/v1/cspace/2d"},
+    Route{"POST", "/v1/plan/2d"},
+    Route{"POST", "/v1/minkowski/3d"},
+    Route{"POST", "/v1/cspace/3d"},
+    Route{"POST", "/v1/plan/3d"},
+    Route{"POST", "/v1/scenes"},
+    Route{"POST", "/v1/scenes/{id}/cspace"},
+    Route{"POST", "/v1/scenes/{id}/plan"},
+    Route{"POST", "/v1/scenes/{id}/query"},
+    Route{"PUT", "/v1/scenes/{id}"},
+    Route{"GET", "/v1/health"},
     Route{"POST", "/v1/scenes/{id}/query", true},
+    Route{"POST", "/v1/cspace/se2"},
+    Route{"POST", "/v1/plan/se2"},
 };
 
 struct World {

@@ -96,8 +96,8 @@ TEST(Contract, CliCommandsAreTheStatelessRoutes) {
     EXPECT_TRUE(commands.insert(std::string(r.command)).second) << r.command;
     EXPECT_EQ(r.path.find('{'), std::string_view::npos) << r.path;
   }
-  EXPECT_EQ(commands, (std::set<std::string>{"minkowski2d", "cspace2d", "plan2d", "minkowski3d",
-                                             "cspace3d", "plan3d"}));
+  EXPECT_EQ(commands, (std::set<std::string>{"minkowski2d", "cspace2d", "plan2d", "cspacese2",
+                                             "planse2", "minkowski3d", "cspace3d", "plan3d"}));
 }
 
 TEST(Contract, CheckerRejectsWhatTheSchemaForbids) {

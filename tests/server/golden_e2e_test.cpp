@@ -68,7 +68,8 @@ std::string Mask(std::string body, const std::string& scene, const Json& masks) 
   // Ids of scenes the request itself created.
   body = std::regex_replace(body, std::regex(R"re("id":"[0-9a-f]{16}")re"), R"("id":"{scene}")");
   body = std::regex_replace(body, std::regex("^/v1/scenes/[0-9a-f]{16}$"), "/v1/scenes/{scene}");
-  body = std::regex_replace(body, std::regex(R"("elapsed_ms":[-0-9.eE+]+)"), R"("elapsed_ms":0)");
+  body =
+      std::regex_replace(body, std::regex(R"("(elapsed|layers)_ms":[-0-9.eE+]+)"), R"("$1_ms":0)");
   body = std::regex_replace(body, std::regex(R"re("(created|updated)":"[^"]+")re"), R"("$1":"T")");
   for (const Json& m : masks) {
     body = std::regex_replace(body, std::regex(m[0].get<std::string>()), m[1].get<std::string>());

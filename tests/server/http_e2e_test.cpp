@@ -322,7 +322,10 @@ std::string RunCli(const std::string& args, int* exit_code) {
 }
 
 Json WithoutTiming(Json j) {
-  if (j.contains("stats")) j["stats"].erase("elapsed_ms");
+  if (j.contains("stats")) {
+    j["stats"].erase("elapsed_ms");
+    j["stats"].erase("layers_ms");
+  }
   return j;
 }
 
@@ -447,6 +450,58 @@ TEST_F(HttpE2e, Plan3dServerAndCliAgree) {
   const std::string cli = RunCli("plan3d --in " + file, &code);
   EXPECT_EQ(code, 0);
   EXPECT_EQ(WithoutTiming(Json::parse(cli)), WithoutTiming(j));
+}
+
+// A rod 1.6 long turning the corner of a 1-wide L corridor
+// (tests/data/plan_se2_corridor.json) through the real server and the CLI:
+// the same plan, and every pose of it, and of its motions sampled 200 times
+// each, keeps 41 points along the rod's long sides out of the walls.
+TEST_F(HttpE2e, TurningRodThroughTheServerAndTheCli) {
+  const std::string file = std::string(CSPACE_TEST_DATA_DIR) + "/plan_se2_corridor.json";
+  std::ifstream in(file);
+  const Json body = Json::parse(in);
+  auto r = Client().Post("/v1/plan/se2", body.dump(), "application/json");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200) << r->body;
+  EXPECT_GT(ServerTiming(r).at("validate"), 0) << r->get_header_value("Server-Timing");
+  const Json j = Json::parse(r->body);
+  ASSERT_EQ(j["status"], "found");
+  int code = -1;
+  const std::string cli = RunCli("planse2 --in " + file, &code);
+  EXPECT_EQ(code, 0);
+  EXPECT_EQ(WithoutTiming(Json::parse(cli)), WithoutTiming(j));
+
+  auto in_wall = [&body](double x, double y) {
+    for (const Json& o : body["obstacles"]) {
+      const Json& v = o["outer"];
+      if (x >= v[0][0].get<double>() && x <= v[2][0].get<double>() && y >= v[0][1].get<double>() &&
+          y <= v[2][1].get<double>())
+        return true;
+    }
+    return false;
+  };
+  auto pose_collides = [&](double x, double y, double theta) {
+    const double c = std::cos(theta), s = std::sin(theta);
+    for (int i = 0; i <= 40; ++i) {
+      const double u = -0.8 + 1.6 * i / 40;
+      for (const double w : {-0.05, 0.05}) {
+        if (in_wall(x + c * u - s * w, y + s * u + c * w)) return true;
+      }
+    }
+    return false;
+  };
+  const Json& path = j["path"];
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    const Json &a = path[k - 1], &b = path[k];
+    const double turn = std::remainder(b[2].get<double>() - a[2].get<double>(), 2 * M_PI);
+    for (int i = 0; i <= 200; ++i) {
+      const double t = i / 200.0;
+      const double x = a[0].get<double>() * (1 - t) + b[0].get<double>() * t;
+      const double y = a[1].get<double>() * (1 - t) + b[1].get<double>() * t;
+      ASSERT_FALSE(pose_collides(x, y, a[2].get<double>() + t * turn))
+          << "motion " << k << " t " << t;
+    }
+  }
 }
 
 }  // namespace

@@ -7,7 +7,7 @@ installed. See clients/python/README.md.
 from .client import Client
 from .errors import *  # noqa: F401,F403  (one class per problem type)
 from .errors import PROBLEM_CLASSES, CspaceError, FieldError, TransportError, UnexpectedResponse
-from .types import (HAVE_NUMPY, Cspace2d, Cspace3d, Minkowski2d, Minkowski3d, Plan, Polygon,
+from .types import (HAVE_NUMPY, Cspace2d, Cspace3d, Minkowski2d, Minkowski3d, Plan, PlanSe2, Polygon,
                     Polytope, Query, Scene, SceneList, capsule, disk, rounded)
 
 __version__ = "0.1.0"

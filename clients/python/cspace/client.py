@@ -18,7 +18,7 @@ import urllib.parse
 from typing import Any, Dict, Optional, Sequence, Tuple
 
 from . import errors as _errors
-from .types import (Cspace2d, Cspace3d, Minkowski2d, Minkowski3d, Plan, Polygon, Polytope, Query,
+from .types import (Cspace2d, Cspace3d, Minkowski2d, Minkowski3d, Plan, PlanSe2, Polygon, Polytope, Query,
                     Scene, SceneList, _np, body_in, points_in, points_out, polygon_in, shape_in,
                     values_out)
 
@@ -209,6 +209,41 @@ class Client:
                       reference=list(reference) if reference is not None else None,
                       search=search, refine=refine, timeout_ms=timeout_ms)
         return self._plan(self._json("POST", "/v1/plan/2d", body), 2)
+
+    def cspace_se2(self, obstacles: Sequence, robot, reference: Sequence[float] = (0.0, 0.0),
+                   headings: Optional[int] = None, timeout_ms: Optional[int] = None,
+                   tolerance: Optional[float] = None) -> dict:
+        """POST /v1/cspace/se2: the orientation layers of a robot that turns
+        about ``reference``: ``layers[i]`` has its heading, interval and
+        C-obstacles (Polygon), conservative for every heading of the interval;
+        the answer also states sweep_radius and bound."""
+        j = self._json("POST", "/v1/cspace/se2", self._options(
+            {"obstacles": [shape_in(o) for o in obstacles], "robot": shape_in(robot),
+             "reference": list(reference)}, headings=headings, timeout_ms=timeout_ms,
+            tolerance=tolerance))
+        for layer in j["layers"]:
+            layer["obstacles"] = [Polygon.from_json(p) for p in layer["obstacles"]]
+        return j
+
+    def plan_se2(self, start: Sequence[float], goal: Sequence[float], *, obstacles, robot,
+                 bounds, resolution: float, reference: Optional[Sequence[float]] = None,
+                 headings: Optional[int] = None, search: Optional[str] = None,
+                 turn_cost: Optional[float] = None, timeout_ms: Optional[int] = None,
+                 tolerance: Optional[float] = None) -> PlanSe2:
+        """POST /v1/plan/se2: a path over poses ``(x, y, theta)`` for a robot
+        that translates and turns about ``reference``, on ``headings``
+        orientation layers (default 72) with cells of ``resolution``.
+        ``search``: "astar" (default) or "any_angle"; ``turn_cost``: what a
+        radian of turning costs, in length units (default the robot's reach)."""
+        body = self._options(
+            {"obstacles": [shape_in(o) for o in obstacles], "robot": shape_in(robot),
+             "bounds": {"min": list(bounds[0]), "max": list(bounds[1])},
+             "resolution": resolution, "start": list(start), "goal": list(goal)},
+            reference=list(reference) if reference is not None else None, headings=headings,
+            search=search, turn_cost=turn_cost, timeout_ms=timeout_ms, tolerance=tolerance)
+        j = self._json("POST", "/v1/plan/se2", body)
+        return PlanSe2(j["status"], points_out(j["path"], 3), j["length"], j["turning"],
+                       j["cost"], j["layers"], j["stats"])
 
     @staticmethod
     def _plan(j: dict, dim: int) -> Plan:

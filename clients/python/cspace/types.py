@@ -197,6 +197,30 @@ class Plan:
 
 
 @dataclass
+class PlanSe2:
+    """A plan for a robot that turns (POST /v1/plan/se2): ``path`` the poses
+    (x, y, theta) from start to goal, each step a translation at one heading
+    or a turn in place; ``length`` of the translations, ``turning`` the
+    radians turned, ``cost`` = length + turn_cost x turning. ``layers``
+    states the model: headings, step, sweep_radius and bound (each layer is
+    conservative for its whole heading interval), so a no_path means none in
+    that model at this resolution."""
+
+    status: str
+    path: Any
+    length: float
+    turning: float
+    cost: float
+    layers: Dict[str, Any]
+    stats: Dict[str, Any]
+
+    @property
+    def found(self) -> bool:
+        """Whether a path was found."""
+        return self.status == "found"
+
+
+@dataclass
 class Query:
     """Point query on a scene: per point, inside a C-obstacle (boundary
     included) and the distance to the nearest C-obstacle boundary."""

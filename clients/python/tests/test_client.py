@@ -104,6 +104,26 @@ def test_curved_shapes_2d(client):
     assert e.value.errors[0].pointer == "/robot/disk"
 
 
+def test_turning_robot_se2(client):
+    # A rod 1.6 long turns the corner of a 1-wide L corridor; one 3.0 long cannot.
+    walls = [box(-1, -1, 11, 0), box(-1, 1, 9, 11), box(10, 0, 11, 11), box(-1, 0, 0, 1),
+             box(9, 10, 10, 11)]
+    def rod(length):
+        return box(-length / 2, -0.05, length / 2, 0.05)
+    kw = dict(obstacles=walls, bounds=((-1, -1), (11, 11)), resolution=0.1, headings=36)
+    p = client.plan_se2((1.5, 0.5, 0.0), (9.5, 8.0, math.pi / 2), robot=rod(1.6), **kw)
+    assert p.found and len(p.path[0]) == 3 and p.turning >= math.pi / 2 - 1e-9
+    assert p.layers["conservative"] and p.layers["headings"] == 36
+    assert abs(p.cost - (p.length + p.layers["reach"] * p.turning)) < 1e-9
+    assert client.plan_se2((2.0, 0.5, 0.0), (9.5, 8.0, math.pi / 2), robot=rod(3.0),
+                           **kw).status == "no_path"
+    layers = client.cspace_se2(walls[:1], rod(1.0), headings=4)
+    assert len(layers["layers"]) == 4 and layers["sweep_radius"] > 0
+    with pytest.raises(cspace.InvalidRequest) as e:
+        client.plan_se2((1.5, 0.5, 0.0), (9.5, 8.0, 0.0), robot=rod(1.6), **dict(kw, headings=2))
+    assert e.value.errors[0].pointer == "/headings"
+
+
 def test_exact_and_refined_plans_2d(client):
     # One box: the C-obstacle is [3.75, 5.25] x [-3.25, 3.25]; the shortest
     # path from (0, 0) to (9, 0) goes over two of its corners.

@@ -1,0 +1,199 @@
+// POST /v1/cspace/se2 and /v1/plan/se2: a robot that turns, by orientation
+// layers (geometry/cspace_se2.h, planner/plan_se2.h).
+#include <algorithm>
+#include <cmath>
+#include <thread>
+
+#include "cspace/geometry/cspace_se2.h"
+#include "cspace/geometry/measure_2d.h"
+#include "cspace/planner/plan_se2.h"
+#include "route_support.h"
+#include "routes.h"
+
+namespace cspace::server::internal {
+namespace {
+
+namespace gm = cspace::geometry;
+namespace pl = cspace::planner;
+
+constexpr std::size_t kDefaultHeadings = 72;
+
+// Threads one request's layers are built and rasterized on.
+int LayerThreads() {
+  return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
+}
+
+// What every SE(2) request carries: the scene and the layers asked for.
+struct Se2Input {
+  std::vector<gm::RoundedShape2> obstacles;
+  gm::RoundedShape2 robot;
+  gm::Point2 reference{0.0, 0.0};
+  std::size_t headings = kDefaultHeadings;
+  double tolerance = 0.0;
+  std::vector<std::string> pointers;  // the obstacles', the robot's, the reference's
+};
+
+std::size_t ReadHeadings(ObjectReader& reader) {
+  const Json* h = reader.Optional("headings");
+  if (h == nullptr) return kDefaultHeadings;
+  if (!h->is_number_integer() || h->get<long long>() < long(gm::kMinHeadings) ||
+      h->get<long long>() > long(gm::kMaxHeadings)) {
+    throw SchemaViolation("/headings", "headings must be an integer from " +
+                                           std::to_string(gm::kMinHeadings) + " to " +
+                                           std::to_string(gm::kMaxHeadings));
+  }
+  return static_cast<std::size_t>(h->get<long long>());
+}
+
+Se2Input ReadSe2Input(ObjectReader& reader, const ApiLimits& limits) {
+  Se2Input in;
+  std::size_t vertices = 0;
+  in.obstacles = DecodeObstacles(reader.Required("obstacles"), limits, in.pointers, vertices);
+  std::string robot_pointer;
+  in.robot = DecodeShape2(reader.Required("robot"), "/robot", limits.max_vertices_per_polygon,
+                          &robot_pointer);
+  CheckRequestVertices(vertices + CountVertices(in.robot), limits);
+  in.pointers.push_back(robot_pointer);
+  in.pointers.push_back("/reference");
+  if (const Json* r = reader.Optional("reference")) in.reference = DecodePoint2(*r, "/reference");
+  in.headings = ReadHeadings(reader);
+  in.tolerance = ReadTolerance(reader);
+  return in;
+}
+
+double ToleranceOf(const Se2Input& in) {
+  return in.tolerance > 0 ? in.tolerance : gm::DefaultCurveTolerance(in.obstacles, in.robot);
+}
+
+gm::CspaceSe2 BuildLayers(const Se2Input& in, gm::Deadline deadline, const RequestContext& ctx) {
+  auto layers =
+      gm::BuildCspaceSe2(in.obstacles, in.robot, in.reference, in.headings, ToleranceOf(in),
+                         SumOptions(ctx.limits, deadline), LayerThreads());
+  if (!layers.ok()) ThrowComputationError(layers.error(), in.pointers);
+  if (ctx.times) ctx.times->validate_ms += layers.value().validate_ms;
+  return std::move(layers).value();
+}
+
+// What the layers guarantee, stated with every SE(2) answer.
+Json LayersJson(const gm::CspaceSe2& layers) {
+  return {{"headings", layers.layers.size()},
+          {"step", layers.step},
+          {"reach", layers.reach},
+          {"sweep_radius", layers.sweep_radius},
+          {"tolerance", layers.tolerance},
+          {"bound", layers.bound},
+          {"conservative", true}};
+}
+
+// [x, y, theta], finite.
+pl::Pose2 DecodePose(const Json& j, const std::string& pointer) {
+  if (!j.is_array() || j.size() != 3)
+    throw SchemaViolation(pointer, "expected [x, y, theta] (theta in radians)");
+  pl::Pose2 pose{{DecodeNumber(j[0], pointer + "/0"), DecodeNumber(j[1], pointer + "/1")},
+                 DecodeNumber(j[2], pointer + "/2")};
+  for (int k = 0; k < 3; ++k) {
+    const double v = k == 0 ? pose.p.x : k == 1 ? pose.p.y : pose.theta;
+    if (!std::isfinite(v)) throw SchemaViolation(pointer + "/" + std::to_string(k), "not finite");
+  }
+  return pose;
+}
+
+gm::PolygonSet AtHeading(const Se2Input& in, double theta, const gm::MinkowskiOptions& options) {
+  auto cspace =
+      gm::CspaceAtHeading(in.obstacles, in.robot, in.reference, theta, ToleranceOf(in), options);
+  if (!cspace.ok()) ThrowComputationError(cspace.error(), in.pointers);
+  return std::move(cspace.value().obstacles);
+}
+
+}  // namespace
+
+Json HandleCspaceSe2(const Json& body, const RequestContext& ctx) {
+  const auto start = std::chrono::steady_clock::now();
+  ObjectReader reader(body, "");
+  const Se2Input in = ReadSe2Input(reader, ctx.limits);
+  const gm::Deadline deadline = ReadDeadline(reader, ctx);
+  reader.Finish();
+  const gm::CspaceSe2 layers = BuildLayers(in, deadline, ctx);
+  Json list = Json::array();
+  std::size_t components = 0;
+  for (std::size_t i = 0; i < layers.layers.size(); ++i) {
+    const gm::PolygonSet& set = layers.layers[i].obstacles;
+    const double heading = gm::LayerHeading(i, layers.layers.size());
+    components += set.size();
+    list.push_back({{"heading", heading},
+                    {"interval", {heading - layers.step / 2, heading + layers.step / 2}},
+                    {"obstacles", EncodePolygonSetPacked(set)},
+                    {"area", gm::Area(set)}});
+  }
+  Json out = LayersJson(layers);
+  out["layers"] = std::move(list);
+  out["stats"] = {{"obstacles", in.obstacles.size()},
+                  {"components", components},
+                  {"elapsed_ms", ElapsedMs(start)}};
+  return out;
+}
+
+Json HandlePlanSe2(const Json& body, const RequestContext& ctx) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ObjectReader reader(body, "");
+  const Se2Input in = ReadSe2Input(reader, ctx.limits);
+  pl::Se2Query q;
+  q.start = DecodePose(reader.Required("start"), "/start");
+  q.goal = DecodePose(reader.Required("goal"), "/goal");
+  ObjectReader bounds(reader.Required("bounds"), "/bounds");
+  const gm::Point2 lo = DecodePoint2(bounds.Required("min"), "/bounds/min");
+  const gm::Point2 hi = DecodePoint2(bounds.Required("max"), "/bounds/max");
+  bounds.Finish();
+  const double res = DecodeNumber(reader.Required("resolution"), "/resolution");
+  if (const Json* s = reader.Optional("search")) {
+    const std::string name = s->is_string() ? s->get<std::string>() : "";
+    if (name != "astar" && name != "any_angle")
+      throw SchemaViolation("/search", "search must be \"astar\" or \"any_angle\"");
+    q.search = name == "astar" ? pl::Search::kAStar : pl::Search::kAnyAngle;
+  }
+  const Json* turn_cost = reader.Optional("turn_cost");
+  if (turn_cost != nullptr) {
+    q.turn_cost = DecodeNumber(*turn_cost, "/turn_cost");
+    if (!(q.turn_cost >= 0) || !std::isfinite(q.turn_cost))
+      throw SchemaViolation("/turn_cost", "turn_cost must be a finite number >= 0");
+  }
+  q.deadline = ReadDeadline(reader, ctx);
+  reader.Finish();
+  if (!(hi.x > lo.x && hi.y > lo.y))
+    throw SchemaViolation("/bounds", "bounds.max must exceed bounds.min in x and y");
+  if (!(res > 0)) throw SchemaViolation("/resolution", "resolution must be positive");
+  const double layers_count = static_cast<double>(in.headings);
+  const std::vector<int> n =
+      GridDimensions({hi.x - lo.x, hi.y - lo.y}, res, ctx.limits, "/resolution", layers_count);
+  const pl::GridFrame frame{lo, res, n[0], n[1]};
+  ReserveGridMemory(ctx, double(n[0]) * n[1] * layers_count, "/resolution");
+
+  gm::CspaceSe2 layers = BuildLayers(in, q.deadline, ctx);
+  const gm::MinkowskiOptions options = SumOptions(ctx.limits, q.deadline);
+  const pl::FreeSpace2d start_space(AtHeading(in, q.start.theta, options));
+  const pl::FreeSpace2d goal_space(AtHeading(in, q.goal.theta, options));
+  const double layers_ms = ElapsedMs(t0);
+  if (turn_cost == nullptr) q.turn_cost = layers.reach + in.robot.radius;
+  std::vector<gm::PolygonSet> sets;
+  for (gm::Cspace2& layer : layers.layers) sets.push_back(std::move(layer.obstacles));
+  const pl::LayeredGrid2 space(std::move(sets), frame, LayerThreads());
+  const pl::Se2Plan plan = pl::PlanSe2(space, start_space, goal_space, q);
+
+  Json path = Json::array();
+  for (const pl::Pose2& p : plan.path) path.push_back({p.p.x, p.p.y, p.theta});
+  return {{"status", pl::PlanStatusName(plan.status)},
+          {"path", std::move(path)},
+          {"length", plan.length},
+          {"turning", plan.turning},
+          {"cost", plan.cost},
+          {"turn_cost", q.turn_cost},
+          {"search", pl::SearchName(q.search)},
+          {"layers", LayersJson(layers)},
+          {"stats",
+           {{"expanded", plan.expanded},
+            {"cells", plan.cells},
+            {"layers_ms", layers_ms},
+            {"elapsed_ms", ElapsedMs(t0)}}}};
+}
+
+}  // namespace cspace::server::internal

@@ -1,0 +1,162 @@
+// The SE(2) routes through the request core: a rod that turns a corridor
+// corner, one too long to, the layers' statement, and errors naming fields.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <numbers>
+
+#include "cspace/server/api.h"
+#include "json_schema_check.h"
+
+namespace cspace::server {
+namespace {
+
+using Json = nlohmann::json;
+constexpr double kPi = std::numbers::pi;
+
+const testing::SchemaChecker& Schemas() {
+  static const testing::SchemaChecker checker(CSPACE_PROTO_DIR);
+  return checker;
+}
+
+void ExpectConforms(const std::string& schema, const Json& value) {
+  const auto errors = Schemas().Check(schema, value);
+  EXPECT_TRUE(errors.empty()) << schema << ": " << (errors.empty() ? "" : errors[0]);
+}
+
+Json Box(double x0, double y0, double x1, double y1) {
+  return {{"outer", {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}}};
+}
+
+// An L corridor one unit wide (y in [0, 1] for x in [0, 10], then x in
+// [9, 10] up to y = 10) and a rod 0.1 wide about its centre.
+Json CorridorPlan(double rod, double start_x = 1.5) {
+  return {{"obstacles",
+           {Box(-1, -1, 11, 0), Box(-1, 1, 9, 11), Box(10, 0, 11, 11), Box(-1, 0, 0, 1),
+            Box(9, 10, 10, 11)}},
+          {"robot", Box(-rod / 2, -0.05, rod / 2, 0.05)},
+          {"start", {start_x, 0.5, 0.0}},
+          {"goal", {9.5, 8.0, kPi / 2}},
+          {"bounds", {{"min", {-1, -1}}, {"max", {11, 11}}}},
+          {"resolution", 0.1},
+          {"headings", 36}};
+}
+
+ApiResponse Post(const std::string& path, const Json& body) {
+  return Api().Handle({"POST", path, body.dump()});
+}
+
+Json Ok(const std::string& path, const Json& body) {
+  const ApiResponse r = Post(path, body);
+  EXPECT_EQ(r.status, 200) << path << ": " << r.body;
+  return Json::parse(r.body);
+}
+
+TEST(Se2Api, ARodTurnsTheCornerAndTheAnswerSaysWhatItGuarantees) {
+  const Json body = CorridorPlan(1.6);
+  ExpectConforms("planse2.request.schema.json", body);
+  for (const char* search : {"astar", "any_angle"}) {
+    Json b = body;
+    b["search"] = search;
+    const Json j = Ok("/v1/plan/se2", b);
+    ExpectConforms("planse2.response.schema.json", j);
+    ASSERT_EQ(j["status"], "found") << search;
+    EXPECT_EQ(j["search"], search);
+    EXPECT_EQ(j["path"].front(), body["start"]);
+    EXPECT_EQ(j["path"].back(), body["goal"]);
+    const Json& layers = j["layers"];
+    EXPECT_EQ(layers["headings"], 36);
+    EXPECT_EQ(layers["conservative"], true);
+    const double reach = std::hypot(0.8, 0.05);
+    EXPECT_NEAR(layers["reach"].get<double>(), reach, 1e-12);
+    EXPECT_NEAR(layers["sweep_radius"].get<double>(), 2 * reach * std::sin(2 * kPi / 36 / 4),
+                1e-12);
+    EXPECT_GE(layers["bound"].get<double>(), layers["sweep_radius"].get<double>());
+    // The default turn cost is the reach, and the cost adds it up.
+    EXPECT_DOUBLE_EQ(j["turn_cost"].get<double>(), layers["reach"].get<double>());
+    EXPECT_NEAR(j["cost"].get<double>(),
+                j["length"].get<double>() + reach * j["turning"].get<double>(), 1e-9);
+    EXPECT_GE(j["turning"].get<double>(), kPi / 2 - 1e-9);
+    for (std::size_t k = 1; k < j["path"].size(); ++k) {
+      const Json &a = j["path"][k - 1], &c = j["path"][k];
+      EXPECT_TRUE((a[0] == c[0] && a[1] == c[1]) || a[2] == c[2]) << "motion " << k;
+    }
+  }
+}
+
+TEST(Se2Api, ARodTooLongToTurnHasNoPath) {
+  const Json j = Ok("/v1/plan/se2", CorridorPlan(3.0, 2.0));
+  EXPECT_EQ(j["status"], "no_path");
+  EXPECT_TRUE(j["path"].empty());
+  ExpectConforms("planse2.response.schema.json", j);
+}
+
+TEST(Se2Api, LayersCoverTheirIntervalsAndADiskNeedsNoSweep) {
+  const Json body = {{"obstacles", {Box(0, 0, 1, 1), Box(3, 0, 4, 2)}},
+                     {"robot", Box(-0.5, -0.1, 0.5, 0.1)},
+                     {"headings", 8}};
+  ExpectConforms("cspacese2.request.schema.json", body);
+  const Json j = Ok("/v1/cspace/se2", body);
+  ExpectConforms("cspacese2.response.schema.json", j);
+  ASSERT_EQ(j["layers"].size(), 8u);
+  const Json flat =
+      Ok("/v1/cspace/2d", {{"obstacles", body["obstacles"]}, {"robot", body["robot"]}});
+  for (std::size_t i = 0; i < 8; ++i) {
+    const Json& layer = j["layers"][i];
+    EXPECT_NEAR(layer["heading"].get<double>(), 2 * kPi * i / 8, 1e-15);
+    EXPECT_NEAR(layer["interval"][1].get<double>() - layer["interval"][0].get<double>(), kPi / 4,
+                1e-15);
+    // The layers about 0 and pi (the rod is symmetric) hold the heading-0
+    // C-space, grown for the sweep.
+    if (i % 4 == 0) {
+      EXPECT_GT(layer["area"].get<double>(), flat["area"].get<double>());
+    }
+  }
+  const Json disk =
+      Ok("/v1/cspace/se2",
+         {{"obstacles", body["obstacles"]}, {"robot", {{"disk", 0.3}}}, {"headings", 4}});
+  EXPECT_EQ(disk["sweep_radius"], 0.0);
+  const Json disk_flat =
+      Ok("/v1/cspace/2d", {{"obstacles", body["obstacles"]}, {"robot", {{"disk", 0.3}}}});
+  for (const Json& layer : disk["layers"]) EXPECT_EQ(layer["obstacles"], disk_flat["obstacles"]);
+}
+
+TEST(Se2Api, ErrorsNameTheField) {
+  auto problem = [](Json body) {
+    const ApiResponse r = Post("/v1/plan/se2", body);
+    EXPECT_EQ(r.status, 422) << body.dump().substr(0, 60) << ": " << r.body;
+    const Json p = Json::parse(r.body);
+    if (!p.contains("errors")) return std::pair<std::string, std::string>();
+    return std::pair<std::string, std::string>(
+        p["errors"].empty() ? "" : p["errors"][0]["pointer"].get<std::string>(),
+        p.value("code", ""));
+  };
+  Json b = CorridorPlan(1.6);
+  b["headings"] = 3;
+  EXPECT_EQ(problem(b).first, "/headings");
+  b = CorridorPlan(1.6);
+  b["start"] = {1.5, 0.5};
+  EXPECT_EQ(problem(b).first, "/start");
+  b["start"] = {1.5, 0.5, "north"};
+  EXPECT_EQ(problem(b).first, "/start/2");
+  b = CorridorPlan(1.6);
+  b["turn_cost"] = -1;
+  EXPECT_EQ(problem(b).first, "/turn_cost");
+  b = CorridorPlan(1.6);
+  b["search"] = "exact";
+  EXPECT_EQ(problem(b).first, "/search");
+  b = CorridorPlan(1.6);
+  b["resolution"] = 1e-3;  // 12 000^2 cells x 36 layers
+  EXPECT_EQ(problem(b), (std::pair<std::string, std::string>("/resolution", "too_many_cells")));
+  b = CorridorPlan(1.6);
+  b["robot"] = {{"outer", {{0, 0}, {1, 1}, {1, 0}, {0, 1}}}};  // a bow tie
+  EXPECT_EQ(problem(b).first.rfind("/robot", 0), 0u) << problem(b).first;
+  b = CorridorPlan(1.6);
+  b["start"] = {1.5, 0.5, kPi / 2};
+  const Json j = Ok("/v1/plan/se2", b);
+  EXPECT_EQ(j["status"], "start_in_collision");
+}
+
+}  // namespace
+}  // namespace cspace::server
