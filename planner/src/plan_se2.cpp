@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numbers>
 #include <optional>
+#include <queue>
+#include <utility>
 
 #include "cspace/geometry/cspace_se2.h"
 #include "graph_search.h"
@@ -101,9 +104,16 @@ class Se2Graph {
         goal_layer_(geometry::LayerOf(q.goal.theta, k_)),
         start_edges_(FrameEdgeIndex(start_space.c_obstacles(), f_)),
         goal_edges_(FrameEdgeIndex(goal_space.c_obstacles(), f_)),
-        sight_(k_) {
+        sight_(k_),
+        turn_step_(q.turn_cost * (2 * std::numbers::pi / static_cast<double>(k_)) / f_.resolution) {
+    for (std::size_t i = 0; i < k_; ++i) {
+      turn_to_goal_.push_back(
+          q.turn_cost / f_.resolution *
+          std::fabs(Wrap(geometry::LayerHeading(goal_layer_, k_) - geometry::LayerHeading(i, k_))));
+    }
     entry_ = JoinEndpoint(q.start.p, start_layer_, start_edges_);
     exit_ = JoinEndpoint(q.goal.p, goal_layer_, goal_edges_);
+    if (q.search == Search::kAStar) DistanceToExits();
   }
 
   std::size_t nodes() const { return std::size_t(cells_) * k_ + 2; }
@@ -145,22 +155,55 @@ class Se2Graph {
                     [&](std::uint32_t c, double cost) { visit(base + c, cost); });
     for (const std::size_t to : {(layer + 1) % k_, (layer + k_ - 1) % k_}) {
       if (space_.grid(to).Blocked(int(cell % f_.width), int(cell / f_.width))) continue;
-      const auto node = static_cast<std::uint32_t>(to * cells_ + cell);
-      visit(node, Cost(n, node));
+      visit(static_cast<std::uint32_t>(to * cells_ + cell), turn_step_);
     }
     if (layer == start_layer_ && Joined(entry_, cell)) visit(start(), Cost(n, start()));
     if (layer == goal_layer_ && Joined(exit_, cell)) visit(goal(), Cost(n, goal()));
   }
 
-  // Octile to the goal's cell, lowered by the join's reach (the path may end
-  // at any exit), plus the turn to the goal's layer: a consistent lower bound.
+  // The grid distance from the node's cell to the nearest exit over the
+  // cells free in some layer (DistanceToExits), plus the turn to the goal's
+  // layer: each term bounds the moves of its kind from below and neither
+  // changes under the other's moves, so the sum is consistent.
   double Heuristic(std::uint32_t n) const {
     if (n >= start()) return 0.0;
-    const GridCell g = detail::CellOf(f_, q_.goal.p);
-    const double turn = std::fabs(
-        Wrap(geometry::LayerHeading(goal_layer_, k_) - geometry::LayerHeading(Layer(n), k_)));
-    return std::max(0.0, Octile(Cell(n), g) - kSqrt2 * exit_.radius) +
-           q_.turn_cost * turn / f_.resolution;
+    return to_exit_[n % cells_] + turn_to_goal_[Layer(n)];
+  }
+
+  // Dijkstra over the cells free in at least one layer from the exit cells,
+  // with the grid's 8 moves (a diagonal needs both side cells free in some
+  // layer): every path of the graph to the goal projects onto such a path to
+  // an exit, so this lower-bounds its translations. Cells that reach no exit
+  // get infinity, which prunes them. O(cells log cells + K cells).
+  void DistanceToExits() {
+    const int w = f_.width, h = f_.height;
+    OccupancyGrid blocked_everywhere(w, h);
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        bool blocked = true;
+        for (std::size_t i = 0; blocked && i < k_; ++i) blocked = space_.grid(i).Blocked(x, y);
+        blocked_everywhere.SetBlocked(x, y, blocked);
+      }
+    }
+    to_exit_.assign(cells_, std::numeric_limits<double>::infinity());
+    using Item = std::pair<double, std::uint32_t>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+    for (std::uint32_t c : exit_.cells) {
+      to_exit_[c] = 0;
+      open.push({0.0, c});
+    }
+    while (!open.empty()) {
+      const auto [d, c] = open.top();
+      open.pop();
+      if (d > to_exit_[c]) continue;
+      ForEachGridMove(blocked_everywhere, CellAt(blocked_everywhere, c),
+                      [&](std::uint32_t nb, double cost) {
+                        if (d + cost < to_exit_[nb]) {
+                          to_exit_[nb] = d + cost;
+                          open.push({d + cost, nb});
+                        }
+                      });
+    }
   }
 
   // For Lazy Theta*: whether the straight motion between two nodes is free:
@@ -213,6 +256,9 @@ class Se2Graph {
   std::vector<std::optional<EdgeIndex2d>> sight_;
   EdgeIndex2d::Seen seen_;
   detail::Join entry_, exit_;
+  std::vector<double> to_exit_;       // A*'s translation bound, per cell
+  double turn_step_;                  // a turn to a neighbouring layer, in cell units
+  std::vector<double> turn_to_goal_;  // the turn from each layer to the goal's, likewise
 };
 
 // The poses of a node path: the start, its translation to the first cell at

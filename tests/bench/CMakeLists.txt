@@ -16,9 +16,10 @@ target_compile_definitions(cspace-bench PRIVATE CSPACE_SERVER_BIN="$<TARGET_FILE
                                                 CSPACE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 add_dependencies(cspace-bench cspace-server)
 # plan2d-exact runs OMPL's RRTConnect on our exact checkers beside our exact
-# search: built when the OMPL adapter is.
+# search, se2 RRTConnect over SE(2) beside our layered planner: built when
+# the OMPL adapter is.
 if(TARGET cspace_ompl)
-  target_sources(cspace-bench PRIVATE plan2d_exact_bench.cpp)
+  target_sources(cspace-bench PRIVATE plan2d_exact_bench.cpp se2_bench.cpp)
   target_link_libraries(cspace-bench PRIVATE cspace_ompl)
   target_compile_definitions(cspace-bench PRIVATE CSPACE_BENCH_OMPL=1)
 endif()

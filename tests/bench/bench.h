@@ -28,6 +28,7 @@ int RunPlan3d();  // part of RunPlan's table
 int RunMinkowski3d();
 int RunQuery();
 int RunPlan2dExact();  // with the OMPL adapter only
+int RunSe2();          // with the OMPL adapter only: SE(2) against RRTConnect
 int RunE2e();          // the real server on loopback
 int RunCurved();       // polygon (+) disk against Clipper and CGAL
 

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
       {"curved", &cspace::bench::RunCurved},
 #ifdef CSPACE_BENCH_OMPL
       {"plan2d-exact", &cspace::bench::RunPlan2dExact},
+      {"se2", &cspace::bench::RunSe2},
 #endif
   };
   int status = 0;
