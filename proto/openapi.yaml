@@ -198,6 +198,21 @@ paths:
             application/json:
               schema: {oneOf: [{$ref: 'plan2d.response.schema.json'}, {$ref: 'plan3d.response.schema.json'}]}
         default: {$ref: '#/components/responses/Problem'}
+  /v1/scenes/{id}/plan/se2:
+    parameters: [{$ref: '#/components/parameters/SceneId'}]
+    post:
+      summary: A turning robot's path in a stored 2D scene; the body of /v1/plan/se2 without obstacles, its layers cached.
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {description: 'planse2.request.schema.json without "obstacles"', type: object}
+      responses:
+        '200':
+          description: The plan (stats also say cache hit or miss)
+          content:
+            application/json: {schema: {$ref: 'planse2.response.schema.json'}}
+        default: {$ref: '#/components/responses/Problem'}
   /v1/scenes/{id}/query:
     parameters: [{$ref: '#/components/parameters/SceneId'}]
     post:

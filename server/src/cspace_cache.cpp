@@ -44,6 +44,18 @@ CachedCspace::CachedCspace(geometry::Cspace2 cspace)
 CachedCspace::CachedCspace(geometry::Cspace3 cspace)
     : dimension_(3), cspace3_(std::move(cspace)), bytes_(EstimateBytes(cspace2_, cspace3_)) {}
 
+// The layers' polygons (a ring vertex is 16 bytes, plus each ring's and
+// polygon's own), copied once more for each plan's grid.
+CachedCspace::CachedCspace(geometry::CspaceSe2 layers) : dimension_(2), layers_(std::move(layers)) {
+  bytes_ = 512;
+  for (const geometry::Cspace2& layer : layers_.layers) {
+    for (const auto& p : layer.obstacles) {
+      bytes_ += 2 * (96 + 16 * p.outer.size());
+      for (const auto& h : p.holes) bytes_ += 2 * (32 + 16 * h.size());
+    }
+  }
+}
+
 CachedCspace::~CachedCspace() = default;
 
 const std::vector<geometry::ConvexObstacle3>& CachedCspace::Contacts() const {

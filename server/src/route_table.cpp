@@ -151,6 +151,8 @@ const std::array kTable = {
         &HandleSceneCspace, kComputes | kNeedsStore},
   Route{{"POST", "/v1/scenes/{id}/plan", "a path in a stored scene", ""}, &HandleScenePlan,
         kComputes | kNeedsStore},
+  Route{{"POST", "/v1/scenes/{id}/plan/se2", "a path for a turning robot in a stored 2D scene",
+         ""}, &HandleScenePlanSe2, kComputes | kNeedsStore},
   Route{{"POST", "/v1/scenes/{id}/query", "inside and clearance of points in a stored scene", ""},
         &HandleSceneQuery, kComputes | kNeedsStore},
 };

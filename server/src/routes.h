@@ -10,10 +10,12 @@
 #include <optional>
 #include "cspace/geometry/cspace_2d.h"
 #include "cspace/geometry/cspace_3d.h"
+#include "cspace/geometry/cspace_se2.h"
 #include "cspace/geometry/minkowski_sum_2d.h"
 
 #include "cspace/geometry/convex_obstacle_3d.h"
 #include "cspace/planner/plan.h"
+#include "cspace/planner/plan_se2.h"
 #include "cspace/planner/rasterize_2d.h"
 #include "cspace/planner/voxel_3d.h"
 #include "cspace/server/api.h"
@@ -57,6 +59,7 @@ ApiResponse HandleDeleteScene(const RequestContext& ctx);
 ApiResponse HandleRenderScene(const RequestContext& ctx);
 ApiResponse HandleSceneCspace(const RequestContext& ctx);
 ApiResponse HandleScenePlan(const RequestContext& ctx);
+ApiResponse HandleScenePlanSe2(const RequestContext& ctx);
 ApiResponse HandleSceneQuery(const RequestContext& ctx);
 
 // The body as JSON: 413 over the size limit, 400 when malformed or nested too deep.
@@ -119,6 +122,42 @@ Plan2dQuery ReadPlan2dQuery(ObjectReader& reader, const RequestContext& ctx);
 // answered_by, complete_to (on a stated no_path) and stats.
 Json RunPlan2d(const planner::ShortestPaths2d& paths, const Plan2dQuery& query,
                std::chrono::steady_clock::time_point t0);
+
+// Shared by the SE(2) routes and the scene's: a turning robot among the
+// obstacles, and the layers asked for (se2_routes.cpp).
+struct Se2Input {
+  std::vector<geometry::RoundedShape2> obstacles;
+  std::size_t vertices = 0;  // the obstacles'
+  geometry::RoundedShape2 robot;
+  geometry::Point2 reference{0.0, 0.0};
+  std::size_t headings = 72;          // "headings", 4 to 4096
+  double tolerance = 0.0;             // "tolerance"; 0: the default
+  std::vector<std::string> pointers;  // the obstacles', the robot's, the reference's
+};
+// Reads "robot", "reference", "headings" and "tolerance" into in (after its
+// obstacles), counting the robot's vertices against the limit.
+void ReadSe2Robot(ObjectReader& reader, const ApiLimits& limits, Se2Input& in);
+// geometry::BuildCspaceSe2 (on up to 4 threads), its errors as problems and
+// its validation time counted.
+geometry::CspaceSe2 BuildLayers(const Se2Input& in, geometry::Deadline deadline,
+                                const RequestContext& ctx);
+// What the layers guarantee: headings, step, reach, sweep_radius, tolerance,
+// bound, conservative.
+Json LayersJson(const geometry::CspaceSe2& layers);
+struct Se2PlanQuery {
+  planner::Se2Query query;
+  planner::GridFrame frame;
+  bool turn_cost_given = false;  // else the robot's reach plus its radius
+};
+// Reads start, goal, bounds, resolution, search, turn_cost and timeout_ms
+// (422 naming the field; too_many_cells counts cells times headings) and
+// takes the grids' memory.
+Se2PlanQuery ReadSe2PlanQuery(ObjectReader& reader, const RequestContext& ctx,
+                              std::size_t headings);
+// The endpoints' C-spaces, the layers' grids and PlanSe2, as the answer of
+// /v1/plan/se2 (its stats.layers_ms counts from t0 to the grids).
+Json RunPlanSe2(const geometry::CspaceSe2& layers, const Se2Input& in, Se2PlanQuery query,
+                const RequestContext& ctx, std::chrono::steady_clock::time_point t0);
 
 struct Plan3dQuery {
   geometry::Point3 start, goal;

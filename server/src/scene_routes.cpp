@@ -530,6 +530,40 @@ ApiResponse HandleScenePlan(const RequestContext& ctx) {
   return PostPlan(ctx, scene, ParseBodyOf(ctx));
 }
 
+// A turning robot in a 2D scene: the body of /v1/plan/se2 without
+// obstacles; the layers cached per (robot, reference, headings, tolerance).
+ApiResponse HandleScenePlanSe2(const RequestContext& ctx) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Scene scene = LoadScene(ctx.service, ctx.params[0]);
+  if (scene.dimension != 2) {
+    throw SchemaViolation("/robot",
+                          "a turning robot plans in a 2D scene; scene " + scene.id + " is 3D");
+  }
+  const Json body = ParseBodyOf(ctx);
+  ObjectReader reader(body, "");
+  Se2Input in;
+  in.obstacles =
+      DecodeObstacles(ParseDocument(scene.obstacles), ctx.limits, in.pointers, in.vertices);
+  ReadSe2Robot(reader, ctx.limits, in);
+  const Se2PlanQuery q = ReadSe2PlanQuery(reader, ctx, in.headings);
+  reader.Finish();
+  const Json* reference = body.contains("reference") ? &body["reference"] : nullptr;
+  const std::string key = CspaceCache::Key(
+      scene.id, scene.version,
+      "se2\n" + std::to_string(in.headings) + '\n' + DumpDocument(body["robot"]) + '\n' +
+          (reference ? reference->dump() : "-") +
+          (in.tolerance > 0 ? '\n' + DumpDocument(Json(in.tolerance)) : std::string()));
+  std::shared_ptr<const CachedCspace> c = ctx.service.cache ? ctx.service.cache->Get(key) : nullptr;
+  const bool hit = c != nullptr;
+  if (!hit) {
+    c = std::make_shared<CachedCspace>(BuildLayers(in, q.query.deadline, ctx));
+    if (ctx.service.cache) ctx.service.cache->Put(key, c);
+  }
+  Json out = RunPlanSe2(c->layers(), in, q, ctx, t0);
+  out["stats"].update(CacheStats(hit, scene));
+  return DocumentResponse(ctx, 200, out);
+}
+
 ApiResponse HandleSceneQuery(const RequestContext& ctx) {
   const Scene scene = LoadScene(ctx.service, ctx.params[0]);
   if (IsRawPoints(ctx.request.content_type)) return PostRawQuery(ctx, scene);

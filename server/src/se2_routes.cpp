@@ -16,26 +16,15 @@ namespace {
 namespace gm = cspace::geometry;
 namespace pl = cspace::planner;
 
-constexpr std::size_t kDefaultHeadings = 72;
-
 // Threads one request's layers are built and rasterized on.
 int LayerThreads() {
   return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
 }
 
-// What every SE(2) request carries: the scene and the layers asked for.
-struct Se2Input {
-  std::vector<gm::RoundedShape2> obstacles;
-  gm::RoundedShape2 robot;
-  gm::Point2 reference{0.0, 0.0};
-  std::size_t headings = kDefaultHeadings;
-  double tolerance = 0.0;
-  std::vector<std::string> pointers;  // the obstacles', the robot's, the reference's
-};
-
+// "headings", or Se2Input's default.
 std::size_t ReadHeadings(ObjectReader& reader) {
   const Json* h = reader.Optional("headings");
-  if (h == nullptr) return kDefaultHeadings;
+  if (h == nullptr) return Se2Input().headings;
   if (!h->is_number_integer() || h->get<long long>() < long(gm::kMinHeadings) ||
       h->get<long long>() > long(gm::kMaxHeadings)) {
     throw SchemaViolation("/headings", "headings must be an integer from " +
@@ -45,24 +34,50 @@ std::size_t ReadHeadings(ObjectReader& reader) {
   return static_cast<std::size_t>(h->get<long long>());
 }
 
+// The request's obstacles and the rest of its Se2Input.
 Se2Input ReadSe2Input(ObjectReader& reader, const ApiLimits& limits) {
   Se2Input in;
-  std::size_t vertices = 0;
-  in.obstacles = DecodeObstacles(reader.Required("obstacles"), limits, in.pointers, vertices);
+  in.obstacles = DecodeObstacles(reader.Required("obstacles"), limits, in.pointers, in.vertices);
+  ReadSe2Robot(reader, limits, in);
+  return in;
+}
+
+// [x, y, theta], finite.
+pl::Pose2 DecodePose(const Json& j, const std::string& pointer) {
+  if (!j.is_array() || j.size() != 3)
+    throw SchemaViolation(pointer, "expected [x, y, theta] (theta in radians)");
+  pl::Pose2 pose{{DecodeNumber(j[0], pointer + "/0"), DecodeNumber(j[1], pointer + "/1")},
+                 DecodeNumber(j[2], pointer + "/2")};
+  for (int k = 0; k < 3; ++k) {
+    const double v = k == 0 ? pose.p.x : k == 1 ? pose.p.y : pose.theta;
+    if (!std::isfinite(v)) throw SchemaViolation(pointer + "/" + std::to_string(k), "not finite");
+  }
+  return pose;
+}
+
+double ToleranceOf(const Se2Input& in) {
+  return in.tolerance > 0 ? in.tolerance : gm::DefaultCurveTolerance(in.obstacles, in.robot);
+}
+
+gm::PolygonSet AtHeading(const Se2Input& in, double theta, const gm::MinkowskiOptions& options) {
+  auto cspace =
+      gm::CspaceAtHeading(in.obstacles, in.robot, in.reference, theta, ToleranceOf(in), options);
+  if (!cspace.ok()) ThrowComputationError(cspace.error(), in.pointers);
+  return std::move(cspace.value().obstacles);
+}
+
+}  // namespace
+
+void ReadSe2Robot(ObjectReader& reader, const ApiLimits& limits, Se2Input& in) {
   std::string robot_pointer;
   in.robot = DecodeShape2(reader.Required("robot"), "/robot", limits.max_vertices_per_polygon,
                           &robot_pointer);
-  CheckRequestVertices(vertices + CountVertices(in.robot), limits);
+  CheckRequestVertices(in.vertices + CountVertices(in.robot), limits);
   in.pointers.push_back(robot_pointer);
   in.pointers.push_back("/reference");
   if (const Json* r = reader.Optional("reference")) in.reference = DecodePoint2(*r, "/reference");
   in.headings = ReadHeadings(reader);
   in.tolerance = ReadTolerance(reader);
-  return in;
-}
-
-double ToleranceOf(const Se2Input& in) {
-  return in.tolerance > 0 ? in.tolerance : gm::DefaultCurveTolerance(in.obstacles, in.robot);
 }
 
 gm::CspaceSe2 BuildLayers(const Se2Input& in, gm::Deadline deadline, const RequestContext& ctx) {
@@ -84,28 +99,6 @@ Json LayersJson(const gm::CspaceSe2& layers) {
           {"bound", layers.bound},
           {"conservative", true}};
 }
-
-// [x, y, theta], finite.
-pl::Pose2 DecodePose(const Json& j, const std::string& pointer) {
-  if (!j.is_array() || j.size() != 3)
-    throw SchemaViolation(pointer, "expected [x, y, theta] (theta in radians)");
-  pl::Pose2 pose{{DecodeNumber(j[0], pointer + "/0"), DecodeNumber(j[1], pointer + "/1")},
-                 DecodeNumber(j[2], pointer + "/2")};
-  for (int k = 0; k < 3; ++k) {
-    const double v = k == 0 ? pose.p.x : k == 1 ? pose.p.y : pose.theta;
-    if (!std::isfinite(v)) throw SchemaViolation(pointer + "/" + std::to_string(k), "not finite");
-  }
-  return pose;
-}
-
-gm::PolygonSet AtHeading(const Se2Input& in, double theta, const gm::MinkowskiOptions& options) {
-  auto cspace =
-      gm::CspaceAtHeading(in.obstacles, in.robot, in.reference, theta, ToleranceOf(in), options);
-  if (!cspace.ok()) ThrowComputationError(cspace.error(), in.pointers);
-  return std::move(cspace.value().obstacles);
-}
-
-}  // namespace
 
 Json HandleCspaceSe2(const Json& body, const RequestContext& ctx) {
   const auto start = std::chrono::steady_clock::now();
@@ -133,11 +126,10 @@ Json HandleCspaceSe2(const Json& body, const RequestContext& ctx) {
   return out;
 }
 
-Json HandlePlanSe2(const Json& body, const RequestContext& ctx) {
-  const auto t0 = std::chrono::steady_clock::now();
-  ObjectReader reader(body, "");
-  const Se2Input in = ReadSe2Input(reader, ctx.limits);
-  pl::Se2Query q;
+Se2PlanQuery ReadSe2PlanQuery(ObjectReader& reader, const RequestContext& ctx,
+                              std::size_t headings) {
+  Se2PlanQuery out;
+  pl::Se2Query& q = out.query;
   q.start = DecodePose(reader.Required("start"), "/start");
   q.goal = DecodePose(reader.Required("goal"), "/goal");
   ObjectReader bounds(reader.Required("bounds"), "/bounds");
@@ -151,32 +143,35 @@ Json HandlePlanSe2(const Json& body, const RequestContext& ctx) {
       throw SchemaViolation("/search", "search must be \"astar\" or \"any_angle\"");
     q.search = name == "astar" ? pl::Search::kAStar : pl::Search::kAnyAngle;
   }
-  const Json* turn_cost = reader.Optional("turn_cost");
-  if (turn_cost != nullptr) {
+  if (const Json* turn_cost = reader.Optional("turn_cost")) {
     q.turn_cost = DecodeNumber(*turn_cost, "/turn_cost");
     if (!(q.turn_cost >= 0) || !std::isfinite(q.turn_cost))
       throw SchemaViolation("/turn_cost", "turn_cost must be a finite number >= 0");
+    out.turn_cost_given = true;
   }
   q.deadline = ReadDeadline(reader, ctx);
-  reader.Finish();
   if (!(hi.x > lo.x && hi.y > lo.y))
     throw SchemaViolation("/bounds", "bounds.max must exceed bounds.min in x and y");
   if (!(res > 0)) throw SchemaViolation("/resolution", "resolution must be positive");
-  const double layers_count = static_cast<double>(in.headings);
+  const double layers = static_cast<double>(headings);
   const std::vector<int> n =
-      GridDimensions({hi.x - lo.x, hi.y - lo.y}, res, ctx.limits, "/resolution", layers_count);
-  const pl::GridFrame frame{lo, res, n[0], n[1]};
-  ReserveGridMemory(ctx, double(n[0]) * n[1] * layers_count, "/resolution");
+      GridDimensions({hi.x - lo.x, hi.y - lo.y}, res, ctx.limits, "/resolution", layers);
+  out.frame = pl::GridFrame{lo, res, n[0], n[1]};
+  ReserveGridMemory(ctx, double(n[0]) * n[1] * layers, "/resolution");
+  return out;
+}
 
-  gm::CspaceSe2 layers = BuildLayers(in, q.deadline, ctx);
+Json RunPlanSe2(const gm::CspaceSe2& layers, const Se2Input& in, Se2PlanQuery plan_query,
+                const RequestContext& ctx, std::chrono::steady_clock::time_point t0) {
+  pl::Se2Query& q = plan_query.query;
   const gm::MinkowskiOptions options = SumOptions(ctx.limits, q.deadline);
   const pl::FreeSpace2d start_space(AtHeading(in, q.start.theta, options));
   const pl::FreeSpace2d goal_space(AtHeading(in, q.goal.theta, options));
   const double layers_ms = ElapsedMs(t0);
-  if (turn_cost == nullptr) q.turn_cost = layers.reach + in.robot.radius;
+  if (!plan_query.turn_cost_given) q.turn_cost = layers.reach + in.robot.radius;
   std::vector<gm::PolygonSet> sets;
-  for (gm::Cspace2& layer : layers.layers) sets.push_back(std::move(layer.obstacles));
-  const pl::LayeredGrid2 space(std::move(sets), frame, LayerThreads());
+  for (const gm::Cspace2& layer : layers.layers) sets.push_back(layer.obstacles);
+  const pl::LayeredGrid2 space(std::move(sets), plan_query.frame, LayerThreads());
   const pl::Se2Plan plan = pl::PlanSe2(space, start_space, goal_space, q);
 
   Json path = Json::array();
@@ -194,6 +189,15 @@ Json HandlePlanSe2(const Json& body, const RequestContext& ctx) {
             {"cells", plan.cells},
             {"layers_ms", layers_ms},
             {"elapsed_ms", ElapsedMs(t0)}}}};
+}
+
+Json HandlePlanSe2(const Json& body, const RequestContext& ctx) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ObjectReader reader(body, "");
+  const Se2Input in = ReadSe2Input(reader, ctx.limits);
+  const Se2PlanQuery q = ReadSe2PlanQuery(reader, ctx, in.headings);
+  reader.Finish();
+  return RunPlanSe2(BuildLayers(in, q.query.deadline, ctx), in, q, ctx, t0);
 }
 
 }  // namespace cspace::server::internal

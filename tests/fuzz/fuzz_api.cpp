@@ -48,6 +48,7 @@ constexpr std::array kRoutes = {
     Route{"POST", "/v1/scenes/{id}/query", true},
     Route{"POST", "/v1/cspace/se2"},
     Route{"POST", "/v1/plan/se2"},
+    Route{"POST", "/v1/scenes/{id}/plan/se2"},
 };
 
 struct World {

@@ -4,9 +4,13 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 #include "cspace/server/api.h"
+#include "cspace/server/cspace_cache.h"
+#include "cspace/server/metrics.h"
+#include "cspace/server/scene_store.h"
 #include "json_schema_check.h"
 
 namespace cspace::server {
@@ -156,6 +160,49 @@ TEST(Se2Api, ErrorsNameTheField) {
   b["start"] = {1.5, 0.5, kPi / 2};
   const Json j = Ok("/v1/plan/se2", b);
   EXPECT_EQ(j["status"], "start_in_collision");
+}
+
+// A stored scene plans a turning robot with its layers cached: the same
+// answer as the stateless route, a miss then a hit, and another number of
+// headings another entry.
+TEST(Se2Api, AStoredSceneCachesItsLayers) {
+  const std::string dir = ::testing::TempDir() + "/cspace-se2-scenes";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::string error;
+  auto store = SceneStore::Open(dir, &error);
+  ASSERT_TRUE(store) << error;
+  CspaceCache cache(64 << 20);
+  Metrics metrics;
+  const Api api({}, Service{store.get(), &cache, &metrics, ""});
+  Json body = CorridorPlan(1.6);
+  const Json scene = {{"name", "corridor"}, {"dimension", 2}, {"obstacles", body["obstacles"]}};
+  const ApiResponse created = api.Handle({"POST", "/v1/scenes", scene.dump()});
+  ASSERT_EQ(created.status, 201) << created.body;
+  const std::string path =
+      "/v1/scenes/" + Json::parse(created.body)["id"].get<std::string>() + "/plan/se2";
+  const Json stateless = Ok("/v1/plan/se2", body);
+  body.erase("obstacles");
+  auto plan = [&](const Json& b) {
+    const ApiResponse r = api.Handle({"POST", path, b.dump()});
+    EXPECT_EQ(r.status, 200) << r.body;
+    return Json::parse(r.body);
+  };
+  const Json first = plan(body), second = plan(body);
+  EXPECT_EQ(first["stats"]["cache"], "miss");
+  EXPECT_EQ(second["stats"]["cache"], "hit");
+  for (const Json* j : {&first, &second}) {
+    ExpectConforms("planse2.response.schema.json", *j);
+    EXPECT_EQ((*j)["status"], "found");
+    EXPECT_EQ((*j)["path"], stateless["path"]);
+    EXPECT_EQ((*j)["layers"], stateless["layers"]);
+  }
+  body["headings"] = 72;
+  EXPECT_EQ(plan(body)["stats"]["cache"], "miss");
+  body.erase("robot");
+  const ApiResponse missing = api.Handle({"POST", path, body.dump()});
+  EXPECT_EQ(missing.status, 422);
+  EXPECT_EQ(Json::parse(missing.body)["errors"][0]["pointer"], "/robot");
 }
 
 }  // namespace

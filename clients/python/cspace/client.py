@@ -344,6 +344,23 @@ class Client:
         return self._plan(self._json("POST", f"/v1/scenes/{_id(scene_id)}/plan", body),
                           len(start))
 
+    def scene_plan_se2(self, scene_id: str, robot, start: Sequence[float],
+                       goal: Sequence[float], *, bounds, resolution: float,
+                       reference: Optional[Sequence[float]] = None,
+                       headings: Optional[int] = None, search: Optional[str] = None,
+                       turn_cost: Optional[float] = None, timeout_ms: Optional[int] = None,
+                       tolerance: Optional[float] = None) -> PlanSe2:
+        """POST /v1/scenes/{id}/plan/se2: plan_se2 in a stored 2D scene, its
+        orientation layers cached (``stats["cache"]`` says hit or miss)."""
+        body = self._options(
+            {"robot": shape_in(robot), "bounds": {"min": list(bounds[0]), "max": list(bounds[1])},
+             "resolution": resolution, "start": list(start), "goal": list(goal)},
+            reference=list(reference) if reference is not None else None, headings=headings,
+            search=search, turn_cost=turn_cost, timeout_ms=timeout_ms, tolerance=tolerance)
+        j = self._json("POST", f"/v1/scenes/{_id(scene_id)}/plan/se2", body)
+        return PlanSe2(j["status"], points_out(j["path"], 3), j["length"], j["turning"],
+                       j["cost"], j["layers"], j["stats"])
+
     def scene_query(self, scene_id: str, robot, points,
                     reference: Optional[Sequence[float]] = None,
                     timeout_ms: Optional[int] = None) -> Query:

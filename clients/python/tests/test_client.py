@@ -117,6 +117,12 @@ def test_turning_robot_se2(client):
     assert abs(p.cost - (p.length + p.layers["reach"] * p.turning)) < 1e-9
     assert client.plan_se2((2.0, 0.5, 0.0), (9.5, 8.0, math.pi / 2), robot=rod(3.0),
                            **kw).status == "no_path"
+    scene = client.create_scene("corridor", walls)
+    in_scene = {k: v for k, v in kw.items() if k != "obstacles"}
+    cached = [client.scene_plan_se2(scene.id, rod(1.6), (1.5, 0.5, 0.0), (9.5, 8.0, math.pi / 2),
+                                    **in_scene) for _ in range(2)]
+    assert [c.stats["cache"] for c in cached] == ["miss", "hit"]
+    assert cached[1].found and cached[1].path.tolist() == p.path.tolist()
     layers = client.cspace_se2(walls[:1], rod(1.0), headings=4)
     assert len(layers["layers"]) == 4 and layers["sweep_radius"] > 0
     with pytest.raises(cspace.InvalidRequest) as e:

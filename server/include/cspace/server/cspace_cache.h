@@ -14,6 +14,7 @@
 #include "cspace/geometry/convex_obstacle_3d.h"
 #include "cspace/geometry/cspace_2d.h"
 #include "cspace/geometry/cspace_3d.h"
+#include "cspace/geometry/cspace_se2.h"
 
 namespace cspace::planner {
 class ClearanceIndex2d;
@@ -31,9 +32,12 @@ class CachedCspace {
  public:
   explicit CachedCspace(geometry::Cspace2 cspace);
   explicit CachedCspace(geometry::Cspace3 cspace);
+  // A turning robot's orientation layers (a 2D scene's, for /plan/se2).
+  explicit CachedCspace(geometry::CspaceSe2 layers);
   ~CachedCspace();
 
   int dimension() const { return dimension_; }
+  const geometry::CspaceSe2& layers() const { return layers_; }
   const geometry::Cspace2& cspace2() const { return cspace2_; }
   const geometry::Cspace3& cspace3() const { return cspace3_; }
   // 3D: the exact contact tests of the C-obstacles (planning).
@@ -50,6 +54,7 @@ class CachedCspace {
   int dimension_;
   geometry::Cspace2 cspace2_;
   geometry::Cspace3 cspace3_;
+  geometry::CspaceSe2 layers_;
   std::size_t bytes_ = 0;
   mutable std::once_flag contacts_once_, clearance_once_, paths_once_;
   mutable std::vector<geometry::ConvexObstacle3> contacts_;
