@@ -43,41 +43,49 @@ std::string PolygonPath(const geometry::PolygonWithHoles& p) {
   return d;
 }
 
-std::string ShapeElement(const geometry::RoundedShape2& o) {
+// The shape in `colour` (a fill, and for curved shapes a stroke as wide as
+// its diameter), with `extra` attributes (opacity) on the element.
+std::string ShapeElement(const geometry::RoundedShape2& o, const std::string& colour = "#888",
+                         const std::string& extra = "") {
   using Core = geometry::RoundedShape2::Core;
   const std::string width = Num(2 * o.radius);
   switch (o.core) {
     case Core::kPoint:
-      return "<circle fill=\"#888\" cx=\"" + Num(o.a.x) + "\" cy=\"" + Num(-o.a.y) + "\" r=\"" +
-             Num(o.radius) + "\"/>\n";
+      return "<circle fill=\"" + colour + "\"" + extra + " cx=\"" + Num(o.a.x) + "\" cy=\"" +
+             Num(-o.a.y) + "\" r=\"" + Num(o.radius) + "\"/>\n";
     case Core::kSegment:
-      return "<path fill=\"none\" stroke=\"#888\" stroke-linecap=\"round\" stroke-width=\"" +
-             width + "\" d=\"M" + Num(o.a.x) + "," + Num(-o.a.y) + " L" + Num(o.b.x) + "," +
-             Num(-o.b.y) + "\"/>\n";
+      return "<path fill=\"none\" stroke=\"" + colour + "\"" + extra +
+             " stroke-linecap=\"round\" stroke-width=\"" + width + "\" d=\"M" + Num(o.a.x) + "," +
+             Num(-o.a.y) + " L" + Num(o.b.x) + "," + Num(-o.b.y) + "\"/>\n";
     case Core::kPolygon:
       break;
   }
   if (!o.curved()) {
-    return "<path fill=\"#888\" fill-rule=\"evenodd\" d=\"" + PolygonPath(o.polygon) + "\"/>\n";
+    return "<path fill=\"" + colour + "\"" + extra + " fill-rule=\"evenodd\" d=\"" +
+           PolygonPath(o.polygon) + "\"/>\n";
   }
-  return "<path fill=\"#888\" fill-rule=\"evenodd\" stroke=\"#888\" stroke-linejoin=\"round\" "
-         "stroke-width=\"" +
-         width + "\" d=\"" + PolygonPath(o.polygon) + "\"/>\n";
+  return "<path fill=\"" + colour + "\"" + extra + " fill-rule=\"evenodd\" stroke=\"" + colour +
+         "\" stroke-linejoin=\"round\" stroke-width=\"" + width + "\" d=\"" +
+         PolygonPath(o.polygon) + "\"/>\n";
+}
+
+void AddShape(Frame& f, const geometry::RoundedShape2& o) {
+  if (o.core == geometry::RoundedShape2::Core::kPolygon) {
+    for (const Point2& p : o.polygon.outer) f.Add(p, o.radius);
+  } else {
+    f.Add(o.a, o.radius);
+    f.Add(o.b, o.radius);
+  }
 }
 
 }  // namespace
 
 std::string RenderSvg(const std::vector<geometry::RoundedShape2>& obstacles,
-                      const geometry::PolygonSet* c_obstacles, const std::vector<Point2>& path) {
+                      const geometry::PolygonSet* c_obstacles, const std::vector<Point2>& path,
+                      const std::vector<geometry::RoundedShape2>& footprints) {
   Frame f;
-  for (const auto& o : obstacles) {
-    if (o.core == geometry::RoundedShape2::Core::kPolygon) {
-      for (const Point2& p : o.polygon.outer) f.Add(p, o.radius);
-    } else {
-      f.Add(o.a, o.radius);
-      f.Add(o.b, o.radius);
-    }
-  }
+  for (const auto& o : obstacles) AddShape(f, o);
+  for (const auto& o : footprints) AddShape(f, o);
   if (c_obstacles) {
     for (const auto& o : *c_obstacles) {
       for (const Point2& p : o.outer) f.Add(p);
@@ -100,6 +108,11 @@ std::string RenderSvg(const std::vector<geometry::RoundedShape2>& obstacles,
       s += "<path fill=\"#d33\" fill-opacity=\"0.15\" stroke=\"#d33\" stroke-width=\"" +
            Num(stroke) + "\" fill-rule=\"evenodd\" d=\"" + PolygonPath(o) + "\"/>\n";
     }
+    s += "</g>\n";
+  }
+  if (!footprints.empty()) {
+    s += "<g id=\"footprints\">\n";
+    for (const auto& o : footprints) s += ShapeElement(o, "#13c", " fill-opacity=\"0.15\"");
     s += "</g>\n";
   }
   if (!path.empty()) {

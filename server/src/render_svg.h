@@ -15,9 +15,12 @@ namespace cspace::server::internal {
 // even-odd rule. Curved obstacles are drawn exactly, as SVG strokes are
 // Minkowski sums with a disk: a disk as a circle, a capsule as its segment
 // stroked with round caps, a rounded polygon filled and stroked with round
-// joins, the stroke twice the radius wide.
+// joins, the stroke twice the radius wide. Footprints (a turning robot placed
+// along its path) are drawn the same way in translucent blue, in a group
+// with id "footprints".
 std::string RenderSvg(const std::vector<geometry::RoundedShape2>& obstacles,
                       const geometry::PolygonSet* c_obstacles,
-                      const std::vector<geometry::Point2>& path);
+                      const std::vector<geometry::Point2>& path,
+                      const std::vector<geometry::RoundedShape2>& footprints = {});
 
 }  // namespace cspace::server::internal

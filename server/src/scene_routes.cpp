@@ -8,6 +8,7 @@
 
 #include "admission.h"
 #include "cspace/geometry/measure_2d.h"
+#include "cspace/geometry/transform_2d.h"
 #include "cspace/planner/point_query_2d.h"
 #include "cspace/planner/point_query_3d.h"
 #include "cspace/server/cspace_cache.h"
@@ -245,6 +246,18 @@ ApiResponse PostQuery(const RequestContext& ctx, const Scene& scene, const Json&
 
 // GET /v1/scenes/{id}/render.svg?robot=JSON&reference=JSON&path=JSON: the
 // obstacles, the C-obstacles of the robot when one is given, the path.
+// The robot turned by theta about its reference and moved so that the
+// reference is at p (for drawing; rounded once more).
+gm::RoundedShape2 PlacedShape(const gm::RoundedShape2& robot, gm::Point2 reference, gm::Point2 p,
+                              double theta) {
+  gm::RoundedShape2 out = gm::TurnAbout(robot, reference, theta).shape;
+  const gm::Vector2 t = p - reference;
+  out.polygon = gm::Translate(out.polygon, t);
+  out.a = out.a + t;
+  out.b = out.b + t;
+  return out;
+}
+
 ApiResponse RenderScene(const RequestContext& ctx, const Scene& scene) {
   const ApiLimits& limits = ctx.limits;
   const ApiRequest& request = ctx.request;
@@ -265,24 +278,46 @@ ApiResponse RenderScene(const RequestContext& ctx, const Scene& scene) {
   std::size_t vertices = 0;
   const auto obstacles =
       DecodeObstacles(ParseDocument(scene.obstacles), limits, pointers, vertices);
+  // A path of poses [x, y, theta] is a turning robot's: the robot is drawn
+  // along it (up to 60 poses spread over it, and its end) instead of the
+  // C-obstacles of one heading.
+  std::vector<gm::Point2> path;
+  std::vector<double> headings;
+  if (auto p = param("path")) {
+    if (!p->is_array()) throw SchemaViolation("?path", "path must be an array of points");
+    for (std::size_t i = 0; i < p->size(); ++i) {
+      const std::string pointer = "?path/" + std::to_string(i);
+      const Json& q = (*p)[i];
+      const bool pose = q.is_array() && q.size() == 3 && (i == 0 || !headings.empty());
+      if (pose) headings.push_back(DecodeNumber(q[2], pointer + "/2"));
+      path.push_back(pose ? gm::Point2{DecodeNumber(q[0], pointer + "/0"),
+                                       DecodeNumber(q[1], pointer + "/1")}
+                          : DecodePoint2(q, pointer));
+    }
+  }
   std::shared_ptr<const CachedCspace> cspace;
+  std::vector<gm::RoundedShape2> footprints;
   if (auto robot = param("robot")) {
     Json body = {{"robot", *robot}};
     if (auto ref = param("reference")) body["reference"] = *ref;
     ObjectReader reader(body, "");
-    bool hit = false;
-    cspace = SceneCspace(ctx, scene, reader, ReadDeadline(reader, ctx), &hit);
-  }
-  std::vector<gm::Point2> path;
-  if (auto p = param("path")) {
-    if (!p->is_array()) throw SchemaViolation("?path", "path must be an array of points");
-    for (std::size_t i = 0; i < p->size(); ++i) {
-      path.push_back(DecodePoint2((*p)[i], "?path/" + std::to_string(i)));
+    if (!headings.empty()) {
+      Se2Input in;
+      ReadSe2Robot(reader, limits, in);
+      const std::size_t step = std::max<std::size_t>(1, (path.size() + 59) / 60);
+      for (std::size_t i = 0; i < path.size(); ++i) {
+        if (i % step != 0 && i + 1 != path.size()) continue;
+        footprints.push_back(PlacedShape(in.robot, in.reference, path[i], headings[i]));
+      }
+    } else {
+      bool hit = false;
+      cspace = SceneCspace(ctx, scene, reader, ReadDeadline(reader, ctx), &hit);
     }
   }
   ApiResponse r{200,
                 "image/svg+xml",
-                RenderSvg(obstacles, cspace ? &cspace->cspace2().obstacles : nullptr, path),
+                RenderSvg(obstacles, cspace ? &cspace->cspace2().obstacles : nullptr, path,
+                          footprints),
                 {}};
   return r;
 }

@@ -200,5 +200,59 @@ TEST(WebE2e, SvgPictureOfAScene) {
   EXPECT_EQ(c.Get("/v1/scenes/" + id + "/render.svg?path=%5Bnot")->status, 400);
 }
 
+// A turning bar in an L corridor: the page plans over (x, y, heading) on
+// the scene (/plan/se2) and draws the bar's footprints along the path;
+// render.svg draws them for a path of poses, instead of one heading's
+// C-obstacles.
+TEST(WebE2e, PageAndPictureDrawATurningRobotsFootprints) {
+  const std::string dir = ::testing::TempDir() + "/cspace-web-se2";
+  std::filesystem::remove_all(dir);
+  ServerProcess server(CSPACE_SERVER_BIN, {"--data-dir", dir, "--no-access-log"});
+  ASSERT_TRUE(server.ok());
+  httplib::Client c("127.0.0.1", server.port());
+  auto box = [](double x0, double y0, double x1, double y1) {
+    return nlohmann::json{{"outer", {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}}};
+  };
+  const nlohmann::json scene = {{"name", "corridor"},
+                                {"dimension", 2},
+                                {"obstacles",
+                                 {box(-1, -1, 11, 0), box(-1, 1, 9, 11), box(10, 0, 11, 11),
+                                  box(-1, 0, 0, 1), box(9, 10, 10, 11)}}};
+  const auto created = c.Post("/v1/scenes", scene.dump(), "application/json");
+  ASSERT_TRUE(created);
+  ASSERT_EQ(created->status, 201) << created->body;
+  const std::string id = nlohmann::json::parse(created->body)["id"];
+  // The bar is 8 x 2 half-heights: 1.2 x 0.3, too long to pass the corner end-on.
+  const std::string url = "http://127.0.0.1:" + std::to_string(server.port()) + "/?scene=" + id +
+                          "&robot=bar&half=0.15&start=1.5,0.5,0&goal=9.5,8,90";
+  std::string dom;
+  ASSERT_NO_FATAL_FAILURE(LoadPage(dir, url, &dom));
+  EXPECT_NE(dom.find("data-state=\"planned:found\""), std::string::npos) << dom.substr(0, 2000);
+  EXPECT_NE(dom.find("<g id=\"footprints\"><path"), std::string::npos) << "no footprints drawn";
+  EXPECT_NE(dom.find("turned"), std::string::npos) << "the status does not say it turned";
+  const std::string metrics = c.Get("/metrics")->body;
+  EXPECT_NE(metrics.find("route=\"/v1/scenes/{id}/plan/se2\",status=\"200\"} 1"),
+            std::string::npos)
+      << metrics;
+
+  const std::string robot = Encode(R"({"outer":[[-0.6,-0.15],[0.6,-0.15],[0.6,0.15],[-0.6,0.15]]})");
+  const std::string path = Encode("[[1.5,0.5,0],[9.5,0.5,0],[9.5,0.5,1.5707963267948966]]");
+  auto r = c.Get("/v1/scenes/" + id + "/render.svg?robot=" + robot + "&path=" + path);
+  ASSERT_EQ(r->status, 200) << r->body;
+  const std::size_t group = r->body.find("<g id=\"footprints\">");
+  ASSERT_NE(group, std::string::npos) << r->body;
+  EXPECT_EQ(r->body.find("<g id=\"c-obstacles\">"), std::string::npos);
+  // Three poses, three footprints; the last one upright about (9.5, 0.5):
+  // x from 9.35 to 9.65, y from -0.1 to 1.1 (SVG flips y).
+  std::size_t drawn = 0;
+  for (std::size_t at = r->body.find("fill=\"#13c\" fill-opacity", group);
+       at != std::string::npos; at = r->body.find("fill=\"#13c\" fill-opacity", at + 1)) {
+    ++drawn;
+  }
+  EXPECT_EQ(drawn, 3u);
+  EXPECT_NE(r->body.find("d=\"M9.65,0.1 L9.65,-1.1 L9.35,-1.1 L9.35,0.1 Z\""), std::string::npos)
+      << r->body;
+}
+
 }  // namespace
 }  // namespace cspace::testing
