@@ -172,10 +172,8 @@ Plan2dQuery ReadPlan2dQuery(ObjectReader& reader, const RequestContext& ctx) {
   Plan2dQuery q;
   q.start = DecodePoint2(reader.Required("start"), "/start");
   q.goal = DecodePoint2(reader.Required("goal"), "/goal");
-  ObjectReader bounds(reader.Required("bounds"), "/bounds");
-  const gm::Point2 lo = DecodePoint2(bounds.Required("min"), "/bounds/min");
-  const gm::Point2 hi = DecodePoint2(bounds.Required("max"), "/bounds/max");
-  bounds.Finish();
+  const gm::Box2 box = ReadBounds2(reader);
+  const gm::Point2 lo{box.x0, box.y0}, hi{box.x1, box.y1};
   q.search = ReadSearch(reader, /*exact_allowed=*/true);
   const bool exact = q.search == pl::Search::kExact;
   const Json* res_json = exact ? reader.Optional("resolution") : &reader.Required("resolution");
@@ -184,8 +182,6 @@ Plan2dQuery ReadPlan2dQuery(ObjectReader& reader, const RequestContext& ctx) {
     q.refine = r->get<bool>();
   }
   q.deadline = ReadDeadline(reader, ctx);
-  if (!(hi.x > lo.x && hi.y > lo.y))
-    throw SchemaViolation("/bounds", "bounds.max must exceed bounds.min in x and y");
   if (exact && res_json == nullptr) {
     // No grid: the frame only rounds the bounds up, to 1/4096 of the longer side.
     const double side = std::max(hi.x - lo.x, hi.y - lo.y);

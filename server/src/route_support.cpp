@@ -150,6 +150,16 @@ Problem PrecisionProblem(const std::string& pointer, const std::string& detail,
                  "precision_exceeded");
 }
 
+geometry::Box2 ReadBounds2(ObjectReader& reader) {
+  ObjectReader bounds(reader.Required("bounds"), "/bounds");
+  const geometry::Point2 lo = DecodePoint2(bounds.Required("min"), "/bounds/min");
+  const geometry::Point2 hi = DecodePoint2(bounds.Required("max"), "/bounds/max");
+  bounds.Finish();
+  if (!(hi.x > lo.x && hi.y > lo.y))
+    throw SchemaViolation("/bounds", "bounds.max must exceed bounds.min in x and y");
+  return {lo.x, lo.y, hi.x, hi.y};
+}
+
 std::vector<int> GridDimensions(const std::vector<double>& extents, double cell,
                                 const ApiLimits& limits, const std::string& pointer,
                                 double layers) {

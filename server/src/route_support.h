@@ -60,6 +60,10 @@ inline constexpr const char* kScaleMessage = "coordinates too large for the robo
 Problem PrecisionProblem(const std::string& pointer, const std::string& detail,
                          const char* message = kScaleMessage);
 
+// The 2D "bounds": {"min": [x, y], "max": [x, y]} with max above min in x
+// and y (422 naming /bounds or its member otherwise).
+geometry::Box2 ReadBounds2(ObjectReader& reader);
+
 // Cells along each axis of a planning grid over `extents` at `cell` size:
 // ceil(extent / cell), at least 1. Throws 422 too_many_cells (naming
 // `pointer`) when the product, times `layers` grids of that size, exceeds

@@ -290,9 +290,9 @@ ApiResponse RenderScene(const RequestContext& ctx, const Scene& scene) {
       const Json& q = (*p)[i];
       const bool pose = q.is_array() && q.size() == 3 && (i == 0 || !headings.empty());
       if (pose) headings.push_back(DecodeNumber(q[2], pointer + "/2"));
-      path.push_back(pose ? gm::Point2{DecodeNumber(q[0], pointer + "/0"),
-                                       DecodeNumber(q[1], pointer + "/1")}
-                          : DecodePoint2(q, pointer));
+      path.push_back(
+          pose ? gm::Point2{DecodeNumber(q[0], pointer + "/0"), DecodeNumber(q[1], pointer + "/1")}
+               : DecodePoint2(q, pointer));
     }
   }
   std::shared_ptr<const CachedCspace> cspace;
@@ -314,11 +314,11 @@ ApiResponse RenderScene(const RequestContext& ctx, const Scene& scene) {
       cspace = SceneCspace(ctx, scene, reader, ReadDeadline(reader, ctx), &hit);
     }
   }
-  ApiResponse r{200,
-                "image/svg+xml",
-                RenderSvg(obstacles, cspace ? &cspace->cspace2().obstacles : nullptr, path,
-                          footprints),
-                {}};
+  ApiResponse r{
+      200,
+      "image/svg+xml",
+      RenderSvg(obstacles, cspace ? &cspace->cspace2().obstacles : nullptr, path, footprints),
+      {}};
   return r;
 }
 

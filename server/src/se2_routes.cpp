@@ -132,10 +132,7 @@ Se2PlanQuery ReadSe2PlanQuery(ObjectReader& reader, const RequestContext& ctx,
   pl::Se2Query& q = out.query;
   q.start = DecodePose(reader.Required("start"), "/start");
   q.goal = DecodePose(reader.Required("goal"), "/goal");
-  ObjectReader bounds(reader.Required("bounds"), "/bounds");
-  const gm::Point2 lo = DecodePoint2(bounds.Required("min"), "/bounds/min");
-  const gm::Point2 hi = DecodePoint2(bounds.Required("max"), "/bounds/max");
-  bounds.Finish();
+  const gm::Box2 box = ReadBounds2(reader);
   const double res = DecodeNumber(reader.Required("resolution"), "/resolution");
   if (const Json* s = reader.Optional("search")) {
     const std::string name = s->is_string() ? s->get<std::string>() : "";
@@ -150,13 +147,11 @@ Se2PlanQuery ReadSe2PlanQuery(ObjectReader& reader, const RequestContext& ctx,
     out.turn_cost_given = true;
   }
   q.deadline = ReadDeadline(reader, ctx);
-  if (!(hi.x > lo.x && hi.y > lo.y))
-    throw SchemaViolation("/bounds", "bounds.max must exceed bounds.min in x and y");
   if (!(res > 0)) throw SchemaViolation("/resolution", "resolution must be positive");
   const double layers = static_cast<double>(headings);
   const std::vector<int> n =
-      GridDimensions({hi.x - lo.x, hi.y - lo.y}, res, ctx.limits, "/resolution", layers);
-  out.frame = pl::GridFrame{lo, res, n[0], n[1]};
+      GridDimensions({box.x1 - box.x0, box.y1 - box.y0}, res, ctx.limits, "/resolution", layers);
+  out.frame = pl::GridFrame{{box.x0, box.y0}, res, n[0], n[1]};
   ReserveGridMemory(ctx, double(n[0]) * n[1] * layers, "/resolution");
   return out;
 }

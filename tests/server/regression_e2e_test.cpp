@@ -125,8 +125,8 @@ std::optional<Answer> Send(httplib::Client& client, int port, const Json& reques
   }
   const std::string type = request.value("content_type", "application/json");
   if (request.value("half_close", false)) return SendHalfClosed(port, method, path, body);
-  const httplib::Result r = method == "GET"   ? client.Get(path, headers)
-                            : method == "PUT" ? client.Put(path, headers, body, type.c_str())
+  const httplib::Result r = method == "GET"      ? client.Get(path, headers)
+                            : method == "PUT"    ? client.Put(path, headers, body, type.c_str())
                             : method == "DELETE" ? client.Delete(path, headers)
                                                  : client.Post(path, headers, body, type.c_str());
   if (!r) return std::nullopt;

@@ -7,31 +7,17 @@
 #include <filesystem>
 #include <numbers>
 
+#include "api_test_support.h"
 #include "cspace/server/api.h"
 #include "cspace/server/cspace_cache.h"
 #include "cspace/server/metrics.h"
 #include "cspace/server/scene_store.h"
-#include "json_schema_check.h"
 
 namespace cspace::server {
 namespace {
 
 using Json = nlohmann::json;
 constexpr double kPi = std::numbers::pi;
-
-const testing::SchemaChecker& Schemas() {
-  static const testing::SchemaChecker checker(CSPACE_PROTO_DIR);
-  return checker;
-}
-
-void ExpectConforms(const std::string& schema, const Json& value) {
-  const auto errors = Schemas().Check(schema, value);
-  EXPECT_TRUE(errors.empty()) << schema << ": " << (errors.empty() ? "" : errors[0]);
-}
-
-Json Box(double x0, double y0, double x1, double y1) {
-  return {{"outer", {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}}};
-}
 
 // An L corridor one unit wide (y in [0, 1] for x in [0, 10], then x in
 // [9, 10] up to y = 10) and a rod 0.1 wide about its centre.

@@ -231,11 +231,11 @@ TEST(WebE2e, PageAndPictureDrawATurningRobotsFootprints) {
   EXPECT_NE(dom.find("<g id=\"footprints\"><path"), std::string::npos) << "no footprints drawn";
   EXPECT_NE(dom.find("turned"), std::string::npos) << "the status does not say it turned";
   const std::string metrics = c.Get("/metrics")->body;
-  EXPECT_NE(metrics.find("route=\"/v1/scenes/{id}/plan/se2\",status=\"200\"} 1"),
-            std::string::npos)
+  EXPECT_NE(metrics.find("route=\"/v1/scenes/{id}/plan/se2\",status=\"200\"} 1"), std::string::npos)
       << metrics;
 
-  const std::string robot = Encode(R"({"outer":[[-0.6,-0.15],[0.6,-0.15],[0.6,0.15],[-0.6,0.15]]})");
+  const std::string robot =
+      Encode(R"({"outer":[[-0.6,-0.15],[0.6,-0.15],[0.6,0.15],[-0.6,0.15]]})");
   const std::string path = Encode("[[1.5,0.5,0],[9.5,0.5,0],[9.5,0.5,1.5707963267948966]]");
   auto r = c.Get("/v1/scenes/" + id + "/render.svg?robot=" + robot + "&path=" + path);
   ASSERT_EQ(r->status, 200) << r->body;
@@ -245,8 +245,8 @@ TEST(WebE2e, PageAndPictureDrawATurningRobotsFootprints) {
   // Three poses, three footprints; the last one upright about (9.5, 0.5):
   // x from 9.35 to 9.65, y from -0.1 to 1.1 (SVG flips y).
   std::size_t drawn = 0;
-  for (std::size_t at = r->body.find("fill=\"#13c\" fill-opacity", group);
-       at != std::string::npos; at = r->body.find("fill=\"#13c\" fill-opacity", at + 1)) {
+  for (std::size_t at = r->body.find("fill=\"#13c\" fill-opacity", group); at != std::string::npos;
+       at = r->body.find("fill=\"#13c\" fill-opacity", at + 1)) {
     ++drawn;
   }
   EXPECT_EQ(drawn, 3u);
