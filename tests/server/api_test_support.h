@@ -5,8 +5,14 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
+#include <memory>
 #include <string>
 
+#include "cspace/server/api.h"
+#include "cspace/server/cspace_cache.h"
+#include "cspace/server/metrics.h"
+#include "cspace/server/scene_store.h"
 #include "json_schema_check.h"
 
 namespace cspace::server {
@@ -27,5 +33,24 @@ inline void ExpectConforms(const std::string& schema, const nlohmann::json& valu
 inline nlohmann::json Box(double x0, double y0, double x1, double y1) {
   return {{"outer", {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}}};
 }
+
+// A request core over a fresh scene store (the real SQLite file) in
+// TempDir()/name, with a C-space cache of cache_bytes.
+struct SceneApi {
+  explicit SceneApi(const std::string& name, std::size_t cache_bytes = 64 << 20)
+      : cache(cache_bytes) {
+    const std::string dir = ::testing::TempDir() + "/" + name;
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    std::string error;
+    store = SceneStore::Open(dir, &error);
+    if (!store) ADD_FAILURE() << "scene store in " << dir << ": " << error;
+    api = std::make_unique<Api>(ApiLimits{}, Service{store.get(), &cache, &metrics, ""});
+  }
+  std::unique_ptr<SceneStore> store;
+  CspaceCache cache;
+  Metrics metrics;
+  std::unique_ptr<Api> api;
+};
 
 }  // namespace cspace::server

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "api_test_support.h"
 #include "cspace/server/api.h"
 #include "cspace/server/cspace_cache.h"
 #include "cspace/server/metrics.h"
@@ -18,11 +19,7 @@ namespace {
 
 using Json = nlohmann::json;
 
-const testing::SchemaChecker& Schemas() {
-  static const testing::SchemaChecker checker(CSPACE_PROTO_DIR);
-  return checker;
-}
-
+// An answer's body, parsed: the failure shows the body as well.
 void ExpectConforms(const std::string& schema, const std::string& body) {
   const auto errors = Schemas().Check(schema, Json::parse(body));
   EXPECT_TRUE(errors.empty()) << schema << ": " << (errors.empty() ? "" : errors[0]) << "\n"
@@ -215,15 +212,9 @@ TEST(Contract, ThreeDRequestsAndResponsesMatchTheirSchemas) {
 }
 
 TEST(Contract, SceneRoutesMatchTheirSchemas) {
-  const std::string dir = ::testing::TempDir() + "/cspace-contract-scenes";
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  std::string error;
-  auto store = SceneStore::Open(dir, &error);
-  ASSERT_TRUE(store) << error;
-  CspaceCache cache(1 << 20);
-  Metrics metrics;
-  const Api api({}, Service{store.get(), &cache, &metrics, ""});
+  const SceneApi scenes("cspace-contract-scenes", 1 << 20);
+  ASSERT_TRUE(scenes.store);
+  const Api& api = *scenes.api;
   const Json box = {{"outer", {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}}};
   const Json scene = {{"name", "box"}, {"dimension", 2}, {"obstacles", {box}}};
   EXPECT_TRUE(Schemas().Check("scene.request.schema.json", scene).empty());

@@ -180,15 +180,9 @@ TEST(CurvedApi, ADiskRobotThroughAGapOfItsDiameterIsBlocked) {
 }
 
 TEST(CurvedApi, ScenesTakeCurvedObstaclesAndRobots) {
-  const std::string dir = ::testing::TempDir() + "/cspace-curved-scenes";
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  std::string error;
-  auto store = SceneStore::Open(dir, &error);
-  ASSERT_TRUE(store) << error;
-  CspaceCache cache(64 << 20);
-  Metrics metrics;
-  const Api api({}, Service{store.get(), &cache, &metrics, ""});
+  const SceneApi scenes("cspace-curved-scenes");
+  ASSERT_TRUE(scenes.store);
+  const Api& api = *scenes.api;
   const Json scene = {
       {"name", "round"},
       {"dimension", 2},

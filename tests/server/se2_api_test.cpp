@@ -152,15 +152,9 @@ TEST(Se2Api, ErrorsNameTheField) {
 // answer as the stateless route, a miss then a hit, and another number of
 // headings another entry.
 TEST(Se2Api, AStoredSceneCachesItsLayers) {
-  const std::string dir = ::testing::TempDir() + "/cspace-se2-scenes";
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  std::string error;
-  auto store = SceneStore::Open(dir, &error);
-  ASSERT_TRUE(store) << error;
-  CspaceCache cache(64 << 20);
-  Metrics metrics;
-  const Api api({}, Service{store.get(), &cache, &metrics, ""});
+  const SceneApi scenes("cspace-se2-scenes");
+  ASSERT_TRUE(scenes.store);
+  const Api& api = *scenes.api;
   Json body = CorridorPlan(1.6);
   const Json scene = {{"name", "corridor"}, {"dimension", 2}, {"obstacles", body["obstacles"]}};
   const ApiResponse created = api.Handle({"POST", "/v1/scenes", scene.dump()});
