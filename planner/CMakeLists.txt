@@ -5,6 +5,7 @@ add_library(cspace_planner
   src/free_space_2d.cpp
   src/rasterize_2d.cpp
   src/plan_se2.cpp
+  src/plan_se2_grid.cpp
   src/shortest_path_2d.cpp
   src/edge_index_2d.cpp
   src/voxel_3d.cpp

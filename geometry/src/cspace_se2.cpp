@@ -93,24 +93,26 @@ double CoreReach(const RoundedShape2& shape, Point2 reference) {
   return reach * (1 + std::ldexp(1.0, -48));
 }
 
-namespace {
+double SweepRadius(double reach, std::size_t headings) {
+  if (reach == 0) return 0.0;
+  // Half the widened step is the largest turn from a layer's heading; sin
+  // is within an ulp, so one more factor rounds rho up.
+  const double half = kTwoPi / static_cast<double>(headings) * (1 + std::ldexp(1.0, -40)) / 2;
+  return Up(2 * reach * std::sin(half / 2) * (1 + std::ldexp(1.0, -48)));
+}
 
-// The robot turned to theta and grown by `grow` plus twice the turn's
-// rounding error (rounded up): it contains the exact turned robot grown by
-// `grow`.
-RoundedShape2 TurnedRobot(const RoundedShape2& robot, Point2 reference, double theta, double grow) {
-  TurnedShape turned = TurnAbout(robot, reference, theta);
+RoundedShape2 TurnedAndGrown(const RoundedShape2& shape, Point2 reference, double theta,
+                             double grow) {
+  TurnedShape turned = TurnAbout(shape, reference, theta);
   const double extra = grow + 2 * turned.error;
   if (extra > 0) turned.shape.radius = Up(Up(turned.shape.radius + extra));
   return turned.shape;
 }
 
-}  // namespace
-
 Result<Cspace2> CspaceAtHeading(const std::vector<RoundedShape2>& obstacles,
                                 const RoundedShape2& robot, Point2 reference, double theta,
                                 double tolerance, const MinkowskiOptions& options) {
-  return BuildCurvedCspace2(obstacles, TurnedRobot(robot, reference, theta, 0.0), reference,
+  return BuildCurvedCspace2(obstacles, TurnedAndGrown(robot, reference, theta, 0.0), reference,
                             tolerance, options);
 }
 
@@ -121,20 +123,16 @@ Result<CspaceSe2> BuildCspaceSe2(const std::vector<RoundedShape2>& obstacles,
   out.step = kTwoPi / static_cast<double>(headings);
   out.tolerance = tolerance;
   out.reach = CoreReach(robot, reference);
-  // Half the widened step is the largest turn from a layer's heading; sin
-  // is within an ulp, so one more factor rounds rho up.
-  const double half = out.step * (1 + std::ldexp(1.0, -40)) / 2;
-  const double rho =
-      out.reach == 0 ? 0.0 : Up(2 * out.reach * std::sin(half / 2) * (1 + std::ldexp(1.0, -48)));
+  const double rho = SweepRadius(out.reach, headings);
   out.sweep_radius = rho;
   std::vector<std::optional<Result<Cspace2>>> built(headings);
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
   auto work = [&] {
     for (std::size_t i; !failed && (i = next++) < headings;) {
-      built[i] = BuildCurvedCspace2(obstacles,
-                                    TurnedRobot(robot, reference, LayerHeading(i, headings), rho),
-                                    reference, tolerance, options);
+      built[i] = BuildCurvedCspace2(
+          obstacles, TurnedAndGrown(robot, reference, LayerHeading(i, headings), rho), reference,
+          tolerance, options);
       if (!built[i]->ok()) failed = true;
     }
   };

@@ -13,6 +13,7 @@
 #include "graph_search.h"
 #include "grid_join.h"
 #include "parallel_ranges.h"
+#include "se2_turns.h"
 
 namespace cspace::planner {
 
@@ -30,32 +31,9 @@ LayeredGrid2::LayeredGrid2(std::vector<geometry::PolygonSet> layers, const GridF
 
 namespace {
 
-// The signed turn from a to b the shorter way, in (-pi, pi].
-double Wrap(double d) {
-  constexpr double kTwoPi = 2 * std::numbers::pi;
-  d = std::remainder(d, kTwoPi);
-  return d <= -std::numbers::pi ? d + kTwoPi : d;
-}
+using detail::Wrap;
 
 double Distance(const Point2& a, const Point2& b) { return std::hypot(a.x - b.x, a.y - b.y); }
-
-// Whether the turn from a to b at p (the shorter way, at most `step` plus
-// rounding) keeps p free in every layer the headings between cross: the
-// layers of a and b and those between them, which the intervals cover.
-bool TurnFree(const LayeredGrid2& space, const Point2& p, double a, double b) {
-  const std::size_t k = space.headings();
-  const double d = Wrap(b - a);
-  const double step = 2 * std::numbers::pi / static_cast<double>(k);
-  if (std::fabs(d) > step * (1 + 1e-9)) return false;
-  const std::size_t to = geometry::LayerOf(b, k);
-  std::size_t layer = geometry::LayerOf(a, k);
-  for (int guard = 0; guard < 3; ++guard) {
-    if (!space.space(layer).Free(p)) return false;
-    if (layer == to) return true;
-    layer = d > 0 ? (layer + 1) % k : (layer + k - 1) % k;
-  }
-  return false;
-}
 
 // Checks every motion of out.path exactly and measures it; a failed check
 // (a bug, never expected) drops the plan.
@@ -68,7 +46,8 @@ void Finish(const LayeredGrid2& space, const FreeSpace2d& start_space,
     const Pose2& a = out.path[k - 1];
     const Pose2& b = out.path[k];
     if (a.p == b.p) {
-      ok = TurnFree(space, a.p, a.theta, b.theta);
+      ok = detail::TurnFree(space.headings(), a.theta, b.theta,
+                            [&](std::size_t layer) { return space.space(layer).Free(a.p); });
       out.turning += std::fabs(Wrap(b.theta - a.theta));
     } else if (a.theta == b.theta) {
       const std::size_t layer = geometry::LayerOf(a.theta, space.headings());

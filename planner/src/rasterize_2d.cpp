@@ -101,6 +101,25 @@ OccupancyGrid RasterizeConservative(const geometry::PolygonSet& polygons, const 
   return grid;
 }
 
+std::optional<std::vector<std::pair<int, int>>> FootprintOffsets(
+    const geometry::PolygonWithHoles& footprint, int width, int height, std::size_t max_cells) {
+  double extent = 0;
+  for (const Point2& p : footprint.outer)
+    extent = std::max({extent, std::fabs(p.x), std::fabs(p.y)});
+  const int reach = CeilIndex(extent, 0, std::max(width, height)) + 1;
+  const int kx = std::min(reach, width), ky = std::min(reach, height);
+  if (double(2 * kx + 1) * double(2 * ky + 1) > double(max_cells)) return std::nullopt;
+  const GridFrame frame{{-kx - 0.5, -ky - 0.5}, 1.0, 2 * kx + 1, 2 * ky + 1};
+  const OccupancyGrid cells = RasterizeConservative({footprint}, frame);
+  std::vector<std::pair<int, int>> offsets;
+  for (int j = 0; j < cells.height(); ++j) {
+    for (int i = 0; i < cells.width(); ++i) {
+      if (cells.Blocked(i, j)) offsets.push_back({i - kx, j - ky});
+    }
+  }
+  return offsets;
+}
+
 EdgeIndex2d FrameEdgeIndex(const geometry::PolygonSet& set, const GridFrame& f) {
   return EdgeIndex2d(set, Buckets(f), MarginFor(set, f));
 }

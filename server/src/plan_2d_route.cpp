@@ -42,60 +42,24 @@ Json PlanJson(pl::PlanStatus status, Json path, double length, std::size_t expan
           {"stats", {{"expanded", expanded}, {"cells", cells}, {"elapsed_ms", ElapsedMs(start)}}}};
 }
 
-// Footprint cells of a robot polygon in cell units (x along columns, y along
-// rows, reference at the robot's cell centre): the cells whose closed square
-// meets it. Offsets of `width` columns or `height` rows and more only read
-// cells off the map, which the dilation treats as free, so the footprint is
-// rasterized in a window of at most (2 width + 1) x (2 height + 1) cells
-// whatever its size: a footprint 20 000 cells wide on a 4 x 1 map costs 45.
+// The footprint's cells (planner::FootprintOffsets); 422 too_many_cells
+// naming /robot when its window would exceed the grid limit.
 std::vector<std::pair<int, int>> FootprintOffsets(const gm::PolygonWithHoles& robot, int width,
                                                   int height, const ApiLimits& limits) {
-  double extent = 0;
-  for (const gm::Point2& p : robot.outer)
-    extent = std::max({extent, std::fabs(p.x), std::fabs(p.y)});
-  const int reach = gm::CeilIndex(extent, 0, std::max(width, height)) + 1;
-  const int kx = std::min(reach, width), ky = std::min(reach, height);
-  const std::vector<int> n = GridDimensions({2.0 * kx + 1, 2.0 * ky + 1}, 1.0, limits, "/robot");
-  pl::GridFrame frame{{-kx - 0.5, -ky - 0.5}, 1.0, n[0], n[1]};
-  const pl::OccupancyGrid cells = pl::RasterizeConservative({robot}, frame);
-  std::vector<std::pair<int, int>> offsets;
-  for (int j = 0; j < cells.height(); ++j) {
-    for (int i = 0; i < cells.width(); ++i) {
-      if (cells.Blocked(i, j)) offsets.push_back({i - kx, j - ky});
-    }
+  auto offsets = pl::FootprintOffsets(robot, width, height, limits.max_grid_cells);
+  if (!offsets) {
+    throw Problem(422, "limit-exceeded", "Request exceeds a limit",
+                  "the footprint's window of cells exceeds the limit of " +
+                      std::to_string(limits.max_grid_cells),
+                  {{"/robot", "too many cells for this footprint"}}, "too_many_cells");
   }
-  return offsets;
+  return std::move(offsets).value();
 }
 
 Json PlanOnOccupancyGrid(ObjectReader& reader, const RequestContext& ctx,
                          std::chrono::steady_clock::time_point t0) {
   const ApiLimits& limits = ctx.limits;
-  ObjectReader grid_reader(reader.Required("grid"), "/grid");
-  const Json& w = grid_reader.Required("width");
-  const Json& h = grid_reader.Required("height");
-  const Json& rows_json = grid_reader.Required("rows");
-  grid_reader.Finish();
-  if (!w.is_number_integer() || !h.is_number_integer())
-    throw SchemaViolation("/grid/width", "width and height must be integers");
-  if (!rows_json.is_array()) throw SchemaViolation("/grid/rows", "expected an array of strings");
-  std::vector<std::string> rows;
-  for (std::size_t i = 0; i < rows_json.size(); ++i) {
-    if (!rows_json[i].is_string())
-      throw SchemaViolation("/grid/rows/" + std::to_string(i), "expected a string");
-    rows.push_back(rows_json[i].get<std::string>());
-  }
-  auto parsed = pl::GridFromRows(w.get<int>(), h.get<int>(), rows, limits.max_grid_cells);
-  if (!parsed.ok()) {
-    const gm::Error& e = parsed.error();
-    if (e.status == gm::Status::kLimitExceeded) {
-      throw Problem(422, "limit-exceeded", "Request exceeds a limit", e.message,
-                    {{"/grid", "too many cells"}}, gm::LimitName(e.limit));
-    }
-    throw Problem(422, "invalid-grid", "Invalid grid", e.message,
-                  {{"/grid/rows/" + std::to_string(e.line), e.message}});
-  }
-  pl::OccupancyGrid cspace = std::move(parsed).value();
-  ReserveGridMemory(ctx, double(cspace.width()) * cspace.height(), "/grid");
+  pl::OccupancyGrid cspace = ReadOccupancyGrid(reader, ctx);
   if (const Json* robot = reader.Optional("robot")) {
     if (robot->is_object() && robot->contains("radius")) {
       ObjectReader rr(*robot, "/robot");
@@ -166,6 +130,37 @@ Json PlanOnPolygons(ObjectReader& reader, const RequestContext& ctx,
 }
 
 }  // namespace
+
+pl::OccupancyGrid ReadOccupancyGrid(ObjectReader& reader, const RequestContext& ctx) {
+  const ApiLimits& limits = ctx.limits;
+  ObjectReader grid_reader(reader.Required("grid"), "/grid");
+  const Json& w = grid_reader.Required("width");
+  const Json& h = grid_reader.Required("height");
+  const Json& rows_json = grid_reader.Required("rows");
+  grid_reader.Finish();
+  if (!w.is_number_integer() || !h.is_number_integer())
+    throw SchemaViolation("/grid/width", "width and height must be integers");
+  if (!rows_json.is_array()) throw SchemaViolation("/grid/rows", "expected an array of strings");
+  std::vector<std::string> rows;
+  for (std::size_t i = 0; i < rows_json.size(); ++i) {
+    if (!rows_json[i].is_string())
+      throw SchemaViolation("/grid/rows/" + std::to_string(i), "expected a string");
+    rows.push_back(rows_json[i].get<std::string>());
+  }
+  auto parsed = pl::GridFromRows(w.get<int>(), h.get<int>(), rows, limits.max_grid_cells);
+  if (!parsed.ok()) {
+    const gm::Error& e = parsed.error();
+    if (e.status == gm::Status::kLimitExceeded) {
+      throw Problem(422, "limit-exceeded", "Request exceeds a limit", e.message,
+                    {{"/grid", "too many cells"}}, gm::LimitName(e.limit));
+    }
+    throw Problem(422, "invalid-grid", "Invalid grid", e.message,
+                  {{"/grid/rows/" + std::to_string(e.line), e.message}});
+  }
+  pl::OccupancyGrid grid = std::move(parsed).value();
+  ReserveGridMemory(ctx, double(grid.width()) * grid.height(), "/grid");
+  return grid;
+}
 
 Plan2dQuery ReadPlan2dQuery(ObjectReader& reader, const RequestContext& ctx) {
   const ApiLimits& limits = ctx.limits;

@@ -107,6 +107,10 @@ geometry::Cspace3 ComputeCspace3d(const Cspace3dInput& input, geometry::Deadline
 // The "obstacles" of /v1/cspace/3d: each C-obstacle with its volume and input obstacle.
 Json EncodeCspace3Obstacles(const geometry::Cspace3& cspace);
 
+// The "grid" of an occupancy-grid plan ({"width", "height", "rows"}, Moving
+// AI characters; 422 naming the row), its planning memory taken.
+planner::OccupancyGrid ReadOccupancyGrid(ObjectReader& reader, const RequestContext& ctx);
+
 // The planning part of /v1/plan/2d and /v1/plan/3d, shared with the scene routes.
 struct Plan2dQuery {
   geometry::Point2 start, goal;

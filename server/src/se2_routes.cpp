@@ -2,9 +2,12 @@
 // layers (geometry/cspace_se2.h, planner/plan_se2.h).
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <optional>
 #include <thread>
 
 #include "cspace/geometry/cspace_se2.h"
+#include "cspace/geometry/index_math.h"
 #include "cspace/geometry/measure_2d.h"
 #include "cspace/planner/plan_se2.h"
 #include "route_support.h"
@@ -64,6 +67,26 @@ gm::PolygonSet AtHeading(const Se2Input& in, double theta, const gm::MinkowskiOp
       gm::CspaceAtHeading(in.obstacles, in.robot, in.reference, theta, ToleranceOf(in), options);
   if (!cspace.ok()) ThrowComputationError(cspace.error(), in.pointers);
   return std::move(cspace.value().obstacles);
+}
+
+// The "search" of an SE(2) plan: "astar" (default) or "any_angle".
+pl::Search ReadSe2Search(ObjectReader& reader) {
+  const Json* s = reader.Optional("search");
+  if (s == nullptr) return pl::Search::kAStar;
+  const std::string name = s->is_string() ? s->get<std::string>() : "";
+  if (name != "astar" && name != "any_angle")
+    throw SchemaViolation("/search", "search must be \"astar\" or \"any_angle\"");
+  return name == "astar" ? pl::Search::kAStar : pl::Search::kAnyAngle;
+}
+
+// The "turn_cost": finite and >= 0, or nullopt when absent.
+std::optional<double> ReadTurnCost(ObjectReader& reader) {
+  const Json* turn_cost = reader.Optional("turn_cost");
+  if (turn_cost == nullptr) return std::nullopt;
+  const double c = DecodeNumber(*turn_cost, "/turn_cost");
+  if (!(c >= 0) || !std::isfinite(c))
+    throw SchemaViolation("/turn_cost", "turn_cost must be a finite number >= 0");
+  return c;
 }
 
 }  // namespace
@@ -134,16 +157,9 @@ Se2PlanQuery ReadSe2PlanQuery(ObjectReader& reader, const RequestContext& ctx,
   q.goal = DecodePose(reader.Required("goal"), "/goal");
   const gm::Box2 box = ReadBounds2(reader);
   const double res = DecodeNumber(reader.Required("resolution"), "/resolution");
-  if (const Json* s = reader.Optional("search")) {
-    const std::string name = s->is_string() ? s->get<std::string>() : "";
-    if (name != "astar" && name != "any_angle")
-      throw SchemaViolation("/search", "search must be \"astar\" or \"any_angle\"");
-    q.search = name == "astar" ? pl::Search::kAStar : pl::Search::kAnyAngle;
-  }
-  if (const Json* turn_cost = reader.Optional("turn_cost")) {
-    q.turn_cost = DecodeNumber(*turn_cost, "/turn_cost");
-    if (!(q.turn_cost >= 0) || !std::isfinite(q.turn_cost))
-      throw SchemaViolation("/turn_cost", "turn_cost must be a finite number >= 0");
+  q.search = ReadSe2Search(reader);
+  if (const std::optional<double> turn_cost = ReadTurnCost(reader)) {
+    q.turn_cost = *turn_cost;
     out.turn_cost_given = true;
   }
   q.deadline = ReadDeadline(reader, ctx);
@@ -186,9 +202,82 @@ Json RunPlanSe2(const gm::CspaceSe2& layers, const Se2Input& in, Se2PlanQuery pl
             {"elapsed_ms", ElapsedMs(t0)}}}};
 }
 
+namespace {
+
+// The occupancy-grid form: a footprint in cell units (its reference at the
+// robot's cell centre) dilated into the map per layer; start and goal are
+// [column, row, theta].
+Json PlanSe2OnGrid(ObjectReader& reader, const RequestContext& ctx,
+                   std::chrono::steady_clock::time_point t0) {
+  const ApiLimits& limits = ctx.limits;
+  Se2Input in;
+  ReadSe2Robot(reader, limits, in);
+  if (in.reference.x != 0 || in.reference.y != 0)
+    throw SchemaViolation("/reference", "on a grid the reference is the robot's cell centre");
+  const pl::OccupancyGrid map = ReadOccupancyGrid(reader, ctx);
+  pl::GridSe2Query q;
+  const pl::Pose2 s = DecodePose(reader.Required("start"), "/start");
+  const pl::Pose2 g = DecodePose(reader.Required("goal"), "/goal");
+  // Cells off the map (clamped, so 1e300 cannot overflow) answer out_of_bounds.
+  auto cell = [&map](gm::Point2 p) {
+    return pl::GridCell{gm::FloorIndex(p.x, -1, map.width()),
+                        gm::FloorIndex(p.y, -1, map.height())};
+  };
+  q.start = {cell(s.p), s.theta};
+  q.goal = {cell(g.p), g.theta};
+  q.search = ReadSe2Search(reader);
+  const std::optional<double> turn_cost = ReadTurnCost(reader);
+  q.deadline = ReadDeadline(reader, ctx);
+  reader.Finish();
+  const double cells = double(map.width()) * map.height() * double(in.headings);
+  if (!(cells <= double(limits.max_grid_cells))) {
+    throw Problem(422, "limit-exceeded", "Request exceeds a limit",
+                  "the layers would have " + std::to_string(static_cast<long long>(cells)) +
+                      " cells; the limit is " + std::to_string(limits.max_grid_cells),
+                  {{"/headings", "too many cells for this grid"}}, "too_many_cells");
+  }
+  ReserveGridMemory(ctx, cells, "/grid");
+  // A thousandth of a cell: the footprint's polygons need no finer.
+  const double tolerance = in.tolerance > 0 ? in.tolerance : 1e-3;
+  auto layers = pl::BuildFootprintLayers(map, in.robot, in.headings, tolerance,
+                                         limits.max_grid_cells, LayerThreads());
+  if (!layers.ok()) ThrowComputationError(layers.error(), {"/robot"});
+  const double layers_ms = ElapsedMs(t0);
+  q.turn_cost = turn_cost ? *turn_cost : layers.value().reach + in.robot.radius;
+  auto plan = pl::PlanSe2(map, in.robot, layers.value(), tolerance, q);
+  if (!plan.ok()) ThrowComputationError(plan.error(), {"/robot"});
+  const pl::GridSe2Plan& p = plan.value();
+  Json path = Json::array();
+  for (const pl::GridPose& pose : p.path) path.push_back({pose.cell.x, pose.cell.y, pose.theta});
+  const double step = 2 * std::numbers::pi / static_cast<double>(in.headings);
+  return {{"status", pl::PlanStatusName(p.status)},
+          {"path", std::move(path)},
+          {"length", p.length},
+          {"turning", p.turning},
+          {"cost", p.cost},
+          {"turn_cost", q.turn_cost},
+          {"search", pl::SearchName(q.search)},
+          {"layers",
+           {{"headings", in.headings},
+            {"step", step},
+            {"reach", layers.value().reach},
+            {"sweep_radius", layers.value().sweep_radius},
+            {"growth", layers.value().growth},
+            {"tolerance", tolerance},
+            {"conservative", true}}},
+          {"stats",
+           {{"expanded", p.expanded},
+            {"cells", p.cells},
+            {"layers_ms", layers_ms},
+            {"elapsed_ms", ElapsedMs(t0)}}}};
+}
+
+}  // namespace
+
 Json HandlePlanSe2(const Json& body, const RequestContext& ctx) {
   const auto t0 = std::chrono::steady_clock::now();
   ObjectReader reader(body, "");
+  if (body.is_object() && body.contains("grid")) return PlanSe2OnGrid(reader, ctx, t0);
   const Se2Input in = ReadSe2Input(reader, ctx.limits);
   const Se2PlanQuery q = ReadSe2PlanQuery(reader, ctx, in.headings);
   reader.Finish();

@@ -134,6 +134,94 @@ TEST(PlanSe2, ADiskRobotSeesTheTranslationalCspaceInEveryLayer) {
   EXPECT_EQ(turned.cost, turned.length);
 }
 
+// A 40 x 40 map: an L corridor 5 cells wide along the bottom (rows 1-5),
+// then up the right (columns 34-38).
+OccupancyGrid LMap() {
+  OccupancyGrid map(40, 40);
+  for (int y = 0; y < 40; ++y) {
+    for (int x = 0; x < 40; ++x) {
+      const bool free = (y >= 1 && y <= 5 && x >= 1 && x <= 38) || (x >= 34 && x <= 38 && y >= 1);
+      map.SetBlocked(x, y, !free || y == 39);
+    }
+  }
+  return map;
+}
+
+// Whether the rod (length x 0.6 cells about its reference at the cell
+// centre) at the pose meets a blocked cell: 41 x 5 points of it, each in or
+// on a blocked square (a point on a shared edge meets both).
+bool RodHits(const OccupancyGrid& map, double length, double x, double y, double theta) {
+  const double c = std::cos(theta), s = std::sin(theta);
+  for (int i = 0; i <= 40; ++i) {
+    for (int j = 0; j <= 4; ++j) {
+      const double u = length * (i / 40.0 - 0.5), v = 0.6 * (j / 4.0 - 0.5);
+      const double px = x + c * u - s * v, py = y + s * u + c * v;
+      for (const double qx : {std::floor(px), std::ceil(px) - 1}) {
+        for (const double qy : {std::floor(py), std::ceil(py) - 1}) {
+          if (!map.Inside(int(qx), int(qy)) || map.Blocked(int(qx), int(qy))) return true;
+        }
+      }
+    }
+  }
+  return false;
+}
+
+TEST(PlanSe2Grid, ARodTurnsTheMapsCornerAndEveryMotionIsFreeWhereSampled) {
+  const OccupancyGrid map = LMap();
+  for (const Search search : {Search::kAStar, Search::kAnyAngle}) {
+    const double length = 5.0;
+    const RoundedShape2 rod =
+        geometry::MakeRoundedPolygon(Rectangle(-length / 2, -0.3, length / 2, 0.3), 0.0);
+    auto layers = BuildFootprintLayers(map, rod, 72, 1e-3, 1u << 24, 2);
+    ASSERT_TRUE(layers.ok()) << layers.error().message;
+    EXPECT_NEAR(layers.value().growth, layers.value().sweep_radius + std::sqrt(0.5), 1e-12);
+    GridSe2Query q{{{8, 3}, 0.0}, {{36, 30}, kPi / 2}, search, layers.value().reach};
+    auto plan = PlanSe2(map, rod, layers.value(), 1e-3, q);
+    ASSERT_TRUE(plan.ok());
+    ASSERT_EQ(plan.value().status, PlanStatus::kFound) << SearchName(search);
+    const auto& path = plan.value().path;
+    EXPECT_EQ(path.front(), q.start);
+    EXPECT_EQ(path.back(), q.goal);
+    EXPECT_GE(plan.value().turning, kPi / 2 - 1e-9);
+    for (std::size_t k = 1; k < path.size(); ++k) {
+      const GridPose &a = path[k - 1], &b = path[k];
+      const double turn = std::remainder(b.theta - a.theta, 2 * kPi);
+      ASSERT_TRUE(a.cell == b.cell || a.theta == b.theta) << "motion " << k;
+      for (int i = 0; i <= 50; ++i) {
+        const double t = i / 50.0;
+        const double x = a.cell.x + 0.5 + t * (b.cell.x - a.cell.x);
+        const double y = a.cell.y + 0.5 + t * (b.cell.y - a.cell.y);
+        ASSERT_FALSE(RodHits(map, length, x, y, a.theta + t * turn))
+            << SearchName(search) << " motion " << k << " at " << t;
+      }
+    }
+  }
+}
+
+TEST(PlanSe2Grid, ARodTooLongForTheCornerHasNoPathAndEndpointsAreExact) {
+  const OccupancyGrid map = LMap();
+  auto rod = [](double length) {
+    return geometry::MakeRoundedPolygon(Rectangle(-length / 2, -0.3, length / 2, 0.3), 0.0);
+  };
+  auto plan = [&](double length, GridPose start, GridPose goal) {
+    auto layers = BuildFootprintLayers(map, rod(length), 72, 1e-3, 1u << 24, 2);
+    EXPECT_TRUE(layers.ok());
+    return PlanSe2(map, rod(length), layers.value(), 1e-3,
+                   {start, goal, Search::kAStar, layers.value().reach})
+        .value();
+  };
+  const GridSe2Plan long_rod = plan(7.0, {{10, 3}, 0.0}, {{36, 30}, kPi / 2});
+  EXPECT_EQ(long_rod.status, PlanStatus::kNoPath);
+  EXPECT_GT(long_rod.expanded, 0u);
+  // Upright in the 5-row corridor, a rod of 7 meets the walls; one of 4 fits.
+  EXPECT_EQ(plan(7.0, {{10, 3}, kPi / 2}, {{36, 30}, kPi / 2}).status,
+            PlanStatus::kStartInCollision);
+  EXPECT_EQ(plan(5.0, {{10, 3}, 0.0}, {{36, 30}, 0.0}).status, PlanStatus::kGoalInCollision);
+  EXPECT_EQ(plan(4.0, {{10, 3}, 0.0}, {{40, 30}, 0.0}).status, PlanStatus::kOutOfBounds);
+  EXPECT_FALSE(RodHits(map, 4.0, 10.5, 3.5, kPi / 2));
+  EXPECT_TRUE(RodHits(map, 7.0, 10.5, 3.5, kPi / 2));
+}
+
 TEST(CspaceSe2, LayerOfIsTheNearestHeadingModuloATurn) {
   EXPECT_EQ(geometry::LayerOf(0.0, 8), 0u);
   EXPECT_EQ(geometry::LayerOf(2 * kPi - 0.1, 8), 0u);

@@ -148,6 +148,52 @@ TEST(Se2Api, ErrorsNameTheField) {
   EXPECT_EQ(j["status"], "start_in_collision");
 }
 
+// The occupancy-grid form: a 40 x 40 map with an L corridor 5 cells wide.
+Json GridPlan(double rod) {
+  Json rows = Json::array();
+  for (int y = 0; y < 40; ++y) {
+    std::string row;
+    for (int x = 0; x < 40; ++x) {
+      const bool free = (y >= 1 && y <= 5 && x >= 1 && x <= 38) || (x >= 34 && x <= 38 && y >= 1);
+      row += free && y < 39 ? '.' : '@';
+    }
+    rows.push_back(row);
+  }
+  return {{"grid", {{"width", 40}, {"height", 40}, {"rows", rows}}},
+          {"robot", Box(-rod / 2, -0.3, rod / 2, 0.3)},
+          {"start", {8, 3, 0.0}},
+          {"goal", {36, 30, kPi / 2}},
+          {"headings", 72}};
+}
+
+TEST(Se2Api, AFootprintTurnsOnAnOccupancyGrid) {
+  const Json body = GridPlan(5.0);
+  ExpectConforms("planse2.request.schema.json", body);
+  const Json j = Ok("/v1/plan/se2", body);
+  ExpectConforms("planse2.response.schema.json", j);
+  ASSERT_EQ(j["status"], "found");
+  EXPECT_EQ(j["path"].front(), body["start"]);
+  EXPECT_EQ(j["path"].back(), body["goal"]);
+  EXPECT_GT(j["layers"]["growth"].get<double>(), std::sqrt(0.5));
+  EXPECT_EQ(Ok("/v1/plan/se2", GridPlan(7.0))["status"], "no_path");
+  Json bad = GridPlan(5.0);
+  bad["grid"]["rows"][3] = std::string(40, '?');
+  ApiResponse r = Post("/v1/plan/se2", bad);
+  EXPECT_EQ(r.status, 422);
+  EXPECT_EQ(Json::parse(r.body)["errors"][0]["pointer"], "/grid/rows/3");
+  bad = GridPlan(5.0);
+  bad["reference"] = {1, 0};
+  r = Post("/v1/plan/se2", bad);
+  EXPECT_EQ(Json::parse(r.body)["errors"][0]["pointer"], "/reference");
+  // 1600 cells x 72 layers is over a limit of 100 000 cells.
+  ApiLimits limits;
+  limits.max_grid_cells = 100000;
+  r = Api(limits).Handle({"POST", "/v1/plan/se2", GridPlan(5.0).dump()});
+  ASSERT_EQ(r.status, 422) << r.body;
+  EXPECT_EQ(Json::parse(r.body)["code"], "too_many_cells");
+  EXPECT_EQ(Json::parse(r.body)["errors"][0]["pointer"], "/headings");
+}
+
 // A stored scene plans a turning robot with its layers cached: the same
 // answer as the stateless route, a miss then a hit, and another number of
 // headings another entry.

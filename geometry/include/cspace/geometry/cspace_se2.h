@@ -52,6 +52,17 @@ TurnedShape TurnAbout(const RoundedShape2& shape, Point2 reference, double theta
 // the shape's core (its radius not included). O(n).
 double CoreReach(const RoundedShape2& shape, Point2 reference);
 
+// rho for K headings: 2 reach sin(step' / 4), step' = 2 pi / K widened by
+// 2^-40 of itself so the intervals of neighbouring layers overlap whatever
+// the rounding of their headings; rounded up, 0 for reach 0. O(1).
+double SweepRadius(double reach, std::size_t headings);
+
+// The shape turned by theta about `reference` (TurnAbout) with its radius
+// grown by `grow` plus twice the turn's rounding error, rounded up: it
+// contains the exact turned shape grown by `grow`. O(n).
+RoundedShape2 TurnedAndGrown(const RoundedShape2& shape, Point2 reference, double theta,
+                             double grow);
+
 // The C-space of the robot at one heading theta: the robot turned by theta
 // (TurnAbout) and grown by twice the turn's rounding error, so the
 // C-obstacles contain the exact ones at theta; then BuildCurvedCspace2 with
@@ -80,9 +91,7 @@ struct CspaceSe2 {
 };
 
 // The K = headings layers. Layer i is CspaceAtHeading(theta_i) for the robot
-// grown by rho = 2 reach sin(step' / 4), step' the step widened by 2^-40 of
-// itself so the intervals of neighbouring layers overlap whatever the
-// rounding of their headings, rho rounded up. A robot whose core is the
+// grown by rho = SweepRadius(reach, K). A robot whose core is the
 // reference (a disk about it) has rho = 0 and every layer equal to the
 // translational C-space. The layers are built on up to `threads` threads.
 // Preconditions: kMinHeadings <= headings <= kMaxHeadings, tolerance > 0.

@@ -16,6 +16,8 @@
 #include <vector>
 
 #include "cspace/geometry/deadline.h"
+#include "cspace/geometry/result.h"
+#include "cspace/geometry/rounded_shape_2d.h"
 #include "cspace/geometry/types_2d.h"
 #include "cspace/planner/free_space_2d.h"
 #include "cspace/planner/grid_astar.h"
@@ -96,5 +98,76 @@ struct Se2Plan {
 // O(N log N) for N = K x cells.
 Se2Plan PlanSe2(const LayeredGrid2& space, const FreeSpace2d& start_space,
                 const FreeSpace2d& goal_space, const Se2Query& query);
+
+// --- The occupancy-grid form ----------------------------------------------
+//
+// A map's blocked cells are closed unit squares, and so is everything off
+// the map; the robot's reference sits at cell centres. Layer i blocks cell c
+// when the footprint turned to theta_i and grown by the sweep radius (as
+// BuildCspaceSe2 grows it) and by sqrt 2 / 2, placed at c's centre, meets a
+// blocked square. The extra half diagonal makes motions between cells sound,
+// not only the cells: any point of a move to a neighbouring cell, or of a
+// line of sight, lies within sqrt 2 / 2 of the centre of a free cell it
+// passes, so the robot there stays inside that cell's grown footprint.
+
+struct FootprintLayers {
+  std::vector<OccupancyGrid> grids;  // layer i's cells (LayerHeading(i, K))
+  double reach = 0.0;                // the footprint core's, in cells
+  double sweep_radius = 0.0;         // 2 reach sin(step / 4), rounded up
+  double growth = 0.0;  // every layer's footprint grown by: sweep + sqrt 2 / 2 + rounding
+};
+
+// The K = headings layers of `map` for `footprint` (cell units, reference at
+// the origin): each layer's footprint a ConservativePolygon within
+// tolerance, rasterized to offsets (FootprintOffsets) and dilated into the
+// map (DilateByOffsets), on up to `threads` threads. Preconditions:
+// kMinHeadings <= headings <= kMaxHeadings, tolerance > 0. Cost:
+// K x (map cells x offsets / 64). Errors: ConservativePolygon's (naming
+// input 0), kLimitExceeded (Limit::kGridCells) when a footprint's window of
+// cells exceeds max_cells.
+geometry::Result<FootprintLayers> BuildFootprintLayers(const OccupancyGrid& map,
+                                                       const geometry::RoundedShape2& footprint,
+                                                       std::size_t headings, double tolerance,
+                                                       std::size_t max_cells, int threads = 1);
+
+struct GridPose {
+  GridCell cell;
+  double theta = 0.0;
+  friend bool operator==(const GridPose&, const GridPose&) = default;
+};
+
+struct GridSe2Query {
+  GridPose start, goal;
+  Search search = Search::kAStar;  // kAStar or kAnyAngle (GridLineOfSight in a layer)
+  double turn_cost = 0.0;          // in cells per radian
+  geometry::Deadline deadline = {};
+};
+
+struct GridSe2Plan {
+  PlanStatus status = PlanStatus::kNoPath;
+  std::vector<GridPose> path;  // as Se2Plan's: moves at one heading or turns in place
+  double length = 0.0;         // in cells
+  double turning = 0.0;
+  double cost = 0.0;
+  std::size_t expanded = 0;
+  std::size_t cells = 0;  // cells times layers
+};
+
+// A path on the layers from query.start to query.goal. An endpoint is in
+// collision when the footprint at its own heading (grown by twice the
+// turn's rounding only, rasterized conservatively) meets a blocked square;
+// otherwise it turns in its cell to its layer's heading, which needs the
+// cell free in that layer (else no_path: none in the layered model). Moves
+// as PlanSe2's among polygons: the 8 grid moves in a layer (no corner
+// cutting) or lines of sight, turns between neighbouring layers at a cell
+// free in both; A* with the octile distance plus the turn to the goal's
+// layer. Every move and turn is checked again before the path is returned.
+// Statuses: out_of_bounds, start_in_collision, goal_in_collision, found,
+// no_path, timeout, limit_exceeded (32-bit node ids). O(N log N) for N =
+// K x cells, plus the endpoints' rasterization.
+geometry::Result<GridSe2Plan> PlanSe2(const OccupancyGrid& map,
+                                      const geometry::RoundedShape2& footprint,
+                                      const FootprintLayers& layers, double tolerance,
+                                      const GridSe2Query& query);
 
 }  // namespace cspace::planner

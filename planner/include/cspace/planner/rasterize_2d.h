@@ -2,6 +2,8 @@
 // Conservative rasterization of 2D C-obstacles (planned on by plan.h).
 
 #include <cstddef>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "cspace/geometry/types_2d.h"
@@ -34,6 +36,16 @@ OccupancyGrid RasterizeConservative(const geometry::PolygonSet& polygons, const 
 // the coordinates' magnitude): line of sight for the planners. O(n + cells
 // the edges touch).
 EdgeIndex2d FrameEdgeIndex(const geometry::PolygonSet& set, const GridFrame& frame);
+
+// The cells of a footprint on an occupancy grid, as offsets (dx, dy) from the
+// robot's cell (footprint coordinates in cells, the reference at that cell's
+// centre): the cells whose closed square meets the footprint
+// (RasterizeConservative). An offset of `width` columns or `height` rows
+// already leaves a width x height map from every cell, so the footprint is
+// rasterized in a window of at most (2 width + 1) x (2 height + 1) cells
+// whatever its size; nullopt when that window has more than max_cells cells.
+std::optional<std::vector<std::pair<int, int>>> FootprintOffsets(
+    const geometry::PolygonWithHoles& footprint, int width, int height, std::size_t max_cells);
 
 // Whether the closed segment pq meets the closed polygon (its holes' insides
 // excluded). Exact; O(its vertices).
