@@ -225,22 +225,32 @@ class Client:
             layer["obstacles"] = [Polygon.from_json(p) for p in layer["obstacles"]]
         return j
 
-    def plan_se2(self, start: Sequence[float], goal: Sequence[float], *, obstacles, robot,
-                 bounds, resolution: float, reference: Optional[Sequence[float]] = None,
+    def plan_se2(self, start: Sequence[float], goal: Sequence[float], *, robot, obstacles=None,
+                 bounds=None, resolution: Optional[float] = None, grid: Optional[dict] = None,
+                 reference: Optional[Sequence[float]] = None,
                  headings: Optional[int] = None, search: Optional[str] = None,
                  turn_cost: Optional[float] = None, timeout_ms: Optional[int] = None,
                  tolerance: Optional[float] = None) -> PlanSe2:
         """POST /v1/plan/se2: a path over poses ``(x, y, theta)`` for a robot
         that translates and turns about ``reference``, on ``headings``
-        orientation layers (default 72) with cells of ``resolution``.
-        ``search``: "astar" (default) or "any_angle"; ``turn_cost``: what a
-        radian of turning costs, in length units (default the robot's reach)."""
-        body = self._options(
-            {"obstacles": [shape_in(o) for o in obstacles], "robot": shape_in(robot),
-             "bounds": {"min": list(bounds[0]), "max": list(bounds[1])},
-             "resolution": resolution, "start": list(start), "goal": list(goal)},
-            reference=list(reference) if reference is not None else None, headings=headings,
-            search=search, turn_cost=turn_cost, timeout_ms=timeout_ms, tolerance=tolerance)
+        orientation layers (default 72). Among ``obstacles`` with ``bounds``
+        and cells of ``resolution``; or on an occupancy ``grid`` ({"width",
+        "height", "rows"}, Moving AI characters) with ``robot`` a footprint in
+        cells and poses ``(column, row, theta)``. ``search``: "astar" (default)
+        or "any_angle"; ``turn_cost``: what a radian of turning costs, in
+        length units (default the robot's reach)."""
+        body: Dict[str, Any] = {"robot": shape_in(robot), "start": list(start), "goal": list(goal)}
+        if grid is not None:
+            body["grid"] = grid
+        else:
+            if obstacles is None or bounds is None or resolution is None:
+                raise ValueError("a polygon plan needs obstacles, bounds and resolution")
+            body["obstacles"] = [shape_in(o) for o in obstacles]
+            body["bounds"] = {"min": list(bounds[0]), "max": list(bounds[1])}
+            body["resolution"] = resolution
+        self._options(body, reference=list(reference) if reference is not None else None,
+                      headings=headings, search=search, turn_cost=turn_cost,
+                      timeout_ms=timeout_ms, tolerance=tolerance)
         j = self._json("POST", "/v1/plan/se2", body)
         return PlanSe2(j["status"], points_out(j["path"], 3), j["length"], j["turning"],
                        j["cost"], j["layers"], j["stats"])

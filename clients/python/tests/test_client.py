@@ -123,6 +123,11 @@ def test_turning_robot_se2(client):
                                     **in_scene) for _ in range(2)]
     assert [c.stats["cache"] for c in cached] == ["miss", "hit"]
     assert cached[1].found and cached[1].path.tolist() == p.path.tolist()
+    rows = ["".join("." if (1 <= y <= 5 and 1 <= x <= 38) or (34 <= x <= 38 and 1 <= y <= 38)
+                    else "@" for x in range(40)) for y in range(40)]
+    g = client.plan_se2((8, 3, 0.0), (36, 30, math.pi / 2), robot=box(-2.5, -0.3, 2.5, 0.3),
+                        grid={"width": 40, "height": 40, "rows": rows})
+    assert g.found and g.layers["growth"] > 0.7 and list(g.path[-1][:2]) == [36, 30]
     layers = client.cspace_se2(walls[:1], rod(1.0), headings=4)
     assert len(layers["layers"]) == 4 and layers["sweep_radius"] > 0
     with pytest.raises(cspace.InvalidRequest) as e:
