@@ -164,6 +164,8 @@ TEST(PlanSe2Oracle, EveryPathOfASeededCorpusIsFreeUnderAnIndependentCheck) {
   }
   // The corpus must exercise the check: most scenes have a path.
   EXPECT_GE(found, 60) << "no_path in " << no_path;
+  RecordProperty("found", found);
+  RecordProperty("no_path", no_path);
 }
 
 }  // namespace
