@@ -122,7 +122,7 @@ TEST(PlanSe2Oracle, EveryPathOfASeededCorpusIsFreeUnderAnIndependentCheck) {
   const std::uint64_t seed = 5;
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0.3, 9.7), angle(-kPi, kPi);
-  const GridFrame frame{{0, 0}, 0.25, 40, 40};
+  const GridFrame frame{{0, 0}, 0.1, 100, 100};
   int found = 0, no_path = 0;
   for (int scene = 0; scene < 100; ++scene) {
     const geometry::PolygonSet obstacles = RandomObstacles(rng, 4 + scene % 5, 10.0);
