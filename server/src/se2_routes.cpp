@@ -89,6 +89,28 @@ std::optional<double> ReadTurnCost(ObjectReader& reader) {
   return c;
 }
 
+// The answer of /v1/plan/se2, either form: the plan, what the layers
+// guarantee, and the stats.
+template <class Plan, class Pose>
+Json Se2PlanJson(const Plan& plan, Pose&& pose_json, const pl::Search search, double turn_cost,
+                 Json layers, double layers_ms, std::chrono::steady_clock::time_point t0) {
+  Json path = Json::array();
+  for (const auto& p : plan.path) path.push_back(pose_json(p));
+  return {{"status", pl::PlanStatusName(plan.status)},
+          {"path", std::move(path)},
+          {"length", plan.length},
+          {"turning", plan.turning},
+          {"cost", plan.cost},
+          {"turn_cost", turn_cost},
+          {"search", pl::SearchName(search)},
+          {"layers", std::move(layers)},
+          {"stats",
+           {{"expanded", plan.expanded},
+            {"cells", plan.cells},
+            {"layers_ms", layers_ms},
+            {"elapsed_ms", ElapsedMs(t0)}}}};
+}
+
 }  // namespace
 
 void ReadSe2Robot(ObjectReader& reader, const ApiLimits& limits, Se2Input& in) {
@@ -184,22 +206,12 @@ Json RunPlanSe2(const gm::CspaceSe2& layers, const Se2Input& in, Se2PlanQuery pl
   for (const gm::Cspace2& layer : layers.layers) sets.push_back(layer.obstacles);
   const pl::LayeredGrid2 space(std::move(sets), plan_query.frame, LayerThreads());
   const pl::Se2Plan plan = pl::PlanSe2(space, start_space, goal_space, q);
-
-  Json path = Json::array();
-  for (const pl::Pose2& p : plan.path) path.push_back({p.p.x, p.p.y, p.theta});
-  return {{"status", pl::PlanStatusName(plan.status)},
-          {"path", std::move(path)},
-          {"length", plan.length},
-          {"turning", plan.turning},
-          {"cost", plan.cost},
-          {"turn_cost", q.turn_cost},
-          {"search", pl::SearchName(q.search)},
-          {"layers", LayersJson(layers)},
-          {"stats",
-           {{"expanded", plan.expanded},
-            {"cells", plan.cells},
-            {"layers_ms", layers_ms},
-            {"elapsed_ms", ElapsedMs(t0)}}}};
+  return Se2PlanJson(
+      plan,
+      [](const pl::Pose2& p) {
+        return Json{p.p.x, p.p.y, p.theta};
+      },
+      q.search, q.turn_cost, LayersJson(layers), layers_ms, t0);
 }
 
 namespace {
@@ -229,13 +241,9 @@ Json PlanSe2OnGrid(ObjectReader& reader, const RequestContext& ctx,
   const std::optional<double> turn_cost = ReadTurnCost(reader);
   q.deadline = ReadDeadline(reader, ctx);
   reader.Finish();
+  GridDimensions({double(map.width()), double(map.height())}, 1.0, limits, "/headings",
+                 double(in.headings));
   const double cells = double(map.width()) * map.height() * double(in.headings);
-  if (!(cells <= double(limits.max_grid_cells))) {
-    throw Problem(422, "limit-exceeded", "Request exceeds a limit",
-                  "the layers would have " + std::to_string(static_cast<long long>(cells)) +
-                      " cells; the limit is " + std::to_string(limits.max_grid_cells),
-                  {{"/headings", "too many cells for this grid"}}, "too_many_cells");
-  }
   ReserveGridMemory(ctx, cells, "/grid");
   // A thousandth of a cell: the footprint's polygons need no finer.
   const double tolerance = in.tolerance > 0 ? in.tolerance : 1e-3;
@@ -246,30 +254,19 @@ Json PlanSe2OnGrid(ObjectReader& reader, const RequestContext& ctx,
   q.turn_cost = turn_cost ? *turn_cost : layers.value().reach + in.robot.radius;
   auto plan = pl::PlanSe2(map, in.robot, layers.value(), tolerance, q);
   if (!plan.ok()) ThrowComputationError(plan.error(), {"/robot"});
-  const pl::GridSe2Plan& p = plan.value();
-  Json path = Json::array();
-  for (const pl::GridPose& pose : p.path) path.push_back({pose.cell.x, pose.cell.y, pose.theta});
-  const double step = 2 * std::numbers::pi / static_cast<double>(in.headings);
-  return {{"status", pl::PlanStatusName(p.status)},
-          {"path", std::move(path)},
-          {"length", p.length},
-          {"turning", p.turning},
-          {"cost", p.cost},
-          {"turn_cost", q.turn_cost},
-          {"search", pl::SearchName(q.search)},
-          {"layers",
-           {{"headings", in.headings},
-            {"step", step},
-            {"reach", layers.value().reach},
-            {"sweep_radius", layers.value().sweep_radius},
-            {"growth", layers.value().growth},
-            {"tolerance", tolerance},
-            {"conservative", true}}},
-          {"stats",
-           {{"expanded", p.expanded},
-            {"cells", p.cells},
-            {"layers_ms", layers_ms},
-            {"elapsed_ms", ElapsedMs(t0)}}}};
+  const Json layers_json = {{"headings", in.headings},
+                            {"step", 2 * std::numbers::pi / static_cast<double>(in.headings)},
+                            {"reach", layers.value().reach},
+                            {"sweep_radius", layers.value().sweep_radius},
+                            {"growth", layers.value().growth},
+                            {"tolerance", tolerance},
+                            {"conservative", true}};
+  return Se2PlanJson(
+      plan.value(),
+      [](const pl::GridPose& p) {
+        return Json{p.cell.x, p.cell.y, p.theta};
+      },
+      q.search, q.turn_cost, layers_json, layers_ms, t0);
 }
 
 }  // namespace
