@@ -149,6 +149,19 @@ SearchOutcome RunSearch(Search search, std::size_t n, std::uint32_t s, std::uint
   return LazyThetaStar(n, s, t, neighbors, dist, visible, deadline, any_angle_check_mask);
 }
 
+// RunSearch over a graph object of nodes 0..n-1 with members
+// Neighbors(c, visit), Heuristic(c), Cost(a, b) (the any-angle distance) and
+// Visible(a, b).
+template <class Graph>
+SearchOutcome SearchGraph(Search search, Graph& graph, std::size_t n, std::uint32_t s,
+                          std::uint32_t t, const geometry::Deadline& deadline) {
+  return RunSearch(
+      search, n, s, t, [&](std::uint32_t c, auto&& visit) { graph.Neighbors(c, visit); },
+      [&](std::uint32_t c) { return graph.Heuristic(c); },
+      [&](std::uint32_t a, std::uint32_t b) { return graph.Cost(a, b); },
+      [&](std::uint32_t a, std::uint32_t b) { return graph.Visible(a, b); }, deadline);
+}
+
 // A search over an occupancy grid's cells as a GridPlan.
 inline GridPlan ToGridPlan(const OccupancyGrid& grid, const SearchOutcome& search) {
   GridPlan plan;

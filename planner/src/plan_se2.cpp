@@ -280,12 +280,8 @@ Se2Plan PlanSe2(const LayeredGrid2& space, const FreeSpace2d& start_space,
   }
   Se2Graph graph(space, start_space, goal_space, q);
   if (!graph.joined()) return out;  // an endpoint reaches no free cell of its layer
-  const detail::SearchOutcome search = detail::RunSearch(
-      q.search, graph.nodes(), graph.start(), graph.goal(),
-      [&](std::uint32_t n, auto&& visit) { graph.Neighbors(n, visit); },
-      [&](std::uint32_t n) { return graph.Heuristic(n); },
-      [&](std::uint32_t a, std::uint32_t b) { return graph.Cost(a, b); },
-      [&](std::uint32_t a, std::uint32_t b) { return graph.Visible(a, b); }, q.deadline);
+  const detail::SearchOutcome search =
+      detail::SearchGraph(q.search, graph, graph.nodes(), graph.start(), graph.goal(), q.deadline);
   out.status = search.status;
   out.expanded = search.expanded;
   if (search.status != PlanStatus::kFound) return out;

@@ -209,12 +209,9 @@ Result<GridSe2Plan> PlanSe2(const OccupancyGrid& map, const geometry::RoundedSha
     return out;
   }
   const GridSe2Graph graph(layers, q);
-  const detail::SearchOutcome search = detail::RunSearch(
-      q.search, graph.nodes(), graph.Node(ls, q.start.cell), graph.Node(lg, q.goal.cell),
-      [&](std::uint32_t n, auto&& visit) { graph.Neighbors(n, visit); },
-      [&](std::uint32_t n) { return graph.Heuristic(n); },
-      [&](std::uint32_t a, std::uint32_t b) { return graph.Cost(a, b); },
-      [&](std::uint32_t a, std::uint32_t b) { return graph.Visible(a, b); }, q.deadline);
+  const detail::SearchOutcome search =
+      detail::SearchGraph(q.search, graph, graph.nodes(), graph.Node(ls, q.start.cell),
+                          graph.Node(lg, q.goal.cell), q.deadline);
   out.status = search.status;
   out.expanded = search.expanded;
   if (search.status != PlanStatus::kFound) return out;
