@@ -138,6 +138,9 @@ struct Se2Input {
   double tolerance = 0.0;             // "tolerance"; 0: the default
   std::vector<std::string> pointers;  // the obstacles', the robot's, the reference's
 };
+// A pose [x, y, theta] (theta in radians), finite; 422 naming pointer or
+// the coordinate otherwise.
+planner::Pose2 DecodePose(const Json& j, const std::string& pointer);
 // Reads "robot", "reference", "headings" and "tolerance" into in (after its
 // obstacles), counting the robot's vertices against the limit.
 void ReadSe2Robot(ObjectReader& reader, const ApiLimits& limits, Se2Input& in);

@@ -24,6 +24,7 @@ namespace cspace::server::internal {
 namespace {
 
 namespace gm = cspace::geometry;
+namespace pl = cspace::planner;
 
 Json SceneJson(const Scene& s, bool with_obstacles) {
   Json j = {{"id", s.id},           {"name", s.name},       {"dimension", s.dimension},
@@ -280,19 +281,22 @@ ApiResponse RenderScene(const RequestContext& ctx, const Scene& scene) {
       DecodeObstacles(ParseDocument(scene.obstacles), limits, pointers, vertices);
   // A path of poses [x, y, theta] is a turning robot's: the robot is drawn
   // along it (up to 60 poses spread over it, and its end) instead of the
-  // C-obstacles of one heading.
+  // C-obstacles of one heading. The first point says which: all are poses,
+  // or all are points.
   std::vector<gm::Point2> path;
   std::vector<double> headings;
   if (auto p = param("path")) {
     if (!p->is_array()) throw SchemaViolation("?path", "path must be an array of points");
+    const bool poses = !p->empty() && (*p)[0].is_array() && (*p)[0].size() == 3;
     for (std::size_t i = 0; i < p->size(); ++i) {
       const std::string pointer = "?path/" + std::to_string(i);
-      const Json& q = (*p)[i];
-      const bool pose = q.is_array() && q.size() == 3 && (i == 0 || !headings.empty());
-      if (pose) headings.push_back(DecodeNumber(q[2], pointer + "/2"));
-      path.push_back(
-          pose ? gm::Point2{DecodeNumber(q[0], pointer + "/0"), DecodeNumber(q[1], pointer + "/1")}
-               : DecodePoint2(q, pointer));
+      if (!poses) {
+        path.push_back(DecodePoint2((*p)[i], pointer));
+        continue;
+      }
+      const pl::Pose2 pose = DecodePose((*p)[i], pointer);
+      path.push_back(pose.p);
+      headings.push_back(pose.theta);
     }
   }
   std::shared_ptr<const CachedCspace> cspace;

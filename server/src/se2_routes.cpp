@@ -45,19 +45,6 @@ Se2Input ReadSe2Input(ObjectReader& reader, const ApiLimits& limits) {
   return in;
 }
 
-// [x, y, theta], finite.
-pl::Pose2 DecodePose(const Json& j, const std::string& pointer) {
-  if (!j.is_array() || j.size() != 3)
-    throw SchemaViolation(pointer, "expected [x, y, theta] (theta in radians)");
-  pl::Pose2 pose{{DecodeNumber(j[0], pointer + "/0"), DecodeNumber(j[1], pointer + "/1")},
-                 DecodeNumber(j[2], pointer + "/2")};
-  for (int k = 0; k < 3; ++k) {
-    const double v = k == 0 ? pose.p.x : k == 1 ? pose.p.y : pose.theta;
-    if (!std::isfinite(v)) throw SchemaViolation(pointer + "/" + std::to_string(k), "not finite");
-  }
-  return pose;
-}
-
 double ToleranceOf(const Se2Input& in) {
   return in.tolerance > 0 ? in.tolerance : gm::DefaultCurveTolerance(in.obstacles, in.robot);
 }
@@ -112,6 +99,18 @@ Json Se2PlanJson(const Plan& plan, Pose&& pose_json, const pl::Search search, do
 }
 
 }  // namespace
+
+pl::Pose2 DecodePose(const Json& j, const std::string& pointer) {
+  if (!j.is_array() || j.size() != 3)
+    throw SchemaViolation(pointer, "expected [x, y, theta] (theta in radians)");
+  pl::Pose2 pose{{DecodeNumber(j[0], pointer + "/0"), DecodeNumber(j[1], pointer + "/1")},
+                 DecodeNumber(j[2], pointer + "/2")};
+  for (int k = 0; k < 3; ++k) {
+    const double v = k == 0 ? pose.p.x : k == 1 ? pose.p.y : pose.theta;
+    if (!std::isfinite(v)) throw SchemaViolation(pointer + "/" + std::to_string(k), "not finite");
+  }
+  return pose;
+}
 
 void ReadSe2Robot(ObjectReader& reader, const ApiLimits& limits, Se2Input& in) {
   std::string robot_pointer;
