@@ -83,18 +83,6 @@ double DefaultCurveTolerance(const std::vector<RoundedShape2>& obstacles,
 
 namespace {
 
-// The shape moved by t (its coordinates rounded once, a rounding that
-// RoundingMargin covers).
-RoundedShape2 Moved(const RoundedShape2& shape, Vector2 t, double radius) {
-  RoundedShape2 out = shape;
-  out.radius = radius;
-  if (t.x == 0 && t.y == 0) return out;
-  out.polygon = Translate(shape.polygon, t);
-  out.a = shape.a + t;
-  out.b = shape.b + t;
-  return out;
-}
-
 // A disk robot (a point core at c): C_i = O_i (+) (reference - c) (+) D_r is
 // obstacle i moved by reference - c with its radius grown by r, one shape
 // whose conservative polygon is the C-obstacle itself: the offset curve of
@@ -113,7 +101,9 @@ Result<Cspace2> DiskRobotCspace(const std::vector<RoundedShape2>& obstacles,
   out.curve_tolerance = tolerance;
   PolygonSet sums;
   for (std::size_t i = 0; i < n; ++i) {
-    const RoundedShape2 c = Moved(obstacles[i], t, obstacles[i].radius + robot.radius);
+    // The translation's rounding is one of those RoundingMargin covers.
+    RoundedShape2 c = Translated(obstacles[i], t);
+    c.radius += robot.radius;
     auto p = ConservativePolygon(c, tolerance, magnitude, options, static_cast<int>(i));
     if (!p.ok()) return p.error();
     out.curve_bound = std::max(out.curve_bound, p.value().bound);

@@ -101,12 +101,20 @@ double SweepRadius(double reach, std::size_t headings) {
   return Up(2 * reach * std::sin(half / 2) * (1 + std::ldexp(1.0, -48)));
 }
 
-RoundedShape2 TurnedAndGrown(const RoundedShape2& shape, Point2 reference, double theta,
-                             double grow) {
-  TurnedShape turned = TurnAbout(shape, reference, theta);
+namespace {
+
+// The turned shape grown by `grow` plus twice its rounding, rounded up.
+RoundedShape2 Grown(TurnedShape turned, double grow) {
   const double extra = grow + 2 * turned.error;
   if (extra > 0) turned.shape.radius = Up(Up(turned.shape.radius + extra));
-  return turned.shape;
+  return std::move(turned.shape);
+}
+
+}  // namespace
+
+RoundedShape2 TurnedAndGrown(const RoundedShape2& shape, Point2 reference, double theta,
+                             double grow) {
+  return Grown(TurnAbout(shape, reference, theta), grow);
 }
 
 Result<Cspace2> CspaceAtHeading(const std::vector<RoundedShape2>& obstacles,
@@ -126,13 +134,14 @@ Result<CspaceSe2> BuildCspaceSe2(const std::vector<RoundedShape2>& obstacles,
   const double rho = SweepRadius(out.reach, headings);
   out.sweep_radius = rho;
   std::vector<std::optional<Result<Cspace2>>> built(headings);
+  std::vector<double> turn_error(headings);  // each layer's robot's rounding
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
   auto work = [&] {
     for (std::size_t i; !failed && (i = next++) < headings;) {
-      built[i] = BuildCurvedCspace2(
-          obstacles, TurnedAndGrown(robot, reference, LayerHeading(i, headings), rho), reference,
-          tolerance, options);
+      const TurnedShape turned = TurnAbout(robot, reference, LayerHeading(i, headings));
+      turn_error[i] = turned.error;
+      built[i] = BuildCurvedCspace2(obstacles, Grown(turned, rho), reference, tolerance, options);
       if (!built[i]->ok()) failed = true;
     }
   };
@@ -147,8 +156,7 @@ Result<CspaceSe2> BuildCspaceSe2(const std::vector<RoundedShape2>& obstacles,
   double extra = 0;  // the largest turn rounding plus curve bound over the layers
   for (std::size_t i = 0; i < headings; ++i) {
     Cspace2& layer = built[i]->value();
-    const double turn_error = TurnAbout(robot, reference, LayerHeading(i, headings)).error;
-    extra = std::max(extra, 2 * turn_error + layer.curve_bound);
+    extra = std::max(extra, 2 * turn_error[i] + layer.curve_bound);
     out.validate_ms += layer.validate_ms;
     out.layers.push_back(std::move(layer));
   }

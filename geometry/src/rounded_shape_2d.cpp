@@ -248,6 +248,15 @@ Result<DiskPolygon> CircumscribedDisk(double inner, double outer, std::size_t ma
                {}};
 }
 
+RoundedShape2 Translated(const RoundedShape2& shape, Vector2 t) {
+  if (t.x == 0 && t.y == 0) return shape;
+  RoundedShape2 out = shape;
+  out.polygon = Translate(shape.polygon, t);
+  out.a = shape.a + t;
+  out.b = shape.b + t;
+  return out;
+}
+
 RoundedShape2 Negated(const RoundedShape2& shape) {
   RoundedShape2 out = shape;
   out.polygon = ReflectAboutReference(shape.polygon, {0, 0});

@@ -25,6 +25,14 @@ LayeredGrid2::LayeredGrid2(std::vector<geometry::PolygonSet> layers, const GridF
   detail::ParallelRanges(layers.size(), threads, 1, [&](std::size_t b, std::size_t e) {
     for (std::size_t i = b; i < e; ++i) grids_[i] = RasterizeConservative(layers[i], frame_);
   });
+  blocked_everywhere_ = OccupancyGrid(frame_.width, frame_.height);
+  for (int y = 0; y < frame_.height; ++y) {
+    for (int x = 0; x < frame_.width; ++x) {
+      bool blocked = true;
+      for (std::size_t i = 0; blocked && i < grids_.size(); ++i) blocked = grids_[i].Blocked(x, y);
+      blocked_everywhere_.SetBlocked(x, y, blocked);
+    }
+  }
   spaces_.reserve(layers.size());
   for (geometry::PolygonSet& set : layers) spaces_.emplace_back(std::move(set));
 }
@@ -81,17 +89,12 @@ class Se2Graph {
         cells_(static_cast<std::uint32_t>(std::size_t(f_.width) * f_.height)),
         start_layer_(geometry::LayerOf(q.start.theta, k_)),
         goal_layer_(geometry::LayerOf(q.goal.theta, k_)),
-        start_edges_(FrameEdgeIndex(start_space.c_obstacles(), f_)),
-        goal_edges_(FrameEdgeIndex(goal_space.c_obstacles(), f_)),
+        start_space_(start_space),
+        goal_space_(goal_space),
         sight_(k_),
-        turn_step_(q.turn_cost * (2 * std::numbers::pi / static_cast<double>(k_)) / f_.resolution) {
-    for (std::size_t i = 0; i < k_; ++i) {
-      turn_to_goal_.push_back(
-          q.turn_cost / f_.resolution *
-          std::fabs(Wrap(geometry::LayerHeading(goal_layer_, k_) - geometry::LayerHeading(i, k_))));
-    }
-    entry_ = JoinEndpoint(q.start.p, start_layer_, start_edges_);
-    exit_ = JoinEndpoint(q.goal.p, goal_layer_, goal_edges_);
+        turns_(detail::MakeTurnCosts(k_, goal_layer_, q.turn_cost / f_.resolution)) {
+    entry_ = JoinEndpoint(q.start.p, start_layer_, /*start=*/true);
+    exit_ = JoinEndpoint(q.goal.p, goal_layer_, /*start=*/false);
     if (q.search == Search::kAStar) DistanceToExits();
   }
 
@@ -134,7 +137,7 @@ class Se2Graph {
                     [&](std::uint32_t c, double cost) { visit(base + c, cost); });
     for (const std::size_t to : {(layer + 1) % k_, (layer + k_ - 1) % k_}) {
       if (space_.grid(to).Blocked(int(cell % f_.width), int(cell / f_.width))) continue;
-      visit(static_cast<std::uint32_t>(to * cells_ + cell), turn_step_);
+      visit(static_cast<std::uint32_t>(to * cells_ + cell), turns_.step);
     }
     if (layer == start_layer_ && Joined(entry_, cell)) visit(start(), Cost(n, start()));
     if (layer == goal_layer_ && Joined(exit_, cell)) visit(goal(), Cost(n, goal()));
@@ -146,24 +149,16 @@ class Se2Graph {
   // changes under the other's moves, so the sum is consistent.
   double Heuristic(std::uint32_t n) const {
     if (n >= start()) return 0.0;
-    return to_exit_[n % cells_] + turn_to_goal_[Layer(n)];
+    return to_exit_[n % cells_] + turns_.to_goal[Layer(n)];
   }
 
   // Dijkstra over the cells free in at least one layer from the exit cells,
   // with the grid's 8 moves (a diagonal needs both side cells free in some
   // layer): every path of the graph to the goal projects onto such a path to
   // an exit, so this lower-bounds its translations. Cells that reach no exit
-  // get infinity, which prunes them. O(cells log cells + K cells).
+  // get infinity, which prunes them. O(cells log cells).
   void DistanceToExits() {
-    const int w = f_.width, h = f_.height;
-    OccupancyGrid blocked_everywhere(w, h);
-    for (int y = 0; y < h; ++y) {
-      for (int x = 0; x < w; ++x) {
-        bool blocked = true;
-        for (std::size_t i = 0; blocked && i < k_; ++i) blocked = space_.grid(i).Blocked(x, y);
-        blocked_everywhere.SetBlocked(x, y, blocked);
-      }
-    }
+    const OccupancyGrid& blocked_everywhere = space_.blocked_everywhere();
     to_exit_.assign(cells_, std::numeric_limits<double>::infinity());
     using Item = std::pair<double, std::uint32_t>;
     std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
@@ -195,7 +190,7 @@ class Se2Graph {
     if (b >= start()) {
       const bool to_start = b == start();
       if (Layer(a) != (to_start ? start_layer_ : goal_layer_)) return false;
-      return (to_start ? start_edges_ : goal_edges_).Clear(pb.p, pa.p, &seen_);
+      return EndpointEdges(to_start).Clear(pb.p, pa.p, &seen_);
     }
     if (Layer(a) == Layer(b)) return SightOf(Layer(a)).Clear(pa.p, pb.p, &seen_);
     if (pa.p != pb.p) return false;
@@ -211,13 +206,22 @@ class Se2Graph {
   // The endpoint's own cell when its layer's grid leaves it free (the motion
   // to its centre stays in the cell), else the free cells it sees at its
   // own heading (exact edges).
-  detail::Join JoinEndpoint(const Point2& p, std::size_t layer, const EdgeIndex2d& edges) {
+  detail::Join JoinEndpoint(const Point2& p, std::size_t layer, bool start) {
     const OccupancyGrid& grid = space_.grid(layer);
     const GridCell at = detail::CellOf(f_, p);
     if (!grid.Blocked(at.x, at.y))
       return detail::Join{{static_cast<std::uint32_t>(grid.Index(at.x, at.y))}, 0};
+    const EdgeIndex2d& edges = EndpointEdges(start);
     return detail::JoinCells(grid, f_, at,
                              [&](const Point2& centre) { return edges.Clear(p, centre, &seen_); });
+  }
+
+  // The edges of the C-obstacles at the start's (goal's) own heading, built
+  // when a join or a line of sight first needs them.
+  const EdgeIndex2d& EndpointEdges(bool start) {
+    std::optional<EdgeIndex2d>& edges = start ? start_edges_ : goal_edges_;
+    if (!edges) edges = FrameEdgeIndex((start ? start_space_ : goal_space_).c_obstacles(), f_);
+    return *edges;
   }
 
   const EdgeIndex2d& SightOf(std::size_t layer) {
@@ -231,13 +235,13 @@ class Se2Graph {
   std::size_t k_;
   std::uint32_t cells_;
   std::size_t start_layer_, goal_layer_;
-  EdgeIndex2d start_edges_, goal_edges_;
+  const FreeSpace2d &start_space_, &goal_space_;
+  std::optional<EdgeIndex2d> start_edges_, goal_edges_;
   std::vector<std::optional<EdgeIndex2d>> sight_;
   EdgeIndex2d::Seen seen_;
   detail::Join entry_, exit_;
-  std::vector<double> to_exit_;       // A*'s translation bound, per cell
-  double turn_step_;                  // a turn to a neighbouring layer, in cell units
-  std::vector<double> turn_to_goal_;  // the turn from each layer to the goal's, likewise
+  std::vector<double> to_exit_;  // A*'s translation bound, per cell
+  detail::TurnCosts turns_;      // in cell units
 };
 
 // The poses of a node path: the start, its translation to the first cell at

@@ -93,13 +93,7 @@ class GridSe2Graph {
         k_(grids_.size()),
         width_(grids_[0].width()),
         cells_(static_cast<std::uint32_t>(std::size_t(width_) * grids_[0].height())),
-        goal_layer_(geometry::LayerOf(q.goal.theta, k_)),
-        turn_step_(q.turn_cost * 2 * std::numbers::pi / static_cast<double>(k_)) {
-    for (std::size_t i = 0; i < k_; ++i) {
-      turn_to_goal_.push_back(q.turn_cost * std::fabs(Wrap(geometry::LayerHeading(goal_layer_, k_) -
-                                                           geometry::LayerHeading(i, k_))));
-    }
-  }
+        turns_(detail::MakeTurnCosts(k_, geometry::LayerOf(q.goal.theta, k_), q.turn_cost)) {}
 
   std::size_t nodes() const { return std::size_t(cells_) * k_; }
   std::uint32_t Node(std::size_t layer, GridCell c) const {
@@ -118,11 +112,11 @@ class GridSe2Graph {
     const GridCell c = Cell(n);
     ForEachGridMove(grids_[layer], c, [&](std::uint32_t m, double cost) { visit(base + m, cost); });
     for (const std::size_t to : {(layer + 1) % k_, (layer + k_ - 1) % k_}) {
-      if (!grids_[to].Blocked(c.x, c.y)) visit(Node(to, c), turn_step_);
+      if (!grids_[to].Blocked(c.x, c.y)) visit(Node(to, c), turns_.step);
     }
   }
   double Heuristic(std::uint32_t n) const {
-    return Octile(Cell(n), q_.goal.cell) + turn_to_goal_[Layer(n)];
+    return Octile(Cell(n), q_.goal.cell) + turns_.to_goal[Layer(n)];
   }
   double Cost(std::uint32_t a, std::uint32_t b) const {
     const GridCell ca = Cell(a), cb = Cell(b);
@@ -143,9 +137,7 @@ class GridSe2Graph {
   std::size_t k_;
   int width_;
   std::uint32_t cells_;
-  std::size_t goal_layer_;
-  double turn_step_;
-  std::vector<double> turn_to_goal_;
+  detail::TurnCosts turns_;
 };
 
 // Checks every move and turn of out.path against the layers and measures

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <numbers>
+#include <vector>
 
 #include "cspace/geometry/cspace_se2.h"
 
@@ -34,6 +35,22 @@ bool TurnFree(std::size_t k, double a, double b, FreeIn&& free_in) {
     layer = d > 0 ? (layer + 1) % k : (layer + k - 1) % k;
   }
   return false;
+}
+
+// What turns cost in a search over k layers, at `per_radian`: a turn to a
+// neighbouring layer, and from each layer to `goal_layer` the shorter way
+// (the heuristic's turning part, a lower bound of the turns still to come).
+struct TurnCosts {
+  double step = 0.0;
+  std::vector<double> to_goal;
+};
+inline TurnCosts MakeTurnCosts(std::size_t k, std::size_t goal_layer, double per_radian) {
+  TurnCosts out{per_radian * 2 * std::numbers::pi / static_cast<double>(k), {}};
+  for (std::size_t i = 0; i < k; ++i) {
+    out.to_goal.push_back(per_radian * std::fabs(Wrap(geometry::LayerHeading(goal_layer, k) -
+                                                      geometry::LayerHeading(i, k))));
+  }
+  return out;
 }
 
 }  // namespace cspace::planner::detail

@@ -60,6 +60,7 @@ Json PlanOnOccupancyGrid(ObjectReader& reader, const RequestContext& ctx,
                          std::chrono::steady_clock::time_point t0) {
   const ApiLimits& limits = ctx.limits;
   pl::OccupancyGrid cspace = ReadOccupancyGrid(reader, ctx);
+  ReserveGridMemory(ctx, double(cspace.width()) * cspace.height(), "/grid");
   if (const Json* robot = reader.Optional("robot")) {
     if (robot->is_object() && robot->contains("radius")) {
       ObjectReader rr(*robot, "/robot");
@@ -157,9 +158,7 @@ pl::OccupancyGrid ReadOccupancyGrid(ObjectReader& reader, const RequestContext& 
     throw Problem(422, "invalid-grid", "Invalid grid", e.message,
                   {{"/grid/rows/" + std::to_string(e.line), e.message}});
   }
-  pl::OccupancyGrid grid = std::move(parsed).value();
-  ReserveGridMemory(ctx, double(grid.width()) * grid.height(), "/grid");
-  return grid;
+  return std::move(parsed).value();
 }
 
 Plan2dQuery ReadPlan2dQuery(ObjectReader& reader, const RequestContext& ctx) {

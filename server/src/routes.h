@@ -108,7 +108,8 @@ geometry::Cspace3 ComputeCspace3d(const Cspace3dInput& input, geometry::Deadline
 Json EncodeCspace3Obstacles(const geometry::Cspace3& cspace);
 
 // The "grid" of an occupancy-grid plan ({"width", "height", "rows"}, Moving
-// AI characters; 422 naming the row), its planning memory taken.
+// AI characters; 422 naming the row). The caller takes the planning memory
+// (ReserveGridMemory) for as many grids of its size as it searches.
 planner::OccupancyGrid ReadOccupancyGrid(ObjectReader& reader, const RequestContext& ctx);
 
 // The planning part of /v1/plan/2d and /v1/plan/3d, shared with the scene routes.

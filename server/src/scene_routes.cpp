@@ -8,7 +8,6 @@
 
 #include "admission.h"
 #include "cspace/geometry/measure_2d.h"
-#include "cspace/geometry/transform_2d.h"
 #include "cspace/planner/point_query_2d.h"
 #include "cspace/planner/point_query_3d.h"
 #include "cspace/server/cspace_cache.h"
@@ -93,6 +92,17 @@ Scene LoadScene(const Service& service, const std::string& id) {
   return *std::move(s);
 }
 
+// The cache key of the scene's C-space (prefix "": translation; "se2\nK":
+// K orientation layers) for a robot, reference and tolerance (0: the
+// default), as their canonical JSON text.
+std::string RobotKey(const Scene& scene, const std::string& prefix, const Json& robot,
+                     const Json* reference, double tolerance) {
+  return CspaceCache::Key(
+      scene.id, scene.version,
+      prefix + DumpDocument(robot) + '\n' + (reference ? reference->dump() : "-") +
+          (tolerance > 0 ? '\n' + DumpDocument(Json(tolerance)) : std::string()));
+}
+
 // The scene's C-space for (robot, reference), from the cache or computed and
 // cached. Reads "robot" and "reference" from the reader.
 std::shared_ptr<const CachedCspace> SceneCspace(const RequestContext& ctx, const Scene& scene,
@@ -103,10 +113,7 @@ std::shared_ptr<const CachedCspace> SceneCspace(const RequestContext& ctx, const
   const Json& robot = reader.Required("robot");
   const Json* reference = reader.Optional("reference");
   const double tolerance = ReadTolerance(reader);
-  const std::string key =
-      CspaceCache::Key(scene.id, scene.version,
-                       DumpDocument(robot) + '\n' + (reference ? reference->dump() : "-") +
-                           (tolerance > 0 ? '\n' + DumpDocument(Json(tolerance)) : std::string()));
+  const std::string key = RobotKey(scene, "", robot, reference, tolerance);
   if (service.cache) {
     if (auto cached = service.cache->Get(key)) {
       *hit = true;
@@ -245,20 +252,15 @@ ApiResponse PostQuery(const RequestContext& ctx, const Scene& scene, const Json&
       ctx, 200, {{"inside", std::move(in)}, {"distance", std::move(dist)}, {"stats", stats}});
 }
 
-// GET /v1/scenes/{id}/render.svg?robot=JSON&reference=JSON&path=JSON: the
-// obstacles, the C-obstacles of the robot when one is given, the path.
 // The robot turned by theta about its reference and moved so that the
 // reference is at p (for drawing; rounded once more).
 gm::RoundedShape2 PlacedShape(const gm::RoundedShape2& robot, gm::Point2 reference, gm::Point2 p,
                               double theta) {
-  gm::RoundedShape2 out = gm::TurnAbout(robot, reference, theta).shape;
-  const gm::Vector2 t = p - reference;
-  out.polygon = gm::Translate(out.polygon, t);
-  out.a = out.a + t;
-  out.b = out.b + t;
-  return out;
+  return gm::Translated(gm::TurnAbout(robot, reference, theta).shape, p - reference);
 }
 
+// GET /v1/scenes/{id}/render.svg?robot=JSON&reference=JSON&path=JSON: the
+// obstacles, the C-obstacles of the robot when one is given, the path.
 ApiResponse RenderScene(const RequestContext& ctx, const Scene& scene) {
   const ApiLimits& limits = ctx.limits;
   const ApiRequest& request = ctx.request;
@@ -587,11 +589,8 @@ ApiResponse HandleScenePlanSe2(const RequestContext& ctx) {
   const Se2PlanQuery q = ReadSe2PlanQuery(reader, ctx, in.headings);
   reader.Finish();
   const Json* reference = body.contains("reference") ? &body["reference"] : nullptr;
-  const std::string key = CspaceCache::Key(
-      scene.id, scene.version,
-      "se2\n" + std::to_string(in.headings) + '\n' + DumpDocument(body["robot"]) + '\n' +
-          (reference ? reference->dump() : "-") +
-          (in.tolerance > 0 ? '\n' + DumpDocument(Json(in.tolerance)) : std::string()));
+  const std::string key = RobotKey(scene, "se2\n" + std::to_string(in.headings) + '\n',
+                                   body["robot"], reference, in.tolerance);
   std::shared_ptr<const CachedCspace> c = ctx.service.cache ? ctx.service.cache->Get(key) : nullptr;
   const bool hit = c != nullptr;
   if (!hit) {

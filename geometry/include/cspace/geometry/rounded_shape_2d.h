@@ -61,6 +61,10 @@ inline RoundedShape2 MakeRoundedPolygon(PolygonWithHoles polygon, double radius)
 // rings and vertices). Every error names input_id. O(n log n).
 Result<RoundedShape2> ValidateShape(const RoundedShape2& shape, int input_id);
 
+// The shape moved by t, its coordinates rounded once (the shape itself when t
+// is 0). O(n).
+RoundedShape2 Translated(const RoundedShape2& shape, Vector2 t);
+
 // -shape, exactly (negated coordinates; rings keep their orientation, since
 // a point reflection is a rotation). O(n).
 RoundedShape2 Negated(const RoundedShape2& shape);

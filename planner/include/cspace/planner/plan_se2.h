@@ -46,6 +46,9 @@ class LayeredGrid2 {
   std::size_t headings() const { return spaces_.size(); }
   const GridFrame& frame() const { return frame_; }
   const OccupancyGrid& grid(std::size_t layer) const { return grids_[layer]; }
+  // The cells blocked in every layer: no path of any heading enters them
+  // (A*'s distance bound searches the rest).
+  const OccupancyGrid& blocked_everywhere() const { return blocked_everywhere_; }
   // Exact (FreeSpace2d), thread-safe.
   const FreeSpace2d& space(std::size_t layer) const { return spaces_[layer]; }
 
@@ -53,6 +56,7 @@ class LayeredGrid2 {
   std::vector<FreeSpace2d> spaces_;
   GridFrame frame_;
   std::vector<OccupancyGrid> grids_;
+  OccupancyGrid blocked_everywhere_;
 };
 
 struct Se2Query {
