@@ -1,5 +1,6 @@
 add_library(cspace_planner
   src/occupancy_grid.cpp
+  src/ros_map.cpp
   src/grid_astar.cpp
   src/grid_theta_star.cpp
   src/free_space_2d.cpp

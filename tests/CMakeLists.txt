@@ -23,7 +23,7 @@ target_include_directories(geometry_test PRIVATE ${PROJECT_SOURCE_DIR}/geometry/
 cspace_test(planner_test planner/occupancy_grid_test.cpp planner/grid_astar_test.cpp planner/rasterize_2d_test.cpp
   planner/grid_theta_star_test.cpp planner/voxel_3d_test.cpp planner/point_query_2d_test.cpp
   planner/point_query_3d_test.cpp planner/free_space_2d_test.cpp planner/shortest_path_2d_test.cpp
-  planner/plan_se2_test.cpp)
+  planner/plan_se2_test.cpp planner/ros_map_test.cpp)
 target_link_libraries(planner_test PRIVATE cspace::planner cspace_testsupport)
 target_compile_definitions(planner_test PRIVATE CSPACE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
@@ -32,6 +32,7 @@ cspace_test(geometry_oracle_test geometry/convex_sum_cgal_test.cpp geometry/mink
   geometry/minkowski_sum_3d_cgal_test.cpp geometry/convex_obstacle_3d_cgal_test.cpp
   geometry/rounded_shape_cgal_test.cpp planner/plan_se2_oracle_test.cpp)
 target_link_libraries(geometry_oracle_test PRIVATE cspace::planner cspace_testsupport cspace_cgal_oracle)
+target_compile_definitions(geometry_oracle_test PRIVATE CSPACE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 cspace_test(server_api_test server/api_test.cpp server/api_3d_test.cpp server/contract_test.cpp
   server/far_scene_test.cpp server/admission_test.cpp server/cspace_cache_test.cpp

@@ -4,9 +4,11 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <numbers>
 #include <optional>
 
 #include "cspace/geometry/cspace_se2.h"
+#include "cspace/geometry/index_math.h"
 #include "cspace/planner/grid_theta_star.h"
 #include "cspace/planner/plan_se2.h"
 #include "graph_search.h"
@@ -22,13 +24,15 @@ using geometry::Result;
 // sqrt(2) / 2, rounded up.
 constexpr double kHalfDiagonal = 0.70710678118654758;
 
-// The cells of the footprint turned to theta and grown by `grow`, as
-// offsets from the robot's cell.
+// The cells of the footprint turned to theta, grown by `grow` and moved by
+// `offset` from its cell's centre, as offsets from the robot's cell.
 Result<std::vector<std::pair<int, int>>> TurnedOffsets(const OccupancyGrid& map,
                                                        const geometry::RoundedShape2& footprint,
                                                        double theta, double grow, double tolerance,
-                                                       std::size_t max_cells) {
-  const geometry::RoundedShape2 shape = geometry::TurnedAndGrown(footprint, {0, 0}, theta, grow);
+                                                       std::size_t max_cells,
+                                                       geometry::Vector2 offset = {}) {
+  const geometry::RoundedShape2 shape =
+      geometry::Translated(geometry::TurnedAndGrown(footprint, {0, 0}, theta, grow), offset);
   auto polygon =
       geometry::ConservativePolygon(shape, tolerance, geometry::ShapeMagnitude(shape), {}, 0);
   if (!polygon.ok()) return polygon.error();
@@ -58,11 +62,12 @@ bool OffsetsHit(const OccupancyGrid& map, const std::vector<std::pair<int, int>>
 Result<FootprintLayers> BuildFootprintLayers(const OccupancyGrid& map,
                                              const geometry::RoundedShape2& footprint,
                                              std::size_t headings, double tolerance,
-                                             std::size_t max_cells, int threads) {
+                                             std::size_t max_cells, int threads, double margin) {
   FootprintLayers out;
   out.reach = geometry::CoreReach(footprint, {0, 0});
   out.sweep_radius = geometry::SweepRadius(out.reach, headings);
-  out.growth = out.sweep_radius + kHalfDiagonal;
+  out.margin = margin;
+  out.growth = out.sweep_radius + kHalfDiagonal + margin;
   out.grids.resize(headings);
   std::vector<std::optional<geometry::Error>> errors(headings);
   detail::ParallelRanges(headings, threads, 1, [&](std::size_t b, std::size_t e) {
@@ -185,8 +190,9 @@ Result<GridSe2Plan> PlanSe2(const OccupancyGrid& map, const geometry::RoundedSha
     return out;
   }
   for (const GridPose* end : {&q.start, &q.goal}) {
-    // Smaller than the layers' grown footprints, whose windows were allowed.
-    auto offsets = TurnedOffsets(map, footprint, end->theta, 0.0, tolerance, SIZE_MAX);
+    // Inside the layers' grown footprints, whose windows were allowed.
+    auto offsets = TurnedOffsets(map, footprint, end->theta, layers.margin, tolerance, SIZE_MAX,
+                                 end == &q.start ? q.start_offset : q.goal_offset);
     if (!offsets.ok()) return offsets.error();
     if (OffsetsHit(map, offsets.value(), end->cell)) {
       out.status = end == &q.start ? PlanStatus::kStartInCollision : PlanStatus::kGoalInCollision;
@@ -212,6 +218,93 @@ Result<GridSe2Plan> PlanSe2(const OccupancyGrid& map, const geometry::RoundedSha
     out.path.push_back({graph.Cell(n), geometry::LayerHeading(graph.Layer(n), k)});
   out.path.push_back(q.goal);
   Finish(layers, q, out);
+  return out;
+}
+
+MapFootprint FootprintInCells(const geometry::RoundedShape2& world, const MapFrame& frame,
+                              const OccupancyGrid& map) {
+  const double k = 1.0 / frame.resolution;
+  geometry::RoundedShape2 shape = world;
+  auto scale = [k](geometry::Point2 p) { return geometry::Point2{p.x * k, p.y * k}; };
+  for (geometry::Point2& p : shape.polygon.outer) p = scale(p);
+  for (auto& hole : shape.polygon.holes) {
+    for (geometry::Point2& p : hole) p = scale(p);
+  }
+  shape.a = scale(world.a);
+  shape.b = scale(world.b);
+  shape.radius = world.radius * k;
+  // Each scaled coordinate is off by half an ulp, and the frame's transforms
+  // by a few ulps of the map's extent and of the origin in cells; 2^-44 of
+  // their sum bounds both with room.
+  const double origin = std::max(std::fabs(frame.origin.x), std::fabs(frame.origin.y)) * k;
+  const double extent = double(map.width()) + double(map.height());
+  return {shape, 0x1p-44 * (geometry::ShapeMagnitude(shape) + shape.radius + origin + extent)};
+}
+
+Result<Se2Plan> PlanSe2OnMap(const OccupancyGrid& map, const MapFrame& frame,
+                             const geometry::RoundedShape2& footprint,
+                             const FootprintLayers& layers, double tolerance,
+                             const MapSe2Query& q) {
+  Se2Plan out;
+  GridSe2Query grid_query;
+  grid_query.search = q.search;
+  grid_query.turn_cost = q.turn_cost / frame.resolution;
+  grid_query.deadline = q.deadline;
+  bool inside = true;
+  auto place = [&](const Pose2& pose, GridPose* cell, geometry::Vector2* offset) {
+    const geometry::Point2 c = frame.ToCells(pose.p);
+    // Clamped, so a point far off the map cannot overflow.
+    cell->cell = {geometry::FloorIndex(c.x, -1, map.width()),
+                  geometry::FloorIndex(c.y, -1, map.height())};
+    cell->theta = pose.theta - frame.yaw;
+    inside = inside && map.Inside(cell->cell.x, cell->cell.y);
+    *offset = {c.x - (cell->cell.x + 0.5), c.y - (cell->cell.y + 0.5)};
+  };
+  place(q.start, &grid_query.start, &grid_query.start_offset);
+  place(q.goal, &grid_query.goal, &grid_query.goal_offset);
+  out.cells = std::size_t(map.width()) * map.height() * layers.grids.size();
+  if (!inside) {
+    out.status = PlanStatus::kOutOfBounds;
+    return out;
+  }
+  auto plan = PlanSe2(map, footprint, layers, tolerance, grid_query);
+  if (!plan.ok()) return plan.error();
+  const GridSe2Plan& g = plan.value();
+  out.status = g.status;
+  out.expanded = g.expanded;
+  out.cells = g.cells;
+  if (g.status != PlanStatus::kFound) return out;
+  // The joins between the endpoints and their cells' centres, unless an
+  // endpoint is at its centre (within rounding).
+  const bool start_join = std::hypot(grid_query.start_offset.x, grid_query.start_offset.y) > 1e-9;
+  const bool goal_join = std::hypot(grid_query.goal_offset.x, grid_query.goal_offset.y) > 1e-9;
+  auto centre = [&frame](GridCell c) { return frame.ToWorld({c.x + 0.5, c.y + 0.5}); };
+  if (start_join) out.path.push_back(q.start);
+  for (std::size_t i = 0; i < g.path.size(); ++i) {
+    if (i == 0 && !start_join) {
+      out.path.push_back(q.start);
+    } else if (i + 1 == g.path.size() && !goal_join) {
+      out.path.push_back(q.goal);
+    } else {
+      double theta = i == 0                   ? q.start.theta
+                     : i + 1 == g.path.size() ? q.goal.theta
+                                              : Wrap(g.path[i].theta + frame.yaw);
+      if (i != 0 && i + 1 != g.path.size() && theta < 0) theta += 2 * std::numbers::pi;
+      out.path.push_back({centre(g.path[i].cell), theta});
+    }
+  }
+  if (goal_join) out.path.push_back(q.goal);
+  out.length = g.length * frame.resolution;
+  if (start_join) {
+    const geometry::Point2 c = centre(g.path.front().cell);
+    out.length += std::hypot(q.start.p.x - c.x, q.start.p.y - c.y);
+  }
+  if (goal_join) {
+    const geometry::Point2 c = centre(g.path.back().cell);
+    out.length += std::hypot(q.goal.p.x - c.x, q.goal.p.y - c.y);
+  }
+  out.turning = g.turning;
+  out.cost = out.length + q.turn_cost * out.turning;
   return out;
 }
 

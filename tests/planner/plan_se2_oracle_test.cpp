@@ -2,8 +2,10 @@
 // every sampled heading of their intervals, and every path a seeded corpus
 // gets is free under an exact check that shares no code with the planner.
 #include <cmath>
+#include <fstream>
 #include <numbers>
 #include <random>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -166,6 +168,96 @@ TEST(PlanSe2Oracle, EveryPathOfASeededCorpusIsFreeUnderAnIndependentCheck) {
   EXPECT_GE(found, 60) << "no_path in " << no_path;
   RecordProperty("found", found);
   RecordProperty("no_path", no_path);
+}
+
+// The blocked cells of a map (frame without yaw) near a box of the world,
+// as world rectangles: one per run of blocked cells in a row.
+geometry::PolygonSet BlockedNear(const RosMap& map, double x0, double y0, double x1, double y1) {
+  const MapFrame& f = map.frame;
+  const int c0 = std::max(0, int(std::floor((x0 - f.origin.x) / f.resolution)) - 1);
+  const int c1 =
+      std::min(map.grid.width() - 1, int(std::ceil((x1 - f.origin.x) / f.resolution)) + 1);
+  const int r0 = std::max(0, int(std::floor((y0 - f.origin.y) / f.resolution)) - 1);
+  const int r1 =
+      std::min(map.grid.height() - 1, int(std::ceil((y1 - f.origin.y) / f.resolution)) + 1);
+  geometry::PolygonSet out;
+  for (int y = r0; y <= r1; ++y) {
+    for (int x = c0; x <= c1; ++x) {
+      if (!map.grid.Blocked(x, y)) continue;
+      int end = x;
+      while (end + 1 <= c1 && map.grid.Blocked(end + 1, y)) ++end;
+      out.push_back(testing::Rectangle(f.origin.x + x * f.resolution, f.origin.y + y * f.resolution,
+                                       f.origin.x + (end + 1) * f.resolution,
+                                       f.origin.y + (y + 1) * f.resolution));
+      x = end;
+    }
+  }
+  return out;
+}
+
+std::string ReadRosMapFile(const std::string& name) {
+  std::ifstream in(std::string(CSPACE_TEST_DATA_DIR) + "/maps/ros/" + name, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Paths in world units on Nav2's TurtleBot3 sandbox, checked against the
+// map's blocked cells as world rectangles by the CGAL check above.
+TEST(PlanSe2Oracle, EveryPathOnARosMapIsFreeAmongItsBlockedCellsInTheWorld) {
+  auto image = ParsePgm(ReadRosMapFile("tb3_sandbox.pgm"), 1u << 20);
+  auto info = ParseRosMapYaml(ReadRosMapFile("tb3_sandbox.yaml"));
+  ASSERT_TRUE(image.ok() && info.ok());
+  const RosMap map = MakeRosMap(image.value(), info.value(), UnknownCells::kBlocked);
+  const std::uint64_t seed = 11;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-2.5, 2.5), angle(-kPi, kPi);
+  int found = 0, other = 0;
+  for (int robot_kind = 0; robot_kind < 2; ++robot_kind) {
+    const PolygonWithHoles robot =
+        robot_kind ? LRobot(0.6) : testing::Rectangle(-0.4, -0.08, 0.4, 0.08);
+    const RoundedShape2 shape = geometry::MakeRoundedPolygon(robot, 0.0);
+    const MapFootprint cells = FootprintInCells(shape, map.frame, map.grid);
+    auto layers = BuildFootprintLayers(map.grid, cells.shape, 36, 1e-3, 1u << 26, 2, cells.margin);
+    ASSERT_TRUE(layers.ok());
+    for (int query = 0; query < 12; ++query) {
+      // Endpoints free by the oracle whose cells the layered model admits
+      // (free in their layer: its clearance is a cell or two more).
+      Pose2 ends[2];
+      for (Pose2& e : ends) {
+        auto admitted = [&] {
+          const Point2 c = map.frame.ToCells(e.p);
+          return !layers.value().grids[geometry::LayerOf(e.theta, 36)].Blocked(
+              int(std::floor(c.x)), int(std::floor(c.y)));
+        };
+        do {
+          e = {{u(rng), u(rng)}, angle(rng)};
+        } while (!admitted() || testing::CgalPlacedMeets(Turned(robot, e.theta), e.p,
+                                                         BlockedNear(map, e.p.x - 0.5, e.p.y - 0.5,
+                                                                     e.p.x + 0.5, e.p.y + 0.5)));
+      }
+      const Search search = query % 3 == 0 ? Search::kAnyAngle : Search::kAStar;
+      const MapSe2Query q{ends[0], ends[1], search, layers.value().reach * 0.05, {}};
+      auto plan = PlanSe2OnMap(map.grid, map.frame, cells.shape, layers.value(), 1e-3, q);
+      ASSERT_TRUE(plan.ok());
+      if (plan.value().status != PlanStatus::kFound) {
+        ++other;
+        continue;
+      }
+      ++found;
+      double x0 = 1e9, y0 = 1e9, x1 = -1e9, y1 = -1e9;
+      for (const Pose2& p : plan.value().path) {
+        x0 = std::min(x0, p.p.x), y0 = std::min(y0, p.p.y);
+        x1 = std::max(x1, p.p.x), y1 = std::max(y1, p.p.y);
+      }
+      std::string why;
+      EXPECT_TRUE(PathIsFree(plan.value(), robot,
+                             BlockedNear(map, x0 - 0.5, y0 - 0.5, x1 + 0.5, y1 + 0.5), &why))
+          << "seed " << seed << " robot " << robot_kind << " query " << query << ": " << why;
+    }
+  }
+  EXPECT_GE(found, 20) << other << " queries had no path";
+  RecordProperty("found", found);
 }
 
 }  // namespace

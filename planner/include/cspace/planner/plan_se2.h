@@ -24,6 +24,7 @@
 #include "cspace/planner/occupancy_grid.h"
 #include "cspace/planner/plan.h"
 #include "cspace/planner/rasterize_2d.h"
+#include "cspace/planner/ros_map.h"
 
 namespace cspace::planner {
 
@@ -118,21 +119,26 @@ struct FootprintLayers {
   std::vector<OccupancyGrid> grids;  // layer i's cells (LayerHeading(i, K))
   double reach = 0.0;                // the footprint core's, in cells
   double sweep_radius = 0.0;         // 2 reach sin(step / 4), rounded up
-  double growth = 0.0;  // every layer's footprint grown by: sweep + sqrt 2 / 2 + rounding
+  double growth = 0.0;  // every layer's footprint grown by: sweep + sqrt 2 / 2 + margin
+  double margin = 0.0;  // the caller's, for rounding before the footprint was given
 };
 
 // The K = headings layers of `map` for `footprint` (cell units, reference at
 // the origin): each layer's footprint a ConservativePolygon within
 // tolerance, rasterized to offsets (FootprintOffsets) and dilated into the
-// map (DilateByOffsets), on up to `threads` threads. Preconditions:
-// kMinHeadings <= headings <= kMaxHeadings, tolerance > 0. Cost:
+// map (DilateByOffsets), on up to `threads` threads. `margin` grows every
+// footprint, the layers' and the endpoints' in PlanSe2, by that much more
+// (a bound on how far the given footprint may fall short of the robot's).
+// Preconditions: kMinHeadings <= headings <= kMaxHeadings, tolerance > 0,
+// margin >= 0. Cost:
 // K x (map cells x offsets / 64). Errors: ConservativePolygon's (naming
 // input 0), kLimitExceeded (Limit::kGridCells) when a footprint's window of
 // cells exceeds max_cells.
 geometry::Result<FootprintLayers> BuildFootprintLayers(const OccupancyGrid& map,
                                                        const geometry::RoundedShape2& footprint,
                                                        std::size_t headings, double tolerance,
-                                                       std::size_t max_cells, int threads = 1);
+                                                       std::size_t max_cells, int threads = 1,
+                                                       double margin = 0.0);
 
 struct GridPose {
   GridCell cell;
@@ -145,6 +151,10 @@ struct GridSe2Query {
   Search search = Search::kAStar;  // kAStar or kAnyAngle (GridLineOfSight in a layer)
   double turn_cost = 0.0;          // in cells per radian
   geometry::Deadline deadline = {};
+  // Where each endpoint sits from its cell's centre, in cells (each
+  // coordinate within [-1/2, 1/2]): its footprint is checked there, and the
+  // path's first (last) motion is the join to the centre at its heading.
+  geometry::Vector2 start_offset = {}, goal_offset = {};
 };
 
 struct GridSe2Plan {
@@ -158,8 +168,8 @@ struct GridSe2Plan {
 };
 
 // A path on the layers from query.start to query.goal. An endpoint is in
-// collision when the footprint at its own heading (grown by twice the
-// turn's rounding only, rasterized conservatively) meets a blocked square;
+// collision when the footprint at its own heading and offset (grown by the
+// turn's rounding and the layers' margin only, rasterized conservatively) meets a blocked square;
 // otherwise it turns in its cell to its layer's heading, which needs the
 // cell free in that layer (else no_path: none in the layered model). Moves
 // as PlanSe2's among polygons: the 8 grid moves in a layer (no corner
@@ -173,5 +183,42 @@ geometry::Result<GridSe2Plan> PlanSe2(const OccupancyGrid& map,
                                       const geometry::RoundedShape2& footprint,
                                       const FootprintLayers& layers, double tolerance,
                                       const GridSe2Query& query);
+
+// --- A map in world units (a ROS map, ros_map.h) ---------------------------
+//
+// The grid form with the footprint and the poses in the world and the map
+// placed by a MapFrame. An endpoint need not sit at a cell centre: it is
+// checked where it is and joined to its cell's centre at its own heading
+// (GridSe2Query's offsets). The guarantee is the grid form's, in cell units;
+// the margin below covers the rounding of the scaling and of the frame's
+// transforms, so the world path's own motions are free too.
+
+struct MapFootprint {
+  geometry::RoundedShape2 shape;  // in cell units
+  double margin = 0.0;            // in cells: for BuildFootprintLayers
+};
+
+// The world footprint scaled by 1 / frame.resolution, and a margin covering
+// that rounding and the frame's for poses on `map` (O(n)).
+MapFootprint FootprintInCells(const geometry::RoundedShape2& world, const MapFrame& frame,
+                              const OccupancyGrid& map);
+
+struct MapSe2Query {
+  Pose2 start, goal;  // in the world
+  Search search = Search::kAStar;
+  double turn_cost = 0.0;  // world length per radian
+  geometry::Deadline deadline = {};
+};
+
+// PlanSe2 on the grid in world units: the path from query.start to
+// query.goal as poses in the world (the cells' centres and the layers'
+// headings through the frame; the endpoints as given), its length in world
+// units. `footprint` and `layers` are FootprintInCells's and
+// BuildFootprintLayers's (with its margin). Statuses as the grid form's;
+// out_of_bounds for an endpoint off the map.
+geometry::Result<Se2Plan> PlanSe2OnMap(const OccupancyGrid& map, const MapFrame& frame,
+                                       const geometry::RoundedShape2& footprint,
+                                       const FootprintLayers& layers, double tolerance,
+                                       const MapSe2Query& query);
 
 }  // namespace cspace::planner
