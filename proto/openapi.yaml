@@ -90,6 +90,7 @@ paths:
   /v1/plan/se2:
     post:
       summary: A path over (x, y, theta) on orientation layers; every motion checked exactly.
+      description: Three forms - polygon obstacles, an occupancy grid in cells ("grid"), or a ROS map ("map" - map_server's YAML text and its PGM image in base64) with the robot and poses in world units.
       requestBody: {required: true, content: {application/json: {schema: {$ref: 'planse2.request.schema.json'}}}}
       responses:
         '200': {description: The plan, content: {application/json: {schema: {$ref: 'planse2.response.schema.json'}}}}

@@ -17,6 +17,7 @@ add_library(cspace_server
   src/json_document.cpp
   src/json_codec_3d.cpp
   src/route_support.cpp
+  src/base64.cpp
   src/minkowski_2d_route.cpp
   src/cspace_2d_route.cpp
   src/plan_2d_route.cpp

@@ -167,7 +167,9 @@ class Se2Graph {
       open.push({0.0, c});
     }
     while (!open.empty()) {
-      const auto [d, c] = open.top();
+      // Not a structured binding: clang 15 (the fuzz build) cannot capture one.
+      const double d = open.top().first;
+      const std::uint32_t c = open.top().second;
       open.pop();
       if (d > to_exit_[c]) continue;
       ForEachGridMove(blocked_everywhere, CellAt(blocked_everywhere, c),

@@ -198,6 +198,12 @@ geometry::Result<GrayImage> ParsePgm(std::string_view bytes, std::size_t max_cel
     }
     t.Advance(cells * depth);
   } else {
+    // Each value takes a digit and a separator (the last none): refuse a
+    // short raster before reserving for it.
+    if ((bytes.size() - t.pos() + 1) / 2 < cells) {
+      return Fail(0, "the plain raster has " + std::to_string(bytes.size() - t.pos()) +
+                         " bytes, too few for " + std::to_string(cells) + " pixels");
+    }
     image.pixels.resize(cells);
     for (std::size_t i = 0; i < cells; ++i) {
       const auto v = t.Number(image.max_value);

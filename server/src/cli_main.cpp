@@ -10,15 +10,23 @@
 #include <iterator>
 #include <sstream>
 #include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
 
 #include "cspace/planner/grid_astar.h"
 #include "cspace/planner/occupancy_grid.h"
 #include "cspace/planner/plan.h"
+#include "cspace/planner/ros_map.h"
 #include "cspace/server/api.h"
+#include "cspace/server/base64.h"
 #include "cspace/server/http_server.h"
 #include "cspace/server/route_table.h"
 
 namespace {
+
+// The route whose requests take a ROS map (--map).
+constexpr std::string_view kPlanSe2 = "/v1/plan/se2";
 
 // The request subcommands are the route table's (route_table.h); the usage
 // text lists them from it.
@@ -27,8 +35,9 @@ std::string Usage() {
   for (const cspace::server::RouteInfo& r : cspace::server::Routes()) {
     if (r.command.empty()) continue;
     out += "  cspace " + std::string(r.command) + " --in FILE|-" +
-           (r.obj ? " [--format obj]" : "") + "\n      " + std::string(r.method) + " " +
-           std::string(r.path) + ": " + std::string(r.summary) + "\n";
+           (r.obj ? " [--format obj]" : "") + (r.path == kPlanSe2 ? " [--map MAP.yaml]" : "") +
+           "\n      " + std::string(r.method) + " " + std::string(r.path) + ": " +
+           std::string(r.summary) + "\n";
   }
   return out +
          "  cspace movingai MAP SCEN [--robot-radius R] [--search astar|any_angle]\n"
@@ -58,14 +67,50 @@ bool ReadInput(const std::string& name, std::string* out) {
   return true;
 }
 
+// Puts the ROS map `yaml_path` names (the YAML file and the image it names,
+// beside it unless absolute) into the request as "map": {"yaml", "pgm"},
+// keeping the request's other "map" members. False with *error otherwise.
+bool AddRosMap(const std::string& yaml_path, std::string* body, std::string* error) {
+  std::string yaml, pgm;
+  if (!ReadInput(yaml_path, &yaml)) {
+    *error = "cannot read " + yaml_path + ": " + std::strerror(errno);
+    return false;
+  }
+  const auto info = cspace::planner::ParseRosMapYaml(yaml);
+  if (!info.ok()) {
+    *error = yaml_path + ":" + std::to_string(info.error().line) + ": " + info.error().message;
+    return false;
+  }
+  std::string image = info.value().image;
+  const std::size_t slash = yaml_path.rfind('/');
+  if (image.front() != '/' && slash != std::string::npos)
+    image = yaml_path.substr(0, slash + 1) + image;
+  if (!ReadInput(image, &pgm)) {
+    *error = "cannot read the map's image " + image + ": " + std::strerror(errno);
+    return false;
+  }
+  nlohmann::json request = nlohmann::json::parse(*body, nullptr, /*allow_exceptions=*/false);
+  if (!request.is_object()) {
+    *error = "with --map the request must be a JSON object";
+    return false;
+  }
+  if (!request["map"].is_object()) request["map"] = nlohmann::json::object();
+  request["map"]["yaml"] = yaml;
+  request["map"]["pgm"] = cspace::server::Base64Encode(pgm);
+  *body = request.dump();
+  return true;
+}
+
 // Prints the response body exactly as the server would send it. Exit code 0
 // for a 2xx status, 1 otherwise (the body then holds the problem+json).
 int RunRequest(const cspace::server::RouteInfo& route, int argc, char** argv) {
   const std::string name(route.command);
-  std::string input, format;
+  std::string input, format, map;
   for (int i = 2; i < argc; ++i) {
     if (std::strcmp(argv[i], "--in") == 0 && i + 1 < argc) {
       input = argv[++i];
+    } else if (std::strcmp(argv[i], "--map") == 0 && i + 1 < argc && route.path == kPlanSe2) {
+      map = argv[++i];
     } else if (std::strcmp(argv[i], "--format") == 0 && i + 1 < argc) {
       format = argv[++i];
     } else {
@@ -82,6 +127,11 @@ int RunRequest(const cspace::server::RouteInfo& route, int argc, char** argv) {
   if (!ReadInput(input, &body)) {
     std::fprintf(stderr, "cspace %s: cannot read %s: %s\n", name.c_str(), input.c_str(),
                  std::strerror(errno));
+    return 2;
+  }
+  std::string map_error;
+  if (!map.empty() && !AddRosMap(map, &body, &map_error)) {
+    std::fprintf(stderr, "cspace %s: %s\n", name.c_str(), map_error.c_str());
     return 2;
   }
   const cspace::server::Api api;

@@ -10,6 +10,8 @@
 #include "cspace/geometry/index_math.h"
 #include "cspace/geometry/measure_2d.h"
 #include "cspace/planner/plan_se2.h"
+#include "cspace/planner/ros_map.h"
+#include "cspace/server/base64.h"
 #include "route_support.h"
 #include "routes.h"
 
@@ -268,12 +270,111 @@ Json PlanSe2OnGrid(ObjectReader& reader, const RequestContext& ctx,
       q.search, q.turn_cost, layers_json, layers_ms, t0);
 }
 
+// "map": {"yaml": the map file's text, "pgm": its image in base64,
+// "unknown": "blocked" (default) or "free"}; 422 invalid-grid naming
+// /map/yaml or /map/pgm (with the line or byte) when either is not valid.
+pl::RosMap ReadRosMap(ObjectReader& reader, const RequestContext& ctx, pl::UnknownCells* unknown) {
+  ObjectReader map_reader(reader.Required("map"), "/map");
+  const Json& yaml = map_reader.Required("yaml");
+  const Json& pgm = map_reader.Required("pgm");
+  const Json* unknown_json = map_reader.Optional("unknown");
+  map_reader.Finish();
+  if (!yaml.is_string()) throw SchemaViolation("/map/yaml", "expected the map file's text");
+  if (!pgm.is_string()) throw SchemaViolation("/map/pgm", "expected the PGM image in base64");
+  *unknown = pl::UnknownCells::kBlocked;
+  if (unknown_json != nullptr) {
+    if (*unknown_json == "free") {
+      *unknown = pl::UnknownCells::kFree;
+    } else if (*unknown_json != "blocked") {
+      throw SchemaViolation("/map/unknown", "unknown must be \"blocked\" or \"free\"");
+    }
+  }
+  auto invalid = [](const std::string& pointer, const std::string& message) {
+    return Problem(422, "invalid-grid", "Invalid grid", message, {{pointer, message}});
+  };
+  auto info = pl::ParseRosMapYaml(yaml.get_ref<const std::string&>());
+  if (!info.ok()) throw invalid("/map/yaml", info.error().message);
+  std::size_t bad_at = 0;
+  const std::optional<std::string> bytes = Base64Decode(pgm.get_ref<const std::string&>(), &bad_at);
+  if (!bytes) {
+    throw SchemaViolation("/map/pgm",
+                          "not base64 at character " + std::to_string(bad_at) + " of the image");
+  }
+  auto image = pl::ParsePgm(*bytes, ctx.limits.max_grid_cells);
+  if (!image.ok()) {
+    const gm::Error& e = image.error();
+    if (e.status == gm::Status::kLimitExceeded) {
+      throw Problem(422, "limit-exceeded", "Request exceeds a limit", e.message,
+                    {{"/map/pgm", "too many cells"}}, gm::LimitName(e.limit));
+    }
+    throw invalid("/map/pgm",
+                  e.line > 0 ? "line " + std::to_string(e.line) + ": " + e.message : e.message);
+  }
+  return pl::MakeRosMap(image.value(), info.value(), *unknown);
+}
+
+// The ROS map form: the robot (about its reference), start and goal
+// [x, y, theta] in the map's world units; the path likewise.
+Json PlanSe2OnRosMap(ObjectReader& reader, const RequestContext& ctx,
+                     std::chrono::steady_clock::time_point t0) {
+  const ApiLimits& limits = ctx.limits;
+  Se2Input in;
+  ReadSe2Robot(reader, limits, in);
+  pl::UnknownCells unknown;
+  const pl::RosMap map = ReadRosMap(reader, ctx, &unknown);
+  pl::MapSe2Query q;
+  q.start = DecodePose(reader.Required("start"), "/start");
+  q.goal = DecodePose(reader.Required("goal"), "/goal");
+  q.search = ReadSe2Search(reader);
+  const std::optional<double> turn_cost = ReadTurnCost(reader);
+  q.deadline = ReadDeadline(reader, ctx);
+  reader.Finish();
+  const pl::OccupancyGrid& grid = map.grid;
+  GridDimensions({double(grid.width()), double(grid.height())}, 1.0, limits, "/headings",
+                 double(in.headings));
+  ReserveGridMemory(ctx, double(grid.width()) * grid.height() * double(in.headings), "/map");
+  const double res = map.frame.resolution;
+  // A thousandth of a cell by default, as on a grid.
+  const double tolerance = in.tolerance > 0 ? in.tolerance / res : 1e-3;
+  const pl::MapFootprint footprint = pl::FootprintInCells(
+      gm::Translated(in.robot, {-in.reference.x, -in.reference.y}), map.frame, grid);
+  auto layers = pl::BuildFootprintLayers(grid, footprint.shape, in.headings, tolerance,
+                                         limits.max_grid_cells, LayerThreads(), footprint.margin);
+  if (!layers.ok()) ThrowComputationError(layers.error(), {"/robot"});
+  const double layers_ms = ElapsedMs(t0);
+  q.turn_cost = turn_cost ? *turn_cost : (layers.value().reach + footprint.shape.radius) * res;
+  auto plan = pl::PlanSe2OnMap(grid, map.frame, footprint.shape, layers.value(), tolerance, q);
+  if (!plan.ok()) ThrowComputationError(plan.error(), {"/robot"});
+  const Json layers_json = {{"headings", in.headings},
+                            {"step", 2 * std::numbers::pi / static_cast<double>(in.headings)},
+                            {"reach", layers.value().reach * res},
+                            {"sweep_radius", layers.value().sweep_radius * res},
+                            {"growth", layers.value().growth * res},
+                            {"tolerance", tolerance * res},
+                            {"conservative", true}};
+  Json out = Se2PlanJson(
+      plan.value(),
+      [](const pl::Pose2& p) {
+        return Json{p.p.x, p.p.y, p.theta};
+      },
+      q.search, q.turn_cost, layers_json, layers_ms, t0);
+  out["map"] = {{"width", grid.width()},
+                {"height", grid.height()},
+                {"resolution", res},
+                {"origin", {map.frame.origin.x, map.frame.origin.y, map.frame.yaw}},
+                {"occupied", map.occupied},
+                {"unknown", map.unknown},
+                {"unknown_cells", unknown == pl::UnknownCells::kFree ? "free" : "blocked"}};
+  return out;
+}
+
 }  // namespace
 
 Json HandlePlanSe2(const Json& body, const RequestContext& ctx) {
   const auto t0 = std::chrono::steady_clock::now();
   ObjectReader reader(body, "");
   if (body.is_object() && body.contains("grid")) return PlanSe2OnGrid(reader, ctx, t0);
+  if (body.is_object() && body.contains("map")) return PlanSe2OnRosMap(reader, ctx, t0);
   const Se2Input in = ReadSe2Input(reader, ctx.limits);
   const Se2PlanQuery q = ReadSe2PlanQuery(reader, ctx, in.headings);
   reader.Finish();

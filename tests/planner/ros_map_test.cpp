@@ -133,7 +133,8 @@ TEST(RosMap, BadImagesNameTheLineOrTheByte) {
       {"P5\n1 1\n255\nab", 0, "after the last pixel"},
       {"P5\n1 1\n7\n\x08", 0, "above the maximum 7"},
       {"P2\n2 1\n9\n1 10\n", 0, "pixel 1"},
-      {"P2\n2 1\n9\n1\n", 0, "pixel 1"},
+      {"P2\n2 1\n9\n1 \n", 0, "pixel 1"},
+      {"P2\n3 1\n9\n1\n", 0, "too few for 3 pixels"},
       {"P2\n2 1\n9\n1 2x\n", 0, "pixel 1"},
   };
   for (const Case& c : cases) {

@@ -6,12 +6,14 @@
 #include <fstream>
 #include <map>
 #include <regex>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <httplib.h>
 #include <nlohmann/json.hpp>
 
+#include "cspace/server/base64.h"
 #include "server_process.h"
 
 namespace cspace::testing {
@@ -502,6 +504,35 @@ TEST_F(HttpE2e, TurningRodThroughTheServerAndTheCli) {
           << "motion " << k << " t " << t;
     }
   }
+}
+
+// A ROS map from its files: `cspace planse2 --map` reads the YAML and the
+// image beside it; the server answers the same request with both inline.
+TEST_F(HttpE2e, RosMapFromItsFilesThroughTheCliAndTheServer) {
+  const std::string file = std::string(CSPACE_TEST_DATA_DIR) + "/plan_se2_ros_map.json";
+  const std::string yaml = std::string(CSPACE_TEST_DATA_DIR) + "/maps/ros/tb3_sandbox.yaml";
+  int code = -1;
+  const std::string cli = RunCli("planse2 --in " + file + " --map " + yaml, &code);
+  ASSERT_EQ(code, 0) << cli;
+  auto read = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  Json body = Json::parse(read(file));
+  body["map"] = {{"yaml", read(yaml)},
+                 {"pgm", server::Base64Encode(read(std::string(CSPACE_TEST_DATA_DIR) +
+                                                   "/maps/ros/tb3_sandbox.pgm"))}};
+  auto r = Client().Post("/v1/plan/se2", body.dump(), "application/json");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200) << r->body;
+  const Json j = Json::parse(r->body);
+  EXPECT_EQ(j["status"], "found");
+  EXPECT_EQ(j["map"]["resolution"], 0.05);
+  EXPECT_EQ(WithoutTiming(Json::parse(cli)), WithoutTiming(j));
+  RunCli("planse2 --in " + file + " --map /nonexistent/map.yaml", &code);
+  EXPECT_EQ(code, 2);
 }
 
 }  // namespace

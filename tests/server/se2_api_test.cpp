@@ -5,10 +5,13 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
+#include <sstream>
 
 #include "api_test_support.h"
 #include "cspace/server/api.h"
+#include "cspace/server/base64.h"
 #include "cspace/server/cspace_cache.h"
 #include "cspace/server/metrics.h"
 #include "cspace/server/scene_store.h"
@@ -192,6 +195,114 @@ TEST(Se2Api, AFootprintTurnsOnAnOccupancyGrid) {
   ASSERT_EQ(r.status, 422) << r.body;
   EXPECT_EQ(Json::parse(r.body)["code"], "too_many_cells");
   EXPECT_EQ(Json::parse(r.body)["errors"][0]["pointer"], "/headings");
+}
+
+std::string ReadRosMapFile(const std::string& name) {
+  std::ifstream in(std::string(CSPACE_TEST_DATA_DIR) + "/maps/ros/" + name, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Nav2's TurtleBot3 sandbox as a ROS map, a rod 0.8 m long in metres.
+Json MapPlan() {
+  return {{"map",
+           {{"yaml", ReadRosMapFile("tb3_sandbox.yaml")},
+            {"pgm", Base64Encode(ReadRosMapFile("tb3_sandbox.pgm"))}}},
+          {"robot", Box(-0.4, -0.08, 0.4, 0.08)},
+          {"start", {-1.63, -0.57, 0.1}},
+          {"goal", {1.58, 0.61, kPi / 2}},
+          {"headings", 36}};
+}
+
+TEST(Se2Api, ARodCrossesARosMapInMetres) {
+  const Json body = MapPlan();
+  ExpectConforms("planse2.request.schema.json", body);
+  const Json j = Ok("/v1/plan/se2", body);
+  ExpectConforms("planse2.response.schema.json", j);
+  ASSERT_EQ(j["status"], "found");
+  EXPECT_EQ(j["path"].front(), body["start"]);
+  EXPECT_EQ(j["path"].back(), body["goal"]);
+  double length = 0;
+  for (std::size_t k = 1; k < j["path"].size(); ++k) {
+    const Json &a = j["path"][k - 1], &c = j["path"][k];
+    EXPECT_TRUE((a[0] == c[0] && a[1] == c[1]) || a[2] == c[2]) << "motion " << k;
+    length += std::hypot(c[0].get<double>() - a[0].get<double>(),
+                         c[1].get<double>() - a[1].get<double>());
+  }
+  EXPECT_NEAR(j["length"].get<double>(), length, 1e-9);
+  // Metres: the layers' reach is the rod's half diagonal.
+  EXPECT_NEAR(j["layers"]["reach"].get<double>(), std::hypot(0.4, 0.08), 1e-12);
+  EXPECT_GT(j["layers"]["growth"].get<double>(), 0.05 * std::sqrt(0.5));
+  const Json& map = j["map"];
+  EXPECT_EQ(map["width"], 384);
+  EXPECT_EQ(map["resolution"], 0.05);
+  EXPECT_EQ(map["origin"], Json({-10.0, -10.0, 0.0}));
+  EXPECT_EQ(map["unknown_cells"], "blocked");
+  EXPECT_GT(map["unknown"].get<int>(), 100000);
+  // Outside the sandbox's wall the cells are unknown: blocked, or free.
+  Json outside = MapPlan();
+  outside["goal"] = {-8, -8, 0};
+  EXPECT_EQ(Ok("/v1/plan/se2", outside)["status"], "goal_in_collision");
+  outside["map"]["unknown"] = "free";
+  const Json open = Ok("/v1/plan/se2", outside);
+  EXPECT_EQ(open["map"]["unknown_cells"], "free");
+  EXPECT_EQ(open["status"], "no_path");  // walled in, but the goal itself is free
+}
+
+TEST(Se2Api, ABadRosMapNamesItsPartAndLine) {
+  auto problem = [](const Json& body) {
+    const ApiResponse r = Post("/v1/plan/se2", body);
+    EXPECT_EQ(r.status, 422) << r.body;
+    const Json p = Json::parse(r.body);
+    return std::pair<std::string, std::string>(p["errors"][0]["pointer"],
+                                               p["errors"][0]["message"]);
+  };
+  Json b = MapPlan();
+  b["map"]["yaml"] = "image: x.pgm\nresolution: -1\n";
+  EXPECT_EQ(problem(b), (std::pair<std::string, std::string>(
+                            "/map/yaml", "line 2: resolution must be above 0 (metres per cell)")));
+  b = MapPlan();
+  b["map"]["pgm"] = "UDUKMSAx*";
+  EXPECT_EQ(problem(b).first, "/map/pgm");
+  EXPECT_NE(problem(b).second.find("character 8"), std::string::npos) << problem(b).second;
+  b["map"]["pgm"] = Base64Encode("P5\n2 2\n255\n\x01");
+  EXPECT_EQ(problem(b).first, "/map/pgm");
+  EXPECT_NE(problem(b).second.find("need 4"), std::string::npos) << problem(b).second;
+  b["map"]["pgm"] = Base64Encode("P5\n2\n0 255\n");
+  EXPECT_EQ(problem(b).second, "line 3: expected the height, 1 to 1000000");
+  b = MapPlan();
+  b["map"]["unknown"] = "maybe";
+  EXPECT_EQ(problem(b).first, "/map/unknown");
+  b = MapPlan();
+  b["map"].erase("pgm");
+  EXPECT_EQ(problem(b).first, "/map/pgm");
+  b = MapPlan();
+  b["start"] = {-1.63, -0.57};
+  EXPECT_EQ(problem(b).first, "/start");
+}
+
+TEST(Base64, RoundTripsEveryByteAndNamesTheFirstBadCharacter) {
+  std::string bytes;
+  for (int i = 0; i < 256; ++i) bytes += static_cast<char>(i);
+  for (std::size_t n = 0; n <= 6; ++n) {
+    const std::string part = bytes.substr(0, 250 + n);
+    std::size_t bad = 0;
+    const std::string text = Base64Encode(part);
+    EXPECT_EQ(text.size() % 4, 0u);
+    EXPECT_EQ(Base64Decode(text, &bad), part) << n;
+    // Padding is optional.
+    const std::string bare = text.substr(0, text.find('='));
+    EXPECT_EQ(Base64Decode(bare, &bad), part) << n;
+  }
+  EXPECT_EQ(Base64Encode("Man"), "TWFu");
+  EXPECT_EQ(Base64Encode("Ma"), "TWE=");
+  std::size_t bad = 0;
+  for (const auto& [text, at] : std::vector<std::pair<std::string, std::size_t>>{
+           {"TW\nFu", 2}, {"TWE==", 3}, {"T===", 1}, {"TWF", 2}, {"TWFuT", 4}, {"TW=u", 2}}) {
+    EXPECT_FALSE(Base64Decode(text, &bad).has_value()) << text;
+    EXPECT_EQ(bad, at) << text;
+  }
 }
 
 // A stored scene plans a turning robot with its layers cached: the same

@@ -10,8 +10,10 @@ thread-safe: give each thread its own). Standard library only; numpy arrays
 in and out when numpy is installed.
 """
 
+import base64
 import http.client
 import json
+import os
 import socket
 import struct
 import urllib.parse
@@ -24,6 +26,25 @@ from .types import (Cspace2d, Cspace3d, Minkowski2d, Minkowski3d, Plan, PlanSe2,
 
 _RETRYABLE = (http.client.RemoteDisconnected, ConnectionResetError, BrokenPipeError,
               ConnectionAbortedError)
+
+
+def read_ros_map(yaml_path: str) -> Dict[str, str]:
+    """A ROS map's files as /v1/plan/se2 takes them: {"yaml": the YAML
+    file's text, "pgm": the image its ``image:`` line names (beside the YAML
+    file unless absolute), in base64}. The server parses both."""
+    with open(yaml_path, encoding="utf-8") as f:
+        yaml = f.read()
+    image = None
+    for line in yaml.splitlines():
+        key, sep, value = line.partition(":")
+        if sep and key.strip() == "image":
+            image = value.split(" #")[0].strip().strip("'\"")
+    if not image:
+        raise ValueError(yaml_path + " has no image: line")
+    path = image if os.path.isabs(image) else os.path.join(os.path.dirname(yaml_path), image)
+    with open(path, "rb") as f:
+        pgm = base64.b64encode(f.read()).decode("ascii")
+    return {"yaml": yaml, "pgm": pgm}
 
 
 class Client:
@@ -227,6 +248,7 @@ class Client:
 
     def plan_se2(self, start: Sequence[float], goal: Sequence[float], *, robot, obstacles=None,
                  bounds=None, resolution: Optional[float] = None, grid: Optional[dict] = None,
+                 ros_map: Optional[str] = None, unknown: Optional[str] = None,
                  reference: Optional[Sequence[float]] = None,
                  headings: Optional[int] = None, search: Optional[str] = None,
                  turn_cost: Optional[float] = None, timeout_ms: Optional[int] = None,
@@ -236,12 +258,19 @@ class Client:
         orientation layers (default 72). Among ``obstacles`` with ``bounds``
         and cells of ``resolution``; or on an occupancy ``grid`` ({"width",
         "height", "rows"}, Moving AI characters) with ``robot`` a footprint in
-        cells and poses ``(column, row, theta)``. ``search``: "astar" (default)
+        cells and poses ``(column, row, theta)``; or on a ROS map, ``ros_map``
+        the path of its YAML file (the image it names is read beside it),
+        with ``robot`` and poses in the map's world units and ``unknown``
+        cells "blocked" (default) or "free". ``search``: "astar" (default)
         or "any_angle"; ``turn_cost``: what a radian of turning costs, in
         length units (default the robot's reach)."""
         body: Dict[str, Any] = {"robot": shape_in(robot), "start": list(start), "goal": list(goal)}
         if grid is not None:
             body["grid"] = grid
+        elif ros_map is not None:
+            body["map"] = read_ros_map(ros_map)
+            if unknown is not None:
+                body["map"]["unknown"] = unknown
         else:
             if obstacles is None or bounds is None or resolution is None:
                 raise ValueError("a polygon plan needs obstacles, bounds and resolution")
@@ -253,7 +282,7 @@ class Client:
                       timeout_ms=timeout_ms, tolerance=tolerance)
         j = self._json("POST", "/v1/plan/se2", body)
         return PlanSe2(j["status"], points_out(j["path"], 3), j["length"], j["turning"],
-                       j["cost"], j["layers"], j["stats"])
+                       j["cost"], j["layers"], j["stats"], j.get("map"))
 
     @staticmethod
     def _plan(j: dict, dim: int) -> Plan:
@@ -369,7 +398,7 @@ class Client:
             search=search, turn_cost=turn_cost, timeout_ms=timeout_ms, tolerance=tolerance)
         j = self._json("POST", f"/v1/scenes/{_id(scene_id)}/plan/se2", body)
         return PlanSe2(j["status"], points_out(j["path"], 3), j["length"], j["turning"],
-                       j["cost"], j["layers"], j["stats"])
+                       j["cost"], j["layers"], j["stats"], j.get("map"))
 
     def scene_query(self, scene_id: str, robot, points,
                     reference: Optional[Sequence[float]] = None,

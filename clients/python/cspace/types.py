@@ -204,7 +204,8 @@ class PlanSe2:
     radians turned, ``cost`` = length + turn_cost x turning. ``layers``
     states the model: headings, step, sweep_radius and bound (each layer is
     conservative for its whole heading interval), so a no_path means none in
-    that model at this resolution."""
+    that model at this resolution. ``map``: on a ROS map, the map as read
+    (width, height, resolution, origin, occupied and unknown cells)."""
 
     status: str
     path: Any
@@ -213,6 +214,7 @@ class PlanSe2:
     cost: float
     layers: Dict[str, Any]
     stats: Dict[str, Any]
+    map: Optional[Dict[str, Any]] = None
 
     @property
     def found(self) -> bool:

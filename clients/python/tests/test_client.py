@@ -135,6 +135,28 @@ def test_turning_robot_se2(client):
     assert e.value.errors[0].pointer == "/headings"
 
 
+def test_turning_robot_on_a_ros_map(client):
+    # Nav2's TurtleBot3 sandbox from its YAML and PGM files, in metres.
+    yaml = os.path.join(ROOT, "tests", "data", "maps", "ros", "tb3_sandbox.yaml")
+    rod = box(-0.4, -0.08, 0.4, 0.08)
+    p = client.plan_se2((-1.63, -0.57, 0.1), (1.58, 0.61, math.pi / 2), robot=rod,
+                        ros_map=yaml, headings=36)
+    assert p.found and list(p.path[0]) == [-1.63, -0.57, 0.1]
+    assert p.map["resolution"] == 0.05 and p.map["origin"] == [-10, -10, 0]
+    outside = client.plan_se2((-1.63, -0.57, 0.1), (-8, -8, 0), robot=rod, ros_map=yaml,
+                              headings=36)
+    assert outside.status == "goal_in_collision"  # unknown cells are blocked by default
+    free = client.plan_se2((-1.63, -0.57, 0.1), (-8, -8, 0), robot=rod, ros_map=yaml,
+                           headings=36, unknown="free")
+    assert free.status == "no_path" and free.map["unknown_cells"] == "free"
+    body = cspace.read_ros_map(yaml)
+    body["pgm"] = "not base64!"
+    with pytest.raises(cspace.InvalidRequest) as e:
+        client._json("POST", "/v1/plan/se2", {"map": body, "robot": {"outer": rod},
+                                              "start": [0, 0, 0], "goal": [1, 1, 0]})
+    assert e.value.errors[0].pointer == "/map/pgm"
+
+
 def test_exact_and_refined_plans_2d(client):
     # One box: the C-obstacle is [3.75, 5.25] x [-3.25, 3.25]; the shortest
     # path from (0, 0) to (9, 0) goes over two of its corners.

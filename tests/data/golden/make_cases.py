@@ -46,6 +46,18 @@ case("cspace2d_bad_reference","POST","/v1/cspace/2d",dict(l_box,reference=[0]))
 case("cspace2d_far_reference","POST","/v1/cspace/2d",dict(l_box,reference=[1e16,0]))
 case("cspace2d_obstacles_not_array","POST","/v1/cspace/2d",dict(l_box,obstacles={}))
 case("plan2d_astar","POST","/v1/plan/2d",plan2)
+rod=sq(-0.5,-0.05,0.5,0.05)
+case("cspacese2_rod","POST","/v1/cspace/se2",{"obstacles":[sq(-1,-1,11,0)],"robot":rod,"headings":4,"tolerance":0.01})
+case("planse2_rod_corner","POST","/v1/plan/se2",{"obstacles":[sq(-1,-1,11,0),sq(-1,1,9,11),sq(10,0,11,11)],"robot":rod,
+     "headings":16,"tolerance":0.01,"start":[2,0.5,0],"goal":[9.5,8,1.5707963267948966],
+     "bounds":{"min":[-1,-1],"max":[11,11]},"resolution":0.25,"search":"any_angle"})
+# A ROS map: a 12 x 12 PGM (an L corridor 4 cells wide) at 0.5 m, turned by 0.3 rad.
+import base64
+l_rows=["@@@@@@@@@@@@"]+["@..........@"]*4+["@@@@@@@....@"]*6+["@@@@@@@@@@@@"]
+l_pgm=b"P5\n12 12\n255\n"+bytes(0 if ch=="@" else 254 for r in l_rows for ch in r)
+l_yaml="image: l.pgm\nresolution: 0.5\norigin: [-3, -3, 0.3]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n"
+case("planse2_ros_map","POST","/v1/plan/se2",{"map":{"yaml":l_yaml,"pgm":base64.b64encode(l_pgm).decode()},
+     "robot":sq(-0.4,-0.1,0.4,0.1),"headings":16,"start":[-2.291,1.982,0.3],"goal":[0.711,0.399,1.8707963267948966]})
 case("plan2d_any_angle","POST","/v1/plan/2d",dict(plan2,search="any_angle"))
 case("plan2d_blocked_start","POST","/v1/plan/2d",dict(plan2,start=[4.5,0]))
 case("plan2d_bad_search","POST","/v1/plan/2d",dict(plan2,search="dijkstra"))
