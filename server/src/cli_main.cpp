@@ -25,8 +25,10 @@
 
 namespace {
 
-// The route whose requests take a ROS map (--map).
+// The routes whose requests take a map file (--map): a Moving AI .map on
+// both, a ROS map's YAML on the SE(2) planner's.
 constexpr std::string_view kPlanSe2 = "/v1/plan/se2";
+constexpr std::string_view kPlan2d = "/v1/plan/2d";
 
 // The request subcommands are the route table's (route_table.h); the usage
 // text lists them from it.
@@ -35,7 +37,10 @@ std::string Usage() {
   for (const cspace::server::RouteInfo& r : cspace::server::Routes()) {
     if (r.command.empty()) continue;
     out += "  cspace " + std::string(r.command) + " --in FILE|-" +
-           (r.obj ? " [--format obj]" : "") + (r.path == kPlanSe2 ? " [--map MAP.yaml]" : "") +
+           (r.obj ? " [--format obj]" : "") +
+           (r.path == kPlanSe2  ? " [--map MAP.yaml|MAP.map]"
+            : r.path == kPlan2d ? " [--map MAP.map]"
+                                : "") +
            "\n      " + std::string(r.method) + " " + std::string(r.path) + ": " +
            std::string(r.summary) + "\n";
   }
@@ -67,26 +72,14 @@ bool ReadInput(const std::string& name, std::string* out) {
   return true;
 }
 
-// Puts the ROS map `yaml_path` names (the YAML file and the image it names,
-// beside it unless absolute) into the request as "map": {"yaml", "pgm"},
-// keeping the request's other "map" members. False with *error otherwise.
-bool AddRosMap(const std::string& yaml_path, std::string* body, std::string* error) {
-  std::string yaml, pgm;
-  if (!ReadInput(yaml_path, &yaml)) {
-    *error = "cannot read " + yaml_path + ": " + std::strerror(errno);
-    return false;
-  }
-  const auto info = cspace::planner::ParseRosMapYaml(yaml);
-  if (!info.ok()) {
-    *error = yaml_path + ":" + std::to_string(info.error().line) + ": " + info.error().message;
-    return false;
-  }
-  std::string image = info.value().image;
-  const std::size_t slash = yaml_path.rfind('/');
-  if (image.front() != '/' && slash != std::string::npos)
-    image = yaml_path.substr(0, slash + 1) + image;
-  if (!ReadInput(image, &pgm)) {
-    *error = "cannot read the map's image " + image + ": " + std::strerror(errno);
+// Puts the map file `path` names into the request: a Moving AI .map as
+// "grid": {"movingai"}, else a ROS map (the YAML file and the image it
+// names, beside it unless absolute) as "map": {"yaml", "pgm"}, keeping the
+// request's other "map" members. False with *error otherwise.
+bool AddMap(const std::string& path, bool ros_allowed, std::string* body, std::string* error) {
+  std::string text, pgm;
+  if (!ReadInput(path, &text)) {
+    *error = "cannot read " + path + ": " + std::strerror(errno);
     return false;
   }
   nlohmann::json request = nlohmann::json::parse(*body, nullptr, /*allow_exceptions=*/false);
@@ -94,8 +87,30 @@ bool AddRosMap(const std::string& yaml_path, std::string* body, std::string* err
     *error = "with --map the request must be a JSON object";
     return false;
   }
+  if (path.size() >= 4 && path.compare(path.size() - 4, 4, ".map") == 0) {
+    request["grid"] = {{"movingai", text}};
+    *body = request.dump();
+    return true;
+  }
+  if (!ros_allowed) {
+    *error = "--map takes a Moving AI .map file on this route";
+    return false;
+  }
+  const auto info = cspace::planner::ParseRosMapYaml(text);
+  if (!info.ok()) {
+    *error = path + ":" + std::to_string(info.error().line) + ": " + info.error().message;
+    return false;
+  }
+  std::string image = info.value().image;
+  const std::size_t slash = path.rfind('/');
+  if (image.front() != '/' && slash != std::string::npos)
+    image = path.substr(0, slash + 1) + image;
+  if (!ReadInput(image, &pgm)) {
+    *error = "cannot read the map's image " + image + ": " + std::strerror(errno);
+    return false;
+  }
   if (!request["map"].is_object()) request["map"] = nlohmann::json::object();
-  request["map"]["yaml"] = yaml;
+  request["map"]["yaml"] = text;
   request["map"]["pgm"] = cspace::server::Base64Encode(pgm);
   *body = request.dump();
   return true;
@@ -109,7 +124,8 @@ int RunRequest(const cspace::server::RouteInfo& route, int argc, char** argv) {
   for (int i = 2; i < argc; ++i) {
     if (std::strcmp(argv[i], "--in") == 0 && i + 1 < argc) {
       input = argv[++i];
-    } else if (std::strcmp(argv[i], "--map") == 0 && i + 1 < argc && route.path == kPlanSe2) {
+    } else if (std::strcmp(argv[i], "--map") == 0 && i + 1 < argc &&
+               (route.path == kPlanSe2 || route.path == kPlan2d)) {
       map = argv[++i];
     } else if (std::strcmp(argv[i], "--format") == 0 && i + 1 < argc) {
       format = argv[++i];
@@ -130,7 +146,7 @@ int RunRequest(const cspace::server::RouteInfo& route, int argc, char** argv) {
     return 2;
   }
   std::string map_error;
-  if (!map.empty() && !AddRosMap(map, &body, &map_error)) {
+  if (!map.empty() && !AddMap(map, route.path == kPlanSe2, &body, &map_error)) {
     std::fprintf(stderr, "cspace %s: %s\n", name.c_str(), map_error.c_str());
     return 2;
   }

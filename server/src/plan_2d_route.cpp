@@ -134,7 +134,26 @@ Json PlanOnPolygons(ObjectReader& reader, const RequestContext& ctx,
 
 pl::OccupancyGrid ReadOccupancyGrid(ObjectReader& reader, const RequestContext& ctx) {
   const ApiLimits& limits = ctx.limits;
-  ObjectReader grid_reader(reader.Required("grid"), "/grid");
+  const Json& grid = reader.Required("grid");
+  ObjectReader grid_reader(grid, "/grid");
+  if (grid.is_object() && grid.contains("movingai")) {
+    // A Moving AI .map file's text, header and all.
+    const Json& text = grid_reader.Required("movingai");
+    grid_reader.Finish();
+    if (!text.is_string())
+      throw SchemaViolation("/grid/movingai", "expected the text of a Moving AI map");
+    auto parsed = pl::ParseMovingAiMap(text.get_ref<const std::string&>(), limits.max_grid_cells);
+    if (!parsed.ok()) {
+      const gm::Error& e = parsed.error();
+      if (e.status == gm::Status::kLimitExceeded) {
+        throw Problem(422, "limit-exceeded", "Request exceeds a limit", e.message,
+                      {{"/grid/movingai", "too many cells"}}, gm::LimitName(e.limit));
+      }
+      const std::string message = "line " + std::to_string(e.line) + ": " + e.message;
+      throw Problem(422, "invalid-grid", "Invalid grid", message, {{"/grid/movingai", message}});
+    }
+    return std::move(parsed).value();
+  }
   const Json& w = grid_reader.Required("width");
   const Json& h = grid_reader.Required("height");
   const Json& rows_json = grid_reader.Required("rows");

@@ -108,7 +108,8 @@ geometry::Cspace3 ComputeCspace3d(const Cspace3dInput& input, geometry::Deadline
 Json EncodeCspace3Obstacles(const geometry::Cspace3& cspace);
 
 // The "grid" of an occupancy-grid plan ({"width", "height", "rows"}, Moving
-// AI characters; 422 naming the row). The caller takes the planning memory
+// AI characters; 422 naming the row), or {"movingai": a .map file's text}
+// (422 naming /grid/movingai and the line). The caller takes the planning memory
 // (ReserveGridMemory) for as many grids of its size as it searches.
 planner::OccupancyGrid ReadOccupancyGrid(ObjectReader& reader, const RequestContext& ctx);
 

@@ -209,6 +209,31 @@ TEST(Api, PlanOnAGrid) {
       "/grid/rows/1");
 }
 
+// The same grid as a Moving AI .map file's text: the same answers, and a
+// bad file names its line.
+TEST(Api, PlanOnAMovingAiMapFile) {
+  const Json rows = {{"width", 5}, {"height", 3}, {"rows", {".....", ".@@@.", "....."}}};
+  const Json text = {{"movingai", "type octile\nheight 3\nwidth 5\nmap\n.....\n.@@@.\n.....\n"}};
+  for (const Json& robot : {Json(nullptr), Json({{"radius", 1.0}})}) {
+    Json a = {{"grid", rows}, {"start", {0, 0}}, {"goal", {4, 2}}};
+    Json b = {{"grid", text}, {"start", {0, 0}}, {"goal", {4, 2}}};
+    if (!robot.is_null()) a["robot"] = b["robot"] = robot;
+    Json ra = Json::parse(Plan(a).body), rb = Json::parse(Plan(b).body);
+    ra["stats"].erase("elapsed_ms");
+    rb["stats"].erase("elapsed_ms");
+    EXPECT_EQ(ra, rb);
+    EXPECT_EQ(rb["status"], robot.is_null() ? "found" : "start_in_collision");
+  }
+  const Json bad = {{"movingai", "type octile\nheight 2\nwidth 3\nmap\n...\n.x.\n"}};
+  const Json p = ExpectProblem(Plan({{"grid", bad}, {"start", {0, 0}}, {"goal", {1, 0}}}), 422);
+  EXPECT_EQ(FirstPointer(p), "/grid/movingai");
+  EXPECT_EQ(p["errors"][0]["message"], "line 6: row 1 column 1: 'x' is not one of . G S @ O T W");
+  const Json extra = {{"movingai", "type octile\n"}, {"width", 3}};
+  EXPECT_EQ(FirstPointer(
+                ExpectProblem(Plan({{"grid", extra}, {"start", {0, 0}}, {"goal", {1, 0}}}), 422)),
+            "/grid/width");
+}
+
 TEST(Api, PlanAmongPolygonsReturnsAFreePath) {
   const Json box = {{"outer", {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}}};
   const Json robot = {{"outer", {{-0.25, -0.25}, {0.25, -0.25}, {0.25, 0.25}, {-0.25, 0.25}}}};

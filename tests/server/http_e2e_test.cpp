@@ -506,9 +506,10 @@ TEST_F(HttpE2e, TurningRodThroughTheServerAndTheCli) {
   }
 }
 
-// A ROS map from its files: `cspace planse2 --map` reads the YAML and the
-// image beside it; the server answers the same request with both inline.
-TEST_F(HttpE2e, RosMapFromItsFilesThroughTheCliAndTheServer) {
+// Map files: `cspace planse2 --map` reads a ROS map's YAML and the image
+// beside it, `--map F.map` a Moving AI map; the server answers the same
+// requests with the files inline.
+TEST_F(HttpE2e, MapFilesThroughTheCliAndTheServer) {
   const std::string file = std::string(CSPACE_TEST_DATA_DIR) + "/plan_se2_ros_map.json";
   const std::string yaml = std::string(CSPACE_TEST_DATA_DIR) + "/maps/ros/tb3_sandbox.yaml";
   int code = -1;
@@ -532,6 +533,23 @@ TEST_F(HttpE2e, RosMapFromItsFilesThroughTheCliAndTheServer) {
   EXPECT_EQ(j["map"]["resolution"], 0.05);
   EXPECT_EQ(WithoutTiming(Json::parse(cli)), WithoutTiming(j));
   RunCli("planse2 --in " + file + " --map /nonexistent/map.yaml", &code);
+  EXPECT_EQ(code, 2);
+
+  // A Moving AI .map file the same way, on the 2D planner.
+  const std::string movingai = std::string(CSPACE_TEST_DATA_DIR) + "/maps/corridor.map";
+  const std::string plan_file = ::testing::TempDir() + "/cspace-cli-movingai.json";
+  std::ofstream(plan_file) << Json({{"start", {0, 1}}, {"goal", {6, 1}}}).dump();
+  const std::string plan_cli = RunCli("plan2d --in " + plan_file + " --map " + movingai, &code);
+  ASSERT_EQ(code, 0) << plan_cli;
+  const Json plan_body = {
+      {"grid", {{"movingai", read(movingai)}}}, {"start", {0, 1}}, {"goal", {6, 1}}};
+  r = Client().Post("/v1/plan/2d", plan_body.dump(), "application/json");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200) << r->body;
+  EXPECT_EQ(Json::parse(r->body)["length"], 6.0);
+  EXPECT_EQ(WithoutTiming(Json::parse(plan_cli)), WithoutTiming(Json::parse(r->body)));
+  // A ROS map is refused on the 2D planner, which has no world-units form.
+  RunCli("plan2d --in " + plan_file + " --map " + yaml, &code);
   EXPECT_EQ(code, 2);
 }
 
