@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <queue>
 #include <utility>
 #include <vector>
@@ -23,9 +24,37 @@ struct SearchOutcome {
   std::size_t expanded = 0;
 };
 
+// A search's per-node state without a pass over every node: `state` is
+// zeroed (one byte a node: 0 unseen, 1 reached, 2 closed), and g and parent
+// are left unwritten until a node is reached, so a search that touches few
+// of a large graph's nodes (an SE(2) graph has cells x headings) costs few
+// pages rather than a fill of 13 bytes a node.
+struct NodeStates {
+  explicit NodeStates(std::size_t n)
+      : state(n, 0),
+        g(std::make_unique_for_overwrite<double[]>(n)),
+        parent(std::make_unique_for_overwrite<std::uint32_t[]>(n)) {}
+  bool Reached(std::uint32_t c) const { return state[c] != 0; }
+  bool Closed(std::uint32_t c) const { return state[c] == 2; }
+  // g of a node, infinity until reached.
+  double G(std::uint32_t c) const {
+    return state[c] != 0 ? g[c] : std::numeric_limits<double>::infinity();
+  }
+  void Reach(std::uint32_t c, double cost, std::uint32_t from) {
+    if (state[c] == 0) state[c] = 1;
+    g[c] = cost;
+    parent[c] = from;
+  }
+  void Close(std::uint32_t c) { state[c] = 2; }
+
+  std::vector<std::uint8_t> state;
+  std::unique_ptr<double[]> g;
+  std::unique_ptr<std::uint32_t[]> parent;
+};
+
 // Follows parents from the goal t back to the start s.
-inline std::vector<std::uint32_t> TracePath(const std::vector<std::uint32_t>& parent,
-                                            std::uint32_t s, std::uint32_t t) {
+template <class Parents>
+std::vector<std::uint32_t> TracePath(const Parents& parent, std::uint32_t s, std::uint32_t t) {
   std::vector<std::uint32_t> path;
   for (std::uint32_t c = t;; c = parent[c]) {
     path.push_back(c);
@@ -49,17 +78,15 @@ SearchOutcome AStar(std::size_t n, std::uint32_t s, std::uint32_t t, Neighbors&&
     bool operator<(const Open& o) const { return f > o.f || (f == o.f && g < o.g); }
   };
   SearchOutcome out;
-  std::vector<double> g(n, std::numeric_limits<double>::infinity());
-  std::vector<std::uint32_t> parent(n, UINT32_MAX);
-  std::vector<char> closed(n, 0);
+  NodeStates nodes(n);
   std::priority_queue<Open> open;
-  g[s] = 0;
+  nodes.Reach(s, 0, UINT32_MAX);
   open.push({heuristic(s), 0, s});
   while (!open.empty()) {
     const Open top = open.top();
     open.pop();
-    if (closed[top.node]) continue;
-    closed[top.node] = 1;
+    if (nodes.Closed(top.node)) continue;
+    nodes.Close(top.node);
     if ((++out.expanded & check_mask) == 0 && deadline.Expired()) {
       out.status = PlanStatus::kTimeout;
       return out;
@@ -67,16 +94,15 @@ SearchOutcome AStar(std::size_t n, std::uint32_t s, std::uint32_t t, Neighbors&&
     if (top.node == t) break;
     neighbors(top.node, [&](std::uint32_t c, double cost) {
       const double ng = top.g + cost;
-      if (closed[c] || ng >= g[c]) return;
-      g[c] = ng;
-      parent[c] = top.node;
+      if (nodes.Closed(c) || ng >= nodes.G(c)) return;
+      nodes.Reach(c, ng, top.node);
       open.push({ng + heuristic(c), ng, c});
     });
   }
-  if (!closed[t]) return out;
+  if (!nodes.Closed(t)) return out;
   out.status = PlanStatus::kFound;
-  out.length = g[t];
-  out.path = TracePath(parent, s, t);
+  out.length = nodes.g[t];
+  out.path = TracePath(nodes.parent, s, t);
   return out;
 }
 
@@ -90,22 +116,22 @@ SearchOutcome LazyThetaStar(std::size_t n, std::uint32_t s, std::uint32_t t, Nei
                             Distance&& dist, Visible&& visible, const geometry::Deadline& deadline,
                             std::size_t check_mask = 4095) {
   SearchOutcome out;
-  std::vector<double> gc(n, std::numeric_limits<double>::infinity());
-  std::vector<std::uint32_t> parent(n, UINT32_MAX);
-  std::vector<char> closed(n, 0);
+  NodeStates nodes(n);
+  double* gc = nodes.g.get();
+  std::uint32_t* parent = nodes.parent.get();
   using Item = std::pair<double, std::uint32_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  gc[s] = 0;
-  parent[s] = s;
+  nodes.Reach(s, 0, s);
   open.push({dist(s, t), s});
   while (!open.empty()) {
     const std::uint32_t c = open.top().second;
     open.pop();
-    if (closed[c]) continue;
+    if (nodes.Closed(c)) continue;
+    // Every node on the open list was reached, so its gc and parent are set.
     if (parent[c] != c && !visible(parent[c], c)) {
       gc[c] = std::numeric_limits<double>::infinity();
       neighbors(c, [&](std::uint32_t nb, double) {
-        if (!closed[nb]) return;
+        if (!nodes.Closed(nb)) return;
         const double cand = gc[nb] + dist(nb, c);
         if (cand < gc[c]) {
           gc[c] = cand;
@@ -113,24 +139,23 @@ SearchOutcome LazyThetaStar(std::size_t n, std::uint32_t s, std::uint32_t t, Nei
         }
       });
     }
-    closed[c] = 1;
+    nodes.Close(c);
     if ((++out.expanded & check_mask) == 0 && deadline.Expired()) {
       out.status = PlanStatus::kTimeout;
       return out;
     }
     if (c == t) break;
     neighbors(c, [&](std::uint32_t nb, double) {
-      if (closed[nb]) return;
+      if (nodes.Closed(nb)) return;
       const std::uint32_t p = parent[c];
       const double cand = gc[p] + dist(p, nb);
-      if (cand < gc[nb]) {
-        gc[nb] = cand;
-        parent[nb] = p;
+      if (cand < nodes.G(nb)) {
+        nodes.Reach(nb, cand, p);
         open.push({cand + dist(nb, t), nb});
       }
     });
   }
-  if (!closed[t]) return out;
+  if (!nodes.Closed(t)) return out;
   out.status = PlanStatus::kFound;
   out.length = gc[t];
   out.path = TracePath(parent, s, t);
