@@ -11,7 +11,7 @@ endif()
 # libompl-dev does not pull in; libompl.so itself carries its Boost runtime.
 find_library(CSPACE_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIR} NO_DEFAULT_PATH REQUIRED)
 
-add_library(cspace_ompl src/validity_2d.cpp)
+add_library(cspace_ompl src/validity_2d.cpp src/validity_se2.cpp)
 add_library(cspace::ompl ALIAS cspace_ompl)
 target_include_directories(cspace_ompl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(cspace_ompl SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})

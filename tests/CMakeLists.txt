@@ -115,8 +115,8 @@ set_tests_properties(PythonClient.Pytest PROPERTIES TIMEOUT 600 ENVIRONMENT
 
 # The OMPL adapter, when OMPL is installed (ompl/CMakeLists.txt).
 if(TARGET cspace_ompl)
-  cspace_test(ompl_adapter_test ompl/ompl_adapter_test.cpp)
-  target_link_libraries(ompl_adapter_test PRIVATE cspace_ompl cspace_testsupport)
+  cspace_test(ompl_adapter_test ompl/ompl_adapter_test.cpp ompl/ompl_se2_test.cpp)
+  target_link_libraries(ompl_adapter_test PRIVATE cspace_ompl cspace_testsupport cspace_cgal_oracle)
 endif()
 if(TARGET cspace-ompl-demo)
   # The demo on a small room: three planners, each path exactly free.

@@ -32,6 +32,7 @@
 #include "cspace/geometry/cspace_se2.h"
 #include "cspace/geometry/measure_2d.h"
 #include "cspace/geometry/predicates_2d.h"
+#include "cspace/ompl/validity_se2.h"
 #include "cspace/planner/plan_se2.h"
 #include "random_polygons.h"
 
@@ -176,6 +177,8 @@ struct Totals {
   int queries = 0, ours_found = 0, ours_invalid = 0;
   std::vector<double> ours_ms, ours_len, build_ms;
   OmplRuns ompl[2] = {{0.01, 0, 0, 0, {}, {}}, {0.001, 0, 0, 0, {}, {}}};  // default, 10x finer
+  OmplRuns on_layers{0, 0, 0, 0, {}, {}};  // RRTConnect on our layers (ompl_adapter)
+  std::vector<double> on_layers_build_ms;
 };
 
 // OMPL RRTConnect on SE(2) with the exact placed-polygon checker; the
@@ -217,6 +220,23 @@ std::vector<planner::Pose2> Rrt(const Scene& scene, const Collision& collision,
   return out;
 }
 
+// RRTConnect on our layers (ompl_adapter::Se2LayersIndex: states and
+// motions exact against the conservative layers), simplified as above.
+std::vector<planner::Pose2> RrtOnLayers(
+    const Scene& scene, const std::shared_ptr<const ompl_adapter::Se2LayersIndex>& index,
+    const planner::Pose2& a, const planner::Pose2& b, double* ms) {
+  const auto t0 = std::chrono::steady_clock::now();
+  *ms = 0;
+  // An endpoint blocked in its layer: no path in the layered model (OMPL
+  // would log that it cannot start a tree).
+  if (!index->Free(a) || !index->Free(b)) return {};
+  const auto si = ompl_adapter::MakeSpaceInformationSe2(index, scene.lo, scene.hi);
+  auto path = ompl_adapter::SolvePathSe2(si, std::make_shared<::ompl::geometric::RRTConnect>(si), a,
+                                         b, 1.0, true);
+  *ms = Ms(t0);
+  return path;
+}
+
 double TranslationLength(const std::vector<planner::Pose2>& path) {
   double l = 0;
   for (std::size_t k = 1; k < path.size(); ++k)
@@ -245,6 +265,10 @@ void RunScene(const Scene& scene, std::mt19937_64& rng, int queries, Totals& tot
   const double build = Ms(t0);
   totals.build_ms.push_back(build);
   const Collision collision(scene);
+  t0 = std::chrono::steady_clock::now();
+  auto on_layers = ompl_adapter::Se2LayersIndex::Build(shapes, robot, {0, 0}, k, tolerance,
+                                                       scene.lo, scene.hi, 2);
+  totals.on_layers_build_ms.push_back(Ms(t0));
   auto hits = [&](double x, double y, double th) { return collision.Hits(x, y, th); };
   std::uniform_real_distribution<double> u(0, 1), angle(-kPi, kPi);
   int found = 0, scene_ompl_found[2] = {0, 0}, scene_colliding[2] = {0, 0};
@@ -312,6 +336,20 @@ void RunScene(const Scene& scene, std::mt19937_64& rng, int queries, Totals& tot
       scene_colliding[o] += !free;
       if (!ours_ok && free) ++runs.only_ompl;
     }
+    if (on_layers.ok()) {
+      OmplRuns& runs = totals.on_layers;
+      double rrt_ms = 0;
+      const auto rrt = RrtOnLayers(scene, on_layers.value(), ends[0], ends[1], &rrt_ms);
+      runs.ms.push_back(rrt_ms);
+      if (!rrt.empty()) {
+        ++runs.found;
+        runs.len.push_back(TranslationLength(rrt));
+        bool free = true;
+        for (std::size_t m = 1; free && m < rrt.size(); ++m)
+          free = SampledFree(rrt[m - 1], rrt[m], 0.005, 0.002, hits);
+        runs.colliding += !free;
+      }
+    }
   }
   totals.ours_found += found;
   totals.ours_ms.insert(totals.ours_ms.end(), ours_ms.begin(), ours_ms.end());
@@ -359,7 +397,15 @@ int RunSe2() {
         Median(runs.ms) / std::max(Median(totals.ours_ms), 1e-9), runs.colliding, runs.only_ompl,
         Median(runs.len));
   }
-  return totals.ours_invalid == 0 ? 0 : 1;
+  const OmplRuns& layered = totals.on_layers;
+  std::printf(
+      "  RRTConnect on our layers (ompl_adapter, exact motions): found %d, median %.2f ms "
+      "(%.2fx ours; its layers median %.1f ms), colliding between states %d, median translation "
+      "length %.3f\n",
+      layered.found, Median(layered.ms),
+      Median(layered.ms) / std::max(Median(totals.ours_ms), 1e-9),
+      Median(totals.on_layers_build_ms), layered.colliding, Median(layered.len));
+  return totals.ours_invalid == 0 && layered.colliding == 0 ? 0 : 1;
 }
 
 }  // namespace cspace::bench
