@@ -137,7 +137,13 @@ TEST_F(HttpE2e, EveryAnswerCarriesServerTiming) {
       c.Post("/v1/minkowski/2d", Json{{"a", star}, {"b", triangle}}.dump(), "application/json");
   const auto cspace = c.Post(
       "/v1/cspace/2d", Json{{"obstacles", {star}}, {"robot", triangle}}.dump(), "application/json");
-  for (const auto* r : {&star_sum, &cspace}) {
+  // The same star as the obstacle of a disk robot: its validation is inside
+  // the curved C-space build (issue 11: it was counted as compute, validate 0).
+  const auto disk_cspace =
+      c.Post("/v1/cspace/2d",
+             Json{{"obstacles", {star}}, {"robot", {{"disk", 0.2}}}, {"tolerance", 0.01}}.dump(),
+             "application/json");
+  for (const auto* r : {&star_sum, &cspace, &disk_cspace}) {
     ASSERT_TRUE(*r);
     ASSERT_EQ((*r)->status, 200) << (*r)->body;
     EXPECT_GT(ServerTiming(*r).at("validate"), 0) << (*r)->get_header_value("Server-Timing");

@@ -13,6 +13,8 @@
 //   "problem_code", "pointer": for a problem answer, its code and one pointer
 //   "equals": {pointer: value}, "min" / "max": {pointer: lower / upper bound},
 //   "finite": [pointer...] (a number, not null), "count": {pointer: array size}
+//   "server_timing_min": {part: bound} (the Server-Timing part's duration,
+//   in ms, must be above the bound)
 //   "simple_rings": pointer to polygons each of whose rings, alone, must pass
 //   our own validation (a simple ring of non-zero area); holes may touch the
 //   outer ring at a point, as in CGAL's output and OGC's simple features.
@@ -57,6 +59,7 @@ struct Answer {
   int status = 0;
   std::string body;
   std::string content_type;
+  std::string server_timing;  // the Server-Timing header (empty on a raw socket)
 };
 
 // The request written by hand on a socket that is half-closed once the
@@ -130,7 +133,8 @@ std::optional<Answer> Send(httplib::Client& client, int port, const Json& reques
                             : method == "DELETE" ? client.Delete(path, headers)
                                                  : client.Post(path, headers, body, type.c_str());
   if (!r) return std::nullopt;
-  return Answer{r->status, r->body, r->get_header_value("Content-Type")};
+  return Answer{r->status, r->body, r->get_header_value("Content-Type"),
+                r->get_header_value("Server-Timing")};
 }
 
 void CheckExpectations(const Json& expect, const std::optional<Answer>& r) {
@@ -141,6 +145,13 @@ void CheckExpectations(const Json& expect, const std::optional<Answer>& r) {
   ASSERT_FALSE(body.is_discarded()) << "not JSON: " << r->body.substr(0, 200);
   if (r->status >= 400) {
     EXPECT_EQ(r->content_type, "application/problem+json");
+  }
+  const Json timing_mins = expect.value("server_timing_min", Json::object());
+  for (const auto& [part, bound] : timing_mins.items()) {
+    const std::size_t at = r->server_timing.find(part + ";dur=");
+    ASSERT_NE(at, std::string::npos) << "no " << part << " in Server-Timing: " << r->server_timing;
+    const double ms = std::stod(r->server_timing.substr(at + part.size() + 5));
+    EXPECT_GT(ms, bound.get<double>()) << part << " in Server-Timing: " << r->server_timing;
   }
   if (expect.contains("problem_code")) {
     EXPECT_EQ(body.value("code", ""), expect["problem_code"]);
