@@ -96,6 +96,8 @@ Result<Cspace2> DiskRobotCspace(const std::vector<RoundedShape2>& obstacles,
   if (!r.ok()) return r.error();
   const Vector2 t = reference - robot.a;
   Cspace2 out;
+  // Validation happens inside ConservativePolygon: its share is counted.
+  out.validate_ms += r.value().validate_ms;
   out.obstacle_count = n;
   out.curved = true;
   out.curve_tolerance = tolerance;
@@ -106,6 +108,7 @@ Result<Cspace2> DiskRobotCspace(const std::vector<RoundedShape2>& obstacles,
     c.radius += robot.radius;
     auto p = ConservativePolygon(c, tolerance, magnitude, options, static_cast<int>(i));
     if (!p.ok()) return p.error();
+    out.validate_ms += p.value().validate_ms;
     out.curve_bound = std::max(out.curve_bound, p.value().bound);
     sums.push_back(std::move(p.value().polygon));
   }
@@ -132,10 +135,11 @@ Result<Cspace2> BuildCurvedCspace2(const std::vector<RoundedShape2>& obstacles,
   const double share = obstacles_curved && robot.curved() ? tolerance / 2 : tolerance;
 
   std::vector<PolygonWithHoles> polygons;
-  double obstacle_bound = 0;
+  double obstacle_bound = 0, validate_ms = 0;
   for (std::size_t i = 0; i < n; ++i) {
     auto p = ConservativePolygon(obstacles[i], share, magnitude, options, static_cast<int>(i));
     if (!p.ok()) return p.error();
+    validate_ms += p.value().validate_ms;
     obstacle_bound = std::max(obstacle_bound, p.value().bound);
     polygons.push_back(std::move(p.value().polygon));
   }
@@ -144,6 +148,7 @@ Result<Cspace2> BuildCurvedCspace2(const std::vector<RoundedShape2>& obstacles,
   auto cspace = BuildCspace2(polygons, r.value().polygon, reference, options);
   if (!cspace.ok()) return cspace.error();
   Cspace2 out = std::move(cspace).value();
+  out.validate_ms += validate_ms + r.value().validate_ms;
   out.curved = obstacles_curved || robot.curved();
   out.curve_bound = out.curved ? obstacle_bound + r.value().bound : 0.0;
   out.curve_tolerance = out.curved ? tolerance : 0.0;

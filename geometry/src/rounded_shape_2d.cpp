@@ -3,6 +3,7 @@
 #include <CGAL/Mpzf.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -319,9 +320,12 @@ Result<ConservativePolygon2> ConservativePolygon(const RoundedShape2& input, dou
   if (input.core == Core::kPolygon && input.radius == 0) {
     return ConservativePolygon2{input.polygon, 0.0, 0};
   }
+  const auto t0 = std::chrono::steady_clock::now();
   auto valid = ValidateShape(input, input_id);
   if (!valid.ok()) return valid.error();
   const RoundedShape2& shape = valid.value();
+  const double validate_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
   const double margin = RoundingMargin(std::max(magnitude, ShapeMagnitude(shape)));
   const double inner = shape.radius + margin;
@@ -340,6 +344,7 @@ Result<ConservativePolygon2> ConservativePolygon(const RoundedShape2& input, dou
     return e;
   }
   ConservativePolygon2 out;
+  out.validate_ms = validate_ms;
   out.bound = disk.value().outer - shape.radius + margin;
   out.disk_vertices = disk.value().ring.size();
   if (shape.core == Core::kPolygon) {

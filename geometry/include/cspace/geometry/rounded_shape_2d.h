@@ -98,6 +98,7 @@ struct ConservativePolygon2 {
   // point of the polygon lies within `bound` of the shape. 0 for a polygon.
   double bound = 0.0;
   std::size_t disk_vertices = 0;  // sides of the circumscribed disk used
+  double validate_ms = 0.0;       // of that, validating the shape (ValidateShape)
 };
 
 // Distance that covers rounding to doubles near `magnitude` in the steps a
