@@ -1,14 +1,12 @@
 #include "cspace/ompl/validity_2d.h"
 
-#include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
-#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/geometric/PathGeometric.h>
-#include <ompl/geometric/PathSimplifier.h>
 
 #include <span>
 #include <vector>
+
+#include "solve_path.h"
 
 namespace cspace::ompl_adapter {
 namespace {
@@ -90,22 +88,12 @@ std::vector<geometry::Point2> SolvePath(const ::ompl::base::SpaceInformationPtr&
                                         geometry::Point2 start, geometry::Point2 goal,
                                         double seconds, bool simplify) {
   namespace ob = ::ompl::base;
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   ob::ScopedState<ob::RealVectorStateSpace> a(si->getStateSpace()), b(si->getStateSpace());
   a[0] = start.x;
   a[1] = start.y;
   b[0] = goal.x;
   b[1] = goal.y;
-  pdef->setStartAndGoalStates(a, b);
-  pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
-  planner->setProblemDefinition(pdef);
-  planner->setup();
-  if (planner->solve(seconds) != ob::PlannerStatus::EXACT_SOLUTION) return {};
-  auto& path = *pdef->getSolutionPath()->as<::ompl::geometric::PathGeometric>();
-  if (simplify) ::ompl::geometric::PathSimplifier(si).simplifyMax(path);
-  std::vector<geometry::Point2> out;
-  for (const ob::State* state : path.getStates()) out.push_back(PointOf(state));
-  return out;
+  return detail::SolveStates(si, planner, a.get(), b.get(), seconds, simplify, PointOf);
 }
 
 }  // namespace cspace::ompl_adapter

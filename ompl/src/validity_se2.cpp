@@ -1,17 +1,14 @@
 #include "cspace/ompl/validity_se2.h"
 
-#include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
-#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
-#include <ompl/geometric/PathGeometric.h>
-#include <ompl/geometric/PathSimplifier.h>
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "cspace/geometry/cspace_se2.h"
+#include "solve_path.h"
 
 namespace cspace::ompl_adapter {
 namespace {
@@ -148,22 +145,12 @@ std::vector<planner::Pose2> SolvePathSe2(const ob::SpaceInformationPtr& si,
                                          const ob::PlannerPtr& planner, const planner::Pose2& start,
                                          const planner::Pose2& goal, double seconds,
                                          bool simplify) {
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   ob::ScopedState<ob::SE2StateSpace> a(si->getStateSpace()), b(si->getStateSpace());
   a->setXY(start.p.x, start.p.y);
   a->setYaw(start.theta);
   b->setXY(goal.p.x, goal.p.y);
   b->setYaw(goal.theta);
-  pdef->setStartAndGoalStates(a, b);
-  pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
-  planner->setProblemDefinition(pdef);
-  planner->setup();
-  if (planner->solve(seconds) != ob::PlannerStatus::EXACT_SOLUTION) return {};
-  auto& path = *pdef->getSolutionPath()->as<::ompl::geometric::PathGeometric>();
-  if (simplify) ::ompl::geometric::PathSimplifier(si).simplifyMax(path);
-  std::vector<planner::Pose2> out;
-  for (const ob::State* state : path.getStates()) out.push_back(PoseOf(state));
-  return out;
+  return detail::SolveStates(si, planner, a.get(), b.get(), seconds, simplify, PoseOf);
 }
 
 }  // namespace cspace::ompl_adapter

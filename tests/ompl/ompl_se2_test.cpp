@@ -29,13 +29,6 @@ using planner::Pose2;
 
 constexpr double kPi = std::numbers::pi;
 
-PolygonWithHoles Turned(const PolygonWithHoles& robot, double theta) {
-  const double c = std::cos(theta), s = std::sin(theta);
-  PolygonWithHoles out;
-  for (const Point2& p : robot.outer) out.outer.push_back({c * p.x - s * p.y, s * p.x + c * p.y});
-  return out;
-}
-
 // The motion as SE2StateSpace interpolates it, at 400 + 1 poses, each
 // placed exactly by CGAL (the test's own turn and interpolation).
 bool SampledMotionHits(const PolygonWithHoles& robot, const geometry::PolygonSet& obstacles,
@@ -45,7 +38,8 @@ bool SampledMotionHits(const PolygonWithHoles& robot, const geometry::PolygonSet
   for (int i = 0; i <= 400; ++i) {
     const double t = i / 400.0;
     const Point2 p{a.p.x + (b.p.x - a.p.x) * t, a.p.y + (b.p.y - a.p.y) * t};
-    if (testing::CgalPlacedMeets(Turned(robot, a.theta + d * t), p, obstacles)) return true;
+    if (testing::CgalPlacedMeets(testing::Turned(robot, a.theta + d * t), p, obstacles))
+      return true;
   }
   return false;
 }

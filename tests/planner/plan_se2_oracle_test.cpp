@@ -13,6 +13,7 @@
 #include "cspace/geometry/cspace_se2.h"
 #include "cspace/planner/plan_se2.h"
 #include "random_polygons.h"
+#include "test_files.h"
 
 namespace cspace::planner {
 namespace {
@@ -22,15 +23,6 @@ using geometry::PolygonWithHoles;
 using geometry::RoundedShape2;
 
 constexpr double kPi = std::numbers::pi;
-
-// The robot (coordinates relative to its reference) turned by theta, by the
-// test's own rotation.
-PolygonWithHoles Turned(const PolygonWithHoles& robot, double theta) {
-  const double c = std::cos(theta), s = std::sin(theta);
-  PolygonWithHoles out;
-  for (const Point2& p : robot.outer) out.outer.push_back({c * p.x - s * p.y, s * p.x + c * p.y});
-  return out;
-}
 
 // An L-shaped robot about its reference (non-convex).
 PolygonWithHoles LRobot(double size) {
@@ -77,7 +69,7 @@ TEST(CspaceSe2Oracle, EachLayerHoldsTheCspaceAtEverySampledHeadingOfItsInterval)
           j == 0   ? centre - step / 2
           : j == 1 ? centre + step / 2
                    : centre + step * (std::uniform_real_distribution<double>(-0.5, 0.5)(rng));
-      auto exact = geometry::BuildCspace2(obstacles, Turned(robot, theta), {0, 0});
+      auto exact = geometry::BuildCspace2(obstacles, testing::Turned(robot, theta), {0, 0});
       ASSERT_TRUE(exact.ok());
       ASSERT_EQ(
           testing::DifferenceArea(exact.value().obstacles, layers.value().layers[i].obstacles), 0.0)
@@ -103,7 +95,7 @@ bool PathIsFree(const Se2Plan& plan, const PolygonWithHoles& robot,
         *why = "motion " + std::to_string(k) + " moves and turns at once";
         return false;
       }
-      if (testing::CgalSweepMeets(Turned(robot, a.theta), a.p, b.p, obstacles)) {
+      if (testing::CgalSweepMeets(testing::Turned(robot, a.theta), a.p, b.p, obstacles)) {
         *why = "translation " + std::to_string(k) + " collides";
         return false;
       }
@@ -111,7 +103,7 @@ bool PathIsFree(const Se2Plan& plan, const PolygonWithHoles& robot,
     }
     const double d = std::remainder(b.theta - a.theta, 2 * kPi);
     for (int j = 0; j <= 24; ++j) {
-      if (testing::CgalPlacedMeets(Turned(robot, a.theta + d * j / 24), a.p, obstacles)) {
+      if (testing::CgalPlacedMeets(testing::Turned(robot, a.theta + d * j / 24), a.p, obstacles)) {
         *why = "turn " + std::to_string(k) + " collides at sample " + std::to_string(j);
         return false;
       }
@@ -139,7 +131,7 @@ TEST(PlanSe2Oracle, EveryPathOfASeededCorpusIsFreeUnderAnIndependentCheck) {
     for (Pose2& e : ends) {
       do {
         e = {{u(rng), u(rng)}, angle(rng)};
-      } while (testing::CgalPlacedMeets(Turned(robot, e.theta), e.p, obstacles));
+      } while (testing::CgalPlacedMeets(testing::Turned(robot, e.theta), e.p, obstacles));
     }
     auto s = geometry::CspaceAtHeading(Shapes(obstacles), shape, {0, 0}, ends[0].theta, 1e-3);
     auto g = geometry::CspaceAtHeading(Shapes(obstacles), shape, {0, 0}, ends[1].theta, 1e-3);
@@ -196,10 +188,7 @@ geometry::PolygonSet BlockedNear(const RosMap& map, double x0, double y0, double
 }
 
 std::string ReadRosMapFile(const std::string& name) {
-  std::ifstream in(std::string(CSPACE_TEST_DATA_DIR) + "/maps/ros/" + name, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return testing::ReadFileBytes(std::string(CSPACE_TEST_DATA_DIR) + "/maps/ros/" + name);
 }
 
 // Paths in world units on Nav2's TurtleBot3 sandbox, checked against the
@@ -232,7 +221,7 @@ TEST(PlanSe2Oracle, EveryPathOnARosMapIsFreeAmongItsBlockedCellsInTheWorld) {
         };
         do {
           e = {{u(rng), u(rng)}, angle(rng)};
-        } while (!admitted() || testing::CgalPlacedMeets(Turned(robot, e.theta), e.p,
+        } while (!admitted() || testing::CgalPlacedMeets(testing::Turned(robot, e.theta), e.p,
                                                          BlockedNear(map, e.p.x - 0.5, e.p.y - 0.5,
                                                                      e.p.x + 0.5, e.p.y + 0.5)));
       }

@@ -9,6 +9,7 @@
 
 #include "cspace/planner/plan_se2.h"
 #include "random_polygons.h"
+#include "test_files.h"
 
 namespace cspace::planner {
 namespace {
@@ -19,10 +20,7 @@ using geometry::Status;
 constexpr double kPi = std::numbers::pi;
 
 std::string ReadMapFile(const std::string& name) {
-  std::ifstream in(std::string(CSPACE_TEST_DATA_DIR) + "/maps/ros/" + name, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return testing::ReadFileBytes(std::string(CSPACE_TEST_DATA_DIR) + "/maps/ros/" + name);
 }
 
 // Nav2's TurtleBot3 sandbox (tests/data/maps/ros): 384 x 384 at 0.05 m,

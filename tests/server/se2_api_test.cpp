@@ -15,6 +15,7 @@
 #include "cspace/server/cspace_cache.h"
 #include "cspace/server/metrics.h"
 #include "cspace/server/scene_store.h"
+#include "test_files.h"
 
 namespace cspace::server {
 namespace {
@@ -40,20 +41,39 @@ ApiResponse Post(const std::string& path, const Json& body) {
   return Api().Handle({"POST", path, body.dump()});
 }
 
+// The problem a plan request answers, which must be a 422.
+Json Unprocessable(const Json& body) {
+  const ApiResponse r = Post("/v1/plan/se2", body);
+  EXPECT_EQ(r.status, 422) << body.dump().substr(0, 60) << ": " << r.body;
+  return Json::parse(r.body);
+}
+
+// A member of a problem's first error ("" without one).
+std::string FirstError(const Json& problem, const char* member) {
+  if (!problem.contains("errors") || problem["errors"].empty()) return "";
+  return problem["errors"][0].value(member, "");
+}
+
 Json Ok(const std::string& path, const Json& body) {
   const ApiResponse r = Post(path, body);
   EXPECT_EQ(r.status, 200) << path << ": " << r.body;
   return Json::parse(r.body);
 }
 
+// A plan request and its answer checked against the contract; the answer.
+Json ConformingPlan(const Json& body) {
+  ExpectConforms("planse2.request.schema.json", body);
+  const Json j = Ok("/v1/plan/se2", body);
+  ExpectConforms("planse2.response.schema.json", j);
+  return j;
+}
+
 TEST(Se2Api, ARodTurnsTheCornerAndTheAnswerSaysWhatItGuarantees) {
   const Json body = CorridorPlan(1.6);
-  ExpectConforms("planse2.request.schema.json", body);
   for (const char* search : {"astar", "any_angle"}) {
     Json b = body;
     b["search"] = search;
-    const Json j = Ok("/v1/plan/se2", b);
-    ExpectConforms("planse2.response.schema.json", j);
+    const Json j = ConformingPlan(b);
     ASSERT_EQ(j["status"], "found") << search;
     EXPECT_EQ(j["search"], search);
     EXPECT_EQ(j["path"].front(), body["start"]);
@@ -116,14 +136,9 @@ TEST(Se2Api, LayersCoverTheirIntervalsAndADiskNeedsNoSweep) {
 }
 
 TEST(Se2Api, ErrorsNameTheField) {
-  auto problem = [](Json body) {
-    const ApiResponse r = Post("/v1/plan/se2", body);
-    EXPECT_EQ(r.status, 422) << body.dump().substr(0, 60) << ": " << r.body;
-    const Json p = Json::parse(r.body);
-    if (!p.contains("errors")) return std::pair<std::string, std::string>();
-    return std::pair<std::string, std::string>(
-        p["errors"].empty() ? "" : p["errors"][0]["pointer"].get<std::string>(),
-        p.value("code", ""));
+  auto problem = [](const Json& body) {
+    const Json p = Unprocessable(body);
+    return std::pair<std::string, std::string>(FirstError(p, "pointer"), p.value("code", ""));
   };
   Json b = CorridorPlan(1.6);
   b["headings"] = 3;
@@ -171,9 +186,7 @@ Json GridPlan(double rod) {
 
 TEST(Se2Api, AFootprintTurnsOnAnOccupancyGrid) {
   const Json body = GridPlan(5.0);
-  ExpectConforms("planse2.request.schema.json", body);
-  const Json j = Ok("/v1/plan/se2", body);
-  ExpectConforms("planse2.response.schema.json", j);
+  const Json j = ConformingPlan(body);
   ASSERT_EQ(j["status"], "found");
   EXPECT_EQ(j["path"].front(), body["start"]);
   EXPECT_EQ(j["path"].back(), body["goal"]);
@@ -198,10 +211,7 @@ TEST(Se2Api, AFootprintTurnsOnAnOccupancyGrid) {
 }
 
 std::string ReadRosMapFile(const std::string& name) {
-  std::ifstream in(std::string(CSPACE_TEST_DATA_DIR) + "/maps/ros/" + name, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return testing::ReadFileBytes(std::string(CSPACE_TEST_DATA_DIR) + "/maps/ros/" + name);
 }
 
 // Nav2's TurtleBot3 sandbox as a ROS map, a rod 0.8 m long in metres.
@@ -217,9 +227,7 @@ Json MapPlan() {
 
 TEST(Se2Api, ARodCrossesARosMapInMetres) {
   const Json body = MapPlan();
-  ExpectConforms("planse2.request.schema.json", body);
-  const Json j = Ok("/v1/plan/se2", body);
-  ExpectConforms("planse2.response.schema.json", j);
+  const Json j = ConformingPlan(body);
   ASSERT_EQ(j["status"], "found");
   EXPECT_EQ(j["path"].front(), body["start"]);
   EXPECT_EQ(j["path"].back(), body["goal"]);
@@ -252,11 +260,8 @@ TEST(Se2Api, ARodCrossesARosMapInMetres) {
 
 TEST(Se2Api, ABadRosMapNamesItsPartAndLine) {
   auto problem = [](const Json& body) {
-    const ApiResponse r = Post("/v1/plan/se2", body);
-    EXPECT_EQ(r.status, 422) << r.body;
-    const Json p = Json::parse(r.body);
-    return std::pair<std::string, std::string>(p["errors"][0]["pointer"],
-                                               p["errors"][0]["message"]);
+    const Json p = Unprocessable(body);
+    return std::pair<std::string, std::string>(FirstError(p, "pointer"), FirstError(p, "message"));
   };
   Json b = MapPlan();
   b["map"]["yaml"] = "image: x.pgm\nresolution: -1\n";

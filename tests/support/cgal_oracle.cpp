@@ -281,4 +281,12 @@ bool CgalSweepMeets(const geometry::PolygonWithHoles& robot, geometry::Point2 a,
   return false;
 }
 
+geometry::PolygonWithHoles Turned(const geometry::PolygonWithHoles& robot, double theta) {
+  const double c = std::cos(theta), s = std::sin(theta);
+  geometry::PolygonWithHoles out;
+  for (const geometry::Point2& p : robot.outer)
+    out.outer.push_back({c * p.x - s * p.y, s * p.x + c * p.y});
+  return out;
+}
+
 }  // namespace cspace::testing

@@ -62,6 +62,10 @@ double SymmetricDifferenceArea(const geometry::PolygonSet& x, const geometry::Po
 // y contains x but for a set of no area. The containment oracle.
 double DifferenceArea(const geometry::PolygonSet& x, const geometry::PolygonSet& y);
 
+// The robot (its outer ring, about its reference) turned by theta, by the
+// test's own rotation in doubles: the placements the oracles below check.
+geometry::PolygonWithHoles Turned(const geometry::PolygonWithHoles& robot, double theta);
+
 // Whether `robot` (its coordinates relative to its reference point) placed
 // with the reference at `at` meets an obstacle, as closed sets: some edges
 // meet or a vertex of one lies in the other (exact kernel, the placement an
