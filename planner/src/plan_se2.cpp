@@ -59,9 +59,15 @@ void Finish(const LayeredGrid2& space, const FreeSpace2d& start_space,
       out.turning += std::fabs(Wrap(b.theta - a.theta));
     } else if (a.theta == b.theta) {
       const std::size_t layer = geometry::LayerOf(a.theta, space.headings());
+      // The endpoints' exact C-obstacles see only the first and the last
+      // translation, within EndpointRadius (EndpointObstacles may hold no
+      // more than that neighbourhood needs).
+      const double near = EndpointRadius(space.frame());
       ok = space.space(layer).FreeMotion(a.p, b.p) ||
-           (a.theta == q.start.theta && start_space.FreeMotion(a.p, b.p)) ||
-           (a.theta == q.goal.theta && goal_space.FreeMotion(a.p, b.p));
+           (k == 1 && a == q.start && Distance(a.p, b.p) <= near &&
+            start_space.FreeMotion(a.p, b.p)) ||
+           (k + 1 == out.path.size() && b == q.goal && Distance(a.p, b.p) <= near &&
+            goal_space.FreeMotion(a.p, b.p));
       out.length += Distance(a.p, b.p);
     } else {
       ok = false;
@@ -192,6 +198,9 @@ class Se2Graph {
     if (b >= start()) {
       const bool to_start = b == start();
       if (Layer(a) != (to_start ? start_layer_ : goal_layer_)) return false;
+      // Beyond EndpointRadius, the layer (which holds the endpoint's heading).
+      if (Distance(pa.p, pb.p) > EndpointRadius(f_))
+        return SightOf(Layer(a)).Clear(pb.p, pa.p, &seen_);
       return EndpointEdges(to_start).Clear(pb.p, pa.p, &seen_);
     }
     if (Layer(a) == Layer(b)) return SightOf(Layer(a)).Clear(pa.p, pb.p, &seen_);
@@ -261,6 +270,29 @@ std::vector<Pose2> Poses(const Se2Graph& graph, const std::vector<std::uint32_t>
 }
 
 }  // namespace
+
+double EndpointRadius(const GridFrame& frame) {
+  return 17 * std::sqrt(2.0) * frame.resolution * (1 + 1e-12);
+}
+
+std::vector<std::size_t> EndpointObstacles(const std::vector<geometry::RoundedShape2>& obstacles,
+                                           const geometry::RoundedShape2& robot,
+                                           geometry::Point2 reference, double tolerance,
+                                           geometry::Point2 p, const GridFrame& frame) {
+  // Twice the tolerance and a relative margin for the rounding of the boxes
+  // and of the distance: a generous reach only keeps an obstacle more.
+  const double reach = (geometry::CoreReach(robot, reference) + robot.radius + 2 * tolerance +
+                        EndpointRadius(frame)) *
+                       (1 + 1e-9);
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    const geometry::Box2 b = geometry::ShapeBox(obstacles[i]);
+    const double dx = std::max({b.x0 - p.x, 0.0, p.x - b.x1});
+    const double dy = std::max({b.y0 - p.y, 0.0, p.y - b.y1});
+    if (dx <= reach && dy <= reach && std::hypot(dx, dy) <= reach) out.push_back(i);
+  }
+  return out;
+}
 
 Se2Plan PlanSe2(const LayeredGrid2& space, const FreeSpace2d& start_space,
                 const FreeSpace2d& goal_space, const Se2Query& q) {

@@ -51,10 +51,24 @@ double ToleranceOf(const Se2Input& in) {
   return in.tolerance > 0 ? in.tolerance : gm::DefaultCurveTolerance(in.obstacles, in.robot);
 }
 
-gm::PolygonSet AtHeading(const Se2Input& in, double theta, const gm::MinkowskiOptions& options) {
-  auto cspace =
-      gm::CspaceAtHeading(in.obstacles, in.robot, in.reference, theta, ToleranceOf(in), options);
-  if (!cspace.ok()) ThrowComputationError(cspace.error(), in.pointers);
+// The exact C-obstacles at an endpoint's heading, of the obstacles near it
+// (planner::EndpointObstacles: all PlanSe2 looks at).
+gm::PolygonSet AtHeading(const Se2Input& in, const pl::Pose2& end, const pl::GridFrame& frame,
+                         const gm::MinkowskiOptions& options) {
+  const double tolerance = ToleranceOf(in);
+  std::vector<gm::RoundedShape2> near;
+  std::vector<std::string> pointers;  // the near obstacles', then the robot's and the reference's
+  for (const std::size_t i :
+       pl::EndpointObstacles(in.obstacles, in.robot, in.reference, tolerance, end.p, frame)) {
+    near.push_back(in.obstacles[i]);
+    pointers.push_back(i < in.pointers.size() ? in.pointers[i] : std::string());
+  }
+  if (in.pointers.size() > in.obstacles.size()) {
+    pointers.insert(pointers.end(), in.pointers.begin() + long(in.obstacles.size()),
+                    in.pointers.end());
+  }
+  auto cspace = gm::CspaceAtHeading(near, in.robot, in.reference, end.theta, tolerance, options);
+  if (!cspace.ok()) ThrowComputationError(cspace.error(), pointers);
   return std::move(cspace.value().obstacles);
 }
 
@@ -199,8 +213,8 @@ Json RunPlanSe2(const gm::CspaceSe2& layers, const Se2Input& in, Se2PlanQuery pl
                 const RequestContext& ctx, std::chrono::steady_clock::time_point t0) {
   pl::Se2Query& q = plan_query.query;
   const gm::MinkowskiOptions options = SumOptions(ctx.limits, q.deadline);
-  const pl::FreeSpace2d start_space(AtHeading(in, q.start.theta, options));
-  const pl::FreeSpace2d goal_space(AtHeading(in, q.goal.theta, options));
+  const pl::FreeSpace2d start_space(AtHeading(in, q.start, plan_query.frame, options));
+  const pl::FreeSpace2d goal_space(AtHeading(in, q.goal, plan_query.frame, options));
   const double layers_ms = ElapsedMs(t0);
   if (!plan_query.turn_cost_given) q.turn_cost = layers.reach + in.robot.radius;
   std::vector<gm::PolygonSet> sets;

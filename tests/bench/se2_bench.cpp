@@ -285,8 +285,16 @@ void RunScene(const Scene& scene, std::mt19937_64& rng, int queries, Totals& tot
     }
     ++totals.queries;
     t0 = std::chrono::steady_clock::now();
-    auto s = geometry::CspaceAtHeading(shapes, robot, {0, 0}, ends[0].theta, tolerance);
-    auto g = geometry::CspaceAtHeading(shapes, robot, {0, 0}, ends[1].theta, tolerance);
+    // Of the obstacles near each endpoint, as the server builds them.
+    auto near = [&](const planner::Pose2& end) {
+      std::vector<geometry::RoundedShape2> out;
+      for (std::size_t i :
+           planner::EndpointObstacles(shapes, robot, {0, 0}, tolerance, end.p, frame))
+        out.push_back(shapes[i]);
+      return out;
+    };
+    auto s = geometry::CspaceAtHeading(near(ends[0]), robot, {0, 0}, ends[0].theta, tolerance);
+    auto g = geometry::CspaceAtHeading(near(ends[1]), robot, {0, 0}, ends[1].theta, tolerance);
     const planner::FreeSpace2d start_space(s.value().obstacles), goal_space(g.value().obstacles);
     ends_ms.push_back(Ms(t0));
     planner::Se2Query query{ends[0], ends[1], planner::Search::kAStar, reach};

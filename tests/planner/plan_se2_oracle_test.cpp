@@ -143,6 +143,20 @@ TEST(PlanSe2Oracle, EveryPathOfASeededCorpusIsFreeUnderAnIndependentCheck) {
     const Search search = scene % 3 == 0 ? Search::kAnyAngle : Search::kAStar;
     const Se2Plan plan =
         PlanSe2(space, start_space, goal_space, {ends[0], ends[1], search, layers.value().reach});
+    // The endpoints' C-spaces of the obstacles near them only
+    // (EndpointObstacles) give the same answer.
+    auto near_space = [&](const Pose2& end) {
+      std::vector<RoundedShape2> near;
+      const auto all = Shapes(obstacles);
+      for (std::size_t i : EndpointObstacles(all, shape, {0, 0}, 1e-3, end.p, frame))
+        near.push_back(all[i]);
+      return FreeSpace2d(
+          geometry::CspaceAtHeading(near, shape, {0, 0}, end.theta, 1e-3).value().obstacles);
+    };
+    const Se2Plan local = PlanSe2(space, near_space(ends[0]), near_space(ends[1]),
+                                  {ends[0], ends[1], search, layers.value().reach});
+    EXPECT_EQ(local.status, plan.status) << "seed " << seed << " scene " << scene;
+    EXPECT_EQ(local.path, plan.path) << "seed " << seed << " scene " << scene;
     ASSERT_TRUE(plan.status == PlanStatus::kFound || plan.status == PlanStatus::kNoPath)
         << "seed " << seed << " scene " << scene << ": " << PlanStatusName(plan.status);
     if (plan.status == PlanStatus::kNoPath) {

@@ -100,9 +100,29 @@ struct Se2Plan {
 // Statuses: out_of_bounds, start_in_collision, goal_in_collision, found,
 // no_path (in the layered model), timeout (deadline checked every 4096
 // expansions), limit_exceeded when N + 2 does not fit 32-bit node ids.
+// An endpoint's exact C-obstacles are consulted only within
+// EndpointRadius(frame) of it (an any-angle link from the start that
+// reaches farther is seen against its layer's edges instead).
 // O(N log N) for N = K x cells.
 Se2Plan PlanSe2(const LayeredGrid2& space, const FreeSpace2d& start_space,
                 const FreeSpace2d& goal_space, const Se2Query& query);
+
+// How far from an endpoint PlanSe2 looks at its exact C-obstacles: the
+// joins to cells within 16 cells (17 sqrt 2 cells, with the endpoint's
+// place in its cell).
+double EndpointRadius(const GridFrame& frame);
+
+// The obstacles an endpoint's exact C-space needs (CspaceAtHeading), as
+// indices into `obstacles`: those whose boxes come within
+// EndpointRadius(frame) plus the robot's reach of p (its farthest point
+// from the reference, its radius and `tolerance` included). Inside
+// EndpointRadius of p their C-obstacles are all the C-obstacles there are,
+// so PlanSe2 answers with them as with every obstacle, and a scene of
+// thousands costs what the few near p cost. O(n).
+std::vector<std::size_t> EndpointObstacles(const std::vector<geometry::RoundedShape2>& obstacles,
+                                           const geometry::RoundedShape2& robot,
+                                           geometry::Point2 reference, double tolerance,
+                                           geometry::Point2 p, const GridFrame& frame);
 
 // --- The occupancy-grid form ----------------------------------------------
 //
