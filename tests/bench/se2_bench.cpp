@@ -226,10 +226,6 @@ std::vector<planner::Pose2> RrtOnLayers(
     const Scene& scene, const std::shared_ptr<const ompl_adapter::Se2LayersIndex>& index,
     const planner::Pose2& a, const planner::Pose2& b, double* ms) {
   const auto t0 = std::chrono::steady_clock::now();
-  *ms = 0;
-  // An endpoint blocked in its layer: no path in the layered model (OMPL
-  // would log that it cannot start a tree).
-  if (!index->Free(a) || !index->Free(b)) return {};
   const auto si = ompl_adapter::MakeSpaceInformationSe2(index, scene.lo, scene.hi);
   auto path = ompl_adapter::SolvePathSe2(si, std::make_shared<::ompl::geometric::RRTConnect>(si), a,
                                          b, 1.0, true);
@@ -344,7 +340,9 @@ void RunScene(const Scene& scene, std::mt19937_64& rng, int queries, Totals& tot
       scene_colliding[o] += !free;
       if (!ours_ok && free) ++runs.only_ompl;
     }
-    if (on_layers.ok()) {
+    // Timed only where both endpoints are free in their layers: elsewhere
+    // there is nothing to plan in the layered model.
+    if (on_layers.ok() && on_layers.value()->Free(ends[0]) && on_layers.value()->Free(ends[1])) {
       OmplRuns& runs = totals.on_layers;
       double rrt_ms = 0;
       const auto rrt = RrtOnLayers(scene, on_layers.value(), ends[0], ends[1], &rrt_ms);
@@ -407,10 +405,11 @@ int RunSe2() {
   }
   const OmplRuns& layered = totals.on_layers;
   std::printf(
-      "  RRTConnect on our layers (ompl_adapter, exact motions): found %d, median %.2f ms "
+      "  RRTConnect on our layers (ompl_adapter, exact motions): found %d of the %zu queries "
+      "whose endpoints are free in their layers, median %.2f ms "
       "(%.2fx ours; its layers median %.1f ms), colliding between states %d, median translation "
       "length %.3f\n",
-      layered.found, Median(layered.ms),
+      layered.found, layered.ms.size(), Median(layered.ms),
       Median(layered.ms) / std::max(Median(totals.ours_ms), 1e-9),
       Median(totals.on_layers_build_ms), layered.colliding, Median(layered.len));
   return totals.ours_invalid == 0 && layered.colliding == 0 ? 0 : 1;
