@@ -46,6 +46,7 @@ target_compile_definitions(server_api_test PRIVATE
 
 cspace_test(server_e2e_test server/http_e2e_test.cpp server/server_process.cpp)
 target_link_libraries(server_e2e_test PRIVATE cspace::server PkgConfig::HTTPLIB)
+target_include_directories(server_e2e_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)  # test_files.h
 target_compile_definitions(server_e2e_test PRIVATE
   CSPACE_SERVER_BIN="$<TARGET_FILE:cspace-server>"
   CSPACE_CLI_BIN="$<TARGET_FILE:cspace>"

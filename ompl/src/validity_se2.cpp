@@ -46,8 +46,7 @@ geometry::Result<std::shared_ptr<const Se2LayersIndex>> Se2LayersIndex::Build(
   std::vector<planner::FreeSpace2d> spaces;
   for (geometry::Cspace2& layer : layers.value().layers)
     spaces.emplace_back(std::move(layer.obstacles));
-  return std::shared_ptr<const Se2LayersIndex>(
-      new Se2LayersIndex(std::move(spaces), margin, layers.value().sweep_radius));
+  return std::shared_ptr<const Se2LayersIndex>(new Se2LayersIndex(std::move(spaces)));
 }
 
 bool Se2LayersIndex::Free(const planner::Pose2& pose) const {
@@ -79,11 +78,16 @@ bool Se2LayersIndex::FreeMotion(const planner::Pose2& a, const planner::Pose2& b
   for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
     const geometry::Point2 p = at(cuts[i] - overlap), q = at(cuts[i + 1] + overlap);
     const double middle = a.theta + d * (cuts[i] + cuts[i + 1]) / 2;
-    std::size_t check[3] = {geometry::LayerOf(middle, k), k, k};
-    if (i == 0) check[1] = geometry::LayerOf(a.theta, k);
-    if (i + 2 == cuts.size()) check[2] = geometry::LayerOf(b.theta, k);
-    for (int c = 0; c < 3; ++c) {
-      if (check[c] == k || (c > 0 && check[c] == check[0])) continue;
+    // The piece's layer, and the endpoints' own on the first and last, each
+    // once (no allocation: OMPL calls this for every edge it tries).
+    std::size_t check[3], n = 0;
+    auto add = [&](std::size_t layer) {
+      if (std::find(check, check + n, layer) == check + n) check[n++] = layer;
+    };
+    add(geometry::LayerOf(middle, k));
+    if (i == 0) add(geometry::LayerOf(a.theta, k));
+    if (i + 2 == cuts.size()) add(geometry::LayerOf(b.theta, k));
+    for (std::size_t c = 0; c < n; ++c) {
       if (!layers_[check[c]].FreeMotion(p, q)) return false;
     }
   }

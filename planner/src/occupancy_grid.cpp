@@ -5,6 +5,8 @@
 #include <limits>
 #include <sstream>
 
+#include "text_errors.h"
+
 namespace cspace::planner {
 namespace {
 
@@ -32,17 +34,10 @@ std::string_view Trim(std::string_view s) {
   return s;
 }
 
-geometry::Error Fail(int line, std::string message) {
-  return {geometry::Status::kMalformedText, std::move(message), {}, geometry::Limit::kNone, line};
-}
+using detail::MalformedText;
 
 geometry::Error TooManyCells(int line, size_t cells, size_t max_cells) {
-  return {
-      geometry::Status::kLimitExceeded,
-      "the grid has " + std::to_string(cells) + " cells; the limit is " + std::to_string(max_cells),
-      {},
-      geometry::Limit::kGridCells,
-      line};
+  return detail::TooManyCells(line, "the grid has " + std::to_string(cells) + " cells", max_cells);
 }
 
 // Reads "key N" with 1 <= N <= 1e6.
@@ -63,14 +58,15 @@ bool ReadHeader(std::string_view line, std::string_view key, int* value) {
 
 std::optional<geometry::Error> FillRow(OccupancyGrid& grid, int y, std::string_view row, int line) {
   if (static_cast<int>(row.size()) != grid.width()) {
-    return Fail(line, "row " + std::to_string(y) + " has " + std::to_string(row.size()) +
-                          " cells, expected " + std::to_string(grid.width()));
+    return MalformedText(line, "row " + std::to_string(y) + " has " + std::to_string(row.size()) +
+                                   " cells, expected " + std::to_string(grid.width()));
   }
   for (int x = 0; x < grid.width(); ++x) {
     const int v = CellValue(row[x]);
     if (v < 0) {
-      return Fail(line, "row " + std::to_string(y) + " column " + std::to_string(x) + ": '" +
-                            std::string(1, row[x]) + "' is not one of . G S @ O T W");
+      return MalformedText(line, "row " + std::to_string(y) + " column " + std::to_string(x) +
+                                     ": '" + std::string(1, row[x]) +
+                                     "' is not one of . G S @ O T W");
     }
     grid.SetBlocked(x, y, v == 1);
   }
@@ -121,23 +117,24 @@ geometry::Result<OccupancyGrid> ParseMovingAiMap(std::string_view text, size_t m
     start = end + 1;
   }
   if (lines.size() < 4 || Trim(lines[0]) != "type octile")
-    return Fail(1, "expected \"type octile\"");
+    return MalformedText(1, "expected \"type octile\"");
   int height = 0, width = 0;
   if (!ReadHeader(lines[1], "height", &height))
-    return Fail(2, "expected \"height H\" with 1 <= H <= 1000000");
+    return MalformedText(2, "expected \"height H\" with 1 <= H <= 1000000");
   if (!ReadHeader(lines[2], "width", &width))
-    return Fail(3, "expected \"width W\" with 1 <= W <= 1000000");
-  if (Trim(lines[3]) != "map") return Fail(4, "expected \"map\"");
+    return MalformedText(3, "expected \"width W\" with 1 <= W <= 1000000");
+  if (Trim(lines[3]) != "map") return MalformedText(4, "expected \"map\"");
   if (size_t(width) * height > max_cells) return TooManyCells(2, size_t(width) * height, max_cells);
   OccupancyGrid grid(width, height);
   for (int y = 0; y < height; ++y) {
     const size_t li = 4 + size_t(y);
     if (li >= lines.size())
-      return Fail(static_cast<int>(li + 1), "missing row " + std::to_string(y));
+      return MalformedText(static_cast<int>(li + 1), "missing row " + std::to_string(y));
     if (auto error = FillRow(grid, y, Trim(lines[li]), static_cast<int>(li + 1))) return *error;
   }
   for (size_t li = 4 + size_t(height); li < lines.size(); ++li) {
-    if (!Trim(lines[li]).empty()) return Fail(static_cast<int>(li + 1), "text after the last row");
+    if (!Trim(lines[li]).empty())
+      return MalformedText(static_cast<int>(li + 1), "text after the last row");
   }
   return grid;
 }
@@ -145,11 +142,11 @@ geometry::Result<OccupancyGrid> ParseMovingAiMap(std::string_view text, size_t m
 geometry::Result<OccupancyGrid> GridFromRows(int width, int height,
                                              const std::vector<std::string>& rows,
                                              size_t max_cells) {
-  if (width < 1 || height < 1) return Fail(0, "width and height must be at least 1");
+  if (width < 1 || height < 1) return MalformedText(0, "width and height must be at least 1");
   if (size_t(width) * height > max_cells) return TooManyCells(0, size_t(width) * height, max_cells);
   if (static_cast<int>(rows.size()) != height) {
-    return Fail(static_cast<int>(std::min<size_t>(rows.size(), height)),
-                std::to_string(rows.size()) + " rows, expected " + std::to_string(height));
+    return MalformedText(static_cast<int>(std::min<size_t>(rows.size(), height)),
+                         std::to_string(rows.size()) + " rows, expected " + std::to_string(height));
   }
   OccupancyGrid grid(width, height);
   for (int y = 0; y < height; ++y) {

@@ -289,7 +289,7 @@ std::vector<std::size_t> EndpointObstacles(const std::vector<geometry::RoundedSh
     const geometry::Box2 b = geometry::ShapeBox(obstacles[i]);
     const double dx = std::max({b.x0 - p.x, 0.0, p.x - b.x1});
     const double dy = std::max({b.y0 - p.y, 0.0, p.y - b.y1});
-    if (dx <= reach && dy <= reach && std::hypot(dx, dy) <= reach) out.push_back(i);
+    if (std::hypot(dx, dy) <= reach) out.push_back(i);
   }
   return out;
 }

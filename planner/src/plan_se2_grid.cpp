@@ -275,34 +275,29 @@ Result<Se2Plan> PlanSe2OnMap(const OccupancyGrid& map, const MapFrame& frame,
   out.cells = g.cells;
   if (g.status != PlanStatus::kFound) return out;
   // The joins between the endpoints and their cells' centres, unless an
-  // endpoint is at its centre (within rounding).
+  // endpoint is at its centre (within rounding), then the grid path's poses
+  // through the frame: its first and last keep the endpoints' headings.
   const bool start_join = std::hypot(grid_query.start_offset.x, grid_query.start_offset.y) > 1e-9;
   const bool goal_join = std::hypot(grid_query.goal_offset.x, grid_query.goal_offset.y) > 1e-9;
-  auto centre = [&frame](GridCell c) { return frame.ToWorld({c.x + 0.5, c.y + 0.5}); };
-  if (start_join) out.path.push_back(q.start);
-  for (std::size_t i = 0; i < g.path.size(); ++i) {
-    if (i == 0 && !start_join) {
-      out.path.push_back(q.start);
-    } else if (i + 1 == g.path.size() && !goal_join) {
-      out.path.push_back(q.goal);
-    } else {
-      double theta = i == 0                   ? q.start.theta
-                     : i + 1 == g.path.size() ? q.goal.theta
-                                              : Wrap(g.path[i].theta + frame.yaw);
-      if (i != 0 && i + 1 != g.path.size() && theta < 0) theta += 2 * std::numbers::pi;
-      out.path.push_back({centre(g.path[i].cell), theta});
-    }
+  const std::size_t last = g.path.size() - 1;
+  out.path.push_back(q.start);
+  for (std::size_t i = 0; i <= last; ++i) {
+    if ((i == 0 && !start_join) || (i == last && !goal_join)) continue;
+    double theta = i == 0      ? q.start.theta
+                   : i == last ? q.goal.theta
+                               : Wrap(g.path[i].theta + frame.yaw);
+    if (i != 0 && i != last && theta < 0) theta += 2 * std::numbers::pi;
+    const GridCell c = g.path[i].cell;
+    out.path.push_back({frame.ToWorld({c.x + 0.5, c.y + 0.5}), theta});
   }
-  if (goal_join) out.path.push_back(q.goal);
+  out.path.push_back(q.goal);
+  // The joins are straight: the first and last motions when there are joins.
   out.length = g.length * frame.resolution;
-  if (start_join) {
-    const geometry::Point2 c = centre(g.path.front().cell);
-    out.length += std::hypot(q.start.p.x - c.x, q.start.p.y - c.y);
-  }
-  if (goal_join) {
-    const geometry::Point2 c = centre(g.path.back().cell);
-    out.length += std::hypot(q.goal.p.x - c.x, q.goal.p.y - c.y);
-  }
+  auto distance = [](const Pose2& a, const Pose2& b) {
+    return std::hypot(a.p.x - b.p.x, a.p.y - b.p.y);
+  };
+  if (start_join) out.length += distance(out.path[0], out.path[1]);
+  if (goal_join) out.length += distance(out.path[out.path.size() - 2], out.path.back());
   out.turning = g.turning;
   out.cost = out.length + q.turn_cost * out.turning;
   return out;

@@ -6,12 +6,12 @@
 #include <optional>
 #include <set>
 
+#include "text_errors.h"
+
 namespace cspace::planner {
 namespace {
 
-geometry::Error Fail(int line, std::string message) {
-  return {geometry::Status::kMalformedText, std::move(message), {}, geometry::Limit::kNone, line};
-}
+using detail::MalformedText;
 
 bool IsSpace(char c) {
   return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
@@ -119,7 +119,7 @@ std::optional<std::string> Scalar(std::string_view v) {
   return std::nullopt;
 }
 
-std::optional<double> Number(std::string_view s) {
+std::optional<double> FiniteNumber(std::string_view s) {
   s = Trim(s);
   if (!s.empty() && s.front() == '+') s.remove_prefix(1);
   double v = 0;
@@ -138,7 +138,7 @@ std::optional<std::vector<double>> NumberList(std::string_view v) {
   if (Trim(v).empty()) return out;
   while (true) {
     const std::size_t comma = v.find(',');
-    const auto n = Number(v.substr(0, comma));
+    const auto n = FiniteNumber(v.substr(0, comma));
     if (!n) return std::nullopt;
     out.push_back(*n);
     if (comma == std::string_view::npos) return out;
@@ -150,49 +150,48 @@ std::optional<std::vector<double>> NumberList(std::string_view v) {
 
 geometry::Result<GrayImage> ParsePgm(std::string_view bytes, std::size_t max_cells) {
   if (bytes.size() < 2 || bytes[0] != 'P' || (bytes[1] != '5' && bytes[1] != '2'))
-    return Fail(1, "expected a PGM image: \"P5\" (binary) or \"P2\" (plain) first");
+    return MalformedText(1, "expected a PGM image: \"P5\" (binary) or \"P2\" (plain) first");
   const bool binary = bytes[1] == '5';
   PgmTokens t(bytes);
   t.Advance(2);
   if (t.pos() < bytes.size() && !IsSpace(bytes[t.pos()]) && bytes[t.pos()] != '#')
-    return Fail(1, "expected whitespace after the magic number");
+    return MalformedText(1, "expected whitespace after the magic number");
   GrayImage image;
   const auto width = t.Number(1000000);
-  if (!width || *width < 1) return Fail(t.line(), "expected the width, 1 to 1000000");
+  if (!width || *width < 1) return MalformedText(t.line(), "expected the width, 1 to 1000000");
   const auto height = t.Number(1000000);
-  if (!height || *height < 1) return Fail(t.line(), "expected the height, 1 to 1000000");
+  if (!height || *height < 1) return MalformedText(t.line(), "expected the height, 1 to 1000000");
   const auto max_value = t.Number(65535);
-  if (!max_value || *max_value < 1) return Fail(t.line(), "expected the maximum value, 1 to 65535");
+  if (!max_value || *max_value < 1)
+    return MalformedText(t.line(), "expected the maximum value, 1 to 65535");
   image.width = static_cast<int>(*width);
   image.height = static_cast<int>(*height);
   image.max_value = static_cast<int>(*max_value);
   const std::size_t cells = std::size_t(image.width) * std::size_t(image.height);
   if (cells > max_cells) {
-    return geometry::Error{geometry::Status::kLimitExceeded,
-                           "the image has " + std::to_string(cells) + " pixels; the limit is " +
-                               std::to_string(max_cells),
-                           {},
-                           geometry::Limit::kGridCells,
-                           t.line()};
+    return detail::TooManyCells(t.line(), "the image has " + std::to_string(cells) + " pixels",
+                                max_cells);
   }
   const std::string cell_text = std::to_string(image.max_value);
   if (binary) {
-    if (!t.EndHeader()) return Fail(t.line(), "expected one whitespace byte before the raster");
+    if (!t.EndHeader())
+      return MalformedText(t.line(), "expected one whitespace byte before the raster");
     const std::size_t depth = image.max_value > 255 ? 2 : 1;
     const std::size_t start = t.pos();
     if (bytes.size() - start < cells * depth) {
-      return Fail(0, "the raster has " + std::to_string(bytes.size() - start) + " bytes; " +
-                         std::to_string(image.width) + " x " + std::to_string(image.height) +
-                         " pixels need " + std::to_string(cells * depth));
+      return MalformedText(0, "the raster has " + std::to_string(bytes.size() - start) +
+                                  " bytes; " + std::to_string(image.width) + " x " +
+                                  std::to_string(image.height) + " pixels need " +
+                                  std::to_string(cells * depth));
     }
     image.pixels.resize(cells);
     for (std::size_t i = 0; i < cells; ++i) {
       const auto* p = reinterpret_cast<const unsigned char*>(bytes.data() + start + i * depth);
       const unsigned v = depth == 2 ? (unsigned(p[0]) << 8) | p[1] : p[0];
       if (v > unsigned(image.max_value)) {
-        return Fail(0, "pixel " + std::to_string(i) + " (byte " +
-                           std::to_string(start + i * depth) + ") is " + std::to_string(v) +
-                           ", above the maximum " + cell_text);
+        return MalformedText(0, "pixel " + std::to_string(i) + " (byte " +
+                                    std::to_string(start + i * depth) + ") is " +
+                                    std::to_string(v) + ", above the maximum " + cell_text);
       }
       image.pixels[i] = static_cast<std::uint16_t>(v);
     }
@@ -201,22 +200,22 @@ geometry::Result<GrayImage> ParsePgm(std::string_view bytes, std::size_t max_cel
     // Each value takes a digit and a separator (the last none): refuse a
     // short raster before reserving for it.
     if ((bytes.size() - t.pos() + 1) / 2 < cells) {
-      return Fail(0, "the plain raster has " + std::to_string(bytes.size() - t.pos()) +
-                         " bytes, too few for " + std::to_string(cells) + " pixels");
+      return MalformedText(0, "the plain raster has " + std::to_string(bytes.size() - t.pos()) +
+                                  " bytes, too few for " + std::to_string(cells) + " pixels");
     }
     image.pixels.resize(cells);
     for (std::size_t i = 0; i < cells; ++i) {
       const auto v = t.Number(image.max_value);
       if (!v) {
-        return Fail(0, "pixel " + std::to_string(i) + " (byte " + std::to_string(t.pos()) +
-                           "): expected a number from 0 to " + cell_text);
+        return MalformedText(0, "pixel " + std::to_string(i) + " (byte " + std::to_string(t.pos()) +
+                                    "): expected a number from 0 to " + cell_text);
       }
       image.pixels[i] = static_cast<std::uint16_t>(*v);
     }
   }
   for (std::size_t i = t.pos(); i < bytes.size(); ++i) {
     if (!IsSpace(bytes[i]))
-      return Fail(0, "byte " + std::to_string(i) + ": data after the last pixel");
+      return MalformedText(0, "byte " + std::to_string(i) + ": data after the last pixel");
   }
   return image;
 }
@@ -235,79 +234,71 @@ geometry::Result<RosMapInfo> ParseRosMapYaml(std::string_view text) {
     if (line.empty()) continue;
     if (line == "---" && !content) continue;
     content = true;
-    const std::string at = "line " + std::to_string(line_no) + ": ";
     if (IsSpace(raw.front()))
-      return Fail(line_no, at + "indented: a map file is one flat mapping of key: value lines");
+      return MalformedText(line_no, "indented: a map file is one flat mapping of key: value lines");
     const std::size_t colon = line.find(':');
     if (colon == std::string_view::npos || colon == 0 ||
         (colon + 1 < line.size() && !IsSpace(line[colon + 1])))
-      return Fail(line_no, at + "expected \"key: value\"");
+      return MalformedText(line_no, "expected \"key: value\"");
     const std::string key(line.substr(0, colon));
     const bool plain_key = std::all_of(key.begin(), key.end(), [](char c) {
       return c == '_' || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
     });
-    if (!plain_key) return Fail(line_no, at + "expected \"key: value\" with a plain key");
+    if (!plain_key) return MalformedText(line_no, "expected \"key: value\" with a plain key");
     const std::string_view value = line.substr(colon + 1);
-    if (!seen.insert(key).second) return Fail(line_no, at + key + " is given twice");
-    auto number = [&](double* out) -> std::optional<geometry::Error> {
-      const auto n = Number(value);
-      if (!n) return Fail(line_no, at + key + " must be a finite number");
-      *out = *n;
-      return std::nullopt;
-    };
-    std::optional<geometry::Error> error;
+    if (!seen.insert(key).second) return MalformedText(line_no, key + " is given twice");
+    const std::optional<double> number = FiniteNumber(value);
+    const std::optional<std::string> scalar = Scalar(value);
+    auto not_a_number = [&] { return MalformedText(line_no, key + " must be a finite number"); };
     if (key == "image") {
-      const auto s = Scalar(value);
-      if (!s || s->empty()) return Fail(line_no, at + "image must name the image file");
-      info.image = *s;
+      if (!scalar || scalar->empty())
+        return MalformedText(line_no, "image must name the image file");
+      info.image = *scalar;
     } else if (key == "resolution") {
-      error = number(&info.resolution);
-      if (!error && !(info.resolution > 0))
-        return Fail(line_no, at + "resolution must be above 0 (metres per cell)");
+      if (!number) return not_a_number();
+      if (!(*number > 0))
+        return MalformedText(line_no, "resolution must be above 0 (metres per cell)");
+      info.resolution = *number;
     } else if (key == "origin") {
       const auto list = NumberList(value);
       if (!list || list->size() != 3)
-        return Fail(line_no, at + "origin must be [x, y, yaw], three finite numbers");
+        return MalformedText(line_no, "origin must be [x, y, yaw], three finite numbers");
       info.origin = {(*list)[0], (*list)[1]};
       info.yaw = (*list)[2];
     } else if (key == "negate") {
-      const auto s = Scalar(value);
-      if (s && (*s == "0" || *s == "false" || *s == "False")) {
+      if (scalar && (*scalar == "0" || *scalar == "false" || *scalar == "False")) {
         info.negate = false;
-      } else if (s && (*s == "1" || *s == "true" || *s == "True")) {
+      } else if (scalar && (*scalar == "1" || *scalar == "true" || *scalar == "True")) {
         info.negate = true;
       } else {
-        return Fail(line_no, at + "negate must be 0 or 1 (or false or true)");
+        return MalformedText(line_no, "negate must be 0 or 1 (or false or true)");
       }
-    } else if (key == "occupied_thresh") {
-      error = number(&info.occupied_thresh);
-    } else if (key == "free_thresh") {
-      error = number(&info.free_thresh);
+    } else if (key == "occupied_thresh" || key == "free_thresh") {
+      if (!number) return not_a_number();
+      (key == "occupied_thresh" ? info.occupied_thresh : info.free_thresh) = *number;
     } else if (key == "mode") {
-      const auto s = Scalar(value);
-      if (s && *s == "trinary") {
+      if (scalar && *scalar == "trinary") {
         info.mode = MapMode::kTrinary;
-      } else if (s && *s == "scale") {
+      } else if (scalar && *scalar == "scale") {
         info.mode = MapMode::kScale;
-      } else if (s && *s == "raw") {
+      } else if (scalar && *scalar == "raw") {
         info.mode = MapMode::kRaw;
       } else {
-        return Fail(line_no, at + "mode must be trinary, scale or raw");
+        return MalformedText(line_no, "mode must be trinary, scale or raw");
       }
     }
-    if (error) return *error;
   }
   for (const char* key :
        {"image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh"}) {
     if (seen.find(std::string_view(key)) == seen.end())
-      return Fail(0, std::string("the map file has no ") + key);
+      return MalformedText(0, std::string("the map file has no ") + key);
   }
   for (const double thresh : {info.occupied_thresh, info.free_thresh}) {
     if (!(thresh >= 0 && thresh <= 1))
-      return Fail(0, "occupied_thresh and free_thresh must be from 0 to 1");
+      return MalformedText(0, "occupied_thresh and free_thresh must be from 0 to 1");
   }
   if (!(info.free_thresh < info.occupied_thresh))
-    return Fail(0, "free_thresh must be below occupied_thresh");
+    return MalformedText(0, "free_thresh must be below occupied_thresh");
   return info;
 }
 
@@ -327,6 +318,7 @@ RosMap MakeRosMap(const GrayImage& image, const RosMapInfo& info, UnknownCells u
   RosMap out;
   out.grid = OccupancyGrid(image.width, image.height);
   out.frame = {info.resolution, info.origin, info.yaw};
+  out.unknown_cells = unknown;
   const double max = image.max_value;
   for (int row = 0; row < image.height; ++row) {
     const int y = image.height - 1 - row;

@@ -103,8 +103,7 @@ bool AddMap(const std::string& path, bool ros_allowed, std::string* body, std::s
   }
   std::string image = info.value().image;
   const std::size_t slash = path.rfind('/');
-  if (image.front() != '/' && slash != std::string::npos)
-    image = path.substr(0, slash + 1) + image;
+  if (image.front() != '/' && slash != std::string::npos) image = path.substr(0, slash + 1) + image;
   if (!ReadInput(image, &pgm)) {
     *error = "cannot read the map's image " + image + ": " + std::strerror(errno);
     return false;

@@ -144,13 +144,7 @@ pl::OccupancyGrid ReadOccupancyGrid(ObjectReader& reader, const RequestContext& 
       throw SchemaViolation("/grid/movingai", "expected the text of a Moving AI map");
     auto parsed = pl::ParseMovingAiMap(text.get_ref<const std::string&>(), limits.max_grid_cells);
     if (!parsed.ok()) {
-      const gm::Error& e = parsed.error();
-      if (e.status == gm::Status::kLimitExceeded) {
-        throw Problem(422, "limit-exceeded", "Request exceeds a limit", e.message,
-                      {{"/grid/movingai", "too many cells"}}, gm::LimitName(e.limit));
-      }
-      const std::string message = "line " + std::to_string(e.line) + ": " + e.message;
-      throw Problem(422, "invalid-grid", "Invalid grid", message, {{"/grid/movingai", message}});
+      ThrowGridError(parsed.error(), "/grid/movingai", "/grid/movingai", WithLine(parsed.error()));
     }
     return std::move(parsed).value();
   }
@@ -169,13 +163,8 @@ pl::OccupancyGrid ReadOccupancyGrid(ObjectReader& reader, const RequestContext& 
   }
   auto parsed = pl::GridFromRows(w.get<int>(), h.get<int>(), rows, limits.max_grid_cells);
   if (!parsed.ok()) {
-    const gm::Error& e = parsed.error();
-    if (e.status == gm::Status::kLimitExceeded) {
-      throw Problem(422, "limit-exceeded", "Request exceeds a limit", e.message,
-                    {{"/grid", "too many cells"}}, gm::LimitName(e.limit));
-    }
-    throw Problem(422, "invalid-grid", "Invalid grid", e.message,
-                  {{"/grid/rows/" + std::to_string(e.line), e.message}});
+    const gm::Error& e = parsed.error();  // its line is the 0-based row
+    ThrowGridError(e, "/grid", "/grid/rows/" + std::to_string(e.line), e.message);
   }
   return std::move(parsed).value();
 }

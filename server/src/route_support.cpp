@@ -104,6 +104,20 @@ void ThrowComputationError(const geometry::Error& error, const std::vector<std::
   throw GeometryProblem(error, pointers);
 }
 
+void ThrowGridError(const geometry::Error& error, const std::string& whole, const std::string& part,
+                    const std::string& message) {
+  if (error.status == geometry::Status::kLimitExceeded) {
+    throw Problem(422, "limit-exceeded", "Request exceeds a limit", error.message,
+                  {{whole, "too many cells"}}, geometry::LimitName(error.limit));
+  }
+  throw Problem(422, "invalid-grid", "Invalid grid", message, {{part, message}});
+}
+
+std::string WithLine(const geometry::Error& error) {
+  return error.line > 0 ? "line " + std::to_string(error.line) + ": " + error.message
+                        : error.message;
+}
+
 geometry::Deadline ReadDeadline(ObjectReader& reader, const RequestContext& ctx) {
   const ApiLimits& limits = ctx.limits;
   double ms = limits.default_timeout_ms;

@@ -44,6 +44,15 @@ Json EncodePolytope3Packed(const geometry::Polytope3& polytope, double volume);
 [[noreturn]] void ThrowComputationError(const geometry::Error& error,
                                         const std::vector<std::string>& pointers);
 
+// A map reader's error (ParseMovingAiMap, GridFromRows, ParsePgm,
+// ParseRosMapYaml) as a 422: kLimitExceeded is limit-exceeded naming
+// `whole` (too many cells), anything else invalid-grid naming `part` with
+// `message`.
+[[noreturn]] void ThrowGridError(const geometry::Error& error, const std::string& whole,
+                                 const std::string& part, const std::string& message);
+// The error's message after "line N: " when it names a 1-based line.
+std::string WithLine(const geometry::Error& error);
+
 // The request's deadline from its optional "timeout_ms" member, passed as
 // well once the request's cancel flag is set.
 geometry::Deadline ReadDeadline(ObjectReader& reader, const RequestContext& ctx);

@@ -26,6 +26,32 @@ int LayerThreads() {
   return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
 }
 
+// A pose of a path, [x, y, theta].
+Json PoseJson(const pl::Pose2& p) { return Json{p.p.x, p.p.y, p.theta}; }
+
+// The grid and map forms' layers: every layer a grid of the map's size, its
+// cells counted against the limit (naming /headings) and reserved (naming
+// `pointer`).
+void ReserveFootprintLayers(const pl::OccupancyGrid& map, std::size_t headings,
+                            const RequestContext& ctx, const std::string& pointer) {
+  GridDimensions({double(map.width()), double(map.height())}, 1.0, ctx.limits, "/headings",
+                 double(headings));
+  ReserveGridMemory(ctx, double(map.width()) * map.height() * double(headings), pointer);
+}
+
+// What the grid and map forms' layers guarantee, lengths in cells times
+// `unit` (1 on a grid, the resolution on a map).
+Json FootprintLayersJson(const pl::FootprintLayers& layers, std::size_t headings, double tolerance,
+                         double unit) {
+  return {{"headings", headings},
+          {"step", 2 * std::numbers::pi / static_cast<double>(headings)},
+          {"reach", layers.reach * unit},
+          {"sweep_radius", layers.sweep_radius * unit},
+          {"growth", layers.growth * unit},
+          {"tolerance", tolerance * unit},
+          {"conservative", true}};
+}
+
 // "headings", or Se2Input's default.
 std::size_t ReadHeadings(ObjectReader& reader) {
   const Json* h = reader.Optional("headings");
@@ -221,12 +247,7 @@ Json RunPlanSe2(const gm::CspaceSe2& layers, const Se2Input& in, Se2PlanQuery pl
   for (const gm::Cspace2& layer : layers.layers) sets.push_back(layer.obstacles);
   const pl::LayeredGrid2 space(std::move(sets), plan_query.frame, LayerThreads());
   const pl::Se2Plan plan = pl::PlanSe2(space, start_space, goal_space, q);
-  return Se2PlanJson(
-      plan,
-      [](const pl::Pose2& p) {
-        return Json{p.p.x, p.p.y, p.theta};
-      },
-      q.search, q.turn_cost, LayersJson(layers), layers_ms, t0);
+  return Se2PlanJson(plan, PoseJson, q.search, q.turn_cost, LayersJson(layers), layers_ms, t0);
 }
 
 namespace {
@@ -256,10 +277,7 @@ Json PlanSe2OnGrid(ObjectReader& reader, const RequestContext& ctx,
   const std::optional<double> turn_cost = ReadTurnCost(reader);
   q.deadline = ReadDeadline(reader, ctx);
   reader.Finish();
-  GridDimensions({double(map.width()), double(map.height())}, 1.0, limits, "/headings",
-                 double(in.headings));
-  const double cells = double(map.width()) * map.height() * double(in.headings);
-  ReserveGridMemory(ctx, cells, "/grid");
+  ReserveFootprintLayers(map, in.headings, ctx, "/grid");
   // A thousandth of a cell: the footprint's polygons need no finer.
   const double tolerance = in.tolerance > 0 ? in.tolerance : 1e-3;
   auto layers = pl::BuildFootprintLayers(map, in.robot, in.headings, tolerance,
@@ -269,25 +287,19 @@ Json PlanSe2OnGrid(ObjectReader& reader, const RequestContext& ctx,
   q.turn_cost = turn_cost ? *turn_cost : layers.value().reach + in.robot.radius;
   auto plan = pl::PlanSe2(map, in.robot, layers.value(), tolerance, q);
   if (!plan.ok()) ThrowComputationError(plan.error(), {"/robot"});
-  const Json layers_json = {{"headings", in.headings},
-                            {"step", 2 * std::numbers::pi / static_cast<double>(in.headings)},
-                            {"reach", layers.value().reach},
-                            {"sweep_radius", layers.value().sweep_radius},
-                            {"growth", layers.value().growth},
-                            {"tolerance", tolerance},
-                            {"conservative", true}};
   return Se2PlanJson(
       plan.value(),
       [](const pl::GridPose& p) {
         return Json{p.cell.x, p.cell.y, p.theta};
       },
-      q.search, q.turn_cost, layers_json, layers_ms, t0);
+      q.search, q.turn_cost, FootprintLayersJson(layers.value(), in.headings, tolerance, 1.0),
+      layers_ms, t0);
 }
 
 // "map": {"yaml": the map file's text, "pgm": its image in base64,
 // "unknown": "blocked" (default) or "free"}; 422 invalid-grid naming
 // /map/yaml or /map/pgm (with the line or byte) when either is not valid.
-pl::RosMap ReadRosMap(ObjectReader& reader, const RequestContext& ctx, pl::UnknownCells* unknown) {
+pl::RosMap ReadRosMap(ObjectReader& reader, const RequestContext& ctx) {
   ObjectReader map_reader(reader.Required("map"), "/map");
   const Json& yaml = map_reader.Required("yaml");
   const Json& pgm = map_reader.Required("pgm");
@@ -295,19 +307,16 @@ pl::RosMap ReadRosMap(ObjectReader& reader, const RequestContext& ctx, pl::Unkno
   map_reader.Finish();
   if (!yaml.is_string()) throw SchemaViolation("/map/yaml", "expected the map file's text");
   if (!pgm.is_string()) throw SchemaViolation("/map/pgm", "expected the PGM image in base64");
-  *unknown = pl::UnknownCells::kBlocked;
+  pl::UnknownCells unknown = pl::UnknownCells::kBlocked;
   if (unknown_json != nullptr) {
     if (*unknown_json == "free") {
-      *unknown = pl::UnknownCells::kFree;
+      unknown = pl::UnknownCells::kFree;
     } else if (*unknown_json != "blocked") {
       throw SchemaViolation("/map/unknown", "unknown must be \"blocked\" or \"free\"");
     }
   }
-  auto invalid = [](const std::string& pointer, const std::string& message) {
-    return Problem(422, "invalid-grid", "Invalid grid", message, {{pointer, message}});
-  };
   auto info = pl::ParseRosMapYaml(yaml.get_ref<const std::string&>());
-  if (!info.ok()) throw invalid("/map/yaml", info.error().message);
+  if (!info.ok()) ThrowGridError(info.error(), "/map/yaml", "/map/yaml", WithLine(info.error()));
   std::size_t bad_at = 0;
   const std::optional<std::string> bytes = Base64Decode(pgm.get_ref<const std::string&>(), &bad_at);
   if (!bytes) {
@@ -315,16 +324,8 @@ pl::RosMap ReadRosMap(ObjectReader& reader, const RequestContext& ctx, pl::Unkno
                           "not base64 at character " + std::to_string(bad_at) + " of the image");
   }
   auto image = pl::ParsePgm(*bytes, ctx.limits.max_grid_cells);
-  if (!image.ok()) {
-    const gm::Error& e = image.error();
-    if (e.status == gm::Status::kLimitExceeded) {
-      throw Problem(422, "limit-exceeded", "Request exceeds a limit", e.message,
-                    {{"/map/pgm", "too many cells"}}, gm::LimitName(e.limit));
-    }
-    throw invalid("/map/pgm",
-                  e.line > 0 ? "line " + std::to_string(e.line) + ": " + e.message : e.message);
-  }
-  return pl::MakeRosMap(image.value(), info.value(), *unknown);
+  if (!image.ok()) ThrowGridError(image.error(), "/map/pgm", "/map/pgm", WithLine(image.error()));
+  return pl::MakeRosMap(image.value(), info.value(), unknown);
 }
 
 // The ROS map form: the robot (about its reference), start and goal
@@ -334,8 +335,7 @@ Json PlanSe2OnRosMap(ObjectReader& reader, const RequestContext& ctx,
   const ApiLimits& limits = ctx.limits;
   Se2Input in;
   ReadSe2Robot(reader, limits, in);
-  pl::UnknownCells unknown;
-  const pl::RosMap map = ReadRosMap(reader, ctx, &unknown);
+  const pl::RosMap map = ReadRosMap(reader, ctx);
   pl::MapSe2Query q;
   q.start = DecodePose(reader.Required("start"), "/start");
   q.goal = DecodePose(reader.Required("goal"), "/goal");
@@ -344,9 +344,7 @@ Json PlanSe2OnRosMap(ObjectReader& reader, const RequestContext& ctx,
   q.deadline = ReadDeadline(reader, ctx);
   reader.Finish();
   const pl::OccupancyGrid& grid = map.grid;
-  GridDimensions({double(grid.width()), double(grid.height())}, 1.0, limits, "/headings",
-                 double(in.headings));
-  ReserveGridMemory(ctx, double(grid.width()) * grid.height() * double(in.headings), "/map");
+  ReserveFootprintLayers(grid, in.headings, ctx, "/map");
   const double res = map.frame.resolution;
   // A thousandth of a cell by default, as on a grid.
   const double tolerance = in.tolerance > 0 ? in.tolerance / res : 1e-3;
@@ -359,26 +357,17 @@ Json PlanSe2OnRosMap(ObjectReader& reader, const RequestContext& ctx,
   q.turn_cost = turn_cost ? *turn_cost : (layers.value().reach + footprint.shape.radius) * res;
   auto plan = pl::PlanSe2OnMap(grid, map.frame, footprint.shape, layers.value(), tolerance, q);
   if (!plan.ok()) ThrowComputationError(plan.error(), {"/robot"});
-  const Json layers_json = {{"headings", in.headings},
-                            {"step", 2 * std::numbers::pi / static_cast<double>(in.headings)},
-                            {"reach", layers.value().reach * res},
-                            {"sweep_radius", layers.value().sweep_radius * res},
-                            {"growth", layers.value().growth * res},
-                            {"tolerance", tolerance * res},
-                            {"conservative", true}};
-  Json out = Se2PlanJson(
-      plan.value(),
-      [](const pl::Pose2& p) {
-        return Json{p.p.x, p.p.y, p.theta};
-      },
-      q.search, q.turn_cost, layers_json, layers_ms, t0);
-  out["map"] = {{"width", grid.width()},
-                {"height", grid.height()},
-                {"resolution", res},
-                {"origin", {map.frame.origin.x, map.frame.origin.y, map.frame.yaw}},
-                {"occupied", map.occupied},
-                {"unknown", map.unknown},
-                {"unknown_cells", unknown == pl::UnknownCells::kFree ? "free" : "blocked"}};
+  Json out =
+      Se2PlanJson(plan.value(), PoseJson, q.search, q.turn_cost,
+                  FootprintLayersJson(layers.value(), in.headings, tolerance, res), layers_ms, t0);
+  out["map"] = {
+      {"width", grid.width()},
+      {"height", grid.height()},
+      {"resolution", res},
+      {"origin", {map.frame.origin.x, map.frame.origin.y, map.frame.yaw}},
+      {"occupied", map.occupied},
+      {"unknown", map.unknown},
+      {"unknown_cells", map.unknown_cells == pl::UnknownCells::kFree ? "free" : "blocked"}};
   return out;
 }
 

@@ -15,6 +15,7 @@
 
 #include "cspace/server/base64.h"
 #include "server_process.h"
+#include "test_files.h"
 
 namespace cspace::testing {
 namespace {
@@ -521,16 +522,10 @@ TEST_F(HttpE2e, MapFilesThroughTheCliAndTheServer) {
   int code = -1;
   const std::string cli = RunCli("planse2 --in " + file + " --map " + yaml, &code);
   ASSERT_EQ(code, 0) << cli;
-  auto read = [](const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  };
-  Json body = Json::parse(read(file));
-  body["map"] = {{"yaml", read(yaml)},
-                 {"pgm", server::Base64Encode(read(std::string(CSPACE_TEST_DATA_DIR) +
-                                                   "/maps/ros/tb3_sandbox.pgm"))}};
+  Json body = Json::parse(ReadFileBytes(file));
+  body["map"] = {{"yaml", ReadFileBytes(yaml)},
+                 {"pgm", server::Base64Encode(ReadFileBytes(std::string(CSPACE_TEST_DATA_DIR) +
+                                                            "/maps/ros/tb3_sandbox.pgm"))}};
   auto r = Client().Post("/v1/plan/se2", body.dump(), "application/json");
   ASSERT_TRUE(r);
   ASSERT_EQ(r->status, 200) << r->body;
@@ -548,7 +543,7 @@ TEST_F(HttpE2e, MapFilesThroughTheCliAndTheServer) {
   const std::string plan_cli = RunCli("plan2d --in " + plan_file + " --map " + movingai, &code);
   ASSERT_EQ(code, 0) << plan_cli;
   const Json plan_body = {
-      {"grid", {{"movingai", read(movingai)}}}, {"start", {0, 1}}, {"goal", {6, 1}}};
+      {"grid", {{"movingai", ReadFileBytes(movingai)}}}, {"start", {0, 1}}, {"goal", {6, 1}}};
   r = Client().Post("/v1/plan/2d", plan_body.dump(), "application/json");
   ASSERT_TRUE(r);
   ASSERT_EQ(r->status, 200) << r->body;

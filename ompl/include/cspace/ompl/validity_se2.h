@@ -44,9 +44,6 @@ class Se2LayersIndex {
       geometry::Point2 hi, int threads = 1);
 
   std::size_t headings() const { return layers_.size(); }
-  const planner::FreeSpace2d& layer(std::size_t i) const { return layers_[i]; }
-  double margin() const { return margin_; }
-  double sweep_radius() const { return sweep_radius_; }
 
   // Free in the layer of its heading (geometry::LayerOf).
   bool Free(const planner::Pose2& pose) const;
@@ -58,11 +55,8 @@ class Se2LayersIndex {
   bool FreeMotion(const planner::Pose2& a, const planner::Pose2& b) const;
 
  private:
-  Se2LayersIndex(std::vector<planner::FreeSpace2d> layers, double margin, double sweep_radius)
-      : layers_(std::move(layers)), margin_(margin), sweep_radius_(sweep_radius) {}
+  explicit Se2LayersIndex(std::vector<planner::FreeSpace2d> layers) : layers_(std::move(layers)) {}
   std::vector<planner::FreeSpace2d> layers_;
-  double margin_;
-  double sweep_radius_;
 };
 
 class ValidityCheckerSe2 : public ::ompl::base::StateValidityChecker {

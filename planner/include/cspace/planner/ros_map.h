@@ -82,6 +82,7 @@ struct RosMap {
   MapFrame frame;
   std::size_t occupied = 0;  // cells, as the thresholds say
   std::size_t unknown = 0;   // neither free nor occupied: blocked or free as asked
+  UnknownCells unknown_cells = UnknownCells::kBlocked;  // as asked
 };
 
 // map_server's reading of each pixel v: p = v / max_value with negate, else
