@@ -42,6 +42,9 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(Threads REQUIRED)
 find_package(flann REQUIRED)
 find_package(SQLite3 REQUIRED)
+# libpq for the shared scene store (--store postgresql://...). Debian's
+# libpq-dev has a .pc file; CMake's FindPostgreSQL also wants the server's headers.
+pkg_check_modules(LIBPQ REQUIRED IMPORTED_TARGET libpq)
 
 add_subdirectory(geometry)
 add_subdirectory(planner)

@@ -28,11 +28,20 @@ components:
       scheme: bearer
   responses:
     Problem:
-      description: A problem (400 malformed JSON or bad header, 401, 403 cross-origin, 404, 405 (also a write to a store served --read-only), 413, 415 multipart or octet-stream where points are not taken, 416 malformed Range, 422 invalid request or geometry or limit, 500 internal, 503 deadline, overload or storage).
+      description: A problem (400 malformed JSON or bad header, 401, 403 cross-origin, 404, 405 (also a write to a store served --read-only), 409 stale scene version in the body, 412 If-Match not met, 413, 415 multipart or octet-stream where points are not taken, 416 malformed Range, 422 invalid request or geometry or limit, 500 internal, 503 deadline, overload or storage).
       content:
         application/problem+json:
           schema: {$ref: 'problem.schema.json'}
+  headers:
+    ETag:
+      description: The scene's version as a strong entity tag, e.g. "3".
+      schema: {type: string}
   parameters:
+    IfMatch:
+      name: If-Match
+      in: header
+      description: 'One entity tag ("3") or *: the write happens only if the scene is at that version (or exists); otherwise 412 with the current ETag. A weak tag never matches; a list is refused with 400.'
+      schema: {type: string}
     SceneId:
       name: id
       in: path
@@ -46,9 +55,15 @@ paths:
         '200': {description: OK, content: {text/html: {schema: {type: string}}}}
   /v1/health:
     get:
-      summary: Liveness and version.
+      summary: Readiness - the version and the scene store's state; 503 while the store does not answer (a load balancer routes around the server).
       responses:
-        '200': {description: OK, content: {application/json: {schema: {$ref: 'health.response.schema.json'}}}}
+        '200': {description: Ready, content: {application/json: {schema: {$ref: 'health.response.schema.json'}}}}
+        '503': {description: The scene store does not answer, content: {application/json: {schema: {$ref: 'health.response.schema.json'}}}}
+  /v1/health/live:
+    get:
+      summary: Liveness - the process answers; the store is not asked.
+      responses:
+        '200': {description: Alive, content: {application/json: {schema: {$ref: 'health.response.schema.json'}}}}
   /v1/version:
     get:
       summary: The version of this build and every route it answers.
@@ -147,22 +162,32 @@ paths:
   /v1/scenes/{id}:
     parameters: [{$ref: '#/components/parameters/SceneId'}]
     get:
-      summary: A scene with its obstacles.
+      summary: A scene with its obstacles; its ETag is its version.
+      parameters:
+        - {name: If-None-Match, in: header, description: 'entity tags ("3", W/"3") or *; the current one answers 304', schema: {type: string}}
       responses:
-        '200': {description: The scene, content: {application/json: {schema: {$ref: 'scene.response.schema.json'}}}}
+        '200': {description: The scene, headers: {ETag: {$ref: '#/components/headers/ETag'}}, content: {application/json: {schema: {$ref: 'scene.response.schema.json'}}}}
+        '304': {description: Not modified (If-None-Match named the current version), headers: {ETag: {$ref: '#/components/headers/ETag'}}}
         default: {$ref: '#/components/responses/Problem'}
     put:
-      summary: Replace a scene (its version increments; its cached C-spaces are dropped).
+      summary: Replace a scene (its version increments by one; its cached C-spaces are dropped). If-Match or the body's version makes it conditional.
       security: [{bearer: []}, {}]
+      parameters:
+        - {$ref: '#/components/parameters/IfMatch'}
       requestBody: {required: true, content: {application/json: {schema: {$ref: 'scene.request.schema.json'}}}}
       responses:
-        '200': {description: Replaced, content: {application/json: {schema: {$ref: 'scene.response.schema.json'}}}}
+        '200': {description: Replaced, headers: {ETag: {$ref: '#/components/headers/ETag'}}, content: {application/json: {schema: {$ref: 'scene.response.schema.json'}}}}
+        '409': {description: The body's version is not the scene's (another write came first); ETag names the current one, content: {application/problem+json: {schema: {$ref: 'problem.schema.json'}}}}
+        '412': {description: If-Match does not name the scene's version, or names * and there is no scene; ETag names the current one, content: {application/problem+json: {schema: {$ref: 'problem.schema.json'}}}}
         default: {$ref: '#/components/responses/Problem'}
     delete:
-      summary: Delete a scene.
+      summary: Delete a scene; If-Match makes it conditional.
       security: [{bearer: []}, {}]
+      parameters:
+        - {$ref: '#/components/parameters/IfMatch'}
       responses:
         '204': {description: Deleted}
+        '412': {description: If-Match does not name the scene's version, content: {application/problem+json: {schema: {$ref: 'problem.schema.json'}}}}
         default: {$ref: '#/components/responses/Problem'}
   /v1/scenes/{id}/render.svg:
     parameters: [{$ref: '#/components/parameters/SceneId'}]

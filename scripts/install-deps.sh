@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libsqlite3-dev libpolyclipping-dev
   chromium wrk
   python3 python3-pytest python3-numpy libompl-dev
+  libpq-dev postgresql-15 haproxy
 )
 if [ "${1:-}" = fuzz ]; then packages+=(clang-15 libfuzzer-15-dev); fi
 

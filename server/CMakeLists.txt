@@ -28,6 +28,7 @@ add_library(cspace_server
   src/render_svg.cpp
   src/web_page.cpp
   src/scene_store.cpp
+  src/scene_store_postgres.cpp
   src/cspace_cache.cpp
   src/metrics.cpp
   src/admission.cpp
@@ -41,7 +42,8 @@ target_include_directories(cspace_server
 target_compile_features(cspace_server PUBLIC cxx_std_20)
 target_link_libraries(cspace_server
   PUBLIC cspace::planner cspace::geometry nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::HTTPLIB Threads::Threads SQLite::SQLite3 cspace_warnings)
+  PRIVATE PkgConfig::HTTPLIB Threads::Threads SQLite::SQLite3 PkgConfig::LIBPQ
+  cspace_warnings)
 
 add_executable(cspace-server src/server_main.cpp)
 target_link_libraries(cspace-server PRIVATE cspace::server cspace_warnings)

@@ -5,6 +5,25 @@ function(cspace_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
 endfunction()
 
+# A throwaway PostgreSQL cluster for the suites that run against it as well as
+# SQLite (fixture `postgres`: started afresh before them, stopped after).
+set(CSPACE_PG_SCRIPT ${PROJECT_SOURCE_DIR}/scripts/pg-throwaway.sh)
+set(CSPACE_PG_DIR ${CMAKE_CURRENT_BINARY_DIR}/postgres)
+add_test(NAME Postgres.Start COMMAND ${CSPACE_PG_SCRIPT} reset ${CSPACE_PG_DIR})
+add_test(NAME Postgres.Stop COMMAND ${CSPACE_PG_SCRIPT} stop ${CSPACE_PG_DIR})
+set_tests_properties(Postgres.Start PROPERTIES FIXTURES_SETUP postgres TIMEOUT 120)
+set_tests_properties(Postgres.Stop PROPERTIES FIXTURES_CLEANUP postgres TIMEOUT 120)
+
+# cspace_test whose tests need the cluster.
+function(cspace_postgres_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main cspace_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)  # postgres_db.h
+  target_compile_definitions(${name} PRIVATE CSPACE_PG_SCRIPT="${CSPACE_PG_SCRIPT}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600
+    FIXTURES_REQUIRED postgres ENVIRONMENT CSPACE_TEST_POSTGRES_DIR=${CSPACE_PG_DIR})
+endfunction()
+
 cspace_test(geometry_test
   geometry/predicates_2d_test.cpp
   geometry/validate_2d_test.cpp
@@ -53,7 +72,11 @@ target_compile_definitions(server_e2e_test PRIVATE
   CSPACE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(server_e2e_test cspace-server cspace)
 
-cspace_test(server_scenes_test server/scenes_e2e_test.cpp server/bad_input_e2e_test.cpp
+# The scene stores' semantics, SQLite and PostgreSQL alike.
+cspace_postgres_test(server_store_test server/scene_store_test.cpp)
+target_link_libraries(server_store_test PRIVATE cspace::server)
+
+cspace_postgres_test(server_scenes_test server/scenes_e2e_test.cpp server/bad_input_e2e_test.cpp
   server/web_e2e_test.cpp server/disconnect_e2e_test.cpp server/server_process.cpp)
 target_link_libraries(server_scenes_test PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json
   cspace_testsupport)

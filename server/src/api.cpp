@@ -10,6 +10,7 @@
 #include "admission.h"
 #include "cspace/server/json_codec_3d.h"
 #include "cspace/server/problem.h"
+#include "cspace/server/scene_store.h"
 #include "json_document.h"
 #include "request_context.h"
 #include "route_support.h"
@@ -135,8 +136,25 @@ const char* Version() { return kVersion; }
 
 namespace internal {
 
-Json HandleHealth(const Json&, const RequestContext&) {
-  return {{"status", "ok"}, {"version", kVersion}};
+ApiResponse HandleHealth(const RequestContext& ctx) {
+  Json out = {{"status", "ok"}, {"version", kVersion}};
+  int status = 200;
+  if (const SceneStore* store = ctx.service.store) {
+    std::string error;
+    Json state = {{"kind", store->kind()}, {"state", "ok"}};
+    if (!store->Reachable(&error)) {
+      state["state"] = "unreachable";
+      state["error"] = error;
+      out["status"] = "unavailable";
+      status = 503;
+    }
+    out["store"] = std::move(state);
+  }
+  return DocumentResponse(ctx, status, out);
+}
+
+ApiResponse HandleLive(const RequestContext& ctx) {
+  return DocumentResponse(ctx, 200, {{"status", "ok"}, {"version", kVersion}});
 }
 
 Json HandleVersion(const Json&, const RequestContext&) {

@@ -288,6 +288,22 @@ bool Allowed(const std::string& origin, const std::vector<std::string>& allowed)
   return !origin.empty() && std::find(allowed.begin(), allowed.end(), origin) != allowed.end();
 }
 
+std::unique_ptr<SceneStore> OpenStore(const ServerOptions& o, std::string* error) {
+  if (o.store.empty()) return SceneStore::Open(o.data_dir, error, o.read_only);
+  if (!SceneStore::IsPostgresUri(o.store)) {
+    *error = "--store takes a postgresql:// URI, not " + o.store +
+             " (for an SQLite file give --data-dir)";
+    return nullptr;
+  }
+  if (o.read_only) {
+    *error =
+        "--read-only serves an SQLite store; a PostgreSQL role without write grants does it "
+        "for --store";
+    return nullptr;
+  }
+  return SceneStore::OpenPostgres(o.store, error);
+}
+
 struct HttpServer::Impl {
   ServerOptions options;
   mutable DisconnectWatcher watcher;
@@ -307,7 +323,7 @@ struct HttpServer::Impl {
                       ? options.compute_slots
                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())),
                   options.compute_queue, options.memory_mb << 20),
-        store(SceneStore::Open(options.data_dir, &store_error, options.read_only)),
+        store(OpenStore(options, &store_error)),
         cache(options.cache_mb << 20),
         api(options.limits,
             Service{store.get(), &cache, &metrics, options.token, 1000000, &admission}) {}
@@ -354,6 +370,8 @@ struct HttpServer::Impl {
     request.authorization = req.get_header_value("Authorization");
     request.content_type = req.get_header_value("Content-Type");
     request.accept = req.get_header_value("Accept");
+    request.if_match = req.get_header_value("If-Match");
+    request.if_none_match = req.get_header_value("If-None-Match");
     const auto watched = watcher.Add(req);
     request.cancel = &watched->cancel;
     const ApiResponse out = api.Handle(request);
@@ -363,7 +381,7 @@ struct HttpServer::Impl {
     if (!out.allow.empty()) res.set_header("Allow", out.allow);
     if (out.status == 401) res.set_header("WWW-Authenticate", "Bearer");
     for (const auto& [k, v] : out.headers) res.set_header(k, v);
-    if (out.status != 204) res.set_content(out.body, out.content_type.c_str());
+    if (out.status != 204 && out.status != 304) res.set_content(out.body, out.content_type.c_str());
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     // Unmatched paths share one label so a scan of random URLs cannot grow the metrics.
@@ -537,6 +555,8 @@ std::optional<std::string> ParseServerFlags(int argc, char** argv, int first, Se
       } else if (flag == "--port") {
         o->port = std::stoi(value);
         if (o->port < 0 || o->port > 65535) return "--port must be in 0..65535";
+      } else if (flag == "--store") {
+        o->store = value;
       } else if (flag == "--data-dir") {
         o->data_dir = value;
       } else if (flag == "--threads") {
@@ -600,7 +620,7 @@ std::optional<std::string> ParseServerFlags(int argc, char** argv, int first, Se
 
 int RunServer(const ServerOptions& options) {
   std::error_code ec;
-  std::filesystem::create_directories(options.data_dir, ec);
+  if (options.store.empty()) std::filesystem::create_directories(options.data_dir, ec);
   if (ec) {
     std::fprintf(stderr, "cspace-server: cannot create data dir %s: %s\n", options.data_dir.c_str(),
                  ec.message().c_str());

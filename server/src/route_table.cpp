@@ -118,7 +118,10 @@ ApiResponse StatelessSolids(const RequestContext& ctx) {
 const std::array kTable = {
   Route{{"GET", "/", "the web page", ""}, &HandleIndex, 0, "/index.html"},
   Route{{"GET", "/metrics", "Prometheus metrics", ""}, &HandleMetrics},
-  Route{{"GET", "/v1/health", "liveness and version", ""}, &Stateless<HandleHealth>},
+  Route{{"GET", "/v1/health", "readiness: the version and the scene store's state (503: unreachable)",
+         ""}, &HandleHealth},
+  Route{{"GET", "/v1/health/live", "liveness: the process answers (the store is not asked)", ""},
+        &HandleLive},
   Route{{"GET", "/v1/version", "the version and the routes it answers", ""},
         &Stateless<HandleVersion>},
   Route{{"POST", "/v1/minkowski/2d", "Minkowski sum of two polygons with holes", "minkowski2d"},

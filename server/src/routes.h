@@ -28,7 +28,6 @@ namespace cspace::server::internal {
 
 // Bodies in, 200 documents out (route_table.cpp sends them as the client
 // asked: JSON, CBOR or MessagePack).
-Json HandleHealth(const Json& body, const RequestContext& ctx);
 Json HandleVersion(const Json& body, const RequestContext& ctx);
 Json HandleMinkowski2d(const Json& body, const RequestContext& ctx);
 Json HandleCspace2d(const Json& body, const RequestContext& ctx);
@@ -50,6 +49,10 @@ Solids3 HandleCspace3d(const Json& body, const RequestContext& ctx);
 // The page, /metrics and the stored scenes (scene_routes.cpp); ctx.params[0]
 // is the scene id.
 ApiResponse HandleIndex(const RequestContext& ctx);
+// The process and its scene store: 503 when the store does not answer (load
+// balancers route around the server). /v1/health/live: the process only.
+ApiResponse HandleHealth(const RequestContext& ctx);
+ApiResponse HandleLive(const RequestContext& ctx);
 ApiResponse HandleMetrics(const RequestContext& ctx);
 ApiResponse HandleListScenes(const RequestContext& ctx);
 ApiResponse HandleCreateScene(const RequestContext& ctx);

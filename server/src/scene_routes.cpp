@@ -32,11 +32,25 @@ Json SceneJson(const Scene& s, bool with_obstacles) {
   return j;
 }
 
-// Validates a scene body; returns (name, dimension, obstacles text).
-std::tuple<std::string, int, std::string> ReadSceneBody(const Json& body,
-                                                        const RequestContext& ctx) {
+struct SceneBody {
+  std::string name;
+  int dimension = 2;
+  std::string obstacles;                // the JSON text
+  std::optional<std::int64_t> version;  // a replace's: the version it replaces
+};
+
+// Validates a scene body. A replace may name the version it replaces (the
+// "version" of the scene it read), as If-Match does.
+SceneBody ReadSceneBody(const Json& body, const RequestContext& ctx, bool replace = false) {
   const ApiLimits& limits = ctx.limits;
   ObjectReader reader(body, "");
+  std::optional<std::int64_t> version;
+  if (const Json* v = replace ? reader.Optional("version") : nullptr) {
+    if (!v->is_number_integer() || v->get<std::int64_t>() < 1) {
+      throw SchemaViolation("/version", "version must be a positive integer (the scene's version)");
+    }
+    version = v->get<std::int64_t>();
+  }
   const Json& name = reader.Required("name");
   if (!name.is_string() || name.get<std::string>().empty() ||
       name.get<std::string>().size() > 200) {
@@ -71,7 +85,82 @@ std::tuple<std::string, int, std::string> ReadSceneBody(const Json& body,
       ValidBody3OrThrow(b, ctx.times);
     }
   }
-  return {name.get<std::string>(), dim.get<int>(), DumpDocument(obstacles)};
+  return {name.get<std::string>(), dim.get<int>(), DumpDocument(obstacles), version};
+}
+
+// A scene's version as its entity tag (RFC 9110 8.8.3): strong and quoted.
+std::string EntityTag(std::int64_t version) { return '"' + std::to_string(version) + '"'; }
+
+// The entity tags of a header's comma-separated list, spaces trimmed.
+std::vector<std::string> EntityTags(const std::string& header) {
+  std::vector<std::string> tags;
+  std::size_t i = 0;
+  while (i <= header.size()) {
+    std::size_t j = std::min(header.find(',', i), header.size());
+    std::size_t a = i, b = j;
+    while (a < b && (header[a] == ' ' || header[a] == '\t')) ++a;
+    while (b > a && (header[b - 1] == ' ' || header[b - 1] == '\t')) --b;
+    if (b > a) tags.push_back(header.substr(a, b - a));
+    i = j + 1;
+  }
+  return tags;
+}
+
+// What a write must find, from If-Match and a replace body's "version": no
+// condition, any scene ("*"), or one version. A tag that is no version of
+// ours (a weak one, or another server's) can never match: version 0.
+struct WriteCondition {
+  bool given = false;      // If-Match was sent
+  bool from_body = false;  // the version came from the body (409, not 412)
+  std::optional<std::int64_t> version;
+};
+
+WriteCondition ReadWriteCondition(const RequestContext& ctx,
+                                  std::optional<std::int64_t> body_version) {
+  WriteCondition c;
+  const std::vector<std::string> tags = EntityTags(ctx.request.if_match);
+  if (tags.size() > 1) {
+    throw Problem(400, "bad-header", "Bad header",
+                  "If-Match names one entity tag (the scene's ETag) or *; got " +
+                      std::to_string(tags.size()));
+  }
+  if (tags.size() == 1) {
+    c.given = true;
+    const std::string& t = tags[0];
+    if (t != "*") {
+      const bool quoted = t.size() >= 3 && t.front() == '"' && t.back() == '"' &&
+                          t.find_first_not_of("0123456789", 1) == t.size() - 1 && t.size() < 20;
+      c.version = quoted ? std::stoll(t.substr(1, t.size() - 2)) : 0;
+    }
+  }
+  if (body_version) {
+    if (c.version && *c.version != *body_version) {
+      throw Problem(400, "bad-header", "Bad header",
+                    "If-Match names " + ctx.request.if_match + " but the body's version is " +
+                        std::to_string(*body_version));
+    }
+    if (!c.version) c.from_body = true;
+    c.version = body_version;
+  }
+  return c;
+}
+
+// The answer to a write its condition refused: 412 for If-Match (RFC 9110
+// 13.1.1), 409 for a stale "version" in the body; the scene's ETag beside.
+ApiResponse RefusedWrite(const std::string& id, const WriteCondition& c, const WriteResult& r) {
+  const bool gone = r.outcome == StoreWrite::kNoScene;
+  const int status = c.from_body && !gone ? 409 : 412;
+  const std::string detail = gone ? "no scene " + id + " (If-Match needs one)"
+                                  : "scene " + id + " is at version " +
+                                        std::to_string(r.current_version) + ", not " +
+                                        std::to_string(c.version.value_or(0)) +
+                                        ": another write came first; read it again and retry";
+  const Problem p(status, status == 409 ? "version-conflict" : "precondition-failed",
+                  status == 409 ? "Version conflict" : "Precondition failed", detail, {},
+                  gone ? "no_scene" : "stale_version");
+  ApiResponse out{status, "application/problem+json", p.Body(), {}};
+  if (!gone) out.headers.push_back({"ETag", EntityTag(r.current_version)});
+  return out;
 }
 
 // Logged as well: an operator needs to see a failing disk.
@@ -464,8 +553,9 @@ ApiResponse HandleMetrics(const RequestContext& ctx) {
     extra += std::string(name) + " " + std::to_string(v) + "\n";
   };
   if (service.store) {
-    metric("cspace_scenes_stored", "gauge", "Scenes in the store.",
-           static_cast<std::size_t>(service.store->Count()));
+    // Left out while the store does not answer.
+    if (const std::int64_t n = service.store->Count(); n >= 0)
+      metric("cspace_scenes_stored", "gauge", "Scenes in the store.", static_cast<std::size_t>(n));
   }
   if (service.cache) {
     const auto s = service.cache->Stats();
@@ -510,47 +600,71 @@ ApiResponse HandleListScenes(const RequestContext& ctx) {
                   "offset must be >= 0 and limit in 1..1000");
   }
   Json list = Json::array();
-  for (const Scene& s : ctx.service.store->List(offset, limit, &total))
-    list.push_back(SceneJson(s, false));
+  std::string error;
+  const std::vector<Scene> scenes = ctx.service.store->List(offset, limit, &total, &error);
+  if (!error.empty()) throw StorageProblem("the scenes could not be listed", error);
+  for (const Scene& s : scenes) list.push_back(SceneJson(s, false));
   return DocumentResponse(
       ctx, 200, {{"scenes", list}, {"total", total}, {"offset", offset}, {"limit", limit}});
 }
 
 ApiResponse HandleCreateScene(const RequestContext& ctx) {
-  const auto [name, dimension, obstacles] = ReadSceneBody(ParseBodyOf(ctx), ctx);
+  const SceneBody in = ReadSceneBody(ParseBodyOf(ctx), ctx);
   Scene scene;
   std::string error;
-  if (!ctx.service.store->Create(name, dimension, obstacles, &scene, &error))
+  if (!ctx.service.store->Create(in.name, in.dimension, in.obstacles, &scene, &error))
     throw StorageProblem(error);
   ApiResponse r = DocumentResponse(ctx, 201, SceneJson(scene, false));
   r.headers.push_back({"Location", "/v1/scenes/" + scene.id});
+  r.headers.push_back({"ETag", EntityTag(scene.version)});
   return r;
 }
 
+// If-None-Match naming the scene's tag (weakly compared, RFC 9110 13.1.2) or
+// "*": 304 without a body.
 ApiResponse HandleGetScene(const RequestContext& ctx) {
-  return DocumentResponse(ctx, 200, SceneJson(LoadScene(ctx.service, ctx.params[0]), true));
+  const Scene scene = LoadScene(ctx.service, ctx.params[0]);
+  const std::string tag = EntityTag(scene.version);
+  for (const std::string& t : EntityTags(ctx.request.if_none_match)) {
+    if (t == "*" || t == tag || t == "W/" + tag) {
+      ApiResponse unchanged{304, "application/json", "", {}};
+      unchanged.headers.push_back({"ETag", tag});
+      return unchanged;
+    }
+  }
+  ApiResponse r = DocumentResponse(ctx, 200, SceneJson(scene, true));
+  r.headers.push_back({"ETag", tag});
+  return r;
 }
 
 ApiResponse HandleReplaceScene(const RequestContext& ctx) {
   const std::string& id = ctx.params[0];
-  const auto [name, dimension, obstacles] = ReadSceneBody(ParseBodyOf(ctx), ctx);
+  const SceneBody in = ReadSceneBody(ParseBodyOf(ctx), ctx, /*replace=*/true);
+  const WriteCondition condition = ReadWriteCondition(ctx, in.version);
   Scene scene;
-  std::string error;
-  if (!ctx.service.store->Replace(id, name, dimension, obstacles, &scene, &error)) {
-    if (!error.empty()) throw StorageProblem(error);
+  const WriteResult r = ctx.service.store->Replace(id, in.name, in.dimension, in.obstacles,
+                                                   condition.version, &scene);
+  if (r.outcome == StoreWrite::kFailed) throw StorageProblem(r.error);
+  if (r.outcome == StoreWrite::kStale || (r.outcome == StoreWrite::kNoScene && condition.given))
+    return RefusedWrite(id, condition, r);
+  if (r.outcome == StoreWrite::kNoScene)
     throw Problem(404, "scene-not-found", "Scene not found", "no scene " + id);
-  }
   if (ctx.service.cache) ctx.service.cache->EraseScene(id);
-  return DocumentResponse(ctx, 200, SceneJson(scene, false));
+  ApiResponse out = DocumentResponse(ctx, 200, SceneJson(scene, false));
+  out.headers.push_back({"ETag", EntityTag(scene.version)});
+  return out;
 }
 
 ApiResponse HandleDeleteScene(const RequestContext& ctx) {
   const std::string& id = ctx.params[0];
-  std::string error;
-  if (!ctx.service.store->Delete(id, &error)) {
-    if (!error.empty()) throw StorageProblem("the scene could not be deleted", error);
+  const WriteCondition condition = ReadWriteCondition(ctx, std::nullopt);
+  const WriteResult r = ctx.service.store->Delete(id, condition.version);
+  if (r.outcome == StoreWrite::kFailed)
+    throw StorageProblem("the scene could not be deleted", r.error);
+  if (r.outcome == StoreWrite::kStale || (r.outcome == StoreWrite::kNoScene && condition.given))
+    return RefusedWrite(id, condition, r);
+  if (r.outcome == StoreWrite::kNoScene)
     throw Problem(404, "scene-not-found", "Scene not found", "no scene " + id);
-  }
   if (ctx.service.cache) ctx.service.cache->EraseScene(id);
   return ApiResponse{204, "application/json", "", {}};
 }

@@ -8,7 +8,7 @@ int main(int argc, char** argv) {
   if (auto err = cspace::server::ParseServerFlags(argc, argv, 1, &options)) {
     std::fprintf(stderr,
                  "cspace-server: %s\nusage: cspace-server [--host H] [--port P] [--data-dir DIR] "
-                 "[--read-only] [--threads N] [--max-body-mb M]\n",
+                 "[--store postgresql://...] [--read-only] [--threads N] [--max-body-mb M]\n",
                  err->c_str());
     return 2;
   }

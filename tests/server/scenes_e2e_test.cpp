@@ -1,6 +1,7 @@
-// End-to-end tests of stored scenes against the real server and its real
-// SQLite file: CRUD, cache hits and invalidation, planning and point queries
-// on scenes, persistence across SIGKILL, bearer-token auth, metrics.
+// End-to-end tests of stored scenes against the real server, on each of its
+// stores (a real SQLite file; a real PostgreSQL database): CRUD, entity tags
+// and conditional writes, cache hits and invalidation, planning and point
+// queries on scenes, persistence across SIGKILL, bearer-token auth, metrics.
 #include <signal.h>
 
 #include <gtest/gtest.h>
@@ -12,6 +13,7 @@
 #include <filesystem>
 #include <random>
 
+#include "postgres_db.h"
 #include "server_process.h"
 
 namespace cspace::testing {
@@ -40,8 +42,10 @@ std::string FreshDir(const std::string& name) {
 
 class Server {
  public:
-  explicit Server(const std::string& dir, std::vector<std::string> extra = {}) {
-    std::vector<std::string> args = {"--data-dir", dir, "--no-access-log", "--no-demo-scene"};
+  // store: the flags naming the store (ScenesE2e::FreshStore).
+  explicit Server(std::vector<std::string> store, std::vector<std::string> extra = {}) {
+    std::vector<std::string> args = std::move(store);
+    for (const char* flag : {"--no-access-log", "--no-demo-scene"}) args.push_back(flag);
     args.insert(args.end(), extra.begin(), extra.end());
     process_ = std::make_unique<ServerProcess>(CSPACE_SERVER_BIN, args);
   }
@@ -64,8 +68,22 @@ class Server {
 
 Json Body(const httplib::Result& r) { return Json::parse(r->body); }
 
-TEST(ScenesE2e, CreateReadReplaceDelete) {
-  Server s(FreshDir("crud"));
+// Each test runs on SQLite and on PostgreSQL.
+class ScenesE2e : public ::testing::TestWithParam<std::string> {
+ protected:
+  // The flags of a fresh, empty store of the parameter's kind.
+  std::vector<std::string> FreshStore(const std::string& name) const {
+    const std::string dir = FreshDir(name + "-" + GetParam());
+    if (GetParam() == "sqlite") return {"--data-dir", dir};
+    std::string error;
+    const std::string uri = FreshPostgresDatabase("scenes_" + name, &error);
+    EXPECT_FALSE(uri.empty()) << error;
+    return {"--data-dir", dir, "--store", uri};
+  }
+};
+
+TEST_P(ScenesE2e, CreateReadReplaceDelete) {
+  Server s(FreshStore("crud"));
   ASSERT_TRUE(s.ok());
   const Json scene = {{"name", "two boxes"},
                       {"dimension", 2},
@@ -114,8 +132,72 @@ TEST(ScenesE2e, CreateReadReplaceDelete) {
   EXPECT_EQ(s.Client().Patch("/v1/scenes/" + id, "{}", "application/json")->status, 405);
 }
 
-TEST(ScenesE2e, CspaceIsCachedAndInvalidatedByReplace) {
-  Server s(FreshDir("cache"));
+// ETag is the version; If-Match guards PUT and DELETE (412 when stale, RFC
+// 9110), a replace body's "version" does the same with 409; If-None-Match
+// answers 304. The health route names the store.
+TEST_P(ScenesE2e, EntityTagsAndConditionalWrites) {
+  Server s(FreshStore("etag"));
+  ASSERT_TRUE(s.ok());
+  auto health = s.Client().Get("/v1/health");
+  ASSERT_EQ(health->status, 200);
+  EXPECT_EQ(Body(health)["store"], (Json{{"kind", GetParam()}, {"state", "ok"}}));
+  EXPECT_EQ(s.Client().Get("/v1/health/live")->status, 200);
+
+  Json scene = {{"name", "a"}, {"dimension", 2}, {"obstacles", {Square(0, 0, 1, 1)}}};
+  auto created = s.Post("/v1/scenes", scene);
+  ASSERT_EQ(created->status, 201);
+  EXPECT_EQ(created->get_header_value("ETag"), "\"1\"");
+  const std::string path = "/v1/scenes/" + Body(created)["id"].get<std::string>();
+  auto got = s.Client().Get(path);
+  EXPECT_EQ(got->get_header_value("ETag"), "\"1\"");
+  auto same = s.Client().Get(path, {{"If-None-Match", "\"1\""}});
+  EXPECT_EQ(same->status, 304);
+  EXPECT_TRUE(same->body.empty());
+  EXPECT_EQ(s.Client().Get(path, {{"If-None-Match", "W/\"1\", \"7\""}})->status, 304);
+  EXPECT_EQ(s.Client().Get(path, {{"If-None-Match", "\"0\""}})->status, 200);
+
+  scene["name"] = "b";
+  auto put = s.Client().Put(path, {{"If-Match", "\"1\""}}, scene.dump(), "application/json");
+  ASSERT_EQ(put->status, 200) << put->body;
+  EXPECT_EQ(put->get_header_value("ETag"), "\"2\"");
+  // The second writer that read version 1 loses, and learns the version there is.
+  auto stale = s.Client().Put(path, {{"If-Match", "\"1\""}}, scene.dump(), "application/json");
+  ASSERT_EQ(stale->status, 412) << stale->body;
+  EXPECT_EQ(stale->get_header_value("Content-Type"), "application/problem+json");
+  EXPECT_EQ(stale->get_header_value("ETag"), "\"2\"");
+  EXPECT_EQ(Body(stale)["code"], "stale_version");
+  // The version read back in the body (read-modify-write of GET's document).
+  Json echoed = scene;
+  echoed["version"] = 1;
+  auto conflict = s.Client().Put(path, {}, echoed.dump(), "application/json");
+  ASSERT_EQ(conflict->status, 409) << conflict->body;
+  EXPECT_EQ(Body(conflict)["code"], "stale_version");
+  echoed["version"] = 2;
+  auto fresh = s.Client().Put(path, {}, echoed.dump(), "application/json");
+  ASSERT_EQ(fresh->status, 200) << fresh->body;
+  EXPECT_EQ(Body(fresh)["version"], 3);
+  echoed["version"] = "3";
+  EXPECT_EQ(
+      Body(s.Client().Put(path, {}, echoed.dump(), "application/json"))["errors"][0]["pointer"],
+      "/version");
+  // A weak or foreign tag never matches; a list is refused; * needs the scene.
+  EXPECT_EQ(
+      s.Client().Put(path, {{"If-Match", "W/\"3\""}}, scene.dump(), "application/json")->status,
+      412);
+  EXPECT_EQ(s.Client()
+                .Put(path, {{"If-Match", "\"3\", \"4\""}}, scene.dump(), "application/json")
+                ->status,
+            400);
+  EXPECT_EQ(s.Client().Get(path)->get_header_value("ETag"), "\"3\"");
+  EXPECT_EQ(s.Client().Delete(path, {{"If-Match", "\"2\""}})->status, 412);
+  EXPECT_EQ(s.Client().Delete(path, {{"If-Match", "*"}})->status, 204);
+  EXPECT_EQ(s.Client().Delete(path, {{"If-Match", "*"}})->status, 412);
+  EXPECT_EQ(s.Client().Delete(path)->status, 404);
+  EXPECT_EQ(s.Client().Put(path, {}, scene.dump(), "application/json")->status, 404);
+}
+
+TEST_P(ScenesE2e, CspaceIsCachedAndInvalidatedByReplace) {
+  Server s(FreshStore("cache"));
   ASSERT_TRUE(s.ok());
   auto r = s.Post("/v1/scenes",
                   {{"name", "box"}, {"dimension", 2}, {"obstacles", {Square(0, 0, 2, 2)}}});
@@ -143,8 +225,8 @@ TEST(ScenesE2e, CspaceIsCachedAndInvalidatedByReplace) {
   EXPECT_EQ(Body(third)["stats"]["scene_version"], 2);
 }
 
-TEST(ScenesE2e, PlanAndQueryOnAScene) {
-  Server s(FreshDir("plan"));
+TEST_P(ScenesE2e, PlanAndQueryOnAScene) {
+  Server s(FreshStore("plan"));
   ASSERT_TRUE(s.ok());
   auto r = s.Post("/v1/scenes",
                   {{"name", "wall"}, {"dimension", 2}, {"obstacles", {Square(-1, -5, 1, 3)}}});
@@ -207,8 +289,8 @@ std::string RawQueryPath(const std::string& id, std::size_t n, int d, const Json
          "&robot=" + httplib::detail::encode_query_param(robot.dump());
 }
 
-TEST(ScenesE2e, RawFloat64PointQueries) {
-  Server s(FreshDir("raw"));
+TEST_P(ScenesE2e, RawFloat64PointQueries) {
+  Server s(FreshStore("raw"));
   ASSERT_TRUE(s.ok());
   auto r = s.Post("/v1/scenes", {{"name", "two boxes"},
                                  {"dimension", 2},
@@ -313,11 +395,11 @@ TEST(ScenesE2e, RawFloat64PointQueries) {
 }
 
 // Every acknowledged write is on disk: SIGKILL right after the last 201, restart, all there.
-TEST(ScenesE2e, AcknowledgedScenesSurviveSigkill) {
-  const std::string dir = FreshDir("kill");
+TEST_P(ScenesE2e, AcknowledgedScenesSurviveSigkill) {
+  const std::vector<std::string> store = FreshStore("kill");
   std::vector<std::string> ids;
   {
-    Server s(dir);
+    Server s(store);
     ASSERT_TRUE(s.ok());
     for (int i = 0; i < 25; ++i) {
       auto r = s.Post("/v1/scenes", {{"name", "scene " + std::to_string(i)},
@@ -328,7 +410,7 @@ TEST(ScenesE2e, AcknowledgedScenesSurviveSigkill) {
     }
     s.process().Stop(SIGKILL);
   }
-  Server again(dir);
+  Server again(store);
   ASSERT_TRUE(again.ok());
   EXPECT_EQ(Body(again.Client().Get("/v1/scenes?limit=100"))["total"], 25);
   for (int i = 0; i < 25; ++i) {
@@ -338,8 +420,8 @@ TEST(ScenesE2e, AcknowledgedScenesSurviveSigkill) {
   }
 }
 
-TEST(ScenesE2e, TokenGuardsTheMutatingRoutes) {
-  Server s(FreshDir("auth"), {"--token", "s3cret"});
+TEST_P(ScenesE2e, TokenGuardsTheMutatingRoutes) {
+  Server s(FreshStore("auth"), {"--token", "s3cret"});
   ASSERT_TRUE(s.ok());
   const Json scene = {{"name", "x"}, {"dimension", 2}, {"obstacles", {Square(0, 0, 1, 1)}}};
   auto none = s.Post("/v1/scenes", scene);
@@ -358,8 +440,8 @@ TEST(ScenesE2e, TokenGuardsTheMutatingRoutes) {
   EXPECT_EQ(s.Client().Delete("/v1/scenes/" + id, auth)->status, 204);
 }
 
-TEST(ScenesE2e, MetricsCountRequestsAndScenes) {
-  Server s(FreshDir("metrics"));
+TEST_P(ScenesE2e, MetricsCountRequestsAndScenes) {
+  Server s(FreshStore("metrics"));
   ASSERT_TRUE(s.ok());
   s.Post("/v1/scenes", {{"name", "m"}, {"dimension", 2}, {"obstacles", {Square(0, 0, 1, 1)}}});
   s.Client().Get("/v1/health");
@@ -380,8 +462,10 @@ TEST(ScenesE2e, MetricsCountRequestsAndScenes) {
   EXPECT_NE(t.find("cspace_cache_hits_total 0"), std::string::npos);
 }
 
-TEST(ScenesE2e, DemoSceneOnAFreshStore) {
-  ServerProcess p(CSPACE_SERVER_BIN, {"--data-dir", FreshDir("demo"), "--no-access-log"});
+TEST_P(ScenesE2e, DemoSceneOnAFreshStore) {
+  std::vector<std::string> args = FreshStore("demo");
+  args.push_back("--no-access-log");
+  ServerProcess p(CSPACE_SERVER_BIN, args);
   ASSERT_TRUE(p.ok());
   httplib::Client c("127.0.0.1", p.port());
   auto list = c.Get("/v1/scenes");
@@ -391,6 +475,9 @@ TEST(ScenesE2e, DemoSceneOnAFreshStore) {
       c.Post("/v1/scenes/" + id + "/cspace", Json{{"robot", kRobot}}.dump(), "application/json");
   EXPECT_EQ(cs->status, 200) << cs->body;
 }
+
+INSTANTIATE_TEST_SUITE_P(Stores, ScenesE2e, ::testing::Values("sqlite", "postgresql"),
+                         [](const auto& param_info) { return param_info.param; });
 
 }  // namespace
 }  // namespace cspace::testing

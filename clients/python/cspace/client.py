@@ -161,7 +161,9 @@ class Client:
     # --- service ---------------------------------------------------------
 
     def health(self) -> dict:
-        """GET /v1/health: ``{"status": "ok", "version": ...}``."""
+        """GET /v1/health: ``{"status": "ok", "version": ..., "store": {"kind",
+        "state"}}``; a store that does not answer raises ``UnexpectedResponse``
+        (status 503, the same document)."""
         return self._json("GET", "/v1/health")
 
     def version(self) -> dict:
@@ -344,14 +346,18 @@ class Client:
         return Scene.from_json(self._json("GET", "/v1/scenes/" + _id(scene_id)))
 
     def replace_scene(self, scene_id: str, name: str, obstacles: Sequence,
-                      dimension: int = 2) -> Scene:
-        """PUT /v1/scenes/{id}: replaces it (its version goes up by one)."""
-        return Scene.from_json(self._json("PUT", "/v1/scenes/" + _id(scene_id),
-                                          self._scene_body(name, obstacles, dimension)))
+                      dimension: int = 2, if_version: Optional[int] = None) -> Scene:
+        """PUT /v1/scenes/{id}: replaces it (its version goes up by one). With
+        ``if_version`` (the version read), only if the scene is still at it:
+        otherwise ``PreconditionFailed``, and no update is lost."""
+        _, _, payload = self.request("PUT", "/v1/scenes/" + _id(scene_id),
+                                     self._scene_body(name, obstacles, dimension),
+                                     headers=_if_match(if_version))
+        return Scene.from_json(json.loads(payload))
 
-    def delete_scene(self, scene_id: str) -> None:
-        """DELETE /v1/scenes/{id}."""
-        self.request("DELETE", "/v1/scenes/" + _id(scene_id))
+    def delete_scene(self, scene_id: str, if_version: Optional[int] = None) -> None:
+        """DELETE /v1/scenes/{id}; with ``if_version``, only at that version."""
+        self.request("DELETE", "/v1/scenes/" + _id(scene_id), headers=_if_match(if_version))
 
     @staticmethod
     def _scene_body(name, obstacles, dimension) -> dict:
@@ -477,6 +483,10 @@ def _is_3d_robot(robot) -> bool:
     if isinstance(robot, (Polytope, Polygon)) or isinstance(robot, dict):
         return isinstance(robot, Polytope) or ("vertices" in robot or "parts" in robot)
     return len(robot) > 0 and len(robot[0]) == 3  # a point sequence
+
+
+def _if_match(version: Optional[int]) -> Dict[str, str]:
+    return {} if version is None else {"If-Match": '"%d"' % version}
 
 
 def _id(scene_id: str) -> str:

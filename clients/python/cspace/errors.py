@@ -83,6 +83,12 @@ Unauthorized = _problem("unauthorized", "401: the route needs the bearer token."
 CrossOrigin = _problem("cross-origin", "403: a browser page of another origin sent it.")
 NotFound = _problem("not-found", "404: no such route.")
 SceneNotFound = _problem("scene-not-found", "404: no scene with that id.")
+VersionConflict = _problem("version-conflict",
+                           "409: the replace named a version the scene no longer has (another "
+                           "write came first); read it again and retry.")
+PreconditionFailed = _problem("precondition-failed",
+                              "412: If-Match (if_version) did not name the scene's version, or "
+                              "there is no scene.")
 MethodNotAllowed = _problem("method-not-allowed",
                             "405: the method is not allowed here (also: a write to a store "
                             "served --read-only, code read_only).")

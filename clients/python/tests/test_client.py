@@ -231,7 +231,15 @@ def test_scene_lifecycle_and_scene_routes(client):
     assert svg.startswith("<svg") and "obstacles" in svg
     replaced = client.replace_scene(scene.id, "renamed", [box(4, -3, 5, 3)])
     assert replaced.version == 2 and replaced.name == "renamed"
-    client.delete_scene(scene.id)
+    # A writer that read version 1 is refused; one that read 2 gets through.
+    with pytest.raises(cspace.PreconditionFailed) as e:
+        client.replace_scene(scene.id, "stale", [box(4, -3, 5, 3)], if_version=1)
+    assert e.value.status == 412 and e.value.code == "stale_version"
+    assert client.replace_scene(scene.id, "fresh", [box(4, -3, 5, 3)], if_version=2).version == 3
+    with pytest.raises(cspace.PreconditionFailed):
+        client.delete_scene(scene.id, if_version=2)
+    assert client.health()["store"] == {"kind": "sqlite", "state": "ok"}
+    client.delete_scene(scene.id, if_version=3)
     with pytest.raises(cspace.SceneNotFound) as e:
         client.get_scene(scene.id)
     assert e.value.status == 404

@@ -39,6 +39,8 @@ struct ApiRequest {
   std::string authorization = {};                 // the Authorization header
   std::string content_type = {};  // the body's: JSON unless it names CBOR or MessagePack
   std::string accept = {};        // the Accept header: the answer's format likewise
+  std::string if_match = {};       // the If-Match header (scene writes)
+  std::string if_none_match = {};  // the If-None-Match header (scene reads)
   const std::atomic<bool>* cancel = nullptr;  // true once the client has gone
 };
 

@@ -14,6 +14,9 @@ struct ServerOptions {
   std::string host = "127.0.0.1";
   int port = 8080;  // 0 picks a free port
   std::string data_dir = "./data";
+  // --store: a postgresql:// URI (replicas sharing one store), or empty for
+  // the SQLite file in data_dir.
+  std::string store;
   int threads = 4096;      // at most this many connections are served at once (a worker each)
   int compute_slots = 0;   // computations running at once; 0: one per core
   int compute_queue = 64;  // computations waiting for a slot; more get 503 + Retry-After
@@ -35,7 +38,7 @@ struct ServerOptions {
   std::vector<std::string> allow_origins;
 };
 
-// Reads --host, --port, --data-dir, --threads, --max-body-mb, --max-vertices,
+// Reads --host, --port, --data-dir, --store, --threads, --max-body-mb, --max-vertices,
 // --max-cells, --max-timeout-ms, --cache-mb, --token, --no-access-log and
 // --no-demo-scene from argv[first..]; CSPACE_TOKEN is the token's default.
 // Returns an error message for an unknown flag or a bad value.
@@ -44,7 +47,8 @@ std::optional<std::string> ParseServerFlags(int argc, char** argv, int first,
 
 class HttpServer {
  public:
-  // Opens the scene store in options.data_dir; Bind() fails when it could not.
+  // Opens the scene store (options.store, or SQLite in options.data_dir);
+  // Bind() fails when it could not.
   explicit HttpServer(ServerOptions options);
   ~HttpServer();
   HttpServer(const HttpServer&) = delete;
