@@ -137,6 +137,14 @@ add_test(NAME PythonClient.Pytest
 set_tests_properties(PythonClient.Pytest PROPERTIES TIMEOUT 600 ENVIRONMENT
   "CSPACE_SERVER_BIN=$<TARGET_FILE:cspace-server>;CSPACE_FAULT_SHIM=$<TARGET_FILE:cspace_fault_shim>;PYTHONDONTWRITEBYTECODE=1")
 
+# Replicas behind HAProxy on one PostgreSQL store (scripts/cluster.sh), with pytest:
+# write through one and read through the other, 16 conditional writers, a
+# replica killed mid-load, PostgreSQL restarted under load.
+add_test(NAME Cluster.Pytest
+  COMMAND ${CSPACE_PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/cluster)
+set_tests_properties(Cluster.Pytest PROPERTIES TIMEOUT 600 ENVIRONMENT
+  "CSPACE_SERVER_BIN=$<TARGET_FILE:cspace-server>;PYTHONDONTWRITEBYTECODE=1")
+
 # The OMPL adapter, when OMPL is installed (ompl/CMakeLists.txt).
 if(TARGET cspace_ompl)
   cspace_test(ompl_adapter_test ompl/ompl_adapter_test.cpp ompl/ompl_se2_test.cpp)

@@ -108,6 +108,10 @@ Timeout = _problem("timeout", "503: the computation passed its timeout_ms.")
 Overloaded = _problem("overloaded", "503: every slot is busy; retry after retry_after seconds.")
 Storage = _problem("storage", "503: the scene store failed (disk full, I/O error).")
 OutOfMemory = _problem("out-of-memory", "503: the request needed more memory than there is.")
+# Sent by the load balancer of scripts/cluster.sh (HAProxy), not by a server.
+NoReplica = _problem("no-replica", "503: no replica behind the load balancer answers.")
+BadGateway = _problem("bad-gateway", "502: the replica serving the request went away.")
+GatewayTimeout = _problem("gateway-timeout", "504: the replica did not answer in time.")
 
 PROBLEM_CLASSES: Dict[str, Type[CspaceError]] = dict(_BY_SLUG)
 
