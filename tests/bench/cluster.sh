@@ -58,8 +58,21 @@ post_script "$WORK/plan.json"
 
 ROWS="$WORK/rows"
 : >"$ROWS"
+# Until the replicas have finished what the last run left in flight (wrk
+# stops with 64 requests sent; their computations would queue before the next
+# run's and turn some of its requests away with 503).
+settle() {
+  for r in $REPLICA_PORTS; do
+    for _ in $(seq 100); do
+      curl -sf "http://127.0.0.1:$r/metrics" |
+        awk '/^cspace_admission_(running|waiting) / {s += $2} END {exit s > 0}' && break
+      sleep 0.1
+    done
+  done
+}
 load() {  # label url path body
   local out
+  settle
   out="$(wrk -t2 -c64 -d"${DURATION}s" --timeout 5s -s "$4.lua" "$2$3" | grep RESULT)"
   echo "$1 $3 $out" | tee -a "$ROWS"
 }
@@ -115,9 +128,10 @@ for line in open(rows):
     if errors:
         ok = False
     route = "scene plan" if "/plan" in path else "16-gon sum"
+    kinds = ", ".join(f"{v[k]} {k}" for k in ("non2xx", "connect", "read", "write", "timeout") if v[k])
     table.setdefault(route, {})[label] = (
         f"{v['requests'] / (v['duration_us'] / 1e6):,.0f} req/s, p50 {v['p50_us'] / 1e3:.2f} ms, "
-        f"p99 {v['p99_us'] / 1e3:.2f} ms" + (f", {errors} errors" if errors else ""))
+        f"p99 {v['p99_us'] / 1e3:.2f} ms" + (f", errors: {kinds}" if errors else ""))
 for route, cells in table.items():
     print(f"| {route} | {cells.get('direct-1', '-')} | {cells.get('haproxy-1', '-')} | "
           f"{cells.get('haproxy-2', '-')} |")
