@@ -197,7 +197,9 @@ def test_replica_killed_mid_load(cluster):
 def test_postgres_restarted_under_load(cluster):
     """PostgreSQL stopped under load: scene writes answer 503 problem+json
     (storage) while it is down, stateless routes keep answering 200, and once
-    it is back writes succeed; nothing acknowledged is lost."""
+    it is back writes succeed; nothing acknowledged is lost, and a scene
+    stored without a 201 is one whose COMMIT the shutdown cut off, answered
+    503 "may or may not have been stored"."""
     stop = threading.Event()
     writes, sums, lock = [], [], threading.Lock()
     tri = {"outer": [[0, 0], [1, 0], [0, 1]]}
@@ -206,9 +208,10 @@ def test_postgres_restarted_under_load(cluster):
         raw = Raw(cluster.url)
         i = 0
         while not stop.is_set():
+            sent = time.monotonic()
             r = raw.call("POST", "/v1/scenes", scene_body(f"w{w}-{i}", [box(i, 0, i + 1, 1)]))
             with lock:
-                writes.append((time.monotonic(), r))
+                writes.append((sent, time.monotonic(), r))
             i += 1
             time.sleep(0.005)
 
@@ -229,26 +232,31 @@ def test_postgres_restarted_under_load(cluster):
     subprocess.run([PG, "stop", pg], check=True, capture_output=True, timeout=60)
     down_at = time.monotonic()
     time.sleep(2.0)
-    subprocess.run([PG, "start", pg], check=True, capture_output=True, timeout=60)
     up_at = time.monotonic()
+    subprocess.run([PG, "start", pg], check=True, capture_output=True, timeout=60)
+    started_at = time.monotonic()
     time.sleep(2.0)
     stop.set()
     for t in threads:
         t.join()
 
     assert sums and all(s == 200 for s in sums), sorted(set(sums), key=str)
-    during = [r for t, r in writes if down_at + 0.1 < t < up_at - 0.1]
+    # Sent after the stop returned and answered before the start began.
+    during = [r for sent, done, r in writes if sent > down_at and done < up_at]
     assert during, "no write was tried while PostgreSQL was down"
     for r in during:
         assert r is not None and r[0] == 503 and r[1] == "application/problem+json", r
         assert json.loads(r[2])["type"] == "/problems/storage"
-    for t, r in writes:  # every answer is a 201 or a 503 problem, never anything else
+    for _, _, r in writes:  # every answer is a 201 or a 503 problem, never anything else
         assert r is not None and (r[0] == 201 or (r[0] == 503 and "problem" in r[1])), r
-    after = [r for t, r in writes if t > up_at + 1.0]
+    after = [r for sent, _, r in writes if sent > started_at + 1.0]
     assert after and all(r[0] == 201 for r in after), [r[0] for r in after]
     reader = cspace.Client(cluster.url)
-    acked = [json.loads(r[2])["id"] for _, r in writes if r[0] == 201]
+    acked = [json.loads(r[2])["id"] for _, _, r in writes if r[0] == 201]
     for scene_id in acked:
         reader.get_scene(scene_id)
-    assert reader.list_scenes(limit=1).total == len(acked) + 1  # and the demo scene
+    unknown = sum(1 for _, _, r in writes
+                  if r[0] == 503 and "may or may not" in json.loads(r[2])["detail"])
+    stored = reader.list_scenes(limit=1).total - 1  # less the demo scene
+    assert len(acked) <= stored <= len(acked) + unknown, (len(acked), stored, unknown)
     assert reader.health()["store"]["state"] == "ok"
