@@ -128,8 +128,9 @@ WriteCondition ReadWriteCondition(const RequestContext& ctx,
     c.given = true;
     const std::string& t = tags[0];
     if (t != "*") {
-      const bool quoted = t.size() >= 3 && t.front() == '"' && t.back() == '"' &&
-                          t.find_first_not_of("0123456789", 1) == t.size() - 1 && t.size() < 20;
+      // Our tags are versions without leading zeros, compared byte for byte.
+      const bool quoted = t.size() >= 3 && t.size() < 20 && t.front() == '"' && t.back() == '"' &&
+                          t[1] != '0' && t.find_first_not_of("0123456789", 1) == t.size() - 1;
       c.version = quoted ? std::stoll(t.substr(1, t.size() - 2)) : 0;
     }
   }

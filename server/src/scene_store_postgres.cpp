@@ -162,6 +162,11 @@ class PostgresStore final : public SceneStore {
   Lease Begin(std::string* error) const;
   // Commits; false with *error set when the outcome is unknown or failed.
   static bool Commit(const Lease& lease, std::string* error);
+  // A statement of a write failed: rolls back and says why.
+  static WriteResult RolledBack(const Lease& lease);
+  // A replace or delete that changed no row: there is no such scene, or it
+  // is at another version. Rolls back.
+  static WriteResult Unchanged(const Lease& lease, const std::string& id);
 
   std::string uri_;
   mutable std::mutex mu_;
@@ -265,6 +270,20 @@ bool PostgresStore::Commit(const Lease& lease, std::string* error) {
   return false;
 }
 
+WriteResult PostgresStore::RolledBack(const Lease& lease) {
+  WriteResult failed{StoreWrite::kFailed, Trimmed(PQerrorMessage(lease.get())), 0};
+  Exec(lease.get(), "ROLLBACK");
+  return failed;
+}
+
+WriteResult PostgresStore::Unchanged(const Lease& lease, const std::string& id) {
+  const Result v = Exec(lease.get(), "SELECT version FROM scenes WHERE id = $1", {id});
+  if (!Succeeded(v.get())) return RolledBack(lease);
+  Exec(lease.get(), "ROLLBACK");
+  if (PQntuples(v.get()) == 0) return {StoreWrite::kNoScene, "", 0};
+  return {StoreWrite::kStale, "", Int(v.get(), 0, 0)};
+}
+
 bool PostgresStore::Initialise(std::string* error) {
   Lease lease = Begin(error);
   if (!lease) return false;
@@ -361,22 +380,8 @@ WriteResult PostgresStore::Replace(const std::string& id, const std::string& nam
                         "WHERE id = $5 AND ($6::bigint IS NULL OR version = $6::bigint) "
                         "RETURNING version, created",
                         {name, std::to_string(dimension), obstacles, now, id, expected});
-  if (!Succeeded(r.get())) {
-    result.error = Trimmed(PQerrorMessage(lease.get()));
-    Exec(lease.get(), "ROLLBACK");
-    return result;
-  }
-  if (PQntuples(r.get()) == 0) {
-    // Nothing updated: no such scene, or another version.
-    const Result v = Exec(lease.get(), "SELECT version FROM scenes WHERE id = $1", {id});
-    Exec(lease.get(), "ROLLBACK");
-    if (!Succeeded(v.get())) {
-      result.error = Trimmed(PQerrorMessage(lease.get()));
-      return result;
-    }
-    if (PQntuples(v.get()) == 0) return {StoreWrite::kNoScene, "", 0};
-    return {StoreWrite::kStale, "", Int(v.get(), 0, 0)};
-  }
+  if (!Succeeded(r.get())) return RolledBack(lease);
+  if (PQntuples(r.get()) == 0) return Unchanged(lease, id);
   Scene s{id, name, dimension, Int(r.get(), 0, 0), obstacles, Text(r.get(), 0, 1), now};
   if (!Commit(lease, &result.error)) return result;
   *out = std::move(s);
@@ -392,21 +397,8 @@ WriteResult PostgresStore::Delete(const std::string& id, std::optional<std::int6
                         "DELETE FROM scenes WHERE id = $1 "
                         "AND ($2::bigint IS NULL OR version = $2::bigint) RETURNING version",
                         {id, expected});
-  if (!Succeeded(r.get())) {
-    result.error = Trimmed(PQerrorMessage(lease.get()));
-    Exec(lease.get(), "ROLLBACK");
-    return result;
-  }
-  if (PQntuples(r.get()) == 0) {
-    const Result v = Exec(lease.get(), "SELECT version FROM scenes WHERE id = $1", {id});
-    Exec(lease.get(), "ROLLBACK");
-    if (!Succeeded(v.get())) {
-      result.error = Trimmed(PQerrorMessage(lease.get()));
-      return result;
-    }
-    if (PQntuples(v.get()) == 0) return {StoreWrite::kNoScene, "", 0};
-    return {StoreWrite::kStale, "", Int(v.get(), 0, 0)};
-  }
+  if (!Succeeded(r.get())) return RolledBack(lease);
+  if (PQntuples(r.get()) == 0) return Unchanged(lease, id);
   const std::int64_t version = Int(r.get(), 0, 0);
   if (!Commit(lease, &result.error)) return result;
   return {StoreWrite::kDone, "", version};

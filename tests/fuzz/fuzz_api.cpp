@@ -26,10 +26,13 @@ namespace {
 using cspace::server::Api;
 using cspace::server::ApiRequest;
 
+enum class Header { kNone, kIfMatch, kIfNoneMatch };  // taken from the input's first line
+
 struct Route {
   const char* method;
   const char* path;
   bool raw = false;  // raw float64 points
+  Header header = Header::kNone;
 };
 
 constexpr std::array kRoutes = {
@@ -49,6 +52,8 @@ constexpr std::array kRoutes = {
     Route{"POST", "/v1/cspace/se2"},
     Route{"POST", "/v1/plan/se2"},
     Route{"POST", "/v1/scenes/{id}/plan/se2"},
+    Route{"PUT", "/v1/scenes/{id}", false, Header::kIfMatch},
+    Route{"GET", "/v1/scenes/{id}", false, Header::kIfNoneMatch},
 };
 
 struct World {
@@ -87,6 +92,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     path.replace(at, 4, world.scene_id);
   ApiRequest request{route.method, path,
                      std::string(reinterpret_cast<const char*>(data + 1), size - 1)};
+  if (route.header != Header::kNone) {
+    const std::size_t newline = request.body.find('\n');
+    const std::string value = request.body.substr(0, newline);
+    request.body = newline == std::string::npos ? "" : request.body.substr(newline + 1);
+    (route.header == Header::kIfMatch ? request.if_match : request.if_none_match) = value;
+  }
   if (route.raw) {
     request.content_type = "application/octet-stream";
     const std::size_t newline = request.body.find('\n');
