@@ -628,7 +628,7 @@ ApiResponse HandleGetScene(const RequestContext& ctx) {
   const std::string tag = EntityTag(scene.version);
   for (const std::string& t : EntityTags(ctx.request.if_none_match)) {
     if (t == "*" || t == tag || t == "W/" + tag) {
-      ApiResponse unchanged{304, "application/json", "", {}};
+      ApiResponse unchanged{304, "", "", {}};
       unchanged.headers.push_back({"ETag", tag});
       return unchanged;
     }
@@ -667,7 +667,7 @@ ApiResponse HandleDeleteScene(const RequestContext& ctx) {
   if (r.outcome == StoreWrite::kNoScene)
     throw Problem(404, "scene-not-found", "Scene not found", "no scene " + id);
   if (ctx.service.cache) ctx.service.cache->EraseScene(id);
-  return ApiResponse{204, "application/json", "", {}};
+  return ApiResponse{204, "", "", {}};
 }
 
 // The scene is loaded before the body is read: a missing scene is a 404

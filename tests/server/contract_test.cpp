@@ -242,7 +242,19 @@ TEST(Contract, SceneRoutesMatchTheirSchemas) {
   const ApiResponse m = api.Handle({"GET", "/metrics", ""});
   EXPECT_EQ(m.status, 200);
   EXPECT_NE(m.body.find("cspace_scenes_stored 1"), std::string::npos);
-  EXPECT_EQ(api.Handle({"DELETE", "/v1/scenes/" + id, ""}).status, 204);
+  ExpectConforms("health.response.schema.json", api.Handle({"GET", "/v1/health", ""}).body);
+  ExpectConforms("health.response.schema.json", api.Handle({"GET", "/v1/health/live", ""}).body);
+  // An answer without a body claims no media type (found by fuzz_api: a 304
+  // said application/json with an empty body).
+  ApiRequest unchanged{"GET", "/v1/scenes/" + id, ""};
+  unchanged.if_none_match = "W/\"1\", \"2\", *";
+  const ApiResponse r304 = api.Handle(unchanged);
+  EXPECT_EQ(r304.status, 304);
+  EXPECT_TRUE(r304.body.empty());
+  EXPECT_EQ(r304.content_type, "");
+  const ApiResponse r204 = api.Handle({"DELETE", "/v1/scenes/" + id, ""});
+  EXPECT_EQ(r204.status, 204);
+  EXPECT_EQ(r204.content_type, "");
 }
 
 // openapi.yaml names only schema files that exist, and every route.
