@@ -10,6 +10,7 @@
 #   pg-throwaway.sh createdb DIR NAME   a new empty database NAME (dropped first if
 #                               there); prints its URI
 #   pg-throwaway.sh uri DIR     print the URI: postgresql:///cspace?host=DIR&user=cspace
+#   pg-throwaway.sh psql DIR DB ARGS...   psql on database DB (the tests hold locks with it)
 #
 # PostgreSQL refuses to run as root: as root the cluster runs as the
 # unprivileged user `postgres` (made by Debian's postgresql package), owning DIR.
@@ -48,6 +49,11 @@ case "$cmd" in
       -d postgres -qX -v ON_ERROR_STOP=1 \
       -c "DROP DATABASE IF EXISTS $name WITH (FORCE)" -c "CREATE DATABASE $name" >/dev/null
     echo "postgresql:///$name?host=$dir&user=cspace"
+    ;;
+  psql)
+    db=${3:?$usage}
+    shift 3
+    exec "${as_owner[@]}" "$bin/psql" -h "$dir" -U cspace -d "$db" -qX "$@"
     ;;
   reset)
     stop

@@ -176,8 +176,28 @@ class PostgresStore final : public SceneStore {
 };
 
 PGconn* PostgresStore::Connect(std::string* error) const {
-  const char* keys[] = {"dbname", "connect_timeout", "application_name", nullptr};
-  const char* values[] = {uri_.c_str(), "3", "cspace-server", nullptr};
+  // Defaults the URI may override (libpq keeps the last value of a key; the
+  // URI, expanded from dbname, comes last): no wait without an end - a lock
+  // held elsewhere is an error after 5 s and any statement after 10 s, and a
+  // TCP peer that went silent is given up after about 10 s.
+  const char* keys[] = {"connect_timeout",
+                        "application_name",
+                        "options",
+                        "keepalives_idle",
+                        "keepalives_interval",
+                        "keepalives_count",
+                        "tcp_user_timeout",
+                        "dbname",
+                        nullptr};
+  const char* values[] = {"3",
+                          "cspace-server",
+                          "-c lock_timeout=5000 -c statement_timeout=10000",
+                          "5",
+                          "2",
+                          "3",
+                          "10000",
+                          uri_.c_str(),
+                          nullptr};
   PGconn* c = PQconnectdbParams(keys, values, /*expand_dbname=*/1);
   if (c == nullptr || PQstatus(c) != CONNECTION_OK) {
     *error = "cannot connect to PostgreSQL: " + Trimmed(c ? PQerrorMessage(c) : "out of memory");

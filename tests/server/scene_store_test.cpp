@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <set>
@@ -248,6 +249,50 @@ TEST(PostgresStore, OutageFailsCleanlyAndEnds) {
   EXPECT_EQ(store->Count(), 5);
   for (const std::string& id : ids) EXPECT_TRUE(store->Get(id));
   EXPECT_EQ(store->Replace(ids[0], "x", 2, kObstacles, 1, &s).outcome, StoreWrite::kDone);
+  EXPECT_EQ(s.version, 2);
+}
+
+// A row lock held by another session (a stuck client, an administrator's
+// open transaction) makes a replace fail with an error, not wait without end:
+// here after the 300 ms lock_timeout the URI sets (the default is 5 s; the
+// URI's options override the store's defaults).
+TEST(PostgresStore, AHeldLockIsAnErrorNotAHang) {
+  std::string error;
+  const std::string uri = testing::FreshPostgresDatabase("store_lock", &error);
+  ASSERT_FALSE(uri.empty()) << error;
+  auto store = SceneStore::OpenPostgres(uri + "&options=-c%20lock_timeout%3D300", &error);
+  ASSERT_TRUE(store) << error;
+  const std::string id = Created(*store, "locked");
+  const std::string psql = std::string(CSPACE_PG_SCRIPT) + " psql '" +
+                           std::getenv("CSPACE_TEST_POSTGRES_DIR") + "' store_lock ";
+  // Holds the row for 6 s in the background; waits until it does.
+  ASSERT_EQ(std::system((psql + "-c \"BEGIN; SELECT 1 FROM scenes WHERE id = '" + id +
+                         "' FOR UPDATE; SELECT pg_sleep(6); COMMIT;\" >/dev/null 2>&1 &")
+                            .c_str()),
+            0);
+  const std::string holding =
+      psql +
+      "-Atc \"SELECT 1 FROM pg_stat_activity WHERE state = 'active' AND query LIKE "
+      "'%pg_sleep(6)%' AND pid <> pg_backend_pid()\" | grep -q 1";
+  bool held = false;
+  for (int i = 0; i < 100 && !(held = std::system(holding.c_str()) == 0); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_TRUE(held) << "the background session did not take the lock";
+  Scene s;
+  const auto t0 = std::chrono::steady_clock::now();
+  const WriteResult r = store->Replace(id, "x", 2, kObstacles, std::nullopt, &s);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(r.outcome, StoreWrite::kFailed);
+  EXPECT_NE(r.error.find("lock timeout"), std::string::npos) << r.error;
+  EXPECT_LT(seconds, 2.0);
+  // The store goes on: once the lock is gone the replace goes through.
+  WriteResult again;
+  for (int i = 0; i < 40 && again.outcome != StoreWrite::kDone; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(250));
+    again = store->Replace(id, "x", 2, kObstacles, std::nullopt, &s);
+  }
+  EXPECT_EQ(again.outcome, StoreWrite::kDone) << again.error;
   EXPECT_EQ(s.version, 2);
 }
 
