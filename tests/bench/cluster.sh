@@ -102,15 +102,18 @@ done
 
 # Write latency: one client, WRITES sequential PUTs of one scene, per store.
 pg="$(scripts/pg-throwaway.sh start "$WORK/pg")"
-start_server() {  # label flags...
+# Not in a command substitution: its subshell would keep the pid from cleanup.
+start_server() {  # label flags...; sets url
   local label="$1"; shift
   "$SERVER" --port 0 --no-access-log --no-demo-scene "$@" >"$WORK/$label.out" 2>&1 &
   PIDS+=($!)
   for _ in $(seq 100); do grep -q listening "$WORK/$label.out" && break; sleep 0.1; done
-  sed -n 's/.*listening on \(http:.*\)$/\1/p' "$WORK/$label.out"
+  url="$(sed -n 's/.*listening on \(http:.*\)$/\1/p' "$WORK/$label.out")"
 }
-sqlite_url="$(start_server sqlite --data-dir "$WORK/sqlite")"
-pg_url="$(start_server postgresql --data-dir "$WORK/pgserver" --store "$pg")"
+start_server sqlite --data-dir "$WORK/sqlite"
+sqlite_url="$url"
+start_server postgresql --data-dir "$WORK/pgserver" --store "$pg"
+pg_url="$url"
 
 python3 - "$ROWS" "$WORK/scene.json" "$WRITES" "sqlite=$sqlite_url" "postgresql=$pg_url" <<'PY'
 import http.client, json, sys, time, urllib.parse

@@ -4,6 +4,7 @@
 // inserts, and (PostgreSQL) an outage and its end. Real SQLite files, a real
 // PostgreSQL cluster (CTest's `postgres` fixture).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -218,11 +219,15 @@ int PgScript(const std::string& command, const std::string& dir) {
 // the restart, are replaced and everything acknowledged before is there. On
 // a cluster of its own, so that the other tests' cluster stays up.
 TEST(PostgresStore, OutageFailsCleanlyAndEnds) {
-  const std::string dir = ::testing::TempDir() + "/cspace-pg-outage";
+  // Per process: two builds' suites may run at once.
+  const std::string dir = ::testing::TempDir() + "/cspace-pg-outage-" + std::to_string(getpid());
   ASSERT_EQ(PgScript("reset", dir), 0);
   struct StopAtEnd {
     std::string dir;
-    ~StopAtEnd() { PgScript("stop", dir); }
+    ~StopAtEnd() {
+      PgScript("stop", dir);
+      std::filesystem::remove_all(dir);
+    }
   } stop_at_end{dir};
   std::string error;
   auto store =
