@@ -660,11 +660,21 @@ bool IsRawPoints(std::string_view content_type) {
   return MediaRange(content_type) == "application/octet-stream";
 }
 
-BodyFormat FormatOfAccept(std::string_view accept) {
-  for (std::size_t at = 0; at <= accept.size();) {
-    const std::size_t comma = std::min(accept.find(',', at), accept.size());
-    if (auto format = FormatNamed(MediaRange(accept.substr(at, comma - at)))) return *format;
+std::vector<std::string_view> HeaderItems(std::string_view header) {
+  std::vector<std::string_view> items;
+  for (std::size_t at = 0; at <= header.size();) {
+    const std::size_t comma = std::min(header.find(',', at), header.size());
+    const std::string_view item = header.substr(at, comma - at);
+    const auto b = item.find_first_not_of(" \t"), e = item.find_last_not_of(" \t");
+    if (b != std::string_view::npos) items.push_back(item.substr(b, e - b + 1));
     at = comma + 1;
+  }
+  return items;
+}
+
+BodyFormat FormatOfAccept(std::string_view accept) {
+  for (const std::string_view item : HeaderItems(accept)) {
+    if (auto format = FormatNamed(MediaRange(item))) return *format;
   }
   return BodyFormat::kJson;
 }

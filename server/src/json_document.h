@@ -31,6 +31,9 @@ enum class BodyFormat {
   kMessagePack
 };  // in this order (json_document.cpp names them)
 
+// The elements of a comma-separated header list (Accept, If-Match, ...),
+// their surrounding blanks trimmed, empty ones left out.
+std::vector<std::string_view> HeaderItems(std::string_view header);
 // The format a request's Content-Type names: application/cbor;
 // application/msgpack, application/x-msgpack or application/vnd.msgpack;
 // JSON for anything else (parameters and case ignored).

@@ -91,21 +91,6 @@ SceneBody ReadSceneBody(const Json& body, const RequestContext& ctx, bool replac
 // A scene's version as its entity tag (RFC 9110 8.8.3): strong and quoted.
 std::string EntityTag(std::int64_t version) { return '"' + std::to_string(version) + '"'; }
 
-// The entity tags of a header's comma-separated list, spaces trimmed.
-std::vector<std::string> EntityTags(const std::string& header) {
-  std::vector<std::string> tags;
-  std::size_t i = 0;
-  while (i <= header.size()) {
-    std::size_t j = std::min(header.find(',', i), header.size());
-    std::size_t a = i, b = j;
-    while (a < b && (header[a] == ' ' || header[a] == '\t')) ++a;
-    while (b > a && (header[b - 1] == ' ' || header[b - 1] == '\t')) --b;
-    if (b > a) tags.push_back(header.substr(a, b - a));
-    i = j + 1;
-  }
-  return tags;
-}
-
 // What a write must find, from If-Match and a replace body's "version": no
 // condition, any scene ("*"), or one version. A tag that is no version of
 // ours (a weak one, or another server's) can never match: version 0.
@@ -118,7 +103,7 @@ struct WriteCondition {
 WriteCondition ReadWriteCondition(const RequestContext& ctx,
                                   std::optional<std::int64_t> body_version) {
   WriteCondition c;
-  const std::vector<std::string> tags = EntityTags(ctx.request.if_match);
+  const std::vector<std::string_view> tags = HeaderItems(ctx.request.if_match);
   if (tags.size() > 1) {
     throw Problem(400, "bad-header", "Bad header",
                   "If-Match names one entity tag (the scene's ETag) or *; got " +
@@ -126,12 +111,12 @@ WriteCondition ReadWriteCondition(const RequestContext& ctx,
   }
   if (tags.size() == 1) {
     c.given = true;
-    const std::string& t = tags[0];
+    const std::string_view t = tags[0];
     if (t != "*") {
       // Our tags are versions without leading zeros, compared byte for byte.
       const bool quoted = t.size() >= 3 && t.size() < 20 && t.front() == '"' && t.back() == '"' &&
                           t[1] != '0' && t.find_first_not_of("0123456789", 1) == t.size() - 1;
-      c.version = quoted ? std::stoll(t.substr(1, t.size() - 2)) : 0;
+      c.version = quoted ? std::stoll(std::string(t.substr(1, t.size() - 2))) : 0;
     }
   }
   if (body_version) {
@@ -172,6 +157,19 @@ Problem StorageProblem(const std::string& what, const std::string& error) {
 
 Problem StorageProblem(const std::string& error) {
   return StorageProblem("the scene could not be stored", error);
+}
+
+// The answer to a replace or delete that did not happen; nothing when it
+// did. A store failure is a 503 (what: what could not be done), a refused
+// condition 412 or 409, a missing scene 404.
+std::optional<ApiResponse> NotWritten(const std::string& id, const WriteCondition& c,
+                                      const WriteResult& r, const std::string& what) {
+  if (r.outcome == StoreWrite::kFailed) throw StorageProblem(what, r.error);
+  if (r.outcome == StoreWrite::kStale || (r.outcome == StoreWrite::kNoScene && c.given))
+    return RefusedWrite(id, c, r);
+  if (r.outcome == StoreWrite::kNoScene)
+    throw Problem(404, "scene-not-found", "Scene not found", "no scene " + id);
+  return std::nullopt;
 }
 
 Scene LoadScene(const Service& service, const std::string& id) {
@@ -626,7 +624,7 @@ ApiResponse HandleCreateScene(const RequestContext& ctx) {
 ApiResponse HandleGetScene(const RequestContext& ctx) {
   const Scene scene = LoadScene(ctx.service, ctx.params[0]);
   const std::string tag = EntityTag(scene.version);
-  for (const std::string& t : EntityTags(ctx.request.if_none_match)) {
+  for (const std::string_view t : HeaderItems(ctx.request.if_none_match)) {
     if (t == "*" || t == tag || t == "W/" + tag) {
       ApiResponse unchanged{304, "", "", {}};
       unchanged.headers.push_back({"ETag", tag});
@@ -645,11 +643,7 @@ ApiResponse HandleReplaceScene(const RequestContext& ctx) {
   Scene scene;
   const WriteResult r = ctx.service.store->Replace(id, in.name, in.dimension, in.obstacles,
                                                    condition.version, &scene);
-  if (r.outcome == StoreWrite::kFailed) throw StorageProblem(r.error);
-  if (r.outcome == StoreWrite::kStale || (r.outcome == StoreWrite::kNoScene && condition.given))
-    return RefusedWrite(id, condition, r);
-  if (r.outcome == StoreWrite::kNoScene)
-    throw Problem(404, "scene-not-found", "Scene not found", "no scene " + id);
+  if (auto refused = NotWritten(id, condition, r, "the scene could not be stored")) return *refused;
   if (ctx.service.cache) ctx.service.cache->EraseScene(id);
   ApiResponse out = DocumentResponse(ctx, 200, SceneJson(scene, false));
   out.headers.push_back({"ETag", EntityTag(scene.version)});
@@ -660,12 +654,8 @@ ApiResponse HandleDeleteScene(const RequestContext& ctx) {
   const std::string& id = ctx.params[0];
   const WriteCondition condition = ReadWriteCondition(ctx, std::nullopt);
   const WriteResult r = ctx.service.store->Delete(id, condition.version);
-  if (r.outcome == StoreWrite::kFailed)
-    throw StorageProblem("the scene could not be deleted", r.error);
-  if (r.outcome == StoreWrite::kStale || (r.outcome == StoreWrite::kNoScene && condition.given))
-    return RefusedWrite(id, condition, r);
-  if (r.outcome == StoreWrite::kNoScene)
-    throw Problem(404, "scene-not-found", "Scene not found", "no scene " + id);
+  if (auto refused = NotWritten(id, condition, r, "the scene could not be deleted"))
+    return *refused;
   if (ctx.service.cache) ctx.service.cache->EraseScene(id);
   return ApiResponse{204, "", "", {}};
 }

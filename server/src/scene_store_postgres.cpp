@@ -310,8 +310,7 @@ bool PostgresStore::Initialise(std::string* error) {
   for (const std::string& sql :
        {std::string("SELECT pg_advisory_xact_lock(") + kSchemaLock + ")", std::string(kSchema)}) {
     if (!Succeeded(Exec(lease.get(), sql.c_str()).get())) {
-      *error = "cannot create the scenes table: " + Trimmed(PQerrorMessage(lease.get()));
-      Exec(lease.get(), "ROLLBACK");
+      *error = "cannot create the scenes table: " + RolledBack(lease).error;
       return false;
     }
   }
@@ -324,18 +323,14 @@ bool PostgresStore::Create(const std::string& name, int dimension, const std::st
   s.updated = s.created;
   Lease lease = Begin(error);
   if (!lease) return false;
-  const Result locked =
-      Exec(lease.get(), "SELECT pg_advisory_xact_lock($1::bigint)", {kCreateLock});
-  const Result inserted =
-      Succeeded(locked.get())
-          ? Exec(lease.get(),
-                 "INSERT INTO scenes (id, name, dimension, version, obstacles, created, updated) "
-                 "VALUES ($1, $2, $3::integer, 1, $4, $5, $5)",
-                 {s.id, s.name, std::to_string(dimension), s.obstacles, s.created})
-          : Result(nullptr, PQclear);
-  if (!inserted || !Succeeded(inserted.get())) {
-    *error = Trimmed(PQerrorMessage(lease.get()));
-    Exec(lease.get(), "ROLLBACK");
+  if (!Succeeded(
+          Exec(lease.get(), "SELECT pg_advisory_xact_lock($1::bigint)", {kCreateLock}).get()) ||
+      !Succeeded(Exec(lease.get(),
+                      "INSERT INTO scenes (id, name, dimension, version, obstacles, created, "
+                      "updated) VALUES ($1, $2, $3::integer, 1, $4, $5, $5)",
+                      {s.id, s.name, std::to_string(dimension), s.obstacles, s.created})
+                     .get())) {
+    *error = RolledBack(lease).error;
     return false;
   }
   if (!Commit(lease, error)) return false;
