@@ -28,6 +28,12 @@ add_library(cspace_geometry
   src/bucket_grid_2d.cpp
   src/cspace_se2.cpp
   src/cspace_3d.cpp
+  src/bit_grid.cpp
+  src/implicit_solid.cpp
+  src/periodic_families.cpp
+  src/rasterize_implicit.cpp
+  src/volume_translation.cpp
+  src/chebyshev.cpp
 )
 add_library(cspace::geometry ALIAS cspace_geometry)
 set_target_properties(cspace_geometry PROPERTIES EXPORT_NAME geometry)

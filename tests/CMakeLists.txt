@@ -34,6 +34,9 @@ cspace_test(geometry_test
   geometry/cspace_test.cpp
   geometry/rounded_shape_2d_test.cpp
   geometry/internals_test.cpp
+  geometry/implicit_solid_test.cpp
+  geometry/volume_translation_test.cpp
+  geometry/chebyshev_test.cpp
 )
 target_link_libraries(geometry_test PRIVATE cspace::geometry cspace_testsupport)
 # Internals tested through their own headers (arrangement, winding trim, sphere predicates, overlay).

@@ -1,30 +1,8 @@
 #pragma once
-// Internal: splits [0, n) into up to `threads` contiguous ranges run on their
-// own threads (the caller's thread alone when one range is enough), at least
-// min_per_thread items per thread.
+// Internal: the planner's name for geometry's ParallelRanges.
 
-#include <algorithm>
-#include <cstddef>
-#include <thread>
-#include <vector>
+#include "cspace/geometry/parallel_ranges.h"
 
 namespace cspace::planner::detail {
-
-template <class Fn>
-void ParallelRanges(std::size_t n, int threads, std::size_t min_per_thread, Fn&& fn) {
-  threads = std::max(1, std::min<int>(threads, static_cast<int>(n / min_per_thread) + 1));
-  if (threads == 1) {
-    fn(std::size_t{0}, n);
-    return;
-  }
-  std::vector<std::thread> pool;
-  const std::size_t chunk = (n + threads - 1) / threads;
-  for (int t = 0; t < threads; ++t) {
-    const std::size_t b = t * chunk, e = std::min(n, b + chunk);
-    if (b >= e) break;
-    pool.emplace_back([&fn, b, e] { fn(b, e); });
-  }
-  for (auto& th : pool) th.join();
-}
-
+using geometry::ParallelRanges;
 }  // namespace cspace::planner::detail

@@ -10,10 +10,6 @@
 
 namespace cspace::geometry {
 
-struct Box3 {
-  Point3 lo, hi;
-};
-
 class ConvexObstacle3 {
  public:
   // Precondition: the Polytope3 invariants (ConvexHull3, ValidateConvexPolytope

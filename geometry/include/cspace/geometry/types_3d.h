@@ -12,6 +12,11 @@ struct Point3 {
   friend bool operator==(const Point3&, const Point3&) = default;
 };
 
+// The closed axis-parallel box [lo, hi].
+struct Box3 {
+  Point3 lo, hi;
+};
+
 // A closed convex polytope as a boundary representation. After
 // ConvexHull3 or ValidateConvexPolytope: every face is a strictly convex
 // planar polygon listed counter-clockwise seen from outside, no two adjacent
