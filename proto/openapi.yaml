@@ -143,6 +143,20 @@ paths:
       responses:
         '200': {description: The plan, content: {application/json: {schema: {$ref: 'plan3d.response.schema.json'}}}}
         default: {$ref: '#/components/responses/Problem'}
+  /v1/cspace/grid:
+    post:
+      summary: A C-space grid by volume translation (implicit solids, occupancy or SDF grids; solid, polygon, polytope or voxel robots).
+      requestBody: {required: true, content: {application/json: {schema: {$ref: 'cspacegrid.request.schema.json'}}}}
+      responses:
+        '200': {description: The grid, content: {application/json: {schema: {$ref: 'cspacegrid.response.schema.json'}}}}
+        default: {$ref: '#/components/responses/Problem'}
+  /v1/minkowski/implicit:
+    post:
+      summary: Minkowski sum of two implicit solids on a grid (conservative).
+      requestBody: {required: true, content: {application/json: {schema: {$ref: 'minkowskiimplicit.request.schema.json'}}}}
+      responses:
+        '200': {description: The grid, content: {application/json: {schema: {$ref: 'minkowskiimplicit.response.schema.json'}}}}
+        default: {$ref: '#/components/responses/Problem'}
   /v1/scenes:
     get:
       summary: Stored scenes, oldest first.

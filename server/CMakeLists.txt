@@ -24,6 +24,8 @@ add_library(cspace_server
   src/se2_routes.cpp
   src/minkowski_3d_route.cpp
   src/plan_3d_route.cpp
+  src/json_codec_grid.cpp
+  src/grid_routes.cpp
   src/scene_routes.cpp
   src/render_svg.cpp
   src/web_page.cpp

@@ -184,6 +184,19 @@ Result<BitGrid> Dilate(const BitGrid& obstacle, const std::vector<CellOffset>& o
   return out;
 }
 
+double DilationWords(const GridFrame& f, const std::vector<CellOffset>& offsets) {
+  const std::vector<Run> runs = Runs(offsets);
+  long reach = 0;
+  int longest = 1;
+  for (const Run& r : runs) {
+    reach = std::max({reach, std::abs(long(r.x0)), std::abs(long(r.x0) + r.length)});
+    longest = std::max(longest, r.length);
+  }
+  const double words = (f.nx + 63) / 64 + 2.0 * (reach / 64 + 2);
+  const double rows = double(f.ny) * f.nz;
+  return rows * words * (double(runs.size()) + 2 * std::log2(double(longest)) + 2);
+}
+
 Result<std::vector<CellOffset>> ConservativeOffsets(const ImplicitSolid& robot, double cell,
                                                     int dimension, std::size_t max_cells,
                                                     const Deadline& deadline) {

@@ -36,6 +36,9 @@ Json HandlePlan3d(const Json& body, const RequestContext& ctx);
 // A turning robot's orientation layers, and a path over (x, y, theta) (se2_routes.cpp).
 Json HandleCspaceSe2(const Json& body, const RequestContext& ctx);
 Json HandlePlanSe2(const Json& body, const RequestContext& ctx);
+// C-space grids by volume translation, and sums of implicit solids on a grid (grid_routes.cpp).
+Json HandleCspaceGrid(const Json& body, const RequestContext& ctx);
+Json HandleMinkowskiImplicit(const Json& body, const RequestContext& ctx);
 
 // The 3D sums answer their document and the polytopes it describes, so that
 // OBJ is written from the geometry, not read back from the JSON.

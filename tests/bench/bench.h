@@ -31,5 +31,6 @@ int RunPlan2dExact();  // with the OMPL adapter only
 int RunSe2();          // with the OMPL adapter only: SE(2) against RRTConnect
 int RunE2e();          // the real server on loopback
 int RunCurved();       // polygon (+) disk against Clipper and CGAL
+int RunGrid();         // C-space grids: word-parallel dilation against Fig. 7's loop
 
 }  // namespace cspace::bench

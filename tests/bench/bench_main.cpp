@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
       {"query", &cspace::bench::RunQuery},
       {"e2e", &cspace::bench::RunE2e},
       {"curved", &cspace::bench::RunCurved},
+      {"grid", &cspace::bench::RunGrid},
 #ifdef CSPACE_BENCH_OMPL
       {"plan2d-exact", &cspace::bench::RunPlan2dExact},
       {"se2", &cspace::bench::RunSe2},

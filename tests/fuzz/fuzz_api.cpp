@@ -54,6 +54,8 @@ constexpr std::array kRoutes = {
     Route{"POST", "/v1/scenes/{id}/plan/se2"},
     Route{"PUT", "/v1/scenes/{id}", false, Header::kIfMatch},
     Route{"GET", "/v1/scenes/{id}", false, Header::kIfNoneMatch},
+    Route{"POST", "/v1/cspace/grid"},
+    Route{"POST", "/v1/minkowski/implicit"},
 };
 
 struct World {

@@ -94,7 +94,8 @@ TEST(Contract, CliCommandsAreTheStatelessRoutes) {
     EXPECT_EQ(r.path.find('{'), std::string_view::npos) << r.path;
   }
   EXPECT_EQ(commands, (std::set<std::string>{"minkowski2d", "cspace2d", "plan2d", "cspacese2",
-                                             "planse2", "minkowski3d", "cspace3d", "plan3d"}));
+                                             "planse2", "minkowski3d", "cspace3d", "plan3d",
+                                             "cspacegrid", "minkowskiimplicit"}));
 }
 
 TEST(Contract, CheckerRejectsWhatTheSchemaForbids) {

@@ -554,5 +554,27 @@ TEST_F(HttpE2e, MapFilesThroughTheCliAndTheServer) {
   EXPECT_EQ(code, 2);
 }
 
+// A C-space grid through the real server and through `cspace cspacegrid`:
+// the same cells, and a Server-Timing header on the answer.
+TEST_F(HttpE2e, CspaceGridOverHttpAndCli) {
+  const Json body = {{"frame", {{"origin", {-1, -1, -1}}, {"cell", 0.05}, {"size", {40, 40, 40}}}},
+                     {"obstacle", {{"solid", {{"periodic", {{"family", "G"}}}}}}},
+                     {"robot", {{"polytope", {{0, 0, 0}, {0.1, 0, 0}, {0, 0.1, 0}, {0, 0, 0.1}}}}}};
+  auto r = Client().Post("/v1/cspace/grid", body.dump(), "application/json");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200) << r->body;
+  EXPECT_NE(r->get_header_value("Server-Timing").find("compute"), std::string::npos);
+  const Json answer = Json::parse(r->body);
+  EXPECT_GT(answer["occupied"].get<std::size_t>(), 0u);
+  EXPECT_LT(answer["occupied"].get<std::size_t>(), 50u * 50 * 50);
+  const std::string file = ::testing::TempDir() + "/cspace-cli-grid.json";
+  std::ofstream(file) << body.dump();
+  int code = -1;
+  const std::string out = RunCli("cspacegrid --in " + file, &code);
+  ASSERT_EQ(code, 0) << out.substr(0, 300);
+  EXPECT_EQ(WithoutTiming(Json::parse(out)), WithoutTiming(answer));
+  ExpectProblem(Client().Post("/v1/cspace/grid", R"({"frame": 1})", "application/json"), 422);
+}
+
 }  // namespace
 }  // namespace cspace::testing

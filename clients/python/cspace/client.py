@@ -327,6 +327,30 @@ class Client:
             timeout_ms=timeout_ms)
         return self._plan(self._json("POST", "/v1/plan/3d", body), 3)
 
+    def cspace_grid(self, frame: Dict[str, Any], obstacle: Dict[str, Any], robot: Dict[str, Any], *,
+                    outside: Optional[str] = None,
+                    timeout_ms: Optional[int] = None) -> Dict[str, Any]:
+        """POST /v1/cspace/grid: the C-space grid by volume translation.
+        obstacle is {"solid": ...}, {"bits": ...}, {"rows": [...]} or
+        {"sdf": [...]}; robot {"solid": ...}, {"polygon": ...},
+        {"polytope": ...} or {"cells": ...}. The answer's document, with
+        "grid": its cells unpacked to nested lists [z][y][x] of bools (a
+        numpy array when numpy is installed), [y][x] in 2D."""
+        j = self._json("POST", "/v1/cspace/grid", self._options(
+            {"frame": frame, "obstacle": obstacle, "robot": robot}, outside=outside,
+            timeout_ms=timeout_ms))
+        j["grid"] = _unpack_grid(j)
+        return j
+
+    def minkowski_implicit(self, frame: Dict[str, Any], a: Dict[str, Any], b: Dict[str, Any], *,
+                           timeout_ms: Optional[int] = None) -> Dict[str, Any]:
+        """POST /v1/minkowski/implicit: A (+) B of two implicit solids on the
+        frame's grid (B clipped to the frame's box), as cspace_grid answers."""
+        j = self._json("POST", "/v1/minkowski/implicit", self._options(
+            {"frame": frame, "a": a, "b": b}, timeout_ms=timeout_ms))
+        j["grid"] = _unpack_grid(j)
+        return j
+
     # --- stored scenes ---------------------------------------------------
 
     def create_scene(self, name: str, obstacles: Sequence, dimension: int = 2) -> Scene:
@@ -491,3 +515,19 @@ def _if_match(version: Optional[int]) -> Dict[str, str]:
 
 def _id(scene_id: str) -> str:
     return urllib.parse.quote(scene_id, safe="")
+
+
+def _unpack_grid(answer: Dict[str, Any]):
+    """The answer's base64 bits (x fastest, then y, then z) as nested lists
+    [z][y][x] ([y][x] in 2D), or a numpy bool array of that shape."""
+    size = answer["frame"]["size"]
+    nx, ny, nz = size[0], size[1], size[2] if len(size) == 3 else 1
+    raw = base64.b64decode(answer["cells"])
+    flat = [bool((raw[n >> 3] >> (n & 7)) & 1) for n in range(nx * ny * nz)]
+    shape = (nz, ny, nx) if len(size) == 3 else (ny, nx)
+    try:
+        import numpy as np  # optional
+        return np.array(flat, dtype=bool).reshape(shape)
+    except ImportError:
+        rows = [flat[i:i + nx] for i in range(0, len(flat), nx)]
+        return rows if len(size) == 2 else [rows[k * ny:(k + 1) * ny] for k in range(nz)]

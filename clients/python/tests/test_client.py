@@ -196,6 +196,22 @@ def test_3d_routes(client):
     assert p.found and len(p.path[0]) == 3
 
 
+def test_grid_routes(client):
+    frame = {"origin": [0, 0], "cell": 1, "size": [8, 4]}
+    g = client.cspace_grid(frame, {"rows": ["........", "...@....", "........", "........"]},
+                           {"cells": [[0, 0], [1, 0]]})
+    # Cell (x, 1) is blocked when (x, 1) or (x + 1, 1) is: x = 2 and x = 3.
+    assert g["occupied"] == 2
+    assert [bool(v) for v in g["grid"][1]] == [False, False, True, True, False, False, False, False]
+    m = client.minkowski_implicit({"origin": [-1, -1, -1], "cell": 0.1, "size": [20, 20, 20]},
+                                  {"sphere": {"center": [0, 0, 0], "radius": 0.3}},
+                                  {"sphere": {"center": [0, 0, 0], "radius": 0.2}})
+    assert 0 < m["occupied"] < 8000 and len(m["grid"]) == 20
+    with pytest.raises(cspace.InvalidRequest) as e:
+        client.cspace_grid(frame, {"solid": {"blob": 1}}, {"cells": [[0, 0]]})
+    assert e.value.errors[0].pointer == "/obstacle/solid/blob"
+
+
 def test_scene_lifecycle_and_scene_routes(client):
     scene = client.create_scene("py room", [box(4, -3, 5, 3), box(6, 0, 8, 3)])
     assert scene.dimension == 2 and scene.version == 1

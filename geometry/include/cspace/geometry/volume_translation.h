@@ -60,6 +60,11 @@ Result<BitGrid> DilateDirect(const BitGrid& obstacle, const std::vector<CellOffs
 Result<BitGrid> Dilate(const BitGrid& obstacle, const std::vector<CellOffset>& offsets,
                        Outside outside, const Deadline& deadline, int threads = 1);
 
+// The 64-bit word operations Dilate does for these offsets on this frame
+// (runs x rows x padded words, plus the row dilations): a budget callers
+// check before they start. O(|offsets| log |offsets|).
+double DilationWords(const GridFrame& frame, const std::vector<CellOffset>& offsets);
+
 // The offsets that make the dilation conservative for a solid robot (its
 // reference point at the origin), on cells of side `cell`:
 // {j + e : lattice cell j = [j h, (j + 1) h) meets R (RasterizeConservative),

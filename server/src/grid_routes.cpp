@@ -1,0 +1,379 @@
+// POST /v1/cspace/grid and POST /v1/minkowski/implicit: C-space grids by
+// volume translation (volume_translation.h; Wang 2009, §5.1), for implicit
+// solids, occupancy and signed-distance grids, and solid, polygon, polytope
+// or voxel robots.
+#include <algorithm>
+#include <cmath>
+#include <thread>
+
+#include "cspace/geometry/polytope_3d.h"
+#include "cspace/geometry/validate_2d.h"
+#include "cspace/geometry/volume_translation.h"
+#include "cspace/planner/occupancy_grid.h"
+#include "cspace/server/base64.h"
+#include "cspace/server/json_codec_grid.h"
+#include "route_support.h"
+#include "routes.h"
+
+namespace cspace::server::internal {
+namespace {
+
+namespace gm = cspace::geometry;
+namespace pl = cspace::planner;
+
+// Nodes and periodic terms of one solid.
+constexpr std::size_t kMaxSolidNodes = 10000;
+// Lattice cells of a solid robot's box (a 100^3 box; about 100 MB of offsets at worst).
+constexpr std::size_t kMaxRobotCells = std::size_t{1} << 20;
+
+int Threads() { return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 4u)); }
+
+gm::GridFrame ReadFrame(ObjectReader& reader, const ApiLimits& limits) {
+  const gm::GridFrame f = DecodeGridFrame(reader.Required("frame"), "/frame");
+  if (static_cast<double>(f.nx) * f.ny * f.nz > static_cast<double>(limits.max_grid_cells)) {
+    throw Problem(422, "limit-exceeded", "Request exceeds a limit",
+                  "the frame has " + std::to_string(f.Cells()) + " cells; the limit is " +
+                      std::to_string(limits.max_grid_cells),
+                  {{"/frame/size", "too many cells"}}, "too_many_cells");
+  }
+  return f;
+}
+
+gm::BitGrid Solved(gm::Result<gm::BitGrid> r, const std::string& pointer) {
+  if (!r.ok()) ThrowComputationError(r.error(), {pointer});
+  return std::move(r).value();
+}
+
+// {"bits": base64}: the packed layout of BitGrid::PackedBytes.
+gm::BitGrid GridFromBits(const Json& j, const std::string& p, const gm::GridFrame& f) {
+  if (!j.is_string()) throw SchemaViolation(p, "expected a base64 string");
+  std::size_t bad_at = 0;
+  const auto bytes = Base64Decode(j.get_ref<const std::string&>(), &bad_at);
+  if (!bytes) {
+    throw SchemaViolation(p, "not base64: bad character at " + std::to_string(bad_at));
+  }
+  if (bytes->size() != (f.Cells() + 7) / 8) {
+    throw SchemaViolation(p, "expected " + std::to_string((f.Cells() + 7) / 8) +
+                                 " bytes (one bit per cell of the frame), got " +
+                                 std::to_string(bytes->size()));
+  }
+  gm::BitGrid g(f);
+  std::size_t n = 0;
+  for (int k = 0; k < f.nz; ++k) {
+    for (int jj = 0; jj < f.ny; ++jj) {
+      for (int i = 0; i < f.nx; ++i, ++n) {
+        if ((static_cast<unsigned char>((*bytes)[n >> 3]) >> (n & 7)) & 1u) g.Set(i, jj, k);
+      }
+    }
+  }
+  return g;
+}
+
+// {"rows": [...]} (2D): rows[j] is the row of cells (i, j), Moving AI's characters.
+gm::BitGrid GridFromRows(const Json& j, const std::string& p, const gm::GridFrame& f,
+                         const ApiLimits& limits) {
+  if (f.Dimension() != 2) throw SchemaViolation(p, "rows describe a 2D frame only");
+  if (!j.is_array()) throw SchemaViolation(p, "expected an array of strings");
+  std::vector<std::string> rows;
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    if (!j[i].is_string()) throw SchemaViolation(p + "/" + std::to_string(i), "expected a string");
+    rows.push_back(j[i].get<std::string>());
+  }
+  auto parsed = pl::GridFromRows(f.nx, f.ny, rows, limits.max_grid_cells);
+  if (!parsed.ok()) {
+    const gm::Error& e = parsed.error();
+    ThrowGridError(e, p, p + "/" + std::to_string(e.line), e.message);
+  }
+  gm::BitGrid g(f);
+  for (int jj = 0; jj < f.ny; ++jj) {
+    for (int i = 0; i < f.nx; ++i) {
+      if (parsed.value().Blocked(i, jj)) g.Set(i, jj, 0);
+    }
+  }
+  return g;
+}
+
+// {"sdf": [v, ...]}: signed distances at the cell centres (x fastest). A
+// distance is 1-Lipschitz, so a cell can meet {d <= 0} only when d(centre)
+// <= its half diagonal: those cells are blocked.
+gm::BitGrid GridFromSdf(const Json& j, const std::string& p, const gm::GridFrame& f) {
+  if (!j.is_array() || j.size() != f.Cells()) {
+    throw SchemaViolation(
+        p, "expected " + std::to_string(f.Cells()) + " distances, one per cell of the frame");
+  }
+  const double rho = 0.5 * f.cell * std::sqrt(f.Dimension() == 2 ? 2.0 : 3.0);
+  gm::BitGrid g(f);
+  std::size_t n = 0;
+  for (int k = 0; k < f.nz; ++k) {
+    for (int jj = 0; jj < f.ny; ++jj) {
+      for (int i = 0; i < f.nx; ++i, ++n) {
+        const double d = DecodeNumber(j[n], p + "/" + std::to_string(n));
+        if (d <= rho * (1 + 1e-12)) g.Set(i, jj, k);
+      }
+    }
+  }
+  return g;
+}
+
+gm::BitGrid ReadObstacle(const Json& j, const gm::GridFrame& f, const ApiLimits& limits,
+                         const gm::Deadline& deadline) {
+  const std::string p = "/obstacle";
+  if (!j.is_object() || j.size() != 1) {
+    throw SchemaViolation(p, "expected one of solid, bits, rows or sdf");
+  }
+  const std::string kind = j.begin().key();
+  const Json& v = j.begin().value();
+  if (kind == "solid") {
+    const gm::ImplicitSolid solid = DecodeSolid(v, p + "/solid", kMaxSolidNodes);
+    return Solved(gm::RasterizeConservative(solid, f, deadline, Threads()), p + "/solid");
+  }
+  if (kind == "bits") return GridFromBits(v, p + "/bits", f);
+  if (kind == "rows") return GridFromRows(v, p + "/rows", f, limits);
+  if (kind == "sdf") return GridFromSdf(v, p + "/sdf", f);
+  throw SchemaViolation(p + "/" + kind, "unknown obstacle form; expected solid, bits, rows or sdf");
+}
+
+// The half-spaces n . r <= n . v0 of a convex polygon's edges (CCW), clipped
+// to its bounding box (so the solid is bounded).
+gm::ImplicitSolid ConvexPolygonSolid(const Json& j, const std::string& p) {
+  const std::vector<gm::Point2> points = DecodePoints2(j, p);
+  gm::Ring ring(points.begin(), points.end());
+  if (ring.size() < 3) throw SchemaViolation(p, "a polygon needs at least 3 vertices");
+  if (gm::RingOrientation(ring) < 0) std::reverse(ring.begin(), ring.end());
+  if (!gm::IsStrictlyConvexSimple(ring)) {
+    throw Problem(422, "invalid-geometry", "Invalid geometry",
+                  "a polygon robot on a grid must be convex (give a non-convex one as cells)",
+                  {{p, "not convex"}}, "not_convex");
+  }
+  gm::Point3 lo{ring[0].x, ring[0].y, -1}, hi{ring[0].x, ring[0].y, 1};
+  for (const gm::Point2& q : ring) {
+    lo.x = std::min(lo.x, q.x), lo.y = std::min(lo.y, q.y);
+    hi.x = std::max(hi.x, q.x), hi.y = std::max(hi.y, q.y);
+  }
+  gm::ImplicitSolid solid = gm::ImplicitSolid::Box(lo, hi);
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const gm::Point2 a = ring[i], b = ring[(i + 1) % ring.size()];
+    const gm::Point3 n{b.y - a.y, a.x - b.x, 0};  // outward for a CCW ring
+    solid = gm::ImplicitSolid::Intersection(solid,
+                                            gm::ImplicitSolid::HalfSpace(n, n.x * a.x + n.y * a.y));
+  }
+  return solid;
+}
+
+// The convex hull of the points as its faces' half-spaces, clipped to its box.
+gm::ImplicitSolid PolytopeSolid(const Json& j, const std::string& p) {
+  const std::vector<gm::Point3> points = DecodePoints3(j, p);
+  const auto hull = gm::ConvexHull3(points);
+  if (!hull.ok()) ThrowComputationError(hull.error(), {p});
+  const gm::Polytope3& poly = hull.value();
+  gm::Point3 lo = poly.vertices[0], hi = poly.vertices[0];
+  for (const gm::Point3& v : poly.vertices) {
+    lo = {std::min(lo.x, v.x), std::min(lo.y, v.y), std::min(lo.z, v.z)};
+    hi = {std::max(hi.x, v.x), std::max(hi.y, v.y), std::max(hi.z, v.z)};
+  }
+  gm::ImplicitSolid solid = gm::ImplicitSolid::Box(lo, hi);
+  for (const std::vector<int>& face : poly.faces) {
+    const gm::Point3 &a = poly.vertices[face[0]], &b = poly.vertices[face[1]],
+                     &c = poly.vertices[face[2]];
+    const gm::Point3 u{b.x - a.x, b.y - a.y, b.z - a.z}, w{c.x - a.x, c.y - a.y, c.z - a.z};
+    const gm::Point3 n{u.y * w.z - u.z * w.y, u.z * w.x - u.x * w.z, u.x * w.y - u.y * w.x};
+    solid = gm::ImplicitSolid::Intersection(
+        solid, gm::ImplicitSolid::HalfSpace(n, n.x * a.x + n.y * a.y + n.z * a.z));
+  }
+  return solid;
+}
+
+// {"cells": [[dx, dy(, dz)], ...]}: whole cells, placed by whole-cell translations.
+std::vector<gm::CellOffset> ReadCells(const Json& j, const std::string& p, int dimension,
+                                      const ApiLimits& limits) {
+  if (!j.is_array() && !IsPackedPoints(j)) throw SchemaViolation(p, "expected a list of cells");
+  const std::size_t n = IsPackedPoints(j) ? PackedPointCount(j) : j.size();
+  if (n == 0) throw SchemaViolation(p, "a robot needs at least one cell");
+  if (n > limits.max_grid_cells) throw SchemaViolation(p, "too many cells");
+  std::vector<gm::CellOffset> out;
+  const auto whole = [&](double v, const std::string& at) {
+    if (!(v == std::floor(v) && std::abs(v) <= 1e6)) {
+      throw SchemaViolation(at, "expected a whole number of cells, at most 1e6 in magnitude");
+    }
+    return static_cast<int>(v);
+  };
+  if (dimension == 2) {
+    const auto pts = DecodePoints2(j, p);
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const std::string at = p + "/" + std::to_string(i);
+      out.push_back({whole(pts[i].x, at + "/0"), whole(pts[i].y, at + "/1"), 0});
+    }
+  } else {
+    const auto pts = DecodePoints3(j, p);
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const std::string at = p + "/" + std::to_string(i);
+      out.push_back(
+          {whole(pts[i].x, at + "/0"), whole(pts[i].y, at + "/1"), whole(pts[i].z, at + "/2")});
+    }
+  }
+  return out;
+}
+
+struct Robot {
+  std::vector<gm::CellOffset> offsets;
+  std::string form;          // solid, polygon, polytope or cells
+  bool conservative = true;  // continuous placements (false: whole-cell translations)
+};
+
+std::vector<gm::CellOffset> OffsetsOf(const gm::ImplicitSolid& robot, const std::string& p,
+                                      const gm::GridFrame& f, const ApiLimits& limits,
+                                      const gm::Deadline& deadline) {
+  // The robot's box in lattice cells: each kept cell becomes up to 2^d
+  // offsets (12 bytes each) before they are merged.
+  const std::size_t robot_cells = std::min<std::size_t>(limits.max_grid_cells, kMaxRobotCells);
+  auto r = gm::ConservativeOffsets(robot, f.cell, f.Dimension(), robot_cells, deadline);
+  if (!r.ok()) {
+    if (r.error().status == gm::Status::kLimitExceeded) {
+      throw Problem(422, "limit-exceeded", "Request exceeds a limit", r.error().message,
+                    {{p, "the robot must be bounded and span at most 2^20 cells"}},
+                    "too_many_cells");
+    }
+    ThrowComputationError(r.error(), {p});
+  }
+  return std::move(r).value();
+}
+
+Robot ReadRobot(const Json& j, const gm::GridFrame& f, const ApiLimits& limits,
+                const gm::Deadline& deadline) {
+  const std::string p = "/robot";
+  if (!j.is_object() || j.size() != 1) {
+    throw SchemaViolation(p, "expected one of solid, polygon, polytope or cells");
+  }
+  const std::string kind = j.begin().key();
+  const Json& v = j.begin().value();
+  const std::string at = p + "/" + kind;
+  if (kind == "cells") return {ReadCells(v, at, f.Dimension(), limits), kind, false};
+  if (kind == "solid") {
+    return {OffsetsOf(DecodeSolid(v, at, kMaxSolidNodes), at, f, limits, deadline), kind};
+  }
+  if (kind == "polygon") {
+    if (f.Dimension() != 2) throw SchemaViolation(at, "a polygon robot needs a 2D frame");
+    return {OffsetsOf(ConvexPolygonSolid(v, at), at, f, limits, deadline), kind};
+  }
+  if (kind == "polytope") {
+    if (f.Dimension() != 3) throw SchemaViolation(at, "a polytope robot needs a 3D frame");
+    return {OffsetsOf(PolytopeSolid(v, at), at, f, limits, deadline), kind};
+  }
+  throw SchemaViolation(at, "unknown robot form; expected solid, polygon, polytope or cells");
+}
+
+gm::Outside ReadOutside(ObjectReader& reader) {
+  const Json* o = reader.Optional("outside");
+  if (o == nullptr) return gm::Outside::kFree;
+  if (o->is_string() && o->get<std::string>() == "free") return gm::Outside::kFree;
+  if (o->is_string() && o->get<std::string>() == "blocked") return gm::Outside::kBlocked;
+  throw SchemaViolation("/outside", "expected \"free\" or \"blocked\"");
+}
+
+bool ReadRowsEncoding(ObjectReader& reader, const gm::GridFrame& f) {
+  const Json* e = reader.Optional("encoding");
+  if (e == nullptr || (e->is_string() && e->get<std::string>() == "bits")) return false;
+  if (e->is_string() && e->get<std::string>() == "rows") {
+    if (f.Dimension() != 2) throw SchemaViolation("/encoding", "rows encode a 2D grid only");
+    return true;
+  }
+  throw SchemaViolation("/encoding", "expected \"bits\" or \"rows\"");
+}
+
+// The dilation's work against the budget (about 2 s on one core).
+void CheckDilationWork(const gm::GridFrame& f, const std::vector<gm::CellOffset>& offsets) {
+  const double work = gm::DilationWords(f, offsets);
+  if (work > kMaxDilationWords) {
+    throw Problem(422, "limit-exceeded", "Request exceeds a limit",
+                  "dilating the grid by the robot's " + std::to_string(offsets.size()) +
+                      " cells would take " + std::to_string(static_cast<long long>(work)) +
+                      " word operations; the limit is " +
+                      std::to_string(static_cast<long long>(kMaxDilationWords)),
+                  {{"/robot", "robot too large for this grid"}}, "too_much_dilation");
+  }
+}
+
+Json EncodeCells(const gm::BitGrid& g, bool rows) {
+  if (!rows) {
+    const std::vector<std::uint8_t> bytes = g.PackedBytes();
+    return Base64Encode(
+        std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  }
+  Json out = Json::array();
+  for (int j = 0; j < g.frame().ny; ++j) {
+    std::string row(static_cast<std::size_t>(g.frame().nx), '.');
+    for (int i = 0; i < g.frame().nx; ++i) {
+      if (g.Get(i, j, 0)) row[static_cast<std::size_t>(i)] = '@';
+    }
+    out.push_back(std::move(row));
+  }
+  return out;
+}
+
+Json GridDocument(const gm::BitGrid& out, std::size_t obstacle_cells, const Robot& robot, bool rows,
+                  std::chrono::steady_clock::time_point t0) {
+  const gm::GridFrame& f = out.frame();
+  const std::size_t n = out.Count();
+  const double cell_measure = f.Dimension() == 2 ? f.cell * f.cell : f.cell * f.cell * f.cell;
+  const char* guarantee =
+      robot.conservative
+          ? "conservative: every cell that meets the exact C-obstacle is set; a set cell's centre "
+            "lies within 3 half cell diagonals of it for distance-like solids (sphere, box, "
+            "cylinder, torus, half-space, polygon, polytope)"
+          : "exact for whole-cell translations of the robot's cells";
+  return {{"frame", EncodeGridFrame(f)},
+          {"encoding", rows ? "rows" : "bits"},
+          {"cells", EncodeCells(out, rows)},
+          {"occupied", n},
+          {"volume", static_cast<double>(n) * cell_measure},
+          {"guarantee", guarantee},
+          {"robot", {{"form", robot.form}, {"offsets", robot.offsets.size()}}},
+          {"stats",
+           {{"obstacle_cells", obstacle_cells},
+            {"method", "word-parallel dilation"},
+            {"elapsed_ms", ElapsedMs(t0)}}}};
+}
+
+}  // namespace
+
+Json HandleCspaceGrid(const Json& body, const RequestContext& ctx) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ObjectReader reader(body, "");
+  const gm::GridFrame f = ReadFrame(reader, ctx.limits);
+  const gm::Deadline deadline = ReadDeadline(reader, ctx);
+  const gm::Outside outside = ReadOutside(reader);
+  const bool rows = ReadRowsEncoding(reader, f);
+  const gm::BitGrid obstacle = ReadObstacle(reader.Required("obstacle"), f, ctx.limits, deadline);
+  const Robot robot = ReadRobot(reader.Required("robot"), f, ctx.limits, deadline);
+  reader.Finish();
+  CheckDilationWork(f, robot.offsets);
+  const gm::BitGrid out =
+      Solved(gm::Dilate(obstacle, robot.offsets, outside, deadline, Threads()), "/robot");
+  return GridDocument(out, obstacle.Count(), robot, rows, t0);
+}
+
+Json HandleMinkowskiImplicit(const Json& body, const RequestContext& ctx) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ObjectReader reader(body, "");
+  const gm::GridFrame f = ReadFrame(reader, ctx.limits);
+  const gm::Deadline deadline = ReadDeadline(reader, ctx);
+  const bool rows = ReadRowsEncoding(reader, f);
+  const gm::ImplicitSolid a = DecodeSolid(reader.Required("a"), "/a", kMaxSolidNodes);
+  const gm::ImplicitSolid b = DecodeSolid(reader.Required("b"), "/b", kMaxSolidNodes);
+  reader.Finish();
+  // B is clipped to the frame's box (Fig. 7 translates within the domain), so
+  // that a periodic B is a bounded robot; A (+) B = A (+) -(-B).
+  const bool flat = f.Dimension() == 2;
+  const gm::Point3 lo{f.origin.x, f.origin.y, flat ? -1.0 : f.origin.z};
+  const gm::Point3 hi{f.X(f.nx), f.Y(f.ny), flat ? 1.0 : f.Z(f.nz)};
+  const gm::ImplicitSolid robot = gm::ImplicitSolid::Reflected(
+      gm::ImplicitSolid::Intersection(b, gm::ImplicitSolid::Box(lo, hi)));
+  const gm::BitGrid cells = Solved(gm::RasterizeConservative(a, f, deadline, Threads()), "/a");
+  const Robot r{OffsetsOf(robot, "/b", f, ctx.limits, deadline), "solid"};
+  CheckDilationWork(f, r.offsets);
+  const gm::BitGrid out =
+      Solved(gm::Dilate(cells, r.offsets, gm::Outside::kFree, deadline, Threads()), "/b");
+  return GridDocument(out, cells.Count(), r, rows, t0);
+}
+
+}  // namespace cspace::server::internal

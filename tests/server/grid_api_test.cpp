@@ -1,0 +1,224 @@
+// POST /v1/cspace/grid and /v1/minkowski/implicit through the request core:
+// the planner's independent footprint dilation as the oracle for occupancy
+// grids, analytic spheres, Wang's Fig. 8 (c) against the direct loop, the
+// contract, and errors that name the member.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "api_test_support.h"
+#include "cspace/geometry/implicit_solid.h"
+#include "cspace/geometry/volume_translation.h"
+#include "cspace/planner/occupancy_grid.h"
+#include "cspace/server/api.h"
+#include "cspace/server/base64.h"
+
+namespace cspace::server {
+namespace {
+
+using Json = nlohmann::json;
+namespace gm = cspace::geometry;
+
+ApiResponse Post(const std::string& path, const Json& body) {
+  return Api().Handle({"POST", path, body.dump()});
+}
+
+Json Ok(const std::string& path, const Json& body, const std::string& schema) {
+  ExpectConforms(schema + ".request.schema.json", body);
+  const ApiResponse r = Post(path, body);
+  EXPECT_EQ(r.status, 200) << path << ": " << r.body.substr(0, 300);
+  const Json j = Json::parse(r.body);
+  if (r.status == 200) ExpectConforms(schema + ".response.schema.json", j);
+  return j;
+}
+
+// The first error's pointer and the code of a 422.
+std::pair<std::string, std::string> Unprocessable(const std::string& path, const Json& body) {
+  const ApiResponse r = Post(path, body);
+  EXPECT_EQ(r.status, 422) << r.body;
+  const Json p = Json::parse(r.body);
+  const std::string pointer =
+      p.contains("errors") && !p["errors"].empty() ? p["errors"][0].value("pointer", "") : "";
+  return {pointer, p.value("code", "")};
+}
+
+// The answer's cells, bit n of the decoded bytes per cell n.
+std::vector<bool> Cells(const Json& answer) {
+  std::size_t bad = 0;
+  const auto bytes = Base64Decode(answer["cells"].get<std::string>(), &bad);
+  EXPECT_TRUE(bytes.has_value());
+  std::vector<bool> out;
+  for (std::size_t n = 0; n < bytes->size() * 8; ++n) {
+    out.push_back((static_cast<unsigned char>((*bytes)[n >> 3]) >> (n & 7)) & 1u);
+  }
+  return out;
+}
+
+// A random map and footprint: the answer equals planner::DilateByOffsets, a
+// separate implementation (cells off the map blocked on both sides).
+TEST(GridApi, OccupancyRowsMatchThePlannersFootprintDilation) {
+  std::mt19937 rng(42);
+  const int w = 150, h = 70;
+  std::vector<std::string> rows(h, std::string(w, '.'));
+  std::bernoulli_distribution wall(0.03);
+  for (auto& row : rows) {
+    for (char& c : row) c = wall(rng) ? '@' : '.';
+  }
+  std::vector<std::pair<int, int>> offsets;
+  Json cells = Json::array();
+  for (int dy = -3; dy <= 2; ++dy) {
+    for (int dx = -9; dx <= 10; ++dx) {
+      if ((dx + dy) % 3 == 0) continue;
+      offsets.push_back({dx, dy});
+      cells.push_back({dx, dy});
+    }
+  }
+  const Json body = {{"frame", {{"origin", {0, 0}}, {"cell", 1}, {"size", {w, h}}}},
+                     {"obstacle", {{"rows", rows}}},
+                     {"robot", {{"cells", cells}}},
+                     {"outside", "blocked"},
+                     {"encoding", "rows"}};
+  const Json j = Ok("/v1/cspace/grid", body, "cspacegrid");
+  const auto map = planner::GridFromRows(w, h, rows, 1 << 20);
+  ASSERT_TRUE(map.ok());
+  const planner::OccupancyGrid oracle = planner::DilateByOffsets(map.value(), offsets);
+  std::size_t blocked = 0;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      ASSERT_EQ(j["cells"][y].get<std::string>()[x] == '@', oracle.Blocked(x, y)) << x << " " << y;
+      blocked += oracle.Blocked(x, y);
+    }
+  }
+  EXPECT_EQ(j["occupied"], blocked);
+  EXPECT_EQ(j["robot"]["form"], "cells");
+}
+
+// A sphere obstacle and a sphere robot in 3D: the cells meeting the exact
+// sum, a ball of the summed radii about c1 - c2, are all set.
+TEST(GridApi, SpheresSumToTheSphereOfSummedRadii) {
+  const Json body = {
+      {"frame", {{"origin", {-1, -1, -1}}, {"cell", 0.05}, {"size", {40, 40, 40}}}},
+      {"obstacle", {{"solid", {{"sphere", {{"center", {0.2, 0, 0}}, {"radius", 0.3}}}}}}},
+      {"robot", {{"solid", {{"sphere", {{"center", {-0.1, 0.1, 0}}, {"radius", 0.2}}}}}}}};
+  const Json j = Ok("/v1/cspace/grid", body, "cspacegrid");
+  const std::vector<bool> cells = Cells(j);
+  std::size_t set = 0, meeting = 0;
+  for (int k = 0; k < 40; ++k) {
+    for (int jj = 0; jj < 40; ++jj) {
+      for (int i = 0; i < 40; ++i) {
+        const std::size_t n = i + 40 * (jj + 40 * std::size_t(k));
+        set += cells[n];
+        // Distance from the sum's centre (0.3, -0.1, 0) to the cell's box.
+        const auto gap = [](double c, double lo) { return std::max({lo - c, 0.0, c - lo - 0.05}); };
+        const double dx = gap(0.3, -1 + i * 0.05), dy = gap(-0.1, -1 + jj * 0.05),
+                     dz = gap(0.0, -1 + k * 0.05);
+        if (std::sqrt(dx * dx + dy * dy + dz * dz) < 0.5 - 1e-9) {
+          ++meeting;
+          ASSERT_TRUE(cells[n]) << i << " " << jj << " " << k;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(j["occupied"], set);
+  EXPECT_GE(set, meeting);
+  EXPECT_DOUBLE_EQ(j["volume"].get<double>(), set * 0.05 * 0.05 * 0.05);
+}
+
+// Wang's Fig. 8 (c): G surface (+) the sphere x^2 + y^2 + z^2 <= 0.0025 on 50^3
+// over [-1, 0]^3, against the library's direct loop (Fig. 7).
+TEST(GridApi, WangFigure8GSurfaceAndSphere) {
+  const Json body = {{"frame", {{"origin", {-1, -1, -1}}, {"cell", 0.02}, {"size", {50, 50, 50}}}},
+                     {"a", {{"periodic", {{"family", "G"}}}}},
+                     {"b", {{"sphere", {{"center", {0, 0, 0}}, {"radius", 0.05}}}}}};
+  const Json j = Ok("/v1/minkowski/implicit", body, "minkowskiimplicit");
+  const gm::GridFrame f{{-1, -1, -1}, 0.02, 50, 50, 50};
+  const auto G =
+      gm::ImplicitSolid::Periodic(gm::PeriodicFamilyTerms(gm::PeriodicFamily::kG, 1, 4, 3));
+  const auto a = gm::RasterizeConservative(G, f, {});
+  const auto robot = gm::ImplicitSolid::Reflected(gm::ImplicitSolid::Intersection(
+      gm::ImplicitSolid::Sphere({0, 0, 0}, 0.05), gm::ImplicitSolid::Box({-1, -1, -1}, {0, 0, 0})));
+  const auto offsets = gm::ConservativeOffsets(robot, 0.02, 3, 1 << 20, {});
+  const auto direct = gm::DilateDirect(a.value(), offsets.value(), gm::Outside::kFree, {});
+  EXPECT_EQ(j["occupied"], direct.value().Count());
+  EXPECT_EQ(j["stats"]["obstacle_cells"], a.value().Count());
+  EXPECT_LT(j["occupied"].get<std::size_t>(), f.Cells());
+}
+
+TEST(GridApi, SignedDistanceGridAndPolygonRobot) {
+  // The SDF of a disk of radius 0.3 at the centre of [0, 1]^2, 20 x 20 cells.
+  Json sdf = Json::array();
+  for (int j = 0; j < 20; ++j) {
+    for (int i = 0; i < 20; ++i) {
+      sdf.push_back(std::hypot((i + 0.5) / 20 - 0.5, (j + 0.5) / 20 - 0.5) - 0.3);
+    }
+  }
+  const Json body = {{"frame", {{"origin", {0, 0}}, {"cell", 0.05}, {"size", {20, 20}}}},
+                     {"obstacle", {{"sdf", sdf}}},
+                     {"robot", {{"polygon", {{-0.1, -0.05}, {0.1, -0.05}, {0, 0.1}}}}},
+                     {"encoding", "rows"}};
+  const Json j = Ok("/v1/cspace/grid", body, "cspacegrid");
+  // Centre blocked, corners free.
+  EXPECT_EQ(j["cells"][10].get<std::string>()[10], '@');
+  EXPECT_EQ(j["cells"][0].get<std::string>()[0], '.');
+  EXPECT_EQ(j["robot"]["form"], "polygon");
+}
+
+TEST(GridApi, ErrorsNameTheMember) {
+  const Json frame = {{"origin", {0, 0}}, {"cell", 0.1}, {"size", {10, 10}}};
+  const Json sphere = {{"sphere", {{"center", {0, 0}}, {"radius", 0.2}}}};
+  const Json robot = {{"solid", sphere}};
+  EXPECT_EQ(
+      Unprocessable("/v1/cspace/grid",
+                    {{"frame", frame}, {"obstacle", {{"solid", {{"blob", 1}}}}}, {"robot", robot}})
+          .first,
+      "/obstacle/solid/blob");
+  EXPECT_EQ(
+      Unprocessable("/v1/cspace/grid", {{"frame", frame},
+                                        {"obstacle", {{"solid", sphere}}},
+                                        {"robot", {{"solid", {{"periodic", {{"family", "G"}}}}}}}}),
+      (std::pair<std::string, std::string>{"/robot/solid", "too_many_cells"}));
+  EXPECT_EQ(Unprocessable("/v1/cspace/grid",
+                          {{"frame", frame},
+                           {"obstacle", {{"solid", sphere}}},
+                           {"robot", {{"polygon", {{0, 0}, {1, 0}, {0.2, 0.2}, {0, 1}}}}}}),
+            (std::pair<std::string, std::string>{"/robot/polygon", "not_convex"}));
+  EXPECT_EQ(Unprocessable("/v1/cspace/grid",
+                          {{"frame", frame}, {"obstacle", {{"bits", "AAAA"}}}, {"robot", robot}})
+                .first,
+            "/obstacle/bits");
+  EXPECT_EQ(
+      Unprocessable(
+          "/v1/cspace/grid",
+          {{"frame", {{"origin", {0, 0, 0}}, {"cell", 1e-3}, {"size", {1000000, 1000000, 1000}}}},
+           {"obstacle", {{"solid", sphere}}},
+           {"robot", robot}}),
+      (std::pair<std::string, std::string>{"/frame/size", "too_many_cells"}));
+  Json short_term = Json::object();
+  short_term["mu"] = 1;
+  short_term["p"] = {1, 0, 0};
+  Json periodic = Json::object();
+  periodic["periodic"]["terms"] = Json::array({short_term});
+  EXPECT_EQ(Unprocessable("/v1/cspace/grid",
+                          {{"frame", frame}, {"obstacle", {{"solid", periodic}}}, {"robot", robot}})
+                .first,
+            "/obstacle/solid/periodic/terms/0/p");
+  EXPECT_EQ(
+      Unprocessable(
+          "/v1/minkowski/implicit",
+          {{"frame", frame},
+           {"a",
+            {{"transform", {{"matrix", {{1, 0, 0}, {0, 1, 0}, {0, 0, 0}}}, {"solid", sphere}}}}},
+           {"b", sphere}}),
+      (std::pair<std::string, std::string>{"/a/transform/matrix", "zero_volume"}));
+  EXPECT_EQ(Unprocessable("/v1/cspace/grid", {{"frame", frame},
+                                              {"obstacle", {{"solid", sphere}}},
+                                              {"robot", robot},
+                                              {"outside", "maybe"}})
+                .first,
+            "/outside");
+}
+
+}  // namespace
+}  // namespace cspace::server
