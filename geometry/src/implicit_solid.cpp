@@ -26,10 +26,16 @@ struct ImplicitSolid::Node {
   Affine3 forward, inverse;  // kTransform: world_from_local and local_from_world
   double lipschitz = 1.0;
   double magnitude = 0.0;  // sum |mu| of the periodic terms below: scales the rounding slack
+  double curvature = 0.0;  // kPeriodic: sum |mu| (2 pi kappa |p|)^2 >= |Hessian|
+  double stretch = 1.0;    // kTransform: Frobenius norm of m^-1 (a ball of radius rho in the
+                           // world lies in one of radius stretch * rho in local coordinates)
 
   double Value(const Point3& r) const;
   // psi at start + i * step for i < n, into out.
   void ValueRow(const Point3& start, const Point3& step, int n, double* out) const;
+  // Bounds of psi over the balls of radius rho about start + i * step.
+  void RangeRow(const Point3& start, const Point3& step, int n, double rho, double* lo,
+                double* hi) const;
   std::optional<Box3> Bounds() const;
 };
 
@@ -73,6 +79,24 @@ void AddCosineRow(double mu, double theta0, double delta, int n, double* out) {
     double prev = std::cos(theta0 + (i0 - 1) * delta), cur = std::cos(theta0 + i0 * delta);
     for (int i = i0; i < i1; ++i) {
       out[i] += mu * cur;
+      const double next = two_cos * cur - prev;
+      prev = cur;
+      cur = next;
+    }
+  }
+}
+
+// Adds scale sin(theta0 + i delta) (a, b, c) to g[3 i .. 3 i + 2] for i < n,
+// by the recurrence of AddCosineRow (sines satisfy the same one).
+void AddSineRow(double scale, double theta0, double delta, int n, double a, double b, double c,
+                double* g) {
+  const double two_cos = 2 * std::cos(delta);
+  for (int i0 = 0; i0 < n; i0 += 64) {
+    const int i1 = std::min(n, i0 + 64);
+    double prev = std::sin(theta0 + (i0 - 1) * delta), cur = std::sin(theta0 + i0 * delta);
+    for (int i = i0; i < i1; ++i) {
+      const double v = scale * cur;
+      g[3 * i] += v * a, g[3 * i + 1] += v * b, g[3 * i + 2] += v * c;
       const double next = two_cos * cur - prev;
       prev = cur;
       cur = next;
@@ -183,6 +207,55 @@ void Node::ValueRow(const Point3& start, const Point3& step, int n, double* out)
   }
 }
 
+void Node::RangeRow(const Point3& start, const Point3& step, int n, double rho, double* lo,
+                    double* hi) const {
+  switch (kind) {
+    case Kind::kPeriodic: {
+      // Taylor with remainder: |psi(c + d) - psi(c) - grad . d| <= curvature |d|^2 / 2,
+      // and never looser than the Lipschitz bound.
+      std::vector<double> g(3 * static_cast<std::size_t>(n), 0.0);
+      ValueRow(start, step, n, lo);
+      for (const PeriodicTerm& t : terms) {
+        const double w = kTwoPi * t.kappa;
+        AddSineRow(-t.mu * w, w * (t.a * start.x + t.b * start.y + t.c * start.z + t.d),
+                   w * (t.a * step.x + t.b * step.y + t.c * step.z), n, t.a, t.b, t.c, g.data());
+      }
+      for (int i = 0; i < n; ++i) {
+        const double* gi = g.data() + 3 * i;
+        const double spread = std::min(
+            lipschitz * rho, Length(gi[0], gi[1], gi[2]) * rho + 0.5 * curvature * rho * rho);
+        hi[i] = lo[i] + spread;
+        lo[i] -= spread;
+      }
+      return;
+    }
+    case Kind::kUnion:
+    case Kind::kIntersection:
+    case Kind::kDifference: {
+      a->RangeRow(start, step, n, rho, lo, hi);
+      std::vector<double> lo_b(static_cast<std::size_t>(n)), hi_b(static_cast<std::size_t>(n));
+      b->RangeRow(start, step, n, rho, lo_b.data(), hi_b.data());
+      for (int i = 0; i < n; ++i) {
+        if (kind == Kind::kUnion) {
+          lo[i] = std::min(lo[i], lo_b[i]), hi[i] = std::min(hi[i], hi_b[i]);
+        } else if (kind == Kind::kIntersection) {
+          lo[i] = std::max(lo[i], lo_b[i]), hi[i] = std::max(hi[i], hi_b[i]);
+        } else {
+          lo[i] = std::max(lo[i], -hi_b[i]), hi[i] = std::max(hi[i], -lo_b[i]);
+        }
+      }
+      return;
+    }
+    case Kind::kTransform:
+      a->RangeRow(Apply(inverse, start), ApplyLinear(inverse, step), n, rho * stretch, lo, hi);
+      return;
+    default:
+      // The distance primitives are 1-Lipschitz.
+      ValueRow(start, step, n, lo);
+      for (int i = 0; i < n; ++i) hi[i] = lo[i] + rho, lo[i] -= rho;
+  }
+}
+
 std::optional<Box3> Node::Bounds() const {
   switch (kind) {
     case Kind::kSphere:
@@ -261,7 +334,9 @@ ImplicitSolid ImplicitSolid::Periodic(std::vector<PeriodicTerm> terms) {
   auto n = MakeNode(Kind::kPeriodic);
   n->lipschitz = 0;
   for (const PeriodicTerm& t : terms) {
-    n->lipschitz += std::abs(t.mu) * kTwoPi * std::abs(t.kappa) * Length(t.a, t.b, t.c);
+    const double w = kTwoPi * std::abs(t.kappa) * Length(t.a, t.b, t.c);
+    n->lipschitz += std::abs(t.mu) * w;
+    n->curvature += std::abs(t.mu) * w * w;
     n->magnitude += std::abs(t.mu);
   }
   n->terms = std::move(terms);
@@ -310,7 +385,8 @@ Result<ImplicitSolid> ImplicitSolid::Transformed(const ImplicitSolid& solid,
                  inv.m[i][2] * world_from_local.t[2]);
     for (int j = 0; j < 3; ++j) frobenius += inv.m[i][j] * inv.m[i][j];
   }
-  n->lipschitz = solid.root_->lipschitz * std::sqrt(frobenius);
+  n->stretch = std::sqrt(frobenius);
+  n->lipschitz = solid.root_->lipschitz * n->stretch;
   n->magnitude = solid.root_->magnitude;
   return ImplicitSolid(n);
 }
@@ -324,6 +400,10 @@ ImplicitSolid ImplicitSolid::Reflected(const ImplicitSolid& solid) {
 double ImplicitSolid::Value(const Point3& p) const { return root_->Value(p); }
 void ImplicitSolid::ValueRow(const Point3& start, const Point3& step, int n, double* out) const {
   root_->ValueRow(start, step, n, out);
+}
+void ImplicitSolid::RangeRow(const Point3& start, const Point3& step, int n, double rho, double* lo,
+                             double* hi) const {
+  root_->RangeRow(start, step, n, rho, lo, hi);
 }
 double ImplicitSolid::Lipschitz() const { return root_->lipschitz; }
 double ImplicitSolid::Magnitude() const { return root_->magnitude; }

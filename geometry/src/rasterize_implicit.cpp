@@ -1,5 +1,5 @@
 // Conservative rasterisation of an implicit solid (implicit_solid.h): a
-// cell is kept unless the Lipschitz bound proves psi > 0 on all of it.
+// cell is kept unless the bounds of RangeRow prove psi > 0 on all of it.
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -51,9 +51,9 @@ double MaxAbs(const Point3& p) { return std::max({std::abs(p.x), std::abs(p.y), 
 
 enum class BlockState { kEmpty, kFull, kMixed };
 
-// A block of cells [i0, i1) x [j0, j1) x [k0, k1) decided as a whole: empty
-// when every cell centre c has psi(c) > L rho + slack (|c - centre| <=
-// rho_b - rho), full when psi < 0 on all of it.
+// A block of cells [i0, i1) x [j0, j1) x [k0, k1) decided as a whole by the
+// bounds of psi over the ball about its centre that holds it: empty when psi
+// > 0 on all of it, full when psi < 0 on all of it.
 BlockState DecideBlock(const ImplicitSolid& solid, const GridFrame& f, const Bound& bound,
                        const int lo[3], const int hi[3]) {
   const bool flat = f.Dimension() == 2;
@@ -63,25 +63,28 @@ BlockState DecideBlock(const ImplicitSolid& solid, const GridFrame& f, const Bou
   const double ex = 0.5 * (hi[0] - lo[0]) * f.cell, ey = 0.5 * (hi[1] - lo[1]) * f.cell,
                ez = flat ? 0.0 : 0.5 * (hi[2] - lo[2]) * f.cell;
   const double rho_b = std::sqrt(ex * ex + ey * ey + ez * ez);
-  const double v = solid.Value(c);
-  const double slack = 2 * bound.Slack(v, MaxAbs(c), rho_b);
-  if (v > bound.lipschitz * rho_b + slack) return BlockState::kEmpty;
-  if (v + bound.lipschitz * rho_b < -slack) return BlockState::kFull;
+  double below = 0, above = 0;
+  solid.RangeRow(c, {0, 0, 0}, 1, rho_b, &below, &above);
+  const double slack = 2 * bound.Slack(0.5 * (below + above), MaxAbs(c), rho_b);
+  if (below > slack) return BlockState::kEmpty;
+  if (above < -slack) return BlockState::kFull;
   return BlockState::kMixed;
 }
 
-// Row (j, k) over cells [i0, i1), each decided by its centre.
+// Row (j, k) over cells [i0, i1), each decided by the bounds over its own ball.
 void RasterizeRun(const ImplicitSolid& solid, const GridFrame& f, const Bound& bound, int i0,
-                  int i1, int j, int k, std::vector<double>& values, BitGrid& grid) {
+                  int i1, int j, int k, std::vector<double>& lo, std::vector<double>& hi,
+                  BitGrid& grid) {
   const int n = i1 - i0;
-  values.resize(static_cast<std::size_t>(n));
+  lo.resize(static_cast<std::size_t>(n));
+  hi.resize(static_cast<std::size_t>(n));
   const Point3 start = f.Center(i0, j, k);
-  solid.ValueRow(start, {f.cell, 0, 0}, n, values.data());
-  const double limit = bound.lipschitz * bound.rho;
+  solid.RangeRow(start, {f.cell, 0, 0}, n, bound.rho, lo.data(), hi.data());
   const double at = std::max(MaxAbs(start), MaxAbs(f.Center(i1 - 1, j, k)));
   for (int i = 0; i < n; ++i) {
-    const double v = values[static_cast<std::size_t>(i)];
-    if (!(v > limit + bound.Slack(v, at, bound.rho))) grid.Set(i0 + i, j, k);
+    const double v = lo[static_cast<std::size_t>(i)];
+    const double mid = 0.5 * (v + hi[static_cast<std::size_t>(i)]);
+    if (!(v > bound.Slack(mid, at, bound.rho))) grid.Set(i0 + i, j, k);
   }
 }
 
@@ -99,7 +102,7 @@ Result<BitGrid> RasterizeConservative(const ImplicitSolid& solid, const GridFram
   const int bk = flat ? 1 : (range.k1 - range.k0 + kBlock - 1) / kBlock;
   std::atomic<bool> cancelled{false};
   ParallelRanges(std::size_t(bj) * bk, threads, 1, [&](std::size_t begin, std::size_t end) {
-    std::vector<double> values;
+    std::vector<double> lo, hi;
     std::vector<BlockState> states;
     for (std::size_t s = begin; s < end && !cancelled; ++s) {
       if (deadline.Expired()) {
@@ -111,8 +114,8 @@ Result<BitGrid> RasterizeConservative(const ImplicitSolid& solid, const GridFram
       const int k1 = flat ? 1 : std::min(range.k1, k0 + kBlock);
       states.clear();
       for (int i0 = range.i0; i0 < range.i1; i0 += kBlock) {
-        const int lo[3] = {i0, j0, k0}, hi[3] = {std::min(range.i1, i0 + kBlock), j1, k1};
-        states.push_back(DecideBlock(solid, frame, bound, lo, hi));
+        const int first[3] = {i0, j0, k0}, last[3] = {std::min(range.i1, i0 + kBlock), j1, k1};
+        states.push_back(DecideBlock(solid, frame, bound, first, last));
       }
       for (int k = k0; k < k1; ++k) {
         for (int j = j0; j < j1; ++j) {
@@ -122,7 +125,7 @@ Result<BitGrid> RasterizeConservative(const ImplicitSolid& solid, const GridFram
             const int i0 = range.i0 + int(b) * kBlock,
                       i1 = std::min(range.i1, range.i0 + int(e) * kBlock);
             if (states[b] == BlockState::kMixed) {
-              RasterizeRun(solid, frame, bound, i0, i1, j, k, values, grid);
+              RasterizeRun(solid, frame, bound, i0, i1, j, k, lo, hi, grid);
             } else if (states[b] == BlockState::kFull) {
               for (int i = i0; i < i1; ++i) grid.Set(i, j, k);
             }

@@ -87,6 +87,51 @@ TEST(ImplicitSolid, LipschitzBoundHolds) {
   EXPECT_NEAR(Family(PeriodicFamily::kP).Lipschitz(), 3 * 2 * kPi, 1e-12);
 }
 
+// RangeRow's bounds hold on random points of each ball, for every kind of
+// node, and for a periodic model on a small ball they are far tighter than
+// the Lipschitz bound alone.
+TEST(ImplicitSolid, RangeBoundsHoldOnTheBall) {
+  Affine3 shear;
+  shear.m[0][1] = 0.7;
+  shear.m[2][2] = 0.5;
+  const ImplicitSolid box = ImplicitSolid::Box({-0.3, -0.2, -0.1}, {0.4, 0.3, 0.2});
+  const std::vector<ImplicitSolid> solids = {
+      ImplicitSolid::Sphere({0.1, 0.2, 0.3}, 0.4),
+      ImplicitSolid::Torus({0, 0, 0.1}, 0.5, 0.15),
+      Family(PeriodicFamily::kG),
+      Family(PeriodicFamily::kIwp, 0.7),
+      ImplicitSolid::Intersection(Family(PeriodicFamily::kD), box),
+      ImplicitSolid::Difference(box, Family(PeriodicFamily::kP, 0.3)),
+      ImplicitSolid::Union(Family(PeriodicFamily::kG, 0.5), ImplicitSolid::Sphere({0, 0, 0}, 0.2)),
+      ImplicitSolid::Transformed(Family(PeriodicFamily::kP), shear).value(),
+  };
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(-1, 1), radius(0.001, 0.2);
+  for (std::size_t s = 0; s < solids.size(); ++s) {
+    for (int n = 0; n < 400; ++n) {
+      const Point3 c{u(rng), u(rng), u(rng)}, step{0.013, 0, 0};
+      const double rho = radius(rng);
+      double lo[4], hi[4];
+      solids[s].RangeRow(c, step, 4, rho, lo, hi);
+      for (int i = 0; i < 4; ++i) {
+        for (int m = 0; m < 20; ++m) {
+          Point3 d{u(rng), u(rng), u(rng)};
+          const double len = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+          const double t = rho * std::cbrt(std::uniform_real_distribution<double>(0, 1)(rng)) / len;
+          const Point3 p{c.x + i * step.x + d.x * t, c.y + d.y * t, c.z + d.z * t};
+          const double v = solids[s].Value(p);
+          ASSERT_LE(lo[i], v + 1e-12) << "solid " << s;
+          ASSERT_GE(hi[i], v - 1e-12) << "solid " << s;
+        }
+      }
+    }
+  }
+  double lo = 0, hi = 0;
+  const ImplicitSolid g = Family(PeriodicFamily::kG);
+  g.RangeRow({0.1, 0.2, 0.3}, {0, 0, 0}, 1, 0.01, &lo, &hi);
+  EXPECT_LT(hi - lo, 0.5 * 2 * g.Lipschitz() * 0.01);
+}
+
 // The row evaluation (an angle recurrence between exact cosines) agrees with
 // the pointwise one far inside RasterizeConservative's slack of 1e-9 |mu|.
 TEST(ImplicitSolid, RowValuesAreThePointValues) {

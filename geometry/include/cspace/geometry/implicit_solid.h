@@ -89,6 +89,16 @@ class ImplicitSolid {
   // costs two std::cos per 64 points (an angle recurrence between them, within
   // 64^2 * 4 eps |mu| of the direct value). O(n * (nodes + terms)).
   void ValueRow(const Point3& start, const Point3& step, int n, double* out) const;
+  // lo[i] <= psi <= hi[i] on the closed ball of radius rho about
+  // start + i * step, for 0 <= i < n (before the rounding of the
+  // evaluation, which RasterizeConservative's slack covers): psi -+ rho for
+  // the distance primitives; psi -+ min(L rho, |grad psi| rho + H rho^2 / 2)
+  // for a periodic model, H = sum |mu| (2 pi kappa |p|)^2 bounding its
+  // Hessian (Taylor's remainder); min, max and max(a, -b) of the children's
+  // bounds under CSG; the child's with rho times the Frobenius norm of m^-1
+  // under a transform. O(n * (nodes + terms)).
+  void RangeRow(const Point3& start, const Point3& step, int n, double rho, double* lo,
+                double* hi) const;
   // Sum |mu| of the periodic terms (max over CSG children): the scale of
   // psi's rounding error.
   double Magnitude() const;
@@ -109,12 +119,14 @@ class ImplicitSolid {
 };
 
 // Conservative rasterisation: sets every cell of `frame` that may meet the
-// solid, deciding each (half-open) cell by psi(centre) <= L * rho + slack,
-// rho the half diagonal of a cell, L = Lipschitz(), slack 1e-9 (1 + |psi| +
-// L rho) for the rounding of psi's evaluation. So every cell that meets the
-// solid is set; a set cell's centre has psi <= L rho (for the distance
-// primitives: it lies within rho of the solid). Blocks of 8 x 8 x 8 cells
-// are first decided as a whole by the same bound on their own half diagonal.
+// solid, deciding each (half-open) cell by the lower bound of RangeRow over
+// the ball of its half diagonal rho about its centre: lo <= slack, slack
+// 1e-9 (1 + |psi| + L rho + Magnitude() + |centre|) for the rounding of
+// psi's evaluation. So every cell that meets the solid is set; a set cell's
+// centre has psi <= L rho (for the distance primitives: it lies within rho
+// of the solid). Blocks of 8 x 8 x 8 cells are first decided as a whole by
+// the same bounds on their own half diagonal (empty: lo > slack; full: hi <
+// -slack).
 // Only the cells of the solid's Bounds() (one cell wider) are visited. On up
 // to `threads` threads. Errors: kCancelled (the deadline passed).
 // O(cells * (nodes + terms)) at worst.
