@@ -10,6 +10,7 @@ add_library(cspace_planner
   src/shortest_path_2d.cpp
   src/edge_index_2d.cpp
   src/voxel_3d.cpp
+  src/grid_sight_3d.cpp
   src/point_query_2d.cpp
   src/point_query_3d.cpp
 )

@@ -99,15 +99,17 @@ Cell3 CellOf(const VoxelFrame& f, const Point3& p) {
           geometry::FloorIndex((p.z - f.origin.z) / f.voxel, -1, f.nz)};
 }
 
-// Start and goal checks shared by both searches.
-bool Begin(const std::vector<ConvexObstacle3>& obstacles, const VoxelGrid& grid, Cell3 s, Cell3 g,
-           const Point3& start, const Point3& goal, PathPlan3& out) {
+// Start and goal checks shared by both searches; point_free(p) is the exact
+// check of an endpoint beyond its voxel's.
+template <class PointFree>
+bool Begin(const VoxelGrid& grid, Cell3 s, Cell3 g, const Point3& start, const Point3& goal,
+           PointFree&& point_free, PathPlan3& out) {
   out.cells = grid.frame.Cells();
   if (!grid.Inside(s.i, s.j, s.k) || !grid.Inside(g.i, g.j, g.k)) {
     out.status = PlanStatus::kOutOfBounds;
-  } else if (grid.Blocked(s.i, s.j, s.k) || SegmentHitsObstacles(start, start, obstacles)) {
+  } else if (grid.Blocked(s.i, s.j, s.k) || !point_free(start)) {
     out.status = PlanStatus::kStartInCollision;
-  } else if (grid.Blocked(g.i, g.j, g.k) || SegmentHitsObstacles(goal, goal, obstacles)) {
+  } else if (grid.Blocked(g.i, g.j, g.k) || !point_free(goal)) {
     out.status = PlanStatus::kGoalInCollision;
   } else {
     return true;
@@ -115,13 +117,14 @@ bool Begin(const std::vector<ConvexObstacle3>& obstacles, const VoxelGrid& grid,
   return false;
 }
 
-// Verifies every segment exactly and measures the path; a failed check (a
-// bug, never expected) drops the plan rather than return a colliding path.
-void Finish(const std::vector<ConvexObstacle3>& obstacles, PathPlan3& out) {
+// Verifies every segment (sees(p, q)) and measures the path; a failed check
+// (a bug, never expected) drops the plan rather than return a colliding path.
+template <class Sees>
+void Finish(Sees&& sees, PathPlan3& out) {
   out.path.erase(std::unique(out.path.begin(), out.path.end()), out.path.end());
   out.length = 0;
   for (std::size_t k = 1; k < out.path.size(); ++k) {
-    if (SegmentHitsObstacles(out.path[k - 1], out.path[k], obstacles)) {
+    if (!sees(out.path[k - 1], out.path[k])) {
       out.status = PlanStatus::kNoPath;
       out.path.clear();
       out.length = 0;
@@ -129,6 +132,51 @@ void Finish(const std::vector<ConvexObstacle3>& obstacles, PathPlan3& out) {
     }
     out.length += Dist(out.path[k - 1], out.path[k]);
   }
+}
+
+// The voxel search both spaces share: sees(p, q) decides a segment (the
+// any-angle sight and the final check), point_free(p) an endpoint.
+template <class Sees, class PointFree>
+PathPlan3 PlanOnVoxels(const VoxelGrid& grid, const PlanQuery<Point3>& q, Sees&& sees,
+                       PointFree&& point_free) {
+  PathPlan3 out;
+  const VoxelFrame& f = grid.frame;
+  const Cell3 s = CellOf(f, q.start), g = CellOf(f, q.goal);
+  if (!Begin(grid, s, g, q.start, q.goal, point_free, out)) return out;
+  const auto si = static_cast<std::uint32_t>(grid.Index(s.i, s.j, s.k));
+  const auto gi = static_cast<std::uint32_t>(grid.Index(g.i, g.j, g.k));
+  auto pos = [&](std::uint32_t c) {
+    if (c == si) return q.start;
+    if (c == gi) return q.goal;
+    const Cell3 k = CellAt(f, c);
+    return f.Center(k.i, k.j, k.k);
+  };
+  // Line of sight costs more than a move: the any-angle search checks the
+  // deadline more often.
+  const detail::SearchOutcome search = detail::RunSearch(
+      q.search, f.Cells(), si, gi,
+      [&](std::uint32_t c, auto&& visit) { ForEachVoxelMove(grid, CellAt(f, c), visit); },
+      [&](std::uint32_t c) {
+        const Cell3 k = CellAt(f, c);
+        return Octile3(g.i - k.i, g.j - k.j, g.k - k.k);
+      },
+      [&](std::uint32_t a, std::uint32_t b) { return Dist(pos(a), pos(b)); },
+      [&](std::uint32_t a, std::uint32_t b) { return sees(pos(a), pos(b)); }, q.deadline, 1023);
+  out.status = search.status;
+  out.expanded = search.expanded;
+  if (search.status != PlanStatus::kFound) return out;
+  if (q.search == Search::kAnyAngle) {
+    for (std::uint32_t c : search.path) out.path.push_back(pos(c));
+  } else {
+    out.path.push_back(q.start);
+    for (std::uint32_t c : search.path) {
+      const Cell3 k = CellAt(f, c);
+      out.path.push_back(f.Center(k.i, k.j, k.k));
+    }
+    out.path.push_back(q.goal);
+  }
+  Finish(sees, out);
+  return out;
 }
 
 // Marks the contiguous run of blocked voxels of one row for one obstacle.
@@ -189,48 +237,17 @@ geometry::Result<VoxelGrid> VoxelizeConservative(const std::vector<ConvexObstacl
 
 PathPlan3 Plan(const VoxelSpace3& space, const PlanQuery<Point3>& q) {
   const std::vector<ConvexObstacle3>& obstacles = space.c_obstacles;
-  const VoxelGrid& grid = space.grid;
-  PathPlan3 out;
-  const VoxelFrame& f = grid.frame;
-  const Cell3 s = CellOf(f, q.start), g = CellOf(f, q.goal);
-  if (!Begin(obstacles, grid, s, g, q.start, q.goal, out)) return out;
-  const auto si = static_cast<std::uint32_t>(grid.Index(s.i, s.j, s.k));
-  const auto gi = static_cast<std::uint32_t>(grid.Index(g.i, g.j, g.k));
-  auto pos = [&](std::uint32_t c) {
-    if (c == si) return q.start;
-    if (c == gi) return q.goal;
-    const Cell3 k = CellAt(f, c);
-    return f.Center(k.i, k.j, k.k);
-  };
-  // Line of sight costs an exact test per C-obstacle: the any-angle search
-  // checks the deadline more often.
-  const detail::SearchOutcome search = detail::RunSearch(
-      q.search, f.Cells(), si, gi,
-      [&](std::uint32_t c, auto&& visit) { ForEachVoxelMove(grid, CellAt(f, c), visit); },
-      [&](std::uint32_t c) {
-        const Cell3 k = CellAt(f, c);
-        return Octile3(g.i - k.i, g.j - k.j, g.k - k.k);
-      },
-      [&](std::uint32_t a, std::uint32_t b) { return Dist(pos(a), pos(b)); },
-      [&](std::uint32_t a, std::uint32_t b) {
-        return !SegmentHitsObstacles(pos(a), pos(b), obstacles);
-      },
-      q.deadline, 1023);
-  out.status = search.status;
-  out.expanded = search.expanded;
-  if (search.status != PlanStatus::kFound) return out;
-  if (q.search == Search::kAnyAngle) {
-    for (std::uint32_t c : search.path) out.path.push_back(pos(c));
-  } else {
-    out.path.push_back(q.start);
-    for (std::uint32_t c : search.path) {
-      const Cell3 k = CellAt(f, c);
-      out.path.push_back(f.Center(k.i, k.j, k.k));
-    }
-    out.path.push_back(q.goal);
-  }
-  Finish(obstacles, out);
-  return out;
+  return PlanOnVoxels(
+      space.grid, q,
+      [&](const Point3& a, const Point3& b) { return !SegmentHitsObstacles(a, b, obstacles); },
+      [&](const Point3& p) { return !SegmentHitsObstacles(p, p, obstacles); });
+}
+
+PathPlan3 Plan(const OccupancySpace3& space, const PlanQuery<Point3>& q) {
+  return PlanOnVoxels(
+      space.grid, q,
+      [&](const Point3& a, const Point3& b) { return SegmentFreeOnGrid(space.grid, a, b); },
+      [](const Point3&) { return true; });
 }
 
 }  // namespace cspace::planner

@@ -10,6 +10,8 @@
 #include "cspace/geometry/validate_2d.h"
 #include "cspace/geometry/volume_translation.h"
 #include "cspace/planner/occupancy_grid.h"
+#include "cspace/planner/plan.h"
+#include "cspace/planner/voxel_3d.h"
 #include "cspace/server/base64.h"
 #include "cspace/server/json_codec_grid.h"
 #include "route_support.h"
@@ -28,13 +30,13 @@ constexpr std::size_t kMaxRobotCells = std::size_t{1} << 20;
 
 int Threads() { return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 4u)); }
 
-gm::GridFrame ReadFrame(ObjectReader& reader, const ApiLimits& limits) {
-  const gm::GridFrame f = DecodeGridFrame(reader.Required("frame"), "/frame");
+gm::GridFrame ReadFrame(ObjectReader& reader, const std::string& prefix, const ApiLimits& limits) {
+  const gm::GridFrame f = DecodeGridFrame(reader.Required("frame"), prefix + "/frame");
   if (static_cast<double>(f.nx) * f.ny * f.nz > static_cast<double>(limits.max_grid_cells)) {
     throw Problem(422, "limit-exceeded", "Request exceeds a limit",
                   "the frame has " + std::to_string(f.Cells()) + " cells; the limit is " +
                       std::to_string(limits.max_grid_cells),
-                  {{"/frame/size", "too many cells"}}, "too_many_cells");
+                  {{prefix + "/frame/size", "too many cells"}}, "too_many_cells");
   }
   return f;
 }
@@ -115,9 +117,8 @@ gm::BitGrid GridFromSdf(const Json& j, const std::string& p, const gm::GridFrame
   return g;
 }
 
-gm::BitGrid ReadObstacle(const Json& j, const gm::GridFrame& f, const ApiLimits& limits,
-                         const gm::Deadline& deadline) {
-  const std::string p = "/obstacle";
+gm::BitGrid ReadObstacle(const Json& j, const std::string& p, const gm::GridFrame& f,
+                         const ApiLimits& limits, const gm::Deadline& deadline) {
   if (!j.is_object() || j.size() != 1) {
     throw SchemaViolation(p, "expected one of solid, bits, rows or sdf");
   }
@@ -238,9 +239,8 @@ std::vector<gm::CellOffset> OffsetsOf(const gm::ImplicitSolid& robot, const std:
   return std::move(r).value();
 }
 
-Robot ReadRobot(const Json& j, const gm::GridFrame& f, const ApiLimits& limits,
-                const gm::Deadline& deadline) {
-  const std::string p = "/robot";
+Robot ReadRobot(const Json& j, const std::string& p, const gm::GridFrame& f,
+                const ApiLimits& limits, const gm::Deadline& deadline) {
   if (!j.is_object() || j.size() != 1) {
     throw SchemaViolation(p, "expected one of solid, polygon, polytope or cells");
   }
@@ -262,26 +262,29 @@ Robot ReadRobot(const Json& j, const gm::GridFrame& f, const ApiLimits& limits,
   throw SchemaViolation(at, "unknown robot form; expected solid, polygon, polytope or cells");
 }
 
-gm::Outside ReadOutside(ObjectReader& reader) {
+gm::Outside ReadOutside(ObjectReader& reader, const std::string& prefix) {
   const Json* o = reader.Optional("outside");
   if (o == nullptr) return gm::Outside::kFree;
   if (o->is_string() && o->get<std::string>() == "free") return gm::Outside::kFree;
   if (o->is_string() && o->get<std::string>() == "blocked") return gm::Outside::kBlocked;
-  throw SchemaViolation("/outside", "expected \"free\" or \"blocked\"");
+  throw SchemaViolation(prefix + "/outside", "expected \"free\" or \"blocked\"");
 }
 
-bool ReadRowsEncoding(ObjectReader& reader, const gm::GridFrame& f) {
+// "encoding": "bits" (default) or "rows" (2D frames only: checked by the caller).
+bool ReadRowsEncoding(ObjectReader& reader) {
   const Json* e = reader.Optional("encoding");
   if (e == nullptr || (e->is_string() && e->get<std::string>() == "bits")) return false;
-  if (e->is_string() && e->get<std::string>() == "rows") {
-    if (f.Dimension() != 2) throw SchemaViolation("/encoding", "rows encode a 2D grid only");
-    return true;
-  }
+  if (e->is_string() && e->get<std::string>() == "rows") return true;
   throw SchemaViolation("/encoding", "expected \"bits\" or \"rows\"");
 }
 
+void CheckRowsEncoding(bool rows, const gm::GridFrame& f) {
+  if (rows && f.Dimension() != 2) throw SchemaViolation("/encoding", "rows encode a 2D grid only");
+}
+
 // The dilation's work against the budget (about 2 s on one core).
-void CheckDilationWork(const gm::GridFrame& f, const std::vector<gm::CellOffset>& offsets) {
+void CheckDilationWork(const gm::GridFrame& f, const std::vector<gm::CellOffset>& offsets,
+                       const std::string& pointer) {
   const double work = gm::DilationWords(f, offsets);
   if (work > kMaxDilationWords) {
     throw Problem(422, "limit-exceeded", "Request exceeds a limit",
@@ -289,7 +292,7 @@ void CheckDilationWork(const gm::GridFrame& f, const std::vector<gm::CellOffset>
                       " cells would take " + std::to_string(static_cast<long long>(work)) +
                       " word operations; the limit is " +
                       std::to_string(static_cast<long long>(kMaxDilationWords)),
-                  {{"/robot", "robot too large for this grid"}}, "too_much_dilation");
+                  {{pointer, "robot too large for this grid"}}, "too_much_dilation");
   }
 }
 
@@ -310,54 +313,64 @@ Json EncodeCells(const gm::BitGrid& g, bool rows) {
   return out;
 }
 
-Json GridDocument(const gm::BitGrid& out, std::size_t obstacle_cells, const Robot& robot, bool rows,
-                  std::chrono::steady_clock::time_point t0) {
-  const gm::GridFrame& f = out.frame();
-  const std::size_t n = out.Count();
+const char* Guarantee(bool conservative) {
+  return conservative
+             ? "conservative: every cell that meets the exact C-obstacle is set; a set cell's "
+               "centre lies within 3 half cell diagonals of it for distance-like solids (sphere, "
+               "box, cylinder, torus, half-space, polygon, polytope)"
+             : "exact for whole-cell translations of the robot's cells";
+}
+
+Json GridDocument(const GridCspace& c, bool rows, std::chrono::steady_clock::time_point t0) {
+  const gm::GridFrame& f = c.cells.frame();
+  const std::size_t n = c.cells.Count();
   const double cell_measure = f.Dimension() == 2 ? f.cell * f.cell : f.cell * f.cell * f.cell;
-  const char* guarantee =
-      robot.conservative
-          ? "conservative: every cell that meets the exact C-obstacle is set; a set cell's centre "
-            "lies within 3 half cell diagonals of it for distance-like solids (sphere, box, "
-            "cylinder, torus, half-space, polygon, polytope)"
-          : "exact for whole-cell translations of the robot's cells";
   return {{"frame", EncodeGridFrame(f)},
           {"encoding", rows ? "rows" : "bits"},
-          {"cells", EncodeCells(out, rows)},
+          {"cells", EncodeCells(c.cells, rows)},
           {"occupied", n},
           {"volume", static_cast<double>(n) * cell_measure},
-          {"guarantee", guarantee},
-          {"robot", {{"form", robot.form}, {"offsets", robot.offsets.size()}}},
+          {"guarantee", Guarantee(c.conservative)},
+          {"robot", {{"form", c.robot_form}, {"offsets", c.robot_offsets}}},
           {"stats",
-           {{"obstacle_cells", obstacle_cells},
+           {{"obstacle_cells", c.obstacle_cells},
             {"method", "word-parallel dilation"},
             {"elapsed_ms", ElapsedMs(t0)}}}};
 }
 
 }  // namespace
 
+GridCspace ComputeGridCspace(ObjectReader& reader, const std::string& prefix,
+                             const RequestContext& ctx, const gm::Deadline& deadline) {
+  const gm::GridFrame f = ReadFrame(reader, prefix, ctx.limits);
+  const gm::Outside outside = ReadOutside(reader, prefix);
+  const gm::BitGrid obstacle =
+      ReadObstacle(reader.Required("obstacle"), prefix + "/obstacle", f, ctx.limits, deadline);
+  Robot robot = ReadRobot(reader.Required("robot"), prefix + "/robot", f, ctx.limits, deadline);
+  CheckDilationWork(f, robot.offsets, prefix + "/robot");
+  gm::BitGrid out =
+      Solved(gm::Dilate(obstacle, robot.offsets, outside, deadline, Threads()), prefix + "/robot");
+  return {std::move(out), obstacle.Count(), robot.offsets.size(), robot.form, robot.conservative};
+}
+
 Json HandleCspaceGrid(const Json& body, const RequestContext& ctx) {
   const auto t0 = std::chrono::steady_clock::now();
   ObjectReader reader(body, "");
-  const gm::GridFrame f = ReadFrame(reader, ctx.limits);
   const gm::Deadline deadline = ReadDeadline(reader, ctx);
-  const gm::Outside outside = ReadOutside(reader);
-  const bool rows = ReadRowsEncoding(reader, f);
-  const gm::BitGrid obstacle = ReadObstacle(reader.Required("obstacle"), f, ctx.limits, deadline);
-  const Robot robot = ReadRobot(reader.Required("robot"), f, ctx.limits, deadline);
+  const bool rows = ReadRowsEncoding(reader);
+  const GridCspace c = ComputeGridCspace(reader, "", ctx, deadline);
   reader.Finish();
-  CheckDilationWork(f, robot.offsets);
-  const gm::BitGrid out =
-      Solved(gm::Dilate(obstacle, robot.offsets, outside, deadline, Threads()), "/robot");
-  return GridDocument(out, obstacle.Count(), robot, rows, t0);
+  CheckRowsEncoding(rows, c.cells.frame());
+  return GridDocument(c, rows, t0);
 }
 
 Json HandleMinkowskiImplicit(const Json& body, const RequestContext& ctx) {
   const auto t0 = std::chrono::steady_clock::now();
   ObjectReader reader(body, "");
-  const gm::GridFrame f = ReadFrame(reader, ctx.limits);
+  const gm::GridFrame f = ReadFrame(reader, "", ctx.limits);
   const gm::Deadline deadline = ReadDeadline(reader, ctx);
-  const bool rows = ReadRowsEncoding(reader, f);
+  const bool rows = ReadRowsEncoding(reader);
+  CheckRowsEncoding(rows, f);
   const gm::ImplicitSolid a = DecodeSolid(reader.Required("a"), "/a", kMaxSolidNodes);
   const gm::ImplicitSolid b = DecodeSolid(reader.Required("b"), "/b", kMaxSolidNodes);
   reader.Finish();
@@ -369,11 +382,60 @@ Json HandleMinkowskiImplicit(const Json& body, const RequestContext& ctx) {
   const gm::ImplicitSolid robot = gm::ImplicitSolid::Reflected(
       gm::ImplicitSolid::Intersection(b, gm::ImplicitSolid::Box(lo, hi)));
   const gm::BitGrid cells = Solved(gm::RasterizeConservative(a, f, deadline, Threads()), "/a");
-  const Robot r{OffsetsOf(robot, "/b", f, ctx.limits, deadline), "solid"};
-  CheckDilationWork(f, r.offsets);
-  const gm::BitGrid out =
-      Solved(gm::Dilate(cells, r.offsets, gm::Outside::kFree, deadline, Threads()), "/b");
-  return GridDocument(out, cells.Count(), r, rows, t0);
+  const std::vector<gm::CellOffset> offsets = OffsetsOf(robot, "/b", f, ctx.limits, deadline);
+  CheckDilationWork(f, offsets, "/b");
+  GridCspace c{Solved(gm::Dilate(cells, offsets, gm::Outside::kFree, deadline, Threads()), "/b"),
+               cells.Count(), offsets.size(), "solid", true};
+  return GridDocument(c, rows, t0);
+}
+
+Json PlanOnCspaceGrid(ObjectReader& reader, const RequestContext& ctx, int dimension,
+                      std::chrono::steady_clock::time_point t0) {
+  const auto point = [&](const char* key) {
+    const std::string p = std::string("/") + key;
+    if (dimension == 3) return DecodePoint3(reader.Required(key), p);
+    const gm::Point2 q = DecodePoint2(reader.Required(key), p);
+    return gm::Point3{q.x, q.y, 0};
+  };
+  const gm::Point3 start = point("start"), goal = point("goal");
+  pl::Search search = pl::Search::kAStar;
+  if (const Json* s = reader.Optional("search")) {
+    const std::string name = s->is_string() ? s->get<std::string>() : "";
+    if (name == "any_angle") {
+      search = pl::Search::kAnyAngle;
+    } else if (name != "astar") {
+      throw SchemaViolation("/search", "on a C-space grid search is \"astar\" or \"any_angle\"");
+    }
+  }
+  const gm::Deadline deadline = ReadDeadline(reader, ctx);
+  ObjectReader grid_reader(reader.Required("cspace_grid"), "/cspace_grid");
+  const GridCspace c = ComputeGridCspace(grid_reader, "/cspace_grid", ctx, deadline);
+  grid_reader.Finish();
+  reader.Finish();
+  if (c.cells.frame().Dimension() != dimension) {
+    throw SchemaViolation("/cspace_grid/frame/size", dimension == 2
+                                                         ? "/v1/plan/2d plans on a 2D frame"
+                                                         : "/v1/plan/3d plans on a 3D frame");
+  }
+  ReserveGridMemory(ctx, static_cast<double>(c.cells.frame().Cells()), "/cspace_grid/frame/size");
+  const pl::VoxelGrid grid = pl::VoxelGridFromBits(c.cells);
+  const pl::PathPlan3 plan = pl::Plan(pl::OccupancySpace3{grid}, {start, goal, search, deadline});
+  Json path = Json::array();
+  for (const gm::Point3& p : plan.path) {
+    path.push_back(dimension == 3 ? Json::array({p.x, p.y, p.z}) : Json::array({p.x, p.y}));
+  }
+  return {{"status", pl::PlanStatusName(plan.status)},
+          {"path", std::move(path)},
+          {"length", plan.length},
+          {"guarantee",
+           std::string(c.conservative
+                           ? "every segment stays in grid cells that the exact C-obstacle does "
+                             "not meet: the path is free"
+                           : "every segment stays in free cells of the grid; the robot was "
+                             "placed by whole cells, so placements between cell centres are "
+                             "not checked")},
+          {"stats",
+           {{"expanded", plan.expanded}, {"cells", plan.cells}, {"elapsed_ms", ElapsedMs(t0)}}}};
 }
 
 }  // namespace cspace::server::internal

@@ -230,6 +230,8 @@ Json HandlePlan2d(const Json& body, const RequestContext& ctx) {
   const auto start = std::chrono::steady_clock::now();
   ObjectReader reader(body, "");
   if (body.is_object() && body.contains("grid")) return PlanOnOccupancyGrid(reader, ctx, start);
+  if (body.is_object() && body.contains("cspace_grid"))
+    return PlanOnCspaceGrid(reader, ctx, 2, start);
   return PlanOnPolygons(reader, ctx, start);
 }
 

@@ -78,6 +78,7 @@ Json HandlePlan3d(const Json& body, const RequestContext& ctx) {
   const ApiLimits& limits = ctx.limits;
   const auto t0 = std::chrono::steady_clock::now();
   ObjectReader reader(body, "");
+  if (body.is_object() && body.contains("cspace_grid")) return PlanOnCspaceGrid(reader, ctx, 3, t0);
   const Cspace3dInput in = DecodeCspace3dInput(reader, limits);
   const Plan3dQuery q = ReadPlan3dQuery(reader, ctx);
   reader.Finish();

@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <optional>
+#include "cspace/geometry/bit_grid.h"
 #include "cspace/geometry/cspace_2d.h"
 #include "cspace/geometry/cspace_3d.h"
 #include "cspace/geometry/cspace_se2.h"
@@ -76,6 +77,23 @@ Json ParseBody(const std::string& body, const ApiLimits& limits,
 // (JSON, CBOR or MessagePack), their time counted in ctx.times.
 Json ParseBodyOf(const RequestContext& ctx);
 ApiResponse DocumentResponse(const RequestContext& ctx, int status, const Json& document);
+
+// A C-space grid by volume translation and what it was made from.
+struct GridCspace {
+  geometry::BitGrid cells;
+  std::size_t obstacle_cells = 0;
+  std::size_t robot_offsets = 0;
+  std::string robot_form;    // solid, polygon, polytope or cells
+  bool conservative = true;  // continuous placements (false: whole-cell translations)
+};
+// Reads frame, obstacle, robot and outside (cspacegrid.request.schema.json)
+// from reader, its errors naming prefix/...; 422 problems, 503 on timeout.
+GridCspace ComputeGridCspace(ObjectReader& reader, const std::string& prefix,
+                             const RequestContext& ctx, const geometry::Deadline& deadline);
+// /v1/plan/2d and /v1/plan/3d with a "cspace_grid" member: the grid computed,
+// then planned on (planner::OccupancySpace3); start and goal of `dimension`.
+Json PlanOnCspaceGrid(ObjectReader& reader, const RequestContext& ctx, int dimension,
+                      std::chrono::steady_clock::time_point t0);
 
 // Shared by the C-space and planning routes.
 // Decodes "/obstacles" (shapes: DecodeShape2), appending each one's core

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -163,6 +164,50 @@ TEST(GridApi, SignedDistanceGridAndPolygonRobot) {
   EXPECT_EQ(j["cells"][10].get<std::string>()[10], '@');
   EXPECT_EQ(j["cells"][0].get<std::string>()[0], '.');
   EXPECT_EQ(j["robot"]["form"], "polygon");
+}
+
+double SegmentDistance2(double cx, double cy, const Json& a, const Json& b) {
+  const double ax = a[0], ay = a[1], bx = b[0], by = b[1];
+  const double dx = bx - ax, dy = by - ay, len2 = dx * dx + dy * dy;
+  double t = len2 > 0 ? ((cx - ax) * dx + (cy - ay) * dy) / len2 : 0;
+  t = std::clamp(t, 0.0, 1.0);
+  return std::hypot(ax + t * dx - cx, ay + t * dy - cy);
+}
+
+// /v1/plan/2d and /v1/plan/3d on a C-space grid: found, and every segment of
+// the answer keeps out of the exact C-obstacle (a disk of the summed radii).
+TEST(GridApi, PlansOnACspaceGrid) {
+  const Json grid2 = {
+      {"frame", {{"origin", {-1, -1}}, {"cell", 0.05}, {"size", {40, 40}}}},
+      {"obstacle", {{"solid", {{"sphere", {{"center", {0.1, 0.05}}, {"radius", 0.4}}}}}}},
+      {"robot", {{"solid", {{"sphere", {{"center", {0, 0}}, {"radius", 0.15}}}}}}}};
+  for (const char* search : {"astar", "any_angle"}) {
+    const Json body = {
+        {"cspace_grid", grid2}, {"start", {-0.9, -0.1}}, {"goal", {0.9, 0.2}}, {"search", search}};
+    const Json j = Ok("/v1/plan/2d", body, "plan2d");
+    ASSERT_EQ(j["status"], "found") << search;
+    for (std::size_t k = 1; k < j["path"].size(); ++k) {
+      EXPECT_GT(SegmentDistance2(0.1, 0.05, j["path"][k - 1], j["path"][k]), 0.55) << search;
+    }
+    EXPECT_NE(j["guarantee"].get<std::string>().find("free"), std::string::npos);
+  }
+  Json grid3 = grid2;
+  grid3["frame"] = {{"origin", {-1, -1, -1}}, {"cell", 0.1}, {"size", {20, 20, 20}}};
+  const Json j3 =
+      Ok("/v1/plan/3d", {{"cspace_grid", grid3}, {"start", {-0.9, 0, 0}}, {"goal", {0.9, 0, 0}}},
+         "plan3d");
+  EXPECT_EQ(j3["status"], "found");
+  EXPECT_EQ(j3["path"][0].size(), 3u);
+  EXPECT_EQ(Unprocessable("/v1/plan/3d",
+                          {{"cspace_grid", grid2}, {"start", {0, 0, 0}}, {"goal", {1, 0, 0}}})
+                .first,
+            "/cspace_grid/frame/size");
+  Json bad = grid2;
+  bad["robot"] = {{"solid", {{"sphere", {{"center", {0, 0}}, {"radius", -1}}}}}};
+  EXPECT_EQ(
+      Unprocessable("/v1/plan/2d", {{"cspace_grid", bad}, {"start", {0, 0}}, {"goal", {1, 0}}})
+          .first,
+      "/cspace_grid/robot/solid/sphere/radius");
 }
 
 TEST(GridApi, ErrorsNameTheMember) {

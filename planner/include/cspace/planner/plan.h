@@ -84,6 +84,12 @@ struct VoxelSpace3 {
   const VoxelGrid& grid;
 };
 
+// A C-space grid alone (VoxelGridFromBits of a conservative grid by volume
+// translation): no exact C-obstacles behind it; it must outlive the call.
+struct OccupancySpace3 {
+  const VoxelGrid& grid;
+};
+
 // A path between two cells of an occupancy grid. A*: shortest 8-connected
 // path, straight moves cost 1, diagonal ones sqrt 2 and need both side cells
 // free (no corner cutting, as in the Moving AI benchmarks); ties towards
@@ -121,5 +127,11 @@ PathPlan Plan(const PolygonGrid2& space, const PlanQuery<geometry::Point2>& quer
 // octile distance). Any-angle sees exactly (ConvexObstacle3::MeetsSegment;
 // deadline checked every 1024 expansions). Checks and statuses as in 2D.
 PathPlan3 Plan(const VoxelSpace3& space, const PlanQuery<geometry::Point3>& query);
+
+// A path on a C-space grid: the same 26-neighbour search (8 in a 2D grid's
+// one layer), endpoints in clear voxels, any-angle sight and the final check
+// of every segment by SegmentFreeOnGrid. Every returned segment stays in clear
+// voxels, which a conservative grid's free space contains.
+PathPlan3 Plan(const OccupancySpace3& space, const PlanQuery<geometry::Point3>& query);
 
 }  // namespace cspace::planner

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "cspace/geometry/bit_grid.h"
 #include "cspace/geometry/convex_obstacle_3d.h"
 #include "cspace/geometry/deadline.h"
 #include "cspace/geometry/result.h"
@@ -58,5 +59,19 @@ geometry::Result<VoxelGrid> VoxelizeConservative(
 // Whether the closed segment pq meets any obstacle. Exact.
 bool SegmentHitsObstacles(const geometry::Point3& p, const geometry::Point3& q,
                           const std::vector<geometry::ConvexObstacle3>& obstacles);
+
+// A C-space grid (volume_translation.h: a set cell may meet the
+// C-obstacle, a clear one's half-open box does not) as a voxel grid to plan
+// on. A 2D grid becomes one layer [-cell / 2, cell / 2) in z, so its points
+// have z = 0. O(cells).
+VoxelGrid VoxelGridFromBits(const geometry::BitGrid& cspace);
+
+// Whether the closed segment pq stays in clear voxels: every voxel whose
+// closed box the segment meets, widened by 1e-9 of a voxel for rounding, is
+// clear (so the half-open boxes it passes through are). Conservative: it may
+// refuse a segment that grazes a blocked voxel's face, never accept one that
+// enters a blocked voxel; off the frame counts as blocked. Walks the slabs of
+// the segment's longest axis: O(length in voxels).
+bool SegmentFreeOnGrid(const VoxelGrid& grid, const geometry::Point3& p, const geometry::Point3& q);
 
 }  // namespace cspace::planner
