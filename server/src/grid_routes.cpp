@@ -95,6 +95,32 @@ gm::BitGrid GridFromRows(const Json& j, const std::string& p, const gm::GridFram
   return g;
 }
 
+// {"movingai": text}: a Moving AI map of the frame's size; its row y is the
+// row of cells (i, y), as for rows.
+gm::BitGrid GridFromMovingAi(const Json& j, const std::string& p, const gm::GridFrame& f,
+                             const ApiLimits& limits) {
+  if (f.Dimension() != 2) throw SchemaViolation(p, "a Moving AI map is a 2D frame's");
+  if (!j.is_string()) throw SchemaViolation(p, "expected the map's text");
+  auto parsed = pl::ParseMovingAiMap(j.get_ref<const std::string&>(), limits.max_grid_cells);
+  if (!parsed.ok()) {
+    const gm::Error& e = parsed.error();
+    ThrowGridError(e, p, p, WithLine(e));
+  }
+  const pl::OccupancyGrid& map = parsed.value();
+  if (map.width() != f.nx || map.height() != f.ny) {
+    throw SchemaViolation(p, "the map is " + std::to_string(map.width()) + " x " +
+                                 std::to_string(map.height()) + " cells; the frame's size is " +
+                                 std::to_string(f.nx) + " x " + std::to_string(f.ny));
+  }
+  gm::BitGrid g(f);
+  for (int y = 0; y < f.ny; ++y) {
+    for (int x = 0; x < f.nx; ++x) {
+      if (map.Blocked(x, y)) g.Set(x, y, 0);
+    }
+  }
+  return g;
+}
+
 // {"sdf": [v, ...]}: signed distances at the cell centres (x fastest). A
 // distance is 1-Lipschitz, so a cell can meet {d <= 0} only when d(centre)
 // <= its half diagonal: those cells are blocked.
@@ -120,7 +146,7 @@ gm::BitGrid GridFromSdf(const Json& j, const std::string& p, const gm::GridFrame
 gm::BitGrid ReadObstacle(const Json& j, const std::string& p, const gm::GridFrame& f,
                          const ApiLimits& limits, const gm::Deadline& deadline) {
   if (!j.is_object() || j.size() != 1) {
-    throw SchemaViolation(p, "expected one of solid, bits, rows or sdf");
+    throw SchemaViolation(p, "expected one of solid, bits, rows, movingai or sdf");
   }
   const std::string kind = j.begin().key();
   const Json& v = j.begin().value();
@@ -129,9 +155,11 @@ gm::BitGrid ReadObstacle(const Json& j, const std::string& p, const gm::GridFram
     return Solved(gm::RasterizeConservative(solid, f, deadline, Threads()), p + "/solid");
   }
   if (kind == "bits") return GridFromBits(v, p + "/bits", f);
+  if (kind == "movingai") return GridFromMovingAi(v, p + "/movingai", f, limits);
   if (kind == "rows") return GridFromRows(v, p + "/rows", f, limits);
   if (kind == "sdf") return GridFromSdf(v, p + "/sdf", f);
-  throw SchemaViolation(p + "/" + kind, "unknown obstacle form; expected solid, bits, rows or sdf");
+  throw SchemaViolation(p + "/" + kind,
+                        "unknown obstacle form; expected solid, bits, rows, movingai or sdf");
 }
 
 // The half-spaces n . r <= n . v0 of a convex polygon's edges (CCW), clipped

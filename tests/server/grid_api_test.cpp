@@ -94,6 +94,20 @@ TEST(GridApi, OccupancyRowsMatchThePlannersFootprintDilation) {
   }
   EXPECT_EQ(j["occupied"], blocked);
   EXPECT_EQ(j["robot"]["form"], "cells");
+  // The same map as a Moving AI file answers the same cells.
+  std::string text = "type octile\nheight " + std::to_string(h) + "\nwidth " + std::to_string(w) +
+                     "\nmap\n";
+  for (const auto& row : rows) text += row + "\n";
+  Json from_file = body;
+  from_file["obstacle"] = {{"movingai", text}};
+  EXPECT_EQ(Ok("/v1/cspace/grid", from_file, "cspacegrid")["cells"], j["cells"]);
+  // A bad character is named by its line.
+  text[text.find("map\n") + 4 + 3] = '?';
+  from_file["obstacle"] = {{"movingai", text}};
+  const ApiResponse bad = Post("/v1/cspace/grid", from_file);
+  EXPECT_EQ(bad.status, 422);
+  EXPECT_NE(bad.body.find("line 5"), std::string::npos) << bad.body;
+  EXPECT_NE(bad.body.find("/obstacle/movingai"), std::string::npos) << bad.body;
 }
 
 // A sphere obstacle and a sphere robot in 3D: the cells meeting the exact
