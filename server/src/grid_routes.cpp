@@ -381,7 +381,7 @@ GridCspace ComputeGridCspace(ObjectReader& reader, const std::string& prefix,
   return {std::move(out), obstacle.Count(), robot.offsets.size(), robot.form, robot.conservative};
 }
 
-Json HandleCspaceGrid(const Json& body, const RequestContext& ctx) {
+GridAnswer HandleCspaceGrid(const Json& body, const RequestContext& ctx) {
   const auto t0 = std::chrono::steady_clock::now();
   ObjectReader reader(body, "");
   const gm::Deadline deadline = ReadDeadline(reader, ctx);
@@ -389,10 +389,10 @@ Json HandleCspaceGrid(const Json& body, const RequestContext& ctx) {
   const GridCspace c = ComputeGridCspace(reader, "", ctx, deadline);
   reader.Finish();
   CheckRowsEncoding(rows, c.cells.frame());
-  return GridDocument(c, rows, t0);
+  return {GridDocument(c, rows, t0), c.cells};
 }
 
-Json HandleMinkowskiImplicit(const Json& body, const RequestContext& ctx) {
+GridAnswer HandleMinkowskiImplicit(const Json& body, const RequestContext& ctx) {
   const auto t0 = std::chrono::steady_clock::now();
   ObjectReader reader(body, "");
   const gm::GridFrame f = ReadFrame(reader, "", ctx.limits);
@@ -414,7 +414,7 @@ Json HandleMinkowskiImplicit(const Json& body, const RequestContext& ctx) {
   CheckDilationWork(f, offsets, "/b");
   GridCspace c{Solved(gm::Dilate(cells, offsets, gm::Outside::kFree, deadline, Threads()), "/b"),
                cells.Count(), offsets.size(), "solid", true};
-  return GridDocument(c, rows, t0);
+  return {GridDocument(c, rows, t0), c.cells};
 }
 
 Json PlanOnCspaceGrid(ObjectReader& reader, const RequestContext& ctx, int dimension,

@@ -153,6 +153,21 @@ std::string EncodeObj(const std::vector<geometry::Polytope3>& polytopes,
   return out;
 }
 
+std::string EncodeObj(const geometry::TriangleMesh& mesh, const std::string& comment) {
+  std::string out = "# " + comment + "\no boundary\n";
+  out.reserve(out.size() + mesh.vertices.size() * 48 + mesh.triangles.size() * 24);
+  char line[128];
+  for (const geometry::Point3& v : mesh.vertices) {
+    std::snprintf(line, sizeof line, "v %.17g %.17g %.17g\n", v.x, v.y, v.z);
+    out += line;
+  }
+  for (const auto& t : mesh.triangles) {
+    std::snprintf(line, sizeof line, "f %d %d %d\n", t[0] + 1, t[1] + 1, t[2] + 1);
+    out += line;
+  }
+  return out;
+}
+
 Problem Polytope3Problem(const geometry::Error& error, const std::string& pointer) {
   std::vector<FieldError> errors;
   for (const geometry::Location& at : error.locations) {

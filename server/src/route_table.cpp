@@ -7,6 +7,7 @@
 #include <cctype>
 #include <chrono>
 
+#include "cspace/geometry/grid_mesh.h"
 #include "cspace/server/problem.h"
 #include "cspace/server/scene_store.h"
 #include "route_support.h"
@@ -114,6 +115,25 @@ ApiResponse StatelessSolids(const RequestContext& ctx) {
   return ApiResponse{200, "model/obj", std::move(text), {}};
 }
 
+// A grid use case: its document as JSON, or (3D) the boundary of its set
+// cells as Wavefront OBJ (MarchingTetrahedra).
+template <GridAnswer (*UseCase)(const Json&, const RequestContext&)>
+ApiResponse StatelessGrid(const RequestContext& ctx) {
+  bool obj = false;
+  const Json body = StatelessBody(ctx, &obj);
+  const GridAnswer out = UseCase(body, ctx);
+  if (!obj) return DocumentResponse(ctx, 200, out.document);
+  if (out.cells.frame().Dimension() != 3) {
+    throw SchemaViolation("/format", "OBJ meshes a 3D grid; a 2D frame answers JSON only");
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  std::string text = EncodeObj(geometry::MarchingTetrahedra(out.cells),
+                               "cspace " + std::string(ctx.route.path) +
+                                   ": boundary of the set cells by marching tetrahedra");
+  if (ctx.times) ctx.times->encode_ms += ElapsedMs(t0);
+  return ApiResponse{200, "model/obj", std::move(text), {}};
+}
+
 // clang-format off
 const std::array kTable = {
   Route{{"GET", "/", "the web page", ""}, &HandleIndex, 0, "/index.html"},
@@ -141,9 +161,9 @@ const std::array kTable = {
   Route{{"POST", "/v1/plan/3d", "a path on a voxel grid over 3D C-obstacles", "plan3d"},
         &Stateless<HandlePlan3d>, kComputes},
   Route{{"POST", "/v1/cspace/grid", "a C-space grid by volume translation (solids, occupancy, SDF)",
-         "cspacegrid"}, &Stateless<HandleCspaceGrid>, kComputes},
+         "cspacegrid", true}, &StatelessGrid<HandleCspaceGrid>, kComputes},
   Route{{"POST", "/v1/minkowski/implicit", "Minkowski sum of two implicit solids on a grid",
-         "minkowskiimplicit"}, &Stateless<HandleMinkowskiImplicit>, kComputes},
+         "minkowskiimplicit", true}, &StatelessGrid<HandleMinkowskiImplicit>, kComputes},
   Route{{"GET", "/v1/scenes", "list stored scenes", ""}, &HandleListScenes, kNeedsStore},
   Route{{"POST", "/v1/scenes", "store a scene", ""}, &HandleCreateScene,
         kComputes | kNeedsStore | kNeedsToken},

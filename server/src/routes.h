@@ -38,8 +38,13 @@ Json HandlePlan3d(const Json& body, const RequestContext& ctx);
 Json HandleCspaceSe2(const Json& body, const RequestContext& ctx);
 Json HandlePlanSe2(const Json& body, const RequestContext& ctx);
 // C-space grids by volume translation, and sums of implicit solids on a grid (grid_routes.cpp).
-Json HandleCspaceGrid(const Json& body, const RequestContext& ctx);
-Json HandleMinkowskiImplicit(const Json& body, const RequestContext& ctx);
+// They answer their document and the grid, so that OBJ is meshed from the grid.
+struct GridAnswer {
+  Json document;
+  geometry::BitGrid cells;
+};
+GridAnswer HandleCspaceGrid(const Json& body, const RequestContext& ctx);
+GridAnswer HandleMinkowskiImplicit(const Json& body, const RequestContext& ctx);
 
 // The 3D sums answer their document and the polytopes it describes, so that
 // OBJ is written from the geometry, not read back from the JSON.

@@ -7,7 +7,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <map>
 #include <random>
+#include <sstream>
 
 #include "api_test_support.h"
 #include "cspace/geometry/implicit_solid.h"
@@ -95,8 +98,8 @@ TEST(GridApi, OccupancyRowsMatchThePlannersFootprintDilation) {
   EXPECT_EQ(j["occupied"], blocked);
   EXPECT_EQ(j["robot"]["form"], "cells");
   // The same map as a Moving AI file answers the same cells.
-  std::string text = "type octile\nheight " + std::to_string(h) + "\nwidth " + std::to_string(w) +
-                     "\nmap\n";
+  std::string text =
+      "type octile\nheight " + std::to_string(h) + "\nwidth " + std::to_string(w) + "\nmap\n";
   for (const auto& row : rows) text += row + "\n";
   Json from_file = body;
   from_file["obstacle"] = {{"movingai", text}};
@@ -159,6 +162,37 @@ TEST(GridApi, WangFigure8GSurfaceAndSphere) {
   EXPECT_EQ(j["occupied"], direct.value().Count());
   EXPECT_EQ(j["stats"]["obstacle_cells"], a.value().Count());
   EXPECT_LT(j["occupied"].get<std::size_t>(), f.Cells());
+}
+
+// format obj: a closed mesh of the set cells (every edge in two triangles).
+TEST(GridApi, ObjIsTheBoundaryMesh) {
+  const Json body = {
+      {"frame", {{"origin", {-1, -1, -1}}, {"cell", 0.1}, {"size", {20, 20, 20}}}},
+      {"obstacle", {{"solid", {{"box", {{"min", {-0.3, -0.3, -0.3}}, {"max", {0.3, 0.3, 0.3}}}}}}}},
+      {"robot", {{"cells", {{0, 0, 0}}}}},
+      {"format", "obj"}};
+  const ApiResponse r = Post("/v1/cspace/grid", body);
+  ASSERT_EQ(r.status, 200) << r.body.substr(0, 200);
+  EXPECT_EQ(r.content_type, "model/obj");
+  std::size_t vertices = 0, faces = 0;
+  std::map<std::pair<int, int>, int> edges;
+  std::istringstream in(r.body);
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("v ", 0) == 0) ++vertices;
+    if (line.rfind("f ", 0) == 0) {
+      ++faces;
+      int a, b, c;
+      ASSERT_EQ(std::sscanf(line.c_str(), "f %d %d %d", &a, &b, &c), 3);
+      ++edges[{a, b}], ++edges[{b, c}], ++edges[{c, a}];
+    }
+  }
+  EXPECT_GT(faces, 100u);
+  EXPECT_GT(vertices, 50u);
+  for (const auto& [e, n] : edges) ASSERT_EQ(edges.count({e.second, e.first}), 1u);
+  Json flat = body;
+  flat["frame"] = {{"origin", {-1, -1}}, {"cell", 0.1}, {"size", {20, 20}}};
+  flat["robot"] = {{"cells", {{0, 0}}}};
+  EXPECT_EQ(Unprocessable("/v1/cspace/grid", flat).first, "/format");
 }
 
 TEST(GridApi, SignedDistanceGridAndPolygonRobot) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cspace/geometry/grid_mesh.h"
 #include "cspace/geometry/result.h"
 #include "cspace/geometry/types_3d.h"
 #include "cspace/server/json_codec.h"
@@ -42,6 +43,8 @@ Json EncodePolytope3(const geometry::Polytope3& polytope, double volume);
 // Wavefront OBJ of polytopes (one "o" object each, 1-based indices).
 std::string EncodeObj(const std::vector<geometry::Polytope3>& polytopes,
                       const std::string& comment);
+// A triangle mesh as Wavefront OBJ (one object, "o boundary").
+std::string EncodeObj(const geometry::TriangleMesh& mesh, const std::string& comment);
 
 // A 422 invalid-geometry problem for a 3D error of the polytope at pointer.
 Problem Polytope3Problem(const geometry::Error& error, const std::string& pointer);

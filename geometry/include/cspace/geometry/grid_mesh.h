@@ -1,0 +1,31 @@
+#pragma once
+// The boundary of a 3D grid's set cells as a triangle mesh, by marching
+// tetrahedra (the marching-cubes family without its ambiguous cases).
+
+#include <array>
+#include <vector>
+
+#include "cspace/geometry/bit_grid.h"
+#include "cspace/geometry/types_3d.h"
+
+namespace cspace::geometry {
+
+// Triangles over shared vertices, each listed counter-clockwise seen from
+// outside.
+struct TriangleMesh {
+  std::vector<Point3> vertices;
+  std::vector<std::array<int, 3>> triangles;
+};
+
+// The iso-surface 1/2 of the grid's cells as values 1 (set) and 0 (clear, and
+// every cell off the grid), sampled at the cell centres: each cube of eight
+// neighbouring centres is split into the six tetrahedra of its main diagonal
+// (Kuhn's split, the same on both sides of every face, so the pieces meet),
+// and each tetrahedron with set and clear corners gets one triangle or two,
+// their vertices halfway along its mixed edges, shared by edge. The mesh is
+// closed and consistently oriented (every edge in two triangles, once each
+// way) and bounds the set cells' centres. Precondition: a 3D frame.
+// O(cells).
+TriangleMesh MarchingTetrahedra(const BitGrid& grid);
+
+}  // namespace cspace::geometry

@@ -1,0 +1,70 @@
+// Marching tetrahedra (grid_mesh.h): closed and consistently oriented
+// meshes, whose enclosed volume tends to the set cells'.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <random>
+
+#include "cspace/geometry/grid_mesh.h"
+#include "cspace/geometry/implicit_solid.h"
+
+namespace cspace::geometry {
+namespace {
+
+// Every directed edge once and its reverse once; the signed volume.
+double CheckClosed(const TriangleMesh& m) {
+  std::map<std::pair<int, int>, int> directed;
+  double volume = 0;
+  for (const auto& t : m.triangles) {
+    for (int e = 0; e < 3; ++e) ++directed[{t[e], t[(e + 1) % 3]}];
+    const Point3 &a = m.vertices[t[0]], &b = m.vertices[t[1]], &c = m.vertices[t[2]];
+    volume += (a.x * (b.y * c.z - b.z * c.y) - a.y * (b.x * c.z - b.z * c.x) +
+               a.z * (b.x * c.y - b.y * c.x)) /
+              6;
+  }
+  for (const auto& [edge, count] : directed) {
+    EXPECT_EQ(count, 1) << edge.first << " " << edge.second;
+    const auto back = directed.find({edge.second, edge.first});
+    EXPECT_TRUE(back != directed.end() && back->second == 1) << edge.first << " " << edge.second;
+  }
+  return volume;
+}
+
+TEST(MarchingTetrahedra, RandomGridsGiveClosedOrientedMeshes) {
+  std::mt19937 rng(8);
+  for (int trial = 0; trial < 20; ++trial) {
+    const GridFrame f{{0.5, -1, 2}, 0.5, 6 + trial % 4, 5, 4 + trial % 3};
+    BitGrid g(f);
+    std::bernoulli_distribution on(0.1 + 0.04 * trial);
+    for (int k = 0; k < f.nz; ++k) {
+      for (int j = 0; j < f.ny; ++j) {
+        for (int i = 0; i < f.nx; ++i) {
+          if (on(rng)) g.Set(i, j, k);
+        }
+      }
+    }
+    const TriangleMesh m = MarchingTetrahedra(g);
+    EXPECT_EQ(m.triangles.empty(), g.Count() == 0);
+    EXPECT_GT(CheckClosed(m), g.Count() > 0 ? 0.0 : -1.0) << "trial " << trial;
+  }
+}
+
+TEST(MarchingTetrahedra, BallVolumeIsTheCellsVolume) {
+  const GridFrame f{{-1, -1, -1}, 0.05, 40, 40, 40};
+  const auto ball = RasterizeConservative(ImplicitSolid::Sphere({0.03, 0, -0.02}, 0.7), f, {});
+  const TriangleMesh m = MarchingTetrahedra(ball.value());
+  const double cells = ball.value().Count() * f.cell * f.cell * f.cell;
+  const double volume = CheckClosed(m);
+  // The surface runs half a cell inside the cells' boundary, less at edges.
+  EXPECT_GT(volume, 0.85 * cells);
+  EXPECT_LT(volume, cells);
+  // Every vertex lies within a cell of the ball's sphere.
+  for (const Point3& v : m.vertices) {
+    const double r =
+        std::sqrt((v.x - 0.03) * (v.x - 0.03) + v.y * v.y + (v.z + 0.02) * (v.z + 0.02));
+    EXPECT_LT(std::abs(r - 0.7), 2 * f.cell);
+  }
+}
+
+}  // namespace
+}  // namespace cspace::geometry
