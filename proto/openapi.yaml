@@ -147,27 +147,29 @@ paths:
     post:
       summary: A C-space grid by volume translation (implicit solids, occupancy or SDF grids; solid, polygon, polytope or voxel robots).
       parameters:
-        - {name: format, in: query, schema: {enum: [json, obj]}}
+        - {name: format, in: query, schema: {enum: [json, obj, svg]}}
       requestBody: {required: true, content: {application/json: {schema: {$ref: 'cspacegrid.request.schema.json'}}}}
       responses:
         '200':
-          description: The grid, or (obj, 3D frames) the boundary of its set cells by marching tetrahedra
+          description: The grid, (obj, 3D frames) the boundary of its set cells by marching tetrahedra, or (svg) a slice
           content:
             application/json: {schema: {$ref: 'cspacegrid.response.schema.json'}}
             model/obj: {schema: {type: string}}
+            image/svg+xml: {schema: {type: string}}
         default: {$ref: '#/components/responses/Problem'}
   /v1/minkowski/implicit:
     post:
       summary: Minkowski sum of two implicit solids on a grid (conservative).
       parameters:
-        - {name: format, in: query, schema: {enum: [json, obj]}}
+        - {name: format, in: query, schema: {enum: [json, obj, svg]}}
       requestBody: {required: true, content: {application/json: {schema: {$ref: 'minkowskiimplicit.request.schema.json'}}}}
       responses:
         '200':
-          description: The grid, or (obj, 3D frames) the boundary of its set cells by marching tetrahedra
+          description: The grid, (obj, 3D frames) the boundary of its set cells by marching tetrahedra, or (svg) a slice
           content:
             application/json: {schema: {$ref: 'minkowskiimplicit.response.schema.json'}}
             model/obj: {schema: {type: string}}
+            image/svg+xml: {schema: {type: string}}
         default: {$ref: '#/components/responses/Problem'}
   /v1/scenes:
     get:

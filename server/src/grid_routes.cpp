@@ -372,13 +372,15 @@ GridCspace ComputeGridCspace(ObjectReader& reader, const std::string& prefix,
                              const RequestContext& ctx, const gm::Deadline& deadline) {
   const gm::GridFrame f = ReadFrame(reader, prefix, ctx.limits);
   const gm::Outside outside = ReadOutside(reader, prefix);
-  const gm::BitGrid obstacle =
+  gm::BitGrid obstacle =
       ReadObstacle(reader.Required("obstacle"), prefix + "/obstacle", f, ctx.limits, deadline);
   Robot robot = ReadRobot(reader.Required("robot"), prefix + "/robot", f, ctx.limits, deadline);
   CheckDilationWork(f, robot.offsets, prefix + "/robot");
   gm::BitGrid out =
       Solved(gm::Dilate(obstacle, robot.offsets, outside, deadline, Threads()), prefix + "/robot");
-  return {std::move(out), obstacle.Count(), robot.offsets.size(), robot.form, robot.conservative};
+  const std::size_t obstacle_cells = obstacle.Count();
+  return {std::move(out),       std::move(obstacle),   obstacle_cells,
+          robot.offsets.size(), std::move(robot.form), robot.conservative};
 }
 
 GridAnswer HandleCspaceGrid(const Json& body, const RequestContext& ctx) {
@@ -389,7 +391,7 @@ GridAnswer HandleCspaceGrid(const Json& body, const RequestContext& ctx) {
   const GridCspace c = ComputeGridCspace(reader, "", ctx, deadline);
   reader.Finish();
   CheckRowsEncoding(rows, c.cells.frame());
-  return {GridDocument(c, rows, t0), c.cells};
+  return {GridDocument(c, rows, t0), c.cells, c.obstacle};
 }
 
 GridAnswer HandleMinkowskiImplicit(const Json& body, const RequestContext& ctx) {
@@ -413,8 +415,12 @@ GridAnswer HandleMinkowskiImplicit(const Json& body, const RequestContext& ctx) 
   const std::vector<gm::CellOffset> offsets = OffsetsOf(robot, "/b", f, ctx.limits, deadline);
   CheckDilationWork(f, offsets, "/b");
   GridCspace c{Solved(gm::Dilate(cells, offsets, gm::Outside::kFree, deadline, Threads()), "/b"),
-               cells.Count(), offsets.size(), "solid", true};
-  return {GridDocument(c, rows, t0), c.cells};
+               cells,
+               cells.Count(),
+               offsets.size(),
+               "solid",
+               true};
+  return {GridDocument(c, rows, t0), c.cells, c.obstacle};
 }
 
 Json PlanOnCspaceGrid(ObjectReader& reader, const RequestContext& ctx, int dimension,

@@ -128,4 +128,45 @@ std::string RenderSvg(const std::vector<geometry::RoundedShape2>& obstacles,
   return s + "</svg>\n";
 }
 
+namespace {
+
+// One rectangle per run of set cells of each row of layer k.
+std::string SliceRuns(const geometry::BitGrid& g, int k, const char* id, const char* style) {
+  const geometry::GridFrame& f = g.frame();
+  std::string s = std::string("<g id=\"") + id + "\" " + style + ">\n";
+  for (int j = 0; j < f.ny; ++j) {
+    for (int i = 0; i < f.nx;) {
+      if (!g.Get(i, j, k)) {
+        ++i;
+        continue;
+      }
+      int e = i;
+      while (e < f.nx && g.Get(e, j, k)) ++e;
+      s += "<rect x=\"" + Num(f.X(i)) + "\" y=\"" + Num(-f.Y(j + 1)) + "\" width=\"" +
+           Num((e - i) * f.cell) + "\" height=\"" + Num(f.cell) + "\"/>\n";
+      i = e;
+    }
+  }
+  return s + "</g>\n";
+}
+
+}  // namespace
+
+std::string RenderGridSliceSvg(const geometry::BitGrid& cspace, int k,
+                               const geometry::BitGrid* obstacle) {
+  const geometry::GridFrame& f = cspace.frame();
+  const double x0 = f.X(0), y1 = f.Y(f.ny), w = f.nx * f.cell, h = f.ny * f.cell;
+  const double m = 0.02 * std::max(w, h);
+  std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"" + Num(x0 - m) + " " +
+                  Num(-y1 - m) + " " + Num(w + 2 * m) + " " + Num(h + 2 * m) +
+                  "\" width=\"800\" height=\"" + Num(800 * (h + 2 * m) / (w + 2 * m)) + "\">\n";
+  s += "<title>slice " + std::to_string(k) + " of " + std::to_string(f.nz) + "</title>\n";
+  s += "<rect x=\"" + Num(x0) + "\" y=\"" + Num(-y1) + "\" width=\"" + Num(w) + "\" height=\"" +
+       Num(h) + "\" fill=\"white\" stroke=\"#444\" stroke-width=\"" + Num(0.003 * std::max(w, h)) +
+       "\"/>\n";
+  if (obstacle) s += SliceRuns(*obstacle, k, "obstacle", "fill=\"#888\"");
+  s += SliceRuns(cspace, k, "cspace", "fill=\"#d33\" fill-opacity=\"0.35\"");
+  return s + "</svg>\n";
+}
+
 }  // namespace cspace::server::internal

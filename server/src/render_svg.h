@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "cspace/geometry/bit_grid.h"
 #include "cspace/geometry/rounded_shape_2d.h"
 #include "cspace/geometry/types_2d.h"
 
@@ -22,5 +23,13 @@ std::string RenderSvg(const std::vector<geometry::RoundedShape2>& obstacles,
                       const geometry::PolygonSet* c_obstacles,
                       const std::vector<geometry::Point2>& path,
                       const std::vector<geometry::RoundedShape2>& footprints = {});
+
+// Slice k (z layer; 0 in 2D) of a C-space grid: its set cells translucent
+// red (group "cspace"), over the obstacle's cells in grey (group
+// "obstacle", when given; same frame), in world units with y up, the
+// frame outlined. Each row's runs of set cells are one rectangle each.
+// Precondition: 0 <= k < nz. O(cells of the slice).
+std::string RenderGridSliceSvg(const geometry::BitGrid& cspace, int k,
+                               const geometry::BitGrid* obstacle = nullptr);
 
 }  // namespace cspace::server::internal

@@ -10,6 +10,7 @@
 #include "cspace/geometry/grid_mesh.h"
 #include "cspace/server/problem.h"
 #include "cspace/server/scene_store.h"
+#include "render_svg.h"
 #include "route_support.h"
 #include "route_table_internal.h"
 #include "routes.h"
@@ -115,16 +116,54 @@ ApiResponse StatelessSolids(const RequestContext& ctx) {
   return ApiResponse{200, "model/obj", std::move(text), {}};
 }
 
-// A grid use case: its document as JSON, or (3D) the boundary of its set
-// cells as Wavefront OBJ (MarchingTetrahedra).
+// A grid answer's picture: "format": "svg" (or ?format=svg), with "slice"
+// the z layer (3D; the middle one by default). Both members are taken out of
+// the body before the use case reads it. -1: not asked for.
+int SvgSlice(const ApiRequest& request, Json& body) {
+  bool svg = request.format == "svg";
+  if (body.is_object() && body.contains("format") && body["format"] == "svg") {
+    svg = true;
+    body.erase("format");
+  }
+  const Json* slice = body.is_object() && body.contains("slice") ? &body["slice"] : nullptr;
+  if (slice != nullptr && !svg) throw SchemaViolation("/slice", "slice goes with format svg");
+  if (!svg) return -1;
+  int k = -2;  // the middle layer, once the frame is known
+  if (slice != nullptr) {
+    if (!slice->is_number_integer() || slice->get<long long>() < 0 ||
+        slice->get<long long>() > 1000000) {
+      throw SchemaViolation("/slice", "expected a layer index from 0");
+    }
+    k = static_cast<int>(slice->get<long long>());
+    body.erase("slice");
+  }
+  return k;
+}
+
+// A grid use case: its document as JSON, (3D) the boundary of its set cells
+// as Wavefront OBJ (MarchingTetrahedra), or a slice as SVG.
 template <GridAnswer (*UseCase)(const Json&, const RequestContext&)>
 ApiResponse StatelessGrid(const RequestContext& ctx) {
-  bool obj = false;
-  const Json body = StatelessBody(ctx, &obj);
+  Json body = ParseBodyOf(ctx);
+  ApiRequest request = ctx.request;
+  const int slice = SvgSlice(request, body);
+  if (slice != -1) request.format.clear();
+  const bool obj = WantsObj(ctx.route, request, body);
   const GridAnswer out = UseCase(body, ctx);
+  const geometry::GridFrame& f = out.cells.frame();
+  if (slice != -1) {
+    const int k = slice == -2 ? f.nz / 2 : slice;
+    if (k >= f.nz) {
+      throw SchemaViolation("/slice", "the frame has " + std::to_string(f.nz) + " layers");
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    std::string svg = RenderGridSliceSvg(out.cells, k, &out.obstacle);
+    if (ctx.times) ctx.times->encode_ms += ElapsedMs(t0);
+    return ApiResponse{200, "image/svg+xml", std::move(svg), {}};
+  }
   if (!obj) return DocumentResponse(ctx, 200, out.document);
-  if (out.cells.frame().Dimension() != 3) {
-    throw SchemaViolation("/format", "OBJ meshes a 3D grid; a 2D frame answers JSON only");
+  if (f.Dimension() != 3) {
+    throw SchemaViolation("/format", "OBJ meshes a 3D grid; a 2D frame answers JSON or SVG");
   }
   const auto t0 = std::chrono::steady_clock::now();
   std::string text = EncodeObj(geometry::MarchingTetrahedra(out.cells),

@@ -42,6 +42,7 @@ Json HandlePlanSe2(const Json& body, const RequestContext& ctx);
 struct GridAnswer {
   Json document;
   geometry::BitGrid cells;
+  geometry::BitGrid obstacle;  // the obstacle's cells (the SVG slice draws them beneath)
 };
 GridAnswer HandleCspaceGrid(const Json& body, const RequestContext& ctx);
 GridAnswer HandleMinkowskiImplicit(const Json& body, const RequestContext& ctx);
@@ -86,6 +87,7 @@ ApiResponse DocumentResponse(const RequestContext& ctx, int status, const Json& 
 // A C-space grid by volume translation and what it was made from.
 struct GridCspace {
   geometry::BitGrid cells;
+  geometry::BitGrid obstacle;
   std::size_t obstacle_cells = 0;
   std::size_t robot_offsets = 0;
   std::string robot_form;    // solid, polygon, polytope or cells

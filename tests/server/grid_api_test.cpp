@@ -195,6 +195,48 @@ TEST(GridApi, ObjIsTheBoundaryMesh) {
   EXPECT_EQ(Unprocessable("/v1/cspace/grid", flat).first, "/format");
 }
 
+// The cells of the SVG group `id`: its rectangles' widths in cells, summed.
+std::size_t SvgCells(const std::string& svg, const std::string& id, double cell) {
+  const std::size_t begin = svg.find("<g id=\"" + id + "\"");
+  const std::size_t end = svg.find("</g>", begin);
+  std::size_t cells = 0;
+  for (std::size_t at = svg.find("width=\"", begin); at < end; at = svg.find("width=\"", at + 1)) {
+    cells += static_cast<std::size_t>(std::lround(std::stod(svg.substr(at + 7)) / cell));
+  }
+  return cells;
+}
+
+// format svg: the slice's C-space cells over its obstacle cells, as many as
+// the JSON answer counts (2D), and a chosen layer in 3D.
+TEST(GridApi, SvgSliceDrawsTheCells) {
+  Json body = {{"frame", {{"origin", {0, 0}}, {"cell", 0.5}, {"size", {30, 20}}}},
+               {"obstacle", {{"solid", {{"sphere", {{"center", {7, 5}}, {"radius", 2}}}}}}},
+               {"robot", {{"polygon", {{-1, -0.5}, {1, -0.5}, {1, 0.5}, {-1, 0.5}}}}}};
+  const Json j = Ok("/v1/cspace/grid", body, "cspacegrid");
+  body["format"] = "svg";
+  ExpectConforms("cspacegrid.request.schema.json", body);
+  const ApiResponse r = Post("/v1/cspace/grid", body);
+  ASSERT_EQ(r.status, 200) << r.body.substr(0, 200);
+  EXPECT_EQ(r.content_type, "image/svg+xml");
+  EXPECT_EQ(SvgCells(r.body, "cspace", 0.5), j["occupied"].get<std::size_t>());
+  EXPECT_EQ(SvgCells(r.body, "obstacle", 0.5), j["stats"]["obstacle_cells"].get<std::size_t>());
+  Json three = {{"frame", {{"origin", {-1, -1, -1}}, {"cell", 0.1}, {"size", {20, 20, 20}}}},
+                {"a", {{"sphere", {{"center", {0, 0, 0}}, {"radius", 0.5}}}}},
+                {"b", {{"sphere", {{"center", {0, 0, 0}}, {"radius", 0.2}}}}},
+                {"format", "svg"},
+                {"slice", 19}};
+  const ApiResponse top = Post("/v1/minkowski/implicit", three);
+  ASSERT_EQ(top.status, 200) << top.body.substr(0, 200);
+  EXPECT_NE(top.body.find("slice 19 of 20"), std::string::npos);
+  EXPECT_EQ(SvgCells(top.body, "cspace", 0.1), 0u);  // z in [0.9, 1): beyond radius 0.7
+  three["slice"] = 10;
+  EXPECT_GT(SvgCells(Post("/v1/minkowski/implicit", three).body, "cspace", 0.1), 100u);
+  three["slice"] = 20;
+  EXPECT_EQ(Unprocessable("/v1/minkowski/implicit", three).first, "/slice");
+  three.erase("format");
+  EXPECT_EQ(Unprocessable("/v1/minkowski/implicit", three).first, "/slice");
+}
+
 TEST(GridApi, SignedDistanceGridAndPolygonRobot) {
   // The SDF of a disk of radius 0.3 at the centre of [0, 1]^2, 20 x 20 cells.
   Json sdf = Json::array();

@@ -94,6 +94,10 @@ TEST(WebE2e, PagePlansOnAStoredSceneInHeadlessChromium) {
   EXPECT_GE(std::count(points.begin(), points.end(), ','), 2) << points;  // at least two points
   EXPECT_NE(dom.find("<g id=\"c-obstacles\"><path"), std::string::npos) << "no C-obstacles drawn";
   EXPECT_NE(dom.find("demo: a room with furniture"), std::string::npos) << "scene list missing";
+  // The grid panel drew its slice of the G surface (+) sphere.
+  EXPECT_NE(dom.find("<div id=\"grid-view\" data-state=\"drawn\"><svg"), std::string::npos)
+      << "no grid slice drawn";
+  EXPECT_NE(dom.find("<g id=\"cspace\""), std::string::npos);
   // The server answered the page's requests: the scene's C-space was computed once and reused.
   const std::string metrics = c.Get("/metrics")->body;
   EXPECT_NE(metrics.find("route=\"/v1/scenes/{id}/plan\",status=\"200\"} 1"), std::string::npos)
