@@ -95,6 +95,28 @@ gm::BitGrid GridFromRows(const Json& j, const std::string& p, const gm::GridFram
   return g;
 }
 
+// {"values": [0 or 1, ...]}: one per cell of the frame, x fastest; 1 is blocked.
+gm::BitGrid GridFromValues(const Json& j, const std::string& p, const gm::GridFrame& f) {
+  if (!j.is_array() || j.size() != f.Cells()) {
+    throw SchemaViolation(p, "expected " + std::to_string(f.Cells()) +
+                                 " values (0 free, 1 blocked), one per cell of the frame");
+  }
+  gm::BitGrid g(f);
+  std::size_t n = 0;
+  for (int k = 0; k < f.nz; ++k) {
+    for (int jj = 0; jj < f.ny; ++jj) {
+      for (int i = 0; i < f.nx; ++i, ++n) {
+        const Json& v = j[n];
+        if (!v.is_number_integer() || (v.get<long long>() != 0 && v.get<long long>() != 1)) {
+          throw SchemaViolation(p + "/" + std::to_string(n), "expected 0 (free) or 1 (blocked)");
+        }
+        if (v.get<long long>() == 1) g.Set(i, jj, k);
+      }
+    }
+  }
+  return g;
+}
+
 // {"movingai": text}: a Moving AI map of the frame's size; its row y is the
 // row of cells (i, y), as for rows.
 gm::BitGrid GridFromMovingAi(const Json& j, const std::string& p, const gm::GridFrame& f,
@@ -146,7 +168,7 @@ gm::BitGrid GridFromSdf(const Json& j, const std::string& p, const gm::GridFrame
 gm::BitGrid ReadObstacle(const Json& j, const std::string& p, const gm::GridFrame& f,
                          const ApiLimits& limits, const gm::Deadline& deadline) {
   if (!j.is_object() || j.size() != 1) {
-    throw SchemaViolation(p, "expected one of solid, bits, rows, movingai or sdf");
+    throw SchemaViolation(p, "expected one of solid, bits, values, rows, movingai or sdf");
   }
   const std::string kind = j.begin().key();
   const Json& v = j.begin().value();
@@ -158,8 +180,9 @@ gm::BitGrid ReadObstacle(const Json& j, const std::string& p, const gm::GridFram
   if (kind == "movingai") return GridFromMovingAi(v, p + "/movingai", f, limits);
   if (kind == "rows") return GridFromRows(v, p + "/rows", f, limits);
   if (kind == "sdf") return GridFromSdf(v, p + "/sdf", f);
-  throw SchemaViolation(p + "/" + kind,
-                        "unknown obstacle form; expected solid, bits, rows, movingai or sdf");
+  if (kind == "values") return GridFromValues(v, p + "/values", f);
+  throw SchemaViolation(
+      p + "/" + kind, "unknown obstacle form; expected solid, bits, values, rows, movingai or sdf");
 }
 
 // The half-spaces n . r <= n . v0 of a convex polygon's edges (CCW), clipped

@@ -254,6 +254,15 @@ TEST(GridApi, SignedDistanceGridAndPolygonRobot) {
   EXPECT_EQ(j["cells"][10].get<std::string>()[10], '@');
   EXPECT_EQ(j["cells"][0].get<std::string>()[0], '.');
   EXPECT_EQ(j["robot"]["form"], "polygon");
+  // The same map as 0/1 values (blocked where the SDF is at most half a diagonal).
+  Json values = Json::array();
+  for (const Json& d : sdf) values.push_back(d.get<double>() <= 0.05 * std::sqrt(0.5) ? 1 : 0);
+  Json as_values = body;
+  as_values["obstacle"] = {{"values", values}};
+  EXPECT_EQ(Ok("/v1/cspace/grid", as_values, "cspacegrid")["cells"], j["cells"]);
+  values[3] = 2;
+  as_values["obstacle"] = {{"values", values}};
+  EXPECT_EQ(Unprocessable("/v1/cspace/grid", as_values).first, "/obstacle/values/3");
 }
 
 double SegmentDistance2(double cx, double cy, const Json& a, const Json& b) {
