@@ -33,9 +33,9 @@ struct ImplicitSolid::Node {
   double Value(const Point3& r) const;
   // psi at start + i * step for i < n, into out.
   void ValueRow(const Point3& start, const Point3& step, int n, double* out) const;
-  // Bounds of psi over the balls of radius rho about start + i * step.
-  void RangeRow(const Point3& start, const Point3& step, int n, double rho, double* lo,
-                double* hi) const;
+  // Bounds of psi over the points within e (per axis) and rho of start + i * step.
+  void RangeRow(const Point3& start, const Point3& step, int n, const Point3& e, double rho,
+                double* lo, double* hi) const;
   std::optional<Box3> Bounds() const;
 };
 
@@ -207,12 +207,12 @@ void Node::ValueRow(const Point3& start, const Point3& step, int n, double* out)
   }
 }
 
-void Node::RangeRow(const Point3& start, const Point3& step, int n, double rho, double* lo,
-                    double* hi) const {
+void Node::RangeRow(const Point3& start, const Point3& step, int n, const Point3& e, double rho,
+                    double* lo, double* hi) const {
   switch (kind) {
     case Kind::kPeriodic: {
-      // Taylor with remainder: |psi(c + d) - psi(c) - grad . d| <= curvature |d|^2 / 2,
-      // and never looser than the Lipschitz bound.
+      // Taylor with remainder: |psi(c + d) - psi(c) - grad . d| <= curvature |d|^2 / 2 with
+      // |grad . d| <= sum |grad_i| e_i; never looser than the Lipschitz bound.
       std::vector<double> g(3 * static_cast<std::size_t>(n), 0.0);
       ValueRow(start, step, n, lo);
       for (const PeriodicTerm& t : terms) {
@@ -222,8 +222,10 @@ void Node::RangeRow(const Point3& start, const Point3& step, int n, double rho, 
       }
       for (int i = 0; i < n; ++i) {
         const double* gi = g.data() + 3 * i;
-        const double spread = std::min(
-            lipschitz * rho, Length(gi[0], gi[1], gi[2]) * rho + 0.5 * curvature * rho * rho);
+        const double linear =
+            std::min(Length(gi[0], gi[1], gi[2]) * rho,
+                     std::abs(gi[0]) * e.x + std::abs(gi[1]) * e.y + std::abs(gi[2]) * e.z);
+        const double spread = std::min(lipschitz * rho, linear + 0.5 * curvature * rho * rho);
         hi[i] = lo[i] + spread;
         lo[i] -= spread;
       }
@@ -232,9 +234,9 @@ void Node::RangeRow(const Point3& start, const Point3& step, int n, double rho, 
     case Kind::kUnion:
     case Kind::kIntersection:
     case Kind::kDifference: {
-      a->RangeRow(start, step, n, rho, lo, hi);
+      a->RangeRow(start, step, n, e, rho, lo, hi);
       std::vector<double> lo_b(static_cast<std::size_t>(n)), hi_b(static_cast<std::size_t>(n));
-      b->RangeRow(start, step, n, rho, lo_b.data(), hi_b.data());
+      b->RangeRow(start, step, n, e, rho, lo_b.data(), hi_b.data());
       for (int i = 0; i < n; ++i) {
         if (kind == Kind::kUnion) {
           lo[i] = std::min(lo[i], lo_b[i]), hi[i] = std::min(hi[i], hi_b[i]);
@@ -246,8 +248,34 @@ void Node::RangeRow(const Point3& start, const Point3& step, int n, double rho, 
       }
       return;
     }
-    case Kind::kTransform:
-      a->RangeRow(Apply(inverse, start), ApplyLinear(inverse, step), n, rho * stretch, lo, hi);
+    case Kind::kTransform: {
+      // The region's image lies in the box |m^-1| e and the ball stretch * rho.
+      const auto& m = inverse.m;
+      const Point3 local{
+          std::abs(m[0][0]) * e.x + std::abs(m[0][1]) * e.y + std::abs(m[0][2]) * e.z,
+          std::abs(m[1][0]) * e.x + std::abs(m[1][1]) * e.y + std::abs(m[1][2]) * e.z,
+          std::abs(m[2][0]) * e.x + std::abs(m[2][1]) * e.y + std::abs(m[2][2]) * e.z};
+      a->RangeRow(Apply(inverse, start), ApplyLinear(inverse, step), n, local, rho * stretch, lo,
+                  hi);
+      return;
+    }
+    case Kind::kHalfSpace: {
+      // The support of the box in the normal's direction.
+      const double spread = std::min(
+          rho, (std::abs(p[0]) * e.x + std::abs(p[1]) * e.y + std::abs(p[2]) * e.z) / p[4]);
+      ValueRow(start, step, n, lo);
+      for (int i = 0; i < n; ++i) hi[i] = lo[i] + spread, lo[i] -= spread;
+      return;
+    }
+    case Kind::kBox:
+      // Below: the box grown by e (its distance is 0 where the two boxes meet), at the centre.
+      ValueRow(start, step, n, hi);
+      for (int i = 0; i < n; ++i) {
+        const Point3 c{start.x + i * step.x, start.y + i * step.y, start.z + i * step.z};
+        const double grown[6] = {p[0], p[1], p[2], p[3] + e.x, p[4] + e.y, p[5] + e.z};
+        lo[i] = std::max(hi[i] - rho, BoxDistance(grown, c));
+        hi[i] += rho;
+      }
       return;
     default:
       // The distance primitives are 1-Lipschitz.
@@ -401,9 +429,9 @@ double ImplicitSolid::Value(const Point3& p) const { return root_->Value(p); }
 void ImplicitSolid::ValueRow(const Point3& start, const Point3& step, int n, double* out) const {
   root_->ValueRow(start, step, n, out);
 }
-void ImplicitSolid::RangeRow(const Point3& start, const Point3& step, int n, double rho, double* lo,
-                             double* hi) const {
-  root_->RangeRow(start, step, n, rho, lo, hi);
+void ImplicitSolid::RangeRow(const Point3& start, const Point3& step, int n, const Point3& e,
+                             double rho, double* lo, double* hi) const {
+  root_->RangeRow(start, step, n, e, rho, lo, hi);
 }
 double ImplicitSolid::Lipschitz() const { return root_->lipschitz; }
 double ImplicitSolid::Magnitude() const { return root_->magnitude; }

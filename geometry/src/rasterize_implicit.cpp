@@ -64,7 +64,7 @@ BlockState DecideBlock(const ImplicitSolid& solid, const GridFrame& f, const Bou
                ez = flat ? 0.0 : 0.5 * (hi[2] - lo[2]) * f.cell;
   const double rho_b = std::sqrt(ex * ex + ey * ey + ez * ez);
   double below = 0, above = 0;
-  solid.RangeRow(c, {0, 0, 0}, 1, rho_b, &below, &above);
+  solid.RangeRow(c, {0, 0, 0}, 1, {ex, ey, ez}, rho_b, &below, &above);
   const double slack = 2 * bound.Slack(0.5 * (below + above), MaxAbs(c), rho_b);
   if (below > slack) return BlockState::kEmpty;
   if (above < -slack) return BlockState::kFull;
@@ -79,7 +79,9 @@ void RasterizeRun(const ImplicitSolid& solid, const GridFrame& f, const Bound& b
   lo.resize(static_cast<std::size_t>(n));
   hi.resize(static_cast<std::size_t>(n));
   const Point3 start = f.Center(i0, j, k);
-  solid.RangeRow(start, {f.cell, 0, 0}, n, bound.rho, lo.data(), hi.data());
+  const double half = 0.5 * f.cell;
+  solid.RangeRow(start, {f.cell, 0, 0}, n, {half, half, f.Dimension() == 2 ? 0.0 : half}, bound.rho,
+                 lo.data(), hi.data());
   const double at = std::max(MaxAbs(start), MaxAbs(f.Center(i1 - 1, j, k)));
   for (int i = 0; i < n; ++i) {
     const double v = lo[static_cast<std::size_t>(i)];

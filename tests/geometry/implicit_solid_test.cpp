@@ -87,17 +87,24 @@ TEST(ImplicitSolid, LipschitzBoundHolds) {
   EXPECT_NEAR(Family(PeriodicFamily::kP).Lipschitz(), 3 * 2 * kPi, 1e-12);
 }
 
-// RangeRow's bounds hold on random points of each ball, for every kind of
-// node, and for a periodic model on a small ball they are far tighter than
-// the Lipschitz bound alone.
-TEST(ImplicitSolid, RangeBoundsHoldOnTheBall) {
+// RangeRow's bounds hold on random points of each region (a box within a
+// ball), for every kind of node, and for a periodic model on a small one
+// they are far tighter than the Lipschitz bound alone.
+TEST(ImplicitSolid, RangeBoundsHoldOnTheCell) {
   Affine3 shear;
   shear.m[0][1] = 0.7;
   shear.m[2][2] = 0.5;
   const ImplicitSolid box = ImplicitSolid::Box({-0.3, -0.2, -0.1}, {0.4, 0.3, 0.2});
+  Affine3 turn;
+  turn.m[0][0] = std::cos(0.5), turn.m[0][1] = -std::sin(0.5);
+  turn.m[1][0] = std::sin(0.5), turn.m[1][1] = std::cos(0.5);
   const std::vector<ImplicitSolid> solids = {
       ImplicitSolid::Sphere({0.1, 0.2, 0.3}, 0.4),
       ImplicitSolid::Torus({0, 0, 0.1}, 0.5, 0.15),
+      box,
+      ImplicitSolid::HalfSpace({1, -2, 0.5}, 0.1),
+      ImplicitSolid::Transformed(box, turn).value(),
+      ImplicitSolid::Transformed(ImplicitSolid::HalfSpace({1, 0, 0}, 0.2), shear).value(),
       Family(PeriodicFamily::kG),
       Family(PeriodicFamily::kIwp, 0.7),
       ImplicitSolid::Intersection(Family(PeriodicFamily::kD), box),
@@ -110,15 +117,17 @@ TEST(ImplicitSolid, RangeBoundsHoldOnTheBall) {
   for (std::size_t s = 0; s < solids.size(); ++s) {
     for (int n = 0; n < 400; ++n) {
       const Point3 c{u(rng), u(rng), u(rng)}, step{0.013, 0, 0};
-      const double rho = radius(rng);
+      const Point3 e{radius(rng), radius(rng), n % 4 == 0 ? 0.0 : radius(rng)};
+      const double rho = std::sqrt(e.x * e.x + e.y * e.y + e.z * e.z);
       double lo[4], hi[4];
-      solids[s].RangeRow(c, step, 4, rho, lo, hi);
+      solids[s].RangeRow(c, step, 4, e, rho, lo, hi);
+      std::uniform_real_distribution<double> w(-1, 1);
       for (int i = 0; i < 4; ++i) {
         for (int m = 0; m < 20; ++m) {
-          Point3 d{u(rng), u(rng), u(rng)};
-          const double len = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
-          const double t = rho * std::cbrt(std::uniform_real_distribution<double>(0, 1)(rng)) / len;
-          const Point3 p{c.x + i * step.x + d.x * t, c.y + d.y * t, c.z + d.z * t};
+          // Corners and faces of the box too.
+          const double fx = m % 5 == 0 ? (m % 2 ? 1 : -1) : w(rng), fy = w(rng),
+                       fz = m % 3 == 0 ? -1 : w(rng);
+          const Point3 p{c.x + i * step.x + fx * e.x, c.y + fy * e.y, c.z + fz * e.z};
           const double v = solids[s].Value(p);
           ASSERT_LE(lo[i], v + 1e-12) << "solid " << s;
           ASSERT_GE(hi[i], v - 1e-12) << "solid " << s;
@@ -128,7 +137,7 @@ TEST(ImplicitSolid, RangeBoundsHoldOnTheBall) {
   }
   double lo = 0, hi = 0;
   const ImplicitSolid g = Family(PeriodicFamily::kG);
-  g.RangeRow({0.1, 0.2, 0.3}, {0, 0, 0}, 1, 0.01, &lo, &hi);
+  g.RangeRow({0.1, 0.2, 0.3}, {0, 0, 0}, 1, {0.006, 0.006, 0.006}, 0.01, &lo, &hi);
   EXPECT_LT(hi - lo, 0.5 * 2 * g.Lipschitz() * 0.01);
 }
 
@@ -233,6 +242,19 @@ TEST(Rasterize, PeriodicSolidIsNeverUnder) {
       ASSERT_TRUE(grid.value().Get(i, j, k)) << "dim " << dim << " point " << p.x << " " << p.y;
     }
     EXPECT_GT(inside, 50000);
+  }
+}
+
+// An axis-parallel box on the cells' lines: the cells whose closed boxes
+// meet it, no ring more (the box's own bound, not the half diagonal's).
+TEST(Rasterize, AlignedBoxIsItsClosedCells) {
+  const GridFrame f{{0, 0, 0}, 0.125, 16, 16, 1};
+  const auto g = RasterizeConservative(ImplicitSolid::Box({0.25, 0.5, -1}, {0.75, 1.0, 1}), f, {});
+  ASSERT_TRUE(g.ok());
+  for (int j = 0; j < 16; ++j) {
+    for (int i = 0; i < 16; ++i) {
+      EXPECT_EQ(g.value().Get(i, j, 0), i >= 1 && i <= 6 && j >= 3 && j <= 8) << i << " " << j;
+    }
   }
 }
 

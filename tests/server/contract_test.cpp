@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <tuple>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -210,6 +211,26 @@ TEST(Contract, ThreeDRequestsAndResponsesMatchTheirSchemas) {
   Json bad = m;
   bad["a"]["extra"] = 1;
   EXPECT_FALSE(Schemas().Check("minkowski3d.request.schema.json", bad).empty());
+}
+
+// The grid routes' example files (README, CLI) and their answers.
+TEST(Contract, GridRequestsAndResponsesMatchTheirSchemas) {
+  for (const auto& [file, route, schema] :
+       {std::tuple{"cspacegrid_room.json", "/v1/cspace/grid", "cspacegrid"},
+        std::tuple{"minkowskiimplicit_fig8c.json", "/v1/minkowski/implicit",
+                   "minkowskiimplicit"}}) {
+    const Json body = ReadJson(std::string(CSPACE_TEST_DATA_DIR) + "/" + file);
+    const auto errors = Schemas().Check(std::string(schema) + ".request.schema.json", body);
+    EXPECT_TRUE(errors.empty()) << file << ": " << (errors.empty() ? "" : errors[0]);
+    const ApiResponse r = Api().Handle({"POST", route, body.dump()});
+    ASSERT_EQ(r.status, 200) << r.body.substr(0, 300);
+    ExpectConforms(std::string(schema) + ".response.schema.json", r.body);
+  }
+  Json bad = ReadJson(std::string(CSPACE_TEST_DATA_DIR) + "/minkowskiimplicit_fig8c.json");
+  bad["a"]["periodic"]["family"] = "Q";
+  EXPECT_FALSE(Schemas().Check("minkowskiimplicit.request.schema.json", bad).empty());
+  bad["a"] = {{"periodic", {{"family", "G"}}}, {"sphere", {{"center", {0, 0}}, {"radius", 1}}}};
+  EXPECT_FALSE(Schemas().Check("minkowskiimplicit.request.schema.json", bad).empty());
 }
 
 TEST(Contract, SceneRoutesMatchTheirSchemas) {

@@ -89,16 +89,18 @@ class ImplicitSolid {
   // costs two std::cos per 64 points (an angle recurrence between them, within
   // 64^2 * 4 eps |mu| of the direct value). O(n * (nodes + terms)).
   void ValueRow(const Point3& start, const Point3& step, int n, double* out) const;
-  // lo[i] <= psi <= hi[i] on the closed ball of radius rho about
-  // start + i * step, for 0 <= i < n (before the rounding of the
-  // evaluation, which RasterizeConservative's slack covers): psi -+ rho for
-  // the distance primitives; psi -+ min(L rho, |grad psi| rho + H rho^2 / 2)
-  // for a periodic model, H = sum |mu| (2 pi kappa |p|)^2 bounding its
-  // Hessian (Taylor's remainder); min, max and max(a, -b) of the children's
-  // bounds under CSG; the child's with rho times the Frobenius norm of m^-1
-  // under a transform. O(n * (nodes + terms)).
-  void RangeRow(const Point3& start, const Point3& step, int n, double rho, double* lo,
-                double* hi) const;
+  // lo[i] <= psi <= hi[i] on the points within e of start + i * step on
+  // every axis and within rho of it (a cell: e its half sides, rho its half
+  // diagonal), for 0 <= i < n, before the rounding of the evaluation (which
+  // RasterizeConservative's slack covers): psi -+ rho for the distance
+  // primitives, tightened to the box's support for a half-space and to the
+  // distance of the box grown by e for a box; for a periodic model psi -+
+  // min(L rho, sum |grad_i| e_i + H rho^2 / 2), H = sum |mu| (2 pi kappa |p|)^2
+  // bounding its Hessian (Taylor's remainder); min, max and max(a, -b) of the
+  // children's bounds under CSG; under a transform the child's over |m^-1| e
+  // and rho times the Frobenius norm of m^-1. O(n * (nodes + terms)).
+  void RangeRow(const Point3& start, const Point3& step, int n, const Point3& e, double rho,
+                double* lo, double* hi) const;
   // Sum |mu| of the periodic terms (max over CSG children): the scale of
   // psi's rounding error.
   double Magnitude() const;
@@ -120,7 +122,7 @@ class ImplicitSolid {
 
 // Conservative rasterisation: sets every cell of `frame` that may meet the
 // solid, deciding each (half-open) cell by the lower bound of RangeRow over
-// the ball of its half diagonal rho about its centre: lo <= slack, slack
+// the cell (half sides e, half diagonal rho, about its centre): lo <= slack, slack
 // 1e-9 (1 + |psi| + L rho + Magnitude() + |centre|) for the rounding of
 // psi's evaluation. So every cell that meets the solid is set; a set cell's
 // centre has psi <= L rho (for the distance primitives: it lies within rho
