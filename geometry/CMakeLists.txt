@@ -35,6 +35,7 @@ add_library(cspace_geometry
   src/volume_translation.cpp
   src/chebyshev.cpp
   src/grid_mesh.cpp
+  src/normal_matching.cpp
 )
 add_library(cspace::geometry ALIAS cspace_geometry)
 set_target_properties(cspace_geometry PROPERTIES EXPORT_NAME geometry)

@@ -38,6 +38,7 @@ cspace_test(geometry_test
   geometry/volume_translation_test.cpp
   geometry/chebyshev_test.cpp
   geometry/grid_mesh_test.cpp
+  geometry/normal_matching_test.cpp
 )
 target_link_libraries(geometry_test PRIVATE cspace::geometry cspace_testsupport)
 # Internals tested through their own headers (arrangement, winding trim, sphere predicates, overlay).

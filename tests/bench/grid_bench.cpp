@@ -7,9 +7,14 @@
 #include <cstdio>
 #include <random>
 
+#include <nlohmann/json.hpp>
+
 #include "bench.h"
 #include "cspace/geometry/implicit_solid.h"
 #include "cspace/geometry/volume_translation.h"
+#include "cspace/server/base64.h"
+#include "server_process.h"
+#include "server_timing.h"
 
 namespace cspace::bench {
 namespace {
@@ -44,11 +49,14 @@ struct Case {
   const char* name;
   gm::BitGrid obstacle;
   std::vector<gm::CellOffset> offsets;
-  gm::CellWindow window;  // where the direct loop runs
-  double prepare_s = 0;   // rasterising the solids, not part of either side
+  gm::CellWindow window;        // where the direct loop runs
+  double prepare_s = 0;         // rasterising the solids, not part of either side
+  nlohmann::json request = {};  // the same case for POST /v1/cspace/grid (or implicit)
+  const char* route = "/v1/cspace/grid";
+  std::size_t cells = 0;  // the library's answer, which the server's must equal
 };
 
-bool RunCase(const Case& c) {
+bool RunCase(Case& c) {
   const gm::GridFrame& f = c.obstacle.frame();
   auto t0 = std::chrono::steady_clock::now();
   const auto fast = gm::Dilate(c.obstacle, c.offsets, gm::Outside::kFree, {}, 2);
@@ -67,6 +75,7 @@ bool RunCase(const Case& c) {
     }
   }
   const double direct_full_s = direct_s * double(f.Cells()) / window_cells;
+  c.cells = fast.value().Count();
   std::printf("%-34s %9zu %8zu %10.2f %12.1f %10.2f %8.0fx %s\n", c.name, f.Cells(),
               c.offsets.size(), fast_s * 1e3, direct_full_s * 1e3, c.prepare_s * 1e3,
               direct_full_s / fast_s, same ? "identical" : "DIFFERENT");
@@ -77,6 +86,49 @@ gm::CellWindow Window(int x0, int x1, int y0, int y1, int z0, int z1) {
   return {{x0, y0, z0}, {x1, y1, z1}};
 }
 
+nlohmann::json Bits(const gm::BitGrid& g) {
+  const std::vector<std::uint8_t> bytes = g.PackedBytes();
+  return server::Base64Encode(
+      std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+}
+
+nlohmann::json FrameJson(const gm::GridFrame& f) {
+  if (f.Dimension() == 2) {
+    return {{"origin", {f.origin.x, f.origin.y}}, {"cell", f.cell}, {"size", {f.nx, f.ny}}};
+  }
+  return {{"origin", {f.origin.x, f.origin.y, f.origin.z}},
+          {"cell", f.cell},
+          {"size", {f.nx, f.ny, f.nz}}};
+}
+
+// Each case through the real server on loopback: the median wall time of 5
+// requests (after one) and of their Server-Timing total and compute; the
+// answer's cells must be the library's.
+bool RunThroughServer(const std::vector<Case>& cases) {
+  testing::ServerProcess server(CSPACE_SERVER_BIN,
+                                {"--data-dir", "/tmp/cspace-bench-grid", "--no-access-log"});
+  if (!server.ok()) {
+    std::printf("the server did not start\n");
+    return false;
+  }
+  httplib::Client client("127.0.0.1", server.port());
+  client.set_read_timeout(120, 0);
+  std::printf("\nthrough cspace-server on loopback (JSON, one keep-alive client, median of 5)\n");
+  std::printf("%-34s %10s %10s %10s %12s %s\n", "case", "body KiB", "wall ms", "total ms",
+              "compute ms", "cells");
+  bool ok = true;
+  for (const Case& c : cases) {
+    const std::string body = c.request.dump();
+    const Timing t = Measure(client, c.route, body, "application/json", 1, 5);
+    const bool same =
+        t.status == 200 && nlohmann::json::parse(t.body)["occupied"].get<std::size_t>() == c.cells;
+    ok &= same;
+    std::printf("%-34s %10.0f %10.2f %10.2f %12.2f %s\n", c.name, body.size() / 1024.0, t.wall_ms,
+                t.total_ms, t.compute_ms, same ? "identical" : "DIFFERENT");
+  }
+  return ok;
+}
+
 }  // namespace
 
 int RunGrid() {
@@ -84,6 +136,7 @@ int RunGrid() {
   std::printf("%-34s %9s %8s %10s %12s %10s %9s %s\n", "case", "cells", "offsets", "fast ms",
               "direct ms*", "raster ms", "ratio", "window");
   bool ok = true;
+  std::vector<Case> cases;
   {  // 2D 1024^2 map and a 40 x 20-cell polygon footprint (a box of 40 x 20 cells).
     const gm::GridFrame f{{0, 0, 0}, 1.0, 1024, 1024, 1};
     const auto t0 = std::chrono::steady_clock::now();
@@ -92,6 +145,10 @@ int RunGrid() {
     Case c{"2D 1024^2 map (+) 40x20 footprint", Blocks(f, 600, 120, 1), offsets.value(),
            Window(300, 556, 300, 556, 0, 1), Seconds(t0)};
     ok &= RunCase(c);
+    c.request = {{"frame", FrameJson(f)},
+                 {"obstacle", {{"bits", Bits(c.obstacle)}}},
+                 {"robot", {{"solid", {{"box", {{"min", {-20, -10}}, {"max", {20, 10}}}}}}}}};
+    cases.push_back(std::move(c));
   }
   {  // 3D 256^3 occupancy and a 32^3 voxel robot (a ball of cells of radius 16).
     const gm::GridFrame f{{0, 0, 0}, 1.0, 256, 256, 256};
@@ -107,6 +164,12 @@ int RunGrid() {
     Case c{"3D 256^3 occupancy (+) 32^3 voxels", Blocks(f, 300, 40, 2), ball,
            Window(120, 136, 120, 136, 120, 136)};
     ok &= RunCase(c);
+    nlohmann::json cells = nlohmann::json::array();
+    for (const gm::CellOffset& o : ball) cells.push_back({o.dx, o.dy, o.dz});
+    c.request = {{"frame", FrameJson(f)},
+                 {"obstacle", {{"bits", Bits(c.obstacle)}}},
+                 {"robot", {{"cells", cells}}}};
+    cases.push_back(std::move(c));
   }
   for (const int n : {50, 256}) {  // G surface (+) sphere of radius 0.05 on [-1, 0]^3.
     const gm::GridFrame f{{-1, -1, -1}, 1.0 / n, n, n, n};
@@ -121,8 +184,13 @@ int RunGrid() {
            offsets.value(),
            n == 50 ? Window(0, 50, 0, 50, 0, 50) : Window(100, 132, 100, 132, 100, 132), prepare};
     ok &= RunCase(c);
+    c.request = {{"frame", FrameJson(f)},
+                 {"obstacle", {{"solid", {{"periodic", {{"family", "G"}}}}}}},
+                 {"robot", {{"solid", {{"sphere", {{"center", {0, 0, 0}}, {"radius", 0.05}}}}}}}};
+    cases.push_back(std::move(c));
   }
   std::printf("* direct ms: the direct loop's time on the window, scaled to the whole grid\n");
+  ok &= RunThroughServer(cases);
   return ok ? 0 : 1;
 }
 
