@@ -133,7 +133,7 @@ namespace {
 // One rectangle per run of set cells of each row of layer k.
 std::string SliceRuns(const geometry::BitGrid& g, int k, const char* id, const char* style) {
   const geometry::GridFrame& f = g.frame();
-  std::string s = std::string("<g id=\"") + id + "\" " + style + ">\n";
+  std::string s = std::string("<g id=\"") + id + "\" shape-rendering=\"crispEdges\" " + style + ">\n";
   for (int j = 0; j < f.ny; ++j) {
     for (int i = 0; i < f.nx;) {
       if (!g.Get(i, j, k)) {
