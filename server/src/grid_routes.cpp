@@ -4,6 +4,7 @@
 // or voxel robots.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <thread>
 
 #include "cspace/geometry/polytope_3d.h"
@@ -391,12 +392,51 @@ Json GridDocument(const GridCspace& c, bool rows, std::chrono::steady_clock::tim
 
 }  // namespace
 
+namespace {
+
+// A ROS map's cells on the frame it brings (an axis-parallel one: yaw 0):
+// row 0 of the grid at the bottom, as the map's world frame has it.
+gm::BitGrid GridFromRosMap(const pl::RosMap& map, const std::string& prefix) {
+  if (map.frame.yaw != 0) {
+    throw SchemaViolation(prefix + "/obstacle/map/yaml",
+                          "the map is rotated (origin yaw " + std::to_string(map.frame.yaw) +
+                              "): a C-space grid's frame is axis-parallel");
+  }
+  const pl::OccupancyGrid& grid = map.grid;
+  gm::BitGrid g(gm::GridFrame{{map.frame.origin.x, map.frame.origin.y, 0},
+                              map.frame.resolution,
+                              grid.width(),
+                              grid.height(),
+                              1});
+  for (int y = 0; y < grid.height(); ++y) {
+    for (int x = 0; x < grid.width(); ++x) {
+      if (grid.Blocked(x, y)) g.Set(x, y, 0);
+    }
+  }
+  return g;
+}
+
+}  // namespace
+
 GridCspace ComputeGridCspace(ObjectReader& reader, const std::string& prefix,
                              const RequestContext& ctx, const gm::Deadline& deadline) {
-  const gm::GridFrame f = ReadFrame(reader, prefix, ctx.limits);
+  const Json& obstacle_json = reader.Required("obstacle");
+  std::optional<gm::BitGrid> from_map;
+  if (obstacle_json.is_object() && obstacle_json.size() == 1 && obstacle_json.contains("map")) {
+    // A ROS map brings its frame: resolution, origin and image size.
+    if (reader.Optional("frame") != nullptr) {
+      throw SchemaViolation(prefix + "/frame",
+                            "a ROS map obstacle brings its own frame: leave frame out");
+    }
+    ObjectReader obstacle_reader(obstacle_json, prefix + "/obstacle");
+    from_map = GridFromRosMap(ReadRosMap(obstacle_reader, ctx, prefix + "/obstacle"), prefix);
+    obstacle_reader.Finish();
+  }
+  const gm::GridFrame f = from_map ? from_map->frame() : ReadFrame(reader, prefix, ctx.limits);
   const gm::Outside outside = ReadOutside(reader, prefix);
   gm::BitGrid obstacle =
-      ReadObstacle(reader.Required("obstacle"), prefix + "/obstacle", f, ctx.limits, deadline);
+      from_map ? std::move(*from_map)
+               : ReadObstacle(obstacle_json, prefix + "/obstacle", f, ctx.limits, deadline);
   Robot robot = ReadRobot(reader.Required("robot"), prefix + "/robot", f, ctx.limits, deadline);
   CheckDilationWork(f, robot.offsets, prefix + "/robot");
   gm::BitGrid out =

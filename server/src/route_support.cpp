@@ -7,6 +7,7 @@
 #include <future>
 
 #include "cspace/geometry/validate_2d.h"
+#include "cspace/server/base64.h"
 #include "json_document.h"
 
 namespace cspace::server::internal {
@@ -213,6 +214,41 @@ void ReserveGridMemory(const RequestContext& ctx, double cells, const std::strin
 double ElapsedMs(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
       .count();
+}
+
+// "map": {"yaml": the map file's text, "pgm": its image in base64,
+// "unknown": "blocked" (default) or "free"}; 422 invalid-grid naming
+// prefix/map/yaml or prefix/map/pgm (with the line or byte) when either is
+// not valid.
+planner::RosMap ReadRosMap(ObjectReader& reader, const RequestContext& ctx,
+                           const std::string& prefix) {
+  const std::string at = prefix + "/map";
+  ObjectReader map_reader(reader.Required("map"), at);
+  const Json& yaml = map_reader.Required("yaml");
+  const Json& pgm = map_reader.Required("pgm");
+  const Json* unknown_json = map_reader.Optional("unknown");
+  map_reader.Finish();
+  if (!yaml.is_string()) throw SchemaViolation(at + "/yaml", "expected the map file's text");
+  if (!pgm.is_string()) throw SchemaViolation(at + "/pgm", "expected the PGM image in base64");
+  planner::UnknownCells unknown = planner::UnknownCells::kBlocked;
+  if (unknown_json != nullptr) {
+    if (*unknown_json == "free") {
+      unknown = planner::UnknownCells::kFree;
+    } else if (*unknown_json != "blocked") {
+      throw SchemaViolation(at + "/unknown", "unknown must be \"blocked\" or \"free\"");
+    }
+  }
+  auto info = planner::ParseRosMapYaml(yaml.get_ref<const std::string&>());
+  if (!info.ok()) ThrowGridError(info.error(), at + "/yaml", at + "/yaml", WithLine(info.error()));
+  std::size_t bad_at = 0;
+  const std::optional<std::string> bytes = Base64Decode(pgm.get_ref<const std::string&>(), &bad_at);
+  if (!bytes) {
+    throw SchemaViolation(at + "/pgm",
+                          "not base64 at character " + std::to_string(bad_at) + " of the image");
+  }
+  auto image = planner::ParsePgm(*bytes, ctx.limits.max_grid_cells);
+  if (!image.ok()) ThrowGridError(image.error(), at + "/pgm", at + "/pgm", WithLine(image.error()));
+  return planner::MakeRosMap(image.value(), info.value(), unknown);
 }
 
 }  // namespace cspace::server::internal

@@ -11,6 +11,7 @@
 #include "cspace/geometry/precision.h"
 #include "cspace/geometry/result.h"
 #include "cspace/geometry/types_2d.h"
+#include "cspace/planner/ros_map.h"
 #include "cspace/server/api.h"
 #include "cspace/server/json_codec.h"
 #include "cspace/server/json_codec_3d.h"
@@ -98,5 +99,12 @@ constexpr double kMaxDilationWords = 4e9;
 
 // Milliseconds since start.
 double ElapsedMs(std::chrono::steady_clock::time_point start);
+
+// A ROS map from reader's "map": {"yaml": the map file's text, "pgm": its
+// image in base64, "unknown": "blocked" (default) or "free"}; 422
+// invalid-grid naming prefix/map/yaml or prefix/map/pgm (with the line or
+// byte) when either is not valid.
+planner::RosMap ReadRosMap(ObjectReader& reader, const RequestContext& ctx,
+                           const std::string& prefix);
 
 }  // namespace cspace::server::internal

@@ -296,38 +296,6 @@ Json PlanSe2OnGrid(ObjectReader& reader, const RequestContext& ctx,
       layers_ms, t0);
 }
 
-// "map": {"yaml": the map file's text, "pgm": its image in base64,
-// "unknown": "blocked" (default) or "free"}; 422 invalid-grid naming
-// /map/yaml or /map/pgm (with the line or byte) when either is not valid.
-pl::RosMap ReadRosMap(ObjectReader& reader, const RequestContext& ctx) {
-  ObjectReader map_reader(reader.Required("map"), "/map");
-  const Json& yaml = map_reader.Required("yaml");
-  const Json& pgm = map_reader.Required("pgm");
-  const Json* unknown_json = map_reader.Optional("unknown");
-  map_reader.Finish();
-  if (!yaml.is_string()) throw SchemaViolation("/map/yaml", "expected the map file's text");
-  if (!pgm.is_string()) throw SchemaViolation("/map/pgm", "expected the PGM image in base64");
-  pl::UnknownCells unknown = pl::UnknownCells::kBlocked;
-  if (unknown_json != nullptr) {
-    if (*unknown_json == "free") {
-      unknown = pl::UnknownCells::kFree;
-    } else if (*unknown_json != "blocked") {
-      throw SchemaViolation("/map/unknown", "unknown must be \"blocked\" or \"free\"");
-    }
-  }
-  auto info = pl::ParseRosMapYaml(yaml.get_ref<const std::string&>());
-  if (!info.ok()) ThrowGridError(info.error(), "/map/yaml", "/map/yaml", WithLine(info.error()));
-  std::size_t bad_at = 0;
-  const std::optional<std::string> bytes = Base64Decode(pgm.get_ref<const std::string&>(), &bad_at);
-  if (!bytes) {
-    throw SchemaViolation("/map/pgm",
-                          "not base64 at character " + std::to_string(bad_at) + " of the image");
-  }
-  auto image = pl::ParsePgm(*bytes, ctx.limits.max_grid_cells);
-  if (!image.ok()) ThrowGridError(image.error(), "/map/pgm", "/map/pgm", WithLine(image.error()));
-  return pl::MakeRosMap(image.value(), info.value(), unknown);
-}
-
 // The ROS map form: the robot (about its reference), start and goal
 // [x, y, theta] in the map's world units; the path likewise.
 Json PlanSe2OnRosMap(ObjectReader& reader, const RequestContext& ctx,
@@ -335,7 +303,7 @@ Json PlanSe2OnRosMap(ObjectReader& reader, const RequestContext& ctx,
   const ApiLimits& limits = ctx.limits;
   Se2Input in;
   ReadSe2Robot(reader, limits, in);
-  const pl::RosMap map = ReadRosMap(reader, ctx);
+  const pl::RosMap map = ReadRosMap(reader, ctx, "");
   pl::MapSe2Query q;
   q.start = DecodePose(reader.Required("start"), "/start");
   q.goal = DecodePose(reader.Required("goal"), "/goal");

@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <random>
 #include <sstream>
@@ -16,6 +18,7 @@
 #include "cspace/geometry/implicit_solid.h"
 #include "cspace/geometry/volume_translation.h"
 #include "cspace/planner/occupancy_grid.h"
+#include "cspace/planner/ros_map.h"
 #include "cspace/server/api.h"
 #include "cspace/server/base64.h"
 
@@ -307,6 +310,49 @@ TEST(GridApi, PlansOnACspaceGrid) {
       Unprocessable("/v1/plan/2d", {{"cspace_grid", bad}, {"start", {0, 0}}, {"goal", {1, 0}}})
           .first,
       "/cspace_grid/robot/solid/sphere/radius");
+}
+
+std::string ReadFileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// A ROS map (PGM + YAML) as the obstacle brings its frame; a cell robot's
+// C-space equals the planner's footprint dilation of the same map.
+TEST(GridApi, RosMapBringsItsFrame) {
+  const std::string dir = std::string(CSPACE_TEST_DATA_DIR) + "/maps/ros/";
+  const std::string pgm = ReadFileBytes(dir + "tb3_sandbox.pgm");
+  const Json map = {{"yaml", ReadFileBytes(dir + "tb3_sandbox.yaml")}, {"pgm", Base64Encode(pgm)}};
+  const Json body = {{"obstacle", {{"map", map}}},
+                     {"robot", {{"cells", {{0, 0}, {1, 0}, {0, 1}, {-1, -1}}}}},
+                     {"outside", "blocked"}};
+  const Json j = Ok("/v1/cspace/grid", body, "cspacegrid");
+  EXPECT_EQ(j["frame"]["cell"], 0.05);
+  EXPECT_EQ(j["frame"]["origin"], Json::array({-10.0, -10.0}));
+  const auto image = planner::ParsePgm(pgm, 1 << 24);
+  const auto info = planner::ParseRosMapYaml(ReadFileBytes(dir + "tb3_sandbox.yaml"));
+  ASSERT_TRUE(image.ok() && info.ok());
+  const planner::RosMap ros =
+      planner::MakeRosMap(image.value(), info.value(), planner::UnknownCells::kBlocked);
+  EXPECT_EQ(j["frame"]["size"], Json::array({ros.grid.width(), ros.grid.height()}));
+  const planner::OccupancyGrid oracle =
+      planner::DilateByOffsets(ros.grid, {{0, 0}, {1, 0}, {0, 1}, {-1, -1}});
+  const std::vector<bool> cells = Cells(j);
+  std::size_t blocked = 0;
+  for (int y = 0; y < ros.grid.height(); ++y) {
+    for (int x = 0; x < ros.grid.width(); ++x) {
+      ASSERT_EQ(cells[std::size_t(y) * ros.grid.width() + x], oracle.Blocked(x, y))
+          << x << " " << y;
+      blocked += oracle.Blocked(x, y);
+    }
+  }
+  EXPECT_EQ(j["occupied"], blocked);
+  Json framed = body;
+  framed["frame"] = {{"origin", {0, 0}}, {"cell", 1}, {"size", {2, 2}}};
+  EXPECT_EQ(Unprocessable("/v1/cspace/grid", framed).first, "/frame");
+  Json bad = body;
+  bad["obstacle"]["map"]["yaml"] = "image: x.pgm\nresolution: [\n";
+  EXPECT_EQ(Unprocessable("/v1/cspace/grid", bad).first, "/obstacle/map/yaml");
 }
 
 TEST(GridApi, ErrorsNameTheMember) {
