@@ -322,14 +322,6 @@ gm::Outside ReadOutside(ObjectReader& reader, const std::string& prefix) {
   throw SchemaViolation(prefix + "/outside", "expected \"free\" or \"blocked\"");
 }
 
-// "encoding": "bits" (default) or "rows" (2D frames only: checked by the caller).
-bool ReadRowsEncoding(ObjectReader& reader) {
-  const Json* e = reader.Optional("encoding");
-  if (e == nullptr || (e->is_string() && e->get<std::string>() == "bits")) return false;
-  if (e->is_string() && e->get<std::string>() == "rows") return true;
-  throw SchemaViolation("/encoding", "expected \"bits\" or \"rows\"");
-}
-
 void CheckRowsEncoding(bool rows, const gm::GridFrame& f) {
   if (rows && f.Dimension() != 2) throw SchemaViolation("/encoding", "rows encode a 2D grid only");
 }
@@ -418,10 +410,9 @@ gm::BitGrid GridFromRosMap(const pl::RosMap& map, const std::string& prefix) {
 
 }  // namespace
 
-GridCspace ComputeGridCspace(ObjectReader& reader, const std::string& prefix,
+gm::BitGrid ReadObstacleGrid(ObjectReader& reader, const std::string& prefix,
                              const RequestContext& ctx, const gm::Deadline& deadline) {
   const Json& obstacle_json = reader.Required("obstacle");
-  std::optional<gm::BitGrid> from_map;
   if (obstacle_json.is_object() && obstacle_json.size() == 1 && obstacle_json.contains("map")) {
     // A ROS map brings its frame: resolution, origin and image size.
     if (reader.Optional("frame") != nullptr) {
@@ -429,14 +420,18 @@ GridCspace ComputeGridCspace(ObjectReader& reader, const std::string& prefix,
                             "a ROS map obstacle brings its own frame: leave frame out");
     }
     ObjectReader obstacle_reader(obstacle_json, prefix + "/obstacle");
-    from_map = GridFromRosMap(ReadRosMap(obstacle_reader, ctx, prefix + "/obstacle"), prefix);
+    gm::BitGrid g = GridFromRosMap(ReadRosMap(obstacle_reader, ctx, prefix + "/obstacle"), prefix);
     obstacle_reader.Finish();
+    return g;
   }
-  const gm::GridFrame f = from_map ? from_map->frame() : ReadFrame(reader, prefix, ctx.limits);
+  const gm::GridFrame f = ReadFrame(reader, prefix, ctx.limits);
+  return ReadObstacle(obstacle_json, prefix + "/obstacle", f, ctx.limits, deadline);
+}
+
+GridCspace CspaceOfGrid(gm::BitGrid obstacle, ObjectReader& reader, const std::string& prefix,
+                        const RequestContext& ctx, const gm::Deadline& deadline) {
+  const gm::GridFrame f = obstacle.frame();
   const gm::Outside outside = ReadOutside(reader, prefix);
-  gm::BitGrid obstacle =
-      from_map ? std::move(*from_map)
-               : ReadObstacle(obstacle_json, prefix + "/obstacle", f, ctx.limits, deadline);
   Robot robot = ReadRobot(reader.Required("robot"), prefix + "/robot", f, ctx.limits, deadline);
   CheckDilationWork(f, robot.offsets, prefix + "/robot");
   gm::BitGrid out =
@@ -446,11 +441,17 @@ GridCspace ComputeGridCspace(ObjectReader& reader, const std::string& prefix,
           robot.offsets.size(), std::move(robot.form), robot.conservative};
 }
 
+GridCspace ComputeGridCspace(ObjectReader& reader, const std::string& prefix,
+                             const RequestContext& ctx, const gm::Deadline& deadline) {
+  return CspaceOfGrid(ReadObstacleGrid(reader, prefix, ctx, deadline), reader, prefix, ctx,
+                      deadline);
+}
+
 GridAnswer HandleCspaceGrid(const Json& body, const RequestContext& ctx) {
   const auto t0 = std::chrono::steady_clock::now();
   ObjectReader reader(body, "");
   const gm::Deadline deadline = ReadDeadline(reader, ctx);
-  const bool rows = ReadRowsEncoding(reader);
+  const bool rows = ReadGridEncoding(reader);
   const GridCspace c = ComputeGridCspace(reader, "", ctx, deadline);
   reader.Finish();
   CheckRowsEncoding(rows, c.cells.frame());
@@ -462,7 +463,7 @@ GridAnswer HandleMinkowskiImplicit(const Json& body, const RequestContext& ctx) 
   ObjectReader reader(body, "");
   const gm::GridFrame f = ReadFrame(reader, "", ctx.limits);
   const gm::Deadline deadline = ReadDeadline(reader, ctx);
-  const bool rows = ReadRowsEncoding(reader);
+  const bool rows = ReadGridEncoding(reader);
   CheckRowsEncoding(rows, f);
   const gm::ImplicitSolid a = DecodeSolid(reader.Required("a"), "/a", kMaxSolidNodes);
   const gm::ImplicitSolid b = DecodeSolid(reader.Required("b"), "/b", kMaxSolidNodes);
@@ -486,40 +487,42 @@ GridAnswer HandleMinkowskiImplicit(const Json& body, const RequestContext& ctx) 
   return {GridDocument(c, rows, t0), c.cells, c.obstacle};
 }
 
-Json PlanOnCspaceGrid(ObjectReader& reader, const RequestContext& ctx, int dimension,
-                      std::chrono::steady_clock::time_point t0) {
+GridPlanQuery ReadGridPlanQuery(ObjectReader& reader, const RequestContext& ctx, int dimension) {
   const auto point = [&](const char* key) {
     const std::string p = std::string("/") + key;
     if (dimension == 3) return DecodePoint3(reader.Required(key), p);
     const gm::Point2 q = DecodePoint2(reader.Required(key), p);
     return gm::Point3{q.x, q.y, 0};
   };
-  const gm::Point3 start = point("start"), goal = point("goal");
-  pl::Search search = pl::Search::kAStar;
+  GridPlanQuery q;
+  q.dimension = dimension;
+  q.start = point("start");
+  q.goal = point("goal");
   if (const Json* s = reader.Optional("search")) {
     const std::string name = s->is_string() ? s->get<std::string>() : "";
     if (name == "any_angle") {
-      search = pl::Search::kAnyAngle;
+      q.search = pl::Search::kAnyAngle;
     } else if (name != "astar") {
       throw SchemaViolation("/search", "on a C-space grid search is \"astar\" or \"any_angle\"");
     }
   }
-  const gm::Deadline deadline = ReadDeadline(reader, ctx);
-  ObjectReader grid_reader(reader.Required("cspace_grid"), "/cspace_grid");
-  const GridCspace c = ComputeGridCspace(grid_reader, "/cspace_grid", ctx, deadline);
-  grid_reader.Finish();
-  reader.Finish();
-  if (c.cells.frame().Dimension() != dimension) {
-    throw SchemaViolation("/cspace_grid/frame/size", dimension == 2
-                                                         ? "/v1/plan/2d plans on a 2D frame"
-                                                         : "/v1/plan/3d plans on a 3D frame");
+  q.deadline = ReadDeadline(reader, ctx);
+  return q;
+}
+
+Json RunGridPlan(const GridCspace& c, const GridPlanQuery& q, const RequestContext& ctx,
+                 const std::string& frame_pointer, std::chrono::steady_clock::time_point t0) {
+  if (c.cells.frame().Dimension() != q.dimension) {
+    throw SchemaViolation(frame_pointer, q.dimension == 2 ? "a 2D plan needs a 2D frame"
+                                                          : "a 3D plan needs a 3D frame");
   }
-  ReserveGridMemory(ctx, static_cast<double>(c.cells.frame().Cells()), "/cspace_grid/frame/size");
+  ReserveGridMemory(ctx, static_cast<double>(c.cells.frame().Cells()), frame_pointer);
   const pl::VoxelGrid grid = pl::VoxelGridFromBits(c.cells);
-  const pl::PathPlan3 plan = pl::Plan(pl::OccupancySpace3{grid}, {start, goal, search, deadline});
+  const pl::PathPlan3 plan =
+      pl::Plan(pl::OccupancySpace3{grid}, {q.start, q.goal, q.search, q.deadline});
   Json path = Json::array();
   for (const gm::Point3& p : plan.path) {
-    path.push_back(dimension == 3 ? Json::array({p.x, p.y, p.z}) : Json::array({p.x, p.y}));
+    path.push_back(q.dimension == 3 ? Json::array({p.x, p.y, p.z}) : Json::array({p.x, p.y}));
   }
   return {{"status", pl::PlanStatusName(plan.status)},
           {"path", std::move(path)},
@@ -533,6 +536,29 @@ Json PlanOnCspaceGrid(ObjectReader& reader, const RequestContext& ctx, int dimen
                              "not checked")},
           {"stats",
            {{"expanded", plan.expanded}, {"cells", plan.cells}, {"elapsed_ms", ElapsedMs(t0)}}}};
+}
+
+Json PlanOnCspaceGrid(ObjectReader& reader, const RequestContext& ctx, int dimension,
+                      std::chrono::steady_clock::time_point t0) {
+  const GridPlanQuery q = ReadGridPlanQuery(reader, ctx, dimension);
+  ObjectReader grid_reader(reader.Required("cspace_grid"), "/cspace_grid");
+  const GridCspace c = ComputeGridCspace(grid_reader, "/cspace_grid", ctx, q.deadline);
+  grid_reader.Finish();
+  reader.Finish();
+  return RunGridPlan(c, q, ctx, "/cspace_grid/frame/size", t0);
+}
+
+Json GridCspaceDocument(const GridCspace& c, bool rows, std::chrono::steady_clock::time_point t0) {
+  CheckRowsEncoding(rows, c.cells.frame());
+  return GridDocument(c, rows, t0);
+}
+
+// "encoding": "bits" (default) or "rows" (2D frames only: checked by the caller).
+bool ReadGridEncoding(ObjectReader& reader) {
+  const Json* e = reader.Optional("encoding");
+  if (e == nullptr || (e->is_string() && e->get<std::string>() == "bits")) return false;
+  if (e->is_string() && e->get<std::string>() == "rows") return true;
+  throw SchemaViolation("/encoding", "expected \"bits\" or \"rows\"");
 }
 
 }  // namespace cspace::server::internal

@@ -93,12 +93,36 @@ struct GridCspace {
   std::string robot_form;    // solid, polygon, polytope or cells
   bool conservative = true;  // continuous placements (false: whole-cell translations)
 };
-// Reads frame, obstacle, robot and outside (cspacegrid.request.schema.json)
-// from reader, its errors naming prefix/...; 422 problems, 503 on timeout.
+// The obstacle's cells on its frame from reader's "frame" and "obstacle"
+// (a ROS map obstacle brings its frame), errors naming prefix/...
+geometry::BitGrid ReadObstacleGrid(ObjectReader& reader, const std::string& prefix,
+                                   const RequestContext& ctx, const geometry::Deadline& deadline);
+// The C-space grid of those cells for reader's "robot" and "outside".
+GridCspace CspaceOfGrid(geometry::BitGrid obstacle, ObjectReader& reader, const std::string& prefix,
+                        const RequestContext& ctx, const geometry::Deadline& deadline);
+// Both: frame, obstacle, robot and outside (cspacegrid.request.schema.json);
+// 422 problems, 503 on timeout.
 GridCspace ComputeGridCspace(ObjectReader& reader, const std::string& prefix,
                              const RequestContext& ctx, const geometry::Deadline& deadline);
+// The answer of /v1/cspace/grid for a computed grid; "encoding" as read by
+// ReadGridEncoding (true: rows, 2D only).
+Json GridCspaceDocument(const GridCspace& c, bool rows, std::chrono::steady_clock::time_point t0);
+bool ReadGridEncoding(ObjectReader& reader);
+
+// start and goal (of `dimension`), search and the deadline of a plan on a grid.
+struct GridPlanQuery {
+  int dimension = 2;
+  geometry::Point3 start, goal;  // z = 0 in 2D
+  planner::Search search = planner::Search::kAStar;
+  geometry::Deadline deadline;
+};
+GridPlanQuery ReadGridPlanQuery(ObjectReader& reader, const RequestContext& ctx, int dimension);
+// The plan on a computed grid (planner::OccupancySpace3), as /v1/plan/2d or
+// /3d answers it; 422 naming frame_pointer when the dimensions differ.
+Json RunGridPlan(const GridCspace& c, const GridPlanQuery& q, const RequestContext& ctx,
+                 const std::string& frame_pointer, std::chrono::steady_clock::time_point t0);
 // /v1/plan/2d and /v1/plan/3d with a "cspace_grid" member: the grid computed,
-// then planned on (planner::OccupancySpace3); start and goal of `dimension`.
+// then planned on; start and goal of `dimension`.
 Json PlanOnCspaceGrid(ObjectReader& reader, const RequestContext& ctx, int dimension,
                       std::chrono::steady_clock::time_point t0);
 

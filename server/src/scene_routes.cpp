@@ -25,11 +25,39 @@ namespace {
 namespace gm = cspace::geometry;
 namespace pl = cspace::planner;
 
+// A grid scene stores {"grid": {"frame", "obstacle"}} where the others store
+// their list of obstacles.
+bool IsGridScene(const Scene& s) { return !s.obstacles.empty() && s.obstacles[0] == '{'; }
+
 Json SceneJson(const Scene& s, bool with_obstacles) {
   Json j = {{"id", s.id},           {"name", s.name},       {"dimension", s.dimension},
             {"version", s.version}, {"created", s.created}, {"updated", s.updated}};
-  if (with_obstacles) j["obstacles"] = Json::parse(s.obstacles);
+  if (with_obstacles) {
+    Json stored = Json::parse(s.obstacles);
+    if (IsGridScene(s)) {
+      j["grid"] = std::move(stored["grid"]);
+    } else {
+      j["obstacles"] = std::move(stored);
+    }
+  }
   return j;
+}
+
+// 422 unsupported for a grid scene: `what` needs polygons or polytopes.
+void RefuseGridScene(const Scene& s, const std::string& what) {
+  if (!IsGridScene(s)) return;
+  throw Problem(422, "unsupported", "Not supported",
+                what + " needs a scene of shapes or bodies; scene " + s.id + " is a grid");
+}
+
+// A grid scene's obstacle cells (validated when stored).
+gm::BitGrid SceneObstacleGrid(const Scene& s, const RequestContext& ctx,
+                              const gm::Deadline& deadline) {
+  const Json stored = ParseDocument(s.obstacles);
+  ObjectReader reader(stored.at("grid"), "/grid");
+  gm::BitGrid g = ReadObstacleGrid(reader, "/grid", ctx, deadline);
+  reader.Finish();
+  return g;
 }
 
 struct SceneBody {
@@ -60,8 +88,28 @@ SceneBody ReadSceneBody(const Json& body, const RequestContext& ctx, bool replac
   if (!dim.is_number_integer() || (dim.get<int>() != 2 && dim.get<int>() != 3)) {
     throw SchemaViolation("/dimension", "dimension must be 2 or 3");
   }
-  const Json& obstacles = reader.Required("obstacles");
+  const Json* grid = reader.Optional("grid");
+  const Json* listed = grid ? reader.Optional("obstacles") : &reader.Required("obstacles");
   reader.Finish();
+  if (grid != nullptr) {
+    if (listed != nullptr) {
+      throw SchemaViolation("/grid", "a scene holds obstacles or a grid, not both");
+    }
+    ObjectReader grid_reader(*grid, "/grid");
+    const gm::BitGrid cells = ReadObstacleGrid(
+        grid_reader, "/grid", ctx,
+        gm::Deadline::In(std::chrono::milliseconds(static_cast<long>(limits.default_timeout_ms))));
+    grid_reader.Finish();
+    if (cells.frame().Dimension() != dim.get<int>()) {
+      throw SchemaViolation("/grid", "the grid's frame is " +
+                                         std::to_string(cells.frame().Dimension()) +
+                                         "D; dimension says " + std::to_string(dim.get<int>()));
+    }
+    Json stored = Json::object();
+    stored["grid"] = *grid;
+    return {name.get<std::string>(), dim.get<int>(), DumpDocument(stored), version};
+  }
+  const Json& obstacles = *listed;
   if (dim.get<int>() == 2) {
     std::vector<std::string> pointers;
     std::size_t vertices = 0;
@@ -196,6 +244,7 @@ std::string RobotKey(const Scene& scene, const std::string& prefix, const Json& 
 std::shared_ptr<const CachedCspace> SceneCspace(const RequestContext& ctx, const Scene& scene,
                                                 ObjectReader& reader, const gm::Deadline& deadline,
                                                 bool* hit) {
+  RefuseGridScene(scene, "this request");
   const Service& service = ctx.service;
   const ApiLimits& limits = ctx.limits;
   const Json& robot = reader.Required("robot");
@@ -246,6 +295,16 @@ ApiResponse PostCspace(const RequestContext& ctx, const Scene& scene, const Json
   const auto t0 = std::chrono::steady_clock::now();
   ObjectReader reader(body, "");
   const gm::Deadline deadline = ReadDeadline(reader, ctx);
+  if (IsGridScene(scene)) {
+    // The scene's cells for the body's robot and outside (/v1/cspace/grid's answer).
+    const bool rows = ReadGridEncoding(reader);
+    const GridCspace c =
+        CspaceOfGrid(SceneObstacleGrid(scene, ctx, deadline), reader, "", ctx, deadline);
+    reader.Finish();
+    Json out = GridCspaceDocument(c, rows, t0);
+    out["stats"]["scene_version"] = scene.version;
+    return DocumentResponse(ctx, 200, out);
+  }
   bool hit = false;
   const auto c = SceneCspace(ctx, scene, reader, deadline, &hit);
   reader.Finish();
@@ -268,6 +327,15 @@ ApiResponse PostPlan(const RequestContext& ctx, const Scene& scene, const Json& 
   ObjectReader reader(body, "");
   bool hit = false;
   Json out;
+  if (IsGridScene(scene)) {
+    const GridPlanQuery q = ReadGridPlanQuery(reader, ctx, scene.dimension);
+    const GridCspace c =
+        CspaceOfGrid(SceneObstacleGrid(scene, ctx, q.deadline), reader, "", ctx, q.deadline);
+    reader.Finish();
+    out = RunGridPlan(c, q, ctx, "/grid/frame", t0);
+    out["stats"]["scene_version"] = scene.version;
+    return DocumentResponse(ctx, 200, out);
+  }
   if (scene.dimension == 2) {
     const Plan2dQuery q = ReadPlan2dQuery(reader, ctx);
     const auto c = SceneCspace(ctx, scene, reader, q.deadline, &hit);
@@ -355,6 +423,7 @@ ApiResponse RenderScene(const RequestContext& ctx, const Scene& scene) {
   if (scene.dimension != 2) {
     throw Problem(422, "unsupported", "Not supported", "pictures are available for 2D scenes only");
   }
+  RefuseGridScene(scene, "render.svg");
   auto param = [&](const char* key) -> std::optional<Json> {
     const auto it = request.query.find(key);
     if (it == request.query.end()) return std::nullopt;
@@ -498,6 +567,7 @@ std::vector<P> RawPoints(const std::string& body, std::size_t count) {
 // distances as float64 (+infinity when the scene has no C-obstacle).
 ApiResponse PostRawQuery(const RequestContext& ctx, const Scene& scene) {
   static_assert(std::endian::native == std::endian::little, "raw points are little-endian");
+  RefuseGridScene(scene, "a point query");
   const auto t0 = std::chrono::steady_clock::now();
   std::size_t count = 0;
   const Json doc = RawQueryDocument(ctx, scene.dimension, &count);
@@ -685,6 +755,7 @@ ApiResponse HandleScenePlanSe2(const RequestContext& ctx) {
     throw SchemaViolation("/robot",
                           "a turning robot plans in a 2D scene; scene " + scene.id + " is 3D");
   }
+  RefuseGridScene(scene, "a turning robot's plan");
   const Json body = ParseBodyOf(ctx);
   ObjectReader reader(body, "");
   Se2Input in;

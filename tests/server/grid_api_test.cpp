@@ -355,6 +355,67 @@ TEST(GridApi, RosMapBringsItsFrame) {
   EXPECT_EQ(Unprocessable("/v1/cspace/grid", bad).first, "/obstacle/map/yaml");
 }
 
+// A scene holding a grid (the real SQLite store): stored and read back,
+// its C-space and a plan for the robot each request names, the same as the
+// stateless routes answer, and the routes that need shapes refused.
+TEST(GridApi, GridScenes) {
+  SceneApi s("cspace-grid-scenes");
+  const Json grid = {
+      {"frame", {{"origin", {0, 0}}, {"cell", 0.5}, {"size", {12, 10}}}},
+      {"obstacle",
+       {{"rows",
+         {"............", "......@.....", "......@.....", "......@.....", "......@.....",
+          "............", "............", "............", "............", "............"}}}}};
+  const Json scene = {{"name", "grid room"}, {"dimension", 2}, {"grid", grid}};
+  ExpectConforms("scene.request.schema.json", scene);
+  const ApiResponse created = s.api->Handle({"POST", "/v1/scenes", scene.dump()});
+  ASSERT_EQ(created.status, 201) << created.body;
+  const Json stored = Json::parse(created.body);
+  const std::string id = stored["id"];
+  const Json got = Json::parse(s.api->Handle({"GET", "/v1/scenes/" + id, ""}).body);
+  ExpectConforms("scene.response.schema.json", got);
+  EXPECT_EQ(got["grid"], grid);
+  EXPECT_FALSE(got.contains("obstacles"));
+  const Json robot = {{"solid", {{"sphere", {{"center", {0, 0}}, {"radius", 0.2}}}}}};
+  const Json cspace_body = {{"robot", robot}, {"encoding", "rows"}};
+  ExpectConforms("scene_cspace.request.schema.json", cspace_body);
+  const ApiResponse c = s.api->Handle({"POST", "/v1/scenes/" + id + "/cspace", cspace_body.dump()});
+  ASSERT_EQ(c.status, 200) << c.body;
+  const Json cj = Json::parse(c.body);
+  ExpectConforms("scene_cspace.response.schema.json", cj);
+  Json direct = grid;
+  direct["robot"] = robot;
+  direct["encoding"] = "rows";
+  EXPECT_EQ(cj["cells"], Ok("/v1/cspace/grid", direct, "cspacegrid")["cells"]);
+  EXPECT_EQ(cj["stats"]["scene_version"], 1);
+  const Json plan_body = {{"robot", robot}, {"start", {0.5, 1.5}}, {"goal", {5.5, 1.5}}};
+  const ApiResponse p = s.api->Handle({"POST", "/v1/scenes/" + id + "/plan", plan_body.dump()});
+  ASSERT_EQ(p.status, 200) << p.body;
+  const Json pj = Json::parse(p.body);
+  ExpectConforms("plan2d.response.schema.json", pj);
+  EXPECT_EQ(pj["status"], "found");
+  for (const Json& q : pj["path"]) {
+    // Around the wall x in [3, 3.5), y in [0.5, 2.5) grown by the robot: the path passes above.
+    EXPECT_FALSE(q[0] > 2.7 && q[0] < 3.8 && q[1] < 2.7) << q;
+  }
+  EXPECT_EQ(s.api->Handle({"GET", "/v1/scenes/" + id + "/render.svg", ""}).status, 422);
+  EXPECT_EQ(s.api
+                ->Handle({"POST", "/v1/scenes/" + id + "/query",
+                          Json({{"robot", robot}, {"points", {{0, 0}}}}).dump()})
+                .status,
+            422);
+  Json both = scene;
+  both["obstacles"] = Json::array();
+  const ApiResponse r1 = s.api->Handle({"POST", "/v1/scenes", both.dump()});
+  EXPECT_EQ(r1.status, 422);
+  EXPECT_NE(r1.body.find("\"/grid\""), std::string::npos) << r1.body;
+  Json wrong = scene;
+  wrong["dimension"] = 3;
+  const ApiResponse r2 = s.api->Handle({"POST", "/v1/scenes", wrong.dump()});
+  EXPECT_EQ(r2.status, 422);
+  EXPECT_NE(r2.body.find("dimension says 3"), std::string::npos) << r2.body;
+}
+
 TEST(GridApi, ErrorsNameTheMember) {
   const Json frame = {{"origin", {0, 0}}, {"cell", 0.1}, {"size", {10, 10}}};
   const Json sphere = {{"sphere", {{"center", {0, 0}}, {"radius", 0.2}}}};

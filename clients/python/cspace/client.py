@@ -359,6 +359,15 @@ class Client:
         return Scene.from_json(self._json("POST", "/v1/scenes",
                                           self._scene_body(name, obstacles, dimension)))
 
+    def create_grid_scene(self, name: str, frame: Optional[Dict[str, Any]],
+                          obstacle: Dict[str, Any], dimension: int = 2) -> Scene:
+        """POST /v1/scenes with a grid: the frame and obstacle of
+        ``cspace_grid`` (frame None for a ROS map obstacle); scene_cspace and
+        scene_plan then take the grid robot forms."""
+        grid = {"obstacle": obstacle} if frame is None else {"frame": frame, "obstacle": obstacle}
+        return Scene.from_json(self._json(
+            "POST", "/v1/scenes", {"name": name, "dimension": dimension, "grid": grid}))
+
     def list_scenes(self, offset: int = 0, limit: int = 100) -> SceneList:
         """GET /v1/scenes: summaries in creation order."""
         j = self._json("GET", "/v1/scenes", query={"offset": str(offset), "limit": str(limit)})

@@ -234,7 +234,8 @@ class Query:
 
 @dataclass
 class Scene:
-    """A stored scene; ``obstacles`` only when the scene itself was fetched."""
+    """A stored scene; ``obstacles`` (or ``grid``, for a grid scene) only when
+    the scene itself was fetched."""
 
     id: str
     name: str
@@ -243,6 +244,7 @@ class Scene:
     created: str
     updated: str
     obstacles: Optional[List[Any]] = None
+    grid: Optional[Dict[str, Any]] = None
 
     @classmethod
     def from_json(cls, j: dict) -> "Scene":
@@ -251,7 +253,7 @@ class Scene:
         if obstacles is not None:
             obstacles = [Polygon.from_json(o) if j["dimension"] == 2 else o for o in obstacles]
         return cls(j["id"], j["name"], j["dimension"], j["version"], j["created"], j["updated"],
-                   obstacles)
+                   obstacles, j.get("grid"))
 
 
 @dataclass

@@ -210,6 +210,10 @@ def test_grid_routes(client):
     with pytest.raises(cspace.InvalidRequest) as e:
         client.cspace_grid(frame, {"solid": {"blob": 1}}, {"cells": [[0, 0]]})
     assert e.value.errors[0].pointer == "/obstacle/solid/blob"
+    scene = client.create_grid_scene("py grid", frame, {"rows": ["........", "...@....",
+                                                                 "........", "........"]})
+    assert client.get_scene(scene.id).grid["obstacle"]["rows"][1] == "...@...."
+    client.delete_scene(scene.id)
 
 
 def test_scene_lifecycle_and_scene_routes(client):
