@@ -47,25 +47,33 @@ gm::BitGrid Solved(gm::Result<gm::BitGrid> r, const std::string& pointer) {
   return std::move(r).value();
 }
 
-// {"bits": base64}: the packed layout of BitGrid::PackedBytes.
+// {"bits": base64}: the packed layout of BitGrid::PackedBytes; in a CBOR or
+// MessagePack body also the bytes themselves (a byte string: no base64).
 gm::BitGrid GridFromBits(const Json& j, const std::string& p, const gm::GridFrame& f) {
-  if (!j.is_string()) throw SchemaViolation(p, "expected a base64 string");
-  std::size_t bad_at = 0;
-  const auto bytes = Base64Decode(j.get_ref<const std::string&>(), &bad_at);
-  if (!bytes) {
-    throw SchemaViolation(p, "not base64: bad character at " + std::to_string(bad_at));
+  std::string decoded;
+  if (j.is_binary() && !IsPackedPoints(j)) {
+    decoded.assign(j.get_binary().begin(), j.get_binary().end());
+  } else if (j.is_string()) {
+    std::size_t bad_at = 0;
+    auto bytes = Base64Decode(j.get_ref<const std::string&>(), &bad_at);
+    if (!bytes) {
+      throw SchemaViolation(p, "not base64: bad character at " + std::to_string(bad_at));
+    }
+    decoded = std::move(*bytes);
+  } else {
+    throw SchemaViolation(p, "expected a base64 string (or, in CBOR or MessagePack, bytes)");
   }
-  if (bytes->size() != (f.Cells() + 7) / 8) {
+  if (decoded.size() != (f.Cells() + 7) / 8) {
     throw SchemaViolation(p, "expected " + std::to_string((f.Cells() + 7) / 8) +
                                  " bytes (one bit per cell of the frame), got " +
-                                 std::to_string(bytes->size()));
+                                 std::to_string(decoded.size()));
   }
   gm::BitGrid g(f);
   std::size_t n = 0;
   for (int k = 0; k < f.nz; ++k) {
     for (int jj = 0; jj < f.ny; ++jj) {
       for (int i = 0; i < f.nx; ++i, ++n) {
-        if ((static_cast<unsigned char>((*bytes)[n >> 3]) >> (n & 7)) & 1u) g.Set(i, jj, k);
+        if ((static_cast<unsigned char>(decoded[n >> 3]) >> (n & 7)) & 1u) g.Set(i, jj, k);
       }
     }
   }

@@ -416,6 +416,37 @@ TEST(GridApi, GridScenes) {
   EXPECT_NE(r2.body.find("dimension says 3"), std::string::npos) << r2.body;
 }
 
+// A CBOR body carries the obstacle's bits as a byte string (no base64): the
+// same answer as the base64 text in JSON.
+TEST(GridApi, CborBodyTakesBitsAsBytes) {
+  std::mt19937 rng(5);
+  std::vector<std::uint8_t> bytes(8 * 8 * 8 / 8);
+  for (auto& b : bytes) b = static_cast<std::uint8_t>(rng() & rng() & 0xff);
+  const Json frame = {{"origin", {0, 0, 0}}, {"cell", 1}, {"size", {8, 8, 8}}};
+  const Json robot = {{"cells", {{0, 0, 0}, {1, 0, 0}, {0, 0, 1}}}};
+  const Json as_text = {
+      {"frame", frame},
+      {"obstacle",
+       {{"bits", Base64Encode(std::string_view(reinterpret_cast<const char*>(bytes.data()),
+                                               bytes.size()))}}},
+      {"robot", robot}};
+  const Json text_answer = Ok("/v1/cspace/grid", as_text, "cspacegrid");
+  Json as_bytes = as_text;
+  as_bytes["obstacle"]["bits"] = Json::binary(bytes);
+  const std::vector<std::uint8_t> cbor = Json::to_cbor(as_bytes);
+  ApiRequest request{"POST", "/v1/cspace/grid", std::string(cbor.begin(), cbor.end())};
+  request.content_type = "application/cbor";
+  const ApiResponse r = Api().Handle(request);
+  ASSERT_EQ(r.status, 200) << r.body.substr(0, 200);
+  EXPECT_EQ(Json::parse(r.body)["cells"], text_answer["cells"]);
+  as_bytes["obstacle"]["bits"] = Json::binary(std::vector<std::uint8_t>(3, 0));
+  const std::vector<std::uint8_t> short_cbor = Json::to_cbor(as_bytes);
+  request.body.assign(short_cbor.begin(), short_cbor.end());
+  const ApiResponse bad = Api().Handle(request);
+  EXPECT_EQ(bad.status, 422);
+  EXPECT_NE(bad.body.find("/obstacle/bits"), std::string::npos) << bad.body;
+}
+
 TEST(GridApi, ErrorsNameTheMember) {
   const Json frame = {{"origin", {0, 0}}, {"cell", 0.1}, {"size", {10, 10}}};
   const Json sphere = {{"sphere", {{"center", {0, 0}}, {"radius", 0.2}}}};
