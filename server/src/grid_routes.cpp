@@ -334,20 +334,6 @@ void CheckRowsEncoding(bool rows, const gm::GridFrame& f) {
   if (rows && f.Dimension() != 2) throw SchemaViolation("/encoding", "rows encode a 2D grid only");
 }
 
-// The dilation's work against the budget (about 2 s on one core).
-void CheckDilationWork(const gm::GridFrame& f, const std::vector<gm::CellOffset>& offsets,
-                       const std::string& pointer) {
-  const double work = gm::DilationWords(f, offsets);
-  if (work > kMaxDilationWords) {
-    throw Problem(422, "limit-exceeded", "Request exceeds a limit",
-                  "dilating the grid by the robot's " + std::to_string(offsets.size()) +
-                      " cells would take " + std::to_string(static_cast<long long>(work)) +
-                      " word operations; the limit is " +
-                      std::to_string(static_cast<long long>(kMaxDilationWords)),
-                  {{pointer, "robot too large for this grid"}}, "too_much_dilation");
-  }
-}
-
 Json EncodeCells(const gm::BitGrid& g, bool rows) {
   if (!rows) {
     const std::vector<std::uint8_t> bytes = g.PackedBytes();
@@ -441,7 +427,8 @@ GridCspace CspaceOfGrid(gm::BitGrid obstacle, ObjectReader& reader, const std::s
   const gm::GridFrame f = obstacle.frame();
   const gm::Outside outside = ReadOutside(reader, prefix);
   Robot robot = ReadRobot(reader.Required("robot"), prefix + "/robot", f, ctx.limits, deadline);
-  CheckDilationWork(f, robot.offsets, prefix + "/robot");
+  CheckDilationWork(gm::DilationWords(f, robot.offsets), robot.offsets.size(), "robot",
+                    prefix + "/robot");
   gm::BitGrid out =
       Solved(gm::Dilate(obstacle, robot.offsets, outside, deadline, Threads()), prefix + "/robot");
   const std::size_t obstacle_cells = obstacle.Count();
@@ -485,7 +472,7 @@ GridAnswer HandleMinkowskiImplicit(const Json& body, const RequestContext& ctx) 
       gm::ImplicitSolid::Intersection(b, gm::ImplicitSolid::Box(lo, hi)));
   const gm::BitGrid cells = Solved(gm::RasterizeConservative(a, f, deadline, Threads()), "/a");
   const std::vector<gm::CellOffset> offsets = OffsetsOf(robot, "/b", f, ctx.limits, deadline);
-  CheckDilationWork(f, offsets, "/b");
+  CheckDilationWork(gm::DilationWords(f, offsets), offsets.size(), "robot", "/b");
   GridCspace c{Solved(gm::Dilate(cells, offsets, gm::Outside::kFree, deadline, Threads()), "/b"),
                cells,
                cells.Count(),

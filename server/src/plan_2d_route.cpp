@@ -76,14 +76,7 @@ Json PlanOnOccupancyGrid(ObjectReader& reader, const RequestContext& ctx,
       // The dilation costs one pass over the grid's 64-bit words per offset.
       const double work =
           static_cast<double>(offsets.size()) * cspace.height() * ((cspace.width() + 63) / 64);
-      if (work > kMaxDilationWords) {
-        throw Problem(422, "limit-exceeded", "Request exceeds a limit",
-                      "dilating the grid by the footprint's " + std::to_string(offsets.size()) +
-                          " cells would take " + std::to_string(static_cast<long long>(work)) +
-                          " word operations; the limit is " +
-                          std::to_string(static_cast<long long>(kMaxDilationWords)),
-                      {{"/robot", "footprint too large for this grid"}}, "too_much_dilation");
-      }
+      CheckDilationWork(work, offsets.size(), "footprint", "/robot");
       cspace = pl::DilateByOffsets(cspace, offsets);
     }
   }

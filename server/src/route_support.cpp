@@ -251,4 +251,15 @@ planner::RosMap ReadRosMap(ObjectReader& reader, const RequestContext& ctx,
   return planner::MakeRosMap(image.value(), info.value(), unknown);
 }
 
+void CheckDilationWork(double work, std::size_t cells, const std::string& what,
+                       const std::string& pointer) {
+  if (work <= kMaxDilationWords) return;
+  throw Problem(422, "limit-exceeded", "Request exceeds a limit",
+                "dilating the grid by the " + what + "'s " + std::to_string(cells) +
+                    " cells would take " + std::to_string(static_cast<long long>(work)) +
+                    " word operations; the limit is " +
+                    std::to_string(static_cast<long long>(kMaxDilationWords)),
+                {{pointer, what + " too large for this grid"}}, "too_much_dilation");
+}
+
 }  // namespace cspace::server::internal

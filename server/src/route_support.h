@@ -97,6 +97,12 @@ void ReserveGridMemory(const RequestContext& ctx, double cells, const std::strin
 // words per row; about 2 s on one core).
 constexpr double kMaxDilationWords = 4e9;
 
+// 422 too_much_dilation naming `pointer` when `work` word operations (a
+// dilation by `cells` robot cells, the robot called `what`) exceed
+// kMaxDilationWords.
+void CheckDilationWork(double work, std::size_t cells, const std::string& what,
+                       const std::string& pointer);
+
 // Milliseconds since start.
 double ElapsedMs(std::chrono::steady_clock::time_point start);
 
