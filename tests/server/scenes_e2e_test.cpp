@@ -196,6 +196,40 @@ TEST_P(ScenesE2e, EntityTagsAndConditionalWrites) {
   EXPECT_EQ(s.Client().Put(path, {}, scene.dump(), "application/json")->status, 404);
 }
 
+// A grid scene in each store, over HTTP: stored, replaced with a wall, and
+// planned on for a disk robot before and after.
+TEST_P(ScenesE2e, GridSceneStoredReplacedAndPlannedOn) {
+  Server s(FreshStore("grid"));
+  ASSERT_TRUE(s.ok());
+  const Json frame = {{"origin", {0, 0}}, {"cell", 0.25}, {"size", {20, 8}}};
+  Json scene = {{"name", "grid"},
+                {"dimension", 2},
+                {"grid", {{"frame", frame}, {"obstacle", {{"values", Json::array()}}}}}};
+  Json values = Json::array();
+  for (int n = 0; n < 160; ++n) values.push_back(0);
+  scene["grid"]["obstacle"]["values"] = values;
+  auto created = s.Post("/v1/scenes", scene);
+  ASSERT_EQ(created->status, 201) << created->body;
+  const std::string path = "/v1/scenes/" + Body(created)["id"].get<std::string>();
+  const Json plan = {{"robot", {{"solid", {{"sphere", {{"center", {0, 0}}, {"radius", 0.1}}}}}}},
+                     {"start", {0.6, 1}},
+                     {"goal", {4.4, 1}},
+                     {"outside", "blocked"}};
+  auto open_plan = s.Post(path + "/plan", plan);
+  ASSERT_EQ(open_plan->status, 200) << open_plan->body;
+  EXPECT_EQ(Body(open_plan)["status"], "found");
+  // A wall across the whole height at x in [2.5, 2.75): no way round.
+  for (int j = 0; j < 8; ++j) values[j * 20 + 10] = 1;
+  scene["grid"]["obstacle"]["values"] = values;
+  auto put = s.Client().Put(path, {{"If-Match", "\"1\""}}, scene.dump(), "application/json");
+  ASSERT_EQ(put->status, 200) << put->body;
+  auto walled = s.Post(path + "/plan", plan);
+  ASSERT_EQ(walled->status, 200) << walled->body;
+  EXPECT_EQ(Body(walled)["status"], "no_path");
+  EXPECT_EQ(Body(walled)["stats"]["scene_version"], 2);
+  EXPECT_EQ(Body(s.Client().Get(path))["grid"]["obstacle"]["values"][10], 1);
+}
+
 TEST_P(ScenesE2e, CspaceIsCachedAndInvalidatedByReplace) {
   Server s(FreshStore("cache"));
   ASSERT_TRUE(s.ok());
