@@ -155,7 +155,11 @@ Result<BitGrid> Dilate(const BitGrid& obstacle, const std::vector<CellOffset>& o
   PaddedRows rows(obstacle, pad, outside), scratch(obstacle, pad, outside);
   std::atomic<bool> cancelled{false};
   int done_length = 1;
-  for (const auto& [length, group] : by_length) {
+  for (const auto& entry : by_length) {
+    // Named, not structured bindings: the lambda below captures them (clang 15 refuses
+    // captured bindings).
+    const int length = entry.first;
+    const std::vector<Run>& group = entry.second;
     if (deadline.Expired())
       return Error{Status::kCancelled, "the deadline passed while dilating", {}};
     // The lengths ascend: dilating D_prev by (length - prev + 1) gives D_length.
