@@ -26,6 +26,7 @@ struct ImplicitSolid::Node {
   Affine3 forward, inverse;  // kTransform: world_from_local and local_from_world
   double lipschitz = 1.0;
   double magnitude = 0.0;  // sum |mu| of the periodic terms below: scales the rounding slack
+  std::size_t size = 1;    // nodes and periodic terms of the tree below, this node included
   double curvature = 0.0;  // kPeriodic: sum |mu| (2 pi kappa |p|)^2 >= |Hessian|
   double stretch = 1.0;    // kTransform: Frobenius norm of m^-1 (a ball of radius rho in the
                            // world lies in one of radius stretch * rho in local coordinates)
@@ -131,6 +132,7 @@ std::shared_ptr<const Node> Combine(Kind kind, const std::shared_ptr<const Node>
   n->b = b;
   n->lipschitz = std::max(a->lipschitz, b->lipschitz);
   n->magnitude = std::max(a->magnitude, b->magnitude);
+  n->size = 1 + a->size + b->size;
   return n;
 }
 
@@ -367,6 +369,7 @@ ImplicitSolid ImplicitSolid::Periodic(std::vector<PeriodicTerm> terms) {
     n->curvature += std::abs(t.mu) * w * w;
     n->magnitude += std::abs(t.mu);
   }
+  n->size = 1 + terms.size();
   n->terms = std::move(terms);
   return ImplicitSolid(n);
 }
@@ -416,6 +419,7 @@ Result<ImplicitSolid> ImplicitSolid::Transformed(const ImplicitSolid& solid,
   n->stretch = std::sqrt(frobenius);
   n->lipschitz = solid.root_->lipschitz * n->stretch;
   n->magnitude = solid.root_->magnitude;
+  n->size = 1 + solid.root_->size;
   return ImplicitSolid(n);
 }
 
@@ -435,6 +439,7 @@ void ImplicitSolid::RangeRow(const Point3& start, const Point3& step, int n, con
 }
 double ImplicitSolid::Lipschitz() const { return root_->lipschitz; }
 double ImplicitSolid::Magnitude() const { return root_->magnitude; }
+std::size_t ImplicitSolid::Size() const { return root_->size; }
 std::optional<Box3> ImplicitSolid::Bounds() const { return root_->Bounds(); }
 
 }  // namespace cspace::geometry

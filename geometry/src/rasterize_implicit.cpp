@@ -119,8 +119,13 @@ Result<BitGrid> RasterizeConservative(const ImplicitSolid& solid, const GridFram
         const int first[3] = {i0, j0, k0}, last[3] = {std::min(range.i1, i0 + kBlock), j1, k1};
         states.push_back(DecideBlock(solid, frame, bound, first, last));
       }
-      for (int k = k0; k < k1; ++k) {
+      for (int k = k0; k < k1 && !cancelled; ++k) {
         for (int j = j0; j < j1; ++j) {
+          // A row of a large solid is long work: the deadline is checked per row.
+          if (deadline.Expired()) {
+            cancelled = true;
+            break;
+          }
           for (std::size_t b = 0; b < states.size();) {
             std::size_t e = b + 1;
             while (e < states.size() && states[e] == states[b]) ++e;

@@ -39,7 +39,32 @@ gm::GridFrame ReadFrame(ObjectReader& reader, const std::string& prefix, const A
                       std::to_string(limits.max_grid_cells),
                   {{prefix + "/frame/size", "too many cells"}}, "too_many_cells");
   }
+  // Cells far smaller than the coordinates would round to nothing: the
+  // rasterisation's slack of 1e-9 would no longer cover the rounding.
+  const double far = std::max({std::abs(f.origin.x), std::abs(f.origin.y), std::abs(f.origin.z),
+                               std::abs(f.X(f.nx)), std::abs(f.Y(f.ny)), std::abs(f.Z(f.nz))});
+  if (!(f.cell >= 1e-7 * far)) {
+    throw PrecisionProblem(prefix + "/frame/cell",
+                           "a cell of " + std::to_string(f.cell) + " at coordinates up to " +
+                               std::to_string(far) + " is below 1e-7 of them",
+                           "cells too small for the frame's coordinates");
+  }
   return f;
+}
+
+// Rasterising costs a solid's size (nodes and terms) per cell.
+constexpr double kMaxRasterWork = 2e10;
+
+void CheckRasterWork(double cells, const gm::ImplicitSolid& solid, const std::string& pointer) {
+  const double work = cells * static_cast<double>(solid.Size());
+  if (work <= kMaxRasterWork) return;
+  throw Problem(422, "limit-exceeded", "Request exceeds a limit",
+                "rasterising " + std::to_string(static_cast<long long>(cells)) +
+                    " cells of a solid of " + std::to_string(solid.Size()) +
+                    " nodes and terms would take " + std::to_string(static_cast<long long>(work)) +
+                    " evaluations; the limit is " +
+                    std::to_string(static_cast<long long>(kMaxRasterWork)),
+                {{pointer, "solid too large for this frame"}}, "too_many_cells");
 }
 
 gm::BitGrid Solved(gm::Result<gm::BitGrid> r, const std::string& pointer) {
@@ -183,6 +208,7 @@ gm::BitGrid ReadObstacle(const Json& j, const std::string& p, const gm::GridFram
   const Json& v = j.begin().value();
   if (kind == "solid") {
     const gm::ImplicitSolid solid = DecodeSolid(v, p + "/solid", kMaxSolidNodes);
+    CheckRasterWork(static_cast<double>(f.Cells()), solid, p + "/solid");
     return Solved(gm::RasterizeConservative(solid, f, deadline, Threads()), p + "/solid");
   }
   if (kind == "bits") return GridFromBits(v, p + "/bits", f);
@@ -470,6 +496,7 @@ GridAnswer HandleMinkowskiImplicit(const Json& body, const RequestContext& ctx) 
   const gm::Point3 hi{f.X(f.nx), f.Y(f.ny), flat ? 1.0 : f.Z(f.nz)};
   const gm::ImplicitSolid robot = gm::ImplicitSolid::Reflected(
       gm::ImplicitSolid::Intersection(b, gm::ImplicitSolid::Box(lo, hi)));
+  CheckRasterWork(static_cast<double>(f.Cells()), a, "/a");
   const gm::BitGrid cells = Solved(gm::RasterizeConservative(a, f, deadline, Threads()), "/a");
   const std::vector<gm::CellOffset> offsets = OffsetsOf(robot, "/b", f, ctx.limits, deadline);
   CheckDilationWork(gm::DilationWords(f, offsets), offsets.size(), "robot", "/b");

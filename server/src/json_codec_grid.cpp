@@ -180,14 +180,22 @@ gm::ImplicitSolid SolidDecoder::Combined(const std::string& kind, const Json& j,
     throw SchemaViolation(
         p, difference ? "expected [solid, solid]" : "expected a non-empty array of solids");
   }
-  gm::ImplicitSolid acc = Decode(j[0], p + "/0");
-  for (std::size_t i = 1; i < j.size(); ++i) {
-    const gm::ImplicitSolid next = Decode(j[i], p + "/" + std::to_string(i));
-    acc = kind == "union"          ? gm::ImplicitSolid::Union(acc, next)
-          : kind == "intersection" ? gm::ImplicitSolid::Intersection(acc, next)
-                                   : gm::ImplicitSolid::Difference(acc, next);
+  std::vector<gm::ImplicitSolid> parts;
+  for (std::size_t i = 0; i < j.size(); ++i)
+    parts.push_back(Decode(j[i], p + "/" + std::to_string(i)));
+  if (difference) return gm::ImplicitSolid::Difference(parts[0], parts[1]);
+  // Pairwise, so that a long list is a balanced tree (depth log2 n, not n:
+  // evaluation recurses through it).
+  while (parts.size() > 1) {
+    std::vector<gm::ImplicitSolid> next;
+    for (std::size_t i = 0; i + 1 < parts.size(); i += 2) {
+      next.push_back(kind == "union" ? gm::ImplicitSolid::Union(parts[i], parts[i + 1])
+                                     : gm::ImplicitSolid::Intersection(parts[i], parts[i + 1]));
+    }
+    if (parts.size() % 2 == 1) next.push_back(parts.back());
+    parts = std::move(next);
   }
-  return acc;
+  return parts[0];
 }
 
 gm::ImplicitSolid SolidDecoder::Transform(const Json& j, const std::string& p) {

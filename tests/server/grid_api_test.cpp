@@ -21,6 +21,7 @@
 #include "cspace/planner/ros_map.h"
 #include "cspace/server/api.h"
 #include "cspace/server/base64.h"
+#include "cspace/server/json_codec_grid.h"
 
 namespace cspace::server {
 namespace {
@@ -447,6 +448,24 @@ TEST(GridApi, CborBodyTakesBitsAsBytes) {
   EXPECT_NE(bad.body.find("/obstacle/bits"), std::string::npos) << bad.body;
 }
 
+// A union of many solids is a balanced tree: 4000 spheres on a line decode,
+// evaluate (no deep recursion) and rasterise to their hull of cells.
+TEST(GridApi, LongUnionsAreBalanced) {
+  Json many = Json::array();
+  for (int i = 0; i < 4000; ++i) {
+    many.push_back({{"sphere", {{"center", {0.0005 * i, 0.5}}, {"radius", 0.05}}}});
+  }
+  const gm::ImplicitSolid u = DecodeSolid({{"union", many}}, "/u", 10000);
+  EXPECT_EQ(u.Size(), 4000u + 3999u);
+  EXPECT_LT(u.Value({1.0, 0.5, 0}), 0);
+  EXPECT_GT(u.Value({1.0, 0.6, 0}), 0);
+  const Json body = {{"frame", {{"origin", {0, 0}}, {"cell", 0.05}, {"size", {60, 20}}}},
+                     {"obstacle", {{"solid", {{"union", many}}}}},
+                     {"robot", {{"cells", {{0, 0}}}}}};
+  const Json j = Ok("/v1/cspace/grid", body, "cspacegrid");
+  EXPECT_GE(j["occupied"].get<int>(), 2 * 42);  // a band two or more cells high along [0, 2]
+}
+
 TEST(GridApi, ErrorsNameTheMember) {
   const Json frame = {{"origin", {0, 0}}, {"cell", 0.1}, {"size", {10, 10}}};
   const Json sphere = {{"sphere", {{"center", {0, 0}}, {"radius", 0.2}}}};
@@ -500,6 +519,23 @@ TEST(GridApi, ErrorsNameTheMember) {
                                               {"outside", "maybe"}})
                 .first,
             "/outside");
+  // Cells below 1e-7 of the coordinates.
+  EXPECT_EQ(Unprocessable("/v1/cspace/grid",
+                          {{"frame", {{"origin", {1e9, 0}}, {"cell", 1e-3}, {"size", {10, 10}}}},
+                           {"obstacle", {{"solid", sphere}}},
+                           {"robot", robot}}),
+            (std::pair<std::string, std::string>{"/frame/cell", "precision_exceeded"}));
+  // A union of 1200 spheres on 25 M cells: too many evaluations, refused before any.
+  Json many = Json::array();
+  for (int i = 0; i < 1200; ++i) {
+    many.push_back({{"sphere", {{"center", {0.001 * i, 0, 0}}, {"radius", 0.1}}}});
+  }
+  EXPECT_EQ(
+      Unprocessable("/v1/cspace/grid",
+                    {{"frame", {{"origin", {0, 0, 0}}, {"cell", 0.01}, {"size", {500, 500, 100}}}},
+                     {"obstacle", {{"solid", {{"union", many}}}}},
+                     {"robot", robot}}),
+      (std::pair<std::string, std::string>{"/obstacle/solid", "too_many_cells"}));
 }
 
 }  // namespace

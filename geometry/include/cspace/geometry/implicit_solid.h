@@ -104,6 +104,8 @@ class ImplicitSolid {
   // Sum |mu| of the periodic terms (max over CSG children): the scale of
   // psi's rounding error.
   double Magnitude() const;
+  // Nodes and periodic terms in all: the cost of one evaluation.
+  std::size_t Size() const;
   // L with |psi(p) - psi(q)| <= L |p - q| for all p, q: 1 for the distance
   // primitives, sum |mu| 2 pi |kappa| |(a, b, c)| for a periodic model (the
   // bound on |grad psi| of eq. 4.3), max over CSG children, times the
