@@ -137,7 +137,7 @@ int RunGrid() {
               "direct ms*", "raster ms", "ratio", "window");
   bool ok = true;
   std::vector<Case> cases;
-  {  // 2D 1024^2 map and a 40 x 20-cell polygon footprint (a box of 40 x 20 cells).
+  {  // 2D 1024^2 map and a 40 x 20-cell footprint: a box solid here, the polygon to the server.
     const gm::GridFrame f{{0, 0, 0}, 1.0, 1024, 1024, 1};
     const auto t0 = std::chrono::steady_clock::now();
     const auto robot = gm::ImplicitSolid::Box({-20, -10, -1}, {20, 10, 1});
@@ -147,7 +147,7 @@ int RunGrid() {
     ok &= RunCase(c);
     c.request = {{"frame", FrameJson(f)},
                  {"obstacle", {{"bits", Bits(c.obstacle)}}},
-                 {"robot", {{"solid", {{"box", {{"min", {-20, -10}}, {"max", {20, 10}}}}}}}}};
+                 {"robot", {{"polygon", {{-20, -10}, {20, -10}, {20, 10}, {-20, 10}}}}}};
     cases.push_back(std::move(c));
   }
   {  // 3D 256^3 occupancy and a 32^3 voxel robot (a ball of cells of radius 16).
