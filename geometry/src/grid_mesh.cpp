@@ -1,6 +1,7 @@
 #include "cspace/geometry/grid_mesh.h"
 
 #include <cstdint>
+#include <string>
 #include <unordered_map>
 
 namespace cspace::geometry {
@@ -14,7 +15,8 @@ struct Corner {
 
 class MeshBuilder {
  public:
-  explicit MeshBuilder(const BitGrid& grid) : grid_(grid), f_(grid.frame()) {}
+  MeshBuilder(const BitGrid& grid, std::size_t max_triangles)
+      : grid_(grid), f_(grid.frame()), max_triangles_(max_triangles) {}
 
   bool Inside(const Corner& c) const {
     return grid_.Inside(c.i, c.j, c.k) && grid_.Get(c.i, c.j, c.k);
@@ -72,7 +74,7 @@ class MeshBuilder {
     Triangle(a, c, d, inner);
   }
 
-  TriangleMesh Build() {
+  Result<TriangleMesh> Build() {
     // Kuhn's six tetrahedra: from corner 0 to corner 7 one axis at a time.
     static constexpr int kOrders[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2},
                                           {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
@@ -80,6 +82,14 @@ class MeshBuilder {
       for (int j = -1; j < f_.ny; ++j) {
         for (int i = -1; i < f_.nx; ++i) {
           if (!AnyInside(i, j, k)) continue;
+          if (mesh_.triangles.size() > max_triangles_) {
+            Error e{Status::kLimitExceeded,
+                    "the boundary mesh would have more than " + std::to_string(max_triangles_) +
+                        " triangles",
+                    {}};
+            e.limit = Limit::kGridCells;
+            return e;
+          }
           for (const auto& order : kOrders) {
             Corner t[4];
             int d[3] = {0, 0, 0};
@@ -114,12 +124,15 @@ class MeshBuilder {
 
   const BitGrid& grid_;
   const GridFrame& f_;
+  std::size_t max_triangles_;
   TriangleMesh mesh_;
   std::unordered_map<std::uint64_t, int> index_;
 };
 
 }  // namespace
 
-TriangleMesh MarchingTetrahedra(const BitGrid& grid) { return MeshBuilder(grid).Build(); }
+Result<TriangleMesh> MarchingTetrahedra(const BitGrid& grid, std::size_t max_triangles) {
+  return MeshBuilder(grid, max_triangles).Build();
+}
 
 }  // namespace cspace::geometry

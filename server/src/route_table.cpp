@@ -140,6 +140,8 @@ int SvgSlice(const ApiRequest& request, Json& body) {
   return k;
 }
 
+constexpr std::size_t kMaxObjTriangles = std::size_t{4} << 20;
+
 // A grid use case: its document as JSON, (3D) the boundary of its set cells
 // as Wavefront OBJ (MarchingTetrahedra), or a slice as SVG.
 template <GridAnswer (*UseCase)(const Json&, const RequestContext&)>
@@ -166,9 +168,16 @@ ApiResponse StatelessGrid(const RequestContext& ctx) {
     throw SchemaViolation("/format", "OBJ meshes a 3D grid; a 2D frame answers JSON or SVG");
   }
   const auto t0 = std::chrono::steady_clock::now();
-  std::string text = EncodeObj(geometry::MarchingTetrahedra(out.cells),
-                               "cspace " + std::string(ctx.route.path) +
-                                   ": boundary of the set cells by marching tetrahedra");
+  // About 50 bytes of OBJ a triangle: at most some 200 MB of text.
+  const auto mesh = geometry::MarchingTetrahedra(out.cells, kMaxObjTriangles);
+  if (!mesh.ok()) {
+    throw Problem(422, "limit-exceeded", "Request exceeds a limit", mesh.error().message,
+                  {{"/format", "the grid's boundary is too large for OBJ; ask for JSON"}},
+                  "too_many_cells");
+  }
+  std::string text = EncodeObj(mesh.value(), "cspace " + std::string(ctx.route.path) +
+                                                 ": boundary of the set cells by marching "
+                                                 "tetrahedra");
   if (ctx.times) ctx.times->encode_ms += ElapsedMs(t0);
   return ApiResponse{200, "model/obj", std::move(text), {}};
 }

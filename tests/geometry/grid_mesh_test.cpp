@@ -43,7 +43,7 @@ TEST(MarchingTetrahedra, RandomGridsGiveClosedOrientedMeshes) {
         }
       }
     }
-    const TriangleMesh m = MarchingTetrahedra(g);
+    const TriangleMesh m = MarchingTetrahedra(g, 1 << 20).value();
     EXPECT_EQ(m.triangles.empty(), g.Count() == 0);
     EXPECT_GT(CheckClosed(m), g.Count() > 0 ? 0.0 : -1.0) << "trial " << trial;
   }
@@ -52,7 +52,10 @@ TEST(MarchingTetrahedra, RandomGridsGiveClosedOrientedMeshes) {
 TEST(MarchingTetrahedra, BallVolumeIsTheCellsVolume) {
   const GridFrame f{{-1, -1, -1}, 0.05, 40, 40, 40};
   const auto ball = RasterizeConservative(ImplicitSolid::Sphere({0.03, 0, -0.02}, 0.7), f, {});
-  const TriangleMesh m = MarchingTetrahedra(ball.value());
+  const TriangleMesh m = MarchingTetrahedra(ball.value(), 1 << 22).value();
+  const auto capped = MarchingTetrahedra(ball.value(), 1000);
+  ASSERT_FALSE(capped.ok());
+  EXPECT_EQ(capped.error().limit, Limit::kGridCells);
   const double cells = ball.value().Count() * f.cell * f.cell * f.cell;
   const double volume = CheckClosed(m);
   // The surface runs half a cell inside the cells' boundary, less at edges.

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cspace/geometry/bit_grid.h"
+#include "cspace/geometry/result.h"
 #include "cspace/geometry/types_3d.h"
 
 namespace cspace::geometry {
@@ -25,7 +26,8 @@ struct TriangleMesh {
 // their vertices halfway along its mixed edges, shared by edge. The mesh is
 // closed and consistently oriented (every edge in two triangles, once each
 // way) and bounds the set cells' centres. Precondition: a 3D frame.
-// O(cells).
-TriangleMesh MarchingTetrahedra(const BitGrid& grid);
+// Errors: kLimitExceeded (Limit::kGridCells) once the mesh would pass
+// max_triangles, so that its memory stays bounded. O(cells).
+Result<TriangleMesh> MarchingTetrahedra(const BitGrid& grid, std::size_t max_triangles);
 
 }  // namespace cspace::geometry
