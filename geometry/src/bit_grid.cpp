@@ -24,4 +24,17 @@ std::vector<std::uint8_t> BitGrid::PackedBytes() const {
   return out;
 }
 
+BitGrid BitGrid::FromPackedBytes(const GridFrame& frame, std::string_view bytes) {
+  BitGrid g(frame);
+  std::size_t n = 0;
+  for (int k = 0; k < frame.nz; ++k) {
+    for (int j = 0; j < frame.ny; ++j) {
+      for (int i = 0; i < frame.nx; ++i, ++n) {
+        if ((static_cast<unsigned char>(bytes[n >> 3]) >> (n & 7)) & 1u) g.Set(i, j, k);
+      }
+    }
+  }
+  return g;
+}
+
 }  // namespace cspace::geometry

@@ -93,13 +93,15 @@ gm::BitGrid GridFromBits(const Json& j, const std::string& p, const gm::GridFram
                                  " bytes (one bit per cell of the frame), got " +
                                  std::to_string(decoded.size()));
   }
+  return gm::BitGrid::FromPackedBytes(f, decoded);
+}
+
+// An occupancy grid's blocked cells on a 2D frame of its size.
+gm::BitGrid BitsOfOccupancy(const pl::OccupancyGrid& grid, const gm::GridFrame& f) {
   gm::BitGrid g(f);
-  std::size_t n = 0;
-  for (int k = 0; k < f.nz; ++k) {
-    for (int jj = 0; jj < f.ny; ++jj) {
-      for (int i = 0; i < f.nx; ++i, ++n) {
-        if ((static_cast<unsigned char>(decoded[n >> 3]) >> (n & 7)) & 1u) g.Set(i, jj, k);
-      }
+  for (int y = 0; y < grid.height(); ++y) {
+    for (int x = 0; x < grid.width(); ++x) {
+      if (grid.Blocked(x, y)) g.Set(x, y, 0);
     }
   }
   return g;
@@ -120,13 +122,7 @@ gm::BitGrid GridFromRows(const Json& j, const std::string& p, const gm::GridFram
     const gm::Error& e = parsed.error();
     ThrowGridError(e, p, p + "/" + std::to_string(e.line), e.message);
   }
-  gm::BitGrid g(f);
-  for (int jj = 0; jj < f.ny; ++jj) {
-    for (int i = 0; i < f.nx; ++i) {
-      if (parsed.value().Blocked(i, jj)) g.Set(i, jj, 0);
-    }
-  }
-  return g;
+  return BitsOfOccupancy(parsed.value(), f);
 }
 
 // {"values": [0 or 1, ...]}: one per cell of the frame, x fastest; 1 is blocked.
@@ -168,13 +164,7 @@ gm::BitGrid GridFromMovingAi(const Json& j, const std::string& p, const gm::Grid
                                  std::to_string(map.height()) + " cells; the frame's size is " +
                                  std::to_string(f.nx) + " x " + std::to_string(f.ny));
   }
-  gm::BitGrid g(f);
-  for (int y = 0; y < f.ny; ++y) {
-    for (int x = 0; x < f.nx; ++x) {
-      if (map.Blocked(x, y)) g.Set(x, y, 0);
-    }
-  }
-  return g;
+  return BitsOfOccupancy(map, f);
 }
 
 // {"sdf": [v, ...]}: signed distances at the cell centres (x fastest). A
@@ -414,18 +404,11 @@ gm::BitGrid GridFromRosMap(const pl::RosMap& map, const std::string& prefix) {
                           "the map is rotated (origin yaw " + std::to_string(map.frame.yaw) +
                               "): a C-space grid's frame is axis-parallel");
   }
-  const pl::OccupancyGrid& grid = map.grid;
-  gm::BitGrid g(gm::GridFrame{{map.frame.origin.x, map.frame.origin.y, 0},
-                              map.frame.resolution,
-                              grid.width(),
-                              grid.height(),
-                              1});
-  for (int y = 0; y < grid.height(); ++y) {
-    for (int x = 0; x < grid.width(); ++x) {
-      if (grid.Blocked(x, y)) g.Set(x, y, 0);
-    }
-  }
-  return g;
+  return BitsOfOccupancy(map.grid, {{map.frame.origin.x, map.frame.origin.y, 0},
+                                    map.frame.resolution,
+                                    map.grid.width(),
+                                    map.grid.height(),
+                                    1});
 }
 
 }  // namespace
@@ -473,10 +456,11 @@ GridAnswer HandleCspaceGrid(const Json& body, const RequestContext& ctx) {
   ObjectReader reader(body, "");
   const gm::Deadline deadline = ReadDeadline(reader, ctx);
   const bool rows = ReadGridEncoding(reader);
-  const GridCspace c = ComputeGridCspace(reader, "", ctx, deadline);
+  GridCspace c = ComputeGridCspace(reader, "", ctx, deadline);
   reader.Finish();
   CheckRowsEncoding(rows, c.cells.frame());
-  return {GridDocument(c, rows, t0), c.cells, c.obstacle};
+  Json document = GridDocument(c, rows, t0);
+  return {std::move(document), std::move(c.cells), std::move(c.obstacle)};
 }
 
 GridAnswer HandleMinkowskiImplicit(const Json& body, const RequestContext& ctx) {
@@ -497,16 +481,15 @@ GridAnswer HandleMinkowskiImplicit(const Json& body, const RequestContext& ctx) 
   const gm::ImplicitSolid robot = gm::ImplicitSolid::Reflected(
       gm::ImplicitSolid::Intersection(b, gm::ImplicitSolid::Box(lo, hi)));
   CheckRasterWork(static_cast<double>(f.Cells()), a, "/a");
-  const gm::BitGrid cells = Solved(gm::RasterizeConservative(a, f, deadline, Threads()), "/a");
+  gm::BitGrid cells = Solved(gm::RasterizeConservative(a, f, deadline, Threads()), "/a");
   const std::vector<gm::CellOffset> offsets = OffsetsOf(robot, "/b", f, ctx.limits, deadline);
   CheckDilationWork(gm::DilationWords(f, offsets), offsets.size(), "robot", "/b");
-  GridCspace c{Solved(gm::Dilate(cells, offsets, gm::Outside::kFree, deadline, Threads()), "/b"),
-               cells,
-               cells.Count(),
-               offsets.size(),
-               "solid",
-               true};
-  return {GridDocument(c, rows, t0), c.cells, c.obstacle};
+  gm::BitGrid sum =
+      Solved(gm::Dilate(cells, offsets, gm::Outside::kFree, deadline, Threads()), "/b");
+  const std::size_t a_cells = cells.Count();
+  GridCspace c{std::move(sum), std::move(cells), a_cells, offsets.size(), "solid", true};
+  Json document = GridDocument(c, rows, t0);
+  return {std::move(document), std::move(c.cells), std::move(c.obstacle)};
 }
 
 GridPlanQuery ReadGridPlanQuery(ObjectReader& reader, const RequestContext& ctx, int dimension) {

@@ -567,7 +567,6 @@ std::vector<P> RawPoints(const std::string& body, std::size_t count) {
 // distances as float64 (+infinity when the scene has no C-obstacle).
 ApiResponse PostRawQuery(const RequestContext& ctx, const Scene& scene) {
   static_assert(std::endian::native == std::endian::little, "raw points are little-endian");
-  RefuseGridScene(scene, "a point query");
   const auto t0 = std::chrono::steady_clock::now();
   std::size_t count = 0;
   const Json doc = RawQueryDocument(ctx, scene.dimension, &count);

@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string_view>
 #include <vector>
 
 #include "cspace/geometry/types_3d.h"
@@ -63,6 +64,9 @@ class BitGrid {
   // rows: cell n (n = i + nx * (j + ny * k)) is bit n % 8 of byte n / 8.
   // O(cells).
   std::vector<std::uint8_t> PackedBytes() const;
+  // The inverse of PackedBytes. Precondition: bytes holds (cells + 7) / 8
+  // bytes. O(cells).
+  static BitGrid FromPackedBytes(const GridFrame& frame, std::string_view bytes);
   friend bool operator==(const BitGrid&, const BitGrid&) = default;
 
  private:
