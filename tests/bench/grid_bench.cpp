@@ -53,8 +53,14 @@ struct Case {
   double prepare_s = 0;         // rasterising the solids, not part of either side
   nlohmann::json request = {};  // the same case for POST /v1/cspace/grid (or implicit)
   const char* route = "/v1/cspace/grid";
-  std::size_t cells = 0;  // the library's answer, which the server's must equal
+  nlohmann::json cells = {};  // the library's answer (base64 bits), which the server's must equal
 };
+
+nlohmann::json Bits(const gm::BitGrid& g) {
+  const std::vector<std::uint8_t> bytes = g.PackedBytes();
+  return server::Base64Encode(
+      std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+}
 
 bool RunCase(Case& c) {
   const gm::GridFrame& f = c.obstacle.frame();
@@ -75,7 +81,7 @@ bool RunCase(Case& c) {
     }
   }
   const double direct_full_s = direct_s * double(f.Cells()) / window_cells;
-  c.cells = fast.value().Count();
+  c.cells = Bits(fast.value());
   std::printf("%-34s %9zu %8zu %10.2f %12.1f %10.2f %8.0fx %s\n", c.name, f.Cells(),
               c.offsets.size(), fast_s * 1e3, direct_full_s * 1e3, c.prepare_s * 1e3,
               direct_full_s / fast_s, same ? "identical" : "DIFFERENT");
@@ -84,12 +90,6 @@ bool RunCase(Case& c) {
 
 gm::CellWindow Window(int x0, int x1, int y0, int y1, int z0, int z1) {
   return {{x0, y0, z0}, {x1, y1, z1}};
-}
-
-nlohmann::json Bits(const gm::BitGrid& g) {
-  const std::vector<std::uint8_t> bytes = g.PackedBytes();
-  return server::Base64Encode(
-      std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 nlohmann::json FrameJson(const gm::GridFrame& f) {
@@ -103,7 +103,7 @@ nlohmann::json FrameJson(const gm::GridFrame& f) {
 
 // Each case through the real server on loopback: the median wall time of 5
 // requests (after one) and of their Server-Timing total and compute; the
-// answer's cells must be the library's.
+// answer's cells must be the library's, bit for bit.
 bool RunThroughServer(const std::vector<Case>& cases) {
   testing::ServerProcess server(CSPACE_SERVER_BIN,
                                 {"--data-dir", "/tmp/cspace-bench-grid", "--no-access-log"});
@@ -120,8 +120,7 @@ bool RunThroughServer(const std::vector<Case>& cases) {
   for (const Case& c : cases) {
     const std::string body = c.request.dump();
     const Timing t = Measure(client, c.route, body, "application/json", 1, 5);
-    const bool same =
-        t.status == 200 && nlohmann::json::parse(t.body)["occupied"].get<std::size_t>() == c.cells;
+    const bool same = t.status == 200 && nlohmann::json::parse(t.body)["cells"] == c.cells;
     ok &= same;
     std::printf("%-34s %10.0f %10.2f %10.2f %12.2f %s\n", c.name, body.size() / 1024.0, t.wall_ms,
                 t.total_ms, t.compute_ms, same ? "identical" : "DIFFERENT");

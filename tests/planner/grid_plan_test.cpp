@@ -86,8 +86,7 @@ TEST(GridPlan, PathsAvoidTheExactCobstacle) {
       for (std::size_t k = 1; k < plan.path.size(); ++k) {
         EXPECT_GT(SegmentDistance(centre, plan.path[k - 1], plan.path[k]), R);
       }
-      // Around the ball: longer than the straight line, at most a cell's
-      // worth per move longer than the exact shortest path's bound.
+      // Around the ball: longer than the straight line.
       EXPECT_GT(plan.length, std::hypot(1.8, 0.3));
     }
   }

@@ -118,7 +118,8 @@ TEST(GridApi, OccupancyRowsMatchThePlannersFootprintDilation) {
 }
 
 // A sphere obstacle and a sphere robot in 3D: the cells meeting the exact
-// sum, a ball of the summed radii about c1 - c2, are all set.
+// sum, a ball of the summed radii about c1 - c2, are all set, and no set
+// cell's centre lies beyond 3 half cell diagonals of it (volume_translation.h).
 TEST(GridApi, SpheresSumToTheSphereOfSummedRadii) {
   const Json body = {
       {"frame", {{"origin", {-1, -1, -1}}, {"cell", 0.05}, {"size", {40, 40, 40}}}},
@@ -126,7 +127,8 @@ TEST(GridApi, SpheresSumToTheSphereOfSummedRadii) {
       {"robot", {{"solid", {{"sphere", {{"center", {-0.1, 0.1, 0}}, {"radius", 0.2}}}}}}}};
   const Json j = Ok("/v1/cspace/grid", body, "cspacegrid");
   const std::vector<bool> cells = Cells(j);
-  std::size_t set = 0, meeting = 0;
+  std::size_t set = 0;
+  const double bound = 0.5 + 3 * 0.5 * 0.05 * std::sqrt(3.0);
   for (int k = 0; k < 40; ++k) {
     for (int jj = 0; jj < 40; ++jj) {
       for (int i = 0; i < 40; ++i) {
@@ -137,14 +139,17 @@ TEST(GridApi, SpheresSumToTheSphereOfSummedRadii) {
         const double dx = gap(0.3, -1 + i * 0.05), dy = gap(-0.1, -1 + jj * 0.05),
                      dz = gap(0.0, -1 + k * 0.05);
         if (std::sqrt(dx * dx + dy * dy + dz * dz) < 0.5 - 1e-9) {
-          ++meeting;
           ASSERT_TRUE(cells[n]) << i << " " << jj << " " << k;
+        }
+        const double cx = -1 + (i + 0.5) * 0.05 - 0.3, cy = -1 + (jj + 0.5) * 0.05 + 0.1,
+                     cz = -1 + (k + 0.5) * 0.05;
+        if (cells[n]) {
+          ASSERT_LE(std::sqrt(cx * cx + cy * cy + cz * cz), bound + 1e-9) << i << " " << jj;
         }
       }
     }
   }
   EXPECT_EQ(j["occupied"], set);
-  EXPECT_GE(set, meeting);
   EXPECT_DOUBLE_EQ(j["volume"].get<double>(), set * 0.05 * 0.05 * 0.05);
 }
 
@@ -448,9 +453,10 @@ TEST(GridApi, CborBodyTakesBitsAsBytes) {
   EXPECT_NE(bad.body.find("/obstacle/bits"), std::string::npos) << bad.body;
 }
 
-// A union of many solids is a balanced tree: 4000 spheres on a line decode,
-// evaluate (no deep recursion) and rasterise to their hull of cells.
-TEST(GridApi, LongUnionsAreBalanced) {
+// A long union (4000 spheres on a line) decodes, evaluates and rasterises to
+// a band of cells. (The decoder pairs it into a balanced tree; the depth is
+// not observable here, so this test does not claim it.)
+TEST(GridApi, LongUnionsDecodeAndRasterise) {
   Json many = Json::array();
   for (int i = 0; i < 4000; ++i) {
     many.push_back({{"sphere", {{"center", {0.0005 * i, 0.5}}, {"radius", 0.05}}}});
