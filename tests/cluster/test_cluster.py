@@ -159,9 +159,16 @@ def test_concurrent_conditional_puts_from_16_clients(cluster):
 def test_replica_killed_mid_load(cluster):
     """SIGKILL one replica while 8 clients write through HAProxy: it routes
     around it; no acknowledged write is lost; the only failures are requests
-    that were in flight on the killed replica (at most one per client)."""
+    the dying replica took, and none comes after HAProxy marks it down.
+
+    Not "at most one per client": until the kernel has closed the killed
+    process's listening socket it still accepts connections, so a client's
+    next request, sent after the kill, can be taken and dropped as well. That
+    teardown took long enough under ASan (its large mappings) for one client
+    to lose two requests (CI, stop 29)."""
     stop = threading.Event()
     acked, failures, lock = [], [], threading.Lock()
+    failed_at = []
 
     def client(w):
         raw = Raw(cluster.url)
@@ -173,20 +180,24 @@ def test_replica_killed_mid_load(cluster):
                     acked.append((time.monotonic(), json.loads(r[2])["id"]))
                 else:
                     failures.append(r and r[0])
+                    failed_at.append(time.monotonic())
             i += 1
 
     threads = [threading.Thread(target=client, args=(w,)) for w in range(8)]
     for t in threads:
         t.start()
     time.sleep(1.0)
+    killing_at = time.monotonic()
     os.kill(cluster.pid(1), signal.SIGKILL)
     killed_at = time.monotonic()
     time.sleep(2.0)
     stop.set()
     for t in threads:
         t.join()
-    assert len(failures) <= 8, failures
     assert all(f in (None, 502) for f in failures), failures
+    # HAProxy checks every 500 ms and marks a replica down after 2 failures.
+    assert all(killing_at <= t < killed_at + 1.5 for t in failed_at), \
+        [t - killed_at for t in failed_at]
     assert sum(1 for t, _ in acked if t > killed_at + 0.5) > 20  # the other replica took over
     reader = cspace.Client(cluster.url)
     for _, scene_id in acked:
