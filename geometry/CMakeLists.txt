@@ -36,6 +36,7 @@ add_library(cspace_geometry
   src/chebyshev.cpp
   src/grid_mesh.cpp
   src/normal_matching.cpp
+  src/sylvester_resultant.cpp
 )
 add_library(cspace::geometry ALIAS cspace_geometry)
 set_target_properties(cspace_geometry PROPERTIES EXPORT_NAME geometry)

@@ -39,6 +39,7 @@ cspace_test(geometry_test
   geometry/chebyshev_test.cpp
   geometry/grid_mesh_test.cpp
   geometry/normal_matching_test.cpp
+  geometry/sylvester_resultant_test.cpp
 )
 target_link_libraries(geometry_test PRIVATE cspace::geometry cspace_testsupport)
 # Internals tested through their own headers (arrangement, winding trim, sphere predicates, overlay).

@@ -60,6 +60,33 @@ TEST(Chebyshev, WangExample2) {
   ExpectSixDigits(f.constant / f.gradient.x, 337.342041 / 279.728110);
 }
 
+// Example 1's offset map for r = 0.01 where sin(2 pi x1) >= 0:
+// acos(X) / (2 pi) - r 2 pi sqrt(1 - X^2).
+double OffsetMap(double X) {
+  const double r = 0.01;
+  return std::acos(X) / (2 * std::numbers::pi) - r * 2 * std::numbers::pi * std::sqrt(1 - X * X);
+}
+
+void ExpectPrinted(const std::vector<double>& p, const std::vector<double>& printed) {
+  ASSERT_EQ(p.size(), printed.size());
+  for (std::size_t k = 0; k < p.size(); ++k) ExpectSixDigits(p[k], printed[k]);
+}
+
+// Example 1's cubic (eq. 4.12) and Fig. 5's cubic and quartic. The seed
+// names their domains by x1 (0 <= x1 <= 0.25, 0.5), but its coefficients are
+// the Chebyshev approximations on those same intervals of X = cos(2 pi x1):
+// X in [0, 0.25] and [0, 0.5], which these reproduce to every printed digit
+// (on X in [0, 1], which x1 in [0, 0.25] gives, the cubic's X^3 coefficient
+// is -0.157, not -0.0246).
+TEST(Chebyshev, WangExample1Approximations) {
+  const auto power = [](double b, int degree) {
+    return ChebyshevToPower(ChebyshevCoefficients(OffsetMap, 0, b, degree), 0, b);
+  };
+  ExpectPrinted(power(0.25, 3), {0.187168, -0.159148, 0.0312159, -0.0245896});
+  ExpectPrinted(power(0.5, 3), {0.187171, -0.159319, 0.0325528, -0.0271349});
+  ExpectPrinted(power(0.5, 4), {0.187167, -0.159060, 0.0299628, -0.0188471, -0.00828778});
+}
+
 TEST(Chebyshev, CrossingGradientsAreTheDegenerateCase) {
   const LinearForm a{1, {1, 0, 0}}, b{2, {0, 1, 0}};
   const auto r = LinearVolumeTranslationPlane(a, b);
