@@ -55,7 +55,8 @@ target_compile_definitions(planner_test PRIVATE CSPACE_TEST_DATA_DIR="${CMAKE_CU
 cspace_test(geometry_oracle_test geometry/convex_sum_cgal_test.cpp geometry/minkowski_sum_cgal_test.cpp
   geometry/predicates_cgal_test.cpp geometry/convex_hull_3d_cgal_test.cpp
   geometry/minkowski_sum_3d_cgal_test.cpp geometry/convex_obstacle_3d_cgal_test.cpp
-  geometry/rounded_shape_cgal_test.cpp planner/plan_se2_oracle_test.cpp)
+  geometry/rounded_shape_cgal_test.cpp geometry/segment_box_cgal_test.cpp planner/plan_se2_oracle_test.cpp
+  planner/grid_sight_oracle_test.cpp)
 target_link_libraries(geometry_oracle_test PRIVATE cspace::planner cspace_testsupport cspace_cgal_oracle)
 target_compile_definitions(geometry_oracle_test PRIVATE CSPACE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 

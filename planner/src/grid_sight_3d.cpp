@@ -1,9 +1,10 @@
-// Conservative line of sight on voxel grids (voxel_3d.h: SegmentFreeOnGrid),
+// Exact line of sight on voxel grids (voxel_3d.h: SegmentFreeOnGrid),
 // and C-space grids made voxel grids.
 #include <algorithm>
 #include <cmath>
 
 #include "cspace/geometry/index_math.h"
+#include "cspace/geometry/predicates_3d.h"
 #include "cspace/planner/voxel_3d.h"
 
 namespace cspace::planner {
@@ -30,18 +31,32 @@ bool SegmentFreeOnGrid(const VoxelGrid& grid, const geometry::Point3& p,
   const double a[3] = {p.x, p.y, p.z}, b[3] = {q.x, q.y, q.z};
   const double o[3] = {f.origin.x, f.origin.y, f.origin.z};
   const int n[3] = {f.nx, f.ny, f.nz};
+  const double frame_lo[3] = {f.X(0), f.Y(0), f.Z(0)},
+               frame_hi[3] = {f.X(n[0]), f.Y(n[1]), f.Z(n[2])};
+  // The off-frame voxels are blocked, and their closed boxes cover all but
+  // the open frame: the segment misses them exactly when both ends lie in
+  // it (it is convex).
+  double magnitude = 0;
+  for (int c = 0; c < 3; ++c) {
+    for (const double v : {a[c], b[c]}) {
+      if (!(v > frame_lo[c] && v < frame_hi[c])) return false;
+    }
+    magnitude = std::max({magnitude, std::abs(frame_lo[c]), std::abs(frame_hi[c])});
+  }
   double d[3];
   int axis = 0;
   for (int c = 0; c < 3; ++c) {
     d[c] = b[c] - a[c];
     if (std::abs(d[c]) > std::abs(d[axis])) axis = c;
   }
-  const double widen = 1e-9;  // of a voxel
-  // Voxel coordinates of the segment: u(t) = (a + t d - o) / voxel.
+  // The walk below lists, in voxel coordinates computed in doubles, every
+  // voxel within `widen` of the segment: wider than their rounding, so it
+  // misses none the segment meets; each blocked one is then decided exactly.
+  const double widen = 1e-9 + geometry::RoundingSlack(magnitude) / f.voxel;
   const auto u = [&](int c, double t) { return (a[c] + t * d[c] - o[c]) / f.voxel; };
   const double ua = u(axis, 0), ub = u(axis, 1);
-  const int s0 = geometry::FloorIndex(std::min(ua, ub) - widen, -1, n[axis]);
-  const int s1 = geometry::FloorIndex(std::max(ua, ub) + widen, -1, n[axis]);
+  const int s0 = geometry::FloorIndex(std::min(ua, ub) - widen, 0, n[axis] - 1);
+  const int s1 = geometry::FloorIndex(std::max(ua, ub) + widen, 0, n[axis] - 1);
   for (int s = s0; s <= s1; ++s) {
     // The part of the segment in the closed slab [s, s + 1] of the axis.
     double t0 = 0, t1 = 1;
@@ -58,13 +73,14 @@ bool SegmentFreeOnGrid(const VoxelGrid& grid, const geometry::Point3& p,
         continue;
       }
       const double v0 = u(c, t0), v1 = u(c, t1);
-      lo[c] = geometry::FloorIndex(std::min(v0, v1) - widen, -1, n[c]);
-      hi[c] = geometry::FloorIndex(std::max(v0, v1) + widen, -1, n[c]);
+      lo[c] = geometry::FloorIndex(std::min(v0, v1) - widen, 0, n[c] - 1);
+      hi[c] = geometry::FloorIndex(std::max(v0, v1) + widen, 0, n[c] - 1);
     }
     for (int k = lo[2]; k <= hi[2]; ++k) {
       for (int j = lo[1]; j <= hi[1]; ++j) {
         for (int i = lo[0]; i <= hi[0]; ++i) {
-          if (!grid.Inside(i, j, k) || grid.Blocked(i, j, k)) return false;
+          if (grid.Blocked(i, j, k) && geometry::SegmentMeetsBox(p, q, f.Box(i, j, k)))
+            return false;
         }
       }
     }

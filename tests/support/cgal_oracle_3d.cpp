@@ -183,6 +183,15 @@ bool CgalPolytopeMeetsSegment(const geometry::Polytope3& p, const geometry::Poin
   return AnyTriangleMeets(p, K::Segment_3(P(a), P(b))) || InsidePolytope(p, a);
 }
 
+bool CgalSegmentMeetsBox(const geometry::Point3& a, const geometry::Point3& b,
+                         const geometry::Box3& box) {
+  using E = CGAL::Exact_predicates_exact_constructions_kernel;
+  const auto at = [](const geometry::Point3& p) { return E::Point_3(p.x, p.y, p.z); };
+  const E::Iso_cuboid_3 cuboid(at(box.lo), at(box.hi));
+  if (a == b) return !cuboid.has_on_unbounded_side(at(a));
+  return CGAL::do_intersect(E::Segment_3(at(a), at(b)), cuboid);
+}
+
 geometry::Polytope3 CgalConvexHull3(const std::vector<geometry::Point3>& points) {
   std::vector<P3> cgal_points;
   for (const geometry::Point3& p : points) cgal_points.emplace_back(p.x, p.y, p.z);

@@ -39,4 +39,9 @@ bool CgalPolytopeMeetsBox(const geometry::Polytope3& p, const geometry::Point3& 
 bool CgalPolytopeMeetsSegment(const geometry::Polytope3& p, const geometry::Point3& a,
                               const geometry::Point3& b);
 
+// Whether the closed segment ab meets the closed box: CGAL's do_intersect of
+// Segment_3 and Iso_cuboid_3 in the exact kernel (a point: not outside it).
+bool CgalSegmentMeetsBox(const geometry::Point3& a, const geometry::Point3& b,
+                         const geometry::Box3& box);
+
 }  // namespace cspace::testing

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "cspace/geometry/predicates_2d.h"
 #include "cspace/geometry/types_3d.h"
 
 namespace cspace::geometry {
@@ -40,6 +41,28 @@ inline int DetOfDifferences(const Point3& a0, const Point3& a1, const Point3& b0
 // counter-clockwise seen from outside).
 inline int Orient3d(const Point3& a, const Point3& b, const Point3& c, const Point3& d) {
   return DetOfDifferences(a, b, a, c, a, d);
+}
+
+// Whether the closed segment pq meets the closed box (lo <= hi on every
+// axis). Exact: by the separating axis theorem a segment misses a box only
+// along a box face normal (its coordinate range misses the box's: double
+// comparisons) or along the cross product of the segment with a box edge
+// (projected along that edge, all four corners of the box's rectangle lie
+// strictly on one side of the segment's line: exact Orientation). O(1).
+inline bool SegmentMeetsBox(const Point3& p, const Point3& q, const Box3& box) {
+  const double a[3] = {p.x, p.y, p.z}, b[3] = {q.x, q.y, q.z};
+  const double lo[3] = {box.lo.x, box.lo.y, box.lo.z}, hi[3] = {box.hi.x, box.hi.y, box.hi.z};
+  for (int c = 0; c < 3; ++c) {
+    if (std::max(a[c], b[c]) < lo[c] || std::min(a[c], b[c]) > hi[c]) return false;
+  }
+  for (int edge = 0; edge < 3; ++edge) {
+    const int u = (edge + 1) % 3, v = (edge + 2) % 3;
+    const Point2 pu{a[u], a[v]}, qu{b[u], b[v]};
+    const int s00 = Orientation(pu, qu, {lo[u], lo[v]}), s01 = Orientation(pu, qu, {lo[u], hi[v]});
+    const int s10 = Orientation(pu, qu, {hi[u], lo[v]}), s11 = Orientation(pu, qu, {hi[u], hi[v]});
+    if (s00 == s01 && s01 == s10 && s10 == s11 && s00 != 0) return false;
+  }
+  return true;
 }
 
 }  // namespace cspace::geometry

@@ -66,12 +66,13 @@ bool SegmentHitsObstacles(const geometry::Point3& p, const geometry::Point3& q,
 // have z = 0. O(cells).
 VoxelGrid VoxelGridFromBits(const geometry::BitGrid& cspace);
 
-// Whether the closed segment pq stays in clear voxels: every voxel whose
-// closed box the segment meets, widened by 1e-9 of a voxel for rounding, is
-// clear (so the half-open boxes it passes through are). Conservative: it may
-// refuse a segment that grazes a blocked voxel's face, never accept one that
-// enters a blocked voxel; off the frame counts as blocked. Walks the slabs of
-// the segment's longest axis: O(length in voxels).
+// Whether the closed segment pq stays in clear voxels: no blocked voxel's
+// closed box meets it (so every point of it lies only in clear voxels'
+// boxes), and it stays in the open frame (off the frame counts as blocked).
+// Exact, the supercover decided by SegmentMeetsBox: it refuses a segment that
+// only touches a blocked voxel's corner, and accepts one that passes it by
+// any margin. Walks the slabs of the segment's longest axis: O(length in
+// voxels).
 bool SegmentFreeOnGrid(const VoxelGrid& grid, const geometry::Point3& p, const geometry::Point3& q);
 
 }  // namespace cspace::planner
