@@ -3,7 +3,9 @@
 // solids, occupancy and signed-distance grids, and solid, polygon, polytope
 // or voxel robots.
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <optional>
 #include <thread>
 
@@ -72,22 +74,22 @@ gm::BitGrid Solved(gm::Result<gm::BitGrid> r, const std::string& pointer) {
   return std::move(r).value();
 }
 
-// {"bits": base64}: the packed layout of BitGrid::PackedBytes; in a CBOR or
-// MessagePack body also the bytes themselves (a byte string: no base64).
-gm::BitGrid GridFromBits(const Json& j, const std::string& p, const gm::GridFrame& f) {
-  std::string decoded;
-  if (j.is_binary() && !IsPackedPoints(j)) {
-    decoded.assign(j.get_binary().begin(), j.get_binary().end());
-  } else if (j.is_string()) {
-    std::size_t bad_at = 0;
-    auto bytes = Base64Decode(j.get_ref<const std::string&>(), &bad_at);
-    if (!bytes) {
-      throw SchemaViolation(p, "not base64: bad character at " + std::to_string(bad_at));
-    }
-    decoded = std::move(*bytes);
-  } else {
+// Bytes given as base64 text or, in a CBOR or MessagePack body, as a byte
+// string (no base64).
+std::string BytesOf(const Json& j, const std::string& p) {
+  if (j.is_binary() && !IsPackedPoints(j)) return {j.get_binary().begin(), j.get_binary().end()};
+  if (!j.is_string()) {
     throw SchemaViolation(p, "expected a base64 string (or, in CBOR or MessagePack, bytes)");
   }
+  std::size_t bad_at = 0;
+  auto bytes = Base64Decode(j.get_ref<const std::string&>(), &bad_at);
+  if (!bytes) throw SchemaViolation(p, "not base64: bad character at " + std::to_string(bad_at));
+  return std::move(*bytes);
+}
+
+// {"bits": bytes}: the packed layout of BitGrid::PackedBytes.
+gm::BitGrid GridFromBits(const Json& j, const std::string& p, const gm::GridFrame& f) {
+  const std::string decoded = BytesOf(j, p);
   if (decoded.size() != (f.Cells() + 7) / 8) {
     throw SchemaViolation(p, "expected " + std::to_string((f.Cells() + 7) / 8) +
                                  " bytes (one bit per cell of the frame), got " +
@@ -167,13 +169,52 @@ gm::BitGrid GridFromMovingAi(const Json& j, const std::string& p, const gm::Grid
   return BitsOfOccupancy(map, f);
 }
 
-// {"sdf": [v, ...]}: signed distances at the cell centres (x fastest). A
-// distance is 1-Lipschitz, so a cell can meet {d <= 0} only when d(centre)
-// <= its half diagonal: those cells are blocked.
+// Little-endian IEEE 754 values of `width` bytes (4 or 8) from bytes, one
+// per cell of the frame; each must be finite.
+std::vector<double> LittleEndianValues(const std::string& bytes, int width, std::size_t count,
+                                       const std::string& p) {
+  if (bytes.size() != count * width) {
+    throw SchemaViolation(p, "expected " + std::to_string(count * width) + " bytes (" +
+                                 std::to_string(count) + " values of " + std::to_string(width) +
+                                 " bytes, one per cell of the frame), got " +
+                                 std::to_string(bytes.size()));
+  }
+  std::vector<double> out(count);
+  for (std::size_t n = 0; n < count; ++n) {
+    std::uint64_t word = 0;
+    for (int b = width; b-- > 0;)
+      word = word << 8 | static_cast<std::uint8_t>(bytes[n * width + b]);
+    out[n] = width == 4 ? double(std::bit_cast<float>(static_cast<std::uint32_t>(word)))
+                        : std::bit_cast<double>(word);
+    if (!std::isfinite(out[n])) {
+      throw SchemaViolation(p, "value " + std::to_string(n) + " is not finite");
+    }
+  }
+  return out;
+}
+
+// {"sdf": [v, ...]} or {"sdf": {"float32" or "float64": bytes}}: signed
+// distances at the cell centres (x fastest). A distance is 1-Lipschitz, so a
+// cell can meet {d <= 0} only when d(centre) <= its half diagonal: those
+// cells are blocked.
 gm::BitGrid GridFromSdf(const Json& j, const std::string& p, const gm::GridFrame& f) {
-  if (!j.is_array() || j.size() != f.Cells()) {
-    throw SchemaViolation(
-        p, "expected " + std::to_string(f.Cells()) + " distances, one per cell of the frame");
+  std::vector<double> d;
+  if (j.is_object()) {
+    if (j.size() != 1 || (!j.contains("float32") && !j.contains("float64"))) {
+      throw SchemaViolation(p, "expected {\"float32\": bytes} or {\"float64\": bytes}");
+    }
+    const bool f32 = j.contains("float32");
+    const std::string q = p + (f32 ? "/float32" : "/float64");
+    d = LittleEndianValues(BytesOf(j.begin().value(), q), f32 ? 4 : 8, f.Cells(), q);
+  } else if (j.is_array() && j.size() == f.Cells()) {
+    d.reserve(j.size());
+    for (std::size_t n = 0; n < j.size(); ++n) {
+      d.push_back(DecodeNumber(j[n], p + "/" + std::to_string(n)));
+    }
+  } else {
+    throw SchemaViolation(p, "expected " + std::to_string(f.Cells()) +
+                                 " distances, one per cell of the frame (an array, or "
+                                 "{\"float32\" or \"float64\": little-endian bytes})");
   }
   const double rho = 0.5 * f.cell * std::sqrt(f.Dimension() == 2 ? 2.0 : 3.0);
   gm::BitGrid g(f);
@@ -181,8 +222,7 @@ gm::BitGrid GridFromSdf(const Json& j, const std::string& p, const gm::GridFrame
   for (int k = 0; k < f.nz; ++k) {
     for (int jj = 0; jj < f.ny; ++jj) {
       for (int i = 0; i < f.nx; ++i, ++n) {
-        const double d = DecodeNumber(j[n], p + "/" + std::to_string(n));
-        if (d <= rho * (1 + 1e-12)) g.Set(i, jj, k);
+        if (d[n] <= rho * (1 + 1e-12)) g.Set(i, jj, k);
       }
     }
   }

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -272,6 +273,65 @@ TEST(GridApi, SignedDistanceGridAndPolygonRobot) {
   values[3] = 2;
   as_values["obstacle"] = {{"values", values}};
   EXPECT_EQ(Unprocessable("/v1/cspace/grid", as_values).first, "/obstacle/values/3");
+}
+
+// The values' little-endian bytes (this test runs on little-endian hosts).
+template <class T>
+std::string LittleEndianBytes(const std::vector<T>& values) {
+  static_assert(std::endian::native == std::endian::little);
+  return std::string(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
+}
+
+// The SDF as float64 or float32 bytes (base64 in JSON, a byte string in
+// CBOR) gives the cells of the same values as an array; wrong lengths and
+// non-finite values are refused at their pointer.
+TEST(GridApi, SignedDistancesAsLittleEndianBytes) {
+  std::vector<double> d64;
+  std::vector<float> d32;
+  for (int k = 0; k < 6; ++k) {
+    for (int j = 0; j < 7; ++j) {
+      for (int i = 0; i < 8; ++i) {
+        d64.push_back(
+            std::sqrt((i - 3.2) * (i - 3.2) + (j - 2.9) * (j - 2.9) + (k - 2.6) * (k - 2.6)) * 0.1 -
+            0.2);
+        d32.push_back(static_cast<float>(d64.back()));
+      }
+    }
+  }
+  Json body = {{"frame", {{"origin", {0, 0, 0}}, {"cell", 0.1}, {"size", {8, 7, 6}}}},
+               {"obstacle", {{"sdf", d64}}},
+               {"robot", {{"cells", {{0, 0, 0}}}}}};
+  const Json as_array = Ok("/v1/cspace/grid", body, "cspacegrid");
+  EXPECT_GT(as_array["occupied"].get<int>(), 20);
+  body["obstacle"]["sdf"] = {{"float64", Base64Encode(LittleEndianBytes(d64))}};
+  EXPECT_EQ(Ok("/v1/cspace/grid", body, "cspacegrid")["cells"], as_array["cells"]);
+  // float32: the array of the rounded values is the reference.
+  Json rounded = body;
+  rounded["obstacle"]["sdf"] = Json::array();
+  for (const float v : d32) rounded["obstacle"]["sdf"].push_back(double(v));
+  const Json as_rounded = Ok("/v1/cspace/grid", rounded, "cspacegrid");
+  body["obstacle"]["sdf"] = {{"float32", Base64Encode(LittleEndianBytes(d32))}};
+  EXPECT_EQ(Ok("/v1/cspace/grid", body, "cspacegrid")["cells"], as_rounded["cells"]);
+  // In CBOR, the bytes themselves.
+  const std::string raw = LittleEndianBytes(d32);
+  body["obstacle"]["sdf"] = {
+      {"float32", Json::binary(std::vector<std::uint8_t>(raw.begin(), raw.end()))}};
+  const std::vector<std::uint8_t> cbor = Json::to_cbor(body);
+  ApiRequest request{"POST", "/v1/cspace/grid", std::string(cbor.begin(), cbor.end())};
+  request.content_type = "application/cbor";
+  const ApiResponse r = Api().Handle(request);
+  ASSERT_EQ(r.status, 200) << r.body.substr(0, 200);
+  EXPECT_EQ(Json::parse(r.body)["cells"], as_rounded["cells"]);
+  // Refusals.
+  body["obstacle"]["sdf"] = {{"float32", Base64Encode(raw.substr(4))}};
+  EXPECT_EQ(Unprocessable("/v1/cspace/grid", body).first, "/obstacle/sdf/float32");
+  d64[17] = std::nan("");
+  body["obstacle"]["sdf"] = {{"float64", Base64Encode(LittleEndianBytes(d64))}};
+  const ApiResponse nan = Post("/v1/cspace/grid", body);
+  EXPECT_EQ(nan.status, 422);
+  EXPECT_NE(nan.body.find("value 17 is not finite"), std::string::npos) << nan.body;
+  body["obstacle"]["sdf"] = {{"float16", "AAAA"}};
+  EXPECT_EQ(Unprocessable("/v1/cspace/grid", body).first, "/obstacle/sdf");
 }
 
 double SegmentDistance2(double cx, double cy, const Json& a, const Json& b) {

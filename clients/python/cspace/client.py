@@ -47,6 +47,18 @@ def read_ros_map(yaml_path: str) -> Dict[str, str]:
     return {"yaml": yaml, "pgm": pgm}
 
 
+def sdf_obstacle(distances, dtype: str = "float32") -> Dict[str, Any]:
+    """Signed distances at the cell centres (x fastest; a flat sequence or a
+    numpy array, which is flattened in C order, [z][y][x]) as the compact
+    obstacle form of /v1/cspace/grid: {"sdf": {"float32" or "float64":
+    base64 of the little-endian values}}."""
+    if dtype not in ("float32", "float64"):
+        raise ValueError("dtype is float32 or float64")
+    flat = distances.ravel().tolist() if hasattr(distances, "ravel") else list(distances)
+    code = "<%d%s" % (len(flat), "f" if dtype == "float32" else "d")
+    return {"sdf": {dtype: base64.b64encode(struct.pack(code, *flat)).decode("ascii")}}
+
+
 class Client:
     """A cspace-server at ``url``. ``token``: the bearer token the server was
     started with (sent on every request). ``timeout``: seconds to wait for a
@@ -332,7 +344,7 @@ class Client:
                     timeout_ms: Optional[int] = None) -> Dict[str, Any]:
         """POST /v1/cspace/grid: the C-space grid by volume translation.
         obstacle is {"solid": ...}, {"bits": ...}, {"rows": [...]} or
-        {"sdf": [...]}; robot {"solid": ...}, {"polygon": ...},
+        {"sdf": [...]} (sdf_obstacle packs one); robot {"solid": ...}, {"polygon": ...},
         {"polytope": ...} or {"cells": ...}. The answer's document, with
         "grid": its cells unpacked to nested lists [z][y][x] of bools (a
         numpy array when numpy is installed), [y][x] in 2D."""

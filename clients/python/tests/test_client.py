@@ -207,6 +207,14 @@ def test_grid_routes(client):
                                   {"sphere": {"center": [0, 0, 0], "radius": 0.3}},
                                   {"sphere": {"center": [0, 0, 0], "radius": 0.2}})
     assert 0 < m["occupied"] < 8000 and len(m["grid"]) == 20
+    # The same obstacle as signed distances: packed, and as a list.
+    d = [abs(x - 3) + abs(y - 1) - 0.2 for y in range(4) for x in range(8)]
+    packed = client.cspace_grid(frame, cspace.sdf_obstacle(d), {"cells": [[0, 0], [1, 0]]})
+    listed = client.cspace_grid(frame, {"sdf": d}, {"cells": [[0, 0], [1, 0]]})
+    assert packed["cells"] == listed["cells"] == g["cells"]  # blocked: (3, 1) alone
+    with pytest.raises(cspace.InvalidRequest) as e:
+        client.cspace_grid(frame, cspace.sdf_obstacle(d[1:], "float64"), {"cells": [[0, 0]]})
+    assert e.value.errors[0].pointer == "/obstacle/sdf/float64"
     with pytest.raises(cspace.InvalidRequest) as e:
         client.cspace_grid(frame, {"solid": {"blob": 1}}, {"cells": [[0, 0]]})
     assert e.value.errors[0].pointer == "/obstacle/solid/blob"
