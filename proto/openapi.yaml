@@ -151,7 +151,7 @@ paths:
       requestBody: {required: true, content: {application/json: {schema: {$ref: 'cspacegrid.request.schema.json'}}}}
       responses:
         '200':
-          description: The grid, (obj, 3D frames) the boundary of its set cells by marching tetrahedra, or (svg) a slice
+          description: The grid, (obj, 3D frames) the boundary of its set cells by marching cubes, or (svg) a slice
           content:
             application/json: {schema: {$ref: 'cspacegrid.response.schema.json'}}
             model/obj: {schema: {type: string}}
@@ -165,7 +165,7 @@ paths:
       requestBody: {required: true, content: {application/json: {schema: {$ref: 'minkowskiimplicit.request.schema.json'}}}}
       responses:
         '200':
-          description: The grid, (obj, 3D frames) the boundary of its set cells by marching tetrahedra, or (svg) a slice
+          description: The grid, (obj, 3D frames) the boundary of its set cells by marching cubes, or (svg) a slice
           content:
             application/json: {schema: {$ref: 'minkowskiimplicit.response.schema.json'}}
             model/obj: {schema: {type: string}}

@@ -1,8 +1,10 @@
 #include "cspace/geometry/grid_mesh.h"
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <unordered_map>
+#include <vector>
 
 namespace cspace::geometry {
 
@@ -12,6 +14,78 @@ namespace {
 struct Corner {
   int i, j, k;
 };
+
+// The marching-cubes table, made rather than typed: for each of the 256
+// sets of a cube's corners (bit a + 2b + 4c for the corner at offset
+// (a, b, c)), the loops of cube edges the surface crosses, each oriented so
+// that its fan faces away from the set corners. On each face, walked
+// counter-clockwise seen from outside the cube, every run of set corners
+// gets one segment from the mixed edge entering it to the one leaving it; a
+// face whose diagonal corners are set therefore cuts each set corner off
+// alone, and since the neighbour sees the same corners the other way round,
+// the two cubes' segments on a face are each other's reverse.
+struct CubeLoops {
+  struct Loop {
+    std::vector<int> edges;  // cube edges in order
+    bool distinct_faces;     // no face holds two of its segments
+  };
+  std::vector<Loop> loops;
+};
+
+// Cube edge along `axis` from the corner whose other two bits are `rest`
+// (bit 0: the lower other axis).
+int CubeEdge(int axis, int corner) {
+  const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+  return axis * 4 + ((corner >> u) & 1) + 2 * ((corner >> w) & 1);
+}
+
+std::array<CubeLoops, 256> MakeCubeTable() {
+  std::array<CubeLoops, 256> table;
+  for (int set = 0; set < 256; ++set) {
+    int next[12], face_of[12];
+    for (int e = 0; e < 12; ++e) next[e] = -1;
+    for (int axis = 0; axis < 3; ++axis) {
+      const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+      for (int side = 0; side < 2; ++side) {
+        // Counter-clockwise seen from +axis: (0,0), (1,0), (1,1), (0,1) in (u, w).
+        int ring[4];
+        const int uw[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+        for (int n = 0; n < 4; ++n) {
+          const int m = side == 1 ? n : 3 - n;  // seen from outside
+          ring[n] = (side << axis) | (uw[m][0] << u) | (uw[m][1] << w);
+        }
+        const auto in = [&](int n) { return ((set >> ring[(n + 4) % 4]) & 1) != 0; };
+        const auto edge = [&](int n) {  // between ring[n] and ring[n + 1]
+          const int a = ring[n % 4], b = ring[(n + 1) % 4];
+          int along = 0;
+          while (((a ^ b) >> along) != 1) ++along;
+          return CubeEdge(along, a & b);
+        };
+        for (int n = 0; n < 4; ++n) {
+          if (in(n) || !in(n + 1)) continue;  // edge n enters a run of set corners
+          int end = n + 1;
+          while (in(end + 1)) ++end;  // the run is ring[n + 1 .. end]
+          next[edge(n)] = edge(end % 4);
+          face_of[edge(n)] = axis * 2 + side;
+        }
+      }
+    }
+    bool used[12] = {};
+    for (int e = 0; e < 12; ++e) {
+      if (next[e] < 0 || used[e]) continue;
+      CubeLoops::Loop loop{{}, true};
+      unsigned faces = 0;
+      for (int v = e; !used[v]; v = next[v]) {
+        used[v] = true;
+        loop.edges.push_back(v);
+        if (faces & (1u << face_of[v])) loop.distinct_faces = false;
+        faces |= 1u << face_of[v];
+      }
+      table[set].loops.push_back(std::move(loop));
+    }
+  }
+  return table;
+}
 
 class MeshBuilder {
  public:
@@ -74,7 +148,47 @@ class MeshBuilder {
     Triangle(a, c, d, inner);
   }
 
-  Result<TriangleMesh> Build() {
+  // One cube of the dual grid, corner (i, j, k) lowest: its loops as
+  // triangles. A triangle is one; a quad on four faces is split by a
+  // diagonal, which then lies inside the cube; longer loops, and loops that
+  // meet a face twice, are fanned around their centroid, so no edge of a
+  // fan can be another cube's.
+  void Cube(int i, int j, int k) {
+    static const std::array<CubeLoops, 256> kTable = MakeCubeTable();
+    int set = 0;
+    Corner corners[8];
+    for (int c = 0; c < 8; ++c) {
+      corners[c] = {i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1)};
+      if (Inside(corners[c])) set |= 1 << c;
+    }
+    for (const CubeLoops::Loop& loop : kTable[set].loops) {
+      std::vector<int> v;
+      for (const int e : loop.edges) {
+        const int axis = e / 4, u = (axis + 1) % 3, w = (axis + 2) % 3;
+        const int a = ((e & 1) << u) | (((e >> 1) & 1) << w);
+        v.push_back(Midpoint(corners[a], corners[a | (1 << axis)]));
+      }
+      if (v.size() == 3) {
+        mesh_.triangles.push_back({v[0], v[1], v[2]});
+      } else if (v.size() == 4 && loop.distinct_faces) {
+        mesh_.triangles.push_back({v[0], v[1], v[2]});
+        mesh_.triangles.push_back({v[0], v[2], v[3]});
+      } else {
+        Point3 c{0, 0, 0};
+        for (const int n : v) {
+          const Point3& p = mesh_.vertices[n];
+          c = {c.x + p.x / v.size(), c.y + p.y / v.size(), c.z + p.z / v.size()};
+        }
+        const int centre = int(mesh_.vertices.size());
+        mesh_.vertices.push_back(c);
+        for (std::size_t n = 0; n < v.size(); ++n) {
+          mesh_.triangles.push_back({centre, v[n], v[(n + 1) % v.size()]});
+        }
+      }
+    }
+  }
+
+  Result<TriangleMesh> Build(bool cubes) {
     // Kuhn's six tetrahedra: from corner 0 to corner 7 one axis at a time.
     static constexpr int kOrders[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2},
                                           {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
@@ -89,6 +203,10 @@ class MeshBuilder {
                     {}};
             e.limit = Limit::kGridCells;
             return e;
+          }
+          if (cubes) {
+            Cube(i, j, k);
+            continue;
           }
           for (const auto& order : kOrders) {
             Corner t[4];
@@ -132,7 +250,11 @@ class MeshBuilder {
 }  // namespace
 
 Result<TriangleMesh> MarchingTetrahedra(const BitGrid& grid, std::size_t max_triangles) {
-  return MeshBuilder(grid, max_triangles).Build();
+  return MeshBuilder(grid, max_triangles).Build(false);
+}
+
+Result<TriangleMesh> MarchingCubes(const BitGrid& grid, std::size_t max_triangles) {
+  return MeshBuilder(grid, max_triangles).Build(true);
 }
 
 }  // namespace cspace::geometry

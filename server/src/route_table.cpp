@@ -143,7 +143,7 @@ int SvgSlice(const ApiRequest& request, Json& body) {
 constexpr std::size_t kMaxObjTriangles = std::size_t{4} << 20;
 
 // A grid use case: its document as JSON, (3D) the boundary of its set cells
-// as Wavefront OBJ (MarchingTetrahedra), or a slice as SVG.
+// as Wavefront OBJ (MarchingCubes), or a slice as SVG.
 template <GridAnswer (*UseCase)(const Json&, const RequestContext&)>
 ApiResponse StatelessGrid(const RequestContext& ctx) {
   Json body = ParseBodyOf(ctx);
@@ -169,7 +169,7 @@ ApiResponse StatelessGrid(const RequestContext& ctx) {
   }
   const auto t0 = std::chrono::steady_clock::now();
   // About 50 bytes of OBJ a triangle: at most some 200 MB of text.
-  const auto mesh = geometry::MarchingTetrahedra(out.cells, kMaxObjTriangles);
+  const auto mesh = geometry::MarchingCubes(out.cells, kMaxObjTriangles);
   if (!mesh.ok()) {
     throw Problem(422, "limit-exceeded", "Request exceeds a limit", mesh.error().message,
                   {{"/format", "the grid's boundary is too large for OBJ; ask for JSON"}},

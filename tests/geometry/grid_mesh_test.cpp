@@ -1,4 +1,4 @@
-// Marching tetrahedra (grid_mesh.h): closed and consistently oriented
+// Marching cubes and tetrahedra (grid_mesh.h): closed and consistently oriented
 // meshes, whose enclosed volume tends to the set cells'.
 #include <gtest/gtest.h>
 
@@ -30,6 +30,49 @@ double CheckClosed(const TriangleMesh& m) {
   return volume;
 }
 
+// The 256 single-cube cases and random grids: closed and oriented, the
+// signed volume positive.
+TEST(MarchingCubes, EveryCubeCaseAndRandomGridsGiveClosedOrientedMeshes) {
+  const GridFrame two{{0, 0, 0}, 1, 2, 2, 2};
+  for (int set = 1; set < 256; ++set) {
+    BitGrid g(two);
+    for (int c = 0; c < 8; ++c) {
+      if (set >> c & 1) g.Set(c & 1, (c >> 1) & 1, (c >> 2) & 1);
+    }
+    const TriangleMesh m = MarchingCubes(g, 1 << 20).value();
+    EXPECT_GT(CheckClosed(m), 0.0) << "case " << set;
+  }
+  std::mt19937 rng(8);
+  for (int trial = 0; trial < 20; ++trial) {
+    const GridFrame f{{0.5, -1, 2}, 0.5, 6 + trial % 4, 5, 4 + trial % 3};
+    BitGrid g(f);
+    std::bernoulli_distribution on(0.1 + 0.04 * trial);
+    for (int k = 0; k < f.nz; ++k) {
+      for (int j = 0; j < f.ny; ++j) {
+        for (int i = 0; i < f.nx; ++i) {
+          if (on(rng)) g.Set(i, j, k);
+        }
+      }
+    }
+    const TriangleMesh m = MarchingCubes(g, 1 << 20).value();
+    EXPECT_EQ(m.triangles.empty(), g.Count() == 0);
+    EXPECT_GT(CheckClosed(m), g.Count() > 0 ? 0.0 : -1.0) << "trial " << trial;
+  }
+}
+
+// One set cell: the surface is the octahedron through the midpoints to its
+// six neighbours' centres (eight corner triangles, one per cube around it),
+// of volume (4 / 3) (h / 2)^3.
+TEST(MarchingCubes, OneCellIsAnOctahedron) {
+  const GridFrame f{{0, 0, 0}, 2, 3, 3, 3};
+  BitGrid g(f);
+  g.Set(1, 1, 1);
+  const TriangleMesh m = MarchingCubes(g, 100).value();
+  EXPECT_EQ(m.triangles.size(), 8u);
+  EXPECT_EQ(m.vertices.size(), 6u);
+  EXPECT_NEAR(CheckClosed(m), 4.0 / 3.0, 1e-12);
+}
+
 TEST(MarchingTetrahedra, RandomGridsGiveClosedOrientedMeshes) {
   std::mt19937 rng(8);
   for (int trial = 0; trial < 20; ++trial) {
@@ -47,6 +90,24 @@ TEST(MarchingTetrahedra, RandomGridsGiveClosedOrientedMeshes) {
     EXPECT_EQ(m.triangles.empty(), g.Count() == 0);
     EXPECT_GT(CheckClosed(m), g.Count() > 0 ? 0.0 : -1.0) << "trial " << trial;
   }
+}
+
+// A ball: both methods bound nearly the cells' volume; cubes with about half
+// the triangles; the cap holds.
+TEST(MarchingCubes, BallVolumeIsTheCellsVolumeWithFewerTriangles) {
+  const GridFrame f{{-1, -1, -1}, 0.05, 40, 40, 40};
+  const auto ball = RasterizeConservative(ImplicitSolid::Sphere({0.03, 0, -0.02}, 0.7), f, {});
+  const TriangleMesh cubes = MarchingCubes(ball.value(), 1 << 22).value();
+  const TriangleMesh tetrahedra = MarchingTetrahedra(ball.value(), 1 << 22).value();
+  EXPECT_LT(cubes.triangles.size(), 0.6 * tetrahedra.triangles.size());
+  const auto capped = MarchingCubes(ball.value(), 1000);
+  ASSERT_FALSE(capped.ok());
+  EXPECT_EQ(capped.error().limit, Limit::kGridCells);
+  const double cells = ball.value().Count() * f.cell * f.cell * f.cell;
+  const double volume = CheckClosed(cubes);
+  EXPECT_GT(volume, 0.85 * cells);
+  EXPECT_LT(volume, cells);
+  EXPECT_NEAR(volume, CheckClosed(tetrahedra), 0.02 * cells);
 }
 
 TEST(MarchingTetrahedra, BallVolumeIsTheCellsVolume) {

@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "api_test_support.h"
+#include "cspace/geometry/grid_mesh.h"
 #include "cspace/geometry/implicit_solid.h"
 #include "cspace/geometry/volume_translation.h"
 #include "cspace/planner/occupancy_grid.h"
@@ -174,7 +175,8 @@ TEST(GridApi, WangFigure8GSurfaceAndSphere) {
   EXPECT_LT(j["occupied"].get<std::size_t>(), f.Cells());
 }
 
-// format obj: a closed mesh of the set cells (every edge in two triangles).
+// format obj: a closed mesh of the set cells (every edge in two triangles),
+// by marching cubes.
 TEST(GridApi, ObjIsTheBoundaryMesh) {
   const Json body = {
       {"frame", {{"origin", {-1, -1, -1}}, {"cell", 0.1}, {"size", {20, 20, 20}}}},
@@ -199,6 +201,17 @@ TEST(GridApi, ObjIsTheBoundaryMesh) {
   EXPECT_GT(faces, 100u);
   EXPECT_GT(vertices, 50u);
   for (const auto& [e, n] : edges) ASSERT_EQ(edges.count({e.second, e.first}), 1u);
+  // It is MarchingCubes' mesh of the answer's cells.
+  Json as_json = body;
+  as_json.erase("format");
+  const std::vector<bool> cells = Cells(Ok("/v1/cspace/grid", as_json, "cspacegrid"));
+  gm::BitGrid grid(gm::GridFrame{{-1, -1, -1}, 0.1, 20, 20, 20});
+  for (std::size_t n = 0; n < grid.frame().Cells(); ++n) {
+    if (cells[n]) grid.Set(int(n % 20), int(n / 20 % 20), int(n / 400));
+  }
+  const gm::TriangleMesh mesh = gm::MarchingCubes(grid, 1 << 20).value();
+  EXPECT_EQ(faces, mesh.triangles.size());
+  EXPECT_EQ(vertices, mesh.vertices.size());
   Json flat = body;
   flat["frame"] = {{"origin", {-1, -1}}, {"cell", 0.1}, {"size", {20, 20}}};
   flat["robot"] = {{"cells", {{0, 0}}}};

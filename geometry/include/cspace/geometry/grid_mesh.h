@@ -1,6 +1,7 @@
 #pragma once
 // The boundary of a 3D grid's set cells as a triangle mesh, by marching
-// tetrahedra (the marching-cubes family without its ambiguous cases).
+// cubes (Lorensen and Cline's method, its table derived from a rule for the
+// ambiguous faces) or marching tetrahedra (no ambiguous cases).
 
 #include <array>
 #include <vector>
@@ -29,5 +30,17 @@ struct TriangleMesh {
 // Errors: kLimitExceeded (Limit::kGridCells) once the mesh would pass
 // max_triangles, so that its memory stays bounded. O(cells).
 Result<TriangleMesh> MarchingTetrahedra(const BitGrid& grid, std::size_t max_triangles);
+
+// The same iso-surface by marching cubes: each cube of eight neighbouring
+// centres gets the loops of its mixed edges' midpoints. The table of loops
+// is derived, not typed: on each face, walked counter-clockwise seen from
+// outside the cube, each run of set corners is cut off by one segment, so a
+// face with two diagonal set corners cuts each off alone (the set cells are
+// 6-connected through a face, never through its diagonal), and the two cubes
+// of a face cut it the same way. A loop of three is one triangle, a quad two;
+// longer loops are fanned around their centroid (one more vertex). Closed
+// and consistently oriented like MarchingTetrahedra's mesh, with about half
+// its triangles. Precondition and errors as MarchingTetrahedra. O(cells).
+Result<TriangleMesh> MarchingCubes(const BitGrid& grid, std::size_t max_triangles);
 
 }  // namespace cspace::geometry
