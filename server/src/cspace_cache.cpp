@@ -56,6 +56,12 @@ CachedCspace::CachedCspace(geometry::CspaceSe2 layers) : dimension_(2), layers_(
   }
 }
 
+// Both grids' words.
+CachedCspace::CachedCspace(GridCspace grid)
+    : dimension_(grid.cells.frame().Dimension()), grid_(std::move(grid)) {
+  bytes_ = 512 + 2 * (grid_.cells.frame().Cells() / 8 + 8);
+}
+
 CachedCspace::~CachedCspace() = default;
 
 const std::vector<geometry::ConvexObstacle3>& CachedCspace::Contacts() const {

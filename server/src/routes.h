@@ -20,6 +20,7 @@
 #include "cspace/planner/rasterize_2d.h"
 #include "cspace/planner/voxel_3d.h"
 #include "cspace/server/api.h"
+#include "cspace/server/cspace_cache.h"
 #include "cspace/server/json_codec.h"
 #include "cspace/server/json_codec_3d.h"
 #include "json_document.h"
@@ -84,15 +85,6 @@ Json ParseBody(const std::string& body, const ApiLimits& limits,
 Json ParseBodyOf(const RequestContext& ctx);
 ApiResponse DocumentResponse(const RequestContext& ctx, int status, const Json& document);
 
-// A C-space grid by volume translation and what it was made from.
-struct GridCspace {
-  geometry::BitGrid cells;
-  geometry::BitGrid obstacle;
-  std::size_t obstacle_cells = 0;
-  std::size_t robot_offsets = 0;
-  std::string robot_form;    // solid, polygon, polytope or cells
-  bool conservative = true;  // continuous placements (false: whole-cell translations)
-};
 // The obstacle's cells on its frame from reader's "frame" and "obstacle"
 // (a ROS map obstacle brings its frame), errors naming prefix/...
 geometry::BitGrid ReadObstacleGrid(ObjectReader& reader, const std::string& prefix,

@@ -287,6 +287,26 @@ std::shared_ptr<const CachedCspace> SceneCspace(const RequestContext& ctx, const
   return c;
 }
 
+// A grid scene's C-space grid for the body's "robot" and "outside", from
+// the cache or computed and cached (a dilation: up to hundreds of ms).
+std::shared_ptr<const CachedCspace> SceneGridCspace(const RequestContext& ctx, const Scene& scene,
+                                                    ObjectReader& reader,
+                                                    const gm::Deadline& deadline, bool* hit) {
+  const std::string key =
+      RobotKey(scene, "grid\n", reader.Required("robot"), reader.Optional("outside"), 0);
+  if (ctx.service.cache) {
+    if (auto cached = ctx.service.cache->Get(key)) {
+      *hit = true;
+      return cached;
+    }
+  }
+  *hit = false;
+  auto c = std::make_shared<CachedCspace>(
+      CspaceOfGrid(SceneObstacleGrid(scene, ctx, deadline), reader, "", ctx, deadline));
+  if (ctx.service.cache) ctx.service.cache->Put(key, c);
+  return c;
+}
+
 Json CacheStats(bool hit, const Scene& scene) {
   return {{"cache", hit ? "hit" : "miss"}, {"scene_version", scene.version}};
 }
@@ -298,11 +318,11 @@ ApiResponse PostCspace(const RequestContext& ctx, const Scene& scene, const Json
   if (IsGridScene(scene)) {
     // The scene's cells for the body's robot and outside (/v1/cspace/grid's answer).
     const bool rows = ReadGridEncoding(reader);
-    const GridCspace c =
-        CspaceOfGrid(SceneObstacleGrid(scene, ctx, deadline), reader, "", ctx, deadline);
+    bool grid_hit = false;
+    const auto c = SceneGridCspace(ctx, scene, reader, deadline, &grid_hit);
     reader.Finish();
-    Json out = GridCspaceDocument(c, rows, t0);
-    out["stats"]["scene_version"] = scene.version;
+    Json out = GridCspaceDocument(c->grid(), rows, t0);
+    out["stats"].update(CacheStats(grid_hit, scene));
     return DocumentResponse(ctx, 200, out);
   }
   bool hit = false;
@@ -329,11 +349,10 @@ ApiResponse PostPlan(const RequestContext& ctx, const Scene& scene, const Json& 
   Json out;
   if (IsGridScene(scene)) {
     const GridPlanQuery q = ReadGridPlanQuery(reader, ctx, scene.dimension);
-    const GridCspace c =
-        CspaceOfGrid(SceneObstacleGrid(scene, ctx, q.deadline), reader, "", ctx, q.deadline);
+    const auto c = SceneGridCspace(ctx, scene, reader, q.deadline, &hit);
     reader.Finish();
-    out = RunGridPlan(c, q, ctx, "/grid/frame", t0);
-    out["stats"]["scene_version"] = scene.version;
+    out = RunGridPlan(c->grid(), q, ctx, "/grid/frame", t0);
+    out["stats"].update(CacheStats(hit, scene));
     return DocumentResponse(ctx, 200, out);
   }
   if (scene.dimension == 2) {

@@ -467,12 +467,25 @@ TEST(GridApi, GridScenes) {
   direct["encoding"] = "rows";
   EXPECT_EQ(cj["cells"], Ok("/v1/cspace/grid", direct, "cspacegrid")["cells"]);
   EXPECT_EQ(cj["stats"]["scene_version"], 1);
+  // Kept for the same robot and outside rule; computed again for another.
+  EXPECT_EQ(cj["stats"]["cache"], "miss");
+  const Json again =
+      Json::parse(s.api->Handle({"POST", "/v1/scenes/" + id + "/cspace", cspace_body.dump()}).body);
+  EXPECT_EQ(again["stats"]["cache"], "hit");
+  EXPECT_EQ(again["cells"], cj["cells"]);
+  Json blocked_outside = cspace_body;
+  blocked_outside["outside"] = "blocked";
+  const Json other = Json::parse(
+      s.api->Handle({"POST", "/v1/scenes/" + id + "/cspace", blocked_outside.dump()}).body);
+  EXPECT_EQ(other["stats"]["cache"], "miss");
+  EXPECT_NE(other["cells"], cj["cells"]);
   const Json plan_body = {{"robot", robot}, {"start", {0.5, 1.5}}, {"goal", {5.5, 1.5}}};
   const ApiResponse p = s.api->Handle({"POST", "/v1/scenes/" + id + "/plan", plan_body.dump()});
   ASSERT_EQ(p.status, 200) << p.body;
   const Json pj = Json::parse(p.body);
   ExpectConforms("plan2d.response.schema.json", pj);
   EXPECT_EQ(pj["status"], "found");
+  EXPECT_EQ(pj["stats"]["cache"], "hit");  // the grid the cspace request made
   for (const Json& q : pj["path"]) {
     // Around the wall x in [3, 3.5), y in [0.5, 2.5) grown by the robot: the path passes above.
     EXPECT_FALSE(q[0] > 2.7 && q[0] < 3.8 && q[1] < 2.7) << q;

@@ -197,7 +197,8 @@ TEST_P(ScenesE2e, EntityTagsAndConditionalWrites) {
 }
 
 // A grid scene in each store, over HTTP: stored, replaced with a wall, and
-// planned on for a disk robot before and after.
+// planned on for a disk robot before and after (its C-space grid cached per
+// version).
 TEST_P(ScenesE2e, GridSceneStoredReplacedAndPlannedOn) {
   Server s(FreshStore("grid"));
   ASSERT_TRUE(s.ok());
@@ -218,6 +219,8 @@ TEST_P(ScenesE2e, GridSceneStoredReplacedAndPlannedOn) {
   auto open_plan = s.Post(path + "/plan", plan);
   ASSERT_EQ(open_plan->status, 200) << open_plan->body;
   EXPECT_EQ(Body(open_plan)["status"], "found");
+  EXPECT_EQ(Body(open_plan)["stats"]["cache"], "miss");
+  EXPECT_EQ(Body(s.Post(path + "/plan", plan))["stats"]["cache"], "hit");
   // A wall across the whole height at x in [2.5, 2.75): no way round.
   for (int j = 0; j < 8; ++j) values[j * 20 + 10] = 1;
   scene["grid"]["obstacle"]["values"] = values;
@@ -227,6 +230,7 @@ TEST_P(ScenesE2e, GridSceneStoredReplacedAndPlannedOn) {
   ASSERT_EQ(walled->status, 200) << walled->body;
   EXPECT_EQ(Body(walled)["status"], "no_path");
   EXPECT_EQ(Body(walled)["stats"]["scene_version"], 2);
+  EXPECT_EQ(Body(walled)["stats"]["cache"], "miss");  // the replaced scene's grid is computed
   EXPECT_EQ(Body(s.Client().Get(path))["grid"]["obstacle"]["values"][10], 1);
 }
 

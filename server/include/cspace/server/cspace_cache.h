@@ -11,6 +11,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "cspace/geometry/bit_grid.h"
 #include "cspace/geometry/convex_obstacle_3d.h"
 #include "cspace/geometry/cspace_2d.h"
 #include "cspace/geometry/cspace_3d.h"
@@ -24,6 +25,16 @@ class ShortestPaths2d;
 
 namespace cspace::server {
 
+// A C-space grid by volume translation and what it was made from.
+struct GridCspace {
+  geometry::BitGrid cells;
+  geometry::BitGrid obstacle;
+  std::size_t obstacle_cells = 0;
+  std::size_t robot_offsets = 0;
+  std::string robot_form;    // solid, polygon, polytope or cells
+  bool conservative = true;  // continuous placements (false: whole-cell translations)
+};
+
 // A scene's C-space for one robot and reference: the domain objects (the
 // encoders read them), and what each kind of query needs, built on its first
 // use (a scene only planned on never builds the clearance index). Shared
@@ -34,12 +45,15 @@ class CachedCspace {
   explicit CachedCspace(geometry::Cspace3 cspace);
   // A turning robot's orientation layers (a 2D scene's, for /plan/se2).
   explicit CachedCspace(geometry::CspaceSe2 layers);
+  // A grid scene's C-space grid for one robot and outside rule.
+  explicit CachedCspace(GridCspace grid);
   ~CachedCspace();
 
   int dimension() const { return dimension_; }
   const geometry::CspaceSe2& layers() const { return layers_; }
   const geometry::Cspace2& cspace2() const { return cspace2_; }
   const geometry::Cspace3& cspace3() const { return cspace3_; }
+  const GridCspace& grid() const { return grid_; }
   // 3D: the exact contact tests of the C-obstacles (planning).
   const std::vector<geometry::ConvexObstacle3>& Contacts() const;
   // The point queries' index (2D or 3D).
@@ -55,6 +69,7 @@ class CachedCspace {
   geometry::Cspace2 cspace2_;
   geometry::Cspace3 cspace3_;
   geometry::CspaceSe2 layers_;
+  GridCspace grid_;
   std::size_t bytes_ = 0;
   mutable std::once_flag contacts_once_, clearance_once_, paths_once_;
   mutable std::vector<geometry::ConvexObstacle3> contacts_;
