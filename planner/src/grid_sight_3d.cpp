@@ -1,7 +1,9 @@
 // Exact line of sight on voxel grids (voxel_3d.h: SegmentFreeOnGrid),
 // and C-space grids made voxel grids.
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "cspace/geometry/index_math.h"
 #include "cspace/geometry/predicates_3d.h"
@@ -16,10 +18,22 @@ VoxelGrid VoxelGridFromBits(const geometry::BitGrid& cspace) {
   out.frame = {
       {f.origin.x, f.origin.y, flat ? -0.5 * f.cell : f.origin.z}, f.cell, f.nx, f.ny, f.nz};
   out.blocked.assign(f.Cells(), 0);
-  std::size_t n = 0;
+  std::uint8_t* cell = out.blocked.data();
   for (int k = 0; k < f.nz; ++k) {
-    for (int j = 0; j < f.ny; ++j) {
-      for (int i = 0; i < f.nx; ++i, ++n) out.blocked[n] = cspace.Get(i, j, k) ? 1 : 0;
+    for (int j = 0; j < f.ny; ++j, cell += f.nx) {
+      // Word by word, skipping clear words (most of a C-space's free space).
+      const std::uint64_t* row = cspace.Row(j, k);
+      const int words = cspace.words_per_row();
+      for (int w = 0; w < words; ++w) {
+        // Bits past nx are 0 (BitGrid's invariant); masked all the same, as
+        // they would index past the row.
+        const int valid = w + 1 < words ? 64 : f.nx - 64 * w;
+        const std::uint64_t mask =
+            valid == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << valid) - 1;
+        for (std::uint64_t bits = row[w] & mask; bits != 0; bits &= bits - 1) {
+          cell[w * 64 + std::countr_zero(bits)] = 1;
+        }
+      }
     }
   }
   return out;

@@ -16,6 +16,36 @@ namespace {
 
 namespace gm = cspace::geometry;
 
+// The voxel grid holds exactly the set cells, on rows of one word, of
+// several, and ending mid-word; a 2D grid becomes one layer around z = 0.
+TEST(GridSight, VoxelGridFromBitsKeepsEveryCell) {
+  std::mt19937 rng(17);
+  for (const int nx : {5, 64, 70, 130}) {
+    for (const int nz : {1, 3}) {
+      const gm::GridFrame f{{-1, 2, 0.5}, 0.5, nx, 6, nz};
+      gm::BitGrid bits(f);
+      std::bernoulli_distribution on(0.3);
+      for (int k = 0; k < nz; ++k) {
+        for (int j = 0; j < f.ny; ++j) {
+          for (int i = 0; i < nx; ++i) {
+            if (on(rng)) bits.Set(i, j, k);
+          }
+        }
+      }
+      const VoxelGrid grid = VoxelGridFromBits(bits);
+      ASSERT_EQ(grid.blocked.size(), f.Cells());
+      for (int k = 0; k < nz; ++k) {
+        for (int j = 0; j < f.ny; ++j) {
+          for (int i = 0; i < nx; ++i) {
+            ASSERT_EQ(grid.Blocked(i, j, k), bits.Get(i, j, k)) << nx << " " << i << " " << j;
+          }
+        }
+      }
+      EXPECT_EQ(grid.frame.origin.z, nz == 1 ? -0.25 : 0.5);
+    }
+  }
+}
+
 // Sight never accepts a segment with a sampled point in a blocked voxel (or
 // off the frame), and accepts some segments.
 TEST(GridSight, NeverAcceptsASegmentThroughABlockedVoxel) {
