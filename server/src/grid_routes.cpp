@@ -499,8 +499,7 @@ GridAnswer HandleCspaceGrid(const Json& body, const RequestContext& ctx) {
   GridCspace c = ComputeGridCspace(reader, "", ctx, deadline);
   reader.Finish();
   CheckRowsEncoding(rows, c.cells.frame());
-  Json document = GridDocument(c, rows, t0);
-  return {std::move(document), std::move(c.cells), std::move(c.obstacle)};
+  return {std::move(c), rows, t0};
 }
 
 GridAnswer HandleMinkowskiImplicit(const Json& body, const RequestContext& ctx) {
@@ -527,9 +526,7 @@ GridAnswer HandleMinkowskiImplicit(const Json& body, const RequestContext& ctx) 
   gm::BitGrid sum =
       Solved(gm::Dilate(cells, offsets, gm::Outside::kFree, deadline, Threads()), "/b");
   const std::size_t a_cells = cells.Count();
-  GridCspace c{std::move(sum), std::move(cells), a_cells, offsets.size(), "solid", true};
-  Json document = GridDocument(c, rows, t0);
-  return {std::move(document), std::move(c.cells), std::move(c.obstacle)};
+  return {{std::move(sum), std::move(cells), a_cells, offsets.size(), "solid", true}, rows, t0};
 }
 
 GridPlanQuery ReadGridPlanQuery(ObjectReader& reader, const RequestContext& ctx, int dimension) {

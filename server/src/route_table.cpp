@@ -152,24 +152,25 @@ ApiResponse StatelessGrid(const RequestContext& ctx) {
   if (slice != -1) request.format.clear();
   const bool obj = WantsObj(ctx.route, request, body);
   const GridAnswer out = UseCase(body, ctx);
-  const geometry::GridFrame& f = out.cells.frame();
+  const geometry::BitGrid& cells = out.cspace.cells;
+  const geometry::GridFrame& f = cells.frame();
   if (slice != -1) {
     const int k = slice == -2 ? f.nz / 2 : slice;
     if (k >= f.nz) {
       throw SchemaViolation("/slice", "the frame has " + std::to_string(f.nz) + " layers");
     }
     const auto t0 = std::chrono::steady_clock::now();
-    std::string svg = RenderGridSliceSvg(out.cells, k, &out.obstacle);
+    std::string svg = RenderGridSliceSvg(cells, k, &out.cspace.obstacle);
     if (ctx.times) ctx.times->encode_ms += ElapsedMs(t0);
     return ApiResponse{200, "image/svg+xml", std::move(svg), {}};
   }
-  if (!obj) return DocumentResponse(ctx, 200, out.document);
+  if (!obj) return DocumentResponse(ctx, 200, GridCspaceDocument(out.cspace, out.rows, out.t0));
   if (f.Dimension() != 3) {
     throw SchemaViolation("/format", "OBJ meshes a 3D grid; a 2D frame answers JSON or SVG");
   }
   const auto t0 = std::chrono::steady_clock::now();
   // About 50 bytes of OBJ a triangle: at most some 200 MB of text.
-  const auto mesh = geometry::MarchingCubes(out.cells, kMaxObjTriangles);
+  const auto mesh = geometry::MarchingCubes(cells, kMaxObjTriangles);
   if (!mesh.ok()) {
     throw Problem(422, "limit-exceeded", "Request exceeds a limit", mesh.error().message,
                   {{"/format", "the grid's boundary is too large for OBJ; ask for JSON"}},
@@ -177,7 +178,7 @@ ApiResponse StatelessGrid(const RequestContext& ctx) {
   }
   std::string text = EncodeObj(mesh.value(), "cspace " + std::string(ctx.route.path) +
                                                  ": boundary of the set cells by marching "
-                                                 "tetrahedra");
+                                                 "cubes");
   if (ctx.times) ctx.times->encode_ms += ElapsedMs(t0);
   return ApiResponse{200, "model/obj", std::move(text), {}};
 }

@@ -40,10 +40,12 @@ Json HandleCspaceSe2(const Json& body, const RequestContext& ctx);
 Json HandlePlanSe2(const Json& body, const RequestContext& ctx);
 // C-space grids by volume translation, and sums of implicit solids on a grid (grid_routes.cpp).
 // They answer their document and the grid, so that OBJ is meshed from the grid.
+// A grid route's answer, its JSON document made only when asked for
+// (GridCspaceDocument): an OBJ or SVG answer needs no base64 of the cells.
 struct GridAnswer {
-  Json document;
-  geometry::BitGrid cells;
-  geometry::BitGrid obstacle;  // the obstacle's cells (the SVG slice draws them beneath)
+  GridCspace cspace;  // its obstacle: the cells the SVG slice draws beneath
+  bool rows = false;  // the document's encoding
+  std::chrono::steady_clock::time_point t0;
 };
 GridAnswer HandleCspaceGrid(const Json& body, const RequestContext& ctx);
 GridAnswer HandleMinkowskiImplicit(const Json& body, const RequestContext& ctx);
