@@ -32,8 +32,9 @@ struct CubeLoops {
   std::vector<Loop> loops;
 };
 
-// Cube edge along `axis` from the corner whose other two bits are `rest`
-// (bit 0: the lower other axis).
+// The cube edge along `axis` through `corner` (its bit on the axis is
+// ignored): 4 axis + the corner's bits on the next two axes, the nearer one
+// lowest.
 int CubeEdge(int axis, int corner) {
   const int u = (axis + 1) % 3, w = (axis + 2) % 3;
   return axis * 4 + ((corner >> u) & 1) + 2 * ((corner >> w) & 1);

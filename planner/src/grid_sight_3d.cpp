@@ -93,8 +93,9 @@ bool SegmentFreeOnGrid(const VoxelGrid& grid, const geometry::Point3& p,
     for (int k = lo[2]; k <= hi[2]; ++k) {
       for (int j = lo[1]; j <= hi[1]; ++j) {
         for (int i = lo[0]; i <= hi[0]; ++i) {
-          if (grid.Blocked(i, j, k) && geometry::SegmentMeetsBox(p, q, f.Box(i, j, k)))
+          if (grid.Blocked(i, j, k) && geometry::SegmentMeetsBox(p, q, f.Box(i, j, k))) {
             return false;
+          }
         }
       }
     }
