@@ -30,9 +30,8 @@ double CheckClosed(const TriangleMesh& m) {
   return volume;
 }
 
-// The 256 single-cube cases and random grids: closed and oriented, the
-// signed volume positive.
-TEST(MarchingCubes, EveryCubeCaseAndRandomGridsGiveClosedOrientedMeshes) {
+// The 256 single-cube cases: closed and oriented, the signed volume positive.
+TEST(MarchingCubes, EveryCubeCaseGivesAClosedOrientedMesh) {
   const GridFrame two{{0, 0, 0}, 1, 2, 2, 2};
   for (int set = 1; set < 256; ++set) {
     BitGrid g(two);
@@ -41,22 +40,6 @@ TEST(MarchingCubes, EveryCubeCaseAndRandomGridsGiveClosedOrientedMeshes) {
     }
     const TriangleMesh m = MarchingCubes(g, 1 << 20).value();
     EXPECT_GT(CheckClosed(m), 0.0) << "case " << set;
-  }
-  std::mt19937 rng(8);
-  for (int trial = 0; trial < 20; ++trial) {
-    const GridFrame f{{0.5, -1, 2}, 0.5, 6 + trial % 4, 5, 4 + trial % 3};
-    BitGrid g(f);
-    std::bernoulli_distribution on(0.1 + 0.04 * trial);
-    for (int k = 0; k < f.nz; ++k) {
-      for (int j = 0; j < f.ny; ++j) {
-        for (int i = 0; i < f.nx; ++i) {
-          if (on(rng)) g.Set(i, j, k);
-        }
-      }
-    }
-    const TriangleMesh m = MarchingCubes(g, 1 << 20).value();
-    EXPECT_EQ(m.triangles.empty(), g.Count() == 0);
-    EXPECT_GT(CheckClosed(m), g.Count() > 0 ? 0.0 : -1.0) << "trial " << trial;
   }
 }
 
@@ -73,7 +56,8 @@ TEST(MarchingCubes, OneCellIsAnOctahedron) {
   EXPECT_NEAR(CheckClosed(m), 4.0 / 3.0, 1e-12);
 }
 
-TEST(MarchingTetrahedra, RandomGridsGiveClosedOrientedMeshes) {
+// Random grids, both methods: closed and oriented, the signed volume positive.
+TEST(GridMesh, RandomGridsGiveClosedOrientedMeshes) {
   std::mt19937 rng(8);
   for (int trial = 0; trial < 20; ++trial) {
     const GridFrame f{{0.5, -1, 2}, 0.5, 6 + trial % 4, 5, 4 + trial % 3};
@@ -86,9 +70,11 @@ TEST(MarchingTetrahedra, RandomGridsGiveClosedOrientedMeshes) {
         }
       }
     }
-    const TriangleMesh m = MarchingTetrahedra(g, 1 << 20).value();
-    EXPECT_EQ(m.triangles.empty(), g.Count() == 0);
-    EXPECT_GT(CheckClosed(m), g.Count() > 0 ? 0.0 : -1.0) << "trial " << trial;
+    for (const bool cubes : {true, false}) {
+      const TriangleMesh m = (cubes ? MarchingCubes : MarchingTetrahedra)(g, 1 << 20).value();
+      EXPECT_EQ(m.triangles.empty(), g.Count() == 0);
+      EXPECT_GT(CheckClosed(m), g.Count() > 0 ? 0.0 : -1.0) << "trial " << trial << " " << cubes;
+    }
   }
 }
 

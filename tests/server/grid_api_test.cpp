@@ -35,6 +35,14 @@ ApiResponse Post(const std::string& path, const Json& body) {
   return Api().Handle({"POST", path, body.dump()});
 }
 
+// The body as CBOR (byte strings stay bytes).
+ApiResponse PostCbor(const std::string& path, const Json& body) {
+  const std::vector<std::uint8_t> cbor = Json::to_cbor(body);
+  ApiRequest request{"POST", path, std::string(cbor.begin(), cbor.end())};
+  request.content_type = "application/cbor";
+  return Api().Handle(request);
+}
+
 Json Ok(const std::string& path, const Json& body, const std::string& schema) {
   ExpectConforms(schema + ".request.schema.json", body);
   const ApiResponse r = Post(path, body);
@@ -329,10 +337,7 @@ TEST(GridApi, SignedDistancesAsLittleEndianBytes) {
   const std::string raw = LittleEndianBytes(d32);
   body["obstacle"]["sdf"] = {
       {"float32", Json::binary(std::vector<std::uint8_t>(raw.begin(), raw.end()))}};
-  const std::vector<std::uint8_t> cbor = Json::to_cbor(body);
-  ApiRequest request{"POST", "/v1/cspace/grid", std::string(cbor.begin(), cbor.end())};
-  request.content_type = "application/cbor";
-  const ApiResponse r = Api().Handle(request);
+  const ApiResponse r = PostCbor("/v1/cspace/grid", body);
   ASSERT_EQ(r.status, 200) << r.body.substr(0, 200);
   EXPECT_EQ(Json::parse(r.body)["cells"], as_rounded["cells"]);
   // Refusals.
@@ -525,16 +530,11 @@ TEST(GridApi, CborBodyTakesBitsAsBytes) {
   const Json text_answer = Ok("/v1/cspace/grid", as_text, "cspacegrid");
   Json as_bytes = as_text;
   as_bytes["obstacle"]["bits"] = Json::binary(bytes);
-  const std::vector<std::uint8_t> cbor = Json::to_cbor(as_bytes);
-  ApiRequest request{"POST", "/v1/cspace/grid", std::string(cbor.begin(), cbor.end())};
-  request.content_type = "application/cbor";
-  const ApiResponse r = Api().Handle(request);
+  const ApiResponse r = PostCbor("/v1/cspace/grid", as_bytes);
   ASSERT_EQ(r.status, 200) << r.body.substr(0, 200);
   EXPECT_EQ(Json::parse(r.body)["cells"], text_answer["cells"]);
   as_bytes["obstacle"]["bits"] = Json::binary(std::vector<std::uint8_t>(3, 0));
-  const std::vector<std::uint8_t> short_cbor = Json::to_cbor(as_bytes);
-  request.body.assign(short_cbor.begin(), short_cbor.end());
-  const ApiResponse bad = Api().Handle(request);
+  const ApiResponse bad = PostCbor("/v1/cspace/grid", as_bytes);
   EXPECT_EQ(bad.status, 422);
   EXPECT_NE(bad.body.find("/obstacle/bits"), std::string::npos) << bad.body;
 }
