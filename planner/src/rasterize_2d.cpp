@@ -8,6 +8,7 @@
 
 #include "cspace/geometry/bucket_grid_2d.h"
 #include "cspace/geometry/index_math.h"
+#include "cspace/geometry/minkowski_sum_2d.h"
 #include "cspace/geometry/predicates_2d.h"
 #include "cspace/planner/edge_index_2d.h"
 #include "cspace/planner/plan.h"
@@ -318,12 +319,14 @@ PathPlan PlanOnGrid(const PolygonGrid2& space, const PlanQuery<Point2>& q, PathP
   return out;
 }
 
+geometry::Box2 FrameBox(const GridFrame& f) {
+  return {f.origin.x, f.origin.y, f.origin.x + f.width * f.resolution,
+          f.origin.y + f.height * f.resolution};
+}
+
 // The exact search inside the frame's box, as a PathPlan.
 PathPlan PlanExact(const PolygonGrid2& space, const PlanQuery<Point2>& q, PathPlan out) {
-  const GridFrame& f = space.frame;
-  const geometry::Box2 box{f.origin.x, f.origin.y, f.origin.x + f.width * f.resolution,
-                           f.origin.y + f.height * f.resolution};
-  const ExactPath exact = space.paths->Shortest(box, q.start, q.goal, q.deadline);
+  const ExactPath exact = space.paths->Shortest(FrameBox(space.frame), q.start, q.goal, q.deadline);
   out.answered_by = Search::kExact;
   out.status = exact.status;
   out.expanded += exact.expanded;
@@ -344,10 +347,62 @@ std::optional<Separation> Separate(const geometry::PolygonSet& c_obstacles, cons
     for (std::size_t h = 0; h < holes.size(); ++h) {
       const bool s = geometry::LocatePoint(start, holes[h]) == PointLocation::kInside;
       const bool g = geometry::LocatePoint(goal, holes[h]) == PointLocation::kInside;
-      if (s != g) return Separation{i, h, s};
+      if (s != g) return Separation{Separation::Kind::kHole, i, h, s, {}};
     }
   }
   return std::nullopt;
+}
+
+// A proof through the frame: the C-obstacles united with the ring between
+// the frame's box and one twice its size, so that every C-obstacle reaching
+// the box's edge joins that ring. The free space of the box lies in the
+// holes of the joined polygon; endpoints strictly inside different holes
+// are walled apart. On the union's failure (deadline, limits), no proof.
+std::optional<Separation> SeparateByBounds(const geometry::PolygonSet& c_obstacles,
+                                           const geometry::Box2& box, const Point2& start,
+                                           const Point2& goal, const geometry::Deadline& deadline) {
+  using geometry::PointLocation;
+  const double m = std::max(box.x1 - box.x0, box.y1 - box.y0);
+  geometry::PolygonWithHoles frame_ring{
+      {{box.x0 - m, box.y0 - m},
+       {box.x1 + m, box.y0 - m},
+       {box.x1 + m, box.y1 + m},
+       {box.x0 - m, box.y1 + m}},
+      {{{box.x0, box.y0}, {box.x0, box.y1}, {box.x1, box.y1}, {box.x1, box.y0}}}};
+  std::vector<geometry::PolygonWithHoles> all = c_obstacles;
+  all.push_back(std::move(frame_ring));
+  geometry::MinkowskiOptions options;
+  options.deadline = deadline;
+  const auto united = geometry::UnionPolygons(all, options);
+  if (!united.ok()) return std::nullopt;
+  const Point2 outside{box.x0 - m / 2, box.y0 - m / 2};
+  for (const geometry::PolygonWithHoles& p : united.value()) {
+    if (geometry::LocatePoint(outside, p.outer) != PointLocation::kInside) continue;
+    int start_hole = -1, goal_hole = -1;
+    for (std::size_t h = 0; h < p.holes.size(); ++h) {
+      if (geometry::LocatePoint(start, p.holes[h]) == PointLocation::kInside) start_hole = int(h);
+      if (geometry::LocatePoint(goal, p.holes[h]) == PointLocation::kInside) goal_hole = int(h);
+    }
+    if (start_hole < 0 || goal_hole < 0 || start_hole == goal_hole) return std::nullopt;
+    Separation s;
+    s.kind = Separation::Kind::kBounds;
+    s.start_inside = true;
+    s.region = p.holes[start_hole];
+    return s;
+  }
+  return std::nullopt;
+}
+
+// A no_path of the exact search, proven when the frame walls the endpoints
+// apart: complete_to gives way to the proof.
+PathPlan ProveNoPath(const PolygonGrid2& space, const PlanQuery<Point2>& q, PathPlan out) {
+  if (out.status != PlanStatus::kNoPath) return out;
+  if (auto proof =
+          SeparateByBounds(space.c_obstacles, FrameBox(space.frame), q.start, q.goal, q.deadline)) {
+    out.proof = std::move(proof);
+    out.complete_to = 0;
+  }
+  return out;
 }
 
 }  // namespace
@@ -367,10 +422,10 @@ PathPlan Plan(const PolygonGrid2& space, const PlanQuery<Point2>& q) {
       return out;
     }
   }
-  if (exact) return PlanExact(space, q, out);
+  if (exact) return ProveNoPath(space, q, PlanExact(space, q, out));
   out = PlanOnGrid(space, q, out);
   if (space.paths == nullptr || !q.refine) return out;
-  if (out.status == PlanStatus::kNoPath) return PlanExact(space, q, out);
+  if (out.status == PlanStatus::kNoPath) return ProveNoPath(space, q, PlanExact(space, q, out));
   if (out.status == PlanStatus::kFound) {
     out.path = space.paths->Tighten(std::move(out.path), q.deadline);
     Finish(space, out);

@@ -210,9 +210,15 @@ Json RunPlan2d(const planner::ShortestPaths2d& paths, const Plan2dQuery& q,
   if (plan.proof) {
     // Proven: no path at all, through any gap.
     out["complete_to"] = 0.0;
-    out["proof"] = {{"c_obstacle", plan.proof->c_obstacle},
-                    {"hole", plan.proof->hole},
-                    {"enclosed", plan.proof->start_inside ? "start" : "goal"}};
+    if (plan.proof->kind == pl::Separation::Kind::kBounds) {
+      Json region = Json::array();
+      for (const gm::Point2& p : plan.proof->region) region.push_back({p.x, p.y});
+      out["proof"] = {{"region", std::move(region)}, {"enclosed", "start"}};
+    } else {
+      out["proof"] = {{"c_obstacle", plan.proof->c_obstacle},
+                      {"hole", plan.proof->hole},
+                      {"enclosed", plan.proof->start_inside ? "start" : "goal"}};
+    }
   } else if (plan.complete_to > 0) {
     out["complete_to"] = plan.complete_to;
   }

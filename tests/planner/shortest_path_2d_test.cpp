@@ -17,6 +17,7 @@
 #include <random>
 #include <tuple>
 
+#include "cspace/geometry/measure_2d.h"
 #include "cspace/geometry/predicates_2d.h"
 #include "cspace/planner/plan.h"
 #include "cspace/planner/rasterize_2d.h"
@@ -374,7 +375,9 @@ TEST(ShortestPaths2d, AGridNoPathIsRetriedExactly) {
     EXPECT_EQ(fine.answered_by, Search::kExact);
     ExpectExactlyFree(fine.path, scene.set, 0);
   }
-  // A closed wall: no_path from both, the exact one complete to 4 eta.
+  // A closed wall across the frame: no_path from the exact search, proven
+  // by the frame (the wall reaches both of its edges); without refine the
+  // grid's no_path is only complete to its cells.
   const Scene closed = DoorScene(rng, 0.0);
   const ShortestPaths2d closed_paths(closed.set);
   const OccupancyGrid closed_grid = RasterizeConservative(closed.set, frame);
@@ -382,7 +385,53 @@ TEST(ShortestPaths2d, AGridNoPathIsRetriedExactly) {
                              {closed.start, closed.goal});
   EXPECT_EQ(none.status, PlanStatus::kNoPath);
   EXPECT_EQ(none.answered_by, Search::kExact);
-  EXPECT_EQ(none.complete_to, 4 * closed_paths.tolerance());
+  EXPECT_EQ(none.complete_to, 0.0);
+  ASSERT_TRUE(none.proof.has_value());
+  EXPECT_EQ(none.proof->kind, Separation::Kind::kBounds);
+  EXPECT_EQ(geometry::LocatePoint(closed.start, none.proof->region),
+            geometry::PointLocation::kInside);
+  EXPECT_EQ(geometry::LocatePoint(closed.goal, none.proof->region),
+            geometry::PointLocation::kOutside);
+}
+
+// Walls of several C-obstacles that reach the frame's edges, touching it
+// and each other: the regions they cut are proven apart. A wall that stops
+// a little short of the edge leaves a way round, and the exact search takes
+// it.
+TEST(ShortestPaths2d, WallsAcrossTheFrameAreProvenByIt) {
+  const GridFrame frame{{0, 0}, 0.25, 40, 20};  // [0, 10] x [0, 5]
+  // Two pieces touching at y = 2, the lower one ending on the frame's edge,
+  // the upper one beyond it; a loose obstacle in the start's region.
+  const PolygonSet wall = {testing::Rectangle(4, 0, 4.5, 2), testing::Rectangle(4.2, 2, 4.8, 6),
+                           testing::Rectangle(1, 1, 1.5, 1.5)};
+  // Short of the lower edge by 0.05.
+  const PolygonSet gap = {testing::Rectangle(4, 0.05, 4.5, 2), testing::Rectangle(4.2, 2, 4.8, 6),
+                          testing::Rectangle(1, 1, 1.5, 1.5)};
+  for (const Search search : {Search::kAStar, Search::kAnyAngle, Search::kExact}) {
+    for (const bool start_left : {true, false}) {
+      const Point2 left{2, 2.5}, right{8, 2.5};
+      const Point2 s = start_left ? left : right, g = start_left ? right : left;
+      const ShortestPaths2d paths(wall);
+      const OccupancyGrid grid = RasterizeConservative(wall, frame);
+      const PathPlan plan = Plan(PolygonGrid2{wall, grid, frame, &paths}, {s, g, search});
+      EXPECT_EQ(plan.status, PlanStatus::kNoPath) << SearchName(search);
+      ASSERT_TRUE(plan.proof.has_value()) << SearchName(search);
+      EXPECT_EQ(plan.proof->kind, Separation::Kind::kBounds);
+      EXPECT_EQ(plan.complete_to, 0.0);
+      EXPECT_EQ(geometry::LocatePoint(s, plan.proof->region), geometry::PointLocation::kInside);
+      EXPECT_EQ(geometry::LocatePoint(g, plan.proof->region), geometry::PointLocation::kOutside);
+      // The start's region is bounded by the frame's left part and the wall.
+      const double area = std::abs(geometry::SignedArea(plan.proof->region));
+      EXPECT_NEAR(area, start_left ? 4 * 2 + 4.2 * 3 : 5.5 * 2 + 5.2 * 3, 1e-12);
+
+      const ShortestPaths2d gap_paths(gap);
+      const OccupancyGrid gap_grid = RasterizeConservative(gap, frame);
+      const PathPlan through = Plan(PolygonGrid2{gap, gap_grid, frame, &gap_paths}, {s, g, search});
+      EXPECT_EQ(through.status, PlanStatus::kFound) << SearchName(search);
+      EXPECT_FALSE(through.proof.has_value());
+      ExpectExactlyFree(through.path, gap, 0);
+    }
+  }
 }
 
 // A goal in a courtyard (a hole of a C-obstacle): no search runs, the

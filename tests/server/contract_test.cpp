@@ -165,7 +165,9 @@ TEST(Contract, PlanRequestsAndResponsesMatchTheirSchemas) {
   enclosed["obstacles"] = {{{"outer", {{0, -4.5}, {8, -4.5}, {8, 4.5}, {0, 4.5}}},
                             {"holes", {{{1, -3.5}, {1, 3.5}, {7, 3.5}, {7, -3.5}}}}}};
   enclosed["goal"] = {4, 0};
-  for (const Json& body : {grid_body, poly_body, exact_body, walled, enclosed}) {
+  Json across = walled;  // the wall reaches past the bounds: proven by them
+  across.erase("refine");
+  for (const Json& body : {grid_body, poly_body, exact_body, walled, enclosed, across}) {
     const auto errors = Schemas().Check("plan2d.request.schema.json", body);
     EXPECT_TRUE(errors.empty()) << errors[0];
     const ApiResponse r = Api().Handle({"POST", "/v1/plan/2d", body.dump()});
@@ -174,6 +176,17 @@ TEST(Contract, PlanRequestsAndResponsesMatchTheirSchemas) {
   }
   EXPECT_TRUE(
       Json::parse(Api().Handle({"POST", "/v1/plan/2d", enclosed.dump()}).body).contains("proof"));
+  const Json by_bounds = Json::parse(Api().Handle({"POST", "/v1/plan/2d", across.dump()}).body);
+  EXPECT_EQ(by_bounds["status"], "no_path");
+  EXPECT_EQ(by_bounds["complete_to"], 0.0);
+  // The start's region: x in [-5, -2] (the wall grown by the robot), y in [-5, 5].
+  ASSERT_TRUE(by_bounds.contains("proof")) << by_bounds;
+  EXPECT_EQ(by_bounds["proof"]["enclosed"], "start");
+  EXPECT_EQ(by_bounds["proof"]["region"].size(), 4u) << by_bounds["proof"];
+  for (const Json& p : by_bounds["proof"]["region"]) {
+    EXPECT_TRUE(p[0] == -5.0 || p[0] == -2.0) << p;
+    EXPECT_EQ(std::abs(p[1].get<double>()), 5.0) << p;
+  }
   Json both = poly_body;
   both["grid"] = grid_body["grid"];
   EXPECT_FALSE(Schemas().Check("plan2d.request.schema.json", both).empty());

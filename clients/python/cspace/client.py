@@ -301,7 +301,7 @@ class Client:
     @staticmethod
     def _plan(j: dict, dim: int) -> Plan:
         return Plan(j["status"], points_out(j.get("path", []), dim), j.get("length", 0.0),
-                    j.get("stats", {}), j.get("answered_by"), j.get("complete_to"))
+                    j.get("stats", {}), j.get("answered_by"), j.get("complete_to"), j.get("proof"))
 
     # --- stateless 3D ----------------------------------------------------
 

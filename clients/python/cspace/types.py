@@ -181,7 +181,11 @@ class Plan:
     goal_in_collision, out_of_bounds, timeout or limit_exceeded; ``path`` the
     waypoints (empty unless found) and ``length`` its length. Among 2D
     polygons also ``answered_by`` (the search whose answer it is) and, on a
-    no_path, ``complete_to``: no path keeps a clearance above half of it."""
+    no_path, ``complete_to``: no path keeps a clearance above half of it;
+    ``proof`` when no path exists at all ({"c_obstacle", "hole",
+    "enclosed"}: a hole encloses one endpoint; {"region", "enclosed":
+    "start"}: C-obstacles reaching the bounds wall the start's region off),
+    and then ``complete_to`` is 0."""
 
     status: str
     path: Any
@@ -189,6 +193,7 @@ class Plan:
     stats: Dict[str, Any]
     answered_by: Optional[str] = None
     complete_to: Optional[float] = None
+    proof: Optional[Dict[str, Any]] = None
 
     @property
     def found(self) -> bool:

@@ -180,7 +180,13 @@ def test_exact_and_refined_plans_2d(client):
     assert coarse.status == "no_path" and coarse.complete_to == pytest.approx(0.5 * math.sqrt(2) * (1 + 1e-6))
     none = client.plan_2d((0, 0), (9, 0), obstacles=wall, robot=SQUARE, bounds=bounds,
                           search="exact")
-    assert none.status == "no_path" and 0 < none.complete_to < 1e-9
+    # The wall reaches past the bounds' edges: proven, the start's region walled off.
+    assert none.status == "no_path" and none.complete_to == 0 and none.proof["enclosed"] == "start"
+    assert min(p[0] for p in none.proof["region"]) == bounds[0][0]
+    # A wall whose C-obstacle stops 0.25 short of the bounds: the way round it.
+    short = client.plan_2d((0, 0), (9, 0), obstacles=[box(4, -4.5, 5, 9)], robot=SQUARE,
+                           bounds=bounds, search="exact")
+    assert short.found and short.proof is None
 
 
 def test_3d_routes(client):

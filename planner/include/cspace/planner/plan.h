@@ -40,11 +40,17 @@ struct PlanQuery {
   bool refine = true;
 };
 
-// A proof that no path exists: hole `hole` of C-obstacle `c_obstacle` holds
-// one endpoint (the start when start_inside) and not the other.
+// A proof that no path exists. kHole: hole `hole` of C-obstacle
+// `c_obstacle` holds one endpoint (the start when start_inside) and not the
+// other. kBounds: the C-obstacles that reach the frame's edge wall the frame
+// into regions, and `region` (the boundary of the start's, the frame's edge
+// and C-obstacle edges) holds the start and not the goal.
 struct Separation {
+  enum class Kind { kHole, kBounds };
+  Kind kind = Kind::kHole;
   std::size_t c_obstacle = 0, hole = 0;
   bool start_inside = false;
+  geometry::Ring region;  // kBounds
 };
 
 template <class Point>
@@ -118,7 +124,11 @@ GridPlan Plan(const OccupancyGrid& grid, const PlanQuery<GridCell>& query);
 // (answered_by kExact; its complete_to when it finds none). Search::kExact
 // runs Shortest alone (paths required; no_path without it). With paths (and
 // refine or kExact), no search runs when a hole of one C-obstacle holds
-// exactly one endpoint: no_path with that proof.
+// exactly one endpoint: no_path with that proof. When the exact search then
+// finds no path either, the C-obstacles are united with the ring around the
+// frame (UnionPolygons): endpoints in different holes of that polygon are
+// walled apart by C-obstacles that reach the frame's edge, a kBounds proof
+// (decided on the union's rings, rounded once as the C-space's own are).
 PathPlan Plan(const PolygonGrid2& space, const PlanQuery<geometry::Point2>& query);
 
 // A path among convex 3D C-obstacles: the 26-neighbour graph (a move costs its
