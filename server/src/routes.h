@@ -39,9 +39,8 @@ Json HandlePlan3d(const Json& body, const RequestContext& ctx);
 Json HandleCspaceSe2(const Json& body, const RequestContext& ctx);
 Json HandlePlanSe2(const Json& body, const RequestContext& ctx);
 // C-space grids by volume translation, and sums of implicit solids on a grid (grid_routes.cpp).
-// They answer their document and the grid, so that OBJ is meshed from the grid.
-// A grid route's answer, its JSON document made only when asked for
-// (GridCspaceDocument): an OBJ or SVG answer needs no base64 of the cells.
+// They answer the grid; its JSON document is made only when asked for
+// (GridCspaceDocument), so an OBJ or SVG answer needs no base64 of the cells.
 struct GridAnswer {
   GridCspace cspace;  // its obstacle: the cells the SVG slice draws beneath
   bool rows = false;  // the document's encoding

@@ -212,11 +212,12 @@ TEST(GridApi, ObjIsTheBoundaryMesh) {
   // It is MarchingCubes' mesh of the answer's cells.
   Json as_json = body;
   as_json.erase("format");
-  const std::vector<bool> cells = Cells(Ok("/v1/cspace/grid", as_json, "cspacegrid"));
-  gm::BitGrid grid(gm::GridFrame{{-1, -1, -1}, 0.1, 20, 20, 20});
-  for (std::size_t n = 0; n < grid.frame().Cells(); ++n) {
-    if (cells[n]) grid.Set(int(n % 20), int(n / 20 % 20), int(n / 400));
-  }
+  std::size_t bad = 0;
+  const auto bytes =
+      Base64Decode(Ok("/v1/cspace/grid", as_json, "cspacegrid")["cells"].get<std::string>(), &bad);
+  ASSERT_TRUE(bytes.has_value());
+  const gm::BitGrid grid =
+      gm::BitGrid::FromPackedBytes(gm::GridFrame{{-1, -1, -1}, 0.1, 20, 20, 20}, *bytes);
   const gm::TriangleMesh mesh = gm::MarchingCubes(grid, 1 << 20).value();
   EXPECT_EQ(faces, mesh.triangles.size());
   EXPECT_EQ(vertices, mesh.vertices.size());

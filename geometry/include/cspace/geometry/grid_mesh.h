@@ -39,8 +39,9 @@ Result<TriangleMesh> MarchingTetrahedra(const BitGrid& grid, std::size_t max_tri
 // 6-connected through a face, never through its diagonal), and the two cubes
 // of a face cut it the same way. A loop of three is one triangle, a quad two;
 // longer loops are fanned around their centroid (one more vertex). Closed
-// and consistently oriented like MarchingTetrahedra's mesh, with about half
-// its triangles. Precondition and errors as MarchingTetrahedra. O(cells).
+// and consistently oriented like MarchingTetrahedra's mesh, with about 0.4 of
+// its triangles (a ball 14 cells in radius: 10 252 against 24 872). Precondition and errors as
+// MarchingTetrahedra. O(cells).
 Result<TriangleMesh> MarchingCubes(const BitGrid& grid, std::size_t max_triangles);
 
 }  // namespace cspace::geometry
