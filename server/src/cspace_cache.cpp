@@ -5,6 +5,7 @@
 #include "cspace/planner/point_query_2d.h"
 #include "cspace/planner/point_query_3d.h"
 #include "cspace/planner/shortest_path_2d.h"
+#include "cspace/planner/voxel_3d.h"
 
 namespace cspace::server {
 namespace {
@@ -56,13 +57,21 @@ CachedCspace::CachedCspace(geometry::CspaceSe2 layers) : dimension_(2), layers_(
   }
 }
 
-// Both grids' words.
+// Both grids' words, and the voxel grid's byte per cell.
 CachedCspace::CachedCspace(GridCspace grid)
     : dimension_(grid.cells.frame().Dimension()), grid_(std::move(grid)) {
-  bytes_ = 512 + 2 * (grid_.cells.frame().Cells() / 8 + 8);
+  const std::size_t cells = grid_.cells.frame().Cells();
+  bytes_ = 512 + 2 * (cells / 8 + 8) + cells;
 }
 
 CachedCspace::~CachedCspace() = default;
+
+const planner::VoxelGrid& CachedCspace::GridVoxels() const {
+  std::call_once(voxels_once_, [&] {
+    voxels_ = std::make_unique<planner::VoxelGrid>(planner::VoxelGridFromBits(grid_.cells));
+  });
+  return *voxels_;
+}
 
 const std::vector<geometry::ConvexObstacle3>& CachedCspace::Contacts() const {
   std::call_once(contacts_once_, [&] { contacts_ = geometry::ContactTests(cspace3_.obstacles); });

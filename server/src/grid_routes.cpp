@@ -182,8 +182,9 @@ std::vector<double> LittleEndianValues(const std::string& bytes, int width, std:
   std::vector<double> out(count);
   for (std::size_t n = 0; n < count; ++n) {
     std::uint64_t word = 0;
-    for (int b = width; b-- > 0;)
+    for (int b = width; b-- > 0;) {
       word = word << 8 | static_cast<std::uint8_t>(bytes[n * width + b]);
+    }
     out[n] = width == 4 ? double(std::bit_cast<float>(static_cast<std::uint32_t>(word)))
                         : std::bit_cast<double>(word);
     if (!std::isfinite(out[n])) {
@@ -552,16 +553,18 @@ GridPlanQuery ReadGridPlanQuery(ObjectReader& reader, const RequestContext& ctx,
   return q;
 }
 
-Json RunGridPlan(const GridCspace& c, const GridPlanQuery& q, const RequestContext& ctx,
-                 const std::string& frame_pointer, std::chrono::steady_clock::time_point t0) {
+Json RunGridPlan(const GridCspace& c, const pl::VoxelGrid* voxels, const GridPlanQuery& q,
+                 const RequestContext& ctx, const std::string& frame_pointer,
+                 std::chrono::steady_clock::time_point t0) {
   if (c.cells.frame().Dimension() != q.dimension) {
     throw SchemaViolation(frame_pointer, q.dimension == 2 ? "a 2D plan needs a 2D frame"
                                                           : "a 3D plan needs a 3D frame");
   }
   ReserveGridMemory(ctx, static_cast<double>(c.cells.frame().Cells()), frame_pointer);
-  const pl::VoxelGrid grid = pl::VoxelGridFromBits(c.cells);
+  std::optional<pl::VoxelGrid> made;
+  if (voxels == nullptr) voxels = &made.emplace(pl::VoxelGridFromBits(c.cells));
   const pl::PathPlan3 plan =
-      pl::Plan(pl::OccupancySpace3{grid}, {q.start, q.goal, q.search, q.deadline});
+      pl::Plan(pl::OccupancySpace3{*voxels}, {q.start, q.goal, q.search, q.deadline});
   Json path = Json::array();
   for (const gm::Point3& p : plan.path) {
     path.push_back(q.dimension == 3 ? Json::array({p.x, p.y, p.z}) : Json::array({p.x, p.y}));
@@ -587,7 +590,7 @@ Json PlanOnCspaceGrid(ObjectReader& reader, const RequestContext& ctx, int dimen
   const GridCspace c = ComputeGridCspace(grid_reader, "/cspace_grid", ctx, q.deadline);
   grid_reader.Finish();
   reader.Finish();
-  return RunGridPlan(c, q, ctx, "/cspace_grid/frame/size", t0);
+  return RunGridPlan(c, nullptr, q, ctx, "/cspace_grid/frame/size", t0);
 }
 
 Json GridCspaceDocument(const GridCspace& c, bool rows, std::chrono::steady_clock::time_point t0) {

@@ -112,8 +112,11 @@ struct GridPlanQuery {
 GridPlanQuery ReadGridPlanQuery(ObjectReader& reader, const RequestContext& ctx, int dimension);
 // The plan on a computed grid (planner::OccupancySpace3), as /v1/plan/2d or
 // /3d answers it; 422 naming frame_pointer when the dimensions differ.
-Json RunGridPlan(const GridCspace& c, const GridPlanQuery& q, const RequestContext& ctx,
-                 const std::string& frame_pointer, std::chrono::steady_clock::time_point t0);
+// `voxels`: c.cells as the planner's grid when already made (a cached
+// scene's); nullptr makes it here.
+Json RunGridPlan(const GridCspace& c, const planner::VoxelGrid* voxels, const GridPlanQuery& q,
+                 const RequestContext& ctx, const std::string& frame_pointer,
+                 std::chrono::steady_clock::time_point t0);
 // /v1/plan/2d and /v1/plan/3d with a "cspace_grid" member: the grid computed,
 // then planned on; start and goal of `dimension`.
 Json PlanOnCspaceGrid(ObjectReader& reader, const RequestContext& ctx, int dimension,

@@ -351,7 +351,7 @@ ApiResponse PostPlan(const RequestContext& ctx, const Scene& scene, const Json& 
     const GridPlanQuery q = ReadGridPlanQuery(reader, ctx, scene.dimension);
     const auto c = SceneGridCspace(ctx, scene, reader, q.deadline, &hit);
     reader.Finish();
-    out = RunGridPlan(c->grid(), q, ctx, "/grid/frame", t0);
+    out = RunGridPlan(c->grid(), &c->GridVoxels(), q, ctx, "/grid/frame", t0);
     out["stats"].update(CacheStats(hit, scene));
     return DocumentResponse(ctx, 200, out);
   }

@@ -21,6 +21,7 @@ namespace cspace::planner {
 class ClearanceIndex2d;
 class ClearanceIndex3d;
 class ShortestPaths2d;
+struct VoxelGrid;
 }  // namespace cspace::planner
 
 namespace cspace::server {
@@ -54,6 +55,8 @@ class CachedCspace {
   const geometry::Cspace2& cspace2() const { return cspace2_; }
   const geometry::Cspace3& cspace3() const { return cspace3_; }
   const GridCspace& grid() const { return grid_; }
+  // A grid scene's C-space grid as the planner's voxel grid (planning).
+  const planner::VoxelGrid& GridVoxels() const;
   // 3D: the exact contact tests of the C-obstacles (planning).
   const std::vector<geometry::ConvexObstacle3>& Contacts() const;
   // The point queries' index (2D or 3D).
@@ -71,11 +74,12 @@ class CachedCspace {
   geometry::CspaceSe2 layers_;
   GridCspace grid_;
   std::size_t bytes_ = 0;
-  mutable std::once_flag contacts_once_, clearance_once_, paths_once_;
+  mutable std::once_flag contacts_once_, clearance_once_, paths_once_, voxels_once_;
   mutable std::vector<geometry::ConvexObstacle3> contacts_;
   mutable std::unique_ptr<const planner::ClearanceIndex2d> clearance2_;
   mutable std::unique_ptr<const planner::ClearanceIndex3d> clearance3_;
   mutable std::unique_ptr<const planner::ShortestPaths2d> paths2_;
+  mutable std::unique_ptr<const planner::VoxelGrid> voxels_;
 };
 
 struct CacheStats {
