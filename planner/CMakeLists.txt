@@ -3,6 +3,8 @@ add_library(cspace_planner
   src/ros_map.cpp
   src/grid_astar.cpp
   src/grid_theta_star.cpp
+  src/grid_polygons.cpp
+  src/grid_shortest.cpp
   src/free_space_2d.cpp
   src/rasterize_2d.cpp
   src/plan_se2.cpp

@@ -329,19 +329,21 @@ bool ShortestPaths2d::TautChain(const Point2& a, const Point2& b, const Point2& 
   chain.clear();
   const int turn = Orientation(a, b, c);
   if (turn == 0) return false;
-  // The corners in the triangle abc, off its third side ac (on it they
-  // cannot bend the chain). Obstacles enter the triangle only through ac, as
-  // ab and bc are free, so the chain around these corners sweeps none.
+  // The corners in the closed triangle abc, a corner on its third side ac
+  // too (touching ac, it blocks it), and the chain over their turning points
+  // (a corner on ac bends the chain only through its turning point, off ac).
+  // Obstacles enter the triangle only through ac, as ab and bc are free, so
+  // the chain around these corners sweeps none.
   std::vector<Point2> points = {a, c};
   std::vector<const Corner*> of = {nullptr, nullptr};
   const geometry::Box2 box{std::min({a.x, b.x, c.x}), std::min({a.y, b.y, c.y}),
                            std::max({a.x, b.x, c.x}), std::max({a.y, b.y, c.y})};
   for (const Corner& k : corners_) {
     const Point2& p = k.at;
-    if (!geometry::Contains(box, p)) continue;
+    if (!geometry::Contains(box, p) || p == a || p == c) continue;
     if (Orientation(a, b, p) * turn >= 0 && Orientation(b, c, p) * turn >= 0 &&
-        Orientation(c, a, p) * turn > 0) {
-      points.push_back(p);
+        Orientation(c, a, p) * turn >= 0) {
+      points.push_back(k.turn);
       of.push_back(&k);
     }
   }

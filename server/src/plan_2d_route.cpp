@@ -3,6 +3,7 @@
 
 #include "cspace/geometry/index_math.h"
 #include "cspace/planner/grid_astar.h"
+#include "cspace/planner/grid_polygons.h"
 #include "cspace/planner/occupancy_grid.h"
 #include "cspace/planner/plan.h"
 #include "cspace/planner/rasterize_2d.h"
@@ -16,22 +17,23 @@ namespace {
 namespace gm = cspace::geometry;
 namespace pl = cspace::planner;
 
-// "astar" (default), "any_angle" or, where allowed (polygon C-obstacles),
-// "exact".
-pl::Search ReadSearch(ObjectReader& reader, bool exact_allowed) {
+// "astar" (default), "any_angle" or "exact".
+pl::Search ReadSearch(ObjectReader& reader) {
   const Json* s = reader.Optional("search");
   if (s == nullptr) return pl::Search::kAStar;
   const std::string name = s->is_string() ? s->get<std::string>() : "";
   if (name == "astar") return pl::Search::kAStar;
   if (name == "any_angle") return pl::Search::kAnyAngle;
-  if (exact_allowed && name == "exact") return pl::Search::kExact;
-  if (name == "exact") {
-    throw SchemaViolation("/search",
-                          "search \"exact\" needs polygon obstacles, not an occupancy grid");
-  }
-  throw SchemaViolation("/search", exact_allowed
-                                       ? "search must be \"astar\", \"any_angle\" or \"exact\""
-                                       : "search must be \"astar\" or \"any_angle\"");
+  if (name == "exact") return pl::Search::kExact;
+  throw SchemaViolation("/search", "search must be \"astar\", \"any_angle\" or \"exact\"");
+}
+
+// The optional "refine": true or false.
+bool ReadRefine(ObjectReader& reader, bool by_default) {
+  const Json* r = reader.Optional("refine");
+  if (r == nullptr) return by_default;
+  if (!r->is_boolean()) throw SchemaViolation("/refine", "refine must be true or false");
+  return r->get<bool>();
 }
 
 Json PlanJson(pl::PlanStatus status, Json path, double length, std::size_t expanded,
@@ -54,6 +56,64 @@ std::vector<std::pair<int, int>> FootprintOffsets(const gm::PolygonWithHoles& ro
                   {{"/robot", "too many cells for this footprint"}}, "too_many_cells");
   }
   return std::move(offsets).value();
+}
+
+// A PathPlan's answer. A hole proof names its C-obstacle and hole, or, with
+// hole_as_region (the polygons the plan ran on, which the client never saw),
+// gives the hole's ring as the region.
+Json PathPlanJson(const pl::PathPlan& plan, const gm::PolygonSet* hole_as_region,
+                  std::chrono::steady_clock::time_point t0) {
+  Json path = Json::array();
+  for (const gm::Point2& p : plan.path) path.push_back({p.x, p.y});
+  Json out = PlanJson(plan.status, std::move(path), plan.length, plan.expanded, plan.cells, t0);
+  out["answered_by"] = pl::SearchName(plan.answered_by);
+  if (plan.proof) {
+    // Proven: no path at all, through any gap.
+    out["complete_to"] = 0.0;
+    const pl::Separation& proof = *plan.proof;
+    const char* enclosed = proof.start_inside ? "start" : "goal";
+    auto ring_json = [](const gm::Ring& ring) {
+      Json region = Json::array();
+      for (const gm::Point2& p : ring) region.push_back({p.x, p.y});
+      return region;
+    };
+    if (proof.kind == pl::Separation::Kind::kBounds) {
+      out["proof"] = {{"region", ring_json(proof.region)}, {"enclosed", enclosed}};
+    } else if (hole_as_region != nullptr) {
+      const gm::Ring& hole = (*hole_as_region)[proof.c_obstacle].holes[proof.hole];
+      out["proof"] = {{"region", ring_json(hole)}, {"enclosed", enclosed}};
+    } else {
+      out["proof"] = {
+          {"c_obstacle", proof.c_obstacle}, {"hole", proof.hole}, {"enclosed", enclosed}};
+    }
+  } else if (plan.complete_to > 0) {
+    out["complete_to"] = plan.complete_to;
+  }
+  return out;
+}
+
+// The grid form's exact search and refine: on the polygons of the blocked
+// cells (planner::BlockedPolygons), answered as points in map units. 422
+// too_many_vertices naming /grid when those polygons would pass the
+// request's vertex limit; their memory is reserved as a grid's.
+Json PlanOnGridPolygons(const pl::OccupancyGrid& cspace, const pl::PlanQuery<pl::GridCell>& query,
+                        const RequestContext& ctx, std::chrono::steady_clock::time_point t0) {
+  const std::size_t vertices = pl::BlockedPolygonVertices(cspace);
+  if (vertices > ctx.limits.max_vertices_per_request) {
+    throw Problem(422, "limit-exceeded", "Request exceeds a limit",
+                  "the blocked cells' polygons have " + std::to_string(vertices) +
+                      " vertices; exact and refine take at most " +
+                      std::to_string(ctx.limits.max_vertices_per_request),
+                  {{"/grid", "too many corners for search exact or refine"}}, "too_many_vertices");
+  }
+  // About 200 bytes a vertex: the rings, their copies in the segment index
+  // and the corners' turning points.
+  ReserveGridMemory(ctx, 200.0 * double(vertices) / kGridBytesPerCell, "/grid");
+  const pl::ShortestPaths2d paths(pl::BlockedPolygons(cspace));
+  const pl::PathPlan plan = pl::Plan(pl::GridPolygons2{cspace, paths}, query);
+  Json out = PathPlanJson(plan, &paths.free_space().c_obstacles(), t0);
+  out["stats"]["cells"] = std::size_t(cspace.width()) * cspace.height();
+  return out;
 }
 
 Json PlanOnOccupancyGrid(ObjectReader& reader, const RequestContext& ctx,
@@ -82,7 +142,8 @@ Json PlanOnOccupancyGrid(ObjectReader& reader, const RequestContext& ctx,
   }
   const gm::Point2 s = DecodePoint2(reader.Required("start"), "/start");
   const gm::Point2 g = DecodePoint2(reader.Required("goal"), "/goal");
-  const pl::Search search = ReadSearch(reader, /*exact_allowed=*/false);
+  const pl::Search search = ReadSearch(reader);
+  const bool refine = ReadRefine(reader, false);
   const gm::Deadline deadline = ReadDeadline(reader, ctx);
   reader.Finish();
   // Cells off the map (clamped, so 1e300 cannot overflow) answer out_of_bounds.
@@ -91,6 +152,11 @@ Json PlanOnOccupancyGrid(ObjectReader& reader, const RequestContext& ctx,
                         gm::FloorIndex(p.y, -1, cspace.height())};
   };
   const pl::GridCell sc = cell(s), gc = cell(g);
+  if (search == pl::Search::kExact || refine) {
+    pl::PlanQuery<pl::GridCell> query{sc, gc, search, deadline};
+    query.refine = refine;
+    return PlanOnGridPolygons(cspace, query, ctx, t0);
+  }
   const pl::GridPlan plan = pl::Plan(cspace, {sc, gc, search, deadline});
   Json path = Json::array();
   for (const pl::GridCell& c : plan.path) path.push_back({c.x, c.y});
@@ -169,13 +235,10 @@ Plan2dQuery ReadPlan2dQuery(ObjectReader& reader, const RequestContext& ctx) {
   q.goal = DecodePoint2(reader.Required("goal"), "/goal");
   const gm::Box2 box = ReadBounds2(reader);
   const gm::Point2 lo{box.x0, box.y0}, hi{box.x1, box.y1};
-  q.search = ReadSearch(reader, /*exact_allowed=*/true);
+  q.search = ReadSearch(reader);
   const bool exact = q.search == pl::Search::kExact;
   const Json* res_json = exact ? reader.Optional("resolution") : &reader.Required("resolution");
-  if (const Json* r = reader.Optional("refine")) {
-    if (!r->is_boolean()) throw SchemaViolation("/refine", "refine must be true or false");
-    q.refine = r->get<bool>();
-  }
+  q.refine = ReadRefine(reader, true);
   q.deadline = ReadDeadline(reader, ctx);
   if (exact && res_json == nullptr) {
     // No grid: the frame only rounds the bounds up, to 1/4096 of the longer side.
@@ -203,26 +266,7 @@ Json RunPlan2d(const planner::ShortestPaths2d& paths, const Plan2dQuery& q,
   pl::PlanQuery<gm::Point2> query{q.start, q.goal, q.search, q.deadline};
   query.refine = q.refine;
   const pl::PathPlan plan = pl::Plan(pl::PolygonGrid2{c_obstacles, grid, q.frame, &paths}, query);
-  Json path = Json::array();
-  for (const gm::Point2& p : plan.path) path.push_back({p.x, p.y});
-  Json out = PlanJson(plan.status, std::move(path), plan.length, plan.expanded, plan.cells, t0);
-  out["answered_by"] = pl::SearchName(plan.answered_by);
-  if (plan.proof) {
-    // Proven: no path at all, through any gap.
-    out["complete_to"] = 0.0;
-    if (plan.proof->kind == pl::Separation::Kind::kBounds) {
-      Json region = Json::array();
-      for (const gm::Point2& p : plan.proof->region) region.push_back({p.x, p.y});
-      out["proof"] = {{"region", std::move(region)}, {"enclosed", "start"}};
-    } else {
-      out["proof"] = {{"c_obstacle", plan.proof->c_obstacle},
-                      {"hole", plan.proof->hole},
-                      {"enclosed", plan.proof->start_inside ? "start" : "goal"}};
-    }
-  } else if (plan.complete_to > 0) {
-    out["complete_to"] = plan.complete_to;
-  }
-  return out;
+  return PathPlanJson(plan, /*hole_as_region=*/nullptr, t0);
 }
 
 Json HandlePlan2d(const Json& body, const RequestContext& ctx) {

@@ -354,6 +354,21 @@ TEST(ShortestPaths2d, TightenedGridPathsAreFreeAndLocallyShortest) {
   EXPECT_GT(optimal, 40);
 }
 
+// Found on occupancy grids (issue 17): a corner that touches the shortcut ac
+// of a turn a -> b -> c blocks ac but was left out of the turn's triangle
+// (only corners strictly off ac were taken), so the turn stayed: a right
+// angle round a unit square's corner kept length 2 where the taut path is
+// sqrt 2 (and 2 eta). Regression file: issue17_grid_refine_corner_on_the_shortcut.
+TEST(ShortestPaths2d, TightenWrapsACornerOnTheShortcut) {
+  const PolygonSet set = {{{{4, 6}, {5, 6}, {5, 7}, {4, 7}}, {}}};
+  const ShortestPaths2d paths(set);
+  const std::vector<Point2> taut = paths.Tighten({{5.5, 6.5}, {5.5, 5.5}, {4.5, 5.5}}, {});
+  ASSERT_EQ(taut.size(), 3u);
+  ExpectExactlyFree(taut, set, 0);
+  EXPECT_NEAR(Dist(taut[0], taut[1]) + Dist(taut[1], taut[2]), std::sqrt(2.0),
+              4 * paths.tolerance());
+}
+
 // A door narrower than the grid can see: the grid answers no_path with
 // complete_to two cell diagonals; refined, the exact search finds the door.
 TEST(ShortestPaths2d, AGridNoPathIsRetriedExactly) {

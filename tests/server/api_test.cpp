@@ -371,5 +371,59 @@ TEST(Api, GridAnyAngle) {
   EXPECT_NEAR(a["length"].get<double>(), 5 + 3 * std::sqrt(2.0), 1e-12);
 }
 
+// Issue 17's grid form: exact shortest paths among the closed blocked
+// cells, tightened grid paths, proven no_path, all as points in map units.
+TEST(Api, GridExactAndRefine) {
+  // A 2x2 block: the optimum from (0.5, 0.5) to (5.5, 3.5) wraps the corner
+  // (2, 3) (or, as long, (4, 1)).
+  const Json grid = {
+      {"width", 6}, {"height", 4}, {"rows", {"......", "..@@..", "..@@..", "......"}}};
+  const double optimum = std::hypot(1.5, 2.5) + std::hypot(3.5, 0.5);
+  Json body = {{"grid", grid}, {"start", {0, 0}}, {"goal", {5, 3}}, {"search", "exact"}};
+  Json r = Json::parse(Plan(body).body);
+  ASSERT_EQ(r["status"], "found") << r;
+  EXPECT_EQ(r["answered_by"], "exact");
+  EXPECT_NEAR(r["length"].get<double>(), optimum, 1e-9);
+  EXPECT_GE(r["length"].get<double>(), optimum);
+  EXPECT_EQ(r["path"].front(), Json({0.5, 0.5}));
+  EXPECT_EQ(r["path"].back(), Json({5.5, 3.5}));
+  EXPECT_EQ(r["stats"]["cells"], 24);
+  // Any-angle between cell centres, then tightened: cells, then points.
+  body["search"] = "any_angle";
+  const Json cells = Json::parse(Plan(body).body);
+  EXPECT_TRUE(cells["path"][0][0].is_number_integer()) << cells;
+  EXPECT_FALSE(cells.contains("answered_by"));
+  body["refine"] = true;
+  r = Json::parse(Plan(body).body);
+  ASSERT_EQ(r["status"], "found") << r;
+  EXPECT_EQ(r["answered_by"], "any_angle");
+  EXPECT_NEAR(r["length"].get<double>(), optimum, 1e-9);
+  EXPECT_LT(r["length"].get<double>(), cells["length"].get<double>());
+  // A robot grows the blocked cells first; the path is then among those.
+  body["robot"] = {{"radius", 1.0}};
+  body["start"] = {0, 3};
+  r = Json::parse(Plan(body).body);
+  EXPECT_EQ(r["status"], "start_in_collision") << r;
+  // Walled off: the proof is the start's region of free cells.
+  const Json walled = {{"width", 5}, {"height", 3}, {"rows", {"..@..", "..@..", "..@.."}}};
+  r = Json::parse(
+      Plan({{"grid", walled}, {"start", {0, 0}}, {"goal", {4, 2}}, {"search", "exact"}}).body);
+  EXPECT_EQ(r["status"], "no_path");
+  EXPECT_EQ(r["complete_to"], 0.0);
+  EXPECT_EQ(r["proof"]["enclosed"], "start");
+  EXPECT_EQ(r["proof"]["region"], Json({{0.0, 0.0}, {0.0, 3.0}, {2.0, 3.0}, {2.0, 0.0}}));
+  // Bad refine, and a limit on the polygons' size.
+  body["refine"] = 1;
+  EXPECT_EQ(FirstPointer(ExpectProblem(Plan(body), 422)), "/refine");
+  ApiLimits limits;
+  limits.max_vertices_per_request = 11;  // the polygons have 12: 4 + 4 + 4
+  body["refine"] = true;
+  body.erase("robot");
+  const ApiResponse big = Api(limits).Handle({"POST", "/v1/plan/2d", body.dump()});
+  const Json p = ExpectProblem(big, 422);
+  EXPECT_EQ(FirstPointer(p), "/grid");
+  EXPECT_EQ(p["code"], "too_many_vertices");
+}
+
 }  // namespace
 }  // namespace cspace::server

@@ -167,7 +167,17 @@ TEST(Contract, PlanRequestsAndResponsesMatchTheirSchemas) {
   enclosed["goal"] = {4, 0};
   Json across = walled;  // the wall reaches past the bounds: proven by them
   across.erase("refine");
-  for (const Json& body : {grid_body, poly_body, exact_body, walled, enclosed, across}) {
+  Json grid_exact = grid_body;  // points in map units
+  grid_exact["search"] = "exact";
+  grid_exact.erase("robot");
+  Json grid_sealed = {
+      {"grid",
+       {{"width", 5}, {"height", 5}, {"rows", {".....", "..@..", ".@.@.", "..@..", "....."}}}},
+      {"start", {2, 2}},
+      {"goal", {0, 0}},
+      {"refine", true}};  // the centre cell sealed at four corners
+  for (const Json& body :
+       {grid_body, poly_body, exact_body, walled, enclosed, across, grid_exact, grid_sealed}) {
     const auto errors = Schemas().Check("plan2d.request.schema.json", body);
     EXPECT_TRUE(errors.empty()) << errors[0];
     const ApiResponse r = Api().Handle({"POST", "/v1/plan/2d", body.dump()});
@@ -187,6 +197,9 @@ TEST(Contract, PlanRequestsAndResponsesMatchTheirSchemas) {
     EXPECT_TRUE(p[0] == -5.0 || p[0] == -2.0) << p;
     EXPECT_EQ(std::abs(p[1].get<double>()), 5.0) << p;
   }
+  const Json sealed = Json::parse(Api().Handle({"POST", "/v1/plan/2d", grid_sealed.dump()}).body);
+  EXPECT_EQ(sealed["proof"], Json({{"region", {{2.0, 2.0}, {2.0, 3.0}, {3.0, 3.0}, {3.0, 2.0}}},
+                                   {"enclosed", "start"}}));
   Json both = poly_body;
   both["grid"] = grid_body["grid"];
   EXPECT_FALSE(Schemas().Check("plan2d.request.schema.json", both).empty());

@@ -222,9 +222,12 @@ class Client:
         for ``search="exact"``, the shortest path itself). On an occupancy
         grid: ``grid={"width", "height", "rows"}`` (Moving AI characters) with
         ``robot`` a polygon or ``robot_radius``. ``search``: "astar" (default),
-        "any_angle" or, among polygons, "exact". ``refine=False`` keeps the raw
+        "any_angle" or "exact". Among polygons ``refine=False`` keeps the raw
         grid path (by default it is tightened, and a grid no_path is retried
-        exactly)."""
+        exactly). On a grid the path is cells unless ``search="exact"`` or
+        ``refine=True``: then it is points in map units (cell (x, y) is the
+        square [x, x+1] x [y, y+1]) from the start cell's centre, and a
+        no_path has a ``proof``, the start's or goal's region of free cells."""
         body: Dict[str, Any] = {"start": list(start), "goal": list(goal)}
         if grid is not None:
             body["grid"] = grid

@@ -184,8 +184,9 @@ class Plan:
     no_path, ``complete_to``: no path keeps a clearance above half of it;
     ``proof`` when no path exists at all ({"c_obstacle", "hole",
     "enclosed"}: a hole encloses one endpoint; {"region", "enclosed":
-    "start"}: C-obstacles reaching the bounds wall the start's region off),
-    and then ``complete_to`` is 0."""
+    "start"}: C-obstacles reaching the bounds wall the start's region off;
+    on an occupancy grid {"region", "enclosed": "start" or "goal"}: that
+    endpoint's region of free cells), and then ``complete_to`` is 0."""
 
     status: str
     path: Any

@@ -85,6 +85,19 @@ def test_cspace_and_plan_2d(client):
                                                 "rows": ["......", ".@@@@.", "......", "@@@@.."]},
                           robot_radius=0)
     assert grid.found and grid.length >= math.hypot(5, 1)
+    # The exact shortest path among the blocked cells, from centre to centre.
+    rows = {"width": 6, "height": 4, "rows": ["......", "..@@..", "..@@..", "......"]}
+    best = math.hypot(1.5, 2.5) + math.hypot(3.5, 0.5)
+    exact = client.plan_2d((0, 0), (5, 3), grid=rows, search="exact")
+    assert exact.found and exact.answered_by == "exact"
+    assert best <= exact.length <= best + 1e-9
+    assert list(exact.path[0]) == [0.5, 0.5] and list(exact.path[-1]) == [5.5, 3.5]
+    taut = client.plan_2d((0, 0), (5, 3), grid=rows, search="any_angle", refine=True)
+    assert taut.found and best <= taut.length <= best + 1e-9
+    sealed = client.plan_2d((0, 0), (4, 2), search="exact",
+                            grid={"width": 5, "height": 3, "rows": ["..@..", "..@..", "..@.."]})
+    assert sealed.status == "no_path" and sealed.proof["enclosed"] == "start"
+    assert sealed.proof["region"] == [[0, 0], [0, 3], [2, 3], [2, 0]]
 
 
 def test_curved_shapes_2d(client):

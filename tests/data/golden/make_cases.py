@@ -75,7 +75,8 @@ case("plan2d_enclosed_goal","POST","/v1/plan/2d",dict(plan2,obstacles=[ring(6,-3
 case("plan2d_closed_wall_exact","POST","/v1/plan/2d",dict(door2,obstacles=[sq(4,-6,5,6)],search="exact"))
 case("plan2d_grid","POST","/v1/plan/2d",{"grid":{"width":6,"height":4,"rows":["......","..@@..","..@@..","......"]},
      "start":[0,1],"goal":[5,2]})
-case("plan2d_grid_exact_refused","POST","/v1/plan/2d",{"grid":{"width":6,"height":4,"rows":["......","..@@..","..@@..","......"]},"start":[0,0],"goal":[5,3],"search":"exact"})
+case("plan2d_grid_exact","POST","/v1/plan/2d",{"grid":{"width":6,"height":4,"rows":["......","..@@..","..@@..","......"]},"start":[0,0],"goal":[5,3],"search":"exact"})
+case("plan2d_grid_refine_sealed","POST","/v1/plan/2d",{"grid":{"width":5,"height":5,"rows":[".....","..@..",".@.@.","..@..","....."]},"start":[2,2],"goal":[0,0],"search":"any_angle","refine":True})
 case("plan2d_grid_bad_row","POST","/v1/plan/2d",{"grid":{"width":6,"height":4,"rows":["......","..@@..","..@x..","......"]},
      "start":[0,1],"goal":[5,2]})
 case("minkowski3d_cube_octahedron","POST","/v1/minkowski/3d",cube_oct)

@@ -83,6 +83,14 @@ struct PolygonGrid2 {
   const ShortestPaths2d* paths = nullptr;  // needed by kExact and by refine
 };
 
+// An occupancy grid with the shortest-path structure of its blocked cells
+// (ShortestPaths2d of BlockedPolygons of the same grid); both must outlive
+// the call.
+struct GridPolygons2 {
+  const OccupancyGrid& grid;
+  const ShortestPaths2d& paths;
+};
+
 // Exact convex 3D C-obstacles and a conservative voxel grid of them
 // (VoxelizeConservative); both must outlive the call.
 struct VoxelSpace3 {
@@ -130,6 +138,22 @@ GridPlan Plan(const OccupancyGrid& grid, const PlanQuery<GridCell>& query);
 // walled apart by C-obstacles that reach the frame's edge, a kBounds proof
 // (decided on the union's rings, rounded once as the C-space's own are).
 PathPlan Plan(const PolygonGrid2& space, const PlanQuery<geometry::Point2>& query);
+
+// A path on an occupancy grid as points in map units (cell (x, y) is the
+// closed square [x, x+1] x [y, y+1], its centre (x + 0.5, y + 0.5)), from the
+// start cell's centre to the goal cell's, touching no blocked cell and not
+// leaving the map. kExact: the shortest such path (Plan over the polygons,
+// Search::kExact), turning eta off the cell corners it wraps, so at most
+// about 2 eta per turn above the infimum. A* and any-angle: the grid search's
+// path (Plan(grid, query)) through the centres of its cells, with
+// query.refine tightened within its homotopy class to a locally shortest one
+// (ShortestPaths2d::Tighten). Statuses as Plan(grid, query). A no_path
+// (found by any search, with refine for A* and any-angle) carries its proof:
+// start and goal lie in different regions of free cells, one of them inside
+// a hole of BlockedPolygons that holds the other not. The grid decides
+// connectivity exactly (a diagonal move needs both side cells free; closed
+// cells that touch at a corner leave no gap), so every no_path has one.
+PathPlan Plan(const GridPolygons2& space, const PlanQuery<GridCell>& query);
 
 // A path among convex 3D C-obstacles: the 26-neighbour graph (a move costs its
 // Euclidean length and needs every voxel of its 2x2x2 or 2x2 block free, so

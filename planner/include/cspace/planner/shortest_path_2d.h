@@ -73,9 +73,10 @@ class ShortestPaths2d {
   // The path shortened within its homotopy class to a locally shortest one
   // (the problem of Hershberger and Snoeyink, CGTA 1994, here by local steps):
   // while a turning point w_i can go, the sub-path w_{i-1} w_i w_{i+1} is
-  // replaced by the convex chain of C-obstacle corners inside its triangle
-  // (obstacles enter that triangle only through its third side, so the chain
-  // sweeps no obstacle), each moved off its corner as above, and kept only
+  // replaced by the convex chain of the turning points of the C-obstacle
+  // corners in its closed triangle, its third side included (obstacles enter
+  // that triangle only through the third side, so the chain sweeps no
+  // obstacle; a corner touching that side blocks it), and kept only
   // when every new segment is exactly free and the path gets shorter. The
   // endpoints stay. Precondition: every segment of path is exactly free.
   // Stops after 64 passes without change or at the deadline; O(passes *
