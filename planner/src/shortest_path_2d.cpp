@@ -182,7 +182,19 @@ ExactPath ShortestPaths2d::Shortest(const geometry::Box2& bounds, const Point2& 
   std::vector<double> g(n + 2, kInfinity), best(n + 2, kInfinity);
   std::vector<std::uint32_t> parent(n + 2, kNone), closed_list;
   std::vector<char> closed(n + 2, 0);
-  std::vector<std::vector<std::uint32_t>> failed(n + 2);  // parents whose edge did not hold
+  // The candidate parents of a node whose edge once failed: (g through the
+  // parent, parent) as a min-heap, made from the closed nodes at its first
+  // failure and kept up by every later offer, so a failure costs a heap
+  // step, not a scan of the closed nodes (on maze-like scenes most
+  // candidate edges fail, and rescanning made that quadratic per node).
+  struct Candidate {
+    double g;
+    std::uint32_t from;
+    bool operator<(const Candidate& o) const { return g > o.g; }
+  };
+  std::vector<std::vector<Candidate>> candidates(n + 2);
+  std::vector<char> kept(n + 2, 0);  // whether the node's candidates are kept
+  std::size_t kept_entries = 0;
   struct Entry {
     double f;
     std::uint32_t node, from;
@@ -213,12 +225,18 @@ ExactPath ShortestPaths2d::Shortest(const geometry::Box2& bounds, const Point2& 
   // (Mutual), so only tautness is left to test.
   auto offer = [&](std::uint32_t c, std::uint32_t w, auto tangent) {
     const double ng = g[c] + Dist(pos(c), pos(w));
-    if (!(ng < best[w])) return;
+    if (!(ng < best[w]) && !kept[w]) return;
     if constexpr (decltype(tangent)::value) {
       if (!taut(c, at(w))) return;
     } else if (!candidate(c, w)) {
       return;
     }
+    if (kept[w]) {
+      candidates[w].push_back({ng, c});
+      std::push_heap(candidates[w].begin(), candidates[w].end());
+      ++kept_entries;
+    }
+    if (!(ng < best[w])) return;
     best[w] = ng;
     open.push({ng + Dist(pos(w), goal), w, c});
   };
@@ -237,18 +255,37 @@ ExactPath ShortestPaths2d::Shortest(const geometry::Box2& bounds, const Point2& 
     }
     offer(v, t, std::false_type{});
   };
-  auto replace = [&](std::uint32_t w) {
-    best[w] = kInfinity;
-    std::uint32_t from = kNone;
-    for (const std::uint32_t c : closed_list) {
-      const double ng = g[c] + Dist(pos(c), pos(w));
-      if (ng < best[w] && candidate(c, w) &&
-          std::find(failed[w].begin(), failed[w].end(), c) == failed[w].end()) {
-        best[w] = ng;
-        from = c;
+  // After the edge from `from` to w failed: w's best remaining candidate
+  // takes its place on the open list.
+  auto replace = [&](std::uint32_t w, std::uint32_t from, double failed_g) {
+    std::vector<Candidate>& heap = candidates[w];
+    if (!kept[w]) {
+      kept[w] = 1;
+      for (const std::uint32_t c : closed_list) {
+        if (c != from && candidate(c, w)) heap.push_back({g[c] + Dist(pos(c), pos(w)), c});
+      }
+      std::make_heap(heap.begin(), heap.end());
+      kept_entries += heap.size();
+    } else {
+      // The failed parent is the top, or tied with it.
+      std::vector<Candidate> tied;
+      while (!heap.empty() && heap.front().from != from && !(heap.front().g > failed_g)) {
+        tied.push_back(heap.front());
+        std::pop_heap(heap.begin(), heap.end());
+        heap.pop_back();
+      }
+      if (!heap.empty() && heap.front().from == from) {
+        std::pop_heap(heap.begin(), heap.end());
+        heap.pop_back();
+        --kept_entries;
+      }
+      for (const Candidate& c : tied) {
+        heap.push_back(c);
+        std::push_heap(heap.begin(), heap.end());
       }
     }
-    if (from != kNone) open.push({best[w] + Dist(pos(w), goal), w, from});
+    best[w] = heap.empty() ? kInfinity : heap.front().g;
+    if (!heap.empty()) open.push({best[w] + Dist(pos(w), goal), w, heap.front().from});
   };
   g[s] = 0;
   parent[s] = s;
@@ -265,8 +302,15 @@ ExactPath ShortestPaths2d::Shortest(const geometry::Box2& bounds, const Point2& 
     const double ng = g[from] + Dist(pos(from), pos(w));
     if (ng > best[w]) continue;
     if (!edges_.Clear(pos(from), pos(w))) {
-      failed[w].push_back(from);
-      replace(w);
+      replace(w, from, ng);
+      if (deadline.Expired()) {
+        out.status = PlanStatus::kTimeout;
+        return out;
+      }
+      if (open.size() + kept_entries > kMaxOpen) {
+        out.status = PlanStatus::kLimitExceeded;
+        return out;
+      }
       continue;
     }
     closed[w] = 1;
@@ -281,7 +325,7 @@ ExactPath ShortestPaths2d::Shortest(const geometry::Box2& bounds, const Point2& 
     }
     if (w == t) break;
     expand(w);
-    if (open.size() > kMaxOpen) {
+    if (open.size() + kept_entries > kMaxOpen) {
       out.status = PlanStatus::kLimitExceeded;
       return out;
     }

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -15,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cspace/planner/grid_astar.h"
+#include "cspace/planner/grid_polygons.h"
 #include "cspace/planner/occupancy_grid.h"
 #include "cspace/planner/plan.h"
 #include "cspace/planner/ros_map.h"
@@ -45,7 +47,7 @@ std::string Usage() {
            std::string(r.summary) + "\n";
   }
   return out +
-         "  cspace movingai MAP SCEN [--robot-radius R] [--search astar|any_angle]\n"
+         "  cspace movingai MAP SCEN [--robot-radius R] [--search astar|any_angle|exact]\n"
          "                                   run a Moving AI scenario file; compare with its "
          "optimal lengths\n"
          "  cspace serve [server flags]      start the HTTP server (see cspace-server)\n"
@@ -162,7 +164,16 @@ struct BucketTally {
   double ours = 0.0, optimal = 0.0;
 };
 
-// Runs every scenario of SCEN on MAP. With radius 0 each path length must
+// The statuses and length of a plan on cells (its path is not needed here).
+cspace::planner::PathPlan AsPathPlan(const cspace::planner::GridPlan& plan) {
+  cspace::planner::PathPlan out;
+  out.status = plan.status;
+  out.length = plan.length;
+  return out;
+}
+
+// Runs every scenario of SCEN on MAP (A*, any-angle or the exact shortest
+// path among the blocked cells). With radius 0 each A* path length must
 // match the file's optimal length within 1e-4; with a robot radius the grid is
 // dilated first and lengths are reported, not compared. Ends with the line
 // "N passed, N failed"; exit code 0 when none failed.
@@ -173,19 +184,22 @@ int RunMovingAi(int argc, char** argv) {
     return 2;
   }
   double radius = 0.0;
-  bool any_angle = false;
+  pl::Search search_kind = pl::Search::kAStar;
   for (int i = 4; i < argc; ++i) {
     const std::string flag = argv[i];
     if (flag == "--robot-radius" && i + 1 < argc) {
       radius = std::atof(argv[++i]);
     } else if (flag == "--search" && i + 1 < argc) {
       const std::string search = argv[++i];
-      if (search != "astar" && search != "any_angle") {
-        std::fprintf(stderr, "cspace movingai: --search must be astar or any_angle, not %s\n",
+      if (search != "astar" && search != "any_angle" && search != "exact") {
+        std::fprintf(stderr,
+                     "cspace movingai: --search must be astar, any_angle or exact, not %s\n",
                      search.c_str());
         return 2;
       }
-      any_angle = search == "any_angle";
+      search_kind = search == "astar"       ? pl::Search::kAStar
+                    : search == "any_angle" ? pl::Search::kAnyAngle
+                                            : pl::Search::kExact;
     } else {
       std::fprintf(stderr, "cspace movingai: unknown argument %s\n%s", flag.c_str(),
                    Usage().c_str());
@@ -208,14 +222,19 @@ int RunMovingAi(int argc, char** argv) {
     return 2;
   }
   const pl::OccupancyGrid grid = radius > 0 ? pl::DilateByDisk(map.value(), radius) : map.value();
+  const bool any_angle = search_kind != pl::Search::kAStar;
+  // The exact search's polygons, once for every scenario.
+  std::optional<pl::ShortestPaths2d> paths;
+  if (search_kind == pl::Search::kExact) paths.emplace(pl::BlockedPolygons(grid));
   std::vector<BucketTally> buckets;
   int passed = 0, failed = 0;
   const bool tty = isatty(STDERR_FILENO);
   const size_t total = scen.value().size();
   for (size_t i = 0; i < total; ++i) {
     const pl::Scenario& s = scen.value()[i];
-    const pl::GridPlan plan =
-        pl::Plan(grid, {s.start, s.goal, any_angle ? pl::Search::kAnyAngle : pl::Search::kAStar});
+    const pl::PathPlan plan =
+        paths ? pl::Plan(pl::GridPolygons2{grid, *paths}, {s.start, s.goal, search_kind})
+              : AsPathPlan(pl::Plan(grid, {s.start, s.goal, search_kind}));
     bool ok;
     if (radius > 0) {
       ok = plan.status == pl::PlanStatus::kFound || plan.status == pl::PlanStatus::kNoPath ||

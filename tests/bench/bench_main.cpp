@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
       {"e2e", &cspace::bench::RunE2e},
       {"curved", &cspace::bench::RunCurved},
       {"grid", &cspace::bench::RunGrid},
+      {"grid-exact", &cspace::bench::RunGridExact},
 #ifdef CSPACE_BENCH_OMPL
       {"plan2d-exact", &cspace::bench::RunPlan2dExact},
       {"se2", &cspace::bench::RunSe2},

@@ -388,6 +388,11 @@ TEST_F(HttpE2e, CliRunsMovingAiScenarios) {
       "movingai " + maps + "corner.map " + maps + "corner.scen --search any_angle 2>&1", &code);
   EXPECT_EQ(code, 0) << any;
   EXPECT_NE(any.find("\n4 passed, 0 failed\n"), std::string::npos) << any;
+  // The exact shortest paths: never longer than the 8-connected optimum.
+  const std::string exact = RunCli(
+      "movingai " + maps + "corner.map " + maps + "corner.scen --search exact 2>&1", &code);
+  EXPECT_EQ(code, 0) << exact;
+  EXPECT_NE(exact.find("\n4 passed, 0 failed\n"), std::string::npos) << exact;
   // A wrong optimal length fails, and says which scenario.
   const std::string bad = ::testing::TempDir() + "/cspace-bad.scen";
   std::ofstream(bad) << "version 1\n0\tcorner.map\t5\t3\t0\t0\t4\t2\t5.41421356\n";

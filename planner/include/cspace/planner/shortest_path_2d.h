@@ -59,14 +59,17 @@ class ShortestPaths2d {
   // corners at both ends (Rohnert's condition, IPL 1986) and taut at the
   // corner they leave (the path bends round it); each corner keeps one open
   // entry, its best candidate parent, replaced by the next best when its
-  // edge fails. Preconditions: start and goal exactly free and inside
-  // bounds (the caller answers the collision and bounds statuses). Statuses:
-  // found, no_path (no path through a gap wider than complete_to), timeout
-  // (the deadline, checked at every expansion), limit_exceeded (more than
-  // 2^22 open entries, 64 MB). O(X V) time for X expansions of the V
-  // corners in bounds, plus a segment check per failed edge; O(V + open
-  // entries) memory. The length is exact up to the rounding of the sum of
-  // its hypotenuses.
+  // edge fails (from a heap of its candidates, made at its first failure).
+  // Preconditions: start and goal exactly free and inside bounds (the
+  // caller answers the collision and bounds statuses). Statuses: found,
+  // no_path (no path through a gap wider than complete_to), timeout (the
+  // deadline, checked at every expansion and every failed edge),
+  // limit_exceeded (more than 2^22 open entries and kept candidates
+  // together, 64 MB). O(X V) time for X expansions of the V corners in
+  // bounds, plus O(V) for each corner's first failed edge and a segment
+  // check and a heap step per failed edge; O(V + open entries + kept
+  // candidates) memory. The length is exact up to the rounding of the sum
+  // of its hypotenuses.
   ExactPath Shortest(const geometry::Box2& bounds, const geometry::Point2& start,
                      const geometry::Point2& goal, const geometry::Deadline& deadline) const;
 
