@@ -106,9 +106,11 @@ Json PlanOnGridPolygons(const pl::OccupancyGrid& cspace, const pl::PlanQuery<pl:
                       std::to_string(ctx.limits.max_vertices_per_request),
                   {{"/grid", "too many corners for search exact or refine"}}, "too_many_vertices");
   }
-  // About 200 bytes a vertex: the rings, their copies in the segment index
-  // and the corners' turning points.
-  ReserveGridMemory(ctx, 200.0 * double(vertices) / kGridBytesPerCell, "/grid");
+  // 5 bytes a cell while the polygons are traced (labels and walked edges),
+  // and about 200 bytes a vertex: the rings, their copies in the segment
+  // index and the corners' turning points.
+  const double cells = double(cspace.width()) * cspace.height();
+  ReserveGridMemory(ctx, (5.0 * cells + 200.0 * double(vertices)) / kGridBytesPerCell, "/grid");
   const pl::ShortestPaths2d paths(pl::BlockedPolygons(cspace));
   const pl::PathPlan plan = pl::Plan(pl::GridPolygons2{cspace, paths}, query);
   Json out = PathPlanJson(plan, &paths.free_space().c_obstacles(), t0);

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -112,7 +113,7 @@ Row RunMap(const std::string& name, const OccupancyGrid& grid, int queries, unsi
   row.width = grid.width();
   row.height = grid.height();
   row.vertices = planner::BlockedPolygonVertices(grid);
-  auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = std::chrono::steady_clock::now();
   const planner::ShortestPaths2d paths(planner::BlockedPolygons(grid));
   row.setup_ms = Ms(t0);
   const planner::GridPolygons2 space{grid, paths};
@@ -127,18 +128,25 @@ Row RunMap(const std::string& name, const OccupancyGrid& grid, int queries, unsi
   std::uniform_int_distribution<std::size_t> pick(0, free.size() - 1);
   for (int q = 0; q < queries; ++q) {
     const GridCell s = free[pick(rng)], g = free[pick(rng)];
-    t0 = std::chrono::steady_clock::now();
-    const planner::PathPlan exact = planner::Plan(space, {s, g, Search::kExact});
-    row.exact_ms.push_back(Ms(t0));
-    t0 = std::chrono::steady_clock::now();
-    const planner::GridPlan astar = planner::Plan(grid, {s, g, Search::kAStar});
-    row.astar_ms.push_back(Ms(t0));
-    t0 = std::chrono::steady_clock::now();
-    const planner::GridPlan any = planner::Plan(grid, {s, g, Search::kAnyAngle});
-    row.any_ms.push_back(Ms(t0));
-    t0 = std::chrono::steady_clock::now();
-    const planner::PathPlan refined = planner::Plan(space, {s, g, Search::kAnyAngle});
-    row.refined_ms.push_back(Ms(t0));
+    // The plan f makes, its time added to `into`.
+    auto timed = [](std::vector<double>& into, auto&& f) {
+      const auto t = std::chrono::steady_clock::now();
+      auto plan = f();
+      into.push_back(Ms(t));
+      return plan;
+    };
+    const planner::PathPlan exact = timed(row.exact_ms, [&] {
+      return planner::Plan(space, {s, g, Search::kExact});
+    });
+    const planner::GridPlan astar = timed(row.astar_ms, [&] {
+      return planner::Plan(grid, {s, g, Search::kAStar});
+    });
+    const planner::GridPlan any = timed(row.any_ms, [&] {
+      return planner::Plan(grid, {s, g, Search::kAnyAngle});
+    });
+    const planner::PathPlan refined = timed(row.refined_ms, [&] {
+      return planner::Plan(space, {s, g, Search::kAnyAngle});
+    });
     const bool agree = exact.status == astar.status && any.status == astar.status &&
                        refined.status == astar.status;
     if (!agree) {
@@ -193,6 +201,8 @@ int RunGridExact() {
   rows.push_back(RunMap("den312d 65x81", den, 400, 1));
   rows.push_back(RunMap("rooms 256^2", RoomMap(256, 7), 200, 2));
   rows.push_back(RunMap("rooms 512^2", RoomMap(512, 8), 100, 3));
+  if (std::getenv("CSPACE_BENCH_BIG"))
+    rows.push_back(RunMap("rooms 1024^2", RoomMap(1024, 9), 20, 4));
   std::printf("%-14s %8s %9s | %9s %9s %9s %9s | %-17s %-17s %-17s | %s\n", "map", "vertices",
               "setup ms", "exact ms", "A* ms", "any ms", "refine ms", "A*/exact med max",
               "any/exact med max", "refined med max", "found/proven/failed");
