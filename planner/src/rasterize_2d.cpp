@@ -425,7 +425,10 @@ PathPlan Plan(const PolygonGrid2& space, const PlanQuery<Point2>& q) {
   if (exact) return ProveNoPath(space, q, PlanExact(space, q, out));
   out = PlanOnGrid(space, q, out);
   if (space.paths == nullptr || !q.refine) return out;
-  if (out.status == PlanStatus::kNoPath) return ProveNoPath(space, q, PlanExact(space, q, out));
+  if (out.status == PlanStatus::kNoPath) {
+    if (out.complete_to <= q.complete_to) return out;  // as complete as asked
+    return ProveNoPath(space, q, PlanExact(space, q, out));
+  }
   if (out.status == PlanStatus::kFound) {
     out.path = space.paths->Tighten(std::move(out.path), q.deadline);
     Finish(space, out);

@@ -241,6 +241,10 @@ Plan2dQuery ReadPlan2dQuery(ObjectReader& reader, const RequestContext& ctx) {
   const bool exact = q.search == pl::Search::kExact;
   const Json* res_json = exact ? reader.Optional("resolution") : &reader.Required("resolution");
   q.refine = ReadRefine(reader, true);
+  if (const Json* c = reader.Optional("complete_to")) {
+    q.complete_to = DecodeNumber(*c, "/complete_to");
+    if (!(q.complete_to >= 0)) throw SchemaViolation("/complete_to", "complete_to must be >= 0");
+  }
   q.deadline = ReadDeadline(reader, ctx);
   if (exact && res_json == nullptr) {
     // No grid: the frame only rounds the bounds up, to 1/4096 of the longer side.
@@ -267,6 +271,7 @@ Json RunPlan2d(const planner::ShortestPaths2d& paths, const Plan2dQuery& q,
                                      : pl::RasterizeConservative(c_obstacles, q.frame);
   pl::PlanQuery<gm::Point2> query{q.start, q.goal, q.search, q.deadline};
   query.refine = q.refine;
+  query.complete_to = q.complete_to;
   const pl::PathPlan plan = pl::Plan(pl::PolygonGrid2{c_obstacles, grid, q.frame, &paths}, query);
   return PathPlanJson(plan, /*hole_as_region=*/nullptr, t0);
 }

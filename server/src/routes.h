@@ -170,10 +170,12 @@ struct Plan2dQuery {
   planner::GridFrame frame;
   planner::Search search = planner::Search::kAStar;
   bool refine = true;
+  double complete_to = 0.0;  // the widest gap a no_path may leave unsearched
   geometry::Deadline deadline;
 };
 // Reads start, goal, bounds, resolution (optional for search "exact"),
-// search, refine and timeout_ms (422 on bad values or too many cells).
+// search, refine, complete_to and timeout_ms (422 on bad values or too many
+// cells).
 Plan2dQuery ReadPlan2dQuery(ObjectReader& reader, const RequestContext& ctx);
 // Plans over the C-obstacles of paths; answers status, path, length,
 // answered_by, complete_to (on a stated no_path) and stats.

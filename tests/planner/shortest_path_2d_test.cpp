@@ -389,6 +389,15 @@ TEST(ShortestPaths2d, AGridNoPathIsRetriedExactly) {
     ASSERT_EQ(fine.status, PlanStatus::kFound);
     EXPECT_EQ(fine.answered_by, Search::kExact);
     ExpectExactlyFree(fine.path, scene.set, 0);
+    // Asked to be complete only to gaps of 0.3, the grid's no_path (complete
+    // to 0.283) is the answer; asked for 0.2, the exact search runs.
+    q.complete_to = 0.3;
+    const PathPlan enough = Plan(PolygonGrid2{scene.set, grid, frame, &paths}, q);
+    EXPECT_EQ(enough.status, PlanStatus::kNoPath);
+    EXPECT_EQ(enough.answered_by, search);
+    EXPECT_EQ(enough.complete_to, coarse.complete_to);
+    q.complete_to = 0.2;
+    EXPECT_EQ(Plan(PolygonGrid2{scene.set, grid, frame, &paths}, q).status, PlanStatus::kFound);
   }
   // A closed wall across the frame: no_path from the exact search, proven
   // by the frame (the wall reaches both of its edges); without refine the

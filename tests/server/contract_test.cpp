@@ -1,4 +1,5 @@
 // The responses of every route hold to the JSON Schemas in proto/.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -167,6 +168,8 @@ TEST(Contract, PlanRequestsAndResponsesMatchTheirSchemas) {
   enclosed["goal"] = {4, 0};
   Json across = walled;  // the wall reaches past the bounds: proven by them
   across.erase("refine");
+  Json coarse_enough = across;  // the grid's no_path is as complete as asked
+  coarse_enough["complete_to"] = 1.0;
   Json grid_exact = grid_body;  // points in map units
   grid_exact["search"] = "exact";
   grid_exact.erase("robot");
@@ -176,8 +179,8 @@ TEST(Contract, PlanRequestsAndResponsesMatchTheirSchemas) {
       {"start", {2, 2}},
       {"goal", {0, 0}},
       {"refine", true}};  // the centre cell sealed at four corners
-  for (const Json& body :
-       {grid_body, poly_body, exact_body, walled, enclosed, across, grid_exact, grid_sealed}) {
+  for (const Json& body : {grid_body, poly_body, exact_body, walled, enclosed, across,
+                           coarse_enough, grid_exact, grid_sealed}) {
     const auto errors = Schemas().Check("plan2d.request.schema.json", body);
     EXPECT_TRUE(errors.empty()) << errors[0];
     const ApiResponse r = Api().Handle({"POST", "/v1/plan/2d", body.dump()});
@@ -200,6 +203,14 @@ TEST(Contract, PlanRequestsAndResponsesMatchTheirSchemas) {
   const Json sealed = Json::parse(Api().Handle({"POST", "/v1/plan/2d", grid_sealed.dump()}).body);
   EXPECT_EQ(sealed["proof"], Json({{"region", {{2.0, 2.0}, {2.0, 3.0}, {3.0, 3.0}, {3.0, 2.0}}},
                                    {"enclosed", "start"}}));
+  const Json grid_only =
+      Json::parse(Api().Handle({"POST", "/v1/plan/2d", coarse_enough.dump()}).body);
+  EXPECT_EQ(grid_only["answered_by"], "astar");
+  EXPECT_NEAR(grid_only["complete_to"].get<double>(), 2 * std::sqrt(2.0) * 0.25, 1e-6);
+  EXPECT_FALSE(grid_only.contains("proof"));
+  coarse_enough["complete_to"] = -1;
+  EXPECT_FALSE(Schemas().Check("plan2d.request.schema.json", coarse_enough).empty());
+  EXPECT_EQ(Api().Handle({"POST", "/v1/plan/2d", coarse_enough.dump()}).status, 422);
   Json both = poly_body;
   both["grid"] = grid_body["grid"];
   EXPECT_FALSE(Schemas().Check("plan2d.request.schema.json", both).empty());

@@ -216,7 +216,8 @@ class Client:
                 resolution: Optional[float] = None, grid: Optional[dict] = None,
                 robot_radius: Optional[float] = None, search: Optional[str] = None,
                 refine: Optional[bool] = None, timeout_ms: Optional[int] = None,
-                tolerance: Optional[float] = None) -> Plan:
+                tolerance: Optional[float] = None,
+                complete_to: Optional[float] = None) -> Plan:
         """POST /v1/plan/2d. Among polygons: ``obstacles``, ``robot``,
         ``bounds=((xmin, ymin), (xmax, ymax))`` and ``resolution`` (optional
         for ``search="exact"``, the shortest path itself). On an occupancy
@@ -227,7 +228,9 @@ class Client:
         exactly). On a grid the path is cells unless ``search="exact"`` or
         ``refine=True``: then it is points in map units (cell (x, y) is the
         square [x, x+1] x [y, y+1]) from the start cell's centre, and a
-        no_path has a ``proof``, the start's or goal's region of free cells."""
+        no_path has a ``proof``, the start's or goal's region of free cells.
+        ``complete_to`` (polygons): the widest gap a no_path may leave
+        unsearched (default 0: a grid no_path is always retried exactly)."""
         body: Dict[str, Any] = {"start": list(start), "goal": list(goal)}
         if grid is not None:
             body["grid"] = grid
@@ -245,7 +248,8 @@ class Client:
             body["bounds"] = {"min": list(bounds[0]), "max": list(bounds[1])}
         self._options(body, resolution=resolution, tolerance=tolerance,
                       reference=list(reference) if reference is not None else None,
-                      search=search, refine=refine, timeout_ms=timeout_ms)
+                      search=search, refine=refine, timeout_ms=timeout_ms,
+                      complete_to=complete_to)
         return self._plan(self._json("POST", "/v1/plan/2d", body), 2)
 
     def cspace_se2(self, obstacles: Sequence, robot, reference: Sequence[float] = (0.0, 0.0),
@@ -426,14 +430,16 @@ class Client:
                    bounds, resolution: Optional[float] = None, voxel: Optional[float] = None,
                    reference: Optional[Sequence[float]] = None, search: Optional[str] = None,
                    refine: Optional[bool] = None, timeout_ms: Optional[int] = None,
-                tolerance: Optional[float] = None) -> Plan:
+                   tolerance: Optional[float] = None,
+                   complete_to: Optional[float] = None) -> Plan:
         """POST /v1/scenes/{id}/plan: a path in a stored scene (``resolution``
         in 2D, none needed for ``search="exact"``; ``voxel`` in 3D). The
         scene's C-space and its exact-search structure stay cached."""
         body = self._scene_robot(robot, reference, timeout_ms)
         body.update({"start": list(start), "goal": list(goal),
                      "bounds": {"min": list(bounds[0]), "max": list(bounds[1])}})
-        self._options(body, resolution=resolution, voxel=voxel, search=search, refine=refine)
+        self._options(body, resolution=resolution, voxel=voxel, search=search, refine=refine,
+                      complete_to=complete_to)
         return self._plan(self._json("POST", f"/v1/scenes/{_id(scene_id)}/plan", body),
                           len(start))
 

@@ -191,6 +191,10 @@ def test_exact_and_refined_plans_2d(client):
     coarse = client.plan_2d((0, 0), (9, 0), obstacles=wall, robot=SQUARE, bounds=bounds,
                             resolution=0.25, refine=False)
     assert coarse.status == "no_path" and coarse.complete_to == pytest.approx(0.5 * math.sqrt(2) * (1 + 1e-6))
+    # Refined, but asked to be complete only to gaps of 1: the grid's answer.
+    enough = client.plan_2d((0, 0), (9, 0), obstacles=wall, robot=SQUARE, bounds=bounds,
+                            resolution=0.25, complete_to=1.0)
+    assert enough.answered_by == "astar" and enough.complete_to == coarse.complete_to
     none = client.plan_2d((0, 0), (9, 0), obstacles=wall, robot=SQUARE, bounds=bounds,
                           search="exact")
     # The wall reaches past the bounds' edges: proven, the start's region walled off.

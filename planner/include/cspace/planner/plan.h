@@ -38,6 +38,11 @@ struct PlanQuery {
   // 2D C-obstacles with PolygonGrid2::paths: a grid path is tightened to a
   // locally shortest one, and a grid no_path retried by the exact search.
   bool refine = true;
+  // The widest gap a no_path may leave unsearched (the answer's
+  // complete_to at most this; 0: as complete as the searches can be). A grid
+  // no_path that is already complete to it (2 sqrt 2 resolution) is not
+  // retried exactly.
+  double complete_to = 0.0;
 };
 
 // A proof that no path exists. kHole: hole `hole` of C-obstacle
@@ -129,7 +134,8 @@ GridPlan Plan(const OccupancyGrid& grid, const PlanQuery<GridCell>& query);
 // with more clearance than a cell's diagonal only visits free cells.
 // With paths and query.refine: a found path is tightened
 // (ShortestPaths2d::Tighten), a no_path retried by ShortestPaths2d::Shortest
-// (answered_by kExact; its complete_to when it finds none). Search::kExact
+// (answered_by kExact; its complete_to when it finds none) unless the grid's
+// complete_to is at most query.complete_to. Search::kExact
 // runs Shortest alone (paths required; no_path without it). With paths (and
 // refine or kExact), no search runs when a hole of one C-obstacle holds
 // exactly one endpoint: no_path with that proof. When the exact search then
