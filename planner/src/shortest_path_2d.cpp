@@ -118,9 +118,12 @@ ShortestPaths2d::ShortestPaths2d(geometry::PolygonSet c_obstacles, std::size_t k
     add_ring(polygon.outer, true);
     for (const auto& hole : polygon.holes) add_ring(hole, false);
   }
-  if (corners_.size() <= keep_corners) {
+  if (keep_corners > 0) {
     mutual_once_ = std::make_unique<std::once_flag[]>(corners_.size());
     mutual_.resize(corners_.size());
+    mutual_kept_.assign(corners_.size(), 0);
+    mutual_budget_ = corners_.size() <= keep_corners ? std::numeric_limits<std::size_t>::max()
+                                                     : keep_corners * keep_corners / 4;
   }
   if (vertices == 0) return;
   // The segment checks: edges bucketed about one per cell; the margin covers
@@ -135,13 +138,21 @@ ShortestPaths2d::ShortestPaths2d(geometry::PolygonSet c_obstacles, std::size_t k
 const std::vector<std::uint32_t>* ShortestPaths2d::Mutual(std::uint32_t i) const {
   if (!mutual_once_) return nullptr;
   std::call_once(mutual_once_[i], [&] {
+    if (mutual_entries_.load(std::memory_order_relaxed) >= mutual_budget_) return;  // full
+    std::vector<std::uint32_t> list;
     const Corner& c = corners_[i];
     for (std::uint32_t j = 0; j < corners_.size(); ++j) {
       const Corner& d = corners_[j];
-      if (j != i && d.usable && Tangent(c, d.at) && Tangent(d, c.at)) mutual_[i].push_back(j);
+      if (j != i && d.usable && Tangent(c, d.at) && Tangent(d, c.at)) list.push_back(j);
     }
+    if (mutual_entries_.fetch_add(list.size()) + list.size() > mutual_budget_) {
+      mutual_entries_.fetch_sub(list.size());
+      return;
+    }
+    mutual_[i] = std::move(list);
+    mutual_kept_[i] = 1;
   });
-  return &mutual_[i];
+  return mutual_kept_[i] != 0 ? &mutual_[i] : nullptr;
 }
 
 bool ShortestPaths2d::Tangent(const Corner& c, const Point2& p) {

@@ -59,15 +59,15 @@ struct Totals {
   int failures = 0;
 };
 
-// One scene of `count` convex obstacles in a 50 x 50 room and five queries.
-void RunScene(int count, std::uint64_t seed, Totals& totals) {
+// One scene of `count` convex obstacles in a side x side room and five queries.
+void RunScene(int count, std::uint64_t seed, Totals& totals, double side = 50) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<geometry::PolygonWithHoles> obstacles;
   for (int i = 0; i < count; ++i) {
-    obstacles.push_back(testing::RandomConvexPolygon(rng, 4 + int(rng() % 6), 0.3 + 1.2 * u(rng),
-                                                     0.2 + 0.8 * u(rng),
-                                                     {1 + 48 * u(rng), 1 + 48 * u(rng)}));
+    obstacles.push_back(testing::RandomConvexPolygon(
+        rng, 4 + int(rng() % 6), 0.3 + 1.2 * u(rng), 0.2 + 0.8 * u(rng),
+        {1 + (side - 2) * u(rng), 1 + (side - 2) * u(rng)}));
   }
   const geometry::PolygonWithHoles robot = testing::Rectangle(-0.3, -0.2, 0.3, 0.2);
   auto t0 = std::chrono::steady_clock::now();
@@ -84,9 +84,10 @@ void RunScene(int count, std::uint64_t seed, Totals& totals) {
   const double ours_setup_ms = 1e3 * Seconds(t0);
   t0 = std::chrono::steady_clock::now();
   auto index = std::make_shared<const ompl_adapter::Cspace2dIndex>(c);
-  const auto si = ompl_adapter::MakeSpaceInformation(index, {0, 0}, {50, 50});
+  const auto si = ompl_adapter::MakeSpaceInformation(index, {0, 0}, {side, side});
   const double ompl_setup_ms = 1e3 * Seconds(t0);
-  const planner::GridFrame frame{{0, 0}, 0.1, 500, 500};
+  const int cells = static_cast<int>(side * 10);
+  const planner::GridFrame frame{{0, 0}, 0.1, cells, cells};
   t0 = std::chrono::steady_clock::now();
   const planner::OccupancyGrid grid = planner::RasterizeConservative(c, frame);
   const double grid_ms = 1e3 * Seconds(t0);
@@ -95,10 +96,10 @@ void RunScene(int count, std::uint64_t seed, Totals& totals) {
   std::vector<double> exact_ms, any_ms, rrt_ms, any_ratio, rrt_ratio;
   for (int q = 0; q < 5; ++q) {
     Point2 s, g;
-    do s = {50 * u(rng), 50 * u(rng)};
+    do s = {side * u(rng), side * u(rng)};
     while (!paths.free_space().Free(s));
-    do g = {50 * u(rng), 50 * u(rng)};
-    while (!paths.free_space().Free(g) || std::hypot(g.x - s.x, g.y - s.y) < 25);
+    do g = {side * u(rng), side * u(rng)};
+    while (!paths.free_space().Free(g) || std::hypot(g.x - s.x, g.y - s.y) < side / 2);
     planner::PathPlan exact;
     const double e = TimePerRun(
         [&] {
@@ -132,12 +133,13 @@ void RunScene(int count, std::uint64_t seed, Totals& totals) {
     any_ratio.push_back(la / l);
     rrt_ratio.push_back(lr / l);
   }
-  std::printf("%9d %8zu %9.2f %8.2f %8.2f %8.2f | %8.3f %8.3f %8.3f %6.2fx | %9.6f %9.6f | %7.3f\n",
-              count, c.size(), cspace_ms, ours_setup_ms, grid_ms, ompl_setup_ms, Median(exact_ms),
-              Median(any_ms), Median(rrt_ms), Median(rrt_ms) / std::max(Median(exact_ms), 1e-9),
-              Median(any_ratio),
-              any_ratio.empty() ? 0.0 : *std::max_element(any_ratio.begin(), any_ratio.end()),
-              Median(rrt_ratio));
+  std::printf(
+      "%9d %8zu %8zu %9.2f %8.2f %8.2f %8.2f | %8.3f %8.3f %8.3f %6.2fx | %9.6f %9.6f | %7.3f\n",
+      count, c.size(), paths.corners(), cspace_ms, ours_setup_ms, grid_ms, ompl_setup_ms,
+      Median(exact_ms), Median(any_ms), Median(rrt_ms),
+      Median(rrt_ms) / std::max(Median(exact_ms), 1e-9), Median(any_ratio),
+      any_ratio.empty() ? 0.0 : *std::max_element(any_ratio.begin(), any_ratio.end()),
+      Median(rrt_ratio));
   auto append = [](std::vector<double>& to, const std::vector<double>& from) {
     to.insert(to.end(), from.begin(), from.end());
   };
@@ -154,20 +156,25 @@ int RunPlan2dExact() {
   ::ompl::msg::setLogLevel(::ompl::msg::LOG_WARN);
   ::ompl::RNG::setSeed(17);
   std::printf(
-      "plan2d-exact: 50 x 50 rooms of random convex obstacles, robot 0.6 x 0.4, 5 queries each\n"
+      "plan2d-exact: 50 x 50 rooms of random convex obstacles (and two larger rooms of 1500 and\n"
+      "3000), robot 0.6 x 0.4, 5 queries each; convex: the C-obstacles' convex corners\n"
       "(start and goal >= 25 apart); setup in ms: the C-space (shared), our corners' structure,\n"
       "our 0.1 grid (any-angle only), OMPL's checkers' index + SpaceInformation. Queries: exact\n"
       "(cached scene) and our refined any-angle (0.1 grid) against RRTConnect + simplify (exact\n"
       "checkers), medians in ms; lengths over the exact optimum: our refined any-angle median /\n"
       "max, RRTConnect median\n"
-      "%9s %8s %9s %8s %8s %8s | %8s %8s %8s %7s | %9s %9s | %7s\n",
-      "obstacles", "C-obst", "C-space", "corners", "grid", "OMPL", "exact", "any", "RRTConn",
-      "ratio", "any med", "any max", "RRT len");
+      "%9s %8s %8s %9s %8s %8s %8s | %8s %8s %8s %7s | %9s %9s | %7s\n",
+      "obstacles", "C-obst", "convex", "C-space", "corners", "grid", "OMPL", "exact", "any",
+      "RRTConn", "ratio", "any med", "any max", "RRT len");
   Totals totals;
   std::uint64_t seed = 2017;
   for (int count : {10, 30, 100, 300}) {
     for (int k = 0; k < 3; ++k) RunScene(count, seed++, totals);
   }
+  // Scenes of more corners than the tangent lists were once kept for (3072):
+  // 1500 and 3000 obstacles in rooms of 120 and 170.
+  RunScene(1500, seed++, totals, 120);
+  RunScene(3000, seed++, totals, 170);
   std::printf(
       "all %zu queries: exact median %.3f ms, RRTConnect median %.3f ms (%.1fx); 100-obstacle "
       "exact median %.3f ms, max %.3f ms; refined any-angle / optimum median %.6f, max %.6f; "

@@ -243,13 +243,18 @@ TEST(ShortestPaths2d, KeptTangentListsChangeNoAnswer) {
   std::mt19937_64 rng(1721);
   for (int index = 0; index < 40; ++index) {
     const Scene scene = RandomScene(rng, index);
-    const ShortestPaths2d kept(scene.set), unkept(scene.set, 0);
+    // Every list kept, none, and (more corners than 12) lists kept only
+    // while 36 entries hold them.
+    const ShortestPaths2d kept(scene.set), unkept(scene.set, 0), budgeted(scene.set, 12);
+    ASSERT_GT(kept.corners(), 12u);
     for (int round = 0; round < 2; ++round) {  // cold, then warm
       const ExactPath a = kept.Shortest(kBox, scene.start, scene.goal, {});
-      const ExactPath b = unkept.Shortest(kBox, scene.start, scene.goal, {});
-      ASSERT_EQ(a.status, b.status) << index;
-      EXPECT_EQ(a.path, b.path) << index;
-      EXPECT_EQ(a.expanded, b.expanded) << index;
+      for (const ShortestPaths2d* other : {&unkept, &budgeted}) {
+        const ExactPath b = other->Shortest(kBox, scene.start, scene.goal, {});
+        ASSERT_EQ(a.status, b.status) << index;
+        EXPECT_EQ(a.path, b.path) << index;
+        EXPECT_EQ(a.expanded, b.expanded) << index;
+      }
     }
   }
 }

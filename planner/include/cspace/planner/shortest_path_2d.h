@@ -10,6 +10,7 @@
 // path they return is exactly free and longer than the infimum by at most
 // about 2 eta per turn.
 
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -44,7 +45,8 @@ class ShortestPaths2d {
   // when the moved point is exactly free. O(n) for n vertices, plus the
   // exact freedom test of each corner.
   // keep_corners: the most corners for which each one's mutually tangent
-  // corners are kept once computed (see Mutual).
+  // corners are all kept once computed; above it, lists are kept up to
+  // keep_corners^2 / 4 entries in all (see Mutual); 0: none.
   explicit ShortestPaths2d(geometry::PolygonSet c_obstacles,
                            std::size_t keep_corners = kKeepCorners);
   static constexpr std::size_t kKeepCorners = 3072;
@@ -87,6 +89,9 @@ class ShortestPaths2d {
   std::vector<geometry::Point2> Tighten(std::vector<geometry::Point2> path,
                                         const geometry::Deadline& deadline) const;
 
+  // The convex corners of the C-obstacles (usable or not).
+  std::size_t corners() const { return corners_.size(); }
+
   // eta: how far a turning point sits off its corner.
   double tolerance() const { return eta_; }
   const FreeSpace2d& free_space() const { return free_; }
@@ -115,15 +120,21 @@ class ShortestPaths2d {
   double eta_ = 0.0;
   // The usable corners mutually tangent with usable corner i (indices into
   // corners_): computed on i's first expansion and kept, so a scene's later
-  // queries scan only those, not all V. Kept while there are at most
-  // keep_corners corners (at most V^2 4-byte entries: 36 MB at 3072; about
-  // a quarter of that in practice); null otherwise (the search tests every
-  // corner). Thread-safe (one flag per corner).
+  // queries scan only those, not all V. With at most keep_corners corners
+  // every list is kept (at most V^2 4-byte entries: 36 MB at 3072; about a
+  // quarter of that in practice); with more, lists are kept while they fit
+  // in keep_corners^2 / 4 entries together (9 MB at 3072), the corners
+  // expanded first (those near where queries go) first. Null for a corner
+  // whose list is not kept (the search then tests every corner).
+  // Thread-safe (one flag per corner, an atomic count of kept entries).
   const std::vector<std::uint32_t>* Mutual(std::uint32_t i) const;
 
   std::vector<Corner> corners_;  // every convex corner of every ring
   std::unique_ptr<std::once_flag[]> mutual_once_;
   mutable std::vector<std::vector<std::uint32_t>> mutual_;
+  mutable std::vector<char> mutual_kept_;  // written once, under the corner's flag
+  std::size_t mutual_budget_ = 0;          // entries
+  mutable std::atomic<std::size_t> mutual_entries_{0};
   // The segment checks: both ends of every segment checked are known free.
   EdgeIndex2d edges_;
 };
