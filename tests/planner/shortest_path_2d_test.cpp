@@ -374,6 +374,21 @@ TEST(ShortestPaths2d, TightenWrapsACornerOnTheShortcut) {
               4 * paths.tolerance());
 }
 
+// Found with the candidate heaps (issue 17): a run of failed edges never
+// looked at the clock, only an expansion did, so on maze-like scenes a
+// timed-out search went on through failures. The first edge taken, start
+// to goal, is blocked: with the deadline already passed the search must
+// stop there, before any expansion (it used to expand once first).
+TEST(ShortestPaths2d, AFailedEdgeChecksTheDeadline) {
+  const PolygonSet set = {{{{4, -1}, {6, -1}, {6, 1}, {4, 1}}, {}}};
+  const ShortestPaths2d paths(set);
+  const geometry::Deadline passed = geometry::Deadline::In(std::chrono::milliseconds(-1));
+  const ExactPath timed_out = paths.Shortest(kBox, {0, 0}, {10, 0}, passed);
+  EXPECT_EQ(timed_out.status, PlanStatus::kTimeout);
+  EXPECT_EQ(timed_out.expanded, 0u);
+  EXPECT_EQ(paths.Shortest(kBox, {0, 0}, {10, 0}, {}).status, PlanStatus::kFound);
+}
+
 // A door narrower than the grid can see: the grid answers no_path with
 // complete_to two cell diagonals; refined, the exact search finds the door.
 TEST(ShortestPaths2d, AGridNoPathIsRetriedExactly) {
