@@ -104,8 +104,9 @@ std::int64_t TwiceArea(const std::vector<std::pair<int, int>>& ring) {
 // turn); turning right keeps to the free cell the walk came along, so a
 // ring is the whole boundary between one 8-connected component of blocked
 // cells and one 4-connected region of free cells (the two connectivities
-// are dual: each such pair shares one closed boundary curve). Marks the edges walked in `done`
-// (one bit per direction per lattice point); records the turning points.
+// are dual: each such pair shares one closed boundary curve). Marks the
+// edges walked in `done` (one bit per direction per lattice point); records
+// the turning points.
 std::vector<std::pair<int, int>> Walk(const Padded& p, int x, int y, int d,
                                       std::vector<std::uint8_t>& done) {
   std::vector<std::pair<int, int>> ring;

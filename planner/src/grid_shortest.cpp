@@ -29,9 +29,8 @@ PathPlan PlanExact(const GridPolygons2& space, const PlanQuery<GridCell>& q) {
   return Plan(polygons, query);
 }
 
-}  // namespace
-
-PathPlan Plan(const GridPolygons2& space, const PlanQuery<GridCell>& q) {
+// Plan's answer, its cell count aside.
+PathPlan PlanCells(const GridPolygons2& space, const PlanQuery<GridCell>& q) {
   const OccupancyGrid& grid = space.grid;
   PathPlan out;
   out.answered_by = q.search;
@@ -43,12 +42,10 @@ PathPlan Plan(const GridPolygons2& space, const PlanQuery<GridCell>& q) {
   const GridPlan plan = Plan(grid, q);
   out.status = plan.status;
   out.expanded = plan.expanded;
-  out.cells = plan.cells;
   if (plan.status == PlanStatus::kNoPath && q.refine) {
     // The hole that walls the endpoints apart, found before any search.
     PathPlan proven = PlanExact(space, q);
     proven.expanded += out.expanded;
-    proven.cells = out.cells;
     return proven;
   }
   if (plan.status != PlanStatus::kFound) return out;
@@ -57,6 +54,14 @@ PathPlan Plan(const GridPolygons2& space, const PlanQuery<GridCell>& q) {
   // corner, any-angle sight is the closed supercover), as Tighten needs.
   if (q.refine) out.path = space.paths.Tighten(std::move(out.path), q.deadline);
   out.length = Length(out.path);
+  return out;
+}
+
+}  // namespace
+
+PathPlan Plan(const GridPolygons2& space, const PlanQuery<GridCell>& q) {
+  PathPlan out = PlanCells(space, q);
+  out.cells = std::size_t(space.grid.width()) * space.grid.height();
   return out;
 }
 

@@ -63,25 +63,24 @@ std::vector<std::pair<int, int>> FootprintOffsets(const gm::PolygonWithHoles& ro
 // gives the hole's ring as the region.
 Json PathPlanJson(const pl::PathPlan& plan, const gm::PolygonSet* hole_as_region,
                   std::chrono::steady_clock::time_point t0) {
-  Json path = Json::array();
-  for (const gm::Point2& p : plan.path) path.push_back({p.x, p.y});
-  Json out = PlanJson(plan.status, std::move(path), plan.length, plan.expanded, plan.cells, t0);
+  auto points_json = [](const std::vector<gm::Point2>& points) {
+    Json array = Json::array();
+    for (const gm::Point2& p : points) array.push_back({p.x, p.y});
+    return array;
+  };
+  Json out =
+      PlanJson(plan.status, points_json(plan.path), plan.length, plan.expanded, plan.cells, t0);
   out["answered_by"] = pl::SearchName(plan.answered_by);
   if (plan.proof) {
     // Proven: no path at all, through any gap.
     out["complete_to"] = 0.0;
     const pl::Separation& proof = *plan.proof;
     const char* enclosed = proof.start_inside ? "start" : "goal";
-    auto ring_json = [](const gm::Ring& ring) {
-      Json region = Json::array();
-      for (const gm::Point2& p : ring) region.push_back({p.x, p.y});
-      return region;
-    };
     if (proof.kind == pl::Separation::Kind::kBounds) {
-      out["proof"] = {{"region", ring_json(proof.region)}, {"enclosed", enclosed}};
+      out["proof"] = {{"region", points_json(proof.region)}, {"enclosed", enclosed}};
     } else if (hole_as_region != nullptr) {
       const gm::Ring& hole = (*hole_as_region)[proof.c_obstacle].holes[proof.hole];
-      out["proof"] = {{"region", ring_json(hole)}, {"enclosed", enclosed}};
+      out["proof"] = {{"region", points_json(hole)}, {"enclosed", enclosed}};
     } else {
       out["proof"] = {
           {"c_obstacle", proof.c_obstacle}, {"hole", proof.hole}, {"enclosed", enclosed}};
@@ -113,9 +112,7 @@ Json PlanOnGridPolygons(const pl::OccupancyGrid& cspace, const pl::PlanQuery<pl:
   ReserveGridMemory(ctx, (5.0 * cells + 200.0 * double(vertices)) / kGridBytesPerCell, "/grid");
   const pl::ShortestPaths2d paths(pl::BlockedPolygons(cspace));
   const pl::PathPlan plan = pl::Plan(pl::GridPolygons2{cspace, paths}, query);
-  Json out = PathPlanJson(plan, &paths.free_space().c_obstacles(), t0);
-  out["stats"]["cells"] = std::size_t(cspace.width()) * cspace.height();
-  return out;
+  return PathPlanJson(plan, &paths.free_space().c_obstacles(), t0);
 }
 
 Json PlanOnOccupancyGrid(ObjectReader& reader, const RequestContext& ctx,
