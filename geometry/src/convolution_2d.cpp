@@ -1,26 +1,27 @@
 #include "convolution_2d.h"
 
+#include <algorithm>
+#include <cmath>
+
+#include "cspace/geometry/parallel_ranges.h"
 #include "cspace/geometry/predicates_2d.h"
 
 namespace cspace::geometry::internal {
 namespace {
 
-// The arc of directions swept at a vertex, as the counter-clockwise open
-// interval (lo, hi) of less than pi: lo -> hi are the directions of the
-// incoming and outgoing edges at a convex vertex, outgoing and incoming at a
-// concave one. Each direction is held as a pair of points.
-struct Arc {
-  Point2 lo_from, lo_to, hi_from, hi_to;
-  bool concave;
-};
-
-Arc VertexArc(const Ring& r, size_t i) {
+ConvolutionArc VertexArc(const Ring& r, size_t i) {
   const size_t n = r.size();
   const Point2& prev = r[(i + n - 1) % n];
   const Point2& v = r[i];
   const Point2& next = r[(i + 1) % n];
   const bool concave = Orientation(prev, v, next) < 0;
-  return concave ? Arc{v, next, prev, v, true} : Arc{prev, v, v, next, false};
+  return concave ? ConvolutionArc{v, next, prev, v, true} : ConvolutionArc{prev, v, v, next, false};
+}
+
+std::vector<ConvolutionArc> VertexArcs(const Ring& r) {
+  std::vector<ConvolutionArc> arcs(r.size());
+  for (size_t j = 0; j < r.size(); ++j) arcs[j] = VertexArc(r, j);
+  return arcs;
 }
 
 bool SameDirection(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
@@ -29,40 +30,81 @@ bool SameDirection(const Point2& a, const Point2& b, const Point2& c, const Poin
 
 // Is the direction e0 -> e1 strictly inside the arc (lo, hi)? The arc is
 // shorter than pi, so two cross-product signs decide it.
-bool StrictlyInside(const Arc& arc, const Point2& e0, const Point2& e1) {
+bool StrictlyInside(const ConvolutionArc& arc, const Point2& e0, const Point2& e1) {
   return CrossSign(arc.lo_from, arc.lo_to, e0, e1) > 0 &&
          CrossSign(e0, e1, arc.hi_from, arc.hi_to) > 0;
 }
 
-void Emit(const SumPoint& from, const SumPoint& to, std::vector<OrientedSegment>& out) {
-  if (!(from == to)) out.push_back({from, to});
+// Does the edge e0 -> e1 pair with the arc's vertex? closed_low: the arc is
+// taken as [lo, hi) (edges of P) rather than (lo, hi] (edges of Q).
+bool Pairs(const ConvolutionArc& arc, const Point2& e0, const Point2& e1, bool closed_low) {
+  return StrictlyInside(arc, e0, e1) ||
+         (closed_low ? SameDirection(arc.lo_from, arc.lo_to, e0, e1)
+                     : SameDirection(arc.hi_from, arc.hi_to, e0, e1));
 }
 
-// Edges of `edges` against vertices of `vertices`. closed_low: the arc is
-// taken as [lo, hi) (edges of P) rather than (lo, hi] (edges of Q).
-bool PairEdgesWithVertices(const Ring& edges, const Ring& vertices, bool closed_low, bool reduced,
-                           std::size_t max_segments, const Deadline& deadline,
-                           std::vector<OrientedSegment>& out) {
+// The pair's segment: the edge moved by the vertex, reversed at a concave one.
+OrientedSegment PairSegment(const ConvolutionArc& arc, const Point2& e0, const Point2& e1,
+                            const Point2& v) {
+  const SumPoint a = Sum(e0, v), b = Sum(e1, v);
+  return arc.concave ? OrientedSegment{b, a} : OrientedSegment{a, b};
+}
+
+// Edges [begin, end) of `edges` against the vertices of `vertices`: counts
+// the full convolution's segments and appends the reduced ones (the convex
+// vertices') to `reduced` when given.
+bool PairEdgesWithVertices(const Ring& edges, size_t begin, size_t end,
+                           const std::vector<ConvolutionArc>& arcs, const Ring& vertices,
+                           bool closed_low, std::size_t max_segments, const Deadline& deadline,
+                           std::size_t& full, std::vector<OrientedSegment>* reduced) {
   const size_t n = edges.size(), m = vertices.size();
-  std::vector<Arc> arcs(m);
-  for (size_t j = 0; j < m; ++j) arcs[j] = VertexArc(vertices, j);
-  for (size_t i = 0; i < n; ++i) {
-    if (out.size() > max_segments || ((i & 255) == 0 && deadline.Expired())) return false;
+  for (size_t i = begin; i < end; ++i) {
+    if (full > max_segments || ((i & 255) == 0 && deadline.Expired())) return false;
     const Point2& e0 = edges[i];
     const Point2& e1 = edges[(i + 1) % n];
     for (size_t j = 0; j < m; ++j) {
-      const Arc& arc = arcs[j];
-      if (reduced && arc.concave) continue;
-      const bool hit = StrictlyInside(arc, e0, e1) ||
-                       (closed_low ? SameDirection(arc.lo_from, arc.lo_to, e0, e1)
-                                   : SameDirection(arc.hi_from, arc.hi_to, e0, e1));
-      if (!hit) continue;
-      const Point2& v = vertices[j];
-      if (arc.concave) {
-        Emit(Sum(e1, v), Sum(e0, v), out);
-      } else {
-        Emit(Sum(e0, v), Sum(e1, v), out);
-      }
+      if (!Pairs(arcs[j], e0, e1, closed_low)) continue;
+      const OrientedSegment s = PairSegment(arcs[j], e0, e1, vertices[j]);
+      if (s.from == s.to) continue;
+      ++full;
+      if (reduced != nullptr && !arcs[j].concave) reduced->push_back(s);
+    }
+  }
+  return true;
+}
+
+// Edge-vertex pairs from which the edges are split among threads.
+constexpr size_t kPairsPerThread = size_t{1} << 16;
+
+// PairEdgesWithVertices over all edges, on up to `threads` threads each
+// taking a contiguous range of edges; the outputs are joined in edge order,
+// so they do not depend on the thread count.
+bool PairAll(const Ring& edges, const Ring& vertices, bool closed_low, std::size_t max_segments,
+             const Deadline& deadline, int threads, std::size_t& full,
+             std::vector<OrientedSegment>* reduced) {
+  const size_t n = edges.size(), m = vertices.size();
+  const std::vector<ConvolutionArc> arcs = VertexArcs(vertices);
+  const int parts = static_cast<int>(
+      std::clamp<size_t>(n * m / kPairsPerThread, 1, static_cast<size_t>(std::max(1, threads))));
+  if (parts == 1) {
+    return PairEdgesWithVertices(edges, 0, n, arcs, vertices, closed_low, max_segments, deadline,
+                                 full, reduced);
+  }
+  std::vector<std::vector<OrientedSegment>> parts_reduced(parts);
+  std::vector<size_t> parts_full(parts, 0);
+  std::vector<char> ok(parts, 0);
+  ParallelRanges(static_cast<size_t>(parts), parts, 1, [&](size_t b, size_t e) {
+    for (size_t k = b; k < e; ++k) {
+      ok[k] = PairEdgesWithVertices(edges, n * k / parts, n * (k + 1) / parts, arcs, vertices,
+                                    closed_low, max_segments, deadline, parts_full[k],
+                                    reduced != nullptr ? &parts_reduced[k] : nullptr);
+    }
+  });
+  for (int k = 0; k < parts; ++k) {
+    if (!ok[k]) return false;
+    full += parts_full[k];
+    if (reduced != nullptr) {
+      reduced->insert(reduced->end(), parts_reduced[k].begin(), parts_reduced[k].end());
     }
   }
   return true;
@@ -70,11 +112,61 @@ bool PairEdgesWithVertices(const Ring& edges, const Ring& vertices, bool closed_
 
 }  // namespace
 
-bool AppendConvolution(const Ring& p, const Ring& q, bool reduced, std::size_t max_segments,
-                       const Deadline& deadline, std::vector<OrientedSegment>& out) {
-  return PairEdgesWithVertices(p, q, /*closed_low=*/true, reduced, max_segments, deadline, out) &&
-         PairEdgesWithVertices(q, p, /*closed_low=*/false, reduced, max_segments, deadline, out) &&
-         out.size() <= max_segments;
+bool AppendReducedConvolution(const Ring& p, const Ring& q, std::size_t max_segments,
+                              const Deadline& deadline, int threads, std::size_t& full,
+                              std::vector<OrientedSegment>* reduced) {
+  return PairAll(p, q, /*closed_low=*/true, max_segments, deadline, threads, full, reduced) &&
+         PairAll(q, p, /*closed_low=*/false, max_segments, deadline, threads, full, reduced) &&
+         full <= max_segments;
+}
+
+void FullConvolution::AddRings(const Ring& p, const Ring& q) {
+  double py = 0, qy = 0;
+  for (const Point2& v : p) py = std::max(py, std::fabs(v.y));
+  for (const Point2& v : q) qy = std::max(qy, std::fabs(v.y));
+  max_abs_y_ = std::max(max_abs_y_, py + qy);
+  for (const bool p_edges : {true, false}) {
+    Side side{p_edges ? &p : &q, p_edges ? &q : &p, p_edges, {}, {}};
+    side.arcs = VertexArcs(*side.vertices);
+    for (size_t j = 0; j < side.vertices->size(); ++j) {
+      side.by_y.push_back({(*side.vertices)[j].y, static_cast<uint32_t>(j)});
+    }
+    std::sort(side.by_y.begin(), side.by_y.end());
+    sides_.push_back(std::move(side));
+  }
+}
+
+void FullConvolution::AddSegments(std::vector<OrientedSegment> segments) {
+  if (segments_.empty()) {
+    segments_ = std::move(segments);
+  } else {
+    segments_.insert(segments_.end(), segments.begin(), segments.end());
+  }
+}
+
+void FullConvolution::ForEachNearRow(double y, double err,
+                                     const std::function<void(const OrientedSegment&)>& f) const {
+  for (const OrientedSegment& s : segments_) f(s);
+  // A segment e + v spans [e.y0 + v.y, e.y1 + v.y] exactly; the widening
+  // covers the rounding of the bounds below many times over.
+  const double slack = err + 0x1p-48 * (std::fabs(y) + max_abs_y_);
+  for (const Side& side : sides_) {
+    const Ring& edges = *side.edges;
+    const size_t n = edges.size();
+    for (size_t i = 0; i < n; ++i) {
+      const Point2& e0 = edges[i];
+      const Point2& e1 = edges[(i + 1) % n];
+      const double lo = y - slack - std::max(e0.y, e1.y), hi = y + slack - std::min(e0.y, e1.y);
+      auto it =
+          std::lower_bound(side.by_y.begin(), side.by_y.end(), std::pair<double, uint32_t>{lo, 0});
+      for (; it != side.by_y.end() && it->first <= hi; ++it) {
+        const ConvolutionArc& arc = side.arcs[it->second];
+        if (!Pairs(arc, e0, e1, side.closed_low)) continue;
+        const OrientedSegment s = PairSegment(arc, e0, e1, (*side.vertices)[it->second]);
+        if (!(s.from == s.to)) f(s);
+      }
+    }
+  }
 }
 
 }  // namespace cspace::geometry::internal

@@ -137,11 +137,15 @@ Result<CspaceSe2> BuildCspaceSe2(const std::vector<RoundedShape2>& obstacles,
   std::vector<double> turn_error(headings);  // each layer's robot's rounding
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
+  // The layers are the parallel work; each layer's sums run on one thread.
+  MinkowskiOptions layer_options = options;
+  if (threads > 1) layer_options.threads = 1;
   auto work = [&] {
     for (std::size_t i; !failed && (i = next++) < headings;) {
       const TurnedShape turned = TurnAbout(robot, reference, LayerHeading(i, headings));
       turn_error[i] = turned.error;
-      built[i] = BuildCurvedCspace2(obstacles, Grown(turned, rho), reference, tolerance, options);
+      built[i] =
+          BuildCurvedCspace2(obstacles, Grown(turned, rho), reference, tolerance, layer_options);
       if (!built[i]->ok()) failed = true;
     }
   };

@@ -2,6 +2,7 @@
 // Internal: drops convolution segments certified to lie in the interior of
 // the Minkowski sum, before the arrangement is built.
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -20,10 +21,19 @@ namespace cspace::geometry::internal {
 // segment every cell of which is inside lies in the sum's interior and cannot
 // carry its boundary; it is removed. Rings have their polygon's interior on
 // the left. At most `budget` cell visits are spent on translates; past the
-// deadline (checked before each translate) nothing is removed.
+// deadline (checked before each translate) nothing is removed. The grid's
+// rows are split into `bands` bands certified on as many threads; a band
+// skips the translates that cannot help it, so the segments removed may
+// depend on the count, never the sum. The segments' order is kept.
 // Returns the number of segments removed.
 std::size_t PruneInteriorSegments(const std::vector<const Ring*>& rings_a,
                                   const std::vector<const Ring*>& rings_b, std::size_t budget,
-                                  const Deadline& deadline, std::vector<OrientedSegment>& segments);
+                                  const Deadline& deadline, std::vector<OrientedSegment>& segments,
+                                  int bands = 1);
+
+// The bands for `threads` threads: one per 16 384 segments, at most `threads`.
+inline int PruneBands(std::size_t segments, int threads) {
+  return static_cast<int>(std::clamp<std::size_t>(segments / 16384, 1, std::max(1, threads)));
+}
 
 }  // namespace cspace::geometry::internal

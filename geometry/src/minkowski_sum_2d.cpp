@@ -82,17 +82,16 @@ Result<MinkowskiSum2> MinkowskiSum(const PolygonWithHoles& a, const PolygonWithH
   // The reduced convolution of every pair of rings but hole x hole (Baram et
   // al.: those never reach the boundary) builds the arrangement; the full
   // convolution of all pairs decides the faces the reduced one leaves open.
-  std::vector<internal::OrientedSegment> reduced, full;
+  std::vector<internal::OrientedSegment> reduced;
+  internal::FullConvolution full;
+  std::size_t full_count = 0;
   const std::vector<const Ring*> rings_a = Rings(pa), rings_b = Rings(pb);
   for (size_t i = 0; i < rings_a.size(); ++i) {
     for (size_t j = 0; j < rings_b.size(); ++j) {
-      const bool ok =
-          internal::AppendConvolution(*rings_a[i], *rings_b[j], /*reduced=*/false,
-                                      options.max_convolution_segments, options.deadline, full) &&
-          ((i > 0 && j > 0) || internal::AppendConvolution(
-                                   *rings_a[i], *rings_b[j], /*reduced=*/true,
-                                   options.max_convolution_segments, options.deadline, reduced));
-      if (!ok) {
+      full.AddRings(*rings_a[i], *rings_b[j]);
+      if (!internal::AppendReducedConvolution(
+              *rings_a[i], *rings_b[j], options.max_convolution_segments, options.deadline,
+              options.threads, full_count, i > 0 && j > 0 ? nullptr : &reduced)) {
         if (options.deadline.Expired()) return Error{Status::kCancelled, "the deadline passed", {}};
         return Error{Status::kLimitExceeded,
                      "the convolution has more than " +
@@ -103,9 +102,10 @@ Result<MinkowskiSum2> MinkowskiSum(const PolygonWithHoles& a, const PolygonWithH
     }
   }
   out.stats.convolution_segments = reduced.size();
-  out.stats.full_convolution_segments = full.size();
+  out.stats.full_convolution_segments = full_count;
   out.stats.pruned_segments = internal::PruneInteriorSegments(
-      rings_a, rings_b, options.prune_budget, options.deadline, reduced);
+      rings_a, rings_b, options.prune_budget, options.deadline, reduced,
+      internal::PruneBands(reduced.size(), options.threads));
   if (options.deadline.Expired()) return Error{Status::kCancelled, "the deadline passed", {}};
   auto set = internal::TrimSegments(reduced, &full, options, &out.stats);
   if (!set.ok()) return set.error();

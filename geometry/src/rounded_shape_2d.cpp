@@ -193,10 +193,12 @@ Result<PolygonSet> TrimOffset(const PolygonWithHoles& core, const std::vector<Of
   std::vector<const Ring*> rings_core = {&core.outer};
   for (const Ring& h : core.holes) rings_core.push_back(&h);
   internal::PruneInteriorSegments(rings_core, {&inscribed}, options.prune_budget, options.deadline,
-                                  reduced);
+                                  reduced, internal::PruneBands(reduced.size(), options.threads));
   if (options.deadline.Expired()) return Error{Status::kCancelled, "the deadline passed", {}};
   MinkowskiStats stats;
-  return internal::TrimSegments(reduced, &full, options, &stats);
+  internal::FullConvolution curves_full;
+  curves_full.AddSegments(std::move(full));
+  return internal::TrimSegments(reduced, &curves_full, options, &stats);
 }
 
 }  // namespace

@@ -300,23 +300,25 @@ class NearPointWinding {
     d_sign_ = Sign(d_);
   }
 
-  int Winding(const std::vector<OrientedSegment>& full) const {
+  int Winding(const FullConvolution& full) const {
     int w = 0;
-    for (const OrientedSegment& s : full) {
+    // The exact point is within err_ of p_ (an input point's tail included).
+    const double err = err_ + (exact_ ? std::fabs(p_exact_.yl) : 0.0);
+    full.ForEachNearRow(p_.y, err, [&](const OrientedSegment& s) {
       const SumPoint& a = s.from;
       const SumPoint& b = s.to;
       // Cheap rejections on rounded values: the ray at height p.y runs to +x.
       const double slack =
           err_ + std::fabs(a.yl) + std::fabs(b.yl) + std::fabs(a.xl) + std::fabs(b.xl);
-      if (std::min(a.y, b.y) > p_.y + slack || std::max(a.y, b.y) < p_.y - slack) continue;
-      if (std::max(a.x, b.x) < p_.x - slack) continue;
+      if (std::min(a.y, b.y) > p_.y + slack || std::max(a.y, b.y) < p_.y - slack) return;
+      if (std::max(a.x, b.x) < p_.x - slack) return;
       const int sa = SideY(a), sb = SideY(b);
       const bool up = sa > 0 && sb < 0, down = sa < 0 && sb > 0;
-      if (!up && !down) continue;
+      if (!up && !down) return;
       const int o = Orient(a, b);
       if (up && o > 0) ++w;
       if (down && o < 0) --w;
-    }
+    });
     return w;
   }
 
@@ -410,7 +412,7 @@ Error TrimCancelled() {
 }  // namespace
 
 Result<PolygonSet> TrimReduced(const Arrangement& arr, const std::vector<OrientedSegment>& reduced,
-                               const std::vector<OrientedSegment>& full, const Deadline& deadline,
+                               const FullConvolution& full, const Deadline& deadline,
                                TrimStats* stats) {
   TrimStats local;
   if (stats == nullptr) stats = &local;
@@ -466,8 +468,8 @@ int WindingLeftOf(const SumPoint& p, const std::vector<OrientedSegment>& segment
 }
 
 Result<PolygonSet> TrimSegments(const std::vector<OrientedSegment>& segments,
-                                const std::vector<OrientedSegment>* full,
-                                const MinkowskiOptions& options, MinkowskiStats* stats) {
+                                const FullConvolution* full, const MinkowskiOptions& options,
+                                MinkowskiStats* stats) {
   if (segments.empty()) return PolygonSet{};
   const auto arr = BuildArrangement(
       segments, {options.deadline, options.max_candidate_pairs, options.max_crossings});

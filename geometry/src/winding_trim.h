@@ -42,11 +42,12 @@ Result<PolygonSet> TrimByWinding(const Arrangement& arrangement,
 // winding number of the full convolution `full` at a point just inside it
 // (infinitesimally past a boundary vertex along the boundary and to its left,
 // evaluated symbolically): >= 1 is inside (MinkowskiSum's precondition on
-// holes makes this exact). O(E log E + F * N_full) for F such faces.
+// holes makes this exact). O(E log E + F (N log N + K)) for F such faces, N
+// ring vertices and K full-convolution segments near a face's row.
 // Errors: kCancelled.
 Result<PolygonSet> TrimReduced(const Arrangement& arrangement,
                                const std::vector<OrientedSegment>& reduced,
-                               const std::vector<OrientedSegment>& full, const Deadline& deadline,
+                               const FullConvolution& full, const Deadline& deadline,
                                TrimStats* stats);
 
 // The arrangement of `segments` (BuildArrangement, under the options'
@@ -55,8 +56,8 @@ Result<PolygonSet> TrimReduced(const Arrangement& arrangement,
 // the arrangement's and the trim's counts are added to stats. Errors:
 // BuildArrangement's and the trims'.
 Result<PolygonSet> TrimSegments(const std::vector<OrientedSegment>& segments,
-                                const std::vector<OrientedSegment>* full,
-                                const MinkowskiOptions& options, MinkowskiStats* stats);
+                                const FullConvolution* full, const MinkowskiOptions& options,
+                                MinkowskiStats* stats);
 
 // Exact winding number of the segments around the point infinitesimally to
 // the left of p (p - (eps, 0)), with the ray at height p.y + delta, delta << eps.

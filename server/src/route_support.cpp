@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <future>
+#include <thread>
 
 #include "cspace/geometry/validate_2d.h"
 #include "cspace/server/base64.h"
@@ -140,6 +141,8 @@ geometry::MinkowskiOptions SumOptions(const ApiLimits& limits, geometry::Deadlin
   options.max_candidate_pairs = limits.max_candidate_pairs;
   options.max_crossings = limits.max_crossings;
   options.max_convolution_segments = limits.max_convolution_segments;
+  // Large sums (32k+ reduced segments) use the cores; small ones never start a thread.
+  options.threads = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
   return options;
 }
 

@@ -17,6 +17,7 @@
 #include <functional>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "bench.h"
@@ -34,11 +35,11 @@ using geometry::PolygonWithHoles;
 
 struct ChildResult {
   bool finished = false;
-  double values[4] = {0, 0, 0, 0};
+  double values[5] = {0, 0, 0, 0, 0};
   long max_rss_kb = 0;
 };
 
-// Runs f in a child process; f fills up to four numbers. Kills it after cap_s.
+// Runs f in a child process; f fills up to five numbers. Kills it after cap_s.
 ChildResult RunInChild(const std::function<void(double*)>& f, double cap_s) {
   int fds[2];
   ChildResult out;
@@ -46,7 +47,7 @@ ChildResult RunInChild(const std::function<void(double*)>& f, double cap_s) {
   const pid_t pid = fork();
   if (pid == 0) {
     close(fds[0]);
-    double v[4] = {0, 0, 0, 0};
+    double v[5] = {0, 0, 0, 0, 0};
     f(v);
     if (write(fds[1], v, sizeof v) != sizeof v) _exit(1);
     _exit(0);
@@ -134,6 +135,9 @@ int SampleMismatches(const PolygonWithHoles& a, const PolygonWithHoles& b,
   return bad;
 }
 
+// The server's thread count for large sums (server/src/route_support.cpp).
+int Cores() { return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 4u)); }
+
 }  // namespace
 
 int RunMinkowski2d() {
@@ -142,8 +146,12 @@ int RunMinkowski2d() {
       "minkowski2d: ours (MinkowskiSum) vs CGAL minkowski_sum_2 (reduced convolution, Epeck), CGAL "
       "capped at %.0f s\n",
       kCgalCap);
-  std::printf("%-34s %10s %10s %9s %9s %9s %8s %s\n", "case", "ours ms", "CGAL ms", "ratio",
-              "ours MB", "CGAL MB", "segments", "agree");
+  std::printf(
+      "ours on %d threads as the server runs it (MinkowskiOptions::threads; the ratio is "
+      "one thread's)\n",
+      Cores());
+  std::printf("%-34s %10s %10s %10s %9s %9s %9s %8s %s\n", "case", "ours ms", "threads ms",
+              "CGAL ms", "ratio", "ours MB", "CGAL MB", "segments", "agree");
   std::vector<double> ratios;
   int failures = 0;
   for (const Case& c : Suite()) {
@@ -157,12 +165,20 @@ int RunMinkowski2d() {
     const PolygonWithHoles& b = vb.value();
     const ChildResult ours = RunInChild(
         [&](double* v) {
-          geometry::MinkowskiSum2 sum;
+          geometry::MinkowskiSum2 sum, on_cores;
           geometry::MinkowskiOptions unlimited;
           unlimited.max_crossings = SIZE_MAX;
           v[0] = TimePerRun([&] { sum = geometry::MinkowskiSum(a, b, unlimited).value(); }, 0.3);
+          geometry::MinkowskiOptions cores = unlimited;
+          cores.threads = Cores();
+          v[4] = TimePerRun([&] { on_cores = geometry::MinkowskiSum(a, b, cores).value(); }, 0.3);
           v[1] = static_cast<double>(sum.stats.convolution_segments);
-          v[2] = SampleMismatches(a, b, sum.polygons, 300);
+          // The same region on every thread count, vertex for vertex.
+          v[2] =
+              SampleMismatches(a, b, sum.polygons, 300) +
+              (testing::CanonicalRings(on_cores.polygons) == testing::CanonicalRings(sum.polygons)
+                   ? 0
+                   : 1);
           v[3] = sum.area;
         },
         600.0);
@@ -192,9 +208,10 @@ int RunMinkowski2d() {
       std::snprintf(cgal_mb, sizeof cgal_mb, "-");
       ratios.push_back(kCgalCap / ours.values[0]);
     }
-    std::printf("%-34s %10.2f %10s %9s %9.0f %9s %8.0f %s%s\n", c.name.c_str(),
-                1e3 * ours.values[0], cgal_ms, ratio, ours.max_rss_kb / 1024.0, cgal_mb,
-                ours.values[1], agree ? "yes" : "NO", cgal.finished ? "" : " (samples only)");
+    std::printf("%-34s %10.2f %10.2f %10s %9s %9.0f %9s %8.0f %s%s\n", c.name.c_str(),
+                1e3 * ours.values[0], 1e3 * ours.values[4], cgal_ms, ratio,
+                ours.max_rss_kb / 1024.0, cgal_mb, ours.values[1], agree ? "yes" : "NO",
+                cgal.finished ? "" : " (samples only)");
     std::fflush(stdout);
   }
   std::sort(ratios.begin(), ratios.end());

@@ -1,15 +1,20 @@
 // The geometry internals through their own headers (geometry/src): the exact
 // segment arrangement, winding-number trimming, the sphere predicates and the
-// slope-diagram overlay. Each answer is small enough to count by hand.
+// slope-diagram overlay. Each answer is small enough to count by hand, but
+// for the interior pruning's, which is checked against no pruning.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include "convex_mesh.h"
+#include "convolution_2d.h"
 #include "cspace/geometry/measure_2d.h"
 #include "cspace/geometry/minkowski_sum_3d.h"
 #include "cspace/geometry/polytope_3d.h"
+#include "cspace/geometry/validate_2d.h"
+#include "interior_prune_2d.h"
+#include "random_polygons.h"
 #include "random_polytopes.h"
 #include "segment_arrangement_2d.h"
 #include "slope_diagram_overlay.h"
@@ -137,6 +142,50 @@ std::array<Point3, 3> Along(Point3 n) {
   const Point3 e1{n.y * a.z - n.z * a.y, n.z * a.x - n.x * a.z, n.x * a.y - n.y * a.x};
   const Point3 e2{n.y * e1.z - n.z * e1.y, n.z * e1.x - n.x * e1.z, n.x * e1.y - n.y * e1.x};
   return {Point3{0, 0, 0}, e2, Point3{-e1.x, -e1.y, -e1.z}};
+}
+
+// The interior pruning on 1 to 7 bands of grid rows: the sum traced from the
+// pruned reduced convolution is the one traced from all of it, vertex for
+// vertex. The saw-toothed strip's teeth cross every seam between bands.
+TEST(InteriorPrune, BandsChangeNoVertexOfTheSum) {
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  PolygonWithHoles saw;
+  for (int i = 0; i <= 120; ++i)
+    saw.outer.push_back({0.02 * i, i % 2 ? 3.0 - u(rng) : 0.5 + u(rng)});
+  saw.outer.push_back({2.4, 0.0});
+  saw.outer.push_back({0.0, 0.0});
+  std::reverse(saw.outer.begin(), saw.outer.end());  // counter-clockwise
+  const struct {
+    PolygonWithHoles a, b;
+  } pairs[] = {{testing::RandomStar(rng, 200, 1.0, 0.5, {0, 0}),
+                testing::RandomStar(rng, 50, 0.3, 0.4, {0, 0})},
+               {saw, testing::RandomStar(rng, 40, 0.5, 0.3, {0, 0})}};
+  for (const auto& pair : pairs) {
+    auto a = ValidatePolygon(pair.a), b = ValidatePolygon(pair.b);
+    ASSERT_TRUE(a.ok() && b.ok());
+    const Ring &ra = a.value().outer, &rb = b.value().outer;
+    std::vector<OrientedSegment> reduced;
+    size_t count = 0;
+    ASSERT_TRUE(internal::AppendReducedConvolution(ra, rb, SIZE_MAX, {}, 1, count, &reduced));
+    internal::FullConvolution full;
+    full.AddRings(ra, rb);
+    ASSERT_GE(reduced.size(), 1024u);  // below, nothing is pruned
+    MinkowskiStats stats;
+    auto all = internal::TrimSegments(reduced, &full, {}, &stats);
+    ASSERT_TRUE(all.ok());
+    const std::vector<Ring> expected = testing::CanonicalRings(all.value());
+    for (const int bands : {1, 2, 3, 7}) {
+      SCOPED_TRACE(bands);
+      std::vector<OrientedSegment> pruned = reduced;
+      const size_t removed =
+          internal::PruneInteriorSegments({&ra}, {&rb}, SIZE_MAX, {}, pruned, bands);
+      EXPECT_GT(removed, reduced.size() / 4);
+      auto sum = internal::TrimSegments(pruned, &full, {}, &stats);
+      ASSERT_TRUE(sum.ok());
+      EXPECT_EQ(testing::CanonicalRings(sum.value()), expected);
+    }
+  }
 }
 
 TEST(SpherePredicates, OrientOfTheAxes) {

@@ -9,6 +9,7 @@
 namespace cspace::testing {
 
 using geometry::Point2;
+using geometry::Ring;
 
 geometry::PolygonWithHoles RandomConvexPolygon(std::mt19937_64& rng, int n, double rx, double ry,
                                                Point2 center) {
@@ -122,6 +123,29 @@ geometry::PolygonWithHoles SquareWithHoles(int k, double size, double hole) {
     }
   }
   return p;
+}
+
+std::vector<Ring> CanonicalRings(const geometry::PolygonSet& set) {
+  auto from_least = [](Ring r) {
+    std::rotate(r.begin(), std::min_element(r.begin(), r.end(), geometry::LexLess), r.end());
+    return r;
+  };
+  auto less = [](const Ring& a, const Ring& b) {
+    return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(), geometry::LexLess);
+  };
+  std::vector<std::vector<Ring>> polygons;
+  for (const geometry::PolygonWithHoles& p : set) {
+    std::vector<Ring> rings;
+    for (const Ring& h : p.holes) rings.push_back(from_least(h));
+    std::sort(rings.begin(), rings.end(), less);
+    rings.insert(rings.begin(), from_least(p.outer));
+    polygons.push_back(std::move(rings));
+  }
+  std::sort(polygons.begin(), polygons.end(),
+            [&](const auto& a, const auto& b) { return less(a[0], b[0]); });
+  std::vector<Ring> out;
+  for (auto& p : polygons) out.insert(out.end(), p.begin(), p.end());
+  return out;
 }
 
 }  // namespace cspace::testing

@@ -1,8 +1,9 @@
 #pragma once
-// Seeded generators of test polygons.
+// Seeded generators of test polygons, and a canonical order of rings.
 
 #include <cstdint>
 #include <random>
+#include <vector>
 
 #include "cspace/geometry/types_2d.h"
 
@@ -39,5 +40,10 @@ geometry::PolygonWithHoles RectilinearRoom(std::mt19937_64& rng, int notches_per
 
 // A square of side `size` with a k x k grid of square holes of side `hole`.
 geometry::PolygonWithHoles SquareWithHoles(int k, double size, double hole);
+
+// The rings of a polygon set in one order, for comparing sets vertex for
+// vertex: each ring from its least vertex (LexLess), the holes sorted, the
+// polygons sorted by their outer rings, outer then holes.
+std::vector<geometry::Ring> CanonicalRings(const geometry::PolygonSet& set);
 
 }  // namespace cspace::testing
