@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "cspace/geometry/parallel_ranges.h"
 #include "cspace/geometry/predicates_2d.h"
 
 namespace cspace::geometry::internal {
@@ -50,15 +49,15 @@ OrientedSegment PairSegment(const ConvolutionArc& arc, const Point2& e0, const P
   return arc.concave ? OrientedSegment{b, a} : OrientedSegment{a, b};
 }
 
-// Edges [begin, end) of `edges` against the vertices of `vertices`: counts
-// the full convolution's segments and appends the reduced ones (the convex
-// vertices') to `reduced` when given.
-bool PairEdgesWithVertices(const Ring& edges, size_t begin, size_t end,
-                           const std::vector<ConvolutionArc>& arcs, const Ring& vertices,
-                           bool closed_low, std::size_t max_segments, const Deadline& deadline,
-                           std::size_t& full, std::vector<OrientedSegment>* reduced) {
+// The edges of `edges` against the vertices of `vertices` (their arcs):
+// counts the full convolution's segments and appends the reduced ones (the
+// convex vertices') to `reduced` when given.
+bool PairEdgesWithVertices(const Ring& edges, const std::vector<ConvolutionArc>& arcs,
+                           const Ring& vertices, bool closed_low, std::size_t max_segments,
+                           const Deadline& deadline, std::size_t& full,
+                           std::vector<OrientedSegment>* reduced) {
   const size_t n = edges.size(), m = vertices.size();
-  for (size_t i = begin; i < end; ++i) {
+  for (size_t i = 0; i < n; ++i) {
     if (full > max_segments || ((i & 255) == 0 && deadline.Expired())) return false;
     const Point2& e0 = edges[i];
     const Point2& e1 = edges[(i + 1) % n];
@@ -73,50 +72,15 @@ bool PairEdgesWithVertices(const Ring& edges, size_t begin, size_t end,
   return true;
 }
 
-// Edge-vertex pairs from which the edges are split among threads.
-constexpr size_t kPairsPerThread = size_t{1} << 16;
-
-// PairEdgesWithVertices over all edges, on up to `threads` threads each
-// taking a contiguous range of edges; the outputs are joined in edge order,
-// so they do not depend on the thread count.
-bool PairAll(const Ring& edges, const Ring& vertices, bool closed_low, std::size_t max_segments,
-             const Deadline& deadline, int threads, std::size_t& full,
-             std::vector<OrientedSegment>* reduced) {
-  const size_t n = edges.size(), m = vertices.size();
-  const std::vector<ConvolutionArc> arcs = VertexArcs(vertices);
-  const int parts = static_cast<int>(
-      std::clamp<size_t>(n * m / kPairsPerThread, 1, static_cast<size_t>(std::max(1, threads))));
-  if (parts == 1) {
-    return PairEdgesWithVertices(edges, 0, n, arcs, vertices, closed_low, max_segments, deadline,
-                                 full, reduced);
-  }
-  std::vector<std::vector<OrientedSegment>> parts_reduced(parts);
-  std::vector<size_t> parts_full(parts, 0);
-  std::vector<char> ok(parts, 0);
-  ParallelRanges(static_cast<size_t>(parts), parts, 1, [&](size_t b, size_t e) {
-    for (size_t k = b; k < e; ++k) {
-      ok[k] = PairEdgesWithVertices(edges, n * k / parts, n * (k + 1) / parts, arcs, vertices,
-                                    closed_low, max_segments, deadline, parts_full[k],
-                                    reduced != nullptr ? &parts_reduced[k] : nullptr);
-    }
-  });
-  for (int k = 0; k < parts; ++k) {
-    if (!ok[k]) return false;
-    full += parts_full[k];
-    if (reduced != nullptr) {
-      reduced->insert(reduced->end(), parts_reduced[k].begin(), parts_reduced[k].end());
-    }
-  }
-  return true;
-}
-
 }  // namespace
 
 bool AppendReducedConvolution(const Ring& p, const Ring& q, std::size_t max_segments,
-                              const Deadline& deadline, int threads, std::size_t& full,
+                              const Deadline& deadline, std::size_t& full,
                               std::vector<OrientedSegment>* reduced) {
-  return PairAll(p, q, /*closed_low=*/true, max_segments, deadline, threads, full, reduced) &&
-         PairAll(q, p, /*closed_low=*/false, max_segments, deadline, threads, full, reduced) &&
+  return PairEdgesWithVertices(p, VertexArcs(q), q, /*closed_low=*/true, max_segments, deadline,
+                               full, reduced) &&
+         PairEdgesWithVertices(q, VertexArcs(p), p, /*closed_low=*/false, max_segments, deadline,
+                               full, reduced) &&
          full <= max_segments;
 }
 

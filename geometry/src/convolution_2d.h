@@ -53,12 +53,10 @@ inline Box2 SegmentsBox(const std::vector<OrientedSegment>& segments) {
 // given, appends the reduced convolution (Behar & Lien: only the pairs with a
 // convex vertex; not closed cycles, but a superset of the sum's boundary) to
 // *reduced. The full convolution itself is not stored: FullConvolution
-// enumerates it where it is needed. On up to `threads` threads for large
-// rings; the output is the same for any count. Stops and returns false when
-// `full` would exceed max_segments or the deadline passes (checked every 256
-// edges).
+// enumerates it where it is needed. Stops and returns false when `full`
+// would exceed max_segments or the deadline passes (checked every 256 edges).
 bool AppendReducedConvolution(const Ring& p, const Ring& q, std::size_t max_segments,
-                              const Deadline& deadline, int threads, std::size_t& full,
+                              const Deadline& deadline, std::size_t& full,
                               std::vector<OrientedSegment>* reduced);
 
 // The arc of directions swept at a vertex, as the counter-clockwise open

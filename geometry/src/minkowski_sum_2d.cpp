@@ -89,9 +89,9 @@ Result<MinkowskiSum2> MinkowskiSum(const PolygonWithHoles& a, const PolygonWithH
   for (size_t i = 0; i < rings_a.size(); ++i) {
     for (size_t j = 0; j < rings_b.size(); ++j) {
       full.AddRings(*rings_a[i], *rings_b[j]);
-      if (!internal::AppendReducedConvolution(
-              *rings_a[i], *rings_b[j], options.max_convolution_segments, options.deadline,
-              options.threads, full_count, i > 0 && j > 0 ? nullptr : &reduced)) {
+      if (!internal::AppendReducedConvolution(*rings_a[i], *rings_b[j],
+                                              options.max_convolution_segments, options.deadline,
+                                              full_count, i > 0 && j > 0 ? nullptr : &reduced)) {
         if (options.deadline.Expired()) return Error{Status::kCancelled, "the deadline passed", {}};
         return Error{Status::kLimitExceeded,
                      "the convolution has more than " +

@@ -167,7 +167,7 @@ TEST(InteriorPrune, BandsChangeNoVertexOfTheSum) {
     const Ring &ra = a.value().outer, &rb = b.value().outer;
     std::vector<OrientedSegment> reduced;
     size_t count = 0;
-    ASSERT_TRUE(internal::AppendReducedConvolution(ra, rb, SIZE_MAX, {}, 1, count, &reduced));
+    ASSERT_TRUE(internal::AppendReducedConvolution(ra, rb, SIZE_MAX, {}, count, &reduced));
     internal::FullConvolution full;
     full.AddRings(ra, rb);
     ASSERT_GE(reduced.size(), 1024u);  // below, nothing is pruned

@@ -56,12 +56,11 @@ TEST(MinkowskiSum, SizeLimitAndDeadlineAreErrorsNotHangs) {
   EXPECT_EQ(t.error().status, Status::kCancelled);
 }
 
-// The large-sum steps split on threads (the convolution by edges, the
-// interior pruning by bands of grid rows, from 32 768 reduced segments): the
-// sum must be the same region, vertex for vertex, as on one thread (each
-// output vertex is an exact arrangement vertex rounded, and collinear ones
-// are dropped, so equal regions give equal rings). Bands against no pruning
-// at all: internals_test; one thread against CGAL: minkowski_sum_cgal_test.
+// The interior pruning splits its grid into bands of rows certified on their
+// own threads from 32 768 reduced segments: the sum must be the same region, vertex for vertex, as
+// on one thread (each output vertex is an exact arrangement vertex rounded, and collinear ones are
+// dropped, so equal regions give equal rings). Bands against no pruning at all: internals_test; one
+// thread against CGAL: minkowski_sum_cgal_test.
 TEST(MinkowskiSum, ThreadsChangeNoVertex) {
   std::mt19937_64 rng(17);
   const PolygonWithHoles a = Valid(testing::RandomStar(rng, 840, 1.0, 0.7, {0, 0}));
@@ -70,7 +69,6 @@ TEST(MinkowskiSum, ThreadsChangeNoVertex) {
   two.threads = 2;
   auto s1 = MinkowskiSum(a, b), s2 = MinkowskiSum(a, b, two);
   ASSERT_TRUE(s1.ok() && s2.ok());
-  ASSERT_GE(a.outer.size() * b.outer.size(), 2u << 16);      // the convolution split in two
   ASSERT_GE(s1.value().stats.convolution_segments, 32768u);  // two bands
   EXPECT_GT(s2.value().stats.pruned_segments, s2.value().stats.convolution_segments / 2);
   EXPECT_EQ(testing::CanonicalRings(s2.value().polygons),

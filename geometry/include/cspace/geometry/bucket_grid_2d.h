@@ -48,14 +48,15 @@ struct BucketGrid {
   bool ForCellsNear(Point2 a, Point2 b, double mx, double my, F&& f) const {
     const double xlo = std::min(a.x, b.x), xhi = std::max(a.x, b.x);
     const int c0 = std::max(0, Col(xlo - mx, -1, nx)), c1 = std::min(nx - 1, Col(xhi + mx, -1, nx));
+    const double slope = a.x != b.x ? (b.y - a.y) / (b.x - a.x) : 0.0;
     for (int c = c0; c <= c1; ++c) {
       double lo = std::min(a.y, b.y), hi = std::max(a.y, b.y);
       if (a.x != b.x) {
         const double xa = std::max(x0 + c * cw - mx, xlo);
         const double xb = std::min(x0 + (c + 1) * cw + mx, xhi);
         if (xa <= xb) {
-          const double ya = a.y + (xa - a.x) / (b.x - a.x) * (b.y - a.y);
-          const double yb = a.y + (xb - a.x) / (b.x - a.x) * (b.y - a.y);
+          const double ya = a.y + (xa - a.x) * slope;
+          const double yb = a.y + (xb - a.x) * slope;
           lo = std::max(lo, std::min(ya, yb));
           hi = std::min(hi, std::max(ya, yb));
         }
