@@ -101,11 +101,16 @@ class CellGrid {
       for (size_t i = 0; i < m; ++i) {
         const Point2 a{(*ring)[i].x + t.x, (*ring)[i].y + t.y};
         const Point2 b{(*ring)[(i + 1) % m].x + t.x, (*ring)[(i + 1) % m].y + t.y};
-        ForCells(a, b, [&](size_t cell) {
-          stamp_[cell] = id;
-          ++visits;
-          return true;
-        });
+        // The stamps matter only on undecided cells, and every cell the
+        // walk reaches lies in the edge's box widened by the margins.
+        if (AnyUndecided(std::min(a.x, b.x) - margin_x_, std::min(a.y, b.y) - margin_y_,
+                         std::max(a.x, b.x) + margin_x_, std::max(a.y, b.y) + margin_y_)) {
+          ForCells(a, b, [&](size_t cell) {
+            stamp_[cell] = id;
+            ++visits;
+            return true;
+          });
+        }
         // Crossings of the edge with the rows' centre lines, half-open in y.
         const double ylo = std::min(a.y, b.y), yhi = std::max(a.y, b.y);
         const int ra = CeilIndex((ylo - g_.y0) / g_.ch - 0.5, r0_, r1_);
