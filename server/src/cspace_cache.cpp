@@ -115,19 +115,26 @@ std::shared_ptr<const CachedCspace> CspaceCache::Get(const std::string& key) {
   return it->second->second;
 }
 
+// An entry's bytes: its value's estimate and its key (twice: the list and
+// the index each hold it), which for a grid's polygons is the grid itself.
+std::size_t CspaceCache::EntryBytes(const Entry& e) {
+  return e.second->bytes() + 2 * e.first.size();
+}
+
 void CspaceCache::Put(const std::string& key, std::shared_ptr<const CachedCspace> value) {
   std::lock_guard lock(mu_);
-  if (value->bytes() > budget_) return;
+  Entry entry{key, std::move(value)};
+  if (EntryBytes(entry) > budget_) return;
   if (const auto it = index_.find(key); it != index_.end()) {
-    stats_.bytes -= it->second->second->bytes();
+    stats_.bytes -= EntryBytes(*it->second);
     lru_.erase(it->second);
     index_.erase(it);
   }
-  stats_.bytes += value->bytes();
-  lru_.emplace_front(key, std::move(value));
+  stats_.bytes += EntryBytes(entry);
+  lru_.push_front(std::move(entry));
   index_[key] = lru_.begin();
   while (stats_.bytes > budget_ && !lru_.empty()) {
-    stats_.bytes -= lru_.back().second->bytes();
+    stats_.bytes -= EntryBytes(lru_.back());
     index_.erase(lru_.back().first);
     lru_.pop_back();
     ++stats_.evictions;
@@ -139,7 +146,7 @@ void CspaceCache::EraseScene(const std::string& scene_id) {
   const std::string prefix = scene_id + '\n';
   for (auto it = lru_.begin(); it != lru_.end();) {
     if (it->first.compare(0, prefix.size(), prefix) == 0) {
-      stats_.bytes -= it->second->bytes();
+      stats_.bytes -= EntryBytes(*it);
       index_.erase(it->first);
       it = lru_.erase(it);
     } else {

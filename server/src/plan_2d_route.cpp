@@ -91,28 +91,62 @@ Json PathPlanJson(const pl::PathPlan& plan, const gm::PolygonSet* hole_as_region
   return out;
 }
 
+// The cache key of a grid's blocked-cell polygons: its size and every cell,
+// 8 to a byte (the whole grid, not a hash of it, so equal keys are equal
+// grids). Its own first byte keeps it apart from the scenes' keys.
+std::string GridPolygonsKey(const pl::OccupancyGrid& grid) {
+  std::string key =
+      "\x01grid\n" + std::to_string(grid.width()) + "x" + std::to_string(grid.height()) + "\n";
+  const std::size_t cells = std::size_t(grid.width()) * grid.height();
+  const std::size_t head = key.size();
+  key.resize(head + (cells + 7) / 8, '\0');
+  std::size_t k = 0;
+  for (int y = 0; y < grid.height(); ++y) {
+    for (int x = 0; x < grid.width(); ++x, ++k) {
+      if (grid.Blocked(x, y)) key[head + k / 8] = char(key[head + k / 8] | (1 << (k % 8)));
+    }
+  }
+  return key;
+}
+
 // The grid form's exact search and refine: on the polygons of the blocked
 // cells (planner::BlockedPolygons), answered as points in map units. 422
 // too_many_vertices naming /grid when those polygons would pass the
-// request's vertex limit; their memory is reserved as a grid's.
+// request's vertex limit; their memory is reserved as a grid's. The
+// polygons and their shortest-path structure are kept in the C-space cache
+// under the grid's cells, so a client that sends the same map again skips
+// both (stats.cache says which).
 Json PlanOnGridPolygons(const pl::OccupancyGrid& cspace, const pl::PlanQuery<pl::GridCell>& query,
                         const RequestContext& ctx, std::chrono::steady_clock::time_point t0) {
-  const std::size_t vertices = pl::BlockedPolygonVertices(cspace);
-  if (vertices > ctx.limits.max_vertices_per_request) {
-    throw Problem(422, "limit-exceeded", "Request exceeds a limit",
-                  "the blocked cells' polygons have " + std::to_string(vertices) +
-                      " vertices; exact and refine take at most " +
-                      std::to_string(ctx.limits.max_vertices_per_request),
-                  {{"/grid", "too many corners for search exact or refine"}}, "too_many_vertices");
+  CspaceCache* cache = ctx.service.cache;
+  const std::string key = cache != nullptr ? GridPolygonsKey(cspace) : std::string();
+  std::shared_ptr<const CachedCspace> entry = cache != nullptr ? cache->Get(key) : nullptr;
+  const bool hit = entry != nullptr;
+  if (!hit) {
+    const std::size_t vertices = pl::BlockedPolygonVertices(cspace);
+    if (vertices > ctx.limits.max_vertices_per_request) {
+      throw Problem(422, "limit-exceeded", "Request exceeds a limit",
+                    "the blocked cells' polygons have " + std::to_string(vertices) +
+                        " vertices; exact and refine take at most " +
+                        std::to_string(ctx.limits.max_vertices_per_request),
+                    {{"/grid", "too many corners for search exact or refine"}},
+                    "too_many_vertices");
+    }
+    // 5 bytes a cell while the polygons are traced (labels and walked edges),
+    // and about 200 bytes a vertex: the rings, their copies in the segment
+    // index and the corners' turning points.
+    const double cells = double(cspace.width()) * cspace.height();
+    ReserveGridMemory(ctx, (5.0 * cells + 200.0 * double(vertices)) / kGridBytesPerCell, "/grid");
+    gm::Cspace2 polygons;
+    polygons.obstacles = pl::BlockedPolygons(cspace);
+    entry = std::make_shared<CachedCspace>(std::move(polygons));
   }
-  // 5 bytes a cell while the polygons are traced (labels and walked edges),
-  // and about 200 bytes a vertex: the rings, their copies in the segment
-  // index and the corners' turning points.
-  const double cells = double(cspace.width()) * cspace.height();
-  ReserveGridMemory(ctx, (5.0 * cells + 200.0 * double(vertices)) / kGridBytesPerCell, "/grid");
-  const pl::ShortestPaths2d paths(pl::BlockedPolygons(cspace));
+  const pl::ShortestPaths2d& paths = entry->Paths2();
+  if (cache != nullptr && !hit) cache->Put(key, entry);
   const pl::PathPlan plan = pl::Plan(pl::GridPolygons2{cspace, paths}, query);
-  return PathPlanJson(plan, &paths.free_space().c_obstacles(), t0);
+  Json out = PathPlanJson(plan, &paths.free_space().c_obstacles(), t0);
+  if (cache != nullptr) out["stats"]["cache"] = hit ? "hit" : "miss";
+  return out;
 }
 
 Json PlanOnOccupancyGrid(ObjectReader& reader, const RequestContext& ctx,

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "cspace/planner/rasterize_2d.h"
+#include "cspace/server/cspace_cache.h"
 
 namespace cspace::server {
 namespace {
@@ -423,6 +424,45 @@ TEST(Api, GridExactAndRefine) {
   const Json p = ExpectProblem(big, 422);
   EXPECT_EQ(FirstPointer(p), "/grid");
   EXPECT_EQ(p["code"], "too_many_vertices");
+}
+
+// The grid form's polygons are cached under the whole grid: the same map
+// again is a hit with the same answer; one cell changed is a miss with its
+// own answer; a budget smaller than the grid keeps nothing.
+TEST(Api, GridPolygonsAreCachedUnderTheWholeGrid) {
+  CspaceCache cache(1 << 20);
+  Service service;
+  service.cache = &cache;
+  const Api api({}, service);
+  auto plan = [&](const Api& a, const std::vector<std::string>& rows) {
+    const Json body = {{"grid", {{"width", 6}, {"height", 4}, {"rows", rows}}},
+                       {"start", {0, 0}},
+                       {"goal", {5, 3}},
+                       {"search", "exact"}};
+    const ApiResponse r = a.Handle({"POST", "/v1/plan/2d", body.dump()});
+    EXPECT_EQ(r.status, 200) << r.body;
+    return Json::parse(r.body);
+  };
+  const std::vector<std::string> block = {"......", "..@@..", "..@@..", "......"};
+  const Json first = plan(api, block), again = plan(api, block);
+  EXPECT_EQ(first["stats"]["cache"], "miss");
+  EXPECT_EQ(again["stats"]["cache"], "hit");
+  EXPECT_EQ(again["path"], first["path"]);
+  EXPECT_EQ(again["length"], first["length"]);
+  // Two cells more close column 2 from top to bottom.
+  const Json walled = plan(api, {"..@...", "..@@..", "..@@..", "..@..."});
+  EXPECT_EQ(walled["stats"]["cache"], "miss");
+  EXPECT_EQ(first["status"], "found");
+  EXPECT_EQ(walled["status"], "no_path");
+  const CacheStats stats = cache.Stats();
+  EXPECT_EQ(stats.entries, 2u);
+  EXPECT_EQ(stats.hits, 1u);
+  CspaceCache tiny(16);
+  service.cache = &tiny;
+  const Api small({}, service);
+  EXPECT_EQ(plan(small, block)["stats"]["cache"], "miss");
+  EXPECT_EQ(plan(small, block)["stats"]["cache"], "miss");
+  EXPECT_EQ(tiny.Stats().entries, 0u);
 }
 
 }  // namespace

@@ -41,7 +41,8 @@ TEST(CspaceCache, ClearanceIndexIsBuiltOnceOnFirstUse) {
 
 TEST(CspaceCache, BudgetEvictsTheLeastRecentlyUsed) {
   const auto first = Entry(0);
-  CspaceCache cache(3 * first->bytes());
+  // Room for three: an entry counts its value and its key (5 bytes) twice.
+  CspaceCache cache(3 * (first->bytes() + 2 * 5));
   cache.Put("s\n1\na", first);
   cache.Put("s\n1\nb", Entry(10));
   cache.Put("s\n1\nc", Entry(20));

@@ -1,7 +1,9 @@
 #pragma once
 // Computed C-spaces of stored scenes, kept in memory: an LRU with a byte
-// budget. Keys begin with the scene id, so PUT and DELETE drop a scene's
-// entries; the scene version is part of the key as well.
+// budget (each entry's estimate and its key). Keys begin with the scene id,
+// so PUT and DELETE drop a scene's entries; the scene version is part of the
+// key as well. The polygons of a stateless occupancy grid's blocked cells are
+// kept here too, under a key of the grid's cells (plan_2d_route.cpp).
 
 #include <cstddef>
 #include <list>
@@ -105,6 +107,7 @@ class CspaceCache {
 
  private:
   using Entry = std::pair<std::string, std::shared_ptr<const CachedCspace>>;
+  static std::size_t EntryBytes(const Entry& e);
   mutable std::mutex mu_;
   std::list<Entry> lru_;  // front = most recent
   std::unordered_map<std::string, std::list<Entry>::iterator> index_;
