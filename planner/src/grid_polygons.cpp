@@ -180,4 +180,30 @@ geometry::PolygonSet BlockedPolygons(const OccupancyGrid& grid) {
   return out;
 }
 
+OccupancyGrid OccupancyOfBits(const geometry::BitGrid& cells) {
+  const geometry::GridFrame& f = cells.frame();
+  OccupancyGrid grid(f.nx, f.ny);
+  for (int j = 0; j < f.ny; ++j) {
+    for (int i = 0; i < f.nx; ++i) {
+      if (cells.Get(i, j, 0)) grid.SetBlocked(i, j, true);
+    }
+  }
+  return grid;
+}
+
+geometry::PolygonSet BlockedPolygons(const geometry::BitGrid& cells) {
+  const geometry::GridFrame& f = cells.frame();
+  geometry::PolygonSet set = BlockedPolygons(OccupancyOfBits(cells));
+  auto place = [&f](geometry::Ring& ring) {
+    for (geometry::Point2& p : ring) {
+      p = {f.X(static_cast<int>(p.x)), f.Y(static_cast<int>(p.y))};
+    }
+  };
+  for (geometry::PolygonWithHoles& p : set) {
+    place(p.outer);
+    for (geometry::Ring& h : p.holes) place(h);
+  }
+  return set;
+}
+
 }  // namespace cspace::planner

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "cspace/planner/grid_polygons.h"
 #include "cspace/planner/point_query_2d.h"
 #include "cspace/planner/point_query_3d.h"
 #include "cspace/planner/shortest_path_2d.h"
@@ -57,11 +58,19 @@ CachedCspace::CachedCspace(geometry::CspaceSe2 layers) : dimension_(2), layers_(
   }
 }
 
-// Both grids' words, and the voxel grid's byte per cell.
+// Both grids' words, and the voxel grid's byte per cell; in 2D also the
+// exact search's polygons of the set cells (about 200 bytes a vertex, and
+// the corners' kept tangent lists).
 CachedCspace::CachedCspace(GridCspace grid)
-    : dimension_(grid.cells.frame().Dimension()), grid_(std::move(grid)) {
+    : dimension_(grid.cells.frame().Dimension()), grid_form_(true), grid_(std::move(grid)) {
   const std::size_t cells = grid_.cells.frame().Cells();
   bytes_ = 512 + 2 * (cells / 8 + 8) + cells;
+  if (dimension_ == 2) {
+    const std::size_t vertices =
+        planner::BlockedPolygonVertices(planner::OccupancyOfBits(grid_.cells));
+    const std::size_t kept = std::min(vertices, planner::ShortestPaths2d::kKeepCorners);
+    bytes_ += 200 * vertices + kept * kept;
+  }
 }
 
 CachedCspace::~CachedCspace() = default;
@@ -93,8 +102,10 @@ const planner::ClearanceIndex3d& CachedCspace::Clearance3() const {
 }
 
 const planner::ShortestPaths2d& CachedCspace::Paths2() const {
-  std::call_once(paths_once_,
-                 [&] { paths2_ = std::make_unique<planner::ShortestPaths2d>(cspace2_.obstacles); });
+  std::call_once(paths_once_, [&] {
+    paths2_ = std::make_unique<planner::ShortestPaths2d>(
+        grid_form_ ? planner::BlockedPolygons(grid_.cells) : cspace2_.obstacles);
+  });
   return *paths2_;
 }
 

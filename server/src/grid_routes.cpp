@@ -12,8 +12,10 @@
 #include "cspace/geometry/polytope_3d.h"
 #include "cspace/geometry/validate_2d.h"
 #include "cspace/geometry/volume_translation.h"
+#include "cspace/planner/grid_polygons.h"
 #include "cspace/planner/occupancy_grid.h"
 #include "cspace/planner/plan.h"
+#include "cspace/planner/shortest_path_2d.h"
 #include "cspace/planner/voxel_3d.h"
 #include "cspace/server/base64.h"
 #include "cspace/server/json_codec_grid.h"
@@ -545,20 +547,70 @@ GridPlanQuery ReadGridPlanQuery(ObjectReader& reader, const RequestContext& ctx,
     const std::string name = s->is_string() ? s->get<std::string>() : "";
     if (name == "any_angle") {
       q.search = pl::Search::kAnyAngle;
+    } else if (name == "exact" && dimension == 2) {
+      q.search = pl::Search::kExact;
     } else if (name != "astar") {
-      throw SchemaViolation("/search", "on a C-space grid search is \"astar\" or \"any_angle\"");
+      throw SchemaViolation("/search", dimension == 2 ? "on a 2D C-space grid search is \"astar\", "
+                                                        "\"any_angle\" or \"exact\""
+                                                      : "on a 3D C-space grid search is \"astar\" "
+                                                        "or \"any_angle\"");
     }
   }
   q.deadline = ReadDeadline(reader, ctx);
   return q;
 }
 
+void CheckGridPolygons(const GridCspace& c, const RequestContext& ctx,
+                       const std::string& frame_pointer) {
+  const pl::OccupancyGrid occupancy = pl::OccupancyOfBits(c.cells);
+  const std::size_t vertices = pl::BlockedPolygonVertices(occupancy);
+  if (vertices > ctx.limits.max_vertices_per_request) {
+    throw Problem(422, "limit-exceeded", "Request exceeds a limit",
+                  "the set cells' polygons have " + std::to_string(vertices) +
+                      " vertices; search exact takes at most " +
+                      std::to_string(ctx.limits.max_vertices_per_request),
+                  {{frame_pointer, "too many corners for search exact"}}, "too_many_vertices");
+  }
+  // As the occupancy grid form's: 5 bytes a cell while tracing, about 200
+  // bytes a vertex.
+  ReserveGridMemory(
+      ctx, (5.0 * double(c.cells.frame().Cells()) + 200.0 * double(vertices)) / kGridBytesPerCell,
+      frame_pointer);
+}
+
+namespace {
+
+// search "exact" on a 2D C-space grid: the polygon form's exact search among
+// the closed set cells (planner::BlockedPolygons in the frame's units).
+Json RunGridExact(const pl::ShortestPaths2d& paths, const gm::GridFrame& f, const GridPlanQuery& q,
+                  std::chrono::steady_clock::time_point t0) {
+  Plan2dQuery query;
+  query.frame = pl::GridFrame{{f.origin.x, f.origin.y}, f.cell, f.nx, f.ny};  // the bounds
+  query.start = {q.start.x, q.start.y};
+  query.goal = {q.goal.x, q.goal.y};
+  query.search = pl::Search::kExact;
+  query.refine = false;
+  query.deadline = q.deadline;
+  Json out = RunPlan2d(paths, query, t0);
+  out["guarantee"] =
+      "the shortest path in the closed cells the exact C-obstacle does not meet (it may touch "
+      "the others' boundaries): the path is free";
+  return out;
+}
+
+}  // namespace
+
 Json RunGridPlan(const GridCspace& c, const pl::VoxelGrid* voxels, const GridPlanQuery& q,
                  const RequestContext& ctx, const std::string& frame_pointer,
-                 std::chrono::steady_clock::time_point t0) {
+                 std::chrono::steady_clock::time_point t0, const pl::ShortestPaths2d* paths) {
   if (c.cells.frame().Dimension() != q.dimension) {
     throw SchemaViolation(frame_pointer, q.dimension == 2 ? "a 2D plan needs a 2D frame"
                                                           : "a 3D plan needs a 3D frame");
+  }
+  if (q.search == pl::Search::kExact) {
+    if (paths != nullptr) return RunGridExact(*paths, c.cells.frame(), q, t0);
+    CheckGridPolygons(c, ctx, frame_pointer);
+    return RunGridExact(pl::ShortestPaths2d(pl::BlockedPolygons(c.cells)), c.cells.frame(), q, t0);
   }
   ReserveGridMemory(ctx, static_cast<double>(c.cells.frame().Cells()), frame_pointer);
   std::optional<pl::VoxelGrid> made;

@@ -113,10 +113,17 @@ GridPlanQuery ReadGridPlanQuery(ObjectReader& reader, const RequestContext& ctx,
 // The plan on a computed grid (planner::OccupancySpace3), as /v1/plan/2d or
 // /3d answers it; 422 naming frame_pointer when the dimensions differ.
 // `voxels`: c.cells as the planner's grid when already made (a cached
-// scene's); nullptr makes it here.
+// scene's); nullptr makes it here. Search "exact" (2D) runs the polygon
+// form's exact search among the set cells' polygons: `paths` when made (a
+// cached scene's), else made here after CheckGridPolygons.
 Json RunGridPlan(const GridCspace& c, const planner::VoxelGrid* voxels, const GridPlanQuery& q,
                  const RequestContext& ctx, const std::string& frame_pointer,
-                 std::chrono::steady_clock::time_point t0);
+                 std::chrono::steady_clock::time_point t0,
+                 const planner::ShortestPaths2d* paths = nullptr);
+// 422 too_many_vertices naming frame_pointer when the polygons of c's set
+// cells would pass the request's vertex limit; reserves their memory.
+void CheckGridPolygons(const GridCspace& c, const RequestContext& ctx,
+                       const std::string& frame_pointer);
 // /v1/plan/2d and /v1/plan/3d with a "cspace_grid" member: the grid computed,
 // then planned on; start and goal of `dimension`.
 Json PlanOnCspaceGrid(ObjectReader& reader, const RequestContext& ctx, int dimension,

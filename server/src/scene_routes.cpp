@@ -351,7 +351,12 @@ ApiResponse PostPlan(const RequestContext& ctx, const Scene& scene, const Json& 
     const GridPlanQuery q = ReadGridPlanQuery(reader, ctx, scene.dimension);
     const auto c = SceneGridCspace(ctx, scene, reader, q.deadline, &hit);
     reader.Finish();
-    out = RunGridPlan(c->grid(), &c->GridVoxels(), q, ctx, "/grid/frame", t0);
+    const pl::ShortestPaths2d* paths = nullptr;
+    if (q.search == pl::Search::kExact && c->dimension() == 2) {
+      CheckGridPolygons(c->grid(), ctx, "/grid/frame");  // the polygons may be built now
+      paths = &c->Paths2();
+    }
+    out = RunGridPlan(c->grid(), &c->GridVoxels(), q, ctx, "/grid/frame", t0, paths);
     out["stats"].update(CacheStats(hit, scene));
     return DocumentResponse(ctx, 200, out);
   }

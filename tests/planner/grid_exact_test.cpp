@@ -237,6 +237,47 @@ TEST(BlockedPolygons, JoinCellsThatTouchDiagonally) {
   EXPECT_TRUE(plan.proof->start_inside);
 }
 
+// A C-space grid's polygons are the lattice ones placed by the frame's own
+// cell bounds: vertex for vertex, and of the set cells' area.
+TEST(BlockedPolygons, OfABitGridInTheFramesUnits) {
+  geometry::GridFrame frame;
+  frame.origin = {-1.5, 2.25, 0};
+  frame.cell = 0.1;
+  frame.nx = 7;
+  frame.ny = 5;
+  geometry::BitGrid bits(frame);
+  std::mt19937_64 rng(3);
+  size_t inner = 0;  // set cells off the frame's edge
+  for (int j = 0; j < frame.ny; ++j) {
+    for (int i = 0; i < frame.nx; ++i) {
+      if (rng() % 3 != 0) continue;
+      bits.Set(i, j, 0);
+      inner += i > 0 && j > 0 && i + 1 < frame.nx && j + 1 < frame.ny;
+    }
+  }
+  const OccupancyGrid occupancy = OccupancyOfBits(bits);
+  const geometry::PolygonSet lattice = BlockedPolygons(occupancy);
+  const geometry::PolygonSet placed = BlockedPolygons(bits);
+  ASSERT_EQ(placed.size(), lattice.size());
+  for (size_t k = 0; k < placed.size(); ++k) {
+    ASSERT_EQ(placed[k].outer.size(), lattice[k].outer.size());
+    for (size_t v = 0; v < placed[k].outer.size(); ++v) {
+      EXPECT_EQ(placed[k].outer[v].x, frame.X(static_cast<int>(lattice[k].outer[v].x)));
+      EXPECT_EQ(placed[k].outer[v].y, frame.Y(static_cast<int>(lattice[k].outer[v].y)));
+    }
+  }
+  // Polygons 1.. hold the set cells off the edge (the rest join polygon 0).
+  double area = 0;
+  for (size_t k = 1; k < placed.size(); ++k) area += geometry::Area(placed[k]);
+  size_t cells_off_edge = 0;
+  for (size_t k = 1; k < lattice.size(); ++k) {
+    cells_off_edge += static_cast<size_t>(std::lround(geometry::Area(lattice[k])));
+  }
+  EXPECT_NEAR(area, cells_off_edge * 0.01, 1e-12);
+  EXPECT_LE(cells_off_edge, inner);
+  EXPECT_GT(cells_off_edge, 0u);
+}
+
 TEST(GridExact, NoPathExactlyWhenTheGridHasNone) {
   int separated = 0, joined = 0;
   for (unsigned seed = 1; seed <= 60; ++seed) {

@@ -368,7 +368,8 @@ TEST(GridApi, PlansOnACspaceGrid) {
       {"frame", {{"origin", {-1, -1}}, {"cell", 0.05}, {"size", {40, 40}}}},
       {"obstacle", {{"solid", {{"sphere", {{"center", {0.1, 0.05}}, {"radius", 0.4}}}}}}},
       {"robot", {{"solid", {{"sphere", {{"center", {0, 0}}, {"radius", 0.15}}}}}}}};
-  for (const char* search : {"astar", "any_angle"}) {
+  std::vector<double> lengths;
+  for (const char* search : {"astar", "any_angle", "exact"}) {
     const Json body = {
         {"cspace_grid", grid2}, {"start", {-0.9, -0.1}}, {"goal", {0.9, 0.2}}, {"search", search}};
     const Json j = Ok("/v1/plan/2d", body, "plan2d");
@@ -377,7 +378,20 @@ TEST(GridApi, PlansOnACspaceGrid) {
       EXPECT_GT(SegmentDistance2(0.1, 0.05, j["path"][k - 1], j["path"][k]), 0.55) << search;
     }
     EXPECT_NE(j["guarantee"].get<std::string>().find("free"), std::string::npos);
+    lengths.push_back(j["length"]);
   }
+  // Exact: the shortest among the same free cells the others keep to, from
+  // the start itself to the goal itself, so no longer than either (and no
+  // shorter than the straight line, which crosses the disk).
+  EXPECT_LE(lengths[2], lengths[1] + 1e-12);
+  EXPECT_LE(lengths[1], lengths[0] + 1e-12);
+  EXPECT_GT(lengths[2], std::hypot(1.8, 0.3));
+  EXPECT_EQ(
+      Unprocessable(
+          "/v1/plan/3d",
+          {{"cspace_grid", grid2}, {"start", {0, 0, 0}}, {"goal", {1, 0, 0}}, {"search", "exact"}})
+          .first,
+      "/search");
   Json grid3 = grid2;
   grid3["frame"] = {{"origin", {-1, -1, -1}}, {"cell", 0.1}, {"size", {20, 20, 20}}};
   const Json j3 =
@@ -495,6 +509,22 @@ TEST(GridApi, GridScenes) {
   for (const Json& q : pj["path"]) {
     // Around the wall x in [3, 3.5), y in [0.5, 2.5) grown by the robot: the path passes above.
     EXPECT_FALSE(q[0] > 2.7 && q[0] < 3.8 && q[1] < 2.7) << q;
+  }
+  // Exact among the cached grid's cells: over the same wall, no longer than A*.
+  Json exact_body = plan_body;
+  exact_body["search"] = "exact";
+  for (int k = 0; k < 2; ++k) {
+    const ApiResponse e = s.api->Handle({"POST", "/v1/scenes/" + id + "/plan", exact_body.dump()});
+    ASSERT_EQ(e.status, 200) << e.body;
+    const Json ej = Json::parse(e.body);
+    ExpectConforms("plan2d.response.schema.json", ej);
+    EXPECT_EQ(ej["status"], "found");
+    EXPECT_EQ(ej["answered_by"], "exact");
+    EXPECT_EQ(ej["stats"]["cache"], "hit");
+    EXPECT_LE(ej["length"].get<double>(), pj["length"].get<double>() + 1e-12);
+    EXPECT_EQ(ej["path"].front(), Json({0.5, 1.5}));
+    EXPECT_EQ(ej["path"].back(), Json({5.5, 1.5}));
+    for (const Json& q : ej["path"]) EXPECT_FALSE(q[0] > 2.7 && q[0] < 3.8 && q[1] < 2.7) << q;
   }
   EXPECT_EQ(s.api->Handle({"GET", "/v1/scenes/" + id + "/render.svg", ""}).status, 422);
   EXPECT_EQ(s.api

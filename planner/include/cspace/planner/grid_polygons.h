@@ -3,6 +3,7 @@
 // planner's polygon machinery (exact shortest paths, tightening, proofs of
 // separation) applies to grids.
 
+#include "cspace/geometry/bit_grid.h"
 #include "cspace/geometry/types_2d.h"
 #include "cspace/planner/occupancy_grid.h"
 
@@ -31,5 +32,17 @@ geometry::PolygonSet BlockedPolygons(const OccupancyGrid& grid);
 // one, where two diagonal ones are, two), so that a caller can refuse a grid
 // whose polygons would be too large. O(W * H), no memory.
 std::size_t BlockedPolygonVertices(const OccupancyGrid& grid);
+
+// A 2D C-space grid's set cells as an occupancy grid: cell (i, j) blocked
+// when set. Precondition: cells.frame().nz == 1. O(cells).
+OccupancyGrid OccupancyOfBits(const geometry::BitGrid& cells);
+
+// BlockedPolygons of a 2D C-space grid's set cells in the grid's own units:
+// the lattice vertex (x, y) at (frame.X(x), frame.Y(y)), the expressions
+// that bound the grid's cells, so the polygons are exactly the union of the
+// set cells as the grid defines them (the surroundings from one cell past
+// the frame). Axis-parallel edges, so nothing else is rounded.
+// Precondition: cells.frame().nz == 1. O(cells).
+geometry::PolygonSet BlockedPolygons(const geometry::BitGrid& cells);
 
 }  // namespace cspace::planner

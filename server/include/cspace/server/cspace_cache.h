@@ -64,13 +64,15 @@ class CachedCspace {
   // The point queries' index (2D or 3D).
   const planner::ClearanceIndex2d& Clearance2() const;
   const planner::ClearanceIndex3d& Clearance3() const;
-  // 2D: the exact shortest paths' corners and index (planning).
+  // 2D: the exact shortest paths' corners and index (planning); of a 2D
+  // grid, among its set cells' polygons (planner::BlockedPolygons).
   const planner::ShortestPaths2d& Paths2() const;
   // Estimated bytes, the lazy parts included (whether built or not).
   std::size_t bytes() const { return bytes_; }
 
  private:
   int dimension_;
+  bool grid_form_ = false;  // made from a GridCspace
   geometry::Cspace2 cspace2_;
   geometry::Cspace3 cspace3_;
   geometry::CspaceSe2 layers_;
