@@ -60,6 +60,48 @@ inline bool LexLess(const SumPoint& a, const SumPoint& b) {
 inline CGAL::Mpzf ExactX(const SumPoint& p) { return CGAL::Mpzf(p.x) + p.xl; }
 inline CGAL::Mpzf ExactY(const SumPoint& p) { return CGAL::Mpzf(p.y) + p.yl; }
 
+// The double nearest num / den (den != 0), ties to the even one, as a
+// correctly rounded division: an estimate from the operands' intervals, then
+// exact comparisons with the midpoints to its two neighbours (the sign of
+// 2 num - (q + q') den, with den's), moving by an ulp until both hold. NaN
+// when the estimate or a neighbour is not finite (the caller rounds
+// otherwise). O(1) Mpzf products; the estimate is within a few ulps, so the
+// loop runs once or twice.
+inline double NearestQuotient(const CGAL::Mpzf& num, const CGAL::Mpzf& den) {
+  const auto [nl, nh] = num.to_interval();
+  const auto [dl, dh] = den.to_interval();
+  double q = (0.5 * nl + 0.5 * nh) / (0.5 * dl + 0.5 * dh);
+  const int sd = CGAL::sign(den);
+  const CGAL::Mpzf twice = num * 2.0;
+  // sign of num / den - (a + b) / 2
+  auto side = [&](double a, double b) {
+    return CGAL::sign(twice - (CGAL::Mpzf(a) + b) * den) * sd;
+  };
+  for (int step = 0; step < 8; ++step) {
+    const double up = std::nextafter(q, INFINITY), down = std::nextafter(q, -INFINITY);
+    if (!std::isfinite(q) || !std::isfinite(up) || !std::isfinite(down)) return NAN;
+    const int above = side(q, up);
+    if (above > 0) {
+      q = up;
+      continue;
+    }
+    const int below = side(q, down);
+    if (below < 0) {
+      q = down;
+      continue;
+    }
+    auto even = [](double a, double b) {
+      std::uint64_t bits;
+      std::memcpy(&bits, &a, sizeof bits);
+      return (bits & 1) == 0 ? a : b;
+    };
+    if (above == 0) return even(q, up);
+    if (below == 0) return even(q, down);
+    return q + 0.0;
+  }
+  return NAN;
+}
+
 // Sign of (b - a) x (d - c), exact.
 inline int CrossSign(const SumPoint& a, const SumPoint& b, const SumPoint& c, const SumPoint& d) {
   if (!a.HasTail() && !b.HasTail() && !c.HasTail() && !d.HasTail()) {

@@ -174,6 +174,18 @@ Point2 NearestPoint(const Arrangement& arr, const std::vector<OrientedSegment>& 
   if (w.first < 0) return arr.vertices[v];
   const OrientedSegment& s = segs[w.first];
   const OrientedSegment& o = segs[w.second];
+  {
+    // The crossing a + (n / d) e of s = a + t e with o = c + u f is
+    // (a d + n e) / d per coordinate, rounded by NearestQuotient.
+    const CGAL::Mpzf ax = ExactX(s.from), ay = ExactY(s.from);
+    const CGAL::Mpzf ex = ExactX(s.to) - ax, ey = ExactY(s.to) - ay;
+    const CGAL::Mpzf cx = ExactX(o.from), cy = ExactY(o.from);
+    const CGAL::Mpzf fx = ExactX(o.to) - cx, fy = ExactY(o.to) - cy;
+    const CGAL::Mpzf n = (cx - ax) * fy - (cy - ay) * fx, d = ex * fy - ey * fx;
+    const double x = NearestQuotient(ax * d + n * ex, d);
+    const double y = NearestQuotient(ay * d + n * ey, d);
+    if (!std::isnan(x) && !std::isnan(y)) return {x, y};
+  }
   const CGAL::Gmpq ax = ExactQ(s.from.x, s.from.xl), ay = ExactQ(s.from.y, s.from.yl);
   const CGAL::Gmpq ex = ExactQ(s.to.x, s.to.xl) - ax, ey = ExactQ(s.to.y, s.to.yl) - ay;
   const CGAL::Gmpq cx = ExactQ(o.from.x, o.from.xl), cy = ExactQ(o.from.y, o.from.yl);

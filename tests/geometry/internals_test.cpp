@@ -2,7 +2,9 @@
 // segment arrangement, winding-number trimming, the sphere predicates and the
 // slope-diagram overlay. Each answer is small enough to count by hand, but
 // for the interior pruning's, which is checked against no pruning.
+#include <CGAL/Gmpq.h>
 #include <gtest/gtest.h>
+#include <mpfr.h>
 
 #include <algorithm>
 #include <cmath>
@@ -19,6 +21,7 @@
 #include "segment_arrangement_2d.h"
 #include "slope_diagram_overlay.h"
 #include "sphere_predicates.h"
+#include "sum_point_2d.h"
 #include "winding_trim.h"
 
 namespace cspace::geometry {
@@ -186,6 +189,41 @@ TEST(InteriorPrune, BandsChangeNoVertexOfTheSum) {
       EXPECT_EQ(testing::CanonicalRings(sum.value()), expected);
     }
   }
+}
+
+// The nearest double to a quotient of Mpzf, against MPFR's correctly
+// rounded division of the same rationals: random quotients at many scales,
+// both signs, and exact ties (which go to the even neighbour).
+TEST(NearestQuotient, RoundsAsMpfrDoes) {
+  auto mpfr_nearest = [](const CGAL::Mpzf& num, const CGAL::Mpzf& den) {
+    const CGAL::Gmpq q = CGAL::Gmpq(num) / CGAL::Gmpq(den);
+    mpfr_t f;
+    mpfr_init2(f, 53);
+    mpfr_set_q(f, q.mpq(), MPFR_RNDN);
+    const double d = mpfr_get_d(f, MPFR_RNDN);
+    mpfr_clear(f);
+    return d;
+  };
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_int_distribution<int> e(-300, 300);
+  for (int i = 0; i < 20000; ++i) {
+    // Sums and products of doubles: values with more bits than a double.
+    const CGAL::Mpzf num =
+        CGAL::Mpzf(std::ldexp(u(rng), e(rng))) * u(rng) + std::ldexp(u(rng), -60);
+    const CGAL::Mpzf den = CGAL::Mpzf(u(rng)) * std::ldexp(u(rng), e(rng) / 4) + 1e-30;
+    if (CGAL::sign(den) == 0) continue;
+    ASSERT_EQ(internal::NearestQuotient(num, den), mpfr_nearest(num, den)) << i;
+  }
+  // 1 + 2^-53 lies halfway between 1 and 1 + 2^-52: 1 is even. 1 + 3 2^-53
+  // lies halfway between 1 + 2^-52 and 1 + 2^-51: the latter is even.
+  const CGAL::Mpzf half_ulp = CGAL::Mpzf(std::ldexp(1.0, -53));
+  EXPECT_EQ(internal::NearestQuotient(CGAL::Mpzf(1.0) + half_ulp, CGAL::Mpzf(1.0)), 1.0);
+  EXPECT_EQ(internal::NearestQuotient(CGAL::Mpzf(1.0) + half_ulp * 3.0, CGAL::Mpzf(1.0)),
+            1.0 + std::ldexp(1.0, -51));
+  EXPECT_EQ(internal::NearestQuotient(-(CGAL::Mpzf(3.0) + half_ulp * 9.0), CGAL::Mpzf(3.0)),
+            -(1.0 + std::ldexp(1.0, -51)));
+  EXPECT_EQ(internal::NearestQuotient(CGAL::Mpzf(1.0), CGAL::Mpzf(3.0)), 1.0 / 3.0);
 }
 
 TEST(SpherePredicates, OrientOfTheAxes) {
