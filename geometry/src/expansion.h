@@ -101,6 +101,20 @@ inline int TwoByTwo(double a, double b, double c, double d, double* h) {
   return Grow(y, n, -q, h);
 }
 
+// h = e * f, the sum of e scaled by each component of f; at most 2 n m
+// long. h and scratch hold 2 n m doubles each and alias nothing.
+inline int Product(const double* e, int n, const double* f, int m, double* h, double* scratch) {
+  double part[64], sum[128];
+  int len = 0;
+  for (int j = 0; j < m; ++j) {
+    const int k = Scale(e, n, f[j], part);
+    len = Sum(h, len, part, k, sum, scratch);
+    for (int i = 0; i < len; ++i) h[i] = sum[i];
+  }
+  if (len == 0) h[len++] = 0.0;
+  return len;
+}
+
 inline int Sign(const double* e, int n) {
   for (int i = n - 1; i >= 0; --i) {
     if (e[i] != 0) return e[i] > 0 ? 1 : -1;

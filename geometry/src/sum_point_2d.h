@@ -102,6 +102,48 @@ inline double NearestQuotient(const CGAL::Mpzf& num, const CGAL::Mpzf& den) {
   return NAN;
 }
 
+// Whether expansions take the four points exactly: every part zero or of
+// magnitude in [2^-400, 2^400]. Then every value is a multiple of 2^-452,
+// so no product of differences, nor any part of one, underflows, and none
+// overflows.
+inline bool ExpansionRange(const SumPoint& a, const SumPoint& b, const SumPoint& c,
+                           const SumPoint& d) {
+  for (const SumPoint* p : {&a, &b, &c, &d}) {
+    for (const double v : {p->x, p->xl, p->y, p->yl}) {
+      const double m = std::fabs(v);
+      if (v != 0 && !(m >= 0x1p-400 && m <= 0x1p400)) return false;
+    }
+  }
+  return true;
+}
+
+// (qh + ql) - (ph + pl) exactly, as an expansion of at most 4 parts.
+inline int DifferenceExpansion(double ph, double pl, double qh, double ql, double* h) {
+  const double q[2] = {ql, qh}, p[2] = {-pl, -ph};  // TwoSum pairs: increasing magnitude
+  double scratch[4];
+  return detail::Sum(q, 2, p, 2, h, scratch);
+}
+
+// Sign of u1 * v2 -/+ u2 * v1 for difference expansions (subtract: the cross
+// product's form; else the dot product's), exactly.
+inline int TwoProductSign(const SumPoint& a, const SumPoint& b, const SumPoint& c,
+                          const SumPoint& d, bool cross) {
+  double ux[4], uy[4], vx[4], vy[4];
+  const int nux = DifferenceExpansion(a.x, a.xl, b.x, b.xl, ux);
+  const int nuy = DifferenceExpansion(a.y, a.yl, b.y, b.yl, uy);
+  const int nvx = DifferenceExpansion(c.x, c.xl, d.x, d.xl, vx);
+  const int nvy = DifferenceExpansion(c.y, c.yl, d.y, d.yl, vy);
+  double p1[32], p2[32], scratch[64], out[64];
+  // cross: ux vy - uy vx; dot: ux vx + uy vy.
+  const int n1 = detail::Product(ux, nux, cross ? vy : vx, cross ? nvy : nvx, p1, scratch);
+  int n2 = detail::Product(uy, nuy, cross ? vx : vy, cross ? nvx : nvy, p2, scratch);
+  if (cross) {
+    for (int i = 0; i < n2; ++i) p2[i] = -p2[i];
+  }
+  const int n = detail::Sum(p1, n1, p2, n2, out, scratch);
+  return detail::Sign(out, n);
+}
+
 // Sign of (b - a) x (d - c), exact.
 inline int CrossSign(const SumPoint& a, const SumPoint& b, const SumPoint& c, const SumPoint& d) {
   if (!a.HasTail() && !b.HasTail() && !c.HasTail() && !d.HasTail()) {
@@ -119,6 +161,7 @@ inline int CrossSign(const SumPoint& a, const SumPoint& b, const SumPoint& c, co
                        detail::kUnderflowGuard;
   if (v > bound) return 1;
   if (-v > bound) return -1;
+  if (ExpansionRange(a, b, c, d)) return TwoProductSign(a, b, c, d, /*cross=*/true);
   const CGAL::Mpzf ex1 = ExactX(b) - ExactX(a), ey1 = ExactY(b) - ExactY(a);
   const CGAL::Mpzf ex2 = ExactX(d) - ExactX(c), ey2 = ExactY(d) - ExactY(c);
   return CGAL::sign(ex1 * ey2 - ey1 * ex2);
@@ -129,6 +172,7 @@ inline int DotSign(const SumPoint& a, const SumPoint& b, const SumPoint& c, cons
   if (!a.HasTail() && !b.HasTail() && !c.HasTail() && !d.HasTail()) {
     return geometry::DotSign(a.Rounded(), b.Rounded(), c.Rounded(), d.Rounded());
   }
+  if (ExpansionRange(a, b, c, d)) return TwoProductSign(a, b, c, d, /*cross=*/false);
   const CGAL::Mpzf ex1 = ExactX(b) - ExactX(a), ey1 = ExactY(b) - ExactY(a);
   const CGAL::Mpzf ex2 = ExactX(d) - ExactX(c), ey2 = ExactY(d) - ExactY(c);
   return CGAL::sign(ex1 * ex2 + ey1 * ey2);

@@ -191,6 +191,44 @@ TEST(InteriorPrune, BandsChangeNoVertexOfTheSum) {
   }
 }
 
+// The sum-point cross and dot signs (filter, then expansions, then Mpzf out
+// of their range) against Mpzf alone: sums of random doubles, translates of
+// one edge (exactly parallel, as convolution segments are), edges an ulp
+// off those, and scales from 2^-420 (past the expansions' range) to 2^300.
+TEST(SumPointSigns, CrossAndDotAgreeWithMpzf) {
+  using internal::SumPoint;
+  auto mpzf_signs = [](const SumPoint& a, const SumPoint& b, const SumPoint& c, const SumPoint& d) {
+    const CGAL::Mpzf ux = internal::ExactX(b) - internal::ExactX(a);
+    const CGAL::Mpzf uy = internal::ExactY(b) - internal::ExactY(a);
+    const CGAL::Mpzf vx = internal::ExactX(d) - internal::ExactX(c);
+    const CGAL::Mpzf vy = internal::ExactY(d) - internal::ExactY(c);
+    return std::pair<int, int>{CGAL::sign(ux * vy - uy * vx), CGAL::sign(ux * vx + uy * vy)};
+  };
+  std::mt19937_64 rng(37);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int zero_cross = 0, zero_dot = 0;
+  for (int i = 0; i < 40000; ++i) {
+    const int scale = i % 8 == 7 ? -420 : static_cast<int>(rng() % 600) - 300;
+    auto pt = [&] { return Point2{std::ldexp(u(rng), scale), std::ldexp(u(rng), scale)}; };
+    const Point2 e0 = pt(), e1 = pt(), v1 = pt(), v2 = pt();
+    Point2 f1 = e1;
+    if (i % 3 == 1) f1.x = std::nextafter(f1.x, INFINITY);
+    SumPoint c = internal::Sum(e0, v2), d = internal::Sum(f1, v2);
+    if (i % 3 == 2) {  // perpendicular: (x, y) -> (-y, x), exactly
+      c = internal::Sum({-e0.y, e0.x}, v2);
+      d = internal::Sum({-e1.y, e1.x}, v2);
+    }
+    const SumPoint a = internal::Sum(e0, v1), b = internal::Sum(e1, v1);
+    const auto [cross, dot] = mpzf_signs(a, b, c, d);
+    ASSERT_EQ(internal::CrossSign(a, b, c, d), cross) << i;
+    ASSERT_EQ(internal::DotSign(a, b, c, d), dot) << i;
+    zero_cross += cross == 0;
+    zero_dot += dot == 0;
+  }
+  EXPECT_GT(zero_cross, 10000);  // the exact translates
+  EXPECT_GT(zero_dot, 10000);    // the exact perpendiculars
+}
+
 // The nearest double to a quotient of Mpzf, against MPFR's correctly
 // rounded division of the same rationals: random quotients at many scales,
 // both signs, and exact ties (which go to the even neighbour).
