@@ -560,22 +560,21 @@ GridPlanQuery ReadGridPlanQuery(ObjectReader& reader, const RequestContext& ctx,
   return q;
 }
 
-void CheckGridPolygons(const GridCspace& c, const RequestContext& ctx,
-                       const std::string& frame_pointer) {
-  const pl::OccupancyGrid occupancy = pl::OccupancyOfBits(c.cells);
-  const std::size_t vertices = pl::BlockedPolygonVertices(occupancy);
+void CheckBlockedPolygons(const pl::OccupancyGrid& grid, const RequestContext& ctx,
+                          const std::string& pointer, const std::string& what) {
+  const std::size_t vertices = pl::BlockedPolygonVertices(grid);
   if (vertices > ctx.limits.max_vertices_per_request) {
     throw Problem(422, "limit-exceeded", "Request exceeds a limit",
-                  "the set cells' polygons have " + std::to_string(vertices) +
-                      " vertices; search exact takes at most " +
+                  "the blocked cells' polygons have " + std::to_string(vertices) +
+                      " vertices; the limit for " + what + " is " +
                       std::to_string(ctx.limits.max_vertices_per_request),
-                  {{frame_pointer, "too many corners for search exact"}}, "too_many_vertices");
+                  {{pointer, "too many corners for " + what}}, "too_many_vertices");
   }
-  // As the occupancy grid form's: 5 bytes a cell while tracing, about 200
-  // bytes a vertex.
-  ReserveGridMemory(
-      ctx, (5.0 * double(c.cells.frame().Cells()) + 200.0 * double(vertices)) / kGridBytesPerCell,
-      frame_pointer);
+  // 5 bytes a cell while the polygons are traced (labels and walked edges),
+  // and about 200 bytes a vertex: the rings, their copies in the segment
+  // index and the corners' turning points.
+  const double cells = double(grid.width()) * grid.height();
+  ReserveGridMemory(ctx, (5.0 * cells + 200.0 * double(vertices)) / kGridBytesPerCell, pointer);
 }
 
 namespace {
@@ -609,7 +608,7 @@ Json RunGridPlan(const GridCspace& c, const pl::VoxelGrid* voxels, const GridPla
   }
   if (q.search == pl::Search::kExact) {
     if (paths != nullptr) return RunGridExact(*paths, c.cells.frame(), q, t0);
-    CheckGridPolygons(c, ctx, frame_pointer);
+    CheckBlockedPolygons(pl::OccupancyOfBits(c.cells), ctx, frame_pointer, "search exact");
     return RunGridExact(pl::ShortestPaths2d(pl::BlockedPolygons(c.cells)), c.cells.frame(), q, t0);
   }
   ReserveGridMemory(ctx, static_cast<double>(c.cells.frame().Cells()), frame_pointer);

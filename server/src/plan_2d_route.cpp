@@ -123,20 +123,7 @@ Json PlanOnGridPolygons(const pl::OccupancyGrid& cspace, const pl::PlanQuery<pl:
   std::shared_ptr<const CachedCspace> entry = cache != nullptr ? cache->Get(key) : nullptr;
   const bool hit = entry != nullptr;
   if (!hit) {
-    const std::size_t vertices = pl::BlockedPolygonVertices(cspace);
-    if (vertices > ctx.limits.max_vertices_per_request) {
-      throw Problem(422, "limit-exceeded", "Request exceeds a limit",
-                    "the blocked cells' polygons have " + std::to_string(vertices) +
-                        " vertices; exact and refine take at most " +
-                        std::to_string(ctx.limits.max_vertices_per_request),
-                    {{"/grid", "too many corners for search exact or refine"}},
-                    "too_many_vertices");
-    }
-    // 5 bytes a cell while the polygons are traced (labels and walked edges),
-    // and about 200 bytes a vertex: the rings, their copies in the segment
-    // index and the corners' turning points.
-    const double cells = double(cspace.width()) * cspace.height();
-    ReserveGridMemory(ctx, (5.0 * cells + 200.0 * double(vertices)) / kGridBytesPerCell, "/grid");
+    CheckBlockedPolygons(cspace, ctx, "/grid", "search exact or refine");
     gm::Cspace2 polygons;
     polygons.obstacles = pl::BlockedPolygons(cspace);
     entry = std::make_shared<CachedCspace>(std::move(polygons));

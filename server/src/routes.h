@@ -115,15 +115,16 @@ GridPlanQuery ReadGridPlanQuery(ObjectReader& reader, const RequestContext& ctx,
 // `voxels`: c.cells as the planner's grid when already made (a cached
 // scene's); nullptr makes it here. Search "exact" (2D) runs the polygon
 // form's exact search among the set cells' polygons: `paths` when made (a
-// cached scene's), else made here after CheckGridPolygons.
+// cached scene's), else made here after CheckBlockedPolygons.
 Json RunGridPlan(const GridCspace& c, const planner::VoxelGrid* voxels, const GridPlanQuery& q,
                  const RequestContext& ctx, const std::string& frame_pointer,
                  std::chrono::steady_clock::time_point t0,
                  const planner::ShortestPaths2d* paths = nullptr);
-// 422 too_many_vertices naming frame_pointer when the polygons of c's set
-// cells would pass the request's vertex limit; reserves their memory.
-void CheckGridPolygons(const GridCspace& c, const RequestContext& ctx,
-                       const std::string& frame_pointer);
+// 422 too_many_vertices naming `pointer` when the polygons of the grid's
+// blocked cells (planner::BlockedPolygons) would pass the request's vertex
+// limit for `what` (the search that needs them); reserves their memory.
+void CheckBlockedPolygons(const planner::OccupancyGrid& grid, const RequestContext& ctx,
+                          const std::string& pointer, const std::string& what);
 // /v1/plan/2d and /v1/plan/3d with a "cspace_grid" member: the grid computed,
 // then planned on; start and goal of `dimension`.
 Json PlanOnCspaceGrid(ObjectReader& reader, const RequestContext& ctx, int dimension,

@@ -8,6 +8,7 @@
 
 #include "admission.h"
 #include "cspace/geometry/measure_2d.h"
+#include "cspace/planner/grid_polygons.h"
 #include "cspace/planner/point_query_2d.h"
 #include "cspace/planner/point_query_3d.h"
 #include "cspace/server/cspace_cache.h"
@@ -353,7 +354,9 @@ ApiResponse PostPlan(const RequestContext& ctx, const Scene& scene, const Json& 
     reader.Finish();
     const pl::ShortestPaths2d* paths = nullptr;
     if (q.search == pl::Search::kExact && c->dimension() == 2) {
-      CheckGridPolygons(c->grid(), ctx, "/grid/frame");  // the polygons may be built now
+      // The polygons may be built now.
+      CheckBlockedPolygons(pl::OccupancyOfBits(c->grid().cells), ctx, "/grid/frame",
+                           "search exact");
       paths = &c->Paths2();
     }
     out = RunGridPlan(c->grid(), &c->GridVoxels(), q, ctx, "/grid/frame", t0, paths);

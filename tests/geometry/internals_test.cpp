@@ -4,10 +4,11 @@
 // for the interior pruning's, which is checked against no pruning.
 #include <CGAL/Gmpq.h>
 #include <gtest/gtest.h>
-#include <mpfr.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "convex_mesh.h"
 #include "convolution_2d.h"
@@ -229,18 +230,23 @@ TEST(SumPointSigns, CrossAndDotAgreeWithMpzf) {
   EXPECT_GT(zero_dot, 10000);    // the exact perpendiculars
 }
 
-// The nearest double to a quotient of Mpzf, against MPFR's correctly
-// rounded division of the same rationals: random quotients at many scales,
-// both signs, and exact ties (which go to the even neighbour).
-TEST(NearestQuotient, RoundsAsMpfrDoes) {
-  auto mpfr_nearest = [](const CGAL::Mpzf& num, const CGAL::Mpzf& den) {
+// The nearest double to a quotient of Mpzf, checked in exact rationals: no
+// neighbour of the answer is nearer, and at a tie the answer is the even
+// one. Random quotients at many scales, both signs, and exact ties.
+TEST(NearestQuotient, IsTheNearestDoubleTiesToEven) {
+  auto is_nearest = [](const CGAL::Mpzf& num, const CGAL::Mpzf& den, double d) {
     const CGAL::Gmpq q = CGAL::Gmpq(num) / CGAL::Gmpq(den);
-    mpfr_t f;
-    mpfr_init2(f, 53);
-    mpfr_set_q(f, q.mpq(), MPFR_RNDN);
-    const double d = mpfr_get_d(f, MPFR_RNDN);
-    mpfr_clear(f);
-    return d;
+    auto distance = [&](double v) {
+      const CGAL::Gmpq e = q - CGAL::Gmpq(v);
+      return e < 0 ? -e : e;
+    };
+    std::uint64_t bits;
+    std::memcpy(&bits, &d, sizeof bits);
+    for (const double n : {std::nextafter(d, INFINITY), std::nextafter(d, -INFINITY)}) {
+      if (distance(n) < distance(d)) return false;
+      if (distance(n) == distance(d) && (bits & 1) != 0) return false;
+    }
+    return std::isfinite(d);
   };
   std::mt19937_64 rng(31);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -251,7 +257,7 @@ TEST(NearestQuotient, RoundsAsMpfrDoes) {
         CGAL::Mpzf(std::ldexp(u(rng), e(rng))) * u(rng) + std::ldexp(u(rng), -60);
     const CGAL::Mpzf den = CGAL::Mpzf(u(rng)) * std::ldexp(u(rng), e(rng) / 4) + 1e-30;
     if (CGAL::sign(den) == 0) continue;
-    ASSERT_EQ(internal::NearestQuotient(num, den), mpfr_nearest(num, den)) << i;
+    ASSERT_TRUE(is_nearest(num, den, internal::NearestQuotient(num, den))) << i;
   }
   // 1 + 2^-53 lies halfway between 1 and 1 + 2^-52: 1 is even. 1 + 3 2^-53
   // lies halfway between 1 + 2^-52 and 1 + 2^-51: the latter is even.
