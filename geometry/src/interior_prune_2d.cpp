@@ -14,10 +14,11 @@ namespace cspace::geometry::internal {
 namespace {
 
 // Cells per side per square root of the segment count. Coarser grids certify
-// fewer segments and leave more crossings to the arrangement; on stars, combs
-// and spirals of 3k to 130k reduced segments the total is least near 1
-// (cspace-bench minkowski2d: the spiky star 2000 (+) 200 took 686 ms at 4,
-// 293 ms at 1 and 304 ms at 0.5).
+// fewer segments and leave more crossings to the arrangement; on stars and
+// spirals of 3k to 130k reduced segments the total was least near 1
+// (MinkowskiSum on one thread, best of five, with this constant varied: the
+// spiky star 2000 (+) 200 of cspace-bench minkowski2d took 686 ms at 4,
+// 293 ms at 1 and 304 ms at 0.5, with 16 large translates).
 constexpr double kCellsPerSqrtSegment = 1.0;
 // Translates of the polygon with more vertices (each costs its perimeter in cells).
 constexpr size_t kLargeTranslates = 4;
@@ -27,18 +28,17 @@ constexpr size_t kLargeTranslates = 4;
 // segment or edge that misses a band's rows costs that band nothing.
 class CellGrid {
  public:
-  CellGrid(const BucketGrid& g, int r0, int r1)
-      : g_(g), n_(g.nx), r0_(r0), r1_(r1), rows_count_(r1 - r0) {
+  CellGrid(const BucketGrid& g, int r0, int r1) : g_(g), n_(g.nx), r0_(r0), r1_(r1) {
     margin_x_ = 1e-6 * g_.cw;
     margin_y_ = 1e-6 * g_.ch;
-    const size_t cells = static_cast<size_t>(n_) * rows_count_;
+    const size_t cells = static_cast<size_t>(n_) * rows();
     inside_.assign(cells, 0);
     stamp_.assign(cells, UINT32_MAX);
-    rows_.resize(rows_count_);
+    rows_.resize(rows());
     // Row-wise "next undecided cell" links (path-compressed): a cell leaves
     // them once it is known inside, so each is painted once. Cells that no
     // segment touches are never linked in; one sentinel per row ends it.
-    next_.resize(static_cast<size_t>(n_ + 1) * rows_count_);
+    next_.resize(static_cast<size_t>(n_ + 1) * rows());
     for (size_t k = 0; k < next_.size(); ++k) next_[k] = static_cast<uint32_t>(k);
     needed_.assign(cells, 0);
   }
@@ -53,7 +53,7 @@ class CellGrid {
   }
   // Links every row past the cells nobody needs; call once after Need().
   void Link() {
-    for (int r = 0; r < rows_count_; ++r) {
+    for (int r = 0; r < rows(); ++r) {
       for (int c = 0; c < n_; ++c) {
         if (!needed_[Local(c, r)]) next_[Slot(r, c)] = static_cast<uint32_t>(Slot(r, c + 1));
       }
@@ -95,7 +95,7 @@ class CellGrid {
   // and its centre is inside. Returns the cells visited.
   size_t AddTranslate(const std::vector<const Ring*>& rings, Point2 t, uint32_t id) {
     size_t visits = 0;
-    int r_lo = rows_count_, r_hi = -1;
+    int r_lo = rows(), r_hi = -1;
     for (const Ring* ring : rings) {
       const size_t m = ring->size();
       for (size_t i = 0; i < m; ++i) {
@@ -148,6 +148,7 @@ class CellGrid {
   bool Inside(size_t cell) const { return inside_[cell] != 0; }
 
  private:
+  int rows() const { return r1_ - r0_; }
   // Row r and slots below are the band's own (0 is the band's first row).
   size_t Local(int c, int r) const { return static_cast<size_t>(r) * n_ + c; }
   size_t Slot(int r, int c) const { return static_cast<size_t>(r) * (n_ + 1) + c; }
@@ -165,7 +166,7 @@ class CellGrid {
   }
 
   BucketGrid g_;
-  int n_, r0_, r1_, rows_count_;
+  int n_, r0_, r1_;
   double margin_x_ = 0, margin_y_ = 0;
   std::vector<char> inside_;
   std::vector<uint32_t> stamp_;

@@ -314,9 +314,9 @@ class NearPointWinding {
 
   int Winding(const FullConvolution& full) const {
     int w = 0;
-    // The exact point is within err_ of p_ (an input point's tail included).
-    const double err = err_ + (exact_ ? std::fabs(p_exact_.yl) : 0.0);
-    full.ForEachNearRow(p_.y, err, [&](const OrientedSegment& s) {
+    // The exact point is within err_ of p_ (an input point's tail included:
+    // the arrangement's error of an exact vertex is its tail).
+    full.ForEachNearRow(p_.y, err_, [&](const OrientedSegment& s) {
       const SumPoint& a = s.from;
       const SumPoint& b = s.to;
       // Cheap rejections on rounded values: the ray at height p.y runs to +x.

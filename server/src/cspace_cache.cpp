@@ -66,10 +66,10 @@ CachedCspace::CachedCspace(GridCspace grid)
   const std::size_t cells = grid_.cells.frame().Cells();
   bytes_ = 512 + 2 * (cells / 8 + 8) + cells;
   if (dimension_ == 2) {
-    const std::size_t vertices =
-        planner::BlockedPolygonVertices(planner::OccupancyOfBits(grid_.cells));
-    const std::size_t kept = std::min(vertices, planner::ShortestPaths2d::kKeepCorners);
-    bytes_ += 200 * vertices + kept * kept;
+    grid_polygon_vertices_ = planner::BlockedPolygonVertices(planner::OccupancyOfBits(grid_.cells));
+    const std::size_t kept =
+        std::min(grid_polygon_vertices_, planner::ShortestPaths2d::kKeepCorners);
+    bytes_ += 200 * grid_polygon_vertices_ + kept * kept;
   }
 }
 

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdint>
 #include <optional>
-#include <thread>
 
 #include "cspace/geometry/polytope_3d.h"
 #include "cspace/geometry/validate_2d.h"
@@ -32,8 +31,6 @@ namespace pl = cspace::planner;
 constexpr std::size_t kMaxSolidNodes = 10000;
 // Lattice cells of a solid robot's box (a 100^3 box; about 100 MB of offsets at worst).
 constexpr std::size_t kMaxRobotCells = std::size_t{1} << 20;
-
-int Threads() { return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 4u)); }
 
 gm::GridFrame ReadFrame(ObjectReader& reader, const std::string& prefix, const ApiLimits& limits) {
   const gm::GridFrame f = DecodeGridFrame(reader.Required("frame"), prefix + "/frame");
@@ -242,7 +239,7 @@ gm::BitGrid ReadObstacle(const Json& j, const std::string& p, const gm::GridFram
   if (kind == "solid") {
     const gm::ImplicitSolid solid = DecodeSolid(v, p + "/solid", kMaxSolidNodes);
     CheckRasterWork(static_cast<double>(f.Cells()), solid, p + "/solid");
-    return Solved(gm::RasterizeConservative(solid, f, deadline, Threads()), p + "/solid");
+    return Solved(gm::RasterizeConservative(solid, f, deadline, RequestThreads()), p + "/solid");
   }
   if (kind == "bits") return GridFromBits(v, p + "/bits", f);
   if (kind == "movingai") return GridFromMovingAi(v, p + "/movingai", f, limits);
@@ -481,8 +478,8 @@ GridCspace CspaceOfGrid(gm::BitGrid obstacle, ObjectReader& reader, const std::s
   Robot robot = ReadRobot(reader.Required("robot"), prefix + "/robot", f, ctx.limits, deadline);
   CheckDilationWork(gm::DilationWords(f, robot.offsets), robot.offsets.size(), "robot",
                     prefix + "/robot");
-  gm::BitGrid out =
-      Solved(gm::Dilate(obstacle, robot.offsets, outside, deadline, Threads()), prefix + "/robot");
+  gm::BitGrid out = Solved(gm::Dilate(obstacle, robot.offsets, outside, deadline, RequestThreads()),
+                           prefix + "/robot");
   const std::size_t obstacle_cells = obstacle.Count();
   return {std::move(out),       std::move(obstacle),   obstacle_cells,
           robot.offsets.size(), std::move(robot.form), robot.conservative};
@@ -523,11 +520,11 @@ GridAnswer HandleMinkowskiImplicit(const Json& body, const RequestContext& ctx) 
   const gm::ImplicitSolid robot = gm::ImplicitSolid::Reflected(
       gm::ImplicitSolid::Intersection(b, gm::ImplicitSolid::Box(lo, hi)));
   CheckRasterWork(static_cast<double>(f.Cells()), a, "/a");
-  gm::BitGrid cells = Solved(gm::RasterizeConservative(a, f, deadline, Threads()), "/a");
+  gm::BitGrid cells = Solved(gm::RasterizeConservative(a, f, deadline, RequestThreads()), "/a");
   const std::vector<gm::CellOffset> offsets = OffsetsOf(robot, "/b", f, ctx.limits, deadline);
   CheckDilationWork(gm::DilationWords(f, offsets), offsets.size(), "robot", "/b");
   gm::BitGrid sum =
-      Solved(gm::Dilate(cells, offsets, gm::Outside::kFree, deadline, Threads()), "/b");
+      Solved(gm::Dilate(cells, offsets, gm::Outside::kFree, deadline, RequestThreads()), "/b");
   const std::size_t a_cells = cells.Count();
   return {{std::move(sum), std::move(cells), a_cells, offsets.size(), "solid", true}, rows, t0};
 }
@@ -560,9 +557,8 @@ GridPlanQuery ReadGridPlanQuery(ObjectReader& reader, const RequestContext& ctx,
   return q;
 }
 
-void CheckBlockedPolygons(const pl::OccupancyGrid& grid, const RequestContext& ctx,
+void CheckBlockedPolygons(std::size_t vertices, std::size_t cells, const RequestContext& ctx,
                           const std::string& pointer, const std::string& what) {
-  const std::size_t vertices = pl::BlockedPolygonVertices(grid);
   if (vertices > ctx.limits.max_vertices_per_request) {
     throw Problem(422, "limit-exceeded", "Request exceeds a limit",
                   "the blocked cells' polygons have " + std::to_string(vertices) +
@@ -573,8 +569,8 @@ void CheckBlockedPolygons(const pl::OccupancyGrid& grid, const RequestContext& c
   // 5 bytes a cell while the polygons are traced (labels and walked edges),
   // and about 200 bytes a vertex: the rings, their copies in the segment
   // index and the corners' turning points.
-  const double cells = double(grid.width()) * grid.height();
-  ReserveGridMemory(ctx, (5.0 * cells + 200.0 * double(vertices)) / kGridBytesPerCell, pointer);
+  ReserveGridMemory(ctx, (5.0 * double(cells) + 200.0 * double(vertices)) / kGridBytesPerCell,
+                    pointer);
 }
 
 namespace {
@@ -608,7 +604,8 @@ Json RunGridPlan(const GridCspace& c, const pl::VoxelGrid* voxels, const GridPla
   }
   if (q.search == pl::Search::kExact) {
     if (paths != nullptr) return RunGridExact(*paths, c.cells.frame(), q, t0);
-    CheckBlockedPolygons(pl::OccupancyOfBits(c.cells), ctx, frame_pointer, "search exact");
+    CheckBlockedPolygons(pl::BlockedPolygonVertices(pl::OccupancyOfBits(c.cells)),
+                         c.cells.frame().Cells(), ctx, frame_pointer, "search exact");
     return RunGridExact(pl::ShortestPaths2d(pl::BlockedPolygons(c.cells)), c.cells.frame(), q, t0);
   }
   ReserveGridMemory(ctx, static_cast<double>(c.cells.frame().Cells()), frame_pointer);

@@ -123,7 +123,9 @@ Json PlanOnGridPolygons(const pl::OccupancyGrid& cspace, const pl::PlanQuery<pl:
   std::shared_ptr<const CachedCspace> entry = cache != nullptr ? cache->Get(key) : nullptr;
   const bool hit = entry != nullptr;
   if (!hit) {
-    CheckBlockedPolygons(cspace, ctx, "/grid", "search exact or refine");
+    CheckBlockedPolygons(pl::BlockedPolygonVertices(cspace),
+                         std::size_t(cspace.width()) * cspace.height(), ctx, "/grid",
+                         "search exact or refine");
     gm::Cspace2 polygons;
     polygons.obstacles = pl::BlockedPolygons(cspace);
     entry = std::make_shared<CachedCspace>(std::move(polygons));

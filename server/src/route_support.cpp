@@ -135,6 +135,10 @@ geometry::Deadline ReadDeadline(ObjectReader& reader, const RequestContext& ctx)
       .WithCancel(ctx.cancel());
 }
 
+int RequestThreads() {
+  return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
+}
+
 geometry::MinkowskiOptions SumOptions(const ApiLimits& limits, geometry::Deadline deadline) {
   geometry::MinkowskiOptions options;
   options.deadline = deadline;
@@ -142,7 +146,7 @@ geometry::MinkowskiOptions SumOptions(const ApiLimits& limits, geometry::Deadlin
   options.max_crossings = limits.max_crossings;
   options.max_convolution_segments = limits.max_convolution_segments;
   // Large sums (32k+ reduced segments) use the cores; small ones never start a thread.
-  options.threads = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
+  options.threads = RequestThreads();
   return options;
 }
 

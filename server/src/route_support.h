@@ -58,7 +58,11 @@ std::string WithLine(const geometry::Error& error);
 // well once the request's cancel flag is set.
 geometry::Deadline ReadDeadline(ObjectReader& reader, const RequestContext& ctx);
 
-// The sums' options: the request's deadline and the limits' budgets (2D, 3D).
+// Threads one request's parallel steps run on: the cores, 1 to 4.
+int RequestThreads();
+
+// The sums' options: the request's deadline and the limits' budgets (2D, 3D);
+// large 2D sums run on RequestThreads().
 geometry::MinkowskiOptions SumOptions(const ApiLimits& limits, geometry::Deadline deadline);
 geometry::Minkowski3Options SumOptions3(const ApiLimits& limits, geometry::Deadline deadline);
 

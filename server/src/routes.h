@@ -120,10 +120,11 @@ Json RunGridPlan(const GridCspace& c, const planner::VoxelGrid* voxels, const Gr
                  const RequestContext& ctx, const std::string& frame_pointer,
                  std::chrono::steady_clock::time_point t0,
                  const planner::ShortestPaths2d* paths = nullptr);
-// 422 too_many_vertices naming `pointer` when the polygons of the grid's
-// blocked cells (planner::BlockedPolygons) would pass the request's vertex
-// limit for `what` (the search that needs them); reserves their memory.
-void CheckBlockedPolygons(const planner::OccupancyGrid& grid, const RequestContext& ctx,
+// 422 too_many_vertices naming `pointer` when the polygons of a grid's
+// blocked cells (planner::BlockedPolygons: `vertices` of them over `cells`)
+// would pass the request's vertex limit for `what` (the search that needs
+// them); reserves their memory.
+void CheckBlockedPolygons(std::size_t vertices, std::size_t cells, const RequestContext& ctx,
                           const std::string& pointer, const std::string& what);
 // /v1/plan/2d and /v1/plan/3d with a "cspace_grid" member: the grid computed,
 // then planned on; start and goal of `dimension`.

@@ -8,7 +8,6 @@
 
 #include "admission.h"
 #include "cspace/geometry/measure_2d.h"
-#include "cspace/planner/grid_polygons.h"
 #include "cspace/planner/point_query_2d.h"
 #include "cspace/planner/point_query_3d.h"
 #include "cspace/server/cspace_cache.h"
@@ -355,8 +354,8 @@ ApiResponse PostPlan(const RequestContext& ctx, const Scene& scene, const Json& 
     const pl::ShortestPaths2d* paths = nullptr;
     if (q.search == pl::Search::kExact && c->dimension() == 2) {
       // The polygons may be built now.
-      CheckBlockedPolygons(pl::OccupancyOfBits(c->grid().cells), ctx, "/grid/frame",
-                           "search exact");
+      CheckBlockedPolygons(c->GridPolygonVertices(), c->grid().cells.frame().Cells(), ctx,
+                           "/grid/frame", "search exact");
       paths = &c->Paths2();
     }
     out = RunGridPlan(c->grid(), &c->GridVoxels(), q, ctx, "/grid/frame", t0, paths);

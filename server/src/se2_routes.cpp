@@ -1,10 +1,8 @@
 // POST /v1/cspace/se2 and /v1/plan/se2: a robot that turns, by orientation
 // layers (geometry/cspace_se2.h, planner/plan_se2.h).
-#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <optional>
-#include <thread>
 
 #include "cspace/geometry/cspace_se2.h"
 #include "cspace/geometry/index_math.h"
@@ -20,11 +18,6 @@ namespace {
 
 namespace gm = cspace::geometry;
 namespace pl = cspace::planner;
-
-// Threads one request's layers are built and rasterized on.
-int LayerThreads() {
-  return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
-}
 
 // A pose of a path, [x, y, theta].
 Json PoseJson(const pl::Pose2& p) { return Json{p.p.x, p.p.y, p.theta}; }
@@ -169,7 +162,7 @@ void ReadSe2Robot(ObjectReader& reader, const ApiLimits& limits, Se2Input& in) {
 gm::CspaceSe2 BuildLayers(const Se2Input& in, gm::Deadline deadline, const RequestContext& ctx) {
   auto layers =
       gm::BuildCspaceSe2(in.obstacles, in.robot, in.reference, in.headings, ToleranceOf(in),
-                         SumOptions(ctx.limits, deadline), LayerThreads());
+                         SumOptions(ctx.limits, deadline), RequestThreads());
   if (!layers.ok()) ThrowComputationError(layers.error(), in.pointers);
   if (ctx.times) ctx.times->validate_ms += layers.value().validate_ms;
   return std::move(layers).value();
@@ -245,7 +238,7 @@ Json RunPlanSe2(const gm::CspaceSe2& layers, const Se2Input& in, Se2PlanQuery pl
   if (!plan_query.turn_cost_given) q.turn_cost = layers.reach + in.robot.radius;
   std::vector<gm::PolygonSet> sets;
   for (const gm::Cspace2& layer : layers.layers) sets.push_back(layer.obstacles);
-  const pl::LayeredGrid2 space(std::move(sets), plan_query.frame, LayerThreads());
+  const pl::LayeredGrid2 space(std::move(sets), plan_query.frame, RequestThreads());
   const pl::Se2Plan plan = pl::PlanSe2(space, start_space, goal_space, q);
   return Se2PlanJson(plan, PoseJson, q.search, q.turn_cost, LayersJson(layers), layers_ms, t0);
 }
@@ -281,7 +274,7 @@ Json PlanSe2OnGrid(ObjectReader& reader, const RequestContext& ctx,
   // A thousandth of a cell: the footprint's polygons need no finer.
   const double tolerance = in.tolerance > 0 ? in.tolerance : 1e-3;
   auto layers = pl::BuildFootprintLayers(map, in.robot, in.headings, tolerance,
-                                         limits.max_grid_cells, LayerThreads());
+                                         limits.max_grid_cells, RequestThreads());
   if (!layers.ok()) ThrowComputationError(layers.error(), {"/robot"});
   const double layers_ms = ElapsedMs(t0);
   q.turn_cost = turn_cost ? *turn_cost : layers.value().reach + in.robot.radius;
@@ -319,7 +312,7 @@ Json PlanSe2OnRosMap(ObjectReader& reader, const RequestContext& ctx,
   const pl::MapFootprint footprint = pl::FootprintInCells(
       gm::Translated(in.robot, {-in.reference.x, -in.reference.y}), map.frame, grid);
   auto layers = pl::BuildFootprintLayers(grid, footprint.shape, in.headings, tolerance,
-                                         limits.max_grid_cells, LayerThreads(), footprint.margin);
+                                         limits.max_grid_cells, RequestThreads(), footprint.margin);
   if (!layers.ok()) ThrowComputationError(layers.error(), {"/robot"});
   const double layers_ms = ElapsedMs(t0);
   q.turn_cost = turn_cost ? *turn_cost : (layers.value().reach + footprint.shape.radius) * res;

@@ -17,8 +17,8 @@ struct MinkowskiOptions {
   std::size_t max_convolution_segments = 20'000'000;  // about 32 bytes each
   std::size_t prune_budget = 1'000'000'000;  // grid cell visits spent certifying interior segments
   std::size_t max_disk_vertices = 1 << 16;   // sides of one circumscribed disk (rounded_shape_2d.h)
-  int threads =
-      1;  // for the interior pruning of 32k+ reduced segments; the region does not depend on it
+  // Threads for the interior pruning of 32k+ reduced segments; the region does not depend on it.
+  int threads = 1;
 };
 
 struct MinkowskiStats {

@@ -67,12 +67,15 @@ class CachedCspace {
   // 2D: the exact shortest paths' corners and index (planning); of a 2D
   // grid, among its set cells' polygons (planner::BlockedPolygons).
   const planner::ShortestPaths2d& Paths2() const;
+  // A 2D grid's: the vertices of its set cells' polygons (counted when made).
+  std::size_t GridPolygonVertices() const { return grid_polygon_vertices_; }
   // Estimated bytes, the lazy parts included (whether built or not).
   std::size_t bytes() const { return bytes_; }
 
  private:
   int dimension_;
   bool grid_form_ = false;  // made from a GridCspace
+  std::size_t grid_polygon_vertices_ = 0;
   geometry::Cspace2 cspace2_;
   geometry::Cspace3 cspace3_;
   geometry::CspaceSe2 layers_;
