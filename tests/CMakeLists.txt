@@ -40,6 +40,8 @@ cspace_test(geometry_test
   geometry/grid_mesh_test.cpp
   geometry/normal_matching_test.cpp
   geometry/sylvester_resultant_test.cpp
+  geometry/bspline_2d_test.cpp
+  geometry/curve_convolution_2d_test.cpp
 )
 target_link_libraries(geometry_test PRIVATE cspace::geometry cspace_testsupport)
 # Internals tested through their own headers (arrangement, winding trim, sphere predicates, overlay).

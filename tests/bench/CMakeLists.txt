@@ -2,7 +2,7 @@
 # baseline in the same run, checks that they agree and prints the ratio.
 add_executable(cspace-bench bench_main.cpp minkowski2d_convex_bench.cpp
                             minkowski2d_bench.cpp minkowski3d_bench.cpp plan_bench.cpp
-                            plan3d_bench.cpp query_bench.cpp curved_bench.cpp grid_bench.cpp
+                            plan3d_bench.cpp query_bench.cpp curved_bench.cpp curve_methods_bench.cpp grid_bench.cpp
                             grid_exact_bench.cpp)
 target_link_libraries(cspace-bench PRIVATE cspace::geometry cspace::planner cspace::server cspace_testsupport cspace_cgal_oracle
                                            cspace_warnings)

@@ -31,6 +31,7 @@ int RunPlan2dExact();  // with the OMPL adapter only
 int RunSe2();          // with the OMPL adapter only: SE(2) against RRTConnect
 int RunE2e();          // the real server on loopback
 int RunCurved();       // polygon (+) disk against Clipper and CGAL
+int RunCurveMethods();  // the seed's Figs. 29-31: the eight convolution approximations
 int RunGrid();         // C-space grids: word-parallel dilation against Fig. 7's loop
 int RunGridExact();    // exact shortest paths on occupancy grids against A* and Theta*
 

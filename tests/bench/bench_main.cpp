@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
       {"query", &cspace::bench::RunQuery},
       {"e2e", &cspace::bench::RunE2e},
       {"curved", &cspace::bench::RunCurved},
+      {"curve-methods", &cspace::bench::RunCurveMethods},
       {"grid", &cspace::bench::RunGrid},
       {"grid-exact", &cspace::bench::RunGridExact},
 #ifdef CSPACE_BENCH_OMPL

@@ -1,6 +1,6 @@
 # Shared by the tests and cspace-bench.
 add_library(cspace_testsupport random_polygons.cpp random_polytopes.cpp polytope_checks.cpp
-  clearance_oracle.cpp)
+  clearance_oracle.cpp seed_curves.cpp)
 target_include_directories(cspace_testsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cspace_testsupport PUBLIC cspace::geometry PRIVATE cspace_warnings)
 
