@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include "cspace/geometry/curve_convolution_2d.h"
 #include "seed_curves.h"
@@ -220,6 +221,59 @@ TEST(CurveConvolution, RefusesWhatItCannotDo) {
   cusp.points = {{0, 0}, {1, 1}, {0, 0}};
   cusp.knots = {0, 0, 0, 1, 1, 1};
   EXPECT_EQ(CompatibleSubdivision(cusp, Named("cubic").c2).error().status, Status::kMalformedText);
+}
+
+}  // namespace
+}  // namespace cspace::geometry
+
+namespace cspace::geometry {
+namespace {
+
+// Hostile curves: random control points (loops, cusps, inflections, near-
+// straight pieces, huge and tiny scales). Every call answers, ok or an
+// error, within its budget: no crash, no unbounded subdivision.
+TEST(CurveConvolution, RandomCurvesAnswerWithinTheBudget) {
+  std::mt19937 rng(20261224);
+  std::uniform_real_distribution<double> coord(-1, 1);
+  std::uniform_int_distribution<int> pick(0, 7);
+  int answered_ok = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const double scale = std::pow(10.0, std::uniform_int_distribution<int>(-6, 6)(rng));
+    BSpline2 c[2];
+    for (BSpline2& b : c) {
+      b.degree = 2 + trial % 2;
+      const int n = b.degree + 1 + pick(rng) % 4;
+      for (int i = 0; i < n; ++i) b.points.push_back({scale * coord(rng), scale * coord(rng)});
+      if (trial % 3 == 0) {
+        for (int i = 0; i < n; ++i) b.weights.push_back(0.2 + std::fabs(coord(rng)));
+      }
+      if (trial % 7 == 0) b.points[1] = b.points[0];  // a vanishing derivative at the start
+      for (int i = 0; i <= b.degree; ++i) b.knots.push_back(0);
+      for (int i = 1; i < n - b.degree; ++i) b.knots.push_back(i);
+      for (int i = 0; i <= b.degree; ++i) b.knots.push_back(n - b.degree);
+    }
+    const Result<std::vector<CompatiblePair>> pairs = CompatibleSubdivision(c[0], c[1]);
+    if (!pairs.ok()) continue;
+    const CurveMethod m = kCurveMethods[pick(rng)];
+    CurveConvolutionOptions o;
+    o.method = m;
+    o.measure = MeasureApplies(m, CurveErrorMeasure::kDistance)
+                    ? CurveErrorMeasure::kDistance
+                    : CurveErrorMeasure::kNormalDeviation;
+    o.tolerance = o.measure == CurveErrorMeasure::kDistance ? 1e-3 * scale : 2 * kDeg;
+    o.max_segments = 400;
+    const Result<CurveConvolution> r = ApproximateConvolution(pairs.value(), o);
+    if (r.ok()) {
+      ++answered_ok;
+      EXPECT_LE(r.value().segments, o.max_segments);
+      EXPECT_LE(r.value().error, o.tolerance) << "trial " << trial;
+    } else {
+      EXPECT_TRUE(r.error().status == Status::kLimitExceeded ||
+                  r.error().status == Status::kPrecisionExceeded)
+          << "trial " << trial << ": " << r.error().message;
+    }
+  }
+  EXPECT_GT(answered_ok, 20);
 }
 
 }  // namespace
