@@ -128,6 +128,15 @@ Point2 Evaluate(const Bezier2& c, double u) {
   return {h[0].x / h[0].w, h[0].y / h[0].w};
 }
 
+double EvaluateWeight(const Bezier2& c, double u) {
+  if (!c.rational()) return 1.0;
+  std::vector<double> w = c.weights;
+  for (std::size_t r = w.size(); r > 1; --r) {
+    for (std::size_t i = 0; i + 1 < r; ++i) w[i] += (w[i + 1] - w[i]) * u;
+  }
+  return w[0];
+}
+
 CurveJet EvaluateJet(const Bezier2& c, double u) {
   // Homogeneous value and derivatives from the last three rows of the de
   // Casteljau triangle: with q0, q1, q2 the degree-2 row, P = the point,

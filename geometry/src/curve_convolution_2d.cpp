@@ -23,16 +23,6 @@ Vector2 Sub(Vector2 a, Vector2 b) { return {a.x - b.x, a.y - b.y}; }
 Point2 Add(Point2 a, Point2 b) { return {a.x + b.x, a.y + b.y}; }
 double Dist2(Point2 a, Point2 b) { return (a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y); }
 
-double Weight(const Bezier2& c, double u) {
-  if (!c.rational()) return 1.0;
-  const int d = c.degree();
-  std::vector<double> w = c.weights;
-  for (int r = d; r > 0; --r) {
-    for (int i = 0; i < r; ++i) w[i] += (w[i + 1] - w[i]) * u;
-  }
-  return w[0];
-}
-
 // The segment on [u0, u1] of c (u0 <= u1), a constant curve of c's degree
 // when u0 == u1.
 Bezier2 Restrict(const Bezier2& c, double u0, double u1) {
@@ -189,7 +179,7 @@ Bezier2 Qac(const CompatiblePair& p) {
   const int degree = p.c1.rational() ? 5 * d1 - 4 : 3 * d1 - 2;
   return RationalFromHomogeneous(degree, [&](double u) {
     const CurveJet j = EvaluateJet(p.c1, u);
-    const double w1 = Weight(p.c1, u);
+    const double w1 = EvaluateWeight(p.c1, u);
     const double A = j.d1.x * w1 * w1, B = j.d1.y * w1 * w1;  // polynomial tangent
     const double N = d * A - b * B, D = a * B - c * A;
     const double k0 = (D - N) * (D - N), k1 = 2 * N * (D - N), k2 = N * N;
@@ -215,7 +205,7 @@ Bezier2 Lrc(const CompatiblePair& p) {
   }
   return RationalFromHomogeneous(p.c1.degree() + p.c2.degree(), [&](double u) {
     const Point2 x1 = Evaluate(p.c1, u), x2 = Evaluate(p.c2, u);
-    const double w1 = Weight(p.c1, u), w2 = Weight(p.c2, u);
+    const double w1 = EvaluateWeight(p.c1, u), w2 = EvaluateWeight(p.c2, u);
     return std::array<double, 3>{w1 * w2 * (x1.x + x2.x), w1 * w2 * (x1.y + x2.y), w1 * w2};
   });
 }

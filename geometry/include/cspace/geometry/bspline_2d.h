@@ -42,6 +42,8 @@ Result<BSpline2> ValidateBSpline(const BSpline2& curve, int input_id);
 
 // The point at u in [0, 1] (de Casteljau on homogeneous points). O(d^2).
 Point2 Evaluate(const Bezier2& curve, double u);
+// The homogeneous weight w(u) at u in [0, 1] (1 for a polynomial segment). O(d^2).
+double EvaluateWeight(const Bezier2& curve, double u);
 
 // The point and its first two derivatives in u (the quotient rule on the
 // homogeneous derivatives for a rational segment). O(d^2).
