@@ -42,6 +42,7 @@ cspace_test(geometry_test
   geometry/sylvester_resultant_test.cpp
   geometry/bspline_2d_test.cpp
   geometry/curve_convolution_2d_test.cpp
+  geometry/curved_polygon_2d_test.cpp
 )
 target_link_libraries(geometry_test PRIVATE cspace::geometry cspace_testsupport)
 # Internals tested through their own headers (arrangement, winding trim, sphere predicates, overlay).

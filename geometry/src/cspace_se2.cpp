@@ -67,6 +67,13 @@ TurnedShape TurnAbout(const RoundedShape2& shape, Point2 reference, double theta
     out.shape.polygon.outer = TurnRing(shape.polygon.outer, reference, c, s, error);
     for (std::size_t h = 0; h < shape.polygon.holes.size(); ++h)
       out.shape.polygon.holes[h] = TurnRing(shape.polygon.holes[h], reference, c, s, error);
+  } else if (shape.core == RoundedShape2::Core::kCurved) {
+    // Every control point, centre and arc extent turned as a vertex is: the
+    // curves (convex combinations of them) move by at most the largest error.
+    out.shape.curved_core = TurnedCurved(shape.curved_core, reference, c, s);
+    for (const Point2& p : CurvedHullPoints(shape.curved_core)) {
+      error = std::max(error, Turn(p, reference, c, s).error);
+    }
   } else {
     const TurnedPoint a = Turn(shape.a, reference, c, s), b = Turn(shape.b, reference, c, s);
     out.shape.a = a.p;
@@ -85,6 +92,9 @@ double CoreReach(const RoundedShape2& shape, Point2 reference) {
   if (shape.core == RoundedShape2::Core::kPolygon) {
     // The farthest point of a polygon from any point is a vertex (of the outer ring).
     for (const Point2& p : shape.polygon.outer) add(p);
+  } else if (shape.core == RoundedShape2::Core::kCurved) {
+    // The region lies in the hull of these points (the hull property).
+    for (const Point2& p : CurvedHullPoints(shape.curved_core)) add(p);
   } else {
     add(shape.a);
     add(shape.b);

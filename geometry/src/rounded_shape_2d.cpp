@@ -90,7 +90,9 @@ double MaxAbs(const Point2& p) { return std::max(std::fabs(p.x), std::fabs(p.y))
 // rounding margin for that. O(n + arc pieces).
 struct OffsetCurve {
   Ring ring;
-  std::vector<char> spoke;  // spoke[k]: edge ring[k] -> ring[k + 1] is a radius at a reflex vertex
+  // spoke[k]: edge ring[k] -> ring[k + 1] is a radius at a reflex vertex that
+  // the reduced curve may leave out (see OffsetCycle).
+  std::vector<char> spoke;
 };
 
 // Returns an empty curve, *over set, when it would pass `limit` vertices
@@ -134,8 +136,16 @@ OffsetCurve OffsetCycle(const Ring& ring, double radius, double step, std::size_
     if (turn[(i + n - 1) % n] <= 0) out.push_back({a.x + radius * nu.x, a.y + radius * nu.y});
     if (turn[i] <= 0) out.push_back({b.x + radius * nu.x, b.y + radius * nu.y});
     if (turn[i] < 0) {
+      // At a nearly straight reflex corner the two offset edges overlap by
+      // about radius x angle but lie within radius x angle^2 / 2 of one line:
+      // below their rounding they may miss each other, and without the radii
+      // the reduced curve would open there onto the outside. There the radii
+      // stay in the reduced curve (they close it; their left sides, the thin
+      // wedge between them, lie within the radius of b).
+      const Point2& m = normal[(i + 1) % n];
+      const bool near_straight = nu.x * m.x + nu.y * m.y > 1 - 0x1p-20;
       curve.spoke.resize(out.size() + 1);
-      curve.spoke[out.size() - 1] = curve.spoke[out.size()] = 1;  // into b and out of it
+      curve.spoke[out.size() - 1] = curve.spoke[out.size()] = !near_straight;  // into b, out of it
       out.push_back(b);
     }
     if (turn[i] <= 0) continue;  // collinear: the next edge's offset starts here
@@ -257,6 +267,8 @@ RoundedShape2 Translated(const RoundedShape2& shape, Vector2 t) {
   out.polygon = Translate(shape.polygon, t);
   out.a = shape.a + t;
   out.b = shape.b + t;
+  if (shape.core == RoundedShape2::Core::kCurved)
+    out.curved_core = TranslatedCurved(shape.curved_core, t);
   return out;
 }
 
@@ -265,6 +277,8 @@ RoundedShape2 Negated(const RoundedShape2& shape) {
   out.polygon = ReflectAboutReference(shape.polygon, {0, 0});
   out.a = {-shape.a.x, -shape.a.y};
   out.b = {-shape.b.x, -shape.b.y};
+  if (shape.core == RoundedShape2::Core::kCurved)
+    out.curved_core = NegatedCurved(shape.curved_core);
   return out;
 }
 
@@ -274,6 +288,8 @@ double ShapeMagnitude(const RoundedShape2& shape) {
   double m = 0;
   if (shape.core == RoundedShape2::Core::kPolygon) {
     for (const Point2& p : shape.polygon.outer) m = std::max(m, MaxAbs(p));
+  } else if (shape.core == RoundedShape2::Core::kCurved) {
+    for (const Point2& p : CurvedHullPoints(shape.curved_core)) m = std::max(m, MaxAbs(p));
   } else {
     m = std::max(MaxAbs(shape.a),
                  shape.core == RoundedShape2::Core::kSegment ? MaxAbs(shape.b) : 0);
@@ -282,8 +298,9 @@ double ShapeMagnitude(const RoundedShape2& shape) {
 }
 
 Box2 ShapeBox(const RoundedShape2& s) {
-  const Box2 b = s.core == RoundedShape2::Core::kPolygon ? BoundingBox(s.polygon.outer)
-                                                         : BoundingBox(Ring{s.a, s.b});
+  const Box2 b = s.core == RoundedShape2::Core::kPolygon  ? BoundingBox(s.polygon.outer)
+                 : s.core == RoundedShape2::Core::kCurved ? CurvedBox(s.curved_core)
+                                                          : BoundingBox(Ring{s.a, s.b});
   return {b.x0 - s.radius, b.y0 - s.radius, b.x1 + s.radius, b.y1 + s.radius};
 }
 
@@ -301,6 +318,11 @@ Result<RoundedShape2> ValidateShape(const RoundedShape2& shape, int input_id) {
     if (!core.ok()) return core.error();
     return MakeRoundedPolygon(std::move(core).value(), shape.radius);
   }
+  if (shape.core == Core::kCurved) {
+    auto core = ValidateCurvedPolygon(shape.curved_core, input_id);
+    if (!core.ok()) return core.error();
+    return shape;
+  }
   for (const Point2& p : {shape.a, shape.b}) {
     if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
       return ShapeError(Status::kNonFiniteCoordinate, "a coordinate is not finite", input_id);
@@ -315,12 +337,46 @@ Result<RoundedShape2> ValidateShape(const RoundedShape2& shape, int input_id) {
   return shape;
 }
 
+namespace {
+
+// A curved core: half the tolerance to its polygon (ConservativeCurvedPolygon),
+// which contains the region once grown by its rounding margin; the rest to
+// that polygon grown by the radius plus the margin (the polygon-core offset).
+// The bounds add: every point is within the polygon's bound plus the margin
+// of the region, and the offset's bound of the grown polygon.
+Result<ConservativePolygon2> CurvedCorePolygon(const RoundedShape2& shape, double tolerance,
+                                               double magnitude, const MinkowskiOptions& options,
+                                               int input_id) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto valid = ValidateShape(shape, input_id);
+  if (!valid.ok()) return valid.error();
+  const double validate_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  auto poly = ConservativeCurvedPolygon(shape.curved_core, tolerance / 2,
+                                        std::max(magnitude, ShapeMagnitude(shape)),
+                                        options.max_convolution_segments, input_id);
+  if (!poly.ok()) return poly.error();
+  const ConservativeCurved& p = poly.value();
+  auto grown = ConservativePolygon(MakeRoundedPolygon(p.polygon, shape.radius + p.margin),
+                                   tolerance - p.bound - p.margin, magnitude, options, input_id);
+  if (!grown.ok()) return grown.error();
+  ConservativePolygon2 out = std::move(grown).value();
+  out.bound += p.bound + p.margin;
+  out.validate_ms += validate_ms;
+  return out;
+}
+
+}  // namespace
+
 Result<ConservativePolygon2> ConservativePolygon(const RoundedShape2& input, double tolerance,
                                                  double magnitude, const MinkowskiOptions& options,
                                                  int input_id) {
   using Core = RoundedShape2::Core;
   if (input.core == Core::kPolygon && input.radius == 0) {
     return ConservativePolygon2{input.polygon, 0.0, 0};
+  }
+  if (input.core == Core::kCurved) {
+    return CurvedCorePolygon(input, tolerance, magnitude, options, input_id);
   }
   const auto t0 = std::chrono::steady_clock::now();
   auto valid = ValidateShape(input, input_id);

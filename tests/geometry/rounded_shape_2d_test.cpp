@@ -211,6 +211,29 @@ TEST(RoundedShape2, ReflexCornersGiveNoArc) {
   }
 }
 
+// Found building curved rings (issue 11): a regular octagon with a vertex
+// near each edge's midpoint, pushed in by 1e-9 to 1e-13 or left where
+// rounding puts it, has near-straight reflex corners; their offset curve came
+// out as "0 pieces" (a 422 for a valid shape). Kept as
+// tests/data/regressions/issue11_rounded_polygon_near_straight_reflex.json.
+TEST(RoundedShape2, NearStraightReflexCornersKeepTheOffset) {
+  for (double push : {0.0, -1e-13, -1e-9, -1e-6, -1e-3}) {
+    Ring r;
+    for (int k = 0; k < 8; ++k) {
+      const Point2 a{3 * std::cos(kPi * k / 4), 3 * std::sin(kPi * k / 4)};
+      const Point2 b{3 * std::cos(kPi * (k + 1) / 4), 3 * std::sin(kPi * (k + 1) / 4)};
+      const Point2 m{(a.x + b.x) / 2, (a.y + b.y) / 2};
+      const double l = std::hypot(m.x, m.y);
+      r.push_back(a);
+      r.push_back({m.x + push * m.x / l, m.y + push * m.y / l});
+    }
+    const RoundedShape2 s = MakeRoundedPolygon({r, {}}, 0.5);
+    auto c = ConservativePolygon(s, 0.1, 0, {}, 0);
+    ASSERT_TRUE(c.ok()) << "push " << push << ": " << c.error().message;
+    ExpectConservative(s, c.value(), "push " + std::to_string(push));
+  }
+}
+
 TEST(RoundedShape2, HolesShrinkOrFill) {
   // A 10 x 10 square offset by 1: 100 + 40 + pi. A 4 x 4 hole shrinks to
   // 2 x 2 (its corners are reflex for the material: no arcs); a 1 x 1 hole,

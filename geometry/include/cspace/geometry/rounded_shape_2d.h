@@ -26,6 +26,7 @@
 
 #include <cstddef>
 
+#include "cspace/geometry/curved_polygon_2d.h"
 #include "cspace/geometry/minkowski_sum_2d.h"
 #include "cspace/geometry/result.h"
 #include "cspace/geometry/types_2d.h"
@@ -37,22 +38,33 @@ namespace cspace::geometry {
 inline constexpr double kMaxRadius = 1e60;
 
 struct RoundedShape2 {
-  enum class Core { kPoint, kSegment, kPolygon };
+  // kCurved: a region bounded by rings of lines, arcs and B-splines
+  // (curved_polygon_2d.h).
+  enum class Core { kPoint, kSegment, kPolygon, kCurved };
   Core core = Core::kPolygon;
-  PolygonWithHoles polygon;  // the core, when kPolygon
-  Point2 a, b;               // the core point (a) or segment (a to b)
-  double radius = 0.0;       // >= 0
-  bool curved() const { return radius > 0; }
+  PolygonWithHoles polygon;    // the core, when kPolygon
+  Point2 a, b;                 // the core point (a) or segment (a to b)
+  double radius = 0.0;         // >= 0
+  CurvedPolygon2 curved_core;  // the core, when kCurved
+  // Whether the shape has round boundaries: a radius, or a curved core.
+  bool curved() const { return radius > 0 || core == Core::kCurved; }
 };
 
 inline RoundedShape2 MakeDisk(Point2 center, double radius) {
-  return {RoundedShape2::Core::kPoint, {}, center, center, radius};
+  return {RoundedShape2::Core::kPoint, {}, center, center, radius, {}};
 }
 inline RoundedShape2 MakeCapsule(Point2 a, Point2 b, double radius) {
-  return {RoundedShape2::Core::kSegment, {}, a, b, radius};
+  return {RoundedShape2::Core::kSegment, {}, a, b, radius, {}};
 }
 inline RoundedShape2 MakeRoundedPolygon(PolygonWithHoles polygon, double radius) {
-  return {RoundedShape2::Core::kPolygon, std::move(polygon), {}, {}, radius};
+  return {RoundedShape2::Core::kPolygon, std::move(polygon), {}, {}, radius, {}};
+}
+inline RoundedShape2 MakeCurvedShape(CurvedPolygon2 core, double radius) {
+  RoundedShape2 s;
+  s.core = RoundedShape2::Core::kCurved;
+  s.curved_core = std::move(core);
+  s.radius = radius;
+  return s;
 }
 
 // The shape checked: radius finite, 0 to kMaxRadius (above 0 for a point or
