@@ -15,8 +15,9 @@ info:
     polygon), --max-cells (64 M grid cells or voxels), --max-timeout-ms (600 000; default
     timeout 60 000). Mutating scene routes need `Authorization: Bearer <token>` when the server
     runs with --token or CSPACE_TOKEN.
-    2D robots and obstacles are Shapes (common.schema.json): polygons, disks, capsules and
-    rounded polygons. A curved shape is replaced by a polygon that contains it, so a C-obstacle
+    2D robots and obstacles are Shapes (common.schema.json): polygons, disks, capsules,
+    rounded polygons and regions bounded by rings of lines, circular arcs and B-splines
+    ({"outer": [{"line": ...}, {"arc": ...}, {"bspline": ...}], "holes": [...]}). A curved shape is replaced by a polygon that contains it, so a C-obstacle
     never lies inside the exact one; the request's "tolerance" bounds how far beyond it may
     reach, and the answer's "curved" member states the bound achieved.
 servers:

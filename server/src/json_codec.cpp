@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "json_document.h"
 
@@ -147,9 +148,139 @@ double DecodeRadius(const Json& j, const std::string& pointer, bool zero_allowed
 
 }  // namespace
 
+namespace {
+
+// A ring of pieces: an array whose first element is an object (a point ring
+// starts with a point).
+bool IsCurvedRing(const Json& j) { return j.is_array() && !j.empty() && j[0].is_object(); }
+
+bool IsCurvedPolygon(const Json& j) {
+  if (!j.is_object()) return false;
+  const auto outer = j.find("outer");
+  if (outer != j.end() && IsCurvedRing(*outer)) return true;
+  const auto holes = j.find("holes");
+  if (holes == j.end() || !holes->is_array()) return false;
+  return std::any_of(holes->begin(), holes->end(), [](const Json& h) { return IsCurvedRing(h); });
+}
+
+std::vector<double> DecodeNumbers(const Json& j, const std::string& pointer) {
+  if (!j.is_array()) throw SchemaViolation(pointer, "expected an array of numbers");
+  std::vector<double> out;
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    out.push_back(DecodeNumber(j[i], pointer + "/" + std::to_string(i)));
+  }
+  return out;
+}
+
+void Spend(std::size_t n, const std::string& pointer, std::size_t& budget) {
+  if (n > budget) {
+    throw Problem(422, "limit-exceeded", "Request exceeds a limit",
+                  "polygon has more vertices than the limit allows",
+                  {{pointer, "too many vertices (limit reached at this piece)"}},
+                  "too_many_vertices");
+  }
+  budget -= n;
+}
+
+// {"arc": {"center", "radius", "start", "end", "ccw"?}}: from start to end
+// (radians) counter-clockwise (ccw, the default) or clockwise; equal angles
+// make the full circle.
+geometry::CurvePiece DecodeArc(const Json& j, const std::string& pointer) {
+  ObjectReader r(j, pointer);
+  const geometry::Point2 center = DecodePoint2(r.Required("center"), r.PointerTo("center"));
+  const double radius = DecodeNumber(r.Required("radius"), r.PointerTo("radius"));
+  const double start = DecodeNumber(r.Required("start"), r.PointerTo("start"));
+  const double end = DecodeNumber(r.Required("end"), r.PointerTo("end"));
+  bool ccw = true;
+  if (const Json* c = r.Optional("ccw")) ccw = DecodeBool(*c, r.PointerTo("ccw"));
+  r.Finish();
+  const double two_pi = 2 * std::numbers::pi;
+  double sweep = std::fmod(end - start, two_pi);
+  if (ccw && sweep <= 0) sweep += two_pi;
+  if (!ccw && sweep >= 0) sweep -= two_pi;
+  return geometry::ArcPiece(center, radius, start, sweep);
+}
+
+geometry::CurvePiece DecodeSpline(const Json& j, const std::string& pointer, std::size_t& budget) {
+  ObjectReader r(j, pointer);
+  geometry::BSpline2 s;
+  const Json& degree = r.Required("degree");
+  if (!degree.is_number_integer() || degree.get<long long>() < 1 || degree.get<long long>() > 16) {
+    throw SchemaViolation(r.PointerTo("degree"), "expected an integer from 1 to 16");
+  }
+  s.degree = degree.get<int>();
+  const Json& points = r.Required("points");
+  if (!IsList(points)) throw SchemaViolation(r.PointerTo("points"), "expected an array of points");
+  Spend(ListSize(points), r.PointerTo("points"), budget);
+  s.points = DecodePoints2(points, r.PointerTo("points"));
+  s.knots = DecodeNumbers(r.Required("knots"), r.PointerTo("knots"));
+  if (const Json* w = r.Optional("weights")) s.weights = DecodeNumbers(*w, r.PointerTo("weights"));
+  r.Finish();
+  return geometry::SplinePiece(std::move(s));
+}
+
+geometry::CurvePiece DecodePiece(const Json& j, const std::string& pointer, std::size_t& budget) {
+  ObjectReader r(j, pointer);
+  geometry::CurvePiece piece;
+  if (const Json* line = r.Optional("line")) {
+    const std::string lp = r.PointerTo("line");
+    if (!IsList(*line) || ListSize(*line) != 2) {
+      throw SchemaViolation(lp, "expected a segment [[x, y], [x, y]]");
+    }
+    Spend(2, lp, budget);
+    const std::vector<geometry::Point2> ends = DecodePoints2(*line, lp);
+    piece = geometry::LinePiece(ends[0], ends[1]);
+  } else if (const Json* arc = r.Optional("arc")) {
+    Spend(3, r.PointerTo("arc"), budget);
+    piece = DecodeArc(*arc, r.PointerTo("arc"));
+  } else if (const Json* spline = r.Optional("bspline")) {
+    piece = DecodeSpline(*spline, r.PointerTo("bspline"), budget);
+  } else {
+    throw SchemaViolation(pointer,
+                          "expected a piece {\"line\": ...}, {\"arc\": ...} or {\"bspline\": ...}");
+  }
+  r.Finish();
+  return piece;
+}
+
+geometry::CurvedRing DecodeCurvedRing(const Json& j, const std::string& pointer,
+                                      std::size_t& budget) {
+  if (!IsCurvedRing(j)) {
+    throw SchemaViolation(pointer, "expected a ring of pieces (the other rings have pieces)");
+  }
+  geometry::CurvedRing ring;
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    ring.push_back(DecodePiece(j[i], pointer + "/" + std::to_string(i), budget));
+  }
+  return ring;
+}
+
+// {"outer": [piece, ...], "holes": [[piece, ...], ...]}, every ring of pieces.
+geometry::CurvedPolygon2 DecodeCurvedPolygon(const Json& j, const std::string& pointer,
+                                             std::size_t max_vertices) {
+  ObjectReader reader(j, pointer);
+  std::size_t budget = max_vertices;
+  geometry::CurvedPolygon2 polygon;
+  polygon.outer = DecodeCurvedRing(reader.Required("outer"), reader.PointerTo("outer"), budget);
+  if (const Json* holes = reader.Optional("holes")) {
+    const std::string hp = reader.PointerTo("holes");
+    if (!holes->is_array()) throw SchemaViolation(hp, "expected an array of rings");
+    for (std::size_t h = 0; h < holes->size(); ++h) {
+      polygon.holes.push_back(DecodeCurvedRing((*holes)[h], hp + "/" + std::to_string(h), budget));
+    }
+  }
+  reader.Finish();
+  return polygon;
+}
+
+}  // namespace
+
 geometry::RoundedShape2 DecodeShape2(const Json& j, const std::string& pointer,
                                      std::size_t max_vertices, std::string* core_pointer) {
   *core_pointer = pointer;
+  if (IsCurvedPolygon(j)) {
+    return geometry::MakeCurvedShape(DecodeCurvedPolygon(j, pointer, max_vertices), 0);
+  }
   if (!j.is_object() || j.contains("outer")) {
     return geometry::MakeRoundedPolygon(DecodePolygon(j, pointer, max_vertices), 0);
   }
@@ -170,9 +301,12 @@ geometry::RoundedShape2 DecodeShape2(const Json& j, const std::string& pointer,
         DecodeRadius(reader.Required("radius"), reader.PointerTo("radius"), false));
   } else if (const Json* polygon = reader.Optional("polygon")) {
     *core_pointer = reader.PointerTo("polygon");
-    shape = geometry::MakeRoundedPolygon(
-        DecodePolygon(*polygon, *core_pointer, max_vertices),
-        DecodeRadius(reader.Required("radius"), reader.PointerTo("radius"), true));
+    const double radius = DecodeRadius(reader.Required("radius"), reader.PointerTo("radius"), true);
+    shape = IsCurvedPolygon(*polygon)
+                ? geometry::MakeCurvedShape(
+                      DecodeCurvedPolygon(*polygon, *core_pointer, max_vertices), radius)
+                : geometry::MakeRoundedPolygon(DecodePolygon(*polygon, *core_pointer, max_vertices),
+                                               radius);
   } else {
     throw SchemaViolation(pointer,
                           "expected a polygon {\"outer\": ...}, a disk {\"disk\": r}, a capsule "
@@ -215,6 +349,8 @@ std::size_t CountVertices(const geometry::RoundedShape2& shape) {
       return 2;
     case geometry::RoundedShape2::Core::kPolygon:
       break;
+    case geometry::RoundedShape2::Core::kCurved:
+      return geometry::CurvedControlPoints(shape.curved_core);
   }
   return CountVertices(shape.polygon);
 }

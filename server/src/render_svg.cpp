@@ -43,6 +43,24 @@ std::string PolygonPath(const geometry::PolygonWithHoles& p) {
   return d;
 }
 
+// A ring of pieces drawn as a polyline: 16 points a Bezier segment (a
+// picture; the C-obstacles drawn beside it are the conservative polygons).
+geometry::Ring SampledRing(const geometry::CurvedRing& ring) {
+  geometry::Ring out;
+  for (const geometry::CurvePiece& piece : ring) {
+    for (const geometry::Bezier2& seg : geometry::PieceSegments(piece)) {
+      for (int k = 0; k < 16; ++k) out.push_back(geometry::Evaluate(seg, k / 16.0));
+    }
+  }
+  return out;
+}
+
+geometry::PolygonWithHoles SampledPolygon(const geometry::CurvedPolygon2& c) {
+  geometry::PolygonWithHoles p{SampledRing(c.outer), {}};
+  for (const geometry::CurvedRing& h : c.holes) p.holes.push_back(SampledRing(h));
+  return p;
+}
+
 // The shape in `colour` (a fill, and for curved shapes a stroke as wide as
 // its diameter), with `extra` attributes (opacity) on the element.
 std::string ShapeElement(const geometry::RoundedShape2& o, const std::string& colour = "#888",
@@ -58,20 +76,23 @@ std::string ShapeElement(const geometry::RoundedShape2& o, const std::string& co
              " stroke-linecap=\"round\" stroke-width=\"" + width + "\" d=\"M" + Num(o.a.x) + "," +
              Num(-o.a.y) + " L" + Num(o.b.x) + "," + Num(-o.b.y) + "\"/>\n";
     case Core::kPolygon:
+    case Core::kCurved:
       break;
   }
-  if (!o.curved()) {
-    return "<path fill=\"" + colour + "\"" + extra + " fill-rule=\"evenodd\" d=\"" +
-           PolygonPath(o.polygon) + "\"/>\n";
+  const std::string d =
+      PolygonPath(o.core == Core::kCurved ? SampledPolygon(o.curved_core) : o.polygon);
+  if (o.radius == 0) {
+    return "<path fill=\"" + colour + "\"" + extra + " fill-rule=\"evenodd\" d=\"" + d + "\"/>\n";
   }
   return "<path fill=\"" + colour + "\"" + extra + " fill-rule=\"evenodd\" stroke=\"" + colour +
-         "\" stroke-linejoin=\"round\" stroke-width=\"" + width + "\" d=\"" +
-         PolygonPath(o.polygon) + "\"/>\n";
+         "\" stroke-linejoin=\"round\" stroke-width=\"" + width + "\" d=\"" + d + "\"/>\n";
 }
 
 void AddShape(Frame& f, const geometry::RoundedShape2& o) {
   if (o.core == geometry::RoundedShape2::Core::kPolygon) {
     for (const Point2& p : o.polygon.outer) f.Add(p, o.radius);
+  } else if (o.core == geometry::RoundedShape2::Core::kCurved) {
+    for (const Point2& p : geometry::CurvedHullPoints(o.curved_core)) f.Add(p, o.radius);
   } else {
     f.Add(o.a, o.radius);
     f.Add(o.b, o.radius);
@@ -133,7 +154,8 @@ namespace {
 // One rectangle per run of set cells of each row of layer k.
 std::string SliceRuns(const geometry::BitGrid& g, int k, const char* id, const char* style) {
   const geometry::GridFrame& f = g.frame();
-  std::string s = std::string("<g id=\"") + id + "\" shape-rendering=\"crispEdges\" " + style + ">\n";
+  std::string s =
+      std::string("<g id=\"") + id + "\" shape-rendering=\"crispEdges\" " + style + ">\n";
   for (int j = 0; j < f.ny; ++j) {
     for (int i = 0; i < f.nx;) {
       if (!g.Get(i, j, k)) {

@@ -237,3 +237,105 @@ TEST(CurvedApi, ScenesTakeCurvedObstaclesAndRobots) {
 
 }  // namespace
 }  // namespace cspace::server
+
+namespace cspace::server {
+namespace {
+
+// A ring of pieces: a disk of radius r about (cx, cy) as one arc.
+Json ArcDisk(double cx, double cy, double r) {
+  return {{"outer", {{{"arc", {{"center", {cx, cy}}, {"radius", r}, {"start", 0}, {"end", 0}}}}}}};
+}
+
+// A stadium from lines and two half-circle arcs: [0, 4] x [0, 2] with round ends.
+Json Stadium() {
+  return {
+      {"outer",
+       {{{"line", {{1, 0}, {3, 0}}}},
+        {{"arc", {{"center", {3, 1}}, {"radius", 1}, {"start", -kPi / 2}, {"end", kPi / 2}}}},
+        {{"line", {{3, 2}, {1, 2}}}},
+        {{"arc", {{"center", {1, 1}}, {"radius", 1}, {"start", kPi / 2}, {"end", 3 * kPi / 2}}}}}}};
+}
+
+TEST(CurvedApi, RingsOfPiecesInEveryRoute) {
+  // An arc disk obstacle and a disk robot: the C-obstacle holds the disk of
+  // the summed radii and lies within the bound of it.
+  const Json body = {
+      {"obstacles", {ArcDisk(5, 5, 1)}}, {"robot", {{"disk", 0.5}}}, {"tolerance", 1e-4}};
+  ExpectConforms("cspace2d.request.schema.json", body);
+  const Json j = Ok(Api(), "/v1/cspace/2d", body);
+  ExpectConforms("cspace2d.response.schema.json", j);
+  EXPECT_EQ(j["curved"]["conservative"], true);
+  const double bound = j["curved"]["bound"].get<double>();
+  EXPECT_LE(bound, 1e-4);
+  EXPECT_GE(j["area"].get<double>(), kPi * 1.5 * 1.5);
+  EXPECT_LE(j["area"].get<double>(), kPi * std::pow(1.5 + bound, 2));
+  // The stadium (lines and arcs) as a Minkowski summand with a unit square.
+  const Json sum = Ok(Api(), "/v1/minkowski/2d",
+                      {{"a", Stadium()}, {"b", Box(0, 0, 1, 1)}, {"tolerance", 1e-5}});
+  ExpectConforms("minkowski2d.response.schema.json", sum);
+  // Convex K (+) the unit square has area A(K) + w_x(K) + w_y(K) + 1: the
+  // stadium's area 4 + pi and widths 4 and 2 give 11 + pi. Within the bound b
+  // of it, the answer is inside the sum grown by b: at most the area plus its
+  // perimeter (8 + 2 pi) times b plus pi b^2.
+  const double b = sum["curved"]["bound"].get<double>();
+  EXPECT_LE(b, 1e-5);
+  EXPECT_GE(sum["area"].get<double>(), 11 + kPi);
+  EXPECT_LE(sum["area"].get<double>(), 11 + kPi + (8 + 2 * kPi) * b + kPi * b * b);
+  // A B-spline robot (a cubic blob given clockwise: reversed) in a plan, and a
+  // rounded curved obstacle.
+  const Json blob = {
+      {"outer",
+       {{{"bspline",
+          {{"degree", 3},
+           {"knots", {0, 0, 0, 0, 1, 2, 3, 3, 3, 3}},
+           {"points",
+            {{0.3, 0}, {0.3, -0.3}, {-0.3, -0.3}, {-0.3, 0.3}, {0.3, 0.3}, {0.3, 0}}}}}}}}};
+  const Json plan = {{"obstacles", {{{"polygon", ArcDisk(5, 5, 1)}, {"radius", 0.25}}}},
+                     {"robot", blob},
+                     {"start", {1, 5}},
+                     {"goal", {9, 5}},
+                     {"bounds", {{"min", {0, 0}}, {"max", {10, 10}}}},
+                     {"resolution", 0.1},
+                     {"search", "exact"}};
+  ExpectConforms("plan2d.request.schema.json", plan);
+  const Json found = Ok(Api(), "/v1/plan/2d", plan);
+  ExpectConforms("plan2d.response.schema.json", found);
+  ASSERT_EQ(found["status"], "found");
+  // The blob holds the disk of radius 0.1 about its reference (its curve
+  // stays 0.248 or more from it, by 10^4 de Boor samples, and winds around
+  // it), so along the path the reference keeps over 1.25 + 0.1 from the
+  // obstacle's centre (checked at each vertex and edge midpoint).
+  const Json& path = found["path"];
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    EXPECT_GT(std::hypot(path[k][0].get<double>() - 5, path[k][1].get<double>() - 5), 1.35);
+    if (k == 0) continue;
+    const double mx = (path[k][0].get<double>() + path[k - 1][0].get<double>()) / 2;
+    const double my = (path[k][1].get<double>() + path[k - 1][1].get<double>()) / 2;
+    EXPECT_GT(std::hypot(mx - 5, my - 5), 1.35);
+  }
+}
+
+TEST(CurvedApi, RingErrorsNameThePiece) {
+  const Json square = Box(0, 0, 1, 1);
+  auto cs = [&](const Json& obstacle) {
+    return Pointer422("/v1/cspace/2d", {{"obstacles", {square, obstacle}}, {"robot", square}});
+  };
+  // A gap: the stadium with its second line moved up.
+  Json gap = Stadium();
+  gap["outer"][2]["line"] = {{3, 2.5}, {1, 2}};
+  EXPECT_EQ(cs(gap), "/obstacles/1/outer/2");
+  Json knots = {
+      {"outer",
+       {{{"bspline",
+          {{"degree", 2}, {"knots", {0, 1, 0}}, {"points", {{0, 0}, {1, 1}, {0, 0}}}}}}}}};
+  EXPECT_EQ(cs(knots), "/obstacles/1/outer/0");
+  EXPECT_EQ(cs({{"outer", {{{"arc", {{"center", {0, 0}}, {"radius", 1}}}}}}}),
+            "/obstacles/1/outer/0/arc/start");
+  EXPECT_EQ(cs({{"outer", {{{"curve", 1}}}}}), "/obstacles/1/outer/0");
+  EXPECT_EQ(cs({{"outer", {{{"line", {{0, 0}}}}}}}), "/obstacles/1/outer/0/line");
+  EXPECT_EQ(cs({{"polygon", {{"outer", {{{"bspline", {{"degree", 0}}}}}}}}, {"radius", 1}}),
+            "/obstacles/1/polygon/outer/0/bspline/degree");
+}
+
+}  // namespace
+}  // namespace cspace::server
