@@ -136,14 +136,18 @@ OffsetCurve OffsetCycle(const Ring& ring, double radius, double step, std::size_
     if (turn[(i + n - 1) % n] <= 0) out.push_back({a.x + radius * nu.x, a.y + radius * nu.y});
     if (turn[i] <= 0) out.push_back({b.x + radius * nu.x, b.y + radius * nu.y});
     if (turn[i] < 0) {
-      // At a nearly straight reflex corner the two offset edges overlap by
-      // about radius x angle but lie within radius x angle^2 / 2 of one line:
-      // below their rounding they may miss each other, and without the radii
-      // the reduced curve would open there onto the outside. There the radii
-      // stay in the reduced curve (they close it; their left sides, the thin
-      // wedge between them, lie within the radius of b).
+      // At a reflex corner the two offset edges overlap by about radius x
+      // angle and cross radius (1 - cos angle) inside each other's line.
+      // When that depth is not far above their coordinates' rounding (a
+      // nearly straight corner, or a radius far below the edges) they may
+      // miss each other, and without the radii the reduced curve would open
+      // there onto the outside. There the radii stay in the reduced curve:
+      // they close it, and their left sides, the thin wedge between them,
+      // lie within the radius of b.
       const Point2& m = normal[(i + 1) % n];
-      const bool near_straight = nu.x * m.x + nu.y * m.y > 1 - 0x1p-20;
+      const double depth = radius * (1 - (nu.x * m.x + nu.y * m.y));
+      const double size = std::max(std::fabs(b.x), std::fabs(b.y)) + radius;
+      const bool near_straight = depth <= 0x1p-40 * size;
       curve.spoke.resize(out.size() + 1);
       curve.spoke[out.size() - 1] = curve.spoke[out.size()] = !near_straight;  // into b, out of it
       out.push_back(b);

@@ -234,6 +234,28 @@ TEST(RoundedShape2, NearStraightReflexCornersKeepTheOffset) {
   }
 }
 
+// Found next (issue 11): a polygon with a round hole grown by a radius far
+// below its edges (1e-14, as a curved ring's rounding margin is) lost the
+// hole: at every reflex corner of the hole the two offset edges are about
+// radius x angle apart, below their coordinates' rounding, so they missed
+// each other as at a nearly straight corner. Kept as
+// tests/data/regressions/issue11_curved_ring_hole_kept.json.
+TEST(RoundedShape2, ATinyRadiusKeepsTheHoles) {
+  Ring hole;
+  for (int k = 0; k < 512; ++k) {
+    hole.push_back({5 + 2 * std::cos(-2 * kPi * k / 512), 5 + 2 * std::sin(-2 * kPi * k / 512)});
+  }
+  const PolygonWithHoles p{{{0, 0}, {10, 0}, {10, 10}, {0, 10}}, {hole}};
+  for (double r : {1e-14, 1e-12, 1e-9}) {
+    const RoundedShape2 s = MakeRoundedPolygon(p, r);
+    auto c = ConservativePolygon(s, 5e-5, 0, {}, 0);
+    ASSERT_TRUE(c.ok()) << c.error().message;
+    EXPECT_EQ(c.value().polygon.holes.size(), 1u) << "radius " << r;
+    EXPECT_LE(Area(c.value().polygon), 100 - Area(PolygonWithHoles{hole, {}}) * (1 - 1e-4));
+    ExpectConservative(s, c.value(), "radius " + std::to_string(r), 8);
+  }
+}
+
 TEST(RoundedShape2, HolesShrinkOrFill) {
   // A 10 x 10 square offset by 1: 100 + 40 + pi. A 4 x 4 hole shrinks to
   // 2 x 2 (its corners are reflex for the material: no arcs); a 1 x 1 hole,
