@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 
 #include "cspace/geometry/measure_2d.h"
 #include "cspace/geometry/precision.h"
@@ -115,6 +116,61 @@ Result<Cspace2> DiskRobotCspace(const std::vector<RoundedShape2>& obstacles,
   return UniteSums(std::move(out), std::move(sums), options);
 }
 
+// Location inputs of an error of BuildCspace2 over the obstacles `group`
+// (its obstacle j, robot and reference) renumbered for all n obstacles.
+Error Renumbered(Error e, const std::vector<std::size_t>& group, std::size_t n) {
+  for (Location& at : e.locations) {
+    const auto j = static_cast<std::size_t>(at.input);
+    if (at.input < 0) continue;
+    at.input = j < group.size()    ? static_cast<int>(group[j])
+               : j == group.size() ? RobotInput(n)
+                                   : ReferenceInput(n);
+  }
+  return e;
+}
+
+// A robot with a polygon core Q grown by r among obstacles with polygon
+// cores P_i grown by r_i: C_i = (P_i (+) (reference - Q)) (+) D_(r_i + r),
+// the offset of the core sums (BuildCspace2 over the obstacles of one
+// radius), each polygon's ConservativePolygon with the whole tolerance. The
+// core sums' vertices are rounded once (sums, crossings, the reflection),
+// which RoundingMargin covers.
+Result<Cspace2> RoundedRobotCspace(const std::vector<RoundedShape2>& obstacles,
+                                   const RoundedShape2& robot, Point2 reference, double tolerance,
+                                   double magnitude, const MinkowskiOptions& options) {
+  const std::size_t n = obstacles.size();
+  std::map<double, std::vector<std::size_t>> by_radius;
+  for (std::size_t i = 0; i < n; ++i) by_radius[obstacles[i].radius].push_back(i);
+  Cspace2 out;
+  out.obstacle_count = n;
+  out.curved = true;
+  out.curve_tolerance = tolerance;
+  PolygonSet pieces;
+  for (const auto& [radius, group] : by_radius) {
+    std::vector<PolygonWithHoles> cores;
+    for (std::size_t i : group) cores.push_back(obstacles[i].polygon);
+    auto sums = BuildCspace2(cores, robot.polygon, reference, options);
+    if (!sums.ok()) return Renumbered(sums.error(), group, n);
+    out.validate_ms += sums.value().validate_ms;
+    AddTotals(sums.value().totals, out.totals);
+    for (const PolygonWithHoles& core : sums.value().obstacles) {
+      auto p = ConservativePolygon(MakeRoundedPolygon(core, radius + robot.radius), tolerance,
+                                   magnitude, options, RobotInput(n));
+      if (!p.ok()) return p.error();
+      out.curve_bound = std::max(out.curve_bound, p.value().bound);
+      pieces.push_back(std::move(p.value().polygon));
+    }
+  }
+  if (pieces.size() <= 1) {
+    out.obstacles = std::move(pieces);
+    return out;
+  }
+  auto merged = UnionPolygons(pieces, options);
+  if (!merged.ok()) return merged.error();
+  out.obstacles = std::move(merged).value();
+  return out;
+}
+
 }  // namespace
 
 Result<Cspace2> BuildCurvedCspace2(const std::vector<RoundedShape2>& obstacles,
@@ -131,6 +187,30 @@ Result<Cspace2> BuildCurvedCspace2(const std::vector<RoundedShape2>& obstacles,
                            std::max(std::fabs(reference.x), std::fabs(reference.y));
   if (robot.core == RoundedShape2::Core::kPoint) {
     return DiskRobotCspace(obstacles, robot, reference, tolerance, magnitude, options);
+  }
+  const bool polygon_cores =
+      std::all_of(obstacles.begin(), obstacles.end(),
+                  [](const RoundedShape2& o) { return o.core == RoundedShape2::Core::kPolygon; });
+  if (polygon_cores && robot.core == RoundedShape2::Core::kPolygon && robot.radius > 0) {
+    auto valid = ValidateShape(robot, RobotInput(n));
+    if (!valid.ok()) return valid.error();
+    return RoundedRobotCspace(obstacles, robot, reference, tolerance, magnitude, options);
+  }
+  if (polygon_cores && robot.core == RoundedShape2::Core::kCurved) {
+    // Its region within its polygon's margin (half the tolerance to the
+    // polygon), then a rounded polygon robot with the rest.
+    auto valid = ValidateShape(robot, RobotInput(n));
+    if (!valid.ok()) return valid.error();
+    auto q = ConservativeCurvedPolygon(robot.curved_core, tolerance / 2, magnitude,
+                                       options.max_convolution_segments, RobotInput(n));
+    if (!q.ok()) return q.error();
+    const ConservativeCurved& c = q.value();
+    auto out = RoundedRobotCspace(obstacles, MakeRoundedPolygon(c.polygon, robot.radius + c.margin),
+                                  reference, tolerance - c.bound - c.margin, magnitude, options);
+    if (!out.ok()) return out.error();
+    out.value().curve_bound += c.bound + c.margin;
+    out.value().curve_tolerance = tolerance;
+    return out;
   }
   const double share = obstacles_curved && robot.curved() ? tolerance / 2 : tolerance;
 

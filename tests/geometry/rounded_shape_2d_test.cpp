@@ -431,6 +431,47 @@ TEST(CurvedCspace2, CapsuleRobotAndRoundedObstacleShareTheTolerance) {
   }
 }
 
+TEST(CurvedCspace2, ARoundedPolygonRobotIsTheOffsetOfTheCoreSums) {
+  // Rounded box obstacles (radius 0.5, and 0 for the second) and a rounded
+  // square robot [-0.25, 0.25]^2 of radius 0.25: C_i = (B_i (+) -Q) grown by
+  // r_i + 0.25, each with the whole tolerance.
+  const RoundedShape2 robot = MakeRoundedPolygon(Rectangle(-0.25, -0.25, 0.25, 0.25), 0.25);
+  auto cspace = BuildCurvedCspace2({MakeRoundedPolygon(Rectangle(0, 0, 2, 1), 0.5),
+                                    MakeRoundedPolygon(Rectangle(5, 0, 6, 1), 0)},
+                                   robot, {0, 0}, 1e-4);
+  ASSERT_TRUE(cspace.ok()) << cspace.error().message;
+  EXPECT_TRUE(cspace.value().curved);
+  EXPECT_LE(cspace.value().curve_bound, 1e-4);
+  ASSERT_EQ(cspace.value().obstacles.size(), 2u);
+  const RoundedShape2 exact[] = {MakeRoundedPolygon(Rectangle(-0.25, -0.25, 2.25, 1.25), 0.75),
+                                 MakeRoundedPolygon(Rectangle(4.75, -0.25, 6.25, 1.25), 0.25)};
+  for (const RoundedShape2& e : exact) {
+    for (const Point2& p : ExactSumPoints(e, 256)) {
+      EXPECT_TRUE(InsideOrOn(p, cspace.value().obstacles));
+    }
+  }
+  // Steiner areas: w h + 2 (w + h) r + pi r^2, plus at most the bound's worth.
+  auto area = [](double w, double h, double r) { return w * h + 2 * (w + h) * r + kPi * r * r; };
+  const double b = cspace.value().curve_bound;
+  EXPECT_GE(Area(cspace.value().obstacles), area(2.5, 1.5, 0.75) + area(1.5, 1.5, 0.25));
+  EXPECT_LE(Area(cspace.value().obstacles), area(2.5, 1.5, 0.75 + b) + area(1.5, 1.5, 0.25 + b));
+  // A curved ring robot (the unit disk as one arc) takes the same path, its
+  // polygon's bound and margin added to the offset's.
+  const RoundedShape2 ring = MakeCurvedShape({{ArcPiece({0, 0}, 1, 0, 2 * kPi)}, {}}, 0);
+  auto around =
+      BuildCurvedCspace2({MakeRoundedPolygon(Rectangle(0, 0, 2, 1), 0)}, ring, {0, 0}, 1e-4);
+  ASSERT_TRUE(around.ok()) << around.error().message;
+  EXPECT_LE(around.value().curve_bound, 1e-4);
+  EXPECT_GE(Area(around.value().obstacles), area(2, 1, 1));
+  EXPECT_LE(Area(around.value().obstacles), area(2, 1, 1 + around.value().curve_bound));
+  // An invalid robot core is named as the robot.
+  const RoundedShape2 bowtie = MakeRoundedPolygon({{{0, 0}, {1, 1}, {1, 0}, {0, 1}}, {}}, 0.1);
+  auto bad =
+      BuildCurvedCspace2({MakeRoundedPolygon(Rectangle(0, 0, 2, 1), 0)}, bowtie, {0, 0}, 1e-4);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error().locations.at(0).input, RobotInput(1));
+}
+
 TEST(CurvedCspace2, ADiskRobotGrowsEachObstacleByItsRadius) {
   // A rounded box (+) a disk robot: the offset of the box by 0.5 + 0.25,
   // one offset with the whole tolerance.
