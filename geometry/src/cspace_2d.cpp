@@ -24,10 +24,11 @@ void AddTotals(const MinkowskiStats& s, MinkowskiStats& totals) {
   totals.faces += s.faces;
 }
 
-// out with its obstacles the sums', united: one obstacle's sum is already
-// disjoint polygons, several may overlap (UnionPolygons).
-Result<Cspace2> UniteSums(Cspace2 out, PolygonSet sums, const MinkowskiOptions& options) {
-  if (out.obstacle_count <= 1) {
+// out with its obstacles the sums', united (UnionPolygons) unless they are
+// `disjoint` already (as one obstacle's sum is).
+Result<Cspace2> UniteSums(Cspace2 out, PolygonSet sums, bool disjoint,
+                          const MinkowskiOptions& options) {
+  if (disjoint) {
     out.obstacles = std::move(sums);
     return out;
   }
@@ -71,7 +72,8 @@ Result<Cspace2> BuildCspace2(const std::vector<PolygonWithHoles>& obstacles,
     AddTotals(sum.value().stats, out.totals);
     for (PolygonWithHoles& p : sum.value().polygons) sums.push_back(std::move(p));
   }
-  return UniteSums(std::move(out), std::move(sums), options);
+  const bool disjoint = out.obstacle_count <= 1;
+  return UniteSums(std::move(out), std::move(sums), disjoint, options);
 }
 
 double DefaultCurveTolerance(const std::vector<RoundedShape2>& obstacles,
@@ -113,7 +115,8 @@ Result<Cspace2> DiskRobotCspace(const std::vector<RoundedShape2>& obstacles,
     out.curve_bound = std::max(out.curve_bound, p.value().bound);
     sums.push_back(std::move(p.value().polygon));
   }
-  return UniteSums(std::move(out), std::move(sums), options);
+  const bool disjoint = out.obstacle_count <= 1;
+  return UniteSums(std::move(out), std::move(sums), disjoint, options);
 }
 
 // Location inputs of an error of BuildCspace2 over the obstacles `group`
@@ -161,14 +164,9 @@ Result<Cspace2> RoundedRobotCspace(const std::vector<RoundedShape2>& obstacles,
       pieces.push_back(std::move(p.value().polygon));
     }
   }
-  if (pieces.size() <= 1) {
-    out.obstacles = std::move(pieces);
-    return out;
-  }
-  auto merged = UnionPolygons(pieces, options);
-  if (!merged.ok()) return merged.error();
-  out.obstacles = std::move(merged).value();
-  return out;
+  // Offsets of one obstacle's disjoint core sums may overlap.
+  const bool disjoint = pieces.size() <= 1;
+  return UniteSums(std::move(out), std::move(pieces), disjoint, options);
 }
 
 }  // namespace

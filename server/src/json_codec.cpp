@@ -116,23 +116,35 @@ geometry::Ring DecodeRing(const Json& j, const std::string& pointer, std::size_t
 
 }  // namespace
 
-geometry::PolygonWithHoles DecodePolygon(const Json& j, const std::string& pointer,
-                                         std::size_t max_vertices) {
+namespace {
+
+// {"outer": ring, "holes": [ring, ...]} of either kind of ring (point lists
+// or pieces), decode_ring(json, pointer, budget) reading one.
+template <class Polygon, class DecodeOne>
+Polygon DecodeRings(const Json& j, const std::string& pointer, std::size_t max_vertices,
+                    DecodeOne decode_ring) {
   ObjectReader reader(j, pointer);
   std::size_t budget = max_vertices;
-  geometry::PolygonWithHoles polygon;
-  polygon.outer = DecodeRing(reader.Required("outer"), reader.PointerTo("outer"), budget);
+  Polygon polygon;
+  polygon.outer = decode_ring(reader.Required("outer"), reader.PointerTo("outer"), budget);
   if (const Json* holes = reader.Optional("holes")) {
     const std::string hp = reader.PointerTo("holes");
     if (!holes->is_array()) {
       throw SchemaViolation(hp, std::string("expected an array of rings, got ") + TypeName(*holes));
     }
     for (std::size_t h = 0; h < holes->size(); ++h) {
-      polygon.holes.push_back(DecodeRing((*holes)[h], hp + "/" + std::to_string(h), budget));
+      polygon.holes.push_back(decode_ring((*holes)[h], hp + "/" + std::to_string(h), budget));
     }
   }
   reader.Finish();
   return polygon;
+}
+
+}  // namespace
+
+geometry::PolygonWithHoles DecodePolygon(const Json& j, const std::string& pointer,
+                                         std::size_t max_vertices) {
+  return DecodeRings<geometry::PolygonWithHoles>(j, pointer, max_vertices, DecodeRing);
 }
 
 namespace {
@@ -258,19 +270,7 @@ geometry::CurvedRing DecodeCurvedRing(const Json& j, const std::string& pointer,
 // {"outer": [piece, ...], "holes": [[piece, ...], ...]}, every ring of pieces.
 geometry::CurvedPolygon2 DecodeCurvedPolygon(const Json& j, const std::string& pointer,
                                              std::size_t max_vertices) {
-  ObjectReader reader(j, pointer);
-  std::size_t budget = max_vertices;
-  geometry::CurvedPolygon2 polygon;
-  polygon.outer = DecodeCurvedRing(reader.Required("outer"), reader.PointerTo("outer"), budget);
-  if (const Json* holes = reader.Optional("holes")) {
-    const std::string hp = reader.PointerTo("holes");
-    if (!holes->is_array()) throw SchemaViolation(hp, "expected an array of rings");
-    for (std::size_t h = 0; h < holes->size(); ++h) {
-      polygon.holes.push_back(DecodeCurvedRing((*holes)[h], hp + "/" + std::to_string(h), budget));
-    }
-  }
-  reader.Finish();
-  return polygon;
+  return DecodeRings<geometry::CurvedPolygon2>(j, pointer, max_vertices, DecodeCurvedRing);
 }
 
 }  // namespace
