@@ -60,11 +60,20 @@ class Polygon:
         return cls(points_out(j["outer"]), [points_out(h) for h in j.get("holes", [])])
 
 
+def _is_pieces(ring) -> bool:
+    """Whether a ring is a list of pieces (line, arc, bspline dicts)."""
+    return isinstance(ring, (list, tuple)) and len(ring) > 0 and isinstance(ring[0], dict)
+
+
 def polygon_in(p) -> dict:
     """A polygon to send: a Polygon, a dict ``{"outer", "holes"?}``, or a
-    sequence (or (n, 2) array) of points taken as the outer ring."""
+    sequence (or (n, 2) array) of points taken as the outer ring. Rings of
+    pieces (see ``curved``) are sent as they are."""
     if isinstance(p, Polygon):
         return p.to_json()
+    if isinstance(p, dict) and (_is_pieces(p.get("outer"))
+                                or any(_is_pieces(h) for h in p.get("holes", []))):
+        return dict(p)
     if isinstance(p, dict):
         out = {"outer": points_in(p["outer"])}
         if p.get("holes"):
@@ -87,6 +96,41 @@ def capsule(a: Sequence[float], b: Sequence[float], radius: float) -> dict:
 def rounded(polygon, radius: float) -> dict:
     """The points within ``radius`` of a polygon (its offset)."""
     return {"polygon": polygon_in(polygon), "radius": float(radius)}
+
+
+def _point(p: Sequence[float]) -> list:
+    return [float(p[0]), float(p[1])]
+
+
+def line(a: Sequence[float], b: Sequence[float]) -> dict:
+    """A straight piece of a curved ring, from a to b."""
+    return {"line": [_point(a), _point(b)]}
+
+
+def arc(center: Sequence[float], radius: float, start: float, end: float,
+        ccw: bool = True) -> dict:
+    """A circular piece: from angle ``start`` to ``end`` (radians),
+    counter-clockwise unless ``ccw`` is False; equal angles are the circle."""
+    return {"arc": {"center": _point(center), "radius": float(radius), "start": float(start),
+                    "end": float(end), "ccw": bool(ccw)}}
+
+
+def bspline(degree: int, knots: Sequence[float], points, weights=None) -> dict:
+    """A clamped (rational, with ``weights``) B-spline piece."""
+    piece = {"degree": int(degree), "knots": [float(k) for k in knots],
+             "points": points_in(points)}
+    if weights is not None:
+        piece["weights"] = [float(w) for w in weights]
+    return {"bspline": piece}
+
+
+def curved(outer, holes=()) -> dict:
+    """A region bounded by rings of pieces (``line``, ``arc``, ``bspline``),
+    each piece starting where the previous ends; either orientation."""
+    out = {"outer": list(outer)}
+    if holes:
+        out["holes"] = [list(h) for h in holes]
+    return out
 
 
 def shape_in(p) -> dict:

@@ -117,6 +117,27 @@ def test_curved_shapes_2d(client):
     assert e.value.errors[0].pointer == "/robot/disk"
 
 
+def test_rings_of_pieces_2d(client):
+    # A stadium of lines and half circles (+) a unit square: convex, so its
+    # area is A + w_x + w_y + 1 = (4 + pi) + 4 + 2 + 1, from above.
+    stadium = cspace.curved([cspace.line((1, 0), (3, 0)),
+                             cspace.arc((3, 1), 1, -math.pi / 2, math.pi / 2),
+                             cspace.line((3, 2), (1, 2)),
+                             cspace.arc((1, 1), 1, math.pi / 2, 3 * math.pi / 2)])
+    m = client.minkowski_2d(stadium, box(0, 0, 1, 1), tolerance=1e-5)
+    assert m.curved["conservative"] and m.curved["bound"] <= 1e-5
+    exact = 11 + math.pi
+    assert exact <= m.area <= exact + (8 + 2 * math.pi) * m.curved["bound"] + 1e-9
+    blob = cspace.curved([cspace.bspline(3, [0, 0, 0, 0, 1, 2, 3, 3, 3, 3],
+                                         [(1, 0), (1, -1), (-1, -1), (-1, 1), (1, 1), (1, 0)])])
+    c = client.cspace_2d([blob], cspace.disk(0.1), tolerance=1e-4)
+    assert c.curved["bound"] <= 1e-4 and c.area > 0
+    broken = cspace.curved([cspace.line((0, 0), (1, 0)), cspace.line((1, 0.5), (0, 0))])
+    with pytest.raises(cspace.InvalidGeometry) as e:
+        client.cspace_2d([broken], cspace.disk(0.1))
+    assert e.value.errors[0].pointer == "/obstacles/0/outer/1"
+
+
 def test_turning_robot_se2(client):
     # A rod 1.6 long turns the corner of a 1-wide L corridor; one 3.0 long cannot.
     walls = [box(-1, -1, 11, 0), box(-1, 1, 9, 11), box(10, 0, 11, 11), box(-1, 0, 0, 1),
