@@ -220,11 +220,21 @@ std::optional<Error> AddSegment(const Bezier2& seg, int piece, double tolerance,
     const Part part = stack.back();
     stack.pop_back();
     const Bezier2 sub = part.u0 == 0 && part.u1 == 1 ? seg : SubCurve(seg, part.u0, part.u1);
+    // w: the largest control point distance from the chord. With every
+    // control point on one side of it the curve and the chord bound the part
+    // of the hull the walk does not touch, so a walk point is within w of the
+    // curve (its way to the chord crosses the curve); otherwise it is within
+    // w of a chord point, which is within w of the curve (the curve crosses
+    // the chord's normal there).
     double w = 0;
+    int left = 0, right = 0;
     for (const Point2& p : sub.points) {
       w = std::max(w, DistToSegment(p, sub.points.front(), sub.points.back()));
+      const int o = Orientation(sub.points.front(), sub.points.back(), p);
+      left += o > 0, right += o < 0;
     }
-    if (2 * w <= tolerance) {
+    const double bound = left == 0 || right == 0 ? w : 2 * w;
+    if (bound <= tolerance) {
       std::vector<Point2> walk = HullWalk(sub);
       if (!walk.empty()) {
         if (out->points.size() + walk.size() > max_vertices) {
@@ -236,7 +246,7 @@ std::optional<Error> AddSegment(const Bezier2& seg, int piece, double tolerance,
         }
         out->points.insert(out->points.end(), walk.begin(), walk.end());
         out->pieces.insert(out->pieces.end(), walk.size(), piece);
-        out->bound = std::max(out->bound, 2 * w);
+        out->bound = std::max(out->bound, bound);
         continue;
       }
     }
@@ -251,6 +261,39 @@ std::optional<Error> AddSegment(const Bezier2& seg, int piece, double tolerance,
     stack.push_back({part.u0, mid, part.depth + 1});
   }
   return std::nullopt;
+}
+
+// Drops a vertex within tolerance x 2^-30 (or 64 ulps of its coordinates,
+// whichever is more) of the line through its neighbours and on the region's
+// side of it (exact orientation), never two
+// in a row: the walk touches a curve at a segment's end between two hull
+// vertices on its tangent, so about half the vertices go. Each new edge
+// passes outside the one vertex it skips, within that height of the old
+// walk, which the bound takes in.
+void DropFlatVertices(double tolerance, Walk* walk) {
+  const std::size_t n = walk->points.size();
+  std::vector<Point2> points;
+  std::vector<int> pieces;
+  double added = 0;
+  bool dropped = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point2& v = walk->points[i];
+    const Point2& prev = points.empty() ? walk->points[n - 1] : points.back();
+    const Point2& next = walk->points[(i + 1) % n];
+    const double h = DistToSegment(v, prev, next);
+    const double flat = std::max(tolerance * 0x1p-30, 0x1p-46 * MaxAbs(v));
+    if (!dropped && i > 0 && i + 1 < n && h <= flat && Orientation(prev, next, v) >= 0) {
+      added = std::max(added, h);
+      dropped = true;
+      continue;
+    }
+    dropped = false;
+    points.push_back(v);
+    pieces.push_back(walk->pieces[i]);
+  }
+  walk->points = std::move(points);
+  walk->pieces = std::move(pieces);
+  walk->bound += added;
 }
 
 Bezier2 Reversed(Bezier2 c) {
@@ -280,7 +323,10 @@ Result<Walk> RingWalk(const CurvedRing& ring, bool hole, double tolerance, std::
     for (const auto& [seg, piece] : segs) {
       if (auto e = AddSegment(seg, piece, tolerance, max_vertices, input_id, &walk)) return *e;
     }
-    if (walk.points.size() >= 3 && (SignedArea(walk.points) > 0) != hole) return walk;
+    if (walk.points.size() >= 3 && (SignedArea(walk.points) > 0) != hole) {
+      DropFlatVertices(tolerance, &walk);
+      return walk;
+    }
     if (attempt == 1) return walk;  // no area either way: ValidatePolygon names it
     std::reverse(segs.begin(), segs.end());
     for (auto& [seg, piece] : segs) seg = Reversed(std::move(seg));

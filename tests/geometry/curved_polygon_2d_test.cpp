@@ -70,6 +70,13 @@ TEST(CurvedPolygon, DiskAreaAndVerticesAreWithinTheBound) {
       EXPECT_GE(Dist(v, {1, 2}), 3 - c.margin);
       EXPECT_LE(Dist(v, {1, 2}), 3 + c.bound + c.margin);
     }
+    // Within 4x the fewest sides of a circumscribed polygon at this bound
+    // (pi / acos(r / (r + tol))): the chord bound is twice that polygon's
+    // error (sqrt 2 more pieces), halving overshoots by up to 2, and a few
+    // tangent points stay where rounding puts them outside their line; the
+    // tangent points of the walk are otherwise dropped (without that, 6x).
+    EXPECT_LE(static_cast<double>(c.polygon.outer.size()), 4 * kPi / std::acos(3 / (3 + tol)))
+        << tol;
     for (int k = 0; k < 2000; ++k) {
       const double a = 2 * kPi * k / 2000;
       EXPECT_TRUE(Covered({1 + 3 * std::cos(a), 2 + 3 * std::sin(a)}, c.polygon, c.margin));
