@@ -7,12 +7,14 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include "cspace/geometry/cspace_2d.h"
 #include "cspace/geometry/curved_polygon_2d.h"
 #include "cspace/geometry/measure_2d.h"
 #include "cspace/geometry/predicates_2d.h"
 #include "cspace/geometry/rounded_shape_2d.h"
+#include "seed_curves.h"
 
 namespace cspace::geometry {
 namespace {
@@ -185,6 +187,166 @@ TEST(CurvedPolygon, ErrorsNameThePiece) {
 
   auto many = ConservativeCurvedPolygon(Disk({0, 0}, 1), 1e-12, 0, 100, 0);
   EXPECT_EQ(many.error().status, Status::kLimitExceeded);
+}
+
+}  // namespace
+}  // namespace cspace::geometry
+
+namespace cspace::geometry {
+namespace {
+
+// Eq. 12 of Lee, Kim & Elber: the boundary of (a cos t, b sin t) (+)
+// (p cos s, q sin s), both centred at the origin.
+Point2 Eq12(double a, double b, double p, double q, double t) {
+  const double k = a * q / (b * p);
+  const double r = std::sqrt(k * k * std::sin(t) * std::sin(t) + std::cos(t) * std::cos(t));
+  return {a * std::cos(t) + p * std::cos(t) / r, b * std::sin(t) + q * k * std::sin(t) / r};
+}
+
+TEST(CurvedPolygon, EllipsePlusEllipseHoldsEquation12sCurve) {
+  // Two ellipses as rings of rational quadratic B-splines; the robot is
+  // centrally symmetric, so the C-obstacle is the sum, bounded by eq. 12.
+  const RoundedShape2 o = MakeCurvedShape({{SplinePiece(testing::Ellipse({0, 0}, 2, 3))}, {}}, 0);
+  const RoundedShape2 r = MakeCurvedShape({{SplinePiece(testing::Ellipse({0, 0}, 4, 2))}, {}}, 0);
+  for (double tol : {1e-2, 1e-5}) {
+    auto cs = BuildCurvedCspace2({o}, r, {0, 0}, tol);
+    ASSERT_TRUE(cs.ok()) << cs.error().message;
+    const double bound = cs.value().curve_bound;
+    EXPECT_LE(bound, tol);
+    ASSERT_EQ(cs.value().obstacles.size(), 1u);
+    const PolygonWithHoles& c = cs.value().obstacles[0];
+    Ring exact;
+    for (int k = 0; k < 20000; ++k) exact.push_back(Eq12(2, 3, 4, 2, 2 * kPi * k / 20000));
+    // Never under: every point of eq. 12 (within an ulp or two of the curve;
+    // the polygon keeps its rounding margin, some 1e-13, beyond it).
+    for (const Point2& p : exact) ASSERT_NE(LocatePoint(p, c.outer), PointLocation::kOutside);
+    // Within the bound: each vertex near the dense curve (its chords stray
+    // from it by under 1e-6).
+    for (const Point2& v : c.outer) EXPECT_LE(DistToRing(v, exact), bound + 1e-6) << tol;
+    EXPECT_GE(Area(c), std::fabs(SignedArea(exact)));
+  }
+}
+
+// A seeded corpus of rings of pieces: B-spline blobs (polynomial and
+// rational, cubic and quadratic), rounded rectangles of lines and arcs, and
+// disks with round holes; radii 0 to half their size, tolerances 1e-2 to
+// 1e-6 of it. Never under: points of each piece,
+// and those points moved by the radius (less 2^-30 of it, for the sample's own rounding) in eight
+// directions, lie inside; within the bound: vertices (200 spread along the
+// outer ring) are within radius + bound of the curve (projected onto it, to
+// 1e-12).
+TEST(CurvedPolygon, SeededCorpusNeverUnderAndWithinBound) {
+  std::mt19937 rng(1224);
+  std::uniform_real_distribution<double> u(0, 1);
+  int ok = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    CurvedPolygon2 shape;
+    const int kind = trial % 3;
+    if (kind == 0) {
+      BSpline2 s;
+      s.degree = 2 + trial % 2;
+      const int m = 6 + trial % 7;
+      for (int k = 0; k < m; ++k) {
+        const double a = 2 * kPi * k / m, rad = 0.7 + 0.3 * u(rng);
+        s.points.push_back({rad * std::cos(a), rad * std::sin(a)});
+      }
+      s.points.push_back(s.points.front());
+      if (trial % 4 == 0) {
+        for (std::size_t k = 0; k < s.points.size(); ++k) s.weights.push_back(0.5 + u(rng));
+        s.weights.back() = s.weights.front();
+      }
+      const int n = static_cast<int>(s.points.size());
+      for (int i = 0; i <= s.degree; ++i) s.knots.push_back(0);
+      for (int i = 1; i < n - s.degree; ++i) s.knots.push_back(i);
+      for (int i = 0; i <= s.degree; ++i) s.knots.push_back(n - s.degree);
+      shape.outer = {SplinePiece(s)};
+    } else if (kind == 1) {
+      const double w = 1 + u(rng), h = 0.5 + u(rng), c = 0.1 + 0.3 * u(rng);
+      shape.outer = {LinePiece({c, 0}, {w - c, 0}), ArcPiece({w - c, c}, c, -kPi / 2, kPi / 2),
+                     LinePiece({w, c}, {w, h - c}), ArcPiece({w - c, h - c}, c, 0, kPi / 2),
+                     LinePiece({w - c, h}, {c, h}), ArcPiece({c, h - c}, c, kPi / 2, kPi / 2),
+                     LinePiece({0, h - c}, {0, c}), ArcPiece({c, c}, c, kPi, kPi / 2)};
+    } else {
+      shape.outer = {ArcPiece({0, 0}, 1, u(rng), 2 * kPi)};
+      shape.holes = {{ArcPiece({0.2 * u(rng), 0}, 0.3 + 0.3 * u(rng), 0, -2 * kPi)}};
+    }
+    const double radius = trial % 5 == 0 ? 0.0 : 0.5 * u(rng);
+    const double tol = std::pow(10.0, -2 - 4 * u(rng));
+    const RoundedShape2 s = MakeCurvedShape(shape, radius);
+    auto c = ConservativePolygon(s, tol, 0, {}, 0);
+    if (!c.ok()) {
+      // A blob whose curve crosses itself is refused by name; nothing else.
+      EXPECT_EQ(c.error().status, Status::kSelfIntersection) << trial << ": " << c.error().message;
+      continue;
+    }
+    ++ok;
+    const ConservativePolygon2& cp = c.value();
+    EXPECT_LE(cp.bound, tol) << trial;
+    std::vector<Bezier2> segs;
+    for (const CurvedRing* ring : {&shape.outer, shape.holes.empty() ? nullptr : &shape.holes[0]}) {
+      if (!ring) continue;
+      for (const CurvePiece& p : *ring) {
+        for (Bezier2& b : PieceSegments(p)) segs.push_back(std::move(b));
+      }
+    }
+    for (const Bezier2& b : segs) {
+      for (int k = 0; k <= 16; ++k) {
+        const Point2 p = Evaluate(b, k / 16.0);
+        ASSERT_TRUE(Covered(p, cp.polygon, 0)) << trial;
+        for (int d = 0; d < 8 && radius > 0; ++d) {
+          const double a = kPi * d / 4, l = radius * (1 - 0x1p-30);
+          ASSERT_TRUE(Covered({p.x + l * std::cos(a), p.y + l * std::sin(a)}, cp.polygon, 0))
+              << trial;
+        }
+      }
+    }
+    // Each vertex within radius + bound of the curve: on every segment whose
+    // nearest of 256 samples could hide a nearer point (within the samples'
+    // spacing of the best), a ternary search along the sample's two
+    // neighbouring intervals.
+    std::vector<std::vector<Point2>> samples(segs.size());
+    std::vector<double> spacing(segs.size(), 0);
+    for (std::size_t j = 0; j < segs.size(); ++j) {
+      for (int k = 0; k <= 256; ++k) samples[j].push_back(Evaluate(segs[j], k / 256.0));
+      for (int k = 0; k < 256; ++k) {
+        spacing[j] = std::max(spacing[j], Dist(samples[j][k], samples[j][k + 1]));
+      }
+    }
+    auto refine = [&](Point2 v, std::size_t j, int arg) {
+      double lo = std::max(0, arg - 1) / 256.0, hi = std::min(256, arg + 1) / 256.0;
+      for (int it = 0; it < 80; ++it) {
+        const double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
+        if (Dist(v, Evaluate(segs[j], m1)) < Dist(v, Evaluate(segs[j], m2))) {
+          hi = m2;
+        } else {
+          lo = m1;
+        }
+      }
+      return Dist(v, Evaluate(segs[j], (lo + hi) / 2));
+    };
+    auto curve_distance = [&](Point2 v) {
+      std::vector<double> near(segs.size(), INFINITY);
+      std::vector<int> arg(segs.size(), 0);
+      double best = INFINITY;
+      for (std::size_t j = 0; j < segs.size(); ++j) {
+        for (int k = 0; k <= 256; ++k) {
+          const double d = Dist(v, samples[j][k]);
+          if (d < near[j]) near[j] = d, arg[j] = k;
+        }
+        best = std::min(best, near[j]);
+      }
+      double out = best;
+      for (std::size_t j = 0; j < segs.size(); ++j) {
+        if (near[j] <= best + spacing[j]) out = std::min(out, refine(v, j, arg[j]));
+      }
+      return out;
+    };
+    const std::size_t n = cp.polygon.outer.size(), step = std::max<std::size_t>(1, n / 200);
+    for (std::size_t i = 0; i < n; i += step) {
+      EXPECT_LE(curve_distance(cp.polygon.outer[i]), radius + cp.bound + 1e-12) << trial;
+    }
+  }
+  EXPECT_GE(ok, 250);
 }
 
 }  // namespace
