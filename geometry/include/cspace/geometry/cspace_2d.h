@@ -59,10 +59,15 @@ Result<Cspace2> BuildCspace2(const std::vector<PolygonWithHoles>& obstacles,
 // contains it and lies within curve_bound <= tolerance of it. A disk robot
 // (a point core) makes each C-obstacle one shape, obstacle i moved by
 // reference - centre with radius r_i + r_R, whose ConservativePolygon (the
-// offset curve of a polygon core) has the whole tolerance. Otherwise each
-// curved shape is made a polygon and BuildCspace2 sums them: the tolerance
-// goes to the robot alone, or the obstacles alone, when only one side is
-// curved, and half to each when both are. The rounding margin of each
+// offset curve of a polygon core) has the whole tolerance. A rounded
+// polygon robot (core Q, radius r) among obstacles with polygon cores P_i
+// (radii r_i) makes each C-obstacle the offset of the core sum,
+// (P_i (+) (reference - Q)) (+) D_(r_i + r), again with the whole tolerance;
+// a curved ring robot there is first its ConservativeCurvedPolygon (half
+// the tolerance) and then such a rounded polygon. Otherwise each curved
+// shape is made a polygon and BuildCspace2 sums them: the tolerance goes to
+// the robot alone, or the obstacles alone, when only one side is curved,
+// and half to each when both are. The rounding margin of each
 // conservative polygon is taken at the whole scene's magnitude, so it covers
 // the reflection and sum as well (RoundingMargin); the crossing points of
 // overlapping C-obstacles are constructions, as in UnionPolygons.

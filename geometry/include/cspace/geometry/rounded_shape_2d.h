@@ -128,7 +128,10 @@ double RoundingMargin(double magnitude);
 // later roundings that RoundingMargin covers (and the construction's own,
 // about 2 ulps a vertex).
 //
-// Cores: a point or segment gives the convex hull of the rounded vertices of
+// Cores: a curved core (rings of pieces) is first its
+// ConservativeCurvedPolygon at half the tolerance, then a polygon core grown
+// by the radius plus that polygon's rounding margin with the rest; the
+// bounds add. A point or segment gives the convex hull of the rounded vertices of
 // its disk polygon (CircumscribedDisk) at each end (exact orientation
 // predicates). A polygon core is validated (errors name input_id, its rings
 // and vertices); holes with area at most pi outer^2 (outer = shape.radius
@@ -138,7 +141,10 @@ double RoundingMargin(double magnitude);
 // convex vertex tangent pieces of the circle of at most 2 pi / n radians (n
 // the disk polygon's sides), so every piece lies outside the disk and within
 // the disk polygon's outer radius of the vertex; at a reflex vertex the two
-// radii through it (Chen & McMains 2005). Each replacement only raises
+// radii through it (Chen & McMains 2005), left out of the reduced curve
+// unless the corner's offset edges cross by less than 2^-40 of its
+// magnitude (a nearly straight corner, or a radius far below the edges),
+// where rounding could part them. Each replacement only raises
 // winding numbers, so the winding >= 1 region (built as MinkowskiSum builds
 // one: reduced curve, interior pruning by translates of the core by points
 // of the disk, exact face tests against the full curve) contains the exact
