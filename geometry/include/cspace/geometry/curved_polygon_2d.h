@@ -94,22 +94,27 @@ struct ConservativeCurved {
 // `tolerance` > 0: each ring oriented with the region on its left (reversed
 // when its polyline's area says so), each Bezier segment halved until the
 // counter-clockwise walk of its control points' hull from its first point to
-// its last has its points within tolerance of the segment (bounded by twice
-// the largest distance of a control point from the chord: the walk lies in
-// the hull, which lies within that distance of the chord, and every chord
-// point is within it of the segment, which crosses the chord's normal
-// there), a segment's ends being hull vertices. The sub-segments are cut
-// from the segment itself (two de Casteljau passes), so each control point
-// carries a fixed rounding however deep the halving: margin = (8 d + 16) x
-// 2^-52 x magnitude x (largest / smallest weight), magnitude at least the
-// polygon's. The polylines joined form a polygon with holes, validated;
-// errors then name the pieces of the vertices that ValidatePolygon names
-// ("at this tolerance").
+// its last has its points within tolerance of the segment, a segment's ends
+// being hull vertices. The walk's bound is w, the largest distance of a
+// control point from the chord, when all control points lie on one side of
+// the chord (the curve then separates the walk from the chord inside the
+// hull), else 2 w (the walk is within w of the chord, and every chord point
+// within w of the segment, which crosses the chord's normal there). A walk
+// vertex on the region's side of its neighbours' line and within tolerance
+// x 2^-30 (or 64 ulps) of it is dropped, never two in a row, its height
+// added to the bound (the tangent points between hull vertices: about half
+// the vertices). The sub-segments are cut from the segment itself (two de
+// Casteljau passes), so each control point carries a fixed rounding however
+// deep the halving: margin = (8 d + 16) x 2^-52 x magnitude x (largest /
+// smallest weight), magnitude at least the polygon's. The polylines joined
+// form a polygon with holes, validated; errors then name the pieces of the
+// vertices that ValidatePolygon names ("at this tolerance").
 // Errors: kLimitExceeded (Limit::kConvolutionSegments: the vertices feed
 // the offset curve and the convolution) past max_vertices;
 // kPrecisionExceeded when a segment does not settle by 2^-40 of its
-// parameter; ValidatePolygon's. Cost: O(segments x log(1 / tolerance) x d^2)
-// and the validation's O(n log n) in the output vertices n.
+// parameter; ValidatePolygon's. Cost: O(n d^2) for the n sub-segments made,
+// about sqrt(length x curvature / tolerance) a segment since w shrinks with
+// the square of the parameter step, and the validation's O(n log n).
 Result<ConservativeCurved> ConservativeCurvedPolygon(const CurvedPolygon2& polygon,
                                                      double tolerance, double magnitude,
                                                      std::size_t max_vertices, int input_id);
