@@ -177,6 +177,12 @@ Bezier2 SubCurve(const Bezier2& c, double u0, double u1) {
   return FromHomogeneous(mid, c.rational());
 }
 
+Bezier2 Reversed(Bezier2 c) {
+  std::reverse(c.points.begin(), c.points.end());
+  std::reverse(c.weights.begin(), c.weights.end());
+  return c;
+}
+
 Bezier2 Elevated(const Bezier2& c, int degree) {
   std::vector<H> h = Homogeneous(c);
   for (int d = c.degree(); d < degree; ++d) {

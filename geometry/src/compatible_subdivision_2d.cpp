@@ -119,12 +119,6 @@ Result<std::vector<Piece>> Pieces(const BSpline2& curve, int input_id) {
   return out;
 }
 
-Bezier2 Reversed(Bezier2 c) {
-  std::reverse(c.points.begin(), c.points.end());
-  std::reverse(c.weights.begin(), c.weights.end());
-  return c;
-}
-
 // The piece restricted to the tangent angles [lo, hi] (absolute, lo < hi,
 // within the piece's range), oriented so its angle increases with u when
 // `increasing`.

@@ -56,6 +56,12 @@ Point2 PieceEnd(const CurvePiece& p) {
   return {};
 }
 
+// An arc's rational quadratic segments: one per pi/2 of its sweep (or part).
+std::size_t ArcSegmentCount(double sweep) {
+  return std::max<std::size_t>(
+      1, static_cast<std::size_t>(std::ceil(std::fabs(sweep) / (std::numbers::pi / 2) - 1e-12)));
+}
+
 std::optional<Error> ValidatePiece(const CurvePiece& p, int input_id, int ring, int index) {
   auto fail = [&](Status s, const std::string& m) {
     return PieceError(s, "piece " + std::to_string(index) + ": " + m, input_id, ring, index);
@@ -135,10 +141,9 @@ std::vector<Bezier2> PieceSegments(const CurvePiece& p) {
       return {b};
     }
     case CurvePiece::Kind::kArc: {
-      const int parts = std::max(
-          1, static_cast<int>(std::ceil(std::fabs(p.sweep) / (std::numbers::pi / 2) - 1e-12)));
+      const auto parts = static_cast<double>(ArcSegmentCount(p.sweep));
       std::vector<Bezier2> out;
-      for (int k = 0; k < parts; ++k) {
+      for (double k = 0; k < parts; ++k) {
         out.push_back(CircularArc(p.center, p.radius, p.start + p.sweep * k / parts,
                                   p.start + p.sweep * (k + 1) / parts));
       }
@@ -296,12 +301,6 @@ void DropFlatVertices(double tolerance, Walk* walk) {
   walk->bound += added;
 }
 
-Bezier2 Reversed(Bezier2 c) {
-  std::reverse(c.points.begin(), c.points.end());
-  std::reverse(c.weights.begin(), c.weights.end());
-  return c;
-}
-
 // A ring's walk with the region on its left: counter-clockwise for the outer
 // ring, clockwise for a hole (the ring reversed when its walk's area says
 // otherwise). Also the ring's degree and weight ratio, for the margin.
@@ -456,7 +455,7 @@ std::size_t CurvedControlPoints(const CurvedPolygon2& polygon) {
     for (const CurvePiece& p : ring) {
       n += p.kind == CurvePiece::Kind::kLine      ? 2
            : p.kind == CurvePiece::Kind::kBSpline ? p.spline.points.size()
-                                                  : 3 * PieceSegments(p).size();
+                                                  : 3 * ArcSegmentCount(p.sweep);
     }
   };
   add_ring(polygon.outer);

@@ -103,7 +103,6 @@ TEST(CurvedPolygon, ARoundHoleShrinksTheHoleNotTheSolid) {
 
 TEST(CurvedPolygon, BlobPointsAreCoveredAndVerticesNearTheCurve) {
   const CurvedPolygon2 blob = Blob();
-  const Bezier2 dummy;
   for (double tol : {1e-2, 1e-5}) {
     auto r = ConservativeCurvedPolygon(blob, tol, 0, 1 << 20, 0);
     ASSERT_TRUE(r.ok()) << r.error().message;

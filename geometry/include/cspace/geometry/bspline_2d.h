@@ -57,6 +57,9 @@ CurveJet EvaluateJet(const Bezier2& curve, double u);
 // [0, 1] (de Casteljau subdivision): the same trace. O(d^2).
 Bezier2 SubCurve(const Bezier2& curve, double u0, double u1);
 
+// The same trace run backwards (control points and weights reversed). O(d).
+Bezier2 Reversed(Bezier2 curve);
+
 // The same curve written with degree `degree` >= curve.degree() (degree
 // elevation, repeated). O(d^2).
 Bezier2 Elevated(const Bezier2& curve, int degree);
