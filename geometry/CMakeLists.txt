@@ -41,6 +41,7 @@ add_library(cspace_geometry
   src/compatible_subdivision_2d.cpp
   src/curve_convolution_2d.cpp
   src/curved_polygon_2d.cpp
+  src/offset_pieces_2d.cpp
 )
 add_library(cspace::geometry ALIAS cspace_geometry)
 set_target_properties(cspace_geometry PROPERTIES EXPORT_NAME geometry)

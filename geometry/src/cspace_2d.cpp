@@ -86,6 +86,14 @@ double DefaultCurveTolerance(const std::vector<RoundedShape2>& obstacles,
 
 namespace {
 
+// The offsets kept when every one is known (radius above 0).
+void KeepOffsets(std::vector<RoundedShape2> offsets, double magnitude, Cspace2& out) {
+  const bool all = std::all_of(offsets.begin(), offsets.end(),
+                               [](const RoundedShape2& s) { return s.radius > 0; });
+  if (all) out.offsets = std::move(offsets);
+  out.magnitude = magnitude;
+}
+
 // A disk robot (a point core at c): C_i = O_i (+) (reference - c) (+) D_r is
 // obstacle i moved by reference - c with its radius grown by r, one shape
 // whose conservative polygon is the C-obstacle itself: the offset curve of
@@ -105,6 +113,7 @@ Result<Cspace2> DiskRobotCspace(const std::vector<RoundedShape2>& obstacles,
   out.curved = true;
   out.curve_tolerance = tolerance;
   PolygonSet sums;
+  std::vector<RoundedShape2> offsets;
   for (std::size_t i = 0; i < n; ++i) {
     // The translation's rounding is one of those RoundingMargin covers.
     RoundedShape2 c = Translated(obstacles[i], t);
@@ -114,7 +123,9 @@ Result<Cspace2> DiskRobotCspace(const std::vector<RoundedShape2>& obstacles,
     out.validate_ms += p.value().validate_ms;
     out.curve_bound = std::max(out.curve_bound, p.value().bound);
     sums.push_back(std::move(p.value().polygon));
+    offsets.push_back(std::move(p.value().offset));
   }
+  KeepOffsets(std::move(offsets), magnitude, out);
   const bool disjoint = out.obstacle_count <= 1;
   return UniteSums(std::move(out), std::move(sums), disjoint, options);
 }
@@ -149,6 +160,7 @@ Result<Cspace2> RoundedRobotCspace(const std::vector<RoundedShape2>& obstacles,
   out.curved = true;
   out.curve_tolerance = tolerance;
   PolygonSet pieces;
+  std::vector<RoundedShape2> offsets;
   for (const auto& [radius, group] : by_radius) {
     std::vector<PolygonWithHoles> cores;
     for (std::size_t i : group) cores.push_back(obstacles[i].polygon);
@@ -162,8 +174,10 @@ Result<Cspace2> RoundedRobotCspace(const std::vector<RoundedShape2>& obstacles,
       if (!p.ok()) return p.error();
       out.curve_bound = std::max(out.curve_bound, p.value().bound);
       pieces.push_back(std::move(p.value().polygon));
+      offsets.push_back(std::move(p.value().offset));
     }
   }
+  KeepOffsets(std::move(offsets), magnitude, out);
   // Offsets of one obstacle's disjoint core sums may overlap.
   const bool disjoint = pieces.size() <= 1;
   return UniteSums(std::move(out), std::move(pieces), disjoint, options);
@@ -231,6 +245,12 @@ Result<Cspace2> BuildCurvedCspace2(const std::vector<RoundedShape2>& obstacles,
   out.curve_bound = out.curved ? obstacle_bound + r.value().bound : 0.0;
   out.curve_tolerance = out.curved ? tolerance : 0.0;
   return out;
+}
+
+OffsetPieces CurvedObstacles(const Cspace2& cspace) {
+  // Without the offsets nothing is certified: every ring as its edges.
+  return OffsetBoundaryPieces(cspace.offsets, cspace.obstacles, cspace.curve_bound,
+                              cspace.magnitude);
 }
 
 }  // namespace cspace::geometry

@@ -366,6 +366,7 @@ Result<ConservativePolygon2> CurvedCorePolygon(const RoundedShape2& shape, doubl
   if (!grown.ok()) return grown.error();
   ConservativePolygon2 out = std::move(grown).value();
   out.bound += p.bound + p.margin;
+  out.offset = {};  // an offset of the curve's polygon, not of the shape
   out.validate_ms += validate_ms;
   return out;
 }
@@ -377,7 +378,9 @@ Result<ConservativePolygon2> ConservativePolygon(const RoundedShape2& input, dou
                                                  int input_id) {
   using Core = RoundedShape2::Core;
   if (input.core == Core::kPolygon && input.radius == 0) {
-    return ConservativePolygon2{input.polygon, 0.0, 0};
+    ConservativePolygon2 out;
+    out.polygon = input.polygon;
+    return out;
   }
   if (input.core == Core::kCurved) {
     return CurvedCorePolygon(input, tolerance, magnitude, options, input_id);
@@ -414,6 +417,7 @@ Result<ConservativePolygon2> ConservativePolygon(const RoundedShape2& input, dou
     // angle: its vertices' radius, disk.outer, bounds theirs.
     const double step = 2 * std::numbers::pi / static_cast<double>(out.disk_vertices);
     const PolygonWithHoles filled = FillHolesBelow(shape.polygon, outer);
+    out.offset = MakeRoundedPolygon(filled, shape.radius);
     // The curves' vertices are the convolution's segments: the same budget.
     std::size_t left = options.max_convolution_segments;
     bool over = false;
@@ -453,6 +457,7 @@ Result<ConservativePolygon2> ConservativePolygon(const RoundedShape2& input, dou
     out.polygon = std::move(region.value().front());
     return out;
   }
+  out.offset = shape;
   // A point or segment core: the hull of the disk polygon at each end. The
   // rounding of a + u is one of those RoundingMargin covers.
   std::vector<Point2> points;

@@ -10,6 +10,7 @@
 
 #include "cspace/geometry/cspace_2d.h"
 #include "cspace/geometry/measure_2d.h"
+#include "cspace/geometry/offset_pieces_2d.h"
 #include "cspace/geometry/predicates_2d.h"
 #include "cspace/geometry/rounded_shape_2d.h"
 #include "cspace/geometry/validate_2d.h"
@@ -503,6 +504,272 @@ TEST(CurvedCspace2, ARobotErrorNamesTheRobot) {
                                    MakeDisk({0, 0}, -1), {0, 0}, 1e-6);
   ASSERT_FALSE(cspace.ok());
   EXPECT_EQ(cspace.error().locations.at(0).input, RobotInput(1));
+}
+
+// --- C-obstacles as lines and exact arcs (OffsetBoundaryPieces) ---
+
+// Points along a line or arc piece, its ends included.
+std::vector<Point2> PiecePoints(const CurvePiece& p, int per_piece) {
+  std::vector<Point2> out;
+  for (int k = 0; k <= per_piece; ++k) {
+    const double t = static_cast<double>(k) / per_piece;
+    if (p.kind == CurvePiece::Kind::kLine) {
+      out.push_back({p.a.x + t * (p.b.x - p.a.x), p.a.y + t * (p.b.y - p.a.y)});
+    } else {
+      const double a = p.start + t * p.sweep;
+      out.push_back({p.center.x + p.radius * std::cos(a), p.center.y + p.radius * std::sin(a)});
+    }
+  }
+  return out;
+}
+
+// The winding number of a ring of lines and arcs about p, written here
+// apart from the code under test: each arc cut into pieces of at most
+// pi / 16, a piece's chord angle corrected by a turn when p lies between
+// the chord and the arc (inside the circle, right of the chord).
+double CurvedWinding(const Point2& p, const CurvedRing& ring) {
+  double turn = 0;
+  auto chord = [&](Point2 a, Point2 b) {
+    const double ax = a.x - p.x, ay = a.y - p.y, bx = b.x - p.x, by = b.y - p.y;
+    return std::atan2(ax * by - ay * bx, ax * bx + ay * by);
+  };
+  for (const CurvePiece& piece : ring) {
+    if (piece.kind == CurvePiece::Kind::kLine) {
+      turn += chord(piece.a, piece.b);
+      continue;
+    }
+    const int parts = static_cast<int>(std::ceil(std::fabs(piece.sweep) / (kPi / 16)));
+    const Point2& c = piece.center;
+    const bool in_circle = std::hypot(p.x - c.x, p.y - c.y) < piece.radius;
+    for (int k = 0; k < parts; ++k) {
+      const double t0 = piece.start + piece.sweep * k / parts;
+      const double t1 = piece.start + piece.sweep * (k + 1) / parts;
+      const Point2 a{c.x + piece.radius * std::cos(t0), c.y + piece.radius * std::sin(t0)};
+      const Point2 b{c.x + piece.radius * std::cos(t1), c.y + piece.radius * std::sin(t1)};
+      turn += chord(a, b);
+      const double side = (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
+      if (in_circle && side < 0) turn += 2 * kPi;
+    }
+  }
+  return turn / (2 * kPi);
+}
+
+// Within `near` of a piece of the region's boundary, or inside it.
+bool InsideOrOnPieces(const Point2& p, const std::vector<CurvedPolygon2>& region, double near) {
+  for (const CurvedPolygon2& c : region) {
+    // Outside the outer ring's box (arcs: their whole circles) and not near it.
+    Box2 box{INFINITY, INFINITY, -INFINITY, -INFINITY};
+    for (const CurvePiece& piece : c.outer) {
+      const Box2 b = piece.kind == CurvePiece::Kind::kLine
+                         ? BoundingBox(Ring{piece.a, piece.b})
+                         : Box2{piece.center.x - piece.radius, piece.center.y - piece.radius,
+                                piece.center.x + piece.radius, piece.center.y + piece.radius};
+      box = Union(box, b);
+    }
+    if (p.x < box.x0 - near || p.x > box.x1 + near || p.y < box.y0 - near || p.y > box.y1 + near)
+      continue;
+    double winding = 0;
+    std::vector<const CurvedRing*> rings = {&c.outer};
+    for (const CurvedRing& h : c.holes) rings.push_back(&h);
+    for (const CurvedRing* r : rings) {
+      for (const CurvePiece& piece : *r) {
+        if (piece.kind == CurvePiece::Kind::kLine && SegmentDistance(p, piece.a, piece.b) <= near)
+          return true;
+        if (piece.kind == CurvePiece::Kind::kArc) {
+          const double d = std::hypot(p.x - piece.center.x, p.y - piece.center.y);
+          const double along = std::atan2(p.y - piece.center.y, p.x - piece.center.x);
+          const double into = std::fmod(std::fmod(along - piece.start, 2 * kPi) + 2 * kPi, 2 * kPi);
+          if (std::fabs(d - piece.radius) <= near && into <= piece.sweep + 1e-12) return true;
+        }
+      }
+      winding += CurvedWinding(p, *r);
+    }
+    if (std::lround(winding) != 0) return true;
+  }
+  return false;
+}
+
+// The pieces' promises: every exact point of the union of `shapes` inside or
+// on them; every point of a piece outside the exact union (at least the
+// radius from every core) and within the bound of it; the rings valid as
+// input rings (joined to 1e-9 of their size).
+void ExpectPiecesConservative(const std::vector<RoundedShape2>& shapes, const OffsetPieces& pieces,
+                              double magnitude, const std::string& what, int per_circle = 16) {
+  for (const CurvedPolygon2& c : pieces.polygons) {
+    ASSERT_TRUE(ValidateCurvedPolygon(c, 0).ok()) << what;
+  }
+  const double near = 0x1p-40 * magnitude;
+  for (const RoundedShape2& s : shapes) {
+    for (const Point2& p : ExactSumPoints(s, per_circle)) {
+      ASSERT_TRUE(InsideOrOnPieces(p, pieces.polygons, near))
+          << what << ": exact point (" << p.x << ", " << p.y << ") outside";
+    }
+  }
+  for (const CurvedPolygon2& c : pieces.polygons) {
+    std::vector<const CurvedRing*> rings = {&c.outer};
+    for (const CurvedRing& h : c.holes) rings.push_back(&h);
+    for (const CurvedRing* r : rings) {
+      for (const CurvePiece& piece : *r) {
+        for (const Point2& x : PiecePoints(piece, 6)) {
+          double gap = INFINITY;  // how far outside the exact union x lies
+          for (const RoundedShape2& s : shapes) gap = std::min(gap, CoreDistance(x, s) - s.radius);
+          ASSERT_GE(gap, 0) << what << ": a piece's point inside the exact union";
+          ASSERT_LE(gap, pieces.bound) << what << ": a piece's point beyond the bound";
+        }
+      }
+    }
+  }
+}
+
+OffsetPieces PiecesOf(const Result<Cspace2>& cspace) {
+  EXPECT_TRUE(cspace.ok()) << cspace.error().message;
+  return CurvedObstacles(cspace.value());
+}
+
+TEST(OffsetPieces, ConvexPolygonPlusDiskIsItsEdgesAndArcs) {
+  std::mt19937_64 rng(7);
+  for (int n : {3, 7, 64, 1000}) {
+    const PolygonWithHoles core = testing::RandomConvexPolygon(rng, n, 2, 1, {1, -1});
+    const double r = 0.125;
+    auto cspace =
+        BuildCurvedCspace2({MakeRoundedPolygon(core, 0)}, MakeDisk({0, 0}, r), {0, 0}, 1e-6);
+    const OffsetPieces pieces = PiecesOf(cspace);
+    const std::size_t m = core.outer.size();
+    EXPECT_EQ(pieces.lines, m);
+    EXPECT_EQ(pieces.arcs, m);
+    EXPECT_EQ(pieces.line_rings, 0u);
+    EXPECT_LE(pieces.bound, 1e-12);
+    double perimeter = 0;
+    for (std::size_t i = 0; i < m; ++i) {
+      const Point2& a = core.outer[i];
+      const Point2& b = core.outer[(i + 1) % m];
+      perimeter += std::hypot(b.x - a.x, b.y - a.y);
+    }
+    const double exact = Area(core) + perimeter * r + kPi * r * r;
+    ASSERT_EQ(pieces.polygons.size(), 1u);
+    const double area = CurvedRingArea(pieces.polygons[0].outer);
+    EXPECT_GE(area, exact * (1 - 1e-13)) << n;
+    EXPECT_LE(area, exact * (1 + 1e-12)) << n;
+    ExpectPiecesConservative({MakeRoundedPolygon(core, r)}, pieces, 4,
+                             "convex " + std::to_string(n));
+  }
+}
+
+TEST(OffsetPieces, ReflexCornersGiveNoArcAndHolesKeepTheirs) {
+  // The L of DiskRobotAmongPolygonsIsTheirOffset: five convex corners, one
+  // reflex; area 3 + 8 r + (5 pi / 4 - 1) r^2.
+  const PolygonWithHoles l{{{3, 0}, {5, 0}, {5, 1}, {4, 1}, {4, 2}, {3, 2}}, {}};
+  const double r = 0.3;
+  const OffsetPieces pieces =
+      PiecesOf(BuildCurvedCspace2({MakeRoundedPolygon(l, 0)}, MakeDisk({0, 0}, r), {0, 0}, 1e-6));
+  EXPECT_EQ(pieces.arcs, 5u);
+  EXPECT_EQ(pieces.lines, 6u);
+  auto l_area = [](double t) { return 3 + 8 * t + (5 * kPi / 4 - 1) * t * t; };
+  EXPECT_GE(CurvedRingArea(pieces.polygons.at(0).outer), l_area(r) * (1 - 1e-14));
+  EXPECT_LE(CurvedRingArea(pieces.polygons.at(0).outer), l_area(r + pieces.bound) * (1 + 1e-14));
+  ExpectPiecesConservative({MakeRoundedPolygon(l, r)}, pieces, 5, "L", 64);
+  // A square ring: the hole's offset is a smaller square with square
+  // corners (its corners are reflex for the material).
+  const PolygonWithHoles frame = testing::SquareWithHoles(1, 10, 4);
+  const OffsetPieces framed = PiecesOf(
+      BuildCurvedCspace2({MakeRoundedPolygon(frame, 0)}, MakeDisk({0, 0}, 0.5), {0, 0}, 1e-6));
+  ASSERT_EQ(framed.polygons.size(), 1u);
+  ASSERT_EQ(framed.polygons[0].holes.size(), 1u);
+  EXPECT_EQ(framed.arcs, 4u);
+  EXPECT_EQ(framed.lines, 8u);
+  double area = CurvedRingArea(framed.polygons[0].outer);
+  for (const CurvedRing& h : framed.polygons[0].holes) area += CurvedRingArea(h);
+  // The outer square grown (100 + 40 t + pi t^2), less the 4 x 4 hole shrunk
+  // to (4 - 2 t)^2.
+  auto frame_area = [](double t) { return 100 + 40 * t + kPi * t * t - (4 - 2 * t) * (4 - 2 * t); };
+  EXPECT_GE(area, frame_area(0.5) * (1 - 1e-14));
+  EXPECT_LE(area, frame_area(0.5 + framed.bound) * (1 + 1e-14));
+  ExpectPiecesConservative({MakeRoundedPolygon(frame, 0.5)}, framed, 10, "frame", 64);
+}
+
+TEST(OffsetPieces, ADiskAmongDisksIsArcsOnly) {
+  const std::vector<RoundedShape2> disks = {MakeDisk({0, 0}, 1), MakeDisk({1.5, 0}, 0.5),
+                                            MakeDisk({10, 10}, 2)};
+  const OffsetPieces pieces =
+      PiecesOf(BuildCurvedCspace2(disks, MakeDisk({0, 0}, 0.25), {0, 0}, 1e-6));
+  EXPECT_EQ(pieces.lines, 0u);
+  EXPECT_EQ(pieces.arcs, 3u);  // two crossing circles, and a full one
+  std::vector<RoundedShape2> grown = disks;
+  for (RoundedShape2& d : grown) d.radius += 0.25;
+  ExpectPiecesConservative(grown, pieces, 13, "disks", 256);
+  // Two disks of radii 1.25 and 0.75, 1.5 apart, less their lens; and one of 2.25.
+  const double r1 = 1.25, r2 = 0.75, d = 1.5;
+  const double lens =
+      r1 * r1 * std::acos((d * d + r1 * r1 - r2 * r2) / (2 * d * r1)) +
+      r2 * r2 * std::acos((d * d + r2 * r2 - r1 * r1) / (2 * d * r2)) -
+      0.5 * std::sqrt((-d + r1 + r2) * (d + r1 - r2) * (d - r1 + r2) * (d + r1 + r2));
+  double area = 0;
+  for (const CurvedPolygon2& c : pieces.polygons) area += CurvedRingArea(c.outer);
+  const double exact = kPi * (r1 * r1 + r2 * r2 + 2.25 * 2.25) - lens;
+  EXPECT_GE(area, exact * (1 - 1e-14));
+  // Each radius grown by the bound adds at most the grown perimeters' worth.
+  EXPECT_LE(area, exact + 2 * kPi * (r1 + r2 + 2.25 + 1) * pieces.bound);
+}
+
+// The seeded corpus of SeededCorpusNeverUnderAndWithinBound as obstacles of
+// a disk robot, one to three at a time (their offsets overlap): both
+// promises on every case, the rings certified nearly always, and at most
+// three pieces per input vertex.
+TEST(OffsetPieces, SeededCorpusNeverUnderAndWithinBound) {
+  const unsigned seed = 20261225;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::size_t rings = 0, line_rings = 0, pieces_total = 0, vertices = 0;
+  int cases = 0;
+  for (int i = 0; i < 300; ++i) {
+    const double size = std::pow(10.0, -3 + 6 * u(rng));
+    const double radius = size * std::pow(10.0, -3 + 3.5 * u(rng));
+    const double tolerance = radius * std::pow(10.0, -2 - 7 * u(rng));
+    std::vector<RoundedShape2> obstacles;
+    for (int k = 0; k <= i % 3; ++k) {
+      const Vector2 at{size * 2 * (u(rng) - 0.5), size * 2 * (u(rng) - 0.5)};
+      PolygonWithHoles p;
+      switch ((i + k) % 5) {
+        case 0:
+          p = testing::RandomStar(rng, 8 + i % 40, size, 0.3, {0, 0}, 0.6);
+          break;
+        case 1:
+          p = testing::Comb(2 + i % 6, size / 10, size, size / 20);
+          break;
+        case 2:
+          p = testing::Spiral(1.5, 24, size / 10);
+          break;
+        case 3:
+          p = testing::SquareWithHoles(2 + i % 3, size, size / 8);
+          break;
+        default:
+          p = testing::RandomConvexPolygon(rng, 3 + i % 30, size, size / 3, {0, 0});
+      }
+      obstacles.push_back(Translated(MakeRoundedPolygon(std::move(p), 0), at));
+      if (k == 1 && i % 6 == 1) obstacles.back() = MakeDisk({at.x, at.y}, radius);
+    }
+    auto cspace = BuildCurvedCspace2(obstacles, MakeDisk({0, 0}, radius), {0, 0}, tolerance);
+    if (!cspace.ok() && cspace.error().status == Status::kLimitExceeded) continue;
+    ASSERT_TRUE(cspace.ok()) << "seed " << seed << " case " << i << ": " << cspace.error().message;
+    const OffsetPieces pieces = CurvedObstacles(cspace.value());
+    std::vector<RoundedShape2> exact = obstacles;
+    for (RoundedShape2& o : exact) {
+      o.radius += radius;
+      vertices += o.polygon.outer.size();
+      for (const Ring& h : o.polygon.holes) vertices += h.size();
+    }
+    ExpectPiecesConservative(exact, pieces, cspace.value().magnitude,
+                             "seed " + std::to_string(seed) + " case " + std::to_string(i), 4);
+    for (const CurvedPolygon2& c : pieces.polygons) rings += 1 + c.holes.size();
+    line_rings += pieces.line_rings;
+    pieces_total += pieces.lines + pieces.arcs;
+    ++cases;
+  }
+  EXPECT_GE(cases, 280);
+  std::printf("rings %zu, as lines %zu; pieces %zu for %zu input vertices\n", rings, line_rings,
+              pieces_total, vertices);
+  EXPECT_LE(line_rings * 50, rings);              // 98 % certified
+  EXPECT_LE(pieces_total, 3 * vertices + cases);  // 3 a vertex (and a disk's one)
 }
 
 }  // namespace

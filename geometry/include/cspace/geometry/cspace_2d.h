@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cspace/geometry/minkowski_sum_2d.h"
+#include "cspace/geometry/offset_pieces_2d.h"
 #include "cspace/geometry/result.h"
 #include "cspace/geometry/rounded_shape_2d.h"
 #include "cspace/geometry/types_2d.h"
@@ -31,7 +32,18 @@ struct Cspace2 {
   bool curved = false;
   double curve_bound = 0.0;
   double curve_tolerance = 0.0;
+  // When every C-obstacle is the offset of a point or polygon core (a disk
+  // robot; a rounded robot among polygons): those shapes, whose union the
+  // obstacles contain (ConservativePolygon2::offset), and the magnitude of
+  // the scene's coordinates. Empty otherwise.
+  std::vector<RoundedShape2> offsets;
+  double magnitude = 0.0;
 };
+
+// The C-obstacles as rings of lines and exact arcs (OffsetBoundaryPieces
+// over cspace.offsets); without offsets, every ring as its polygon's edges
+// (line_rings counts them all) with the bound curve_bound. O(that).
+OffsetPieces CurvedObstacles(const Cspace2& cspace);
 
 // The C-space of `robot` (reference point `reference`) among `obstacles`.
 //

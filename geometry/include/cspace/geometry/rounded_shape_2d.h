@@ -111,6 +111,11 @@ struct ConservativePolygon2 {
   double bound = 0.0;
   std::size_t disk_vertices = 0;  // sides of the circumscribed disk used
   double validate_ms = 0.0;       // of that, validating the shape (ValidateShape)
+  // The shape the polygon is an offset of, validated, holes filled as the
+  // polygon fills them (OffsetBoundaryPieces' input): a point, segment or
+  // polygon core with the shape's radius; radius 0 for a curved core or a
+  // radius of 0.
+  RoundedShape2 offset;
 };
 
 // Distance that covers rounding to doubles near `magnitude` in the steps a
