@@ -49,6 +49,23 @@ Json CurvedJson(const gm::Cspace2& cspace) {
       {"conservative", true}, {"tolerance", cspace.curve_tolerance}, {"bound", cspace.curve_bound}};
 }
 
+bool ReadCurves(ObjectReader& reader) {
+  const Json* c = reader.Optional("curves");
+  return c != nullptr && DecodeBool(*c, "/curves");
+}
+
+Json CurvesJson(const gm::Cspace2& cspace) {
+  const gm::OffsetPieces pieces = gm::CurvedObstacles(cspace);
+  Json polygons = Json::array();
+  for (const gm::CurvedPolygon2& p : pieces.polygons) polygons.push_back(EncodeCurvedPolygon(p));
+  return {{"polygons", std::move(polygons)},
+          {"bound", pieces.bound},
+          {"arcs", pieces.arcs},
+          {"lines", pieces.lines},
+          {"line_rings", pieces.line_rings},
+          {"wide_rings", pieces.wide_rings}};
+}
+
 Json HandleCspace2d(const Json& body, const RequestContext& ctx) {
   const ApiLimits& limits = ctx.limits;
   const auto start = std::chrono::steady_clock::now();
@@ -63,6 +80,7 @@ Json HandleCspace2d(const Json& body, const RequestContext& ctx) {
   gm::Point2 reference{0.0, 0.0};
   if (const Json* r = reader.Optional("reference")) reference = DecodePoint2(*r, "/reference");
   const double tolerance = ReadTolerance(reader);
+  const bool curves = ReadCurves(reader);
   const gm::MinkowskiOptions options = SumOptions(limits, ReadDeadline(reader, ctx));
   reader.Finish();
   CheckRequestVertices(vertices + CountVertices(robot), limits);
@@ -80,6 +98,7 @@ Json HandleCspace2d(const Json& body, const RequestContext& ctx) {
                 {"faces", cspace.totals.faces},
                 {"elapsed_ms", ElapsedMs(start)}}}};
   if (cspace.curved) out["curved"] = CurvedJson(cspace);
+  if (curves) out["curves"] = CurvesJson(cspace);
   return out;
 }
 

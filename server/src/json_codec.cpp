@@ -329,6 +329,43 @@ Json EncodePolygon(const geometry::PolygonWithHoles& polygon) {
   return {{"outer", EncodeRing(polygon.outer)}, {"holes", std::move(holes)}};
 }
 
+namespace {
+
+Json EncodePiece(const geometry::CurvePiece& p) {
+  using Kind = geometry::CurvePiece::Kind;
+  if (p.kind == Kind::kLine) return {{"line", {{p.a.x, p.a.y}, {p.b.x, p.b.y}}}};
+  if (p.kind == Kind::kArc) {
+    // A whole circle is equal angles; else the end, which the decoder turns
+    // back into the sweep (to its rounding).
+    const bool whole = std::fabs(p.sweep) >= 2 * std::numbers::pi;
+    return {{"arc",
+             {{"center", {p.center.x, p.center.y}},
+              {"radius", p.radius},
+              {"start", whole ? 0.0 : p.start},
+              {"end", whole ? 0.0 : p.start + p.sweep},
+              {"ccw", p.sweep > 0}}}};
+  }
+  Json points = Json::array();
+  for (const geometry::Point2& q : p.spline.points) points.push_back({q.x, q.y});
+  Json spline = {{"degree", p.spline.degree}, {"knots", p.spline.knots}, {"points", points}};
+  if (!p.spline.weights.empty()) spline["weights"] = p.spline.weights;
+  return {{"bspline", std::move(spline)}};
+}
+
+Json EncodeCurvedRing(const geometry::CurvedRing& ring) {
+  Json out = Json::array();
+  for (const geometry::CurvePiece& p : ring) out.push_back(EncodePiece(p));
+  return out;
+}
+
+}  // namespace
+
+Json EncodeCurvedPolygon(const geometry::CurvedPolygon2& polygon) {
+  Json holes = Json::array();
+  for (const geometry::CurvedRing& h : polygon.holes) holes.push_back(EncodeCurvedRing(h));
+  return {{"outer", EncodeCurvedRing(polygon.outer)}, {"holes", std::move(holes)}};
+}
+
 Json EncodePolygonSet(const geometry::PolygonSet& set) {
   Json out = Json::array();
   for (const geometry::PolygonWithHoles& p : set) out.push_back(EncodePolygon(p));

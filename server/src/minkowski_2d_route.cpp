@@ -24,20 +24,22 @@ Json EncodeSumStats(const gm::MinkowskiStats& s) {
 // a (+) b with a curved summand: the C-space of the robot -b (b when
 // reflect_b) at the origin among {a}, conservative within the tolerance.
 Json CurvedMinkowski2d(const gm::RoundedShape2& a, const gm::RoundedShape2& b, bool reflect_b,
-                       double tolerance, const gm::MinkowskiOptions& options,
-                       const std::vector<std::string>& pointers, const RequestContext& ctx,
-                       std::chrono::steady_clock::time_point start) {
+                       double tolerance, bool curves, const gm::MinkowskiOptions& options,
+                       const std::vector<std::string>& pointers, Json input_vertices,
+                       const RequestContext& ctx, std::chrono::steady_clock::time_point start) {
   const gm::Cspace2 sum = ComputeCspace2d({a}, reflect_b ? b : gm::Negated(b), {0.0, 0.0},
                                           tolerance, options, pointers, ctx.times);
-  return {{"polygons", EncodePolygonSetPacked(sum.obstacles)},
-          {"area", gm::Area(sum.obstacles)},
-          {"stats",
-           {{"convolution_segments", sum.totals.convolution_segments},
-            {"intersections", sum.totals.intersections},
-            {"faces", sum.totals.faces},
-            {"input_vertices", {CountVertices(a), CountVertices(b)}},
-            {"elapsed_ms", ElapsedMs(start)}}},
-          {"curved", CurvedJson(sum)}};
+  Json out = {{"polygons", EncodePolygonSetPacked(sum.obstacles)},
+              {"area", gm::Area(sum.obstacles)},
+              {"stats",
+               {{"convolution_segments", sum.totals.convolution_segments},
+                {"intersections", sum.totals.intersections},
+                {"faces", sum.totals.faces},
+                {"input_vertices", std::move(input_vertices)},
+                {"elapsed_ms", ElapsedMs(start)}}},
+              {"curved", CurvedJson(sum)}};
+  if (curves) out["curves"] = CurvesJson(sum);
+  return out;
 }
 
 Json HandleMinkowski2d(const Json& body, const RequestContext& ctx) {
@@ -52,13 +54,23 @@ Json HandleMinkowski2d(const Json& body, const RequestContext& ctx) {
   bool reflect_b = false;
   if (const Json* r = reader.Optional("reflect_b")) reflect_b = DecodeBool(*r, "/reflect_b");
   const double tolerance = ReadTolerance(reader);
+  const bool curves = ReadCurves(reader);
   const gm::Deadline deadline = ReadDeadline(reader, ctx);
   reader.Finish();
   CheckRequestVertices(CountVertices(sa) + CountVertices(sb), limits);
   const gm::MinkowskiOptions options = SumOptions(limits, deadline);
+  const Json input_vertices = {CountVertices(sa), CountVertices(sb)};
   if (sa.curved() || sb.curved()) {
-    return CurvedMinkowski2d(sa, sb, reflect_b, tolerance, options,
-                             {inputs[0], inputs[1], "/reflect_b"}, ctx, start);
+    // a (+) b = b (+) a: a disk or rounded polygon b makes the sum an offset
+    // of a's core (the C-space of a disk robot), whose exact arcs `curves`
+    // can give; a curved a with a polygon b is summed the other way round.
+    if (!sb.curved() && sa.core != gm::RoundedShape2::Core::kCurved) {
+      return CurvedMinkowski2d(reflect_b ? gm::Negated(sb) : sb, sa, false, tolerance, curves,
+                               options, {inputs[1], inputs[0], "/reflect_b"}, input_vertices, ctx,
+                               start);
+    }
+    return CurvedMinkowski2d(sa, sb, reflect_b, tolerance, curves, options,
+                             {inputs[0], inputs[1], "/reflect_b"}, input_vertices, ctx, start);
   }
 
   const gm::PolygonWithHoles& a = sa.polygon;
@@ -71,11 +83,17 @@ Json HandleMinkowski2d(const Json& body, const RequestContext& ctx) {
   if (!sum.ok()) ThrowComputationError(sum.error(), inputs);
 
   Json stats = EncodeSumStats(sum.value().stats);
-  stats["input_vertices"] = {CountVertices(a), CountVertices(b)};
+  stats["input_vertices"] = input_vertices;
   stats["elapsed_ms"] = ElapsedMs(start);
-  return {{"polygons", EncodePolygonSetPacked(sum.value().polygons)},
-          {"area", sum.value().area},
-          {"stats", std::move(stats)}};
+  Json out = {{"polygons", EncodePolygonSetPacked(sum.value().polygons)},
+              {"area", sum.value().area},
+              {"stats", std::move(stats)}};
+  if (curves) {  // exact polygons: their edges, bound 0
+    gm::Cspace2 exact;
+    exact.obstacles = sum.value().polygons;
+    out["curves"] = CurvesJson(exact);
+  }
+  return out;
 }
 
 }  // namespace cspace::server::internal

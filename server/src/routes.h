@@ -150,6 +150,13 @@ geometry::Cspace2 ComputeCspace2d(const std::vector<geometry::RoundedShape2>& ob
 // The answer's "curved" member for a C-space with curved inputs:
 // {"conservative": true, "tolerance": asked (or default), "bound": achieved}.
 Json CurvedJson(const geometry::Cspace2& cspace);
+// The optional "curves" flag (default false): answer the C-obstacles as
+// rings of lines and exact arcs as well.
+bool ReadCurves(ObjectReader& reader);
+// The answer's "curves" member: {"polygons": rings of lines and arcs
+// (geometry::CurvedObstacles), "bound", "arcs", "lines", "line_rings",
+// "wide_rings"}.
+Json CurvesJson(const geometry::Cspace2& cspace);
 
 // Shared by the 3D C-space and planning routes.
 struct Cspace3dInput {

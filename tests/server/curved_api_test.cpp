@@ -95,6 +95,91 @@ TEST(CurvedApi, ShapesInTheMinkowskiRoute) {
       Json{{"a", {{"polygon", Box(0, 0, 1, 1)}, {"radius", 0.5}}}, {"b", Box(0, 0, 1, 1)}});
 }
 
+// The area of a ring of {"line"} and {"arc"} pieces as the API writes them,
+// computed here: the shoelace sum over the pieces' ends plus each arc's
+// circular segment.
+double PiecesArea(const Json& ring) {
+  double twice = 0;
+  auto end = [](const Json& piece, bool last) {
+    if (piece.contains("line")) return piece["line"][last ? 1 : 0];
+    const Json& a = piece["arc"];
+    double t = a["start"].get<double>();
+    if (last) t = a["end"].get<double>();
+    const double r = a["radius"].get<double>();
+    return Json{a["center"][0].get<double>() + r * std::cos(t),
+                a["center"][1].get<double>() + r * std::sin(t)};
+  };
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Json a = end(ring[i], false), b = end(ring[i], true);
+    const Json next = end(ring[(i + 1) % ring.size()], false);
+    twice += a[0].get<double>() * b[1].get<double>() - b[0].get<double>() * a[1].get<double>();
+    twice +=
+        b[0].get<double>() * next[1].get<double>() - next[0].get<double>() * b[1].get<double>();
+    if (ring[i].contains("arc")) {
+      const Json& arc = ring[i]["arc"];
+      double sweep = arc["end"].get<double>() - arc["start"].get<double>();
+      if (sweep <= 0) sweep += 2 * kPi;
+      const double r = arc["radius"].get<double>();
+      twice += r * r * (sweep - std::sin(sweep));
+    }
+  }
+  return twice / 2;
+}
+
+TEST(CurvedApi, CurvesAnswerExactArcs) {
+  // The L of 3 cells grown by 0.25: 3 + 8 r + (5 pi / 4 - 1) r^2; five
+  // convex corners give five arcs, the six edges six lines.
+  const Json l = {{"outer", {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}}};
+  const Json body = {{"a", l}, {"b", {{"disk", 0.25}}}, {"curves", true}};
+  ExpectConforms("minkowski2d.request.schema.json", body);
+  const Json sum = Ok(Api(), "/v1/minkowski/2d", body);
+  ExpectConforms("minkowski2d.response.schema.json", sum);
+  const Json& curves = sum["curves"];
+  EXPECT_EQ(curves["arcs"], 5);
+  EXPECT_EQ(curves["lines"], 6);
+  EXPECT_EQ(curves["line_rings"], 0);
+  const double bound = curves["bound"].get<double>();
+  EXPECT_LE(bound, 1e-12);
+  auto area = [](double r) { return 3 + 8 * r + (5 * kPi / 4 - 1) * r * r; };
+  const double got = PiecesArea(curves["polygons"][0]["outer"]);
+  EXPECT_GE(got, area(0.25) * (1 - 1e-14));
+  EXPECT_LE(got, area(0.25 + bound) * (1 + 1e-14));
+  for (const Json& piece : curves["polygons"][0]["outer"]) {
+    if (piece.contains("arc")) {
+      EXPECT_GE(piece["arc"]["radius"].get<double>(), 0.25);
+    }
+  }
+  // The disk first gives the same sum; the pieces read back as a shape.
+  const Json flipped =
+      Ok(Api(), "/v1/minkowski/2d", {{"a", {{"disk", 0.25}}}, {"b", l}, {"curves", true}});
+  EXPECT_EQ(flipped["curves"]["arcs"], 5);
+  EXPECT_EQ(flipped["stats"]["input_vertices"], Json({1, 6}));
+  const Json again =
+      Ok(Api(), "/v1/minkowski/2d",
+         {{"a", curves["polygons"][0]}, {"b", Box(0, 0, 1, 1)}, {"tolerance", 1e-6}});
+  // ... the same sum as the rounded polygon's, to the tolerances.
+  const Json rounded =
+      Ok(Api(), "/v1/minkowski/2d",
+         {{"a", {{"polygon", l}, {"radius", 0.25}}}, {"b", Box(0, 0, 1, 1)}, {"tolerance", 1e-6}});
+  EXPECT_NEAR(again["area"].get<double>(), rounded["area"].get<double>(), 1e-4);
+  // Disk robot among obstacles: the C-space route too; polygons alone give
+  // their own edges, bound 0.
+  const Json cs = Ok(Api(), "/v1/cspace/2d",
+                     {{"obstacles", {Box(0, 0, 1, 1), Box(1.2, 0, 2, 1)}},
+                      {"robot", {{"disk", 0.25}}},
+                      {"curves", true}});
+  ExpectConforms("cspace2d.response.schema.json", cs);
+  EXPECT_EQ(cs["curves"]["polygons"].size(), 1u);  // the two offsets overlap
+  EXPECT_EQ(cs["curves"]["arcs"], 8);
+  EXPECT_EQ(cs["curves"]["line_rings"], 0);
+  const Json exact = Ok(Api(), "/v1/minkowski/2d",
+                        {{"a", Box(0, 0, 1, 1)}, {"b", Box(0, 0, 1, 1)}, {"curves", true}});
+  ExpectConforms("minkowski2d.response.schema.json", exact);
+  EXPECT_EQ(exact["curves"]["lines"], 4);
+  EXPECT_EQ(exact["curves"]["bound"], 0.0);
+  EXPECT_EQ(Pointer422("/v1/minkowski/2d", {{"a", l}, {"b", l}, {"curves", 1}}), "/curves");
+}
+
 TEST(CurvedApi, ErrorsNameTheField) {
   const Json square = Box(0, 0, 1, 1);
   auto cs = [&](const Json& obstacle, const Json& robot) {

@@ -56,6 +56,10 @@ geometry::RoundedShape2 DecodeShape2(const Json& j, const std::string& pointer,
 Json EncodeRing(const geometry::Ring& ring);
 Json EncodePolygon(const geometry::PolygonWithHoles& polygon);
 Json EncodePolygonSet(const geometry::PolygonSet& set);
+// A region bounded by rings of pieces, in the form DecodeShape2 reads
+// (proto: CurvedPolygon): {"line": [a, b]}, {"arc": {"center", "radius",
+// "start", "end", "ccw"}} (a whole circle from 0 to 0), {"bspline": {...}}.
+Json EncodeCurvedPolygon(const geometry::CurvedPolygon2& polygon);
 
 // Vertices of all rings.
 std::size_t CountVertices(const geometry::PolygonWithHoles& polygon);
