@@ -247,10 +247,16 @@ Result<Cspace2> BuildCurvedCspace2(const std::vector<RoundedShape2>& obstacles,
   return out;
 }
 
-OffsetPieces CurvedObstacles(const Cspace2& cspace) {
+OffsetPieces CurvedObstacles(const Cspace2& cspace, const MinkowskiOptions& options) {
   // Without the offsets nothing is certified: every ring as its edges.
-  return OffsetBoundaryPieces(cspace.offsets, cspace.obstacles, cspace.curve_bound,
-                              cspace.magnitude);
+  OffsetPieces pieces = OffsetBoundaryPieces(cspace.offsets, cspace.obstacles, cspace.curve_bound,
+                                             cspace.magnitude, cspace.curve_tolerance);
+  if (pieces.line_rings == 0 || cspace.offsets.empty()) return pieces;
+  // A ring the C-obstacles' polygon was too coarse for: again from finer ones.
+  auto finer = OffsetUnionPieces(cspace.offsets, cspace.curve_tolerance,
+                                 cspace.curve_tolerance / 16, cspace.magnitude, options);
+  if (finer.ok() && finer.value().line_rings < pieces.line_rings) return std::move(finer).value();
+  return pieces;
 }
 
 }  // namespace cspace::geometry

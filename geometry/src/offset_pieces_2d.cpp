@@ -418,8 +418,10 @@ struct RingBuilder {
     }
     const double a0 = AngleOf(a, s.p);
     double sweep = CcwAngle(a0, AngleOf(b, s.p));
-    if (sweep > span + 1) sweep -= kTwoPi;  // b came out before a
-    *bad = sweep * s.radius < -tol || (sweep * s.radius > tol && std::fabs(sweep - span) > 0.5);
+    // Q's polyline falls short of the arc's ends by up to a piece's angle
+    // at each; a sweep half a turn beyond Q's is b come out before a.
+    if (sweep > span + std::numbers::pi) sweep -= kTwoPi;
+    *bad = sweep * s.radius < -tol;
     if (sweep * s.radius <= tol) return std::nullopt;
     return ArcPiece(s.p, s.radius, a0, sweep);
   }
@@ -496,7 +498,8 @@ CurvedRing LineRing(const Ring& ring) {
 }  // namespace
 
 OffsetPieces OffsetBoundaryPieces(const std::vector<RoundedShape2>& offsets,
-                                  const PolygonSet& around, double around_bound, double magnitude) {
+                                  const PolygonSet& around, double around_bound, double magnitude,
+                                  double max_bound) {
   const double lift = 0x1p-44 * magnitude;
   OffsetPieces out;
   out.bound = 0x1p-43 * magnitude;
@@ -530,20 +533,23 @@ OffsetPieces OffsetBoundaryPieces(const std::vector<RoundedShape2>& offsets,
     if (s.exact > 0) smallest = std::min(smallest, s.exact);
   }
   const Matcher matcher{sources, source_index, tol};
-  const RingBuilder builder{
-      sources,
-      core_index,
-      cores,
-      tol,
-      0x1p-46 * magnitude,
-      std::min(smallest / 4, 4 * std::sqrt(around_bound * 2 * smallest) + 16 * around_bound + tol)};
+  const RingBuilder builder{sources, core_index, cores, tol, 0x1p-46 * magnitude,
+                            // A joint within half the smallest radius of Q's: the band between
+                            // Q's ring and ours is then too thin to hold a whole offset (each
+                            // holds a disk of its radius), so a ring outside the exact union that
+                            // follows Q's contains what Q's does of it.
+                            smallest / 2};
 
   auto ring_of = [&](const Ring& ring) {
     double past = 0;
     auto curved = sources.empty() ? std::nullopt : builder.Build(ring, matcher, &past);
     if (curved && past > tol) {
-      ++out.wide_rings;
-      out.bound = std::max(out.bound, past + 0x1p-43 * magnitude);
+      if (past + 0x1p-43 * magnitude > std::max(max_bound, around_bound)) {
+        curved.reset();  // the polygon's ring is nearer
+      } else {
+        ++out.wide_rings;
+        out.bound = std::max(out.bound, past + 0x1p-43 * magnitude);
+      }
     }
     if (!curved) {
       ++out.line_rings;
@@ -561,6 +567,31 @@ OffsetPieces OffsetBoundaryPieces(const std::vector<RoundedShape2>& offsets,
     out.polygons.push_back(std::move(c));
   }
   return out;
+}
+
+Result<OffsetPieces> OffsetUnionPieces(const std::vector<RoundedShape2>& offsets, double tolerance,
+                                       double coarse, double magnitude,
+                                       const MinkowskiOptions& options) {
+  std::optional<OffsetPieces> best;
+  for (double t = coarse; t >= tolerance / 256; t /= 16) {
+    PolygonSet sums;
+    double bound = 0;
+    for (std::size_t i = 0; i < offsets.size(); ++i) {
+      auto p = ConservativePolygon(offsets[i], t, magnitude, options, static_cast<int>(i));
+      if (!p.ok()) return p.error();
+      bound = std::max(bound, p.value().bound);
+      sums.push_back(std::move(p.value().polygon));
+    }
+    if (sums.size() > 1) {
+      auto united = UnionPolygons(sums, options);
+      if (!united.ok()) return united.error();
+      sums = std::move(united).value();
+    }
+    OffsetPieces pieces = OffsetBoundaryPieces(offsets, sums, bound, magnitude, tolerance);
+    if (!best || pieces.line_rings < best->line_rings) best = std::move(pieces);
+    if (best->line_rings == 0) break;
+  }
+  return std::move(*best);
 }
 
 double CurvedRingArea(const CurvedRing& ring) {

@@ -38,7 +38,7 @@ Json CurvedMinkowski2d(const gm::RoundedShape2& a, const gm::RoundedShape2& b, b
                 {"input_vertices", std::move(input_vertices)},
                 {"elapsed_ms", ElapsedMs(start)}}},
               {"curved", CurvedJson(sum)}};
-  if (curves) out["curves"] = CurvesJson(sum);
+  if (curves) out["curves"] = CurvesJson(sum, options);
   return out;
 }
 
@@ -91,7 +91,7 @@ Json HandleMinkowski2d(const Json& body, const RequestContext& ctx) {
   if (curves) {  // exact polygons: their edges, bound 0
     gm::Cspace2 exact;
     exact.obstacles = sum.value().polygons;
-    out["curves"] = CurvesJson(exact);
+    out["curves"] = CurvesJson(exact, options);
   }
   return out;
 }

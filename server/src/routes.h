@@ -156,7 +156,7 @@ bool ReadCurves(ObjectReader& reader);
 // The answer's "curves" member: {"polygons": rings of lines and arcs
 // (geometry::CurvedObstacles), "bound", "arcs", "lines", "line_rings",
 // "wide_rings"}.
-Json CurvesJson(const geometry::Cspace2& cspace);
+Json CurvesJson(const geometry::Cspace2& cspace, const geometry::MinkowskiOptions& options);
 
 // Shared by the 3D C-space and planning routes.
 struct Cspace3dInput {

@@ -20,6 +20,7 @@
 #include "bench.h"
 #include "cgal_offset_oracle.h"
 #include "cspace/geometry/measure_2d.h"
+#include "cspace/geometry/offset_pieces_2d.h"
 #include "cspace/geometry/predicates_2d.h"
 #include "cspace/geometry/rounded_shape_2d.h"
 #include "cspace/geometry/validate_2d.h"
@@ -105,6 +106,34 @@ ClipperResult ClipperRoundOffset(const PolygonWithHoles& p, double r, double eps
 
 }  // namespace
 
+// Ours as lines and exact arcs (OffsetUnionPieces from the polygon at
+// `coarse`): within their own bound whatever the polygon's.
+struct ArcsResult {
+  double seconds = 0, area = 0;
+  geometry::OffsetPieces pieces;
+  bool ok = false;
+};
+
+ArcsResult OursAsArcs(const geometry::RoundedShape2& shape, double coarse, double eps) {
+  ArcsResult out;
+  const double magnitude = geometry::ShapeMagnitude(shape);
+  const std::vector<geometry::RoundedShape2> offsets = {shape};
+  out.seconds = TimePerRun(
+      [&] {
+        auto q = geometry::OffsetUnionPieces(offsets, eps, coarse, magnitude);
+        out.ok = q.ok();
+        if (out.ok) out.pieces = std::move(q).value();
+      },
+      0.3);
+  if (!out.ok) return out;
+  for (const geometry::CurvedPolygon2& c : out.pieces.polygons) {
+    out.area += geometry::CurvedRingArea(c.outer);
+    for (const geometry::CurvedRing& h : c.holes) out.area += geometry::CurvedRingArea(h);
+  }
+  out.ok = out.pieces.bound <= eps;
+  return out;
+}
+
 int RunCurved() {
   // The reference's tolerance: 1e-7 x size, 1e-5 above 2000 vertices (finer
   // arcs on 5000 needle tips cross past the arrangement's budget).
@@ -115,9 +144,10 @@ int RunCurved() {
       "2000 "
       "vertices)\n",
       kRadius, kTolerance);
-  std::printf("%-8s %6s %9s %8s %10s %9s %8s %10s %9s %10s %8s %8s %9s %s\n", "case", "n",
-              "ours ms", "ours out", "ours area", "Clip ms", "Clip out", "Clip area", "CGAL ms",
-              "CGAL area", "CGAL/us", "Clip/us", "ref +-", "ok");
+  std::printf("%-8s %6s %9s %8s %10s %9s %8s %10s %9s %10s %8s %8s %9s %8s %8s %10s %8s %s\n",
+              "case", "n", "ours ms", "ours out", "ours area", "Clip ms", "Clip out", "Clip area",
+              "CGAL ms", "CGAL area", "CGAL/us", "Clip/us", "ref +-", "arcs ms", "pcs/n",
+              "arcs area", "arcs bnd", "ok");
   int failures = 0;
   for (const Case& c : Suite()) {
     const auto valid = geometry::ValidatePolygon(c.polygon);
@@ -151,8 +181,11 @@ int RunCurved() {
     const double exact_lo =
         a_ref - geometry::Perimeter(ref.value().polygon.outer) * ref.value().bound;
     const double a_ours = geometry::Area(ours.polygon);
-    const bool correct =
-        a_ours >= exact_lo && ours.bound <= eps && OutsidePoints(p, r, ours.polygon) == 0;
+    // As arcs, from the polygon at r / 16 or the tolerance, the coarser.
+    const ArcsResult arcs = OursAsArcs(shape, std::max(eps, r / 16), eps);
+    const bool correct = a_ours >= exact_lo && ours.bound <= eps &&
+                         OutsidePoints(p, r, ours.polygon) == 0 && arcs.ok &&
+                         arcs.area >= exact_lo && arcs.area <= a_ours;
     failures += correct ? 0 : 1;
 
     const ClipperResult clip = ClipperRoundOffset(p, r, eps, size);
@@ -163,18 +196,26 @@ int RunCurved() {
       std::snprintf(cgal_ratio, sizeof cgal_ratio, "%.0fx", cgal.seconds / ours_s);
       std::snprintf(cgal_area, sizeof cgal_area, "%+.2e", (cgal.area - a_ref) / a_ref);
     }
-    std::printf("%-8s %6zu %9.2f %8zu %+10.2e %9.2f %8zu %+10.2e %9s %10s %8s %7.2fx %9.1e %s\n",
-                c.name.c_str(), p.outer.size(), 1e3 * ours_s, ours.polygon.outer.size(),
-                (a_ours - a_ref) / a_ref, 1e3 * clip.seconds, clip.vertices,
-                (clip.area - a_ref) / a_ref, cgal_ms, cgal_area, cgal_ratio, clip.seconds / ours_s,
-                (a_ref - exact_lo) / a_ref, correct ? "yes" : "NO");
+    const double per_vertex = static_cast<double>(arcs.pieces.arcs + arcs.pieces.lines) /
+                              static_cast<double>(p.outer.size());
+    std::printf(
+        "%-8s %6zu %9.2f %8zu %+10.2e %9.2f %8zu %+10.2e %9s %10s %8s %7.2fx %9.1e %8.2f %8.2f "
+        "%+10.2e %8.1e %s\n",
+        c.name.c_str(), p.outer.size(), 1e3 * ours_s, ours.polygon.outer.size(),
+        (a_ours - a_ref) / a_ref, 1e3 * clip.seconds, clip.vertices, (clip.area - a_ref) / a_ref,
+        cgal_ms, cgal_area, cgal_ratio, clip.seconds / ours_s, (a_ref - exact_lo) / a_ref,
+        1e3 * arcs.seconds, per_vertex, (arcs.area - a_ref) / a_ref, arcs.pieces.bound,
+        correct ? "yes" : "NO");
     std::fflush(stdout);
   }
   std::printf(
       "area: (A - A_ref) / A_ref, A_ref ours at 1e-7 x size (1e-5 above 2000 vertices); the "
       "exact area is below A_ref by at most its perimeter x bound (ref +-, relative); ok: ours "
       "contains sampled points of the exact sum and its area is at least the exact one's lower "
-      "bound\n");
+      "bound. arcs: ours as lines and exact arcs (OffsetUnionPieces from the polygon at "
+      "max(tolerance, r / 16)), pieces per input vertex, area, the bound achieved; ok also "
+      "needs its bound within the tolerance and its area between the exact lower bound and the "
+      "polygon's\n");
   return failures == 0 ? 0 : 1;
 }
 

@@ -42,8 +42,11 @@ struct Cspace2 {
 
 // The C-obstacles as rings of lines and exact arcs (OffsetBoundaryPieces
 // over cspace.offsets); without offsets, every ring as its polygon's edges
-// (line_rings counts them all) with the bound curve_bound. O(that).
-OffsetPieces CurvedObstacles(const Cspace2& cspace);
+// (line_rings counts them all) with the bound curve_bound; never beyond
+// curve_tolerance of the exact C-obstacles. Where a ring fails, the pieces
+// again from finer polygons (OffsetUnionPieces from a sixteenth of the
+// tolerance). Cost: O(that), and those polygons' when a ring fails.
+OffsetPieces CurvedObstacles(const Cspace2& cspace, const MinkowskiOptions& options = {});
 
 // The C-space of `robot` (reference point `reference`) among `obstacles`.
 //

@@ -20,6 +20,8 @@
 #include <vector>
 
 #include "cspace/geometry/curved_polygon_2d.h"
+#include "cspace/geometry/minkowski_sum_2d.h"
+#include "cspace/geometry/result.h"
 #include "cspace/geometry/rounded_shape_2d.h"
 #include "cspace/geometry/types_2d.h"
 
@@ -60,11 +62,26 @@ struct OffsetPieces {
 // doubles whose rounding is far below that slack) is what makes the rings
 // contain the union. A ring whose edges do not all match a source, whose
 // crossings do not exist or run backwards, or that fails the certificate is
-// given as line pieces along `around`'s ring.
+// given as line pieces along `around`'s ring, and so is a wide ring (a line
+// past its edge's end) that would be farther than max(max_bound,
+// around_bound) from the union.
 // Cost: O(E + P) for E edges of `around` and P pieces, times the number of
 // cores' edges near each (a bucket grid).
 OffsetPieces OffsetBoundaryPieces(const std::vector<RoundedShape2>& offsets,
-                                  const PolygonSet& around, double around_bound, double magnitude);
+                                  const PolygonSet& around, double around_bound, double magnitude,
+                                  double max_bound = 0);
+
+// The union of `offsets` (as for OffsetBoundaryPieces) as rings of lines and
+// arcs within `tolerance` of it: their conservative polygons
+// (ConservativePolygon) at `coarse` (any tolerance above 0; the pieces'
+// bound does not depend on it where the rings are certified), united
+// (UnionPolygons), then OffsetBoundaryPieces; while a ring is left as the
+// polygon's edges, again at a sixteenth of the polygon's tolerance, down to
+// tolerance / 256, keeping the answer with the fewest such rings. Errors:
+// ConservativePolygon's and UnionPolygons'. Cost: theirs, a few times.
+Result<OffsetPieces> OffsetUnionPieces(const std::vector<RoundedShape2>& offsets, double tolerance,
+                                       double coarse, double magnitude,
+                                       const MinkowskiOptions& options = {});
 
 // Signed area of a ring of line and arc pieces (the shoelace sum of its
 // joints plus each arc's circular segment). O(n).
