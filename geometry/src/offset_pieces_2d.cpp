@@ -327,9 +327,10 @@ struct RingBuilder {
   const std::vector<Source>& sources;
   BoxIndex& cores_index;
   const std::vector<Core>& cores;
-  double tol;    // matching, and pieces too short to keep
-  double slack;  // the certificate's margin over the exact radius
-  double reach;  // how far a joint may lie from the Q polygon's
+  double tol;           // matching, and pieces too short to keep
+  double slack;         // the certificate's margin over the exact radius
+  double reach;         // how far a joint may lie from the Q polygon's
+  double around_bound;  // Q's
 
   // Every piece at least its radius plus the slack from every core.
   bool Certified(const CurvePiece& piece) const {
@@ -418,10 +419,13 @@ struct RingBuilder {
     }
     const double a0 = AngleOf(a, s.p);
     double sweep = CcwAngle(a0, AngleOf(b, s.p));
-    // Q's polyline falls short of the arc's ends by up to a piece's angle
-    // at each; a sweep half a turn beyond Q's is b come out before a.
+    // Q's polyline (its vertices on tangents, around_bound out) falls short
+    // of the arc's ends by up to a piece's angle at each; a sweep half a
+    // turn beyond Q's is b come out before a, and one more than two pieces
+    // beyond it the long way round (a hidden arc whose joints crossed).
+    const double piece = 2 * std::acos(std::min(1.0, s.exact / (s.exact + around_bound)));
     if (sweep > span + std::numbers::pi) sweep -= kTwoPi;
-    *bad = sweep * s.radius < -tol;
+    *bad = sweep * s.radius < -tol || sweep > span + 2 * piece + 0.05;
     if (sweep * s.radius <= tol) return std::nullopt;
     return ArcPiece(s.p, s.radius, a0, sweep);
   }
@@ -538,7 +542,7 @@ OffsetPieces OffsetBoundaryPieces(const std::vector<RoundedShape2>& offsets,
                             // Q's ring and ours is then too thin to hold a whole offset (each
                             // holds a disk of its radius), so a ring outside the exact union that
                             // follows Q's contains what Q's does of it.
-                            smallest / 2};
+                            smallest / 2, around_bound};
 
   auto ring_of = [&](const Ring& ring) {
     double past = 0;

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -200,6 +201,35 @@ TEST_F(HttpE2e, DiskRobotThroughTheServer) {
   const Json b = Json::from_cbor(cbor->body);
   EXPECT_EQ(a["area"], b["area"]);
   EXPECT_EQ(a["curved"], b["curved"]);
+  // As lines and exact arcs, in CBOR: each wall grown by the disk is four
+  // lines and four arcs of radius 0.5 about its corners, and the pieces
+  // read back as obstacles give the same C-space once grown again.
+  cs["curves"] = true;
+  const std::vector<std::uint8_t> arcs_body = Json::to_cbor(cs);
+  const auto arcs = c.Post("/v1/cspace/2d", {{"Accept", "application/cbor"}},
+                           std::string(arcs_body.begin(), arcs_body.end()), "application/cbor");
+  ASSERT_TRUE(arcs);
+  ASSERT_EQ(arcs->status, 200) << arcs->body;
+  const Json curves = Json::from_cbor(arcs->body)["curves"];
+  EXPECT_EQ(curves["arcs"], 8);
+  EXPECT_EQ(curves["lines"], 8);
+  EXPECT_LE(curves["bound"].get<double>(), 12 * 0x1p-42);  // 2^-43 of the scene's magnitude, 11.5
+  for (const Json& ring : curves["polygons"]) {
+    for (const Json& piece : ring["outer"]) {
+      if (!piece.contains("arc")) continue;
+      EXPECT_GE(piece["arc"]["radius"].get<double>(), 0.5);
+      EXPECT_LE(piece["arc"]["radius"].get<double>(), 0.5 + 1e-12);
+    }
+  }
+  const Json point = {{"obstacles", curves["polygons"]}, {"robot", Json{{"disk", 1e-3}}}};
+  const auto back = c.Post("/v1/cspace/2d", point.dump(), "application/json");
+  ASSERT_TRUE(back);
+  ASSERT_EQ(back->status, 200) << back->body;
+  // Two 1 x 5.4 walls grown by 0.5 (5.4 + 6.4 + pi / 4 each), then by 1e-3
+  // more: 2 x perimeter 15.94 x 1e-3 at most.
+  const double exact = 2 * (5.4 + 6.4 + std::numbers::pi / 4);
+  EXPECT_GE(Json::parse(back->body)["area"].get<double>(), exact);
+  EXPECT_LE(Json::parse(back->body)["area"].get<double>(), exact + 0.035);
 }
 
 TEST_F(HttpE2e, CborAndMessagePackBodiesAndAnswers) {
@@ -389,8 +419,8 @@ TEST_F(HttpE2e, CliRunsMovingAiScenarios) {
   EXPECT_EQ(code, 0) << any;
   EXPECT_NE(any.find("\n4 passed, 0 failed\n"), std::string::npos) << any;
   // The exact shortest paths: never longer than the 8-connected optimum.
-  const std::string exact = RunCli(
-      "movingai " + maps + "corner.map " + maps + "corner.scen --search exact 2>&1", &code);
+  const std::string exact =
+      RunCli("movingai " + maps + "corner.map " + maps + "corner.scen --search exact 2>&1", &code);
   EXPECT_EQ(code, 0) << exact;
   EXPECT_NE(exact.find("\n4 passed, 0 failed\n"), std::string::npos) << exact;
   // A wrong optimal length fails, and says which scenario.

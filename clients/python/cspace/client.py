@@ -189,27 +189,31 @@ class Client:
     # --- stateless 2D ----------------------------------------------------
 
     def minkowski_2d(self, a, b, reflect_b: bool = False, timeout_ms: Optional[int] = None,
-                     tolerance: Optional[float] = None) -> Minkowski2d:
+                     tolerance: Optional[float] = None, curves: bool = False) -> Minkowski2d:
         """POST /v1/minkowski/2d: a ⊕ b (a ⊕ −b with ``reflect_b``), exact.
         Polygons as Polygon, dict or point sequences (outer rings), or curved
         shapes (``disk``, ``capsule``, ``rounded``), conservative within
-        ``tolerance``."""
+        ``tolerance``. ``curves``: also the sum as rings of lines and exact
+        arcs (``.curves``)."""
         j = self._json("POST", "/v1/minkowski/2d", self._options(
             {"a": shape_in(a), "b": shape_in(b)},
-            reflect_b=reflect_b or None, timeout_ms=timeout_ms, tolerance=tolerance))
+            reflect_b=reflect_b or None, timeout_ms=timeout_ms, tolerance=tolerance,
+            curves=curves or None))
         return Minkowski2d([Polygon.from_json(p) for p in j["polygons"]], j["area"], j["stats"],
-                           j.get("curved"))
+                           j.get("curved"), j.get("curves"))
 
     def cspace_2d(self, obstacles: Sequence, robot, reference: Sequence[float] = (0.0, 0.0),
                   timeout_ms: Optional[int] = None,
-                  tolerance: Optional[float] = None) -> Cspace2d:
+                  tolerance: Optional[float] = None, curves: bool = False) -> Cspace2d:
         """POST /v1/cspace/2d: the C-obstacles (obstacle ⊕ −robot about
-        ``reference``) of a translating robot; shapes as minkowski_2d takes them."""
+        ``reference``) of a translating robot; shapes as minkowski_2d takes them
+        (``curves`` as there)."""
         j = self._json("POST", "/v1/cspace/2d", self._options(
             {"obstacles": [shape_in(o) for o in obstacles], "robot": shape_in(robot),
-             "reference": list(reference)}, timeout_ms=timeout_ms, tolerance=tolerance))
+             "reference": list(reference)}, timeout_ms=timeout_ms, tolerance=tolerance,
+            curves=curves or None))
         return Cspace2d([Polygon.from_json(p) for p in j["obstacles"]], j["area"], j["stats"],
-                        j.get("curved"))
+                        j.get("curved"), j.get("curves"))
 
     def plan_2d(self, start: Sequence[float], goal: Sequence[float], *, obstacles=None,
                 robot=None, reference: Optional[Sequence[float]] = None, bounds=None,

@@ -189,6 +189,8 @@ class Minkowski2d:
     area: float
     stats: Dict[str, Any]
     curved: Optional[Dict[str, Any]] = None  # {"conservative", "tolerance", "bound"} when curved
+    # With curves=True: {"polygons": rings of {"line"} / {"arc"} pieces, "bound", "arcs", ...}
+    curves: Optional[Dict[str, Any]] = None
 
 
 @dataclass
@@ -199,6 +201,8 @@ class Cspace2d:
     area: float
     stats: Dict[str, Any]
     curved: Optional[Dict[str, Any]] = None  # {"conservative", "tolerance", "bound"} when curved
+    # With curves=True: the C-obstacles as rings of lines and exact arcs (as Minkowski2d's)
+    curves: Optional[Dict[str, Any]] = None
 
 
 @dataclass

@@ -106,6 +106,13 @@ def test_curved_shapes_2d(client):
     exact = 1 + 2 + math.pi * 0.25
     assert m.curved["conservative"] and m.curved["bound"] <= 1e-4
     assert exact <= m.area <= exact + 5e-4
+    # As lines and exact arcs: four of each, the arcs of radius 0.5 about the corners.
+    arcs = client.minkowski_2d(box(0, 0, 1, 1), cspace.disk(0.5), curves=True).curves
+    assert (arcs["arcs"], arcs["lines"], arcs["line_rings"]) == (4, 4, 0)
+    assert arcs["bound"] < 1e-12
+    corners = sorted(tuple(p["arc"]["center"]) for p in arcs["polygons"][0]["outer"] if "arc" in p)
+    assert corners == [(0, 0), (0, 1), (1, 0), (1, 1)]
+    assert client.cspace_2d([box(0, 0, 1, 1)], cspace.disk(0.5), curves=True).curves["arcs"] == 4
     c = client.cspace_2d([cspace.capsule((0, 0), (2, 0), 0.25)], cspace.disk(0.25))
     assert c.curved["tolerance"] > 0 and c.area >= 2 * 2 * 0.5 + math.pi * 0.25
     walls = [box(4.5, -1, 5.5, 4.5), cspace.rounded(box(4.5, 5.5, 5.5, 11), 0.0)]
