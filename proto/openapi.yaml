@@ -20,7 +20,7 @@ info:
     ({"outer": [{"line": ...}, {"arc": ...}, {"bspline": ...}], "holes": [...]}). A curved shape is replaced by a polygon that contains it, so a C-obstacle
     never lies inside the exact one; the request's "tolerance" bounds how far beyond it may
     reach, and the answer's "curved" member states the bound achieved. With "curves": true,
-    /v1/minkowski/2d and /v1/cspace/2d also answer the C-obstacles as rings of lines and exact
+    /v1/minkowski/2d, /v1/cspace/2d and a 2D scene's cspace also answer the C-obstacles as rings of lines and exact
     arcs ("curves": common.schema.json#/$defs/Curves): a polygon grown by a disk comes back as
     its edges moved out and the arcs about its convex corners, each ring certified to contain
     the exact C-obstacle, within about 2^-43 of the coordinates' magnitude of it.

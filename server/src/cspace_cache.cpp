@@ -28,6 +28,11 @@ std::size_t EstimateBytes(const geometry::Cspace2& c2, const geometry::Cspace3& 
   }
   const std::size_t kept = std::min(vertices, planner::ShortestPaths2d::kKeepCorners);
   bytes += kept * kept;
+  // The offsets kept for the answer as arcs: their cores' rings.
+  for (const auto& o : c2.offsets) {
+    bytes += sizeof o + 16 * o.polygon.outer.size();
+    for (const auto& h : o.polygon.holes) bytes += 32 + 16 * h.size();
+  }
   for (const auto& p : c3.obstacles) {
     // The polytope, and about as much again twice over for its ConvexObstacle3
     // (vertices, faces, edges, silhouettes) and its ClearanceIndex3d body.

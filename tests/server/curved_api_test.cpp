@@ -297,6 +297,22 @@ TEST(CurvedApi, ScenesTakeCurvedObstaclesAndRobots) {
   EXPECT_EQ(c2["stats"]["cache"], "miss");
   EXPECT_EQ(c2["curved"]["tolerance"], 1e-3);
   EXPECT_EQ(Ok(api, "/v1/scenes/" + id + "/cspace", cs)["stats"]["cache"], "hit");
+  // As lines and exact arcs, from the cached C-space: the disk one circle,
+  // the capsule two lines and two half circles; the area the exact one's.
+  Json arcs_body = cs;
+  arcs_body["curves"] = true;
+  ExpectConforms("scene_cspace.request.schema.json", arcs_body);
+  const Json arcs = Ok(api, "/v1/scenes/" + id + "/cspace", arcs_body);
+  ExpectConforms("scene_cspace.response.schema.json", arcs);
+  EXPECT_EQ(arcs["stats"]["cache"], "hit");
+  EXPECT_EQ(arcs["curves"]["arcs"], 3);
+  EXPECT_EQ(arcs["curves"]["lines"], 2);
+  EXPECT_EQ(arcs["curves"]["line_rings"], 0);
+  double pieces_area = 0;
+  for (const Json& p : arcs["curves"]["polygons"]) pieces_area += PiecesArea(p["outer"]);
+  EXPECT_GE(pieces_area, area(0) * (1 - 1e-14));
+  EXPECT_LE(pieces_area, area(arcs["curves"]["bound"].get<double>()) * (1 + 1e-14));
+  EXPECT_LE(arcs["curves"]["bound"].get<double>(), 1e-12);
   // Point queries: 1.5 from the disk's centre is contact (inside or on);
   // 1.5 + 2e-5 is outside (beyond the bound); the gap between is ours.
   const Json q = Ok(api, "/v1/scenes/" + id + "/query",
