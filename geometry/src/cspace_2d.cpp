@@ -222,6 +222,9 @@ Result<Cspace2> BuildCurvedCspace2(const std::vector<RoundedShape2>& obstacles,
     if (!out.ok()) return out.error();
     out.value().curve_bound += c.bound + c.margin;
     out.value().curve_tolerance = tolerance;
+    // Offsets of the robot's polygon, up to c.bound beyond the exact
+    // C-obstacles: their arcs would understate the bound.
+    out.value().offsets.clear();
     return out;
   }
   const double share = obstacles_curved && robot.curved() ? tolerance / 2 : tolerance;

@@ -711,6 +711,26 @@ TEST(OffsetPieces, ADiskAmongDisksIsArcsOnly) {
   EXPECT_LE(area, exact + 2 * kPi * (r1 + r2 + 2.25 + 1) * pieces.bound);
 }
 
+// A robot bounded by a ring of pieces is its polygon first, so the
+// C-obstacles are offsets of the box by that polygon, which lies up to its
+// bound beyond the circle: their arcs would claim a bound of 2^-43 of the
+// magnitude while the exact C-obstacle is farther. They are not kept as
+// offsets; the rings come back as the polygon's edges, with its bound
+// (regression issue11_curved_robot_arcs_bound.json).
+TEST(OffsetPieces, ACurvedRobotGivesThePolygonsEdges) {
+  CurvedPolygon2 circle;
+  circle.outer = {ArcPiece({0, 0}, 0.5, 0, 2 * kPi)};
+  const auto cspace = BuildCurvedCspace2({MakeRoundedPolygon(Rectangle(0, 0, 1, 1), 0)},
+                                         MakeCurvedShape(circle, 0.25), {0, 0}, 1e-3);
+  const OffsetPieces pieces = PiecesOf(cspace);
+  EXPECT_TRUE(cspace.value().offsets.empty());
+  EXPECT_EQ(pieces.arcs, 0u);
+  EXPECT_EQ(pieces.line_rings, 1u);
+  EXPECT_EQ(pieces.bound, cspace.value().curve_bound);
+  ExpectPiecesConservative({MakeRoundedPolygon(Rectangle(0, 0, 1, 1), 0.75)}, pieces, 2, "circle",
+                           64);
+}
+
 // The seeded corpus of SeededCorpusNeverUnderAndWithinBound as obstacles of
 // a disk robot, one to three at a time (their offsets overlap): both
 // promises on every case, the rings certified nearly always, and at most
