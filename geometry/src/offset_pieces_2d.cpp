@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <optional>
 
 #include "cspace/geometry/bucket_grid_2d.h"
+#include "cspace/geometry/measure_2d.h"
 #include "cspace/geometry/predicates_2d.h"
 #include "cspace/geometry/validate_2d.h"
 
@@ -14,6 +16,14 @@ namespace cspace::geometry {
 namespace {
 
 constexpr double kTwoPi = 2 * std::numbers::pi;
+// Of the magnitude: the pieces lie the exact radius plus kLift out; the
+// certificate asks kSlack beyond the exact radius (48 ulps of the magnitude
+// below the lift, far above the rounding of its distance tests); a
+// certified ring is within kCertified (the lift and the joints' rounding).
+constexpr double kLift = 0x1p-44, kSlack = 0x1p-46, kCertified = 0x1p-43;
+// Of the magnitude: how far from a source's curve a Q vertex may lie and
+// still match it (Q's vertices carry their own rounding margin, 2^-49).
+constexpr double kMatch = 0x1p-30;
 
 double Dot(Vector2 a, Vector2 b) { return a.x * b.x + a.y * b.y; }
 double Cross(Vector2 a, Vector2 b) { return a.x * b.y - a.y * b.x; }
@@ -75,17 +85,17 @@ double SegmentsDistance(Point2 a, Point2 b, Point2 p, Point2 q) {
 struct ArcFrame {
   Point2 c;
   double r, sweep;
+  Vector2 u0, u1;  // the ends' directions from the centre
   Point2 a0, a1;   // the ends
-  Vector2 u0, u1;  // their directions from the centre
 
   explicit ArcFrame(const CurvePiece& arc)
       : c(arc.center),
         r(arc.radius),
         sweep(arc.sweep),
-        a0(OnCircle(c, r, arc.start)),
-        a1(OnCircle(c, r, arc.start + arc.sweep)),
         u0{std::cos(arc.start), std::sin(arc.start)},
-        u1{std::cos(arc.start + arc.sweep), std::sin(arc.start + arc.sweep)} {}
+        u1{std::cos(arc.start + arc.sweep), std::sin(arc.start + arc.sweep)},
+        a0(Along(c, u0, r)),
+        a1(Along(c, u1, r)) {}
 
   // Whether direction v (from the centre) lies within the arc's turn.
   bool Holds(Vector2 v) const {
@@ -133,30 +143,22 @@ Box2 ArcBox(const CurvePiece& arc) {
   return b;
 }
 
-// Items in the cells of a bucket grid by their boxes; a query lists each
-// item once (a stamp per item).
+// Items by their boxes in the cells of a bucket grid (CellBuckets); a
+// query lists each item once (a stamp per item).
 class BoxIndex {
  public:
   explicit BoxIndex(std::vector<Box2> boxes) : boxes_(std::move(boxes)), stamp_(boxes_.size(), 0) {
-    constexpr double kInf = std::numeric_limits<double>::infinity();
-    Box2 all{kInf, kInf, -kInf, -kInf};
-    for (const Box2& b : boxes_) {
-      all = {std::min(all.x0, b.x0), std::min(all.y0, b.y0), std::max(all.x1, b.x1),
-             std::max(all.y1, b.y1)};
-    }
+    Box2 all = boxes_.empty() ? Box2{} : boxes_[0];
+    for (const Box2& b : boxes_) all = Union(all, b);
     const int side = std::clamp(static_cast<int>(std::sqrt(double(boxes_.size()))), 1, 1024);
     grid_ = BucketGrid::Over(all, side, side);
-    // The cells' lists in one array (counted, then filled).
-    first_.assign(grid_.Cells() + 1, 0);
-    for (const Box2& b : boxes_) {
-      grid_.ForCellsOfBox(b, [&](int c, int r) { ++first_[grid_.Cell(c, r) + 1]; });
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> entries;
+    for (std::uint32_t i = 0; i < boxes_.size(); ++i) {
+      grid_.ForCellsOfBox(boxes_[i], [&](int c, int r) {
+        entries.push_back({static_cast<std::uint32_t>(grid_.Cell(c, r)), i});
+      });
     }
-    for (std::size_t c = 0; c < grid_.Cells(); ++c) first_[c + 1] += first_[c];
-    items_.resize(first_.back());
-    std::vector<std::size_t> fill(first_.begin(), first_.end() - 1);
-    for (std::size_t i = 0; i < boxes_.size(); ++i) {
-      grid_.ForCellsOfBox(boxes_[i], [&](int c, int r) { items_[fill[grid_.Cell(c, r)]++] = i; });
-    }
+    cells_ = CellBuckets(grid_.Cells(), entries);
   }
   // Calls f(i) for every item whose box meets `box`; stops when f is false.
   template <class F>
@@ -164,9 +166,8 @@ class BoxIndex {
     ++now_;
     bool go = true;
     grid_.ForCellsOfBox(box, [&](int c, int r) {
-      const std::size_t cell = grid_.Cell(c, r);
-      for (std::size_t k = first_[cell]; go && k < first_[cell + 1]; ++k) {
-        const std::size_t i = items_[k];
+      for (const std::uint32_t i : cells_.Items(grid_.Cell(c, r))) {
+        if (!go) return;
         if (stamp_[i] == now_) continue;
         stamp_[i] = now_;
         const Box2& b = boxes_[i];
@@ -182,7 +183,7 @@ class BoxIndex {
   std::vector<unsigned> stamp_;
   unsigned now_ = 0;
   BucketGrid grid_;
-  std::vector<std::size_t> first_, items_;
+  CellBuckets cells_;
 };
 
 // The sources and cores of one shape: every edge of a polygon core and its
@@ -275,9 +276,7 @@ struct Matcher {
   }
 };
 
-std::optional<Point2> Nearest(Point2 w, Point2 a, Point2 b) {
-  return Norm(a - w) <= Norm(b - w) ? a : b;
-}
+Point2 Nearest(Point2 w, Point2 a, Point2 b) { return Norm(a - w) <= Norm(b - w) ? a : b; }
 
 // The crossing of two sources' curves nearest w (the Q polygon's joint).
 std::optional<Point2> Joint(const Source& a, const Source& b, Point2 w, double tol) {
@@ -357,7 +356,8 @@ struct RingBuilder {
   };
 
   // The runs of Q's ring, starting where the source changes, with the
-  // offset edges between two convex corners' arcs put back.
+  // offset edges between two convex corners' arcs put back; one run when
+  // one source goes all round.
   std::optional<std::vector<Run>> Runs(const Ring& ring, const Matcher& matcher) const {
     const std::size_t n = ring.size();
     std::vector<int> src(n);
@@ -369,8 +369,8 @@ struct RingBuilder {
     for (std::size_t k = 0; k < n && first == n; ++k) {
       if (src[k] != src[(k + n - 1) % n]) first = k;
     }
+    if (first == n) return std::vector<Run>{{src[0], 0, 0}};  // one source all round
     std::vector<Run> runs;
-    if (first == n) return runs;  // one source all round
     for (std::size_t k = 0; k < n; ++k) {
       const std::size_t i = (first + k) % n;
       if (src[i] != src[(i + n - 1) % n]) {
@@ -436,8 +436,8 @@ struct RingBuilder {
     auto found = Runs(ring, matcher);
     if (!found) return std::nullopt;
     const std::vector<Run>& runs = *found;
-    if (runs.empty()) {  // a disk
-      const Source& s = sources[matcher.Match(ring[0], ring[1 % ring.size()])];
+    if (runs.size() == 1) {  // a disk
+      const Source& s = sources[runs[0].source];
       if (s.line) return std::nullopt;
       CurvedRing out = {ArcPiece(s.p, s.radius, 0, kTwoPi)};
       if (!Certified(out[0])) return std::nullopt;
@@ -504,9 +504,9 @@ CurvedRing LineRing(const Ring& ring) {
 OffsetPieces OffsetBoundaryPieces(const std::vector<RoundedShape2>& offsets,
                                   const PolygonSet& around, double around_bound, double magnitude,
                                   double max_bound) {
-  const double lift = 0x1p-44 * magnitude;
+  const double lift = kLift * magnitude, certified = kCertified * magnitude;
   OffsetPieces out;
-  out.bound = 0x1p-43 * magnitude;
+  out.bound = certified;
   if (offsets.size() == 1 && around.size() == 1 &&
       offsets[0].core == RoundedShape2::Core::kPolygon && offsets[0].polygon.holes.empty() &&
       IsConvex(offsets[0].polygon.outer)) {
@@ -531,13 +531,13 @@ OffsetPieces OffsetBoundaryPieces(const std::vector<RoundedShape2>& offsets,
   }
   for (const Core& k : cores) core_boxes.push_back(Grown(BoxOf(k.p, k.q), k.exact + lift));
   BoxIndex source_index(std::move(source_boxes)), core_index(std::move(core_boxes));
-  const double tol = 0x1p-30 * magnitude;
+  const double tol = kMatch * magnitude;
   double smallest = std::numeric_limits<double>::infinity();
   for (const Source& s : sources) {
     if (s.exact > 0) smallest = std::min(smallest, s.exact);
   }
   const Matcher matcher{sources, source_index, tol};
-  const RingBuilder builder{sources, core_index, cores, tol, 0x1p-46 * magnitude,
+  const RingBuilder builder{sources, core_index, cores, tol, kSlack * magnitude,
                             // A joint within half the smallest radius of Q's: the band between
                             // Q's ring and ours is then too thin to hold a whole offset (each
                             // holds a disk of its radius), so a ring outside the exact union that
@@ -548,11 +548,11 @@ OffsetPieces OffsetBoundaryPieces(const std::vector<RoundedShape2>& offsets,
     double past = 0;
     auto curved = sources.empty() ? std::nullopt : builder.Build(ring, matcher, &past);
     if (curved && past > tol) {
-      if (past + 0x1p-43 * magnitude > std::max(max_bound, around_bound)) {
+      if (past + certified > std::max(max_bound, around_bound)) {
         curved.reset();  // the polygon's ring is nearer
       } else {
         ++out.wide_rings;
-        out.bound = std::max(out.bound, past + 0x1p-43 * magnitude);
+        out.bound = std::max(out.bound, past + certified);
       }
     }
     if (!curved) {

@@ -54,8 +54,7 @@ bool ReadCurves(ObjectReader& reader) {
   return c != nullptr && DecodeBool(*c, "/curves");
 }
 
-Json CurvesJson(const gm::Cspace2& cspace, const gm::MinkowskiOptions& options) {
-  const gm::OffsetPieces pieces = gm::CurvedObstacles(cspace, options);
+Json CurvesJson(const gm::OffsetPieces& pieces) {
   Json polygons = Json::array();
   for (const gm::CurvedPolygon2& p : pieces.polygons) polygons.push_back(EncodeCurvedPolygon(p));
   return {{"polygons", std::move(polygons)},
@@ -98,7 +97,7 @@ Json HandleCspace2d(const Json& body, const RequestContext& ctx) {
                 {"faces", cspace.totals.faces},
                 {"elapsed_ms", ElapsedMs(start)}}}};
   if (cspace.curved) out["curved"] = CurvedJson(cspace);
-  if (curves) out["curves"] = CurvesJson(cspace, options);
+  if (curves) out["curves"] = CurvesJson(gm::CurvedObstacles(cspace, options));
   return out;
 }
 

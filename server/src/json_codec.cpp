@@ -323,12 +323,6 @@ Json EncodeRing(const geometry::Ring& ring) {
   return out;
 }
 
-Json EncodePolygon(const geometry::PolygonWithHoles& polygon) {
-  Json holes = Json::array();
-  for (const geometry::Ring& h : polygon.holes) holes.push_back(EncodeRing(h));
-  return {{"outer", EncodeRing(polygon.outer)}, {"holes", std::move(holes)}};
-}
-
 namespace {
 
 Json EncodePiece(const geometry::CurvePiece& p) {
@@ -345,9 +339,9 @@ Json EncodePiece(const geometry::CurvePiece& p) {
               {"end", whole ? 0.0 : p.start + p.sweep},
               {"ccw", p.sweep > 0}}}};
   }
-  Json points = Json::array();
-  for (const geometry::Point2& q : p.spline.points) points.push_back({q.x, q.y});
-  Json spline = {{"degree", p.spline.degree}, {"knots", p.spline.knots}, {"points", points}};
+  Json spline = {{"degree", p.spline.degree},
+                 {"knots", p.spline.knots},
+                 {"points", EncodeRing(p.spline.points)}};
   if (!p.spline.weights.empty()) spline["weights"] = p.spline.weights;
   return {{"bspline", std::move(spline)}};
 }
@@ -358,12 +352,22 @@ Json EncodeCurvedRing(const geometry::CurvedRing& ring) {
   return out;
 }
 
+// {"outer": ring, "holes": [ring, ...]} of either kind of polygon.
+template <class Polygon, class EncodeOne>
+Json EncodeRings(const Polygon& polygon, EncodeOne encode_ring) {
+  Json holes = Json::array();
+  for (const auto& h : polygon.holes) holes.push_back(encode_ring(h));
+  return {{"outer", encode_ring(polygon.outer)}, {"holes", std::move(holes)}};
+}
+
 }  // namespace
 
+Json EncodePolygon(const geometry::PolygonWithHoles& polygon) {
+  return EncodeRings(polygon, EncodeRing);
+}
+
 Json EncodeCurvedPolygon(const geometry::CurvedPolygon2& polygon) {
-  Json holes = Json::array();
-  for (const geometry::CurvedRing& h : polygon.holes) holes.push_back(EncodeCurvedRing(h));
-  return {{"outer", EncodeCurvedRing(polygon.outer)}, {"holes", std::move(holes)}};
+  return EncodeRings(polygon, EncodeCurvedRing);
 }
 
 Json EncodePolygonSet(const geometry::PolygonSet& set) {

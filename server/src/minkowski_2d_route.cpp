@@ -38,7 +38,7 @@ Json CurvedMinkowski2d(const gm::RoundedShape2& a, const gm::RoundedShape2& b, b
                 {"input_vertices", std::move(input_vertices)},
                 {"elapsed_ms", ElapsedMs(start)}}},
               {"curved", CurvedJson(sum)}};
-  if (curves) out["curves"] = CurvesJson(sum, options);
+  if (curves) out["curves"] = CurvesJson(gm::CurvedObstacles(sum, options));
   return out;
 }
 
@@ -88,11 +88,8 @@ Json HandleMinkowski2d(const Json& body, const RequestContext& ctx) {
   Json out = {{"polygons", EncodePolygonSetPacked(sum.value().polygons)},
               {"area", sum.value().area},
               {"stats", std::move(stats)}};
-  if (curves) {  // exact polygons: their edges, bound 0
-    gm::Cspace2 exact;
-    exact.obstacles = sum.value().polygons;
-    out["curves"] = CurvesJson(exact, options);
-  }
+  // Exact polygons: their edges, bound 0.
+  if (curves) out["curves"] = CurvesJson(gm::OffsetBoundaryPieces({}, sum.value().polygons, 0, 0));
   return out;
 }
 

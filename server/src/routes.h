@@ -154,9 +154,9 @@ Json CurvedJson(const geometry::Cspace2& cspace);
 // rings of lines and exact arcs as well.
 bool ReadCurves(ObjectReader& reader);
 // The answer's "curves" member: {"polygons": rings of lines and arcs
-// (geometry::CurvedObstacles), "bound", "arcs", "lines", "line_rings",
-// "wide_rings"}.
-Json CurvesJson(const geometry::Cspace2& cspace, const geometry::MinkowskiOptions& options);
+// (geometry::CurvedObstacles, or OffsetBoundaryPieces), "bound", "arcs",
+// "lines", "line_rings", "wide_rings"}.
+Json CurvesJson(const geometry::OffsetPieces& pieces);
 
 // Shared by the 3D C-space and planning routes.
 struct Cspace3dInput {

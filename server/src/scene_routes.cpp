@@ -327,9 +327,9 @@ ApiResponse PostCspace(const RequestContext& ctx, const Scene& scene, const Json
   }
   bool hit = false;
   const bool curves = ReadCurves(reader);
+  if (curves && scene.dimension == 3) throw SchemaViolation("/curves", "curves are for 2D scenes");
   const auto c = SceneCspace(ctx, scene, reader, deadline, &hit);
   reader.Finish();
-  if (curves && c->dimension() == 3) throw SchemaViolation("/curves", "curves are for 2D scenes");
   Json stats = CacheStats(hit, scene);
   if (c->dimension() == 3) {
     stats["elapsed_ms"] = ElapsedMs(t0);
@@ -341,7 +341,9 @@ ApiResponse PostCspace(const RequestContext& ctx, const Scene& scene, const Json
               {"area", gm::Area(c->cspace2().obstacles)},
               {"stats", std::move(stats)}};
   if (c->cspace2().curved) out["curved"] = CurvedJson(c->cspace2());
-  if (curves) out["curves"] = CurvesJson(c->cspace2(), SumOptions(ctx.limits, deadline));
+  if (curves) {
+    out["curves"] = CurvesJson(gm::CurvedObstacles(c->cspace2(), SumOptions(ctx.limits, deadline)));
+  }
   out["stats"]["elapsed_ms"] = ElapsedMs(t0);
   return DocumentResponse(ctx, 200, out);
 }
