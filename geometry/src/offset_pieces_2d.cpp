@@ -576,6 +576,9 @@ OffsetPieces OffsetBoundaryPieces(const std::vector<RoundedShape2>& offsets,
 Result<OffsetPieces> OffsetUnionPieces(const std::vector<RoundedShape2>& offsets, double tolerance,
                                        double coarse, double magnitude,
                                        const MinkowskiOptions& options) {
+  // Within the tolerance first (a polygon coarser than it may leave a ring
+  // beyond it), then fewer rings as edges.
+  auto rank = [&](const OffsetPieces& a) { return std::pair{a.bound > tolerance, a.line_rings}; };
   std::optional<OffsetPieces> best;
   for (double t = coarse; t >= tolerance / 256; t /= 16) {
     PolygonSet sums;
@@ -592,8 +595,8 @@ Result<OffsetPieces> OffsetUnionPieces(const std::vector<RoundedShape2>& offsets
       sums = std::move(united).value();
     }
     OffsetPieces pieces = OffsetBoundaryPieces(offsets, sums, bound, magnitude, tolerance);
-    if (!best || pieces.line_rings < best->line_rings) best = std::move(pieces);
-    if (best->line_rings == 0) break;
+    if (!best || rank(pieces) < rank(*best)) best = std::move(pieces);
+    if (rank(*best) == std::pair{false, std::size_t{0}}) break;
   }
   return std::move(*best);
 }

@@ -731,6 +731,20 @@ TEST(OffsetPieces, ACurvedRobotGivesThePolygonsEdges) {
                            64);
 }
 
+// Needles whose rings fail the certificate at every polygon tolerance: the
+// answer falls back to a polygon's edges, and that polygon must be one within
+// the tolerance asked for, not the coarse one the pieces started from
+// (regression: the coarsest kept the tie).
+TEST(OffsetPieces, AFallbackKeepsTheTolerance) {
+  std::mt19937_64 rng(7);
+  const PolygonWithHoles star = testing::RandomStar(rng, 2000, 1, 0.3, {0, 0}, 0.7);
+  const RoundedShape2 shape = MakeRoundedPolygon(ValidatePolygon(star).value(), 0.04);
+  const double tolerance = 1e-4;
+  auto pieces = OffsetUnionPieces({shape}, tolerance, 100 * tolerance, ShapeMagnitude(shape));
+  ASSERT_TRUE(pieces.ok()) << pieces.error().message;
+  EXPECT_LE(pieces.value().bound, tolerance);
+}
+
 // The seeded corpus of SeededCorpusNeverUnderAndWithinBound as obstacles of
 // a disk robot, one to three at a time (their offsets overlap): both
 // promises on every case, the rings certified nearly always, and at most

@@ -77,7 +77,8 @@ OffsetPieces OffsetBoundaryPieces(const std::vector<RoundedShape2>& offsets,
 // bound does not depend on it where the rings are certified), united
 // (UnionPolygons), then OffsetBoundaryPieces; while a ring is left as the
 // polygon's edges, again at a sixteenth of the polygon's tolerance, down to
-// tolerance / 256, keeping the answer with the fewest such rings. Errors:
+// tolerance / 256, keeping the answer with the fewest such rings among
+// those within the tolerance. Errors:
 // ConservativePolygon's and UnionPolygons'. Cost: theirs, a few times.
 Result<OffsetPieces> OffsetUnionPieces(const std::vector<RoundedShape2>& offsets, double tolerance,
                                        double coarse, double magnitude,
