@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 namespace cspace::server::internal {
 namespace {
@@ -43,22 +44,59 @@ std::string PolygonPath(const geometry::PolygonWithHoles& p) {
   return d;
 }
 
-// A ring of pieces drawn as a polyline: 16 points a Bezier segment (a
-// picture; the C-obstacles drawn beside it are the conservative polygons).
-geometry::Ring SampledRing(const geometry::CurvedRing& ring) {
-  geometry::Ring out;
-  for (const geometry::CurvePiece& piece : ring) {
-    for (const geometry::Bezier2& seg : geometry::PieceSegments(piece)) {
-      for (int k = 0; k < 16; ++k) out.push_back(geometry::Evaluate(seg, k / 16.0));
-    }
-  }
-  return out;
+std::string Pt(Point2 p) { return Num(p.x) + "," + Num(-p.y); }
+
+Point2 OnArc(const geometry::CurvePiece& arc, double angle) {
+  return {arc.center.x + arc.radius * std::cos(angle), arc.center.y + arc.radius * std::sin(angle)};
 }
 
-geometry::PolygonWithHoles SampledPolygon(const geometry::CurvedPolygon2& c) {
-  geometry::PolygonWithHoles p{SampledRing(c.outer), {}};
-  for (const geometry::CurvedRing& h : c.holes) p.holes.push_back(SampledRing(h));
-  return p;
+// A ring of pieces as an SVG path drawn exactly: lines as L, arcs as A (a
+// full circle as two halves; y is flipped, so counter-clockwise is SVG's
+// sweep flag 0), polynomial Bezier segments of degree 2 and 3 as Q and C.
+// Rational and higher-degree segments, which SVG has no command for, as 16
+// chords each (a picture only; the C-obstacles drawn beside are computed).
+std::string CurvedRingPath(const geometry::CurvedRing& ring) {
+  using Kind = geometry::CurvePiece::Kind;
+  std::string d;
+  auto to = [&](char command, Point2 p) {
+    d += d.empty() ? 'M' : command;
+    d += Pt(p);
+    d += ' ';
+  };
+  for (const geometry::CurvePiece& piece : ring) {
+    if (piece.kind == Kind::kLine) {
+      if (d.empty()) to('M', piece.a);
+      to('L', piece.b);
+      continue;
+    }
+    if (piece.kind == Kind::kArc) {
+      const int halves = std::abs(piece.sweep) > std::numbers::pi ? 2 : 1;
+      if (d.empty()) to('M', OnArc(piece, piece.start));
+      const std::string radius = Num(piece.radius);
+      for (int k = 1; k <= halves; ++k) {
+        d += "A" + radius + "," + radius + " 0 0 " + (piece.sweep > 0 ? "0 " : "1 ");
+        d += Pt(OnArc(piece, piece.start + piece.sweep * k / halves)) + ' ';
+      }
+      continue;
+    }
+    for (const geometry::Bezier2& seg : geometry::PieceSegments(piece)) {
+      if (d.empty()) to('M', seg.points.front());
+      const int degree = seg.degree();
+      if (seg.rational() || degree > 3) {
+        for (int k = 1; k <= 16; ++k) to('L', geometry::Evaluate(seg, k / 16.0));
+        continue;
+      }
+      d += degree == 1 ? 'L' : degree == 2 ? 'Q' : 'C';
+      for (int i = 1; i <= degree; ++i) d += Pt(seg.points[i]) + ' ';
+    }
+  }
+  return d + "Z";
+}
+
+std::string CurvedPolygonPath(const geometry::CurvedPolygon2& c) {
+  std::string d = CurvedRingPath(c.outer);
+  for (const geometry::CurvedRing& h : c.holes) d += ' ' + CurvedRingPath(h);
+  return d;
 }
 
 // The shape in `colour` (a fill, and for curved shapes a stroke as wide as
@@ -80,12 +118,27 @@ std::string ShapeElement(const geometry::RoundedShape2& o, const std::string& co
       break;
   }
   const std::string d =
-      PolygonPath(o.core == Core::kCurved ? SampledPolygon(o.curved_core) : o.polygon);
+      o.core == Core::kCurved ? CurvedPolygonPath(o.curved_core) : PolygonPath(o.polygon);
   if (o.radius == 0) {
     return "<path fill=\"" + colour + "\"" + extra + " fill-rule=\"evenodd\" d=\"" + d + "\"/>\n";
   }
   return "<path fill=\"" + colour + "\"" + extra + " fill-rule=\"evenodd\" stroke=\"" + colour +
          "\" stroke-linejoin=\"round\" stroke-width=\"" + width + "\" d=\"" + d + "\"/>\n";
+}
+
+// The frame grown by a ring of lines and arcs (arcs by their whole circle:
+// a margin, not a tight box).
+void AddRing(Frame& f, const geometry::CurvedRing& ring) {
+  for (const geometry::CurvePiece& piece : ring) {
+    if (piece.kind == geometry::CurvePiece::Kind::kArc) {
+      f.Add(piece.center, piece.radius);
+    } else if (piece.kind == geometry::CurvePiece::Kind::kLine) {
+      f.Add(piece.a);
+      f.Add(piece.b);
+    } else {
+      for (const Point2& p : piece.spline.points) f.Add(p);
+    }
+  }
 }
 
 void AddShape(Frame& f, const geometry::RoundedShape2& o) {
@@ -102,15 +155,14 @@ void AddShape(Frame& f, const geometry::RoundedShape2& o) {
 }  // namespace
 
 std::string RenderSvg(const std::vector<geometry::RoundedShape2>& obstacles,
-                      const geometry::PolygonSet* c_obstacles, const std::vector<Point2>& path,
+                      const std::vector<geometry::CurvedPolygon2>* c_obstacles,
+                      const std::vector<Point2>& path,
                       const std::vector<geometry::RoundedShape2>& footprints) {
   Frame f;
   for (const auto& o : obstacles) AddShape(f, o);
   for (const auto& o : footprints) AddShape(f, o);
   if (c_obstacles) {
-    for (const auto& o : *c_obstacles) {
-      for (const Point2& p : o.outer) f.Add(p);
-    }
+    for (const auto& o : *c_obstacles) AddRing(f, o.outer);
   }
   for (const Point2& p : path) f.Add(p);
   if (!(f.x1 >= f.x0)) f = {0, 0, 1, 1};
@@ -127,7 +179,7 @@ std::string RenderSvg(const std::vector<geometry::RoundedShape2>& obstacles,
     s += "<g id=\"c-obstacles\">\n";
     for (const auto& o : *c_obstacles) {
       s += "<path fill=\"#d33\" fill-opacity=\"0.15\" stroke=\"#d33\" stroke-width=\"" +
-           Num(stroke) + "\" fill-rule=\"evenodd\" d=\"" + PolygonPath(o) + "\"/>\n";
+           Num(stroke) + "\" fill-rule=\"evenodd\" d=\"" + CurvedPolygonPath(o) + "\"/>\n";
     }
     s += "</g>\n";
   }

@@ -490,7 +490,8 @@ ApiResponse RenderScene(const RequestContext& ctx, const Scene& scene) {
       headings.push_back(pose.theta);
     }
   }
-  std::shared_ptr<const CachedCspace> cspace;
+  // The C-obstacles of one heading, with their exact arcs where they have them.
+  std::optional<std::vector<gm::CurvedPolygon2>> c_obstacles;
   std::vector<gm::RoundedShape2> footprints;
   if (auto robot = param("robot")) {
     Json body = {{"robot", *robot}};
@@ -506,14 +507,15 @@ ApiResponse RenderScene(const RequestContext& ctx, const Scene& scene) {
       }
     } else {
       bool hit = false;
-      cspace = SceneCspace(ctx, scene, reader, ReadDeadline(reader, ctx), &hit);
+      const gm::Deadline deadline = ReadDeadline(reader, ctx);
+      const auto cspace = SceneCspace(ctx, scene, reader, deadline, &hit);
+      c_obstacles = gm::CurvedObstacles(cspace->cspace2(), SumOptions(limits, deadline)).polygons;
     }
   }
-  ApiResponse r{
-      200,
-      "image/svg+xml",
-      RenderSvg(obstacles, cspace ? &cspace->cspace2().obstacles : nullptr, path, footprints),
-      {}};
+  ApiResponse r{200,
+                "image/svg+xml",
+                RenderSvg(obstacles, c_obstacles ? &*c_obstacles : nullptr, path, footprints),
+                {}};
   return r;
 }
 

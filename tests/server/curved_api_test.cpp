@@ -334,6 +334,29 @@ TEST(CurvedApi, ScenesTakeCurvedObstaclesAndRobots) {
   EXPECT_NE(svg.body.find("stroke-linecap=\"round\" stroke-width=\"1\" d=\"M4,2 L4,-2\""),
             std::string::npos)
       << svg.body;
+  // With the robot, the C-obstacles are drawn with their exact arcs: the
+  // disk of radius 1.5 as two half circles, the capsule of radius 1 as two
+  // lines and two half circles, all counter-clockwise (SVG's sweep flag 0
+  // in its y-down frame), and no polygon's chords.
+  ApiRequest with_robot{"GET", "/v1/scenes/" + id + "/render.svg", ""};
+  with_robot.query = {{"robot", cs["robot"].dump()}};
+  const ApiResponse pictured = api.Handle(with_robot);
+  ASSERT_EQ(pictured.status, 200);
+  const std::size_t group = pictured.body.find("<g id=\"c-obstacles\">");
+  ASSERT_NE(group, std::string::npos) << pictured.body;
+  const std::string drawn = pictured.body.substr(group, pictured.body.find("</g>", group) - group);
+  auto count = [&](const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t at = drawn.find(what); at != std::string::npos;
+         at = drawn.find(what, at + 1)) {
+      ++n;
+    }
+    return n;
+  };
+  EXPECT_EQ(count("<path"), 2) << drawn;
+  EXPECT_EQ(count("A1.5,1.5 0 0 0 "), 2) << drawn;
+  EXPECT_EQ(count("A1,1 0 0 0 "), 2) << drawn;
+  EXPECT_EQ(count(" L"), 2) << drawn;
 }
 
 }  // namespace
@@ -414,6 +437,32 @@ TEST(CurvedApi, RingsOfPiecesInEveryRoute) {
     const double my = (path[k][1].get<double>() + path[k - 1][1].get<double>()) / 2;
     EXPECT_GT(std::hypot(mx - 5, my - 5), 1.35);
   }
+}
+
+// A picture draws a cubic B-spline obstacle as SVG's cubic Bezier
+// segments (one per knot span), not as chords, and an arc piece as an arc.
+TEST(CurvedApi, PicturesDrawCurvedRingsExactly) {
+  const SceneApi scenes("cspace-curved-picture");
+  ASSERT_TRUE(scenes.store);
+  const Json blob = {{"outer",
+                      {{{"bspline",
+                         {{"degree", 3},
+                          {"knots", {0, 0, 0, 0, 1, 2, 3, 3, 3, 3}},
+                          {"points", {{3, 0}, {3, 3}, {-3, 3}, {-3, -3}, {3, -3}, {3, 0}}}}}}}}};
+  const Json scene = {{"name", "blob"}, {"dimension", 2}, {"obstacles", {blob, Stadium()}}};
+  const ApiResponse created = scenes.api->Handle({"POST", "/v1/scenes", scene.dump()});
+  ASSERT_EQ(created.status, 201) << created.body;
+  const std::string id = Json::parse(created.body)["id"];
+  const ApiResponse svg = scenes.api->Handle({"GET", "/v1/scenes/" + id + "/render.svg", ""});
+  ASSERT_EQ(svg.status, 200);
+  const std::size_t group = svg.body.find("<g id=\"obstacles\">");
+  ASSERT_NE(group, std::string::npos) << svg.body;
+  const std::string drawn = svg.body.substr(group, svg.body.find("</g>", group) - group);
+  std::size_t cubics = 0, arcs = 0, lines = 0;
+  for (char ch : drawn) cubics += ch == 'C', arcs += ch == 'A', lines += ch == 'L';
+  EXPECT_EQ(cubics, 3) << drawn;
+  EXPECT_EQ(arcs, 2) << drawn;   // the stadium's two half circles
+  EXPECT_EQ(lines, 2) << drawn;  // and its two lines
 }
 
 TEST(CurvedApi, RingErrorsNameThePiece) {

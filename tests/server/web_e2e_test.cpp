@@ -129,8 +129,36 @@ TEST(WebE2e, PageDrawsCurvedObstaclesAndPlansForADisk) {
   EXPECT_NE(dom.find("data-state=\"planned:found\""), std::string::npos) << dom.substr(0, 2000);
   EXPECT_NE(dom.find("<circle cx=\"8\" cy=\"-4\" r=\"2\""), std::string::npos) << "no disk drawn";
   EXPECT_NE(dom.find("stroke-linecap=\"round\""), std::string::npos) << "no capsule drawn";
+  // The C-obstacles with their exact arcs: the disk's of radius 2.4 (2 +
+  // the robot's 0.4, plus the pieces' lift).
+  const std::size_t group = dom.find("<g id=\"c-obstacles\">");
+  ASSERT_NE(group, std::string::npos);
+  const std::string drawn = dom.substr(group, dom.find("</g>", group) - group);
+  EXPECT_NE(drawn.find("A2.4"), std::string::npos) << drawn.substr(0, 2000);
+  // A B-spline obstacle (a ring of pieces): drawn as chords of its curve
+  // (its first point, then points on the curve), its C-obstacle too.
+  const nlohmann::json blob = {{"name", "blob"},
+                               {"dimension", 2},
+                               {"obstacles",
+                                {{{"outer",
+                                   {{{"bspline",
+                                      {{"degree", 2},
+                                       {"knots", {0, 0, 0, 1, 2, 2, 2}},
+                                       {"points", {{10, 0}, {12, 0}, {12, 2}, {10, 2}}}}}},
+                                    {{"line", {{10, 2}, {10, 0}}}}}}}}}};
+  const auto blob_created = c.Post("/v1/scenes", blob.dump(), "application/json");
+  ASSERT_EQ(blob_created->status, 201) << blob_created->body;
+  const std::string blob_id = nlohmann::json::parse(blob_created->body)["id"];
+  ASSERT_NO_FATAL_FAILURE(LoadPage(dir,
+                                   "http://127.0.0.1:" + std::to_string(server.port()) +
+                                       "/?scene=" + blob_id +
+                                       "&robot=disk&start=9.3,-0.8&goal=12.7,2.8",
+                                   &dom));
+  EXPECT_NE(dom.find("data-state=\"planned:found\""), std::string::npos) << dom.substr(0, 2000);
+  EXPECT_NE(dom.find("d=\"M10,0 L"), std::string::npos) << "no B-spline obstacle drawn";
+  EXPECT_NE(dom.find("<g id=\"c-obstacles\"><path"), std::string::npos) << "no C-obstacles drawn";
   const std::string metrics = c.Get("/metrics")->body;
-  EXPECT_NE(metrics.find("route=\"/v1/scenes/{id}/plan\",status=\"200\"} 1"), std::string::npos)
+  EXPECT_NE(metrics.find("route=\"/v1/scenes/{id}/plan\",status=\"200\"} 2"), std::string::npos)
       << metrics;
 }
 
