@@ -339,11 +339,15 @@ struct Run {
     e.limit = Limit::kConvolutionSegments;
     return e;
   }
+  static Error Cancelled() {
+    return Error{Status::kCancelled, "the deadline passed while approximating the convolution", {}};
+  }
 };
 
 // Algorithm 5.1 (§5.2.2) on one pair: approximate, estimate, else split C1 at
 // u = 1/2 and C2 at its matching parameter, and recurse.
 std::optional<Error> Subdivide(const CompatiblePair& p, int depth, Run* run) {
+  if (run->options.deadline.Expired()) return run->Cancelled();
   const Bezier2 a = ApproximateSegment(run->options.method, p);
   const double e = Estimate(run->options.measure, p, a);
   if (e <= run->options.tolerance) {
@@ -413,6 +417,7 @@ std::optional<Error> Reparametrize(const CompatiblePair& p, bool tmc, Run* run) 
     std::vector<Segment> segs;
     bool ok = true;
     for (int k = 0; k < spans && ok; ++k) {
+      if (run->options.deadline.Expired()) return run->Cancelled();
       const double u0 = static_cast<double>(k) / spans, u1 = static_cast<double>(k + 1) / spans;
       const CompatiblePair sub = SubPair(p, u0, u1, s[k], std::max(s[k], s[k + 1]));
       const Bezier2 a = Lrc(sub);
@@ -489,6 +494,73 @@ Result<CurveConvolution> ApproximateConvolution(const std::vector<CompatiblePair
   CurveConvolution out;
   Join(per_pair, &out);
   return out;
+}
+
+}  // namespace cspace::geometry
+
+namespace cspace::geometry {
+namespace {
+
+// A ring's arcs and B-splines as B-splines, with where each is in its input.
+struct CurvedPieceRef {
+  BSpline2 curve;
+  Location where;
+  std::size_t segments = 0;
+};
+
+void CollectCurved(const CurvedRing& ring, int input, int ring_index,
+                   std::vector<CurvedPieceRef>* out) {
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    if (ring[i].kind == CurvePiece::Kind::kLine) continue;
+    const std::vector<Bezier2> segments = PieceSegments(ring[i]);
+    out->push_back(
+        {JoinSegments(segments), {input, ring_index, static_cast<int>(i)}, segments.size()});
+  }
+}
+
+std::vector<CurvedPieceRef> CurvedPieces(const CurvedPolygon2& p, int input) {
+  std::vector<CurvedPieceRef> out;
+  CollectCurved(p.outer, input, Location::kOuterRing, &out);
+  for (std::size_t h = 0; h < p.holes.size(); ++h) {
+    CollectCurved(p.holes[h], input, static_cast<int>(h), &out);
+  }
+  return out;
+}
+
+}  // namespace
+
+Result<CurveConvolution> ApproximateBoundaryConvolution(const CurvedPolygon2& a,
+                                                        const CurvedPolygon2& b,
+                                                        const CurveConvolutionOptions& options) {
+  const std::vector<CurvedPieceRef> pa = CurvedPieces(a, 0), pb = CurvedPieces(b, 1);
+  std::size_t sa = 0, sb = 0;
+  for (const CurvedPieceRef& p : pa) sa += p.segments;
+  for (const CurvedPieceRef& p : pb) sb += p.segments;
+  if (sb != 0 && sa > options.max_segments / sb) {
+    Error e{Status::kLimitExceeded,
+            std::to_string(sa) + " x " + std::to_string(sb) +
+                " curved Bezier segments to pair, more than the " +
+                std::to_string(options.max_segments) + " segments allowed",
+            {}};
+    e.limit = Limit::kConvolutionSegments;
+    return e;
+  }
+  std::vector<CompatiblePair> pairs;
+  for (const CurvedPieceRef& p : pa) {
+    for (const CurvedPieceRef& q : pb) {
+      if (options.deadline.Expired()) {
+        return Error{Status::kCancelled, "the deadline passed while pairing the curves", {}};
+      }
+      Result<std::vector<CompatiblePair>> r = CompatibleSubdivision(p.curve, q.curve);
+      if (!r.ok()) {
+        Error e = r.error();
+        e.locations = {e.locations.empty() || e.locations[0].input == 0 ? p.where : q.where};
+        return e;
+      }
+      pairs.insert(pairs.end(), r.value().begin(), r.value().end());
+    }
+  }
+  return ApproximateConvolution(pairs, options);
 }
 
 }  // namespace cspace::geometry

@@ -286,6 +286,39 @@ RoundedShape2 Negated(const RoundedShape2& shape) {
   return out;
 }
 
+CurvedPolygon2 ShapeBoundary(const RoundedShape2& shape) {
+  using Core = RoundedShape2::Core;
+  CSPACE_ASSERT(shape.radius == 0 || shape.core == Core::kPoint || shape.core == Core::kSegment);
+  auto lines = [](const Ring& ring) {
+    CurvedRing out;
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      out.push_back(LinePiece(ring[i], ring[(i + 1) % ring.size()]));
+    }
+    return out;
+  };
+  CurvedPolygon2 out;
+  if (shape.core == Core::kCurved) return shape.curved_core;
+  if (shape.core == Core::kPolygon) {
+    out.outer = lines(shape.polygon.outer);
+    for (const Ring& h : shape.polygon.holes) out.holes.push_back(lines(h));
+    return out;
+  }
+  const double r = shape.radius;
+  const Vector2 d = shape.b - shape.a;
+  if (shape.core == Core::kPoint || (d.x == 0 && d.y == 0)) {
+    out.outer = {ArcPiece(shape.a, r, 0, 2 * std::numbers::pi)};
+    return out;
+  }
+  // From a's right side along the segment, round b, back, round a.
+  const double right = std::atan2(-d.x, d.y);  // the direction of -n
+  const double len = std::hypot(d.x, d.y);
+  const Vector2 n{-d.y / len * r, d.x / len * r}, m{-n.x, -n.y};  // left and right, length r
+  out.outer = {LinePiece(shape.a + m, shape.b + m), ArcPiece(shape.b, r, right, std::numbers::pi),
+               LinePiece(shape.b + n, shape.a + n),
+               ArcPiece(shape.a, r, right + std::numbers::pi, std::numbers::pi)};
+  return out;
+}
+
 double RoundingMargin(double magnitude) { return std::max(magnitude * 0x1p-49, 0x1p-1000); }
 
 double ShapeMagnitude(const RoundedShape2& shape) {

@@ -9,6 +9,8 @@
 #include <random>
 
 #include "cspace/geometry/curve_convolution_2d.h"
+#include "cspace/geometry/offset_pieces_2d.h"
+#include "cspace/geometry/rounded_shape_2d.h"
 #include "seed_curves.h"
 
 namespace cspace::geometry {
@@ -274,6 +276,140 @@ TEST(CurveConvolution, RandomCurvesAnswerWithinTheBudget) {
     }
   }
   EXPECT_GT(answered_ok, 20);
+}
+
+// A shape's boundary as pieces: the capsule's two sides and half circles
+// bound its area 2 r len + pi r^2, joined as ValidateCurvedPolygon wants.
+TEST(ShapeBoundary, ACapsuleIsTwoLinesAndTwoHalfCircles) {
+  const CurvedPolygon2 capsule = ShapeBoundary(MakeCapsule({1, 2}, {4, 6}, 0.5));
+  ASSERT_EQ(capsule.outer.size(), 4u);
+  EXPECT_EQ(capsule.outer[1].kind, CurvePiece::Kind::kArc);
+  EXPECT_NEAR(CurvedRingArea(capsule.outer), 2 * 0.5 * 5 + std::numbers::pi * 0.25, 1e-12);
+  EXPECT_TRUE(ValidateCurvedPolygon(capsule, 0).ok());
+  const CurvedPolygon2 disk = ShapeBoundary(MakeDisk({1, 2}, 3));
+  ASSERT_EQ(disk.outer.size(), 1u);
+  EXPECT_NEAR(CurvedRingArea(disk.outer), std::numbers::pi * 9, 1e-12);
+  const CurvedPolygon2 square =
+      ShapeBoundary(MakeRoundedPolygon({{{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {}}, 0));
+  ASSERT_EQ(square.outer.size(), 4u);
+  EXPECT_NEAR(CurvedRingArea(square.outer), 1, 1e-15);
+}
+
+CurvedPolygon2 OneCurve(const BSpline2& c) { return {{SplinePiece(c)}, {}}; }
+
+// The distance from q to the ellipse (2 cos t, 3 sin t): the nearest of
+// 4096 samples, then golden-section search about it.
+double EllipseDistance(Point2 q) {
+  auto d = [&](double t) { return Dist(q, {2 * std::cos(t), 3 * std::sin(t)}); };
+  const double step = 2 * std::numbers::pi / 4096;
+  double best = 0;
+  for (int k = 1; k < 4096; ++k) {
+    if (d(k * step) < d(best)) best = k * step;
+  }
+  double lo = best - step, hi = best + step;
+  const double g = (std::sqrt(5.0) - 1) / 2;
+  for (int i = 0; i < 80; ++i) {
+    const double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
+    if (d(a) < d(b)) {
+      hi = b;
+    } else {
+      lo = a;
+    }
+  }
+  return d((lo + hi) / 2);
+}
+
+// An ellipse's boundary (one rational B-spline) against a disk's circle: the
+// ellipse's offset curve, as one closed curve, every point of it (1024 a
+// segment) at the disk's radius from the ellipse to within the tolerance,
+// for a method with the distance estimate and one exact on the circle.
+TEST(BoundaryConvolution, AnEllipseAndADiskGiveTheEllipsesOffset) {
+  const CurvedPolygon2 ellipse = OneCurve(testing::Ellipse({0, 0}, 2, 3));
+  const CurvedPolygon2 disk = ShapeBoundary(MakeDisk({1, -1}, 0.5));
+  for (CurveMethod m : {CurveMethod::kLsc, CurveMethod::kTmc}) {
+    CurveConvolutionOptions o;
+    o.method = m;
+    o.measure =
+        m == CurveMethod::kLsc ? CurveErrorMeasure::kDistance : CurveErrorMeasure::kNormalDeviation;
+    o.tolerance = m == CurveMethod::kLsc ? 1e-4 : 1 * kDeg;
+    const Result<CurveConvolution> r = ApproximateBoundaryConvolution(ellipse, disk, o);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    const CurveConvolution& c = r.value();
+    ASSERT_EQ(c.curves.size(), 1u) << CurveMethodName(m);
+    EXPECT_LT(Dist(c.curves[0].points.front(), c.curves[0].points.back()), 1e-9);
+    // LSC's points lie within its distance of the circle about C1's points.
+    // TMC's are C1(t) + C2(s(t)), on that circle but where its normal turns
+    // by phi <= the tolerance from the ellipse's: between the ellipse's
+    // tangent line at C1(t) (the ellipse is convex) at r cos phi and r.
+    const double within =
+        m == CurveMethod::kLsc ? 1.01 * o.tolerance : 1.01 * 0.5 * (1 - std::cos(o.tolerance));
+    double worst = 0;
+    for (const Bezier2& seg : c.segment_curves) {
+      for (int k = 0; k <= 64; ++k) {
+        const Point2 q = Evaluate(seg, k / 64.0);
+        worst = std::max(worst, std::fabs(EllipseDistance({q.x - 1, q.y + 1}) - 0.5));
+      }
+    }
+    EXPECT_LE(worst, within) << CurveMethodName(m);
+  }
+}
+
+// One curve each: the same answer as the pair form.
+TEST(BoundaryConvolution, OneCurveEachIsThePairForm) {
+  for (const testing::CurvePair& cp : testing::SeedCurvePairs()) {
+    CurveConvolutionOptions o;
+    o.tolerance = 1e-3;
+    const Result<CurveConvolution> rings =
+        ApproximateBoundaryConvolution(OneCurve(cp.c1), OneCurve(cp.c2), o);
+    const Result<CurveConvolution> pairs = ApproximateConvolution(Pairs(cp), o);
+    ASSERT_TRUE(rings.ok() && pairs.ok()) << cp.name;
+    EXPECT_EQ(rings.value().segments, pairs.value().segments) << cp.name;
+    EXPECT_EQ(rings.value().control_points, pairs.value().control_points) << cp.name;
+    EXPECT_EQ(rings.value().error, pairs.value().error) << cp.name;
+  }
+}
+
+// Lines match single points: a polygon's boundary with a circle has no
+// curved convolution (its arcs are exact copies), and a capsule's half
+// circles against a disk give two arcs of the summed radius.
+TEST(BoundaryConvolution, LinesAndCornersAreLeftOut) {
+  CurveConvolutionOptions o;
+  o.method = CurveMethod::kLrc;
+  o.measure = CurveErrorMeasure::kNormalDeviation;
+  o.tolerance = 1e-3;
+  const CurvedPolygon2 disk = ShapeBoundary(MakeDisk({0, 0}, 1));
+  const CurvedPolygon2 square =
+      ShapeBoundary(MakeRoundedPolygon({{{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {}}, 0));
+  const Result<CurveConvolution> none = ApproximateBoundaryConvolution(square, disk, o);
+  ASSERT_TRUE(none.ok());
+  EXPECT_EQ(none.value().segments, 0u);
+  EXPECT_TRUE(none.value().curves.empty());
+  const CurvedPolygon2 capsule = ShapeBoundary(MakeCapsule({0, 0}, {4, 0}, 0.5));
+  const Result<CurveConvolution> two = ApproximateBoundaryConvolution(capsule, disk, o);
+  ASSERT_TRUE(two.ok());
+  EXPECT_EQ(two.value().curves.size(), 2u);
+  for (std::size_t i = 0; i < two.value().segment_curves.size(); ++i) {
+    const Bezier2& seg = two.value().segment_curves[i];
+    const Point2 end = seg.points.front();  // about (0, 0) or (4, 0)
+    const Point2 centre{end.x > 2 ? 4.0 : 0.0, 0};
+    for (int k = 0; k <= 32; ++k) EXPECT_NEAR(Dist(Evaluate(seg, k / 32.0), centre), 1.5, 1e-12);
+  }
+}
+
+TEST(BoundaryConvolution, BudgetsAndDeadlines) {
+  const CurvedPolygon2 ellipse = OneCurve(testing::Ellipse({0, 0}, 2, 3));
+  const CurvedPolygon2 disk = ShapeBoundary(MakeDisk({0, 0}, 1));
+  CurveConvolutionOptions o;
+  o.max_segments = 15;  // 4 ellipse segments x 4 quarter circles = 16 pairs
+  const Result<CurveConvolution> many = ApproximateBoundaryConvolution(ellipse, disk, o);
+  ASSERT_FALSE(many.ok());
+  EXPECT_EQ(many.error().status, Status::kLimitExceeded);
+  EXPECT_EQ(many.error().limit, Limit::kConvolutionSegments);
+  o.max_segments = 1 << 16;
+  o.deadline = Deadline(Deadline::Clock::now() - std::chrono::seconds(1));
+  const Result<CurveConvolution> late = ApproximateBoundaryConvolution(ellipse, disk, o);
+  ASSERT_FALSE(late.ok());
+  EXPECT_EQ(late.error().status, Status::kCancelled);
 }
 
 }  // namespace

@@ -18,6 +18,8 @@
 #include <vector>
 
 #include "cspace/geometry/bspline_2d.h"
+#include "cspace/geometry/curved_polygon_2d.h"
+#include "cspace/geometry/deadline.h"
 #include "cspace/geometry/result.h"
 
 namespace cspace::geometry {
@@ -86,6 +88,7 @@ struct CurveConvolutionOptions {
   double tolerance = 1e-3;
   // Segments of the output over all pairs (kLimitExceeded past it).
   std::size_t max_segments = std::size_t{1} << 16;
+  Deadline deadline;  // checked before every estimate (kCancelled)
 };
 
 struct CurveConvolution {
@@ -117,10 +120,31 @@ struct CurveConvolution {
 // Errors: kMalformedText when the measure does not apply to the method
 // (MeasureApplies) or the tolerance is not positive; kLimitExceeded
 // (Limit::kConvolutionSegments) past max_segments; kPrecisionExceeded when a
-// segment cannot be split further (below about 2^-50 of its pair).
+// segment cannot be split further (below about 2^-50 of its pair);
+// kCancelled (options.deadline).
 // Cost: O(segments x samples x d^2) per estimate; samples = 64.
 Result<CurveConvolution> ApproximateConvolution(const std::vector<CompatiblePair>& pairs,
                                                 const CurveConvolutionOptions& options);
+
+// The convolution of two regions' boundaries (rings of pieces, outer rings
+// counter-clockwise, holes clockwise: ValidateCurvedPolygon's form), where
+// both are curved: every arc or B-spline piece of a against every one of b,
+// by CompatibleSubdivision, then ApproximateConvolution over all the pairs
+// (in a's order). The rest of the convolution is exact and not in the
+// result: a line piece, and a corner between two pieces, matches single
+// points of the other boundary, so its part is a translated copy of a piece
+// (§3.3.2's rules), as CompatibleSubdivision leaves it out. The curves are
+// the untrimmed convolution (§3): the Minkowski sum's boundary lies on them
+// and on those copies, not the other way round.
+// Errors: ApproximateConvolution's, and CompatibleSubdivision's naming the
+// piece (Location: input 0 or 1, ring, vertex = the piece);
+// kLimitExceeded (Limit::kConvolutionSegments) when the Bezier segments of
+// a's curved pieces times b's exceed options.max_segments.
+// Cost: O(s1 s2 k d^2) for s1, s2 curved segments (k = 64 samples), plus
+// ApproximateConvolution's.
+Result<CurveConvolution> ApproximateBoundaryConvolution(const CurvedPolygon2& a,
+                                                        const CurvedPolygon2& b,
+                                                        const CurveConvolutionOptions& options);
 
 // §5.2.1's estimates of one segment `approx` (on [0, 1], C1's parameter) of
 // a pair, over `samples` + 1 uniform parameters: the largest distance from

@@ -81,6 +81,14 @@ RoundedShape2 Translated(const RoundedShape2& shape, Vector2 t);
 // a point reflection is a rotation). O(n).
 RoundedShape2 Negated(const RoundedShape2& shape);
 
+// The boundary of a shape (as ValidateShape leaves it) as rings of pieces,
+// the region on their left: a disk as one circle, a capsule as its two sides
+// and two half circles, a polygon core's rings as lines, a curved core's
+// rings as they are. Precondition: radius 0 for a polygon or curved core (a
+// rounded one's boundary is its core's offset, trimmed where the core is
+// not convex). O(n).
+CurvedPolygon2 ShapeBoundary(const RoundedShape2& shape);
+
 // A convex polygon about the origin that contains the closed disk of radius
 // `inner` about the origin (checked exactly), counter-clockwise, symmetric in
 // both axes (its vertex count a multiple of 4), every vertex within `outer`
