@@ -23,7 +23,11 @@ info:
     /v1/minkowski/2d, /v1/cspace/2d and a 2D scene's cspace also answer the C-obstacles as rings of lines and exact
     arcs ("curves": common.schema.json#/$defs/Curves): a polygon grown by a disk comes back as
     its edges moved out and the arcs about its convex corners, each ring certified to contain
-    the exact C-obstacle, within about 2^-43 of the coordinates' magnitude of it.
+    the exact C-obstacle, within about 2^-43 of the coordinates' magnitude of it. With
+    "convolution": {"method": "lsc", ...} (common.schema.json#/$defs/ConvolutionOptions),
+    /v1/minkowski/2d also answers the curved part of the two boundaries' convolution by one of
+    Lee, Kim & Elber's eight methods, as B-spline control points within the method's estimate
+    ("convolution": #/$defs/Convolution; an approximation, not conservative).
 servers:
   - url: http://127.0.0.1:8080
 components:

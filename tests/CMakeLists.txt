@@ -67,7 +67,7 @@ cspace_test(server_api_test server/api_test.cpp server/api_3d_test.cpp server/co
   server/far_scene_test.cpp server/admission_test.cpp server/cspace_cache_test.cpp
   server/json_document_test.cpp server/curved_api_test.cpp server/se2_api_test.cpp
   server/grid_api_test.cpp)
-target_link_libraries(server_api_test PRIVATE cspace::server cspace_schema_check)
+target_link_libraries(server_api_test PRIVATE cspace::server cspace_schema_check cspace_testsupport)
 # Internals tested through their own headers.
 target_include_directories(server_api_test PRIVATE ${PROJECT_SOURCE_DIR}/server/src)
 target_compile_definitions(server_api_test PRIVATE

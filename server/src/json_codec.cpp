@@ -323,9 +323,7 @@ Json EncodeRing(const geometry::Ring& ring) {
   return out;
 }
 
-namespace {
-
-Json EncodePiece(const geometry::CurvePiece& p) {
+Json EncodeCurvePiece(const geometry::CurvePiece& p) {
   using Kind = geometry::CurvePiece::Kind;
   if (p.kind == Kind::kLine) return {{"line", {{p.a.x, p.a.y}, {p.b.x, p.b.y}}}};
   if (p.kind == Kind::kArc) {
@@ -346,9 +344,11 @@ Json EncodePiece(const geometry::CurvePiece& p) {
   return {{"bspline", std::move(spline)}};
 }
 
+namespace {
+
 Json EncodeCurvedRing(const geometry::CurvedRing& ring) {
   Json out = Json::array();
-  for (const geometry::CurvePiece& p : ring) out.push_back(EncodePiece(p));
+  for (const geometry::CurvePiece& p : ring) out.push_back(EncodeCurvePiece(p));
   return out;
 }
 

@@ -297,28 +297,6 @@ TEST(ShapeBoundary, ACapsuleIsTwoLinesAndTwoHalfCircles) {
 
 CurvedPolygon2 OneCurve(const BSpline2& c) { return {{SplinePiece(c)}, {}}; }
 
-// The distance from q to the ellipse (2 cos t, 3 sin t): the nearest of
-// 4096 samples, then golden-section search about it.
-double EllipseDistance(Point2 q) {
-  auto d = [&](double t) { return Dist(q, {2 * std::cos(t), 3 * std::sin(t)}); };
-  const double step = 2 * std::numbers::pi / 4096;
-  double best = 0;
-  for (int k = 1; k < 4096; ++k) {
-    if (d(k * step) < d(best)) best = k * step;
-  }
-  double lo = best - step, hi = best + step;
-  const double g = (std::sqrt(5.0) - 1) / 2;
-  for (int i = 0; i < 80; ++i) {
-    const double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
-    if (d(a) < d(b)) {
-      hi = b;
-    } else {
-      lo = a;
-    }
-  }
-  return d((lo + hi) / 2);
-}
-
 // An ellipse's boundary (one rational B-spline) against a disk's circle: the
 // ellipse's offset curve, as one closed curve, every point of it (1024 a
 // segment) at the disk's radius from the ellipse to within the tolerance,
@@ -347,7 +325,8 @@ TEST(BoundaryConvolution, AnEllipseAndADiskGiveTheEllipsesOffset) {
     for (const Bezier2& seg : c.segment_curves) {
       for (int k = 0; k <= 64; ++k) {
         const Point2 q = Evaluate(seg, k / 64.0);
-        worst = std::max(worst, std::fabs(EllipseDistance({q.x - 1, q.y + 1}) - 0.5));
+        worst =
+            std::max(worst, std::fabs(testing::EllipseDistance({q.x - 1, q.y + 1}, 2, 3) - 0.5));
       }
     }
     EXPECT_LE(worst, within) << CurveMethodName(m);

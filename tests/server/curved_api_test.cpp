@@ -10,10 +10,13 @@
 #include <numbers>
 
 #include "api_test_support.h"
+#include "cspace/geometry/bspline_2d.h"
+#include "cspace/geometry/curve_convolution_2d.h"
 #include "cspace/server/api.h"
 #include "cspace/server/cspace_cache.h"
 #include "cspace/server/metrics.h"
 #include "cspace/server/scene_store.h"
+#include "seed_curves.h"
 
 namespace cspace::server {
 namespace {
@@ -463,6 +466,80 @@ TEST(CurvedApi, PicturesDrawCurvedRingsExactly) {
   EXPECT_EQ(cubics, 3) << drawn;
   EXPECT_EQ(arcs, 2) << drawn;   // the stadium's two half circles
   EXPECT_EQ(lines, 2) << drawn;  // and its two lines
+}
+
+// A ring of one B-spline piece, as the API takes it.
+Json SplineRing(const geometry::BSpline2& c) {
+  Json points = Json::array();
+  for (const geometry::Point2& p : c.points) points.push_back({p.x, p.y});
+  Json spline = {{"degree", c.degree}, {"knots", c.knots}, {"points", points}};
+  if (!c.weights.empty()) spline["weights"] = c.weights;
+  return {{"outer", {{{"bspline", spline}}}}};
+}
+
+// The seed's eight methods through /v1/minkowski/2d, on the ellipse
+// (2 cos t, 3 sin t) (+) the unit disk: the convolution is the ellipse's
+// offset by 1. Each answer is one closed B-spline within the method's
+// estimate, its ends exact convolution points, and its points at 1 from the
+// ellipse: to within the distance tolerance for the methods that take it,
+// and for LRC, TMC and SRC (on the circle about the ellipse's points, their
+// normal up to phi off: between the tangent line at r cos phi and r) to
+// within 1 - cos(tolerance).
+TEST(CurvedApi, ConvolutionByEveryMethod) {
+  const Json a = SplineRing(testing::Ellipse({0, 0}, 2, 3));
+  const Json b = {{"disk", 1}};
+  for (const char* method : {"ctc", "lsc", "bic", "hic", "qac", "lrc", "tmc", "src"}) {
+    geometry::CurveMethod m{};
+    ASSERT_TRUE(geometry::ParseCurveMethod(method, &m));
+    const bool distance = geometry::MeasureApplies(m, geometry::CurveErrorMeasure::kDistance);
+    const double tolerance = distance ? 1e-3 : 2 * kPi / 180;
+    const Json body = {
+        {"a", a}, {"b", b}, {"convolution", {{"method", method}, {"tolerance", tolerance}}}};
+    ExpectConforms("minkowski2d.request.schema.json", body);
+    const Json r = Ok(Api(), "/v1/minkowski/2d", body);
+    ExpectConforms("minkowski2d.response.schema.json", r);
+    const Json& c = r["convolution"];
+    EXPECT_EQ(c["method"], method);
+    EXPECT_EQ(c["measure"], distance ? "distance" : "normal_deviation");
+    EXPECT_LE(c["error"].get<double>(), tolerance) << method;
+    EXPECT_EQ(c["conservative"], false);
+    ASSERT_EQ(c["curves"].size(), 1u) << method;
+    geometry::BSpline2 curve;
+    const Json& s = c["curves"][0]["bspline"];
+    curve.degree = s["degree"];
+    curve.knots = s["knots"].get<std::vector<double>>();
+    for (const Json& p : s["points"]) curve.points.push_back({p[0], p[1]});
+    if (s.contains("weights")) curve.weights = s["weights"].get<std::vector<double>>();
+    EXPECT_EQ(c["control_points"], curve.points.size());
+    const geometry::Point2 first = curve.points.front(), last = curve.points.back();
+    EXPECT_LT(std::hypot(first.x - last.x, first.y - last.y), 1e-9) << method;
+    EXPECT_NEAR(testing::EllipseDistance(first, 2, 3), 1, 1e-9) << method;
+    const double within = distance ? tolerance : 1 - std::cos(tolerance);
+    double worst = 0;
+    const double t0 = curve.knots.front(), t1 = curve.knots.back();
+    for (int k = 0; k <= 1024; ++k) {
+      const geometry::Point2 q = geometry::Evaluate(curve, t0 + (t1 - t0) * k / 1024);
+      worst = std::max(worst, std::fabs(testing::EllipseDistance(q, 2, 3) - 1));
+    }
+    EXPECT_LE(worst, within) << method;
+  }
+}
+
+TEST(CurvedApi, ConvolutionErrorsNameTheField) {
+  const Json a = SplineRing(testing::Ellipse({0, 0}, 2, 3));
+  auto with = [&](Json convolution, Json b = {{"disk", 1}}) {
+    return Pointer422("/v1/minkowski/2d",
+                      {{"a", a}, {"b", std::move(b)}, {"convolution", std::move(convolution)}});
+  };
+  EXPECT_EQ(with({{"method", "xyz"}}), "/convolution/method");
+  EXPECT_EQ(with({{"tolerance", 1e-3}}), "/convolution/method");
+  EXPECT_EQ(with({{"method", "tmc"}, {"measure", "distance"}}), "/convolution/measure");
+  EXPECT_EQ(with({{"method", "lsc"}, {"measure", "angle"}}), "/convolution/measure");
+  EXPECT_EQ(with({{"method", "lsc"}, {"tolerance", 0}}), "/convolution/tolerance");
+  EXPECT_EQ(with({{"method", "lsc"}, {"extra", 1}}), "/convolution/extra");
+  EXPECT_EQ(with(true), "/convolution");
+  EXPECT_EQ(with({{"method", "lsc"}}, {{"polygon", Box(0, 0, 1, 1)}, {"radius", 0.5}}),
+            "/b/radius");
 }
 
 TEST(CurvedApi, RingErrorsNameThePiece) {

@@ -38,6 +38,26 @@ BSpline2 Ellipse(Point2 center, double a, double b) {
   return c;
 }
 
+double EllipseDistance(Point2 q, double a, double b) {
+  auto d = [&](double t) { return std::hypot(q.x - a * std::cos(t), q.y - b * std::sin(t)); };
+  const double step = 2 * std::numbers::pi / 4096;
+  double best = 0;
+  for (int k = 1; k < 4096; ++k) {
+    if (d(k * step) < d(best)) best = k * step;
+  }
+  double lo = best - step, hi = best + step;
+  const double g = (std::sqrt(5.0) - 1) / 2;
+  for (int i = 0; i < 80; ++i) {
+    const double u = hi - g * (hi - lo), v = lo + g * (hi - lo);
+    if (d(u) < d(v)) {
+      hi = v;
+    } else {
+      lo = u;
+    }
+  }
+  return d((lo + hi) / 2);
+}
+
 BSpline2 Arc(Point2 center, double r, double a0, double a1) {
   const geometry::Bezier2 arc = geometry::CircularArc(center, r, a0, a1);
   BSpline2 c;

@@ -25,6 +25,11 @@ std::vector<CurvePair> SeedCurvePairs();
 // t = 0, as a rational quadratic B-spline of four quarter arcs.
 geometry::BSpline2 Ellipse(geometry::Point2 center, double a, double b);
 
+// The distance from q to the ellipse (a cos t, b sin t) about the origin:
+// the nearest of 4096 samples, then golden-section search about it (an
+// oracle independent of the B-spline form). O(4096).
+double EllipseDistance(geometry::Point2 q, double a, double b);
+
 // The arc of radius r about `center` from angle a0 to a1 (a1 > a0, less
 // than pi apart) as a one-segment rational quadratic B-spline.
 geometry::BSpline2 Arc(geometry::Point2 center, double r, double a0, double a1);

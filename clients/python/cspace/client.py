@@ -189,18 +189,21 @@ class Client:
     # --- stateless 2D ----------------------------------------------------
 
     def minkowski_2d(self, a, b, reflect_b: bool = False, timeout_ms: Optional[int] = None,
-                     tolerance: Optional[float] = None, curves: bool = False) -> Minkowski2d:
+                     tolerance: Optional[float] = None, curves: bool = False,
+                     convolution: Optional[Dict[str, Any]] = None) -> Minkowski2d:
         """POST /v1/minkowski/2d: a ⊕ b (a ⊕ −b with ``reflect_b``), exact.
         Polygons as Polygon, dict or point sequences (outer rings), or curved
         shapes (``disk``, ``capsule``, ``rounded``), conservative within
         ``tolerance``. ``curves``: also the sum as rings of lines and exact
-        arcs (``.curves``)."""
+        arcs (``.curves``). ``convolution``: e.g. ``{"method": "lsc",
+        "tolerance": 1e-3}``, also the curved part of the boundaries'
+        convolution as B-splines by that method (``.convolution``)."""
         j = self._json("POST", "/v1/minkowski/2d", self._options(
             {"a": shape_in(a), "b": shape_in(b)},
             reflect_b=reflect_b or None, timeout_ms=timeout_ms, tolerance=tolerance,
-            curves=curves or None))
+            curves=curves or None, convolution=convolution))
         return Minkowski2d([Polygon.from_json(p) for p in j["polygons"]], j["area"], j["stats"],
-                           j.get("curved"), j.get("curves"))
+                           j.get("curved"), j.get("curves"), j.get("convolution"))
 
     def cspace_2d(self, obstacles: Sequence, robot, reference: Sequence[float] = (0.0, 0.0),
                   timeout_ms: Optional[int] = None,

@@ -191,6 +191,8 @@ class Minkowski2d:
     curved: Optional[Dict[str, Any]] = None  # {"conservative", "tolerance", "bound"} when curved
     # With curves=True: {"polygons": rings of {"line"} / {"arc"} pieces, "bound", "arcs", ...}
     curves: Optional[Dict[str, Any]] = None
+    # With convolution={"method": ...}: {"curves": [{"bspline": ...}], "error", "segments", ...}
+    convolution: Optional[Dict[str, Any]] = None
 
 
 @dataclass

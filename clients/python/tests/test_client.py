@@ -122,6 +122,17 @@ def test_curved_shapes_2d(client):
     with pytest.raises(cspace.InvalidRequest) as e:
         client.cspace_2d([box(0, 0, 1, 1)], cspace.disk(-1))
     assert e.value.errors[0].pointer == "/robot/disk"
+    # The convolution of two disks' circles by TMC, exact on arcs: one closed
+    # curve, its ends on the circle of radius 1.5 about (1, 1).
+    conv = client.minkowski_2d(cspace.disk(1.0, (1, 1)), cspace.disk(0.5),
+                               convolution={"method": "tmc"}).convolution
+    assert conv["method"] == "tmc" and conv["measure"] == "normal_deviation"
+    assert len(conv["curves"]) == 1 and conv["error"] <= conv["tolerance"]
+    for p in (conv["curves"][0]["bspline"]["points"][0], conv["curves"][0]["bspline"]["points"][-1]):
+        assert abs(math.hypot(p[0] - 1, p[1] - 1) - 1.5) < 1e-12
+    with pytest.raises(cspace.InvalidRequest) as e:
+        client.minkowski_2d(cspace.disk(1.0), cspace.disk(0.5), convolution={"method": "xyz"})
+    assert e.value.errors[0].pointer == "/convolution/method"
 
 
 def test_rings_of_pieces_2d(client):

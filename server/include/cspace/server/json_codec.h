@@ -60,6 +60,8 @@ Json EncodePolygonSet(const geometry::PolygonSet& set);
 // (proto: CurvedPolygon): {"line": [a, b]}, {"arc": {"center", "radius",
 // "start", "end", "ccw"}} (a whole circle from 0 to 0), {"bspline": {...}}.
 Json EncodeCurvedPolygon(const geometry::CurvedPolygon2& polygon);
+// One piece of such a ring.
+Json EncodeCurvePiece(const geometry::CurvePiece& piece);
 
 // Vertices of all rings.
 std::size_t CountVertices(const geometry::PolygonWithHoles& polygon);
