@@ -94,7 +94,13 @@ const std::vector<geometry::ConvexObstacle3>& CachedCspace::Contacts() const {
 
 const planner::ClearanceIndex2d& CachedCspace::Clearance2() const {
   std::call_once(clearance_once_, [&] {
-    clearance2_ = std::make_unique<planner::ClearanceIndex2d>(cspace2_.obstacles);
+    // Offsets (a disk robot; a rounded one among polygons) are answered
+    // from their exact arcs, within about 2^-43 of the magnitude instead of
+    // the polygons' tolerance.
+    clearance2_ = cspace2_.offsets.empty()
+                      ? std::make_unique<planner::ClearanceIndex2d>(cspace2_.obstacles)
+                      : std::make_unique<planner::ClearanceIndex2d>(
+                            geometry::CurvedObstacles(cspace2_).polygons);
   });
   return *clearance2_;
 }

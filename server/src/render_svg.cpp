@@ -66,7 +66,10 @@ std::string CurvedRingPath(const geometry::CurvedRing& ring) {
   for (const geometry::CurvePiece& piece : ring) {
     if (piece.kind == Kind::kLine) {
       if (d.empty()) to('M', piece.a);
-      to('L', piece.b);
+      // A last line back to the start is the Z that closes the path.
+      const bool closes = &piece == &ring.back() && ring.size() > 1 &&
+                          ring.front().kind == Kind::kLine && piece.b == ring.front().a;
+      if (!closes) to('L', piece.b);
       continue;
     }
     if (piece.kind == Kind::kArc) {

@@ -316,13 +316,18 @@ TEST(CurvedApi, ScenesTakeCurvedObstaclesAndRobots) {
   EXPECT_GE(pieces_area, area(0) * (1 - 1e-14));
   EXPECT_LE(pieces_area, area(arcs["curves"]["bound"].get<double>()) * (1 + 1e-14));
   EXPECT_LE(arcs["curves"]["bound"].get<double>(), 1e-12);
-  // Point queries: 1.5 from the disk's centre is contact (inside or on);
-  // 1.5 + 2e-5 is outside (beyond the bound); the gap between is ours.
-  const Json q = Ok(api, "/v1/scenes/" + id + "/query",
-                    {{"robot", {{"disk", 0.5}}},
-                     {"tolerance", 1e-5},
-                     {"points", {{1.5, 0}, {0, -1.5}, {1.5 + 2e-5, 0}, {4, 2.99999}}}});
-  EXPECT_EQ(q["inside"], Json({true, true, false, true}));
+  // Point queries, over the exact arcs (the polygons' tolerance is 1e-5):
+  // 1.5 from the disk's centre is contact (inside or on); 1.5 + 1e-9 is
+  // outside, at 1e-9; 1.5 - 1e-9 inside; the capsule's end cap likewise.
+  const Json q =
+      Ok(api, "/v1/scenes/" + id + "/query",
+         {{"robot", {{"disk", 0.5}}},
+          {"tolerance", 1e-5},
+          {"points",
+           {{1.5, 0}, {0, -1.5}, {1.5 + 1e-9, 0}, {0, 1.5 - 1e-9}, {4, 2.99999}, {4, 3 + 1e-9}}}});
+  EXPECT_EQ(q["inside"], Json({true, true, false, true, true, false}));
+  EXPECT_NEAR(q["distance"][2].get<double>(), 1e-9, 1e-12);
+  EXPECT_NEAR(q["distance"][5].get<double>(), 1e-9, 1e-12);
   // A scene with a bad curved obstacle is refused before it is stored.
   const Json bad = {{"name", "bad"}, {"dimension", 2}, {"obstacles", {{{"disk", -2}}}}};
   const ApiResponse refused = api.Handle({"POST", "/v1/scenes", bad.dump()});

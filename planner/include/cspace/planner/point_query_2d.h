@@ -7,6 +7,7 @@
 #include <span>
 #include <vector>
 
+#include "cspace/geometry/curved_polygon_2d.h"
 #include "cspace/geometry/types_2d.h"
 
 namespace cspace::planner {
@@ -18,6 +19,13 @@ class ClearanceIndex2d {
   // samples of the boundary edges, spaced h apart (h = the mean edge length,
   // every edge sampled at both ends). O(n log n).
   explicit ClearanceIndex2d(const geometry::PolygonSet& cspace);
+  // The same over regions bounded by rings of lines and circular arcs (as
+  // CurvedObstacles gives them; B-spline pieces are not taken), arcs sampled
+  // along their length. Distances to an arc are computed in doubles, and
+  // inside is decided by the side of its circle (or, at a joint, of the
+  // pieces' tangents), where two features tie by the even-odd rule over the
+  // rings: to rounding, not exactly as for segments.
+  explicit ClearanceIndex2d(const std::vector<geometry::CurvedPolygon2>& cspace);
   ~ClearanceIndex2d();
   ClearanceIndex2d(const ClearanceIndex2d&) = delete;
   ClearanceIndex2d& operator=(const ClearanceIndex2d&) = delete;

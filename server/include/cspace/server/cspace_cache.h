@@ -61,7 +61,8 @@ class CachedCspace {
   const planner::VoxelGrid& GridVoxels() const;
   // 3D: the exact contact tests of the C-obstacles (planning).
   const std::vector<geometry::ConvexObstacle3>& Contacts() const;
-  // The point queries' index (2D or 3D).
+  // The point queries' index (2D or 3D; over the exact arcs of a C-space of
+  // offsets, CurvedObstacles).
   const planner::ClearanceIndex2d& Clearance2() const;
   const planner::ClearanceIndex3d& Clearance3() const;
   // 2D: the exact shortest paths' corners and index (planning); of a 2D
