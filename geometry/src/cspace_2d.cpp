@@ -250,10 +250,14 @@ Result<Cspace2> BuildCurvedCspace2(const std::vector<RoundedShape2>& obstacles,
   return out;
 }
 
-OffsetPieces CurvedObstacles(const Cspace2& cspace, const MinkowskiOptions& options) {
+OffsetPieces CurvedObstaclesAsBuilt(const Cspace2& cspace) {
   // Without the offsets nothing is certified: every ring as its edges.
-  OffsetPieces pieces = OffsetBoundaryPieces(cspace.offsets, cspace.obstacles, cspace.curve_bound,
-                                             cspace.magnitude, cspace.curve_tolerance);
+  return OffsetBoundaryPieces(cspace.offsets, cspace.obstacles, cspace.curve_bound,
+                              cspace.magnitude, cspace.curve_tolerance);
+}
+
+OffsetPieces CurvedObstacles(const Cspace2& cspace, const MinkowskiOptions& options) {
+  OffsetPieces pieces = CurvedObstaclesAsBuilt(cspace);
   if (pieces.line_rings == 0 || cspace.offsets.empty()) return pieces;
   // A ring the C-obstacles' polygon was too coarse for: again from finer ones.
   auto finer = OffsetUnionPieces(cspace.offsets, cspace.curve_tolerance,

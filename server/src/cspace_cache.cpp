@@ -96,11 +96,12 @@ const planner::ClearanceIndex2d& CachedCspace::Clearance2() const {
   std::call_once(clearance_once_, [&] {
     // Offsets (a disk robot; a rounded one among polygons) are answered
     // from their exact arcs, within about 2^-43 of the magnitude instead of
-    // the polygons' tolerance.
+    // the polygons' tolerance (a ring that fails stays its polygon: no
+    // retries from finer polygons before the first answer).
     clearance2_ = cspace2_.offsets.empty()
                       ? std::make_unique<planner::ClearanceIndex2d>(cspace2_.obstacles)
                       : std::make_unique<planner::ClearanceIndex2d>(
-                            geometry::CurvedObstacles(cspace2_).polygons);
+                            geometry::CurvedObstaclesAsBuilt(cspace2_).polygons);
   });
   return *clearance2_;
 }

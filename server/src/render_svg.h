@@ -12,7 +12,7 @@
 namespace cspace::server::internal {
 
 // Obstacles filled grey, C-obstacles (when given: rings of lines and arcs as
-// CurvedObstacles gives them, arcs drawn as SVG arcs) outlined red over
+// CurvedObstaclesAsBuilt gives them, arcs drawn as SVG arcs) outlined red over
 // them, the path (when given) as a blue polyline with start and goal marked.
 // y points up (the picture is flipped into SVG's y-down frame). Holes cut
 // out by the even-odd rule. Curved obstacles are drawn exactly (rings of

@@ -509,7 +509,7 @@ ApiResponse RenderScene(const RequestContext& ctx, const Scene& scene) {
       bool hit = false;
       const gm::Deadline deadline = ReadDeadline(reader, ctx);
       const auto cspace = SceneCspace(ctx, scene, reader, deadline, &hit);
-      c_obstacles = gm::CurvedObstacles(cspace->cspace2(), SumOptions(limits, deadline)).polygons;
+      c_obstacles = gm::CurvedObstaclesAsBuilt(cspace->cspace2()).polygons;
     }
   }
   ApiResponse r{200,

@@ -48,6 +48,12 @@ struct Cspace2 {
 // tolerance). Cost: O(that), and those polygons' when a ring fails.
 OffsetPieces CurvedObstacles(const Cspace2& cspace, const MinkowskiOptions& options = {});
 
+// The same from the C-obstacles' own polygons only, without the retries: a
+// ring that fails stays its polygon's edges (within curve_tolerance). For
+// what must not wait for finer polygons (point queries, pictures). Cost:
+// O(E + P), OffsetBoundaryPieces'.
+OffsetPieces CurvedObstaclesAsBuilt(const Cspace2& cspace);
+
 // The C-space of `robot` (reference point `reference`) among `obstacles`.
 //
 // Steps: validate the robot (ValidatePolygon); refuse, with
