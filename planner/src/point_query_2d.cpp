@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "cspace/geometry/assert.h"
 #include "cspace/geometry/predicates_2d.h"
 #include "parallel_ranges.h"
 
@@ -37,10 +38,6 @@ double ArcFraction(const Edge& e, double at) {
   return turn <= span ? turn / span : -1;
 }
 
-// Squared distance from p to the piece, and where its nearest point is (t in
-// [0, 1]; 0 and 1 its ends).
-double PieceDistance2(const Point2& p, const Edge& e, double* t_out);
-
 double SegmentDistance2(const Point2& p, const Point2& a, const Point2& b, double* t_out) {
   const double dx = b.x - a.x, dy = b.y - a.y;
   const double len2 = dx * dx + dy * dy;
@@ -51,6 +48,8 @@ double SegmentDistance2(const Point2& p, const Point2& a, const Point2& b, doubl
   return qx * qx + qy * qy;
 }
 
+// Squared distance from p to the piece, and where its nearest point is (t in
+// [0, 1]; 0 and 1 its ends).
 double PieceDistance2(const Point2& p, const Edge& e, double* t_out) {
   if (!e.arc) return SegmentDistance2(p, e.a, e.b, t_out);
   const double dx = p.x - e.centre.x, dy = p.y - e.centre.y;
@@ -146,6 +145,7 @@ struct ClearanceIndex2d::Impl {
     const int first = static_cast<int>(edges.size()), n = static_cast<int>(ring.size());
     for (int i = 0; i < n; ++i) {
       const geometry::CurvePiece& piece = ring[i];
+      CSPACE_ASSERT(piece.kind != geometry::CurvePiece::Kind::kBSpline);
       Edge e{piece.a, piece.b, first + (i + n - 1) % n, first + (i + 1) % n, polygon};
       if (piece.kind == geometry::CurvePiece::Kind::kArc) {
         e.arc = true;
