@@ -435,7 +435,7 @@ struct RingBuilder {
   std::optional<CurvedRing> Build(const Ring& ring, const Matcher& matcher, double* past) const {
     auto found = Runs(ring, matcher);
     if (!found) return std::nullopt;
-    const std::vector<Run>& runs = *found;
+    std::vector<Run>& runs = *found;
     if (runs.size() == 1) {  // a disk
       const Source& s = sources[runs[0].source];
       if (s.line) return std::nullopt;
@@ -443,15 +443,40 @@ struct RingBuilder {
       if (!Certified(out[0])) return std::nullopt;
       return out;
     }
+    // joint[j]: where run j starts, the crossing of its curve and the one
+    // before nearest Q's vertex there.
     std::vector<Point2> joint(runs.size());
-    for (std::size_t j = 0; j < runs.size(); ++j) {
+    auto join = [&](std::size_t j) {
       const Source& before = sources[runs[(j + runs.size() - 1) % runs.size()].source];
       const Point2& w = ring[runs[j].begin];
       auto x = Joint(before, sources[runs[j].source], w, tol);
       if (!x || !std::isfinite(x->x) || !std::isfinite(x->y) || Norm(*x - w) > reach) {
-        return std::nullopt;
+        return false;
       }
       joint[j] = *x;
+      return true;
+    };
+    for (std::size_t j = 0; j < runs.size(); ++j) {
+      if (!join(j)) return std::nullopt;
+    }
+    // A run whose piece runs backwards between its joints is hidden in the
+    // exact union: a feature of Q's polylines (an edge's offset poking out
+    // between two corners' tangent polylines that are coarser than their
+    // arcs, which cross before it). It is dropped and its neighbours joined
+    // directly; whatever is left is certified below as always.
+    for (std::size_t j = 0; j < runs.size() && runs.size() > 2;) {
+      bool backwards = false;
+      double beyond = 0;
+      Piece(runs[j], ring, joint[j], joint[(j + 1) % runs.size()], &backwards, &beyond);
+      if (!backwards) {
+        ++j;
+        continue;
+      }
+      runs.erase(runs.begin() + static_cast<std::ptrdiff_t>(j));
+      joint.erase(joint.begin() + static_cast<std::ptrdiff_t>(j));
+      j %= runs.size();  // the run after, which now starts at a new joint
+      if (!join(j)) return std::nullopt;
+      if (j > 0) --j;  // and the run before, which now ends there
     }
     CurvedRing out;
     for (std::size_t j = 0; j < runs.size(); ++j) {

@@ -745,6 +745,33 @@ TEST(OffsetPieces, AFallbackKeepsTheTolerance) {
   EXPECT_LE(pieces.value().bound, tolerance);
 }
 
+// Needle stars grown by 2 % of their size at 1e-3 of it (cspace-bench
+// curved's stars): between two needle tips Q's tangent polylines, coarser
+// than the arcs, let a short piece of the side edge's offset poke out, while
+// the exact arcs cross before it. That piece runs backwards between its
+// joints; it is dropped and the arcs joined, so the rings are certified
+// from Q itself (they were given as Q's edges, and the retries from finer
+// polygons took 9 to 16 times as long).
+TEST(OffsetPieces, AnOffsetPokingOutBetweenTwoPolylinesIsDropped) {
+  std::mt19937_64 rng(7);
+  const PolygonWithHoles s200 = testing::RandomStar(rng, 200, 1, 0.3, {0, 0}, 0.6);
+  const PolygonWithHoles s2000 = testing::RandomStar(rng, 2000, 1, 0.3, {0, 0}, 0.7);
+  for (const PolygonWithHoles* star : {&s200, &s2000}) {
+    const Box2 box = BoundingBox(star->outer);
+    const double size = std::max(box.x1 - box.x0, box.y1 - box.y0);
+    const RoundedShape2 shape = MakeRoundedPolygon(ValidatePolygon(*star).value(), 0.02 * size);
+    const double magnitude = ShapeMagnitude(shape);
+    const auto q = ConservativePolygon(shape, 1e-3 * size, magnitude, {}, 0);
+    ASSERT_TRUE(q.ok());
+    const OffsetPieces pieces =
+        OffsetBoundaryPieces({q.value().offset}, {q.value().polygon}, q.value().bound, magnitude);
+    const std::string what = std::to_string(star->outer.size()) + "-point star";
+    EXPECT_EQ(pieces.line_rings, 0u) << what;
+    EXPECT_LT(pieces.bound, 1e-12) << what;
+    ExpectPiecesConservative({shape}, pieces, magnitude, what, 4);
+  }
+}
+
 // The seeded corpus of SeededCorpusNeverUnderAndWithinBound as obstacles of
 // a disk robot, one to three at a time (their offsets overlap): both
 // promises on every case, the rings certified nearly always, and at most
