@@ -161,7 +161,21 @@ Json ConvolutionJson(const gm::RoundedShape2& a, const gm::RoundedShape2& b,
   }
   const gm::Result<gm::CurveConvolution> r =
       gm::ApproximateBoundaryConvolution(boundaries[0], boundaries[1], o);
-  if (!r.ok()) ThrowComputationError(r.error(), inputs);
+  if (!r.ok()) {
+    // Too fine a tolerance, or too many segments for it: the request's
+    // tolerance, not the shapes' coordinates, is what to change.
+    const gm::Error& e = r.error();
+    if (e.status == gm::Status::kPrecisionExceeded) {
+      throw PrecisionProblem("/convolution/tolerance", e.message,
+                             "the tolerance is too fine for doubles along the convolution");
+    }
+    if (e.status == gm::Status::kLimitExceeded) {
+      throw Problem(422, "limit-exceeded", "Request exceeds a limit", e.message,
+                    {{"/convolution/tolerance", "too many segments at this tolerance"}},
+                    gm::LimitName(e.limit));
+    }
+    ThrowComputationError(e, inputs);
+  }
   Json curves = Json::array();
   for (const gm::BSpline2& c : r.value().curves) {
     curves.push_back(EncodeCurvePiece(gm::SplinePiece(c)));
