@@ -496,9 +496,6 @@ Result<CurveConvolution> ApproximateConvolution(const std::vector<CompatiblePair
   return out;
 }
 
-}  // namespace cspace::geometry
-
-namespace cspace::geometry {
 namespace {
 
 // A ring's arcs and B-splines as B-splines, with where each is in its input.

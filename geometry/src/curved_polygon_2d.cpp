@@ -30,32 +30,6 @@ Error PieceError(Status status, std::string message, int input_id, int ring, int
 bool Finite(Point2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
 double MaxAbs(Point2 p) { return std::max(std::fabs(p.x), std::fabs(p.y)); }
 
-Point2 PieceStart(const CurvePiece& p) {
-  switch (p.kind) {
-    case CurvePiece::Kind::kLine:
-      return p.a;
-    case CurvePiece::Kind::kArc:
-      return {p.center.x + p.radius * std::cos(p.start), p.center.y + p.radius * std::sin(p.start)};
-    case CurvePiece::Kind::kBSpline:
-      return p.spline.points.front();
-  }
-  return {};
-}
-
-Point2 PieceEnd(const CurvePiece& p) {
-  switch (p.kind) {
-    case CurvePiece::Kind::kLine:
-      return p.b;
-    case CurvePiece::Kind::kArc: {
-      const double e = p.start + p.sweep;
-      return {p.center.x + p.radius * std::cos(e), p.center.y + p.radius * std::sin(e)};
-    }
-    case CurvePiece::Kind::kBSpline:
-      return p.spline.points.back();
-  }
-  return {};
-}
-
 // An arc's rational quadratic segments: one per pi/2 of its sweep (or part).
 std::size_t ArcSegmentCount(double sweep) {
   return std::max<std::size_t>(
@@ -124,6 +98,40 @@ std::optional<Error> ValidateRing(const CurvedRing& r, int input_id, int ring) {
 }
 
 }  // namespace
+
+Point2 PieceStart(const CurvePiece& p) {
+  switch (p.kind) {
+    case CurvePiece::Kind::kLine:
+      return p.a;
+    case CurvePiece::Kind::kArc:
+      return {p.center.x + p.radius * std::cos(p.start), p.center.y + p.radius * std::sin(p.start)};
+    case CurvePiece::Kind::kBSpline:
+      return p.spline.points.front();
+  }
+  return {};
+}
+
+Point2 PieceEnd(const CurvePiece& p) {
+  switch (p.kind) {
+    case CurvePiece::Kind::kLine:
+      return p.b;
+    case CurvePiece::Kind::kArc: {
+      const double e = p.start + p.sweep;
+      return {p.center.x + p.radius * std::cos(e), p.center.y + p.radius * std::sin(e)};
+    }
+    case CurvePiece::Kind::kBSpline:
+      return p.spline.points.back();
+  }
+  return {};
+}
+
+CurvedRing LineRing(const Ring& ring) {
+  CurvedRing out;
+  for (std::size_t k = 0; k < ring.size(); ++k) {
+    out.push_back(LinePiece(ring[k], ring[(k + 1) % ring.size()]));
+  }
+  return out;
+}
 
 Result<CurvedPolygon2> ValidateCurvedPolygon(const CurvedPolygon2& polygon, int input_id) {
   if (auto e = ValidateRing(polygon.outer, input_id, Location::kOuterRing)) return *e;

@@ -132,8 +132,7 @@ double ArcSegmentDistance(const ArcFrame& arc, Point2 p, Point2 q) {
 }
 
 Box2 ArcBox(const CurvePiece& arc) {
-  Box2 b = BoxOf(OnCircle(arc.center, arc.radius, arc.start),
-                 OnCircle(arc.center, arc.radius, arc.start + arc.sweep));
+  Box2 b = BoxOf(PieceStart(arc), PieceEnd(arc));
   for (int k = 0; k < 4; ++k) {
     const double axis = k * std::numbers::pi / 2;
     if (CcwAngle(arc.start, axis) > arc.sweep) continue;
@@ -516,14 +515,6 @@ CurvedRing ConvexOffsetRing(const Ring& core, double radius) {
   return out;
 }
 
-CurvedRing LineRing(const Ring& ring) {
-  CurvedRing out;
-  for (std::size_t k = 0; k < ring.size(); ++k) {
-    out.push_back(LinePiece(ring[k], ring[(k + 1) % ring.size()]));
-  }
-  return out;
-}
-
 }  // namespace
 
 OffsetPieces OffsetBoundaryPieces(const std::vector<RoundedShape2>& offsets,
@@ -627,11 +618,7 @@ Result<OffsetPieces> OffsetUnionPieces(const std::vector<RoundedShape2>& offsets
 }
 
 double CurvedRingArea(const CurvedRing& ring) {
-  auto ends = [](const CurvePiece& p) {
-    if (p.kind != CurvePiece::Kind::kArc) return std::pair{p.a, p.b};
-    return std::pair{OnCircle(p.center, p.radius, p.start),
-                     OnCircle(p.center, p.radius, p.start + p.sweep)};
-  };
+  auto ends = [](const CurvePiece& p) { return std::pair{PieceStart(p), PieceEnd(p)}; };
   double twice = 0;
   for (std::size_t i = 0; i < ring.size(); ++i) {
     const CurvePiece& p = ring[i];

@@ -289,18 +289,11 @@ RoundedShape2 Negated(const RoundedShape2& shape) {
 CurvedPolygon2 ShapeBoundary(const RoundedShape2& shape) {
   using Core = RoundedShape2::Core;
   CSPACE_ASSERT(shape.radius == 0 || shape.core == Core::kPoint || shape.core == Core::kSegment);
-  auto lines = [](const Ring& ring) {
-    CurvedRing out;
-    for (std::size_t i = 0; i < ring.size(); ++i) {
-      out.push_back(LinePiece(ring[i], ring[(i + 1) % ring.size()]));
-    }
-    return out;
-  };
   CurvedPolygon2 out;
   if (shape.core == Core::kCurved) return shape.curved_core;
   if (shape.core == Core::kPolygon) {
-    out.outer = lines(shape.polygon.outer);
-    for (const Ring& h : shape.polygon.holes) out.holes.push_back(lines(h));
+    out.outer = LineRing(shape.polygon.outer);
+    for (const Ring& h : shape.polygon.holes) out.holes.push_back(LineRing(h));
     return out;
   }
   const double r = shape.radius;

@@ -150,9 +150,7 @@ struct ClearanceIndex2d::Impl {
       if (piece.kind == geometry::CurvePiece::Kind::kArc) {
         e.arc = true;
         e.centre = piece.center, e.r = piece.radius, e.start = piece.start, e.sweep = piece.sweep;
-        const double end = piece.start + piece.sweep;
-        e.a = {e.centre.x + e.r * std::cos(e.start), e.centre.y + e.r * std::sin(e.start)};
-        e.b = {e.centre.x + e.r * std::cos(end), e.centre.y + e.r * std::sin(end)};
+        e.a = geometry::PieceStart(piece), e.b = geometry::PieceEnd(piece);
       }
       edges.push_back(e);
     }

@@ -1,7 +1,7 @@
 // POST /v1/minkowski/2d
 #include <algorithm>
 #include <numbers>
-#include <optional>
+#include <utility>
 
 #include "cspace/geometry/curve_convolution_2d.h"
 #include "cspace/geometry/measure_2d.h"
@@ -95,6 +95,16 @@ gm::CurveConvolutionOptions ReadConvolution(const Json& j, const gm::RoundedShap
                                             const gm::RoundedShape2& b,
                                             const gm::MinkowskiOptions& sum) {
   if (!j.is_object()) throw SchemaViolation("/convolution", "expected an object");
+  // Refused before any sum is computed.
+  for (const auto& [s, name] : {std::pair{&a, "/a"}, std::pair{&b, "/b"}}) {
+    if (s->radius > 0 && (s->core == gm::RoundedShape2::Core::kPolygon ||
+                          s->core == gm::RoundedShape2::Core::kCurved)) {
+      throw Problem(422, "unsupported", "Not supported",
+                    std::string("the convolution of a rounded polygon is not computed: give ") +
+                        name + " as a ring of lines and arcs",
+                    {{std::string(name) + "/radius", "a rounded core's boundary is its offset"}});
+    }
+  }
   ObjectReader reader(j, "/convolution");
   gm::CurveConvolutionOptions o;
   const Json& method = reader.Required("method");
@@ -145,14 +155,6 @@ Json ConvolutionJson(const gm::RoundedShape2& a, const gm::RoundedShape2& b,
   const gm::RoundedShape2* shapes[2] = {&a, &b};
   for (int i = 0; i < 2; ++i) {
     const gm::RoundedShape2& s = *shapes[i];
-    const char* name = i == 0 ? "/a" : "/b";
-    if (s.radius > 0 && (s.core == gm::RoundedShape2::Core::kPolygon ||
-                         s.core == gm::RoundedShape2::Core::kCurved)) {
-      throw Problem(422, "unsupported", "Not supported",
-                    std::string("the convolution of a rounded polygon is not computed: give ") +
-                        name + " as a ring of lines and arcs",
-                    {{std::string(name) + "/radius", "a rounded core's boundary is its offset"}});
-    }
     const auto t0 = std::chrono::steady_clock::now();
     const gm::Result<gm::RoundedShape2> valid = gm::ValidateShape(s, i);
     if (times) times->validate_ms += ElapsedMs(t0);
@@ -210,15 +212,16 @@ Json HandleMinkowski2d(const Json& body, const RequestContext& ctx) {
   CheckRequestVertices(CountVertices(sa) + CountVertices(sb), limits);
   const gm::MinkowskiOptions options = SumOptions(limits, deadline);
   const Json input_vertices = {CountVertices(sa), CountVertices(sb)};
+  if (!convolution) {
+    return ConvolvedSum(sa, sb, reflect_b, tolerance, curves, options, inputs, input_vertices, ctx,
+                        start);
+  }
   const gm::RoundedShape2 b = reflect_b ? gm::Negated(sb) : sb;
-  const std::optional<gm::CurveConvolutionOptions> convolve =
-      convolution ? std::optional(ReadConvolution(*convolution, sa, b, options)) : std::nullopt;
+  const gm::CurveConvolutionOptions convolve = ReadConvolution(*convolution, sa, b, options);
   Json out = ConvolvedSum(sa, sb, reflect_b, tolerance, curves, options, inputs, input_vertices,
                           ctx, start);
-  if (convolve) {
-    out["convolution"] = ConvolutionJson(sa, b, *convolve, inputs, ctx.times);
-    out["stats"]["elapsed_ms"] = ElapsedMs(start);
-  }
+  out["convolution"] = ConvolutionJson(sa, b, convolve, inputs, ctx.times);
+  out["stats"]["elapsed_ms"] = ElapsedMs(start);
   return out;
 }
 

@@ -74,7 +74,7 @@ std::string CurvedRingPath(const geometry::CurvedRing& ring) {
     }
     if (piece.kind == Kind::kArc) {
       const int halves = std::abs(piece.sweep) > std::numbers::pi ? 2 : 1;
-      if (d.empty()) to('M', OnArc(piece, piece.start));
+      if (d.empty()) to('M', geometry::PieceStart(piece));
       const std::string radius = Num(piece.radius);
       for (int k = 1; k <= halves; ++k) {
         d += "A" + radius + "," + radius + " 0 0 " + (piece.sweep > 0 ? "0 " : "1 ");

@@ -74,6 +74,13 @@ inline CurvePiece SplinePiece(BSpline2 spline) {
 // the next one's start (kMalformedText names the later piece). O(n).
 Result<CurvedPolygon2> ValidateCurvedPolygon(const CurvedPolygon2& polygon, int input_id);
 
+// Where a piece starts and ends (an arc's ends from its angles). O(1).
+Point2 PieceStart(const CurvePiece& piece);
+Point2 PieceEnd(const CurvePiece& piece);
+
+// A polygon's ring as line pieces, vertex i to vertex i + 1. O(n).
+CurvedRing LineRing(const Ring& ring);
+
 // A piece as Bezier segments in its own direction: a line as one degree-1
 // segment, an arc as rational quadratics of at most pi/2 each
 // (CircularArc), a B-spline as BezierSegments. O(n d^2).
