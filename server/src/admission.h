@@ -10,6 +10,7 @@
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
+#include <list>
 #include <mutex>
 
 #include "cspace/geometry/deadline.h"
@@ -66,12 +67,22 @@ class Admission {
            (in_use_ == 0 || in_use_ + bytes <= memory_);
   }
 
+  // A request waiting for a slot, on its own thread's stack. Leave hands a
+  // freed slot to the first waiter that fits and wakes that one alone.
+  struct Waiter {
+    std::size_t bytes = 0;
+    bool admitted = false;
+    std::condition_variable cv;
+  };
+
   const int slots_;
   const int queue_;
   const std::size_t memory_;
   std::atomic<std::size_t> in_use_{0};
   std::mutex mu_;
-  std::condition_variable cv_;
+  std::list<Waiter*> waiters_;  // in the order they came
+  std::condition_variable grow_cv_;
+  std::size_t growing_ = 0;  // requests waiting in Grow
   std::atomic<std::size_t> running_{0}, waiting_{0}, refused_{0};
 };
 

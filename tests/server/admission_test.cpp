@@ -6,7 +6,9 @@
 
 #include <atomic>
 #include <chrono>
+#include <mutex>
 #include <thread>
+#include <vector>
 
 namespace cspace::server {
 namespace {
@@ -46,6 +48,36 @@ TEST(Admission, AWaiterTakesTheSlotThatFrees) {
   t.join();
   EXPECT_EQ(second, Admission::Outcome::kAdmitted);
   EXPECT_EQ(a.running(), 1u);
+}
+
+// Waiters take freed slots in the order they came, so under a steady load
+// no request waits behind ones that came after it (a wake-them-all queue
+// let a late waiter overtake and stretched the slowest answers).
+TEST(Admission, WaitersAreAdmittedInTheOrderTheyCame) {
+  Admission a(1, 16);
+  ASSERT_EQ(a.Enter(Deadline()), Admission::Outcome::kAdmitted);
+  constexpr int kWaiters = 8;
+  std::mutex mu;
+  std::vector<int> order;
+  std::vector<std::thread> threads;
+  for (int i = 0; i < kWaiters; ++i) {
+    threads.emplace_back([&, i] {
+      ASSERT_EQ(a.Enter(Deadline::In(milliseconds(20000))), Admission::Outcome::kAdmitted);
+      {
+        std::lock_guard lock(mu);
+        order.push_back(i);
+      }
+      a.Leave();
+    });
+    while (a.waiting() != static_cast<std::size_t>(i + 1)) std::this_thread::yield();
+  }
+  a.Leave();
+  for (std::thread& t : threads) t.join();
+  std::vector<int> expected(kWaiters);
+  for (int i = 0; i < kWaiters; ++i) expected[i] = i;
+  EXPECT_EQ(order, expected);
+  EXPECT_EQ(a.running(), 0u);
+  EXPECT_EQ(a.waiting(), 0u);
 }
 
 TEST(Admission, CancelledWaiterGivesUp) {
