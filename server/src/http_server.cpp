@@ -198,68 +198,6 @@ class DisconnectWatcher {
   std::thread thread_;
 };
 
-// httplib's task queue: one worker per connection, started on demand up to
-// `max` and kept for reuse. httplib's own ThreadPool has a fixed size, and
-// with every worker held by an idle or slow keep-alive connection it queues
-// even /v1/health behind them; here a new connection gets a worker as long as
-// fewer than `max` are busy. Idle connections are closed by the read and
-// keep-alive timeouts, which frees their workers.
-class ElasticPool : public httplib::TaskQueue {
- public:
-  explicit ElasticPool(int max) : max_(static_cast<std::size_t>(max)) {}
-  ~ElasticPool() override { shutdown(); }
-
-  void enqueue(std::function<void()> fn) override {
-    std::lock_guard lock(mu_);
-    jobs_.push_back(std::move(fn));
-    // Each queued job needs an idle worker of its own: a job is a whole
-    // keep-alive connection, so one must never wait behind another.
-    if (jobs_.size() > idle_ && live_ < max_) {
-      ++live_;
-      std::thread([this] { Work(); }).detach();
-    } else {
-      cv_.notify_one();
-    }
-  }
-
-  void shutdown() override {
-    std::unique_lock lock(mu_);
-    stop_ = true;
-    cv_.notify_all();
-    done_.wait(lock, [this] { return live_ == 0; });
-  }
-
- private:
-  // Serves jobs until stopped; a worker idle for a minute ends, beyond the
-  // first kKeep, so a burst of connections does not leave its threads behind.
-  void Work() {
-    std::unique_lock lock(mu_);
-    for (;;) {
-      ++idle_;
-      const bool woke =
-          cv_.wait_for(lock, std::chrono::seconds(60), [this] { return stop_ || !jobs_.empty(); });
-      --idle_;
-      if (jobs_.empty() && (stop_ || (!woke && live_ > kKeep))) break;
-      if (jobs_.empty()) continue;
-      std::function<void()> fn = std::move(jobs_.front());
-      jobs_.pop_front();
-      lock.unlock();
-      fn();
-      lock.lock();
-    }
-    if (--live_ == 0) done_.notify_all();
-  }
-
-  static constexpr std::size_t kKeep = 16;
-  const std::size_t max_;
-  std::mutex mu_;
-  std::condition_variable cv_, done_;
-  std::deque<std::function<void()>> jobs_;
-  std::size_t live_ = 0;  // workers started and not ended
-  std::size_t idle_ = 0;  // of them, waiting for a job
-  bool stop_ = false;
-};
-
 // True when a header value holds a control character other than tab.
 bool HasControlCharacter(const std::string& v) {
   return std::any_of(v.begin(), v.end(), [](char ch) {
@@ -398,7 +336,7 @@ struct HttpServer::Impl {
   }
 
   void Configure() {
-    http.new_task_queue = [n = options.threads] { return new ElasticPool(n); };
+    http.SetMaxWorkers(options.threads);
     http.set_keep_alive_max_count(100000);
     // A connection that sends nothing (or too slowly) for this long is closed.
     http.set_read_timeout(options.read_timeout_s, 0);
@@ -527,7 +465,11 @@ int HttpServer::Bind() {
   return port;
 }
 
-bool HttpServer::Serve() { return impl_->http.listen_after_bind(); }
+bool HttpServer::Serve() {
+  const bool ok = impl_->http.listen_after_bind();
+  impl_->http.StopWorkers();  // the requests in flight are answered first
+  return ok;
+}
 
 void HttpServer::Stop() { impl_->http.stop(); }
 

@@ -136,7 +136,10 @@ geometry::Deadline ReadDeadline(ObjectReader& reader, const RequestContext& ctx)
 }
 
 int RequestThreads() {
-  return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
+  // Read once: glibc reads /sys/devices/system/cpu/online on every call.
+  static const int threads =
+      static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
+  return threads;
 }
 
 geometry::MinkowskiOptions SumOptions(const ApiLimits& limits, geometry::Deadline deadline) {

@@ -1,5 +1,9 @@
 // End-to-end: the real cspace-server binary over HTTP, and the cspace CLI.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -345,6 +349,97 @@ TEST_F(HttpE2e, KeepAliveServesManyRequestsOnOneConnection) {
     auto r = c.Post("/v1/minkowski/2d", kSumBody.dump(), "application/json");
     ASSERT_TRUE(r) << "request " << i;
     ASSERT_EQ(r->status, 200);
+  }
+}
+
+// A client socket written and read by hand, every read bounded by
+// `timeout_s` so that an answer the server holds back fails the test.
+class RawSocket {
+ public:
+  RawSocket(int port, int timeout_s) : fd_(socket(AF_INET, SOCK_STREAM, 0)) {
+    sockaddr_in addr{};
+    addr.sin_family = AF_INET;
+    addr.sin_port = htons(static_cast<uint16_t>(port));
+    inet_pton(AF_INET, "127.0.0.1", &addr.sin_addr);
+    timeval timeout{timeout_s, 0};
+    setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
+    connected_ = connect(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0;
+  }
+  ~RawSocket() { close(fd_); }
+  bool connected() const { return connected_; }
+  bool Send(const std::string& s) {
+    return send(fd_, s.data(), s.size(), MSG_NOSIGNAL) == static_cast<ssize_t>(s.size());
+  }
+  // Reads until `text` holds `n` whole answers (heads with Content-Length
+  // bodies; 1xx heads count as answers); false on a timeout or a close.
+  bool ReadAnswers(std::size_t n) {
+    while (Answers() < n) {
+      char buf[65536];
+      const ssize_t got = recv(fd_, buf, sizeof buf, 0);
+      if (got <= 0) return false;
+      text.append(buf, static_cast<std::size_t>(got));
+    }
+    return true;
+  }
+  std::string text;
+
+ private:
+  std::size_t Answers() const {
+    std::size_t count = 0;
+    for (std::size_t at = 0;;) {
+      const std::size_t head_end = text.find("\r\n\r\n", at);
+      if (head_end == std::string::npos) return count;
+      const std::string head = text.substr(at, head_end - at);
+      std::size_t length = 0;
+      if (const auto l = head.find("Content-Length: "); l != std::string::npos) {
+        length = std::stoul(head.substr(l + 16));
+      }
+      if (text.size() < head_end + 4 + length) return count;
+      at = head_end + 4 + length;
+      ++count;
+    }
+  }
+  int fd_;
+  bool connected_ = false;
+};
+
+// The server may hold its writes back to send an answer in one piece; an
+// interim "100 Continue" must still reach a client that waits for it before
+// it sends its body, and pipelined requests each get their answer, in order.
+TEST_F(HttpE2e, ContinueAndPipelinedAnswersAreNotHeldBack) {
+  const std::string body = kSumBody.dump();
+  {
+    RawSocket s(server_->port(), 2);  // the server's read timeout is 5 s
+    ASSERT_TRUE(s.connected());
+    ASSERT_TRUE(
+        s.Send("POST /v1/minkowski/2d HTTP/1.1\r\nHost: x\r\nContent-Type: "
+               "application/json\r\nExpect: 100-continue\r\nContent-Length: " +
+               std::to_string(body.size()) + "\r\n\r\n"));
+    ASSERT_TRUE(s.ReadAnswers(1)) << "no interim answer: " << s.text;
+    EXPECT_EQ(s.text.rfind("HTTP/1.1 100 Continue\r\n", 0), 0u) << s.text;
+    ASSERT_TRUE(s.Send(body));
+    ASSERT_TRUE(s.ReadAnswers(2)) << s.text;
+    const auto final_head = s.text.find("HTTP/1.1 200 OK\r\n");
+    ASSERT_NE(final_head, std::string::npos) << s.text;
+    EXPECT_NE(s.text.find("\"area\":5.0", final_head), std::string::npos) << s.text;
+  }
+  {
+    RawSocket s(server_->port(), 2);
+    ASSERT_TRUE(s.connected());
+    const std::string sum =
+        "POST /v1/minkowski/2d HTTP/1.1\r\nHost: x\r\nContent-Type: "
+        "application/json\r\nContent-Length: " +
+        std::to_string(body.size()) + "\r\n\r\n" + body;
+    ASSERT_TRUE(s.Send(sum + "GET /v1/health HTTP/1.1\r\nHost: x\r\n\r\n" + sum));
+    ASSERT_TRUE(s.ReadAnswers(3)) << s.text;
+    const auto first = s.text.find("\"area\":5.0");
+    const auto health = s.text.find("\"status\":\"ok\"");
+    const auto third = s.text.find("\"area\":5.0", first + 1);
+    ASSERT_NE(first, std::string::npos) << s.text;
+    ASSERT_NE(health, std::string::npos) << s.text;
+    EXPECT_LT(first, health);
+    EXPECT_LT(health, third);
+    EXPECT_NE(third, std::string::npos);
   }
 }
 

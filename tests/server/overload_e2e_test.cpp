@@ -17,7 +17,9 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "server_process.h"
 
@@ -213,6 +215,73 @@ TEST(OverloadE2e, HealthAnswersBesideAThousandIdleConnections) {
   EXPECT_GE(worst, 0) << "a health request failed beside 1000 idle connections";
   EXPECT_LT(worst, 1000) << "health took " << worst << " ms beside 1000 idle connections";
   for (const int fd : idle) close(fd);
+}
+
+// A connection between requests holds no worker: with two workers at most,
+// a hundred idle connections (fifty of them after a request, kept alive)
+// and a client stalled halfway through its request headers, health still
+// answers; a thread per connection would have none left for it.
+TEST(OverloadE2e, IdleConnectionsHoldNoWorker) {
+  ServerProcess server(CSPACE_SERVER_BIN,
+                       {"--data-dir", FreshDir("workers"), "--no-access-log", "--no-demo-scene",
+                        "--threads", "2", "--read-timeout-s", "60"});
+  ASSERT_TRUE(server.ok());
+  std::vector<int> idle;
+  for (int i = 0; i < 100; ++i) {
+    const int fd = Connect(server.port());
+    ASSERT_GE(fd, 0);
+    if (i % 2 == 0) {
+      static constexpr char kHealth[] = "GET /v1/health HTTP/1.1\r\nHost: x\r\n\r\n";
+      ASSERT_EQ(write(fd, kHealth, sizeof kHealth - 1), static_cast<ssize_t>(sizeof kHealth - 1));
+      timeval tv{10, 0};
+      setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+      char buf[1024];
+      ASSERT_GT(read(fd, buf, sizeof buf), 0) << "no answer on connection " << i;
+    }
+    idle.push_back(fd);
+  }
+  const int stalled = Connect(server.port());
+  ASSERT_GE(stalled, 0);
+  static constexpr char kHalf[] = "GET /v1/health HTTP/1.1\r\nHo";
+  ASSERT_EQ(write(stalled, kHalf, sizeof kHalf - 1), static_cast<ssize_t>(sizeof kHalf - 1));
+  const double worst = WorstHealthMs(server.port());
+  EXPECT_GE(worst, 0) << "a health request failed beside 100 idle connections";
+  EXPECT_LT(worst, 1000) << "health took " << worst << " ms beside 100 idle connections";
+  close(stalled);
+  for (const int fd : idle) close(fd);
+}
+
+// Connections idle past --read-timeout-s are closed, before their first
+// request and between requests.
+TEST(OverloadE2e, IdleConnectionsAreClosedAfterTheReadTimeout) {
+  ServerProcess server(CSPACE_SERVER_BIN, {"--data-dir", FreshDir("timeout"), "--no-access-log",
+                                           "--no-demo-scene", "--read-timeout-s", "1"});
+  ASSERT_TRUE(server.ok());
+  const int fresh = Connect(server.port());
+  const int used = Connect(server.port());
+  ASSERT_GE(fresh, 0);
+  ASSERT_GE(used, 0);
+  static constexpr char kHealth[] = "GET /v1/health HTTP/1.1\r\nHost: x\r\n\r\n";
+  ASSERT_EQ(write(used, kHealth, sizeof kHealth - 1), static_cast<ssize_t>(sizeof kHealth - 1));
+  const auto t0 = Clock::now();
+  for (const int fd : {fresh, used}) {
+    timeval tv{10, 0};
+    setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+    std::string got;
+    char buf[1024];
+    ssize_t n;
+    while ((n = read(fd, buf, sizeof buf)) > 0) got.append(buf, static_cast<size_t>(n));
+    EXPECT_EQ(n, 0) << "not closed within 10 s";
+    if (fd == used) {
+      EXPECT_EQ(got.rfind("HTTP/1.1 200 OK", 0), 0u) << got;
+    } else {
+      EXPECT_TRUE(got.empty()) << got;
+    }
+    close(fd);
+  }
+  const double ms = MsSince(t0);
+  EXPECT_GT(ms, 900) << "closed before the read timeout";
+  EXPECT_LT(ms, 5000);
 }
 
 TEST(OverloadE2e, IdleConnectionsOfOneClientAreCapped) {

@@ -17,7 +17,7 @@ struct ServerOptions {
   // --store: a postgresql:// URI (replicas sharing one store), or empty for
   // the SQLite file in data_dir.
   std::string store;
-  int threads = 4096;      // at most this many connections are served at once (a worker each)
+  int threads = 4096;      // at most this many requests are served at once (a worker each)
   int compute_slots = 0;   // computations running at once; 0: one per core
   int compute_queue = 64;  // computations waiting for a slot; more get 503 + Retry-After
   int read_timeout_s = 5;  // idle or stalled connections are closed after this
