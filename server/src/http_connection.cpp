@@ -98,8 +98,11 @@ class SocketStream final : public httplib::Stream {
   socket_t socket() const override { return fd_; }
 
  private:
+  // httplib asks for both ends on every request; they are looked up once.
   void Get(bool peer, std::string& ip, int& port) const {
-    if (const auto end = SocketEndOf(fd_, peer)) {
+    std::optional<SocketEnd>& end = peer ? peer_ : local_;
+    if (!end) end = SocketEndOf(fd_, peer);
+    if (end) {
       ip = end->ip;
       port = end->port;
     }
@@ -132,6 +135,7 @@ class SocketStream final : public httplib::Stream {
   char buffer_[4096];
   size_t begin_ = 0, end_ = 0;
   std::string out_;
+  mutable std::optional<SocketEnd> peer_, local_;
 };
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/socket.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -312,14 +313,18 @@ struct HttpServer::Impl {
     request.if_none_match = req.get_header_value("If-None-Match");
     const auto watched = watcher.Add(req);
     request.cancel = &watched->cancel;
-    const ApiResponse out = api.Handle(request);
+    ApiResponse out = api.Handle(request);
     const bool abandoned = watched->cancel;
     watcher.Remove(watched);
     res.status = out.status;
     if (!out.allow.empty()) res.set_header("Allow", out.allow);
     if (out.status == 401) res.set_header("WWW-Authenticate", "Bearer");
     for (const auto& [k, v] : out.headers) res.set_header(k, v);
-    if (out.status != 204 && out.status != 304) res.set_content(out.body, out.content_type.c_str());
+    const std::size_t body_bytes = out.body.size();
+    if (out.status != 204 && out.status != 304) {
+      res.body = std::move(out.body);  // set_content would copy it
+      res.set_header("Content-Type", out.content_type);
+    }
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     // Unmatched paths share one label so a scan of random URLs cannot grow the metrics.
@@ -327,11 +332,18 @@ struct HttpServer::Impl {
     // A request whose client hung up counts as 499 (nginx's "client closed request").
     metrics.Record(route, abandoned ? 499 : out.status, seconds);
     if (options.access_log) {
-      std::fprintf(stderr,
-                   "{\"method\":\"%s\",\"route\":\"%s\",\"path\":\"%s\",\"status\":%d,"
-                   "\"ms\":%.3f,\"bytes\":%zu}\n",
-                   req.method.c_str(), route.c_str(), JsonEscape(req.path).c_str(), out.status,
-                   1e3 * seconds, out.body.size());
+      // One write(2) a line: stderr's stdio lock made the workers queue.
+      const std::string path = JsonEscape(req.path);
+      std::string line(160 + req.method.size() + route.size() + path.size(), '\0');
+      const int n = std::snprintf(line.data(), line.size(),
+                                  "{\"method\":\"%s\",\"route\":\"%s\",\"path\":\"%s\","
+                                  "\"status\":%d,\"ms\":%.3f,\"bytes\":%zu}\n",
+                                  req.method.c_str(), route.c_str(), path.c_str(), out.status,
+                                  1e3 * seconds, body_bytes);
+      if (n > 0) {
+        (void)!::write(STDERR_FILENO, line.data(),
+                       std::min(static_cast<std::size_t>(n), line.size() - 1));
+      }
     }
   }
 
