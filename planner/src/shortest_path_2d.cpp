@@ -89,8 +89,9 @@ std::vector<std::uint32_t> Hull(const std::vector<Point2>& points) {
 
 }  // namespace
 
-ShortestPaths2d::ShortestPaths2d(geometry::PolygonSet c_obstacles, std::size_t keep_corners)
-    : free_(std::move(c_obstacles)) {
+ShortestPaths2d::ShortestPaths2d(geometry::PolygonSet c_obstacles, std::size_t keep_corners,
+                                 std::size_t ellipse_from)
+    : free_(std::move(c_obstacles)), ellipse_from_(ellipse_from) {
   const geometry::PolygonSet& set = free_.c_obstacles();
   const auto [box, vertices] = Extent(set);
   eta_ = std::ldexp(vertices == 0 ? 1.0 : std::max(1.0, Magnitude(box)), -40);
@@ -176,16 +177,57 @@ ExactPath ShortestPaths2d::Shortest(const geometry::Box2& bounds, const Point2& 
     out.length = Dist(start, goal);
     return out;
   }
+  if (corners_.size() <= ellipse_from_) {
+    bool every_corner = false;
+    return ShortestWithin(bounds, start, goal, deadline, kInfinity, &every_corner);
+  }
+  // Every turning point c of a path of length L lies in the ellipse
+  // |start c| + |c goal| <= L. So a search among the corners of the ellipse
+  // of length `limit` that finds a path no longer than `limit` has found
+  // the shortest of all; otherwise the ellipse grows (its excess over the
+  // distance four times over), up to every corner.
+  const double d = Dist(start, goal);
+  std::size_t expanded = 0;
+  for (double excess = 0.04 * d;; excess *= 4) {
+    const double limit = d + excess;
+    bool every_corner = false;
+    ExactPath r = ShortestWithin(bounds, start, goal, deadline, limit, &every_corner);
+    expanded += r.expanded;
+    r.expanded = expanded;
+    if (every_corner || r.status == PlanStatus::kTimeout ||
+        r.status == PlanStatus::kLimitExceeded ||
+        (r.status == PlanStatus::kFound && r.length <= limit)) {
+      return r;
+    }
+  }
+}
+
+ExactPath ShortestPaths2d::ShortestWithin(const geometry::Box2& bounds, const Point2& start,
+                                          const Point2& goal, const geometry::Deadline& deadline,
+                                          double limit, bool* every_corner) const {
+  ExactPath out;
+  out.complete_to = 4 * eta_;
   constexpr std::uint32_t kNone = UINT32_MAX;
+  // The ellipse and the entries' f are tested with a margin over the
+  // rounding of the sums of distances.
+  const double bound = limit * (1 + 1e-9);
   std::vector<const Corner*> nodes;
   std::vector<std::uint32_t> node_of(corners_.size(), kNone), corner_of;
+  bool all = true;  // no corner left out by the limit
   for (std::uint32_t i = 0; i < corners_.size(); ++i) {
     const Corner& c = corners_[i];
     if (!c.usable || !geometry::Contains(bounds, c.turn)) continue;
+    if (Dist(start, c.turn) + Dist(c.turn, goal) > bound) {
+      all = false;
+      continue;
+    }
     node_of[i] = static_cast<std::uint32_t>(nodes.size());
     nodes.push_back(&c);
     corner_of.push_back(i);
   }
+  // The search among every corner is not bounded (its answer is final).
+  *every_corner = all;
+  const double prune = all ? kInfinity : bound;
   const auto n = static_cast<std::uint32_t>(nodes.size());
   const std::uint32_t s = n, t = n + 1;
   auto pos = [&](std::uint32_t k) { return k < n ? nodes[k]->turn : k == s ? start : goal; };
@@ -248,8 +290,10 @@ ExactPath ShortestPaths2d::Shortest(const geometry::Box2& bounds, const Point2& 
       ++kept_entries;
     }
     if (!(ng < best[w])) return;
+    const double f = ng + Dist(pos(w), goal);
+    if (f > prune) return;  // no path through it fits the ellipse
     best[w] = ng;
-    open.push({ng + Dist(pos(w), goal), w, c});
+    open.push({f, w, c});
   };
   // From a corner whose mutually tangent corners are known, only those.
   auto expand = [&](std::uint32_t v) {

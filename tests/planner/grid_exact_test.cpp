@@ -317,15 +317,22 @@ TEST(GridExact, EqualsTheVisibilityGraphOptimum) {
     const OccupancyGrid grid = RandomGrid(rng, 0.15 + 0.05 * (seed % 4));
     if (!HasFreeCell(grid)) continue;
     const ShortestPaths2d paths(BlockedPolygons(grid));
+    // The search among growing ellipses (there from 4096 corners) too: on
+    // random grids the optimum often winds far off the straight line.
+    const ShortestPaths2d ellipses(BlockedPolygons(grid), ShortestPaths2d::kKeepCorners, 0);
     const GridCell s = FreeCell(grid, rng), g = FreeCell(grid, rng);
     const PathPlan exact = Plan(GridPolygons2{grid, paths}, {s, g, Search::kExact});
+    const PathPlan exact_ellipses = Plan(GridPolygons2{grid, ellipses}, {s, g, Search::kExact});
     const double oracle = OracleLength(grid, s, g, paths.tolerance());
     if (std::isinf(oracle)) {
       EXPECT_EQ(exact.status, PlanStatus::kNoPath);
+      EXPECT_EQ(exact_ellipses.status, PlanStatus::kNoPath);
       continue;
     }
     ASSERT_EQ(exact.status, PlanStatus::kFound);
+    ASSERT_EQ(exact_ellipses.status, PlanStatus::kFound);
     EXPECT_NEAR(exact.length, oracle, 1e-9);
+    EXPECT_NEAR(exact_ellipses.length, oracle, 1e-9);
     ASSERT_GE(exact.path.size(), 2u);
     EXPECT_EQ(exact.path.front(), (Point2{s.x + 0.5, s.y + 0.5}));
     EXPECT_EQ(exact.path.back(), (Point2{g.x + 0.5, g.y + 0.5}));

@@ -218,22 +218,49 @@ TEST(ShortestPaths2d, EqualsTheFullVisibilityGraphOn100Scenes) {
   int found = 0;
   for (int index = 0; index < 100; ++index) {
     const Scene scene = RandomScene(rng, index);
-    const ShortestPaths2d paths(scene.set);
-    const ExactPath got = paths.Shortest(kBox, scene.start, scene.goal, {});
     const double want = OracleLength(scene.set, kBox, scene.start, scene.goal);
-    if (std::isinf(want)) {
-      EXPECT_EQ(got.status, PlanStatus::kNoPath) << "scene " << index;
-      continue;
+    // The search among every corner, and the one among the corners of
+    // growing ellipses (there from 4096 corners; here made to run at once).
+    const ShortestPaths2d paths(scene.set),
+        ellipses(scene.set, ShortestPaths2d::kKeepCorners, /*ellipse_from=*/0);
+    for (const ShortestPaths2d* p : {&paths, &ellipses}) {
+      const ExactPath got = p->Shortest(kBox, scene.start, scene.goal, {});
+      if (std::isinf(want)) {
+        EXPECT_EQ(got.status, PlanStatus::kNoPath) << "scene " << index;
+        continue;
+      }
+      ASSERT_EQ(got.status, PlanStatus::kFound) << "scene " << index;
+      found += p == &paths ? 1 : 0;
+      ASSERT_EQ(got.path.front(), scene.start);
+      ASSERT_EQ(got.path.back(), scene.goal);
+      ExpectExactlyFree(got.path, scene.set, index);
+      EXPECT_GE(got.length, want * (1 - 1e-15)) << "scene " << index;
+      EXPECT_LE(got.length, want * (1 + 1e-9)) << "scene " << index;
     }
-    ASSERT_EQ(got.status, PlanStatus::kFound) << "scene " << index;
-    ++found;
-    ASSERT_EQ(got.path.front(), scene.start);
-    ASSERT_EQ(got.path.back(), scene.goal);
-    ExpectExactlyFree(got.path, scene.set, index);
-    EXPECT_GE(got.length, want * (1 - 1e-15)) << "scene " << index;
-    EXPECT_LE(got.length, want * (1 + 1e-9)) << "scene " << index;
   }
   EXPECT_GT(found, 90);
+}
+
+// Four walls across the line from start to goal leave a zigzag through
+// gaps at y = -1 and 1, all of whose corners lie in the first ellipse
+// (limit 1.04 |start goal| = 10.4), but the shortest path (12.67) goes over
+// or under the walls, outside it; the zigzag is 13.37. The search must not
+// stop at the zigzag.
+TEST(ShortestPaths2d, EllipsesGrowPastAZigzagInsideThem) {
+  const PolygonSet set = {testing::Rectangle(1.9, -1, 2.1, 3), testing::Rectangle(3.9, -3, 4.1, 1),
+                          testing::Rectangle(5.9, -1, 6.1, 3), testing::Rectangle(7.9, -3, 8.1, 1)};
+  const geometry::Box2 box{-1, -6, 11, 6};
+  const Point2 start{0, 0}, goal{10, 0};
+  const double want = OracleLength(set, box, start, goal);
+  ASSERT_NEAR(want, std::hypot(1.9, 3) + 4.2 + std::hypot(3.9, 3), 1e-9);  // over the top
+  const ShortestPaths2d every(set), ellipses(set, ShortestPaths2d::kKeepCorners, 0);
+  for (const ShortestPaths2d* p : {&every, &ellipses}) {
+    const ExactPath got = p->Shortest(box, start, goal, {});
+    ASSERT_EQ(got.status, PlanStatus::kFound);
+    ExpectExactlyFree(got.path, set, 0);
+    EXPECT_GE(got.length, want * (1 - 1e-15));
+    EXPECT_LE(got.length, want * (1 + 1e-9));
+  }
 }
 
 // The corners' kept lists of mutually tangent corners change no answer:
@@ -265,7 +292,9 @@ TEST(ShortestPaths2d, FindsEveryDoorWiderThanCompleteTo) {
   for (int index = 0; index < 45; ++index) {
     const double door = doors[index % 9];
     const Scene scene = DoorScene(rng, door);
-    const ShortestPaths2d paths(scene.set);
+    // Every corner, or ellipses first (the door can lie far off the line).
+    const ShortestPaths2d paths(scene.set, ShortestPaths2d::kKeepCorners,
+                                index % 2 == 0 ? ShortestPaths2d::kEllipseFrom : 0);
     const ExactPath got = paths.Shortest(kBox, scene.start, scene.goal, {});
     ASSERT_GT(got.complete_to, 0);
     ASSERT_LT(got.complete_to, 1e-9);

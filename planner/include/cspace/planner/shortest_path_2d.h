@@ -47,9 +47,12 @@ class ShortestPaths2d {
   // keep_corners: the most corners for which each one's mutually tangent
   // corners are all kept once computed; above it, lists are kept up to
   // keep_corners^2 / 4 entries in all (see Mutual); 0: none.
+  // ellipse_from: the most corners searched without ellipses (Shortest).
   explicit ShortestPaths2d(geometry::PolygonSet c_obstacles,
-                           std::size_t keep_corners = kKeepCorners);
+                           std::size_t keep_corners = kKeepCorners,
+                           std::size_t ellipse_from = kEllipseFrom);
   static constexpr std::size_t kKeepCorners = 3072;
+  static constexpr std::size_t kEllipseFrom = 4096;
 
   // The shortest path from start to goal inside the closed box `bounds`
   // (the visibility graph of Lozano-Perez and Wesley, CACM 1979, searched
@@ -72,6 +75,13 @@ class ShortestPaths2d {
   // check and a heap step per failed edge; O(V + open entries + kept
   // candidates) memory. The length is exact up to the rounding of the sum
   // of its hypotenuses.
+  // Above ellipse_from corners the search runs among the corners of an ellipse
+  // about start and goal first, the turning points c with |start c| +
+  // |c goal| <= limit (every turning point of a path of length L lies in
+  // the ellipse of L), from limit = 1.125 |start goal|, and its answer is
+  // final when it is no longer than the limit; else the limit's excess over
+  // the distance grows fourfold, up to every corner. Where the optimum is
+  // close to the straight line this searches a small part of the scene.
   ExactPath Shortest(const geometry::Box2& bounds, const geometry::Point2& start,
                      const geometry::Point2& goal, const geometry::Deadline& deadline) const;
 
@@ -106,6 +116,12 @@ class ShortestPaths2d {
 
   // Whether the line from p to c.at is tangent to c's polygon at c.
   static bool Tangent(const Corner& c, const geometry::Point2& p);
+  // Shortest among the corners of the ellipse of `limit` (every corner when
+  // limit is infinite), no entry of the open list past it; every_corner:
+  // none was left out (then nothing is pruned, and the answer is final).
+  ExactPath ShortestWithin(const geometry::Box2& bounds, const geometry::Point2& start,
+                           const geometry::Point2& goal, const geometry::Deadline& deadline,
+                           double limit, bool* every_corner) const;
   // The side of the line from `from` through c.at that c's edges lie on
   // (+1 left, -1 right, 0 when both are on it).
   static int Side(const geometry::Point2& from, const Corner& c);
@@ -134,6 +150,7 @@ class ShortestPaths2d {
   mutable std::vector<std::vector<std::uint32_t>> mutual_;
   mutable std::vector<char> mutual_kept_;  // written once, under the corner's flag
   std::size_t mutual_budget_ = 0;          // entries
+  std::size_t ellipse_from_ = kEllipseFrom;
   mutable std::atomic<std::size_t> mutual_entries_{0};
   // The segment checks: both ends of every segment checked are known free.
   EdgeIndex2d edges_;
