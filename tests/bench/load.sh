@@ -4,7 +4,8 @@
 # each, in the same run. Reports requests/s, latency percentiles, errors and
 # the server's resident memory over the run, and checks the targets
 # (>= 10 000 req/s on the Minkowski route, p99 <= 20 ms, no errors, RSS growth
-# <= 10 %). Usage: tests/bench/load.sh [DURATION=30]; needs build/bin/cspace-server.
+# <= 10 %); issue 14's (>= 40 000 req/s, p99 <= 5 ms) is reported beside them.
+# Usage: tests/bench/load.sh [DURATION=30]; needs build/bin/cspace-server.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 DURATION="${1:-30}"
@@ -80,6 +81,10 @@ for name in ("health", "minkowski"):
     if name == "minkowski":
         if rps < 10000: print("  FAIL: below 10 000 req/s"); ok = False
         if v["p99_us"] > 20000: print("  FAIL: p99 above 20 ms"); ok = False
+        # Issue 14's target, reported beside the script's own (not a failure).
+        met = rps >= 40000 and v["p99_us"] <= 5000
+        print(f"  issue 14 (>= 40 000 req/s, p99 <= 5 ms): {'met' if met else 'NOT met'} "
+              f"({rps:.0f} req/s, p99 {v['p99_us']/1e3:.2f} ms)")
 growth = (rss2 - rss1) / rss1 * 100
 print(f"resident memory: start {rss0/1024:.1f} MB, after health {rss1/1024:.1f} MB, "
       f"after minkowski {rss2/1024:.1f} MB, peak {rssmax/1024:.1f} MB; growth over the Minkowski run {growth:+.1f} %")
