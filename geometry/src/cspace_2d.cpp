@@ -7,6 +7,7 @@
 
 #include "cspace/geometry/measure_2d.h"
 #include "cspace/geometry/precision.h"
+#include "cspace/geometry/predicates_2d.h"
 #include "cspace/geometry/rounded_shape_2d.h"
 #include "cspace/geometry/transform_2d.h"
 #include "cspace/geometry/validate_2d.h"
@@ -149,9 +150,76 @@ Error Renumbered(Error e, const std::vector<std::size_t>& group, std::size_t n) 
 // radius), each polygon's ConservativePolygon with the whole tolerance. The
 // core sums' vertices are rounded once (sums, crossings, the reflection),
 // which RoundingMargin covers.
+// The C-obstacles of a segment robot from a to b at `reference` among
+// polygons: each P (+) S for the segment S from u = reference - a to
+// v = reference - b, as the winding >= 1 region (WindingRegion) of the
+// convolution of P's rings with S, a two-sided convex polygon: each edge of
+// a ring (interior on its left) moved by the end of S farthest along the
+// edge's outer normal, and S itself (from the old end to the new) inserted
+// at a vertex where that end changes. For a convex summand the winding
+// number about a point x counts the pieces of P cut from the line x - S
+// (Guibas, Ramshaw and Stolfi, FOCS 1983), so it is at least 1 exactly on
+// P (+) S, holes included. Vertices p + u are rounded once, as a sum's are.
+// O((n + k) log n) for n edges and k crossings, as MinkowskiSum.
+Result<Cspace2> SegmentRobotCspace(const std::vector<PolygonWithHoles>& obstacles, Point2 a,
+                                   Point2 b, Point2 reference, const MinkowskiOptions& options) {
+  const Point2 ends[2] = {{reference.x - a.x, reference.y - a.y},
+                          {reference.x - b.x, reference.y - b.y}};
+  const Point2 origin{0, 0}, d{ends[1].x - ends[0].x, ends[1].y - ends[0].y};
+  Cspace2 out;
+  out.obstacle_count = obstacles.size();
+  PolygonSet sums;
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    auto t0 = std::chrono::steady_clock::now();
+    auto valid = ValidatePolygon(obstacles[i], static_cast<int>(i));
+    out.validate_ms += MsSince(t0);
+    if (!valid.ok()) return valid.error();
+    std::vector<Ring> cycles;
+    auto convolve = [&](const Ring& ring) {
+      const std::size_t n = ring.size();
+      // The end of S for an edge p -> q: farther along its outer normal,
+      // (q - p) turned clockwise, when d x (q - p) > 0 that is ends[1]; an
+      // edge parallel to S keeps the end before it.
+      auto end_for = [&](std::size_t k, int before) {
+        const int side = CrossSign(origin, d, ring[k], ring[(k + 1) % n]);
+        return side > 0 ? 1 : side < 0 ? 0 : before;
+      };
+      int active = 0;
+      for (std::size_t k = n; k-- > 0;) {  // the end of the last edge not parallel to S
+        const int side = CrossSign(origin, d, ring[k], ring[(k + 1) % n]);
+        if (side != 0) {
+          active = side > 0 ? 1 : 0;
+          break;
+        }
+      }
+      Ring cycle;
+      cycle.reserve(n + n / 2 + 2);
+      for (std::size_t k = 0; k < n; ++k) {
+        const Point2& p = ring[k];
+        const int next = end_for(k, active);
+        if (next != active) cycle.push_back({p.x + ends[active].x, p.y + ends[active].y});
+        active = next;
+        cycle.push_back({p.x + ends[active].x, p.y + ends[active].y});
+      }
+      cycles.push_back(std::move(cycle));
+    };
+    convolve(valid.value().outer);
+    for (const Ring& h : valid.value().holes) convolve(h);
+    for (const Ring& c : cycles) out.totals.convolution_segments += c.size();
+    auto region = WindingRegion(cycles, options);
+    if (!region.ok()) return region.error();
+    for (PolygonWithHoles& q : region.value()) sums.push_back(std::move(q));
+  }
+  return UniteSums(std::move(out), std::move(sums), obstacles.size() <= 1, options);
+}
+
+// The C-obstacles of a rounded polygon or capsule robot among obstacles with
+// polygon cores: the offsets of the core sums (core_sums), grouped by
+// obstacle radius.
+template <typename CoreSums>
 Result<Cspace2> RoundedRobotCspace(const std::vector<RoundedShape2>& obstacles,
-                                   const RoundedShape2& robot, Point2 reference, double tolerance,
-                                   double magnitude, const MinkowskiOptions& options) {
+                                   const RoundedShape2& robot, double tolerance, double magnitude,
+                                   const MinkowskiOptions& options, CoreSums core_sums) {
   const std::size_t n = obstacles.size();
   std::map<double, std::vector<std::size_t>> by_radius;
   for (std::size_t i = 0; i < n; ++i) by_radius[obstacles[i].radius].push_back(i);
@@ -164,7 +232,7 @@ Result<Cspace2> RoundedRobotCspace(const std::vector<RoundedShape2>& obstacles,
   for (const auto& [radius, group] : by_radius) {
     std::vector<PolygonWithHoles> cores;
     for (std::size_t i : group) cores.push_back(obstacles[i].polygon);
-    auto sums = BuildCspace2(cores, robot.polygon, reference, options);
+    auto sums = core_sums(cores);
     if (!sums.ok()) return Renumbered(sums.error(), group, n);
     out.validate_ms += sums.value().validate_ms;
     AddTotals(sums.value().totals, out.totals);
@@ -206,7 +274,25 @@ Result<Cspace2> BuildCurvedCspace2(const std::vector<RoundedShape2>& obstacles,
   if (polygon_cores && robot.core == RoundedShape2::Core::kPolygon && robot.radius > 0) {
     auto valid = ValidateShape(robot, RobotInput(n));
     if (!valid.ok()) return valid.error();
-    return RoundedRobotCspace(obstacles, robot, reference, tolerance, magnitude, options);
+    return RoundedRobotCspace(obstacles, robot, tolerance, magnitude, options,
+                              [&](const std::vector<PolygonWithHoles>& cores) {
+                                return BuildCspace2(cores, robot.polygon, reference, options);
+                              });
+  }
+  if (polygon_cores && robot.core == RoundedShape2::Core::kSegment) {
+    auto valid = ValidateShape(robot, RobotInput(n));
+    if (!valid.ok()) return valid.error();
+    const PolygonWithHoles segment{{robot.a, robot.b}, {}};
+    std::vector<PolygonWithHoles> cores;
+    for (const RoundedShape2& o : obstacles) cores.push_back(o.polygon);
+    // The capsule's smallest bounding-box side is at least its diameter.
+    const ScaleReport scale = MeasureCspaceScale(cores, segment, reference);
+    if (!(scale.magnitude <= kMaxScaleRatio * 2 * robot.radius)) return ScaleError(scale, n);
+    return RoundedRobotCspace(obstacles, robot, tolerance, magnitude, options,
+                              [&](const std::vector<PolygonWithHoles>& group) {
+                                return SegmentRobotCspace(group, robot.a, robot.b, reference,
+                                                          options);
+                              });
   }
   if (polygon_cores && robot.core == RoundedShape2::Core::kCurved) {
     // Its region within its polygon's margin (half the tolerance to the
@@ -217,8 +303,11 @@ Result<Cspace2> BuildCurvedCspace2(const std::vector<RoundedShape2>& obstacles,
                                        options.max_convolution_segments, RobotInput(n));
     if (!q.ok()) return q.error();
     const ConservativeCurved& c = q.value();
-    auto out = RoundedRobotCspace(obstacles, MakeRoundedPolygon(c.polygon, robot.radius + c.margin),
-                                  reference, tolerance - c.bound - c.margin, magnitude, options);
+    const RoundedShape2 rounded = MakeRoundedPolygon(c.polygon, robot.radius + c.margin);
+    auto out = RoundedRobotCspace(obstacles, rounded, tolerance - c.bound - c.margin, magnitude,
+                                  options, [&](const std::vector<PolygonWithHoles>& cores) {
+                                    return BuildCspace2(cores, rounded.polygon, reference, options);
+                                  });
     if (!out.ok()) return out.error();
     out.value().curve_bound += c.bound + c.margin;
     out.value().curve_tolerance = tolerance;

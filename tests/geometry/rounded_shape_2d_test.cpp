@@ -10,6 +10,7 @@
 
 #include "cspace/geometry/cspace_2d.h"
 #include "cspace/geometry/measure_2d.h"
+#include "cspace/geometry/minkowski_sum_2d.h"
 #include "cspace/geometry/offset_pieces_2d.h"
 #include "cspace/geometry/predicates_2d.h"
 #include "cspace/geometry/rounded_shape_2d.h"
@@ -416,9 +417,10 @@ TEST(CurvedCspace2, DiskRobotAmongPolygonsIsTheirOffset) {
   EXPECT_LE(Area(cspace.value().obstacles), area(0.3 + cspace.value().curve_bound) * (1 + 1e-12));
 }
 
-TEST(CurvedCspace2, CapsuleRobotAndRoundedObstacleShareTheTolerance) {
+TEST(CurvedCspace2, ACapsuleRobotIsTheOffsetOfTheSweptCore) {
   // A rounded box (+) -(capsule [-0.5, 0.5] x {0}, radius 0.25): the box
-  // widened by the segment, [-0.5, 2.5] x [0, 1], offset by 0.5 + 0.25.
+  // widened by the segment, [-0.5, 2.5] x [0, 1], offset by 0.5 + 0.25,
+  // with the whole tolerance (it was split with the robot's polygon).
   auto cspace = BuildCurvedCspace2({MakeRoundedPolygon(Rectangle(0, 0, 2, 1), 0.5)},
                                    MakeCapsule({-0.5, 0}, {0.5, 0}, 0.25), {0, 0}, 1e-4);
   ASSERT_TRUE(cspace.ok()) << cspace.error().message;
@@ -429,6 +431,140 @@ TEST(CurvedCspace2, CapsuleRobotAndRoundedObstacleShareTheTolerance) {
   }
   for (const Point2& v : cspace.value().obstacles.at(0).outer) {
     EXPECT_LE(CoreDistance(v, exact), 0.75 + cspace.value().curve_bound);
+  }
+}
+
+// A capsule robot among non-convex polygons with holes, slanted: C = the
+// union over t of (P + u + t (v - u)) (+) D_r, u = -a, v = -b. Points of
+// the boundary of each (P + u + t (v - u)) (+) D_r for 65 values of t lie
+// inside or on the answer; every answer vertex lies within r + bound of
+// one of them (up to the t step); the answer's offsets give exact arcs.
+TEST(CurvedCspace2, ACapsuleRobotSweepsNonConvexCoresWithHoles) {
+  const PolygonWithHoles frame{{{0, 0}, {4, 0}, {4, 4}, {0, 4}},
+                               {{{1, 1}, {1, 3}, {3, 3}, {3, 1}}}};
+  const PolygonWithHoles ell{{{6, 0}, {9, 0}, {9, 1}, {7, 1}, {7, 3}, {6, 3}}, {}};
+  const Point2 a{-0.7, 0.3}, b{0.5, -0.4};
+  const double r = 0.2, tolerance = 1e-3;
+  auto cspace = BuildCurvedCspace2({MakeRoundedPolygon(frame, 0), MakeRoundedPolygon(ell, 0.1)},
+                                   MakeCapsule(a, b, r), {0, 0}, tolerance);
+  ASSERT_TRUE(cspace.ok()) << cspace.error().message;
+  const Cspace2& c = cspace.value();
+  EXPECT_TRUE(c.curved);
+  EXPECT_LE(c.curve_bound, tolerance);
+  ASSERT_EQ(c.obstacles.size(), 2u);
+  EXPECT_EQ(c.obstacles[0].holes.size() + c.obstacles[1].holes.size(),
+            1u);  // 2 - 2 (0.2 + |S|) > 0
+  const Point2 u{-a.x, -a.y}, d{a.x - b.x, a.y - b.y};
+  constexpr int kSteps = 64;
+  auto moved = [](const PolygonWithHoles& p, Point2 by) {
+    PolygonWithHoles q = p;
+    for (Point2& v : q.outer) v = {v.x + by.x, v.y + by.y};
+    for (Ring& h : q.holes) {
+      for (Point2& v : h) v = {v.x + by.x, v.y + by.y};
+    }
+    return q;
+  };
+  const std::pair<const PolygonWithHoles*, double> cores[] = {{&frame, r}, {&ell, r + 0.1}};
+  for (int k = 0; k <= kSteps; ++k) {
+    const double t = static_cast<double>(k) / kSteps;
+    for (const auto& [core, radius] : cores) {
+      const RoundedShape2 placed =
+          MakeRoundedPolygon(moved(*core, {u.x + t * d.x, u.y + t * d.y}), radius);
+      for (const Point2& p : ExactSumPoints(placed, 32)) {
+        ASSERT_TRUE(InsideOrOn(p, c.obstacles)) << p.x << " " << p.y << " t " << t;
+      }
+    }
+  }
+  const double step = std::hypot(d.x, d.y) / kSteps;
+  for (const PolygonWithHoles& o : c.obstacles) {
+    std::vector<Point2> vertices = o.outer;
+    for (const Ring& h : o.holes) vertices.insert(vertices.end(), h.begin(), h.end());
+    for (const Point2& v : vertices) {
+      double nearest = INFINITY;
+      for (int k = 0; k <= kSteps; ++k) {
+        const double t = static_cast<double>(k) / kSteps;
+        for (const auto& [core, radius] : cores) {
+          const PolygonWithHoles placed = moved(*core, {u.x + t * d.x, u.y + t * d.y});
+          nearest = std::min(nearest, CoreDistance(v, MakeRoundedPolygon(placed, 0)) - radius);
+        }
+      }
+      EXPECT_LE(nearest, c.curve_bound + step) << v.x << " " << v.y;
+    }
+  }
+  // The capsule's answer is the offsets of the swept cores: exact arcs.
+  const OffsetPieces pieces = CurvedObstacles(c, {});
+  EXPECT_EQ(pieces.line_rings, 0u);
+  EXPECT_GT(pieces.arcs, 8u);
+  EXPECT_LT(pieces.bound, 1e-9);
+}
+
+// The capsule's swept cores (the convolution's winding region) against an
+// independent construction: P + u, P + v and every edge's parallelogram
+// united; both grown by r at 1e-7 must have the same area (to their
+// bounds' worth), on 30 seeded
+// stars, spiky ones and a frame with a hole, and capsules of every slant.
+TEST(CurvedCspace2, ACapsuleSweepEqualsTheUnionOfItsParallelograms) {
+  std::mt19937_64 rng(1931);
+  std::uniform_real_distribution<double> u01(-1.0, 1.0);
+  const PolygonWithHoles frame{{{0, 0}, {3, 0}, {3, 3}, {0, 3}},
+                               {{{1, 1}, {1, 2}, {2, 2}, {2, 1}}}};
+  for (int index = 0; index < 30; ++index) {
+    SCOPED_TRACE("case " + std::to_string(index));
+    const PolygonWithHoles core = index % 5 == 4 ? frame
+                                                 : testing::RandomStar(rng, 12 + index * 2, 2, 0.3,
+                                                                       {0, 0}, index % 2 ? 0.7 : 0);
+    const Point2 a{u01(rng), u01(rng)},
+        b = index % 7 == 3 ? Point2{a.x + 1, a.y} : Point2{u01(rng), u01(rng)};
+    const double r = 0.05, tolerance = 1e-7;
+    auto swept =
+        BuildCurvedCspace2({MakeRoundedPolygon(core, 0)}, MakeCapsule(a, b, r), {0, 0}, tolerance);
+    ASSERT_TRUE(swept.ok()) << swept.error().message;
+    // The parallelograms: P + u, P + v and e (+) S for each edge e.
+    const Point2 u{-a.x, -a.y}, v{-b.x, -b.y};
+    std::vector<PolygonWithHoles> parts;
+    for (const Point2 by : {u, v}) {
+      PolygonWithHoles q = core;
+      for (Point2& p : q.outer) p = {p.x + by.x, p.y + by.y};
+      for (Ring& h : q.holes) {
+        for (Point2& p : h) p = {p.x + by.x, p.y + by.y};
+      }
+      parts.push_back(q);
+    }
+    auto sweep = [&](const Ring& ring) {
+      for (std::size_t k = 0; k < ring.size(); ++k) {
+        const Point2 &e0 = ring[k], &e1 = ring[(k + 1) % ring.size()];
+        Ring quad = {{e0.x + u.x, e0.y + u.y},
+                     {e1.x + u.x, e1.y + u.y},
+                     {e1.x + v.x, e1.y + v.y},
+                     {e0.x + v.x, e0.y + v.y}};
+        const int turn = Orientation(quad[0], quad[1], quad[2]);
+        if (turn == 0) continue;
+        if (turn < 0) std::reverse(quad.begin(), quad.end());
+        parts.push_back({quad, {}});
+      }
+    };
+    sweep(core.outer);
+    for (const Ring& h : core.holes) sweep(h);
+    auto united = UnionPolygons(parts);
+    ASSERT_TRUE(united.ok());
+    std::vector<PolygonWithHoles> grown;
+    for (const PolygonWithHoles& q : united.value()) {
+      auto g = ConservativePolygon(MakeRoundedPolygon(q, r), tolerance, 0, {}, 0);
+      ASSERT_TRUE(g.ok()) << g.error().message;
+      grown.push_back(g.value().polygon);
+    }
+    auto oracle = UnionPolygons(grown);
+    ASSERT_TRUE(oracle.ok());
+    // Each lies between the exact area and that plus its perimeter times
+    // its bound (at most the tolerance).
+    double perimeter = 0;
+    for (const PolygonWithHoles& q : oracle.value()) {
+      perimeter += Perimeter(q.outer);
+      for (const Ring& h : q.holes) perimeter += Perimeter(h);
+    }
+    const double want = Area(oracle.value()), got = Area(swept.value().obstacles);
+    EXPECT_NEAR(got, want, 2 * perimeter * tolerance);
+    EXPECT_EQ(swept.value().obstacles.size(), oracle.value().size());
   }
 }
 

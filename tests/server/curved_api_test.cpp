@@ -175,6 +175,21 @@ TEST(CurvedApi, CurvesAnswerExactArcs) {
   EXPECT_EQ(cs["curves"]["polygons"].size(), 1u);  // the two offsets overlap
   EXPECT_EQ(cs["curves"]["arcs"], 8);
   EXPECT_EQ(cs["curves"]["line_rings"], 0);
+  // A capsule robot too: the unit box swept by the segment from (0, 0) to
+  // (-1, 0) (the robot [0, 1] x {0} reflected), [-1, 1] x [0, 1], grown by
+  // 0.25: four arcs and four lines, with the whole tolerance.
+  const Json capsule = Ok(Api(), "/v1/cspace/2d",
+                          {{"obstacles", {Box(0, 0, 1, 1)}},
+                           {"robot", {{"capsule", {{0, 0}, {1, 0}}}, {"radius", 0.25}}},
+                           {"tolerance", 1e-6},
+                           {"curves", true}});
+  ExpectConforms("cspace2d.response.schema.json", capsule);
+  EXPECT_EQ(capsule["curves"]["arcs"], 4);
+  EXPECT_EQ(capsule["curves"]["lines"], 4);
+  EXPECT_EQ(capsule["curves"]["line_rings"], 0);
+  EXPECT_LE(capsule["curves"]["bound"].get<double>(), 1e-12);
+  const double swept = PiecesArea(capsule["curves"]["polygons"][0]["outer"]);
+  EXPECT_NEAR(swept, 2 + 2 * (2 + 1) * 0.25 + kPi * 0.25 * 0.25, 1e-9);
   const Json exact = Ok(Api(), "/v1/minkowski/2d",
                         {{"a", Box(0, 0, 1, 1)}, {"b", Box(0, 0, 1, 1)}, {"curves", true}});
   ExpectConforms("minkowski2d.response.schema.json", exact);
