@@ -15,6 +15,8 @@
 //   "finite": [pointer...] (a number, not null), "count": {pointer: array size}
 //   "server_timing_min": {part: bound} (the Server-Timing part's duration,
 //   in ms, must be above the bound)
+//   "wall_max_ms": bound (the answer arrives within it on loopback: for a
+//   request whose deadline must cut it short; a hang detector with room)
 //   "simple_rings": pointer to polygons each of whose rings, alone, must pass
 //   our own validation (a simple ring of non-zero area); holes may touch the
 //   outer ring at a point, as in CGAL's output and OGC's simple features.
@@ -27,6 +29,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -227,9 +230,15 @@ TEST_P(Regression, AnswersCorrectlyAndStaysUp) {
     ASSERT_LT(r->status, 300) << r->body;
     if (scene.empty()) scene = Json::parse(r->body).value("id", "");
   }
+  const auto sent = std::chrono::steady_clock::now();
   const auto r = Send(client, server.port(), c.at("request"), scene);
+  const double wall_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - sent).count();
   ASSERT_TRUE(r) << "no answer (the server died or hung)";
   CheckExpectations(c.at("expect"), r);
+  if (c.at("expect").contains("wall_max_ms")) {
+    EXPECT_LT(wall_ms, c["expect"]["wall_max_ms"].get<double>()) << "the answer came late";
+  }
   const auto health = client.Get("/v1/health");
   ASSERT_TRUE(health) << "the server is down after the request";
   EXPECT_EQ(health->status, 200);
