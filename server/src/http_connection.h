@@ -1,12 +1,14 @@
 #pragma once
-// httplib's server with our own connection loop and socket stream. Two
-// reasons, both about what a client sees:
+// httplib's server with our own connection loop and socket stream. Three
+// reasons, all about what a client sees:
 //  - A client that half-closes after its request (shutdown(SHUT_WR), as
 //    `nc -N` or a pipelined batch job does) must still get its answer.
 //    httplib 0.11's stream calls a socket whose peer sent FIN dead and drops
 //    the answer; this stream writes as long as the socket takes bytes.
 //  - A handler learns its connection's socket (CurrentSocket), so the
 //    disconnect watcher need not search /proc/self/fd by address.
+//  - Idle connections hold no thread, and a few busy workers serve many
+//    connections in the order their requests arrive (HttpConnections).
 
 #include <cstdint>
 #include <memory>
