@@ -144,12 +144,6 @@ Error Renumbered(Error e, const std::vector<std::size_t>& group, std::size_t n) 
   return e;
 }
 
-// A robot with a polygon core Q grown by r among obstacles with polygon
-// cores P_i grown by r_i: C_i = (P_i (+) (reference - Q)) (+) D_(r_i + r),
-// the offset of the core sums (BuildCspace2 over the obstacles of one
-// radius), each polygon's ConservativePolygon with the whole tolerance. The
-// core sums' vertices are rounded once (sums, crossings, the reflection),
-// which RoundingMargin covers.
 // The C-obstacles of a segment robot from a to b at `reference` among
 // polygons: each P (+) S for the segment S from u = reference - a to
 // v = reference - b, as the winding >= 1 region (WindingRegion) of the
@@ -177,18 +171,17 @@ Result<Cspace2> SegmentRobotCspace(const std::vector<PolygonWithHoles>& obstacle
     std::vector<Ring> cycles;
     auto convolve = [&](const Ring& ring) {
       const std::size_t n = ring.size();
-      // The end of S for an edge p -> q: farther along its outer normal,
-      // (q - p) turned clockwise, when d x (q - p) > 0 that is ends[1]; an
-      // edge parallel to S keeps the end before it.
-      auto end_for = [&](std::size_t k, int before) {
+      // The end of S for edge k, p -> q: the one farther along its outer
+      // normal, (q - p) turned clockwise, which is ends[1] when d x (q - p)
+      // > 0; -1 for an edge parallel to S, which keeps the end before it.
+      auto end_of = [&](std::size_t k) {
         const int side = CrossSign(origin, d, ring[k], ring[(k + 1) % n]);
-        return side > 0 ? 1 : side < 0 ? 0 : before;
+        return side > 0 ? 1 : side < 0 ? 0 : -1;
       };
-      int active = 0;
-      for (std::size_t k = n; k-- > 0;) {  // the end of the last edge not parallel to S
-        const int side = CrossSign(origin, d, ring[k], ring[(k + 1) % n]);
-        if (side != 0) {
-          active = side > 0 ? 1 : 0;
+      int active = 0;  // the end of the last edge not parallel to S
+      for (std::size_t k = n; k-- > 0;) {
+        if (const int end = end_of(k); end >= 0) {
+          active = end;
           break;
         }
       }
@@ -196,7 +189,8 @@ Result<Cspace2> SegmentRobotCspace(const std::vector<PolygonWithHoles>& obstacle
       cycle.reserve(n + n / 2 + 2);
       for (std::size_t k = 0; k < n; ++k) {
         const Point2& p = ring[k];
-        const int next = end_for(k, active);
+        const int end = end_of(k);
+        const int next = end < 0 ? active : end;
         if (next != active) cycle.push_back({p.x + ends[active].x, p.y + ends[active].y});
         active = next;
         cycle.push_back({p.x + ends[active].x, p.y + ends[active].y});
@@ -213,9 +207,13 @@ Result<Cspace2> SegmentRobotCspace(const std::vector<PolygonWithHoles>& obstacle
   return UniteSums(std::move(out), std::move(sums), obstacles.size() <= 1, options);
 }
 
-// The C-obstacles of a rounded polygon or capsule robot among obstacles with
-// polygon cores: the offsets of the core sums (core_sums), grouped by
-// obstacle radius.
+// A robot with a polygon core Q (or a capsule's segment) grown by r among
+// obstacles with polygon cores P_i grown by r_i: C_i = (P_i (+) (reference
+// - Q)) (+) D_(r_i + r), the offset of the core sums (core_sums over the
+// obstacles of one radius: BuildCspace2, or SegmentRobotCspace), each
+// polygon's ConservativePolygon with the whole tolerance. The core sums'
+// vertices are rounded once (sums, crossings, the reflection), which
+// RoundingMargin covers.
 template <typename CoreSums>
 Result<Cspace2> RoundedRobotCspace(const std::vector<RoundedShape2>& obstacles,
                                    const RoundedShape2& robot, double tolerance, double magnitude,

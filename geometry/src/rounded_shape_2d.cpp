@@ -180,6 +180,8 @@ PolygonWithHoles FillHolesBelow(const PolygonWithHoles& p, double radius) {
   return out;
 }
 
+Error OffsetPastDeadline() { return Error{Status::kCancelled, "the deadline passed", {}}; }
+
 // The winding >= 1 region of the offset curves, as MinkowskiSum trims a
 // convolution: the arrangement is built from the curves without their
 // radii at reflex vertices (those lie in the sum's interior, within the
@@ -191,17 +193,17 @@ PolygonWithHoles FillHolesBelow(const PolygonWithHoles& p, double radius) {
 // lune a tangent piece sweeps, where the winding number is one more.
 Result<PolygonSet> TrimOffset(const PolygonWithHoles& core, const std::vector<OffsetCurve>& curves,
                               const Ring& disk, double shrink, const MinkowskiOptions& options) {
-  const Error late{Status::kCancelled, "the deadline passed", {}};
   // Millions of segments at fine tolerances: made in place, and the deadline
-  // checked as they are (every 2^16).
+  // checked as they are (every 2^16, counted over all the curves).
   std::size_t total = 0;
   for (const OffsetCurve& c : curves) total += c.ring.size();
   std::vector<internal::OrientedSegment> reduced, full;
   full.reserve(total);
   reduced.reserve(total);
+  std::size_t made = 0;
   for (const OffsetCurve& c : curves) {
     for (std::size_t k = 0; k < c.ring.size(); ++k) {
-      if ((k & 0xffff) == 0xffff && options.deadline.Expired()) return late;
+      if ((++made & 0xffff) == 0 && options.deadline.Expired()) return OffsetPastDeadline();
       const Point2& u = c.ring[k];
       const Point2& v = c.ring[(k + 1) % c.ring.size()];
       if (u == v) continue;
@@ -216,7 +218,7 @@ Result<PolygonSet> TrimOffset(const PolygonWithHoles& core, const std::vector<Of
   for (const Ring& h : core.holes) rings_core.push_back(&h);
   internal::PruneInteriorSegments(rings_core, {&inscribed}, options.prune_budget, options.deadline,
                                   reduced, internal::PruneBands(reduced.size(), options.threads));
-  if (options.deadline.Expired()) return late;
+  if (options.deadline.Expired()) return OffsetPastDeadline();
   MinkowskiStats stats;
   internal::FullConvolution curves_full;
   curves_full.AddSegments(std::move(full));
@@ -462,7 +464,7 @@ Result<ConservativePolygon2> ConservativePolygon(const RoundedShape2& input, dou
       curves.push_back(OffsetCycle(*r, inner, step, left, &over));
       if (over) break;
       left -= curves.back().ring.size();
-      if (options.deadline.Expired()) return Error{Status::kCancelled, "the deadline passed", {}};
+      if (options.deadline.Expired()) return OffsetPastDeadline();
     }
     if (over) {
       return Error{Status::kLimitExceeded,

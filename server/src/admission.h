@@ -67,8 +67,9 @@ class Admission {
            (in_use_ == 0 || in_use_ + bytes <= memory_);
   }
 
-  // A request waiting for a slot, on its own thread's stack. Leave hands a
-  // freed slot to the first waiter that fits and wakes that one alone.
+  // A request waiting for a slot, on its own thread's stack. Leave hands
+  // what it frees to the waiters that fit, in the order they came, and wakes
+  // only those.
   struct Waiter {
     std::size_t bytes = 0;
     bool admitted = false;

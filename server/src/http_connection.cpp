@@ -337,21 +337,21 @@ void HttpConnections::Serve(std::uint64_t id) {
     c->parked = false;
   }
   current_socket = c->fd;
-  bool keep = true;
+  bool park = true;  // else close
   for (;;) {
     bool connection_closed = false;
     bool ok = process_request(*c->stream, c->left == 1, connection_closed, nullptr);
     if (!c->stream->Flush()) ok = false;
     --c->left;
     if (!ok || connection_closed || c->left == 0 || svr_sock_ == INVALID_SOCKET) {
-      keep = false;
+      park = false;
       break;
     }
     if (!c->stream->has_buffered()) break;
   }
   current_socket = -1;
   std::lock_guard lock(w.mu);
-  if (keep) {
+  if (park) {
     w.Park(id, *c, EPOLL_CTL_MOD);
   } else {
     w.Close(id);

@@ -14,6 +14,7 @@
 #include "cspace/geometry/offset_pieces_2d.h"
 #include "cspace/geometry/predicates_2d.h"
 #include "cspace/geometry/rounded_shape_2d.h"
+#include "cspace/geometry/transform_2d.h"
 #include "cspace/geometry/validate_2d.h"
 #include "random_polygons.h"
 
@@ -452,24 +453,19 @@ TEST(CurvedCspace2, ACapsuleRobotSweepsNonConvexCoresWithHoles) {
   EXPECT_TRUE(c.curved);
   EXPECT_LE(c.curve_bound, tolerance);
   ASSERT_EQ(c.obstacles.size(), 2u);
-  EXPECT_EQ(c.obstacles[0].holes.size() + c.obstacles[1].holes.size(),
-            1u);  // 2 - 2 (0.2 + |S|) > 0
+  // The frame's hole, 2 x 2, less the segment's extent (1.2 x 0.7) and the
+  // diameter 0.4 on each axis, stays open: 0.4 x 0.9.
+  EXPECT_EQ(c.obstacles[0].holes.size() + c.obstacles[1].holes.size(), 1u);
   const Point2 u{-a.x, -a.y}, d{a.x - b.x, a.y - b.y};
   constexpr int kSteps = 64;
-  auto moved = [](const PolygonWithHoles& p, Point2 by) {
-    PolygonWithHoles q = p;
-    for (Point2& v : q.outer) v = {v.x + by.x, v.y + by.y};
-    for (Ring& h : q.holes) {
-      for (Point2& v : h) v = {v.x + by.x, v.y + by.y};
-    }
-    return q;
+  auto moved = [&](const PolygonWithHoles& p, double t) {
+    return Translate(p, Vector2{u.x + t * d.x, u.y + t * d.y});
   };
   const std::pair<const PolygonWithHoles*, double> cores[] = {{&frame, r}, {&ell, r + 0.1}};
   for (int k = 0; k <= kSteps; ++k) {
     const double t = static_cast<double>(k) / kSteps;
     for (const auto& [core, radius] : cores) {
-      const RoundedShape2 placed =
-          MakeRoundedPolygon(moved(*core, {u.x + t * d.x, u.y + t * d.y}), radius);
+      const RoundedShape2 placed = MakeRoundedPolygon(moved(*core, t), radius);
       for (const Point2& p : ExactSumPoints(placed, 32)) {
         ASSERT_TRUE(InsideOrOn(p, c.obstacles)) << p.x << " " << p.y << " t " << t;
       }
@@ -484,7 +480,7 @@ TEST(CurvedCspace2, ACapsuleRobotSweepsNonConvexCoresWithHoles) {
       for (int k = 0; k <= kSteps; ++k) {
         const double t = static_cast<double>(k) / kSteps;
         for (const auto& [core, radius] : cores) {
-          const PolygonWithHoles placed = moved(*core, {u.x + t * d.x, u.y + t * d.y});
+          const PolygonWithHoles placed = moved(*core, t);
           nearest = std::min(nearest, CoreDistance(v, MakeRoundedPolygon(placed, 0)) - radius);
         }
       }
@@ -501,8 +497,8 @@ TEST(CurvedCspace2, ACapsuleRobotSweepsNonConvexCoresWithHoles) {
 // The capsule's swept cores (the convolution's winding region) against an
 // independent construction: P + u, P + v and every edge's parallelogram
 // united; both grown by r at 1e-7 must have the same area (to their
-// bounds' worth), on 30 seeded
-// stars, spiky ones and a frame with a hole, and capsules of every slant.
+// bounds' worth), on 30 seeded stars, spiky ones and a frame with a hole,
+// and capsules of every slant.
 TEST(CurvedCspace2, ACapsuleSweepEqualsTheUnionOfItsParallelograms) {
   std::mt19937_64 rng(1931);
   std::uniform_real_distribution<double> u01(-1.0, 1.0);
@@ -521,15 +517,8 @@ TEST(CurvedCspace2, ACapsuleSweepEqualsTheUnionOfItsParallelograms) {
     ASSERT_TRUE(swept.ok()) << swept.error().message;
     // The parallelograms: P + u, P + v and e (+) S for each edge e.
     const Point2 u{-a.x, -a.y}, v{-b.x, -b.y};
-    std::vector<PolygonWithHoles> parts;
-    for (const Point2 by : {u, v}) {
-      PolygonWithHoles q = core;
-      for (Point2& p : q.outer) p = {p.x + by.x, p.y + by.y};
-      for (Ring& h : q.holes) {
-        for (Point2& p : h) p = {p.x + by.x, p.y + by.y};
-      }
-      parts.push_back(q);
-    }
+    std::vector<PolygonWithHoles> parts = {Translate(core, Vector2{u.x, u.y}),
+                                           Translate(core, Vector2{v.x, v.y})};
     auto sweep = [&](const Ring& ring) {
       for (std::size_t k = 0; k < ring.size(); ++k) {
         const Point2 &e0 = ring[k], &e1 = ring[(k + 1) % ring.size()];

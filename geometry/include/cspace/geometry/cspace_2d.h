@@ -85,10 +85,10 @@ Result<Cspace2> BuildCspace2(const std::vector<PolygonWithHoles>& obstacles,
 // (radii r_i) makes each C-obstacle the offset of the core sum,
 // (P_i (+) (reference - Q)) (+) D_(r_i + r), again with the whole tolerance;
 // a capsule robot (segment a b, radius r) there likewise, its core sums
-// P_i (+) S for the segment S from reference - a to reference - b the union
-// of P_i + (reference - a), P_i + (reference - b) and the parallelograms
-// swept by P_i's edges (exact up to one rounding of each vertex, which the
-// margin covers); a curved ring robot there is first its
+// P_i (+) S for the segment S from reference - a to reference - b the
+// winding >= 1 region of the convolution of P_i's rings with S (exact up to
+// one rounding of each vertex, which the margin covers); a curved ring
+// robot there is first its
 // ConservativeCurvedPolygon (half the tolerance) and then such a rounded
 // polygon. Otherwise each curved
 // shape is made a polygon and BuildCspace2 sums them: the tolerance goes to

@@ -78,10 +78,11 @@ class ShortestPaths2d {
   // Above ellipse_from corners the search runs among the corners of an ellipse
   // about start and goal first, the turning points c with |start c| +
   // |c goal| <= limit (every turning point of a path of length L lies in
-  // the ellipse of L), from limit = 1.125 |start goal|, and its answer is
+  // the ellipse of L), from limit = 1.04 |start goal|, and its answer is
   // final when it is no longer than the limit; else the limit's excess over
-  // the distance grows fourfold, up to every corner. Where the optimum is
-  // close to the straight line this searches a small part of the scene.
+  // the distance grows fourfold, up to every corner (`expanded` counts every
+  // search's). Where the optimum is close to the straight line this
+  // searches a small part of the scene.
   ExactPath Shortest(const geometry::Box2& bounds, const geometry::Point2& start,
                      const geometry::Point2& goal, const geometry::Deadline& deadline) const;
 
