@@ -17,6 +17,9 @@
 //   in ms, must be above the bound)
 //   "wall_max_ms": bound (the answer arrives within it on loopback: for a
 //   request whose deadline must cut it short; a hang detector with room)
+//   "admitted_memory_min_mb": bound (while the request runs, the memory
+//   admission counts for the running computations, polled from /metrics,
+//   reaches it: for a small body whose computation holds far more)
 //   "simple_rings": pointer to polygons each of whose rings, alone, must pass
 //   our own validation (a simple ring of non-zero area); holes may touch the
 //   outer ring at a point, as in CGAL's output and OGC's simple features.
@@ -29,10 +32,12 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <thread>
 
 #include "cspace/geometry/validate_2d.h"
 #include "server_process.h"
@@ -208,6 +213,21 @@ void CheckExpectations(const Json& expect, const std::optional<Answer>& r) {
   }
 }
 
+// The largest value of the admission memory gauge seen on /metrics, polled
+// every 10 ms until *done.
+double PollAdmittedMemory(int port, const std::atomic<bool>* done) {
+  httplib::Client probe("127.0.0.1", port);
+  double most = 0;
+  const std::string key = "\ncspace_admission_memory_bytes ";  // the sample, not its # HELP
+  while (!done->load()) {
+    const auto m = probe.Get("/metrics");
+    const auto at = m ? m->body.find(key) : std::string::npos;
+    if (at != std::string::npos) most = std::max(most, std::stod(m->body.substr(at + key.size())));
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return most;
+}
+
 class Regression : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Regression, AnswersCorrectlyAndStaysUp) {
@@ -230,14 +250,27 @@ TEST_P(Regression, AnswersCorrectlyAndStaysUp) {
     ASSERT_LT(r->status, 300) << r->body;
     if (scene.empty()) scene = Json::parse(r->body).value("id", "");
   }
+  const Json& expect = c.at("expect");
+  std::atomic<bool> answered{false};
+  double admitted = 0;
+  std::thread poll;
+  if (expect.contains("admitted_memory_min_mb")) {
+    poll = std::thread([&] { admitted = PollAdmittedMemory(server.port(), &answered); });
+  }
   const auto sent = std::chrono::steady_clock::now();
   const auto r = Send(client, server.port(), c.at("request"), scene);
   const double wall_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - sent).count();
+  answered = true;
+  if (poll.joinable()) poll.join();
   ASSERT_TRUE(r) << "no answer (the server died or hung)";
-  CheckExpectations(c.at("expect"), r);
-  if (c.at("expect").contains("wall_max_ms")) {
-    EXPECT_LT(wall_ms, c["expect"]["wall_max_ms"].get<double>()) << "the answer came late";
+  CheckExpectations(expect, r);
+  if (expect.contains("admitted_memory_min_mb")) {
+    EXPECT_GE(admitted / 1e6, expect["admitted_memory_min_mb"].get<double>())
+        << "admission counted less than the computation held";
+  }
+  if (expect.contains("wall_max_ms")) {
+    EXPECT_LT(wall_ms, expect["wall_max_ms"].get<double>()) << "the answer came late";
   }
   const auto health = client.Get("/v1/health");
   ASSERT_TRUE(health) << "the server is down after the request";
