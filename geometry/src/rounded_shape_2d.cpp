@@ -95,10 +95,14 @@ struct OffsetCurve {
   std::vector<char> spoke;
 };
 
-// Returns an empty curve, *over set, when it would pass `limit` vertices
-// (counted before any is made).
-OffsetCurve OffsetCycle(const Ring& ring, double radius, double step, std::size_t limit,
-                        bool* over) {
+// Bytes of an offset curve's vertex: the point and its spoke flag.
+constexpr std::size_t kCurveVertexBytes = sizeof(Point2) + 1;
+
+// Errors, decided once the vertices are counted and before any is made:
+// Limit::kConvolutionSegments past `limit` vertices (no location: the caller
+// names the shape), Limit::kWorkingMemory when `memory` refuses them.
+Result<OffsetCurve> OffsetCycle(const Ring& ring, double radius, double step, std::size_t limit,
+                                MemoryGrant* memory) {
   const std::size_t n = ring.size();
   std::vector<Point2> normal(n);  // outward unit normal of edge i, as (x, y)
   std::vector<double> angle(n);   // its polar angle
@@ -120,11 +124,12 @@ OffsetCurve OffsetCycle(const Ring& ring, double radius, double step, std::size_
     if (sweep[i] < 0) sweep[i] += 2 * std::numbers::pi;
     vertices += std::max(1.0, std::ceil(sweep[i] / step));
   }
-  OffsetCurve curve;
   if (vertices > static_cast<double>(limit)) {
-    *over = true;
-    return curve;
+    return Error{Status::kLimitExceeded, "", {}, Limit::kConvolutionSegments};
   }
+  const std::size_t bytes = static_cast<std::size_t>(vertices) * kCurveVertexBytes;
+  if (!TakeMemory(memory, bytes)) return MemoryNotGranted(bytes);
+  OffsetCurve curve;
   Ring& out = curve.ring;
   out.reserve(static_cast<std::size_t>(vertices));
   for (std::size_t i = 0; i < n; ++i) {
@@ -197,6 +202,9 @@ Result<PolygonSet> TrimOffset(const PolygonWithHoles& core, const std::vector<Of
   // checked as they are (every 2^16, counted over all the curves).
   std::size_t total = 0;
   for (const OffsetCurve& c : curves) total += c.ring.size();
+  // Both lists, and the full one's row index.
+  const std::size_t bytes = total * (2 * sizeof(internal::OrientedSegment) + 16);
+  if (!TakeMemory(options.memory, bytes)) return MemoryNotGranted(bytes);
   std::vector<internal::OrientedSegment> reduced, full;
   full.reserve(total);
   reduced.reserve(total);
@@ -456,23 +464,24 @@ Result<ConservativePolygon2> ConservativePolygon(const RoundedShape2& input, dou
     out.offset = MakeRoundedPolygon(filled, shape.radius);
     // The curves' vertices are the convolution's segments: the same budget.
     std::size_t left = options.max_convolution_segments;
-    bool over = false;
     std::vector<const Ring*> rings = {&filled.outer};
     for (const Ring& h : filled.holes) rings.push_back(&h);
     std::vector<OffsetCurve> curves;
     for (const Ring* r : rings) {
-      curves.push_back(OffsetCycle(*r, inner, step, left, &over));
-      if (over) break;
+      auto curve = OffsetCycle(*r, inner, step, left, options.memory);
+      if (!curve.ok()) {
+        Error e = curve.error();
+        if (e.limit == Limit::kConvolutionSegments) {
+          e.message = "the offset curve has more than " +
+                      std::to_string(options.max_convolution_segments) +
+                      " segments at this tolerance";
+        }
+        e.locations = {Location{input_id, Location::kWholeInput, -1}};
+        return e;
+      }
+      curves.push_back(std::move(curve).value());
       left -= curves.back().ring.size();
       if (options.deadline.Expired()) return OffsetPastDeadline();
-    }
-    if (over) {
-      return Error{Status::kLimitExceeded,
-                   "the offset curve has more than " +
-                       std::to_string(options.max_convolution_segments) +
-                       " segments at this tolerance",
-                   {Location{input_id, Location::kWholeInput, -1}},
-                   Limit::kConvolutionSegments};
     }
     // A convex core's curve is convex and simple but for rounding: taken as
     // it is when it validates, in O(n).

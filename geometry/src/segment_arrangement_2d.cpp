@@ -207,10 +207,21 @@ double PointTError(const OrientedSegment& s, const SumPoint& p) {
   return 8 * kU + 2.02 * tails / extent;
 }
 
+// Working memory, as measured on a 4M-crossing arrangement with some slack for
+// the vectors' growth. A segment: its endpoints' ids and split list, an
+// endpoint vertex (coordinates, exact value, witness, error, map entry) and
+// an edge. A crossing: its vertex, two splits and two more edges.
+constexpr std::size_t kBytesPerSegment = 192;
+constexpr std::size_t kBytesPerCrossing = 320;
+constexpr std::size_t kCrossingChunk = std::size_t{1} << 16;
+
 }  // namespace
 
 Result<Arrangement> BuildArrangement(const std::vector<OrientedSegment>& segs,
                                      const ArrangementOptions& options) {
+  if (!TakeMemory(options.memory, segs.size() * kBytesPerSegment)) {
+    return MemoryNotGranted(segs.size() * kBytesPerSegment);
+  }
   Arrangement arr;
   UnionFind uf;
   std::vector<Point2> coords;
@@ -248,9 +259,9 @@ Result<Arrangement> BuildArrangement(const std::vector<OrientedSegment>& segs,
           {k == 0 ? from_id[o] : to_id[o], -1, p, PointT(segs[s], p), PointTError(segs[s], p)});
     }
   };
-  bool too_many = false;
+  bool too_many = false, refused = false;
   auto test_pair = [&](size_t i, size_t j) {
-    if (too_many) return;
+    if (too_many || refused) return;
     const OrientedSegment& s = segs[i];
     const OrientedSegment& o = segs[j];
     if (!BoxesOverlap(s, o)) return;
@@ -258,6 +269,10 @@ Result<Arrangement> BuildArrangement(const std::vector<OrientedSegment>& segs,
     if (contact == SegmentContact::kNone) return;
     ++arr.crossings;
     if (arr.crossings > options.max_crossings) too_many = true;
+    if ((arr.crossings & (kCrossingChunk - 1)) == 0 &&
+        !TakeMemory(options.memory, kCrossingChunk * kBytesPerCrossing)) {
+      refused = true;
+    }
     if (contact != SegmentContact::kCross) {
       split_at_endpoints(i, j);
       split_at_endpoints(j, i);
@@ -282,6 +297,7 @@ Result<Arrangement> BuildArrangement(const std::vector<OrientedSegment>& segs,
           ForEachCandidatePair(segs, options.max_candidate_pairs, options.deadline, test_pair)) {
     return *error;
   }
+  if (refused) return MemoryNotGranted(kCrossingChunk * kBytesPerCrossing);
   if (too_many) {
     return Error{Status::kLimitExceeded,
                  "the convolution arrangement has more than " +

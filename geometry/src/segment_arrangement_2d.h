@@ -8,6 +8,7 @@
 #include "convolution_2d.h"
 #include "cspace/geometry/deadline.h"
 #include "cspace/geometry/result.h"
+#include "cspace/geometry/working_memory.h"
 
 namespace cspace::geometry::internal {
 
@@ -42,6 +43,7 @@ struct ArrangementOptions {
   Deadline deadline;
   std::size_t max_candidate_pairs = 200'000'000;
   std::size_t max_crossings = 4'000'000;
+  MemoryGrant* memory = nullptr;  // asked for the segments' bytes, then the crossings' in chunks
 };
 
 // Splits every segment at every point where it meets another (crossings,
@@ -54,7 +56,9 @@ struct ArrangementOptions {
 // Broad phase: a uniform grid, each segment entered in the cells its bbox
 // meets column by column. O(N + P log P + K log K) for P candidate pairs and
 // K split points. Errors: kCancelled; kLimitExceeded with Limit::kCandidatePairs
-// beyond max_candidate_pairs, Limit::kCrossings beyond max_crossings.
+// beyond max_candidate_pairs, Limit::kCrossings beyond max_crossings,
+// Limit::kWorkingMemory when options.memory refuses (about 192 bytes a
+// segment and 320 a crossing, asked for 2^16 crossings at a time).
 Result<Arrangement> BuildArrangement(const std::vector<OrientedSegment>& segments,
                                      const ArrangementOptions& options);
 

@@ -58,6 +58,8 @@ const char* LimitName(Limit limit) {
       return "too_many_cells";
     case Limit::kDiskVertices:
       return "too_many_disk_vertices";
+    case Limit::kWorkingMemory:
+      return "working_memory";
   }
   return "";
 }

@@ -483,8 +483,8 @@ Result<PolygonSet> TrimSegments(const std::vector<OrientedSegment>& segments,
                                 const FullConvolution* full, const MinkowskiOptions& options,
                                 MinkowskiStats* stats) {
   if (segments.empty()) return PolygonSet{};
-  const auto arr = BuildArrangement(
-      segments, {options.deadline, options.max_candidate_pairs, options.max_crossings});
+  const auto arr = BuildArrangement(segments, {options.deadline, options.max_candidate_pairs,
+                                               options.max_crossings, options.memory});
   if (!arr.ok()) return arr.error();
   TrimStats trim_stats;
   auto set = full == nullptr

@@ -14,6 +14,7 @@
 #include <mutex>
 
 #include "cspace/geometry/deadline.h"
+#include "cspace/geometry/working_memory.h"
 
 namespace cspace::server {
 
@@ -87,27 +88,40 @@ class Admission {
   std::atomic<std::size_t> running_{0}, waiting_{0}, refused_{0};
 };
 
-// Holds a slot for its lifetime.
-class AdmissionSlot {
+// Holds a slot for its lifetime. As the geometry's memory grant, it grows
+// the slot by what a computation asks for, waiting at most `wait` each time
+// (and not past the request's cancellation).
+class AdmissionSlot final : public geometry::MemoryGrant {
  public:
-  AdmissionSlot(Admission* a, std::size_t bytes) : a_(a), bytes_(bytes) {}
-  ~AdmissionSlot() {
+  AdmissionSlot(Admission* a, std::size_t bytes, std::chrono::milliseconds wait = {},
+                const std::atomic<bool>* cancel = nullptr)
+      : a_(a), bytes_(bytes), wait_(wait), cancel_(cancel) {}
+  ~AdmissionSlot() override {
     if (a_ != nullptr) a_->Leave(bytes_);
   }
   AdmissionSlot(const AdmissionSlot&) = delete;
   AdmissionSlot& operator=(const AdmissionSlot&) = delete;
 
   // Admission::Grow for this slot; true at once without admission (the CLI).
+  // Thread-safe: the grows of one request's threads are taken one at a time.
   bool Grow(std::size_t extra, const geometry::Deadline& until) {
     if (a_ == nullptr) return true;
+    std::lock_guard lock(mu_);
     if (!a_->Grow(bytes_, extra, until)) return false;
     bytes_ += extra;
     return true;
   }
 
+  bool Take(std::size_t bytes) override {
+    return Grow(bytes, geometry::Deadline::In(wait_).WithCancel(cancel_));
+  }
+
  private:
   Admission* a_;
-  std::size_t bytes_;
+  std::mutex mu_;
+  std::size_t bytes_;  // under mu_ while the slot is shared
+  const std::chrono::milliseconds wait_;
+  const std::atomic<bool>* cancel_;
 };
 
 }  // namespace cspace::server

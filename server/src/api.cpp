@@ -96,7 +96,9 @@ ApiResponse HandleOrProblem(const internal::MatchedRoute& match, const ApiReques
       }
     }
     times->queue_ms = internal::ElapsedMs(queued);
-    AdmissionSlot slot(admission, bytes);
+    AdmissionSlot slot(admission, bytes,
+                       std::chrono::milliseconds(static_cast<long>(service.admission_wait_ms)),
+                       request.cancel);
     return internal::RunRoute(match, request, limits, service, &slot, times);
   } catch (const Problem& p) {
     return FromProblem(p);

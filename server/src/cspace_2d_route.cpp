@@ -80,7 +80,7 @@ Json HandleCspace2d(const Json& body, const RequestContext& ctx) {
   if (const Json* r = reader.Optional("reference")) reference = DecodePoint2(*r, "/reference");
   const double tolerance = ReadTolerance(reader);
   const bool curves = ReadCurves(reader);
-  const gm::MinkowskiOptions options = SumOptions(limits, ReadDeadline(reader, ctx));
+  const gm::MinkowskiOptions options = SumOptions(ctx, ReadDeadline(reader, ctx));
   reader.Finish();
   CheckRequestVertices(vertices + CountVertices(robot), limits);
   pointers.push_back(robot_pointer);

@@ -210,7 +210,7 @@ Json HandleMinkowski2d(const Json& body, const RequestContext& ctx) {
   const gm::Deadline deadline = ReadDeadline(reader, ctx);
   reader.Finish();
   CheckRequestVertices(CountVertices(sa) + CountVertices(sb), limits);
-  const gm::MinkowskiOptions options = SumOptions(limits, deadline);
+  const gm::MinkowskiOptions options = SumOptions(ctx, deadline);
   const Json input_vertices = {CountVertices(sa), CountVertices(sb)};
   if (!convolution) {
     return ConvolvedSum(sa, sb, reflect_b, tolerance, curves, options, inputs, input_vertices, ctx,

@@ -202,7 +202,7 @@ Json PlanOnPolygons(ObjectReader& reader, const RequestContext& ctx,
   reader.Finish();
   CheckRequestVertices(vertices + CountVertices(robot), limits);
   pointers.push_back(robot_pointer);
-  const gm::MinkowskiOptions options = SumOptions(limits, query.deadline);
+  const gm::MinkowskiOptions options = SumOptions(ctx, query.deadline);
   gm::Cspace2 cspace =
       ComputeCspace2d(obstacles, robot, reference, tolerance, options, pointers, ctx.times);
   const Json curved = cspace.curved ? CurvedJson(cspace) : Json();

@@ -82,6 +82,12 @@ void ThrowComputationError(const geometry::Error& error, const std::vector<std::
   if (error.status == geometry::Status::kCancelled) {
     throw Problem(503, "timeout", "Deadline exceeded", error.message, {}, "timeout");
   }
+  if (error.limit == geometry::Limit::kWorkingMemory) {
+    // The memory budget was held by other computations for the whole wait.
+    throw Problem(503, "overloaded", "Server busy",
+                  error.message + ": the memory budget stayed in use; retry later", {},
+                  "overloaded");
+  }
   const int input = error.locations.empty() ? -1 : error.locations[0].input;
   const bool named = input >= 0 && input < static_cast<int>(pointers.size());
   // A curved shape's errors concern the shape as a whole (its tolerance).
@@ -142,8 +148,10 @@ int RequestThreads() {
   return threads;
 }
 
-geometry::MinkowskiOptions SumOptions(const ApiLimits& limits, geometry::Deadline deadline) {
+geometry::MinkowskiOptions SumOptions(const RequestContext& ctx, geometry::Deadline deadline) {
+  const ApiLimits& limits = ctx.limits;
   geometry::MinkowskiOptions options;
+  options.memory = ctx.slot;
   options.deadline = deadline;
   options.max_candidate_pairs = limits.max_candidate_pairs;
   options.max_crossings = limits.max_crossings;

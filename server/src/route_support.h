@@ -62,8 +62,9 @@ geometry::Deadline ReadDeadline(ObjectReader& reader, const RequestContext& ctx)
 int RequestThreads();
 
 // The sums' options: the request's deadline and the limits' budgets (2D, 3D);
-// large 2D sums run on RequestThreads().
-geometry::MinkowskiOptions SumOptions(const ApiLimits& limits, geometry::Deadline deadline);
+// large 2D sums run on RequestThreads(), and ask the request's admission
+// slot for the working memory they learn they need (null slot: granted).
+geometry::MinkowskiOptions SumOptions(const RequestContext& ctx, geometry::Deadline deadline);
 geometry::Minkowski3Options SumOptions3(const ApiLimits& limits, geometry::Deadline deadline);
 
 // Throws 422 when the request holds more vertices than the limit.

@@ -270,7 +270,7 @@ std::shared_ptr<const CachedCspace> SceneCspace(const RequestContext& ctx, const
     gm::Point2 ref{0, 0};
     if (reference) ref = DecodePoint2(*reference, "/reference");
     pointers.push_back(robot_pointer);
-    const gm::MinkowskiOptions options = SumOptions(limits, deadline);
+    const gm::MinkowskiOptions options = SumOptions(ctx, deadline);
     c = std::make_shared<CachedCspace>(
         ComputeCspace2d(shapes, r, ref, tolerance, options, pointers, ctx.times));
   } else {
@@ -342,7 +342,7 @@ ApiResponse PostCspace(const RequestContext& ctx, const Scene& scene, const Json
               {"stats", std::move(stats)}};
   if (c->cspace2().curved) out["curved"] = CurvedJson(c->cspace2());
   if (curves) {
-    out["curves"] = CurvesJson(gm::CurvedObstacles(c->cspace2(), SumOptions(ctx.limits, deadline)));
+    out["curves"] = CurvesJson(gm::CurvedObstacles(c->cspace2(), SumOptions(ctx, deadline)));
   }
   out["stats"]["elapsed_ms"] = ElapsedMs(t0);
   return DocumentResponse(ctx, 200, out);
@@ -672,7 +672,8 @@ ApiResponse HandleMetrics(const RequestContext& ctx) {
     metric("cspace_admission_waiting", "gauge", "Computations waiting for a slot.",
            service.admission->waiting());
     metric("cspace_admission_memory_bytes", "gauge",
-           "Working memory admitted to the running computations (estimated from their bodies).",
+           "Working memory admitted to the running computations (estimated from their bodies, "
+           "plus what their grids and sums asked for).",
            service.admission->memory_in_use());
     metric("cspace_admission_refused_total", "counter",
            "Computations refused with 503 (queue full or no slot in time).",

@@ -162,7 +162,7 @@ void ReadSe2Robot(ObjectReader& reader, const ApiLimits& limits, Se2Input& in) {
 gm::CspaceSe2 BuildLayers(const Se2Input& in, gm::Deadline deadline, const RequestContext& ctx) {
   auto layers =
       gm::BuildCspaceSe2(in.obstacles, in.robot, in.reference, in.headings, ToleranceOf(in),
-                         SumOptions(ctx.limits, deadline), RequestThreads());
+                         SumOptions(ctx, deadline), RequestThreads());
   if (!layers.ok()) ThrowComputationError(layers.error(), in.pointers);
   if (ctx.times) ctx.times->validate_ms += layers.value().validate_ms;
   return std::move(layers).value();
@@ -231,7 +231,7 @@ Se2PlanQuery ReadSe2PlanQuery(ObjectReader& reader, const RequestContext& ctx,
 Json RunPlanSe2(const gm::CspaceSe2& layers, const Se2Input& in, Se2PlanQuery plan_query,
                 const RequestContext& ctx, std::chrono::steady_clock::time_point t0) {
   pl::Se2Query& q = plan_query.query;
-  const gm::MinkowskiOptions options = SumOptions(ctx.limits, q.deadline);
+  const gm::MinkowskiOptions options = SumOptions(ctx, q.deadline);
   const pl::FreeSpace2d start_space(AtHeading(in, q.start, plan_query.frame, options));
   const pl::FreeSpace2d goal_space(AtHeading(in, q.goal, plan_query.frame, options));
   const double layers_ms = ElapsedMs(t0);

@@ -94,6 +94,44 @@ TEST(SegmentArrangement, CrossingBudgetIsItsOwnError) {
   EXPECT_EQ(refused.error().limit, Limit::kCrossings);
 }
 
+// A grant that records what it is asked for and refuses past `cap` bytes.
+struct CappedGrant final : MemoryGrant {
+  std::size_t cap = SIZE_MAX, taken = 0, asks = 0;
+  bool Take(std::size_t bytes) override {
+    ++asks;
+    if (bytes > cap - taken) return false;
+    taken += bytes;
+    return true;
+  }
+};
+
+// 300 x 300 lines: 600 segments and 90 000 crossings, so the segments' bytes
+// are asked for first and the crossings' in one chunk of 2^16.
+TEST(SegmentArrangement, AsksForItsWorkingMemoryAndARefusalIsItsOwnError) {
+  std::vector<OrientedSegment> grid;
+  for (int i = 0; i < 300; ++i) {
+    grid.push_back(Seg({double(i), -1}, {double(i), 300}));
+    grid.push_back(Seg({-1, double(i)}, {300, double(i)}));
+  }
+  CappedGrant all;
+  ArrangementOptions options;
+  options.memory = &all;
+  const auto arr = internal::BuildArrangement(grid, options);
+  ASSERT_TRUE(arr.ok());
+  EXPECT_EQ(arr.value().crossings, 90000u);
+  EXPECT_EQ(all.asks, 2u);
+  // At least the coordinates and exact values the vertices hold.
+  EXPECT_GE(all.taken, arr.value().vertices.size() * (sizeof(Point2) + sizeof(internal::SumPoint)));
+  CappedGrant segments_only;
+  segments_only.cap = all.taken - 1;
+  options.memory = &segments_only;
+  const auto refused = internal::BuildArrangement(grid, options);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().status, Status::kLimitExceeded);
+  EXPECT_EQ(refused.error().limit, Limit::kWorkingMemory);
+  EXPECT_EQ(segments_only.asks, 2u);
+}
+
 TEST(WindingTrim, OverlappingSquaresByWinding) {
   std::vector<OrientedSegment> segs = Square(0, 0, 2, 2);
   const auto second = Square(1, 1, 3, 3);

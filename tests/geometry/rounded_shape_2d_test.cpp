@@ -319,6 +319,29 @@ TEST(RoundedShape2, ErrorsNameTheirInput) {
   EXPECT_EQ(busy.error().status, Status::kLimitExceeded);
   EXPECT_EQ(busy.error().limit, Limit::kConvolutionSegments);
   EXPECT_EQ(busy.error().locations.at(0).input, 6);
+  // Within the budget, but the caller's memory grant refuses the curve: its
+  // own error, naming the input. A grant that takes everything is asked for
+  // at least the curve's points and both lists of its trimming segments.
+  struct Grant final : MemoryGrant {
+    std::size_t cap = 0, taken = 0;
+    bool Take(std::size_t bytes) override {
+      if (bytes > cap - taken) return false;
+      taken += bytes;
+      return true;
+    }
+  } grant;
+  MinkowskiOptions granted;
+  granted.memory = &grant;
+  const RoundedShape2 star =
+      MakeRoundedPolygon(testing::RandomStar(rng, 100, 1, 0.2, {0, 0}, 0.8), 0.5);
+  auto refused = ConservativePolygon(star, 1e-7, 0, granted, 7);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().limit, Limit::kWorkingMemory);
+  EXPECT_EQ(refused.error().locations.at(0).input, 7);
+  grant.cap = SIZE_MAX;
+  auto made = ConservativePolygon(star, 1e-7, 0, granted, 7);
+  ASSERT_TRUE(made.ok());
+  EXPECT_GE(grant.taken, 5000 * (sizeof(Point2) + 128));
   // A bow-tie core: the validation's own error, naming the input and ring.
   const PolygonWithHoles bowtie{{{0, 0}, {1, 1}, {1, 0}, {0, 1}}, {}};
   auto bad = ConservativePolygon(MakeRoundedPolygon(bowtie, 0.1), 1e-3, 0, {}, 5);

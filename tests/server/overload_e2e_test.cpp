@@ -196,6 +196,64 @@ TEST(OverloadE2e, PlanningGridsWaitForTheMemoryBudget) {
   EXPECT_NE(metrics->body.find("cspace_admission_memory_bytes 0\n"), std::string::npos);
 }
 
+// The memory budget also counts what a computation learns it needs (issue
+// 11: a 70 KB body whose offset curve and its trimming hold gigabytes was
+// admitted for the 3 MB its size suggests, and others ran beside it). A
+// disk robot among a rounded star of 1000 sharp tips at tolerance 8e-9: the
+// offset asks for about 2 GB, so with 256 MB for all computations a small
+// sum sent once that is counted waits until the large request has left at
+// its deadline (5 s after it was sent, at the earliest), then answers.
+TEST(OverloadE2e, AnOffsetLargerThanItsBodyMakesOthersWaitForTheMemory) {
+  ServerProcess server(CSPACE_SERVER_BIN, {"--data-dir", FreshDir("offset"), "--no-access-log",
+                                           "--no-demo-scene", "--memory-mb", "256"});
+  ASSERT_TRUE(server.ok());
+  Json star = Json::array();
+  for (int k = 0; k < 2000; ++k) {
+    const double r = k % 2 == 0 ? 1.0 : 0.3, t = k * M_PI / 1000;
+    star.push_back({r * std::cos(t), r * std::sin(t)});
+  }
+  const Json large = {{"obstacles", {{{"polygon", {{"outer", star}}}, {"radius", 1}}}},
+                      {"robot", {{"disk", 0.01}, {"center", {0, 0}}}},
+                      {"tolerance", 8e-9},
+                      {"timeout_ms", 5000}};
+  const Json square = {{"outer", {{0, 0}, {1, 0}, {1, 1}, {0, 1}}}};
+  const Json small = {{"obstacles", {square}}, {"robot", square}};
+  int large_status = 0, small_status = 0;
+  Clock::time_point small_done{};
+  auto post = [&](const Json& body, int* status, Clock::time_point* done) {
+    httplib::Client c("127.0.0.1", server.port());
+    c.set_read_timeout(120, 0);
+    const auto r = c.Post("/v1/cspace/2d", body.dump(), "application/json");
+    *status = r ? r->status : 0;
+    if (done != nullptr) *done = Clock::now();
+  };
+  const Clock::time_point large_sent = Clock::now();
+  std::thread first(post, large, &large_status, nullptr);
+  httplib::Client probe("127.0.0.1", server.port());
+  bool held = false;
+  for (int i = 0; i < 4000 && !held; ++i) {
+    const auto m = probe.Get("/metrics");
+    const std::string key = "\ncspace_admission_memory_bytes ";  // the sample, not its # HELP
+    const auto at = m ? m->body.find(key) : std::string::npos;
+    held = at != std::string::npos && std::stod(m->body.substr(at + key.size())) > 256e6;
+    if (!held) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  if (!held) first.join();
+  ASSERT_TRUE(held) << "the offset's memory was never counted past the budget";
+  std::thread second(post, small, &small_status, &small_done);
+  first.join();
+  second.join();
+  EXPECT_EQ(large_status, 503);  // its deadline
+  EXPECT_EQ(small_status, 200);
+  EXPECT_GE(small_done, large_sent + std::chrono::milliseconds(5000))
+      << "the small sum ran beside the offset, "
+      << std::chrono::duration<double, std::milli>(small_done - large_sent).count()
+      << " ms after it was sent";
+  const auto metrics = probe.Get("/metrics");
+  ASSERT_TRUE(metrics);
+  EXPECT_NE(metrics->body.find("cspace_admission_memory_bytes 0\n"), std::string::npos);
+}
+
 TEST(OverloadE2e, HealthAnswersBesideAThousandIdleConnections) {
   rlimit lim{};
   getrlimit(RLIMIT_NOFILE, &lim);

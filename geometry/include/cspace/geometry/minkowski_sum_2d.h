@@ -7,6 +7,7 @@
 #include "cspace/geometry/deadline.h"
 #include "cspace/geometry/result.h"
 #include "cspace/geometry/types_2d.h"
+#include "cspace/geometry/working_memory.h"
 
 namespace cspace::geometry {
 
@@ -19,6 +20,9 @@ struct MinkowskiOptions {
   std::size_t max_disk_vertices = 1 << 16;   // sides of one circumscribed disk (rounded_shape_2d.h)
   // Threads for the interior pruning of 32k+ reduced segments; the region does not depend on it.
   int threads = 1;
+  // Asked for the bytes of offset curves, convolutions and arrangements as
+  // their sizes become known; null grants all. Per request, like the deadline.
+  MemoryGrant* memory = nullptr;
 };
 
 struct MinkowskiStats {

@@ -43,7 +43,8 @@ enum class Limit {
   kConvolutionSegments,  // 2D convolution (MinkowskiOptions::max_convolution_segments)
   kOverlayEdges3d,       // 3D slope-diagram overlay (Minkowski3Options::max_overlay_edges)
   kGridCells,            // cells of a planning grid (planner: the caller's max_cells)
-  kDiskVertices,  // sides of a disk's circumscribed polygon (MinkowskiOptions::max_disk_vertices)
+  kDiskVertices,   // sides of a disk's circumscribed polygon (MinkowskiOptions::max_disk_vertices)
+  kWorkingMemory,  // memory the caller's grant refused (MinkowskiOptions::memory, working_memory.h)
 };
 
 // Short stable identifier of a limit, e.g. "too_many_crossings"; "" for kNone.
