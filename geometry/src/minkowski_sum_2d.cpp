@@ -103,7 +103,7 @@ Result<MinkowskiSum2> MinkowskiSum(const PolygonWithHoles& a, const PolygonWithH
   }
   // Counted once made: the segment budget bounds them meanwhile.
   const std::size_t bytes = reduced.size() * sizeof(internal::OrientedSegment);
-  if (!TakeMemory(options.memory, bytes)) return MemoryNotGranted(bytes);
+  if (auto refused = TakeMemory(options.memory, bytes, options.deadline)) return *refused;
   out.stats.convolution_segments = reduced.size();
   out.stats.full_convolution_segments = full_count;
   out.stats.pruned_segments = internal::PruneInteriorSegments(

@@ -100,9 +100,9 @@ constexpr std::size_t kCurveVertexBytes = sizeof(Point2) + 1;
 
 // Errors, decided once the vertices are counted and before any is made:
 // Limit::kConvolutionSegments past `limit` vertices (no location: the caller
-// names the shape), Limit::kWorkingMemory when `memory` refuses them.
+// names the shape), TakeMemory's when `options.memory` refuses them.
 Result<OffsetCurve> OffsetCycle(const Ring& ring, double radius, double step, std::size_t limit,
-                                MemoryGrant* memory) {
+                                const MinkowskiOptions& options) {
   const std::size_t n = ring.size();
   std::vector<Point2> normal(n);  // outward unit normal of edge i, as (x, y)
   std::vector<double> angle(n);   // its polar angle
@@ -128,7 +128,7 @@ Result<OffsetCurve> OffsetCycle(const Ring& ring, double radius, double step, st
     return Error{Status::kLimitExceeded, "", {}, Limit::kConvolutionSegments};
   }
   const std::size_t bytes = static_cast<std::size_t>(vertices) * kCurveVertexBytes;
-  if (!TakeMemory(memory, bytes)) return MemoryNotGranted(bytes);
+  if (auto refused = TakeMemory(options.memory, bytes, options.deadline)) return *refused;
   OffsetCurve curve;
   Ring& out = curve.ring;
   out.reserve(static_cast<std::size_t>(vertices));
@@ -204,7 +204,7 @@ Result<PolygonSet> TrimOffset(const PolygonWithHoles& core, const std::vector<Of
   for (const OffsetCurve& c : curves) total += c.ring.size();
   // Both lists, and the full one's row index.
   const std::size_t bytes = total * (2 * sizeof(internal::OrientedSegment) + 16);
-  if (!TakeMemory(options.memory, bytes)) return MemoryNotGranted(bytes);
+  if (auto refused = TakeMemory(options.memory, bytes, options.deadline)) return *refused;
   std::vector<internal::OrientedSegment> reduced, full;
   full.reserve(total);
   reduced.reserve(total);
@@ -468,9 +468,10 @@ Result<ConservativePolygon2> ConservativePolygon(const RoundedShape2& input, dou
     for (const Ring& h : filled.holes) rings.push_back(&h);
     std::vector<OffsetCurve> curves;
     for (const Ring* r : rings) {
-      auto curve = OffsetCycle(*r, inner, step, left, options.memory);
+      auto curve = OffsetCycle(*r, inner, step, left, options);
       if (!curve.ok()) {
         Error e = curve.error();
+        if (e.status == Status::kCancelled) return e;
         if (e.limit == Limit::kConvolutionSegments) {
           e.message = "the offset curve has more than " +
                       std::to_string(options.max_convolution_segments) +

@@ -219,8 +219,8 @@ constexpr std::size_t kCrossingChunk = std::size_t{1} << 16;
 
 Result<Arrangement> BuildArrangement(const std::vector<OrientedSegment>& segs,
                                      const ArrangementOptions& options) {
-  if (!TakeMemory(options.memory, segs.size() * kBytesPerSegment)) {
-    return MemoryNotGranted(segs.size() * kBytesPerSegment);
+  if (auto refused = TakeMemory(options.memory, segs.size() * kBytesPerSegment, options.deadline)) {
+    return *refused;
   }
   Arrangement arr;
   UnionFind uf;
@@ -259,7 +259,8 @@ Result<Arrangement> BuildArrangement(const std::vector<OrientedSegment>& segs,
           {k == 0 ? from_id[o] : to_id[o], -1, p, PointT(segs[s], p), PointTError(segs[s], p)});
     }
   };
-  bool too_many = false, refused = false;
+  bool too_many = false;
+  std::optional<Error> refused;
   auto test_pair = [&](size_t i, size_t j) {
     if (too_many || refused) return;
     const OrientedSegment& s = segs[i];
@@ -269,9 +270,8 @@ Result<Arrangement> BuildArrangement(const std::vector<OrientedSegment>& segs,
     if (contact == SegmentContact::kNone) return;
     ++arr.crossings;
     if (arr.crossings > options.max_crossings) too_many = true;
-    if ((arr.crossings & (kCrossingChunk - 1)) == 0 &&
-        !TakeMemory(options.memory, kCrossingChunk * kBytesPerCrossing)) {
-      refused = true;
+    if ((arr.crossings & (kCrossingChunk - 1)) == 0) {
+      refused = TakeMemory(options.memory, kCrossingChunk * kBytesPerCrossing, options.deadline);
     }
     if (contact != SegmentContact::kCross) {
       split_at_endpoints(i, j);
@@ -297,7 +297,7 @@ Result<Arrangement> BuildArrangement(const std::vector<OrientedSegment>& segs,
           ForEachCandidatePair(segs, options.max_candidate_pairs, options.deadline, test_pair)) {
     return *error;
   }
-  if (refused) return MemoryNotGranted(kCrossingChunk * kBytesPerCrossing);
+  if (refused) return *refused;
   if (too_many) {
     return Error{Status::kLimitExceeded,
                  "the convolution arrangement has more than " +

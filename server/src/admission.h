@@ -89,8 +89,8 @@ class Admission {
 };
 
 // Holds a slot for its lifetime. As the geometry's memory grant, it grows
-// the slot by what a computation asks for, waiting at most `wait` each time
-// (and not past the request's cancellation).
+// the slot by what a computation asks for, waiting at most `wait` each time,
+// and not past the computation's deadline or the request's cancellation.
 class AdmissionSlot final : public geometry::MemoryGrant {
  public:
   AdmissionSlot(Admission* a, std::size_t bytes, std::chrono::milliseconds wait = {},
@@ -112,8 +112,8 @@ class AdmissionSlot final : public geometry::MemoryGrant {
     return true;
   }
 
-  bool Take(std::size_t bytes) override {
-    return Grow(bytes, geometry::Deadline::In(wait_).WithCancel(cancel_));
+  bool Take(std::size_t bytes, const geometry::Deadline& until) override {
+    return Grow(bytes, geometry::Deadline::In(wait_).WithCancel(cancel_).Sooner(until));
   }
 
  private:

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -94,10 +95,32 @@ TEST(SegmentArrangement, CrossingBudgetIsItsOwnError) {
   EXPECT_EQ(refused.error().limit, Limit::kCrossings);
 }
 
+// A memory grant waits for the sooner of its own wait and the computation's
+// deadline; either one's cancellation flag stops it.
+TEST(Deadline, SoonerIsTheEarlierAndKeepsACancelFlag) {
+  using std::chrono::milliseconds;
+  const Deadline never, past = Deadline::In(milliseconds(-1)),
+                        later = Deadline::In(milliseconds(60000));
+  EXPECT_FALSE(never.Sooner(never).Expired());
+  EXPECT_TRUE(never.Sooner(past).Expired());
+  EXPECT_TRUE(past.Sooner(never).Expired());
+  EXPECT_TRUE(later.Sooner(past).Expired());
+  EXPECT_TRUE(past.Sooner(later).Expired());
+  EXPECT_FALSE(later.Sooner(never).Expired());
+  std::atomic<bool> cancel{false};
+  const Deadline flagged = never.WithCancel(&cancel);
+  const Deadline a = later.Sooner(flagged), b = flagged.Sooner(later);
+  EXPECT_FALSE(a.Expired());
+  EXPECT_FALSE(b.Expired());
+  cancel = true;
+  EXPECT_TRUE(a.Expired());
+  EXPECT_TRUE(b.Expired());
+}
+
 // A grant that records what it is asked for and refuses past `cap` bytes.
 struct CappedGrant final : MemoryGrant {
   std::size_t cap = SIZE_MAX, taken = 0, asks = 0;
-  bool Take(std::size_t bytes) override {
+  bool Take(std::size_t bytes, const Deadline&) override {
     ++asks;
     if (bytes > cap - taken) return false;
     taken += bytes;
@@ -105,14 +128,16 @@ struct CappedGrant final : MemoryGrant {
   }
 };
 
-// 300 x 300 lines: 600 segments and 90 000 crossings, so the segments' bytes
-// are asked for first and the crossings' in one chunk of 2^16.
+// 300 x 300 lines and 6000 short segments apart from them: 6600 segments
+// (over a MiB) and 90 000 crossings, so the segments' bytes are asked for
+// first and the crossings' in one chunk of 2^16.
 TEST(SegmentArrangement, AsksForItsWorkingMemoryAndARefusalIsItsOwnError) {
   std::vector<OrientedSegment> grid;
   for (int i = 0; i < 300; ++i) {
     grid.push_back(Seg({double(i), -1}, {double(i), 300}));
     grid.push_back(Seg({-1, double(i)}, {300, double(i)}));
   }
+  for (int i = 0; i < 6000; ++i) grid.push_back(Seg({400.0 + i, 0}, {400.5 + i, 1}));
   CappedGrant all;
   ArrangementOptions options;
   options.memory = &all;

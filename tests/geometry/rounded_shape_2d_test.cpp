@@ -324,7 +324,7 @@ TEST(RoundedShape2, ErrorsNameTheirInput) {
   // at least the curve's points and both lists of its trimming segments.
   struct Grant final : MemoryGrant {
     std::size_t cap = 0, taken = 0;
-    bool Take(std::size_t bytes) override {
+    bool Take(std::size_t bytes, const Deadline&) override {
       if (bytes > cap - taken) return false;
       taken += bytes;
       return true;
@@ -341,7 +341,7 @@ TEST(RoundedShape2, ErrorsNameTheirInput) {
   grant.cap = SIZE_MAX;
   auto made = ConservativePolygon(star, 1e-7, 0, granted, 7);
   ASSERT_TRUE(made.ok());
-  EXPECT_GE(grant.taken, 5000 * (sizeof(Point2) + 128));
+  EXPECT_GE(grant.taken, 5000 * (sizeof(Point2) + 128)) << grant.taken;
   // A bow-tie core: the validation's own error, naming the input and ring.
   const PolygonWithHoles bowtie{{{0, 0}, {1, 1}, {1, 0}, {0, 1}}, {}};
   auto bad = ConservativePolygon(MakeRoundedPolygon(bowtie, 0.1), 1e-3, 0, {}, 5);

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <numbers>
 
+#include "admission.h"
 #include "api_test_support.h"
 #include "cspace/geometry/bspline_2d.h"
 #include "cspace/geometry/curve_convolution_2d.h"
@@ -582,6 +583,39 @@ TEST(CurvedApi, RingErrorsNameThePiece) {
   EXPECT_EQ(cs({{"outer", {{{"line", {{0, 0}}}}}}}), "/obstacles/1/outer/0/line");
   EXPECT_EQ(cs({{"polygon", {{"outer", {{{"bspline", {{"degree", 0}}}}}}}}, {"radius", 1}}),
             "/obstacles/1/polygon/outer/0/bspline/degree");
+}
+
+// A sum whose memory grant finds the budget held by others for the whole
+// wait: 503 overloaded with Retry-After, and every byte given back. A star of
+// 100 sharp tips rounded by 1 at tolerance 1e-8 asks for about 20 MB for its
+// offset curve; another computation holds 60 of the 64 MB.
+TEST(CurvedApi, ASumRefusedItsMemoryIsA503Overloaded) {
+  Admission admission(/*slots=*/2, /*queue=*/8, /*memory_bytes=*/64 << 20);
+  ASSERT_EQ(admission.Enter(geometry::Deadline(), 60 << 20), Admission::Outcome::kAdmitted);
+  Service service;
+  service.admission = &admission;
+  service.admission_wait_ms = 100;
+  const Api api(ApiLimits{}, service);
+  Json star = Json::array();
+  for (int k = 0; k < 200; ++k) {
+    const double r = k % 2 == 0 ? 1.0 : 0.3, t = k * std::numbers::pi / 100;
+    star.push_back({r * std::cos(t), r * std::sin(t)});
+  }
+  const Json body = {{"obstacles", {{{"polygon", {{"outer", star}}}, {"radius", 1}}}},
+                     {"robot", {{"disk", 0.01}, {"center", {0, 0}}}},
+                     {"tolerance", 1e-8}};
+  const ApiResponse r = api.Handle({"POST", "/v1/cspace/2d", body.dump()});
+  EXPECT_EQ(r.status, 503) << r.body;
+  EXPECT_EQ(Json::parse(r.body).value("code", ""), "overloaded");
+  EXPECT_NE(std::find(r.headers.begin(), r.headers.end(),
+                      std::pair<std::string, std::string>{"Retry-After", "1"}),
+            r.headers.end());
+  EXPECT_EQ(admission.memory_in_use(), std::size_t{60} << 20);
+  admission.Leave(60 << 20);
+  // Alone, the same request may grow past the budget and is answered.
+  const ApiResponse alone = api.Handle({"POST", "/v1/cspace/2d", body.dump()});
+  EXPECT_EQ(alone.status, 200) << alone.body.substr(0, 300);
+  EXPECT_EQ(admission.memory_in_use(), 0u);
 }
 
 }  // namespace

@@ -196,6 +196,19 @@ TEST(OverloadE2e, PlanningGridsWaitForTheMemoryBudget) {
   EXPECT_NE(metrics->body.find("cspace_admission_memory_bytes 0\n"), std::string::npos);
 }
 
+// A disk robot among a star of 1000 sharp tips rounded by 1, at tolerance
+// 8e-9: a 70 KB body whose offset curve and trimming ask for gigabytes.
+Json SharpRoundedStar() {
+  Json star = Json::array();
+  for (int k = 0; k < 2000; ++k) {
+    const double r = k % 2 == 0 ? 1.0 : 0.3, t = k * M_PI / 1000;
+    star.push_back({r * std::cos(t), r * std::sin(t)});
+  }
+  return {{"obstacles", {{{"polygon", {{"outer", star}}}, {"radius", 1}}}},
+          {"robot", {{"disk", 0.01}, {"center", {0, 0}}}},
+          {"tolerance", 8e-9}};
+}
+
 // The memory budget also counts what a computation learns it needs (issue
 // 11: a 70 KB body whose offset curve and its trimming hold gigabytes was
 // admitted for the 3 MB its size suggests, and others ran beside it). A
@@ -207,15 +220,8 @@ TEST(OverloadE2e, AnOffsetLargerThanItsBodyMakesOthersWaitForTheMemory) {
   ServerProcess server(CSPACE_SERVER_BIN, {"--data-dir", FreshDir("offset"), "--no-access-log",
                                            "--no-demo-scene", "--memory-mb", "256"});
   ASSERT_TRUE(server.ok());
-  Json star = Json::array();
-  for (int k = 0; k < 2000; ++k) {
-    const double r = k % 2 == 0 ? 1.0 : 0.3, t = k * M_PI / 1000;
-    star.push_back({r * std::cos(t), r * std::sin(t)});
-  }
-  const Json large = {{"obstacles", {{{"polygon", {{"outer", star}}}, {"radius", 1}}}},
-                      {"robot", {{"disk", 0.01}, {"center", {0, 0}}}},
-                      {"tolerance", 8e-9},
-                      {"timeout_ms", 5000}};
+  Json large = SharpRoundedStar();
+  large["timeout_ms"] = 5000;
   const Json square = {{"outer", {{0, 0}, {1, 0}, {1, 1}, {0, 1}}}};
   const Json small = {{"obstacles", {square}}, {"robot", square}};
   int large_status = 0, small_status = 0;
@@ -252,6 +258,42 @@ TEST(OverloadE2e, AnOffsetLargerThanItsBodyMakesOthersWaitForTheMemory) {
   const auto metrics = probe.Get("/metrics");
   ASSERT_TRUE(metrics);
   EXPECT_NE(metrics->body.find("cspace_admission_memory_bytes 0\n"), std::string::npos);
+}
+
+// Two such offsets admitted side by side on 3000 MB: the first to reach its
+// trimming segments takes about 2 GB, and the second's ask must wait. It
+// waits no longer than its own deadline (2 s): a 503 timeout then, not the
+// admission's 30 s wait or the first one's 6 s.
+TEST(OverloadE2e, AComputationWaitingForMemoryStopsAtItsDeadline) {
+  ServerProcess server(CSPACE_SERVER_BIN, {"--data-dir", FreshDir("offset2"), "--no-access-log",
+                                           "--no-demo-scene", "--memory-mb", "3000"});
+  ASSERT_TRUE(server.ok());
+  Json first = SharpRoundedStar(), second = SharpRoundedStar();
+  first["timeout_ms"] = 6000;
+  second["timeout_ms"] = 2000;
+  int first_status = 0, second_status = 0;
+  std::string second_code;
+  Clock::time_point second_done{};
+  auto post = [&](const Json& body, int* status, std::string* code, Clock::time_point* done) {
+    httplib::Client c("127.0.0.1", server.port());
+    c.set_read_timeout(120, 0);
+    const auto r = c.Post("/v1/cspace/2d", body.dump(), "application/json");
+    *status = r ? r->status : 0;
+    if (code != nullptr && r) *code = Json::parse(r->body, nullptr, false).value("code", "");
+    if (done != nullptr) *done = Clock::now();
+  };
+  std::thread a(post, first, &first_status, nullptr, nullptr);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const Clock::time_point second_sent = Clock::now();
+  std::thread b(post, second, &second_status, &second_code, &second_done);
+  b.join();
+  a.join();
+  EXPECT_EQ(first_status, 503);
+  EXPECT_EQ(second_status, 503);
+  EXPECT_EQ(second_code, "timeout");
+  const double waited =
+      std::chrono::duration<double, std::milli>(second_done - second_sent).count();
+  EXPECT_LT(waited, 4000) << "the second offset waited for memory past its deadline";
 }
 
 TEST(OverloadE2e, HealthAnswersBesideAThousandIdleConnections) {

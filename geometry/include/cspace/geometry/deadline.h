@@ -24,6 +24,18 @@ class Deadline {
     return d;
   }
 
+  // Passed once either has: the earlier time, and this one's cancellation
+  // flag, or the other's when this has none.
+  Deadline Sooner(const Deadline& other) const {
+    Deadline d = *this;
+    if (other.set_ && (!set_ || other.at_ < at_)) {
+      d.at_ = other.at_;
+      d.set_ = true;
+    }
+    if (d.cancel_ == nullptr) d.cancel_ = other.cancel_;
+    return d;
+  }
+
   bool Expired() const {
     return (cancel_ != nullptr && cancel_->load(std::memory_order_relaxed)) ||
            (set_ && Clock::now() >= at_);
