@@ -180,7 +180,10 @@ struct HttpConnections::Workers {
     int fd = -1;
     std::unique_ptr<SocketStream> stream;
     size_t left = 0;  // requests keep-alive still allows
-    bool parked = true;
+    // Workers serving it or re-arming it (two, briefly, when the next request
+    // comes before the one that re-armed it has let go); 0: parked, and only
+    // then may it be closed. Under mu, as is idle_since.
+    int owners = 0;
     Clock::time_point idle_since = Clock::now();
   };
 
@@ -200,15 +203,14 @@ struct HttpConnections::Workers {
 
   ~Workers() { ::close(epoll_fd); }
 
-  // Waits for the connection's next request (epoll, one shot: one worker
-  // takes it). Under mu.
-  void Park(std::uint64_t id, Connection& c, int op) {
-    c.parked = true;
-    c.idle_since = Clock::now();
+  // Arms the connection for its next request (epoll, one shot: one worker
+  // takes it); false when that failed. Called under mu, or by an owner
+  // (which nothing closes) without it.
+  bool Arm(std::uint64_t id, int fd, int op) {
     epoll_event ev{};
     ev.events = EPOLLIN | EPOLLONESHOT;
     ev.data.u64 = id;
-    if (::epoll_ctl(epoll_fd, op, c.fd, &ev) != 0) Close(id);
+    return ::epoll_ctl(epoll_fd, op, fd, &ev) == 0;
   }
   // Under mu.
   void Close(std::uint64_t id) {
@@ -225,7 +227,7 @@ struct HttpConnections::Workers {
     const auto now = Clock::now();
     std::vector<std::uint64_t> old;
     for (const auto& [id, c] : connections) {
-      if (c.parked && now - c.idle_since > timeout) old.push_back(id);
+      if (c.owners == 0 && now - c.idle_since > timeout) old.push_back(id);
     }
     for (std::uint64_t id : old) Close(id);
   }
@@ -273,7 +275,7 @@ bool HttpConnections::process_and_close_socket(socket_t sock) {
       std::make_unique<SocketStream>(sock, Milliseconds(read_timeout_sec_, read_timeout_usec_),
                                      Milliseconds(write_timeout_sec_, write_timeout_usec_));
   c.left = keep_alive_max_count_;
-  w.Park(id, c, EPOLL_CTL_ADD);
+  if (!w.Arm(id, sock, EPOLL_CTL_ADD)) w.Close(id);
   return true;
 }
 
@@ -325,7 +327,10 @@ void HttpConnections::Work() {
 }
 
 // Serves a connection's requests while it has them (pipelined ones are
-// already read), then parks it again or closes it.
+// already read), then parks it again or closes it. It is re-armed outside
+// the lock (a system call there made the two workers queue for it on every
+// request): as an owner, nothing closes it meanwhile, and the next worker
+// to take it counts itself an owner before this one lets go.
 void HttpConnections::Serve(std::uint64_t id) {
   Workers& w = *workers_;
   Workers::Connection* c = nullptr;
@@ -334,7 +339,7 @@ void HttpConnections::Serve(std::uint64_t id) {
     const auto it = w.connections.find(id);
     if (it == w.connections.end()) return;  // closed as idle meanwhile
     c = &it->second;
-    c->parked = false;
+    ++c->owners;
   }
   current_socket = c->fd;
   bool park = true;  // else close
@@ -350,12 +355,16 @@ void HttpConnections::Serve(std::uint64_t id) {
     if (!c->stream->has_buffered()) break;
   }
   current_socket = -1;
+  // Read before re-arming: once armed, another worker may take it up.
+  const int fd = c->fd;
+  if (park) park = w.Arm(id, fd, EPOLL_CTL_MOD);
   std::lock_guard lock(w.mu);
-  if (park) {
-    w.Park(id, *c, EPOLL_CTL_MOD);
-  } else {
+  if (!park) {
     w.Close(id);
+    return;
   }
+  c->idle_since = Workers::Clock::now();
+  --c->owners;
 }
 
 void HttpConnections::StopWorkers() {
