@@ -115,6 +115,10 @@ inline int Product(const double* e, int n, const double* f, int m, double* h, do
   return len;
 }
 
+// The sign of l + r from the signs of l and r, when they do not cancel
+// (either is zero, or both agree); 2 when they may.
+inline int SignOfSum(int l, int r) { return l == 0 || r == 0 || l == r ? (l != 0 ? l : r) : 2; }
+
 inline int Sign(const double* e, int n) {
   for (int i = n - 1; i >= 0; --i) {
     if (e[i] != 0) return e[i] > 0 ? 1 : -1;

@@ -22,13 +22,21 @@ bool ExactDifferences(const Point2& a, const Point2& b, const Point2& c, const P
          ExactRange(out[2], 2) && ExactRange(out[3], 2);
 }
 
+int Compare(double p, double q) { return (q > p) - (q < p); }
+
 }  // namespace
 
-// First with the differences as doubles when they are (neighbouring
+// The signs of the products first: a difference's sign is that of a
+// comparison, exactly, and segments parallel to an axis (where the filter
+// fails on every collinear or touching pair) need nothing more. Then
+// with the differences as doubles when they are (neighbouring
 // vertices of a ring mostly are: Sterbenz), the products split exactly by
 // fma and summed as an expansion (expansion.h); otherwise CGAL::Mpzf, which
 // represents every double exactly and multiplies and adds without error.
 int CrossSignExact(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+  const int s =
+      SignOfSum(Compare(a.x, b.x) * Compare(c.y, d.y), -Compare(a.y, b.y) * Compare(c.x, d.x));
+  if (s != 2) return s;
   double v[4], h[4];
   if (ExactDifferences(a, b, c, d, v)) return Sign(h, TwoByTwo(v[0], v[3], v[1], v[2], h));
   const CGAL::Mpzf l = (CGAL::Mpzf(b.x) - a.x) * (CGAL::Mpzf(d.y) - c.y);
@@ -37,6 +45,9 @@ int CrossSignExact(const Point2& a, const Point2& b, const Point2& c, const Poin
 }
 
 int DotSignExact(const Point2& a, const Point2& b, const Point2& c, const Point2& d) {
+  const int s =
+      SignOfSum(Compare(a.x, b.x) * Compare(c.x, d.x), Compare(a.y, b.y) * Compare(c.y, d.y));
+  if (s != 2) return s;
   double v[4], h[4];
   if (ExactDifferences(a, b, c, d, v)) return Sign(h, TwoByTwo(v[0], v[2], -v[1], v[3], h));
   const CGAL::Mpzf l = (CGAL::Mpzf(b.x) - a.x) * (CGAL::Mpzf(d.x) - c.x);

@@ -124,10 +124,27 @@ inline int DifferenceExpansion(double ph, double pl, double qh, double ql, doubl
   return detail::Sum(q, 2, p, 2, h, scratch);
 }
 
-// Sign of u1 * v2 -/+ u2 * v1 for difference expansions (subtract: the cross
-// product's form; else the dot product's), exactly.
+// Sign of (qh + ql) - (ph + pl), exactly. Rounding to nearest is monotonic,
+// so the rounded parts, when they differ, order the exact values; equal
+// ones leave the tails, whose rounded difference has the exact one's sign.
+inline int DifferenceSign(double ph, double pl, double qh, double ql) {
+  if (qh != ph) return qh > ph ? 1 : -1;
+  return ql > pl ? 1 : (ql < pl ? -1 : 0);
+}
+
+// Sign of u1 * v2 -/+ u2 * v1 for the differences u = b - a, v = d - c
+// (subtract: the cross product's form; else the dot product's), exactly.
+// The two products' signs are those of their factors: only when they would
+// cancel (same signs for the cross product, opposite for the dot) are the
+// products formed, as expansions. Segments parallel to an axis, where the
+// filter fails on every collinear or touching pair, are decided by the
+// signs alone.
 inline int TwoProductSign(const SumPoint& a, const SumPoint& b, const SumPoint& c,
                           const SumPoint& d, bool cross) {
+  const int sux = DifferenceSign(a.x, a.xl, b.x, b.xl), suy = DifferenceSign(a.y, a.yl, b.y, b.yl);
+  const int svx = DifferenceSign(c.x, c.xl, d.x, d.xl), svy = DifferenceSign(c.y, c.yl, d.y, d.yl);
+  const int s = detail::SignOfSum(sux * (cross ? svy : svx), cross ? -suy * svx : suy * svy);
+  if (s != 2) return s;
   double ux[4], uy[4], vx[4], vy[4];
   const int nux = DifferenceExpansion(a.x, a.xl, b.x, b.xl, ux);
   const int nuy = DifferenceExpansion(a.y, a.yl, b.y, b.yl, uy);

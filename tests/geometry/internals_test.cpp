@@ -291,6 +291,26 @@ TEST(SumPointSigns, CrossAndDotAgreeWithMpzf) {
   }
   EXPECT_GT(zero_cross, 10000);  // the exact translates
   EXPECT_GT(zero_dot, 10000);    // the exact perpendiculars
+  // Sums of lattice points (multiples of 0.1 and 0.3, with tails), some an
+  // ulp off: axis-parallel segments, equal rounded parts with different
+  // tails, differences that vanish or share signs, where the signs of the
+  // products decide without the expansions, and where they cancel.
+  std::uniform_int_distribution<int> k(-1, 1);
+  auto lattice = [&] {
+    Point2 p{0.1 * k(rng), 0.3 * k(rng)};
+    if (rng() % 4 == 0) p.x = std::nextafter(p.x, rng() % 2 ? INFINITY : -INFINITY);
+    return p;
+  };
+  int zero_lattice = 0;
+  for (int i = 0; i < 40000; ++i) {
+    const SumPoint a = internal::Sum(lattice(), lattice()), b = internal::Sum(lattice(), lattice());
+    const SumPoint c = internal::Sum(lattice(), lattice()), d = internal::Sum(lattice(), lattice());
+    const auto [cross, dot] = mpzf_signs(a, b, c, d);
+    ASSERT_EQ(internal::CrossSign(a, b, c, d), cross) << i;
+    ASSERT_EQ(internal::DotSign(a, b, c, d), dot) << i;
+    zero_lattice += cross == 0;
+  }
+  EXPECT_GT(zero_lattice, 1000) << zero_lattice;
 }
 
 // The nearest double to a quotient of Mpzf, checked in exact rationals: no

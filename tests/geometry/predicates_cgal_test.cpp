@@ -71,6 +71,16 @@ TEST(PredicatesVsCgal, DegenerateCrossAndDotSignsAreExact) {
     const Point2 &a = ring[i], &b = ring[(i + 1) % n];
     for (int j : {i, (i + 1) % n, (i + n / 2) % n}) check(a, b, ring[j], ring[(j + 1) % n]);
   }
+  // Lattice points an ulp off or not: axis-parallel segments, differences
+  // that vanish, and products whose signs agree, differ or cancel.
+  std::uniform_int_distribution<int> k(-2, 2);
+  for (const double s : scales) {
+    auto lattice = [&] {
+      const Point2 p{s * 0.1 * k(rng), s * 0.3 * k(rng)};
+      return NextUp(p, static_cast<int>(rng() % 8));  // 4..7: as it is
+    };
+    for (int trial = 0; trial < 2000; ++trial) check(lattice(), lattice(), lattice(), lattice());
+  }
   EXPECT_GT(zeros, cases / 20);  // the degenerate answers were exercised
 }
 
