@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -13,6 +14,8 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <httplib.h>
@@ -441,6 +444,36 @@ TEST_F(HttpE2e, ContinueAndPipelinedAnswersAreNotHeldBack) {
     EXPECT_LT(health, third);
     EXPECT_NE(third, std::string::npos);
   }
+}
+
+// Clients that close as soon as their answer is in: the worker that served
+// a connection re-arms it and then takes the lock to let go of it, and in
+// between another worker may take up the client's end of stream and close
+// the connection. The first must not reach the closed connection (found in
+// review; a use after free that ASan reports when the window is hit, which
+// these 4 x 300 short connections, each also sending a second request on a
+// kept-alive one, make likely but not certain). Every answer must arrive and
+// the server stay up.
+TEST_F(HttpE2e, ClientsThatCloseRightAfterTheirAnswerAreServed) {
+  const std::string request = "GET /v1/health HTTP/1.1\r\nHost: x\r\n\r\n";
+  std::atomic<int> answered{0};
+  std::vector<std::thread> clients;
+  for (int t = 0; t < 4; ++t) {
+    clients.emplace_back([&] {
+      for (int i = 0; i < 300; ++i) {
+        RawSocket s(server_->port(), 10);
+        if (!s.connected() || !s.Send(request) || !s.ReadAnswers(1)) continue;
+        if (i % 2 == 0 && (!s.Send(request) || !s.ReadAnswers(2))) continue;
+        ++answered;
+      }  // closed here, right after the answer
+    });
+  }
+  for (std::thread& c : clients) c.join();
+  EXPECT_EQ(answered.load(), 1200);
+  httplib::Client c("127.0.0.1", server_->port());
+  const auto health = c.Get("/v1/health");
+  ASSERT_TRUE(health) << "the server is down";
+  EXPECT_EQ(health->status, 200);
 }
 
 std::string RunCli(const std::string& args, int* exit_code) {
