@@ -355,7 +355,9 @@ void HttpConnections::Serve(std::uint64_t id) {
     if (!c->stream->has_buffered()) break;
   }
   current_socket = -1;
-  // Read before re-arming: once armed, another worker may take it up.
+  // Read before re-arming: once armed, another worker may take it up, and
+  // even close it (its client gone) before this one takes the lock, so the
+  // connection is looked up again, not reached through c.
   const int fd = c->fd;
   if (park) park = w.Arm(id, fd, EPOLL_CTL_MOD);
   std::lock_guard lock(w.mu);
@@ -363,8 +365,10 @@ void HttpConnections::Serve(std::uint64_t id) {
     w.Close(id);
     return;
   }
-  c->idle_since = Workers::Clock::now();
-  --c->owners;
+  const auto it = w.connections.find(id);
+  if (it == w.connections.end()) return;
+  it->second.idle_since = Workers::Clock::now();
+  --it->second.owners;
 }
 
 void HttpConnections::StopWorkers() {
