@@ -181,10 +181,19 @@ struct HttpConnections::Workers {
     std::unique_ptr<SocketStream> stream;
     size_t left = 0;  // requests keep-alive still allows
     // Workers serving it or re-arming it (two, briefly, when the next request
-    // comes before the one that re-armed it has let go); 0: parked, and only
-    // then may it be closed. Under mu, as is idle_since.
+    // comes before the one that re-armed it has let go); 0: parked. It is
+    // closed only by its one owner, or parked by the sweep: a worker that
+    // would close it while the other still owns it leaves that to the other
+    // (`closing`), so nothing is closed under a worker still re-arming it.
+    // Under mu, as are idle_since and closing.
     int owners = 0;
+    bool closing = false;
     Clock::time_point idle_since = Clock::now();
+    // Written (release) before each re-arming and read (acquire) by the
+    // worker that takes the connection up next: what the last one wrote to
+    // the stream and `left` happens before it reads them. The kernel's epoll
+    // orders them too, but the language (and ThreadSanitizer) knows only this.
+    std::atomic<std::uint64_t> handoffs{0};
   };
 
   // Waits for a parked connection's next request.
@@ -340,6 +349,7 @@ void HttpConnections::Serve(std::uint64_t id) {
     if (it == w.connections.end()) return;  // closed as idle meanwhile
     c = &it->second;
     ++c->owners;
+    c->handoffs.load(std::memory_order_acquire);
   }
   current_socket = c->fd;
   bool park = true;  // else close
@@ -355,20 +365,24 @@ void HttpConnections::Serve(std::uint64_t id) {
     if (!c->stream->has_buffered()) break;
   }
   current_socket = -1;
-  // Read before re-arming: once armed, another worker may take it up, and
-  // even close it (its client gone) before this one takes the lock, so the
-  // connection is looked up again, not reached through c.
-  const int fd = c->fd;
-  if (park) park = w.Arm(id, fd, EPOLL_CTL_MOD);
+  // Once re-armed, another worker may take it up (and then leave it to this
+  // one to close); only the lock is needed here after that.
+  if (park) {
+    c->handoffs.fetch_add(1, std::memory_order_release);
+    park = w.Arm(id, c->fd, EPOLL_CTL_MOD);
+  }
   std::lock_guard lock(w.mu);
-  if (!park) {
-    w.Close(id);
+  if (!park || c->closing) {
+    if (c->owners > 1) {
+      c->closing = true;
+      --c->owners;
+    } else {
+      w.Close(id);
+    }
     return;
   }
-  const auto it = w.connections.find(id);
-  if (it == w.connections.end()) return;
-  it->second.idle_since = Workers::Clock::now();
-  --it->second.owners;
+  c->idle_since = Workers::Clock::now();
+  --c->owners;
 }
 
 void HttpConnections::StopWorkers() {
