@@ -130,6 +130,20 @@ TEST(OverloadE2e, HealthAnswersWhileSeventyExpensiveSumsRun) {
   EXPECT_NE(metrics->body.find("cspace_admission_refused_total"), std::string::npos);
 }
 
+// Whether the admission memory gauge on /metrics passes `bytes` within
+// `tries` polls, `pause` apart.
+bool AwaitAdmittedMemory(httplib::Client& probe, double bytes, int tries,
+                         std::chrono::milliseconds pause) {
+  const std::string key = "\ncspace_admission_memory_bytes ";  // the sample, not its # HELP
+  for (int i = 0; i < tries; ++i) {
+    const auto m = probe.Get("/metrics");
+    const auto at = m ? m->body.find(key) : std::string::npos;
+    if (at != std::string::npos && std::stod(m->body.substr(at + key.size())) > bytes) return true;
+    std::this_thread::sleep_for(pause);
+  }
+  return false;
+}
+
 // Planning grids count against the memory budget (issue 19): with 16 MB for
 // all computations, a 3 M-cell plan (78 MB: it runs alone) and a 0.5 M-cell
 // plan (13 MB) sent just after it do not run side by side. The small one is
@@ -170,14 +184,7 @@ TEST(OverloadE2e, PlanningGridsWaitForTheMemoryBudget) {
   std::thread first(run, large, &large_done, &large_status, &large_ms);
   // The small plan is sent once the large one holds its grid's memory.
   httplib::Client probe("127.0.0.1", server.port());
-  bool held = false;
-  for (int i = 0; i < 2000 && !held; ++i) {
-    const auto m = probe.Get("/metrics");
-    const std::string key = "\ncspace_admission_memory_bytes ";  // the sample, not its # HELP
-    const auto at = m ? m->body.find(key) : std::string::npos;
-    held = at != std::string::npos && std::stod(m->body.substr(at + key.size())) > 70e6;
-    if (!held) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
+  const bool held = AwaitAdmittedMemory(probe, 70e6, 2000, std::chrono::milliseconds(5));
   if (!held) first.join();
   ASSERT_TRUE(held) << "the large plan never held its grid's memory";
   std::thread second(run, small, &small_done, &small_status, &small_ms);
@@ -236,14 +243,7 @@ TEST(OverloadE2e, AnOffsetLargerThanItsBodyMakesOthersWaitForTheMemory) {
   const Clock::time_point large_sent = Clock::now();
   std::thread first(post, large, &large_status, nullptr);
   httplib::Client probe("127.0.0.1", server.port());
-  bool held = false;
-  for (int i = 0; i < 4000 && !held; ++i) {
-    const auto m = probe.Get("/metrics");
-    const std::string key = "\ncspace_admission_memory_bytes ";  // the sample, not its # HELP
-    const auto at = m ? m->body.find(key) : std::string::npos;
-    held = at != std::string::npos && std::stod(m->body.substr(at + key.size())) > 256e6;
-    if (!held) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
+  const bool held = AwaitAdmittedMemory(probe, 256e6, 4000, std::chrono::milliseconds(1));
   if (!held) first.join();
   ASSERT_TRUE(held) << "the offset's memory was never counted past the budget";
   std::thread second(post, small, &small_status, &small_done);
