@@ -98,9 +98,10 @@ struct OffsetCurve {
 // Bytes of an offset curve's vertex: the point and its spoke flag.
 constexpr std::size_t kCurveVertexBytes = sizeof(Point2) + 1;
 
-// Errors, decided once the vertices are counted and before any is made:
-// Limit::kConvolutionSegments past `limit` vertices (no location: the caller
-// names the shape), TakeMemory's when `options.memory` refuses them.
+// Errors, decided once the vertices are counted and before any is made (no
+// location: the caller names the shape): Limit::kConvolutionSegments past
+// `limit` vertices (what is left of options.max_convolution_segments),
+// TakeMemory's when options.memory refuses them.
 Result<OffsetCurve> OffsetCycle(const Ring& ring, double radius, double step, std::size_t limit,
                                 const MinkowskiOptions& options) {
   const std::size_t n = ring.size();
@@ -125,7 +126,12 @@ Result<OffsetCurve> OffsetCycle(const Ring& ring, double radius, double step, st
     vertices += std::max(1.0, std::ceil(sweep[i] / step));
   }
   if (vertices > static_cast<double>(limit)) {
-    return Error{Status::kLimitExceeded, "", {}, Limit::kConvolutionSegments};
+    return Error{Status::kLimitExceeded,
+                 "the offset curve has more than " +
+                     std::to_string(options.max_convolution_segments) +
+                     " segments at this tolerance",
+                 {},
+                 Limit::kConvolutionSegments};
   }
   const std::size_t bytes = static_cast<std::size_t>(vertices) * kCurveVertexBytes;
   if (auto refused = TakeMemory(options.memory, bytes, options.deadline)) return *refused;
@@ -471,13 +477,7 @@ Result<ConservativePolygon2> ConservativePolygon(const RoundedShape2& input, dou
       auto curve = OffsetCycle(*r, inner, step, left, options);
       if (!curve.ok()) {
         Error e = curve.error();
-        if (e.status == Status::kCancelled) return e;
-        if (e.limit == Limit::kConvolutionSegments) {
-          e.message = "the offset curve has more than " +
-                      std::to_string(options.max_convolution_segments) +
-                      " segments at this tolerance";
-        }
-        e.locations = {Location{input_id, Location::kWholeInput, -1}};
+        if (e.status != Status::kCancelled) e.locations = {{input_id, Location::kWholeInput, -1}};
         return e;
       }
       curves.push_back(std::move(curve).value());

@@ -84,8 +84,8 @@ ApiResponse HandleOrProblem(const internal::MatchedRoute& match, const ApiReques
                   request.body.size(),
                   FormatOfContentType(request.content_type) != BodyFormat::kJson);
     const auto queued = std::chrono::steady_clock::now();
+    const auto wait = std::chrono::milliseconds(static_cast<long>(service.admission_wait_ms));
     if (admission != nullptr) {
-      const auto wait = std::chrono::milliseconds(static_cast<long>(service.admission_wait_ms));
       switch (admission->Enter(geometry::Deadline::In(wait).WithCancel(request.cancel), bytes)) {
         case Admission::Outcome::kAdmitted:
           break;
@@ -96,9 +96,7 @@ ApiResponse HandleOrProblem(const internal::MatchedRoute& match, const ApiReques
       }
     }
     times->queue_ms = internal::ElapsedMs(queued);
-    AdmissionSlot slot(admission, bytes,
-                       std::chrono::milliseconds(static_cast<long>(service.admission_wait_ms)),
-                       request.cancel);
+    AdmissionSlot slot(admission, bytes, wait, request.cancel);
     return internal::RunRoute(match, request, limits, service, &slot, times);
   } catch (const Problem& p) {
     return FromProblem(p);

@@ -180,12 +180,12 @@ struct HttpConnections::Workers {
     int fd = -1;
     std::unique_ptr<SocketStream> stream;
     size_t left = 0;  // requests keep-alive still allows
-    // Workers serving it or re-arming it (two, briefly, when the next request
-    // comes before the one that re-armed it has let go); 0: parked. It is
-    // closed only by its one owner, or parked by the sweep: a worker that
-    // would close it while the other still owns it leaves that to the other
-    // (`closing`), so nothing is closed under a worker still re-arming it.
-    // Under mu, as are idle_since and closing.
+    // Workers serving it or re-arming it (more than one, briefly, when the
+    // next request comes before the one that re-armed it has let go); 0:
+    // parked. Only a sole owner closes it, or the sweep a parked one: a
+    // worker that would close it while another still owns it leaves that to
+    // the last owner (`closing`), so nothing is closed under a worker still
+    // re-arming it. Under mu, as are idle_since and closing.
     int owners = 0;
     bool closing = false;
     Clock::time_point idle_since = Clock::now();

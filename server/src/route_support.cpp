@@ -218,11 +218,8 @@ std::vector<int> GridDimensions(const std::vector<double>& extents, double cell,
 void ReserveGridMemory(const RequestContext& ctx, double cells, const std::string& pointer) {
   if (ctx.slot == nullptr) return;
   const double bytes = cells * kGridBytesPerCell;
-  const auto wait = std::chrono::milliseconds(static_cast<long>(ctx.service.admission_wait_ms));
-  if (ctx.slot->Grow(static_cast<std::size_t>(bytes),
-                     geometry::Deadline::In(wait).WithCancel(ctx.cancel()))) {
-    return;
-  }
+  // The slot's own wait for memory (admission_wait_ms, and the client's disconnect).
+  if (ctx.slot->Take(static_cast<std::size_t>(bytes), geometry::Deadline())) return;
   throw Problem(503, "overloaded", "Server busy",
                 "the planning grid needs " + std::to_string(static_cast<long long>(bytes / 1e6)) +
                     " MB of working memory and the memory budget stayed in use; retry later",

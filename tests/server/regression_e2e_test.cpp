@@ -5,7 +5,9 @@
 //
 // A file: {"issue", "what", "setup": [request...]?, "request", "expect"},
 // request = {"method", "path", "body"? (or "body_hex": raw bytes, with
-// "content_type"), "headers"?, "half_close"?}; "{scene}"
+// "content_type"; or "body_from": another file whose request body, with
+// "body_patch" merged into it (RFC 7386), is this one's), "headers"?,
+// "half_close"?}; "{scene}"
 // in a path is the id of the scene the first setup request created; with
 // "half_close": true the request is sent on a raw socket whose sending side
 // is then shut down (the answer must still arrive). expect:
@@ -128,6 +130,13 @@ std::optional<Answer> Send(httplib::Client& client, int port, const Json& reques
   }
   const std::string method = request.at("method").get<std::string>();
   std::string body = request.contains("body") ? request["body"].dump() : "";
+  if (request.contains("body_from")) {  // a large body shared with another file
+    std::ifstream in(std::string(CSPACE_REGRESSION_DIR) + "/" +
+                     request["body_from"].get<std::string>() + ".json");
+    Json shared = Json::parse(in).at("request").at("body");
+    shared.merge_patch(request.value("body_patch", Json::object()));
+    body = shared.dump();
+  }
   if (request.contains("body_hex")) {  // raw bytes: a CBOR or MessagePack body
     const std::string hex = request["body_hex"].get<std::string>();
     body.clear();
