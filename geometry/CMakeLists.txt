@@ -19,6 +19,7 @@ add_library(cspace_geometry
   src/minkowski_sum_3d.cpp
   src/polytope_3d.cpp
   src/convex_hull_3d.cpp
+  src/helper_threads.cpp
   src/validate_3d.cpp
   src/predicates_3d.cpp
   src/convex_obstacle_3d.cpp

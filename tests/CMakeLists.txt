@@ -34,6 +34,7 @@ cspace_test(geometry_test
   geometry/cspace_test.cpp
   geometry/rounded_shape_2d_test.cpp
   geometry/internals_test.cpp
+  geometry/helper_threads_test.cpp
   geometry/implicit_solid_test.cpp
   geometry/volume_translation_test.cpp
   geometry/chebyshev_test.cpp

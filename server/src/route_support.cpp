@@ -4,9 +4,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <future>
 #include <thread>
 
+#include "cspace/geometry/helper_threads.h"
 #include "cspace/geometry/validate_2d.h"
 #include "cspace/server/base64.h"
 #include "json_document.h"
@@ -42,10 +42,8 @@ std::pair<std::vector<geometry::Polytope3>, std::vector<geometry::Polytope3>> Va
   };
   std::pair<std::vector<geometry::Polytope3>, std::vector<geometry::Polytope3>> out;
   if (large(a) && large(b)) {
-    // If a's throws, the future's destructor waits for b's before it leaves.
-    auto other = std::async(std::launch::async, [&b] { return server::ValidBody3OrThrow(b); });
-    out.first = server::ValidBody3OrThrow(a);
-    out.second = other.get();
+    geometry::RunPair([&] { out.first = server::ValidBody3OrThrow(a); },
+                      [&] { out.second = server::ValidBody3OrThrow(b); });
   } else {
     out.first = server::ValidBody3OrThrow(a);
     out.second = server::ValidBody3OrThrow(b);

@@ -27,9 +27,10 @@ geometry::PolygonWithHoles ValidOrThrow(const geometry::PolygonWithHoles& polygo
                                         RequestTimes* times);
 // ValidBody3OrThrow (json_codec_3d.h), its time counted in times as validate.
 std::vector<geometry::Polytope3> ValidBody3OrThrow(const Body3Input& body, RequestTimes* times);
-// Both bodies, a's problem first when both have one; on two threads when
-// both are point sets of 500 or more (a hull of 1000 points takes about a
-// millisecond), their wall time counted as validate.
+// Both bodies, a's problem first when both have one; b's on a helper thread
+// (geometry::RunPair) when both are point sets of 500 or more (a hull of
+// 1000 points takes about a millisecond), their wall time counted as
+// validate.
 std::pair<std::vector<geometry::Polytope3>, std::vector<geometry::Polytope3>> ValidBodies3OrThrow(
     const Body3Input& a, const Body3Input& b, RequestTimes* times);
 
