@@ -40,6 +40,7 @@ struct ConvexMesh {
 
   ConvexMesh() = default;
   ConvexMesh(ConvexMesh&&) = default;  // moving keeps normal's pointers valid
+  ConvexMesh& operator=(ConvexMesh&&) = default;
   ConvexMesh(const ConvexMesh&) = delete;
   ConvexMesh& operator=(const ConvexMesh&) = delete;
 

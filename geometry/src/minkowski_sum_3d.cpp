@@ -5,6 +5,7 @@
 
 #include "convex_mesh.h"
 #include "cspace/geometry/assert.h"
+#include "cspace/geometry/helper_threads.h"
 #include "cspace/geometry/polytope_3d.h"
 #include "slope_diagram_overlay.h"
 
@@ -13,6 +14,10 @@ namespace {
 
 using detail::ConvexMesh;
 using detail::Overlay;
+
+// Inputs with fewer vertices than this build their two slope diagrams on one
+// thread: a helper's wake-up would cost more than half the building.
+constexpr std::size_t kMeshesAtOnceFrom = 1024;
 
 // Step 4: the faces of the overlay (cycles of next), each a vertex of C.
 int OverlayFaces(const Overlay& o, std::vector<int>& face_of, std::vector<int>& face_first) {
@@ -83,8 +88,15 @@ double MaxX(const std::vector<Point3>& points) {
 
 Result<MinkowskiSum3> ConvexMinkowskiSum3(const Polytope3& a, const Polytope3& b,
                                           const Minkowski3Options& options) {
-  const ConvexMesh ma = detail::BuildConvexMesh(a);
-  const ConvexMesh mb = detail::BuildConvexMesh(b);
+  ConvexMesh ma, mb;
+  auto build_a = [&] { ma = detail::BuildConvexMesh(a); };
+  auto build_b = [&] { mb = detail::BuildConvexMesh(b); };
+  if (a.vertices.size() + b.vertices.size() >= kMeshesAtOnceFrom) {
+    RunPair(build_a, build_b);
+  } else {
+    build_a();
+    build_b();
+  }
   Result<Overlay> overlay = detail::OverlaySlopeDiagrams(ma, mb, options);
   if (!overlay.ok()) return overlay.error();
   const Overlay& o = overlay.value();

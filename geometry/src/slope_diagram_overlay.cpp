@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <span>
 #include <string>
 
 #include "cspace/geometry/assert.h"
+#include "cspace/geometry/helper_threads.h"
 
 namespace cspace::geometry::detail {
 namespace {
@@ -38,6 +40,16 @@ struct WalkRecord {
     events.clear();
     pieces.clear();
   }
+};
+
+// The walks of one diagram's arcs kept in the order they were made, to be
+// linked into the overlay later: walk k is arc[k], its events
+// [event_end[k - 1], event_end[k]) and pieces likewise (0 for k = 0).
+struct RecordedWalks {
+  std::vector<int> arc;
+  std::vector<std::size_t> event_end, piece_end;
+  std::vector<WalkEvent> events;
+  std::vector<WalkPiece> pieces;
 };
 
 // Walks the arc from direction p to direction q (shorter than a half circle)
@@ -242,9 +254,8 @@ class OverlayBuilder {
   Result<Overlay> Build();
 
  private:
-  Status WalkAll(int side);
-  void AddWalkA(int g, const WalkRecord& record);
-  void AddWalkB(int g, const WalkRecord& record);
+  void AddWalkA(int g, std::span<const WalkEvent> events, std::span<const WalkPiece> pieces);
+  void AddWalkB(int g, std::span<const WalkEvent> events, std::span<const WalkPiece> pieces);
   int AddEdge(int from, int to, int a_he, int b_he, const HalfEdgeInfo& fwd,
               const HalfEdgeInfo& back);
   int CrossingId(int a_edge, int b_edge) const;
@@ -297,16 +308,17 @@ bool SameLocation(const ConvexMesh& y, const Location& l, const Location& r) {
 // The pieces of one arc of A become overlay edges; crossings get their ids
 // here, so the walks of B's arcs find them by (A edge, B edge). Pieces along
 // an arc of B carry both edges and are made only here.
-void OverlayBuilder::AddWalkA(int g, const WalkRecord& record) {
+void OverlayBuilder::AddWalkA(int g, std::span<const WalkEvent> events,
+                              std::span<const WalkPiece> pieces) {
   const bool canonical = a_.edge_he[a_.edge[g]] == g;
   const int first_crossing = a_.Faces() + b_.Faces();
   int from = a_.face[g];
   const int end = a_.face[a_.twin[g]];
   const HalfEdgeInfo fwd{0, end, canonical ? 0 : 2}, back{0, a_.face[g], canonical ? 2 : 0};
-  for (std::size_t i = 0; i < record.pieces.size(); ++i) {
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
     int to = end;
-    if (i < record.events.size()) {
-      const WalkEvent& ev = record.events[i];
+    if (i < events.size()) {
+      const WalkEvent& ev = events[i];
       if (ev.kind == WalkEvent::kCross) {
         const int id = static_cast<int>(crossing_left_b_.size());
         to = first_crossing + id;
@@ -318,7 +330,7 @@ void OverlayBuilder::AddWalkA(int g, const WalkRecord& record) {
         CSPACE_ASSERT(alias_b_[ev.id] == to);
       }
     }
-    const WalkPiece& piece = record.pieces[i];
+    const WalkPiece& piece = pieces[i];
     const int s = AddEdge(from, to, g, piece.he, fwd, back);
     if (o_.start_he < 0) {
       o_.start_he = s;
@@ -329,7 +341,8 @@ void OverlayBuilder::AddWalkA(int g, const WalkRecord& record) {
   }
 }
 
-void OverlayBuilder::AddWalkB(int g, const WalkRecord& record) {
+void OverlayBuilder::AddWalkB(int g, std::span<const WalkEvent> events,
+                              std::span<const WalkPiece> pieces) {
   const int start_node = b_.face[g], end_node = b_.face[b_.twin[g]];
   const int first_crossing = a_.Faces() + b_.Faces();
   auto slot_toward = [&](int vertex, int node) {
@@ -337,13 +350,13 @@ void OverlayBuilder::AddWalkB(int g, const WalkRecord& record) {
     return crossing_left_b_[vertex - first_crossing] == node ? 1 : 3;
   };
   int from = BNode(start_node);
-  for (std::size_t i = 0; i < record.pieces.size(); ++i) {
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
     int to = BNode(end_node);
-    if (i < record.events.size()) {
-      const WalkEvent& ev = record.events[i];
+    if (i < events.size()) {
+      const WalkEvent& ev = events[i];
       to = ev.kind == WalkEvent::kCross ? CrossingId(a_.edge[ev.id], b_.edge[g]) : ev.id;
     }
-    if (record.pieces[i].vertex >= 0) {
+    if (pieces[i].vertex >= 0) {
       AddEdge(from, to, -1, g, {1, end_node, slot_toward(from, end_node)},
               {1, start_node, slot_toward(to, start_node)});
     }
@@ -351,21 +364,24 @@ void OverlayBuilder::AddWalkB(int g, const WalkRecord& record) {
   }
 }
 
-// Walks every arc of one diagram (side 0: A through SD(B), 1: B through
-// SD(A)) in breadth-first order over its nodes, each walk starting at the
-// location the walk that reached its start node found.
-Status OverlayBuilder::WalkAll(int side) {
-  const ConvexMesh& x = side == 0 ? a_ : b_;
-  const ConvexMesh& y = side == 0 ? b_ : a_;
-  std::vector<Location>& loc = side == 0 ? loc_a_ : loc_b_;
-  ArcWalker walker(y, counter_);
+// Walks every arc of x through SD(y) in breadth-first order over x's nodes,
+// each walk starting at the location the walk that reached its start node
+// found, and hands each to add(h, record) in that order; add returns the
+// overlay edges made so far, for the limit. loc: x's nodes' locations in
+// SD(y). Only y, x and the arguments are touched, so the walks of the two
+// diagrams can run at once.
+template <class Add>
+Status WalkArcs(const ConvexMesh& x, const ConvexMesh& y, const Minkowski3Options& options,
+                PredicateCounter& counter, std::vector<Location>& loc, std::size_t& steps,
+                Add&& add) {
+  ArcWalker walker(y, counter);
   WalkRecord record;
   loc.assign(x.Faces(), {});
   const int n0 = NearestNode(y, x.normal[0]);
   loc[0] = walker.Walk(y.normal[n0], x.normal[0], {Location::kNode, n0}, record);
   std::vector<char> walked(x.Edges(), 0);
   std::deque<int> queue{0};
-  std::size_t count = 0;
+  std::size_t count = 0, edges = 0;
   while (!queue.empty()) {
     const int f = queue.front();
     queue.pop_front();
@@ -373,8 +389,8 @@ Status OverlayBuilder::WalkAll(int side) {
       if (walked[x.edge[h]]) continue;
       walked[x.edge[h]] = 1;
       if (++count % 256 == 0) {
-        if (options_.deadline.Expired()) return Status::kCancelled;
-        if (o_.he.size() / 2 > options_.max_overlay_edges) return Status::kLimitExceeded;
+        if (options.deadline.Expired()) return Status::kCancelled;
+        if (edges > options.max_overlay_edges) return Status::kLimitExceeded;
       }
       const int g = x.face[x.twin[h]];
       record.Clear();
@@ -385,16 +401,16 @@ Status OverlayBuilder::WalkAll(int side) {
       } else {
         CSPACE_ASSERT(SameLocation(y, loc[g], end));
       }
-      if (side == 0) {
-        AddWalkA(h, record);
-      } else {
-        AddWalkB(h, record);
-      }
+      edges = add(h, record);
     }
   }
-  steps_ += record.steps;
-  return o_.he.size() / 2 > options_.max_overlay_edges ? Status::kLimitExceeded : Status::kOk;
+  steps += record.steps;
+  return edges > options.max_overlay_edges ? Status::kLimitExceeded : Status::kOk;
 }
+
+// Inputs with fewer arcs than this walk both diagrams on one thread: a
+// helper's wake-up (tens of microseconds) would cost more than half their walks.
+constexpr int kWalkBothAtOnceFrom = 2048;
 
 // Counter-clockwise order around a node where arcs of both diagrams meet:
 // directions split into the half turn starting at the first one and the
@@ -487,7 +503,40 @@ Result<Overlay> OverlayBuilder::Build() {
   a_cross_begin_.assign(a_.Edges(), 0);
   a_cross_count_.assign(a_.Edges(), 0);
   for (int f = 0; f < b_.Faces(); ++f) alias_b_[f] = a_.Faces() + f;
-  if (const Status s = WalkAll(0); s != Status::kOk) return failed(s);
+  // B's arcs through SD(A) are walked beside A's (RunPair) and kept; they
+  // are linked after A's, which number the crossings that B's look up.
+  PredicateCounter counter_b;
+  RecordedWalks walks_b;
+  std::size_t steps_b = 0;
+  Status status_a = Status::kOk, status_b = Status::kOk;
+  auto walk_a = [&] {
+    status_a =
+        WalkArcs(a_, b_, options_, counter_, loc_a_, steps_, [&](int h, const WalkRecord& r) {
+          AddWalkA(h, r.events, r.pieces);
+          return o_.he.size() / 2;
+        });
+  };
+  auto walk_b = [&] {
+    status_b =
+        WalkArcs(b_, a_, options_, counter_b, loc_b_, steps_b, [&](int h, const WalkRecord& r) {
+          walks_b.arc.push_back(h);
+          walks_b.events.insert(walks_b.events.end(), r.events.begin(), r.events.end());
+          walks_b.pieces.insert(walks_b.pieces.end(), r.pieces.begin(), r.pieces.end());
+          walks_b.event_end.push_back(walks_b.events.size());
+          walks_b.piece_end.push_back(walks_b.pieces.size());
+          return walks_b.pieces.size();  // each piece makes at most one edge
+        });
+  };
+  if (a_.Edges() + b_.Edges() >= kWalkBothAtOnceFrom) {
+    RunPair(walk_a, walk_b);
+  } else {
+    walk_a();
+    if (status_a == Status::kOk) walk_b();
+  }
+  if (status_a != Status::kOk) return failed(status_a);
+  if (status_b != Status::kOk) return failed(status_b);
+  counter_.exact += counter_b.exact;
+  steps_ += steps_b;
   for (int f = 0; f < a_.Faces(); ++f) {
     if (loc_a_[f].kind == Location::kNode) {
       alias_b_[loc_a_[f].id] = f;
@@ -496,7 +545,14 @@ Result<Overlay> OverlayBuilder::Build() {
       ++o_.stats.nodes_on_arcs;
     }
   }
-  if (const Status s = WalkAll(1); s != Status::kOk) return failed(s);
+  for (std::size_t k = 0; k < walks_b.arc.size(); ++k) {
+    const std::size_t e0 = k == 0 ? 0 : walks_b.event_end[k - 1];
+    const std::size_t p0 = k == 0 ? 0 : walks_b.piece_end[k - 1];
+    AddWalkB(walks_b.arc[k],
+             std::span<const WalkEvent>(walks_b.events).subspan(e0, walks_b.event_end[k] - e0),
+             std::span<const WalkPiece>(walks_b.pieces).subspan(p0, walks_b.piece_end[k] - p0));
+  }
+  if (o_.he.size() / 2 > options_.max_overlay_edges) return failed(Status::kLimitExceeded);
   for (int f = 0; f < b_.Faces(); ++f) {
     if (loc_b_[f].kind == Location::kNode) {
       CSPACE_ASSERT(alias_b_[f] == loc_b_[f].id);

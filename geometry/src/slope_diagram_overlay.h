@@ -45,7 +45,9 @@ struct Overlay {
 // order over the nodes), and links the pieces. Exact sphere predicates decide
 // every crossing, coincidence and order. Cost: one step per face entered,
 // O(e_A + e_B + k) steps for k crossings, each linear in the face's degree,
-// plus a sort around each node where arcs of both diagrams meet.
+// plus a sort around each node where arcs of both diagrams meet. From 2 048
+// edges in all, B's walks run on a helper thread beside A's (RunPair) and
+// are linked after them, so the overlay is the same either way.
 // Errors: kCancelled, kLimitExceeded (more than options.max_overlay_edges).
 Result<Overlay> OverlaySlopeDiagrams(const ConvexMesh& a, const ConvexMesh& b,
                                      const Minkowski3Options& options);
