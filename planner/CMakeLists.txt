@@ -10,6 +10,7 @@ add_library(cspace_planner
   src/plan_se2.cpp
   src/plan_se2_grid.cpp
   src/shortest_path_2d.cpp
+  src/mutual_tangents_2d.cpp
   src/edge_index_2d.cpp
   src/voxel_3d.cpp
   src/grid_sight_3d.cpp

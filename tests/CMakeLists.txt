@@ -52,8 +52,11 @@ target_include_directories(geometry_test PRIVATE ${PROJECT_SOURCE_DIR}/geometry/
 cspace_test(planner_test planner/occupancy_grid_test.cpp planner/grid_astar_test.cpp planner/rasterize_2d_test.cpp
   planner/grid_theta_star_test.cpp planner/voxel_3d_test.cpp planner/point_query_2d_test.cpp
   planner/point_query_3d_test.cpp planner/free_space_2d_test.cpp planner/shortest_path_2d_test.cpp
-  planner/plan_se2_test.cpp planner/ros_map_test.cpp planner/grid_plan_test.cpp planner/grid_exact_test.cpp)
+  planner/plan_se2_test.cpp planner/ros_map_test.cpp planner/grid_plan_test.cpp planner/grid_exact_test.cpp
+  planner/mutual_tangents_2d_test.cpp)
 target_link_libraries(planner_test PRIVATE cspace::planner cspace_testsupport)
+# The mutual tangent filter is tested through its own header.
+target_include_directories(planner_test PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 target_compile_definitions(planner_test PRIVATE CSPACE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 cspace_test(geometry_oracle_test geometry/convex_sum_cgal_test.cpp geometry/minkowski_sum_cgal_test.cpp

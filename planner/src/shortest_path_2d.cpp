@@ -10,6 +10,7 @@
 #include "cspace/geometry/index_math.h"
 #include "cspace/geometry/measure_2d.h"
 #include "cspace/geometry/predicates_2d.h"
+#include "mutual_tangents_2d.h"
 
 namespace cspace::planner {
 namespace {
@@ -119,6 +120,15 @@ ShortestPaths2d::ShortestPaths2d(geometry::PolygonSet c_obstacles, std::size_t k
     add_ring(polygon.outer, true);
     for (const auto& hole : polygon.holes) add_ring(hole, false);
   }
+  for (const Corner& c : corners_) {
+    columns_.x.push_back(c.at.x);
+    columns_.y.push_back(c.at.y);
+    columns_.ux.push_back(c.prev.x - c.at.x);
+    columns_.uy.push_back(c.prev.y - c.at.y);
+    columns_.vx.push_back(c.next.x - c.at.x);
+    columns_.vy.push_back(c.next.y - c.at.y);
+    columns_.usable.push_back(c.usable ? 1 : 0);
+  }
   if (keep_corners > 0) {
     mutual_once_ = std::make_unique<std::once_flag[]>(corners_.size());
     mutual_.resize(corners_.size());
@@ -140,12 +150,7 @@ const std::vector<std::uint32_t>* ShortestPaths2d::Mutual(std::uint32_t i) const
   if (!mutual_once_) return nullptr;
   std::call_once(mutual_once_[i], [&] {
     if (mutual_entries_.load(std::memory_order_relaxed) >= mutual_budget_) return;  // full
-    std::vector<std::uint32_t> list;
-    const Corner& c = corners_[i];
-    for (std::uint32_t j = 0; j < corners_.size(); ++j) {
-      const Corner& d = corners_[j];
-      if (j != i && d.usable && Tangent(c, d.at) && Tangent(d, c.at)) list.push_back(j);
-    }
+    const std::vector<std::uint32_t> list = MutualScan(i);
     if (mutual_entries_.fetch_add(list.size()) + list.size() > mutual_budget_) {
       mutual_entries_.fetch_sub(list.size());
       return;
@@ -154,6 +159,33 @@ const std::vector<std::uint32_t>* ShortestPaths2d::Mutual(std::uint32_t i) const
     mutual_kept_[i] = 1;
   });
   return mutual_kept_[i] != 0 ? &mutual_[i] : nullptr;
+}
+
+std::vector<std::uint32_t> ShortestPaths2d::MutualScan(std::uint32_t i) const {
+  // The floating-point filter on every corner at once, the exact test on
+  // the few it leaves; the list is written without a branch on the filter's
+  // answer, true for a small share of corners in no order a predictor follows.
+  const auto n = static_cast<std::uint32_t>(corners_.size());
+  const internal::CornerColumns columns{
+      columns_.x.data(),  columns_.y.data(),  columns_.ux.data(),     columns_.uy.data(),
+      columns_.vx.data(), columns_.vy.data(), columns_.usable.data(), n};
+  std::vector<std::uint8_t> code(n);
+  internal::MutualTangentCodes(columns, i, code.data());
+  std::vector<std::uint32_t> list(n);
+  std::uint32_t count = 0;
+  const Corner& c = corners_[i];
+  for (std::uint32_t j = 0; j < n; ++j) {
+    if (code[j] != internal::kUndecided) {
+      list[count] = j;
+      count += code[j];
+    } else if (j != i && corners_[j].usable && Tangent(c, corners_[j].at) &&
+               Tangent(corners_[j], c.at)) {
+      list[count++] = j;
+    }
+  }
+  list.resize(count);
+  list.shrink_to_fit();
+  return list;
 }
 
 bool ShortestPaths2d::Tangent(const Corner& c, const Point2& p) {

@@ -145,8 +145,17 @@ class ShortestPaths2d {
   // whose list is not kept (the search then tests every corner).
   // Thread-safe (one flag per corner, an atomic count of kept entries).
   const std::vector<std::uint32_t>* Mutual(std::uint32_t i) const;
+  // The usable corners mutually tangent with corner i, increasing. O(V),
+  // two corners per vector step (internal::MutualTangentCodes).
+  std::vector<std::uint32_t> MutualScan(std::uint32_t i) const;
 
   std::vector<Corner> corners_;  // every convex corner of every ring
+  // The corners as columns for Mutual's scan (internal::CornerColumns).
+  struct Columns {
+    std::vector<double> x, y, ux, uy, vx, vy;
+    std::vector<std::uint8_t> usable;
+  };
+  Columns columns_;
   std::unique_ptr<std::once_flag[]> mutual_once_;
   mutable std::vector<std::vector<std::uint32_t>> mutual_;
   mutable std::vector<char> mutual_kept_;  // written once, under the corner's flag
