@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -367,13 +368,16 @@ void OverlayBuilder::AddWalkB(int g, std::span<const WalkEvent> events,
 // Walks every arc of x through SD(y) in breadth-first order over x's nodes,
 // each walk starting at the location the walk that reached its start node
 // found, and hands each to add(h, record) in that order; add returns the
-// overlay edges made so far, for the limit. loc: x's nodes' locations in
+// overlay edges made so far, for the limit and for the working memory asked
+// of options.memory (refused: the error). loc: x's nodes' locations in
 // SD(y). Only y, x and the arguments are touched, so the walks of the two
 // diagrams can run at once.
 template <class Add>
 Status WalkArcs(const ConvexMesh& x, const ConvexMesh& y, const Minkowski3Options& options,
                 PredicateCounter& counter, std::vector<Location>& loc, std::size_t& steps,
-                Add&& add) {
+                std::optional<Error>& refused, Add&& add) {
+  constexpr std::size_t kEdgesPerAsk = std::size_t{1} << 16;
+  std::size_t asked = 0;  // edges whose memory was granted
   ArcWalker walker(y, counter);
   WalkRecord record;
   loc.assign(x.Faces(), {});
@@ -402,6 +406,11 @@ Status WalkArcs(const ConvexMesh& x, const ConvexMesh& y, const Minkowski3Option
         CSPACE_ASSERT(SameLocation(y, loc[g], end));
       }
       edges = add(h, record);
+      while (edges > asked) {
+        refused = TakeMemory(options.memory, kEdgesPerAsk * kSumBytesPerEdge3, options.deadline);
+        if (refused) return refused->status;
+        asked += kEdgesPerAsk;
+      }
     }
   }
   steps += record.steps;
@@ -509,16 +518,17 @@ Result<Overlay> OverlayBuilder::Build() {
   RecordedWalks walks_b;
   std::size_t steps_b = 0;
   Status status_a = Status::kOk, status_b = Status::kOk;
+  std::optional<Error> refused_a, refused_b;
   auto walk_a = [&] {
-    status_a =
-        WalkArcs(a_, b_, options_, counter_, loc_a_, steps_, [&](int h, const WalkRecord& r) {
-          AddWalkA(h, r.events, r.pieces);
-          return o_.he.size() / 2;
-        });
+    status_a = WalkArcs(a_, b_, options_, counter_, loc_a_, steps_, refused_a,
+                        [&](int h, const WalkRecord& r) {
+                          AddWalkA(h, r.events, r.pieces);
+                          return o_.he.size() / 2;
+                        });
   };
   auto walk_b = [&] {
-    status_b =
-        WalkArcs(b_, a_, options_, counter_b, loc_b_, steps_b, [&](int h, const WalkRecord& r) {
+    status_b = WalkArcs(
+        b_, a_, options_, counter_b, loc_b_, steps_b, refused_b, [&](int h, const WalkRecord& r) {
           walks_b.arc.push_back(h);
           walks_b.events.insert(walks_b.events.end(), r.events.begin(), r.events.end());
           walks_b.pieces.insert(walks_b.pieces.end(), r.pieces.begin(), r.pieces.end());
@@ -532,6 +542,13 @@ Result<Overlay> OverlayBuilder::Build() {
   } else {
     walk_a();
     if (status_a == Status::kOk) walk_b();
+  }
+  for (const std::optional<Error>* refused : {&refused_a, &refused_b}) {
+    if (*refused) {
+      Error e = **refused;
+      e.message = "Minkowski sum 3D: " + e.message;
+      return e;
+    }
   }
   if (status_a != Status::kOk) return failed(status_a);
   if (status_b != Status::kOk) return failed(status_b);

@@ -29,6 +29,21 @@ Json EncodeStats(const gm::Minkowski3Stats& s) {
           {"vertices", s.overlay_faces}};
 }
 
+// What encoding a 3D answer holds per edge of its sums besides the sums
+// (the document with a node per face index, and its text): 60 to 78 bytes
+// measured through the server on crossed prisms of 2 000 and 1 000 sides
+// (peak resident memory less the library's 104 bytes per edge).
+constexpr std::size_t kAnswerBytesPerEdge3 = 80;
+
+// Asks the request's slot for the answer's memory before it is encoded: a
+// 3D sum of two small bodies can have millions of edges. 503 when refused.
+void ReserveAnswerMemory3(const RequestContext& ctx, std::size_t edges, gm::Deadline deadline) {
+  if (auto refused = gm::TakeMemory(ctx.slot, edges * kAnswerBytesPerEdge3, deadline)) {
+    refused->message = "encoding the 3D answer: " + refused->message;
+    ThrowComputationError(*refused, {});
+  }
+}
+
 }  // namespace
 
 Solids3 HandleMinkowski3d(const Json& body, const RequestContext& ctx) {
@@ -46,8 +61,9 @@ Solids3 HandleMinkowski3d(const Json& body, const RequestContext& ctx) {
   if (reflect_b) {
     for (gm::Polytope3& p : pb) p = gm::ReflectAboutReference3(p, {0, 0, 0});
   }
-  auto sums = gm::SumConvexParts3(pa, pb, SumOptions3(limits, deadline));
+  auto sums = gm::SumConvexParts3(pa, pb, SumOptions3(ctx, deadline));
   if (!sums.ok()) ThrowComputationError(sums.error(), {});
+  ReserveAnswerMemory3(ctx, sums.value().totals.overlay_edges, deadline);
   Json parts = Json::array();
   for (std::size_t k = 0; k < sums.value().sums.size(); ++k) {
     parts.push_back(EncodePolytope3Packed(sums.value().sums[k], sums.value().volumes[k]));
@@ -82,7 +98,8 @@ Cspace3dInput DecodeCspace3dInput(ObjectReader& reader, const ApiLimits& limits)
 }
 
 gm::Cspace3 ComputeCspace3d(const Cspace3dInput& in, geometry::Deadline deadline,
-                            const ApiLimits& limits, RequestTimes* times) {
+                            const RequestContext& ctx) {
+  RequestTimes* times = ctx.times;
   std::vector<std::vector<gm::Polytope3>> obstacles;
   std::vector<std::string> pointers;
   for (std::size_t i = 0; i < in.obstacles.size(); ++i) {
@@ -92,7 +109,7 @@ gm::Cspace3 ComputeCspace3d(const Cspace3dInput& in, geometry::Deadline deadline
   const std::vector<gm::Polytope3> robot = ValidBody3OrThrow(in.robot, times);
   pointers.push_back("/robot");
   pointers.push_back("/reference");
-  auto cspace = gm::BuildCspace3(obstacles, robot, in.reference, SumOptions3(limits, deadline));
+  auto cspace = gm::BuildCspace3(obstacles, robot, in.reference, SumOptions3(ctx, deadline));
   if (!cspace.ok()) ThrowComputationError(cspace.error(), pointers);
   return std::move(cspace).value();
 }
@@ -114,7 +131,8 @@ Solids3 HandleCspace3d(const Json& body, const RequestContext& ctx) {
   const Cspace3dInput in = DecodeCspace3dInput(reader, limits);
   const gm::Deadline deadline = ReadDeadline(reader, ctx);
   reader.Finish();
-  gm::Cspace3 c = ComputeCspace3d(in, deadline, limits, ctx.times);
+  gm::Cspace3 c = ComputeCspace3d(in, deadline, ctx);
+  ReserveAnswerMemory3(ctx, c.totals.overlay_edges, deadline);
   Json stats = EncodeStats(c.totals);
   stats["elapsed_ms"] = ElapsedMs(start);
   Json document = {{"obstacles", EncodeCspace3Obstacles(c)}, {"stats", std::move(stats)}};

@@ -82,7 +82,7 @@ Json HandlePlan3d(const Json& body, const RequestContext& ctx) {
   const Cspace3dInput in = DecodeCspace3dInput(reader, limits);
   const Plan3dQuery q = ReadPlan3dQuery(reader, ctx);
   reader.Finish();
-  const geometry::Cspace3 cspace = ComputeCspace3d(in, q.deadline, limits, ctx.times);
+  const geometry::Cspace3 cspace = ComputeCspace3d(in, q.deadline, ctx);
   return RunPlan3d(gm::ContactTests(cspace.obstacles), q, t0);
 }
 

@@ -159,10 +159,11 @@ geometry::MinkowskiOptions SumOptions(const RequestContext& ctx, geometry::Deadl
   return options;
 }
 
-geometry::Minkowski3Options SumOptions3(const ApiLimits& limits, geometry::Deadline deadline) {
+geometry::Minkowski3Options SumOptions3(const RequestContext& ctx, geometry::Deadline deadline) {
   geometry::Minkowski3Options options;
+  options.memory = ctx.slot;
   options.deadline = deadline;
-  options.max_overlay_edges = limits.max_overlay_edges_3d;
+  options.max_overlay_edges = ctx.limits.max_overlay_edges_3d;
   return options;
 }
 

@@ -66,7 +66,7 @@ int RequestThreads();
 // large 2D sums run on RequestThreads(), and ask the request's admission
 // slot for the working memory they learn they need (null slot: granted).
 geometry::MinkowskiOptions SumOptions(const RequestContext& ctx, geometry::Deadline deadline);
-geometry::Minkowski3Options SumOptions3(const ApiLimits& limits, geometry::Deadline deadline);
+geometry::Minkowski3Options SumOptions3(const RequestContext& ctx, geometry::Deadline deadline);
 
 // Throws 422 when the request holds more vertices than the limit.
 void CheckRequestVertices(std::size_t vertices, const ApiLimits& limits);

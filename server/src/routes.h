@@ -170,7 +170,7 @@ Cspace3dInput DecodeCspace3dInput(ObjectReader& reader, const ApiLimits& limits)
 // Validates the bodies (422 naming the part) and sums every pair (503 past the deadline).
 // geometry::BuildCspace3 on the validated bodies, its errors as problems.
 geometry::Cspace3 ComputeCspace3d(const Cspace3dInput& input, geometry::Deadline deadline,
-                                  const ApiLimits& limits, RequestTimes* times);
+                                  const RequestContext& ctx);
 // The "obstacles" of /v1/cspace/3d: each C-obstacle with its volume and input obstacle.
 Json EncodeCspace3Obstacles(const geometry::Cspace3& cspace);
 

@@ -281,7 +281,7 @@ std::shared_ptr<const CachedCspace> SceneCspace(const RequestContext& ctx, const
     }
     in.robot = DecodeBody3(robot, "/robot", limits.max_vertices_per_polygon);
     if (reference) in.reference = DecodePoint3(*reference, "/reference");
-    c = std::make_shared<CachedCspace>(ComputeCspace3d(in, deadline, limits, ctx.times));
+    c = std::make_shared<CachedCspace>(ComputeCspace3d(in, deadline, ctx));
   }
   if (service.cache) service.cache->Put(key, c);
   return c;

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <mutex>
 #include <numbers>
 #include <random>
 
@@ -211,6 +212,58 @@ TEST(ConvexMinkowskiSum3, DeadlineCancels) {
   const Result<MinkowskiSum3> s = ConvexMinkowskiSum3(a, a, options);
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.error().status, Status::kCancelled);
+}
+
+// A grant that counts what it was asked for and refuses past `cap` bytes.
+class CountingGrant : public MemoryGrant {
+ public:
+  explicit CountingGrant(std::size_t cap) : cap_(cap) {}
+  bool Take(std::size_t bytes, const Deadline&) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (taken_ + bytes > cap_) return false;
+    taken_ += bytes;
+    return true;
+  }
+  std::size_t taken() const { return taken_; }
+
+ private:
+  std::mutex mutex_;
+  std::size_t cap_, taken_ = 0;
+};
+
+// Two prisms of n sides, along z and along y: about n^2 / 2 crossings.
+std::pair<Polytope3, Polytope3> CrossedPrisms(int n) {
+  std::vector<Point3> a, b;
+  for (int k = 0; k < n; ++k) {
+    const double t = 2 * std::numbers::pi * k / n, c = std::cos(t), s = std::sin(t);
+    for (const double h : {-1.0, 1.0}) {
+      a.push_back({c, s, h});
+      b.push_back({c, h, s});
+    }
+  }
+  return {Hull(a), Hull(b)};
+}
+
+TEST(ConvexMinkowskiSum3, AsksForTheMemoryOfItsEdgesAndARefusalIsItsOwnError) {
+  const auto [a, b] = CrossedPrisms(400);  // 160 000 edges: both walks on their own threads
+  CountingGrant enough(std::size_t{1} << 40);
+  Minkowski3Options options;
+  options.memory = &enough;
+  const Result<MinkowskiSum3> s = ConvexMinkowskiSum3(a, b, options);
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  const std::size_t edges = s.value().stats.overlay_edges;
+  EXPECT_GT(edges, 150000u);
+  // Each walk asks for 2^16 edges at a time: together at least every edge,
+  // at most two chunks more.
+  EXPECT_GE(enough.taken(), edges * kSumBytesPerEdge3);
+  EXPECT_LE(enough.taken(), (edges + 2 * 65536) * kSumBytesPerEdge3);
+  CountingGrant scarce(16 << 20);
+  options.memory = &scarce;
+  const Result<MinkowskiSum3> refused = ConvexMinkowskiSum3(a, b, options);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().status, Status::kLimitExceeded);
+  EXPECT_EQ(refused.error().limit, Limit::kWorkingMemory) << refused.error().message;
+  EXPECT_NE(refused.error().message.find("Minkowski sum 3D"), std::string::npos);
 }
 
 TEST(ConvexMinkowskiSum3, OverlayEdgeLimit) {

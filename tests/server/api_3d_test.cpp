@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 
+#include "admission.h"
 #include "cspace/geometry/minkowski_sum_3d.h"
 #include "cspace/geometry/polytope_3d.h"
 #include "cspace/server/api.h"
@@ -256,6 +259,56 @@ TEST(Api3d, DeadlineGives503) {
   const ApiResponse r =
       Post("/v1/minkowski/3d", {{"a", ball}, {"b", ball}, {"reflect_b", true}, {"timeout_ms", 1}});
   ExpectProblem(r, 503, "timeout");
+}
+
+// Two prisms of `sides` sides, one along z and one along y: their slope
+// diagrams cross about sides^2 / 2 times.
+Json CrossedPrisms(int sides) {
+  Json a = Json::array(), b = Json::array();
+  for (int k = 0; k < sides; ++k) {
+    const double t = 2 * std::numbers::pi * k / sides, c = std::cos(t), s = std::sin(t);
+    for (const double h : {-1.0, 1.0}) {
+      a.push_back({c, s, h});
+      b.push_back({c, h, s});
+    }
+  }
+  return {{"a", {{"vertices", a}}}, {"b", {{"vertices", b}}}};
+}
+
+// A 3D sum asks for the memory its edges hold as the overlay makes them; with
+// another computation holding 60 of 64 MB and a 100 ms wait, the 90 000-edge
+// sum of two crossed 300-sided prisms (11 MB for the overlay, 7 MB for the
+// answer) is refused: 503 overloaded with Retry-After, and every byte given
+// back. Alone it is answered.
+TEST(Api3d, ASumRefusedItsMemoryIsA503Overloaded) {
+  Admission admission(/*slots=*/2, /*queue=*/8, /*memory_bytes=*/64 << 20);
+  ASSERT_EQ(admission.Enter(geometry::Deadline(), 60 << 20), Admission::Outcome::kAdmitted);
+  Service service;
+  service.admission = &admission;
+  service.admission_wait_ms = 100;
+  const Api api(ApiLimits{}, service);
+  const Json body = CrossedPrisms(300);
+  for (const char* path : {"/v1/minkowski/3d", "/v1/cspace/3d"}) {
+    const Json request = std::string(path) == "/v1/minkowski/3d"
+                             ? body
+                             : Json{{"obstacles", {body["a"]}}, {"robot", body["b"]}};
+    const ApiResponse r = api.Handle({"POST", path, request.dump()});
+    EXPECT_EQ(r.status, 503) << path << ": " << r.body.substr(0, 300);
+    EXPECT_EQ(Json::parse(r.body).value("code", ""), "overloaded") << path;
+    // Refused while the overlay grew (its first ask is 8 MB), not later when
+    // the answer was about to be encoded.
+    EXPECT_EQ(Json::parse(r.body).value("detail", "").rfind("Minkowski sum 3D: ", 0), 0u) << r.body;
+    EXPECT_NE(std::find(r.headers.begin(), r.headers.end(),
+                        std::pair<std::string, std::string>{"Retry-After", "1"}),
+              r.headers.end())
+        << path;
+    EXPECT_EQ(admission.memory_in_use(), std::size_t{60} << 20) << path;
+  }
+  admission.Leave(60 << 20);
+  const ApiResponse alone = api.Handle({"POST", "/v1/minkowski/3d", body.dump()});
+  ASSERT_EQ(alone.status, 200) << alone.body.substr(0, 300);
+  EXPECT_GT(Json::parse(alone.body)["stats"]["edges"].get<double>(), 80000);
+  EXPECT_EQ(admission.memory_in_use(), 0u);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include "cspace/geometry/deadline.h"
 #include "cspace/geometry/result.h"
 #include "cspace/geometry/types_3d.h"
+#include "cspace/geometry/working_memory.h"
 
 namespace cspace::geometry {
 
@@ -15,7 +16,16 @@ struct Minkowski3Options {
   // kLimitExceeded beyond. Two convex polytopes of n vertices can have a sum
   // with Theta(n^2) edges.
   std::size_t max_overlay_edges = 20'000'000;
+  // Asked for kSumBytesPerEdge3 per overlay edge as the walks make them
+  // (TakeMemory, 2^16 edges at a time); a refusal is kLimitExceeded with
+  // Limit::kWorkingMemory. Null: nothing is asked.
+  MemoryGrant* memory = nullptr;
 };
+
+// What a 3D sum holds per overlay edge at its peak (the overlay and the sum
+// side by side): 104 bytes measured on crossed prisms of 1 000 and 2 000
+// sides (1 M and 4 M edges), with slack for vector growth.
+inline constexpr std::size_t kSumBytesPerEdge3 = 128;
 
 struct Minkowski3Stats {
   std::size_t crossings = 0;         // proper crossings of an arc of SD(A) with one of SD(B)
