@@ -1,5 +1,6 @@
 #include "admission.h"
 
+#include <algorithm>
 #include <chrono>
 
 namespace cspace::server {
@@ -35,16 +36,38 @@ Admission::Outcome Admission::Enter(const geometry::Deadline& until, std::size_t
 bool Admission::Grow(std::size_t held, std::size_t extra, const geometry::Deadline& until) {
   std::unique_lock lock(mu_);
   auto fits = [&] { return in_use_ == held || in_use_ + extra <= memory_; };
-  ++growing_;
+  Grower me{held};
+  growers_.push_back(&me);
+  auto give_up = [&] {
+    growers_.remove(&me);
+    ++refused_;
+    return false;
+  };
   while (!fits()) {
-    if (until.Expired()) {
-      --growing_;
-      ++refused_;
-      return false;
+    if (me.give_way) {
+      ++stalls_broken_;
+      return give_up();
     }
+    // Every running computation waits for memory, so none will free any
+    // before its wait ends. Unless one is already giving way, the one
+    // holding the least (the newest of those) does: its request is refused
+    // and leaves, and the others get what it held.
+    const bool stalled =
+        growers_.size() >= running_ &&
+        std::none_of(growers_.begin(), growers_.end(), [](const Grower* g) { return g->give_way; });
+    if (stalled) {
+      Grower* least = growers_.front();
+      for (Grower* g : growers_) {
+        if (g->held <= least->held) least = g;
+      }
+      least->give_way = true;
+      grow_cv_.notify_all();
+      continue;
+    }
+    if (until.Expired()) return give_up();
     grow_cv_.wait_for(lock, std::chrono::milliseconds(50));
   }
-  --growing_;
+  growers_.remove(&me);
   in_use_ += extra;
   return true;
 }
@@ -70,7 +93,7 @@ void Admission::Leave(std::size_t bytes) {
     w->cv.notify_one();
     it = waiters_.erase(it);
   }
-  if (growing_ > 0) grow_cv_.notify_all();
+  if (!growers_.empty()) grow_cv_.notify_all();
 }
 
 }  // namespace cspace::server

@@ -54,12 +54,15 @@ class Admission {
   // more (a planning grid, known once its bounds are read): takes them,
   // waiting until they fit or `until` passes (false). A request holding all
   // the memory in use may always grow, as a request larger than the budget
-  // runs alone.
+  // runs alone. When every running computation is waiting to grow, none
+  // can free memory for the others: the one holding the least is refused at
+  // once (counted in stalls_broken) instead of all waiting until `until`.
   bool Grow(std::size_t held, std::size_t extra, const geometry::Deadline& until);
 
   std::size_t running() const { return running_; }
   std::size_t waiting() const { return waiting_; }
   std::size_t refused() const { return refused_; }
+  std::size_t stalls_broken() const { return stalls_broken_; }
   std::size_t memory_in_use() const { return in_use_; }
 
  private:
@@ -83,9 +86,15 @@ class Admission {
   std::atomic<std::size_t> in_use_{0};
   std::mutex mu_;
   std::list<Waiter*> waiters_;  // in the order they came
+  // A computation waiting in Grow, on its own thread's stack; give_way is
+  // set when it is to be refused to end a stall.
+  struct Grower {
+    std::size_t held = 0;
+    bool give_way = false;
+  };
   std::condition_variable grow_cv_;
-  std::size_t growing_ = 0;  // requests waiting in Grow
-  std::atomic<std::size_t> running_{0}, waiting_{0}, refused_{0};
+  std::list<Grower*> growers_;  // in the order they came
+  std::atomic<std::size_t> running_{0}, waiting_{0}, refused_{0}, stalls_broken_{0};
 };
 
 // Holds a slot for its lifetime. As the geometry's memory grant, it grows

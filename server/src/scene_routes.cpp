@@ -676,8 +676,11 @@ ApiResponse HandleMetrics(const RequestContext& ctx) {
            "plus what their grids and sums asked for).",
            service.admission->memory_in_use());
     metric("cspace_admission_refused_total", "counter",
-           "Computations refused with 503 (queue full or no slot in time).",
+           "Computations refused with 503 (queue full, no slot or memory in time).",
            service.admission->refused());
+    metric("cspace_admission_memory_stalls_broken_total", "counter",
+           "Computations refused at once because every running one was waiting for memory.",
+           service.admission->stalls_broken());
   }
   ApiResponse r{200, "text/plain; version=0.0.4", service.metrics->Render(extra), {}};
   return r;

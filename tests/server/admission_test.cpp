@@ -145,5 +145,46 @@ TEST(Admission, GrowingWaitsForTheBudget) {
   EXPECT_EQ(a.running(), 0u);
 }
 
+// Two computations that each wait for memory the other holds would wait out
+// their whole waits (30 s in the server) and then both be refused. The one
+// that finds every running computation waiting gives way at once, and the
+// other gets the memory it frees. (Without that, this test waits ten
+// minutes.)
+TEST(Admission, TwoGrowingComputationsDoNotWaitForEachOther) {
+  Admission a(/*slots=*/2, /*queue=*/4, /*memory_bytes=*/100);
+  ASSERT_EQ(a.Enter(Deadline(), 40), Admission::Outcome::kAdmitted);
+  ASSERT_EQ(a.Enter(Deadline(), 40), Admission::Outcome::kAdmitted);
+  std::atomic<int> granted{0}, refused{0};
+  auto grow = [&] {
+    if (a.Grow(40, 50, Deadline::In(std::chrono::minutes(10)))) {
+      ++granted;
+      a.Leave(90);
+    } else {
+      ++refused;
+      a.Leave(40);  // as the refused request's slot does
+    }
+  };
+  std::thread first(grow), second(grow);
+  first.join();
+  second.join();
+  EXPECT_EQ(granted.load(), 1);
+  EXPECT_EQ(refused.load(), 1);
+  EXPECT_EQ(a.stalls_broken(), 1u);
+  EXPECT_EQ(a.memory_in_use(), 0u);
+  EXPECT_EQ(a.running(), 0u);
+
+  // One waiting while the other computes is no stall: it waits for the
+  // other's memory and gets it.
+  ASSERT_EQ(a.Enter(Deadline(), 40), Admission::Outcome::kAdmitted);
+  ASSERT_EQ(a.Enter(Deadline(), 40), Admission::Outcome::kAdmitted);
+  std::thread waiter([&] { EXPECT_TRUE(a.Grow(40, 50, Deadline::In(std::chrono::minutes(10)))); });
+  std::this_thread::sleep_for(milliseconds(100));
+  a.Leave(40);
+  waiter.join();
+  EXPECT_EQ(a.memory_in_use(), 90u);
+  a.Leave(90);
+  EXPECT_EQ(a.stalls_broken(), 1u);
+}
+
 }  // namespace
 }  // namespace cspace::server

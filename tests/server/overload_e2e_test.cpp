@@ -263,7 +263,9 @@ TEST(OverloadE2e, AnOffsetLargerThanItsBodyMakesOthersWaitForTheMemory) {
 // Two such offsets admitted side by side on 3000 MB: the first to reach its
 // trimming segments takes about 2 GB, and the second's ask must wait. It
 // waits no longer than its own deadline (2 s): a 503 timeout then, not the
-// admission's 30 s wait or the first one's 6 s.
+// admission's 30 s wait or the first one's 6 s. (Should the first also wait
+// for memory while the second waits, the second, holding less, gives way at
+// once: a 503 overloaded, sooner still.)
 TEST(OverloadE2e, AComputationWaitingForMemoryStopsAtItsDeadline) {
   ServerProcess server(CSPACE_SERVER_BIN, {"--data-dir", FreshDir("offset2"), "--no-access-log",
                                            "--no-demo-scene", "--memory-mb", "3000"});
@@ -290,10 +292,58 @@ TEST(OverloadE2e, AComputationWaitingForMemoryStopsAtItsDeadline) {
   a.join();
   EXPECT_EQ(first_status, 503);
   EXPECT_EQ(second_status, 503);
-  EXPECT_EQ(second_code, "timeout");
+  EXPECT_TRUE(second_code == "timeout" || second_code == "overloaded") << second_code;
   const double waited =
       std::chrono::duration<double, std::milli>(second_done - second_sent).count();
   EXPECT_LT(waited, 4000) << "the second offset waited for memory past its deadline";
+}
+
+// Two prisms of `sides` sides, along z and along y: a sum of about sides^2
+// edges from a body of about 100 bytes a side.
+Json CrossedPrisms(int sides) {
+  Json a = Json::array(), b = Json::array();
+  for (int k = 0; k < sides; ++k) {
+    const double t = 2 * M_PI * k / sides, c = std::cos(t), s = std::sin(t);
+    for (const double h : {-1.0, 1.0}) {
+      a.push_back({c, s, h});
+      b.push_back({c, h, s});
+    }
+  }
+  return {{"a", {{"vertices", a}}}, {"b", {{"vertices", b}}}};
+}
+
+// Two 3D sums that each come to need more memory than the other leaves
+// (about 210 MB each on a 256 MB budget) would both wait out the admission's
+// 30 s and both be refused. The one holding less gives way at once (503
+// overloaded), and the other is answered.
+TEST(OverloadE2e, TwoSumsThatNeedEachOthersMemoryDoNotWaitForEachOther) {
+  ServerProcess server(CSPACE_SERVER_BIN, {"--data-dir", FreshDir("stall"), "--no-access-log",
+                                           "--no-demo-scene", "--memory-mb", "256"});
+  ASSERT_TRUE(server.ok());
+  const std::string body = CrossedPrisms(1000).dump();
+  int status[2] = {0, 0};
+  std::string code[2];
+  auto post = [&](int k) {
+    httplib::Client c("127.0.0.1", server.port());
+    c.set_read_timeout(120, 0);
+    const auto r = c.Post("/v1/minkowski/3d", body, "application/json");
+    status[k] = r ? r->status : 0;
+    if (r && r->status != 200) code[k] = Json::parse(r->body, nullptr, false).value("code", "");
+  };
+  const Clock::time_point sent = Clock::now();
+  std::thread first(post, 0), second(post, 1);
+  first.join();
+  second.join();
+  const double took = std::chrono::duration<double, std::milli>(Clock::now() - sent).count();
+  EXPECT_EQ((status[0] == 200) + (status[1] == 200), 1) << status[0] << " " << status[1];
+  EXPECT_EQ(code[0] + code[1], "overloaded");
+  EXPECT_LT(took, 20000) << "the two sums waited for each other";
+  httplib::Client probe("127.0.0.1", server.port());
+  const auto metrics = probe.Get("/metrics");
+  ASSERT_TRUE(metrics);
+  EXPECT_NE(metrics->body.find("cspace_admission_memory_stalls_broken_total 1\n"),
+            std::string::npos);
+  EXPECT_NE(metrics->body.find("cspace_admission_memory_bytes 0\n"), std::string::npos);
 }
 
 TEST(OverloadE2e, HealthAnswersBesideAThousandIdleConnections) {
