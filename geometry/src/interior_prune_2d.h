@@ -31,9 +31,11 @@ std::size_t PruneInteriorSegments(const std::vector<const Ring*>& rings_a,
                                   const Deadline& deadline, std::vector<OrientedSegment>& segments,
                                   int bands = 1);
 
-// The bands for `threads` threads: one per 16 384 segments, at most `threads`.
+// The bands for `threads` threads: one per 1 024 segments, at most `threads`
+// (two bands hand one to a waiting helper thread, RunPair: 2.30 -> 2.00 ms
+// for the 2 840 segments of star 200 + star 50).
 inline int PruneBands(std::size_t segments, int threads) {
-  return static_cast<int>(std::clamp<std::size_t>(segments / 16384, 1, std::max(1, threads)));
+  return static_cast<int>(std::clamp<std::size_t>(segments / 1024, 1, std::max(1, threads)));
 }
 
 }  // namespace cspace::geometry::internal

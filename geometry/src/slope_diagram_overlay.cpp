@@ -406,7 +406,8 @@ Status WalkArcs(const ConvexMesh& x, const ConvexMesh& y, const Minkowski3Option
         CSPACE_ASSERT(SameLocation(y, loc[g], end));
       }
       edges = add(h, record);
-      while (edges > asked) {
+      // Nothing is asked while the edges' memory is below what is never asked.
+      while (edges > asked && edges * kSumBytesPerEdge3 >= kUnaskedBytes) {
         refused = TakeMemory(options.memory, kEdgesPerAsk * kSumBytesPerEdge3, options.deadline);
         if (refused) return refused->status;
         asked += kEdgesPerAsk;

@@ -154,7 +154,8 @@ geometry::MinkowskiOptions SumOptions(const RequestContext& ctx, geometry::Deadl
   options.max_candidate_pairs = limits.max_candidate_pairs;
   options.max_crossings = limits.max_crossings;
   options.max_convolution_segments = limits.max_convolution_segments;
-  // Large sums (32k+ reduced segments) use the cores; small ones never start a thread.
+  // Sums of 2 048+ reduced segments use the cores (a waiting helper thread,
+  // RunPair); small ones stay on one.
   options.threads = RequestThreads();
   return options;
 }

@@ -18,7 +18,8 @@ struct MinkowskiOptions {
   std::size_t max_convolution_segments = 20'000'000;  // about 32 bytes each
   std::size_t prune_budget = 1'000'000'000;  // grid cell visits spent certifying interior segments
   std::size_t max_disk_vertices = 1 << 16;   // sides of one circumscribed disk (rounded_shape_2d.h)
-  // Threads for the interior pruning of 32k+ reduced segments; the region does not depend on it.
+  // Threads for the interior pruning of 2 048+ reduced segments (a band of
+  // 1 024 or more each); the region does not depend on it.
   int threads = 1;
   // Asked for the bytes of offset curves, convolutions and arrangements as
   // their sizes become known; null grants all. Per request, like the deadline.
