@@ -1,9 +1,14 @@
 #include "mutual_tangents_2d.h"
 
+#include <algorithm>
 #include <cmath>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
+#endif
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#define CSPACE_HAVE_AVX2_KERNEL 1
 #endif
 
 namespace cspace::planner::internal {
@@ -32,13 +37,60 @@ std::uint8_t CodeOf(const CornerColumns& k, std::size_t j, const double c[6]) {
   return mutual && k.usable[j] != 0 ? kMutual : kNotMutual;
 }
 
-}  // namespace
+#if defined(CSPACE_HAVE_AVX2_KERNEL)
+#define CSPACE_AVX2 __attribute__((target("avx2"), always_inline)) inline
 
-void MutualTangentCodes(const CornerColumns& k, std::size_t c, std::uint8_t* code) {
-  const double at[6] = {k.x[c], k.y[c], k.ux[c], k.uy[c], k.vx[c], k.vy[c]};
-  std::size_t j = 0;
+CSPACE_AVX2 __m256d Decided4(__m256d l, __m256d r) {
+  const __m256d sign = _mm256_set1_pd(-0.0);
+  const __m256d size = _mm256_add_pd(_mm256_andnot_pd(sign, l), _mm256_andnot_pd(sign, r));
+  const __m256d det = _mm256_andnot_pd(sign, _mm256_sub_pd(l, r));
+  const __m256d fits = _mm256_and_pd(_mm256_cmp_pd(size, _mm256_set1_pd(kTiny), _CMP_GT_OQ),
+                                     _mm256_cmp_pd(size, _mm256_set1_pd(kHuge), _CMP_LT_OQ));
+  return _mm256_and_pd(_mm256_cmp_pd(det, _mm256_mul_pd(_mm256_set1_pd(kBound), size), _CMP_GT_OQ),
+                       fits);
+}
+
+// All ones where l > r for both pairs or for neither.
+CSPACE_AVX2 __m256d Same4(__m256d l1, __m256d r1, __m256d l2, __m256d r2) {
+  return _mm256_xor_pd(_mm256_cmp_pd(l1, r1, _CMP_GT_OQ), _mm256_cmp_pd(l2, r2, _CMP_LE_OQ));
+}
+
+// Four corners at a time (AVX2, no FMA: each product is rounded on its own,
+// as the filter's bound assumes); from corner j on, returns where it stopped.
+__attribute__((target("avx2"))) std::size_t CodesFourLanes(const CornerColumns& k,
+                                                           const double at[6], std::size_t j,
+                                                           std::uint8_t* code) {
+  const __m256d cx = _mm256_set1_pd(at[0]), cy = _mm256_set1_pd(at[1]);
+  const __m256d cux = _mm256_set1_pd(at[2]), cuy = _mm256_set1_pd(at[3]);
+  const __m256d cvx = _mm256_set1_pd(at[4]), cvy = _mm256_set1_pd(at[5]);
+  for (; j + 4 <= k.n; j += 4) {
+    const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(k.x + j), cx);
+    const __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(k.y + j), cy);
+    const __m256d l1 = _mm256_mul_pd(cux, dy), r1 = _mm256_mul_pd(cuy, dx);
+    const __m256d l2 = _mm256_mul_pd(cvx, dy), r2 = _mm256_mul_pd(cvy, dx);
+    const __m256d l3 = _mm256_mul_pd(_mm256_loadu_pd(k.ux + j), dy);
+    const __m256d r3 = _mm256_mul_pd(_mm256_loadu_pd(k.uy + j), dx);
+    const __m256d l4 = _mm256_mul_pd(_mm256_loadu_pd(k.vx + j), dy);
+    const __m256d r4 = _mm256_mul_pd(_mm256_loadu_pd(k.vy + j), dx);
+    const __m256d all = _mm256_and_pd(_mm256_and_pd(Decided4(l1, r1), Decided4(l2, r2)),
+                                      _mm256_and_pd(Decided4(l3, r3), Decided4(l4, r4)));
+    const __m256d mutual = _mm256_and_pd(Same4(l1, r1, l2, r2), Same4(l3, r3, l4, r4));
+    const int d = _mm256_movemask_pd(all), m = _mm256_movemask_pd(mutual);
+    for (int lane = 0; lane < 4; ++lane) {
+      const int usable = k.usable[j + lane] != 0;
+      const int is_decided = (d >> lane) & 1, is_mutual = (m >> lane) & 1 & usable;
+      code[j + lane] = static_cast<std::uint8_t>(2 - is_decided * (2 - is_mutual));
+    }
+  }
+  return j;
+}
+#undef CSPACE_AVX2
+#endif
+
+// Two corners at a time (SSE2, on every x86-64); from corner j on.
+std::size_t CodesTwoLanes(const CornerColumns& k, const double at[6], std::size_t j,
+                          std::uint8_t* code) {
 #if defined(__SSE2__)
-  // Two corners at a time, the same operations as CodeOf in each lane.
   const __m128d cx = _mm_set1_pd(at[0]), cy = _mm_set1_pd(at[1]);
   const __m128d cux = _mm_set1_pd(at[2]), cuy = _mm_set1_pd(at[3]);
   const __m128d cvx = _mm_set1_pd(at[4]), cvy = _mm_set1_pd(at[5]);
@@ -73,7 +125,34 @@ void MutualTangentCodes(const CornerColumns& k, std::size_t c, std::uint8_t* cod
       code[j + lane] = static_cast<std::uint8_t>(2 - is_decided * (2 - is_mutual));
     }
   }
+#else
+  (void)k, (void)at, (void)code;
 #endif
+  return j;
+}
+
+}  // namespace
+
+Lanes WidestLanes() {
+#if defined(CSPACE_HAVE_AVX2_KERNEL)
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx2) return Lanes::kFour;
+#endif
+#if defined(__SSE2__)
+  return Lanes::kTwo;
+#else
+  return Lanes::kOne;
+#endif
+}
+
+void MutualTangentCodes(const CornerColumns& k, std::size_t c, std::uint8_t* code, Lanes lanes) {
+  const double at[6] = {k.x[c], k.y[c], k.ux[c], k.uy[c], k.vx[c], k.vy[c]};
+  lanes = std::min(lanes, WidestLanes());
+  std::size_t j = 0;
+#if defined(CSPACE_HAVE_AVX2_KERNEL)
+  if (lanes == Lanes::kFour) j = CodesFourLanes(k, at, j, code);
+#endif
+  if (lanes != Lanes::kOne) j = CodesTwoLanes(k, at, j, code);
   for (; j < k.n; ++j) code[j] = CodeOf(k, j, at);
 }
 

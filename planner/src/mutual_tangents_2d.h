@@ -25,6 +25,12 @@ enum : std::uint8_t { kNotMutual = 0, kMutual = 1, kUndecided = 2 };
 // (Shewchuk), kUndecided when the filter cannot decide one of the four
 // orientations (a zero among them, c itself, magnitudes near underflow or
 // overflow): the caller decides those exactly. O(n), no branch per corner.
-void MutualTangentCodes(const CornerColumns& corners, std::size_t c, std::uint8_t* code);
+// lanes: corners per step, kFour (AVX2) and kTwo (SSE2) where the machine
+// has them (a wider one than it has runs as WidestLanes), the same answers
+// either way.
+enum class Lanes { kOne, kTwo, kFour };
+Lanes WidestLanes();
+void MutualTangentCodes(const CornerColumns& corners, std::size_t c, std::uint8_t* code,
+                        Lanes lanes = WidestLanes());
 
 }  // namespace cspace::planner::internal

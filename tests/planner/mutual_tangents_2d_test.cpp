@@ -43,10 +43,16 @@ std::size_t CheckAll(const std::vector<TestCorner>& corners, const std::string& 
   }
   const internal::CornerColumns columns{x.data(),  y.data(),  ux.data(),     uy.data(),
                                         vx.data(), vy.data(), usable.data(), corners.size()};
-  std::vector<std::uint8_t> code(corners.size());
+  std::vector<std::uint8_t> code(corners.size()), narrower(corners.size());
   std::size_t undecided = 0;
   for (std::size_t i = 0; i < corners.size(); ++i) {
     internal::MutualTangentCodes(columns, i, code.data());
+    // Every narrower width the machine has gives the same codes.
+    for (const internal::Lanes lanes : {internal::Lanes::kOne, internal::Lanes::kTwo}) {
+      if (lanes >= internal::WidestLanes()) continue;
+      internal::MutualTangentCodes(columns, i, narrower.data(), lanes);
+      EXPECT_EQ(narrower, code) << what << ": corner " << i << " at " << int(lanes);
+    }
     for (std::size_t j = 0; j < corners.size(); ++j) {
       if (code[j] == internal::kUndecided) {
         ++undecided;
