@@ -8,7 +8,7 @@
 #include <numbers>
 #include <random>
 
-#include "admission.h"
+#include "api_test_support.h"
 #include "cspace/geometry/minkowski_sum_3d.h"
 #include "cspace/geometry/polytope_3d.h"
 #include "cspace/server/api.h"
@@ -281,12 +281,8 @@ Json CrossedPrisms(int sides) {
 // answer) is refused: 503 overloaded with Retry-After, and every byte given
 // back. Alone it is answered.
 TEST(Api3d, ASumRefusedItsMemoryIsA503Overloaded) {
-  Admission admission(/*slots=*/2, /*queue=*/8, /*memory_bytes=*/64 << 20);
-  ASSERT_EQ(admission.Enter(geometry::Deadline(), 60 << 20), Admission::Outcome::kAdmitted);
-  Service service;
-  service.admission = &admission;
-  service.admission_wait_ms = 100;
-  const Api api(ApiLimits{}, service);
+  BusyMemoryApi busy;
+  const Api& api = *busy.api;
   const Json body = CrossedPrisms(300);
   for (const char* path : {"/v1/minkowski/3d", "/v1/cspace/3d"}) {
     const Json request = std::string(path) == "/v1/minkowski/3d"
@@ -302,13 +298,13 @@ TEST(Api3d, ASumRefusedItsMemoryIsA503Overloaded) {
                         std::pair<std::string, std::string>{"Retry-After", "1"}),
               r.headers.end())
         << path;
-    EXPECT_EQ(admission.memory_in_use(), std::size_t{60} << 20) << path;
+    EXPECT_EQ(busy.admission.memory_in_use(), BusyMemoryApi::kOthers) << path;
   }
-  admission.Leave(60 << 20);
+  busy.FreeTheOthers();
   const ApiResponse alone = api.Handle({"POST", "/v1/minkowski/3d", body.dump()});
   ASSERT_EQ(alone.status, 200) << alone.body.substr(0, 300);
   EXPECT_GT(Json::parse(alone.body)["stats"]["edges"].get<double>(), 80000);
-  EXPECT_EQ(admission.memory_in_use(), 0u);
+  EXPECT_EQ(busy.admission.memory_in_use(), 0u);
 }
 
 }  // namespace

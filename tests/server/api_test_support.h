@@ -1,6 +1,6 @@
 #pragma once
-// Shared by the request-core tests (server_api_test): the contract's schemas
-// and a box polygon as JSON.
+// Shared by the request-core tests (server_api_test): the contract's schemas,
+// a box polygon as JSON, request cores over a scene store or a busy budget.
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include "admission.h"
 #include "cspace/server/api.h"
 #include "cspace/server/cspace_cache.h"
 #include "cspace/server/metrics.h"
@@ -50,6 +51,26 @@ struct SceneApi {
   std::unique_ptr<SceneStore> store;
   CspaceCache cache;
   Metrics metrics;
+  std::unique_ptr<Api> api;
+};
+
+// A request core whose admission (2 slots, 64 MB) another computation holds
+// 60 MB of, waiting 100 ms for memory: a request that asks for more than the
+// 4 MB left is refused.
+struct BusyMemoryApi {
+  BusyMemoryApi() {
+    if (admission.Enter(geometry::Deadline(), kOthers) != Admission::Outcome::kAdmitted) {
+      ADD_FAILURE() << "the other computation was not admitted";
+    }
+    service.admission = &admission;
+    service.admission_wait_ms = 100;
+    api = std::make_unique<Api>(ApiLimits{}, service);
+  }
+  // The other computation leaves.
+  void FreeTheOthers() { admission.Leave(kOthers); }
+  static constexpr std::size_t kOthers = std::size_t{60} << 20;
+  Admission admission{/*slots=*/2, /*queue=*/8, /*memory_bytes=*/std::size_t{64} << 20};
+  Service service;
   std::unique_ptr<Api> api;
 };
 

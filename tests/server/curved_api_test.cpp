@@ -590,12 +590,8 @@ TEST(CurvedApi, RingErrorsNameThePiece) {
 // 100 sharp tips rounded by 1 at tolerance 1e-8 asks for about 20 MB for its
 // offset curve; another computation holds 60 of the 64 MB.
 TEST(CurvedApi, ASumRefusedItsMemoryIsA503Overloaded) {
-  Admission admission(/*slots=*/2, /*queue=*/8, /*memory_bytes=*/64 << 20);
-  ASSERT_EQ(admission.Enter(geometry::Deadline(), 60 << 20), Admission::Outcome::kAdmitted);
-  Service service;
-  service.admission = &admission;
-  service.admission_wait_ms = 100;
-  const Api api(ApiLimits{}, service);
+  BusyMemoryApi busy;
+  const Api& api = *busy.api;
   Json star = Json::array();
   for (int k = 0; k < 200; ++k) {
     const double r = k % 2 == 0 ? 1.0 : 0.3, t = k * std::numbers::pi / 100;
@@ -610,12 +606,12 @@ TEST(CurvedApi, ASumRefusedItsMemoryIsA503Overloaded) {
   EXPECT_NE(std::find(r.headers.begin(), r.headers.end(),
                       std::pair<std::string, std::string>{"Retry-After", "1"}),
             r.headers.end());
-  EXPECT_EQ(admission.memory_in_use(), std::size_t{60} << 20);
-  admission.Leave(60 << 20);
+  EXPECT_EQ(busy.admission.memory_in_use(), BusyMemoryApi::kOthers);
+  busy.FreeTheOthers();
   // Alone, the same request may grow past the budget and is answered.
   const ApiResponse alone = api.Handle({"POST", "/v1/cspace/2d", body.dump()});
   EXPECT_EQ(alone.status, 200) << alone.body.substr(0, 300);
-  EXPECT_EQ(admission.memory_in_use(), 0u);
+  EXPECT_EQ(busy.admission.memory_in_use(), 0u);
 }
 
 }  // namespace
