@@ -255,6 +255,10 @@ class OverlayBuilder {
   Result<Overlay> Build();
 
  private:
+  Error Failed(Status status) const;  // kCancelled or kLimitExceeded, with its message
+  // Both diagrams' walks: A's linked as they are made, B's into walks_b.
+  std::optional<Error> WalkBoth(RecordedWalks& walks_b);
+  void LinkWalksB(const RecordedWalks& walks_b);
   void AddWalkA(int g, std::span<const WalkEvent> events, std::span<const WalkPiece> pieces);
   void AddWalkB(int g, std::span<const WalkEvent> events, std::span<const WalkPiece> pieces);
   int AddEdge(int from, int to, int a_he, int b_he, const HalfEdgeInfo& fwd,
@@ -493,30 +497,22 @@ void OverlayBuilder::SortAround() {
   }
 }
 
-Result<Overlay> OverlayBuilder::Build() {
-  auto failed = [&](Status status) {
-    if (status == Status::kCancelled) {
-      return Error{status, "Minkowski sum 3D: the deadline passed during the overlay", {}};
-    }
-    return Error{status,
-                 "Minkowski sum 3D: the sum has more than " +
-                     std::to_string(options_.max_overlay_edges) + " edges",
-                 {},
-                 Limit::kOverlayEdges3d};
-  };
-  alias_b_.resize(b_.Faces());
-  // Every arc gives at least one overlay edge and each crossing two more:
-  // about 4 (e_A + e_B) half-edges for inputs of similar density.
-  const std::size_t expected = 4 * static_cast<std::size_t>(a_.Edges() + b_.Edges());
-  o_.he.reserve(expected);
-  info_.reserve(expected);
-  a_cross_begin_.assign(a_.Edges(), 0);
-  a_cross_count_.assign(a_.Edges(), 0);
-  for (int f = 0; f < b_.Faces(); ++f) alias_b_[f] = a_.Faces() + f;
-  // B's arcs through SD(A) are walked beside A's (RunPair) and kept; they
-  // are linked after A's, which number the crossings that B's look up.
+Error OverlayBuilder::Failed(Status status) const {
+  if (status == Status::kCancelled) {
+    return Error{status, "Minkowski sum 3D: the deadline passed during the overlay", {}};
+  }
+  return Error{status,
+               "Minkowski sum 3D: the sum has more than " +
+                   std::to_string(options_.max_overlay_edges) + " edges",
+               {},
+               Limit::kOverlayEdges3d};
+}
+
+// B's arcs through SD(A) are walked beside A's (RunPair) and kept in
+// walks_b; they are linked after A's, which number the crossings that B's
+// look up (LinkWalksB).
+std::optional<Error> OverlayBuilder::WalkBoth(RecordedWalks& walks_b) {
   PredicateCounter counter_b;
-  RecordedWalks walks_b;
   std::size_t steps_b = 0;
   Status status_a = Status::kOk, status_b = Status::kOk;
   std::optional<Error> refused_a, refused_b;
@@ -551,10 +547,35 @@ Result<Overlay> OverlayBuilder::Build() {
       return e;
     }
   }
-  if (status_a != Status::kOk) return failed(status_a);
-  if (status_b != Status::kOk) return failed(status_b);
+  if (status_a != Status::kOk) return Failed(status_a);
+  if (status_b != Status::kOk) return Failed(status_b);
   counter_.exact += counter_b.exact;
   steps_ += steps_b;
+  return std::nullopt;
+}
+
+void OverlayBuilder::LinkWalksB(const RecordedWalks& walks_b) {
+  for (std::size_t k = 0; k < walks_b.arc.size(); ++k) {
+    const std::size_t e0 = k == 0 ? 0 : walks_b.event_end[k - 1];
+    const std::size_t p0 = k == 0 ? 0 : walks_b.piece_end[k - 1];
+    AddWalkB(walks_b.arc[k],
+             std::span<const WalkEvent>(walks_b.events).subspan(e0, walks_b.event_end[k] - e0),
+             std::span<const WalkPiece>(walks_b.pieces).subspan(p0, walks_b.piece_end[k] - p0));
+  }
+}
+
+Result<Overlay> OverlayBuilder::Build() {
+  alias_b_.resize(b_.Faces());
+  // Every arc gives at least one overlay edge and each crossing two more:
+  // about 4 (e_A + e_B) half-edges for inputs of similar density.
+  const std::size_t expected = 4 * static_cast<std::size_t>(a_.Edges() + b_.Edges());
+  o_.he.reserve(expected);
+  info_.reserve(expected);
+  a_cross_begin_.assign(a_.Edges(), 0);
+  a_cross_count_.assign(a_.Edges(), 0);
+  for (int f = 0; f < b_.Faces(); ++f) alias_b_[f] = a_.Faces() + f;
+  RecordedWalks walks_b;
+  if (std::optional<Error> failed = WalkBoth(walks_b)) return *failed;
   for (int f = 0; f < a_.Faces(); ++f) {
     if (loc_a_[f].kind == Location::kNode) {
       alias_b_[loc_a_[f].id] = f;
@@ -563,14 +584,8 @@ Result<Overlay> OverlayBuilder::Build() {
       ++o_.stats.nodes_on_arcs;
     }
   }
-  for (std::size_t k = 0; k < walks_b.arc.size(); ++k) {
-    const std::size_t e0 = k == 0 ? 0 : walks_b.event_end[k - 1];
-    const std::size_t p0 = k == 0 ? 0 : walks_b.piece_end[k - 1];
-    AddWalkB(walks_b.arc[k],
-             std::span<const WalkEvent>(walks_b.events).subspan(e0, walks_b.event_end[k] - e0),
-             std::span<const WalkPiece>(walks_b.pieces).subspan(p0, walks_b.piece_end[k] - p0));
-  }
-  if (o_.he.size() / 2 > options_.max_overlay_edges) return failed(Status::kLimitExceeded);
+  LinkWalksB(walks_b);
+  if (o_.he.size() / 2 > options_.max_overlay_edges) return Failed(Status::kLimitExceeded);
   for (int f = 0; f < b_.Faces(); ++f) {
     if (loc_b_[f].kind == Location::kNode) {
       CSPACE_ASSERT(alias_b_[f] == loc_b_[f].id);
@@ -580,7 +595,7 @@ Result<Overlay> OverlayBuilder::Build() {
     }
   }
   o_.vertices = a_.Faces() + b_.Faces() + static_cast<int>(crossing_left_b_.size());
-  if (options_.deadline.Expired()) return failed(Status::kCancelled);
+  if (options_.deadline.Expired()) return Failed(Status::kCancelled);
   SortAround();
   o_.stats.crossings = crossing_left_b_.size();
   for (std::size_t s = 0; s < o_.he.size(); s += 2) {
