@@ -53,7 +53,9 @@ class Helpers {
 
  private:
   Helpers() {
-    const unsigned count = std::max(2u, std::thread::hardware_concurrency()) - 1;
+    // One per spare hardware thread, at most 15: a pair needs one helper, so
+    // more than the callers that can run at once would only wait.
+    const unsigned count = std::clamp(std::thread::hardware_concurrency(), 2u, 16u) - 1;
     for (unsigned k = 0; k < count; ++k) std::thread([this] { Serve(); }).detach();
     // Until all wait, so that the first pair finds them free.
     std::unique_lock<std::mutex> lock(mutex_);

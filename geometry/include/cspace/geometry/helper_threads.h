@@ -13,10 +13,11 @@ namespace cspace::geometry {
 // Runs first() on this thread and second() on an idle helper thread; when
 // no helper is idle, or none has begun second() by the time first() is
 // done, second() runs here after first(). So the pair takes at most as long
-// as both in turn, plus a wake-up. Returns when both have finished. If
-// either throws, the exception is rethrown here once both have finished
-// (first's when both throw). Helpers: hardware threads minus one, at least
-// one, started on the first call. Nesting cannot deadlock: a caller waits
+// as both in turn, plus a wake-up. Returns when both have finished. An
+// exception of either is rethrown here once neither runs any more (first's
+// when both throw; when first throws, a second() no helper has begun is not
+// run). Helpers: hardware threads minus one, 1 to 15,
+// started on the first call. Nesting cannot deadlock: a caller waits
 // only for work a helper has begun.
 void RunPair(const std::function<void()>& first, const std::function<void()>& second);
 
