@@ -120,16 +120,17 @@ ShortestPaths2d::ShortestPaths2d(geometry::PolygonSet c_obstacles, std::size_t k
     add_ring(polygon.outer, true);
     for (const auto& hole : polygon.holes) add_ring(hole, false);
   }
-  for (const Corner& c : corners_) {
-    columns_.x.push_back(c.at.x);
-    columns_.y.push_back(c.at.y);
-    columns_.ux.push_back(c.prev.x - c.at.x);
-    columns_.uy.push_back(c.prev.y - c.at.y);
-    columns_.vx.push_back(c.next.x - c.at.x);
-    columns_.vy.push_back(c.next.y - c.at.y);
-    columns_.usable.push_back(c.usable ? 1 : 0);
-  }
   if (keep_corners > 0) {
+    // Only MutualScan reads them, and only when lists are kept.
+    for (const Corner& c : corners_) {
+      columns_.x.push_back(c.at.x);
+      columns_.y.push_back(c.at.y);
+      columns_.ux.push_back(c.prev.x - c.at.x);
+      columns_.uy.push_back(c.prev.y - c.at.y);
+      columns_.vx.push_back(c.next.x - c.at.x);
+      columns_.vy.push_back(c.next.y - c.at.y);
+      columns_.usable.push_back(c.usable ? 1 : 0);
+    }
     mutual_once_ = std::make_unique<std::once_flag[]>(corners_.size());
     mutual_.resize(corners_.size());
     mutual_kept_.assign(corners_.size(), 0);

@@ -146,11 +146,12 @@ class ShortestPaths2d {
   // Thread-safe (one flag per corner, an atomic count of kept entries).
   const std::vector<std::uint32_t>* Mutual(std::uint32_t i) const;
   // The usable corners mutually tangent with corner i, increasing. O(V),
-  // two corners per vector step (internal::MutualTangentCodes).
+  // four or two corners per vector step (internal::MutualTangentCodes).
   std::vector<std::uint32_t> MutualScan(std::uint32_t i) const;
 
   std::vector<Corner> corners_;  // every convex corner of every ring
-  // The corners as columns for Mutual's scan (internal::CornerColumns).
+  // The corners as columns for Mutual's scan (internal::CornerColumns);
+  // empty when no list is kept.
   struct Columns {
     std::vector<double> x, y, ux, uy, vx, vy;
     std::vector<std::uint8_t> usable;
