@@ -120,7 +120,8 @@ set_property(TARGET server_golden_test APPEND PROPERTY
 
 # Hostile clients: many computations at once, idle connections, token edge cases.
 cspace_test(server_overload_test server/overload_e2e_test.cpp server/server_process.cpp)
-target_link_libraries(server_overload_test PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
+target_link_libraries(server_overload_test PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json
+  cspace_testsupport)
 target_compile_definitions(server_overload_test PRIVATE CSPACE_SERVER_BIN="$<TARGET_FILE:cspace-server>")
 add_dependencies(server_overload_test cspace-server)
 

@@ -231,16 +231,8 @@ class CountingGrant : public MemoryGrant {
   std::size_t cap_, taken_ = 0;
 };
 
-// Two prisms of n sides, along z and along y: about n^2 / 2 crossings.
 std::pair<Polytope3, Polytope3> CrossedPrisms(int n) {
-  std::vector<Point3> a, b;
-  for (int k = 0; k < n; ++k) {
-    const double t = 2 * std::numbers::pi * k / n, c = std::cos(t), s = std::sin(t);
-    for (const double h : {-1.0, 1.0}) {
-      a.push_back({c, s, h});
-      b.push_back({c, h, s});
-    }
-  }
+  const auto [a, b] = testing::CrossedPrismPoints(n);
   return {Hull(a), Hull(b)};
 }
 

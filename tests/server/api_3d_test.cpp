@@ -5,13 +5,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <random>
 
 #include "api_test_support.h"
 #include "cspace/geometry/minkowski_sum_3d.h"
 #include "cspace/geometry/polytope_3d.h"
 #include "cspace/server/api.h"
+#include "random_polytopes.h"
 
 namespace cspace::server {
 namespace {
@@ -261,18 +261,15 @@ TEST(Api3d, DeadlineGives503) {
   ExpectProblem(r, 503, "timeout");
 }
 
-// Two prisms of `sides` sides, one along z and one along y: their slope
-// diagrams cross about sides^2 / 2 times.
+// testing::CrossedPrismPoints(sides) as a /v1/minkowski/3d body.
 Json CrossedPrisms(int sides) {
-  Json a = Json::array(), b = Json::array();
-  for (int k = 0; k < sides; ++k) {
-    const double t = 2 * std::numbers::pi * k / sides, c = std::cos(t), s = std::sin(t);
-    for (const double h : {-1.0, 1.0}) {
-      a.push_back({c, s, h});
-      b.push_back({c, h, s});
-    }
-  }
-  return {{"a", {{"vertices", a}}}, {"b", {{"vertices", b}}}};
+  const auto [a, b] = testing::CrossedPrismPoints(sides);
+  auto points = [](const std::vector<geometry::Point3>& v) {
+    Json out = Json::array();
+    for (const geometry::Point3& p : v) out.push_back({p.x, p.y, p.z});
+    return out;
+  };
+  return {{"a", {{"vertices", points(a)}}}, {"b", {{"vertices", points(b)}}}};
 }
 
 // A 3D sum asks for the memory its edges hold as the overlay makes them; with

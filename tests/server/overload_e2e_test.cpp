@@ -21,6 +21,7 @@
 #include <thread>
 #include <vector>
 
+#include "random_polytopes.h"
 #include "server_process.h"
 
 namespace cspace::testing {
@@ -298,18 +299,15 @@ TEST(OverloadE2e, AComputationWaitingForMemoryStopsAtItsDeadline) {
   EXPECT_LT(waited, 4000) << "the second offset waited for memory past its deadline";
 }
 
-// Two prisms of `sides` sides, along z and along y: a sum of about sides^2
-// edges from a body of about 100 bytes a side.
+// testing::CrossedPrismPoints(sides) as a /v1/minkowski/3d body.
 Json CrossedPrisms(int sides) {
-  Json a = Json::array(), b = Json::array();
-  for (int k = 0; k < sides; ++k) {
-    const double t = 2 * M_PI * k / sides, c = std::cos(t), s = std::sin(t);
-    for (const double h : {-1.0, 1.0}) {
-      a.push_back({c, s, h});
-      b.push_back({c, h, s});
-    }
-  }
-  return {{"a", {{"vertices", a}}}, {"b", {{"vertices", b}}}};
+  const auto [a, b] = testing::CrossedPrismPoints(sides);
+  auto points = [](const std::vector<geometry::Point3>& v) {
+    Json out = Json::array();
+    for (const geometry::Point3& p : v) out.push_back({p.x, p.y, p.z});
+    return out;
+  };
+  return {{"a", {{"vertices", points(a)}}}, {"b", {{"vertices", points(b)}}}};
 }
 
 // Two 3D sums that each come to need more memory than the other leaves

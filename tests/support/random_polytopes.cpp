@@ -62,6 +62,18 @@ std::vector<Point3> PrismPoints(int n, double r, double h, double phase) {
   return points;
 }
 
+std::pair<std::vector<Point3>, std::vector<Point3>> CrossedPrismPoints(int n) {
+  std::vector<Point3> a, b;
+  for (int k = 0; k < n; ++k) {
+    const double t = 2 * std::numbers::pi * k / n, c = std::cos(t), s = std::sin(t);
+    for (const double h : {-1.0, 1.0}) {
+      a.push_back({c, s, h});
+      b.push_back({c, h, s});
+    }
+  }
+  return {std::move(a), std::move(b)};
+}
+
 std::vector<Point3> OctahedronPoints(double r) {
   return {{r, 0, 0}, {-r, 0, 0}, {0, r, 0}, {0, -r, 0}, {0, 0, r}, {0, 0, -r}};
 }

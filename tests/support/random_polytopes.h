@@ -3,6 +3,7 @@
 // through geometry::ConvexHull3 unless the polytope is built with its faces).
 
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "cspace/geometry/types_3d.h"
@@ -20,6 +21,10 @@ std::vector<geometry::Point3> BoxPoints(geometry::Point3 lo, geometry::Point3 hi
 // A regular n-gon prism of circumradius r and height h about the z axis,
 // rotated by the angle phase.
 std::vector<geometry::Point3> PrismPoints(int n, double r, double h, double phase = 0.0);
+// Two unit prisms of n sides, z and y in [-1, 1]: one along z and one along
+// y. Their slope diagrams cross about n^2 / 2 times, so their sum has about
+// n^2 edges from 4n points (the 3D sums' memory tests).
+std::pair<std::vector<geometry::Point3>, std::vector<geometry::Point3>> CrossedPrismPoints(int n);
 
 // Octahedron of radius r (its 6 vertices on the axes) and a regular-ish
 // tetrahedron with integer corners.
