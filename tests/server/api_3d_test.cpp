@@ -11,7 +11,7 @@
 #include "cspace/geometry/minkowski_sum_3d.h"
 #include "cspace/geometry/polytope_3d.h"
 #include "cspace/server/api.h"
-#include "random_polytopes.h"
+#include "prism_bodies.h"
 
 namespace cspace::server {
 namespace {
@@ -261,17 +261,6 @@ TEST(Api3d, DeadlineGives503) {
   ExpectProblem(r, 503, "timeout");
 }
 
-// testing::CrossedPrismPoints(sides) as a /v1/minkowski/3d body.
-Json CrossedPrisms(int sides) {
-  const auto [a, b] = testing::CrossedPrismPoints(sides);
-  auto points = [](const std::vector<geometry::Point3>& v) {
-    Json out = Json::array();
-    for (const geometry::Point3& p : v) out.push_back({p.x, p.y, p.z});
-    return out;
-  };
-  return {{"a", {{"vertices", points(a)}}}, {"b", {{"vertices", points(b)}}}};
-}
-
 // A 3D sum asks for the memory its edges hold as the overlay makes them; with
 // another computation holding 60 of 64 MB and a 100 ms wait, the 90 000-edge
 // sum of two crossed 300-sided prisms (11 MB for the overlay, 7 MB for the
@@ -280,7 +269,7 @@ Json CrossedPrisms(int sides) {
 TEST(Api3d, ASumRefusedItsMemoryIsA503Overloaded) {
   BusyMemoryApi busy;
   const Api& api = *busy.api;
-  const Json body = CrossedPrisms(300);
+  const Json body = testing::CrossedPrisms(300);
   for (const char* path : {"/v1/minkowski/3d", "/v1/cspace/3d"}) {
     const Json request = std::string(path) == "/v1/minkowski/3d"
                              ? body

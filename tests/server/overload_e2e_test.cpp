@@ -21,7 +21,7 @@
 #include <thread>
 #include <vector>
 
-#include "random_polytopes.h"
+#include "prism_bodies.h"
 #include "server_process.h"
 
 namespace cspace::testing {
@@ -297,17 +297,6 @@ TEST(OverloadE2e, AComputationWaitingForMemoryStopsAtItsDeadline) {
   const double waited =
       std::chrono::duration<double, std::milli>(second_done - second_sent).count();
   EXPECT_LT(waited, 4000) << "the second offset waited for memory past its deadline";
-}
-
-// testing::CrossedPrismPoints(sides) as a /v1/minkowski/3d body.
-Json CrossedPrisms(int sides) {
-  const auto [a, b] = testing::CrossedPrismPoints(sides);
-  auto points = [](const std::vector<geometry::Point3>& v) {
-    Json out = Json::array();
-    for (const geometry::Point3& p : v) out.push_back({p.x, p.y, p.z});
-    return out;
-  };
-  return {{"a", {{"vertices", points(a)}}}, {"b", {{"vertices", points(b)}}}};
 }
 
 // Two 3D sums that each come to need more memory than the other leaves
